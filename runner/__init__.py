@@ -1,0 +1,1 @@
+"""shelfbot's engine: configs, skill registry, planning, execution, backends."""

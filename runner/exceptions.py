@@ -1,0 +1,5 @@
+"""The root of every error shelfbot raises on purpose."""
+
+
+class ShelfbotError(Exception):
+    """Root exception: anything shelfbot raises deliberately derives from it."""

@@ -1,0 +1,5 @@
+"""Built-in skills of shelfbot, registered by the `@skill` decorator of runner.registry."""
+
+# Modules scanned for @skill-decorated classes; third-party skills come through
+# the entry-point group "shelfbot.skills" instead.
+BUILTIN_MODULES: tuple[str, ...] = ()
