@@ -1,0 +1,99 @@
+"""A robot cell: the arm, gripper, fingertip pads, sensors and fixtures."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from runner.config.file_ref import FileRef
+from runner.config.fixture import Fixture, Shelf
+from runner.config.types import require_unique, IDENTITY_POSE, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
+
+
+class RobotConfig(StrictModel):
+    """The arm and the frames the planner and executor use."""
+
+    urdf: FileRef = Field(description="URDF of arm + gripper + camera, relative to this file.")
+    base: Pose = Field(default=IDENTITY_POSE, description="T_world_base of the robot base [m, rad].")
+    home: list[float] = Field(min_length=1, description="Home joint configuration, one value per arm joint [rad].")
+    grasp_frame: str = Field(default="grasp_frame", description="URDF frame between the pads; z = actuation axis.")
+    camera_frame: str = Field(default="camera_optical_frame", description="URDF frame of the eye-in-hand camera.")
+
+
+class GripperConfig(StrictModel):
+    """The parallel gripper's force loop as the WSG-50 script interface runs it (appendix C)."""
+
+    max_force: PositiveFloat = Field(default=10.0, description="Largest grasp force commanded, per finger [N].")
+    min_force: PositiveFloat = Field(default=1.0, description="Smallest grasp force kept while holding [N].")
+    command_rate: PositiveFloat = Field(default=50.0, description="Velocity command rate [Hz].")
+    dead_band: NonNegativeFloat = Field(default=0.005, description="Velocity commands below this are clipped to 0 [m/s].")
+    max_width: PositiveFloat = Field(default=0.11, description="Largest opening between the pads [m].")
+    force_gain: PositiveFloat = Field(default=0.01, description="Force loop: finger velocity per force error [m/(s N)] (FACTS: 5–20 mm/s/N).")
+
+    @model_validator(mode="after")
+    def _range(self) -> "GripperConfig":
+        if self.min_force >= self.max_force:
+            raise ValueError(f"min_force {self.min_force} N must be below max_force {self.max_force} N")
+        return self
+
+
+class PadConfig(StrictModel):
+    """The soft fingertip: radius model (2.24), pressure class k (2.23), LuGre stiffness (table 3.1)."""
+
+    delta: PositiveFloat = Field(default=0.004824, description="Radius model coefficient δ [m/N^γ] (B.1).")
+    gamma: PositiveFloat = Field(default=0.2545, description="Radius model exponent γ [-] (B.1).")
+    k: PositiveFloat = Field(default=4.0, description="Pressure distribution class k [-] (2.23), appendix B.2.")
+    sigma0: PositiveFloat = Field(default=50.0, description="Rotational asperity stiffness σ0 [N m/rad] (table 3.1).")
+    radius: PositiveFloat = Field(default=0.025, description="Hemispherical pad radius r_p [m].")
+
+
+class TactileConfig(StrictModel):
+    """Each finger's 6-axis force/tactile sensor."""
+
+    rate: PositiveFloat = Field(default=500.0, description="Sample rate [Hz].")
+    force_noise: NonNegativeFloat = Field(default=0.02, description="Force noise standard deviation [N].")
+    torque_noise: NonNegativeFloat = Field(default=2e-4, description="Torque noise standard deviation [N m].")
+    bias_drift: NonNegativeFloat = Field(default=0.005, description="Bias random-walk intensity [N/sqrt(s)].")
+
+
+class CameraConfig(StrictModel):
+    """The eye-in-hand RGB-D camera (a D435i colour stream by default)."""
+
+    width: int = Field(default=640, gt=0, description="Image width [px].")
+    height: int = Field(default=480, gt=0, description="Image height [px].")
+    fx: PositiveFloat = Field(default=615.0, description="Focal length x [px].")
+    fy: PositiveFloat = Field(default=615.0, description="Focal length y [px].")
+    cx: float = Field(default=320.0, description="Principal point x [px].")
+    cy: float = Field(default=240.0, description="Principal point y [px].")
+    rate: PositiveFloat = Field(default=30.0, description="Frame rate [Hz].")
+    depth_noise: NonNegativeFloat = Field(default=0.001, description="Depth noise standard deviation [m].")
+
+
+class CellConfig(StrictModel):
+    """A robot cell: one YAML file in cells/."""
+
+    kind: Literal["cell"] = Field(description="Always 'cell'.")
+    name: Name = Field(description="Cell name.")
+    robot: RobotConfig
+    gripper: GripperConfig = Field(default_factory=GripperConfig)
+    pad: PadConfig = Field(default_factory=PadConfig)
+    tactile: TactileConfig = Field(default_factory=TactileConfig)
+    camera: CameraConfig = Field(default_factory=CameraConfig)
+    fixtures: list[Fixture] = Field(default_factory=list, description="Tray, shelves, desks, boxes.")
+
+    @model_validator(mode="after")
+    def _unique_fixtures(self) -> "CellConfig":
+        require_unique([x.name for x in self.fixtures], "fixture")
+        return self
+
+    def fixture(self, name: str) -> Fixture:
+        """The fixture `name`; KeyError lists the valid names."""
+        for f in self.fixtures:
+            if f.name == name:
+                return f
+        raise KeyError(f"cell {self.name!r} has no fixture {name!r}; fixtures: {[f.name for f in self.fixtures]}")
+
+    def shelves(self) -> list[Shelf]:
+        """The cell's shelves."""
+        return [f for f in self.fixtures if isinstance(f, Shelf)]

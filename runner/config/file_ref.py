@@ -1,0 +1,51 @@
+"""File references inside configs: relative to the file that makes them, never out of the root."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, NamedTuple
+
+from pydantic import AfterValidator, Field, ValidationInfo
+
+
+class RefContext(NamedTuple):
+    """Where a config file lives and the root folder its references must stay inside."""
+
+    base_dir: Path
+    root: Path
+
+
+def _resolve(value: Path, info: ValidationInfo, *, must_exist: bool, hint: str) -> Path:
+    context = (info.context or {}).get("refs")
+    if context is None:  # built in code, not loaded from a file: take the path as given
+        return value
+    path = (context.base_dir / value).resolve()
+    root = context.root.resolve()
+    if not path.is_relative_to(root):
+        raise ValueError(f"path {str(value)!r} escapes the root folder {root}")
+    if must_exist and not path.is_file():
+        raise ValueError(f"file not found: {str(value)!r} (looked for {path}){hint}")
+    return path
+
+
+def _existing(value: Path, info: ValidationInfo) -> Path:
+    return _resolve(value, info, must_exist=True, hint="")
+
+
+def _image(value: Path, info: ValidationInfo) -> Path:
+    return _resolve(value, info, must_exist=True,
+                    hint="; render it with `shelfbot objects capture <product>`")
+
+
+def _maybe(value: Path, info: ValidationInfo) -> Path:
+    return _resolve(value, info, must_exist=False, hint="")
+
+
+FileRef = Annotated[Path, Field(strict=False), AfterValidator(_existing)]
+"""An existing file, relative to the referring file."""
+
+ImageRef = Annotated[Path, Field(strict=False), AfterValidator(_image)]
+"""A reference image that `shelfbot objects capture` renders when missing."""
+
+FolderRef = Annotated[Path, Field(strict=False), AfterValidator(_maybe)]
+"""A file or folder inside the root that need not exist yet."""

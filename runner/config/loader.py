@@ -1,0 +1,187 @@
+"""Loading config files into validated models, with every cross-file reference checked."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from runner.config.cell import CellConfig
+from runner.config.exceptions import ConfigError, ConfigIssue
+from runner.config.file_ref import RefContext
+from runner.config.model_check import check, issues_from
+from runner.config.object import ObjectConfig
+from runner.config.pipeline import PipelineConfig
+from runner.config.task import TaskConfig
+from runner.config.task_refs import check_task_refs
+from runner.config.urdf_summary import read_urdf_summary
+from runner.config.yaml_source import YamlSource, read_yaml
+from runner.registry import SkillRegistry
+
+KINDS: dict[str, type[BaseModel]] = {
+    "object": ObjectConfig, "cell": CellConfig, "pipeline": PipelineConfig, "task": TaskConfig}
+YAML_SUFFIXES = (".yaml", ".yml")
+ROOT_MARKERS = ("cells", "objects", "tasks")
+
+
+def find_root(path: Path) -> Path:
+    """The project folder of a config file: the nearest ancestor holding cells/, objects/ or tasks/."""
+    start = path.resolve().parent
+    for folder in (start, *start.parents):
+        if any((folder / m).is_dir() for m in ROOT_MARKERS):
+            return folder
+    return start
+
+
+def yaml_files(paths: list[Path]) -> list[Path]:
+    """The files named, and every YAML file under the folders named, sorted and unique."""
+    found: list[Path] = []
+    for p in paths:
+        found.extend(sorted(q for q in p.rglob("*") if q.suffix in YAML_SUFFIXES) if p.is_dir() else [p])
+    return list(dict.fromkeys(q.resolve() for q in found))
+
+
+@dataclass(frozen=True)
+class LoadedTask:
+    """A task with everything it pulls in, validated."""
+
+    path: Path
+    root: Path
+    task: TaskConfig
+    cell: CellConfig
+    pipeline: PipelineConfig
+    products: dict[str, ObjectConfig]
+    product_files: dict[str, Path]
+
+
+@dataclass
+class ConfigLoader:
+    """Loads config files once each and collects every issue it meets."""
+
+    registry: SkillRegistry
+    root: Path | None = None
+    issues: list[ConfigIssue] = field(default_factory=list)
+    _loaded: dict[Path, Any] = field(default_factory=dict)
+    _sources: dict[Path, YamlSource] = field(default_factory=dict)
+
+    def load(self, path: Path, expected: str | None = None, root: Path | None = None) -> Any:
+        """The validated model of `path`, or None after recording its issues."""
+        path = path.resolve()
+        if path not in self._loaded:
+            self._loaded[path] = self._load_new(path, root or self.root or find_root(path))
+        model = self._loaded[path]
+        if model is not None and expected and model.kind != expected:
+            self._record([self._sources[path].issue(("kind",), f"expected a {expected} file, got {model.kind!r}")])
+            return None
+        return model
+
+    def _record(self, issues: list[ConfigIssue]) -> None:
+        self.issues.extend(i for i in issues if i not in self.issues)
+
+    def _load_new(self, path: Path, root: Path) -> Any:
+        if not path.is_file():
+            self._record([ConfigIssue(path, 1, 1, "", "file not found")])
+            return None
+        try:
+            src = read_yaml(path)
+            self._sources[path] = src
+            model = check(self._kind_of(src), src, context={"refs": RefContext(path.parent, root)})
+            self._check_semantics(src, model, root)
+            return model
+        except ConfigError as exc:
+            self._record(exc.issues)
+            return None
+
+    def _kind_of(self, src: YamlSource) -> type[BaseModel]:
+        kind = src.data.get("kind") if isinstance(src.data, dict) else None
+        if kind not in KINDS:
+            what = "missing 'kind'" if kind is None else f"unknown kind {kind!r}"
+            raise ConfigError([src.issue(("kind",), f"{what}; one of: {', '.join(KINDS)}", key=True)])
+        return KINDS[kind]
+
+    def _check_semantics(self, src: YamlSource, model: Any, root: Path) -> None:
+        if model.kind == "cell":
+            _check_cell(src, model)
+        elif model.kind == "pipeline":
+            self._check_pipeline(src, model)
+        elif model.kind == "task":
+            self._check_task(src, model, root)
+
+    def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
+        issues = []
+        for i, stage in enumerate(pipeline.stages):
+            if stage.skill not in self.registry:
+                valid = ", ".join(self.registry.names())
+                issues.append(src.issue(("stages", i, "skill"), f"unknown skill {stage.skill!r}; registered: {valid}"))
+                continue
+            params_model = self.registry.get(stage.skill).params_model
+            try:
+                params_model.model_validate(stage.params)
+            except ValidationError as exc:
+                issues.extend(issues_from(exc, src, params_model, prefix=("stages", i, "params")))
+        if issues:
+            raise ConfigError(issues)
+
+    def _check_task(self, src: YamlSource, task: TaskConfig, root: Path) -> None:
+        cell = self.load(task.cell, "cell", root)
+        if cell is None:
+            self._record([src.issue(("cell",), "the cell file is invalid (see its errors)")])
+        pipeline = self.load(task.pipeline, "pipeline", root)
+        if pipeline is None:
+            self._record([src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")])
+        products = self.library(src, task, root)
+        issues = check_task_refs(src, task, cell, products)
+        if issues:
+            raise ConfigError(issues)
+
+    def library(self, src: YamlSource, task: TaskConfig, root: Path) -> dict[str, tuple[Path, ObjectConfig]]:
+        """Product name -> (file, model) of every product the task's library lists."""
+        found: dict[str, tuple[Path, ObjectConfig]] = {}
+        for i, entry in enumerate(task.products):
+            files = yaml_files([entry]) if entry.exists() else []
+            if not files:
+                self._record([src.issue(("products", i), f"no product files at {entry}")])
+            for f in files:
+                self._add_product(f, root, found)
+        return found
+
+    def _add_product(self, path: Path, root: Path, found: dict[str, tuple[Path, ObjectConfig]]) -> None:
+        product = self.load(path, "object", root)
+        if product is None:
+            return
+        if product.name in found and found[product.name][0] != path.resolve():
+            other = found[product.name][0]
+            self._record([self._sources[path.resolve()].issue(("name",), f"duplicate product name {product.name!r} "
+                                                                      f"(also in {other})")])
+            return
+        found[product.name] = (path.resolve(), product)
+
+    def load_task(self, path: Path) -> LoadedTask:
+        """Load a task and everything it references; ConfigError lists every issue of every file."""
+        task = self.load(path, "task")
+        if task is None or self.issues:
+            raise ConfigError(self.issues)
+        root = self.root or find_root(path)
+        library = self.library(self._sources[path.resolve()], task, root)
+        return LoadedTask(path.resolve(), root, task, self._loaded[task.cell], self._loaded[task.pipeline],
+                          {n: m for n, (_, m) in library.items()}, {n: f for n, (f, _) in library.items()})
+
+
+def _check_cell(src: YamlSource, cell: CellConfig) -> None:
+    try:
+        urdf = read_urdf_summary(cell.robot.urdf)
+    except ValueError as exc:
+        raise ConfigError([src.issue(("robot", "urdf"), str(exc))]) from None
+    issues = []
+    if len(cell.robot.home) != len(urdf.arm_joints):
+        issues.append(src.issue(("robot", "home"), f"has {len(cell.robot.home)} values but the URDF has "
+                                                   f"{len(urdf.arm_joints)} arm joints ({', '.join(urdf.arm_joints)})"))
+    for key in ("grasp_frame", "camera_frame"):
+        name = getattr(cell.robot, key)
+        if name not in urdf.frames:
+            issues.append(src.issue(("robot", key), f"frame {name!r} is not in the URDF; "
+                                                    f"frames: {', '.join(sorted(urdf.frames))}"))
+    if issues:
+        raise ConfigError(issues)

@@ -1,0 +1,30 @@
+"""A pipeline: the ordered stages a job runs, each a registered skill with its parameters."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from runner.config.types import require_unique, Name, StrictModel
+
+
+class Stage(StrictModel):
+    """One step of a job: which skill runs and with which parameters."""
+
+    name: Name = Field(description="Stage name, unique in the pipeline; shown in reports.")
+    skill: Name = Field(description="Registered skill name (see `shelfbot skills`).")
+    params: dict[str, Any] = Field(default_factory=dict, description="Skill parameters, checked against the skill.")
+
+
+class PipelineConfig(StrictModel):
+    """A pipeline: one YAML file, usually in tasks/pipelines/."""
+
+    kind: Literal["pipeline"] = Field(description="Always 'pipeline'.")
+    name: Name = Field(description="Pipeline name.")
+    stages: list[Stage] = Field(min_length=1, description="Stages in execution order.")
+
+    @model_validator(mode="after")
+    def _unique_stages(self) -> "PipelineConfig":
+        require_unique([x.name for x in self.stages], "stage")
+        return self

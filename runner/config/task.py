@@ -1,0 +1,71 @@
+"""A task: which cell, which products, which pipeline, and the jobs to do."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from runner.config.file_ref import FileRef, FolderRef
+from runner.config.types import require_unique, Name, Pose, PositiveFloat, StrictModel
+
+PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "LazyPRM", "KPIECE1", "BiTRRT", "AORRTC")
+
+
+class PlannerSettings(StrictModel):
+    """How every motion request of the task is planned."""
+
+    planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
+    time_limit: PositiveFloat = Field(default=2.0, description="Time limit per planning request [s].")
+    attempts: int = Field(default=2, ge=1, description="Attempts per request before it fails.")
+    selection: Literal["first_feasible", "shortest", "fastest"] = Field(
+        default="first_feasible", description="Which grasp's plan is chosen (4.3: the first feasible).")
+    workers: int = Field(default=1, ge=1, description="Worker processes planning grasp candidates in parallel.")
+    seed: int = Field(default=0, ge=0, description="Seed of every random choice (IK restarts, sampling).")
+    lift_height: PositiveFloat = Field(default=0.10, description="Lift above the pick pose (T_l, 4.3) [m].")
+    preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off from the place pose [m].")
+
+
+class Target(StrictModel):
+    """Where a product goes: a facing of a shelf layer (or the top of a desk)."""
+
+    fixture: Name = Field(description="Fixture name in the cell.")
+    layer: Name | None = Field(default=None, description="Shelf layer; required for shelves.")
+    facing: Name | None = Field(default=None, description="Facing of the layer; required for shelves.")
+    tilt: float = Field(default=0.0, ge=-1.6, le=1.6, description="Place tilt about the grasp axis [rad] (4.4.3).")
+
+
+class Job(StrictModel):
+    """Pick one product from its rough pose and place it at its target."""
+
+    name: Name = Field(description="Job name, unique in the task.")
+    product: Name = Field(description="Product name from the library.")
+    pick: Pose = Field(description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b).")
+    place: Target
+
+
+class StockItem(StrictModel):
+    """A product already standing in a facing (an obstacle for the planner)."""
+
+    product: Name = Field(description="Product name from the library.")
+    fixture: Name = Field(description="Shelf name.")
+    layer: Name = Field(description="Shelf layer.")
+    facing: Name = Field(description="Facing of the layer.")
+
+
+class TaskConfig(StrictModel):
+    """A task: one YAML file in tasks/."""
+
+    kind: Literal["task"] = Field(description="Always 'task'.")
+    name: Name = Field(description="Task name.")
+    cell: FileRef = Field(description="Cell YAML, relative to this file.")
+    pipeline: FileRef = Field(description="Pipeline YAML, relative to this file.")
+    products: list[FolderRef] = Field(min_length=1, description="Product YAML files or folders of them.")
+    planner: PlannerSettings = Field(default_factory=PlannerSettings)
+    stock: list[StockItem] = Field(default_factory=list, description="Products already on the shelves.")
+    jobs: list[Job] = Field(min_length=1, description="Jobs, executed in order.")
+
+    @model_validator(mode="after")
+    def _unique_jobs(self) -> "TaskConfig":
+        require_unique([x.name for x in self.jobs], "job")
+        return self

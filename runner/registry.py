@@ -1,0 +1,135 @@
+"""Skill plugins: built-ins found by the `@skill` decorator, third parties by entry point.
+
+A skill is a class with a `name`, a one-line `summary` and a pydantic `Params`
+model of its stage parameters, so `shelfbot validate` checks a pipeline's
+parameters before anything runs. Plugins are checked when they register, not
+when they are first used (the stevedore/pluggy discipline).
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from importlib.metadata import entry_points
+from typing import Any, Callable, Iterable, TypeVar
+
+from pydantic import BaseModel
+
+from runner.exceptions import ShelfbotError
+
+ENTRY_POINT_GROUP = "shelfbot.skills"
+_MARK = "__shelfbot_skill__"
+
+T = TypeVar("T", bound=type)
+
+
+class RegistryError(ShelfbotError):
+    """A skill plugin is malformed or clashes with another one."""
+
+    def __init__(self, message: str, *, skill: str, origin: str) -> None:
+        super().__init__(f"skill {skill!r} from {origin}: {message}")
+        self.skill = skill
+        self.origin = origin
+
+
+class UnknownSkillError(ShelfbotError):
+    """A pipeline names a skill nobody registered."""
+
+    def __init__(self, name: str, valid: Iterable[str]) -> None:
+        self.name = name
+        self.valid = sorted(valid)
+        super().__init__(f"unknown skill {name!r}; registered skills: {', '.join(self.valid)}")
+
+
+def skill(name: str) -> Callable[[T], T]:
+    """Mark a class as the skill `name`; the registry collects it from its module."""
+
+    def mark(cls: T) -> T:
+        setattr(cls, _MARK, name)
+        return cls
+
+    return mark
+
+
+@dataclass(frozen=True)
+class SkillInfo:
+    """One registered skill: its class, parameter model and where it came from."""
+
+    name: str
+    cls: type
+    params_model: type[BaseModel]
+    summary: str
+    origin: str
+
+    def parameters(self) -> list[tuple[str, str, Any, str]]:
+        """Rows (name, type, default, description) of the skill's parameters."""
+        rows = []
+        for field_name, info in self.params_model.model_fields.items():
+            default = "required" if info.is_required() else info.get_default(call_default_factory=True)
+            kind = getattr(info.annotation, "__name__", str(info.annotation))
+            rows.append((field_name, kind, default, info.description or ""))
+        return rows
+
+
+class SkillRegistry:
+    """The skills a pipeline may name, keyed by name."""
+
+    def __init__(self) -> None:
+        self._skills: dict[str, SkillInfo] = {}
+
+    @classmethod
+    def default(cls) -> "SkillRegistry":
+        """Built-in skills plus every installed `shelfbot.skills` entry point."""
+        from skills import BUILTIN_MODULES
+
+        registry = cls()
+        for module_name in BUILTIN_MODULES:
+            registry.register_module(importlib.import_module(module_name))
+        registry.register_entry_points()
+        return registry
+
+    def register_module(self, module: Any) -> None:
+        """Register every `@skill`-marked class defined in `module`."""
+        for value in vars(module).values():
+            if isinstance(value, type) and value.__module__ == module.__name__ and hasattr(value, _MARK):
+                self.register(value, origin=f"module {module.__name__}")
+
+    def register_entry_points(self) -> None:
+        """Register third-party skills of the entry-point group `shelfbot.skills`."""
+        for ep in entry_points(group=ENTRY_POINT_GROUP):
+            origin = f"entry point {ep.name} = {ep.value}"
+            try:
+                loaded = ep.load()
+            except Exception as exc:  # a broken plugin must not take the CLI down
+                raise RegistryError(f"cannot be imported: {exc}", skill=ep.name, origin=origin) from exc
+            self.register(loaded, origin=origin)
+
+    def register(self, cls: type, *, origin: str = "code") -> SkillInfo:
+        """Check and add one skill class; raises RegistryError when it is malformed."""
+        name = getattr(cls, _MARK, None) or getattr(cls, "name", None)
+        if not isinstance(name, str) or not name.isidentifier():
+            raise RegistryError("needs a name that is an identifier (use @skill('name'))",
+                                skill=str(name), origin=origin)
+        params = getattr(cls, "Params", None)
+        if not (isinstance(params, type) and issubclass(params, BaseModel)):
+            raise RegistryError("needs a `Params` pydantic model of its stage parameters",
+                                skill=name, origin=origin)
+        if name in self._skills and self._skills[name].cls is not cls:
+            raise RegistryError(f"name already taken by {self._skills[name].origin}", skill=name, origin=origin)
+        summary = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
+        info = SkillInfo(name=name, cls=cls, params_model=params, summary=summary, origin=origin)
+        self._skills[name] = info
+        return info
+
+    def get(self, name: str) -> SkillInfo:
+        """The skill `name`; UnknownSkillError lists the valid names."""
+        if name not in self._skills:
+            raise UnknownSkillError(name, self._skills)
+        return self._skills[name]
+
+    def names(self) -> list[str]:
+        """Registered skill names, sorted."""
+        return sorted(self._skills)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._skills
