@@ -1,0 +1,1 @@
+"""Motion and manipulation planning: IK, OMPL joint-space planning, TOPPRA timing, task planner (4.5)."""

@@ -1,0 +1,106 @@
+"""Errors of the planners; each carries the data of the request that failed."""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+import numpy as np
+
+from runner.exceptions import ShelfbotError
+
+
+class PlanningError(ShelfbotError):
+    """A planning request failed; `reason` is a short machine-readable cause."""
+
+    reason = "planning_failed"
+
+
+class UnreachablePoseError(PlanningError):
+    """No IK solution within the joint limits reaches the pose."""
+
+    reason = "unreachable_pose"
+
+    def __init__(self, frame: str, T_world_target: np.ndarray) -> None:
+        self.frame = frame
+        self.T_world_target = np.asarray(T_world_target)
+        xyz = np.round(self.T_world_target[:3, 3], 3).tolist()
+        super().__init__(f"pose of {frame!r} at {xyz} m is out of reach within the joint limits")
+
+
+class GoalInCollisionError(PlanningError):
+    """Every IK solution of the goal pose collides."""
+
+    reason = "collision_at_goal"
+
+    def __init__(self, frame: str, T_world_target: np.ndarray, pairs: list[tuple[str, str]]) -> None:
+        self.frame = frame
+        self.T_world_target = np.asarray(T_world_target)
+        self.pairs = pairs
+        shown = ", ".join(f"{a}-{b}" for a, b in pairs[:4])
+        super().__init__(f"every IK solution for {frame!r} collides (e.g. {shown})")
+
+
+class StartInCollisionError(PlanningError):
+    """The start configuration collides."""
+
+    reason = "collision_at_start"
+
+    def __init__(self, q: np.ndarray, pairs: list[tuple[str, str]]) -> None:
+        self.q = np.asarray(q)
+        self.pairs = pairs
+        super().__init__(f"start configuration collides: {', '.join(f'{a}-{b}' for a, b in pairs[:4])}")
+
+
+class NoPathError(PlanningError):
+    """The planner found no collision-free path within its time limit."""
+
+    reason = "no_path_within_time_limit"
+
+    def __init__(self, planner: str, time_limit: float) -> None:
+        self.planner = planner
+        self.time_limit = time_limit
+        super().__init__(f"{planner} found no collision-free path within {time_limit:g} s")
+
+
+class PathCheckError(PlanningError):
+    """The timed path fails the dense re-check (collision or limit) at time t [s]."""
+
+    reason = "timed_path_invalid"
+
+    def __init__(self, t: float, what: str) -> None:
+        self.t = t
+        self.what = what
+        super().__init__(f"timed path invalid at t={t:.3f} s: {what}")
+
+
+class PivotNotOfferedError(PlanningError):
+    """Pivoting was needed but is not offered (no held object, or grasp too close to the CoM)."""
+
+    reason = "pivot_not_offered"
+
+    def __init__(self, why: str, cause: PlanningError | None = None) -> None:
+        self.why = why
+        self.cause = cause
+        super().__init__(f"standard plan failed ({cause}) and pivoting is not offered: {why}")
+
+
+class UnknownPlannerError(PlanningError):
+    """The configured OMPL planner does not exist."""
+
+    reason = "unknown_planner"
+
+    def __init__(self, name: str, valid: Iterable[str]) -> None:
+        self.name = name
+        self.valid = sorted(valid)
+        super().__init__(f"unknown planner {name!r}; valid planners: {', '.join(self.valid)}")
+
+
+class UnknownSelectionError(PlanningError):
+    """The grasp selection rule does not exist."""
+
+    reason = "unknown_selection"
+
+    def __init__(self, name: str, valid: Iterable[str]) -> None:
+        self.name = name
+        self.valid = sorted(valid)
+        super().__init__(f"unknown grasp selection {name!r}; valid: {', '.join(self.valid)}")

@@ -1,0 +1,134 @@
+"""The `plan` function of Algorithm 1: IK + OMPL + TOPPRA + dense re-check for one goal pose."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Callable, Sequence
+
+import numpy as np
+
+from runner.planning.exceptions import (GoalInCollisionError, PathCheckError, StartInCollisionError,
+                                        UnreachablePoseError)
+from runner.planning.ik import IKSettings, ik_solutions
+from runner.planning.motion_planner import PlannerSettings, plan_joint_path, straight_line_valid
+from runner.planning.path_constraint import PathConstraint, all_satisfied
+from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
+from runner.planning.timing import TimedPath, time_path
+from runner.planning.trajectory_check import check_timed_path
+from runner.robot import GRASP_FRAME, PIVOT_FRAME, Robot
+from runner.world import World
+
+
+class Target(str, Enum):
+    """What the goal pose is the pose of: the object ('obj') or the gripper ('grip')."""
+
+    OBJECT = "obj"
+    GRIPPER = "grip"
+
+
+class Model(str, Enum):
+    """Kinematic model used while planning: r_s (pivot fixed) or r_v (pivot free)."""
+
+    STANDARD = "r_s"
+    AUGMENTED = "r_v"
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A planned path in augmented coordinates (untimed; `path` [n, nq]) and its timing."""
+
+    path: np.ndarray
+    segment: Segment | None
+
+
+@dataclass(eq=False)
+class ManipulatorPlanner:
+    """Plans single requests in one world; owns its random generator (seeded)."""
+
+    robot: Robot
+    world: World
+    planner: PlannerSettings = PlannerSettings()
+    ik: IKSettings = IKSettings()
+    rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
+
+    def active(self, model: Model) -> np.ndarray:
+        """Coordinates planned: the 7 arm joints, plus the pivot for r_v."""
+        idx = self.robot.index
+        return idx.arm if model == Model.STANDARD else np.r_[idx.arm, idx.pivot]
+
+    def validity(self, q_template: np.ndarray, active: np.ndarray,
+                 constraints: Sequence[PathConstraint] = ()) -> Callable[[np.ndarray], bool]:
+        """State validity on the active coordinates: collision-free and constraints met."""
+        def valid(x: np.ndarray) -> bool:
+            q = q_template.copy()
+            q[active] = x
+            return not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)
+        return valid
+
+    def goal_frame(self, T_world_target: np.ndarray, target: Target) -> tuple[str, np.ndarray]:
+        """Frame to put at a pose: the pivot frame for object goals, the grasp frame for gripper goals."""
+        if target == Target.GRIPPER:
+            return GRASP_FRAME, T_world_target
+        if self.world.held is None:
+            raise ValueError("an object goal needs a held object")
+        return PIVOT_FRAME, T_world_target @ np.linalg.inv(self.world.held.T_grasp_object0)
+
+    def goals(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, active: np.ndarray,
+              constraints: Sequence[PathConstraint]) -> list[np.ndarray]:
+        """Collision-free IK solutions (augmented q); raises unreachable / collision-at-goal."""
+        frame, T_goal = self.goal_frame(T_world_target, target)
+        solutions = ik_solutions(self.robot, frame, T_goal, q0, active, self.rng, self.ik)
+        if not solutions:
+            raise UnreachablePoseError(frame, T_goal)
+        free = [q for q in solutions if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
+        if not free:
+            raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
+        return free
+
+    def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
+                  constraints: Sequence[PathConstraint] = ()) -> np.ndarray:
+        """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free)."""
+        if self.world.in_collision(q0):
+            raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
+        valid = self.validity(q0, active, constraints)
+        for goal in goals[:2]:
+            if straight_line_valid(valid, q0[active], goal[active], self.planner.check_step):
+                return np.array([q0, goal])
+        sub = plan_joint_path(valid, self.robot.augmented.lowerPositionLimit[active],
+                              self.robot.augmented.upperPositionLimit[active], q0[active],
+                              [g[active] for g in goals], self.planner)
+        path = np.tile(q0, (len(sub), 1))
+        path[:, active] = sub
+        return path
+
+    def timed(self, path: np.ndarray, valid: Callable[[np.ndarray], bool]) -> TimedPath:
+        """TOPPRA timing of the arm part of an augmented path, densified until the re-check passes."""
+        arm = self.robot.index.arm
+        for waypoint_step in (0.05, 0.01):
+            timed = time_path(path[:, arm], self.robot.velocity_limits, self.robot.acceleration_limits,
+                              waypoint_step=waypoint_step)
+            try:
+                check_timed_path(timed.t, timed.q, timed.qd, self.robot.lower, self.robot.upper,
+                                 self.robot.velocity_limits, valid)
+                return timed
+            except PathCheckError as error:
+                last = error
+        raise last
+
+    def plan(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, model: Model,
+             constraints: Sequence[PathConstraint] = (), kind: str = "standard", timed: bool = True) -> Plan:
+        """Algorithm 1's plan(q~0, T, 'obj'|'grip', c_t, r_s|r_v); raises a PlanningError on failure."""
+        started = time.perf_counter()
+        active = self.active(model)
+        goals = self.goals(q0, T_world_target, target, active, constraints)
+        path = self.plan_path(q0, goals, active, constraints)
+        if not timed:
+            return Plan(path, None)
+        # r_s keeps the pivot where q0 has it, so the arm alone decides validity of timed samples.
+        timing = self.timed(path, self.validity(q0, self.robot.index.arm, constraints))
+        pivot = np.full(len(timing.t), q0[self.robot.index.pivot])
+        segment = constant_segment(kind, timing.t, timing.q, pivot, SLIPPING_AVOIDANCE,
+                                   time.perf_counter() - started)
+        return Plan(path, segment)

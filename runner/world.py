@@ -1,0 +1,141 @@
+"""Collision world of a cell: robot primitives, fixture boxes and the held object, in coal via Pinocchio.
+
+Pairs are filtered once when the world is built, so a check is a single C++ call to
+`pinocchio.computeCollisions`: no Python loop per pair. Excluded pairs: geometries on the same
+or on adjacent joints (they touch at the joint by construction), pairs of static geometries,
+and the held object against the fingers and pads (the fingers hold it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
+
+HELD_OBJECT = "held_object"
+# The held object starts on its support and ends on the shelf board; shrinking its collision box
+# by this much per side lets it touch them without counting as a collision [m].
+HELD_OBJECT_CLEARANCE = 0.003
+
+
+@dataclass(frozen=True, eq=False)
+class Box:
+    """An obstacle box: T_world_box (4x4, box centre) and full side lengths size (3,) [m]."""
+
+    name: str
+    T_world_box: np.ndarray
+    size: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class HeldObject:
+    """A grasped box-shaped product.
+
+    T_grasp_object0: object frame (centre of the bottom face, z up) in the pivot frame at
+    theta = 0, i.e. the inverse of the catalogued T_object_grasp. com: estimated CoM in the object
+    frame (3,) [m]. size (3,) [m]. opening: each finger's opening from centre [m].
+    """
+
+    name: str
+    size: np.ndarray
+    T_grasp_object0: np.ndarray
+    com: np.ndarray
+    opening: float
+
+    @property
+    def com_grasp0(self) -> np.ndarray:
+        """CoM in the pivot frame at theta = 0 (3,) [m]."""
+        return self.T_grasp_object0[:3, :3] @ self.com + self.T_grasp_object0[:3, 3]
+
+
+def _adjacent(model: pin.Model, a: int, b: int) -> bool:
+    """Same joint or parent/child joints."""
+    return a == b or model.parents[a] == b or model.parents[b] == a
+
+
+def _finger_joint_ids(model: pin.Model) -> set[int]:
+    """Joint ids of the two prismatic fingers."""
+    return {model.getJointId(name) for name in FINGER_JOINTS}
+
+
+def _wanted(model: pin.Model, geom: pin.GeometryModel, i: int, j: int) -> bool:
+    """Whether pair (i, j) can collide in a way that matters."""
+    oi, oj = geom.geometryObjects[i], geom.geometryObjects[j]
+    if HELD_OBJECT in (oi.name, oj.name):
+        other = oj if oi.name == HELD_OBJECT else oi
+        return other.parentJoint not in _finger_joint_ids(model)
+    if oi.parentJoint == 0 and oj.parentJoint == 0:
+        return False
+    return not _adjacent(model, oi.parentJoint, oj.parentJoint)
+
+
+def _box_object(box: Box) -> pin.GeometryObject:
+    """A static coal box on the universe joint."""
+    shape = coal.Box(*np.asarray(box.size, float))
+    return pin.GeometryObject(box.name, 0, 0, pin.SE3(np.asarray(box.T_world_box, float)), shape)
+
+
+def _held_object(robot: Robot, held: HeldObject) -> pin.GeometryObject:
+    """The held box on the pivot joint, centred half its height above the object origin."""
+    size = np.maximum(np.asarray(held.size, float) - 2 * HELD_OBJECT_CLEARANCE, 1e-3)
+    T_object_centre = np.eye(4)
+    T_object_centre[2, 3] = held.size[2] / 2
+    joint = robot.augmented.getJointId(PIVOT_JOINT)
+    placement = pin.SE3(held.T_grasp_object0 @ T_object_centre)
+    return pin.GeometryObject(HELD_OBJECT, joint, 0, placement, coal.Box(*size))
+
+
+class World:
+    """Robot + obstacles (+ held object); answers `in_collision(q)` for augmented configurations."""
+
+    def __init__(self, robot: Robot, boxes: Iterable[Box], held: HeldObject | None = None) -> None:
+        self.robot = robot
+        self.boxes = tuple(boxes)
+        self.held = held
+        self.geom = pin.GeometryModel(robot.collision_model)
+        for box in self.boxes:
+            self.geom.addGeometryObject(_box_object(box))
+        if held is not None:
+            self.geom.addGeometryObject(_held_object(robot, held))
+        self._add_pairs()
+        self.data = robot.augmented.createData()
+        self.geom_data = pin.GeometryData(self.geom)
+
+    def _add_pairs(self) -> None:
+        """Register every wanted pair once."""
+        n = len(self.geom.geometryObjects)
+        for i in range(n):
+            for j in range(i + 1, n):
+                if _wanted(self.robot.augmented, self.geom, i, j):
+                    self.geom.addCollisionPair(pin.CollisionPair(i, j))
+
+    def with_held(self, held: HeldObject | None) -> "World":
+        """The same cell with another (or no) held object."""
+        return World(self.robot, self.boxes, held)
+
+    def without(self, names: Iterable[str]) -> "World":
+        """The same cell without the named boxes (e.g. the product just picked up)."""
+        drop = set(names)
+        return World(self.robot, [b for b in self.boxes if b.name not in drop], self.held)
+
+    def in_collision(self, q: np.ndarray) -> bool:
+        """True if any wanted pair collides at augmented configuration q."""
+        return bool(pin.computeCollisions(self.robot.augmented, self.data, self.geom, self.geom_data, q, True))
+
+    def colliding_pairs(self, q: np.ndarray) -> list[tuple[str, str]]:
+        """Names of all colliding pairs at q (diagnostics; slower than in_collision)."""
+        pin.computeCollisions(self.robot.augmented, self.data, self.geom, self.geom_data, q, False)
+        names = [o.name for o in self.geom.geometryObjects]
+        return [(names[p.first], names[p.second])
+                for p, r in zip(self.geom.collisionPairs, self.geom_data.collisionResults) if r.isCollision()]
+
+    def object_pose(self, q: np.ndarray) -> np.ndarray:
+        """T_world_object (4x4) of the held object at augmented configuration q."""
+        if self.held is None:
+            raise ValueError("no held object")
+        return self.robot.frame_pose(q, "pivot_frame") @ self.held.T_grasp_object0
