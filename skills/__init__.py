@@ -2,4 +2,12 @@
 
 # Modules scanned for @skill-decorated classes; third-party skills come through
 # the entry-point group "shelfbot.skills" instead.
-BUILTIN_MODULES: tuple[str, ...] = ()
+BUILTIN_MODULES: tuple[str, ...] = (
+    "skills.planned_move",
+    "skills.visual_servo",
+    "skills.interpolated_move",
+    "skills.slipping_avoidance",
+    "skills.reconnect",
+    "skills.release",
+    "skills.push",
+)

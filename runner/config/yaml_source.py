@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -17,6 +18,18 @@ class Position(NamedTuple):
 
     line: int
     col: int
+
+
+class _Loader(yaml.SafeLoader):
+    """The safe loader, reading floats as YAML 1.2 does (`2e5` is a number, not a string)."""
+
+
+_FLOAT_1_2 = re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+    |[-+]?\.(?:inf|Inf|INF)
+    |\.(?:nan|NaN|NAN))$""", re.X)
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
 
 
 def _position(node: yaml.Node) -> Position:
@@ -81,7 +94,7 @@ def _read_text(path: Path) -> str:
 
 def read_yaml(path: Path) -> YamlSource:
     """Parse `path` with the safe loader; syntax errors, tags and duplicate keys raise ConfigError."""
-    loader = yaml.SafeLoader(_read_text(path))
+    loader = _Loader(_read_text(path))
     try:
         node = loader.get_single_node()
         data = loader.construct_document(node) if node is not None else None

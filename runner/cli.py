@@ -1,0 +1,158 @@
+"""The `shelfbot` command line: thin typer commands over pure logic; the only place exit codes live."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
+from runner.config.loader import KINDS
+from runner.exceptions import ShelfbotError
+from runner.registry import SkillRegistry
+from runner.validation_report import FORMATS, display_path, format_issues
+
+EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID, EXIT_UNAVAILABLE = 0, 1, 2, 3
+
+app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+objects_app = typer.Typer(help="The product library.", add_completion=False)
+app.add_typer(objects_app, name="objects")
+
+
+def _fail(message: str, code: int) -> typer.Exit:
+    typer.echo(message, err=True)
+    return typer.Exit(code)
+
+
+def _registry() -> SkillRegistry:
+    try:
+        return SkillRegistry.default()
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
+def _load_task(task: Path, root: Path | None) -> LoadedTask:
+    try:
+        return ConfigLoader(_registry(), root=root).load_task(task)
+    except ConfigError as exc:
+        raise _fail(format_issues(exc.issues, "text", [task]), EXIT_INVALID) from None
+
+
+TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
+RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
+                                                      "(default: nearest folder with cells/, objects/ or tasks/).")]
+
+
+@app.command()
+def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
+        workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
+        viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
+        root: RootOpt = None) -> None:
+    """Plan and execute every job of TASK on the embedded simulator."""
+    loaded = _load_task(task, root)
+    if dry_run:
+        _plan(loaded, workers)
+        return
+    raise _fail(f"{display_path(loaded.path)} is valid, but execution on the simulator is not "
+                "implemented in this version yet; nothing was run.", EXIT_UNAVAILABLE)
+
+
+@app.command()
+def plan(task: TaskArg, workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
+         root: RootOpt = None) -> None:
+    """Plan every job of TASK without executing it (same as `run --dry-run`)."""
+    _plan(_load_task(task, root), workers)
+
+
+def _plan(loaded: LoadedTask, workers: int | None) -> None:
+    raise _fail(f"{display_path(loaded.path)} is valid, but the task planner is not implemented in "
+                "this version yet; nothing was planned.", EXIT_UNAVAILABLE)
+
+
+@app.command()
+def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
+             format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
+             root: RootOpt = None) -> None:
+    """Check config files and everything they reference; exit 2 on any error."""
+    if format not in FORMATS:
+        raise _fail(f"unknown --format {format!r}; one of: {', '.join(FORMATS)}", EXIT_INVALID)
+    missing = [p for p in paths if not p.exists()]
+    if missing:
+        raise _fail("\n".join(f"{display_path(p)}: no such file or folder" for p in missing), EXIT_INVALID)
+    files = yaml_files(paths)
+    loader = ConfigLoader(_registry(), root=root)
+    for f in files:
+        loader.load(f)
+    issues = sorted(loader.issues, key=lambda i: (str(i.file), i.line, i.col))
+    output = format_issues(issues, format, files)
+    if output:
+        typer.echo(output, err=bool(issues) and format == "text")
+    if issues:
+        raise typer.Exit(EXIT_INVALID)
+
+
+@app.command()
+def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema.json into.")] = Path("schemas")
+           ) -> None:
+    """Write JSON Schemas of the four kinds of file, for editor completion."""
+    out.mkdir(parents=True, exist_ok=True)
+    for kind, model in KINDS.items():
+        target = out / f"{kind}.schema.json"
+        target.write_text(json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8")
+        typer.echo(f"wrote {display_path(target)}")
+    typer.echo(f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file")
+
+
+@app.command()
+def skills() -> None:
+    """List the registered skills and their parameters."""
+    registry = _registry()
+    for name in registry.names():
+        info = registry.get(name)
+        typer.echo(f"{name}  ({info.origin})\n    {info.summary}")
+        for param, kind, default, text in info.parameters():
+            typer.echo(f"    {param}: {kind} = {default!r}  {text}")
+
+
+LibraryOpt = Annotated[Path, typer.Option(help="Folder of product YAML files.")]
+
+
+def _library(library: Path) -> dict[str, tuple[Path, ObjectConfig]]:
+    loader = ConfigLoader(_registry())
+    found = {}
+    for f in yaml_files([library]) if library.is_dir() else []:
+        product = loader.load(f, "object")
+        if product is not None:
+            found[product.name] = (f, product)
+    if loader.issues:
+        typer.echo(format_issues(loader.issues, "text", []), err=True)
+    return found
+
+
+@objects_app.command("list")
+def objects_list(library: LibraryOpt = Path("objects")) -> None:
+    """List the valid products of the library."""
+    found = _library(library)
+    if not found:
+        raise _fail(f"no valid products in {display_path(library)}", EXIT_INVALID)
+    for name, (path, product) in sorted(found.items()):
+        typer.echo(f"{name:<16} {len(product.grasps)} grasp(s)  {display_path(path)}  {product.description}")
+
+
+@objects_app.command("show")
+def objects_show(name: str, library: LibraryOpt = Path("objects")) -> None:
+    """Show one product as the loader sees it."""
+    found = _library(library)
+    if name not in found:
+        raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
+    path, product = found[name]
+    typer.echo(f"# {display_path(path)}")
+    typer.echo(json.dumps(product.model_dump(mode="json"), indent=2))
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()

@@ -1,0 +1,29 @@
+# Refill the two side shelves from the pick tray.
+kind: task
+name: refill
+cell: ../cells/action_cube.yaml
+pipeline: pipelines/pick_and_place.yaml
+products: [../objects]
+planner:
+  planner: RRTConnect
+  time_limit: 2.0
+  selection: first_feasible
+  workers: 1
+  seed: 7
+jobs:
+  - name: pa_right_middle
+    product: P_A
+    pick: {xyz: [0.6, 0.05, 0.04], rpy: [0, 0, 0]}
+    place: {fixture: right_shelf, layer: middle, facing: center}
+  - name: pb_left_top
+    product: P_B
+    pick: {xyz: [0.6, -0.05, 0.04], rpy: [0, 0, 3.1415927]}
+    place: {fixture: left_shelf, layer: top, facing: center}
+  - name: tea_right_top
+    product: tea_box
+    pick: {xyz: [0.62, 0.0, 0.04], rpy: [0, 0, 0.3]}
+    place: {fixture: right_shelf, layer: top, facing: left}
+  - name: crackers_left_bottom
+    product: cracker_box
+    pick: {xyz: [0.58, 0.08, 0.04], rpy: [0, 0, -0.2]}
+    place: {fixture: left_shelf, layer: bottom, facing: right}
