@@ -1,0 +1,13 @@
+"""Backends the executor runs on: the `Backend` protocol and its embedded simulator (`sim/`)."""
+
+from runner.backends.base import (
+    Backend,
+    FingerWrench,
+    GripperState,
+    Intrinsics,
+    JointState,
+    RGBDImage,
+    WristWrench,
+)
+
+__all__ = ["Backend", "FingerWrench", "GripperState", "Intrinsics", "JointState", "RGBDImage", "WristWrench"]

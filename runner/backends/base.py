@@ -1,0 +1,170 @@
+"""The `Backend` protocol the executor talks to, and the typed measurements it returns.
+
+Nothing here knows a simulator: a ROS 2 or hardware backend implements the same
+protocol. Conventions every backend keeps:
+
+- SI units, radians; timestamps are backend clock time [s] from `Backend.time()`.
+- Time passes only through `Backend.advance(duration)` (a simulator integrates, a
+  hardware backend sleeps while its drivers run); commands are held in between.
+- The grasp force is the squeeze force f_n [N] each pad applies to the object
+  (equal on both pads); it is set through the gripper's velocity interface (appendix C).
+- Finger wrenches are what the object applies to each pad, in that finger's sensor
+  frame `tactile_<finger>`: origin at the pad centre, z along the normal load (from the
+  object into the pad, so f_z = f_n > 0), x along the grasp frame's x (approach).
+  `Backend.T_grasp_finger(name)` gives that frame in the grasp frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+FINGERS: tuple[str, str] = ("left", "right")
+
+
+@dataclass(frozen=True)
+class JointState:
+    """Arm joint positions [rad], velocities [rad/s] at `timestamp` [s]. Shapes (n,)."""
+
+    names: tuple[str, ...]
+    position: np.ndarray
+    velocity: np.ndarray
+    timestamp: float
+
+
+@dataclass(frozen=True)
+class FingerWrench:
+    """6-axis wrench on one fingertip pad, expressed in `frame` at its origin.
+
+    force [N] shape (3,), torque [N m] shape (3,), timestamp [s].
+    """
+
+    force: np.ndarray
+    torque: np.ndarray
+    frame: str
+    timestamp: float
+
+    @property
+    def f_n(self) -> float:
+        """Normal load [N] (z-component, positive when pressed)."""
+        return float(self.force[2])
+
+    @property
+    def f_t(self) -> np.ndarray:
+        """Tangential load [N] in the pad plane. Shape (2,)."""
+        return self.force[:2]
+
+    @property
+    def tau_n(self) -> float:
+        """Torsional moment about the pad normal [N m]."""
+        return float(self.torque[2])
+
+
+@dataclass(frozen=True)
+class WristWrench:
+    """6-axis wrench of a wrist force/torque sensor in `frame`; force [N], torque [N m], shapes (3,)."""
+
+    force: np.ndarray
+    torque: np.ndarray
+    frame: str
+    timestamp: float
+
+
+@dataclass(frozen=True)
+class GripperState:
+    """Opening between the pads `width` [m], measured grasp force `force` [N], finger speed [m/s]."""
+
+    width: float
+    force: float
+    velocity: float
+    timestamp: float
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics of an image [px]: fx, fy, cx, cy, width, height."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    width: int
+    height: int
+
+    def matrix(self) -> np.ndarray:
+        """Camera matrix K. Shape (3, 3)."""
+        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
+
+
+@dataclass(frozen=True)
+class RGBDImage:
+    """Colour uint8 (h, w, 3), depth [m] float32 (h, w) (0 = no return), in `frame` (optical)."""
+
+    rgb: np.ndarray
+    depth: np.ndarray
+    intrinsics: Intrinsics
+    frame: str
+    timestamp: float
+
+
+@dataclass(frozen=True)
+class BackendEvent:
+    """Something the backend observed that the executor must hear about (e.g. a drop)."""
+
+    time: float
+    kind: str
+    cause: str
+    data: dict = field(default_factory=dict)
+
+
+@runtime_checkable
+class Backend(Protocol):
+    """Arm, force-controlled gripper, two tactile fingers, eye-in-hand RGB-D camera, a clock."""
+
+    joint_names: tuple[str, ...]
+
+    def time(self) -> float:
+        """Backend clock [s]."""
+        ...
+
+    def advance(self, duration: float) -> None:
+        """Let `duration` [s] pass with the current commands held."""
+        ...
+
+    def command_joint_positions(self, q: np.ndarray) -> None:
+        """Stream an arm joint position set-point [rad], shape (n,)."""
+        ...
+
+    def joint_state(self) -> JointState:
+        """Latest arm joint state."""
+        ...
+
+    def command_grasp_force(self, f_n: float) -> None:
+        """Grasp (squeeze) force set-point [N], reached through the gripper's velocity interface."""
+        ...
+
+    def command_gripper_velocity(self, velocity: float) -> None:
+        """Open (>0) or close (<0) the pads at `velocity` [m/s]; cancels any force set-point."""
+        ...
+
+    def gripper_state(self) -> GripperState:
+        """Latest opening and grasp force."""
+        ...
+
+    def finger_wrench(self, finger: str) -> FingerWrench:
+        """Latest sample of the tactile sensor of `finger` (one of FINGERS)."""
+        ...
+
+    def T_grasp_finger(self, finger: str) -> np.ndarray:
+        """Pose of the finger's sensor frame in the grasp frame. Shape (4, 4)."""
+        ...
+
+    def rgbd(self) -> RGBDImage:
+        """Latest eye-in-hand RGB-D frame."""
+        ...
+
+    def events(self) -> list[BackendEvent]:
+        """Events since the start (drops, failed placements), oldest first."""
+        ...

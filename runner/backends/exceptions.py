@@ -1,0 +1,26 @@
+"""Errors of the backends: what the executor can catch when the robot (real or simulated) refuses."""
+
+from __future__ import annotations
+
+from runner.exceptions import ShelfbotError
+
+
+class BackendError(ShelfbotError):
+    """Root of every backend error."""
+
+
+class UnknownFrameError(BackendError):
+    """A frame, finger or joint name the backend does not know; lists the valid names."""
+
+    def __init__(self, name: str, valid: list[str]) -> None:
+        super().__init__(f"unknown name {name!r}; valid names: {', '.join(sorted(valid))}")
+        self.name = name
+        self.valid = list(valid)
+
+
+class CommandError(BackendError):
+    """A command the backend cannot execute (wrong shape, non-finite, out of range)."""
+
+    def __init__(self, message: str, value: object) -> None:
+        super().__init__(f"{message}: {value!r}")
+        self.value = value

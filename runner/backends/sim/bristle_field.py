@@ -1,0 +1,123 @@
+"""Per-element dry friction with elastic stiction over two discretised pads, plus viscous friction.
+
+Every patch element j carries a 2-D bristle deflection z_j obeying the vector LuGre law
+    dz_j/dt = v_j - sigma0_j |v_j| / g_j * z_j,      g_j = mu df_n,j,
+and pushes on the object with
+    f_j = -sigma0_j z_j - sigma1_j dz_j/dt - beta_A dA_j v_j,
+where v_j is the object's slip velocity at the element. In steady sliding this is exactly
+the Coulomb element of (2.6) plus the viscous element of (2.56), so the limit surface
+(2.7), (2.9) and the viscous wrench (2.60)-(2.61) are not coded anywhere: they emerge
+from the sum. Below break-away the elements stick elastically; the rim (low pressure)
+breaks away first, so break-away, partial slip and stick-slip come out of the same law.
+
+Integration (why not explicit): sigma0 is large and the rim's relaxation rate
+sigma0 |v| / g grows without bound as the pressure vanishes, so the bristle ODE is
+solved exactly over a step for the velocity frozen at the step start, and the object's
+velocity is solved linearly-implicitly (`linearise` then `commit`): stable at any step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from runner.backends.sim.contact_patch import PadParams, unit_patch
+
+_TINY = 1e-12
+
+
+class BristleField:
+    """Bristle states of `n_pads` pads centred on the grasp axis, in the pad plane [m]."""
+
+    def __init__(self, pad: PadParams, mu: float, beta_A: float, dt: float, n_pads: int = 2) -> None:
+        self.pad, self.mu, self.beta_A, self.dt, self.n_pads = pad, mu, beta_A, dt, n_pads
+        unit = unit_patch(pad.k, pad.rings)
+        self._tiled = tuple(np.tile(a, n_pads) for a in (unit.u_x, unit.u_y, unit.area, unit.load))
+        self.n_elements = unit.load.size  # per pad
+        m = n_pads * self.n_elements
+        self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
+        self._dz = np.zeros((2, m))  # last step's change of z [m]
+        self.f_n = np.zeros(n_pads)  # normal force per pad [N]
+        self.rho = np.zeros(n_pads)  # contact radius per pad [m]
+        self._set_geometry(np.zeros(n_pads))
+
+    # -- geometry ---------------------------------------------------------------------------
+    def _per_pad(self, values: np.ndarray) -> np.ndarray:
+        return np.repeat(np.asarray(values, dtype=float), self.n_elements)
+
+    def _set_geometry(self, f_n: np.ndarray) -> None:
+        """Element positions, areas, loads and step coefficients for normal forces f_n [N]."""
+        u_x, u_y, u_area, u_load = self._tiled
+        self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
+        self.rho = self.pad.delta * self.f_n**self.pad.gamma  # (2.24)
+        rho = self._per_pad(self.rho)
+        self.P = np.vstack([rho * u_x, rho * u_y])  # element positions [m], (2, M)
+        self.rot = np.vstack([-self.P[1], self.P[0]])  # e_z x P, (2, M)
+        area = rho * rho * u_area  # dA [m^2]
+        self.g = self.mu * self._per_pad(self.f_n) * u_load  # Coulomb limit per element [N]
+        sigma0 = self.pad.shear_stiffness * area  # [N/m]
+        sigma1_dt = sigma0 * self.pad.micro_damping / self.dt
+        self._sigma0, self._sigma1_dt = sigma0, sigma1_dt
+        self._beta = self.beta_A * area  # [N s/m]
+        self._a = sigma0 + sigma1_dt  # [N/m]
+        self._a_dt = self._a * self.dt  # [N s/m]
+        self._neg_rate = -sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
+        self._moments = np.vstack([np.ones_like(area), self.P[0], self.P[1], (self.P * self.P).sum(0)])
+
+    def set_normal_forces(self, f_n: np.ndarray) -> None:
+        """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it."""
+        self._set_geometry(f_n)
+        limit = self.g / self._sigma0
+        size = np.sqrt((self.z * self.z).sum(0))
+        self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
+
+    def release(self) -> None:
+        """Contact lost: every bristle relaxes."""
+        self.z[:] = 0.0
+        self._dz[:] = 0.0
+
+    # -- one step ---------------------------------------------------------------------------
+    def _element_velocity(self, v_O: tuple[float, float], omega: float) -> np.ndarray:
+        v = omega * self.rot
+        v[0] += v_O[0]
+        v[1] += v_O[1]
+        return v  # (2, M) [m/s]
+
+    def linearise(self, v_O: tuple[float, float], omega: float) -> list[float]:
+        """Sums of the end-of-step friction f_j = f0_j - D_j v_j' at start velocity (v_O [m/s], omega).
+
+        v_O is the velocity of the object's material point at the pad centre, in the pad plane.
+        Returns [F0x, F0y, T0, S0, Sx, Sy, S2]: F0 [N], T0 [N m] about the pad centre; S* the
+        moments of D [N s/m] with 1, x, y, x^2+y^2 over the elements.
+        """
+        v = self._element_velocity(v_O, omega)
+        x_neg = np.hypot(v[0], v[1]) * self._neg_rate  # -sigma0 |v| dt / g
+        em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| dt / g)
+        self._em1 = em1
+        self._phi = em1 / np.minimum(x_neg, -_TINY)  # (1 - e) / x, -> 1 when sticking
+        w = (-self._sigma0 - self._a * em1) * self.z  # f0 = (sigma1/dt - a e) z, (2, M)
+        d = self._a_dt * self._phi + self._beta
+        sums = w.sum(1).tolist()
+        sums.append(float(np.vdot(self.rot, w)))
+        return sums + (self._moments @ d).tolist()
+
+    def commit(self, v_O: tuple[float, float], omega: float) -> None:
+        """Advance the bristles with the end-of-step velocity (v_O [m/s], omega [rad/s])."""
+        v = self._element_velocity(v_O, omega)
+        dz = self._em1 * self.z
+        dz += (self._phi * self.dt) * v
+        self._dz = dz
+        self.z += dz
+
+    def drive(self, v_O: tuple[float, float], omega: float) -> None:
+        """Advance one step with the object's slip prescribed (kinematic mode, as a rubbing rig does)."""
+        self.linearise(v_O, omega)
+        self.commit(v_O, omega)
+
+    # -- read-out ---------------------------------------------------------------------------
+    def pad_wrenches(self, v_O: tuple[float, float], omega: float) -> np.ndarray:
+        """Friction each pad applies to the object, (f_x, f_y, tau_z) about its centre. Shape (n_pads, 3)."""
+        v = self._element_velocity(v_O, omega)
+        f = -self._sigma0 * self.z - self._sigma1_dt * self._dz - self._beta * v  # (2, M)
+        tau = self.P[0] * f[1] - self.P[1] * f[0]
+        per_pad = np.vstack([f, tau[None]]).reshape(3, self.n_pads, self.n_elements).sum(-1)
+        return per_pad.T
