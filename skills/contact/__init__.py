@@ -1,13 +1,24 @@
 """The soft contact model: the controller's model of chapters 2-3 and appendix B of the thesis."""
 
 from skills.contact.contact_params import ContactParams
+from skills.contact.cor_solver import (CorEstimate, CorRegion, CorSolver, CorSolverConfig,
+                                       cor_from_wrench)
 from skills.contact.exceptions import ContactModelError
+from skills.contact.grasp_force import min_grasp_force
 from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
 from skills.contact.limit_surface_table import StarValues
 from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_max, nu, tau_n_max,
                                      xi, xi_nu)
+from skills.contact.slider_friction import max_dry_torque, sigma1, slip_output, torque_about_cor
+from skills.contact.two_fingers import GraspWrench, combine_fingers
+from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_wrench,
+                                                  normalized_friction_wrench, viscous_wrench)
 
 __all__ = [
-    "ContactModelError", "ContactParams", "LimitSurface", "PressureDistribution", "StarValues",
-    "contact_radius", "f_t_max", "nu", "sigma_abs_of_wrench", "tau_n_max", "xi", "xi_nu",
+    "ContactModelError", "ContactParams", "CorEstimate", "CorRegion", "CorSolver", "CorSolverConfig",
+    "GraspWrench", "LimitSurface", "PressureDistribution", "StarValues", "Wrench",
+    "combine_fingers", "contact_radius", "cor_from_wrench", "dry_wrench", "f_t_max",
+    "friction_wrench", "max_dry_torque", "min_grasp_force", "normalized_friction_wrench", "nu",
+    "sigma1", "sigma_abs_of_wrench", "slip_output", "tau_n_max", "torque_about_cor",
+    "viscous_wrench", "xi", "xi_nu",
 ]
