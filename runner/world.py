@@ -15,21 +15,13 @@ import coal
 import numpy as np
 import pinocchio as pin
 
+from runner.config.fixture import Box
 from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
 
 HELD_OBJECT = "held_object"
 # The held object starts on its support and ends on the shelf board; shrinking its collision box
 # by this much per side lets it touch them without counting as a collision [m].
 HELD_OBJECT_CLEARANCE = 0.003
-
-
-@dataclass(frozen=True, eq=False)
-class Box:
-    """An obstacle box: T_world_box (4x4, box centre) and full side lengths size (3,) [m]."""
-
-    name: str
-    T_world_box: np.ndarray
-    size: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
@@ -82,10 +82,11 @@ class CellConfig(StrictModel):
     camera: CameraConfig = Field(default_factory=CameraConfig)
     fixtures: list[Fixture] = Field(default_factory=list, description="Tray, shelves, desks, boxes.")
 
-    @model_validator(mode="after")
-    def _unique_fixtures(self) -> "CellConfig":
-        require_unique([x.name for x in self.fixtures], "fixture")
-        return self
+    @field_validator("fixtures")
+    @classmethod
+    def _unique_fixtures(cls, fixtures: list) -> list:
+        require_unique([x.name for x in fixtures], "fixture")
+        return fixtures
 
     def fixture(self, name: str) -> Fixture:
         """The fixture `name`; KeyError lists the valid names."""

@@ -87,9 +87,10 @@ class ConfigLoader:
         try:
             src = read_yaml(path)
             self._sources[path] = src
+            self._record(src.duplicates)
             model = check(self._kind_of(src), src, context={"refs": RefContext(path.parent, root)})
             self._check_semantics(src, model, root)
-            return model
+            return None if src.duplicates else model
         except ConfigError as exc:
             self._record(exc.issues)
             return None

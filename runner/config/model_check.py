@@ -89,7 +89,7 @@ def _message(error: dict, valid: list[str], key: str) -> str:
     if kind == "missing":
         return f"missing required field {key!r}"
     msg = error["msg"].removeprefix("Value error, ")
-    if kind in ("union_tag_invalid", "literal_error") and "input" in error:
+    if kind == "literal_error" and "input" in error:
         msg += f" (got {error['input']!r})"
     return msg
 
@@ -100,6 +100,8 @@ def issues_from(error: ValidationError, src: YamlSource, model: type[BaseModel],
     issues = []
     for e in error.errors(include_url=False):
         path = prefix + _clean_path(_at(src.data, prefix), tuple(e["loc"]))
+        if e["type"] == "union_tag_invalid":
+            path += (e["ctx"]["discriminator"].strip("'"),)
         on_key = e["type"] in ("extra_forbidden",)
         at = path[:-1] if e["type"] == "missing" else path
         key = str(path[-1]) if path else ""

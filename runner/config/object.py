@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Annotated, Literal, Union
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef, ImageRef
 from runner.config.types import require_unique, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel, Vec3
@@ -92,12 +92,24 @@ class ObjectConfig(StrictModel):
     grasps: list[Grasp] = Field(min_length=1, description="Grasp candidates, tried in order (4.5).")
     sim: SimTruth
 
+    @field_validator("grasps")
+    @classmethod
+    def _unique_grasps(cls, grasps: list[Grasp]) -> list[Grasp]:
+        require_unique([g.name for g in grasps], "grasp")
+        return grasps
+
+    @field_validator("com")
+    @classmethod
+    def _com_inside(cls, com: list[float], info: ValidationInfo) -> list[float]:
+        geometry = info.data.get("geometry")
+        if geometry is not None and not geometry.contains(com):
+            raise ValueError(f"{com} lies outside the product geometry")
+        return com
+
     @model_validator(mode="after")
-    def _consistent(self) -> "ObjectConfig":
-        require_unique([g.name for g in self.grasps], "grasp")
-        for label, com in (("com", self.com), ("sim.com", self.sim.com)):
-            if not self.geometry.contains(com):
-                raise ValueError(f"{label} {com} lies outside the product geometry")
+    def _true_com_inside(self) -> "ObjectConfig":
+        if not self.geometry.contains(self.sim.com):
+            raise ValueError(f"sim.com {self.sim.com} lies outside the product geometry")
         return self
 
     def grasp(self, name: str) -> Grasp:

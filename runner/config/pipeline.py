@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator
 
 from runner.config.types import require_unique, Name, StrictModel
 
@@ -24,7 +24,8 @@ class PipelineConfig(StrictModel):
     name: Name = Field(description="Pipeline name.")
     stages: list[Stage] = Field(min_length=1, description="Stages in execution order.")
 
-    @model_validator(mode="after")
-    def _unique_stages(self) -> "PipelineConfig":
-        require_unique([x.name for x in self.stages], "stage")
-        return self
+    @field_validator("stages")
+    @classmethod
+    def _unique_stages(cls, stages: list) -> list:
+        require_unique([x.name for x in stages], "stage")
+        return stages

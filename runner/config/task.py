@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator
 
 from runner.config.file_ref import FileRef, FolderRef
 from runner.config.types import require_unique, Name, Pose, PositiveFloat, StrictModel
@@ -65,7 +65,8 @@ class TaskConfig(StrictModel):
     stock: list[StockItem] = Field(default_factory=list, description="Products already on the shelves.")
     jobs: list[Job] = Field(min_length=1, description="Jobs, executed in order.")
 
-    @model_validator(mode="after")
-    def _unique_jobs(self) -> "TaskConfig":
-        require_unique([x.name for x in self.jobs], "job")
-        return self
+    @field_validator("jobs")
+    @classmethod
+    def _unique_jobs(cls, jobs: list) -> list:
+        require_unique([x.name for x in jobs], "job")
+        return jobs

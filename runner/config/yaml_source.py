@@ -37,12 +37,13 @@ def _position(node: yaml.Node) -> Position:
 
 
 class YamlSource(NamedTuple):
-    """A parsed YAML file: its data and the position of every value and key by data path."""
+    """A parsed YAML file: its data, the position of every value and key, and its duplicate keys."""
 
     path: Path
     data: Any
     values: dict[DataPath, Position]
     keys: dict[DataPath, Position]
+    duplicates: list[ConfigIssue]
 
     def position(self, path: DataPath, *, key: bool = False) -> Position:
         """Where `path` is written (its key when `key`), else its closest written ancestor."""
@@ -93,7 +94,7 @@ def _read_text(path: Path) -> str:
 
 
 def read_yaml(path: Path) -> YamlSource:
-    """Parse `path` with the safe loader; syntax errors, tags and duplicate keys raise ConfigError."""
+    """Parse `path` with the safe loader; syntax errors and tags raise ConfigError, duplicate keys are kept."""
     loader = _Loader(_read_text(path))
     try:
         node = loader.get_single_node()
@@ -106,10 +107,7 @@ def read_yaml(path: Path) -> YamlSource:
         raise ConfigError([ConfigIssue(path, 1, 1, "", f"YAML error: {exc}")]) from exc
     finally:
         loader.dispose()
-    src = YamlSource(path, data, {}, {})
-    issues: list[ConfigIssue] = []
+    src = YamlSource(path, data, {}, {}, [])
     if node is not None:
-        _walk(node, (), src, issues)
-    if issues:
-        raise ConfigError(issues)
+        _walk(node, (), src, src.duplicates)
     return src

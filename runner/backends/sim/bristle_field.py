@@ -66,7 +66,7 @@ class BristleField:
     def set_normal_forces(self, f_n: np.ndarray) -> None:
         """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it."""
         self._set_geometry(f_n)
-        limit = self.g / self._sigma0
+        limit = self.g / np.maximum(self._sigma0, _TINY)
         size = np.sqrt((self.z * self.z).sum(0))
         self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
 

@@ -114,6 +114,7 @@ class InHandObject:
         self.time = 0.0
         self.drop: DropEvent | None = None
         self._load = (0.0, 0.0, 0.0)  # last specific load (s_x, s_y in-plane, s_z axial) [m/s^2]
+        self._engaged = False
         self._motion: FrameMotion | None = None  # the motion whose float copy is cached below
         self._motion_floats: tuple = ()
 
@@ -122,9 +123,15 @@ class InHandObject:
         """True until a drop happened."""
         return self.drop is None
 
+    @property
+    def engaged(self) -> bool:
+        """True once the pads have pressed the object (before that it rests where it was)."""
+        return self._engaged
+
     def set_normal_forces(self, f_n: tuple[float, float]) -> None:
         """Pad normal forces (left, right) [N]."""
         self.field.set_normal_forces(np.asarray(f_n, dtype=float))
+        self._engaged = self._engaged or bool(np.any(self.field.f_n > 0.0))
 
     def specific_load(self, motion: FrameMotion) -> tuple[float, float, float]:
         """Gravity minus the grasp frame's acceleration at the CoM, in G [m/s^2]: (s_x, s_y, s_z)."""
@@ -143,7 +150,7 @@ class InHandObject:
     def step(self, motion: FrameMotion) -> None:
         """Advance by dt: linearly-implicit Euler on (c, theta), exact bristle relaxation."""
         self.time += self.dt
-        if not self.held:
+        if not (self.held and self._engaged):
             return
         if not np.any(self.field.f_n > 0.0):
             self._record_drop(CONTACT_LOST)

@@ -1,0 +1,144 @@
+"""The embedded simulator: arm, gripper, held object and tactile fingers on one fixed-step clock.
+
+Rates (appendix C, B): plant and gripper at 1/dt (1 kHz by default), gripper interface at
+50 Hz, tactile sensors at 500 Hz, arm servo and grasp-frame kinematics every
+`arm_every` plant steps. Everything random draws from one seeded generator, so a run is
+replayed exactly from its seed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState
+from runner.backends.exceptions import UnknownFrameError
+from runner.backends.sim.arm import Arm
+from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.exceptions import SimParameterError
+from runner.backends.sim.gripper import Gripper, GripperForceLoop, GripperParams
+from runner.backends.sim.in_hand_object import FrameMotion, InHandObject, ObjectTruth, static_frame
+from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensor, pad_load_in_grasp
+
+FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
+
+
+@dataclass(frozen=True)
+class SimParams:
+    """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream."""
+
+    dt: float = 1e-3
+    arm_every: int = 2
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if not self.dt > 0 or self.arm_every < 1:
+            raise SimParameterError("sim dt must be > 0 and arm_every >= 1", self)
+
+
+class Simulator:
+    """Owns every simulated part and the clock; `advance(duration)` runs it."""
+
+    def __init__(self, pad: PadParams, gripper: GripperParams, tactile: TactileParams,
+                 params: SimParams = SimParams(), arm: Arm | None = None,
+                 R_world_grasp: np.ndarray | None = None, width: float = 0.1) -> None:
+        self.params, self.pad, self.arm = params, pad, arm
+        self.rng = np.random.default_rng(params.seed)
+        self.gripper = Gripper(gripper, pad, width)
+        self.force_loop = GripperForceLoop(gripper)
+        self.sensors = {f: TactileSensor(f, tactile, self.rng) for f in FINGERS}
+        self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
+        fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
+        self.motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
+        self.object: InHandObject | None = None
+        self.events: list[BackendEvent] = []
+        self.steps = 0
+        self._force_set: float | None = None
+        self._pad_forces = (0.0, 0.0)
+
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return self.steps * self.params.dt
+
+    # -- commands -----------------------------------------------------------------------
+    def attach(self, truth: ObjectTruth) -> InHandObject:
+        """Put an object between the pads (its face at the pad centre), e.g. when a scene picks it."""
+        self.object = InHandObject(truth, self.pad, self.params.dt)
+        self._pad_forces = (-1.0, -1.0)  # force the patches to be shaped on the next step
+        return self.object
+
+    def detach(self) -> None:
+        """Take the object away (placed, or gone)."""
+        self.object = None
+
+    def command_grasp_force(self, f_n: float) -> None:
+        """Pad force set-point [N] through the 50 Hz force loop."""
+        if self._force_set is None:
+            self.force_loop.reset(self.measured_force())
+        self._force_set = max(0.0, float(f_n))
+
+    def command_gripper_velocity(self, velocity: float) -> None:
+        """Raw opening-rate command [m/s]; leaves force mode."""
+        self._force_set = None
+        self.gripper.command_velocity(float(velocity))
+
+    # -- stepping -----------------------------------------------------------------------
+    def advance(self, duration: float) -> None:
+        """Run for `duration` [s] (rounded to whole plant steps)."""
+        for _ in range(max(0, round(duration / self.params.dt))):
+            self.step()
+
+    def step(self) -> None:
+        """One plant step: arm, gripper interface and fingers, object, sensors."""
+        dt = self.params.dt
+        if self.arm is not None and self.steps % self.params.arm_every == 0:
+            self.arm.width = self.gripper.width
+            self.arm.step(dt * self.params.arm_every)
+            self.motion = self.arm.grasp_motion()
+        if self._force_set is not None and self.gripper.tick_due(dt):
+            self.gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
+        held = self.object is not None and self.object.held
+        self.gripper.step(dt, self.object.truth.thickness if held else None)
+        if held:
+            self._step_object()
+        self.steps += 1
+        if self.steps % self._sensor_every == 0:
+            self._sample_sensors()
+
+    def _step_object(self) -> None:
+        f = self.gripper.f_n
+        last = self._pad_forces[0]
+        if abs(f - last) > FORCE_UPDATE_TOLERANCE * max(f, 1e-3) or (f == 0.0) != (last == 0.0):
+            self._pad_forces = (f, f)
+            self.object.set_normal_forces(self._pad_forces)
+        self.object.step(self.motion)
+        if not self.object.held:
+            d = self.object.drop
+            self.events.append(BackendEvent(d.time, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))
+
+    def _sample_sensors(self) -> None:
+        held = self.object is not None and self.object.held
+        friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
+        f_n = self._pad_forces[0] if held else 0.0
+        for i, finger in enumerate(FINGERS):
+            force, torque = pad_load_in_grasp(friction[i], f_n, finger)
+            R = T_grasp_tactile(finger, self.gripper.width)[:3, :3]
+            self.sensors[finger].sample(self.time, force, torque, R)
+
+    # -- read-outs ----------------------------------------------------------------------
+    def finger_wrench(self, finger: str) -> FingerWrench:
+        """Latest tactile sample of `finger`."""
+        if finger not in self.sensors:
+            raise UnknownFrameError(finger, list(self.sensors))
+        return self.sensors[finger].last
+
+    def measured_force(self) -> float:
+        """Grasp force as the fingers measure it: mean normal load of the two sensors [N]."""
+        return 0.5 * sum(s.last.f_n for s in self.sensors.values())
+
+    def gripper_state(self) -> GripperState:
+        """Opening [m], measured force [N], opening rate [m/s]."""
+        g = self.gripper
+        return GripperState(g.width, self.measured_force(), g.velocity, self.time)

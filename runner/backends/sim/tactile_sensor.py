@@ -1,0 +1,89 @@
+"""A SUNTouch force/tactile fingertip (appendix B): 6-axis wrench at 500 Hz, noisy, with drifting bias.
+
+The sensor frame `tactile_<finger>` has its origin at the pad centre and its z-axis along
+the normal load (from the object into the pad); x is the grasp frame's x. What it reports
+is the wrench the object applies to the pad, plus white Gaussian noise and a bias that
+drifts as an Ornstein-Uhlenbeck process (bounded, unlike a pure random walk, as a
+re-zeroed real sensor is over an experiment).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from runner.backends.base import FingerWrench
+from runner.backends.sim.exceptions import SimParameterError
+
+BIAS_TIME_CONSTANT = 30.0  # [s] correlation time of the bias drift
+
+
+@dataclass(frozen=True)
+class TactileParams:
+    """rate [Hz]; force_noise [N] and torque_noise [N m] standard deviations; bias_drift [N/sqrt(s)]
+    intensity of the force bias drift (the torque bias drifts in the torque/force noise ratio)."""
+
+    rate: float = 500.0
+    force_noise: float = 0.02
+    torque_noise: float = 2e-4
+    bias_drift: float = 0.005
+
+    def __post_init__(self) -> None:
+        if not self.rate > 0 or min(self.force_noise, self.torque_noise, self.bias_drift) < 0:
+            raise SimParameterError("tactile rate must be > 0 and noises >= 0", self)
+
+    @staticmethod
+    def from_config(tactile) -> "TactileParams":
+        """From a cell's `tactile:` block (runner.config.cell.TactileConfig)."""
+        return TactileParams(tactile.rate, tactile.force_noise, tactile.torque_noise, tactile.bias_drift)
+
+
+def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
+    """Sensor frame of `finger` in the grasp frame for an opening `width` [m]. Shape (4, 4).
+
+    The left finger sits on the grasp frame's +z side (the URDF's left finger opens along +z_grasp).
+    """
+    T = np.eye(4)
+    if finger == "left":
+        T[2, 3] = width / 2.0
+    else:
+        T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+        T[2, 3] = -width / 2.0
+    return T
+
+
+def pad_load_in_grasp(friction_on_object: np.ndarray, f_n: float, finger: str) -> tuple[np.ndarray, np.ndarray]:
+    """Wrench the object applies to a pad, in G: force [N], torque [N m] about the pad centre, (3,) each.
+
+    friction_on_object: (f_x, f_y, tau_z) the pad applies to the object, in G (reaction is opposite).
+    """
+    normal = f_n if finger == "left" else -f_n
+    force = np.array([-friction_on_object[0], -friction_on_object[1], normal])
+    return force, np.array([0.0, 0.0, -friction_on_object[2]])
+
+
+class TactileSensor:
+    """One fingertip sensor with its own noise stream."""
+
+    def __init__(self, finger: str, params: TactileParams, rng: np.random.Generator) -> None:
+        self.finger, self.params, self.rng = finger, params, rng
+        self.frame = f"tactile_{finger}"
+        self.bias = np.zeros(6)  # [N, N, N, N m, N m, N m]
+        self._noise = np.array([params.force_noise] * 3 + [params.torque_noise] * 3)
+        ratio = params.torque_noise / params.force_noise if params.force_noise > 0 else 0.0
+        self._drift = params.bias_drift * np.array([1.0] * 3 + [ratio] * 3)
+        self.last = FingerWrench(np.zeros(3), np.zeros(3), self.frame, 0.0)
+
+    def sample(self, time: float, force_grasp: np.ndarray, torque_grasp: np.ndarray,
+               R_grasp_tactile: np.ndarray) -> FingerWrench:
+        """New reading at `time` [s] of the true load (in G) seen in the sensor frame."""
+        dt = 1.0 / self.params.rate
+        decay = math.exp(-dt / BIAS_TIME_CONSTANT)
+        self.bias = decay * self.bias + self._drift * math.sqrt(dt) * self.rng.standard_normal(6)
+        noisy = self.bias + self._noise * self.rng.standard_normal(6)
+        force = R_grasp_tactile.T @ force_grasp + noisy[:3]
+        torque = R_grasp_tactile.T @ torque_grasp + noisy[3:]
+        self.last = FingerWrench(force, torque, self.frame, time)
+        return self.last

@@ -1,0 +1,2 @@
+# expect: 2:1: kind: missing 'kind'; one of: object, cell, pipeline, task
+name: no_kind

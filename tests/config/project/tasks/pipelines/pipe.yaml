@@ -1,0 +1,5 @@
+kind: pipeline
+name: pipe
+stages:
+  - {name: to_pregrasp, skill: planned_move, params: {request: R1}}
+  - {name: servo, skill: visual_servo, params: {gain: 0.5}}
