@@ -9,14 +9,17 @@ from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
 from skills.contact.limit_surface_table import StarValues
 from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_max, nu, tau_n_max,
                                      xi, xi_nu)
+from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState, integrate_slider
 from skills.contact.slider_friction import max_dry_torque, sigma1, slip_output, torque_about_cor
+from skills.contact.slip_observer import ObserverOutput, SlipObserver, WrenchMeasurement
 from skills.contact.two_fingers import GraspWrench, combine_fingers
 from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_wrench,
                                                   normalized_friction_wrench, viscous_wrench)
 
 __all__ = [
     "ContactModelError", "ContactParams", "CorEstimate", "CorRegion", "CorSolver", "CorSolverConfig",
-    "GraspWrench", "LimitSurface", "PressureDistribution", "StarValues", "Wrench",
+    "GraspWrench", "LimitSurface", "ObserverOutput", "PlanarSlider", "SliderLoad", "SliderState",
+    "SlipObserver", "WrenchMeasurement", "integrate_slider", "PressureDistribution", "StarValues", "Wrench",
     "combine_fingers", "contact_radius", "cor_from_wrench", "dry_wrench", "f_t_max",
     "friction_wrench", "max_dry_torque", "min_grasp_force", "normalized_friction_wrench", "nu",
     "sigma1", "sigma_abs_of_wrench", "slip_output", "tau_n_max", "torque_about_cor",

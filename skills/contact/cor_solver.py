@@ -144,7 +144,9 @@ class CorSolver:
         v = self.ls.star(a_in)
         if f_abs * f_abs + t_abs * t_abs < v.ft * v.ft + v.tau * v.tau:  # eq. (2.77)
             return CorEstimate(side * a_in, CorRegion.INSIDE, iterations)
-        a_out, more = self._outside(f_abs, t_abs, a_in)
+        # Warm start from the last estimate when on this side (the bracket keeps it safe).
+        previous = self.c_tilde * side
+        a_out, more = self._outside(f_abs, t_abs, previous if previous > 0.0 else a_in)
         return CorEstimate(side * a_out, CorRegion.OUTSIDE, iterations + more)
 
     def vcor(self, f_t: float, tau_n: float) -> CorEstimate:

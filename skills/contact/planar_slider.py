@@ -1,0 +1,87 @@
+"""The 1-DOF planar slider about the CoR: LuGre state zeta and velocity omega, eqs. (3.8)-(3.9)."""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from skills.contact.exceptions import ContactModelError
+
+# RK4 is stable for h |lambda| up to ~2.8 (real and imaginary axes); 2.0 keeps a margin
+# while letting a 1-2 kHz loop take one or two sub-steps.
+_STEP_RATIO = 2.0
+
+
+class SliderState(NamedTuple):
+    """LuGre bristle state zeta [rad] and slip velocity omega [rad/s] about the CoR axis."""
+
+    zeta: float
+    omega: float
+
+
+class SliderLoad(NamedTuple):
+    """Inputs held over one step: load torque u [N m], g [N m] (3.15), sigma_1 [N m s/rad] (3.14)."""
+
+    u: float
+    g: float
+    sigma1: float
+
+
+def slider_rates(zeta: float, omega: float, load: SliderLoad, inertia: float,
+                 sigma0: float) -> tuple[float, float]:
+    """(d zeta/dt, d omega/dt) of eqs. (3.8)-(3.9); inertia J [kg m^2], sigma0 [N m/rad]."""
+    g = load.g if load.g > 1e-12 else 1e-12  # g -> 0 (no grasp): bristles saturate at once
+    d_zeta = omega - sigma0 / g * zeta * abs(omega)
+    d_omega = (-sigma0 * zeta - load.sigma1 * omega + load.u) / inertia
+    return d_zeta, d_omega
+
+
+def _rk4(zeta: float, omega: float, h: float, load: SliderLoad, inertia: float,
+         sigma0: float) -> tuple[float, float]:
+    k1z, k1w = slider_rates(zeta, omega, load, inertia, sigma0)
+    k2z, k2w = slider_rates(zeta + 0.5 * h * k1z, omega + 0.5 * h * k1w, load, inertia, sigma0)
+    k3z, k3w = slider_rates(zeta + 0.5 * h * k2z, omega + 0.5 * h * k2w, load, inertia, sigma0)
+    k4z, k4w = slider_rates(zeta + h * k3z, omega + h * k3w, load, inertia, sigma0)
+    return (zeta + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z),
+            omega + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w))
+
+
+def _fastest_rate(zeta: float, omega: float, load: SliderLoad, inertia: float, sigma0: float) -> float:
+    """Largest local eigenvalue magnitude estimate [1/s] of (3.8)-(3.9)."""
+    g = load.g if load.g > 1e-12 else 1e-12
+    return max(math.sqrt(sigma0 / inertia), load.sigma1 / inertia, sigma0 * abs(omega) / g)
+
+
+def integrate_slider(state: SliderState, dt: float, load: SliderLoad, inertia: float,
+                     sigma0: float) -> SliderState:
+    """Advance (3.8)-(3.9) by dt [s] with RK4, split into sub-steps short enough to be stable."""
+    if not dt > 0.0:
+        raise ContactModelError("slider step dt must be > 0 [s]", dt)
+    zeta, omega = state
+    remaining = dt
+    while remaining > 0.0:
+        h = min(remaining, _STEP_RATIO / _fastest_rate(zeta, omega, load, inertia, sigma0))
+        zeta, omega = _rk4(zeta, omega, h, load, inertia, sigma0)
+        remaining -= h
+    return SliderState(zeta, omega)
+
+
+class PlanarSlider:
+    """Planar slider model (3.8)-(3.9) with explicit state; defaults J, sigma0 of table 3.1."""
+
+    def __init__(self, inertia: float = 1.1e-3, sigma0: float = 50.0,
+                 state: SliderState = SliderState(0.0, 0.0)) -> None:
+        if not (inertia > 0.0 and sigma0 > 0.0):
+            raise ContactModelError("PlanarSlider needs inertia > 0 and sigma0 > 0", (inertia, sigma0))
+        self.inertia = inertia
+        self.sigma0 = sigma0
+        self.state = state
+
+    def step(self, dt: float, load: SliderLoad) -> SliderState:
+        """Advance by dt [s] under load held constant; returns the new state."""
+        self.state = integrate_slider(self.state, dt, load, self.inertia, self.sigma0)
+        return self.state
+
+    def output(self, sigma1: float) -> float:
+        """y = sigma0 zeta + sigma1 omega [N m], eq. (3.26)."""
+        return self.sigma0 * self.state.zeta + sigma1 * self.state.omega

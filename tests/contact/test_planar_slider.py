@@ -1,0 +1,61 @@
+"""Equilibria and stability of the slider model (3.8)-(3.9), observed by simulating it."""
+
+import itertools
+
+import numpy as np
+import pytest
+
+from skills.contact.exceptions import ContactModelError
+from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState
+
+J, SIGMA0, G, SIGMA1 = 1.1e-3, 50.0, 0.02, 0.002  # table 3.1 J, sigma0; g, sigma1 of a ~5 N grasp
+
+
+def simulate(u, state, seconds, dt=1e-3, sigma1=SIGMA1):
+    slider = PlanarSlider(J, SIGMA0, SliderState(*state))
+    trajectory = [slider.state]
+    for _ in range(int(seconds / dt)):
+        trajectory.append(slider.step(dt, SliderLoad(u, G, sigma1)))
+    return np.array(trajectory)
+
+
+@pytest.mark.parametrize("u", [-0.015, 0.0, 0.012])
+def test_theorem_3_1_stuck_equilibrium_is_globally_attractive(u):
+    """|u| < g: every start converges to (u/sigma0, 0), eq. (3.20)."""
+    starts = itertools.product((-2 * G / SIGMA0, 0.0, 2 * G / SIGMA0), (-5.0, 0.0, 5.0))
+    for start in starts:
+        final = simulate(u, start, seconds=6.0)[-1]
+        assert abs(final[1]) < 2e-3, start
+        assert final[0] == pytest.approx(u / SIGMA0, abs=0.02 * G / SIGMA0), start
+
+
+def test_proposition_3_1_rectangle_is_positively_invariant():
+    u = 0.01
+    box = np.array([G / SIGMA0, G / SIGMA1])
+    for start in ((0.9 * G / SIGMA0, 0.9 * G / SIGMA1), (-0.9 * G / SIGMA0, 0.0)):
+        trajectory = simulate(u, start, seconds=1.0)
+        assert np.all(np.abs(trajectory) <= box * (1 + 1e-9))
+
+
+@pytest.mark.parametrize("u", [0.03, -0.03])
+def test_propositions_3_2_and_3_3_sliding(u):
+    """|u| > g: (3.20) is unstable (3.23 holds) and the sliding equilibrium (3.21)/(3.22) attracts."""
+    alpha = abs(u) / G
+    assert SIGMA0 > SIGMA1**2 / (4 * J * (alpha - 1))  # condition (3.23)
+    trajectory = simulate(u, (u / SIGMA0, 1e-9 * np.sign(u)), seconds=8.0)
+    s = np.sign(u)
+    expected = (s * G / SIGMA0, (u - s * G) / SIGMA1)  # (3.21) for u > 0, (3.22) for u < 0
+    assert trajectory[-1] == pytest.approx(expected, rel=1e-3)
+    # left the stuck equilibrium though it started 1e-9 rad/s from it:
+    assert abs(trajectory[-1][1]) > 1.0
+
+
+def test_stuck_equilibrium_is_an_equilibrium_even_when_sliding_is_possible():
+    """Remark 3.2: exactly at (3.20) with |u| > g the model stays put (unstable, not moving)."""
+    final = simulate(0.03, (0.03 / SIGMA0, 0.0), seconds=0.5)[-1]
+    assert tuple(final) == pytest.approx((0.03 / SIGMA0, 0.0))
+
+
+def test_invalid_slider_raises():
+    with pytest.raises(ContactModelError):
+        PlanarSlider(inertia=0.0)
