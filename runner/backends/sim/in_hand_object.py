@@ -12,7 +12,6 @@ leaves the gripped face, or contact is lost) is recorded with its time and cause
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -20,39 +19,13 @@ import numpy as np
 from runner.backends.sim.bristle_field import BristleField
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.exceptions import SimParameterError
+from runner.backends.sim.object_truth import ObjectTruth
 
 GRAVITY_WORLD = (0.0, 0.0, -9.81)  # [m/s^2]
 
 LEFT_PADS = "left_pads"  # the pad centre slid off the gripped face
 FORCE_TOO_LOW = "grasp_force_too_low"  # slid off while 2 mu f_n could not carry the in-plane load
 CONTACT_LOST = "contact_lost"  # no normal force on any pad while held
-
-
-@dataclass(frozen=True)
-class ObjectTruth:
-    """True in-plane properties of the held object (the object's `sim:` block + geometry).
-
-    mass [kg]; inertia [kg m^2] about the grasp axis through the CoM; com [m] (2,): CoM in the
-    pad plane relative to the pad centre at grasp time; mu [-]; beta_A [N s/m^3];
-    face_min, face_max [m] (2,): extent of the gripped face in the same frame; thickness [m]:
-    extent along the grasp axis.
-    """
-
-    mass: float
-    inertia: float
-    com: tuple[float, float]
-    mu: float
-    beta_A: float
-    face_min: tuple[float, float] = (-0.05, -0.05)
-    face_max: tuple[float, float] = (0.05, 0.05)
-    thickness: float = 0.05
-
-    def __post_init__(self) -> None:
-        for name in ("mass", "inertia", "mu", "thickness"):
-            if not getattr(self, name) > 0:
-                raise SimParameterError(f"object {name} must be > 0", getattr(self, name))
-        if self.beta_A < 0:
-            raise SimParameterError("object beta_A must be >= 0", self.beta_A)
 
 
 class FrameMotion(NamedTuple):

@@ -15,10 +15,11 @@ import numpy as np
 from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState
 from runner.backends.exceptions import UnknownFrameError
 from runner.backends.sim.arm import Arm
-from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.contact_patch import PadParams, penetration_from_force
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.gripper import Gripper, GripperForceLoop, GripperParams
-from runner.backends.sim.in_hand_object import FrameMotion, InHandObject, ObjectTruth, static_frame
+from runner.backends.sim.in_hand_object import FrameMotion, InHandObject, static_frame
+from runner.backends.sim.object_truth import ObjectTruth
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensor, pad_load_in_grasp
 
 FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
@@ -63,10 +64,20 @@ class Simulator:
         return self.steps * self.params.dt
 
     # -- commands -----------------------------------------------------------------------
-    def attach(self, truth: ObjectTruth) -> InHandObject:
-        """Put an object between the pads (its face at the pad centre), e.g. when a scene picks it."""
+    def attach(self, truth: ObjectTruth, f_n: float | None = None) -> InHandObject:
+        """Put an object between the pads (its face at the pad centre), e.g. when a scene picks it.
+
+        With f_n [N] the grasp is already established (closed on the supported object and
+        then let go of the support): the fingers stand at the penetration carrying f_n and
+        the force loop holds f_n.
+        """
         self.object = InHandObject(truth, self.pad, self.params.dt)
         self._pad_forces = (-1.0, -1.0)  # force the patches to be shaped on the next step
+        if f_n is not None:
+            self.gripper.width = truth.thickness - 2.0 * penetration_from_force(f_n, self.pad)
+            self._force_set = None
+            self.command_grasp_force(f_n)
+            self.force_loop.reset(f_n)
         return self.object
 
     def detach(self) -> None:

@@ -1,0 +1,79 @@
+"""The held object: holds, pivots, drops; loaded by gravity and by the grasp frame's motion."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.in_hand_object import (FORCE_TOO_LOW, FrameMotion, InHandObject, static_frame)
+from tests.backends.conftest import R_WORLD_GRASP_VERTICAL_PLANE as R_VERTICAL
+
+DT = 1e-3
+
+
+def hold(block, f_n: float, seconds: float, motion: FrameMotion | None = None) -> InHandObject:
+    obj = InHandObject(block, PadParams(), DT)
+    obj.set_normal_forces((f_n, f_n))
+    motion = motion or static_frame(R_VERTICAL)
+    for _ in range(round(seconds / DT)):
+        obj.step(motion)
+    return obj
+
+
+def test_a_firm_grasp_holds_the_object_still(block) -> None:
+    """Inside the LS nothing slides: only the elastic twist of the bristles remains."""
+    obj = hold(block, 9.0, 1.0)
+    assert abs(obj.theta) < 2e-3
+    assert abs(obj.twist().omega) < 1e-6
+    assert obj.held
+
+
+def test_the_pads_carry_the_gravity_wrench_when_holding(block) -> None:
+    """Static equilibrium: pad friction sums to m g up and to the gravity torque about the pad centre."""
+    obj = hold(block, 9.0, 0.5)
+    total = obj.pad_wrenches().sum(0)
+    m, g = block.mass, 9.81
+    assert abs(total[1] - m * g) < 1e-3
+    assert abs(total[2] - m * g * obj.c[0]) < 1e-4
+
+
+def test_a_lower_grasp_force_lets_the_object_pivot_towards_vertical(block) -> None:
+    """Below the torsional limit the object rotates under gravity and stops as its torque shrinks."""
+    obj = hold(block, 4.0, 2.0)
+    assert obj.theta < -0.3  # CoM at +x swings down (negative rotation about z_G)
+    assert abs(obj.twist().omega) < 1e-3  # it came to rest
+    assert np.hypot(obj.pose().x, obj.pose().y) < 5e-3  # mostly rotation, little translation
+    assert obj.held
+
+
+def test_too_little_force_drops_the_object_and_says_why(block) -> None:
+    """2 mu f_n < m g: the object slides off the pads; the drop has a time and a cause."""
+    obj = hold(block, 0.2, 3.0)
+    assert not obj.held
+    assert obj.drop.cause == FORCE_TOO_LOW
+    assert 0.0 < obj.drop.time < 3.0
+    assert obj.drop.load > block.mu * obj.drop.f_n  # capacity mu (f_n1 + f_n2) below the load
+
+
+def test_gravity_along_the_grasp_axis_loads_nothing_in_the_pad_plane(block) -> None:
+    """With the pad plane horizontal the same low force holds: the tilt of the grasp plane sets the load."""
+    obj = hold(block, 1.0, 1.0, static_frame(np.eye(3)))  # z_G vertical
+    assert abs(obj.theta) < 1e-6 and obj.held
+
+
+def test_accelerating_the_hand_upwards_adds_to_the_load(block) -> None:
+    """A grasp that holds at rest pivots when the arm accelerates the object upwards at 1 g."""
+    at_rest = hold(block, 7.0, 0.5)
+    lifted = hold(block, 7.0, 0.5, FrameMotion(R_VERTICAL, np.array([0, 0, 9.81]), np.zeros(3), np.zeros(3)))
+    assert abs(at_rest.theta) < 5e-3
+    assert lifted.theta < -0.05
+
+
+def test_smaller_steps_give_the_same_pivot(block) -> None:
+    """The integration is converged at the default step: halving dt moves the final angle < 2%."""
+    coarse = hold(block, 4.0, 1.0)
+    fine = InHandObject(block, PadParams(), DT / 2)
+    fine.set_normal_forces((4.0, 4.0))
+    for _ in range(round(1.0 / (DT / 2))):
+        fine.step(static_frame(R_VERTICAL))
+    assert abs(coarse.theta - fine.theta) < 0.02 * abs(fine.theta)
