@@ -9,6 +9,7 @@ when they are first used (the stevedore/pluggy discipline).
 from __future__ import annotations
 
 import importlib
+import typing
 from dataclasses import dataclass
 from importlib.metadata import entry_points
 from typing import Any, Callable, Iterable, TypeVar
@@ -51,6 +52,13 @@ def skill(name: str) -> Callable[[T], T]:
     return mark
 
 
+def _type_name(annotation: Any) -> str:
+    """'float', or the choices of a Literal: 'R1|R2|R3'."""
+    if typing.get_origin(annotation) is typing.Literal:
+        return "|".join(str(a) for a in typing.get_args(annotation))
+    return getattr(annotation, "__name__", str(annotation))
+
+
 @dataclass(frozen=True)
 class SkillInfo:
     """One registered skill: its class, parameter model and where it came from."""
@@ -66,7 +74,7 @@ class SkillInfo:
         rows = []
         for field_name, info in self.params_model.model_fields.items():
             default = "required" if info.is_required() else info.get_default(call_default_factory=True)
-            kind = getattr(info.annotation, "__name__", str(info.annotation))
+            kind = _type_name(info.annotation)
             rows.append((field_name, kind, default, info.description or ""))
         return rows
 
