@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
-from runner.config.types import require_unique, IDENTITY_POSE, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
+from runner.config.types import unique_names, IDENTITY_POSE, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
 
 
 class RobotConfig(StrictModel):
@@ -82,11 +82,7 @@ class CellConfig(StrictModel):
     camera: CameraConfig = Field(default_factory=CameraConfig)
     fixtures: list[Fixture] = Field(default_factory=list, description="Tray, shelves, desks, boxes.")
 
-    @field_validator("fixtures")
-    @classmethod
-    def _unique_fixtures(cls, fixtures: list) -> list:
-        require_unique([x.name for x in fixtures], "fixture")
-        return fixtures
+    _unique_fixtures = unique_names("fixtures", "fixture")
 
     def fixture(self, name: str) -> Fixture:
         """The fixture `name`; KeyError lists the valid names."""

@@ -8,7 +8,7 @@ import numpy as np
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef, ImageRef
-from runner.config.types import require_unique, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel, Vec3
+from runner.config.types import unique_names, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel, Vec3
 
 FACES = ("front", "back", "left", "right", "top", "bottom")
 Face = Literal["front", "back", "left", "right", "top", "bottom"]
@@ -92,11 +92,7 @@ class ObjectConfig(StrictModel):
     grasps: list[Grasp] = Field(min_length=1, description="Grasp candidates, tried in order (4.5).")
     sim: SimTruth
 
-    @field_validator("grasps")
-    @classmethod
-    def _unique_grasps(cls, grasps: list[Grasp]) -> list[Grasp]:
-        require_unique([g.name for g in grasps], "grasp")
-        return grasps
+    _unique_grasps = unique_names("grasps", "grasp")
 
     @field_validator("com")
     @classmethod

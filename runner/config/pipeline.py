@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field
 
-from runner.config.types import require_unique, Name, StrictModel
+from runner.config.types import unique_names, Name, StrictModel
 
 
 class Stage(StrictModel):
@@ -24,8 +24,4 @@ class PipelineConfig(StrictModel):
     name: Name = Field(description="Pipeline name.")
     stages: list[Stage] = Field(min_length=1, description="Stages in execution order.")
 
-    @field_validator("stages")
-    @classmethod
-    def _unique_stages(cls, stages: list) -> list:
-        require_unique([x.name for x in stages], "stage")
-        return stages
+    _unique_stages = unique_names("stages", "stage")

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field
 
 from runner.config.file_ref import FileRef, FolderRef
-from runner.config.types import require_unique, Name, Pose, PositiveFloat, StrictModel
+from runner.config.types import unique_names, Name, Pose, PositiveFloat, StrictModel
 
 PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "LazyPRM", "KPIECE1", "BiTRRT", "AORRTC")
 
@@ -65,8 +65,4 @@ class TaskConfig(StrictModel):
     stock: list[StockItem] = Field(default_factory=list, description="Products already on the shelves.")
     jobs: list[Job] = Field(min_length=1, description="Jobs, executed in order.")
 
-    @field_validator("jobs")
-    @classmethod
-    def _unique_jobs(cls, jobs: list) -> list:
-        require_unique([x.name for x in jobs], "job")
-        return jobs
+    _unique_jobs = unique_names("jobs", "job")

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 QUAT_NORM_TOLERANCE = 1e-2  # a hand-typed unit quaternion (0.7071 …) is close, not exact
 
@@ -81,6 +81,17 @@ def require_unique(names: list[str], what: str) -> None:
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:
         raise ValueError(f"{what} names must be unique; repeated: {', '.join(repeated)}")
+
+
+
+def unique_names(field: str, what: str) -> Any:
+    """A field validator refusing repeated `.name`s in the list `field`."""
+
+    def check(cls: type, items: list) -> list:
+        require_unique([x.name for x in items], what)
+        return items
+
+    return field_validator(field)(classmethod(check))
 
 
 IDENTITY_POSE = Pose(xyz=[0.0, 0.0, 0.0])
