@@ -16,6 +16,7 @@ ANGLE_STEP = 0.05
 LINEAR_STEP = 0.01
 # An IK waypoint further than this from the previous one means the arm jumped branches [rad].
 MAX_JOINT_JUMP = 0.3
+CONTINUATION_RESEEDS = 10
 
 
 def geodesic(T_start: np.ndarray, T_goal: np.ndarray, n: int) -> list[np.ndarray]:
@@ -36,12 +37,25 @@ def cartesian_path(robot: Robot, frame: str, q0: np.ndarray, T_goal: np.ndarray,
                    valid: Callable[[np.ndarray], bool], settings: IKSettings = IKSettings()) -> np.ndarray:
     """Augmented joint path [n, nq] following the geodesic from the current pose of `frame` to T_goal."""
     T_start = robot.frame_pose(q0, frame)
+    rng = np.random.default_rng(0)
     path = [q0]
     for T in geodesic(T_start, T_goal, steps_needed(T_start, T_goal))[1:]:
-        q = solve_ik(robot, frame, T, path[-1], active, settings)
-        if q is None:
-            raise UnreachablePoseError(frame, T)
-        if np.max(np.abs(q[active] - path[-1][active])) > MAX_JOINT_JUMP or not valid(q):
-            raise NoPathError("cartesian path", 0.0)
-        path.append(q)
+        path.append(_next_waypoint(robot, frame, T, path[-1], active, valid, settings, rng))
     return np.array(path)
+
+
+def _next_waypoint(robot: Robot, frame: str, T: np.ndarray, q_prev: np.ndarray, active: np.ndarray,
+                   valid: Callable[[np.ndarray], bool], settings: IKSettings, rng: np.random.Generator) -> np.ndarray:
+    """IK for the next pose near q_prev; small random re-seeds get DLS off a joint limit."""
+    reached = False
+    for attempt in range(CONTINUATION_RESEEDS + 1):
+        seed = q_prev.copy()
+        if attempt:
+            seed[active] += rng.normal(0.0, 0.1, len(active))
+        q = solve_ik(robot, frame, T, seed, active, settings)
+        reached |= q is not None
+        if q is not None and np.max(np.abs(q[active] - q_prev[active])) <= MAX_JOINT_JUMP and valid(q):
+            return q
+    if not reached:
+        raise UnreachablePoseError(frame, T)
+    raise NoPathError("cartesian path", 0.0)

@@ -50,11 +50,14 @@ def solve_ik(robot: Robot, frame: str, T_world_target: np.ndarray, q_seed: np.nd
     return None
 
 
-def _random_seed(robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """q_template with the active coordinates drawn uniformly within their limits."""
+def _random_seed(robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: np.random.Generator,
+                 attempt: int) -> np.ndarray:
+    """Restart seed: alternately near q_template (0.5 rad spread) and uniform within the limits."""
     model = robot.augmented
+    lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
     q = q_template.copy()
-    q[active] = rng.uniform(model.lowerPositionLimit[active], model.upperPositionLimit[active])
+    near = q_template[active] + rng.normal(0.0, 0.5, len(active))
+    q[active] = np.clip(near, lo, hi) if attempt % 2 else rng.uniform(lo, hi)
     return q
 
 
@@ -64,7 +67,7 @@ def ik_solutions(robot: Robot, frame: str, T_world_target: np.ndarray, q_templat
     """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it."""
     found: list[np.ndarray] = []
     for attempt in range(settings.restarts):
-        seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng)
+        seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng, attempt)
         q = solve_ik(robot, frame, T_world_target, seed, active, settings)
         if q is not None and all(np.linalg.norm(q[active] - f[active]) > settings.min_distance for f in found):
             found.append(q)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import Enum
 from typing import Callable, Sequence
 
@@ -19,6 +19,10 @@ from runner.planning.timing import TimedPath, time_path
 from runner.planning.trajectory_check import check_timed_path
 from runner.robot import GRASP_FRAME, PIVOT_FRAME, Robot
 from runner.world import World
+
+
+# Virtual-joint values seeding the r_v goal IK [rad].
+PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
 
 
 class Target(str, Enum):
@@ -75,11 +79,27 @@ class ManipulatorPlanner:
             raise ValueError("an object goal needs a held object")
         return PIVOT_FRAME, T_world_target @ np.linalg.inv(self.world.held.T_grasp_object0)
 
+    def seeds(self, q0: np.ndarray, active: np.ndarray) -> list[np.ndarray]:
+        """IK templates: q0, and for r_v q0 with the virtual joint on a grid, so that every relative
+        angle gets its own nearby solutions (uniform restarts rarely find the natural ones)."""
+        pivot = self.robot.index.pivot
+        if pivot not in active:
+            return [q0]
+        templates = []
+        for theta in PIVOT_SEEDS:
+            q = q0.copy()
+            q[pivot] = theta
+            templates.append(q)
+        return templates
+
     def goals(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, active: np.ndarray,
               constraints: Sequence[PathConstraint]) -> list[np.ndarray]:
         """Collision-free IK solutions (augmented q); raises unreachable / collision-at-goal."""
         frame, T_goal = self.goal_frame(T_world_target, target)
-        solutions = ik_solutions(self.robot, frame, T_goal, q0, active, self.rng, self.ik)
+        seeds = self.seeds(q0, active)
+        settings = self.ik if len(seeds) == 1 else replace(self.ik, restarts=4, solutions=2)
+        solutions = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
+        solutions.sort(key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
         if not solutions:
             raise UnreachablePoseError(frame, T_goal)
         free = [q for q in solutions if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]

@@ -1,0 +1,180 @@
+"""The pivot-aware move: Algorithm 1 (`PivotingPlan`, section 4.2) and the skill that runs it."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Literal, Sequence
+
+import numpy as np
+from pydantic import Field
+
+from runner.config.types import StrictModel
+from runner.planning.cartesian_path import cartesian_path
+from runner.planning.exceptions import PivotNotOfferedError, PlanningError
+from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.path_constraint import GraspPointBox, PathConstraint
+from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment, constant_segment
+from runner.planning.timing import time_path
+from runner.planning.trajectory_check import check_timed_path
+from runner.registry import skill
+from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+
+# FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
+VERTICAL_PIVOT_THRESHOLD = 0.05
+# Pivoting needs a gravity torque about the grasp axis: CoM at least this far from it [m].
+MIN_COM_DISTANCE = 0.01
+# Angular acceleration allowed to the virtual joint when timing a pivoting segment [rad/s^2].
+PIVOT_ACCELERATION = 2.0
+# Tolerance of the pivoting constraint c_p (grasp point held fixed) [m].
+GRASP_POINT_TOLERANCE = 0.005
+
+
+@dataclass(frozen=True)
+class PivotResult:
+    """Q_r (4.2) and M_r (4.3): N in {1, 2} segments; `branch` says which line of Algorithm 1 returned."""
+
+    segments: tuple[Segment, ...]
+    branch: Literal["standard", "vertical_object_pivot", "gripper_pivot"]
+
+    @property
+    def modalities(self) -> tuple[int, ...]:
+        """M_r = (m_r1, ..., m_rN)."""
+        return tuple(s.modality for s in self.segments)
+
+
+def combine_orientations(T_world_object0: np.ndarray, T_object_grasp_v: np.ndarray,
+                         p_world_grasp0: np.ndarray) -> np.ndarray:
+    """Gripper target of the pivot: R_g^b = R_o^b(q~0) R_g^o(q_v) (4.4), at the current grasp point."""
+    T = np.eye(4)
+    T[:3, :3] = T_world_object0[:3, :3] @ T_object_grasp_v[:3, :3]
+    T[:3, 3] = p_world_grasp0
+    return T
+
+
+class PivotingPlan:
+    """Algorithm 1: standard plan, else vertical object pivot, else gripper pivot + fixed-grasp plan."""
+
+    def __init__(self, planner: ManipulatorPlanner) -> None:
+        self.planner = planner
+        self.robot = planner.robot
+        self.world = planner.world
+
+    def pivot_offered(self) -> str | None:
+        """Why pivoting is not offered (None when it is): no held object or grasp near the CoM."""
+        held = self.world.held
+        if held is None:
+            return "no object is held"
+        if np.linalg.norm(held.com_grasp0[:2]) < MIN_COM_DISTANCE:
+            return f"grasp is within {MIN_COM_DISTANCE} m of the centre of mass"
+        return None
+
+    def __call__(self, q0: np.ndarray, T_world_goal: np.ndarray, theta0: float = 0.0,
+                 constraints: Sequence[PathConstraint] = ()) -> PivotResult:
+        """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) for arm q0 (7,) [rad] with the virtual joint at theta0 [rad]."""
+        q_tilde = self.robot.full_q(q0, theta0, self._opening())                # lines 2-4
+        try:                                                                      # line 5
+            plan = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints)
+            return PivotResult((plan.segment,), "standard")                       # lines 6-8
+        except PlanningError as error:
+            why = self.pivot_offered()
+            if why is not None:
+                raise PivotNotOfferedError(why, error) from error
+        started = time.perf_counter()
+        theta_v = self.vertical_object_pivoting(q_tilde)                          # line 10
+        if abs(theta_v - theta0) >= VERTICAL_PIVOT_THRESHOLD:
+            q_tilde[self.robot.index.pivot] = theta_v
+            try:                                                                  # line 11
+                plan = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints)
+                hold = self._hold(q0, theta0, theta_v, time.perf_counter() - started)
+                return PivotResult((hold, plan.segment), "vertical_object_pivot")  # lines 12-14
+            except PlanningError:
+                pass
+        q_tilde[self.robot.index.pivot] = theta_v
+        return self._gripper_pivot(q_tilde, theta0, T_world_goal, constraints)   # lines 16-25
+
+    def _opening(self) -> float:
+        """Finger opening while holding [m]."""
+        return self.world.held.opening if self.world.held is not None else 0.04
+
+    def vertical_object_pivoting(self, q_tilde: np.ndarray) -> float:
+        """Virtual joint angle with the CoM below the grasp point at the current arm pose (4.1) [rad]."""
+        R_world_grasp = self.robot.frame_pose(q_tilde, GRASP_FRAME)[:3, :3]
+        return hanging_angle(R_world_grasp, self.world.held.com_grasp0)
+
+    def _hold(self, q0: np.ndarray, theta0: float, theta_v: float, planning_time: float) -> Segment:
+        """q_r1(t) = q0 while the object swings from theta0 to theta_v under gravity (m_r1 = 1)."""
+        duration = max(abs(theta_v - theta0) / PIVOT_SPEED, 0.1)
+        t = np.linspace(0.0, duration, 20)
+        pivot = theta0 + (theta_v - theta0) * np.clip(t / duration, 0, 1)
+        return constant_segment("vertical_object_pivot", t, np.tile(q0, (len(t), 1)), pivot, PIVOTING,
+                                planning_time)
+
+    def _gripper_pivot(self, q_tilde: np.ndarray, theta0: float, T_world_goal: np.ndarray,
+                       constraints: Sequence[PathConstraint]) -> PivotResult:
+        """Lines 16-25: r_v plan for a feasible angle, gripper pivot about the fixed grasp point, fixed plan."""
+        started = time.perf_counter()
+        rv = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.AUGMENTED, constraints,
+                               timed=False)                                       # line 17
+        q_v = rv.path[-1]                                                         # line 18
+        T_world_grasp0 = self.robot.frame_pose(q_tilde, GRASP_FRAME)
+        c_p = [*constraints, GraspPointBox(T_world_grasp0[:3, 3],
+                                           np.full(3, GRASP_POINT_TOLERANCE))]    # line 19
+        T_object_grasp_v = np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-q_v[self.robot.index.pivot])
+        T_g = combine_orientations(self.world.object_pose(q_tilde), T_object_grasp_v,
+                                   T_world_grasp0[:3, 3])                         # line 20
+        pivot_segment = self._pivot_segment(q_tilde, theta0, T_g, c_p, started)   # line 21
+        q_tilde[self.robot.index.arm] = pivot_segment.q_end                       # line 22
+        # Algorithm 1 leaves q~0.end() at the vertical angle; after the gripper pivot the relative
+        # angle is the one found by the r_v plan, so we carry that one into the fixed-grasp plan.
+        q_tilde[self.robot.index.pivot] = pivot_segment.pivot_end
+        fixed = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints,
+                                  kind="fixed_grasp")                             # lines 23-24
+        return PivotResult((pivot_segment, fixed.segment), "gripper_pivot")
+
+    def _hanging_q(self, q: np.ndarray) -> np.ndarray:
+        """q with its virtual joint at the hanging angle (the object stays vertical while pivoting)."""
+        q = q.copy()
+        q[self.robot.index.pivot] = self.vertical_object_pivoting(q)
+        return q
+
+    def _pivot_valid(self, q_template: np.ndarray, constraints: Sequence[PathConstraint]):
+        """Validity of arm coordinates during a pivot: hanging object collision-free, constraints met."""
+        arm = self.robot.index.arm
+
+        def valid(x: np.ndarray) -> bool:
+            q = q_template.copy()
+            q[arm] = x[:7]
+            q = self._hanging_q(q)
+            return not self.world.in_collision(q) and all(c(self.robot, q) for c in constraints)
+        return valid
+
+    def _pivot_segment(self, q_tilde: np.ndarray, theta0: float, T_g: np.ndarray,
+                       c_p: Sequence[PathConstraint], started: float) -> Segment:
+        """Gripper pivoting q_r1(t) with the grasp point fixed (m_r1 = 1), timed with the pivot rate limited."""
+        valid = self._pivot_valid(q_tilde, c_p)
+        arm, piv = self.robot.index.arm, self.robot.index.pivot
+        path = cartesian_path(self.robot, GRASP_FRAME, q_tilde, T_g, arm, lambda q: valid(q[arm]), self.planner.ik)
+        pivots = np.array([self.vertical_object_pivoting(q) for q in path])
+        pivots = np.r_[theta0, pivots]  # the vertical object pivot (if any) happens first, arm still
+        joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), np.unwrap(pivots)]
+        v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
+        a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
+        timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01)
+        check_timed_path(timed.t, timed.q[:, :7], timed.qd[:, :7], self.robot.lower, self.robot.upper,
+                         self.robot.velocity_limits, valid)
+        return constant_segment("gripper_pivot", timed.t, timed.q[:, :7], timed.q[:, 7], PIVOTING,
+                                time.perf_counter() - started)
+
+
+@skill("pivot_move")
+class PivotMove:
+    """Move the held object to the pre-place or place pose, pivoting in the fingers when needed (Alg. 1)."""
+
+    class Params(StrictModel):
+        request: Literal["R4", "R5"] = Field(description="Which planned request of the chain (4.5) to execute.")
+
+    def plan(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
+             T_world_goal: np.ndarray) -> PivotResult:
+        """Algorithm 1 for one request."""
+        return PivotingPlan(planner)(q0, T_world_goal, theta0)
