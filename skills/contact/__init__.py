@@ -4,19 +4,31 @@ from skills.contact.contact_params import ContactParams
 from skills.contact.cor_solver import (CorEstimate, CorRegion, CorSolver, CorSolverConfig,
                                        cor_from_wrench)
 from skills.contact.exceptions import ContactModelError
-from skills.contact.grasp_force import min_grasp_force
+from skills.contact.grasp_estimator import GraspEstimate, GraspEstimator
+from skills.contact.grasp_force import f_nls_at, min_grasp_force
+from skills.contact.pivoting_controller import (Feasibility, PivotingCommand, PivotingConfig,
+                                                PivotingController, PivotingMode, pivoting_force)
 from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
 from skills.contact.limit_surface_table import StarValues
 from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_max, nu, tau_n_max,
                                      xi, xi_nu)
 from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState, integrate_slider
 from skills.contact.slider_friction import max_dry_torque, sigma1, slip_output, torque_about_cor
+from skills.contact.slipping_avoidance_controller import (GraspForceCommand,
+                                                          SlippingAvoidanceConfig,
+                                                          SlippingAvoidanceController)
 from skills.contact.slip_observer import ObserverOutput, SlipObserver, WrenchMeasurement
 from skills.contact.two_fingers import GraspWrench, combine_fingers
+from skills.contact.velocity_controller import (VelocityCommand, VelocityControlConfig,
+                                                VelocityController, linearized_slip_dynamics)
 from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_wrench,
                                                   normalized_friction_wrench, viscous_wrench)
 
 __all__ = [
+    "Feasibility", "GraspEstimate", "GraspEstimator", "GraspForceCommand", "PivotingCommand",
+    "PivotingConfig", "PivotingController", "PivotingMode", "SlippingAvoidanceConfig",
+    "SlippingAvoidanceController", "VelocityCommand", "VelocityControlConfig",
+    "VelocityController", "f_nls_at", "linearized_slip_dynamics", "pivoting_force",
     "ContactModelError", "ContactParams", "CorEstimate", "CorRegion", "CorSolver", "CorSolverConfig",
     "GraspWrench", "LimitSurface", "ObserverOutput", "PlanarSlider", "SliderLoad", "SliderState",
     "SlipObserver", "WrenchMeasurement", "integrate_slider", "PressureDistribution", "StarValues", "Wrench",

@@ -32,11 +32,16 @@ class CorRegion(Enum):
 
 
 class CorEstimate(NamedTuple):
-    """Normalised CoR c~ = c/rho [-], its branch and the Newton iterations spent."""
+    """Normalised CoR c~ = c/rho [-], its branch, the Newton iterations spent, and the VCoR.
+
+    c_vcor is the sigma-curve solution (2.53), which does not depend on f_n; it equals
+    c_tilde except on the viscous branch, and is what f_nLS (3.47)-(3.48) needs.
+    """
 
     c_tilde: float
     region: CorRegion
     iterations: int
+    c_vcor: float
 
 
 @dataclass(frozen=True)
@@ -123,31 +128,32 @@ class CorSolver:
         cfg = self.config
         small_f, small_tau = abs(f_t) <= cfg.force_eps, abs(tau_n) <= cfg.torque_eps
         if small_f and small_tau:
-            return CorEstimate(self.c_tilde, CorRegion.NO_LOAD, 0)
+            return CorEstimate(self.c_tilde, CorRegion.NO_LOAD, 0, self.c_tilde)
         if small_f:
-            return CorEstimate(0.0, CorRegion.PURE_ROTATION, 0)
+            return CorEstimate(0.0, CorRegion.PURE_ROTATION, 0, 0.0)
         if small_tau:
             # Section 2.4: an arbitrarily small tau_n of the measured sign; +0 counts as positive.
             c = -_sign_or_plus(f_t) * _sign_or_plus(tau_n) * cfg.c_tilde_max
-            return CorEstimate(c, CorRegion.PURE_TRANSLATION, 0)
+            return CorEstimate(c, CorRegion.PURE_TRANSLATION, 0, c)
         return None
 
     def _classify(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
         side = -_sign_or_plus(f_t) * _sign_or_plus(tau_n)  # eq. (2.53)
         a_in, iterations = self._inside(f_t, tau_n)
+        c_in = side * a_in
         if a_in >= self.config.c_tilde_max:
-            return CorEstimate(side * a_in, CorRegion.PURE_TRANSLATION, iterations)
+            return CorEstimate(c_in, CorRegion.PURE_TRANSLATION, iterations, c_in)
         if f_n <= 0.0:
-            return CorEstimate(side * a_in, CorRegion.NO_NORMAL_FORCE, iterations)
+            return CorEstimate(c_in, CorRegion.NO_NORMAL_FORCE, iterations, c_in)
         f_abs = abs(f_t) / self.params.ft_max(f_n)
         t_abs = abs(tau_n) / self.params.tau_max(f_n)
         v = self.ls.star(a_in)
         if f_abs * f_abs + t_abs * t_abs < v.ft * v.ft + v.tau * v.tau:  # eq. (2.77)
-            return CorEstimate(side * a_in, CorRegion.INSIDE, iterations)
+            return CorEstimate(c_in, CorRegion.INSIDE, iterations, c_in)
         # Warm start from the last estimate when on this side (the bracket keeps it safe).
         previous = self.c_tilde * side
         a_out, more = self._outside(f_abs, t_abs, previous if previous > 0.0 else a_in)
-        return CorEstimate(side * a_out, CorRegion.OUTSIDE, iterations + more)
+        return CorEstimate(side * a_out, CorRegion.OUTSIDE, iterations + more, c_in)
 
     def vcor(self, f_t: float, tau_n: float) -> CorEstimate:
         """The f_n-free VCoR of the sigma-curve, eq. (2.53) with the singular cases of (2.80)."""
@@ -157,7 +163,8 @@ class CorSolver:
         if estimate is None:
             a_in, iterations = self._inside(f_t, tau_n)
             region = CorRegion.PURE_TRANSLATION if a_in >= self.config.c_tilde_max else CorRegion.INSIDE
-            estimate = CorEstimate(-_sign_or_plus(f_t) * _sign_or_plus(tau_n) * a_in, region, iterations)
+            c_in = -_sign_or_plus(f_t) * _sign_or_plus(tau_n) * a_in
+            estimate = CorEstimate(c_in, region, iterations, c_in)
         return estimate
 
     def solve(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:

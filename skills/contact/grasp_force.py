@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from skills.contact.contact_params import ContactParams
 from skills.contact.cor_solver import CorRegion, CorSolver
+from skills.contact.limit_surface import LimitSurface
 
 
 def f_nls_from_force(f_t: float, ft_star_abs: float, mu: float) -> float:
@@ -17,9 +18,19 @@ def f_nls_from_torque(tau_n: float, tau_star: float, params: ContactParams) -> f
     return base ** (1.0 / (params.gamma + 1.0))
 
 
+def f_nls_at(f_t: float, tau_n: float, c_vcor: float, params: ContactParams,
+             ls: LimitSurface) -> float:
+    """f_nLS [N] given the VCoR: (3.47) where |f~*(c~)| >= tau~*(c~), else (3.48)."""
+    v = ls.star(abs(c_vcor))
+    ft_star_abs = -v.ft
+    if ft_star_abs >= v.tau:
+        return f_nls_from_force(f_t, ft_star_abs, params.mu)
+    return f_nls_from_torque(tau_n, v.tau, params)
+
+
 def min_grasp_force(f_t: float, tau_n: float, params: ContactParams,
                     solver: CorSolver | None = None) -> float:
-    """f_nLS [N] for friction wrench f_t [N], tau_n [N m]: (3.47) where |f~*| >= tau~*, else (3.48).
+    """f_nLS [N] for friction wrench f_t [N], tau_n [N m], eqs. (3.47)-(3.48).
 
     The VCoR of the sigma-curve (2.53) is used because it does not depend on f_n. Pass the
     loop's CorSolver to share its LimitSurface and thresholds; 0 when there is no load.
@@ -28,8 +39,4 @@ def min_grasp_force(f_t: float, tau_n: float, params: ContactParams,
     estimate = solver.vcor(f_t, tau_n)
     if estimate.region is CorRegion.NO_LOAD:
         return 0.0
-    v = solver.ls.star(abs(estimate.c_tilde))
-    ft_star_abs = -v.ft
-    if ft_star_abs >= v.tau:
-        return f_nls_from_force(f_t, ft_star_abs, params.mu)
-    return f_nls_from_torque(tau_n, v.tau, params)
+    return f_nls_at(f_t, tau_n, estimate.c_vcor, params, solver.ls)
