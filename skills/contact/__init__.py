@@ -8,6 +8,9 @@ from skills.contact.grasp_estimator import GraspEstimate, GraspEstimator
 from skills.contact.grasp_force import f_nls_at, min_grasp_force
 from skills.contact.pivoting_controller import (Feasibility, PivotingCommand, PivotingConfig,
                                                 PivotingController, PivotingMode, pivoting_force)
+from skills.contact.identification import (RadiusFit, RubFit, ShapeFit, fit_pressure_shape,
+                                           fit_radius_model, fit_rub, k_from_xi_nu,
+                                           radius_from_penetration, xi_nu_from_torque)
 from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
 from skills.contact.limit_surface_table import StarValues
 from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_max, nu, tau_n_max,
@@ -25,6 +28,8 @@ from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_w
                                                   normalized_friction_wrench, viscous_wrench)
 
 __all__ = [
+    "RadiusFit", "RubFit", "ShapeFit", "fit_pressure_shape", "fit_radius_model", "fit_rub",
+    "k_from_xi_nu", "radius_from_penetration", "xi_nu_from_torque",
     "Feasibility", "GraspEstimate", "GraspEstimator", "GraspForceCommand", "PivotingCommand",
     "PivotingConfig", "PivotingController", "PivotingMode", "SlippingAvoidanceConfig",
     "SlippingAvoidanceController", "VelocityCommand", "VelocityControlConfig",
