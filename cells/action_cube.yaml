@@ -35,16 +35,16 @@ camera:                  # RealSense D435i colour stream
 fixtures:
   - type: box
     name: table
-    pose: {xyz: [0.2, 0, -0.75], rpy: [0, 0, 0]}
-    size: [1.2, 1.4, 0.75]
+    pose: {xyz: [0.3, 0, -0.75], rpy: [0, 0, 0]}
+    size: [1.4, 1.4, 0.75]
   - type: tray
     name: pick_tray
-    pose: {xyz: [0.6, 0, 0], rpy: [0, 0, 0]}
+    pose: {xyz: [0.84, 0, 0], rpy: [0, 0, 0]}
     size: [0.30, 0.40, 0.04]
   - type: shelf
     name: right_shelf
     # open front faces the robot (+y in the world)
-    pose: {xyz: [0.35, -0.62, 0], rpy: [0, 0, 1.5707963]}
+    pose: {xyz: [0.30, -0.52, 0], rpy: [0, 0, 1.5707963]}
     size: [0.30, 0.66, 0.80]
     layers:
       - {name: bottom, height: 0.10, facings: [left, center, right]}
@@ -52,7 +52,7 @@ fixtures:
       - {name: top, height: 0.58, facings: [left, center, right]}
   - type: shelf
     name: left_shelf
-    pose: {xyz: [0.35, 0.62, 0], rpy: [0, 0, -1.5707963]}
+    pose: {xyz: [0.30, 0.52, 0], rpy: [0, 0, -1.5707963]}
     size: [0.30, 0.66, 0.80]
     layers:
       - {name: bottom, height: 0.10, facings: [left, center, right]}

@@ -18,7 +18,7 @@ grasps:
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.1425], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
-      pose: {xyz: [0.15, 0, 0.1425], rpy: [1.5707963, 0, 3.1415927]}
+      pose: {xyz: [0.12, 0, 0.1425], rpy: [1.5707963, 0, 3.1415927]}
       image: images/P_B/front.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.25                 # [kg]

@@ -1,4 +1,4 @@
-# Refill the two side shelves from the pick tray.
+# Refill the two side shelves from the pick tray; products lie with their label towards the robot.
 kind: task
 name: refill
 cell: ../cells/action_cube.yaml
@@ -13,17 +13,17 @@ planner:
 jobs:
   - name: pa_right_middle
     product: P_A
-    pick: {xyz: [0.6, 0.05, 0.04], rpy: [0, 0, 0]}
+    pick: {xyz: [0.84, 0.08, 0.04], rpy: [0, 0, 3.1415927]}
     place: {fixture: right_shelf, layer: middle, facing: center}
   - name: pb_left_top
     product: P_B
-    pick: {xyz: [0.6, -0.05, 0.04], rpy: [0, 0, 3.1415927]}
+    pick: {xyz: [0.84, -0.08, 0.04], rpy: [0, 0, 3.1415927]}
     place: {fixture: left_shelf, layer: top, facing: center}
   - name: tea_right_top
     product: tea_box
-    pick: {xyz: [0.62, 0.0, 0.04], rpy: [0, 0, 0.3]}
+    pick: {xyz: [0.86, 0.0, 0.04], rpy: [0, 0, 2.9]}
     place: {fixture: right_shelf, layer: top, facing: left}
   - name: crackers_left_bottom
     product: cracker_box
-    pick: {xyz: [0.58, 0.08, 0.04], rpy: [0, 0, -0.2]}
+    pick: {xyz: [0.82, 0.12, 0.04], rpy: [0, 0, -2.9]}
     place: {fixture: left_shelf, layer: bottom, facing: right}
