@@ -8,6 +8,8 @@ from runner.backends.base import (
     JointState,
     RGBDImage,
     WristWrench,
+    pad_wrench_on_object,
 )
 
-__all__ = ["Backend", "FingerWrench", "GripperState", "Intrinsics", "JointState", "RGBDImage", "WristWrench"]
+__all__ = ["Backend", "FingerWrench", "GripperState", "Intrinsics", "JointState", "RGBDImage", "WristWrench",
+           "pad_wrench_on_object"]

@@ -119,6 +119,18 @@ class BackendEvent:
     data: dict = field(default_factory=dict)
 
 
+def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """What the pad applies to the object (the reaction of `wrench`), in the grasp frame about its origin.
+
+    This is the per-finger input of (B.6)-(B.7): force [N], torque [N m], shapes (3,).
+    T_grasp_finger (4,4) from `Backend.T_grasp_finger`.
+    """
+    R, r = T_grasp_finger[:3, :3], T_grasp_finger[:3, 3]
+    f = -(R @ wrench.force)
+    r_x_f = (r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0])
+    return f, -(R @ wrench.torque) + np.array(r_x_f)
+
+
 @runtime_checkable
 class Backend(Protocol):
     """Arm, force-controlled gripper, two tactile fingers, eye-in-hand RGB-D camera, a clock."""

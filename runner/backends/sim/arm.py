@@ -81,14 +81,12 @@ class Arm:
     def step(self, dt: float) -> None:
         """Advance the servo by dt [s] (semi-implicit Euler, saturated)."""
         wn = self.params.bandwidth
-        a = wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v
-        a = np.clip(a, -self.a_max, self.a_max)
+        a = np.clip(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, -self.a_max, self.a_max)
         v = np.clip(self.v + a * dt, -self.v_max, self.v_max)
-        q = self.q + v * dt
-        at_limit = (q <= self.lower) | (q >= self.upper)
-        v[at_limit] = 0.0
+        q = np.clip(self.q + v * dt, self.lower, self.upper)
+        v[(q == self.lower) | (q == self.upper)] = 0.0  # stopped at a joint limit
         self.a = (v - self.v) / dt
-        self.q, self.v = np.clip(q, self.lower, self.upper), v
+        self.q, self.v = q, v
 
     def _full(self, x: np.ndarray, fingers: float) -> np.ndarray:
         full = np.zeros(self.model.nq)

@@ -36,6 +36,7 @@ class BristleField:
         m = n_pads * self.n_elements
         self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
         self._dz = np.zeros((2, m))  # last step's change of z [m]
+        self._v, self._v_key = np.zeros((2, m)), ((0.0, 0.0), 0.0)  # last element velocities [m/s]
         self.f_n = np.zeros(n_pads)  # normal force per pad [N]
         self.rho = np.zeros(n_pads)  # contact radius per pad [m]
         self._set_geometry(np.zeros(n_pads))
@@ -89,7 +90,7 @@ class BristleField:
         Returns [F0x, F0y, T0, S0, Sx, Sy, S2]: F0 [N], T0 [N m] about the pad centre; S* the
         moments of D [N s/m] with 1, x, y, x^2+y^2 over the elements.
         """
-        v = self._element_velocity(v_O, omega)
+        v = self._v if (v_O, omega) == self._v_key else self._element_velocity(v_O, omega)
         x_neg = np.hypot(v[0], v[1]) * self._neg_rate  # -sigma0 |v| dt / g
         em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| dt / g)
         self._em1 = em1
@@ -103,6 +104,7 @@ class BristleField:
     def commit(self, v_O: tuple[float, float], omega: float) -> None:
         """Advance the bristles with the end-of-step velocity (v_O [m/s], omega [rad/s])."""
         v = self._element_velocity(v_O, omega)
+        self._v, self._v_key = v, (v_O, omega)  # the next step starts from this velocity
         dz = self._em1 * self.z
         dz += (self._phi * self.dt) * v
         self._dz = dz
@@ -118,6 +120,6 @@ class BristleField:
         """Friction each pad applies to the object, (f_x, f_y, tau_z) about its centre. Shape (n_pads, 3)."""
         v = self._element_velocity(v_O, omega)
         f = -self._sigma0 * self.z - self._sigma1_dt * self._dz - self._beta * v  # (2, M)
-        tau = self.P[0] * f[1] - self.P[1] * f[0]
-        per_pad = np.vstack([f, tau[None]]).reshape(3, self.n_pads, self.n_elements).sum(-1)
-        return per_pad.T
+        forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
+        torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)
+        return np.column_stack([forces.T, torques])

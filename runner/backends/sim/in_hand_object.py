@@ -84,10 +84,12 @@ class InHandObject:
         self.c = [float(truth.com[0]), float(truth.com[1])]  # CoM in the pad plane [m]
         self.theta = 0.0  # [rad]
         self.u = [0.0, 0.0, 0.0]  # CoM velocity [m/s] (2) and omega [rad/s]
+        self._v_O = (0.0, 0.0)  # slip velocity at the pad centre at the end of the last step [m/s]
         self.time = 0.0
         self.drop: DropEvent | None = None
         self._load = (0.0, 0.0, 0.0)  # last specific load (s_x, s_y in-plane, s_z axial) [m/s^2]
         self._engaged = False
+        self._external = (0.0, 0.0, 0.0)  # other contacts' wrench at the CoM, in G [N, N, N m]
         self._motion: FrameMotion | None = None  # the motion whose float copy is cached below
         self._motion_floats: tuple = ()
 
@@ -105,6 +107,10 @@ class InHandObject:
         """Pad normal forces (left, right) [N]."""
         self.field.set_normal_forces(np.asarray(f_n, dtype=float))
         self._engaged = self._engaged or bool(np.any(self.field.f_n > 0.0))
+
+    def set_external_wrench(self, wrench: tuple[float, float, float]) -> None:
+        """A contact other than the pads (a support, a push): (f_x [N], f_y [N], tau_z [N m]) at the CoM, in G."""
+        self._external = tuple(float(w) for w in wrench)
 
     def specific_load(self, motion: FrameMotion) -> tuple[float, float, float]:
         """Gravity minus the grasp frame's acceleration at the CoM, in G [m/s^2]: (s_x, s_y, s_z)."""
@@ -135,18 +141,21 @@ class InHandObject:
     def _integrate(self, s: tuple, alpha_z: float) -> None:
         m, inertia, dt = self.truth.mass, self.truth.inertia, self.dt
         (vx, vy, w), (cx, cy) = self.u, self.c
-        f0x, f0y, t0, s0, sx, sy, s2 = self.field.linearise((vx + w * cy, vy - w * cx), w)
+        # The slip at the pad centre that ended the last step (c has moved by dt v since: 2nd order).
+        f0x, f0y, t0, s0, sx, sy, s2 = self.field.linearise(self._v_O, w)
         # Move the friction sums from the pad centre to the CoM, where the mass matrix is diagonal.
         t0c = t0 - (cx * f0y - cy * f0x)
         a, b = dt * (sx - cx * s0), dt * (sy - cy * s0)
         big_a = m + dt * s0
         big_c = inertia + dt * (s2 - 2.0 * (cx * sx + cy * sy) + (cx * cx + cy * cy) * s0)
-        r1 = m * vx + dt * (f0x + m * s[0])
-        r2 = m * vy + dt * (f0y + m * s[1])
-        r3 = inertia * w + dt * (t0c - inertia * alpha_z)
+        ex, ey, et = self._external
+        r1 = m * vx + dt * (f0x + m * s[0] + ex)
+        r2 = m * vy + dt * (f0y + m * s[1] + ey)
+        r3 = inertia * w + dt * (t0c - inertia * alpha_z + et)
         w_new = (r3 + (b * r1 - a * r2) / big_a) / (big_c - (a * a + b * b) / big_a)
         vx_new, vy_new = (r1 + b * w_new) / big_a, (r2 - a * w_new) / big_a
-        self.field.commit((vx_new + w_new * cy, vy_new - w_new * cx), w_new)
+        self._v_O = (vx_new + w_new * cy, vy_new - w_new * cx)
+        self.field.commit(self._v_O, w_new)
         self.u = [vx_new, vy_new, w_new]
         self.c = [cx + dt * vx_new, cy + dt * vy_new]
         self.theta += dt * w_new

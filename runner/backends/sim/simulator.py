@@ -30,7 +30,7 @@ class SimParams:
     """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream."""
 
     dt: float = 1e-3
-    arm_every: int = 2
+    arm_every: int = 4
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -50,6 +50,7 @@ class Simulator:
         self.force_loop = GripperForceLoop(gripper)
         self.sensors = {f: TactileSensor(f, tactile, self.rng) for f in FINGERS}
         self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
+        self._R_grasp_tactile = {f: T_grasp_tactile(f, 0.0)[:3, :3] for f in FINGERS}
         fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
         self.motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
         self.object: InHandObject | None = None
@@ -75,6 +76,9 @@ class Simulator:
         self._pad_forces = (-1.0, -1.0)  # force the patches to be shaped on the next step
         if f_n is not None:
             self.gripper.width = truth.thickness - 2.0 * penetration_from_force(f_n, self.pad)
+            self.gripper.f_n = f_n
+            self._step_object_forces()
+            self._sample_sensors()  # the force loop starts from a reading, not from zero
             self._force_set = None
             self.command_grasp_force(f_n)
             self.force_loop.reset(f_n)
@@ -118,12 +122,16 @@ class Simulator:
         if self.steps % self._sensor_every == 0:
             self._sample_sensors()
 
-    def _step_object(self) -> None:
+    def _step_object_forces(self) -> None:
+        """Re-shape the patches when the pad force moved by more than the tolerance."""
         f = self.gripper.f_n
         last = self._pad_forces[0]
         if abs(f - last) > FORCE_UPDATE_TOLERANCE * max(f, 1e-3) or (f == 0.0) != (last == 0.0):
             self._pad_forces = (f, f)
             self.object.set_normal_forces(self._pad_forces)
+
+    def _step_object(self) -> None:
+        self._step_object_forces()
         self.object.step(self.motion)
         if not self.object.held:
             d = self.object.drop
@@ -135,8 +143,7 @@ class Simulator:
         f_n = self._pad_forces[0] if held else 0.0
         for i, finger in enumerate(FINGERS):
             force, torque = pad_load_in_grasp(friction[i], f_n, finger)
-            R = T_grasp_tactile(finger, self.gripper.width)[:3, :3]
-            self.sensors[finger].sample(self.time, force, torque, R)
+            self.sensors[finger].sample(self.time, force, torque, self._R_grasp_tactile[finger])
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

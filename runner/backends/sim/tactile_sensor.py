@@ -73,16 +73,17 @@ class TactileSensor:
         self.bias = np.zeros(6)  # [N, N, N, N m, N m, N m]
         self._noise = np.array([params.force_noise] * 3 + [params.torque_noise] * 3)
         ratio = params.torque_noise / params.force_noise if params.force_noise > 0 else 0.0
-        self._drift = params.bias_drift * np.array([1.0] * 3 + [ratio] * 3)
+        dt = 1.0 / params.rate
+        self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
+        self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
         self.last = FingerWrench(np.zeros(3), np.zeros(3), self.frame, 0.0)
 
     def sample(self, time: float, force_grasp: np.ndarray, torque_grasp: np.ndarray,
                R_grasp_tactile: np.ndarray) -> FingerWrench:
         """New reading at `time` [s] of the true load (in G) seen in the sensor frame."""
-        dt = 1.0 / self.params.rate
-        decay = math.exp(-dt / BIAS_TIME_CONSTANT)
-        self.bias = decay * self.bias + self._drift * math.sqrt(dt) * self.rng.standard_normal(6)
-        noisy = self.bias + self._noise * self.rng.standard_normal(6)
+        draws = self.rng.standard_normal(12)
+        self.bias = self._decay * self.bias + self._drift_step * draws[:6]
+        noisy = self.bias + self._noise * draws[6:]
         force = R_grasp_tactile.T @ force_grasp + noisy[:3]
         torque = R_grasp_tactile.T @ torque_grasp + noisy[3:]
         self.last = FingerWrench(force, torque, self.frame, time)

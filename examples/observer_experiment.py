@@ -1,0 +1,186 @@
+"""Observer experiment of thesis section 3.4.1 (table 3.1, figure 3.5) on the embedded simulator.
+
+A resin block is held still by the gripper, off its centre of mass; the grasp force is
+ramped from 9 N down to 6 N at 3 N/s so the block pivots under gravity, then stops as its
+gravity torque shrinks. The slip observer (3.32)-(3.33) with the parameters of table 3.1
+runs on the simulated tactile wrenches; the simulator's true rotation plays the IMU.
+
+    python examples/observer_experiment.py --out runs/observer
+
+Decision (thesis inconsistency): with table 3.1 and k = 4 the two pads hold
+2 tau_nmax(6 N) = 0.035 N m > 0.03 N m, so at "about 0.03 N m" nothing would slide
+between 9 N and 6 N per pad (and at 9 N in total, B.8, it would slide from the start).
+The block here keeps the thesis' mu, beta_A and ramp and carries a larger gravity torque
+(0.045 N m) so that the slip happens during the ramp, as in figure 3.5.
+This module also holds the bench shared by the other two examples of chapter 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from runner.backends.base import FINGERS, pad_wrench_on_object  # noqa: E402
+from runner.backends.sim.contact_patch import PadParams  # noqa: E402
+from runner.backends.sim.gripper import GripperParams  # noqa: E402
+from runner.backends.sim.object_truth import ObjectTruth  # noqa: E402
+from runner.backends.sim.simulator import SimParams, Simulator  # noqa: E402
+from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams  # noqa: E402
+from skills.contact import ContactParams, GraspWrench, combine_fingers  # noqa: E402
+from skills.contact.grasp_estimator import GraspEstimate, GraspEstimator  # noqa: E402
+from skills.contact.slip_observer import WrenchMeasurement  # noqa: E402
+
+TABLE_3_1 = ContactParams(mu=0.61, beta_A=4.4e5, delta=0.004824, gamma=0.2545)
+SAMPLE = 1.0 / 500.0  # tactile rate [s]
+OBSERVER_SUBSTEPS = 4  # the observer runs at 2 kHz on each 500 Hz sample (FACTS)
+# Pad plane vertical: grasp x horizontal (approach), grasp y up, grasp z (pivot axis) horizontal.
+R_WORLD_GRASP = np.column_stack([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+GRAVITY = 9.81  # [m/s^2]
+
+
+def resin_block(gravity_torque: float, mass: float = 0.2) -> ObjectTruth:
+    """A 15 x 5 x 3 cm block (truth = table 3.1's mu, beta_A) gripped so gravity makes gravity_torque [N m]."""
+    offset = gravity_torque / (mass * GRAVITY)  # CoM from the pad centre, horizontal [m]
+    inertia = mass * (0.15**2 + 0.05**2) / 12.0
+    return ObjectTruth(mass=mass, inertia=inertia, com=(offset, 0.0), mu=TABLE_3_1.mu,
+                       beta_A=TABLE_3_1.beta_A, face_min=(-0.075 + offset, -0.025),
+                       face_max=(0.075 + offset, 0.025), thickness=0.03)
+
+
+def bench(truth: ObjectTruth, f_n: float, seed: int) -> Simulator:
+    """The still gripper of section 3.4.1 holding `truth` with f_n [N] per pad."""
+    sim = Simulator(PadParams(), GripperParams(), TactileParams(), SimParams(seed=seed),
+                    R_world_grasp=R_WORLD_GRASP, width=0.05)
+    sim.attach(truth, f_n=f_n)
+    return sim
+
+
+def grasp_wrench(sim: Simulator) -> GraspWrench:
+    """Both fingers' latest samples combined as (B.6)-(B.8)."""
+    parts = [pad_wrench_on_object(sim.finger_wrench(f), T_grasp_tactile(f, sim.gripper.width)) for f in FINGERS]
+    return combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1])
+
+
+def estimate(estimator: GraspEstimator, sim: Simulator) -> GraspEstimate:
+    """One 500 Hz sample through the estimator at its 2 kHz rate (sample held)."""
+    w = grasp_wrench(sim).per_finger()
+    m = WrenchMeasurement(w.f_t, w.tau_n, w.f_n)
+    for _ in range(OBSERVER_SUBSTEPS):
+        out = estimator.step(SAMPLE / OBSERVER_SUBSTEPS, m)
+    return out
+
+
+@dataclass
+class Trace:
+    """Time series of one run, appended per sample."""
+
+    columns: dict[str, list[float]] = field(default_factory=dict)
+
+    def add(self, **values: float) -> None:
+        for key, value in values.items():
+            self.columns.setdefault(key, []).append(float(value))
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return np.asarray(self.columns[key])
+
+
+def record(trace: Trace, sim: Simulator, est: GraspEstimate, **extra: float) -> None:
+    """The truth (the IMU's role) next to the estimate."""
+    obj = sim.object
+    trace.add(t=sim.time, omega=obj.twist().omega, theta=obj.theta, omega_hat=est.omega_hat,
+              f_n=sim.measured_force(), tau_n=2.0 * est.tau_n, g=est.g, y=est.y, c_tilde=est.c_tilde, **extra)
+
+
+def ramp(t: float, start: float, f0: float, f1: float, rate: float) -> float:
+    """f0 until `start` [s], then towards f1 at `rate` [N/s]."""
+    return f0 if t < start else max(f1, f0 - rate * (t - start)) if f1 < f0 else min(f1, f0 + rate * (t - start))
+
+
+def run(gravity_torque: float, seed: int, duration: float = 6.0) -> Trace:
+    """The experiment: 9 N for 1 s, down to 6 N at 3 N/s, hold."""
+    sim = bench(resin_block(gravity_torque), 9.0, seed)
+    estimator = GraspEstimator(TABLE_3_1, fingers=2)
+    trace = Trace()
+    while sim.time < duration:
+        sim.command_grasp_force(ramp(sim.time, 1.0, 9.0, 6.0, 3.0))
+        sim.advance(SAMPLE)
+        record(trace, sim, estimate(estimator, sim))
+    return trace
+
+
+def integral(t: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Running trapezoidal integral of x(t)."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * (x[1:] + x[:-1]) * np.diff(t))])
+
+
+def metrics(trace: Trace) -> dict:
+    """Peak slip velocity true vs estimated, their timing, and the integrated angle error."""
+    t, w, w_hat = trace["t"], trace["omega"], trace["omega_hat"]
+    i, j = int(np.argmax(np.abs(w))), int(np.argmax(np.abs(w_hat)))
+    theta, theta_hat = integral(t, w), integral(t, w_hat)
+    return {"peak_omega": float(w[i]), "peak_omega_hat": float(w_hat[j]),
+            "peak_ratio": float(w_hat[j] / w[i]) if w[i] else math.nan,
+            "t_peak_omega": float(t[i]), "t_peak_omega_hat": float(t[j]),
+            "final_theta": float(theta[-1]), "final_theta_hat": float(theta_hat[-1]),
+            "max_theta_error": float(np.max(np.abs(theta - theta_hat))),
+            "rms_omega_error": float(np.sqrt(np.mean((w - w_hat) ** 2)))}
+
+
+def plot(trace: Trace, path: Path) -> None:
+    """Figure 3.5: velocities, angles, f_n with tau_n, g against y."""
+    t = trace["t"]
+    fig, ax = plt.subplots(4, 1, figsize=(8, 10), sharex=True)
+    ax[0].plot(t, trace["omega"], label="omega (true)")
+    ax[0].plot(t, trace["omega_hat"], "--", label="omega_hat")
+    ax[0].plot(t, np.abs(trace["omega"] - trace["omega_hat"]), ":", label="|error|")
+    ax[0].set_ylabel("[rad/s]")
+    ax[1].plot(t, integral(t, trace["omega"]), label="theta")
+    ax[1].plot(t, integral(t, trace["omega_hat"]), "--", label="theta_hat")
+    ax[1].set_ylabel("[rad]")
+    ax[2].plot(t, trace["f_n"], label="f_n")
+    ax[2].set_ylabel("[N]")
+    ax2 = ax[2].twinx()
+    ax2.plot(t, trace["tau_n"], "r", label="tau_n")
+    ax2.set_ylabel("[N m]")
+    ax[3].plot(t, np.abs(trace["g"]), label="g")
+    ax[3].plot(t, np.abs(trace["y"]), "--", label="|y|")
+    ax[3].set_ylabel("[N m]")
+    ax[3].set_xlabel("t [s]")
+    for a in ax:
+        a.legend(loc="upper right")
+        a.grid(True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def write(out: Path, name: str, result: dict, trace: Trace, plotter) -> None:
+    """metrics.json and the figure into `out`."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "metrics.json").write_text(json.dumps(result, indent=2))
+    plotter(trace, out / f"{name}.png")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--gravity-torque", type=float, default=0.045, help="[N m]")
+    args = parser.parse_args()
+    trace = run(args.gravity_torque, args.seed)
+    result = metrics(trace)
+    write(args.out, "observer_experiment", result, trace, plot)
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,99 @@
+"""`SimBackend`: the embedded simulator behind the `Backend` protocol, built from a cell config.
+
+Deterministic given its seed: every noise stream draws from the simulator's one generator
+and the clock advances in whole fixed steps, so a run with the same commands replays exactly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
+from runner.backends.exceptions import BackendError, UnknownFrameError
+from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
+from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.gripper import GripperParams
+from runner.backends.sim.in_hand_object import InHandObject
+from runner.backends.sim.object_truth import truth_from_config
+from runner.backends.sim.simulator import SimParams, Simulator
+from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
+
+
+class SimBackend:
+    """Arm, gripper, tactile fingers (and, when a camera is attached, RGB-D) of the simulator."""
+
+    joint_names: tuple[str, ...] = ARM_JOINTS
+
+    def __init__(self, simulator: Simulator) -> None:
+        if simulator.arm is None:
+            raise BackendError("a SimBackend needs a simulator with an arm")
+        self.sim = simulator
+        self.camera = None  # set by a scene that renders; rgbd() refuses until then
+
+    @staticmethod
+    def from_cell(cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3) -> "SimBackend":
+        """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home."""
+        arm = Arm(ArmParams.from_config(cell.robot), np.asarray(cell.robot.home if q0 is None else q0))
+        sim = Simulator(PadParams.from_config(cell.pad), GripperParams.from_config(cell.gripper),
+                        TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
+                        width=cell.gripper.max_width)
+        return SimBackend(sim)
+
+    # -- clock ----------------------------------------------------------------------------
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return self.sim.time
+
+    def advance(self, duration: float) -> None:
+        """Simulate `duration` [s] with the current commands."""
+        self.sim.advance(duration)
+
+    # -- arm ------------------------------------------------------------------------------
+    def command_joint_positions(self, q: np.ndarray) -> None:
+        """Joint position set-point [rad], shape (7,)."""
+        self.sim.arm.command(q)
+
+    def joint_state(self) -> JointState:
+        """Joint positions [rad] and velocities [rad/s]."""
+        arm = self.sim.arm
+        return JointState(self.joint_names, arm.q.copy(), arm.v.copy(), self.sim.time)
+
+    # -- gripper --------------------------------------------------------------------------
+    def command_grasp_force(self, f_n: float) -> None:
+        """Squeeze force set-point [N] through the 50 Hz velocity interface."""
+        self.sim.command_grasp_force(f_n)
+
+    def command_gripper_velocity(self, velocity: float) -> None:
+        """Opening rate [m/s] (> 0 opens)."""
+        self.sim.command_gripper_velocity(velocity)
+
+    def gripper_state(self) -> GripperState:
+        """Opening [m] and measured grasp force [N]."""
+        return self.sim.gripper_state()
+
+    # -- fingers --------------------------------------------------------------------------
+    def finger_wrench(self, finger: str) -> FingerWrench:
+        """Latest 500 Hz sample of one tactile finger."""
+        return self.sim.finger_wrench(finger)
+
+    def T_grasp_finger(self, finger: str) -> np.ndarray:
+        """Sensor frame `tactile_<finger>` in the grasp frame. Shape (4, 4)."""
+        if finger not in FINGERS:
+            raise UnknownFrameError(finger, list(FINGERS))
+        return T_grasp_tactile(finger, self.sim.gripper.width)
+
+    # -- camera, events -------------------------------------------------------------------
+    def rgbd(self) -> RGBDImage:
+        """Latest RGB-D frame of the eye-in-hand camera."""
+        if self.camera is None:
+            raise BackendError("this SimBackend has no camera attached (no scene to render)")
+        return self.camera.render(self.sim)
+
+    def events(self) -> list[BackendEvent]:
+        """Drops (and other events) so far, oldest first."""
+        return list(self.sim.events)
+
+    # -- simulator-only -------------------------------------------------------------------
+    def attach_object(self, obj, T_object_grasp: np.ndarray, f_n: float | None = None) -> InHandObject:
+        """Put a product (runner.config.object.ObjectConfig) between the pads in grasp T_object_grasp."""
+        return self.sim.attach(truth_from_config(obj, T_object_grasp), f_n)
