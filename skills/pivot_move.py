@@ -11,7 +11,7 @@ from pydantic import Field
 
 from runner.config.types import StrictModel
 from runner.planning.cartesian_path import cartesian_path
-from runner.planning.exceptions import PivotNotOfferedError, PlanningError
+from runner.planning.exceptions import PathCheckError, PivotNotOfferedError, PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment, constant_segment
@@ -105,8 +105,12 @@ class PivotingPlan:
     def _hold(self, q0: np.ndarray, theta0: float, theta_v: float, planning_time: float) -> Segment:
         """q_r1(t) = q0 while the object swings from theta0 to theta_v under gravity (m_r1 = 1)."""
         duration = max(abs(theta_v - theta0) / PIVOT_SPEED, 0.1)
-        t = np.linspace(0.0, duration, 20)
-        pivot = theta0 + (theta_v - theta0) * np.clip(t / duration, 0, 1)
+        t = np.linspace(0.0, duration, max(int(np.ceil(abs(theta_v - theta0) / 0.01)), 2))
+        pivot = theta0 + (theta_v - theta0) * t / duration
+        valid = self._pivot_valid(self.robot.full_q(q0, theta0, self._opening()), ())
+        swing = next((ti for ti, p in zip(t, pivot) if not valid(np.r_[q0, p])), None)
+        if swing is not None:
+            raise PathCheckError(float(swing), "collision of the swinging object")
         return constant_segment("vertical_object_pivot", t, np.tile(q0, (len(t), 1)), pivot, PIVOTING,
                                 planning_time)
 
@@ -132,37 +136,34 @@ class PivotingPlan:
                                   kind="fixed_grasp")                             # lines 23-24
         return PivotResult((pivot_segment, fixed.segment), "gripper_pivot")
 
-    def _hanging_q(self, q: np.ndarray) -> np.ndarray:
-        """q with its virtual joint at the hanging angle (the object stays vertical while pivoting)."""
-        q = q.copy()
-        q[self.robot.index.pivot] = self.vertical_object_pivoting(q)
-        return q
-
     def _pivot_valid(self, q_template: np.ndarray, constraints: Sequence[PathConstraint]):
-        """Validity of arm coordinates during a pivot: hanging object collision-free, constraints met."""
-        arm = self.robot.index.arm
+        """Validity of x = (arm (7,), virtual joint) during a pivot: collision-free, constraints met."""
+        arm, piv = self.robot.index.arm, self.robot.index.pivot
 
         def valid(x: np.ndarray) -> bool:
             q = q_template.copy()
-            q[arm] = x[:7]
-            q = self._hanging_q(q)
+            q[arm], q[piv] = x[:7], x[7]
             return not self.world.in_collision(q) and all(c(self.robot, q) for c in constraints)
         return valid
 
     def _pivot_segment(self, q_tilde: np.ndarray, theta0: float, T_g: np.ndarray,
                        c_p: Sequence[PathConstraint], started: float) -> Segment:
-        """Gripper pivoting q_r1(t) with the grasp point fixed (m_r1 = 1), timed with the pivot rate limited."""
+        """Gripper pivoting q_r1(t) with the grasp point fixed (m_r1 = 1), timed with the pivot rate limited.
+
+        The object hangs vertical throughout, so the virtual joint follows the arm; a vertical object
+        pivot from theta0 (if any) comes first, with the arm still.
+        """
         valid = self._pivot_valid(q_tilde, c_p)
-        arm, piv = self.robot.index.arm, self.robot.index.pivot
-        path = cartesian_path(self.robot, GRASP_FRAME, q_tilde, T_g, arm, lambda q: valid(q[arm]), self.planner.ik)
-        pivots = np.array([self.vertical_object_pivoting(q) for q in path])
-        pivots = np.r_[theta0, pivots]  # the vertical object pivot (if any) happens first, arm still
-        joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), np.unwrap(pivots)]
+        arm = self.robot.index.arm
+        hanging = lambda q: valid(np.r_[q[arm], self.vertical_object_pivoting(q)])  # noqa: E731
+        path = cartesian_path(self.robot, GRASP_FRAME, q_tilde, T_g, arm, hanging, self.planner.ik)
+        pivots = np.unwrap(np.r_[theta0, [self.vertical_object_pivoting(q) for q in path]])
+        joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
         v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
         a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
         timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01)
-        check_timed_path(timed.t, timed.q[:, :7], timed.qd[:, :7], self.robot.lower, self.robot.upper,
-                         self.robot.velocity_limits, valid)
+        check_timed_path(timed.t, timed.q, timed.qd, np.r_[self.robot.lower, -2 * np.pi],
+                         np.r_[self.robot.upper, 2 * np.pi], v_max, valid)
         return constant_segment("gripper_pivot", timed.t, timed.q[:, :7], timed.q[:, 7], PIVOTING,
                                 time.perf_counter() - started)
 

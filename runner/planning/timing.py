@@ -65,8 +65,8 @@ def time_path(path: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, dt: float 
     spline = ta.SplineInterpolator(s / s[-1], path)
     constraints = [constraint.JointVelocityConstraint(np.asarray(v_max, float)),
                    constraint.JointAccelerationConstraint(np.asarray(a_max, float))]
-    instance = algo.TOPPRA(constraints, spline, gridpoints=np.linspace(0, 1, min(max(len(path), 50), 300)),
-                           parametrizer="ParametrizeConstAccel")
+    # gridpoints=None lets TOPPRA place its grid by path curvature: limits hold between grid points too.
+    instance = algo.TOPPRA(constraints, spline, gridpoints=None, parametrizer="ParametrizeConstAccel")
     trajectory = instance.compute_trajectory(0.0, 0.0)
     if trajectory is None:
         raise TimingError(f"TOPPRA failed on a path of {len(path)} waypoints")

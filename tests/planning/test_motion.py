@@ -1,0 +1,79 @@
+"""IK, OMPL planning and TOPPRA timing on a real scene."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.planning.exceptions import GoalInCollisionError, NoPathError, UnreachablePoseError
+from runner.planning.ik import ik_solutions
+from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.motion_planner import PlannerSettings, plan_joint_path
+from runner.planning.timing import time_path
+from runner.robot import GRASP_FRAME, Robot
+from runner.world import World
+from tests.planning import scenes
+from tests.planning.checks import segment_problems
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot.load()
+
+
+def test_ik_finds_several_distinct_solutions_within_limits(robot):
+    rng = np.random.default_rng(0)
+    arm = np.array([0.4, 0.7, -0.3, -1.3, 0.5, 0.8, -0.2])
+    T = robot.T_world_grasp(arm)
+    found = ik_solutions(robot, GRASP_FRAME, T, robot.full_q(np.zeros(7)), robot.index.arm, rng)
+    assert len(found) >= 3
+    for q in found:
+        assert np.allclose(robot.frame_pose(q, GRASP_FRAME), T, atol=1e-3)
+        assert np.all(q[robot.index.arm] >= robot.lower) and np.all(q[robot.index.arm] <= robot.upper)
+    gaps = [np.linalg.norm(a - b) for i, a in enumerate(found) for b in found[i + 1:]]
+    assert min(gaps) > 0.4
+
+
+def test_out_of_reach_pose_is_reported_as_unreachable(robot):
+    planner = ManipulatorPlanner(robot, World(robot, [scenes.floor()]))
+    with pytest.raises(UnreachablePoseError):
+        planner.plan(robot.full_q(scenes.HOME), scenes.pose(2.0, 0.0, 0.5), Target.GRIPPER, Model.STANDARD)
+
+
+def test_goal_inside_an_obstacle_is_reported_as_collision_at_goal(robot):
+    T = robot.T_world_grasp(np.array([0.8, 0.6, 0.0, -1.2, 0.0, 1.0, 0.0]))
+    world = World(robot, [scenes.floor(), scenes.box("block", tuple(T[:3, 3]), (0.2, 0.2, 0.2))])
+    with pytest.raises(GoalInCollisionError):
+        ManipulatorPlanner(robot, world).plan(robot.full_q(scenes.HOME), T, Target.GRIPPER, Model.STANDARD)
+
+
+def test_planner_gives_up_when_the_goal_is_walled_in():
+    lower, upper = -np.ones(2), np.ones(2)
+    walled = lambda x: not (0.2 < np.max(np.abs(x - 0.6)) < 0.3)  # noqa: E731  a square wall around the goal
+    with pytest.raises(NoPathError):
+        plan_joint_path(walled, lower, upper, np.array([-0.9, -0.9]), [np.array([0.6, 0.6])],
+                        PlannerSettings(time_limit=0.2))
+
+
+def test_planned_request_goes_around_an_obstacle_and_respects_limits(robot):
+    world = World(robot, [scenes.floor(), scenes.box("wall", (0.55, 0.0, 0.45), (0.3, 0.02, 0.7))])
+    planner = ManipulatorPlanner(robot, world, PlannerSettings(seed=3), rng=np.random.default_rng(3))
+    start = robot.full_q(np.array([-0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
+    T_goal = robot.T_world_grasp(np.array([0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
+    plan = planner.plan(start, T_goal, Target.GRIPPER, Model.STANDARD)
+    segment = plan.segment
+    assert np.allclose(robot.T_world_grasp(segment.q_end), T_goal, atol=1e-3)
+    speed = np.abs(np.diff(segment.q, axis=0)) / np.diff(segment.t)[:, None]
+    assert np.all(speed <= robot.velocity_limits * 1.02)
+    assert segment_problems(robot, world, segment) == []
+
+
+def test_toppra_timing_starts_and_ends_at_rest_within_limits():
+    path = np.array([np.zeros(7), np.r_[1.0, 0.5, np.zeros(5)], np.r_[1.0, 1.0, 0.3, np.zeros(4)]])
+    v_max, a_max = np.full(7, 1.5), np.full(7, 3.0)
+    timed = time_path(path, v_max, a_max)
+    assert np.allclose(timed.q[0], path[0]) and np.allclose(timed.q[-1], path[-1], atol=1e-6)
+    assert np.allclose(timed.qd[0], 0.0, atol=1e-6) and np.allclose(timed.qd[-1], 0.0, atol=1e-3)
+    assert np.all(np.abs(timed.qd) <= v_max * 1.01)
+    acc = np.diff(timed.qd, axis=0) / np.diff(timed.t)[:, None]
+    assert np.all(np.abs(acc) <= a_max * 1.05)

@@ -1,0 +1,56 @@
+"""The collision world: self-collision matrix, fixtures, the held object and its allowed contacts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.robot import Robot
+from runner.world import World
+from tests.planning import scenes
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot.load()
+
+
+@pytest.mark.parametrize("arm", [scenes.HOME, np.zeros(7)])
+def test_no_self_collision_at_home_or_zero(robot, arm):
+    assert World(robot, []).colliding_pairs(robot.full_q(arm)) == []
+
+
+def test_adjacent_links_are_excluded_but_the_gripper_can_hit_the_upper_arm(robot):
+    world = World(robot, [])
+    names = {(world.geom.geometryObjects[p.first].name, world.geom.geometryObjects[p.second].name)
+             for p in world.geom.collisionPairs}
+    assert ("iiwa_link_1_0", "iiwa_link_2_0") not in names
+    rng = np.random.default_rng(0)
+    hits = [pair for arm in rng.uniform(robot.lower, robot.upper, (2000, 7))
+            if world.in_collision(robot.full_q(arm)) for pair in world.colliding_pairs(robot.full_q(arm))]
+    assert any("wsg" in a + b for a, b in hits)  # self-collisions exist and involve the gripper
+
+
+def test_arm_collides_with_a_fixture_in_its_way(robot):
+    q = robot.full_q(scenes.HOME)
+    grasp = robot.frame_pose(q, "grasp_frame")[:3, 3]
+    world = World(robot, [scenes.box("obstacle", tuple(grasp), (0.1, 0.1, 0.1))])
+    assert world.in_collision(q)
+    assert ("wsg_fingertip_left_0", "obstacle") in world.colliding_pairs(q)
+
+
+def test_fingers_may_touch_the_held_object_but_the_palm_may_not(robot):
+    held = scenes.held(scenes.pose(*scenes.TOP_GRASP))
+    world = World(robot, [], held)
+    q = robot.full_q(scenes.HOME, 0.0, held.opening)
+    assert not world.in_collision(q)
+    # Turning the object by pi about the grasp axis swings it into the palm.
+    assert world.in_collision(robot.full_q(scenes.HOME, np.pi, held.opening))
+
+
+def test_held_object_pose_follows_grasp_and_virtual_joint(robot):
+    T_object_grasp = scenes.pose(*scenes.TOP_GRASP)
+    world = World(robot, [], scenes.held(T_object_grasp))
+    q = robot.full_q(scenes.HOME, 0.0, world.held.opening)
+    T_world_grasp = robot.frame_pose(q, "grasp_frame")
+    assert np.allclose(world.object_pose(q) @ T_object_grasp, T_world_grasp)
