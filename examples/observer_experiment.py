@@ -97,7 +97,8 @@ def record(trace: Trace, sim: Simulator, est: GraspEstimate, **extra: float) -> 
     """The truth (the IMU's role) next to the estimate."""
     obj = sim.object
     trace.add(t=sim.time, omega=obj.twist().omega, theta=obj.theta, omega_hat=est.omega_hat,
-              f_n=sim.measured_force(), tau_n=2.0 * est.tau_n, g=est.g, y=est.y, c_tilde=est.c_tilde, **extra)
+              f_n=sim.measured_force(), tau_n=2.0 * est.tau_n, g=est.g, y=est.y, c_tilde=est.c_tilde,
+              held=obj.held, **extra)
 
 
 def ramp(t: float, start: float, f0: float, f1: float, rate: float) -> float:
@@ -132,7 +133,8 @@ def metrics(trace: Trace) -> dict:
             "t_peak_omega": float(t[i]), "t_peak_omega_hat": float(t[j]),
             "final_theta": float(theta[-1]), "final_theta_hat": float(theta_hat[-1]),
             "max_theta_error": float(np.max(np.abs(theta - theta_hat))),
-            "rms_omega_error": float(np.sqrt(np.mean((w - w_hat) ** 2)))}
+            "rms_omega_error": float(np.sqrt(np.mean((w - w_hat) ** 2))),
+            "dropped": bool(np.any(trace["held"] == 0.0))}
 
 
 def plot(trace: Trace, path: Path) -> None:
