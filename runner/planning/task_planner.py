@@ -1,0 +1,201 @@
+"""Task and grasp planner (4.3): the chain (4.5) R1..R5 for every grasp of a product, then a choice.
+
+R1 home -> pre-grasp and R2 -> grasp are standard plans without a held object; R3 lifts with a
+fixed grasp (forced slipping avoidance, 4.3); R4 pre-place and R5 place go through the pivot-aware
+move (Algorithm 1). Grasp candidates are independent, so they can be planned in worker processes.
+"""
+
+from __future__ import annotations
+
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, replace
+from typing import Callable
+
+import numpy as np
+
+from runner.config.cell import CellConfig
+from runner.config.object import Grasp, ObjectConfig
+from runner.config.task import Job, TaskConfig
+from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
+                                        held_object, product_box, stock_boxes)
+from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
+from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.motion_planner import PlannerSettings
+from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
+from runner.robot import Robot
+from runner.world import World
+from skills.pivot_move import PivotingPlan, PivotResult
+
+SELECTIONS = ("first_feasible", "shortest", "fastest")
+PREPLACE_RISE = 0.02  # the pre-place is also this much above the place [m]
+
+
+@dataclass(frozen=True)
+class GraspProblem:
+    """Everything one grasp candidate needs, picklable for a worker process (base-frame poses)."""
+
+    job: Job
+    product: ObjectConfig
+    grasp: Grasp
+    cell: CellConfig
+    obstacles: tuple                 # Box, ... : fixtures, stock, products placed by earlier jobs
+    T_base_object: np.ndarray        # rough pick pose of the product
+    T_base_place: np.ndarray         # place pose of the object frame
+    settings: PlannerSettings
+    attempts: int
+    lift_height: float
+    preplace_offset: float
+
+
+def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]) -> PivotResult:
+    """Run a request, re-seeding the sampler after a timeout; other failures are final."""
+    for attempt in range(attempts):
+        try:
+            return call()
+        except NoPathError:
+            if attempt == attempts - 1:
+                raise
+            planner.planner = replace(planner.planner, seed=planner.planner.seed + 1000)
+    raise AssertionError("unreachable")  # pragma: no cover - loop always returns or raises
+
+
+class GraspChain:
+    """Plans R1..R5 of (4.5) for one grasp candidate."""
+
+    def __init__(self, problem: GraspProblem, robot: Robot) -> None:
+        self.p = problem
+        self.robot = robot
+        self.T_object_grasp = problem.grasp.pose.matrix()
+        self.held = held_object(problem.product, problem.grasp)
+        max_opening = problem.cell.gripper.max_width / 2
+        self.approach_opening = min(finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening)
+        resting = product_box(f"pick/{problem.product.name}", problem.product, problem.T_base_object)
+        self.free_world = World(robot, [*problem.obstacles, resting])
+        self.holding_world = World(robot, problem.obstacles, self.held)
+
+    def targets(self) -> dict[str, np.ndarray]:
+        """Goal poses of (4.5): gripper poses for R1-R3, object poses for R4-R5."""
+        T_grasp = self.p.T_base_object @ self.T_object_grasp
+        T_lift = T_grasp.copy()
+        T_lift[2, 3] += self.p.lift_height
+        T_pre = self.p.T_base_place.copy()
+        T_pre[:3, 3] += self.p.preplace_offset * T_pre[:3, 0] + np.array([0.0, 0.0, PREPLACE_RISE])
+        return {"R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(), "R2": T_grasp,
+                "R3": T_lift, "R4": T_pre, "R5": self.p.T_base_place}
+
+    def planner(self, world: World, salt: int) -> ManipulatorPlanner:
+        """A seeded planner for one request."""
+        seed = self.p.settings.seed + salt
+        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed), rng=np.random.default_rng(seed))
+
+    def standard(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, world: World, opening: float,
+                 salt: int) -> PivotResult:
+        """A gripper-goal request with the pivot fixed (R1-R3)."""
+        planner = self.planner(world, salt)
+        call = lambda: PivotResult((planner.plan(self.robot.full_q(q, theta, opening), T, Target.GRIPPER,  # noqa: E731
+                                                 Model.STANDARD, kind=name).segment,), "standard")
+        return _retrying(self.p.attempts, planner, call)
+
+    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
+        """An object-goal request through Algorithm 1 (R4, R5)."""
+        planner = self.planner(self.holding_world, salt)
+        return _retrying(self.p.attempts, planner, lambda: PivotingPlan(planner)(q, T, theta))
+
+    def run(self) -> GraspAttempt:
+        """The chain (4.5); stops at the first failing request and says why."""
+        started = time.perf_counter()
+        q, theta, done = np.asarray(self.p.cell.robot.home, float), 0.0, []
+        targets = self.targets()
+        for index, name in enumerate(("R1", "R2", "R3", "R4", "R5")):
+            request_start = time.perf_counter()
+            try:
+                result = self.request(name, q, theta, targets[name], index)
+            except PlanningError as error:
+                return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason, str(error),
+                                    time.perf_counter() - started)
+            done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
+            q, theta = result.segments[-1].q_end, result.segments[-1].pivot_end
+        return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started)
+
+    def request(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int) -> PivotResult:
+        """Dispatch one request of the chain to the right planner and world."""
+        if name in ("R1", "R2"):
+            return self.standard(name, q, theta, T, self.free_world, self.approach_opening, index)
+        if name == "R3":
+            return self.standard(name, q, theta, T, self.holding_world, self.held.opening, index)
+        return self.pivot_aware(q, theta, T, index)
+
+
+def plan_grasp(problem: GraspProblem) -> GraspAttempt:
+    """Worker entry point: load the robot, plan one grasp candidate."""
+    return GraspChain(problem, Robot.load(problem.cell.robot.urdf)).run()
+
+
+def choose(attempts: list[GraspAttempt], selection: str) -> GraspAttempt | None:
+    """The chosen feasible attempt: the first (4.3), the shortest in joint space, or the fastest."""
+    feasible = [a for a in attempts if a.feasible]
+    if not feasible:
+        return None
+    if selection == "first_feasible":
+        return feasible[0]
+    if selection == "shortest":
+        return min(feasible, key=lambda a: a.length)
+    if selection == "fastest":
+        return min(feasible, key=lambda a: a.duration)
+    raise UnknownSelectionError(selection, SELECTIONS)
+
+
+def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExecutor | None) -> list[GraspAttempt]:
+    """Plan the grasp candidates, inline (stopping at the first success for first_feasible) or in a pool."""
+    if pool is not None:
+        return list(pool.map(plan_grasp, problems))
+    out: list[GraspAttempt] = []
+    for problem in problems:
+        out.append(plan_grasp(problem))
+        if selection == "first_feasible" and out[-1].feasible:
+            break
+    return out
+
+
+def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig,
+                   obstacles: list) -> list[GraspProblem]:
+    """One problem per grasp of the product."""
+    T = T_base_world(cell)
+    s = task.planner
+    settings = PlannerSettings(planner=s.planner, time_limit=s.time_limit, seed=s.seed)
+    place = T @ T_world_target(cell, job.place, product)
+    return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
+                         s.attempts, s.lift_height, s.preplace_offset) for grasp in product.grasps]
+
+
+def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
+              workers: int | None = None) -> TaskPlan:
+    """Plan every job of a task in order; products placed by earlier jobs become obstacles."""
+    if task.planner.selection not in SELECTIONS:
+        raise UnknownSelectionError(task.planner.selection, SELECTIONS)
+    started = time.perf_counter()
+    workers = task.planner.workers if workers is None else workers
+    obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
+    jobs: list[JobPlan] = []
+    pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+    try:
+        for job in task.jobs:
+            jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool))
+            if jobs[-1].feasible:
+                obstacles.append(product_box(f"placed/{job.name}", library[job.product],
+                                             T_base_world(cell) @ T_world_target(cell, job.place, library[job.product])))
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started)
+
+
+def plan_job(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig, obstacles: list,
+             pool: ProcessPoolExecutor | None = None) -> JobPlan:
+    """All grasp candidates of one job and the chosen one."""
+    started = time.perf_counter()
+    attempts = _attempts(grasp_problems(task, job, product, cell, obstacles), task.planner.selection, pool)
+    chosen = choose(attempts, task.planner.selection)
+    return JobPlan(job.name, product.name, chosen.grasp if chosen else None, tuple(attempts),
+                   time.perf_counter() - started)
