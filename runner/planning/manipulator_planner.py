@@ -23,6 +23,8 @@ from runner.world import World
 
 # Virtual-joint values seeding the r_v goal IK [rad].
 PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
+# IK rounds before a goal whose solutions all collide is declared in collision.
+GOAL_ROUNDS = 3
 
 
 class Target(str, Enum):
@@ -94,18 +96,24 @@ class ManipulatorPlanner:
 
     def goals(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, active: np.ndarray,
               constraints: Sequence[PathConstraint]) -> list[np.ndarray]:
-        """Collision-free IK solutions (augmented q); raises unreachable / collision-at-goal."""
+        """Collision-free IK solutions (augmented q), nearest first; raises unreachable / collision-at-goal.
+
+        When every solution of a round collides, further rounds draw fresh random restarts: free
+        solutions near obstacles are rare but often exist.
+        """
         frame, T_goal = self.goal_frame(T_world_target, target)
         seeds = self.seeds(q0, active)
         settings = self.ik if len(seeds) == 1 else replace(self.ik, restarts=4, solutions=2)
-        solutions = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
-        solutions.sort(key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
-        if not solutions:
-            raise UnreachablePoseError(frame, T_goal)
-        free = [q for q in solutions if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
-        if not free:
-            raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
-        return free
+        solutions: list[np.ndarray] = []
+        for _ in range(GOAL_ROUNDS):
+            found = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
+            solutions += found
+            free = [q for q in found if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
+            if free:
+                return sorted(free, key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
+            if not solutions:
+                raise UnreachablePoseError(frame, T_goal)
+        raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
                   constraints: Sequence[PathConstraint] = ()) -> np.ndarray:

@@ -1,0 +1,138 @@
+"""The gripper pivoting planner of section 4.1: the held object hangs vertical through the whole motion.
+
+The virtual joint is not planned: it follows from the arm configuration as the angle that puts
+the estimated CoM below the grasp point (the minimiser of (4.1)). Start and goal relative angles
+alpha (= virtual joint, 0 = the catalogued grasp) may be fixed or free. The control modality
+switch marks pivoting wherever the virtual joint turns faster than 0.01 rad/s.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from runner.planning.exceptions import GoalInCollisionError
+from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.motion_planner import plan_joint_path, straight_line_valid
+from runner.planning.path_constraint import GraspAxisTilt
+from runner.planning.segment import Segment
+from runner.planning.timing import densify, time_path
+from runner.planning.trajectory_check import check_timed_path
+from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+
+# Section 4.1: below this virtual-joint speed the slipping avoidance is active [rad/s].
+SWITCH_THRESHOLD = 0.01
+# The grasp axis may tilt this far from horizontal, so the hanging object stays near vertical [rad].
+MAX_AXIS_TILT = 0.35
+PIVOT_ACCELERATION = 2.0  # [rad/s^2]
+
+
+class Switch(NamedTuple):
+    """A modality switch event: time [s] and the modality from then on (0 SA, 1 GP)."""
+
+    t: float
+    modality: int
+
+
+@dataclass(frozen=True)
+class VerticalObjectPlan:
+    """One timed trajectory with per-sample modality, the relative angles chosen and the switch events."""
+
+    segment: Segment
+    alpha_start: float
+    alpha_goal: float
+    switches: tuple[Switch, ...]
+    planning_time: float
+
+
+def modality_switches(t: np.ndarray, pivot: np.ndarray, threshold: float = SWITCH_THRESHOLD) -> tuple[np.ndarray, tuple[Switch, ...]]:
+    """Per-sample modality (1 where |d pivot/dt| > threshold [rad/s]) and the switch events (4.1)."""
+    speed = np.abs(np.gradient(pivot, t)) if len(t) > 1 else np.zeros(len(t))
+    modes = (speed > threshold).astype(int)
+    events = [Switch(float(t[0]), int(modes[0]))]
+    events += [Switch(float(t[i]), int(modes[i])) for i in np.flatnonzero(np.diff(modes)) + 1]
+    return modes, tuple(events)
+
+
+class VerticalObjectPlanner:
+    """Plans pick-to-place motions of a hanging object in the 7-D arm space."""
+
+    def __init__(self, planner: ManipulatorPlanner) -> None:
+        self.planner = planner
+        self.robot = planner.robot
+        self.world = planner.world
+        self.constraints = (GraspAxisTilt(MAX_AXIS_TILT),)
+
+    def theta(self, q: np.ndarray) -> float:
+        """Hanging virtual joint angle at augmented q [rad]."""
+        R = self.robot.frame_pose(q, GRASP_FRAME)[:3, :3]
+        return hanging_angle(R, self.world.held.com_grasp0)
+
+    def hanging(self, arm: np.ndarray, q_template: np.ndarray) -> np.ndarray:
+        """Augmented q for arm angles (7,) with the object hanging."""
+        q = q_template.copy()
+        q[self.robot.index.arm] = arm
+        q[self.robot.index.pivot] = self.theta(q)
+        return q
+
+    def valid(self, q_template: np.ndarray):
+        """Arm-space validity: hanging object and robot collision-free, grasp axis near horizontal."""
+        def check(arm: np.ndarray) -> bool:
+            q = self.hanging(arm, q_template)
+            return not self.world.in_collision(q) and all(c(self.robot, q) for c in self.constraints)
+        return check
+
+    def configurations(self, T_world_object: np.ndarray, alpha: float | None, q_seed: np.ndarray) -> list[np.ndarray]:
+        """Valid augmented configurations holding the object at a pose with relative angle alpha (or any)."""
+        if alpha is None:
+            solutions = self.planner.goals(q_seed, T_world_object, Target.OBJECT, self.planner.active(Model.AUGMENTED),
+                                           self.constraints)
+        else:
+            T_grasp = T_world_object @ np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-alpha)
+            solutions = self.planner.goals(q_seed, T_grasp, Target.GRIPPER, self.planner.active(Model.STANDARD),
+                                           self.constraints)
+            for q in solutions:
+                q[self.robot.index.pivot] = alpha
+        # The object must hang there: only solutions whose alpha is the hanging angle are physical.
+        hanging = [q for q in solutions if abs(np.angle(np.exp(1j * (self.theta(q) - q[self.robot.index.pivot])))) < 0.05]
+        if not hanging:
+            raise GoalInCollisionError(GRASP_FRAME, T_world_object, [("held_object", "not hanging vertical")])
+        return hanging
+
+    def plan(self, T_world_start: np.ndarray, T_world_goal: np.ndarray, alpha_start: float | None,
+             alpha_goal: float | None, q_seed: np.ndarray) -> VerticalObjectPlan:
+        """Pick the object resting at T_world_start and place it at T_world_goal, hanging throughout."""
+        started = time.perf_counter()
+        starts = self.configurations(T_world_start, alpha_start, q_seed)
+        goals = self.configurations(T_world_goal, alpha_goal, starts[0])
+        arm = self.robot.index.arm
+        valid = self.valid(starts[0])
+        path = self._path(valid, starts[0][arm], [g[arm] for g in goals])
+        segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
+        _, switches = modality_switches(segment.t, segment.pivot)
+        return VerticalObjectPlan(segment, float(segment.pivot[0]), float(segment.pivot[-1]), switches,
+                                  time.perf_counter() - started)
+
+    def _path(self, valid, start: np.ndarray, goals: list[np.ndarray]) -> np.ndarray:
+        """Arm path [n, 7]: straight when free, else OMPL."""
+        for goal in goals[:2]:
+            if straight_line_valid(valid, start, goal, self.planner.planner.check_step):
+                return np.array([start, goal])
+        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, self.planner.planner)
+
+    def _timed(self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float) -> Segment:
+        """TOPPRA over (arm, virtual joint) so the pivot speed stays under its limit; dense re-check."""
+        dense = densify(path, 0.02)
+        pivots = np.unwrap([self.theta(self.hanging(a, q_template)) for a in dense])
+        v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
+        a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
+        timed = time_path(np.c_[dense, pivots], v_max, a_max, waypoint_step=0.02)
+        check_timed_path(timed.t, timed.q[:, :7], timed.qd[:, :7], self.robot.lower, self.robot.upper,
+                         self.robot.velocity_limits, valid)
+        pivot = timed.q[:, 7]
+        modes, _ = modality_switches(timed.t, pivot)
+        return Segment("vertical_object", timed.t, timed.q[:, :7], pivot, int(modes.max(initial=0)), modes,
+                       planning_time)
