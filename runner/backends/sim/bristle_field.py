@@ -37,6 +37,8 @@ class BristleField:
         self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
         self._dz = np.zeros((2, m))  # last step's change of z [m]
         self._v, self._v_key = np.zeros((2, m)), ((0.0, 0.0), 0.0)  # last element velocities [m/s]
+        self._damping = pad.micro_damping / dt  # sigma1 / (step sigma0) of the last step [-]
+        self.relaxation = 0.0  # load-weighted sigma0 |v| dt / g of the last step: ~0 in stick [-]
         self.f_n = np.zeros(n_pads)  # normal force per pad [N]
         self.rho = np.zeros(n_pads)  # contact radius per pad [m]
         self._set_geometry(np.zeros(n_pads))
@@ -55,19 +57,16 @@ class BristleField:
         self.rot = np.vstack([-self.P[1], self.P[0]])  # e_z x P, (2, M)
         area = rho * rho * u_area  # dA [m^2]
         self.g = self.mu * self._per_pad(self.f_n) * u_load  # Coulomb limit per element [N]
-        sigma0 = self.pad.shear_stiffness * area  # [N/m]
-        sigma1_dt = sigma0 * self.pad.micro_damping / self.dt
-        self._sigma0, self._sigma1_dt = sigma0, sigma1_dt
+        self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
-        self._a = sigma0 + sigma1_dt  # [N/m]
-        self._a_dt = self._a * self.dt  # [N s/m]
-        self._neg_rate = -sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
+        self._g_share = self.g / max(float(self.g.sum()), _TINY)  # share of the Coulomb capacity [-]
+        self._neg_rate = -self._sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
         self._moments = np.vstack([np.ones_like(area), self.P[0], self.P[1], (self.P * self.P).sum(0)])
 
     def set_normal_forces(self, f_n: np.ndarray) -> None:
         """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it."""
         self._set_geometry(f_n)
-        limit = self.g / np.maximum(self._sigma0, _TINY)
+        limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
         size = np.sqrt((self.z * self.z).sum(0))
         self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
 
@@ -83,22 +82,28 @@ class BristleField:
         v[1] += v_O[1]
         return v  # (2, M) [m/s]
 
-    def linearise(self, v_O: tuple[float, float], omega: float) -> list[float]:
+    def linearise(self, v_O: tuple[float, float], omega: float, h: float = 1.0) -> list[float]:
         """Sums of the end-of-step friction f_j = f0_j - D_j v_j' at start velocity (v_O [m/s], omega).
 
-        v_O is the velocity of the object's material point at the pad centre, in the pad plane.
-        Returns [F0x, F0y, T0, S0, Sx, Sy, S2]: F0 [N], T0 [N m] about the pad centre; S* the
-        moments of D [N s/m] with 1, x, y, x^2+y^2 over the elements.
+        v_O is the velocity of the object's material point at the pad centre, in the pad plane;
+        the step is h * dt. Returns [F0x, F0y, T0, S0, Sx, Sy, S2]: F0 [N], T0 [N m] about the
+        pad centre; S* the moments of D [N s/m] with 1, x, y, x^2+y^2 over the elements.
         """
+        step = h * self.dt
+        damping = self.pad.micro_damping / step  # sigma1 / (h dt) over sigma0 [-]
         v = self._v if (v_O, omega) == self._v_key else self._element_velocity(v_O, omega)
-        x_neg = np.hypot(v[0], v[1]) * self._neg_rate  # -sigma0 |v| dt / g
-        em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| dt / g)
-        self._em1 = em1
-        self._phi = em1 / np.minimum(x_neg, -_TINY)  # (1 - e) / x, -> 1 when sticking
-        w = (-self._sigma0 - self._a * em1) * self.z  # f0 = (sigma1/dt - a e) z, (2, M)
-        d = self._a_dt * self._phi + self._beta
-        sums = w.sum(1).tolist()
-        sums.append(float(np.vdot(self.rot, w)))
+        x_neg = np.hypot(v[0], v[1]) * (h * self._neg_rate)  # -sigma0 |v| h dt / g
+        # Load-weighted share of the elements that relaxed this step: the pressure-free rim
+        # slides at any speed but carries nothing, so it must not count.
+        self.relaxation = -float(np.dot(self._g_share, np.maximum(x_neg, -1.0)))
+        em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| h dt / g)
+        self._em1, self._damping = em1, damping
+        self._phi_dt = em1 / np.minimum(x_neg, -_TINY) * step  # (1 - e) / x * h dt, -> h dt sticking
+        # f0 = (sigma1/(h dt) - (sigma0 + sigma1/(h dt)) e) z = -sigma0 (1 + (1 + damping) em1) z
+        w = ((1.0 + damping) * em1 + 1.0) * self._sigma0 * self.z
+        d = (1.0 + damping) * self._sigma0 * self._phi_dt + self._beta
+        sums = (-w.sum(1)).tolist()
+        sums.append(-float(np.vdot(self.rot, w)))
         return sums + (self._moments @ d).tolist()
 
     def commit(self, v_O: tuple[float, float], omega: float) -> None:
@@ -106,7 +111,7 @@ class BristleField:
         v = self._element_velocity(v_O, omega)
         self._v, self._v_key = v, (v_O, omega)  # the next step starts from this velocity
         dz = self._em1 * self.z
-        dz += (self._phi * self.dt) * v
+        dz += self._phi_dt * v
         self._dz = dz
         self.z += dz
 
@@ -119,7 +124,7 @@ class BristleField:
     def pad_wrenches(self, v_O: tuple[float, float], omega: float) -> np.ndarray:
         """Friction each pad applies to the object, (f_x, f_y, tau_z) about its centre. Shape (n_pads, 3)."""
         v = self._element_velocity(v_O, omega)
-        f = -self._sigma0 * self.z - self._sigma1_dt * self._dz - self._beta * v  # (2, M)
+        f = -self._sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
         forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
         torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)
         return np.column_stack([forces.T, torques])

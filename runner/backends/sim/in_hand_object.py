@@ -26,6 +26,9 @@ GRAVITY_WORLD = (0.0, 0.0, -9.81)  # [m/s^2]
 LEFT_PADS = "left_pads"  # the pad centre slid off the gripped face
 FORCE_TOO_LOW = "grasp_force_too_low"  # slid off while 2 mu f_n could not carry the in-plane load
 CONTACT_LOST = "contact_lost"  # no normal force on any pad while held
+# Below this load-weighted bristle relaxation per step the contact sticks: the dynamics are
+# linear and a double step is as accurate (simulator.py takes it then) [-].
+STICK_RELAXATION = 1e-3
 
 
 class FrameMotion(NamedTuple):
@@ -126,23 +129,28 @@ class InHandObject:
         coriolis = _cross(w, (self.u[0], self.u[1], 0.0))
         return tuple(g_rel[i] - euler[i] - centrifugal[i] - 2.0 * coriolis[i] for i in range(3))
 
-    def step(self, motion: FrameMotion) -> None:
-        """Advance by dt: linearly-implicit Euler on (c, theta), exact bristle relaxation."""
-        self.time += self.dt
+    @property
+    def stuck(self) -> bool:
+        """Deep in stick: the load-weighted bristle relaxation of the last step is below STICK_RELAXATION."""
+        return self._engaged and self.field.relaxation < STICK_RELAXATION
+
+    def step(self, motion: FrameMotion, h: int = 1) -> None:
+        """Advance by h dt: linearly-implicit Euler on (c, theta), exact bristle relaxation."""
+        self.time += h * self.dt
         if not (self.held and self._engaged):
             return
         if not np.any(self.field.f_n > 0.0):
             self._record_drop(CONTACT_LOST)
             return
         self._load = s = self.specific_load(motion)
-        self._integrate(s, self._motion_floats[2][2])
+        self._integrate(s, self._motion_floats[2][2], h)
         self._check_face()
 
-    def _integrate(self, s: tuple, alpha_z: float) -> None:
-        m, inertia, dt = self.truth.mass, self.truth.inertia, self.dt
+    def _integrate(self, s: tuple, alpha_z: float, h: int) -> None:
+        m, inertia, dt = self.truth.mass, self.truth.inertia, h * self.dt
         (vx, vy, w), (cx, cy) = self.u, self.c
         # The slip at the pad centre that ended the last step (c has moved by dt v since: 2nd order).
-        f0x, f0y, t0, s0, sx, sy, s2 = self.field.linearise(self._v_O, w)
+        f0x, f0y, t0, s0, sx, sy, s2 = self.field.linearise(self._v_O, w, h)
         # Move the friction sums from the pad centre to the CoM, where the mass matrix is diagonal.
         t0c = t0 - (cx * f0y - cy * f0x)
         a, b = dt * (sx - cx * s0), dt * (sy - cy * s0)

@@ -27,11 +27,13 @@ FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the co
 
 @dataclass(frozen=True)
 class SimParams:
-    """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream."""
+    """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream;
+    adaptive: double in-hand steps while every contact element sticks."""
 
     dt: float = 1e-3
     arm_every: int = 4
     seed: int = 0
+    adaptive: bool = True
 
     def __post_init__(self) -> None:
         if not self.dt > 0 or self.arm_every < 1:
@@ -58,6 +60,7 @@ class Simulator:
         self.steps = 0
         self._force_set: float | None = None
         self._pad_forces = (0.0, 0.0)
+        self._object_ahead = False  # the object already took this step inside a double step
 
     @property
     def time(self) -> float:
@@ -73,6 +76,7 @@ class Simulator:
         the force loop holds f_n.
         """
         self.object = InHandObject(truth, self.pad, self.params.dt)
+        self._object_ahead = False
         self._pad_forces = (-1.0, -1.0)  # force the patches to be shaped on the next step
         if f_n is not None:
             self.gripper.width = truth.thickness - 2.0 * penetration_from_force(f_n, self.pad)
@@ -131,8 +135,16 @@ class Simulator:
             self.object.set_normal_forces(self._pad_forces)
 
     def _step_object(self) -> None:
+        """Single step, or a double step at even steps while the object is deep in stick."""
         self._step_object_forces()
-        self.object.step(self.motion)
+        if self._object_ahead:
+            self._object_ahead = False
+            return
+        if self.params.adaptive and self.steps % 2 == 0 and self.object.stuck:
+            self.object.step(self.motion, 2)
+            self._object_ahead = True
+        else:
+            self.object.step(self.motion)
         if not self.object.held:
             d = self.object.drop
             self.events.append(BackendEvent(d.time, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))

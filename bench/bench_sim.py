@@ -1,0 +1,103 @@
+"""Real-time factor of the embedded simulator: a held product on a moving arm, controllers in the loop.
+
+The cell `cells/action_cube.yaml` holds product P_A in its `front` grasp; the arm streams
+a 100 Hz sinusoidal joint trajectory (joints 1, 4, 6) while the grasp loop of chapter 3 runs
+on every 500 Hz tactile sample: the slip observer and f_nLS (GraspEstimator) and the
+slipping-avoidance law (3.50), whose force goes to the gripper's 50 Hz velocity interface.
+Reports the median over several runs of simulated time / wall time (and / process CPU
+time, which the other jobs of a shared machine disturb less), with the controllers in the
+loop and for the plant alone (controllers replaced by a constant, firm grasp force).
+
+    python bench/bench_sim.py [--runs 5] [--seconds 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from runner.backends.base import FINGERS, pad_wrench_on_object
+from runner.backends.sim.sim_backend import SimBackend
+from runner.config.loader import ConfigLoader
+from runner.registry import SkillRegistry
+from skills.contact import ContactParams, LimitSurface, combine_fingers
+from skills.contact.grasp_estimator import GraspEstimator
+from skills.contact.slip_observer import WrenchMeasurement
+from skills.contact.slipping_avoidance_controller import SlippingAvoidanceController
+
+ROOT = Path(__file__).resolve().parent.parent
+SAMPLE = 1.0 / 500.0  # tactile rate [s]
+STREAM_EVERY = 5  # joint set-points at 100 Hz
+FIRM_FORCE = 8.0  # [N] initial grasp force, kept in the plant-only case (holds P_A without slip)
+
+
+def load(root: Path = ROOT):
+    """The cell and the product P_A, validated."""
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(root / "cells" / "action_cube.yaml", "cell")
+    product = loader.load(root / "objects" / "P_A.yaml", "object")
+    if cell is None or product is None:
+        raise SystemExit(f"config errors: {loader.issues}")
+    return cell, product
+
+
+def set_point(home: np.ndarray, t: float) -> np.ndarray:
+    """Home plus a 0.5 Hz, 0.3 rad swing on joints 1, 4 and 6 [rad]."""
+    q = home.copy()
+    q[[0, 3, 5]] += 0.3 * np.sin(np.pi * t)
+    return q
+
+
+def measurement(backend: SimBackend) -> WrenchMeasurement:
+    """One finger's share of the combined tactile wrench (B.6)-(B.8), remark 3.4."""
+    parts = [pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f)) for f in FINGERS]
+    w = combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1]).per_finger()
+    return WrenchMeasurement(w.f_t, w.tau_n, w.f_n)
+
+
+def run_once(cell, product, ls: LimitSurface, seconds: float, controllers: bool) -> tuple[float, float]:
+    """(simulated s per wall s, simulated s per CPU s) of one run."""
+    backend = SimBackend.from_cell(cell, seed=1)
+    backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=FIRM_FORCE)
+    estimator = GraspEstimator(ContactParams(mu=product.mu, beta_A=product.beta_A), ls, fingers=2)
+    controller = SlippingAvoidanceController()
+    home = np.asarray(cell.robot.home)
+    wall, cpu = time.perf_counter(), time.process_time()
+    for k in range(round(seconds / SAMPLE)):
+        if k % STREAM_EVERY == 0:
+            backend.command_joint_positions(set_point(home, k * SAMPLE))
+        backend.advance(SAMPLE)
+        if controllers:
+            estimate = estimator.step(SAMPLE, measurement(backend))
+            backend.command_grasp_force(controller.step(SAMPLE, estimate).f_n)
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    if backend.events():
+        print(f"  note: {backend.events()}")
+    return seconds / wall, seconds / cpu
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--seconds", type=float, default=5.0)
+    args = parser.parse_args()
+    cell, product = load()
+    ls = LimitSurface(cell.pad.k)  # built once (about 0.3 s), outside the timed loop
+    report = {}
+    for name, controllers in (("plant_and_controllers", True), ("plant_only", False)):
+        runs = [run_once(cell, product, ls, args.seconds, controllers) for _ in range(args.runs)]
+        report[name] = {"median_real_time_factor": statistics.median(r[0] for r in runs),
+                        "median_cpu_time_factor": statistics.median(r[1] for r in runs),
+                        "runs_wall": [round(r[0], 2) for r in runs]}
+    report["target"] = 10.0
+    report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
+    print(json.dumps(report, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+"""The simulator behind the Backend protocol: deterministic given a seed, drops reported, arm tracked."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from runner.backends.base import FINGERS, Backend, pad_wrench_on_object
+from runner.backends.sim.sim_backend import SimBackend
+from runner.config.loader import ConfigLoader
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def configs():
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    product = loader.load(ROOT / "objects" / "P_A.yaml", "object")
+    assert cell is not None and product is not None, loader.issues
+    return cell, product
+
+
+def holding(configs, f_n: float, seed: int = 0) -> SimBackend:
+    cell, product = configs
+    backend = SimBackend.from_cell(cell, seed=seed)
+    backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=f_n)
+    return backend
+
+
+def test_the_simulator_is_a_backend(configs) -> None:
+    assert isinstance(holding(configs, 8.0), Backend)
+
+
+def test_same_seed_same_run_other_seed_other_noise(configs) -> None:
+    """Every run can be replayed: identical commands and seed give identical samples."""
+    runs = []
+    for seed in (7, 7, 8):
+        backend = holding(configs, 6.0, seed)
+        backend.command_joint_positions(np.asarray(configs[0].robot.home) + 0.1)
+        backend.advance(0.3)
+        runs.append((backend.finger_wrench("left").force.copy(), backend.sim.object.theta))
+    assert np.array_equal(runs[0][0], runs[1][0]) and runs[0][1] == runs[1][1]
+    assert not np.array_equal(runs[0][0], runs[2][0])
+
+
+def test_an_object_held_with_too_little_force_is_dropped_and_reported(configs) -> None:
+    backend = holding(configs, 6.0)
+    backend.advance(0.2)
+    backend.command_grasp_force(0.05)
+    backend.advance(2.0)
+    drops = [e for e in backend.events() if e.kind == "drop"]
+    assert len(drops) == 1
+    assert drops[0].cause in ("grasp_force_too_low", "left_pads")
+    assert 0.2 < drops[0].time < 2.2
+
+
+def test_the_fingers_measure_the_weight_of_the_held_product(configs) -> None:
+    """Friction from both pads, in the grasp frame, carries m g (B.6), up to sensor noise."""
+    cell, product = configs
+    backend = holding(configs, 9.0)
+    backend.advance(0.5)
+    total = sum(pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f))[0] for f in FINGERS)
+    weight_in_grasp = backend.sim.motion.R_world_grasp.T @ np.array([0.0, 0.0, product.sim.mass * 9.81])
+    assert np.allclose(total[:2], weight_in_grasp[:2], atol=0.1)
+
+
+def test_the_arm_tracks_a_set_point_within_its_limits(configs) -> None:
+    cell, _ = configs
+    backend = SimBackend.from_cell(cell)
+    target = np.asarray(cell.robot.home) + np.array([0.2, -0.1, 0.1, 0.2, 0.0, -0.2, 10.0])
+    backend.command_joint_positions(target)
+    backend.advance(3.0)
+    q = backend.joint_state().position
+    limit = backend.sim.arm.upper[6]
+    assert np.allclose(q[:6], target[:6], atol=1e-3)
+    assert q[6] == pytest.approx(limit)  # joint 7 clipped at its URDF limit
+
+
+def test_grasp_frame_acceleration_matches_finite_differences(configs) -> None:
+    """Pinocchio's classical acceleration of the grasp frame = d/dt of its velocity (what loads the object)."""
+    cell, _ = configs
+    backend = SimBackend.from_cell(cell)
+    arm = backend.sim.arm
+    backend.command_joint_positions(np.asarray(cell.robot.home) + 0.3)
+    positions, accelerations = [], []
+    for _ in range(3):
+        backend.advance(0.004)  # one arm update (every 4 plant steps of 1 ms)
+        positions.append(arm.T_world_frame("grasp_frame")[:3, 3])
+        accelerations.append(arm.grasp_motion().a_world)
+    dt = 0.004
+    a_fd = (positions[2] - 2 * positions[1] + positions[0]) / dt**2
+    a_model = accelerations[2]  # semi-implicit Euler: q3 - 2 q2 + q1 = dt^2 a3
+    assert np.linalg.norm(a_fd - a_model) < 0.05 * np.linalg.norm(a_model)
