@@ -92,6 +92,7 @@ class InHandObject:
         self.drop: DropEvent | None = None
         self._load = (0.0, 0.0, 0.0)  # last specific load (s_x, s_y in-plane, s_z axial) [m/s^2]
         self._engaged = False
+        self.supported = False  # resting on a support too (scene.py): the pads then carry nothing
         self._external = (0.0, 0.0, 0.0)  # other contacts' wrench at the CoM, in G [N, N, N m]
         self._motion: FrameMotion | None = None  # the motion whose float copy is cached below
         self._motion_floats: tuple = ()
@@ -137,7 +138,7 @@ class InHandObject:
     def step(self, motion: FrameMotion, h: int = 1) -> None:
         """Advance by h dt: linearly-implicit Euler on (c, theta), exact bristle relaxation."""
         self.time += h * self.dt
-        if not (self.held and self._engaged):
+        if not (self.held and self._engaged) or self.supported:
             return
         if not np.any(self.field.f_n > 0.0):
             self._record_drop(CONTACT_LOST)

@@ -36,14 +36,14 @@ class ObjectTruth:
             raise SimParameterError("object beta_A must be >= 0", self.beta_A)
 
 
-def _box_size(geometry) -> np.ndarray:
+def box_size(geometry) -> np.ndarray:
     """Full extents [m] of the product's bounding box in the object frame."""
     if geometry.type == "box":
         return np.asarray(geometry.size, dtype=float)
     return np.array([2 * geometry.radius, 2 * geometry.radius, geometry.height])
 
 
-def _corners(size: np.ndarray) -> np.ndarray:
+def box_corners(size: np.ndarray) -> np.ndarray:
     """The 8 corners of the box in the object frame (origin at the bottom-face centre). Shape (8, 3)."""
     signs = np.array([[sx, sy, 0.0] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5)] * 2)
     signs[4:, 2] = 1.0
@@ -58,9 +58,9 @@ def truth_from_config(obj, T_object_grasp: np.ndarray) -> ObjectTruth:
     """
     T = np.asarray(T_object_grasp, dtype=float)
     R, t = T[:3, :3], T[:3, 3]
-    size = _box_size(obj.geometry)
+    size = box_size(obj.geometry)
     com_g = R.T @ (np.asarray(obj.sim.com) - t)
-    corners_g = (_corners(size) - t) @ R  # (8, 3) in the grasp frame
+    corners_g = (box_corners(size) - t) @ R  # (8, 3) in the grasp frame
     m = obj.sim.mass
     inertia_obj = m / 12.0 * np.diag([size[1] ** 2 + size[2] ** 2, size[0] ** 2 + size[2] ** 2,
                                       size[0] ** 2 + size[1] ** 2])

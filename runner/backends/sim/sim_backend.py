@@ -2,6 +2,8 @@
 
 Deterministic given its seed: every noise stream draws from the simulator's one generator
 and the clock advances in whole fixed steps, so a run with the same commands replays exactly.
+With a `Scene`, closing the fingers on a product picks it, opening them places it (events
+"pick", "place"; a product that slips out is a "drop" and then lands where it falls).
 """
 
 from __future__ import annotations
@@ -15,8 +17,13 @@ from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
 from runner.backends.sim.in_hand_object import InHandObject
 from runner.backends.sim.object_truth import truth_from_config
+from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
+
+
+SCENE_EVERY = 10  # plant steps between scene updates (100 Hz at 1 ms)
+RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go [m]
 
 
 class SimBackend:
@@ -24,11 +31,13 @@ class SimBackend:
 
     joint_names: tuple[str, ...] = ARM_JOINTS
 
-    def __init__(self, simulator: Simulator) -> None:
+    def __init__(self, simulator: Simulator, scene: Scene | None = None) -> None:
         if simulator.arm is None:
             raise BackendError("a SimBackend needs a simulator with an arm")
         self.sim = simulator
+        self.scene = scene
         self.camera = None  # set by a scene that renders; rgbd() refuses until then
+        self._held: Product | None = None
 
     @staticmethod
     def from_cell(cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3) -> "SimBackend":
@@ -37,7 +46,7 @@ class SimBackend:
         sim = Simulator(PadParams.from_config(cell.pad), GripperParams.from_config(cell.gripper),
                         TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
                         width=cell.gripper.max_width)
-        return SimBackend(sim)
+        return SimBackend(sim, Scene(cell.fixtures, []))
 
     # -- clock ----------------------------------------------------------------------------
     def time(self) -> float:
@@ -45,8 +54,43 @@ class SimBackend:
         return self.sim.time
 
     def advance(self, duration: float) -> None:
-        """Simulate `duration` [s] with the current commands."""
-        self.sim.advance(duration)
+        """Simulate `duration` [s] with the current commands; the scene is updated at 100 Hz."""
+        for _ in range(max(0, round(duration / self.sim.params.dt))):
+            self.sim.step()
+            if self.scene is not None and self.sim.steps % SCENE_EVERY == 0:
+                self._scene_tick()
+
+    def _scene_tick(self) -> None:
+        T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.grasp_frame)
+        if self._held is None:
+            self._try_pick(T_world_grasp)
+            return
+        obj, product = self.sim.object, self._held
+        if obj.held:
+            product.T_world_object = self.scene.held_pose(product, T_world_grasp, obj.pose())
+            obj.supported = self.scene.resting(product, product.T_world_object)
+            if self.sim.gripper.width <= obj.truth.thickness + RELEASE_GAP:
+                return
+        self._release(product)
+
+    def _try_pick(self, T_world_grasp: np.ndarray) -> None:
+        gripper = self.sim.gripper
+        product = self.scene.graspable(T_world_grasp, gripper.width)
+        if product is None:
+            return
+        truth = truth_from_config(product.config, self.scene.pick(product, T_world_grasp))
+        gripper.width = max(gripper.width, truth.thickness)  # the pads meet the faces, not inside them
+        obj = self.sim.attach(truth)
+        obj.supported = self.scene.resting(product, product.T_world_object)
+        self._held = product
+        self.sim.events.append(BackendEvent(self.sim.time, "pick", "fingers_closed", {"product": product.name}))
+
+    def _release(self, product: Product) -> None:
+        placement = self.scene.place(product, product.T_world_object)
+        self.sim.detach()
+        self._held = None
+        cause = "settled" if placement.upright else "tilted"
+        self.sim.events.append(BackendEvent(self.sim.time, "place", cause, placement._asdict()))
 
     # -- arm ------------------------------------------------------------------------------
     def command_joint_positions(self, q: np.ndarray) -> None:
@@ -94,6 +138,15 @@ class SimBackend:
         return list(self.sim.events)
 
     # -- simulator-only -------------------------------------------------------------------
+    def add_product(self, name: str, obj, T_world_object: np.ndarray) -> Product:
+        """Put a product (runner.config.object.ObjectConfig) into the scene at T_world_object (4,4)."""
+        product = Product(name, obj, np.asarray(T_world_object, dtype=float))
+        self.scene.products[name] = product
+        return product
+
     def attach_object(self, obj, T_object_grasp: np.ndarray, f_n: float | None = None) -> InHandObject:
-        """Put a product (runner.config.object.ObjectConfig) between the pads in grasp T_object_grasp."""
+        """Put a product between the pads in grasp T_object_grasp, already grasped with f_n [N] if given.
+
+        Outside the scene: nothing picks or places it, it is held until it drops.
+        """
         return self.sim.attach(truth_from_config(obj, T_object_grasp), f_n)

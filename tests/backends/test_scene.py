@@ -1,0 +1,74 @@
+"""Scene: a product is picked when the fingers close on it, lifted off its support, placed on release."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from runner.backends.sim.scene import Scene
+from runner.backends.sim.sim_backend import SimBackend
+from runner.config.fixture import BoxFixture
+from runner.config.loader import ConfigLoader
+from runner.config.types import Pose
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture
+def staged():
+    """P_A upright on a stand, its 'top' grasp point at the grasp origin of the home pose."""
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    product = loader.load(ROOT / "objects" / "P_A.yaml", "object")
+    backend = SimBackend.from_cell(cell)
+    T_world_grasp = backend.sim.arm.T_world_frame("grasp_frame")
+    T_world_object = np.eye(4)
+    T_world_object[:3, 3] = T_world_grasp[:3, 3] - np.array([0.0, 0.0, 0.115])
+    x, y, top = (float(v) for v in T_world_object[:3, 3])
+    stand = BoxFixture(type="box", name="stand", pose=Pose(xyz=[x, y, 0.0]), size=[0.2, 0.2, top])
+    backend.scene = Scene([stand], [])
+    backend.add_product("pa", product, T_world_object)
+    return backend
+
+
+def move_elbow(backend: SimBackend, delta: float) -> None:
+    q = backend.sim.arm.q_set.copy()
+    q[3] += delta
+    backend.command_joint_positions(q)
+    backend.advance(1.5)
+
+
+def test_closing_picks_lifting_frees_lowering_and_opening_places(staged) -> None:
+    backend = staged
+    backend.command_grasp_force(8.0)
+    backend.advance(1.0)
+    assert [e.kind for e in backend.events()] == ["pick"]
+    assert backend.sim.object.supported  # still on the stand: the stand carries it
+    move_elbow(backend, +0.15)  # lifts the hand
+    assert not backend.sim.object.supported
+    assert backend.scene.products["pa"].T_world_object[2, 3] > 0.03 + 0.252
+    move_elbow(backend, -0.15)
+    assert backend.sim.object.supported
+    backend.command_gripper_velocity(0.05)
+    backend.advance(0.5)
+    place = backend.events()[-1]
+    assert place.kind == "place" and place.cause == "settled"
+    assert place.data["support"] == "stand" and place.data["upright"]
+    assert backend.sim.object is None
+
+
+def test_a_released_product_in_the_air_falls_and_is_reported(staged) -> None:
+    backend = staged
+    backend.command_grasp_force(8.0)
+    backend.advance(1.0)
+    move_elbow(backend, +0.15)
+    backend.command_gripper_velocity(0.05)
+    backend.advance(0.5)
+    kinds = [e.kind for e in backend.events()]
+    assert kinds == ["pick", "drop", "place"]
+    product = backend.scene.products["pa"]
+    stand_top = backend.scene.boxes[0].T_world_box[2, 3] + backend.scene.boxes[0].size[2] / 2
+    assert product.corners_world()[:, 2].min() == pytest.approx(stand_top)  # landed on the stand
