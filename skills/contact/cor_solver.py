@@ -147,8 +147,8 @@ class CorSolver:
             return CorEstimate(c_in, CorRegion.NO_NORMAL_FORCE, iterations, c_in)
         f_abs = abs(f_t) / self.params.ft_max(f_n)
         t_abs = abs(tau_n) / self.params.tau_max(f_n)
-        v = self.ls.star(a_in)
-        if f_abs * f_abs + t_abs * t_abs < v.ft * v.ft + v.tau * v.tau:  # eq. (2.77)
+        ft_star, tau_star = self.ls.values(a_in)
+        if f_abs * f_abs + t_abs * t_abs < ft_star * ft_star + tau_star * tau_star:  # eq. (2.77)
             return CorEstimate(c_in, CorRegion.INSIDE, iterations, c_in)
         # Warm start from the last estimate when on this side (the bracket keeps it safe).
         previous = self.c_tilde * side
@@ -171,6 +171,7 @@ class CorSolver:
         """c~ of the friction wrench f_t [N], tau_n [N m] under normal force f_n [N], eq. (2.80)."""
         if not (math.isfinite(f_t) and math.isfinite(tau_n) and math.isfinite(f_n)):
             raise ContactModelError("cor_from_wrench needs finite (f_t, tau_n, f_n)", (f_t, tau_n, f_n))
+        f_t, tau_n, f_n = float(f_t), float(tau_n), float(f_n)  # numpy scalars are ~10x slower
         estimate = self._singular(f_t, tau_n) or self._classify(f_t, tau_n, f_n)
         self.c_tilde = estimate.c_tilde
         return estimate

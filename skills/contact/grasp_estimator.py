@@ -45,7 +45,7 @@ class GraspEstimator:
         """Estimate from one wrench sample dt [s] after the previous one."""
         out = self.observer.step(dt, measurement)
         cor = out.cor
-        f_t, tau_n, f_n = measurement
+        f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
         f_nls = (0.0 if cor.region is CorRegion.NO_LOAD
                  else f_nls_at(f_t, tau_n, cor.c_vcor, self.params, self.ls))
         return GraspEstimate(out.c_tilde, cor.c_vcor, out.omega_hat, out.g, out.y, f_nls,

@@ -21,11 +21,10 @@ def f_nls_from_torque(tau_n: float, tau_star: float, params: ContactParams) -> f
 def f_nls_at(f_t: float, tau_n: float, c_vcor: float, params: ContactParams,
              ls: LimitSurface) -> float:
     """f_nLS [N] given the VCoR: (3.47) where |f~*(c~)| >= tau~*(c~), else (3.48)."""
-    v = ls.star(abs(c_vcor))
-    ft_star_abs = -v.ft
-    if ft_star_abs >= v.tau:
-        return f_nls_from_force(f_t, ft_star_abs, params.mu)
-    return f_nls_from_torque(tau_n, v.tau, params)
+    ft_star, tau_star = ls.values(abs(c_vcor))
+    if -ft_star >= tau_star:
+        return f_nls_from_force(f_t, -ft_star, params.mu)
+    return f_nls_from_torque(tau_n, tau_star, params)
 
 
 def min_grasp_force(f_t: float, tau_n: float, params: ContactParams,

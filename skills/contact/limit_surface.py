@@ -22,6 +22,9 @@ class LimitSurface:
         self.xi = xi(k)
         self.xi_nu = xi_nu(k)
         self._table = LimitSurfaceTable(self.k, intervals)
+        # Bound directly: these run ~10 times per control sample.
+        self.star = self._table.star
+        self.values = self._table.values
 
     def ft_star(self, c_tilde: np.ndarray) -> np.ndarray:
         """f~*_tLS(c~) [-], eq. (2.35) via the table; sign(f~*) = -sign(c~), eq. (2.41)."""
@@ -39,9 +42,13 @@ class LimitSurface:
         """tau~*_nLS(c~) [-] by numerical integration of eq. (2.36)."""
         return tau_star_reference(c_tilde, self.k)
 
-    def star(self, a: float) -> StarValues:
+    def star(self, a: float) -> StarValues:  # replaced per instance by the table's method
         """Scalar f~*, tau~* and slopes at a = |c~| (f~* <= 0 there), for the control loop."""
         return self._table.star(a)
+
+    def values(self, a: float) -> tuple[float, float]:  # replaced per instance, as star
+        """Scalar (f~*(a), tau~*(a)) at a = |c~|, no slopes."""
+        return self._table.values(a)
 
     def point(self, c_tilde: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """NLS point (f~_tLS, tau~_nLS) = -sign(omega) (f~*, tau~*), eqs. (2.39)-(2.40)."""

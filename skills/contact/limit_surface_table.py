@@ -44,8 +44,10 @@ class LimitSurfaceTable:
         u = np.linspace(0.0, 1.0, intervals + 1)
         with np.errstate(divide="ignore"):
             a = np.where(u < 1.0, u / np.maximum(1.0 - u, 0.0), np.inf)
-        self._ft = _local_coefficients(u, ft_star_reference(a, k))
-        self._tau = _local_coefficients(u, tau_star_reference(a, k))
+        ft, tau = ft_star_reference(a, k), tau_star_reference(a, k)
+        ft[0], tau[0] = 0.0, 1.0  # exact at c~ = 0: keeps |f~*| > 0 and relative accuracy as c~ -> 0
+        self._ft = _local_coefficients(u, ft)
+        self._tau = _local_coefficients(u, tau)
         self._ft_array = np.array(self._ft).T  # (4, intervals)
         self._tau_array = np.array(self._tau).T  # (4, intervals)
 
@@ -72,6 +74,18 @@ class LimitSurfaceTable:
         c = np.asarray(c_tilde, dtype=float)
         i, t = self._locate(np.abs(c))
         return self._horner(self._tau_array, i, t)
+
+    def values(self, a: float) -> tuple[float, float]:
+        """Scalar (f~*(a), tau~*(a)) for a = |c~| >= 0, without slopes (cheaper than star)."""
+        n = self.intervals
+        x = (a / (1.0 + a) if a < 1e300 else 1.0) * n
+        i = int(x)
+        if i >= n:
+            i = n - 1
+        t = x - i
+        f0, f1, f2, f3 = self._ft[i]
+        g0, g1, g2, g3 = self._tau[i]
+        return ((f3 * t + f2) * t + f1) * t + f0, ((g3 * t + g2) * t + g1) * t + g0
 
     def star(self, a: float) -> StarValues:
         """Scalar f~*(a), tau~*(a) and slopes for a = |c~| >= 0, pure-float path for 1 kHz loops."""

@@ -10,6 +10,7 @@ from skills.contact.exceptions import ContactModelError
 # RK4 is stable for h |lambda| up to ~2.8 (real and imaginary axes); 2.0 keeps a margin
 # while letting a 1-2 kHz loop take one or two sub-steps.
 _STEP_RATIO = 2.0
+_MAX_SUBSTEPS = 16
 
 
 class SliderState(NamedTuple):
@@ -52,17 +53,46 @@ def _fastest_rate(zeta: float, omega: float, load: SliderLoad, inertia: float, s
     return max(math.sqrt(sigma0 / inertia), load.sigma1 / inertia, sigma0 * abs(omega) / g)
 
 
+def _relax(x: float, target: float, rate: float, h: float) -> float:
+    """Exact flow of x' = rate (target - x) over h."""
+    return target + (x - target) * math.exp(-rate * h)
+
+
+def _split_step(zeta: float, omega: float, h: float, load: SliderLoad, inertia: float,
+                sigma0: float) -> tuple[float, float]:
+    """Strang splitting with exact sub-flows: zeta-flow (omega frozen) / omega-flow (zeta frozen).
+
+    Unconditionally stable for the two stiff decaying modes (sigma_1/J and sigma0 |omega|/g);
+    only used when RK4 would need more than _MAX_SUBSTEPS (e.g. saturated |c~| = 100, where
+    sigma_1 ~ c~^2 makes omega relax in microseconds).
+    """
+    g = load.g if load.g > 1e-12 else 1e-12
+
+    def zeta_flow(z: float, w: float, dt: float) -> float:
+        lam = sigma0 * abs(w) / g
+        return z + w * dt if lam == 0.0 else _relax(z, g / sigma0 * math.copysign(1.0, w), lam, dt)
+
+    zeta = zeta_flow(zeta, omega, 0.5 * h)
+    if load.sigma1 > 0.0:
+        omega = _relax(omega, (load.u - sigma0 * zeta) / load.sigma1, load.sigma1 / inertia, h)
+    else:
+        omega += h * (load.u - sigma0 * zeta) / inertia
+    return zeta_flow(zeta, omega, 0.5 * h), omega
+
+
 def integrate_slider(state: SliderState, dt: float, load: SliderLoad, inertia: float,
                      sigma0: float) -> SliderState:
-    """Advance (3.8)-(3.9) by dt [s] with RK4, split into sub-steps short enough to be stable."""
+    """Advance (3.8)-(3.9) by dt [s]: RK4 in sub-steps short enough to be stable (the normal
+    case, one or two at 1 kHz), or the stable split step when that would take too many."""
     if not dt > 0.0:
         raise ContactModelError("slider step dt must be > 0 [s]", dt)
     zeta, omega = state
-    remaining = dt
-    while remaining > 0.0:
-        h = min(remaining, _STEP_RATIO / _fastest_rate(zeta, omega, load, inertia, sigma0))
+    substeps = math.ceil(dt * _fastest_rate(zeta, omega, load, inertia, sigma0) / _STEP_RATIO)
+    if substeps > _MAX_SUBSTEPS:
+        return SliderState(*_split_step(zeta, omega, dt, load, inertia, sigma0))
+    h = dt / substeps
+    for _ in range(substeps):
         zeta, omega = _rk4(zeta, omega, h, load, inertia, sigma0)
-        remaining -= h
     return SliderState(zeta, omega)
 
 

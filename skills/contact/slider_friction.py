@@ -32,6 +32,6 @@ def sigma1(f_n: float, c_tilde: float, params: ContactParams, fingers: int = 1) 
 def max_dry_torque(f_n: float, c_tilde: float, params: ContactParams, ls: LimitSurface,
                    fingers: int = 1) -> float:
     """g = tau~* tau_nmax + |c f~*| f_tmax [N m], eq. (3.15); fingers = 2 doubles it (remark 3.4)."""
-    v = ls.star(abs(c_tilde))
+    ft_star, tau_star = ls.values(abs(c_tilde))
     c = abs(c_tilde) * params.radius(f_n)
-    return fingers * (v.tau * params.tau_max(f_n) - c * v.ft * params.ft_max(f_n))
+    return fingers * (tau_star * params.tau_max(f_n) - c * ft_star * params.ft_max(f_n))

@@ -58,7 +58,8 @@ class SlipObserver:
 
     def step(self, dt: float, measurement: WrenchMeasurement) -> ObserverOutput:
         """CoR (2.80), then g (3.15), sigma_1 (3.14), y (3.26), then RK4 of (3.32)-(3.33) over dt [s]."""
-        f_t, tau_n, f_n = measurement
+        # Python floats: numpy scalars would make every scalar operation below ~10x slower.
+        f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
         cor = self.cor.solve(f_t, tau_n, f_n)
         c_tilde = cor.c_tilde
         g = max_dry_torque(f_n, c_tilde, self.params, self.ls, self.fingers)
