@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from runner.config.fixture import Box
+from runner.planning.exceptions import NoHeldObjectError
 from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
 
 HELD_OBJECT = "held_object"
@@ -129,5 +130,5 @@ class World:
     def object_pose(self, q: np.ndarray) -> np.ndarray:
         """T_world_object (4x4) of the held object at augmented configuration q."""
         if self.held is None:
-            raise ValueError("no held object")
+            raise NoHeldObjectError("the object pose")
         return self.robot.frame_pose(q, "pivot_frame") @ self.held.T_grasp_object0

@@ -130,7 +130,8 @@ class PivotingPlan:
         pivot_segment = self._pivot_segment(q_tilde, theta0, T_g, c_p, started)   # line 21
         q_tilde[self.robot.index.arm] = pivot_segment.q_end                       # line 22
         # Algorithm 1 leaves q~0.end() at the vertical angle; after the gripper pivot the relative
-        # angle is the one found by the r_v plan, so we carry that one into the fixed-grasp plan.
+        # angle is the one of q_v (the object stayed vertical while the gripper turned to (4.4)),
+        # so the fixed-grasp plan starts from the angle actually reached.
         q_tilde[self.robot.index.pivot] = pivot_segment.pivot_end
         fixed = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints,
                                   kind="fixed_grasp")                             # lines 23-24

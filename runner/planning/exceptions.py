@@ -84,6 +84,16 @@ class PivotNotOfferedError(PlanningError):
         super().__init__(f"standard plan failed ({cause}) and pivoting is not offered: {why}")
 
 
+class NoHeldObjectError(PlanningError):
+    """An object goal or the virtual joint was asked for while nothing is held."""
+
+    reason = "no_held_object"
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+        super().__init__(f"{what} needs a held object, but the gripper holds none")
+
+
 class UnknownPlannerError(PlanningError):
     """The configured OMPL planner does not exist."""
 

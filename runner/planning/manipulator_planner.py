@@ -9,8 +9,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from runner.planning.exceptions import (GoalInCollisionError, PathCheckError, StartInCollisionError,
-                                        UnreachablePoseError)
+from runner.planning.exceptions import (GoalInCollisionError, NoHeldObjectError, PathCheckError,
+                                        StartInCollisionError, UnreachablePoseError)
 from runner.planning.ik import IKSettings, ik_solutions
 from runner.planning.motion_planner import PlannerSettings, plan_joint_path, straight_line_valid
 from runner.planning.path_constraint import PathConstraint, all_satisfied
@@ -78,7 +78,7 @@ class ManipulatorPlanner:
         if target == Target.GRIPPER:
             return GRASP_FRAME, T_world_target
         if self.world.held is None:
-            raise ValueError("an object goal needs a held object")
+            raise NoHeldObjectError("an object goal")
         return PIVOT_FRAME, T_world_target @ np.linalg.inv(self.world.held.T_grasp_object0)
 
     def seeds(self, q0: np.ndarray, active: np.ndarray) -> list[np.ndarray]:
@@ -87,12 +87,7 @@ class ManipulatorPlanner:
         pivot = self.robot.index.pivot
         if pivot not in active:
             return [q0]
-        templates = []
-        for theta in PIVOT_SEEDS:
-            q = q0.copy()
-            q[pivot] = theta
-            templates.append(q)
-        return templates
+        return [np.where(np.arange(len(q0)) == pivot, theta, q0) for theta in PIVOT_SEEDS]
 
     def goals(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, active: np.ndarray,
               constraints: Sequence[PathConstraint]) -> list[np.ndarray]:
@@ -134,6 +129,7 @@ class ManipulatorPlanner:
     def timed(self, path: np.ndarray, valid: Callable[[np.ndarray], bool]) -> TimedPath:
         """TOPPRA timing of the arm part of an augmented path, densified until the re-check passes."""
         arm = self.robot.index.arm
+        last: PathCheckError | None = None
         for waypoint_step in (0.05, 0.01):
             timed = time_path(path[:, arm], self.robot.velocity_limits, self.robot.acceleration_limits,
                               waypoint_step=waypoint_step)

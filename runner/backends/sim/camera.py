@@ -1,0 +1,147 @@
+"""The eye-in-hand RGB-D camera: textured product faces and plain fixture boxes, with noise.
+
+Each visible planar face is drawn by its own homography: every pixel of the face's
+bounding box is mapped back into the face's texture (inverse warp), and the pixel's depth
+is the ray's intersection with the face plane, kept where it is nearer than what the
+z-buffer holds. Faces are culled when they look away or reach behind the camera. Product
+faces (object frame at the bottom-face centre, x out of the front): front +x, back -x,
+left +y, right -y, top +z, bottom -z; a texture's columns run along `right = up x n`,
+rows down `up` (+z for the side faces, -x for the top, +x for the bottom).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from runner.backends.base import Intrinsics, RGBDImage
+from runner.backends.sim.exceptions import SimParameterError
+from runner.backends.sim.object_truth import box_size
+
+NEAR = 0.02  # [m] faces with a corner nearer than this are not drawn
+BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
+FIXTURE_GREY = 170.0
+# face: (normal, up) in the box frame
+FACES = {"front": ((1, 0, 0), (0, 0, 1)), "back": ((-1, 0, 0), (0, 0, 1)), "left": ((0, 1, 0), (0, 0, 1)),
+         "right": ((0, -1, 0), (0, 0, 1)), "top": ((0, 0, 1), (-1, 0, 0)), "bottom": ((0, 0, -1), (1, 0, 0))}
+
+
+@dataclass(frozen=True)
+class CameraParams:
+    """Pinhole intrinsics [px], rate [Hz], depth_noise [m] and rgb_noise [grey levels] std."""
+
+    width: int = 640
+    height: int = 480
+    fx: float = 615.0
+    fy: float = 615.0
+    cx: float = 320.0
+    cy: float = 240.0
+    rate: float = 30.0
+    depth_noise: float = 0.001
+    rgb_noise: float = 2.0
+
+    def __post_init__(self) -> None:
+        if self.width <= 0 or self.height <= 0 or not self.rate > 0:
+            raise SimParameterError("camera needs a positive image size and rate", self)
+
+    @staticmethod
+    def from_config(camera) -> "CameraParams":
+        """From a cell's `camera:` block (runner.config.cell.CameraConfig)."""
+        return CameraParams(camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy,
+                            camera.rate, camera.depth_noise)
+
+    def intrinsics(self) -> Intrinsics:
+        return Intrinsics(self.fx, self.fy, self.cx, self.cy, self.width, self.height)
+
+
+def homography(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """H (3,3) with dst ~ H src for 4 point pairs (4, 2), by the direct linear transform."""
+    rows = []
+    for (x, y), (u, v) in zip(src, dst):
+        rows.append([x, y, 1, 0, 0, 0, -u * x, -u * y])
+        rows.append([0, 0, 0, x, y, 1, -v * x, -v * y])
+    h = np.linalg.solve(np.array(rows, dtype=float), dst.reshape(-1).astype(float))
+    return np.append(h, 1.0).reshape(3, 3)
+
+
+def face_corners(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, face: str) -> np.ndarray:
+    """World corners (4, 3) of a box face, ordered top-left, top-right, bottom-right, bottom-left."""
+    n, up = (np.array(v, dtype=float) for v in FACES[face])
+    right = np.cross(up, n)
+    half_r, half_u = np.abs(right) @ size / 2, np.abs(up) @ size / 2
+    c = centre + n * (np.abs(n) @ size / 2)
+    local = [c - right * half_r + up * half_u, c + right * half_r + up * half_u,
+             c + right * half_r - up * half_u, c - right * half_r - up * half_u]
+    return np.array(local) @ T_world_box[:3, :3].T + T_world_box[:3, 3]
+
+
+class Camera:
+    """Renders the scene from T_world_camera (optical: z forward, x right, y down)."""
+
+    def __init__(self, params: CameraParams, rng: np.random.Generator) -> None:
+        self.params, self.rng = params, rng
+        self.K = params.intrinsics().matrix()
+        self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
+        v, u = np.mgrid[0:params.height, 0:params.width]
+        self._pixels = np.stack([u + 0.5, v + 0.5, np.ones_like(u, dtype=float)], -1)  # (h, w, 3)
+
+    def texture(self, path: Path) -> np.ndarray:
+        """RGB uint8 (h, w, 3) of an image file, loaded once."""
+        if path not in self.textures:
+            self.textures[path] = np.asarray(Image.open(path).convert("RGB"))
+        return self.textures[path]
+
+    def render(self, T_world_camera: np.ndarray, scene, time: float, frame: str) -> RGBDImage:
+        """One noisy RGB-D frame of the scene's fixtures and products."""
+        p = self.params
+        rgb = np.tile(BACKGROUND, (p.height, p.width, 1))
+        depth = np.full((p.height, p.width), np.inf)
+        T_camera_world = np.linalg.inv(T_world_camera)
+        for box in scene.boxes:
+            for face in FACES:
+                self._draw(rgb, depth, T_camera_world, face_corners(box.T_world_box, box.size, np.zeros(3), face),
+                           None, FIXTURE_GREY * (0.75 + 0.25 * abs(FACES[face][0][2])))
+        for product in scene.products.values():
+            size = box_size(product.config.geometry)
+            for face in FACES:
+                path = product.config.sim.textures.get(face)
+                corners = face_corners(product.T_world_object, size, np.array([0, 0, size[2] / 2]), face)
+                self._draw(rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0)
+        return self._noisy(rgb, depth, time, frame)
+
+    def _draw(self, rgb, depth, T_camera_world, corners_world, texture, grey: float) -> None:
+        """Warp one face into the image where it is nearer than the z-buffer."""
+        corners = corners_world @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]  # (4, 3) camera frame
+        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+        if np.any(corners[:, 2] < NEAR) or normal @ corners[0] >= 0.0:  # behind, or seen from the back
+            return
+        image = corners @ self.K.T
+        image = image[:, :2] / image[:, 2:]
+        lo = np.clip(np.floor(image.min(0)).astype(int), 0, [self.params.width, self.params.height])
+        hi = np.clip(np.ceil(image.max(0)).astype(int), 0, [self.params.width, self.params.height])
+        if np.any(hi <= lo):
+            return
+        tex = texture if texture is not None else np.zeros((2, 2, 3))
+        h_t, w_t = tex.shape[:2]
+        H = homography(image, np.array([[0, 0], [w_t, 0], [w_t, h_t], [0, h_t]], dtype=float))
+        pix = self._pixels[lo[1]:hi[1], lo[0]:hi[0]]
+        mapped = pix @ H.T
+        tu, tv = mapped[..., 0] / mapped[..., 2], mapped[..., 1] / mapped[..., 2]
+        rays = pix @ np.linalg.inv(self.K).T  # z = 1 rays
+        z = (normal @ corners[0]) / (rays @ normal)  # depth along the optical axis [m]
+        window = depth[lo[1]:hi[1], lo[0]:hi[0]]
+        visible = (tu >= 0) & (tu < w_t) & (tv >= 0) & (tv < h_t) & (z > 0) & (z < window)
+        window[visible] = z[visible]
+        colour = (tex[tv[visible].astype(int), tu[visible].astype(int)] if texture is not None
+                  else np.full((int(visible.sum()), 3), grey))
+        rgb[lo[1]:hi[1], lo[0]:hi[0]][visible] = colour
+
+    def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
+        p = self.params
+        noisy = rgb + self.rng.normal(0.0, p.rgb_noise, rgb.shape)
+        seen = np.isfinite(depth)
+        d = np.where(seen, depth + self.rng.normal(0.0, p.depth_noise, depth.shape), 0.0)
+        return RGBDImage(np.clip(noisy, 0, 255).astype(np.uint8), d.astype(np.float32), p.intrinsics(), frame, time)
