@@ -95,3 +95,16 @@ def test_grasp_frame_acceleration_matches_finite_differences(configs) -> None:
     a_fd = (positions[2] - 2 * positions[1] + positions[0]) / dt**2
     a_model = accelerations[2]  # semi-implicit Euler: q3 - 2 q2 + q1 = dt^2 a3
     assert np.linalg.norm(a_fd - a_model) < 0.05 * np.linalg.norm(a_model)
+
+
+def test_the_camera_delivers_frames_at_its_own_rate(configs) -> None:
+    cell, _ = configs
+    backend = SimBackend.from_cell(cell)
+    first = backend.rgbd()
+    backend.advance(0.01)
+    assert backend.rgbd() is first  # still the same 30 Hz frame
+    backend.advance(0.03)
+    second = backend.rgbd()
+    assert second.timestamp == pytest.approx(1.0 / 30.0)
+    assert second.rgb.shape == (cell.camera.height, cell.camera.width, 3)
+    assert second.intrinsics.fx == cell.camera.fx

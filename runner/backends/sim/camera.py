@@ -27,6 +27,9 @@ FIXTURE_GREY = 170.0
 # face: (normal, up) in the box frame
 FACES = {"front": ((1, 0, 0), (0, 0, 1)), "back": ((-1, 0, 0), (0, 0, 1)), "left": ((0, 1, 0), (0, 0, 1)),
          "right": ((0, -1, 0), (0, 0, 1)), "top": ((0, 0, 1), (-1, 0, 0)), "bottom": ((0, 0, -1), (1, 0, 0))}
+# face: (n, up, right = up x n) as arrays
+FACE_AXES = {face: (np.array(n, float), np.array(up, float), np.cross(up, n).astype(float))
+             for face, (n, up) in FACES.items()}
 
 
 @dataclass(frozen=True)
@@ -69,8 +72,7 @@ def homography(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
 
 def face_corners(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, face: str) -> np.ndarray:
     """World corners (4, 3) of a box face, ordered top-left, top-right, bottom-right, bottom-left."""
-    n, up = (np.array(v, dtype=float) for v in FACES[face])
-    right = np.cross(up, n)
+    n, up, right = FACE_AXES[face]
     half_r, half_u = np.abs(right) @ size / 2, np.abs(up) @ size / 2
     c = centre + n * (np.abs(n) @ size / 2)
     local = [c - right * half_r + up * half_u, c + right * half_r + up * half_u,
@@ -115,8 +117,10 @@ class Camera:
     def _draw(self, rgb, depth, T_camera_world, corners_world, texture, grey: float) -> None:
         """Warp one face into the image where it is nearer than the z-buffer."""
         corners = corners_world @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]  # (4, 3) camera frame
-        normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
-        if np.any(corners[:, 2] < NEAR) or normal @ corners[0] >= 0.0:  # behind, or seen from the back
+        a, b = corners[1] - corners[0], corners[3] - corners[0]
+        normal = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+        # (normal points into the box: right x -up)
+        if np.any(corners[:, 2] < NEAR) or normal @ corners[0] <= 0.0:  # behind, or seen from the back
             return
         image = corners @ self.K.T
         image = image[:, :2] / image[:, 2:]
@@ -141,7 +145,9 @@ class Camera:
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
         p = self.params
-        noisy = rgb + self.rng.normal(0.0, p.rgb_noise, rgb.shape)
+        shape = depth.shape
+        # Intensity noise, one draw per pixel for all three channels (a third of the draws).
+        noisy = rgb + (p.rgb_noise * self.rng.standard_normal(shape, dtype=np.float32))[..., None]
         seen = np.isfinite(depth)
-        d = np.where(seen, depth + self.rng.normal(0.0, p.depth_noise, depth.shape), 0.0)
+        d = np.where(seen, depth + p.depth_noise * self.rng.standard_normal(shape, dtype=np.float32), 0.0)
         return RGBDImage(np.clip(noisy, 0, 255).astype(np.uint8), d.astype(np.float32), p.intrinsics(), frame, time)

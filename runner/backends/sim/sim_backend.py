@@ -13,6 +13,7 @@ import numpy as np
 from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
 from runner.backends.exceptions import BackendError, UnknownFrameError
 from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
+from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
 from runner.backends.sim.in_hand_object import InHandObject
@@ -36,7 +37,8 @@ class SimBackend:
             raise BackendError("a SimBackend needs a simulator with an arm")
         self.sim = simulator
         self.scene = scene
-        self.camera = None  # set by a scene that renders; rgbd() refuses until then
+        self.camera: Camera | None = None  # rgbd() refuses until one is attached
+        self._frame: RGBDImage | None = None  # latest rendered frame, replaced at the camera rate
         self._held: Product | None = None
 
     @staticmethod
@@ -46,7 +48,9 @@ class SimBackend:
         sim = Simulator(PadParams.from_config(cell.pad), GripperParams.from_config(cell.gripper),
                         TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
                         width=cell.gripper.max_width)
-        return SimBackend(sim, Scene(cell.fixtures, []))
+        backend = SimBackend(sim, Scene(cell.fixtures, []))
+        backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng)
+        return backend
 
     # -- clock ----------------------------------------------------------------------------
     def time(self) -> float:
@@ -129,9 +133,14 @@ class SimBackend:
     # -- camera, events -------------------------------------------------------------------
     def rgbd(self) -> RGBDImage:
         """Latest RGB-D frame of the eye-in-hand camera."""
-        if self.camera is None:
-            raise BackendError("this SimBackend has no camera attached (no scene to render)")
-        return self.camera.render(self.sim)
+        if self.camera is None or self.scene is None:
+            raise BackendError("this SimBackend has no camera or no scene to render")
+        period = 1.0 / self.camera.params.rate
+        if self._frame is None or self.sim.time - self._frame.timestamp >= period - 1e-9:
+            frame = self.sim.arm.params.camera_frame
+            stamp = period * int(self.sim.time / period + 1e-9)  # frames come at the camera's own clock
+            self._frame = self.camera.render(self.sim.arm.T_world_frame(frame), self.scene, stamp, frame)
+        return self._frame
 
     def events(self) -> list[BackendEvent]:
         """Drops (and other events) so far, oldest first."""
