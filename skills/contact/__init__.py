@@ -11,7 +11,7 @@ from skills.contact.pivoting_controller import (Feasibility, PivotingCommand, Pi
 from skills.contact.identification import (RadiusFit, RubFit, ShapeFit, fit_pressure_shape,
                                            fit_radius_model, fit_rub, k_from_xi_nu,
                                            radius_from_penetration, xi_nu_from_torque)
-from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
+from skills.contact.limit_surface import LimitSurface, LimitSurfaceCache, sigma_abs_of_wrench
 from skills.contact.limit_surface_table import StarValues
 from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_max, nu, tau_n_max,
                                      xi, xi_nu)
@@ -23,7 +23,8 @@ from skills.contact.slipping_avoidance_controller import (GraspForceCommand,
 from skills.contact.slip_observer import ObserverOutput, SlipObserver, WrenchMeasurement
 from skills.contact.two_fingers import GraspWrench, combine_fingers
 from skills.contact.velocity_controller import (VelocityCommand, VelocityControlConfig,
-                                                VelocityController, linearized_slip_dynamics)
+                                                VelocityController, linearized_slip_dynamics,
+                                                load_sign)
 from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_wrench,
                                                   normalized_friction_wrench, viscous_wrench)
 
@@ -33,7 +34,7 @@ __all__ = [
     "Feasibility", "GraspEstimate", "GraspEstimator", "GraspForceCommand", "PivotingCommand",
     "PivotingConfig", "PivotingController", "PivotingMode", "SlippingAvoidanceConfig",
     "SlippingAvoidanceController", "VelocityCommand", "VelocityControlConfig",
-    "VelocityController", "f_nls_at", "linearized_slip_dynamics", "pivoting_force",
+    "VelocityController", "LimitSurfaceCache", "load_sign", "f_nls_at", "linearized_slip_dynamics", "pivoting_force",
     "ContactModelError", "ContactParams", "CorEstimate", "CorRegion", "CorSolver", "CorSolverConfig",
     "GraspWrench", "LimitSurface", "ObserverOutput", "PlanarSlider", "SliderLoad", "SliderState",
     "SlipObserver", "WrenchMeasurement", "integrate_slider", "PressureDistribution", "StarValues", "Wrench",

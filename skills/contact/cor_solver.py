@@ -28,7 +28,7 @@ class CorRegion(Enum):
     PURE_TRANSLATION = "pure_translation"  # tau_n ~ 0: saturated at +-c_tilde_max
     PURE_ROTATION = "pure_rotation"  # f_t ~ 0: c~ = 0
     NO_LOAD = "no_load"  # f_t ~ 0 and tau_n ~ 0: c~ undefined, previous value held (0 at start)
-    NO_NORMAL_FORCE = "no_normal_force"  # f_n <= 0: only the f_n-free VCoR of (2.53) exists
+    NO_NORMAL_FORCE = "no_normal_force"  # f_n ~ 0: only the f_n-free VCoR of (2.53) exists
 
 
 class CorEstimate(NamedTuple):
@@ -143,10 +143,12 @@ class CorSolver:
         c_in = side * a_in
         if a_in >= self.config.c_tilde_max:
             return CorEstimate(c_in, CorRegion.PURE_TRANSLATION, iterations, c_in)
-        if f_n <= 0.0:
+        ft_max, tau_max = self.params.ft_max(f_n), self.params.tau_max(f_n)
+        # f_n <= 0, or so small that the normalisation (2.32) under- or overflows:
+        if not (ft_max > 0.0 and tau_max > 0.0 and abs(f_t) < 1e150 * ft_max
+                and abs(tau_n) < 1e150 * tau_max):
             return CorEstimate(c_in, CorRegion.NO_NORMAL_FORCE, iterations, c_in)
-        f_abs = abs(f_t) / self.params.ft_max(f_n)
-        t_abs = abs(tau_n) / self.params.tau_max(f_n)
+        f_abs, t_abs = abs(f_t) / ft_max, abs(tau_n) / tau_max
         ft_star, tau_star = self.ls.values(a_in)
         if f_abs * f_abs + t_abs * t_abs < ft_star * ft_star + tau_star * tau_star:  # eq. (2.77)
             return CorEstimate(c_in, CorRegion.INSIDE, iterations, c_in)

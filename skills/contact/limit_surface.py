@@ -60,10 +60,25 @@ class LimitSurface:
         return np.abs(self.ft_star(c_tilde)) ** (gamma + 1.0) / self.tau_star(c_tilde)
 
 
+class LimitSurfaceCache:
+    """Owner of one LimitSurface per k, so that loops and skills share tables (build ~0.3 s)."""
+
+    def __init__(self, intervals: int = DEFAULT_INTERVALS) -> None:
+        self.intervals = intervals
+        self._surfaces: dict[float, LimitSurface] = {}
+
+    def get(self, k: float) -> LimitSurface:
+        """The LimitSurface of shape k, built on first use."""
+        key = float(k)
+        if key not in self._surfaces:
+            self._surfaces[key] = LimitSurface(key, self.intervals)
+        return self._surfaces[key]
+
+
 def sigma_abs_of_wrench(f_t: float, tau_n: float, mu: float, delta: float, gamma: float,
                         xi_nu_k: float) -> float:
     """|sigma| = 2 xi nu delta |f_t|^(gamma+1) / (mu^gamma |tau_n|) [-], eq. (2.50); no f_n."""
     return 2.0 * xi_nu_k * delta * abs(f_t) ** (gamma + 1.0) / (mu**gamma * abs(tau_n))
 
 
-__all__ = ["LimitSurface", "StarValues", "sigma_abs_of_wrench"]
+__all__ = ["LimitSurface", "LimitSurfaceCache", "StarValues", "sigma_abs_of_wrench"]

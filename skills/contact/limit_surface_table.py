@@ -75,31 +75,29 @@ class LimitSurfaceTable:
         i, t = self._locate(np.abs(c))
         return self._horner(self._tau_array, i, t)
 
-    def values(self, a: float) -> tuple[float, float]:
-        """Scalar (f~*(a), tau~*(a)) for a = |c~| >= 0, without slopes (cheaper than star)."""
+    def _cell(self, a: float) -> tuple[int, float]:
+        """Interval index and local coordinate t in [0, 1] of a = |c~| on the u grid."""
         n = self.intervals
         x = (a / (1.0 + a) if a < 1e300 else 1.0) * n
         i = int(x)
         if i >= n:
             i = n - 1
-        t = x - i
+        return i, x - i
+
+    def values(self, a: float) -> tuple[float, float]:
+        """Scalar (f~*(a), tau~*(a)) for a = |c~| >= 0, without slopes (cheaper than star)."""
+        i, t = self._cell(a)
         f0, f1, f2, f3 = self._ft[i]
         g0, g1, g2, g3 = self._tau[i]
         return ((f3 * t + f2) * t + f1) * t + f0, ((g3 * t + g2) * t + g1) * t + g0
 
     def star(self, a: float) -> StarValues:
         """Scalar f~*(a), tau~*(a) and slopes for a = |c~| >= 0, pure-float path for 1 kHz loops."""
-        n = self.intervals
-        u = a / (1.0 + a) if a < 1e300 else 1.0
-        x = u * n
-        i = int(x)
-        if i >= n:
-            i = n - 1
-        t = x - i
+        i, t = self._cell(a)
         f0, f1, f2, f3 = self._ft[i]
         g0, g1, g2, g3 = self._tau[i]
         # dt/da = n du/da = n / (1 + a)^2
-        dt_da = n / ((1.0 + a) * (1.0 + a)) if a < 1e150 else 0.0
+        dt_da = self.intervals / ((1.0 + a) * (1.0 + a)) if a < 1e150 else 0.0
         return StarValues(
             ((f3 * t + f2) * t + f1) * t + f0,
             ((g3 * t + g2) * t + g1) * t + g0,

@@ -64,6 +64,15 @@ def linearized_slip_dynamics(f_bar: float, params: ContactParams, inertia: float
     return -s1 / inertia, -s_u * dg_dfn / inertia
 
 
+def load_sign(estimate: GraspEstimate) -> float:
+    """s_u from the measured generalised friction y (3.26): at rest sigma0 zeta = y = u (3.20).
+
+    y and omega_hat share the sign convention of the wrench fed to the estimator, so an s_u
+    taken this way is consistent with them whatever that convention is.
+    """
+    return -1.0 if estimate.y < 0.0 else 1.0
+
+
 class VelocityController:
     """Tracks omega_d with the normal force; s_u = sign of the external torque (3.55).
 

@@ -100,7 +100,7 @@ def test_never_nan_never_raises_on_finite_input(params, ls):
     samples = np.column_stack([
         np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 3, 3000),
         np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 1, 3000),
-        np.where(rng.uniform(size=3000) < 0.1, rng.uniform(-5, 0, 3000), 10 ** rng.uniform(-6, 3, 3000)),
+        np.where(rng.uniform(size=3000) < 0.1, rng.uniform(-5, 0, 3000), 10 ** rng.uniform(-300, 3, 3000)),
     ])
     for f_t, tau_n, f_n in samples:
         est = solver.solve(f_t, tau_n, f_n)

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
+from skills.contact.limit_surface import LimitSurface, LimitSurfaceCache, sigma_abs_of_wrench
 
 
 @pytest.mark.parametrize("k", [2.0, 4.0, math.inf])
@@ -63,3 +63,9 @@ def test_nls_depends_weakly_on_k(surfaces):
     c = np.linspace(-20, 20, 801)
     assert np.max(np.abs(surfaces[2.0].tau_star(c) - surfaces[math.inf].tau_star(c))) < 0.1
     assert np.max(np.abs(surfaces[2.0].ft_star(c) - surfaces[math.inf].ft_star(c))) < 0.1
+
+
+def test_cache_owns_one_surface_per_k():
+    cache = LimitSurfaceCache(intervals=64)
+    assert cache.get(4) is cache.get(4.0)
+    assert cache.get(2.0).k == 2.0

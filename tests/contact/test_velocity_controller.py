@@ -1,8 +1,9 @@
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.velocity_controller import (VelocityController, c_omega_coefficients,
-                                                linearized_slip_dynamics, VelocityControlConfig)
+from skills.contact.velocity_controller import (VelocityController, VelocityControlConfig,
+                                                c_omega_coefficients, linearized_slip_dynamics,
+                                                load_sign)
 
 from .harness import SliderPlant
 
@@ -59,3 +60,9 @@ def test_linearisation_more_force_slows_the_slip(params):
 def test_invalid_s_u_raises():
     with pytest.raises(ContactModelError):
         VelocityController(0.0)
+
+
+def test_load_sign_comes_from_the_measured_generalised_friction(params, ls):
+    estimate = SliderPlant(params, ls, c_tilde=0.1, u=-0.015).estimate()
+    assert load_sign(estimate._replace(y=-0.01)) == -1.0
+    assert load_sign(estimate._replace(y=0.01)) == 1.0
