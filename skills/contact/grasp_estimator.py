@@ -36,9 +36,10 @@ class GraspEstimator:
 
     def __init__(self, params: ContactParams, ls: LimitSurface | None = None,
                  inertia: float = 1.1e-3, sigma0: float = 50.0, gain: float = 100.0,
-                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig()) -> None:
+                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig(),
+                 g_min: float = 1e-3) -> None:
         self.params = params
-        self.observer = SlipObserver(params, ls, inertia, sigma0, gain, fingers, cor_config)
+        self.observer = SlipObserver(params, ls, inertia, sigma0, gain, fingers, cor_config, g_min)
         self.ls = self.observer.ls
 
     def step(self, dt: float, measurement: WrenchMeasurement) -> GraspEstimate:

@@ -37,12 +37,15 @@ class SlipObserver:
 
     With fingers = 2 the measurement is one finger's share of a symmetric grasp
     (GraspWrench.per_finger()) and y, g, sigma_1 are doubled (remark 3.4).
-    Defaults: J 1.1e-3 kg m^2, sigma0 50 N m/rad, l 100 (table 3.1, Section 3.4.1).
+    Defaults: J 1.1e-3 kg m^2, sigma0 50 N m/rad, l 100 (table 3.1, Section 3.4.1);
+    g_min [N m] floors g as the author's implementation did (FACTS: 0.001), so that an
+    unloaded pad does not make (3.32) infinitely stiff.
     """
 
     def __init__(self, params: ContactParams, ls: LimitSurface | None = None,
                  inertia: float = 1.1e-3, sigma0: float = 50.0, gain: float = 100.0,
-                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig()) -> None:
+                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig(),
+                 g_min: float = 1e-3) -> None:
         if not (inertia > 0.0 and sigma0 > 0.0 and gain >= 0.0 and fingers in (1, 2)):
             raise ContactModelError("SlipObserver needs J > 0, sigma0 > 0, l >= 0, fingers 1 or 2",
                                     (inertia, sigma0, gain, fingers))
@@ -50,6 +53,7 @@ class SlipObserver:
         self.cor = CorSolver(params, ls, cor_config)
         self.ls = self.cor.ls
         self.inertia, self.sigma0, self.gain, self.fingers = inertia, sigma0, gain, fingers
+        self.g_min = g_min
         self.state = SliderState(0.0, 0.0)
 
     def reset(self, state: SliderState = SliderState(0.0, 0.0)) -> None:
@@ -62,7 +66,7 @@ class SlipObserver:
         f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
         cor = self.cor.solve(f_t, tau_n, f_n)
         c_tilde = cor.c_tilde
-        g = max_dry_torque(f_n, c_tilde, self.params, self.ls, self.fingers)
+        g = max(max_dry_torque(f_n, c_tilde, self.params, self.ls, self.fingers), self.g_min)
         s1 = sigma1(f_n, c_tilde, self.params, self.fingers)
         y = self.fingers * slip_output(f_t, tau_n, c_tilde, f_n, self.params)
         self.state = integrate_slider(self.state, dt, SliderLoad(y, g, s1),

@@ -9,6 +9,7 @@ from skills.contact.contact_params import ContactParams
 from skills.contact.discrete_transfer_function import DiscreteTransferFunction
 from skills.contact.exceptions import ContactModelError
 from skills.contact.grasp_estimator import GraspEstimate
+from skills.contact.pivoting_controller import Feasibility, object_pivoting_feasibility
 from skills.contact.slipping_avoidance_controller import clamp
 
 
@@ -24,6 +25,7 @@ class VelocityControlConfig:
     k_s: float = 1.1
     f_min: float = 1.0
     f_max: float = 10.0
+    cor_limit: float = 1.0  # |c~| bound: (3.57)-(3.58) assume |c~| << 1 (object pivoting, 3.6.1)
 
     def __post_init__(self) -> None:
         if not (self.k_c > 0.0 and min(self.t11, self.t12, self.t21, self.t22) > 0.0):
@@ -32,12 +34,12 @@ class VelocityControlConfig:
 
 
 class VelocityCommand(NamedTuple):
-    """Commanded f_n [N], the bias f_bar [N], the tracked omega_d [rad/s] and whether the sign is feasible."""
+    """Commanded f_n [N], the bias f_bar [N], the tracked omega_d [rad/s] and the feasibility check."""
 
     f_n: float
     f_bar: float
     omega_d: float
-    feasible: bool
+    feasibility: Feasibility
 
 
 def c_omega_coefficients(config: VelocityControlConfig, s_u: float) -> tuple[list[float], list[float]]:
@@ -93,11 +95,20 @@ class VelocityController:
         self.f_bar = self.config.k_s * estimate.f_nls
         self.c_omega.reset()
 
+    def _feasibility(self, omega_d: float, estimate: GraspEstimate) -> Feasibility:
+        if omega_d * self.s_u < 0.0:  # Section 3.7: the motion must go the way the load pushes
+            return Feasibility(False, f"omega_d {omega_d:+.3g} rad/s against the load sign s_u {self.s_u:+.0f}")
+        return object_pivoting_feasibility(estimate.c_vcor, self.config.cor_limit)
+
     def step(self, dt: float, omega_d: float, estimate: GraspEstimate) -> VelocityCommand:
-        """f_n = f_bar + C_omega(omega_d - omega_hat) (3.61), clamped; integrator frozen at the limits."""
+        """f_n = f_bar + C_omega(omega_d - omega_hat) (3.61), clamped; integrator frozen at the limits.
+
+        An omega_d against the load is reported infeasible and replaced by 0 (hold); the
+        |c~| check is reported only, since the loop still behaves, just less as designed.
+        """
         cfg = self.config
-        feasible = omega_d * self.s_u >= 0.0  # the motion must go the way the load pushes
-        if not feasible:
+        feasibility = self._feasibility(omega_d, estimate)
+        if omega_d * self.s_u < 0.0:
             omega_d = 0.0
         if omega_d == 0.0:
             self.start(estimate)
@@ -105,4 +116,4 @@ class VelocityController:
         f_n = clamp(self.f_bar + raw, cfg.f_min, cfg.f_max)
         if f_n == self.f_bar + raw:  # conditional integration: no wind-up against a limit
             self.c_omega.commit(state)
-        return VelocityCommand(f_n, self.f_bar, omega_d, feasible)
+        return VelocityCommand(f_n, self.f_bar, omega_d, feasibility)

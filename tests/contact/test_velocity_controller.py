@@ -47,7 +47,16 @@ def test_desired_velocity_against_the_load_is_reported_and_not_tracked(params, l
     ctrl = VelocityController(-1.0)
     ctrl.start(plant.estimate())
     command = ctrl.step(1e-3, +0.3, plant.estimate())
-    assert not command.feasible and command.omega_d == 0.0
+    assert not command.feasibility.feasible and command.omega_d == 0.0
+    assert "against the load" in command.feasibility.reason
+
+
+def test_cor_far_from_the_grasp_point_is_reported(params, ls):
+    plant = SliderPlant(params, ls, c_tilde=2.5, u=-0.015)
+    ctrl = VelocityController(-1.0)
+    ctrl.start(plant.estimate())
+    command = ctrl.step(1e-3, -0.1, plant.estimate())
+    assert not command.feasibility.feasible and command.omega_d == -0.1
 
 
 def test_linearisation_more_force_slows_the_slip(params):
