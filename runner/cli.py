@@ -68,8 +68,20 @@ def plan(task: TaskArg, workers: Annotated[Optional[int], typer.Option(help="Pla
 
 
 def _plan(loaded: LoadedTask, workers: int | None) -> None:
-    raise _fail(f"{display_path(loaded.path)} is valid, but the task planner is not implemented in "
-                "this version yet; nothing was planned.", EXIT_UNAVAILABLE)
+    from runner.dry_run import dry_run, summary
+
+    typer.echo(f"planning {len(loaded.task.jobs)} job(s) of {display_path(loaded.path)} …", err=True)
+    try:
+        result = dry_run(loaded, workers=workers)
+    except KeyboardInterrupt:
+        raise _fail("interrupted: nothing was written", 130) from None
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
+    typer.echo(summary(result.plan))
+    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
+               f"(open with `rerun {display_path(result.recording)}`)")
+    if not result.plan.feasible:
+        raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()

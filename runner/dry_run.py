@@ -1,0 +1,110 @@
+"""`shelfbot plan` / `run --dry-run`: plan every job, then write report.json, a recording and a summary."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from runner.config import LoadedTask
+from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, held_object, product_size
+from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
+from runner.planning.task_planner import plan_task
+from runner.recording import Recording, resample
+from runner.report import new_run_dir, write_json
+from runner.robot import PIVOT_FRAME, Robot
+
+MODALITY_NAMES = {0: "slipping avoidance", 1: "pivoting"}
+HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
+
+
+@dataclass(frozen=True)
+class DryRun:
+    """What a dry run produced."""
+
+    run_dir: Path
+    plan: TaskPlan
+    report: Path
+    recording: Path
+
+
+def _request_line(request) -> str:
+    parts = []
+    for s in request.segments:
+        pivot = f", pivot {s.pivot[0]:+.2f}→{s.pivot_end:+.2f} rad" if s.modality == 1 else ""
+        parts.append(f"{MODALITY_NAMES[s.modality]} {s.duration:.1f} s{pivot}")
+    return f"    {request.name} [{request.branch}] {'; '.join(parts)}  (planned in {request.planning_time:.2f} s)"
+
+
+def _failure_line(attempt: GraspAttempt) -> str:
+    return f"    grasp {attempt.grasp!r}: {attempt.failed_request} failed ({attempt.reason}): {attempt.message}"
+
+
+def job_summary(job: JobPlan) -> list[str]:
+    """Readable lines for one job: chosen grasp, requests, or why every grasp failed."""
+    head = f"{job.job} ({job.product}): "
+    if not job.feasible:
+        return [head + f"NO PLAN after {job.planning_time:.2f} s", *(_failure_line(a) for a in job.attempts)]
+    lines = [head + f"grasp {job.chosen_grasp!r}, planned in {job.planning_time:.2f} s"]
+    lines += [_failure_line(a) for a in job.attempts if not a.feasible]
+    return lines + [_request_line(r) for r in job.chosen.requests]
+
+
+def summary(plan: TaskPlan) -> str:
+    """The whole plan for a person."""
+    lines = [f"task {plan.task}: {sum(j.feasible for j in plan.jobs)}/{len(plan.jobs)} jobs planned "
+             f"in {plan.planning_time:.2f} s"]
+    for job in plan.jobs:
+        lines += job_summary(job)
+    return "\n".join(lines)
+
+
+def _record_job(rec: Recording, robot: Robot, loaded: LoadedTask, job: JobPlan, t0: float) -> float:
+    """Animate the chosen chain of one job from time t0 [s]; returns the end time."""
+    product = loaded.products[job.product]
+    spec = next(j for j in loaded.task.jobs if j.name == job.job)
+    held = held_object(product, product.grasp(job.chosen_grasp))
+    T_base = T_base_world(loaded.cell)
+    size = product_size(product)
+    rec.log_object(t0, job.job, T_base @ spec.pick.matrix(), size)
+    t, holding = t0, False
+    for request in job.chosen.requests:
+        holding = holding or request.name == HELD_FROM
+        for segment in request.segments:
+            for i in resample(segment.t):
+                q = robot.full_q(segment.q[i], segment.pivot[i], held.opening)
+                rec.log_robot(t + segment.t[i], q)
+                if holding:
+                    T_obj = robot.frame_pose(q, PIVOT_FRAME) @ held.T_grasp_object0
+                    rec.log_object(t + segment.t[i], job.job, T_obj, size)
+                rec.log_scalar(t + segment.t[i], "modality", float(segment.modality))
+            t += segment.duration
+    rec.log_object(t, job.job, T_base @ T_world_target(loaded.cell, spec.place, product), size)
+    return t
+
+
+def record(path: Path, loaded: LoadedTask, plan: TaskPlan) -> Path:
+    """A rerun recording of the cell and every planned job, one after the other."""
+    robot = Robot.load(loaded.cell.robot.urdf)
+    rec = Recording(path, robot, fixture_boxes(loaded.cell))
+    t = 0.0
+    rec.log_robot(t, robot.full_q(np.asarray(loaded.cell.robot.home, float)))
+    for job in plan.jobs:
+        if job.feasible:
+            t = _record_job(rec, robot, loaded, job, t)
+    rec.close()
+    return path
+
+
+def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None = None) -> DryRun:
+    """Plan the task and write `runs/<timestamp>/{report.json, plan.rrd}` below the project root."""
+    started = datetime.now(timezone.utc)
+    plan = plan_task(loaded.task, loaded.products, loaded.cell, workers=workers)
+    run_dir = new_run_dir(runs or loaded.root / "runs", started)
+    recording = record(run_dir / "plan.rrd", loaded, plan)
+    report = write_json(run_dir / "report.json", {
+        "kind": "dry_run", "task": str(loaded.path), "started": started.isoformat(),
+        "feasible": plan.feasible, "recording": recording.name, "plan": plan.to_dict()})
+    return DryRun(run_dir, plan, report, recording)

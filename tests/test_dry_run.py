@@ -1,0 +1,48 @@
+"""`plan` / `run --dry-run` on the shipped task: real planner, real collision checks, real files."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from runner.config import ConfigLoader
+from runner.dry_run import dry_run, summary
+from runner.registry import SkillRegistry
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def planned(tmp_path_factory):
+    loaded = ConfigLoader(SkillRegistry.default()).load_task(REPO / "tasks" / "refill.yaml")
+    return loaded, dry_run(loaded, runs=tmp_path_factory.mktemp("runs"))
+
+
+def test_dry_run_writes_report_and_recording_into_a_fresh_run_folder(planned):
+    _, result = planned
+    assert result.report.parent == result.run_dir == result.recording.parent
+    report = json.loads(result.report.read_text())
+    assert report["kind"] == "dry_run" and report["recording"] == "plan.rrd"
+    assert result.recording.stat().st_size > 10_000
+
+
+def test_report_holds_every_job_with_its_chosen_grasp_or_per_grasp_reasons(planned):
+    loaded, result = planned
+    jobs = json.loads(result.report.read_text())["plan"]["jobs"]
+    assert [j["job"] for j in jobs] == [j.name for j in loaded.task.jobs]
+    for job in jobs:
+        if job["feasible"]:
+            chosen = next(a for a in job["attempts"] if a["grasp"] == job["chosen_grasp"])
+            assert [r["name"] for r in chosen["requests"]] == ["R1", "R2", "R3", "R4", "R5"]
+        else:
+            assert all(a["failed_request"] and a["reason"] for a in job["attempts"])
+
+
+def test_summary_names_each_job_and_each_request(planned):
+    loaded, result = planned
+    text = summary(result.plan)
+    for job in loaded.task.jobs:
+        assert job.name in text
+    assert "R5 [" in text
