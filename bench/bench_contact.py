@@ -65,7 +65,8 @@ def bench_step(params: ContactParams, ls: LimitSurface, dt: float) -> dict[str, 
             controller.step(dt, estimator.step(dt, m))
             times.append(time.perf_counter() - start)
         per_run.append(times)
-    result = {"all": statistics.median(statistics.median(t) for t in per_run)}
+    result = {"all": statistics.median(statistics.median(t) for t in per_run),
+              "best run": min(statistics.median(t) for t in per_run)}
     for name, span in PHASES.items():
         result[name] = statistics.median(statistics.median(t[span]) for t in per_run)
     return result
@@ -84,7 +85,8 @@ def main() -> None:
         cost = bench_step(params, ls, 1.0 / rate)
         phases = ", ".join(f"{name} {cost[name] * 1e6:.1f}" for name in PHASES)
         print(f"full step at {rate:.0f} Hz (CoR + observer + f_nLS + controller): "
-              f"{cost['all'] * 1e6:.1f} us median (target < 50); by phase [us]: {phases}")
+              f"{cost['all'] * 1e6:.1f} us median (target < 50), best run {cost['best run'] * 1e6:.1f}; "
+              f"by phase [us]: {phases}")
 
 
 if __name__ == "__main__":

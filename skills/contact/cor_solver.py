@@ -16,6 +16,7 @@ from skills.contact.contact_params import ContactParams
 from skills.contact.exceptions import ContactModelError
 from skills.contact.limit_surface import LimitSurface, sigma_abs_of_wrench
 from skills.contact.safeguarded_newton import safeguarded_newton
+from skills.contact.sigma_inverse_table import SigmaInverseTable
 
 _LOG_A_MIN = -60.0  # |c~| = 1e-26: the pure-rotation end of the search in log |c~|
 
@@ -80,8 +81,9 @@ class CorSolver:
         if self.ls.k != params.k:
             raise ContactModelError("LimitSurface k differs from ContactParams.k", (self.ls.k, params.k))
         self.config = config
-        self.c_tilde = 0.0  # last estimate, the warm start
+        self.c_tilde = 0.0  # last estimate, the warm start of the viscous branch
         self._log_sigma_max = self._log_sigma_abs(config.c_tilde_max)
+        self._sigma_inverse = SigmaInverseTable(self.ls, params.gamma, config.c_tilde_max)
 
     def _log_sigma_abs(self, a: float) -> float:
         v = self.ls.star(a)
@@ -102,7 +104,7 @@ class CorSolver:
         if log_sigma >= self._log_sigma_max:
             return self.config.c_tilde_max, 0
         x_hi = math.log(self.config.c_tilde_max)
-        x0 = math.log(abs(self.c_tilde)) if self.c_tilde != 0.0 else 0.0
+        x0 = self._sigma_inverse.log_c(log_sigma)  # ~1e-8 off: Newton confirms in one evaluation
         root = safeguarded_newton(lambda x: self._sigma_residual(x, log_sigma), _LOG_A_MIN, x_hi,
                                   x0, self.config.tol, self.config.max_iterations)
         return math.exp(root.x), root.iterations
