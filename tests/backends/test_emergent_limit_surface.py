@@ -37,7 +37,7 @@ def steady_wrench(pad: PadParams, f_n: float, c: float, omega: float, steps: int
     v_origin = (0.0, -omega * c)  # omega e_z x (0 - c e_x), eq. (2.62)
     for _ in range(steps):
         field.drive(v_origin, omega)
-    return field.pad_wrenches(v_origin, omega)[0]
+    return field.pad_wrenches()[0]
 
 
 def measured_nls(pad: PadParams, f_n: float) -> np.ndarray:
@@ -76,7 +76,7 @@ def test_pure_translation_gives_coulomb_friction() -> None:
     v = (0.01 * np.cos(0.7), 0.01 * np.sin(0.7))
     for _ in range(100):
         field.drive(v, 0.0)
-    w = field.pad_wrenches(v, 0.0)[0]
+    w = field.pad_wrenches()[0]
     assert np.hypot(w[0], w[1]) == pytest.approx(MU * f_n, rel=1e-3)
     assert np.dot(w[:2], v) < 0.0  # opposes the slip
     assert abs(w[2]) < 1e-6

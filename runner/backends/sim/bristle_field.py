@@ -38,7 +38,6 @@ class BristleField:
         self._dz = np.zeros((2, m))  # last step's change of z [m]
         self._v, self._v_key = np.zeros((2, m)), ((0.0, 0.0), 0.0)  # last element velocities [m/s]
         self._damping = pad.micro_damping / dt  # sigma1 / (step sigma0) of the last step [-]
-        self.relaxation = 0.0  # load-weighted sigma0 |v| dt / g of the last step: ~0 in stick [-]
         self.f_n = np.zeros(n_pads)  # normal force per pad [N]
         self.rho = np.zeros(n_pads)  # contact radius per pad [m]
         self._set_geometry(np.zeros(n_pads))
@@ -59,7 +58,7 @@ class BristleField:
         self.g = self.mu * self._per_pad(self.f_n) * u_load  # Coulomb limit per element [N]
         self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
-        self._g_share = self.g / max(float(self.g.sum()), _TINY)  # share of the Coulomb capacity [-]
+        self._stiffness = {h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)}
         self._neg_rate = -self._sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
         self._moments = np.vstack([np.ones_like(area), self.P[0], self.P[1], (self.P * self.P).sum(0)])
 
@@ -91,17 +90,22 @@ class BristleField:
         """
         step = h * self.dt
         damping = self.pad.micro_damping / step  # sigma1 / (h dt) over sigma0 [-]
+        stiffness = self._stiffness[h]  # sigma0 + sigma1 / (h dt) [N/m]
         v = self._v if (v_O, omega) == self._v_key else self._element_velocity(v_O, omega)
-        x_neg = np.hypot(v[0], v[1]) * (h * self._neg_rate)  # -sigma0 |v| h dt / g
-        # Load-weighted share of the elements that relaxed this step: the pressure-free rim
-        # slides at any speed but carries nothing, so it must not count.
-        self.relaxation = -float(np.dot(self._g_share, np.maximum(x_neg, -1.0)))
+        x_neg = np.hypot(v[0], v[1])
+        x_neg *= self._neg_rate if h == 1 else h * self._neg_rate  # -sigma0 |v| h dt / g
         em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| h dt / g)
         self._em1, self._damping = em1, damping
-        self._phi_dt = em1 / np.minimum(x_neg, -_TINY) * step  # (1 - e) / x * h dt, -> h dt sticking
-        # f0 = (sigma1/(h dt) - (sigma0 + sigma1/(h dt)) e) z = -sigma0 (1 + (1 + damping) em1) z
-        w = ((1.0 + damping) * em1 + 1.0) * self._sigma0 * self.z
-        d = (1.0 + damping) * self._sigma0 * self._phi_dt + self._beta
+        phi_dt = np.minimum(x_neg, -_TINY, out=x_neg)
+        np.divide(em1, phi_dt, out=phi_dt)
+        phi_dt *= step  # (1 - e) / x * h dt, -> h dt sticking
+        self._phi_dt = phi_dt
+        # f0 = (sigma1/(h dt) - (sigma0 + sigma1/(h dt)) e) z = -(sigma0 + stiffness em1) z
+        w = stiffness * em1
+        w += self._sigma0
+        w = w * self.z
+        d = stiffness * phi_dt
+        d += self._beta
         sums = (-w.sum(1)).tolist()
         sums.append(-float(np.vdot(self.rot, w)))
         return sums + (self._moments @ d).tolist()
@@ -121,9 +125,10 @@ class BristleField:
         self.commit(v_O, omega)
 
     # -- read-out ---------------------------------------------------------------------------
-    def pad_wrenches(self, v_O: tuple[float, float], omega: float) -> np.ndarray:
-        """Friction each pad applies to the object, (f_x, f_y, tau_z) about its centre. Shape (n_pads, 3)."""
-        v = self._element_velocity(v_O, omega)
+    def pad_wrenches(self) -> np.ndarray:
+        """Friction each pad applied to the object at the end of the last step, (f_x, f_y, tau_z)
+        about its centre. Shape (n_pads, 3)."""
+        v = self._v
         f = -self._sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
         forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
         torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)

@@ -26,9 +26,9 @@ GRAVITY_WORLD = (0.0, 0.0, -9.81)  # [m/s^2]
 LEFT_PADS = "left_pads"  # the pad centre slid off the gripped face
 FORCE_TOO_LOW = "grasp_force_too_low"  # slid off while 2 mu f_n could not carry the in-plane load
 CONTACT_LOST = "contact_lost"  # no normal force on any pad while held
-# Below this load-weighted bristle relaxation per step the contact sticks: the dynamics are
-# linear and a double step is as accurate (simulator.py takes it then) [-].
-STICK_RELAXATION = 1e-3
+# Below this slip speed at the patch rim the contact at most creeps (partial slip of the
+# rim): a double step is then as accurate as two single ones, and simulator.py takes it [m/s].
+CREEP_SPEED = 1e-3
 
 
 class FrameMotion(NamedTuple):
@@ -131,9 +131,11 @@ class InHandObject:
         return tuple(g_rel[i] - euler[i] - centrifugal[i] - 2.0 * coriolis[i] for i in range(3))
 
     @property
-    def stuck(self) -> bool:
-        """Deep in stick: the load-weighted bristle relaxation of the last step is below STICK_RELAXATION."""
-        return self._engaged and self.field.relaxation < STICK_RELAXATION
+    def creeping(self) -> bool:
+        """Stuck or creeping: slip at the pad centre plus rotation times the patch radius < CREEP_SPEED."""
+        v_x, v_y = self._v_O
+        rim = abs(self.u[2]) * float(self.field.rho.max())
+        return self._engaged and math.hypot(v_x, v_y) + rim < CREEP_SPEED
 
     def step(self, motion: FrameMotion, h: int = 1) -> None:
         """Advance by h dt: linearly-implicit Euler on (c, theta), exact bristle relaxation."""
@@ -184,8 +186,7 @@ class InHandObject:
         """Friction (f_x, f_y, tau_z) each pad applies to the object about its centre, in G. Shape (2, 3)."""
         if not self.held:
             return np.zeros((2, 3))
-        t = self.twist()
-        return self.field.pad_wrenches((t.v_x, t.v_y), t.omega)
+        return self.field.pad_wrenches()
 
     def _pad_centre_on_face(self) -> tuple[float, float]:
         """The pad centre in the object's in-plane frame (origin at the grasp point at grasp time)."""

@@ -20,7 +20,7 @@ from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.gripper import Gripper, GripperForceLoop, GripperParams
 from runner.backends.sim.in_hand_object import FrameMotion, InHandObject, static_frame
 from runner.backends.sim.object_truth import ObjectTruth
-from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensor, pad_load_in_grasp
+from runner.backends.sim.tactile_sensor import TactileParams, TactileSensor, pad_load_in_tactile
 
 FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
 
@@ -28,7 +28,7 @@ FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the co
 @dataclass(frozen=True)
 class SimParams:
     """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream;
-    adaptive: double in-hand steps while every contact element sticks."""
+    adaptive: double in-hand steps while the object sticks or creeps in the fingers."""
 
     dt: float = 1e-3
     arm_every: int = 4
@@ -52,7 +52,6 @@ class Simulator:
         self.force_loop = GripperForceLoop(gripper)
         self.sensors = {f: TactileSensor(f, tactile, self.rng) for f in FINGERS}
         self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
-        self._R_grasp_tactile = {f: T_grasp_tactile(f, 0.0)[:3, :3] for f in FINGERS}
         fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
         self.motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
         self.object: InHandObject | None = None
@@ -135,12 +134,12 @@ class Simulator:
             self.object.set_normal_forces(self._pad_forces)
 
     def _step_object(self) -> None:
-        """Single step, or a double step at even steps while the object is deep in stick."""
+        """Single step, or a double step at even steps while the object sticks or creeps."""
         self._step_object_forces()
         if self._object_ahead:
             self._object_ahead = False
             return
-        if self.params.adaptive and self.steps % 2 == 0 and self.object.stuck:
+        if self.params.adaptive and self.steps % 2 == 0 and self.object.creeping:
             self.object.step(self.motion, 2)
             self._object_ahead = True
         else:
@@ -154,8 +153,8 @@ class Simulator:
         friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
         f_n = self._pad_forces[0] if held else 0.0
         for i, finger in enumerate(FINGERS):
-            force, torque = pad_load_in_grasp(friction[i], f_n, finger)
-            self.sensors[finger].sample(self.time, force, torque, self._R_grasp_tactile[finger])
+            force, torque = pad_load_in_tactile(friction[i], f_n, finger)
+            self.sensors[finger].sample(self.time, force, torque)
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

@@ -54,14 +54,16 @@ def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
     return T
 
 
-def pad_load_in_grasp(friction_on_object: np.ndarray, f_n: float, finger: str) -> tuple[np.ndarray, np.ndarray]:
-    """Wrench the object applies to a pad, in G: force [N], torque [N m] about the pad centre, (3,) each.
+def pad_load_in_tactile(friction_on_object: np.ndarray, f_n: float, finger: str) -> tuple[np.ndarray, np.ndarray]:
+    """Wrench the object applies to a pad, in that finger's sensor frame: force [N], torque [N m], (3,) each.
 
-    friction_on_object: (f_x, f_y, tau_z) the pad applies to the object, in G (reaction is opposite).
+    friction_on_object: (f_x, f_y, tau_z) the pad applies to the object, in G; the load on the
+    pad is its reaction, and T_grasp_tactile turns G into the sensor frame (y, z flip on the right).
     """
-    normal = f_n if finger == "left" else -f_n
-    force = np.array([-friction_on_object[0], -friction_on_object[1], normal])
-    return force, np.array([0.0, 0.0, -friction_on_object[2]])
+    fx, fy, tau = friction_on_object
+    if finger == "left":
+        return np.array([-fx, -fy, f_n]), np.array([0.0, 0.0, -tau])
+    return np.array([-fx, fy, f_n]), np.array([0.0, 0.0, tau])
 
 
 class TactileSensor:
@@ -78,13 +80,12 @@ class TactileSensor:
         self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
         self.last = FingerWrench(np.zeros(3), np.zeros(3), self.frame, 0.0)
 
-    def sample(self, time: float, force_grasp: np.ndarray, torque_grasp: np.ndarray,
-               R_grasp_tactile: np.ndarray) -> FingerWrench:
-        """New reading at `time` [s] of the true load (in G) seen in the sensor frame."""
+    def sample(self, time: float, force: np.ndarray, torque: np.ndarray) -> FingerWrench:
+        """New reading at `time` [s] of the true load, force [N] and torque [N m] in the sensor frame."""
         draws = self.rng.standard_normal(12)
-        self.bias = self._decay * self.bias + self._drift_step * draws[:6]
-        noisy = self.bias + self._noise * draws[6:]
-        force = R_grasp_tactile.T @ force_grasp + noisy[:3]
-        torque = R_grasp_tactile.T @ torque_grasp + noisy[3:]
-        self.last = FingerWrench(force, torque, self.frame, time)
+        self.bias *= self._decay
+        self.bias += self._drift_step * draws[:6]
+        noisy = self._noise * draws[6:]
+        noisy += self.bias
+        self.last = FingerWrench(force + noisy[:3], torque + noisy[3:], self.frame, time)
         return self.last
