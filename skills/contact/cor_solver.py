@@ -100,7 +100,10 @@ class CorSolver:
     def _inside(self, f_t: float, tau_n: float) -> tuple[float, int]:
         """|c~| on the sigma-curve, eq. (2.53); c_tilde_max when beyond it."""
         p = self.params
-        log_sigma = math.log(sigma_abs_of_wrench(f_t, tau_n, p.mu, p.delta, p.gamma, p.xi_nu))
+        sigma = sigma_abs_of_wrench(f_t, tau_n, p.mu, p.delta, p.gamma, p.xi_nu)
+        if sigma < 1e-300:  # |f_t|^(gamma+1) underflowed: pure rotation to machine precision
+            return 0.0, 0
+        log_sigma = math.log(sigma)
         if log_sigma >= self._log_sigma_max:
             return self.config.c_tilde_max, 0
         x_hi = math.log(self.config.c_tilde_max)
@@ -139,12 +142,19 @@ class CorSolver:
             return CorEstimate(c, CorRegion.PURE_TRANSLATION, 0, c)
         return None
 
-    def _classify(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
-        side = -_sign_or_plus(f_t) * _sign_or_plus(tau_n)  # eq. (2.53)
+    def _sigma_curve(self, f_t: float, tau_n: float) -> CorEstimate:
+        """VCoR on the sigma-curve with the sign constraint of eq. (2.53); saturated is translation."""
         a_in, iterations = self._inside(f_t, tau_n)
-        c_in = side * a_in
-        if a_in >= self.config.c_tilde_max:
-            return CorEstimate(c_in, CorRegion.PURE_TRANSLATION, iterations, c_in)
+        c_in = -_sign_or_plus(f_t) * _sign_or_plus(tau_n) * a_in
+        region = CorRegion.PURE_TRANSLATION if a_in >= self.config.c_tilde_max else CorRegion.INSIDE
+        return CorEstimate(c_in, region, iterations, c_in)
+
+    def _classify(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
+        on_curve = self._sigma_curve(f_t, tau_n)
+        c_in, iterations = on_curve.c_tilde, on_curve.iterations
+        if on_curve.region is CorRegion.PURE_TRANSLATION:
+            return on_curve
+        a_in, side = abs(c_in), math.copysign(1.0, c_in)
         ft_max, tau_max = self.params.ft_max(f_n), self.params.tau_max(f_n)
         # f_n <= 0, or so small that the normalisation (2.32) under- or overflows:
         if not (ft_max > 0.0 and tau_max > 0.0 and abs(f_t) < 1e150 * ft_max
@@ -163,13 +173,7 @@ class CorSolver:
         """The f_n-free VCoR of the sigma-curve, eq. (2.53) with the singular cases of (2.80)."""
         if not (math.isfinite(f_t) and math.isfinite(tau_n)):
             raise ContactModelError("vcor needs finite (f_t, tau_n)", (f_t, tau_n))
-        estimate = self._singular(f_t, tau_n)
-        if estimate is None:
-            a_in, iterations = self._inside(f_t, tau_n)
-            region = CorRegion.PURE_TRANSLATION if a_in >= self.config.c_tilde_max else CorRegion.INSIDE
-            c_in = -_sign_or_plus(f_t) * _sign_or_plus(tau_n) * a_in
-            estimate = CorEstimate(c_in, region, iterations, c_in)
-        return estimate
+        return self._singular(f_t, tau_n) or self._sigma_curve(float(f_t), float(tau_n))
 
     def solve(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
         """c~ of the friction wrench f_t [N], tau_n [N m] under normal force f_n [N], eq. (2.80)."""

@@ -117,3 +117,9 @@ def test_warm_start_gives_the_same_answer_as_a_cold_start(params, ls):
 def test_non_finite_input_raises(params, ls):
     with pytest.raises(ContactModelError):
         CorSolver(params, ls).solve(float("nan"), 0.0, 1.0)
+
+
+def test_zero_thresholds_and_underflowing_wrenches_stay_finite(params, ls):
+    solver = CorSolver(params, ls, CorSolverConfig(torque_eps=0.0, force_eps=0.0))
+    for f_t, tau_n, f_n in [(1e-300, 0.01, 5.0), (1.0, 1e-320, 5.0), (1e-300, 1e-300, 1e-300)]:
+        assert math.isfinite(solver.solve(f_t, tau_n, f_n).c_tilde)
