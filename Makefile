@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/shelfbot validate tasks/refill.yaml
+	$(BIN)/shelfbot run tasks/refill.yaml --dry-run
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

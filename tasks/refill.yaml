@@ -11,10 +11,10 @@ planner:
   workers: 1
   seed: 7
 jobs:
-  - name: pa_right_middle
+  - name: pa_right_bottom
     product: P_A
     pick: {xyz: [0.84, 0.08, 0.04], rpy: [0, 0, 3.1415927]}
-    place: {fixture: right_shelf, layer: middle, facing: center}
+    place: {fixture: right_shelf, layer: bottom, facing: center}
   - name: pb_left_top
     product: P_B
     pick: {xyz: [0.84, -0.08, 0.04], rpy: [0, 0, 3.1415927]}
