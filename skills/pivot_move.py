@@ -26,6 +26,8 @@ VERTICAL_PIVOT_THRESHOLD = 0.05
 MIN_COM_DISTANCE = 0.01
 # Angular acceleration allowed to the virtual joint when timing a pivoting segment [rad/s^2].
 PIVOT_ACCELERATION = 2.0
+# Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
+GRIPPER_PIVOT_CANDIDATES = 4
 # Tolerance of the pivoting constraint c_p (grasp point held fixed) [m].
 GRASP_POINT_TOLERANCE = 0.005
 
@@ -116,11 +118,29 @@ class PivotingPlan:
 
     def _gripper_pivot(self, q_tilde: np.ndarray, theta0: float, T_world_goal: np.ndarray,
                        constraints: Sequence[PathConstraint]) -> PivotResult:
-        """Lines 16-25: r_v plan for a feasible angle, gripper pivot about the fixed grasp point, fixed plan."""
+        """Lines 16-25: r_v plan for a feasible angle, gripper pivot about the fixed grasp point, fixed plan.
+
+        The thesis takes the angle wherever the r_v plan ends. A gripper pivot about a fixed grasp
+        point is often out of reach for large turns, so we plan line 17 towards each feasible r_v
+        goal in turn, smallest turn first, and keep the first whose lines 19-24 succeed.
+        """
+        active = self.planner.active(Model.AUGMENTED)
+        goals = self.planner.goals(q_tilde, T_world_goal, Target.OBJECT, active, constraints)
+        piv = self.robot.index.pivot
+        goals.sort(key=lambda q: abs(q[piv] - q_tilde[piv]))
+        error: PlanningError | None = None
+        for goal in goals[:GRIPPER_PIVOT_CANDIDATES]:
+            try:
+                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints)[-1]  # lines 17-18
+                return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints)
+            except PlanningError as failure:
+                error = failure
+        raise error
+
+    def _pivot_then_fixed(self, q_tilde: np.ndarray, theta0: float, q_v: np.ndarray, T_world_goal: np.ndarray,
+                          constraints: Sequence[PathConstraint]) -> PivotResult:
+        """Lines 19-24 for the relative angle of q_v."""
         started = time.perf_counter()
-        rv = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.AUGMENTED, constraints,
-                               timed=False)                                       # line 17
-        q_v = rv.path[-1]                                                         # line 18
         T_world_grasp0 = self.robot.frame_pose(q_tilde, GRASP_FRAME)
         c_p = [*constraints, GraspPointBox(T_world_grasp0[:3, 3],
                                            np.full(3, GRASP_POINT_TOLERANCE))]    # line 19

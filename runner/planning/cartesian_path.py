@@ -7,7 +7,7 @@ from typing import Callable
 import numpy as np
 import pinocchio as pin
 
-from runner.planning.exceptions import NoPathError, UnreachablePoseError
+from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.ik import IKSettings, solve_ik
 from runner.robot import Robot
 
@@ -35,27 +35,32 @@ def steps_needed(T_start: np.ndarray, T_goal: np.ndarray) -> int:
 
 def cartesian_path(robot: Robot, frame: str, q0: np.ndarray, T_goal: np.ndarray, active: np.ndarray,
                    valid: Callable[[np.ndarray], bool], settings: IKSettings = IKSettings()) -> np.ndarray:
-    """Augmented joint path [n, nq] following the geodesic from the current pose of `frame` to T_goal."""
+    """Augmented joint path [n, nq] following the geodesic from the current pose of `frame` to T_goal.
+
+    A waypoint that cannot be followed means no path along the constraint (ConstrainedPathError),
+    not an unreachable goal: the caller may try another goal.
+    """
     T_start = robot.frame_pose(q0, frame)
     rng = np.random.default_rng(0)
     path = [q0]
-    for T in geodesic(T_start, T_goal, steps_needed(T_start, T_goal))[1:]:
-        path.append(_next_waypoint(robot, frame, T, path[-1], active, valid, settings, rng))
+    poses = geodesic(T_start, T_goal, steps_needed(T_start, T_goal))
+    for k, T in enumerate(poses[1:], start=1):
+        q = _next_waypoint(robot, frame, T, path[-1], active, valid, settings, rng)
+        if q is None:
+            raise ConstrainedPathError(frame, T, (k - 1) / (len(poses) - 1))
+        path.append(q)
     return np.array(path)
 
 
 def _next_waypoint(robot: Robot, frame: str, T: np.ndarray, q_prev: np.ndarray, active: np.ndarray,
-                   valid: Callable[[np.ndarray], bool], settings: IKSettings, rng: np.random.Generator) -> np.ndarray:
-    """IK for the next pose near q_prev; small random re-seeds get DLS off a joint limit."""
-    reached = False
+                   valid: Callable[[np.ndarray], bool], settings: IKSettings,
+                   rng: np.random.Generator) -> np.ndarray | None:
+    """IK for the next pose near q_prev (None if it cannot be followed); re-seeds get DLS off a limit."""
     for attempt in range(CONTINUATION_RESEEDS + 1):
         seed = q_prev.copy()
         if attempt:
             seed[active] += rng.normal(0.0, 0.1, len(active))
         q = solve_ik(robot, frame, T, seed, active, settings)
-        reached |= q is not None
         if q is not None and np.max(np.abs(q[active] - q_prev[active])) <= MAX_JOINT_JUMP and valid(q):
             return q
-    if not reached:
-        raise UnreachablePoseError(frame, T)
-    raise NoPathError("cartesian path", 0.0)
+    return None

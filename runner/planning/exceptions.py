@@ -62,6 +62,21 @@ class NoPathError(PlanningError):
         super().__init__(f"{planner} found no collision-free path within {time_limit:g} s")
 
 
+class ConstrainedPathError(NoPathError):
+    """A path held on a constraint (the gripper pivot about the fixed grasp point) cannot be followed."""
+
+    reason = "no_path_along_constraint"
+
+    def __init__(self, frame: str, T_world_stuck: np.ndarray, progress: float) -> None:
+        self.frame = frame
+        self.T_world_stuck = np.asarray(T_world_stuck)
+        self.progress = progress
+        PlanningError.__init__(self, f"{frame!r} cannot follow its constrained path at "
+                                     f"{np.round(self.T_world_stuck[:3, 3], 3).tolist()} m after "
+                                     f"{100 * progress:.0f}% of the turn (joint limits or collision)")
+        self.planner, self.time_limit = "constrained path", 0.0
+
+
 class PathCheckError(PlanningError):
     """The timed path fails the dense re-check (collision or limit) at time t [s]."""
 
