@@ -128,7 +128,10 @@ def metrics(trace: Trace) -> dict:
     t, w, w_hat = trace["t"], trace["omega"], trace["omega_hat"]
     i, j = int(np.argmax(np.abs(w))), int(np.argmax(np.abs(w_hat)))
     theta, theta_hat = integral(t, w), integral(t, w_hat)
-    return {"peak_omega": float(w[i]), "peak_omega_hat": float(w_hat[j]),
+    after = np.nonzero((t > t[i]) & (np.abs(w) < 0.05 * abs(w[i])))[0]
+    k = int(after[0]) if after.size else len(t) - 1  # the slip is over here
+    return {"t_slip_over": float(t[k]), "theta_error_after_slip": float(theta_hat[k] - theta[k]),
+            "theta_after_slip": float(theta[k]),"peak_omega": float(w[i]), "peak_omega_hat": float(w_hat[j]),
             "peak_ratio": float(w_hat[j] / w[i]) if w[i] else math.nan,
             "t_peak_omega": float(t[i]), "t_peak_omega_hat": float(t[j]),
             "final_theta": float(theta[-1]), "final_theta_hat": float(theta_hat[-1]),

@@ -25,7 +25,7 @@ from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.velocity_controller import VelocityController  # noqa: E402
 
 # Trapezoid: still until T0, ramp to OMEGA_PEAK in T_RAMP, hold T_HOLD, ramp back to 0 [s, rad/s].
-T0, T_RAMP, T_HOLD, OMEGA_PEAK = 2.0, 1.0, 3.0, -0.15
+T0, T_RAMP, T_HOLD, OMEGA_PEAK = 2.0, 1.0, 2.0, -0.3
 
 
 def omega_d(t: float) -> float:
@@ -62,6 +62,7 @@ def metrics(trace: Trace) -> dict:
             "plateau_mean_omega_hat": float(w_hat[plateau].mean()),
             "plateau_rms_error": float(np.sqrt(np.mean((w - w_d)[plateau] ** 2))),
             "rms_error_while_moving": float(np.sqrt(np.mean((w - w_d)[moving] ** 2))),
+            "max_theta_error_while_moving": float(np.max(np.abs(theta - theta_d)[moving])),
             "final_theta": float(theta[-1]), "final_theta_d": float(theta_d[-1]),
             "final_theta_hat": float(integral(t, w_hat)[-1]),
             "dropped": bool(np.any(trace["held"] == 0.0))}
@@ -87,6 +88,7 @@ def plot(trace: Trace, path: Path) -> None:
     right.set_ylabel("[N m]")
     ax[3].plot(t, np.abs(trace["g"]), label="g")
     ax[3].plot(t, np.abs(trace["y"]), "--", label="|y|")
+    ax[3].set_ylim(0.0, 1.5 * np.percentile(np.abs(trace["g"]), 99))  # past the first sample's transient
     ax[3].set_ylabel("[N m]")
     ax[3].set_xlabel("t [s]")
     for a in ax:
