@@ -25,6 +25,8 @@ from runner.world import World
 PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
 # IK rounds before a goal whose solutions all collide is declared in collision.
 GOAL_ROUNDS = 3
+# Division of the OMPL check step when re-planning after a failed dense re-check.
+REFINE = 4
 
 
 class Target(str, Enum):
@@ -111,17 +113,21 @@ class ManipulatorPlanner:
         raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
-                  constraints: Sequence[PathConstraint] = ()) -> np.ndarray:
-        """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free)."""
+                  constraints: Sequence[PathConstraint] = (), refine: int = 1) -> np.ndarray:
+        """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free).
+
+        refine > 1 divides the validity-check step, for a re-plan after a failed dense re-check.
+        """
         if self.world.in_collision(q0):
             raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
         valid = self.validity(q0, active, constraints)
+        settings = replace(self.planner, check_step=self.planner.check_step / refine)
         for goal in goals[:2]:
-            if straight_line_valid(valid, q0[active], goal[active], self.planner.check_step):
+            if straight_line_valid(valid, q0[active], goal[active], settings.check_step):
                 return np.array([q0, goal])
         sub = plan_joint_path(valid, self.robot.augmented.lowerPositionLimit[active],
                               self.robot.augmented.upperPositionLimit[active], q0[active],
-                              [g[active] for g in goals], self.planner)
+                              [g[active] for g in goals], settings)
         path = np.tile(q0, (len(sub), 1))
         path[:, active] = sub
         return path
@@ -151,7 +157,14 @@ class ManipulatorPlanner:
         if not timed:
             return Plan(path, None)
         # r_s keeps the pivot where q0 has it, so the arm alone decides validity of timed samples.
-        timing = self.timed(path, self.validity(q0, self.robot.index.arm, constraints))
+        valid = self.validity(q0, self.robot.index.arm, constraints)
+        try:
+            timing = self.timed(path, valid)
+        except PathCheckError:
+            # OMPL checks motions every check_step; the dense re-check is finer and may find a
+            # state in between that is invalid: re-plan once with a finer OMPL resolution.
+            path = self.plan_path(q0, goals, active, constraints, refine=REFINE)
+            timing = self.timed(path, valid)
         pivot = np.full(len(timing.t), q0[self.robot.index.pivot])
         segment = constant_segment(kind, timing.t, timing.q, pivot, SLIPPING_AVOIDANCE,
                                    time.perf_counter() - started)

@@ -34,4 +34,4 @@ def check_timed_path(t: np.ndarray, q: np.ndarray, qd: np.ndarray, lower: np.nda
     ts, qs = dense_samples(t, q, step)
     for ti, qi in zip(ts, qs):
         if not valid(qi):
-            raise PathCheckError(float(ti), "collision")
+            raise PathCheckError(float(ti), "collision or path constraint violated")

@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.planning.exceptions import GoalInCollisionError, NoPathError, UnreachablePoseError
+from runner.planning.exceptions import GoalInCollisionError, NoPathError, UnknownPlannerError, UnreachablePoseError
 from runner.planning.ik import ik_solutions
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings, plan_joint_path
+from runner.planning.path_constraint import GraspPointBox
 from runner.planning.timing import time_path
 from runner.robot import GRASP_FRAME, Robot
 from runner.world import World
@@ -77,3 +78,20 @@ def test_toppra_timing_starts_and_ends_at_rest_within_limits():
     assert np.all(np.abs(timed.qd) <= v_max * 1.01)
     acc = np.diff(timed.qd, axis=0) / np.diff(timed.t)[:, None]
     assert np.all(np.abs(acc) <= a_max * 1.05)
+
+
+def test_unknown_planner_error_lists_the_valid_planners():
+    with pytest.raises(UnknownPlannerError) as info:
+        plan_joint_path(lambda x: True, -np.ones(2), np.ones(2), np.zeros(2), [np.ones(2) * 0.5],
+                        PlannerSettings(planner="NoSuchPlanner"))
+    assert "RRTConnect" in info.value.valid
+
+
+def test_path_constraint_holds_on_every_state_of_the_plan(robot):
+    world = World(robot, [scenes.floor(), scenes.box("wall", (0.55, 0.0, 0.45), (0.3, 0.02, 0.7))])
+    start = robot.full_q(np.array([-0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
+    T_goal = robot.T_world_grasp(np.array([0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
+    box = GraspPointBox(np.array([0.5, 0.0, 0.5]), np.array([0.5, 0.6, 0.45]))  # grasp point stays above z = 0.05 m
+    planner = ManipulatorPlanner(robot, world, PlannerSettings(seed=1), rng=np.random.default_rng(1))
+    segment = planner.plan(start, T_goal, Target.GRIPPER, Model.STANDARD, [box]).segment
+    assert all(box(robot, robot.full_q(q)) for q in segment.q)

@@ -83,7 +83,7 @@ class Gripper:
             self._active = max(-p.max_speed, min(p.max_speed, dead_band(self._pending, p.dead_band)))
             self._to_tick += 1.0 / p.command_rate
         self._to_tick -= dt
-        self.velocity += (self._active - self.velocity) * min(1.0, dt / self.params.time_constant)
+        self.velocity += (self._active - self.velocity) * -math.expm1(-dt / self.params.time_constant)
         self.width = min(max(self.width + self.velocity * dt, 0.0), self.params.max_width)
         self.f_n = self._contact(thickness)
 

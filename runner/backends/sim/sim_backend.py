@@ -59,8 +59,9 @@ class SimBackend:
 
     def advance(self, duration: float) -> None:
         """Simulate `duration` [s] with the current commands; the scene is updated at 100 Hz."""
-        for _ in range(max(0, round(duration / self.sim.params.dt))):
-            self.sim.step()
+        end = self.sim.steps + max(0, round(duration / self.sim.params.dt))
+        while self.sim.steps < end:
+            self.sim.run_until(min(end, (self.sim.steps // SCENE_EVERY + 1) * SCENE_EVERY))
             if self.scene is not None and self.sim.steps % SCENE_EVERY == 0:
                 self._scene_tick()
 

@@ -28,7 +28,8 @@ FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the co
 @dataclass(frozen=True)
 class SimParams:
     """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream;
-    adaptive: double in-hand steps while the object sticks or creeps in the fingers."""
+    adaptive: double steps (even steps only, so the 500 Hz samples keep their times) while the
+    object sticks or creeps in the fingers; arm_every and the sensor period must be even."""
 
     dt: float = 1e-3
     arm_every: int = 4
@@ -36,8 +37,8 @@ class SimParams:
     adaptive: bool = True
 
     def __post_init__(self) -> None:
-        if not self.dt > 0 or self.arm_every < 1:
-            raise SimParameterError("sim dt must be > 0 and arm_every >= 1", self)
+        if not self.dt > 0 or self.arm_every < 1 or (self.adaptive and self.arm_every % 2):
+            raise SimParameterError("sim dt must be > 0 and arm_every >= 1 (even when adaptive)", self)
 
 
 class Simulator:
@@ -52,6 +53,9 @@ class Simulator:
         self.force_loop = GripperForceLoop(gripper)
         self.sensors = {f: TactileSensor(f, tactile, self.rng) for f in FINGERS}
         self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
+        if params.adaptive and self._sensor_every % 2:
+            raise SimParameterError("adaptive stepping needs an even number of plant steps per tactile "
+                                    "sample", (params.dt, tactile.rate))
         fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
         self.motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
         self.object: InHandObject | None = None
@@ -59,7 +63,6 @@ class Simulator:
         self.steps = 0
         self._force_set: float | None = None
         self._pad_forces = (0.0, 0.0)
-        self._object_ahead = False  # the object already took this step inside a double step
 
     @property
     def time(self) -> float:
@@ -75,7 +78,6 @@ class Simulator:
         the force loop holds f_n.
         """
         self.object = InHandObject(truth, self.pad, self.params.dt)
-        self._object_ahead = False
         self._pad_forces = (-1.0, -1.0)  # force the patches to be shaped on the next step
         if f_n is not None:
             self.gripper.width = truth.thickness - 2.0 * penetration_from_force(f_n, self.pad)
@@ -105,23 +107,35 @@ class Simulator:
     # -- stepping -----------------------------------------------------------------------
     def advance(self, duration: float) -> None:
         """Run for `duration` [s] (rounded to whole plant steps)."""
-        for _ in range(max(0, round(duration / self.params.dt))):
-            self.step()
+        self.run_until(self.steps + max(0, round(duration / self.params.dt)))
 
-    def step(self) -> None:
-        """One plant step: arm, gripper interface and fingers, object, sensors."""
-        dt = self.params.dt
+    def run_until(self, step: int) -> None:
+        """Step until the clock reads `step` plant steps."""
+        while self.steps < step:
+            self.step(step - self.steps)
+
+    def _step_size(self, remaining: int) -> int:
+        """2 plant steps at once on even steps while the object sticks or creeps (or none is held)."""
+        if not self.params.adaptive or remaining < 2 or self.steps % 2:
+            return 1
+        obj = self.object
+        return 2 if obj is None or not obj.held or obj.creeping else 1
+
+    def step(self, remaining: int = 1) -> None:
+        """One (or, see _step_size, two) plant steps: arm, gripper interface and fingers, object, sensors."""
+        h = self._step_size(remaining)
+        dt = h * self.params.dt
         if self.arm is not None and self.steps % self.params.arm_every == 0:
             self.arm.width = self.gripper.width
-            self.arm.step(dt * self.params.arm_every)
+            self.arm.step(self.params.dt * self.params.arm_every)
             self.motion = self.arm.grasp_motion()
         if self._force_set is not None and self.gripper.tick_due(dt):
             self.gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
         held = self.object is not None and self.object.held
         self.gripper.step(dt, self.object.truth.thickness if held else None)
         if held:
-            self._step_object()
-        self.steps += 1
+            self._step_object(h)
+        self.steps += h
         if self.steps % self._sensor_every == 0:
             self._sample_sensors()
 
@@ -133,17 +147,9 @@ class Simulator:
             self._pad_forces = (f, f)
             self.object.set_normal_forces(self._pad_forces)
 
-    def _step_object(self) -> None:
-        """Single step, or a double step at even steps while the object sticks or creeps."""
+    def _step_object(self, h: int) -> None:
         self._step_object_forces()
-        if self._object_ahead:
-            self._object_ahead = False
-            return
-        if self.params.adaptive and self.steps % 2 == 0 and self.object.creeping:
-            self.object.step(self.motion, 2)
-            self._object_ahead = True
-        else:
-            self.object.step(self.motion)
+        self.object.step(self.motion, h)
         if not self.object.held:
             d = self.object.drop
             self.events.append(BackendEvent(d.time, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))
