@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from runner.planning.segment import Segment
+from runner.robot import Robot, T_world_object
 
 
 @dataclass(frozen=True)
@@ -37,6 +40,7 @@ class GraspAttempt:
     reason: str | None
     message: str
     planning_time: float
+    T_object_grasp: np.ndarray = field(default_factory=lambda: np.eye(4))  # catalogued grasp (4x4)
 
     @property
     def feasible(self) -> bool:
@@ -55,7 +59,8 @@ class GraspAttempt:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready."""
-        return {"grasp": self.grasp, "feasible": self.feasible, "failed_request": self.failed_request,
+        return {"grasp": self.grasp, "T_object_grasp": self.T_object_grasp.tolist(),
+                "feasible": self.feasible, "failed_request": self.failed_request,
                 "reason": self.reason, "message": self.message, "planning_time": self.planning_time,
                 "length": self.length, "duration": self.duration,
                 "requests": [r.to_dict(samples) for r in self.requests]}
@@ -105,3 +110,29 @@ class TaskPlan:
         """JSON-ready."""
         return {"task": self.task, "feasible": self.feasible, "planning_time": self.planning_time,
                 "jobs": [j.to_dict(samples) for j in self.jobs]}
+
+
+def object_poses(robot: Robot, T_object_grasp: np.ndarray, segment: Segment) -> np.ndarray:
+    """T_base_object (n, 4, 4) of the held object along a segment, through the virtual joint (4.2)."""
+    T_grasp_object0 = np.linalg.inv(T_object_grasp)
+    return np.array([T_world_object(robot.T_world_grasp(q), theta, T_grasp_object0)
+                     for q, theta in zip(segment.q, segment.pivot)])
+
+
+def summary(plan: TaskPlan) -> str:
+    """Readable dry-run summary: per job the chosen grasp, per request its segments, modalities,
+    pivot angles [rad] and planning times [s]; per failed grasp which request failed and why."""
+    lines = [f"task {plan.task}: {'all jobs planned' if plan.feasible else 'NOT all jobs planned'} "
+             f"in {plan.planning_time:.2f} s"]
+    for job in plan.jobs:
+        lines.append(f"  job {job.job} ({job.product}): grasp {job.chosen_grasp or '-'} "
+                     f"[{job.planning_time:.2f} s]")
+        for attempt in job.attempts:
+            if not attempt.feasible:
+                lines.append(f"    grasp {attempt.grasp}: {attempt.failed_request} failed ({attempt.reason}): "
+                             f"{attempt.message}")
+        for request in (job.chosen.requests if job.chosen else ()):
+            parts = [f"{s.kind} m={s.modality} {s.duration:.2f} s pivot {s.pivot[0]:+.2f}->{s.pivot_end:+.2f}"
+                     for s in request.segments]
+            lines.append(f"    {request.name} [{request.planning_time:.3f} s]: " + "; ".join(parts))
+    return "\n".join(lines)

@@ -113,10 +113,11 @@ class GraspChain:
                 result = self.request(name, q, theta, targets[name], index)
             except PlanningError as error:
                 return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason, str(error),
-                                    time.perf_counter() - started)
+                                    time.perf_counter() - started, self.T_object_grasp)
             done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
             q, theta = result.segments[-1].q_end, result.segments[-1].pivot_end
-        return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started)
+        return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started,
+                            self.T_object_grasp)
 
     def request(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int) -> PivotResult:
         """Dispatch one request of the chain to the right planner and world."""

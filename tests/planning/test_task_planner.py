@@ -11,6 +11,7 @@ import pytest
 from runner.config.cell import CellConfig
 from runner.config.object import ObjectConfig
 from runner.config.task import TaskConfig
+from runner.planning.task_plan import object_poses, summary
 from runner.planning.task_planner import plan_task
 from runner.robot import DEFAULT_URDF, GRASP_FRAME, Robot
 
@@ -92,3 +93,16 @@ def test_plan_is_json_serialisable_with_segments_and_modalities(cell, product):
     chosen = next(a for a in job["attempts"] if a["grasp"] == job["chosen_grasp"])
     segment = chosen["requests"][0]["segments"][0]
     assert len(segment["q"][0]) == 7 and set(segment["modality_samples"]) <= {0, 1}
+
+
+def test_object_follows_the_fingers_through_the_chosen_plan_and_summary_names_the_grasp(cell, product):
+    plan = plan_task(task("first_feasible"), {"box_a": product}, cell, workers=1)
+    chosen = plan.jobs[0].chosen
+    robot = Robot.load()
+    lift = chosen.requests[2].segments[-1]
+    T_start = object_poses(robot, chosen.T_object_grasp, lift)[0]
+    assert np.allclose(T_start[:3, 3], [0.84, 0.0, 0.04], atol=2e-3)  # picked where it stood
+    place = chosen.requests[4].segments[-1]
+    T_end = object_poses(robot, chosen.T_object_grasp, place)[-1]
+    assert T_end[2, 3] == pytest.approx(0.45 + 0.01, abs=2e-3)  # on the top board, 1 cm hover
+    assert "grasp front" in summary(plan) and "R5" in summary(plan)
