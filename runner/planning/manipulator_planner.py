@@ -57,7 +57,7 @@ class ManipulatorPlanner:
 
     robot: Robot
     world: World
-    planner: PlannerSettings = PlannerSettings()
+    settings: PlannerSettings = PlannerSettings()
     ik: IKSettings = IKSettings()
     rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
 
@@ -121,7 +121,7 @@ class ManipulatorPlanner:
         if self.world.in_collision(q0):
             raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
         valid = self.validity(q0, active, constraints)
-        settings = replace(self.planner, check_step=self.planner.check_step / refine)
+        settings = replace(self.settings, check_step=self.settings.check_step / refine)
         for goal in goals[:2]:
             if straight_line_valid(valid, q0[active], goal[active], settings.check_step):
                 return np.array([q0, goal])

@@ -56,7 +56,7 @@ def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], Piv
         except NoPathError:
             if attempt == attempts - 1:
                 raise
-            planner.planner = replace(planner.planner, seed=planner.planner.seed + 1000)
+            planner.settings = replace(planner.settings, seed=planner.settings.seed + 1000)
     raise AssertionError("unreachable")  # pragma: no cover - loop always returns or raises
 
 

@@ -119,9 +119,9 @@ class VerticalObjectPlanner:
     def _path(self, valid, start: np.ndarray, goals: list[np.ndarray]) -> np.ndarray:
         """Arm path [n, 7]: straight when free, else OMPL."""
         for goal in goals[:2]:
-            if straight_line_valid(valid, start, goal, self.planner.planner.check_step):
+            if straight_line_valid(valid, start, goal, self.planner.settings.check_step):
                 return np.array([start, goal])
-        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, self.planner.planner)
+        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, self.planner.settings)
 
     def _timed(self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float) -> Segment:
         """TOPPRA over (arm, virtual joint) so the pivot speed stays under its limit; dense re-check."""
