@@ -77,3 +77,10 @@ def test_smaller_steps_give_the_same_pivot(block) -> None:
     for _ in range(round(1.0 / (DT / 2))):
         fine.step(static_frame(R_VERTICAL))
     assert abs(coarse.theta - fine.theta) < 0.02 * abs(fine.theta)
+
+
+def test_the_pad_wrench_read_out_is_the_sum_over_the_elements(block) -> None:
+    """The sensors' fast read-out (from the step's linear system) equals the explicit element sum."""
+    obj = hold(block, 4.0, 0.3)  # mid-pivot: sliding, viscous and elastic terms all present
+    assert abs(obj.twist().omega) > 0.05
+    assert np.allclose(obj.pad_wrenches(), obj.field.pad_wrenches(), rtol=1e-6, atol=1e-9)

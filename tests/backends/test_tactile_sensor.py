@@ -5,15 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensor, pad_load_in_tactile
+from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensors, pad_loads_in_tactile
 
 FRICTION = np.array([0.1, -0.5, 0.01])  # what a pad applies to the object, in G: f_x, f_y [N], tau_z [N m]
 
 
 def test_the_sensor_reads_the_reaction_of_the_pad_friction_in_its_own_frame() -> None:
     """R_grasp_tactile^T (reaction in G) = the reading; the normal load on each pad is +f_n on z."""
-    for finger, side in (("left", 1.0), ("right", -1.0)):
-        force, torque = pad_load_in_tactile(FRICTION, 6.0, finger)
+    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), 6.0)
+    for row, (finger, side) in enumerate((("left", 1.0), ("right", -1.0))):
+        force, torque = loads[row, :3], loads[row, 3:]
         R = T_grasp_tactile(finger, 0.05)[:3, :3]
         reaction_force = np.array([-FRICTION[0], -FRICTION[1], side * 6.0])  # object on pad, in G
         reaction_torque = np.array([0.0, 0.0, -FRICTION[2]])
@@ -23,15 +24,15 @@ def test_the_sensor_reads_the_reaction_of_the_pad_friction_in_its_own_frame() ->
 
 def test_the_two_fingers_see_mirrored_torques_of_one_friction_wrench() -> None:
     """Same friction on both pads: the torques about the pad normals have opposite signs (B.6-B.8)."""
-    taus = [pad_load_in_tactile(FRICTION, 5.0, finger)[1][2] for finger in ("left", "right")]
-    assert taus[0] == pytest.approx(-taus[1])
+    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), 5.0)
+    assert loads[0, 5] == pytest.approx(-loads[1, 5])
 
 
 def test_noise_has_the_configured_spread_and_the_bias_drifts_slowly() -> None:
     params = TactileParams(force_noise=0.02, torque_noise=2e-4, bias_drift=0.005)
-    sensor = TactileSensor("left", params, np.random.default_rng(1))
-    samples = np.array([sensor.sample(i / 500, np.zeros(3), np.zeros(3)).force
-                        for i in range(5000)])
+    sensors = TactileSensors(params, np.random.default_rng(1))
+    samples = np.array([sensors.sample(i / 500, np.zeros((2, 6)))["left"].force for i in range(5000)])
     detrended = np.diff(samples[:, 0]) / np.sqrt(2)
     assert np.std(detrended) == pytest.approx(0.02, rel=0.1)
-    assert 0.0 < np.abs(sensor.bias[:3]).max() < 0.1  # drifted, but stays bounded
+    assert 0.0 < np.abs(sensors.bias[:, :3]).max() < 0.1  # drifted, but stays bounded
+    assert not np.allclose(sensors.bias[0], sensors.bias[1])  # each finger drifts its own way

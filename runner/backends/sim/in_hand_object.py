@@ -88,6 +88,7 @@ class InHandObject:
         self.theta = 0.0  # [rad]
         self.u = [0.0, 0.0, 0.0]  # CoM velocity [m/s] (2) and omega [rad/s]
         self._v_O = (0.0, 0.0)  # slip velocity at the pad centre at the end of the last step [m/s]
+        self._friction = (0.0, 0.0, 0.0)  # total pad friction on the object at that time [N, N, N m]
         self.time = 0.0
         self.drop: DropEvent | None = None
         self._load = (0.0, 0.0, 0.0)  # last specific load (s_x, s_y in-plane, s_z axial) [m/s^2]
@@ -165,8 +166,12 @@ class InHandObject:
         r3 = inertia * w + dt * (t0c - inertia * alpha_z + et)
         w_new = (r3 + (b * r1 - a * r2) / big_a) / (big_c - (a * a + b * b) / big_a)
         vx_new, vy_new = (r1 + b * w_new) / big_a, (r2 - a * w_new) / big_a
-        self._v_O = (vx_new + w_new * cy, vy_new - w_new * cx)
+        self._v_O = (vox, voy) = (vx_new + w_new * cy, vy_new - w_new * cx)
         self.field.commit(self._v_O, w_new)
+        # The pads' total friction at the step's end, f_j' = f0_j - D_j v_j' summed (about the pad
+        # centre): the sums are at hand, so the sensors need no pass over the elements.
+        self._friction = (f0x - s0 * vox + w_new * sy, f0y - s0 * voy - w_new * sx,
+                          t0 + vox * sy - voy * sx - w_new * s2)
         self.u = [vx_new, vy_new, w_new]
         self.c = [cx + dt * vx_new, cy + dt * vy_new]
         self.theta += dt * w_new
@@ -186,7 +191,11 @@ class InHandObject:
         """Friction (f_x, f_y, tau_z) each pad applies to the object about its centre, in G. Shape (2, 3)."""
         if not self.held:
             return np.zeros((2, 3))
-        return self.field.pad_wrenches()
+        f_n = self.field.f_n
+        if f_n[0] != f_n[1] or self.supported:
+            return self.field.pad_wrenches()
+        # Equal pads hold equal, identical bristle fields: each carries half of the total.
+        return np.tile(np.multiply(self._friction, 0.5), (2, 1))
 
     def _pad_centre_on_face(self) -> tuple[float, float]:
         """The pad centre in the object's in-plane frame (origin at the grasp point at grasp time)."""

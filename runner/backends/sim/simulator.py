@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState
+from runner.backends.base import BackendEvent, FingerWrench, GripperState
 from runner.backends.exceptions import UnknownFrameError
 from runner.backends.sim.arm import Arm
 from runner.backends.sim.contact_patch import PadParams, penetration_from_force
@@ -20,7 +20,7 @@ from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.gripper import Gripper, GripperForceLoop, GripperParams
 from runner.backends.sim.in_hand_object import FrameMotion, InHandObject, static_frame
 from runner.backends.sim.object_truth import ObjectTruth
-from runner.backends.sim.tactile_sensor import TactileParams, TactileSensor, pad_load_in_tactile
+from runner.backends.sim.tactile_sensor import TactileParams, TactileSensors, pad_loads_in_tactile
 
 FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
 
@@ -51,7 +51,7 @@ class Simulator:
         self.rng = np.random.default_rng(params.seed)
         self.gripper = Gripper(gripper, pad, width)
         self.force_loop = GripperForceLoop(gripper)
-        self.sensors = {f: TactileSensor(f, tactile, self.rng) for f in FINGERS}
+        self.sensors = TactileSensors(tactile, self.rng)
         self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
         if params.adaptive and self._sensor_every % 2:
             raise SimParameterError("adaptive stepping needs an even number of plant steps per tactile "
@@ -157,21 +157,18 @@ class Simulator:
     def _sample_sensors(self) -> None:
         held = self.object is not None and self.object.held
         friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
-        f_n = self._pad_forces[0] if held else 0.0
-        for i, finger in enumerate(FINGERS):
-            force, torque = pad_load_in_tactile(friction[i], f_n, finger)
-            self.sensors[finger].sample(self.time, force, torque)
+        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces[0] if held else 0.0))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:
         """Latest tactile sample of `finger`."""
-        if finger not in self.sensors:
-            raise UnknownFrameError(finger, list(self.sensors))
-        return self.sensors[finger].last
+        if finger not in self.sensors.last:
+            raise UnknownFrameError(finger, list(self.sensors.last))
+        return self.sensors.last[finger]
 
     def measured_force(self) -> float:
         """Grasp force as the fingers measure it: mean normal load of the two sensors [N]."""
-        return 0.5 * sum(s.last.f_n for s in self.sensors.values())
+        return 0.5 * sum(w.f_n for w in self.sensors.last.values())
 
     def gripper_state(self) -> GripperState:
         """Opening [m], measured force [N], opening rate [m/s]."""

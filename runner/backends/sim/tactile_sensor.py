@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.backends.base import FingerWrench
+from runner.backends.base import FINGERS, FingerWrench
 from runner.backends.sim.exceptions import SimParameterError
 
 BIAS_TIME_CONSTANT = 30.0  # [s] correlation time of the bias drift
@@ -54,38 +54,39 @@ def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
     return T
 
 
-def pad_load_in_tactile(friction_on_object: np.ndarray, f_n: float, finger: str) -> tuple[np.ndarray, np.ndarray]:
-    """Wrench the object applies to a pad, in that finger's sensor frame: force [N], torque [N m], (3,) each.
+def pad_loads_in_tactile(friction_on_object: np.ndarray, f_n: float) -> np.ndarray:
+    """Wrench the object applies to each pad, in that finger's sensor frame. Shape (2, 6): rows
+    (left, right), columns force [N] then torque [N m].
 
-    friction_on_object: (f_x, f_y, tau_z) the pad applies to the object, in G; the load on the
-    pad is its reaction, and T_grasp_tactile turns G into the sensor frame (y, z flip on the right).
+    friction_on_object (2, 3): (f_x, f_y, tau_z) each pad applies to the object, in G; the load on
+    a pad is its reaction, and T_grasp_tactile turns G into the sensor frame (y, z flip on the right).
     """
-    fx, fy, tau = friction_on_object
-    if finger == "left":
-        return np.array([-fx, -fy, f_n]), np.array([0.0, 0.0, -tau])
-    return np.array([-fx, fy, f_n]), np.array([0.0, 0.0, tau])
+    (lx, ly, lt), (rx, ry, rt) = np.asarray(friction_on_object, dtype=float).tolist()
+    return np.array([[-lx, -ly, f_n, 0.0, 0.0, -lt], [-rx, ry, f_n, 0.0, 0.0, rt]])
 
 
-class TactileSensor:
-    """One fingertip sensor with its own noise stream."""
+class TactileSensors:
+    """The two fingertip sensors (rows in FINGERS order), each with its own noise and bias."""
 
-    def __init__(self, finger: str, params: TactileParams, rng: np.random.Generator) -> None:
-        self.finger, self.params, self.rng = finger, params, rng
-        self.frame = f"tactile_{finger}"
-        self.bias = np.zeros(6)  # [N, N, N, N m, N m, N m]
+    def __init__(self, params: TactileParams, rng: np.random.Generator) -> None:
+        self.params, self.rng = params, rng
+        self.frames = tuple(f"tactile_{f}" for f in FINGERS)
+        self.bias = np.zeros((2, 6))  # [N, N, N, N m, N m, N m] per finger
         self._noise = np.array([params.force_noise] * 3 + [params.torque_noise] * 3)
         ratio = params.torque_noise / params.force_noise if params.force_noise > 0 else 0.0
         dt = 1.0 / params.rate
         self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
         self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
-        self.last = FingerWrench(np.zeros(3), np.zeros(3), self.frame, 0.0)
+        self.last = {f: FingerWrench(np.zeros(3), np.zeros(3), frame, 0.0) for f, frame in zip(FINGERS, self.frames)}
 
-    def sample(self, time: float, force: np.ndarray, torque: np.ndarray) -> FingerWrench:
-        """New reading at `time` [s] of the true load, force [N] and torque [N m] in the sensor frame."""
-        draws = self.rng.standard_normal(12)
+    def sample(self, time: float, loads: np.ndarray) -> dict[str, FingerWrench]:
+        """New readings at `time` [s] of the true loads (2, 6) in the sensor frames."""
+        draws = self.rng.standard_normal((2, 12))
         self.bias *= self._decay
-        self.bias += self._drift_step * draws[:6]
-        noisy = self._noise * draws[6:]
-        noisy += self.bias
-        self.last = FingerWrench(force + noisy[:3], torque + noisy[3:], self.frame, time)
+        self.bias += self._drift_step * draws[:, :6]
+        reading = self._noise * draws[:, 6:]
+        reading += self.bias
+        reading += loads
+        self.last = {f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
+                     for i, f in enumerate(FINGERS)}
         return self.last
