@@ -125,10 +125,12 @@ def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tu
     This is the per-finger input of (B.6)-(B.7): force [N], torque [N m], shapes (3,).
     T_grasp_finger (4,4) from `Backend.T_grasp_finger`.
     """
-    R, r = T_grasp_finger[:3, :3], T_grasp_finger[:3, 3]
+    R = T_grasp_finger[:3, :3]
     f = -(R @ wrench.force)
-    r_x_f = (r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0])
-    return f, -(R @ wrench.torque) + np.array(r_x_f)
+    (rx, ry, rz), (fx, fy, fz) = T_grasp_finger[:3, 3].tolist(), f.tolist()
+    torque = R @ wrench.torque
+    torque -= (ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx)  # now -(-(R tau) + r x f)
+    return f, -torque
 
 
 @runtime_checkable

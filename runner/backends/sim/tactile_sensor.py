@@ -45,13 +45,9 @@ def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
 
     The left finger sits on the grasp frame's +z side (the URDF's left finger opens along +z_grasp).
     """
-    T = np.eye(4)
     if finger == "left":
-        T[2, 3] = width / 2.0
-    else:
-        T[:3, :3] = np.diag([1.0, -1.0, -1.0])
-        T[2, 3] = -width / 2.0
-    return T
+        return np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, width / 2.0], [0, 0, 0, 1.0]])
+    return np.array([[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, -width / 2.0], [0, 0, 0, 1.0]])
 
 
 def pad_loads_in_tactile(friction_on_object: np.ndarray, f_n: float) -> np.ndarray:
