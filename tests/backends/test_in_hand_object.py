@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.in_hand_object import (FORCE_TOO_LOW, FrameMotion, InHandObject, static_frame)
@@ -84,3 +85,31 @@ def test_the_pad_wrench_read_out_is_the_sum_over_the_elements(block) -> None:
     obj = hold(block, 4.0, 0.3)  # mid-pivot: sliding, viscous and elastic terms all present
     assert abs(obj.twist().omega) > 0.05
     assert np.allclose(obj.pad_wrenches(), obj.field.pad_wrenches(), rtol=1e-6, atol=1e-9)
+
+
+def turn_gripper(block, f_n: float) -> InHandObject:
+    """Turn the grasp frame by 1 rad about the grasp axis (1 rad/s) holding the CoM 3 cm below the pads."""
+    hanging = type(block)(mass=block.mass, inertia=block.inertia, com=(0.0, -0.03), mu=block.mu,
+                          beta_A=block.beta_A, face_min=(-0.08, -0.08), face_max=(0.08, 0.08))
+    obj = InHandObject(hanging, PadParams(), DT)
+    obj.set_normal_forces((f_n, f_n))
+    for k in range(round(1.5 / DT)):
+        t = k * DT
+        phi, phi_dot = min(max(t - 0.2, 0.0), 1.0), (1.0 if 0.2 <= t < 1.2 else 0.0)
+        c, s = np.cos(phi), np.sin(phi)
+        R = R_VERTICAL @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        obj.step(FrameMotion(R, np.zeros(3), np.array([0.0, 0.0, phi_dot]), np.zeros(3)))
+    return obj
+
+
+def test_gripper_pivoting_leaves_a_hanging_object_vertical(block) -> None:
+    """Section 3.6.2: at a force that only prevents translation (2 mu f_n > m g) the fingers turn
+    around the object, which keeps hanging: its world angle phi + theta stays near zero."""
+    obj = turn_gripper(block, 1.2)
+    assert obj.held
+    assert abs(1.0 + obj.theta) < 0.2
+
+
+def test_a_firm_grasp_turns_the_object_with_the_gripper(block) -> None:
+    obj = turn_gripper(block, 9.0)
+    assert abs(obj.theta) < 0.01
