@@ -182,9 +182,9 @@ class PivotingPlan:
         joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
         v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
         a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
-        timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01)
-        check_timed_path(timed.t, timed.q, timed.qd, np.r_[self.robot.lower, -2 * np.pi],
-                         np.r_[self.robot.upper, 2 * np.pi], v_max, valid)
+        bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
+        timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01, bounds=bounds)
+        check_timed_path(timed.t, timed.q, timed.qd, *bounds, v_max, valid)
         return constant_segment("gripper_pivot", timed.t, timed.q[:, :7], timed.q[:, 7], PIVOTING,
                                 time.perf_counter() - started)
 

@@ -138,7 +138,7 @@ class ManipulatorPlanner:
         last: PathCheckError | None = None
         for waypoint_step in (0.05, 0.01):
             timed = time_path(path[:, arm], self.robot.velocity_limits, self.robot.acceleration_limits,
-                              waypoint_step=waypoint_step)
+                              waypoint_step=waypoint_step, bounds=(self.robot.lower, self.robot.upper))
             try:
                 check_timed_path(timed.t, timed.q, timed.qd, self.robot.lower, self.robot.upper,
                                  self.robot.velocity_limits, valid)

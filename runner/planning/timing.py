@@ -56,8 +56,12 @@ def static_path(q: np.ndarray, duration: float, dt: float) -> TimedPath:
 
 
 def time_path(path: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, dt: float = 0.01,
-              waypoint_step: float = 0.05) -> TimedPath:
-    """TOPPRA timing of a joint path [n, k] starting and ending at rest, sampled every dt [s]."""
+              waypoint_step: float = 0.05, bounds: tuple[np.ndarray, np.ndarray] | None = None) -> TimedPath:
+    """TOPPRA timing of a joint path [n, k] starting and ending at rest, sampled every dt [s].
+
+    bounds (lower, upper) (k,) [rad]: the cubic spline through waypoints at a joint limit can
+    overshoot it by micro-radians; samples are clipped back into the bounds.
+    """
     path = _unique(densify(np.asarray(path, float), waypoint_step))
     if len(path) < 2:
         return static_path(path[0], 0.0, dt)
@@ -71,4 +75,5 @@ def time_path(path: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, dt: float 
     if trajectory is None:
         raise TimingError(f"TOPPRA failed on a path of {len(path)} waypoints")
     t = np.r_[np.arange(0.0, trajectory.duration, dt), trajectory.duration]
-    return TimedPath(t, trajectory(t), trajectory(t, 1))
+    q = trajectory(t) if bounds is None else np.clip(trajectory(t), *bounds)
+    return TimedPath(t, q, trajectory(t, 1))

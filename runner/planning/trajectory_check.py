@@ -11,6 +11,7 @@ from runner.planning.exceptions import PathCheckError
 # Interpolated samples of a checked path are at most this far apart in any joint [rad].
 CHECK_STEP = 0.01
 SPEED_TOLERANCE = 1.02
+POSITION_TOLERANCE = 1e-6  # [rad]
 
 
 def dense_samples(t: np.ndarray, q: np.ndarray, step: float = CHECK_STEP) -> tuple[np.ndarray, np.ndarray]:
@@ -27,8 +28,9 @@ def dense_samples(t: np.ndarray, q: np.ndarray, step: float = CHECK_STEP) -> tup
 def check_timed_path(t: np.ndarray, q: np.ndarray, qd: np.ndarray, lower: np.ndarray, upper: np.ndarray,
                      v_max: np.ndarray, valid: Callable[[np.ndarray], bool], step: float = CHECK_STEP) -> None:
     """Raise PathCheckError at the first sample out of limits or in collision."""
-    for i in np.flatnonzero(np.any((q < lower - 1e-6) | (q > upper + 1e-6), axis=1))[:1]:
-        raise PathCheckError(float(t[i]), "joint position limit")
+    over = np.maximum(lower - q, q - upper).max(axis=1)
+    for i in np.flatnonzero(over > POSITION_TOLERANCE)[:1]:
+        raise PathCheckError(float(t[i]), f"joint position limit (exceeded by {over[i]:.2g} rad)")
     for i in np.flatnonzero(np.any(np.abs(qd) > v_max * SPEED_TOLERANCE, axis=1))[:1]:
         raise PathCheckError(float(t[i]), "joint speed limit")
     ts, qs = dense_samples(t, q, step)

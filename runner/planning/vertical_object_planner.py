@@ -129,7 +129,8 @@ class VerticalObjectPlanner:
         pivots = np.unwrap([self.theta(self.hanging(a, q_template)) for a in dense])
         v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
         a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
-        timed = time_path(np.c_[dense, pivots], v_max, a_max, waypoint_step=0.02)
+        bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
+        timed = time_path(np.c_[dense, pivots], v_max, a_max, waypoint_step=0.02, bounds=bounds)
         check_timed_path(timed.t, timed.q[:, :7], timed.qd[:, :7], self.robot.lower, self.robot.upper,
                          self.robot.velocity_limits, valid)
         pivot = timed.q[:, 7]
