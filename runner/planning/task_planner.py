@@ -50,14 +50,12 @@ class GraspProblem:
 
 def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]) -> PivotResult:
     """Run a request, re-seeding the sampler after a timeout; other failures are final."""
-    for attempt in range(attempts):
+    for _ in range(attempts - 1):
         try:
             return call()
         except NoPathError:
-            if attempt == attempts - 1:
-                raise
             planner.settings = replace(planner.settings, seed=planner.settings.seed + 1000)
-    raise AssertionError("unreachable")  # pragma: no cover - loop always returns or raises
+    return call()
 
 
 class GraspChain:
