@@ -8,6 +8,9 @@ Reports the median over several runs of simulated time / wall time (and / proces
 time, which the other jobs of a shared machine disturb less), with the controllers in the
 loop and for the plant alone (controllers replaced by a constant, firm grasp force).
 
+Also reports the median time to render one RGB-D frame of the cell with P_A on the tray
+(the camera must keep up with a 30 Hz visual servo: under 33 ms).
+
     python bench/bench_sim.py [--runs 5] [--seconds 5]
 """
 
@@ -81,6 +84,19 @@ def run_once(cell, product, ls: LimitSurface, seconds: float, controllers: bool)
     return seconds / wall, seconds / cpu
 
 
+def camera_frame_ms(cell, product, frames: int = 10) -> float:
+    """Median wall time [ms] of one RGB-D frame (fixtures and P_A on the tray, seen from home)."""
+    backend = SimBackend.from_cell(cell, seed=1)
+    backend.add_product("P_A", product, cell.fixture("pick_tray").T_world_top())
+    times = []
+    for _ in range(frames):
+        backend.advance(1.0 / backend.camera.params.rate)
+        start = time.perf_counter()
+        backend.rgbd()
+        times.append(1e3 * (time.perf_counter() - start))
+    return statistics.median(times)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
@@ -94,6 +110,7 @@ def main() -> None:
         report[name] = {"median_real_time_factor": statistics.median(r[0] for r in runs),
                         "median_cpu_time_factor": statistics.median(r[1] for r in runs),
                         "runs_wall": [round(r[0], 2) for r in runs]}
+    report["camera_frame_ms"] = camera_frame_ms(cell, product)
     report["target"] = 10.0
     report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
     print(json.dumps(report, indent=2))

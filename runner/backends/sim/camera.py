@@ -24,6 +24,7 @@ from runner.backends.sim.object_truth import box_size
 NEAR = 0.02  # [m] faces with a corner nearer than this are not drawn
 BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
 FIXTURE_GREY = 170.0
+NOISE_BANK = 4  # pre-drawn noise fields per channel kind
 # face: (normal, up) in the box frame
 FACES = {"front": ((1, 0, 0), (0, 0, 1)), "back": ((-1, 0, 0), (0, 0, 1)), "left": ((0, 1, 0), (0, 0, 1)),
          "right": ((0, -1, 0), (0, 0, 1)), "top": ((0, 0, 1), (-1, 0, 0)), "bottom": ((0, 0, -1), (1, 0, 0))}
@@ -87,8 +88,11 @@ class Camera:
         self.params, self.rng = params, rng
         self.K = params.intrinsics().matrix()
         self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
-        v, u = np.mgrid[0:params.height, 0:params.width]
-        self._pixels = np.stack([u + 0.5, v + 0.5, np.ones_like(u, dtype=float)], -1)  # (h, w, 3)
+        shape = (NOISE_BANK, params.height, params.width)
+        # Unit Gaussian fields drawn once; each frame takes one at a random shift (cheap per frame).
+        self._noise_bank = rng.standard_normal(shape, dtype=np.float32), rng.standard_normal(shape, dtype=np.float32)
+        self._u = np.arange(params.width) + 0.5  # pixel centres [px]
+        self._v = np.arange(params.height) + 0.5
 
     def texture(self, path: Path) -> np.ndarray:
         """RGB uint8 (h, w, 3) of an image file, loaded once."""
@@ -131,23 +135,27 @@ class Camera:
         tex = texture if texture is not None else np.zeros((2, 2, 3))
         h_t, w_t = tex.shape[:2]
         H = homography(image, np.array([[0, 0], [w_t, 0], [w_t, h_t], [0, h_t]], dtype=float))
-        pix = self._pixels[lo[1]:hi[1], lo[0]:hi[0]]
-        mapped = pix @ H.T
-        tu, tv = mapped[..., 0] / mapped[..., 2], mapped[..., 1] / mapped[..., 2]
-        rays = pix @ np.linalg.inv(self.K).T  # z = 1 rays
-        z = (normal @ corners[0]) / (rays @ normal)  # depth along the optical axis [m]
+        u, v = self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1], None]  # row and column of pixel centres
+        w_h = H[2, 0] * u + (H[2, 1] * v + H[2, 2])  # homogeneous texture coordinates, separably
+        tu = (H[0, 0] * u + (H[0, 1] * v + H[0, 2])) / w_h
+        tv = (H[1, 0] * u + (H[1, 1] * v + H[1, 2])) / w_h
+        p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
+        n_dot_ray = normal[0] / p.fx * (u - p.cx) + (normal[1] / p.fy * (v - p.cy) + normal[2])
+        z = (normal @ corners[0]) / n_dot_ray  # depth along the optical axis [m]
         window = depth[lo[1]:hi[1], lo[0]:hi[0]]
         visible = (tu >= 0) & (tu < w_t) & (tv >= 0) & (tv < h_t) & (z > 0) & (z < window)
-        window[visible] = z[visible]
-        colour = (tex[tv[visible].astype(int), tu[visible].astype(int)] if texture is not None
-                  else np.full((int(visible.sum()), 3), grey))
-        rgb[lo[1]:hi[1], lo[0]:hi[0]][visible] = colour
+        np.copyto(window, z, where=visible)
+        image_window = rgb[lo[1]:hi[1], lo[0]:hi[0]]
+        if texture is None:
+            np.copyto(image_window, np.uint8(grey), where=visible[..., None])
+        else:
+            rows, cols = visible.nonzero()
+            image_window[rows, cols] = tex[tv[rows, cols].astype(int), tu[rows, cols].astype(int)]
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
         p = self.params
-        shape = depth.shape
-        # Intensity noise, one draw per pixel for all three channels (a third of the draws).
-        noisy = rgb + (p.rgb_noise * self.rng.standard_normal(shape, dtype=np.float32))[..., None]
-        seen = np.isfinite(depth)
-        d = np.where(seen, depth + p.depth_noise * self.rng.standard_normal(shape, dtype=np.float32), 0.0)
+        pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
+        intensity, range_noise = (np.roll(bank[pick], (shift_v, shift_u), axis=(0, 1)) for bank in self._noise_bank)
+        noisy = rgb + (p.rgb_noise * intensity)[..., None]  # one intensity draw for the three channels
+        d = np.where(np.isfinite(depth), depth + p.depth_noise * range_noise, 0.0)
         return RGBDImage(np.clip(noisy, 0, 255).astype(np.uint8), d.astype(np.float32), p.intrinsics(), frame, time)
