@@ -5,8 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.backends.sim.contact_patch import PadParams
-from runner.backends.sim.in_hand_object import (FORCE_TOO_LOW, FrameMotion, InHandObject, static_frame)
+from scipy.integrate import quad
+
+from runner.backends.sim.contact_patch import PadParams, xi_k
+from runner.backends.sim.in_hand_object import FORCE_TOO_LOW, FrameMotion, InHandObject, static_frame
+from runner.backends.sim.object_truth import ObjectTruth
 from tests.backends.conftest import R_WORLD_GRASP_VERTICAL_PLANE as R_VERTICAL
 
 DT = 1e-3
@@ -113,3 +116,27 @@ def test_gripper_pivoting_leaves_a_hanging_object_vertical(block) -> None:
 def test_a_firm_grasp_turns_the_object_with_the_gripper(block) -> None:
     obj = turn_gripper(block, 9.0)
     assert abs(obj.theta) < 0.01
+
+
+def test_break_away_comes_at_the_torsional_limit_after_elastic_presliding() -> None:
+    """A slowly growing pure torque twists the bristles elastically, then breaks the contact
+    away at 2 tau_nmax (2.28), two pads; no gravity in the pad plane (pad plane horizontal)."""
+    pad, f_n, mu = PadParams(), 5.0, 0.6
+    nu_k = quad(lambda r: r * r * (1 - r**pad.k) ** (1 / pad.k), 0, 1)[0]  # (2.27)
+    tau_max = 2 * mu * xi_k(pad.k) * nu_k * pad.delta * f_n ** (pad.gamma + 1)  # (2.28)
+    truth = ObjectTruth(mass=0.1, inertia=2e-4, com=(0.0, 0.0), mu=mu, beta_A=0.0)
+    obj = InHandObject(truth, pad, DT)
+    obj.set_normal_forces((f_n, f_n))
+    rate = 0.02  # [N m/s]
+    theta_at_80, tau_break = None, None
+    for k in range(round(4 * tau_max / rate / DT)):
+        tau = rate * k * DT
+        obj.set_external_wrench((0.0, 0.0, tau))
+        obj.step(static_frame(np.eye(3)))
+        if theta_at_80 is None and tau >= 0.8 * 2 * tau_max:
+            theta_at_80 = obj.theta
+        if abs(obj.twist().omega) > 0.05:
+            tau_break = tau
+            break
+    assert tau_break == pytest.approx(2 * tau_max, rel=0.05)
+    assert 0.0 < theta_at_80 < 5e-3  # elastic twist only, before break-away
