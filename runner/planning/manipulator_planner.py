@@ -24,7 +24,7 @@ from runner.world import World
 # Virtual-joint values seeding the r_v goal IK [rad].
 PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
 # IK rounds before a goal whose solutions all collide is declared in collision.
-GOAL_ROUNDS = 3
+GOAL_ROUNDS = 6
 # Division of the OMPL check step when re-planning after a failed dense re-check.
 REFINE = 4
 

@@ -29,6 +29,8 @@ from skills.pivot_move import PivotingPlan, PivotResult
 
 SELECTIONS = ("first_feasible", "shortest", "fastest")
 PREPLACE_RISE = 0.02  # the pre-place is also this much above the place [m]
+REQUESTS = ("R1", "R2", "R3", "R4", "R5")
+TAIL_SALT = 100  # seed offset of a re-planned R4-R5 tail
 
 
 @dataclass(frozen=True)
@@ -101,19 +103,30 @@ class GraspChain:
         return _retrying(self.p.attempts, planner, lambda: PivotingPlan(planner)(q, T, theta))
 
     def run(self) -> GraspAttempt:
-        """The chain (4.5); stops at the first failing request and says why."""
+        """The chain (4.5); stops at the first failing request and says why.
+
+        R4's pivot angle decides whether R5 can follow; when R5 fails after R4 succeeded, R4 and R5
+        are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
+        """
         started = time.perf_counter()
-        q, theta, done = np.asarray(self.p.cell.robot.home, float), 0.0, []
-        targets = self.targets()
-        for index, name in enumerate(("R1", "R2", "R3", "R4", "R5")):
+        states = [(np.asarray(self.p.cell.robot.home, float), 0.0)]  # (q, theta) before each request
+        done: list[RequestResult] = []
+        targets, salt, tail_retries = self.targets(), 0, self.p.attempts - 1
+        while len(done) < len(REQUESTS):
+            name, (q, theta) = REQUESTS[len(done)], states[-1]
             request_start = time.perf_counter()
             try:
-                result = self.request(name, q, theta, targets[name], index)
+                result = self.request(name, q, theta, targets[name], len(done) + salt)
             except PlanningError as error:
+                if name == "R5" and tail_retries > 0:
+                    tail_retries, salt = tail_retries - 1, salt + TAIL_SALT
+                    done.pop()
+                    states.pop()
+                    continue
                 return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason, str(error),
                                     time.perf_counter() - started, self.T_object_grasp)
             done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
-            q, theta = result.segments[-1].q_end, result.segments[-1].pivot_end
+            states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
         return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started,
                             self.T_object_grasp)
 
