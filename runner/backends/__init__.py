@@ -1,7 +1,9 @@
 """Backends the executor runs on: the `Backend` protocol and its embedded simulator (`sim/`)."""
 
 from runner.backends.base import (
+    FINGERS,
     Backend,
+    BackendEvent,
     FingerWrench,
     GripperState,
     Intrinsics,
@@ -11,5 +13,5 @@ from runner.backends.base import (
     pad_wrench_on_object,
 )
 
-__all__ = ["Backend", "FingerWrench", "GripperState", "Intrinsics", "JointState", "RGBDImage", "WristWrench",
-           "pad_wrench_on_object"]
+__all__ = ["FINGERS", "Backend", "BackendEvent", "FingerWrench", "GripperState", "Intrinsics", "JointState",
+           "RGBDImage", "WristWrench", "pad_wrench_on_object"]

@@ -81,9 +81,10 @@ class Arm:
     def step(self, dt: float) -> None:
         """Advance the servo by dt [s] (semi-implicit Euler, saturated)."""
         wn = self.params.bandwidth
-        a = np.clip(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, -self.a_max, self.a_max)
-        v = np.clip(self.v + a * dt, -self.v_max, self.v_max)
-        q = np.clip(self.q + v * dt, self.lower, self.upper)
+        # np.minimum/maximum rather than np.clip: the same saturation without clip's overhead.
+        a = np.maximum(np.minimum(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, self.a_max), -self.a_max)
+        v = np.maximum(np.minimum(self.v + a * dt, self.v_max), -self.v_max)
+        q = np.maximum(np.minimum(self.q + v * dt, self.upper), self.lower)
         v[(q == self.lower) | (q == self.upper)] = 0.0  # stopped at a joint limit
         self.a = (v - self.v) / dt
         self.q, self.v = q, v

@@ -51,6 +51,7 @@ class BristleField:
         u_x, u_y, u_area, u_load = self._tiled
         self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
         self.rho = self.pad.delta * self.f_n**self.pad.gamma  # (2.24)
+        self.rho_max = float(self.rho.max())  # [m]
         rho = self._per_pad(self.rho)
         self.P = np.vstack([rho * u_x, rho * u_y])  # element positions [m], (2, M)
         self.rot = np.vstack([-self.P[1], self.P[0]])  # e_z x P, (2, M)

@@ -135,7 +135,7 @@ class InHandObject:
     def creeping(self) -> bool:
         """Stuck or creeping: slip at the pad centre plus rotation times the patch radius < CREEP_SPEED."""
         v_x, v_y = self._v_O
-        rim = abs(self.u[2]) * float(self.field.rho.max())
+        rim = abs(self.u[2]) * self.field.rho_max
         return self._engaged and math.hypot(v_x, v_y) + rim < CREEP_SPEED
 
     def step(self, motion: FrameMotion, h: int = 1) -> None:
@@ -195,7 +195,8 @@ class InHandObject:
         if f_n[0] != f_n[1] or self.supported:
             return self.field.pad_wrenches()
         # Equal pads hold equal, identical bristle fields: each carries half of the total.
-        return np.tile(np.multiply(self._friction, 0.5), (2, 1))
+        half = [0.5 * f for f in self._friction]
+        return np.array([half, half])
 
     def _pad_centre_on_face(self) -> tuple[float, float]:
         """The pad centre in the object's in-plane frame (origin at the grasp point at grasp time)."""
