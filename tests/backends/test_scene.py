@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.backends.sim.scene import Scene
+from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.fixture import BoxFixture
 from runner.config.loader import ConfigLoader
@@ -72,3 +72,44 @@ def test_a_released_product_in_the_air_falls_and_is_reported(staged) -> None:
     product = backend.scene.products["pa"]
     stand_top = backend.scene.boxes[0].T_world_box[2, 3] + backend.scene.boxes[0].size[2] / 2
     assert product.corners_world()[:, 2].min() == pytest.approx(stand_top)  # landed on the stand
+
+
+@pytest.fixture
+def shelf_scene():
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    product = loader.load(ROOT / "objects" / "P_A.yaml", "object")
+    return cell, product, Scene(cell.fixtures, [])
+
+
+def released_at(scene: Scene, product_config, T_world_object: np.ndarray):
+    product = Product("pa", product_config, T_world_object)
+    scene.products["pa"] = product
+    return scene.place(product, T_world_object), product
+
+
+def test_a_placement_on_its_facing_is_reported_settled(shelf_scene) -> None:
+    cell, product_config, scene = shelf_scene
+    T_slot = cell.fixture("right_shelf").T_world_slot("middle", "center")
+    T = T_slot.copy()
+    T[2, 3] += 0.005  # let go 5 mm above the board
+    placement, product = released_at(scene, product_config, T)
+    assert placement.upright and placement.on_facing
+    assert placement.facing == "right_shelf/middle/center"
+    assert placement.support == "right_shelf/middle"
+    assert product.T_world_object[2, 3] == pytest.approx(T_slot[2, 3])  # settled on the board
+
+
+def test_a_placement_off_its_facing_or_tilted_is_reported(shelf_scene) -> None:
+    cell, product_config, scene = shelf_scene
+    T = cell.fixture("right_shelf").T_world_slot("middle", "center").copy()
+    T[:3, 3] += T[:3, 1] * 0.04  # 4 cm sideways
+    off, _ = released_at(scene, product_config, T)
+    assert off.upright and not off.on_facing and off.offset == pytest.approx(0.04, abs=1e-6)
+    tilt = 0.4
+    R = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
+    T_tilted = cell.fixture("right_shelf").T_world_slot("middle", "center").copy()
+    T_tilted[:3, :3] = T_tilted[:3, :3] @ R
+    T_tilted[2, 3] += 0.03
+    tilted, _ = released_at(scene, product_config, T_tilted)
+    assert not tilted.upright and tilted.tilt == pytest.approx(tilt)
