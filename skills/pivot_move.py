@@ -28,6 +28,7 @@ MIN_COM_DISTANCE = 0.01
 PIVOT_ACCELERATION = 2.0
 # Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
 GRIPPER_PIVOT_CANDIDATES = 4
+MIN_CANDIDATE_TIME = 0.25  # [s]
 # Tolerance of the pivoting constraint c_p (grasp point held fixed) [m].
 GRASP_POINT_TOLERANCE = 0.005
 
@@ -129,9 +130,12 @@ class PivotingPlan:
         piv = self.robot.index.pivot
         goals.sort(key=lambda q: abs(q[piv] - q_tilde[piv]))
         error: PlanningError | None = None
-        for goal in goals[:GRIPPER_PIVOT_CANDIDATES]:
+        candidates = goals[:GRIPPER_PIVOT_CANDIDATES]
+        # The candidates share one request's time limit, so a hopeless pivot costs no more than one plan.
+        budget = max(self.planner.settings.time_limit / len(candidates), MIN_CANDIDATE_TIME)
+        for goal in candidates:
             try:
-                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints)[-1]  # lines 17-18
+                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints, time_limit=budget)[-1]  # l. 17-18
                 return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints)
             except PlanningError as failure:
                 error = failure

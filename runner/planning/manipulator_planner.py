@@ -113,15 +113,18 @@ class ManipulatorPlanner:
         raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
-                  constraints: Sequence[PathConstraint] = (), refine: int = 1) -> np.ndarray:
+                  constraints: Sequence[PathConstraint] = (), refine: int = 1,
+                  time_limit: float | None = None) -> np.ndarray:
         """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free).
 
-        refine > 1 divides the validity-check step, for a re-plan after a failed dense re-check.
+        refine > 1 divides the validity-check step, for a re-plan after a failed dense re-check;
+        time_limit [s] overrides the settings' one.
         """
         if self.world.in_collision(q0):
             raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
         valid = self.validity(q0, active, constraints)
-        settings = replace(self.settings, check_step=self.settings.check_step / refine)
+        settings = replace(self.settings, check_step=self.settings.check_step / refine,
+                           time_limit=time_limit or self.settings.time_limit)
         for goal in goals[:2]:
             if straight_line_valid(valid, q0[active], goal[active], settings.check_step):
                 return np.array([q0, goal])
