@@ -14,12 +14,14 @@ grasps:
     pregrasp:
       pose: {xyz: [0, 0, 0.265], rpy: [-1.5707963, 1.5707963, 0]}
       image: images/P_A/top.png
+      depth: images/P_A/top.depth.png
   - name: front
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.105], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
       pose: {xyz: [0.12, 0, 0.105], rpy: [1.5707963, 0, 3.1415927]}
       image: images/P_A/front.png
+      depth: images/P_A/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.12                 # [kg]
   com: [0, 0.003, 0.068]

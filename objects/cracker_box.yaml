@@ -14,12 +14,14 @@ grasps:
     pregrasp:
       pose: {xyz: [0, 0, 0.325], rpy: [-1.5707963, 1.5707963, 0]}
       image: images/cracker_box/top.png
+      depth: images/cracker_box/top.depth.png
   - name: front
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.15], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
       pose: {xyz: [0.12, 0, 0.15], rpy: [1.5707963, 0, 3.1415927]}
       image: images/cracker_box/front.png
+      depth: images/cracker_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.28                 # [kg]
   com: [0, 0.002, 0.098]

@@ -14,12 +14,14 @@ grasps:
     pregrasp:
       pose: {xyz: [0, 0, 0.25], rpy: [-1.5707963, 1.5707963, 0]}
       image: images/tea_box/top.png
+      depth: images/tea_box/top.depth.png
   - name: front
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.0938], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
       pose: {xyz: [0.12, 0, 0.0938], rpy: [1.5707963, 0, 3.1415927]}
       image: images/tea_box/front.png
+      depth: images/tea_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.06                 # [kg]
   com: [0, 0, 0.06]

@@ -1,9 +1,14 @@
 """3D-point visual servoing of the eye-in-hand camera onto a pre-grasp reference image (4.3.1)."""
 
+from __future__ import annotations
+
 from pydantic import Field
 
+from runner.backends.base import Intrinsics
 from runner.config.types import PositiveFloat, StrictModel
 from runner.registry import skill
+from skills.servo.reference_view import ReferenceView, T_grasp_camera
+from skills.servo.servo_run import ServoResult, raise_for_failure, servo_to_pregrasp
 
 
 @skill("visual_servo")
@@ -16,3 +21,23 @@ class VisualServo:
         tolerance: PositiveFloat = Field(default=0.001, description="Stop under this 3D feature error norm [m].")
         timeout: PositiveFloat = Field(default=10.0, description="Longest duration of one run [s].")
         min_keypoints: int = Field(default=8, ge=4, description="Fewest matched keypoints a run may use.")
+
+    def __init__(self, params: "VisualServo.Params | None" = None) -> None:
+        self.params = params or VisualServo.Params()
+
+    def run(self, ctx) -> ServoResult:
+        """Servo from wherever R1 left the arm onto the grasp's pre-grasp view; the corrected object pose.
+
+        ctx fields read (by attribute): backend (runner.backends.base.Backend), robot
+        (runner.robot.Robot), product (a loaded ObjectConfig, file paths resolved), grasp (its
+        Grasp being executed), cell (CellConfig: camera intrinsics and rate, frame names, base).
+        Returns the ServoResult; its T_world_object (4, 4) is the corrected object pose estimate.
+        Raises skills.servo.exceptions.TooFewKeypointsError or ServoNotConvergedError.
+        """
+        cam, robot_cfg = ctx.cell.camera, ctx.cell.robot
+        intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
+        T_g_c = T_grasp_camera(ctx.robot, robot_cfg.grasp_frame, robot_cfg.camera_frame)
+        reference = ReferenceView.load(ctx.grasp.pregrasp, intrinsics, T_g_c)
+        result = servo_to_pregrasp(ctx.backend, ctx.robot, reference, self.params, robot_cfg.camera_frame,
+                                   1.0 / cam.rate, robot_cfg.base.matrix())
+        return raise_for_failure(result, self.params)

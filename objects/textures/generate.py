@@ -1,12 +1,12 @@
-"""Regenerate the shipped products' face textures and pre-grasp reference images.
+"""Regenerate the shipped products' face textures.
 
     .venv/bin/python objects/textures/generate.py
 
 Textures are synthetic packaging art (a colour, the product name, and shapes
-rich in corners so keypoint matching has something to hold on to). Reference
-images are pinhole renders of the textured box from each pre-grasp pose with
-the cell's camera intrinsics: what `shelfbot objects capture` will produce on
-the simulator once it exists. Needs matplotlib (the dev extra).
+rich in corners so keypoint matching has something to hold on to). The
+pre-grasp reference images and depths are not made here: `shelfbot objects
+capture NAME` renders them on the simulator (runner/capture.py). Needs
+matplotlib (the dev extra).
 """
 
 from __future__ import annotations
@@ -19,11 +19,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import pinocchio as pin  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
-from runner.config.cell import CellConfig  # noqa: E402
 from runner.config.object import ObjectConfig  # noqa: E402
 from runner.config.yaml_source import read_yaml  # noqa: E402
 
@@ -68,61 +66,16 @@ def make_texture(name: str, face: str, w: float, h: float, seed: int) -> np.ndar
     return img
 
 
-def T_grasp_camera(urdf: Path, grasp_frame: str, camera_frame: str) -> np.ndarray:
-    """Camera pose in the grasp frame, fixed by the URDF. Shape (4, 4)."""
-    model = pin.buildModelFromUrdf(str(urdf))
-    data = model.createData()
-    pin.framesForwardKinematics(model, data, pin.neutral(model))
-    T_w_g = data.oMf[model.getFrameId(grasp_frame)]
-    T_w_c = data.oMf[model.getFrameId(camera_frame)]
-    return (T_w_g.inverse() * T_w_c).homogeneous
-
-
-def render(product: ObjectConfig, textures: dict[str, np.ndarray], T_object_camera: np.ndarray,
-           cam) -> np.ndarray:
-    """Pinhole render of the textured box (nearest texel, depth test). Shape (H, W, 3)."""
-    size = np.array(product.geometry.size)
-    H, W = cam.height, cam.width
-    v, u = np.mgrid[0:H, 0:W]
-    rays_c = np.stack([(u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, np.ones_like(u, float)], -1)
-    R, o = T_object_camera[:3, :3], T_object_camera[:3, 3]
-    rays = rays_c @ R.T  # (H, W, 3) in the object frame
-    image, depth = np.full((H, W, 3), 0.55), np.full((H, W), np.inf)
-    for face, tex in textures.items():
-        c, fu, fv, n = (np.array(a, float) for a in FACES[face])
-        centre, n = c * size, n
-        denom = rays @ n
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = ((centre - o) @ n) / denom
-        p = o + rays * t[..., None] - centre
-        fw, fh = face_size(size, face)
-        a, b = p @ fu / fw + 0.5, p @ fv / fh + 0.5
-        hit = (t > 0) & (t < depth) & (denom < 0) & (a >= 0) & (a < 1) & (b >= 0) & (b < 1)
-        rows, cols = (b[hit] * tex.shape[0]).astype(int), (a[hit] * tex.shape[1]).astype(int)
-        image[hit], depth[hit] = tex[rows, cols], t[hit]
-    return image
-
-
 def main() -> None:
-    """Write textures/ and images/ for every shipped product."""
-    cell_src = read_yaml(ROOT / "cells/action_cube.yaml")
-    cell = CellConfig.model_validate(cell_src.data)
-    T_g_c = T_grasp_camera(ROOT / "cells" / cell.robot.urdf, cell.robot.grasp_frame, cell.robot.camera_frame)
+    """Write textures/ for every shipped product."""
     for i, path in enumerate(sorted((ROOT / "objects").glob("*.yaml"))):
         product = ObjectConfig.model_validate(read_yaml(path).data)
         size = np.array(product.geometry.size)
-        textures = {}
         for j, face in enumerate(FACES):
             tex = make_texture(product.name, face, *face_size(size, face), seed=100 * i + j)
-            textures[face] = tex
             out = ROOT / "objects" / "textures" / product.name / f"{face}.png"
             out.parent.mkdir(parents=True, exist_ok=True)
             plt.imsave(out, tex)
-        for grasp in product.grasps:
-            T_o_c = grasp.pregrasp.pose.matrix() @ T_g_c
-            out = ROOT / "objects" / "images" / product.name / f"{grasp.name}.png"
-            out.parent.mkdir(parents=True, exist_ok=True)
-            plt.imsave(out, np.clip(render(product, textures, T_o_c, cell.camera), 0, 1))
             print(f"wrote {out.relative_to(ROOT)}")
 
 

@@ -58,6 +58,8 @@ class PreGrasp(StrictModel):
 
     pose: Pose = Field(description="T_object_pregrasp: grasp frame at the pre-grasp, in the object frame.")
     image: ImageRef = Field(description="Reference RGB image taken at this pose (visual servo target s*).")
+    depth: ImageRef | None = Field(default=None, description="Reference depth at this pose, 16-bit PNG "
+                                   "[0.1 mm] (lifts s* to 3D); default: the image's `<stem>.depth.png`.")
 
 
 class Grasp(StrictModel):

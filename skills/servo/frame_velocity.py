@@ -1,0 +1,30 @@
+"""Joint rates for a frame twist: damped least squares on the frame's Pinocchio Jacobian."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from runner.robot import Robot
+
+
+def frame_jacobian(robot: Robot, q_arm: np.ndarray, frame: str,
+                   reference: pin.ReferenceFrame = pin.LOCAL) -> np.ndarray:
+    """J (6, 7) of `frame` w.r.t. the arm joints at q_arm (7,) [rad]; rows (v [m/s], ω [rad/s])."""
+    model, data = robot.augmented, robot.data
+    q = robot.full_q(q_arm)
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    J = pin.getFrameJacobian(model, data, model.getFrameId(frame), reference)
+    return J[:, robot.index.arm]  # the augmented model has nq == nv: q and v indices coincide
+
+
+def dls_joint_velocity(J: np.ndarray, twist: np.ndarray, damping: float = 1e-3) -> np.ndarray:
+    """q̇ = Jᵀ (J Jᵀ + d² I)⁻¹ twist (7,) [rad/s]: damped least squares, bounded near singularities."""
+    return J.T @ np.linalg.solve(J @ J.T + damping**2 * np.eye(J.shape[0]), twist)
+
+
+def joint_velocity(robot: Robot, q_arm: np.ndarray, frame: str, twist: np.ndarray,
+                   reference: pin.ReferenceFrame = pin.LOCAL, damping: float = 1e-3) -> np.ndarray:
+    """Arm joint rates (7,) [rad/s] giving `frame` the twist (6,) expressed in `reference`."""
+    return dls_joint_velocity(frame_jacobian(robot, q_arm, frame, reference), twist, damping)

@@ -1,0 +1,65 @@
+"""ORB keypoints matched between a current and a reference image: ratio test, RANSAC homography."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import cv2
+import numpy as np
+
+# OpenCV places pixel centres at integer coordinates, the simulated camera (and the pinhole
+# model of Intrinsics) at i + 0.5: the offset converts keypoint coordinates to the latter.
+PIXEL_CENTRE = 0.5
+
+
+class Features(NamedTuple):
+    """Keypoints of one image: pixel coordinates (N, 2) [px] (pixel i spans [i, i+1)), descriptors (N, 32)."""
+
+    pixels: np.ndarray
+    descriptors: np.ndarray | None
+
+
+class Matches(NamedTuple):
+    """Corresponding pixels [px], current (N, 2) and reference (N, 2), in matched order."""
+
+    current: np.ndarray
+    reference: np.ndarray
+
+
+def grey(rgb: np.ndarray) -> np.ndarray:
+    """Grey uint8 (h, w) of an RGB uint8 image (h, w, 3)."""
+    return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
+
+
+class KeypointMatcher:
+    """Owns one ORB detector and one Hamming brute-force matcher."""
+
+    def __init__(self, features: int = 1500, ratio: float = 0.8) -> None:
+        self.ratio = ratio
+        self._orb = cv2.ORB_create(nfeatures=features)
+        self._bf = cv2.BFMatcher(cv2.NORM_HAMMING)
+
+    def detect(self, rgb: np.ndarray) -> Features:
+        """ORB keypoints and descriptors of an RGB image."""
+        keypoints, descriptors = self._orb.detectAndCompute(grey(rgb), None)
+        pixels = np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2) + PIXEL_CENTRE
+        return Features(pixels, descriptors)
+
+    def match(self, current: Features, reference: Features) -> Matches:
+        """Matches that pass Lowe's ratio test (best distance < ratio × second best)."""
+        if current.descriptors is None or reference.descriptors is None or len(reference.pixels) < 2:
+            return Matches(np.zeros((0, 2)), np.zeros((0, 2)))
+        pairs = self._bf.knnMatch(current.descriptors, reference.descriptors, k=2)
+        good = [p[0] for p in pairs if len(p) == 2 and p[0].distance < self.ratio * p[1].distance]
+        cur = np.array([current.pixels[m.queryIdx] for m in good]).reshape(-1, 2)
+        ref = np.array([reference.pixels[m.trainIdx] for m in good]).reshape(-1, 2)
+        return Matches(cur, ref)
+
+
+def fit_homography(matches: Matches, threshold: float = 3.0) -> tuple[np.ndarray | None, np.ndarray]:
+    """H (3,3) with current ~ H reference by RANSAC (threshold [px]), and the inlier mask (N,) bool."""
+    if len(matches.current) < 4:
+        return None, np.zeros(len(matches.current), dtype=bool)
+    H, mask = cv2.findHomography(matches.reference, matches.current, cv2.RANSAC, threshold)
+    inliers = mask.ravel().astype(bool) if mask is not None else np.zeros(len(matches.current), dtype=bool)
+    return H, inliers

@@ -1,0 +1,49 @@
+"""Pixels lifted to 3D camera-frame points with the depth image: the features s of (4.6)."""
+
+from __future__ import annotations
+
+import warnings
+from typing import NamedTuple
+
+import numpy as np
+
+from runner.backends.base import Intrinsics
+
+
+class LiftedPoints(NamedTuple):
+    """Points (N, 3) [m] in the optical frame (z forward), and which pixels had a usable depth (N,) bool."""
+
+    points: np.ndarray
+    valid: np.ndarray
+
+
+def window_depth(pixels: np.ndarray, depth: np.ndarray, half: int, max_spread: float) -> np.ndarray:
+    """Median depth [m] of the (2 half + 1)² window at each pixel (N,); NaN where empty or across an edge.
+
+    The median beats the per-pixel depth noise; a spread over max_spread [m] means the window
+    straddles a depth edge, where no single depth belongs to the keypoint.
+    """
+    h, w = depth.shape
+    cols = np.clip(np.floor(pixels[:, 0]).astype(int), 0, w - 1)
+    rows = np.clip(np.floor(pixels[:, 1]).astype(int), 0, h - 1)
+    offsets = np.arange(-half, half + 1)
+    r = np.clip(rows[:, None, None] + offsets[None, :, None], 0, h - 1)
+    c = np.clip(cols[:, None, None] + offsets[None, None, :], 0, w - 1)
+    patch = depth[r, c].reshape(len(pixels), -1).astype(float)  # (N, (2 half + 1)^2)
+    patch[patch <= 0.0] = np.nan  # 0 = no return
+    with warnings.catch_warnings():  # windows with no return at all are expected: NaN is their answer
+        warnings.simplefilter("ignore", RuntimeWarning)
+        z = np.nanmedian(patch, axis=1)
+        spread = np.nanmax(patch, axis=1) - np.nanmin(patch, axis=1)
+    z[~(spread <= max_spread)] = np.nan
+    return z
+
+
+def lift(pixels: np.ndarray, depth: np.ndarray, intrinsics: Intrinsics, half: int = 2,
+         max_spread: float = 0.01) -> LiftedPoints:
+    """X = z K⁻¹ (u, v, 1) for pixels (N, 2) [px] on a depth image (h, w) [m]."""
+    z = window_depth(np.asarray(pixels, float).reshape(-1, 2), depth, half, max_spread)
+    x = (pixels[:, 0] - intrinsics.cx) / intrinsics.fx * z
+    y = (pixels[:, 1] - intrinsics.cy) / intrinsics.fy * z
+    points = np.column_stack([x, y, z])
+    return LiftedPoints(np.nan_to_num(points), np.isfinite(z))

@@ -1,0 +1,69 @@
+"""One step of 3D-point visual servoing: a camera frame in, the camera twist of (4.7) out."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from runner.backends.base import RGBDImage
+from skills.servo.interaction_matrix import camera_twist, feature_error
+from skills.servo.keypoint_matcher import KeypointMatcher
+from skills.servo.point_lifting import lift
+from skills.servo.reference_view import ReferenceView
+from skills.servo.rigid_fit import ransac_rigid
+
+
+@dataclass(frozen=True)
+class PointServoSettings:
+    """gain λ [1/s] of (4.7); fewest 3D matches; RANSAC threshold [m]; twist limits [m/s], [rad/s]."""
+
+    gain: float = 0.8
+    min_keypoints: int = 8
+    inlier_threshold: float = 0.004
+    max_speed: float = 0.05
+    max_rate: float = 0.3
+
+
+class ServoStep(NamedTuple):
+    """Camera twist (v, ω) (6,) [m/s, rad/s] in the optical frame; feature error [m] (NaN when lost);
+    matched 3D keypoints used; T_current_reference (4, 4): the reference camera in the current one."""
+
+    twist: np.ndarray
+    error: float
+    keypoints: int
+    T_current_reference: np.ndarray | None
+
+
+def saturate(twist: np.ndarray, max_speed: float, max_rate: float) -> np.ndarray:
+    """The twist scaled down as a whole (its direction kept) until |v| ≤ max_speed and |ω| ≤ max_rate."""
+    scale = min(1.0, max_speed / max(np.linalg.norm(twist[:3]), 1e-12),
+                max_rate / max(np.linalg.norm(twist[3:]), 1e-12))
+    return twist * scale
+
+
+class PointServo:
+    """Matches each frame against the reference view; owns the matcher, the reference features, the RNG."""
+
+    def __init__(self, reference: ReferenceView, settings: PointServoSettings, seed: int = 0) -> None:
+        self.reference, self.settings = reference, settings
+        self.matcher = KeypointMatcher()
+        self.reference_features = self.matcher.detect(reference.rgb)
+        self.rng = np.random.default_rng(seed)
+
+    def step(self, image: RGBDImage) -> ServoStep:
+        """s from the current frame, s* from the reference, e = s − s* (4.6), v_c = −λ L⁺ e (4.7)."""
+        matches = self.matcher.match(self.matcher.detect(image.rgb), self.reference_features)
+        cur = lift(matches.current, image.depth, image.intrinsics)
+        ref = lift(matches.reference, self.reference.depth, self.reference.intrinsics)
+        both = cur.valid & ref.valid
+        s, s_star = cur.points[both], ref.points[both]
+        fit = ransac_rigid(s_star, s, self.settings.inlier_threshold, self.rng)
+        found = 0 if fit is None else int(fit.inliers.sum())
+        if found < self.settings.min_keypoints:
+            return ServoStep(np.zeros(6), float("nan"), found, None)
+        s, s_star = s[fit.inliers], s_star[fit.inliers]
+        twist = camera_twist(s, s_star, self.settings.gain)
+        return ServoStep(saturate(twist, self.settings.max_speed, self.settings.max_rate),
+                         feature_error(s, s_star), found, fit.T)

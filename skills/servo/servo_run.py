@@ -1,0 +1,135 @@
+"""Visual servoing on a backend: runs of (4.7) streamed as joint set-points at the camera rate (4.3.1).
+
+The thesis executes the servo "three times in a row" because a far first view may match too
+few keypoints; each run here re-detects and re-matches on every frame, and ends at the
+tolerance (converged), when it stalls, when keypoints stay lost, or at its timeout. The object
+pose follows from the last relative pose of the views: T_world_object =
+T_world_camera · T_current_reference · (T_object_camera at the pre-grasp)⁻¹.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from runner.backends.base import Backend
+from runner.robot import Robot
+from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
+from skills.servo.frame_velocity import joint_velocity
+from skills.servo.point_servo import PointServo, PointServoSettings, ServoStep
+from skills.servo.reference_view import ReferenceView
+
+LOST_FRAMES = 5  # consecutive frames without enough keypoints that end a run
+STALL_TIME = 1.5  # [s] a run without a 2 % better error has stalled
+STALL_GAIN = 0.98
+
+
+@dataclass(frozen=True, eq=False)
+class ServoResult:
+    """Outcome of the servo: converged, runs used, final feature error [m], per-frame error [m] (k,)
+    and twist (k, 6) histories, T_world_object estimate (4, 4) (None if never matched), last
+    keypoint count, duration [s] of backend time, failure kind (None, too_few_keypoints, servo_not_converged)."""
+
+    converged: bool
+    runs: int
+    final_error: float
+    error_history: np.ndarray
+    twist_history: np.ndarray
+    T_world_object: np.ndarray | None
+    keypoints: int
+    duration: float
+    failure: str | None = None
+
+
+@dataclass
+class _Log:
+    """What the runs saw, frame by frame (owned by one servo_to_pregrasp call)."""
+
+    errors: list[float] = field(default_factory=list)
+    twists: list[np.ndarray] = field(default_factory=list)
+    last: ServoStep | None = None
+    T_world_camera: np.ndarray | None = None  # where the camera was for `last` with a pose
+
+    def add(self, step: ServoStep, T_world_camera: np.ndarray) -> None:
+        self.errors.append(step.error)
+        self.twists.append(step.twist)
+        if step.T_current_reference is not None:
+            self.last, self.T_world_camera = step, T_world_camera
+
+
+class RunEnd(NamedTuple):
+    """How one run ended: converged, and the keypoints of its last frame."""
+
+    converged: bool
+    keypoints: int
+
+
+def _run(backend: Backend, robot: Robot, servo: PointServo, params, camera_frame: str, period: float,
+         T_world_base: np.ndarray, log: _Log) -> RunEnd:
+    """One servo run: stream q_cmd += q̇ T at the camera period T [s] until it ends (see module text)."""
+    q_cmd = backend.joint_state().position.copy()
+    start, lost, best, best_time = backend.time(), 0, np.inf, backend.time()
+    step = None
+    while backend.time() - start < params.timeout and backend.time() - best_time < STALL_TIME:
+        q = backend.joint_state().position
+        step = servo.step(backend.rgbd())
+        log.add(step, T_world_base @ robot.frame_pose(robot.full_q(q), camera_frame))
+        if step.T_current_reference is None:
+            lost += 1
+            if lost >= LOST_FRAMES:
+                break
+        elif step.error < params.tolerance:
+            return RunEnd(True, step.keypoints)
+        else:
+            lost = 0
+            if step.error < STALL_GAIN * best:
+                best, best_time = step.error, backend.time()
+            q_cmd = np.clip(q_cmd + joint_velocity(robot, q_cmd, camera_frame, step.twist) * period,
+                            robot.lower, robot.upper)
+            backend.command_joint_positions(q_cmd)
+        backend.advance(period)
+    backend.command_joint_positions(backend.joint_state().position)  # stop where the run ended
+    return RunEnd(False, 0 if step is None else step.keypoints)
+
+
+def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, params,
+                      camera_frame: str = "camera_optical_frame", period: float = 1.0 / 30.0,
+                      T_world_base: np.ndarray | None = None, seed: int = 0) -> ServoResult:
+    """Up to params.runs servo runs onto the reference view (4.3.1).
+
+    params: VisualServo.Params (gain [1/s], runs, tolerance [m], timeout [s] per run,
+    min_keypoints); period [s]: the camera's frame period; T_world_base (4, 4): the robot base
+    in the world (identity by default), so that T_world_object is in the world frame.
+    """
+    T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)
+    settings = PointServoSettings(gain=params.gain, min_keypoints=params.min_keypoints)
+    servo, log, start = PointServo(reference, settings, seed), _Log(), backend.time()
+    end, runs = RunEnd(False, 0), 0
+    while runs < params.runs and not end.converged:
+        runs += 1
+        end = _run(backend, robot, servo, params, camera_frame, period, T_world_base, log)
+    return _result(end, runs, log, reference, backend.time() - start, params)
+
+
+def _result(end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duration: float, params) -> ServoResult:
+    T_world_object = None
+    if log.last is not None:
+        T_world_reference = log.T_world_camera @ log.last.T_current_reference
+        T_world_object = T_world_reference @ np.linalg.inv(reference.T_object_camera)
+    final = log.last.error if log.last is not None else float("nan")
+    failure = None
+    if not end.converged:
+        failure = "too_few_keypoints" if end.keypoints < params.min_keypoints else "servo_not_converged"
+    return ServoResult(end.converged, runs, final, np.array(log.errors), np.array(log.twists).reshape(-1, 6),
+                       T_world_object, end.keypoints, duration, failure)
+
+
+def raise_for_failure(result: ServoResult, params) -> ServoResult:
+    """The result when converged, else its named error: TooFewKeypointsError or ServoNotConvergedError."""
+    if result.failure == "too_few_keypoints":
+        raise TooFewKeypointsError(result.keypoints, params.min_keypoints, result.runs)
+    if result.failure is not None:
+        raise ServoNotConvergedError(result.final_error, params.tolerance, result.runs)
+    return result
