@@ -37,3 +37,15 @@ def test_tactile_samples_come_at_500_hz(block) -> None:
         sim.advance(0.001)
         stamps.append(sim.finger_wrench("left").timestamp)
     assert np.allclose(np.unique(stamps)[1:] - np.unique(stamps)[:-1], 0.002)
+
+
+def test_weight_along_the_grasp_axis_loads_the_lower_pad(block) -> None:
+    """Grasp axis vertical: the object rests on the lower (right, -z_grasp) pad by its weight."""
+    sim = Simulator(PadParams(), GripperParams(), TactileParams(), R_world_grasp=np.eye(3))
+    sim.attach(block, f_n=6.0)
+    sim.advance(0.2)
+    upper, lower = sim.object.field.f_n
+    assert lower - upper == pytest.approx(block.mass * 9.81, rel=1e-2)
+    assert 0.5 * (upper + lower) == pytest.approx(sim.gripper.f_n)
+    readings = [sim.finger_wrench(f).f_n for f in ("left", "right")]
+    assert readings[1] - readings[0] == pytest.approx(block.mass * 9.81, abs=0.1)

@@ -12,7 +12,7 @@ FRICTION = np.array([0.1, -0.5, 0.01])  # what a pad applies to the object, in G
 
 def test_the_sensor_reads_the_reaction_of_the_pad_friction_in_its_own_frame() -> None:
     """R_grasp_tactile^T (reaction in G) = the reading; the normal load on each pad is +f_n on z."""
-    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), 6.0)
+    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), (6.0, 6.0))
     for row, (finger, side) in enumerate((("left", 1.0), ("right", -1.0))):
         force, torque = loads[row, :3], loads[row, 3:]
         R = T_grasp_tactile(finger, 0.05)[:3, :3]
@@ -24,7 +24,7 @@ def test_the_sensor_reads_the_reaction_of_the_pad_friction_in_its_own_frame() ->
 
 def test_the_two_fingers_see_mirrored_torques_of_one_friction_wrench() -> None:
     """Same friction on both pads: the torques about the pad normals have opposite signs (B.6-B.8)."""
-    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), 5.0)
+    loads = pad_loads_in_tactile(np.array([FRICTION, FRICTION]), (5.0, 5.0))
     assert loads[0, 5] == pytest.approx(-loads[1, 5])
 
 

@@ -113,6 +113,10 @@ class InHandObject:
         self.field.set_normal_forces(np.asarray(f_n, dtype=float))
         self._engaged = self._engaged or bool(np.any(self.field.f_n > 0.0))
 
+    def axial_load(self) -> float:
+        """The object's load along +z_grasp [N] at the last step (gravity minus the frame's acceleration)."""
+        return self.truth.mass * self._load[2]
+
     def set_external_wrench(self, wrench: tuple[float, float, float]) -> None:
         """A contact other than the pads (a support, a push): (f_x [N], f_y [N], tau_z [N m]) at the CoM, in G."""
         self._external = tuple(float(w) for w in wrench)

@@ -140,12 +140,19 @@ class Simulator:
             self._sample_sensors()
 
     def _step_object_forces(self) -> None:
-        """Re-shape the patches when the pad force moved by more than the tolerance."""
+        """Re-shape the patches when a pad force moved by more than the tolerance.
+
+        The object floats between the pads: a load along the grasp axis moves it onto the pad
+        it pushes towards until the pad forces differ by that load. Split to first order (equal
+        pad stiffness), f_left - f_right = axial load, the squeeze f_n staying their mean.
+        """
         f = self.gripper.f_n
-        last = self._pad_forces[0]
-        if abs(f - last) > FORCE_UPDATE_TOLERANCE * max(f, 1e-3) or (f == 0.0) != (last == 0.0):
-            self._pad_forces = (f, f)
-            self.object.set_normal_forces(self._pad_forces)
+        half = 0.5 * self.object.axial_load() if f > 0.0 else 0.0
+        pads = (max(f + half, 0.0), max(f - half, 0.0))  # left pad on +z_grasp
+        if any(abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0)
+               for p, q in zip(pads, self._pad_forces)):
+            self._pad_forces = pads
+            self.object.set_normal_forces(pads)
 
     def _step_object(self, h: int) -> None:
         self._step_object_forces()
@@ -157,7 +164,7 @@ class Simulator:
     def _sample_sensors(self) -> None:
         held = self.object is not None and self.object.held
         friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
-        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces[0] if held else 0.0))
+        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces if held else (0.0, 0.0)))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

@@ -50,15 +50,16 @@ def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
     return np.array([[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, -width / 2.0], [0, 0, 0, 1.0]])
 
 
-def pad_loads_in_tactile(friction_on_object: np.ndarray, f_n: float) -> np.ndarray:
+def pad_loads_in_tactile(friction_on_object: np.ndarray, f_n: tuple[float, float]) -> np.ndarray:
     """Wrench the object applies to each pad, in that finger's sensor frame. Shape (2, 6): rows
     (left, right), columns force [N] then torque [N m].
 
-    friction_on_object (2, 3): (f_x, f_y, tau_z) each pad applies to the object, in G; the load on
+    friction_on_object (2, 3): (f_x, f_y, tau_z) each pad applies to the object, in G; f_n the
+    pads' normal forces [N] (left, right); the load on
     a pad is its reaction, and T_grasp_tactile turns G into the sensor frame (y, z flip on the right).
     """
     (lx, ly, lt), (rx, ry, rt) = np.asarray(friction_on_object, dtype=float).tolist()
-    return np.array([[-lx, -ly, f_n, 0.0, 0.0, -lt], [-rx, ry, f_n, 0.0, 0.0, rt]])
+    return np.array([[-lx, -ly, f_n[0], 0.0, 0.0, -lt], [-rx, ry, f_n[1], 0.0, 0.0, rt]])
 
 
 class TactileSensors:
