@@ -108,3 +108,15 @@ def test_the_camera_delivers_frames_at_its_own_rate(configs) -> None:
     assert second.timestamp == pytest.approx(1.0 / 30.0)
     assert second.rgb.shape == (cell.camera.height, cell.camera.width, 3)
     assert second.intrinsics.fx == cell.camera.fx
+
+
+def test_looking_at_the_camera_does_not_change_the_tactile_noise(configs) -> None:
+    readings = []
+    for look in (False, True):
+        backend = holding(configs, 6.0, seed=3)
+        for _ in range(5):
+            backend.advance(0.034)
+            if look:
+                backend.rgbd()
+        readings.append(backend.finger_wrench("right").force.copy())
+    assert np.array_equal(readings[0], readings[1])

@@ -49,7 +49,8 @@ class SimBackend:
                         TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
                         width=cell.gripper.max_width)
         backend = SimBackend(sim, Scene(cell.fixtures, []))
-        backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng)
+        # Its own stream: looking (or not) at the camera leaves the tactile noise unchanged.
+        backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng.spawn(1)[0])
         return backend
 
     # -- clock ----------------------------------------------------------------------------
