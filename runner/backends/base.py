@@ -125,12 +125,15 @@ def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tu
     This is the per-finger input of (B.6)-(B.7): force [N], torque [N m], shapes (3,).
     T_grasp_finger (4,4) from `Backend.T_grasp_finger`.
     """
-    R = T_grasp_finger[:3, :3]
-    f = -(R @ wrench.force)
-    (rx, ry, rz), (fx, fy, fz) = T_grasp_finger[:3, 3].tolist(), f.tolist()
-    torque = R @ wrench.torque
-    torque -= (ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx)  # now -(-(R tau) + r x f)
-    return f, -torque
+    (r0, r1, r2), (rx, ry, rz) = T_grasp_finger[:3, :3].tolist(), T_grasp_finger[:3, 3].tolist()
+    (fx, fy, fz), (tx, ty, tz) = wrench.force.tolist(), wrench.torque.tolist()
+    # Plain floats: for 3-vectors this is several times faster than numpy's small products.
+    f = [-(r0[0] * fx + r0[1] * fy + r0[2] * fz), -(r1[0] * fx + r1[1] * fy + r1[2] * fz),
+         -(r2[0] * fx + r2[1] * fy + r2[2] * fz)]
+    t = [-(r0[0] * tx + r0[1] * ty + r0[2] * tz) + ry * f[2] - rz * f[1],
+         -(r1[0] * tx + r1[1] * ty + r1[2] * tz) + rz * f[0] - rx * f[2],
+         -(r2[0] * tx + r2[1] * ty + r2[2] * tz) + rx * f[1] - ry * f[0]]
+    return np.array(f), np.array(t)
 
 
 @runtime_checkable
