@@ -9,13 +9,13 @@ switch marks pivoting wherever the virtual joint turns faster than 0.01 rad/s.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
 
-from runner.planning.exceptions import GoalInCollisionError
-from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.exceptions import GoalInCollisionError, PathCheckError
+from runner.planning.manipulator_planner import REFINE, ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import plan_joint_path, straight_line_valid
 from runner.planning.path_constraint import GraspAxisTilt
 from runner.planning.segment import Segment
@@ -110,18 +110,23 @@ class VerticalObjectPlanner:
         goals = self.configurations(T_world_goal, alpha_goal, starts[0])
         arm = self.robot.index.arm
         valid = self.valid(starts[0])
-        path = self._path(valid, starts[0][arm], [g[arm] for g in goals])
-        segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
+        try:
+            path = self._path(valid, starts[0][arm], [g[arm] for g in goals])
+            segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
+        except PathCheckError:  # as in ManipulatorPlanner.plan: re-plan with a finer OMPL resolution
+            path = self._path(valid, starts[0][arm], [g[arm] for g in goals], REFINE)
+            segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
         _, switches = modality_switches(segment.t, segment.pivot)
         return VerticalObjectPlan(segment, float(segment.pivot[0]), float(segment.pivot[-1]), switches,
                                   time.perf_counter() - started)
 
-    def _path(self, valid, start: np.ndarray, goals: list[np.ndarray]) -> np.ndarray:
-        """Arm path [n, 7]: straight when free, else OMPL."""
+    def _path(self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1) -> np.ndarray:
+        """Arm path [n, 7]: straight when free, else OMPL (check step divided by refine)."""
+        settings = replace(self.planner.settings, check_step=self.planner.settings.check_step / refine)
         for goal in goals[:2]:
-            if straight_line_valid(valid, start, goal, self.planner.settings.check_step):
+            if straight_line_valid(valid, start, goal, settings.check_step):
                 return np.array([start, goal])
-        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, self.planner.settings)
+        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, settings)
 
     def _timed(self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float) -> Segment:
         """TOPPRA over (arm, virtual joint) so the pivot speed stays under its limit; dense re-check."""
