@@ -12,7 +12,7 @@ import numpy as np
 from runner.planning.exceptions import (GoalInCollisionError, NoHeldObjectError, PathCheckError,
                                         StartInCollisionError, UnreachablePoseError)
 from runner.planning.ik import IKSettings, ik_solutions
-from runner.planning.motion_planner import PlannerSettings, plan_joint_path, straight_line_valid
+from runner.planning.motion_planner import PlannerSettings, straight_or_planned
 from runner.planning.path_constraint import PathConstraint, all_satisfied
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.timing import TimedPath, time_path
@@ -125,12 +125,9 @@ class ManipulatorPlanner:
         valid = self.validity(q0, active, constraints)
         settings = replace(self.settings, check_step=self.settings.check_step / refine,
                            time_limit=time_limit or self.settings.time_limit)
-        for goal in goals[:2]:
-            if straight_line_valid(valid, q0[active], goal[active], settings.check_step):
-                return np.array([q0, goal])
-        sub = plan_joint_path(valid, self.robot.augmented.lowerPositionLimit[active],
-                              self.robot.augmented.upperPositionLimit[active], q0[active],
-                              [g[active] for g in goals], settings)
+        sub = straight_or_planned(valid, self.robot.augmented.lowerPositionLimit[active],
+                                  self.robot.augmented.upperPositionLimit[active], q0[active],
+                                  [g[active] for g in goals], settings)
         path = np.tile(q0, (len(sub), 1))
         path[:, active] = sub
         return path

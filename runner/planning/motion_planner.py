@@ -93,3 +93,13 @@ def straight_line_valid(valid: Callable[[np.ndarray], bool], a: np.ndarray, b: n
     """Whether the straight joint-space segment a -> b is valid at samples `step` [rad] apart."""
     n = max(int(np.ceil(np.max(np.abs(b - a)) / step)), 1)
     return all(valid(a + (b - a) * k / n) for k in range(1, n + 1))
+
+
+def straight_or_planned(valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
+                        start: np.ndarray, goals: Sequence[np.ndarray],
+                        settings: PlannerSettings = PlannerSettings()) -> np.ndarray:
+    """Path [n, dim]: the straight segment to one of the two nearest goals when it is free, else OMPL."""
+    for goal in goals[:2]:
+        if straight_line_valid(valid, start, goal, settings.check_step):
+            return np.array([start, goal])
+    return plan_joint_path(valid, lower, upper, start, goals, settings)

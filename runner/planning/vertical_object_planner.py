@@ -16,7 +16,7 @@ import numpy as np
 
 from runner.planning.exceptions import GoalInCollisionError, PathCheckError
 from runner.planning.manipulator_planner import REFINE, ManipulatorPlanner, Model, Target
-from runner.planning.motion_planner import plan_joint_path, straight_line_valid
+from runner.planning.motion_planner import straight_or_planned
 from runner.planning.path_constraint import GraspAxisTilt
 from runner.planning.segment import Segment
 from runner.planning.timing import densify, time_path
@@ -123,10 +123,7 @@ class VerticalObjectPlanner:
     def _path(self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1) -> np.ndarray:
         """Arm path [n, 7]: straight when free, else OMPL (check step divided by refine)."""
         settings = replace(self.planner.settings, check_step=self.planner.settings.check_step / refine)
-        for goal in goals[:2]:
-            if straight_line_valid(valid, start, goal, settings.check_step):
-                return np.array([start, goal])
-        return plan_joint_path(valid, self.robot.lower, self.robot.upper, start, goals, settings)
+        return straight_or_planned(valid, self.robot.lower, self.robot.upper, start, goals, settings)
 
     def _timed(self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float) -> Segment:
         """TOPPRA over (arm, virtual joint) so the pivot speed stays under its limit; dense re-check."""
