@@ -2,10 +2,33 @@
 
 from typing import Literal
 
+import numpy as np
 from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
+from runner.execution.cartesian_interpolation import JointMove, interpolated_move
+from runner.execution.joint_reference import CommandState
+from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill
+
+
+def T_base_grasp_target(ctx: StageContext, T_base_pregrasp: np.ndarray) -> np.ndarray:
+    """T_g^b = T_v^b (T_v^j)^-1 T_g^j, eq. (4.8): the grasp as seen from the reached pre-grasp."""
+    T_object_pregrasp = ctx.grasp.pregrasp.pose.matrix()
+    return T_base_pregrasp @ np.linalg.inv(T_object_pregrasp) @ ctx.grasp.pose.matrix()
+
+
+def T_base_lift_target(ctx: StageContext, T_base_grasp: np.ndarray) -> np.ndarray:
+    """T_l^b: the grasp pose raised by the task's lift height [m] (4.5)."""
+    T = T_base_grasp.copy()
+    T[2, 3] += ctx.task.planner.lift_height
+    return T
+
+
+def stream_move(ctx: StageContext, move: JointMove) -> None:
+    """Stream a timed joint move through the control loop."""
+    s = move.spline
+    ctx.loop.follow(lambda t: CommandState(s(t), s(t, 1), s(t, 2)), move.duration)
 
 
 @skill("interpolated_move")
@@ -17,3 +40,15 @@ class InterpolatedMove:
                                                              "lift: T_l straight up.")
         speed: PositiveFloat = Field(default=0.05, description="Translational speed [m/s].")
         angular_speed: PositiveFloat = Field(default=0.5, description="Rotational speed [rad/s].")
+
+    def run(self, ctx: StageContext) -> StageResult:
+        """Interpolate from the commanded grasp pose to the target, IK per sample."""
+        T_now = ctx.T_base_grasp()
+        if ctx.params.target == "grasp":
+            T_goal = T_base_grasp_target(ctx, T_now)
+        else:
+            T_goal = T_base_lift_target(ctx, T_now)
+        move = interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, ctx.params.speed, ctx.params.angular_speed)
+        stream_move(ctx, move)
+        error = float(np.linalg.norm(ctx.T_base_grasp()[:3, 3] - T_goal[:3, 3]))
+        return StageResult(f"{ctx.params.target}: {move.duration:.2f} s", {"position_error": error})

@@ -1,0 +1,81 @@
+"""Interpolated grasp-frame moves (4.8): linear in translation, slerp in rotation, IK per sample.
+
+The time law is the quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ so the move starts and ends at rest with
+zero acceleration (the thesis does not say; a linear time law would jump the joint velocity).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.spatial.transform import Rotation, Slerp
+
+from runner.execution.exceptions import ExecutionError
+from runner.planning.ik import IKSettings, solve_ik
+from runner.robot import GRASP_FRAME, Robot
+
+SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
+MIN_DURATION = 0.2  # shortest interpolated move [s]
+
+
+class InterpolationError(ExecutionError):
+    """IK lost the interpolated pose path (out of reach, or a joint limit)."""
+
+    def __init__(self, fraction: float, T_world_target: np.ndarray) -> None:
+        super().__init__(f"IK failed {fraction:.0%} along the interpolated move to "
+                         f"{np.round(T_world_target[:3, 3], 3).tolist()} m")
+        self.fraction = fraction
+
+
+def time_law(tau: np.ndarray) -> np.ndarray:
+    """Quintic s(τ) for τ in [0, 1]: s(0)=0, s(1)=1, zero s', s'' at both ends."""
+    return tau**3 * (10.0 - 15.0 * tau + 6.0 * tau * tau)
+
+
+def interpolate_poses(T_start: np.ndarray, T_goal: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Poses (n, 4, 4) at path parameters s (n,) in [0, 1]: p linear, R by slerp (4.8)."""
+    slerp = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([T_start[:3, :3], T_goal[:3, :3]])))
+    T = np.tile(np.eye(4), (len(s), 1, 1))
+    T[:, :3, :3] = slerp(np.clip(s, 0.0, 1.0)).as_matrix()
+    T[:, :3, 3] = T_start[:3, 3] + np.outer(s, T_goal[:3, 3] - T_start[:3, 3])
+    return T
+
+
+def move_duration(T_start: np.ndarray, T_goal: np.ndarray, speed: float, angular_speed: float) -> float:
+    """Duration [s] so the peak speeds of the quintic law (1.875 × mean) stay under speed [m/s], angular_speed [rad/s]."""
+    distance = float(np.linalg.norm(T_goal[:3, 3] - T_start[:3, 3]))
+    angle = float(Rotation.from_matrix(T_start[:3, :3].T @ T_goal[:3, :3]).magnitude())
+    return max(1.875 * max(distance / speed, angle / angular_speed), MIN_DURATION)
+
+
+class JointMove(NamedTuple):
+    """A timed joint path: t (n,) [s], q (n, 7) [rad] and its C2 spline."""
+
+    t: np.ndarray
+    q: np.ndarray
+    spline: CubicSpline
+
+    @property
+    def duration(self) -> float:
+        """[s]."""
+        return float(self.t[-1])
+
+
+def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, speed: float,
+                      angular_speed: float, settings: IKSettings = IKSettings()) -> JointMove:
+    """Joint path taking the grasp frame from its pose at arm q0 (7,) to T_world_goal (4,4)."""
+    T_start = robot.T_world_grasp(q0)
+    duration = move_duration(T_start, T_world_goal, speed, angular_speed)
+    t = np.linspace(0.0, duration, max(int(np.ceil(duration / SAMPLE_STEP)), 2) + 1)
+    poses = interpolate_poses(T_start, T_world_goal, time_law(t / duration))
+    arm = robot.index.arm
+    q_full, path = robot.full_q(q0), [np.asarray(q0, float)]
+    for k, T in enumerate(poses[1:], start=1):
+        q_full = solve_ik(robot, GRASP_FRAME, T, q_full, arm, settings)
+        if q_full is None:
+            raise InterpolationError(k / (len(poses) - 1), T_world_goal)
+        path.append(q_full[arm].copy())
+    q = np.array(path)
+    return JointMove(t, q, CubicSpline(t, q, axis=0, bc_type="clamped"))

@@ -1,0 +1,129 @@
+"""The real-time-ish loop: advance the backend one tactile sample, stream the set-point, run the grasp controller.
+
+Every sample the commanded joint state goes to the backend, time advances by the tactile
+period, both fingers are read and the grasp controller (when one is installed) turns them
+into a grasp-force set-point. New backend events are checked on every sample (a drop while
+holding ends the job), the commanded configuration is checked against the planner's
+collision world every few samples.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from runner.backends.base import Backend, BackendEvent
+from runner.execution.exceptions import CollisionFailure, ObjectDroppedFailure
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.grasp_controller import GraspController
+from runner.execution.joint_reference import CommandState, Reference
+from runner.robot import Robot
+from runner.world import World
+
+COLLISION_EVERY = 10  # samples between collision checks of the command (50 Hz at 500 Hz)
+WATCH_EVERY = 20  # samples between calls of the watcher (25 Hz at 500 Hz)
+
+
+class ControlLoop:
+    """Owns the commanded state, the controller slot and the trace of one job."""
+
+    def __init__(self, backend: Backend, robot: Robot, period: float, trace: ExecutionTrace) -> None:
+        self.backend, self.robot, self.period, self.trace = backend, robot, period, trace
+        self.command = CommandState.at_rest(backend.joint_state().position)
+        self.controller: GraspController | None = None
+        self.holding = False  # a drop ends the job only while this is set
+        self.world: World | None = None  # collision world the command is checked against
+        self.opening = 0.04  # finger opening [m] used for collision checks
+        self.pivot = 0.0  # virtual joint angle [rad] of the held object for collision checks
+        self.modality: int | None = None
+        self.watch: Callable[[float], None] | None = None  # called every WATCH_EVERY samples with the time
+        self._events_seen = len(backend.events())
+        self._samples = 0
+
+    # -- one sample -------------------------------------------------------------------------
+    def step(self, reference: Reference | CommandState) -> None:
+        """Stream one set-point, advance one tactile period, run the controller, check."""
+        if isinstance(reference, CommandState):
+            reference = Reference(reference)
+        self.command = reference.state
+        if reference.pivot is not None:
+            self.pivot = reference.pivot
+        self._switch(reference)
+        self.backend.command_joint_positions(self.command.q)
+        self.backend.advance(self.period)
+        now = self.backend.time()
+        self.trace.add(now, self.command.q, self.backend.joint_state().position, self.pivot)
+        if self.controller is not None:
+            self._control(now)
+        self._check_events()
+        self._samples += 1
+        if self.world is not None and self._samples % COLLISION_EVERY == 0:
+            self.check_collision()
+        if self.watch is not None and self._samples % WATCH_EVERY == 0:
+            self.watch(now)
+
+    def _switch(self, reference: Reference) -> None:
+        if reference.modality is None or reference.modality == self.modality:
+            return
+        self.modality = reference.modality
+        if self.controller is not None:
+            self.controller.set_modality(reference.modality, reference.maneuver)
+
+    def _control(self, now: float) -> None:
+        b = self.backend
+        f_n = self.controller.step(self.period, b.finger_wrench("left"), b.finger_wrench("right"))
+        b.command_grasp_force(f_n)
+        self.trace.add_grasp(now, self.controller.state)
+
+    def _check_events(self) -> None:
+        events = self.backend.events()
+        new, self._events_seen = events[self._events_seen:], len(events)
+        drop = next((e for e in new if e.kind == "drop"), None)
+        if drop is not None and self.holding:
+            raise dropped(drop, self.backend.time())
+
+    def check_collision(self) -> None:
+        """CollisionFailure when the commanded configuration hits the collision world."""
+        q = self.robot.full_q(self.command.q, self.pivot, self.opening)
+        if self.world.in_collision(q):
+            pairs = self.world.colliding_pairs(q)
+            raise CollisionFailure(f"commanded configuration collides: {pairs}", self.backend.time(),
+                                   pairs=[list(p) for p in pairs], q=self.command.q.tolist())
+
+    # -- motions ----------------------------------------------------------------------------
+    def follow(self, reference: Callable[[float], Reference | CommandState], duration: float) -> None:
+        """Stream reference(τ) for τ from one period to `duration` [s] (inclusive of the end)."""
+        n = max(int(np.ceil(duration / self.period - 1e-9)), 1)
+        for k in range(1, n + 1):
+            self.step(reference(min(k * self.period, duration)))
+
+    def hold(self, duration: float) -> None:
+        """Keep the current commanded position for `duration` [s] (at rest)."""
+        still = CommandState.at_rest(self.command.q)
+        self.follow(lambda _: still, duration)
+
+    def until(self, done: Callable[[], bool], timeout: float) -> bool:
+        """Hold position until done() or `timeout` [s]; returns done()."""
+        still = CommandState.at_rest(self.command.q)
+        end = self.backend.time() + timeout
+        while not done():
+            if self.backend.time() >= end - 1e-9:
+                return False
+            self.step(still)
+        return True
+
+    def resync(self) -> None:
+        """Take the measured joint state as the command (after a stage streamed on its own)."""
+        js = self.backend.joint_state()
+        self.command = CommandState(js.position.copy(), js.velocity.copy(), np.zeros_like(js.position))
+
+
+def dropped(event: BackendEvent, seen: float) -> ObjectDroppedFailure:
+    """The named failure of a drop event seen at `seen` [s] (backend clock).
+
+    The failure is timed when the loop saw the event (within one sample of it): the simulator
+    stamps drops with the held object's own clock, which starts when it was picked.
+    """
+    return ObjectDroppedFailure(f"object dropped ({event.cause})", seen, cause=event.cause,
+                                reported_time=event.time, **event.data)

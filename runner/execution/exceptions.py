@@ -1,0 +1,111 @@
+"""Errors of the executor: named job failures (the run outcome) and misuse of the stage context."""
+
+from __future__ import annotations
+
+from runner.exceptions import ShelfbotError
+
+
+class ExecutionError(ShelfbotError):
+    """Root of every execution error."""
+
+
+class JobFailure(ExecutionError):
+    """A job ended without success; `kind` names the failure, `time` [s] is backend time (None if before)."""
+
+    kind = "failed"
+
+    def __init__(self, message: str, time: float | None = None, **data: object) -> None:
+        at = f" at t = {time:.2f} s" if time is not None else ""
+        super().__init__(f"{self.kind}{at}: {message}")
+        self.message = message
+        self.time = time
+        self.data = dict(data)
+
+
+class NoPlanFailure(JobFailure):
+    """The task/grasp planner found no feasible grasp for the job (4.5)."""
+
+    kind = "no_plan"
+
+
+class ServoNotConvergedFailure(JobFailure):
+    """Visual servoing did not bring the feature error under its tolerance (4.3.1)."""
+
+    kind = "servo_not_converged"
+
+
+class ObjectDroppedFailure(JobFailure):
+    """The held object left the fingers; data carries the backend's cause."""
+
+    kind = "object_dropped"
+
+
+class PivotNotHappenedFailure(JobFailure):
+    """A pivoting segment ended with the object turned much less than planned."""
+
+    kind = "pivot_not_happened"
+
+
+class PlacedOffFacingFailure(JobFailure):
+    """The product came to rest away from its target facing."""
+
+    kind = "placed_off_facing"
+
+
+class PlacedTiltedFailure(JobFailure):
+    """The product came to rest tilted (fell over)."""
+
+    kind = "placed_tilted"
+
+
+class CollisionFailure(JobFailure):
+    """The commanded trajectory entered the planner's collision world."""
+
+    kind = "collision"
+
+
+class GraspFailure(JobFailure):
+    """Closing the fingers never reached the contact force (nothing between the pads)."""
+
+    kind = "grasp_failed"
+
+
+FAILURE_KINDS: tuple[type[JobFailure], ...] = (
+    NoPlanFailure, ServoNotConvergedFailure, ObjectDroppedFailure, PivotNotHappenedFailure,
+    PlacedOffFacingFailure, PlacedTiltedFailure, CollisionFailure, GraspFailure)
+
+
+class MissingContextError(ExecutionError):
+    """A stage needs something an earlier stage should have provided (e.g. a grasp controller)."""
+
+    def __init__(self, stage: str, what: str, hint: str) -> None:
+        super().__init__(f"stage {stage!r} needs {what}: {hint}")
+        self.stage, self.what = stage, what
+
+
+class NotExecutableError(ExecutionError):
+    """A pipeline stage names a skill that has no `run(ctx)` method."""
+
+    def __init__(self, skill: str, executable: list[str]) -> None:
+        super().__init__(f"skill {skill!r} cannot be executed (no run method); executable skills: "
+                         f"{', '.join(sorted(executable))}")
+        self.skill = skill
+        self.executable = sorted(executable)
+
+
+class UnknownRequestError(ExecutionError):
+    """A stage names a planned request the chosen plan does not contain; lists the valid ones."""
+
+    def __init__(self, name: str, valid: list[str]) -> None:
+        super().__init__(f"no planned request {name!r}; planned requests: {', '.join(valid)}")
+        self.name = name
+        self.valid = list(valid)
+
+
+class PlanStartError(ExecutionError):
+    """A planned request is played from a configuration it does not start at (a pipeline error)."""
+
+    def __init__(self, request: str, gap: float) -> None:
+        super().__init__(f"{request} starts {gap:.3f} rad away from the commanded configuration; "
+                         "reach it with a `reconnect` stage first")
+        self.request, self.gap = request, gap

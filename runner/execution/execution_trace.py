@@ -1,0 +1,65 @@
+"""What one job's execution did, sample by sample: commanded and measured joints, grasp signals, stages."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from runner.execution.grasp_controller import GraspSample
+
+GRASP_SIGNALS = GraspSample._fields  # f_t, tau_n, f_nd, f_n, c_tilde, omega_hat, modality
+
+
+@dataclass
+class StageSpan:
+    """One stage's time span [s] (backend clock) and wall time [s]."""
+
+    name: str
+    skill: str
+    start: float
+    end: float = float("nan")
+    wall: float = float("nan")
+    status: str = "running"
+
+
+@dataclass
+class ExecutionTrace:
+    """Per tactile sample: t [s], q commanded / measured (7,) [rad], pivot [rad], grasp signals."""
+
+    t: list[float] = field(default_factory=list)
+    q_cmd: list[np.ndarray] = field(default_factory=list)
+    q_meas: list[np.ndarray] = field(default_factory=list)
+    pivot: list[float] = field(default_factory=list)
+    stage: list[int] = field(default_factory=list)
+    grasp_t: list[float] = field(default_factory=list)
+    grasp: list[GraspSample] = field(default_factory=list)
+    stages: list[StageSpan] = field(default_factory=list)
+    images: list[tuple[float, np.ndarray]] = field(default_factory=list)
+    objects: list[tuple[float, str, np.ndarray, np.ndarray]] = field(default_factory=list)  # t, name, T, size
+
+    def add(self, t: float, q_cmd: np.ndarray, q_meas: np.ndarray, pivot: float) -> None:
+        """One sample of the arm."""
+        self.t.append(t)
+        self.q_cmd.append(np.array(q_cmd, float))
+        self.q_meas.append(np.array(q_meas, float))
+        self.pivot.append(pivot)
+        self.stage.append(len(self.stages) - 1)
+
+    def add_grasp(self, t: float, sample: GraspSample) -> None:
+        """One grasp-controller step."""
+        self.grasp_t.append(t)
+        self.grasp.append(sample)
+
+    def signal(self, name: str, start: float = -np.inf, end: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
+        """(t, values) of one grasp signal (a GraspSample field) within [start, end] [s]."""
+        t = np.asarray(self.grasp_t)
+        column = GRASP_SIGNALS.index(name)
+        v = np.array([s[column] for s in self.grasp], float) if self.grasp else np.zeros(0)
+        keep = (t >= start) & (t <= end)
+        return t[keep], v[keep]
+
+    def integral(self, name: str, start: float, end: float) -> float:
+        """∫ signal dt over [start, end] [signal unit · s] (trapezoid)."""
+        t, v = self.signal(name, start, end)
+        return float(np.trapezoid(v, t)) if len(t) > 1 else 0.0

@@ -1,0 +1,162 @@
+"""The stage loop of section 4.3.2: one job's pipeline, stage by stage, on a backend.
+
+Each pipeline stage names a registered skill; its parameters are validated against the
+skill's `Params` and the skill's `run(ctx) -> StageResult` is called with the job's
+StageContext (ctx.params holds the stage's parameters). A JobFailure raised anywhere ends
+the job with that named failure; Ctrl-C ends it as interrupted.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Callable
+
+import numpy as np
+
+from runner.backends.base import Backend
+from runner.backends.exceptions import BackendError
+from runner.config import LoadedTask
+from runner.config.pipeline import Stage
+from runner.exceptions import ShelfbotError
+from runner.execution.control_loop import ControlLoop
+from runner.execution.exceptions import JobFailure, NoPlanFailure, NotExecutableError
+from runner.execution.execution_trace import ExecutionTrace, StageSpan
+from runner.execution.homing import home_segment
+from runner.execution.job_metrics import job_metrics
+from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcome
+from runner.execution.joint_reference import PlannedPath
+from runner.execution.run_recording import product_poses
+from runner.execution.stage_context import StageContext, StageResult
+from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, product_box
+from runner.planning.motion_planner import PlannerSettings
+from runner.planning.task_plan import JobPlan
+from runner.registry import SkillRegistry
+from runner.robot import Robot
+from runner.world import HeldObject, World
+
+OPEN_SPEED = 0.1  # fingers open between jobs [m/s]
+# The planner re-checks its paths every 10 ms; between those samples a held object may graze an
+# obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
+# side, so it reports real collisions, not the plan's own grazing [m].
+GRAZE_TOLERANCE = 0.002
+
+
+def checked(held: HeldObject) -> HeldObject:
+    """The held object as the execution collision check sees it (GRAZE_TOLERANCE smaller)."""
+    return dataclasses.replace(held, size=np.maximum(held.size - 2 * GRAZE_TOLERANCE, 1e-3))
+
+
+class JobExecutor:
+    """Runs the pipeline of a task for each of its planned jobs on one backend."""
+
+    def __init__(self, backend: Backend, robot: Robot, loaded: LoadedTask, registry: SkillRegistry,
+                 progress: Callable[[str], None] = lambda _: None,
+                 stage_product: Callable[[Backend, object], None] = lambda backend, job: None) -> None:
+        self.backend, self.robot, self.loaded, self.registry = backend, robot, loaded, registry
+        self.stage_product = stage_product  # puts the job's product into a simulated scene
+        self.progress = progress
+        self.period = 1.0 / loaded.cell.tactile.rate
+        self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
+
+    def _skill(self, stage: Stage) -> tuple[object, object]:
+        """(skill instance, validated params) of a stage; NotExecutableError without run()."""
+        info = self.registry.get(stage.skill)
+        if not callable(getattr(info.cls, "run", None)):
+            executable = [n for n in self.registry.names() if callable(getattr(self.registry.get(n).cls, "run", None))]
+            raise NotExecutableError(stage.skill, executable)
+        return info.cls(), info.params_model(**stage.params)
+
+    def context(self, plan: JobPlan, obstacles: list, trace: ExecutionTrace) -> StageContext:
+        """The StageContext of a planned job (its collision worlds built like the planner's)."""
+        loaded, robot = self.loaded, self.robot
+        job = next(j for j in loaded.task.jobs if j.name == plan.job)
+        product = loaded.products[plan.product]
+        grasp = product.grasp(plan.chosen_grasp)
+        held = held_object(product, grasp)
+        T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
+        opening = min(finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN, loaded.cell.gripper.max_width / 2)
+        resting = product_box(f"pick/{product.name}", product, T_base_object)
+        worlds = {"free": World(robot, [*obstacles, resting]), "holding": World(robot, obstacles, checked(held)),
+                  "placed": World(robot, obstacles)}
+        loop = ControlLoop(self.backend, robot, self.period, trace)
+        loop.watch = lambda t: trace.objects.extend(product_poses(self.backend, t))
+        return StageContext(self.backend, robot, loaded.cell, loaded.task, job, product, grasp, plan.chosen, loop,
+                            trace, held, worlds, T_base_object, opening)
+
+    def run(self, plan: JobPlan, obstacles: list) -> tuple[JobOutcome, ExecutionTrace]:
+        """Execute one planned job; never raises for a job failure (it is the outcome)."""
+        trace = ExecutionTrace()
+        started, t0 = time.perf_counter(), self.backend.time()
+        outcome = JobOutcome(plan.job, plan.product, plan.chosen_grasp, SUCCESS)
+        ctx = None
+        try:
+            if not plan.feasible:
+                raise NoPlanFailure("no grasp planned through: " + "; ".join(
+                    f"{a.grasp}: {a.failed_request} {a.reason}" for a in plan.attempts))
+            ctx = self.context(plan, obstacles, trace)
+            self.stage_product(self.backend, ctx.job)
+            self.backend.command_gripper_velocity(OPEN_SPEED)
+            ctx.use_world("free", ctx.approach_opening)
+            for stage in self.loaded.pipeline.stages:
+                self._run_stage(ctx, stage)
+        except JobFailure as failure:
+            outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
+        except KeyboardInterrupt:
+            outcome.status, outcome.message = INTERRUPTED, "interrupted by the user (Ctrl-C)"
+        except ShelfbotError as error:
+            outcome.status, outcome.failure, outcome.message = FAILED, "execution_error", str(error)
+            outcome.time = self.backend.time()
+        outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
+        outcome.stages = [vars(s).copy() for s in trace.stages]
+        outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
+        return outcome, trace
+
+    def _run_stage(self, ctx: StageContext, stage: Stage) -> StageResult:
+        skill, params = self.skills[stage.name]
+        ctx.params, ctx.stage = params, stage.name
+        span = StageSpan(stage.name, stage.skill, self.backend.time())
+        ctx.trace.stages.append(span)
+        self.progress(f"{ctx.job.name}: {stage.name} ({stage.skill}) at t = {span.start:.1f} s")
+        self._snapshot(ctx)
+        wall = time.perf_counter()
+        try:
+            result = skill.run(ctx)
+            span.status = "done"
+        except BaseException:
+            span.status = "failed"
+            raise
+        finally:
+            span.end, span.wall = self.backend.time(), time.perf_counter() - wall
+        if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
+            ctx.loop.resync()  # the stage streamed to the backend itself
+        return self._absorb(ctx, stage, result)
+
+    def _snapshot(self, ctx: StageContext) -> None:
+        """One camera image per stage start: a low rate, and no rendering in between."""
+        try:
+            ctx.trace.images.append((self.backend.time(), self.backend.rgbd().rgb[::2, ::2].copy()))
+        except BackendError:
+            pass  # a backend without a camera records no images
+
+    def _absorb(self, ctx: StageContext, stage: Stage, result: object) -> StageResult:
+        """Keep a stage's metrics and its object-pose correction (visual servoing)."""
+        T = getattr(result, "T_base_object", None)
+        if T is not None:
+            ctx.T_base_object = np.asarray(T, float)
+        metrics = getattr(result, "metrics", None)
+        if metrics:
+            ctx.metrics.setdefault("stages", {})[stage.name] = metrics
+        return result if isinstance(result, StageResult) else StageResult(str(result))
+
+    def go_home(self, ctx_opening: float, obstacles: list, trace: ExecutionTrace) -> None:
+        """Open the fingers (letting go of anything still held) and return to home along a planned path."""
+        self.backend.command_gripper_velocity(OPEN_SPEED)
+        loop = ControlLoop(self.backend, self.robot, self.period, trace)
+        s = self.loaded.task.planner
+        segment = home_segment(self.robot, World(self.robot, obstacles), loop.command.q,
+                               np.asarray(self.loaded.cell.robot.home, float), ctx_opening,
+                               PlannerSettings(planner=s.planner, time_limit=s.time_limit, seed=s.seed))
+        if segment is not None:
+            path = PlannedPath([segment])
+            loop.follow(path, path.duration)

@@ -1,0 +1,45 @@
+"""The outcome of one job: success or a named failure, stage timings and metrics."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+SUCCESS = "success"
+FAILED = "failed"
+INTERRUPTED = "interrupted"
+
+
+@dataclass
+class JobOutcome:
+    """status: success | failed | interrupted; failure: a JobFailure kind (or 'execution_error')."""
+
+    job: str
+    product: str
+    grasp: str | None
+    status: str
+    failure: str | None = None
+    message: str = ""
+    time: float | None = None  # backend time of the failure [s]
+    sim_time: float = 0.0  # backend time the job took [s]
+    wall_time: float = 0.0  # [s]
+    stages: list[dict] = field(default_factory=list)
+    metrics: dict = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        """The job succeeded."""
+        return self.status == SUCCESS
+
+    def line(self) -> str:
+        """One summary line for a person."""
+        head = f"{self.job} ({self.product}, grasp {self.grasp or '-'}): "
+        if self.success:
+            return head + f"success in {self.sim_time:.1f} s simulated ({self.wall_time:.1f} s wall)"
+        at = f" at t = {self.time:.2f} s" if self.time is not None else ""
+        return head + f"{self.status.upper()} {self.failure or ''}{at}: {self.message}"
+
+    def to_dict(self) -> dict:
+        """JSON-ready."""
+        return {"job": self.job, "product": self.product, "grasp": self.grasp, "status": self.status,
+                "failure": self.failure, "message": self.message, "time": self.time, "sim_time": self.sim_time,
+                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics}

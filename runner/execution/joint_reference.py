@@ -1,0 +1,86 @@
+"""Joint references the executor streams: a commanded state and planned segments as C2 splines."""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Sequence
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+from runner.planning.segment import Segment
+
+
+class CommandState(NamedTuple):
+    """Commanded joint position [rad], velocity [rad/s], acceleration [rad/s^2]; shapes (7,)."""
+
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+
+    @staticmethod
+    def at_rest(q: np.ndarray) -> "CommandState":
+        """Standing still at q."""
+        q = np.asarray(q, float)
+        return CommandState(q.copy(), np.zeros_like(q), np.zeros_like(q))
+
+
+class Reference(NamedTuple):
+    """One sample of a reference: the state, the modality m of (4.3) (None: leave it as it is),
+    the planned pivot angle [rad] (None: unknown), and the maneuver (segment kind)."""
+
+    state: CommandState
+    modality: int | None = None
+    pivot: float | None = None
+    maneuver: str = ""
+
+
+class SegmentSpline:
+    """A planned segment q(t) (TOPPRA samples, starting and ending at rest) as a clamped cubic spline."""
+
+    def __init__(self, segment: Segment) -> None:
+        self.segment = segment
+        t, q = _strictly_increasing(segment.t, segment.q)
+        self.duration = float(t[-1])
+        self.spline = CubicSpline(t, q, axis=0, bc_type="clamped") if len(t) > 1 else None
+        self.q_end = np.asarray(segment.q[-1], float)
+
+    def state(self, t: float) -> CommandState:
+        """State at t [s] from the segment start, held at the ends."""
+        if self.spline is None or t >= self.duration:
+            return CommandState.at_rest(self.q_end)
+        t = max(t, 0.0)
+        return CommandState(self.spline(t), self.spline(t, 1), self.spline(t, 2))
+
+    def pivot(self, t: float) -> float:
+        """Planned virtual joint angle at t [s] [rad]."""
+        return float(np.interp(t, self.segment.t, self.segment.pivot))
+
+    def modality(self, t: float) -> int:
+        """Per-sample modality of the segment (the 4.1 switch) at t [s]."""
+        i = int(np.clip(np.searchsorted(self.segment.t, t, side="right") - 1, 0, len(self.segment.t) - 1))
+        return int(self.segment.modality_samples[i])
+
+
+def _strictly_increasing(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Drop samples whose time does not increase (TOPPRA appends the exact duration)."""
+    keep = np.r_[True, np.diff(t) > 1e-9]
+    return np.asarray(t, float)[keep], np.asarray(q, float)[keep]
+
+
+class PlannedPath:
+    """Segments of one request R_i played one after the other: q̂_i(t), with m_ij per segment."""
+
+    def __init__(self, segments: Sequence[Segment]) -> None:
+        self.splines = [SegmentSpline(s) for s in segments]
+        self.starts = np.r_[0.0, np.cumsum([s.duration for s in self.splines])]
+        self.duration = float(self.starts[-1])
+
+    def index(self, t: float) -> int:
+        """Segment playing at t [s]."""
+        return int(np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0, len(self.splines) - 1))
+
+    def __call__(self, t: float) -> Reference:
+        """Reference at t [s] from the request start (held at the last sample afterwards)."""
+        i = self.index(t)
+        spline, local = self.splines[i], t - self.starts[i]
+        return Reference(spline.state(local), spline.modality(local), spline.pivot(local), spline.segment.kind)

@@ -1,0 +1,22 @@
+"""Where a released product came to rest, as the backend reported it ("place" events)."""
+
+from __future__ import annotations
+
+from runner.backends.base import BackendEvent
+from runner.config.task import Target
+
+
+def facing_name(target: Target) -> str | None:
+    """'shelf/layer/facing' of a shelf target (the backend's facing names), None for a desk top."""
+    if target.layer is None or target.facing is None:
+        return None
+    return f"{target.fixture}/{target.layer}/{target.facing}"
+
+
+def last_placement(events: list[BackendEvent], since: float) -> dict:
+    """Data of the last "place" event at or after `since` [s] ({} when there is none)."""
+    placed = [e for e in events if e.kind == "place" and e.time >= since - 1e-9]
+    if not placed:
+        return {}
+    data = dict(placed[-1].data)
+    return {k: (float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v) for k, v in data.items()}

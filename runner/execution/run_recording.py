@@ -1,0 +1,77 @@
+"""The rerun recording of an executed run: cell, robot, products, planned and executed paths, camera
+images, and the grasp signals of figure 4.21 (f_t, τ_n, f_nd, f_n, c̃, ω̂, modality) per job."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+
+from runner.execution.execution_trace import GRASP_SIGNALS, ExecutionTrace
+from runner.planning.cell_scene import product_size
+from runner.planning.task_plan import GraspAttempt
+from runner.recording import Recording, resample
+from runner.robot import GRASP_FRAME, Robot
+
+PLANNED_COLOR = (80, 200, 80, 255)
+EXECUTED_COLOR = (220, 60, 60, 255)
+
+
+def grasp_path(robot: Robot, q: np.ndarray) -> np.ndarray:
+    """Grasp-frame positions (n, 3) [m] along arm configurations q (n, 7)."""
+    return np.array([robot.T_world_grasp(qi)[:3, 3] for qi in q]) if len(q) else np.zeros((0, 3))
+
+
+class RunRecording:
+    """Owns the Recording of one run; jobs are logged one after the other on the backend clock."""
+
+    def __init__(self, path: Path, robot: Robot, boxes: list) -> None:
+        self.robot = robot
+        self.rec = Recording(path, robot, boxes)
+
+    def log_plan(self, job: str, attempt: GraspAttempt | None) -> None:
+        """The chosen plan's grasp-frame path, one line per request."""
+        for request in attempt.requests if attempt else ():
+            q = np.vstack([s.q for s in request.segments])
+            self.rec.log_path(f"{job}/planned/{request.name}", grasp_path(self.robot, q[::5]), PLANNED_COLOR)
+
+    def log_execution(self, job: str, trace: ExecutionTrace, opening: float,
+                      objects: list[tuple[float, str, np.ndarray, np.ndarray]]) -> None:
+        """Robot (measured joints, 25 Hz), executed grasp path, object poses, images, signals."""
+        if not trace.t:
+            return
+        t = np.asarray(trace.t)
+        q = np.asarray(trace.q_meas)
+        idx = resample(t)
+        for i in idx:
+            self.rec.log_robot(float(t[i]), self.robot.full_q(q[i], trace.pivot[i], opening))
+        self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
+        for time, name, T, size in objects:
+            self.rec.log_object(time, name, T, size)
+        for time, rgb in trace.images:
+            self.rec.stream.set_time("time", duration=time)
+            self.rec.stream.log(f"camera/{job}", rr.Image(rgb))
+        self._log_signals(job, trace)
+
+    def _log_signals(self, job: str, trace: ExecutionTrace) -> None:
+        """Figure 4.21's series as columns (one call per signal, not per sample)."""
+        if not trace.grasp:
+            return
+        times = rr.TimeColumn("time", duration=np.asarray(trace.grasp_t))
+        values = np.asarray(trace.grasp, float)  # (n, 7) in GRASP_SIGNALS order
+        for k, name in enumerate(GRASP_SIGNALS):
+            self.rec.stream.send_columns(f"series/{job}/{name}", indexes=[times],
+                                         columns=rr.Scalars.columns(scalars=values[:, k]))
+
+    def close(self) -> None:
+        """Flush the file."""
+        self.rec.close()
+
+
+def product_poses(backend, time: float) -> list[tuple[float, str, np.ndarray, np.ndarray]]:
+    """(time, name, T_world_object, size) of every product a simulator scene holds (none for other backends)."""
+    scene = getattr(backend, "scene", None)
+    if scene is None:
+        return []
+    return [(time, name, p.T_world_object.copy(), product_size(p.config)) for name, p in scene.products.items()]

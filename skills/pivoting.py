@@ -1,0 +1,117 @@
+"""The grasp controller the executor runs (runner.execution.GraspController) on the contact model.
+
+Modality 0 is slipping avoidance (3.50); modality 1 decays the force to f_nP = k_s f_t / μ
+(3.54): object pivoting for a vertical-object pivot (it hands itself back once f_nP is
+reached), gripper pivoting otherwise (f_nP held until the modality returns to 0).
+It knows what the thesis' controller knows: the product's μ, β_A and the cell's pad
+parameters; never the simulator's truth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from runner.backends.base import FingerWrench, pad_wrench_on_object
+from runner.execution.grasp_controller import GraspSample
+from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
+from skills.contact import (ContactParams, GraspEstimator, LimitSurface, PivotingConfig, PivotingController,
+                            PivotingMode, SlippingAvoidanceConfig, SlippingAvoidanceController, combine_fingers)
+from skills.contact.slip_observer import WrenchMeasurement
+
+OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
+# Observer steps per 500 Hz tactile sample. Its slider has J/(1+l) = 1.1e-5 kg m^2 on σ0 = 50 N m/rad,
+# a 2100 rad/s mode: RK4 at 2 ms (ω dt = 4.3) diverges, at 1 ms (2.1) it is stable. FACTS: the
+# author ran the observer at 1-2 kHz.
+OBSERVER_SUBSTEPS = 2
+# In-hand slip faster than this is not physical [rad/s]. The observer spikes (1e20 rad/s for one
+# sample) when the CoR jumps between the saturated branch (|c~| = 100) and the patch; such a
+# sample is dropped and the observer restarted from rest instead of feeding C_d(s) with it.
+OMEGA_PLAUSIBLE = 50.0
+
+
+@dataclass(frozen=True)
+class GraspControlConfig:
+    """Everything the controller is built from: contact params, both laws, observer σ0 [N m/rad]."""
+
+    contact: ContactParams
+    slipping_avoidance: SlippingAvoidanceConfig
+    pivoting: PivotingConfig
+    sigma0: float = 50.0
+
+    @staticmethod
+    def from_configs(product, cell, k_s: float, k_d: float, p_d: float, z_d: float) -> "GraspControlConfig":
+        """From a product (its believed μ, β_A), a cell (pad, force limits) and the law's gains."""
+        pad, gripper = cell.pad, cell.gripper
+        contact = ContactParams(mu=product.mu, beta_A=product.beta_A, delta=pad.delta, gamma=pad.gamma, k=pad.k)
+        limits = {"f_min": gripper.min_force, "f_max": gripper.max_force}
+        return GraspControlConfig(contact, SlippingAvoidanceConfig(k_s=k_s, k_d=k_d, z_d=z_d, p_d=p_d, **limits),
+                                  PivotingConfig(k_s=k_s, **limits), pad.sigma0)
+
+
+def grasp_measurement(left: FingerWrench, right: FingerWrench,
+                      frames: Callable[[str], np.ndarray]):
+    """Both fingers combined (B.6)-(B.8) in the grasp frame: the GraspWrench of the whole grasp."""
+    fl, tl = pad_wrench_on_object(left, frames("left"))
+    fr, tr = pad_wrench_on_object(right, frames("right"))
+    return combine_fingers(fl, tl, fr, tr)
+
+
+class ModalGraspController:
+    """Estimator (CoR, observer, f_nLS) + slipping avoidance + pivoting, switched by modality (4.3)."""
+
+    def __init__(self, config: GraspControlConfig, frames: Callable[[str], np.ndarray],
+                 ls: LimitSurface | None = None) -> None:
+        self.config = config
+        self.frames = frames  # Backend.T_grasp_finger
+        self.estimator = GraspEstimator(config.contact, ls, sigma0=config.sigma0, fingers=2)
+        self.slipping_avoidance = SlippingAvoidanceController(config.slipping_avoidance)
+        self.pivoting = PivotingController(config.contact, config.pivoting, self.slipping_avoidance)
+        self.modality = SLIPPING_AVOIDANCE
+        self._state = GraspSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, SLIPPING_AVOIDANCE)
+        self._target = 0.0  # f_nP of the latest pivoting step [N]
+        self.rejected = 0  # observer samples dropped as implausible (see OMEGA_PLAUSIBLE)
+
+    @property
+    def state(self) -> GraspSample:
+        """Signals of the latest step (figure 4.21)."""
+        return self._state
+
+    def set_modality(self, modality: int, maneuver: str = "") -> None:
+        """0: slipping avoidance (3.50); 1: decay to f_nP (3.54), object or gripper pivoting."""
+        if modality == self.modality:
+            return
+        self.modality = modality
+        if modality == PIVOTING:
+            mode = PivotingMode.OBJECT_PIVOTING if maneuver == OBJECT_PIVOT else PivotingMode.GRIPPER_PIVOTING
+            self.pivoting.start(mode, self._state.f_n)
+        else:
+            self.pivoting.finish()
+
+    def ready(self) -> bool:
+        """The modality's force is established: always for slipping avoidance, f_nP reached for pivoting."""
+        if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE:
+            return True
+        return self.pivoting.f_command - self._target <= self.config.pivoting.reach_tolerance
+
+    def step(self, dt: float, left: FingerWrench, right: FingerWrench) -> float:
+        """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""
+        w = grasp_measurement(left, right, self.frames)
+        share = w.per_finger()
+        measurement = WrenchMeasurement(share.f_t, share.tau_n, share.f_n)
+        for _ in range(OBSERVER_SUBSTEPS):
+            est = self.estimator.step(dt / OBSERVER_SUBSTEPS, measurement)
+        if not abs(est.omega_hat) <= OMEGA_PLAUSIBLE:
+            self.estimator.observer.reset()
+            self.rejected += 1
+            est = est._replace(omega_hat=0.0)
+        if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE:
+            command = self.slipping_avoidance.step(dt, est)
+            f_n, f_nd = command.f_n, command.f_dynamic
+        else:
+            command = self.pivoting.step(dt, est)
+            f_n, f_nd, self._target = command.f_n, 0.0, command.f_target
+        self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, self.modality)
+        return f_n
