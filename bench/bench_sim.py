@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import time
 from pathlib import Path
@@ -111,6 +112,7 @@ def main() -> None:
                         "median_cpu_time_factor": statistics.median(r[1] for r in runs),
                         "runs_wall": [round(r[0], 2) for r in runs]}
     report["camera_frame_ms"] = camera_frame_ms(cell, product)
+    report["load_average_1min"] = os.getloadavg()[0]  # other jobs on the machine slow every number
     report["target"] = 10.0
     report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
     print(json.dumps(report, indent=2))
