@@ -10,4 +10,5 @@ BUILTIN_MODULES: tuple[str, ...] = (
     "skills.reconnect",
     "skills.release",
     "skills.push",
+    "skills.pivot_move",
 )

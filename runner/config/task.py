@@ -9,7 +9,9 @@ from pydantic import Field
 from runner.config.file_ref import FileRef, FolderRef
 from runner.config.types import unique_names, Name, Pose, PositiveFloat, StrictModel
 
-PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "LazyPRM", "KPIECE1", "BiTRRT", "AORRTC")
+# The geometric planners the OMPL 2 Python bindings expose.
+PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "AORRTC", "PRM", "PRMstar", "KPIECE1", "BKPIECE1",
+            "LBKPIECE1", "FMT", "BFMT", "BITstar")
 
 
 class PlannerSettings(StrictModel):

@@ -118,21 +118,3 @@ def object_poses(robot: Robot, T_object_grasp: np.ndarray, segment: Segment) -> 
     return np.array([T_world_object(robot.T_world_grasp(q), theta, T_grasp_object0)
                      for q, theta in zip(segment.q, segment.pivot)])
 
-
-def summary(plan: TaskPlan) -> str:
-    """Readable dry-run summary: per job the chosen grasp, per request its segments, modalities,
-    pivot angles [rad] and planning times [s]; per failed grasp which request failed and why."""
-    lines = [f"task {plan.task}: {'all jobs planned' if plan.feasible else 'NOT all jobs planned'} "
-             f"in {plan.planning_time:.2f} s"]
-    for job in plan.jobs:
-        lines.append(f"  job {job.job} ({job.product}): grasp {job.chosen_grasp or '-'} "
-                     f"[{job.planning_time:.2f} s]")
-        for attempt in job.attempts:
-            if not attempt.feasible:
-                lines.append(f"    grasp {attempt.grasp}: {attempt.failed_request} failed ({attempt.reason}): "
-                             f"{attempt.message}")
-        for request in (job.chosen.requests if job.chosen else ()):
-            parts = [f"{s.kind} m={s.modality} {s.duration:.2f} s pivot {s.pivot[0]:+.2f}->{s.pivot_end:+.2f}"
-                     for s in request.segments]
-            lines.append(f"    {request.name} [{request.planning_time:.3f} s]: " + "; ".join(parts))
-    return "\n".join(lines)

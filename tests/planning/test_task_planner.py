@@ -11,7 +11,8 @@ import pytest
 from runner.config.cell import CellConfig
 from runner.config.object import ObjectConfig
 from runner.config.task import TaskConfig
-from runner.planning.task_plan import object_poses, summary
+from runner.dry_run import summary
+from runner.planning.task_plan import object_poses
 from runner.planning.task_planner import plan_task
 from runner.robot import DEFAULT_URDF, GRASP_FRAME, Robot
 
@@ -105,4 +106,4 @@ def test_object_follows_the_fingers_through_the_chosen_plan_and_summary_names_th
     place = chosen.requests[4].segments[-1]
     T_end = object_poses(robot, chosen.T_object_grasp, place)[-1]
     assert T_end[2, 3] == pytest.approx(0.45 + 0.01, abs=2e-3)  # on the top board, 1 cm hover
-    assert "grasp front" in summary(plan) and "R5" in summary(plan)
+    assert "grasp 'front'" in summary(plan) and "R5" in summary(plan)
