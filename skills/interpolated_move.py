@@ -45,10 +45,12 @@ class InterpolatedMove:
         """Interpolate from the commanded grasp pose to the target, IK per sample."""
         T_now = ctx.T_base_grasp()
         if ctx.params.target == "grasp":
-            T_goal = T_base_grasp_target(ctx, T_now)
+            T_goal, planned = T_base_grasp_target(ctx, T_now), "R2"
         else:
-            T_goal = T_base_lift_target(ctx, T_now)
-        move = interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, ctx.params.speed, ctx.params.angular_speed)
+            T_goal, planned = T_base_lift_target(ctx, T_now), "R3"
+        q_hint = ctx.request(planned).segments[-1].q_end  # the plan's configuration there
+        move = interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, ctx.params.speed, ctx.params.angular_speed,
+                                 q_hint)
         stream_move(ctx, move)
         error = float(np.linalg.norm(ctx.T_base_grasp()[:3, 3] - T_goal[:3, 3]))
         return StageResult(f"{ctx.params.target}: {move.duration:.2f} s", {"position_error": error})

@@ -64,16 +64,27 @@ class JointMove(NamedTuple):
 
 
 def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, speed: float,
-                      angular_speed: float, settings: IKSettings = IKSettings()) -> JointMove:
-    """Joint path taking the grasp frame from its pose at arm q0 (7,) to T_world_goal (4,4)."""
+                      angular_speed: float, q_hint: np.ndarray | None = None,
+                      settings: IKSettings = IKSettings()) -> JointMove:
+    """Joint path taking the grasp frame from its pose at arm q0 (7,) to T_world_goal (4,4).
+
+    The arm is redundant: q_hint (7,), the planned configuration at (about) the goal, steers the
+    self-motion. Each sample's IK is seeded by the previous solution moved by the same share of
+    q_hint − q0 as the pose moved along the path, so the move ends near the plan and the later
+    reconnection (4.9) has only the servoing correction to absorb, not a different elbow.
+    """
     T_start = robot.T_world_grasp(q0)
     duration = move_duration(T_start, T_world_goal, speed, angular_speed)
     t = np.linspace(0.0, duration, max(int(np.ceil(duration / SAMPLE_STEP)), 2) + 1)
-    poses = interpolate_poses(T_start, T_world_goal, time_law(t / duration))
+    s = time_law(t / duration)
+    poses = interpolate_poses(T_start, T_world_goal, s)
     arm = robot.index.arm
+    drift = np.zeros(7) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
     q_full, path = robot.full_q(q0), [np.asarray(q0, float)]
     for k, T in enumerate(poses[1:], start=1):
-        q_full = solve_ik(robot, GRASP_FRAME, T, q_full, arm, settings)
+        seed = q_full.copy()
+        seed[arm] += drift * (s[k] - s[k - 1])
+        q_full = solve_ik(robot, GRASP_FRAME, T, seed, arm, settings)
         if q_full is None:
             raise InterpolationError(k / (len(poses) - 1), T_world_goal)
         path.append(q_full[arm].copy())

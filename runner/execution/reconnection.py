@@ -6,6 +6,12 @@ connection keeps position, velocity and acceleration continuous, so we take the 
 δ(τ) = q(t0+τ) − q̂(t0+τ) as (a + b τ + c τ²) e^(−ατ) with a, b, c matching the offset's
 value, rate and curvature at τ = 0; with matching velocity and acceleration (b = αa,
 c = α²a/2) it decays at the same rate α, and with b = c = 0 it is (4.9) itself.
+
+A TOPPRA plan starts from rest with a step to full acceleration. Matching the command's
+acceleration to the plan's first sample would make δ'' cancel that step, and δ would grow
+(≈ −q̂''(0) τ²/2) to a tenth of a radian off the planned corridor. The step is the plan's own
+(executing R1 or R5 as planned has it too), so ExponentialReconnection matches the command's
+velocity and the plan's acceleration: the connection adds no discontinuity of its own.
 """
 
 from __future__ import annotations
@@ -47,7 +53,8 @@ class ExponentialReconnection:
 
     def __init__(self, start: CommandState, planned_start: CommandState, alpha: float) -> None:
         self.alpha = float(alpha)
-        self.coefficients = offset_coefficients(start, planned_start, self.alpha)
+        own_step = planned_start._replace(qdd=start.qdd)  # see the module docstring
+        self.coefficients = offset_coefficients(start, own_step, self.alpha)
 
     def __call__(self, planned: CommandState, tau: float) -> CommandState:
         """Commanded state at τ [s] given the planned state q̂(t0 + τ)."""
