@@ -23,6 +23,7 @@ import numpy as np
 from runner.backends.sim.contact_patch import PadParams, unit_patch
 
 _TINY = 1e-12
+RADIUS_TOLERANCE = 1e-3  # relative change of a contact radius that re-shapes the patch [-]
 
 
 class BristleField:
@@ -41,34 +42,48 @@ class BristleField:
         self.f_n = np.zeros(n_pads)  # normal force per pad [N]
         self.rho = np.zeros(n_pads)  # contact radius per pad [m]
         self._set_geometry(np.zeros(n_pads))
+        self._set_load(np.zeros(n_pads))
 
     # -- geometry ---------------------------------------------------------------------------
     def _per_pad(self, values: np.ndarray) -> np.ndarray:
         return np.repeat(np.asarray(values, dtype=float), self.n_elements)
 
     def _set_geometry(self, f_n: np.ndarray) -> None:
-        """Element positions, areas, loads and step coefficients for normal forces f_n [N]."""
-        u_x, u_y, u_area, u_load = self._tiled
-        self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
-        self.rho = self.pad.delta * self.f_n**self.pad.gamma  # (2.24)
+        """Element positions and areas for the contact radii (2.24) at normal forces f_n [N]."""
+        u_x, u_y, u_area, _ = self._tiled
+        self.rho = self.pad.delta * np.maximum(np.asarray(f_n, dtype=float), 0.0) ** self.pad.gamma
         self.rho_max = float(self.rho.max())  # [m]
         rho = self._per_pad(self.rho)
         self.P = np.vstack([rho * u_x, rho * u_y])  # element positions [m], (2, M)
         self.rot = np.vstack([-self.P[1], self.P[0]])  # e_z x P, (2, M)
         area = rho * rho * u_area  # dA [m^2]
-        self.g = self.mu * self._per_pad(self.f_n) * u_load  # Coulomb limit per element [N]
         self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
         self._stiffness = {h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)}
-        self._neg_rate = -self._sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
         self._moments = np.vstack([np.ones_like(area), self.P[0], self.P[1], (self.P * self.P).sum(0)])
 
+    def _set_load(self, f_n: np.ndarray) -> None:
+        """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n [N]."""
+        self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
+        self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3]  # [N]
+        self._neg_rate = -self._sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
+
     def set_normal_forces(self, f_n: np.ndarray) -> None:
-        """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it."""
-        self._set_geometry(f_n)
-        limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
-        size = np.sqrt((self.z * self.z).sum(0))
-        self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
+        """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it.
+
+        The radius goes as f_n^gamma, so the patch geometry is re-shaped only once a radius has
+        moved by RADIUS_TOLERANCE; the Coulomb limits follow every change.
+        """
+        f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
+        rho = self.pad.delta * f_n**self.pad.gamma
+        if np.any(np.abs(rho - self.rho) > RADIUS_TOLERANCE * np.maximum(rho, _TINY)) or np.any((rho == 0) != (self.rho == 0)):
+            self._set_geometry(f_n)
+        weaker = bool(np.any(f_n < self.f_n))
+        self._set_load(f_n)
+        if weaker:  # only a smaller limit can leave bristles beyond it
+            limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
+            size = np.sqrt((self.z * self.z).sum(0))
+            self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
 
     def release(self) -> None:
         """Contact lost: every bristle relaxes."""
