@@ -151,9 +151,13 @@ def denoised_depth(depth: np.ndarray) -> np.ndarray:
     return cv2.medianBlur(counts, 5).astype(np.float32) * DEPTH_UNIT
 
 
-def capture_view(backend: SimBackend, robot: Robot, cell, product: ObjectConfig, grasp,
-                 rng: np.random.Generator) -> CapturedView:
-    """Put the product on the tray, bring the arm to the grasp's pre-grasp by IK, render, write the files."""
+def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.random.Generator,
+                 seed: int = 0) -> CapturedView:
+    """Bring the arm to the grasp's pre-grasp by IK, put the product on the tray, render, write the files.
+
+    A fresh simulator per view, and the product put down once the arm is there: passing
+    through it on the way, the open fingers could close around it and pick it.
+    """
     for T_world_object in tray_poses(cell, product):
         q = pregrasp_configuration(robot, cell, grasp, T_world_object, rng)
         if q is not None:
@@ -161,8 +165,9 @@ def capture_view(backend: SimBackend, robot: Robot, cell, product: ObjectConfig,
     else:
         raise CaptureError(product.name, grasp.name, "the pre-grasp pose is out of the arm's reach "
                            "everywhere on the tray")
-    backend.add_product(product.name, product, T_world_object)
+    backend = SimBackend.from_cell(cell, seed=seed)
     reach(backend, q)
+    backend.add_product(product.name, product, T_world_object)
     rgb, depth = averaged_frame(backend, FRAMES, 1.0 / cell.camera.rate)
     depth = denoised_depth(depth)
     image, depth_file = Path(grasp.pregrasp.image), Path(grasp.pregrasp.depth)
@@ -170,6 +175,8 @@ def capture_view(backend: SimBackend, robot: Robot, cell, product: ObjectConfig,
     if not cv2.imwrite(str(image), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9]):
         raise CaptureError(product.name, grasp.name, f"cannot write {image}")
     write_depth(depth_file, depth)
+    if backend.events():
+        raise CaptureError(product.name, grasp.name, f"the scene changed while capturing: {backend.events()}")
     T_world_camera = backend.sim.arm.T_world_frame(cell.robot.camera_frame)
     return CapturedView(grasp.name, image, depth_file, T_world_camera, backend.joint_state().position)
 
@@ -180,7 +187,6 @@ def capture_product(cell, product_yaml: Path, seed: int = 0) -> list[CapturedVie
     cell: a validated runner.config.cell.CellConfig. Returns the views in the order of the grasps.
     """
     product = load_for_capture(Path(product_yaml))
-    backend = SimBackend.from_cell(cell, seed=seed)
     robot = Robot.load(cell.robot.urdf)
     rng = np.random.default_rng(seed)
-    return [capture_view(backend, robot, cell, product, g, rng) for g in product.grasps]
+    return [capture_view(robot, cell, product, g, rng, seed) for g in product.grasps]

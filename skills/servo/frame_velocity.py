@@ -28,3 +28,25 @@ def joint_velocity(robot: Robot, q_arm: np.ndarray, frame: str, twist: np.ndarra
                    reference: pin.ReferenceFrame = pin.LOCAL, damping: float = 1e-3) -> np.ndarray:
     """Arm joint rates (7,) [rad/s] giving `frame` the twist (6,) expressed in `reference`."""
     return dls_joint_velocity(frame_jacobian(robot, q_arm, frame, reference), twist, damping)
+
+
+def limited_joint_velocity(J: np.ndarray, twist: np.ndarray, q: np.ndarray, lower: np.ndarray,
+                           upper: np.ndarray, dt: float, margin: float = 0.02,
+                           damping: float = 1e-3) -> np.ndarray:
+    """DLS joint rates (7,) [rad/s] that keep q + q̇ dt within [lower + margin, upper − margin] [rad].
+
+    A joint that would cross its limit is taken out of the solution and the twist is shared
+    by the others (the redundancy of the 7-joint arm), repeated until no joint crosses: a
+    clipped joint would otherwise leave the camera moving in a direction nobody asked for.
+    """
+    active = np.ones(J.shape[1], dtype=bool)
+    q_dot = np.zeros(J.shape[1])
+    for _ in range(J.shape[1]):
+        q_dot = np.zeros(J.shape[1])
+        q_dot[active] = dls_joint_velocity(J[:, active], twist, damping)
+        nxt = q + q_dot * dt
+        crossing = active & (((nxt > upper - margin) & (q_dot > 0)) | ((nxt < lower + margin) & (q_dot < 0)))
+        if not crossing.any():
+            break
+        active &= ~crossing
+    return q_dot

@@ -24,6 +24,8 @@ def window_depth(pixels: np.ndarray, depth: np.ndarray, half: int, max_spread: f
     straddles a depth edge, where no single depth belongs to the keypoint.
     """
     h, w = depth.shape
+    if len(pixels) == 0:
+        return np.zeros(0)
     cols = np.clip(np.floor(pixels[:, 0]).astype(int), 0, w - 1)
     rows = np.clip(np.floor(pixels[:, 1]).astype(int), 0, h - 1)
     offsets = np.arange(-half, half + 1)

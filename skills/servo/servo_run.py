@@ -17,7 +17,7 @@ import numpy as np
 from runner.backends.base import Backend
 from runner.robot import Robot
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
-from skills.servo.frame_velocity import joint_velocity
+from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 from skills.servo.point_servo import PointServo, PointServoSettings, ServoStep
 from skills.servo.reference_view import ReferenceView
 
@@ -86,8 +86,9 @@ def _run(backend: Backend, robot: Robot, servo: PointServo, params, camera_frame
             lost = 0
             if step.error < STALL_GAIN * best:
                 best, best_time = step.error, backend.time()
-            q_cmd = np.clip(q_cmd + joint_velocity(robot, q_cmd, camera_frame, step.twist) * period,
-                            robot.lower, robot.upper)
+            J = frame_jacobian(robot, q_cmd, camera_frame)
+            q_dot = limited_joint_velocity(J, step.twist, q_cmd, robot.lower, robot.upper, period)
+            q_cmd = q_cmd + q_dot * period
             backend.command_joint_positions(q_cmd)
         backend.advance(period)
     backend.command_joint_positions(backend.joint_state().position)  # stop where the run ended

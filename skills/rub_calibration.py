@@ -1,0 +1,139 @@
+"""`shelfbot calibrate NAME`: μ and β_A of a product from a translational rub, appendix B.2 (B.3)–(B.5).
+
+The fingers grip the fixed product (a rig holds it) and translate along it at a few constant
+speeds, back and forth, resting after each stroke. Per finger (the symmetric contact of
+(B.6)–(B.8)) the friction while sliding is f_tf = μ f_n + β_A π ρ² v_t (B.3); μ = f_tf / f_n
+at the end of the motion, when v_t = 0 (B.4); β_A from the sliding samples by (B.5), in least
+squares over every speed (skills.contact.identification.fit_rub).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+import pinocchio as pin
+
+from runner.backends.base import FINGERS, pad_wrench_on_object
+from runner.backends.sim.sim_backend import SimBackend
+from runner.robot import Robot
+from skills.contact import RubFit, combine_fingers, fit_rub
+from skills.rub_rig import RubRig, SimRubRig
+from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
+
+SAMPLE_EVERY = 2  # control ticks per recorded sample: the tactile rate (500 Hz at 1 ms ticks)
+
+
+@dataclass(frozen=True)
+class RubSettings:
+    """f_n [N] per pad; rub speeds [m/s]; stroke length [m]; rest after each stroke [s]; the
+    fraction of a stroke (a rest) before its samples count as steady sliding (as at rest); tick [s]."""
+
+    f_n: float = 5.0
+    speeds: tuple[float, ...] = (0.01, 0.02, 0.035, 0.05)
+    stroke: float = 0.008
+    rest: float = 0.3
+    settle_fraction: float = 0.5
+    tick: float = 1e-3
+
+
+class RubRecord(NamedTuple):
+    """Per-finger samples of a rub, shapes (K,): time [s], f_t [N], f_n [N], robot speed v_t [m/s],
+    and the phase: +k while sliding in stroke k (1-based) after it settled, -k at rest after it, 0 else."""
+
+    time: np.ndarray
+    f_t: np.ndarray
+    f_n: np.ndarray
+    v_t: np.ndarray
+    phase: np.ndarray
+
+
+class _Recorder:
+    """Collects per-finger samples during a rub (owned by one translational_rub call)."""
+
+    def __init__(self) -> None:
+        self.rows: list[tuple[float, float, float, float, int]] = []
+
+    def sample(self, backend, v_t: float, phase: int) -> None:
+        parts = [pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f)) for f in FINGERS]
+        w = combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1]).per_finger()
+        self.rows.append((backend.time(), w.f_t, w.f_n, v_t, phase))
+
+    def record(self) -> RubRecord:
+        a = np.array(self.rows, dtype=float).reshape(-1, 5)
+        return RubRecord(a[:, 0], a[:, 1], a[:, 2], a[:, 3], a[:, 4].astype(int))
+
+
+def _grasp_speed(backend, robot: Robot, frame: str, axis: np.ndarray) -> float:
+    """Speed [m/s] of the grasp origin along `axis` (3,) (grasp frame), from the measured joint rates."""
+    state = backend.joint_state()
+    J = frame_jacobian(robot, state.position, frame, pin.LOCAL)
+    return float(axis @ (J[:3] @ state.velocity))
+
+
+def _phase_ticks(backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str,
+                 twist: np.ndarray, duration: float, phases: tuple[int, int], recorder: _Recorder,
+                 q_cmd: np.ndarray) -> np.ndarray:
+    """Stream the grasp-frame twist (6,) (LOCAL) for `duration` [s]; record; returns the last set-point.
+
+    phases: the phase label before and after settle_fraction of the duration.
+    """
+    ticks = max(1, round(duration / settings.tick))
+    axis = twist[:3] / max(np.linalg.norm(twist[:3]), 1e-12) if np.any(twist[:3]) else np.array([1.0, 0, 0])
+    for i in range(ticks):
+        J = frame_jacobian(robot, q_cmd, frame, pin.LOCAL)
+        q_cmd = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, settings.tick) * settings.tick
+        backend.command_joint_positions(q_cmd)
+        rig.hold(backend)
+        backend.advance(settings.tick)
+        if i % SAMPLE_EVERY == 0:
+            phase = phases[1] if i >= settings.settle_fraction * ticks else phases[0]
+            recorder.sample(backend, abs(_grasp_speed(backend, robot, frame, axis)), phase)
+    return q_cmd
+
+
+def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
+                      frame: str = "grasp_frame") -> RubRecord:
+    """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
+    rig.grip(backend, settings.f_n)
+    q_cmd = backend.joint_state().position.copy()
+    recorder = _Recorder()
+    q_cmd = _phase_ticks(backend, robot, rig, settings, frame, np.zeros(6), settings.rest, (0, 0), recorder, q_cmd)
+    for k, speed in enumerate(settings.speeds, start=1):
+        twist = np.zeros(6)
+        twist[0] = speed * (1 if k % 2 else -1)
+        q_cmd = _phase_ticks(backend, robot, rig, settings, frame, twist, settings.stroke / speed, (0, k),
+                             recorder, q_cmd)
+        q_cmd = _phase_ticks(backend, robot, rig, settings, frame, np.zeros(6), settings.rest, (0, -k),
+                             recorder, q_cmd)
+    return recorder.record()
+
+
+def estimate_friction(record: RubRecord, delta: float, gamma: float) -> RubFit:
+    """μ (B.4) from the settled rests (v_t = 0 there by construction), β_A (B.5) from the settled strokes.
+
+    delta [m/N^γ], gamma [-]: the pad's radius model ρ = δ f_n^γ (2.24), from the cell's `pad:`.
+    """
+    rest, sliding = record.phase < 0, record.phase > 0
+    v_t = np.where(rest, 0.0, record.v_t)
+    keep = rest | sliding
+    return fit_rub(record.f_t[keep], record.f_n[keep], v_t[keep], delta, gamma)
+
+
+class SimCalibration(NamedTuple):
+    """The fit, and the rub it came from."""
+
+    fit: RubFit
+    record: RubRecord
+
+
+def calibrate_on_sim(cell, product, grasp: str | None = None, settings: RubSettings = RubSettings(),
+                     seed: int = 0) -> SimCalibration:
+    """The rub of appendix B.2 on the simulator, in the product's `grasp` (default: its first), at home."""
+    chosen = product.grasp(grasp) if grasp else product.grasps[0]
+    backend = SimBackend.from_cell(cell, seed=seed, dt=settings.tick)
+    robot = Robot.load(cell.robot.urdf)
+    rig = SimRubRig(product, chosen.pose.matrix(), robot, cell.robot.grasp_frame, cell.robot.base.matrix()[:3, :3])
+    record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
+    return SimCalibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)

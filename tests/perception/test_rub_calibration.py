@@ -1,0 +1,29 @@
+"""The translational rub of appendix B.2 on the simulator recovers the product's true μ and β_A.
+
+Not a model tested against itself: the estimator is (B.3)-(B.5) on per-finger forces, the
+plant sums per-element dry + viscous bristle friction over discretised pressure patches
+(runner/backends/sim/bristle_field.py) and reads its truth from the product's `sim:` block.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from skills.rub_calibration import calibrate_on_sim
+
+
+@pytest.mark.parametrize("name", ["P_A", "P_B"])
+def test_rub_recovers_true_mu_within_5_percent_and_beta_within_30_percent(cell, product, name):
+    obj = product(name)
+    calibration = calibrate_on_sim(cell, obj)
+    assert calibration.fit.mu == pytest.approx(obj.sim.mu, rel=0.05)
+    assert calibration.fit.beta_A == pytest.approx(obj.sim.beta_A, rel=0.30)
+
+
+def test_faster_strokes_rub_harder(cell, product):
+    """f_tf grows with v_t at the same f_n (B.3): the viscous term is there to be estimated."""
+    record = calibrate_on_sim(cell, product("P_A")).record
+    sliding = [record.f_t[record.phase == k].mean() for k in (1, 2, 3, 4)]
+    assert sliding == sorted(sliding)
+    rest = record.f_t[record.phase == -1].mean()
+    assert rest < sliding[0]

@@ -1,0 +1,62 @@
+"""Visual servoing on the simulator (4.3.1): from a perturbed pre-grasp to the reference view.
+
+The camera renders the textured product (runner/backends/sim/camera.py), the reference view is
+the shipped capture; R1 is replaced by driving the arm to the pre-grasp computed from a wrong
+object pose estimate, as after R1 with the rough pose of (4.5).
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from runner.backends.sim.sim_backend import SimBackend
+from runner.capture import pregrasp_configuration, reach, tray_poses
+from runner.robot import rot_z
+from skills.servo.exceptions import TooFewKeypointsError
+from skills.visual_servo import VisualServo
+
+
+def stage(cell, robot, product, grasp_name: str, offset, yaw: float, with_product: bool = True):
+    """The context of the servo stage: product on the tray, arm at the pre-grasp of a wrong estimate."""
+    grasp = product.grasp(grasp_name)
+    rng = np.random.default_rng(0)
+    T_true = next(T for T in tray_poses(cell, product) if pregrasp_configuration(robot, cell, grasp, T, rng) is not None)
+    T_guess = T_true @ rot_z(yaw)
+    T_guess[:3, 3] += offset
+    backend = SimBackend.from_cell(cell, seed=1)
+    reach(backend, pregrasp_configuration(robot, cell, grasp, T_guess, rng))
+    if with_product:
+        backend.add_product(product.name, product, T_true)
+    ctx = SimpleNamespace(backend=backend, robot=robot, product=product, grasp=grasp, cell=cell)
+    return ctx, T_true
+
+
+@pytest.mark.slow
+def test_servo_converges_from_a_perturbed_pregrasp_under_1_mm(cell, robot, product):
+    """3 cm and 5 deg off: under 1 mm feature error in at most three runs; object pose corrected."""
+    P_B = product("P_B")
+    ctx, T_true = stage(cell, robot, P_B, "front", offset=[0.03, -0.02, 0.0], yaw=np.radians(5))
+    result = VisualServo().run(ctx)
+    assert result.converged and result.runs <= 3
+    assert result.final_error < 1e-3
+    assert result.error_history[0] > 0.02  # it started well off
+    assert np.linalg.norm(result.T_world_object[:3, 3] - T_true[:3, 3]) < 2e-3
+    assert np.linalg.norm(pin.log3(result.T_world_object[:3, :3].T @ T_true[:3, :3])) < np.radians(0.5)
+    T_reached = robot.T_world_grasp(ctx.backend.joint_state().position)
+    T_wanted = T_true @ ctx.grasp.pregrasp.pose.matrix()
+    assert np.linalg.norm(T_reached[:3, 3] - T_wanted[:3, 3]) < 2e-3
+
+
+def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, robot, product):
+    """Nothing to match (the tray is plain grey): TooFewKeypointsError, after every run, not a crash."""
+    P_A = product("P_A")
+    ctx, _ = stage(cell, robot, P_A, "front", offset=[0.0, 0.0, 0.0], yaw=0.0, with_product=False)
+    params = VisualServo.Params(runs=3)
+    with pytest.raises(TooFewKeypointsError) as failure:
+        VisualServo(params).run(ctx)
+    assert failure.value.runs == 3
+    assert failure.value.found < params.min_keypoints
