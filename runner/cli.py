@@ -52,12 +52,26 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
         viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
         root: RootOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
+    from runner.execution.task_run import open_viewer, run_task, summary
+
     loaded = _load_task(task, root)
     if dry_run:
         _plan(loaded, workers)
         return
-    raise _fail(f"{display_path(loaded.path)} is valid, but execution on the simulator is not "
-                "implemented in this version yet; nothing was run.", EXIT_UNAVAILABLE)
+    try:
+        result = run_task(loaded, workers=workers, registry=_registry(),
+                          progress=lambda line: typer.echo(f"  {line}", err=True))
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
+    typer.echo(summary(result))
+    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
+               f"(open with `rerun {display_path(result.recording)}`)")
+    if viewer:
+        typer.echo(open_viewer(result.recording), err=True)
+    if result.interrupted:
+        raise typer.Exit(130)
+    if not result.success:
+        raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()

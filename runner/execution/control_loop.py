@@ -21,15 +21,18 @@ from runner.execution.joint_reference import CommandState, Reference
 from runner.robot import Robot
 from runner.world import World
 
-COLLISION_EVERY = 10  # samples between collision checks of the command (50 Hz at 500 Hz)
-WATCH_EVERY = 20  # samples between calls of the watcher (25 Hz at 500 Hz)
+COLLISION_PERIOD = 0.02  # the command is checked against the collision world this often [s]
+WATCH_PERIOD = 0.04  # the watcher is called this often [s]
+# Without a grasp controller nothing needs the tactile rate: set-points then go out at 100 Hz (the
+# arm's servo interpolates between them), which makes the free motions five times cheaper [s].
+FREE_PERIOD = 0.01
 
 
 class ControlLoop:
     """Owns the commanded state, the controller slot and the trace of one job."""
 
     def __init__(self, backend: Backend, robot: Robot, period: float, trace: ExecutionTrace) -> None:
-        self.backend, self.robot, self.period, self.trace = backend, robot, period, trace
+        self.backend, self.robot, self.tactile_period, self.trace = backend, robot, period, trace
         self.command = CommandState.at_rest(backend.joint_state().position)
         self.controller: GraspController | None = None
         self.holding = False  # a drop ends the job only while this is set
@@ -39,11 +42,16 @@ class ControlLoop:
         self.modality: int | None = None
         self.watch: Callable[[float], None] | None = None  # called every WATCH_EVERY samples with the time
         self._events_seen = len(backend.events())
-        self._samples = 0
+        self._next_check = self._next_watch = backend.time()
+
+    @property
+    def period(self) -> float:
+        """Time one step advances [s]: the tactile period while a grasp controller runs, else FREE_PERIOD."""
+        return self.tactile_period if self.controller is not None else max(FREE_PERIOD, self.tactile_period)
 
     # -- one sample -------------------------------------------------------------------------
-    def step(self, reference: Reference | CommandState) -> None:
-        """Stream one set-point, advance one tactile period, run the controller, check."""
+    def step(self, reference: Reference | CommandState, period: float | None = None) -> None:
+        """Stream one set-point, advance one period [s] (default: self.period), run the controller, check."""
         if isinstance(reference, CommandState):
             reference = Reference(reference)
         self.command = reference.state
@@ -51,16 +59,17 @@ class ControlLoop:
             self.pivot = reference.pivot
         self._switch(reference)
         self.backend.command_joint_positions(self.command.q)
-        self.backend.advance(self.period)
+        self.backend.advance(self.period if period is None else period)
         now = self.backend.time()
         self.trace.add(now, self.command.q, self.backend.joint_state().position, self.pivot)
         if self.controller is not None:
             self._control(now)
         self._check_events()
-        self._samples += 1
-        if self.world is not None and self._samples % COLLISION_EVERY == 0:
+        if self.world is not None and now >= self._next_check - 1e-9:
+            self._next_check = now + COLLISION_PERIOD
             self.check_collision()
-        if self.watch is not None and self._samples % WATCH_EVERY == 0:
+        if self.watch is not None and now >= self._next_watch - 1e-9:
+            self._next_watch = now + WATCH_PERIOD
             self.watch(now)
 
     def _switch(self, reference: Reference) -> None:
@@ -93,10 +102,24 @@ class ControlLoop:
 
     # -- motions ----------------------------------------------------------------------------
     def follow(self, reference: Callable[[float], Reference | CommandState], duration: float) -> None:
-        """Stream reference(τ) for τ from one period to `duration` [s] (inclusive of the end)."""
-        n = max(int(np.ceil(duration / self.period - 1e-9)), 1)
-        for k in range(1, n + 1):
-            self.step(reference(min(k * self.period, duration)))
+        """Stream reference(τ) for τ from one period to `duration` [s] (the end included).
+
+        The set-point for τ is sent at the start of the period ending at τ: a position interface
+        gets its next target ahead, as a streamed trajectory does.
+        """
+        tau = 0.0
+        while True:
+            dt = min(self.period, max(duration - tau, 0.0))
+            if dt <= 1e-9:
+                break
+            tau += dt
+            self.step(reference(tau), self._whole(dt))
+        if duration <= 1e-9:
+            self.step(reference(duration))
+
+    def _whole(self, dt: float) -> float:
+        """dt rounded up to whole tactile periods (the backend's clock steps) [s]."""
+        return self.tactile_period * max(1, int(np.ceil(dt / self.tactile_period - 1e-9)))
 
     def hold(self, duration: float) -> None:
         """Keep the current commanded position for `duration` [s] (at rest)."""

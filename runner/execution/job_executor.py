@@ -9,6 +9,7 @@ the job with that named failure; Ctrl-C ends it as interrupted.
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import time
 from typing import Callable
 
@@ -36,6 +37,8 @@ from runner.robot import Robot
 from runner.world import HeldObject, World
 
 OPEN_SPEED = 0.1  # fingers open between jobs [m/s]
+SETTLED = 1e-3  # the arm is at its set-point within this [rad]
+SETTLE_TIMEOUT = 3.0  # [s]
 # The planner re-checks its paths every 10 ms; between those samples a held object may graze an
 # obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
 # side, so it reports real collisions, not the plan's own grazing [m].
@@ -60,12 +63,17 @@ class JobExecutor:
         self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
 
     def _skill(self, stage: Stage) -> tuple[object, object]:
-        """(skill instance, validated params) of a stage; NotExecutableError without run()."""
+        """(skill instance, validated params) of a stage; NotExecutableError without run().
+
+        A skill whose constructor takes an argument gets its params there too.
+        """
         info = self.registry.get(stage.skill)
         if not callable(getattr(info.cls, "run", None)):
             executable = [n for n in self.registry.names() if callable(getattr(self.registry.get(n).cls, "run", None))]
             raise NotExecutableError(stage.skill, executable)
-        return info.cls(), info.params_model(**stage.params)
+        params = info.params_model(**stage.params)
+        takes_params = len(inspect.signature(info.cls).parameters) > 0
+        return (info.cls(params) if takes_params else info.cls()), params
 
     def context(self, plan: JobPlan, obstacles: list, trace: ExecutionTrace) -> StageContext:
         """The StageContext of a planned job (its collision worlds built like the planner's)."""
@@ -104,8 +112,10 @@ class JobExecutor:
             outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
         except KeyboardInterrupt:
             outcome.status, outcome.message = INTERRUPTED, "interrupted by the user (Ctrl-C)"
-        except ShelfbotError as error:
-            outcome.status, outcome.failure, outcome.message = FAILED, "execution_error", str(error)
+        except ShelfbotError as error:  # a skill's own named error (e.g. the servo's) keeps its kind
+            kind = getattr(error, "kind", None)
+            outcome.status, outcome.message = FAILED, str(error)
+            outcome.failure = kind if isinstance(kind, str) else "execution_error"
             outcome.time = self.backend.time()
         outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
         outcome.stages = [vars(s).copy() for s in trace.stages]
@@ -142,7 +152,11 @@ class JobExecutor:
     def _absorb(self, ctx: StageContext, stage: Stage, result: object) -> StageResult:
         """Keep a stage's metrics and its object-pose correction (visual servoing)."""
         T = getattr(result, "T_base_object", None)
+        T_world = getattr(result, "T_world_object", None)
+        if T is None and T_world is not None:
+            T = T_base_world(ctx.cell) @ np.asarray(T_world, float)
         if T is not None:
+            ctx.add_metric("object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3])))
             ctx.T_base_object = np.asarray(T, float)
         metrics = getattr(result, "metrics", None)
         if metrics:
@@ -160,3 +174,6 @@ class JobExecutor:
         if segment is not None:
             path = PlannedPath([segment])
             loop.follow(path, path.duration)
+        # The next job's command starts from the measured state: let the servo catch up first.
+        settled = lambda: float(np.abs(self.backend.joint_state().position - loop.command.q).max()) < SETTLED  # noqa: E731
+        loop.until(settled, SETTLE_TIMEOUT)

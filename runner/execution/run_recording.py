@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import rerun as rr
 
 from runner.execution.execution_trace import GRASP_SIGNALS, ExecutionTrace
@@ -44,8 +45,7 @@ class RunRecording:
         t = np.asarray(trace.t)
         q = np.asarray(trace.q_meas)
         idx = resample(t)
-        for i in idx:
-            self.rec.log_robot(float(t[i]), self.robot.full_q(q[i], trace.pivot[i], opening))
+        self._log_robot_columns(t[idx], [self.robot.full_q(q[i], trace.pivot[i], opening) for i in idx])
         self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
         for time, name, T, size in objects:
             self.rec.log_object(time, name, T, size)
@@ -53,6 +53,23 @@ class RunRecording:
             self.rec.stream.set_time("time", duration=time)
             self.rec.stream.log(f"camera/{job}", rr.Image(rgb))
         self._log_signals(job, trace)
+
+    def _log_robot_columns(self, times: np.ndarray, configurations: list[np.ndarray]) -> None:
+        """Every collision primitive's pose at every time, one send_columns per primitive."""
+        model, data, geom = self.robot.augmented, self.robot.data, self.robot.collision_model
+        geom_data = pin.GeometryData(geom)
+        placements = []  # (n_times, n_geometries) of (translation (3,), quaternion xyzw (4,))
+        for q in configurations:
+            pin.forwardKinematics(model, data, q)
+            pin.updateGeometryPlacements(model, data, geom, geom_data)
+            placements.append([(m.translation.copy(), pin.Quaternion(m.rotation).coeffs().copy())
+                               for m in geom_data.oMg])
+        index = [rr.TimeColumn("time", duration=np.asarray(times, float))]
+        for k, g in enumerate(geom.geometryObjects):
+            translation = np.array([p[k][0] for p in placements])
+            quaternion = np.array([p[k][1] for p in placements])
+            self.rec.stream.send_columns(f"world/robot/{g.name}", indexes=index,
+                                         columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
 
     def _log_signals(self, job: str, trace: ExecutionTrace) -> None:
         """Figure 4.21's series as columns (one call per signal, not per sample)."""

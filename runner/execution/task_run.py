@@ -6,6 +6,10 @@ still writes the report and the recording of whatever ran (the interrupted job i
 
 from __future__ import annotations
 
+import os
+import shutil
+import subprocess
+import sys
 import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
@@ -150,3 +154,14 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
                    "sim_time": result.sim_time, "real_time_factor": result.real_time_factor},
         "jobs": [o.to_dict() for o in result.outcomes],
         "plan": result.plan.to_dict() if result.plan else None})
+
+
+def open_viewer(recording: Path) -> str:
+    """Start the rerun viewer on a recording when a display and the viewer exist; says what happened."""
+    binary = shutil.which("rerun") or shutil.which("rerun", path=str(Path(sys.executable).parent))
+    if binary is None:
+        return f"no rerun viewer installed; open {recording} elsewhere"
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return f"no display to open the rerun viewer on; open {recording} with `rerun {recording}` elsewhere"
+    subprocess.Popen([binary, str(recording)], start_new_session=True)
+    return f"rerun viewer started on {recording}"
