@@ -24,12 +24,6 @@ def dls_joint_velocity(J: np.ndarray, twist: np.ndarray, damping: float = 1e-3) 
     return J.T @ np.linalg.solve(J @ J.T + damping**2 * np.eye(J.shape[0]), twist)
 
 
-def joint_velocity(robot: Robot, q_arm: np.ndarray, frame: str, twist: np.ndarray,
-                   reference: pin.ReferenceFrame = pin.LOCAL, damping: float = 1e-3) -> np.ndarray:
-    """Arm joint rates (7,) [rad/s] giving `frame` the twist (6,) expressed in `reference`."""
-    return dls_joint_velocity(frame_jacobian(robot, q_arm, frame, reference), twist, damping)
-
-
 def limited_joint_velocity(J: np.ndarray, twist: np.ndarray, q: np.ndarray, lower: np.ndarray,
                            upper: np.ndarray, dt: float, margin: float = 0.02,
                            damping: float = 1e-3) -> np.ndarray:

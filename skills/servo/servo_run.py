@@ -66,33 +66,56 @@ class RunEnd(NamedTuple):
     keypoints: int
 
 
-def _run(backend: Backend, robot: Robot, servo: PointServo, params, camera_frame: str, period: float,
-         T_world_base: np.ndarray, log: _Log) -> RunEnd:
-    """One servo run: stream q_cmd += q̇ T at the camera period T [s] until it ends (see module text)."""
-    q_cmd = backend.joint_state().position.copy()
-    start, lost, best, best_time = backend.time(), 0, np.inf, backend.time()
-    step = None
-    while backend.time() - start < params.timeout and backend.time() - best_time < STALL_TIME:
-        q = backend.joint_state().position
-        step = servo.step(backend.rgbd())
-        log.add(step, T_world_base @ robot.frame_pose(robot.full_q(q), camera_frame))
-        if step.T_current_reference is None:
-            lost += 1
-            if lost >= LOST_FRAMES:
-                break
-        elif step.error < params.tolerance:
-            return RunEnd(True, step.keypoints)
-        else:
-            lost = 0
-            if step.error < STALL_GAIN * best:
-                best, best_time = step.error, backend.time()
-            J = frame_jacobian(robot, q_cmd, camera_frame)
-            q_dot = limited_joint_velocity(J, step.twist, q_cmd, robot.lower, robot.upper, period)
-            q_cmd = q_cmd + q_dot * period
-            backend.command_joint_positions(q_cmd)
-        backend.advance(period)
-    backend.command_joint_positions(backend.joint_state().position)  # stop where the run ended
-    return RunEnd(False, 0 if step is None else step.keypoints)
+@dataclass
+class _Session:
+    """One servo_to_pregrasp call: the backend and models it drives, and what it logged."""
+
+    backend: Backend
+    robot: Robot
+    servo: PointServo
+    params: object  # VisualServo.Params
+    camera_frame: str
+    period: float  # [s] camera frame period
+    T_world_base: np.ndarray
+    log: _Log = field(default_factory=_Log)
+
+    def run(self) -> RunEnd:
+        """One run: stream q_cmd += q̇ T at the camera period T until it ends (see the module text)."""
+        backend, params = self.backend, self.params
+        q_cmd = backend.joint_state().position.copy()
+        start = best_time = backend.time()
+        lost, best, step = 0, np.inf, None
+        while backend.time() - start < params.timeout and backend.time() - best_time < STALL_TIME:
+            step = self._observe()
+            if step.T_current_reference is None:
+                lost += 1
+                if lost >= LOST_FRAMES:
+                    break
+            elif step.error < params.tolerance:
+                return RunEnd(True, step.keypoints)
+            else:
+                lost = 0
+                if step.error < STALL_GAIN * best:
+                    best, best_time = step.error, backend.time()
+                q_cmd = self._command(q_cmd, step.twist)
+            backend.advance(self.period)
+        backend.command_joint_positions(backend.joint_state().position)  # stop where the run ended
+        return RunEnd(False, 0 if step is None else step.keypoints)
+
+    def _observe(self) -> ServoStep:
+        """A servo step on the latest frame, logged with the camera pose it was taken from."""
+        q = self.backend.joint_state().position
+        step = self.servo.step(self.backend.rgbd())
+        self.log.add(step, self.T_world_base @ self.robot.frame_pose(self.robot.full_q(q), self.camera_frame))
+        return step
+
+    def _command(self, q_cmd: np.ndarray, twist: np.ndarray) -> np.ndarray:
+        """Next joint set-point (7,) [rad] for the camera twist (6,), within the joint limits."""
+        robot = self.robot
+        J = frame_jacobian(robot, q_cmd, self.camera_frame)
+        q_next = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, self.period) * self.period
+        self.backend.command_joint_positions(q_next)
+        return q_next
 
 
 def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, params,
@@ -106,12 +129,13 @@ def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, 
     """
     T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)
     settings = PointServoSettings(gain=params.gain, min_keypoints=params.min_keypoints)
-    servo, log, start = PointServo(reference, settings, seed), _Log(), backend.time()
-    end, runs = RunEnd(False, 0), 0
+    session = _Session(backend, robot, PointServo(reference, settings, seed), params, camera_frame, period,
+                       T_world_base)
+    start, end, runs = backend.time(), RunEnd(False, 0), 0
     while runs < params.runs and not end.converged:
         runs += 1
-        end = _run(backend, robot, servo, params, camera_frame, period, T_world_base, log)
-    return _result(end, runs, log, reference, backend.time() - start, params)
+        end = session.run()
+    return _result(end, runs, session.log, reference, backend.time() - start, params)
 
 
 def _result(end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duration: float, params) -> ServoResult:
