@@ -10,6 +10,7 @@ squares over every speed (skills.contact.identification.fit_rub).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -19,6 +20,7 @@ from runner.backends.base import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
 from runner.robot import Robot
 from skills.contact import RubFit, combine_fingers, fit_rub
+from skills.friction_yaml import FrictionRewrite, rewrite_friction
 from skills.rub_rig import RubRig, SimRubRig
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 
@@ -137,3 +139,21 @@ def calibrate_on_sim(cell, product, grasp: str | None = None, settings: RubSetti
     rig = SimRubRig(product, chosen.pose.matrix(), robot, cell.robot.grasp_frame, cell.robot.base.matrix()[:3, :3])
     record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
     return SimCalibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)
+
+
+class ProductCalibration(NamedTuple):
+    """What `shelfbot calibrate NAME` shows and writes: the rub's fit and record, the file change."""
+
+    calibration: SimCalibration
+    rewrite: FrictionRewrite
+
+
+def calibrate_product(cell, product, product_yaml: Path, grasp: str | None = None,
+                      settings: RubSettings = RubSettings(), seed: int = 0) -> ProductCalibration:
+    """Rub the product on the simulator and prepare (not write) its YAML with the new μ and β_A.
+
+    Show `result.rewrite.diff()`, then `result.rewrite.write()` once the user agreed.
+    """
+    calibration = calibrate_on_sim(cell, product, grasp, settings, seed)
+    return ProductCalibration(calibration, rewrite_friction(product_yaml, calibration.fit.mu,
+                                                            calibration.fit.beta_A))

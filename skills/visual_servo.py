@@ -29,9 +29,11 @@ class VisualServo:
         """Servo from wherever R1 left the arm onto the grasp's pre-grasp view; the corrected object pose.
 
         ctx fields read (by attribute): backend (runner.backends.base.Backend), robot
-        (runner.robot.Robot), product (a loaded ObjectConfig, file paths resolved), grasp (its
-        Grasp being executed), cell (CellConfig: camera intrinsics and rate, frame names, base).
-        Returns the ServoResult; its T_world_object (4, 4) is the corrected object pose estimate.
+        (runner.robot.Robot), grasp (the loaded Grasp being executed, file paths resolved: its
+        pregrasp pose, image and depth), cell (CellConfig: camera intrinsics and rate, frame
+        names, robot base). The product itself is not needed: the grasp carries the view.
+        Returns the ServoResult; its T_world_object (4, 4) is the corrected object pose estimate
+        in the world, its `metrics` the numbers for the run report.
         Raises skills.servo.exceptions.TooFewKeypointsError or ServoNotConvergedError.
         """
         cam, robot_cfg = ctx.cell.camera, ctx.cell.robot

@@ -42,6 +42,12 @@ class ServoResult:
     duration: float
     failure: str | None = None
 
+    @property
+    def metrics(self) -> dict:
+        """The numbers a run report keeps: runs, final error [m], frames, keypoints, duration [s]."""
+        return {"converged": self.converged, "runs": self.runs, "final_error": self.final_error,
+                "frames": len(self.error_history), "keypoints": self.keypoints, "duration": self.duration}
+
 
 @dataclass
 class _Log:

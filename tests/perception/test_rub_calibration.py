@@ -7,9 +7,13 @@ plant sums per-element dry + viscous bristle friction over discretised pressure 
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 
-from skills.rub_calibration import calibrate_on_sim
+from skills.rub_calibration import calibrate_on_sim, calibrate_product
+
+from tests.perception.conftest import ROOT
 
 
 @pytest.mark.parametrize("name", ["P_A", "P_B"])
@@ -27,3 +31,12 @@ def test_faster_strokes_rub_harder(cell, product):
     assert sliding == sorted(sliding)
     rest = record.f_t[record.phase == -1].mean()
     assert rest < sliding[0]
+
+
+def test_calibrate_product_prepares_the_yaml_change_without_writing(tmp_path, cell, product):
+    """What the CLI shows before asking: the diff of the product file; the file is not yet touched."""
+    path = tmp_path / "P_A.yaml"
+    shutil.copy(ROOT / "objects" / "P_A.yaml", path)
+    result = calibrate_product(cell, product("P_A"), path)
+    assert path.read_text() == result.rewrite.old
+    assert f"+mu: {result.calibration.fit.mu:.3f}" in result.rewrite.diff()
