@@ -74,42 +74,43 @@ def _grasp_speed(backend, robot: Robot, frame: str, axis: np.ndarray) -> float:
     return float(axis @ (J[:3] @ state.velocity))
 
 
-def _phase_ticks(backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str,
-                 twist: np.ndarray, duration: float, phases: tuple[int, int], recorder: _Recorder,
-                 q_cmd: np.ndarray) -> np.ndarray:
-    """Stream the grasp-frame twist (6,) (LOCAL) for `duration` [s]; record; returns the last set-point.
+class _Rub:
+    """One rub on a backend: the streamed set-point and the samples (owned by one translational_rub call)."""
 
-    phases: the phase label before and after settle_fraction of the duration.
-    """
-    ticks = max(1, round(duration / settings.tick))
-    axis = twist[:3] / max(np.linalg.norm(twist[:3]), 1e-12) if np.any(twist[:3]) else np.array([1.0, 0, 0])
-    for i in range(ticks):
-        J = frame_jacobian(robot, q_cmd, frame, pin.LOCAL)
-        q_cmd = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, settings.tick) * settings.tick
-        backend.command_joint_positions(q_cmd)
-        rig.hold(backend)
-        backend.advance(settings.tick)
-        if i % SAMPLE_EVERY == 0:
-            phase = phases[1] if i >= settings.settle_fraction * ticks else phases[0]
-            recorder.sample(backend, abs(_grasp_speed(backend, robot, frame, axis)), phase)
-    return q_cmd
+    def __init__(self, backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str) -> None:
+        self.backend, self.robot, self.rig, self.settings, self.frame = backend, robot, rig, settings, frame
+        self.recorder = _Recorder()
+        self.q_cmd = backend.joint_state().position.copy()
+
+    def stream(self, twist: np.ndarray, duration: float, phase: int) -> None:
+        """The grasp-frame twist (6,) (LOCAL) for `duration` [s]; samples labelled `phase` once settled."""
+        s, robot = self.settings, self.robot
+        ticks = max(1, round(duration / s.tick))
+        axis = np.array([1.0, 0.0, 0.0])  # the rub is along the grasp x (approach) axis
+        for i in range(ticks):
+            J = frame_jacobian(robot, self.q_cmd, self.frame, pin.LOCAL)
+            self.q_cmd = self.q_cmd + limited_joint_velocity(J, twist, self.q_cmd, robot.lower, robot.upper,
+                                                             s.tick) * s.tick
+            self.backend.command_joint_positions(self.q_cmd)
+            self.rig.hold(self.backend)
+            self.backend.advance(s.tick)
+            if i % SAMPLE_EVERY == 0:
+                speed = abs(_grasp_speed(self.backend, robot, self.frame, axis))
+                self.recorder.sample(self.backend, speed, phase if i >= s.settle_fraction * ticks else 0)
 
 
 def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
                       frame: str = "grasp_frame") -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
     rig.grip(backend, settings.f_n)
-    q_cmd = backend.joint_state().position.copy()
-    recorder = _Recorder()
-    q_cmd = _phase_ticks(backend, robot, rig, settings, frame, np.zeros(6), settings.rest, (0, 0), recorder, q_cmd)
+    rub = _Rub(backend, robot, rig, settings, frame)
+    rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
         twist = np.zeros(6)
-        twist[0] = speed * (1 if k % 2 else -1)
-        q_cmd = _phase_ticks(backend, robot, rig, settings, frame, twist, settings.stroke / speed, (0, k),
-                             recorder, q_cmd)
-        q_cmd = _phase_ticks(backend, robot, rig, settings, frame, np.zeros(6), settings.rest, (0, -k),
-                             recorder, q_cmd)
-    return recorder.record()
+        twist[0] = speed if k % 2 else -speed  # back and forth: the pads stay on the gripped face
+        rub.stream(twist, settings.stroke / speed, k)
+        rub.stream(np.zeros(6), settings.rest, -k)
+    return rub.recorder.record()
 
 
 def estimate_friction(record: RubRecord, delta: float, gamma: float) -> RubFit:
