@@ -16,7 +16,7 @@ import pytest
 from runner.backends.sim.sim_backend import SimBackend
 from runner.capture import pregrasp_configuration, reach, tray_poses
 from runner.robot import rot_z
-from skills.servo.exceptions import TooFewKeypointsError
+from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
 from skills.visual_servo import VisualServo
 
 
@@ -60,3 +60,22 @@ def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, ro
         VisualServo(params).run(ctx)
     assert failure.value.runs == 3
     assert failure.value.found < params.min_keypoints
+
+
+@pytest.mark.slow
+def test_a_run_cut_short_is_continued_by_the_next_run(cell, robot, product):
+    """Runs in a row (4.3.1): with 2 s per run the first ends above tolerance, a later one converges."""
+    ctx, _ = stage(cell, robot, product("P_A"), "front", offset=[0.02, -0.02, 0.0], yaw=np.radians(3))
+    result = VisualServo(VisualServo.Params(timeout=2.0)).run(ctx)
+    assert result.converged and 2 <= result.runs <= 3
+    assert result.final_error < 1e-3
+
+
+def test_a_servo_out_of_runs_above_tolerance_is_named_not_converged(cell, robot, product):
+    """One short run from 3 cm off cannot reach 1 mm: ServoNotConvergedError with the error it ended at."""
+    ctx, _ = stage(cell, robot, product("P_A"), "front", offset=[0.03, 0.0, 0.0], yaw=0.0)
+    params = VisualServo.Params(runs=1, timeout=0.3)
+    with pytest.raises(ServoNotConvergedError) as failure:
+        VisualServo(params).run(ctx)
+    assert failure.value.kind == "servo_not_converged" and failure.value.runs == 1
+    assert failure.value.error > params.tolerance
