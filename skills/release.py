@@ -7,8 +7,7 @@ from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import interpolated_move
-from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement import facing_name, last_placement
+from runner.execution.placement import last_placement, placement_failure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill
 from skills.interpolated_move import stream_move
@@ -70,19 +69,9 @@ class Release:
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
         placement = last_placement(backend.events(), since)
         retreat(ctx, p.retreat)
-        check_placement(ctx, placement)
+        failure = placement_failure(ctx.job.place, placement, backend.time())
+        if failure is not None:
+            raise failure
         return StageResult(f"placed in {placement.get('facing')} (offset {placement.get('offset')} m, "
                            f"tilt {placement.get('tilt', float('nan')):.3f} rad)", {"placement": placement})
 
-
-def check_placement(ctx: StageContext, placement: dict) -> None:
-    """PlacedTilted / PlacedOffFacing unless the product stands upright in the job's facing."""
-    target = facing_name(ctx.job.place)
-    now = ctx.backend.time()
-    if not placement:
-        raise PlacedOffFacingFailure("no placement was reported after opening the fingers", now)
-    if not placement.get("upright", False):
-        raise PlacedTiltedFailure(f"tilted by {placement.get('tilt', np.nan):.2f} rad", now, **placement)
-    if target is not None and (placement.get("facing") != target or not placement.get("on_facing", False)):
-        raise PlacedOffFacingFailure(f"came to rest at {placement.get('facing')} "
-                                     f"({placement.get('offset')} m off), not {target}", now, **placement)

@@ -110,6 +110,7 @@ class JobExecutor:
                 self._run_stage(ctx, stage)
         except JobFailure as failure:
             outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
+            outcome.details = failure.data
         except KeyboardInterrupt:
             outcome.status, outcome.message = INTERRUPTED, "interrupted by the user (Ctrl-C)"
         except ShelfbotError as error:  # a skill's own named error (e.g. the servo's) keeps its kind

@@ -24,6 +24,7 @@ class JobOutcome:
     wall_time: float = 0.0  # [s]
     stages: list[dict] = field(default_factory=list)
     metrics: dict = field(default_factory=dict)
+    details: dict = field(default_factory=dict)  # the failure's data (drop cause, placement, colliding pairs)
 
     @property
     def success(self) -> bool:
@@ -42,4 +43,4 @@ class JobOutcome:
         """JSON-ready."""
         return {"job": self.job, "product": self.product, "grasp": self.grasp, "status": self.status,
                 "failure": self.failure, "message": self.message, "time": self.time, "sim_time": self.sim_time,
-                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics}
+                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics, "details": self.details}

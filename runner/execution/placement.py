@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from runner.backends.base import BackendEvent
 from runner.config.task import Target
+from runner.execution.exceptions import JobFailure, PlacedOffFacingFailure, PlacedTiltedFailure
 
 
 def facing_name(target: Target) -> str | None:
@@ -20,3 +21,16 @@ def last_placement(events: list[BackendEvent], since: float) -> dict:
         return {}
     data = dict(placed[-1].data)
     return {k: (float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v) for k, v in data.items()}
+
+
+def placement_failure(target: Target, placement: dict, now: float) -> JobFailure | None:
+    """PlacedTilted / PlacedOffFacing unless the product stands upright in the target's facing."""
+    facing = facing_name(target)
+    if not placement:
+        return PlacedOffFacingFailure("no placement was reported after opening the fingers", now)
+    if not placement.get("upright", False):
+        return PlacedTiltedFailure(f"tilted by {placement.get('tilt', float('nan')):.2f} rad", now, **placement)
+    if facing is not None and (placement.get("facing") != facing or not placement.get("on_facing", False)):
+        return PlacedOffFacingFailure(f"came to rest {placement.get('offset', float('nan')):.3f} m from the centre "
+                                      f"of {facing} (nearest facing {placement.get('facing')})", now, **placement)
+    return None

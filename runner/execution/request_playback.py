@@ -2,13 +2,16 @@
 
 The loop switches the grasp controller's modality when the reference's modality changes
 (at the segment boundaries, or inside a segment with the 4.1 modality switch). After a
-pivoting segment the turn the observer saw, ∫ω̂ dt, is compared with the planned change
-of the virtual joint: less than half of it means the pivot did not happen.
+pivoting segment the object's residual angle from vertical is compared with the planned change
+of the virtual joint: an object still hanging off vertical by more than half of the planned
+turn (judged from the gravity torque the pads carry) did not pivot.
 """
 
 from __future__ import annotations
 
 from typing import Callable
+
+import numpy as np
 
 from runner.execution.exceptions import PivotNotHappenedFailure
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference
@@ -19,13 +22,26 @@ from runner.planning.segment import PIVOTING, Segment
 PIVOT_CHECK_THRESHOLD = 0.05
 # A pivot that turned less than this share of the planned angle did not happen [-].
 PIVOT_FRACTION = 0.5
+# The hanging check averages the last samples of a pivoting segment over this window [s].
+SETTLE_WINDOW = 0.05
 # Longest hold at the start of a pivoting segment while the force decays to f_nP [s].
 DECAY_TIMEOUT = 3.0
 
 
-def observed_turn(ctx: StageContext, start: float, end: float) -> float:
-    """|∫ ω̂ dt| over [start, end] [rad]: the in-hand rotation the slip observer saw."""
-    return abs(ctx.trace.integral("omega_hat", start, end))
+def hanging_error(ctx: StageContext, end: float) -> float:
+    """Angle [rad] by which the object hangs off vertical at `end` [s]: sin φ = |τ_n| / (f_t d).
+
+    A pivot of Algorithm 1 ends with the CoM below the grasp point (4.1), where gravity makes no
+    torque about the grasp axis. If the object turned with the fingers instead, the pads carry
+    the gravity torque f_t d sin φ of the angle φ it is off; f_t [N] is the in-plane load the
+    fingers measure, d [m] the CoM's distance from the grasp axis (the product's estimate).
+    """
+    _, tau_n = ctx.trace.signal("tau_n", end - SETTLE_WINDOW, end)
+    _, f_t = ctx.trace.signal("f_t", end - SETTLE_WINDOW, end)
+    d = float(np.linalg.norm(ctx.held.com_grasp0[:2]))
+    if len(tau_n) == 0 or d <= 0.0:
+        return 0.0
+    return float(np.arcsin(min(1.0, abs(float(np.mean(tau_n))) / max(float(np.mean(f_t)) * d, 1e-9))))
 
 
 def check_pivot(ctx: StageContext, segment: Segment, start: float, end: float) -> None:
@@ -33,12 +49,13 @@ def check_pivot(ctx: StageContext, segment: Segment, start: float, end: float) -
     planned = abs(segment.pivot_end - float(segment.pivot[0]))
     if segment.modality != PIVOTING or planned < PIVOT_CHECK_THRESHOLD or ctx.controller is None:
         return
-    turned = observed_turn(ctx, start, end)
-    ctx.add_metric("pivot", {"segment": segment.kind, "planned": planned, "observed": turned,
-                             "angle_error": abs(turned - planned)})
-    if turned < PIVOT_FRACTION * planned:
-        raise PivotNotHappenedFailure(f"{segment.kind} turned {turned:.3f} rad of the planned {planned:.3f} rad",
-                                      end, planned=planned, observed=turned)
+    error = hanging_error(ctx, end)
+    observer = abs(ctx.trace.integral("omega_hat", start, end))
+    ctx.add_metric("pivot", {"segment": segment.kind, "planned": planned, "angle_error": error,
+                             "observed": max(planned - error, 0.0), "observer_turn": observer})
+    if error > (1.0 - PIVOT_FRACTION) * planned:
+        raise PivotNotHappenedFailure(f"{segment.kind}: the object hangs {error:.3f} rad off vertical after a "
+                                      f"planned turn of {planned:.3f} rad", end, planned=planned, angle_error=error)
 
 
 def decay_before_pivot(ctx: StageContext, first: Reference) -> float:

@@ -1,0 +1,74 @@
+"""`shelfbot run`: plan, execute on the simulator with the grasp controller in the loop, report, record."""
+
+from __future__ import annotations
+
+import ast
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from runner.cli import app
+from runner.planning.segment import PIVOTING
+from tests.execution.conftest import ROOT, execute
+
+
+def test_the_runner_never_imports_a_friction_law() -> None:
+    """DESIGN: runner/ knows no friction law; the controller lives in skills/ behind GraspController."""
+    offenders = []
+    for path in (ROOT / "runner").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else (
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            offenders += [f"{path.relative_to(ROOT)}: {n}" for n in names if n.startswith("skills.contact")]
+    assert offenders == []
+
+
+def test_a_gripper_pivot_is_executed_in_the_pivoting_modality_and_the_object_ends_hanging(pivoting, registry,
+                                                                                        tmp_path) -> None:
+    """P_A (4.4.1): the modality of each planned segment reaches the controller while it plays; the
+    object ends hanging within half the planned turn and is placed in its facing."""
+    loaded, plan = pivoting
+    result = execute(loaded, plan, tmp_path, registry)
+    outcome = result.outcomes[0]
+    assert outcome.success, outcome.line()
+    pivot = outcome.metrics["pivots"][0]
+    assert pivot["segment"] == "gripper_pivot" and pivot["angle_error"] < 0.5 * pivot["planned"]
+    report = json.loads(result.report.read_text())
+    assert report["jobs"][0]["status"] == "success" and report["clocks"]["sim_time"] > 0
+    r4 = next(r for r in plan.jobs[0].chosen.requests if r.name == "R4")
+    assert [s.modality for s in r4.segments] == [PIVOTING, 0]
+
+
+def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry, tmp_path) -> None:
+    """Read back with the rerun CLI (`rerun rrd print`, the only reader this rerun build ships)."""
+    loaded, plan = standing
+    result = execute(loaded, plan, tmp_path, registry)
+    assert result.outcomes[0].success, result.outcomes[0].line()
+    rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
+    printed = subprocess.run([rerun, "rrd", "print", str(result.recording)], capture_output=True, text=True,
+                             timeout=120, check=True).stdout
+    for signal in ("f_t", "tau_n", "f_nd", "f_n", "c_tilde", "omega_hat", "modality"):
+        assert f"/series/pb_left_top/{signal}" in printed, signal
+    for entity in ("/world/robot/", "/camera/pb_left_top", "/world/paths/pb_left_top/executed",
+                   "/world/paths/pb_left_top/planned/R4", "/world/objects/pb_left_top"):
+        assert entity in printed, entity
+
+
+@pytest.mark.slow
+def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(tmp_path) -> None:
+    """The README's command on tasks/refill.yaml: exit code 0, report and recording written."""
+    runs = ROOT / "runs"
+    before = set(runs.glob("*")) if runs.exists() else set()
+    result = CliRunner().invoke(app, ["run", str(ROOT / "tasks" / "refill.yaml")])
+    assert result.exit_code == 0, result.output
+    new = sorted(set(runs.glob("*")) - before)
+    report = json.loads((new[-1] / "report.json").read_text())
+    assert report["success"] and all(j["status"] == "success" for j in report["jobs"])
+    assert len(report["jobs"]) == 4 and (new[-1] / "run.rrd").stat().st_size > 0
+    assert np.isfinite(report["clocks"]["real_time_factor"])
