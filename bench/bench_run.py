@@ -1,0 +1,76 @@
+"""Wall time of the whole shipped task (planning + simulated execution) and the execution's real-time factor.
+
+Runs `tasks/refill.yaml` end to end as `shelfbot run` does (plan every job, execute each on the
+embedded simulator with the grasp controller in the loop, write report and recording into a
+temporary folder) several times and reports medians: total wall time, planning wall time,
+execution wall time, simulated time, simulated / execution wall time (target >= 10), the same
+for the job stage loops alone (without homing between jobs and writing the recording), and
+per skill simulated vs wall time.
+
+    python bench/bench_run.py [--runs 3] [--task tasks/refill.yaml]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import tempfile
+import time
+from collections import defaultdict
+from pathlib import Path
+
+from runner.config import ConfigLoader
+from runner.execution.task_run import run_task
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parent.parent
+TARGET = 10.0
+
+
+def once(task: Path, registry: SkillRegistry) -> dict:
+    """One full run: clocks [s] and per-skill (sim, wall) sums."""
+    loaded = ConfigLoader(registry).load_task(task)
+    with tempfile.TemporaryDirectory() as runs:
+        started = time.perf_counter()
+        result = run_task(loaded, runs=Path(runs), registry=registry)
+        total = time.perf_counter() - started
+    skills: dict[str, list[float]] = defaultdict(lambda: [0.0, 0.0])
+    for outcome in result.outcomes:
+        for stage in outcome.stages:
+            skills[stage["skill"]][0] += stage["end"] - stage["start"]
+            skills[stage["skill"]][1] += stage["wall"]
+    jobs_wall = sum(o.wall_time for o in result.outcomes)
+    jobs_sim = sum(o.sim_time for o in result.outcomes)
+    return {"total_wall": total, "planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
+            "sim_time": result.sim_time, "real_time_factor": result.real_time_factor,
+            "stage_loop_real_time_factor": jobs_sim / jobs_wall if jobs_wall else float("nan"),
+            "outcomes": [o.status for o in result.outcomes], "skills": dict(skills)}
+
+
+def median_of(runs: list[dict], key: str) -> float:
+    return statistics.median(r[key] for r in runs)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--task", type=Path, default=ROOT / "tasks" / "refill.yaml")
+    args = parser.parse_args()
+    registry = SkillRegistry.default()
+    runs = [once(args.task, registry) for _ in range(args.runs)]
+    keys = ("total_wall", "planning_wall", "execution_wall", "sim_time", "real_time_factor",
+            "stage_loop_real_time_factor")
+    report = {f"median_{k}": median_of(runs, k) for k in keys}
+    names = sorted({name for r in runs for name in r["skills"]})
+    report["median_per_skill_sim_over_wall"] = {
+        n: statistics.median(r["skills"][n][0] / r["skills"][n][1] for r in runs if n in r["skills"]) for n in names}
+    report["outcomes"] = [r["outcomes"] for r in runs]
+    report["runs_real_time_factor"] = [round(r["real_time_factor"], 2) for r in runs]
+    report["target"] = TARGET
+    report["target_met"] = report["median_real_time_factor"] >= TARGET
+    print(json.dumps(report, indent=2))
+
+
+if __name__ == "__main__":
+    main()
