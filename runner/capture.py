@@ -17,6 +17,7 @@ import numpy as np
 
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.sim_backend import SimBackend
+from runner.config.exceptions import ConfigError
 from runner.config.object import ObjectConfig
 from runner.config.yaml_source import read_yaml
 from runner.exceptions import ShelfbotError
@@ -36,6 +37,14 @@ class CaptureError(ShelfbotError):
     def __init__(self, product: str, grasp: str, message: str) -> None:
         super().__init__(f"capture {product}/{grasp}: {message}")
         self.product, self.grasp = product, grasp
+
+
+class UnknownProductError(ShelfbotError):
+    """No product file of that name in the library; lists the names there are."""
+
+    def __init__(self, name: str, valid: list[str]) -> None:
+        super().__init__(f"no product {name!r} in the library; products: {', '.join(sorted(valid)) or '(none)'}")
+        self.name, self.valid = name, sorted(valid)
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +76,24 @@ def read_depth(path: Path) -> np.ndarray:
     if counts is None or counts.dtype != np.uint16 or counts.ndim != 2:
         raise OSError(f"{path} is not a 16-bit single-channel depth PNG")
     return (counts.astype(np.float32) * DEPTH_UNIT).astype(np.float32)
+
+
+def product_file(library: Path, name: str) -> Path:
+    """The `kind: object` YAML under `library` (a folder, searched recursively) whose `name:` is `name`.
+
+    Read without validation: a new product is invalid until its reference views exist.
+    """
+    found: dict[str, Path] = {}
+    for path in sorted(Path(library).rglob("*.y*ml")):
+        try:
+            data = read_yaml(path).data
+        except ConfigError:  # a broken file is `shelfbot validate`'s to report, not a product
+            continue
+        if isinstance(data, dict) and data.get("kind") == "object" and isinstance(data.get("name"), str):
+            found.setdefault(data["name"], path)
+    if name not in found:
+        raise UnknownProductError(name, list(found))
+    return found[name]
 
 
 def load_for_capture(path: Path) -> ObjectConfig:

@@ -18,7 +18,8 @@ class VisualServo:
     class Params(StrictModel):
         gain: PositiveFloat = Field(default=0.8, description="Control gain λ of (4.7) [1/s].")
         runs: int = Field(default=3, ge=1, le=10, description="Servo runs in a row (the thesis runs three).")
-        tolerance: PositiveFloat = Field(default=0.001, description="Stop under this 3D feature error norm [m].")
+        tolerance: PositiveFloat = Field(default=0.001, description="Stop under this 3D feature error: RMS distance "
+                                         "of the matched 3D keypoints to their targets [m].")
         timeout: PositiveFloat = Field(default=10.0, description="Longest duration of one run [s].")
         min_keypoints: int = Field(default=8, ge=4, description="Fewest matched keypoints a run may use.")
 

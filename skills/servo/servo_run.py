@@ -42,6 +42,11 @@ class ServoResult:
     duration: float
     failure: str | None = None
 
+    def __str__(self) -> str:
+        state = "converged" if self.converged else f"failed ({self.failure})"
+        return (f"visual servo {state} in {self.runs} run(s), {len(self.error_history)} frames, "
+                f"final error {self.final_error * 1e3:.2f} mm, {self.keypoints} keypoints")
+
     @property
     def metrics(self) -> dict:
         """The numbers a run report keeps: runs, final error [m], frames, keypoints, duration [s]."""

@@ -8,7 +8,8 @@ import cv2
 import numpy as np
 import pytest
 
-from runner.capture import DEPTH_UNIT, capture_product, depth_path_for, read_depth, write_depth
+from runner.capture import (DEPTH_UNIT, UnknownProductError, capture_product, depth_path_for, product_file,
+                            read_depth, write_depth)
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
 
@@ -53,3 +54,11 @@ def test_depth_png_round_trip_keeps_a_tenth_of_a_millimetre(tmp_path):
     assert path.name == "view.depth.png"
     assert np.abs(read_depth(path) - depth).max() <= DEPTH_UNIT / 2 + 1e-7
     assert (read_depth(path)[0, :5] == 0).all()
+
+
+def test_a_new_product_is_found_by_name_before_its_views_exist(tmp_path):
+    path = product_without_images(tmp_path, "P_A")
+    assert product_file(tmp_path / "objects", "P_A") == path
+    with pytest.raises(UnknownProductError) as unknown:
+        product_file(tmp_path / "objects", "P_Z")
+    assert unknown.value.valid == ["P_A"]
