@@ -15,9 +15,12 @@ from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
+from pydantic import Field
 
 from runner.backends.base import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
+from runner.config.types import PositiveFloat, StrictModel
+from runner.registry import skill
 from runner.robot import Robot
 from skills.contact import RubFit, combine_fingers, fit_rub
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
@@ -158,3 +161,28 @@ def calibrate_product(cell, product, product_yaml: Path, grasp: str | None = Non
     calibration = calibrate_on_sim(cell, product, grasp, settings, seed)
     return ProductCalibration(calibration, rewrite_friction(product_yaml, calibration.fit.mu,
                                                             calibration.fit.beta_A))
+
+
+@skill("rub_calibration")
+class RubCalibration:
+    """Translational rub of appendix B.2: μ (B.4) and β_A (B.5) of a product, written back to its YAML."""
+
+    class Params(StrictModel):
+        f_n: PositiveFloat = Field(default=5.0, description="Grasp force per pad during the rub [N].")
+        speeds: list[PositiveFloat] = Field(default=[0.01, 0.02, 0.035, 0.05], min_length=2,
+                                            description="Rub speeds, one stroke each [m/s].")
+        stroke: PositiveFloat = Field(default=0.008, description="Length of each stroke [m].")
+        rest: PositiveFloat = Field(default=0.3, description="Rest after each stroke, read for (B.4) [s].")
+        grasp: str | None = Field(default=None, description="Grasp to rub in (default: the product's first).")
+
+    def __init__(self, params: "RubCalibration.Params | None" = None) -> None:
+        self.params = params or RubCalibration.Params()
+
+    def settings(self) -> RubSettings:
+        """The rub's RubSettings from the parameters."""
+        p = self.params
+        return RubSettings(f_n=p.f_n, speeds=tuple(p.speeds), stroke=p.stroke, rest=p.rest)
+
+    def calibrate(self, cell, product, product_yaml: Path, seed: int = 0) -> ProductCalibration:
+        """calibrate_product with these parameters (on the simulator)."""
+        return calibrate_product(cell, product, product_yaml, self.params.grasp, self.settings(), seed)

@@ -11,7 +11,8 @@ import shutil
 
 import pytest
 
-from skills.rub_calibration import calibrate_on_sim, calibrate_product
+from runner.registry import SkillRegistry
+from skills.rub_calibration import RubCalibration, calibrate_on_sim, calibrate_product
 
 from tests.perception.conftest import ROOT
 
@@ -40,3 +41,12 @@ def test_calibrate_product_prepares_the_yaml_change_without_writing(tmp_path, ce
     result = calibrate_product(cell, product("P_A"), path)
     assert path.read_text() == result.rewrite.old
     assert f"+mu: {result.calibration.fit.mu:.3f}" in result.rewrite.diff()
+
+
+def test_the_procedure_registers_as_a_skill_with_checked_parameters():
+    """The CLI can reach it through the registry (the runner imports no friction code)."""
+    registry = SkillRegistry()
+    info = registry.register(RubCalibration)
+    assert info.name == "rub_calibration"
+    settings = RubCalibration(info.params_model(speeds=[0.01, 0.03], f_n=4.0)).settings()
+    assert settings.speeds == (0.01, 0.03) and settings.f_n == 4.0
