@@ -4,8 +4,9 @@ Runs `tasks/refill.yaml` end to end as `shelfbot run` does (plan every job, exec
 embedded simulator with the grasp controller in the loop, write report and recording into a
 temporary folder) several times and reports medians: total wall time, planning wall time,
 execution wall time, simulated time, simulated / execution wall time (target >= 10), the same
-for the job stage loops alone (without homing between jobs and writing the recording), and
-per skill simulated vs wall time.
+for the job stage loops alone (without homing between jobs and writing the recording), per
+skill simulated vs wall time, and the process CPU time of the whole run (planning runs in
+this process with the task's workers: 1), which other jobs on a shared machine disturb less.
 
     python bench/bench_run.py [--runs 3] [--task tasks/refill.yaml]
 """
@@ -32,9 +33,9 @@ def once(task: Path, registry: SkillRegistry) -> dict:
     """One full run: clocks [s] and per-skill (sim, wall) sums."""
     loaded = ConfigLoader(registry).load_task(task)
     with tempfile.TemporaryDirectory() as runs:
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.process_time()
         result = run_task(loaded, runs=Path(runs), registry=registry)
-        total = time.perf_counter() - started
+        total, cpu = time.perf_counter() - started, time.process_time() - cpu
     skills: dict[str, list[float]] = defaultdict(lambda: [0.0, 0.0])
     for outcome in result.outcomes:
         for stage in outcome.stages:
@@ -42,7 +43,7 @@ def once(task: Path, registry: SkillRegistry) -> dict:
             skills[stage["skill"]][1] += stage["wall"]
     jobs_wall = sum(o.wall_time for o in result.outcomes)
     jobs_sim = sum(o.sim_time for o in result.outcomes)
-    return {"total_wall": total, "planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
+    return {"total_wall": total, "total_cpu": cpu, "planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
             "sim_time": result.sim_time, "real_time_factor": result.real_time_factor,
             "stage_loop_real_time_factor": jobs_sim / jobs_wall if jobs_wall else float("nan"),
             "outcomes": [o.status for o in result.outcomes], "skills": dict(skills)}
@@ -59,7 +60,7 @@ def main() -> None:
     args = parser.parse_args()
     registry = SkillRegistry.default()
     runs = [once(args.task, registry) for _ in range(args.runs)]
-    keys = ("total_wall", "planning_wall", "execution_wall", "sim_time", "real_time_factor",
+    keys = ("total_wall", "total_cpu", "planning_wall", "execution_wall", "sim_time", "real_time_factor",
             "stage_loop_real_time_factor")
     report = {f"median_{k}": median_of(runs, k) for k in keys}
     names = sorted({name for r in runs for name in r["skills"]})

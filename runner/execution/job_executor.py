@@ -160,6 +160,8 @@ class JobExecutor:
             ctx.add_metric("object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3])))
             ctx.T_base_object = np.asarray(T, float)
         metrics = getattr(result, "metrics", None)
+        if metrics is None and hasattr(result, "__dict__"):  # e.g. the servo's result: its plain numbers
+            metrics = {k: v for k, v in vars(result).items() if isinstance(v, (bool, int, float, str))}
         if metrics:
             ctx.metrics.setdefault("stages", {})[stage.name] = metrics
         return result if isinstance(result, StageResult) else StageResult(str(result))

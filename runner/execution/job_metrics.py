@@ -33,5 +33,6 @@ def job_metrics(trace: ExecutionTrace, stage_metrics: dict) -> dict:
     pivots = stage_metrics.get("pivot", [])
     out["pivots"] = pivots
     out["max_pivot_angle_error"] = max((p["angle_error"] for p in pivots), default=None)
+    out["object_pose_correction"] = stage_metrics.get("object_pose_correction", [])  # [m], from servoing
     out["stages"] = stage_metrics.get("stages", {})
     return out

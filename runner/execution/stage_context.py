@@ -33,7 +33,7 @@ class StageResult(NamedTuple):
     """What a stage reports: a message, its metrics, and (servoing) a corrected object pose T_base_object."""
 
     message: str = ""
-    metrics: dict = {}
+    metrics: dict | None = None
     T_base_object: np.ndarray | None = None
 
 

@@ -77,8 +77,9 @@ def summary(result: RunResult) -> str:
     total = len(result.plan.jobs) if result.plan else len(result.outcomes)
     lines = [f"{done}/{total} jobs succeeded" + (" (INTERRUPTED)" if result.interrupted else "")]
     lines += [f"  {o.line()}" for o in result.outcomes]
-    lines.append(f"planning {result.planning_wall:.1f} s wall; execution {result.sim_time:.1f} s simulated in "
-                 f"{result.execution_wall:.1f} s wall ({result.real_time_factor:.1f}x real time)")
+    executed = (f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
+                f"({result.real_time_factor:.1f}x real time)" if result.sim_time > 0 else "nothing executed")
+    lines.append(f"planning {result.planning_wall:.1f} s wall; {executed}")
     return "\n".join(lines)
 
 

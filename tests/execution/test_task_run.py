@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from typer.testing import CliRunner
 
 from runner.cli import app
@@ -72,3 +73,19 @@ def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(tmp_path) -> No
     assert report["success"] and all(j["status"] == "success" for j in report["jobs"])
     assert len(report["jobs"]) == 4 and (folder / "run.rrd").stat().st_size > 0
     assert np.isfinite(report["clocks"]["real_time_factor"])
+
+
+def test_a_failed_job_makes_shelfbot_run_exit_with_1(tmp_path, monkeypatch) -> None:
+    """A copy of the project whose only job picks out of reach: no plan, exit code 1, report written."""
+    for folder in ("cells", "objects", "tasks"):
+        shutil.copytree(ROOT / folder, tmp_path / folder)
+    task = tmp_path / "tasks" / "refill.yaml"
+    content = yaml.safe_load(task.read_text(encoding="utf-8"))
+    content["jobs"] = [dict(content["jobs"][0], pick={"xyz": [2.5, 0.08, 0.04], "rpy": [0, 0, 3.1415927]})]
+    task.write_text(yaml.safe_dump(content), encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["run", str(task)])
+    assert result.exit_code == 1, result.output
+    assert "FAILED no_plan" in result.output
+    report = json.loads(next((tmp_path / "runs").glob("*/report.json")).read_text())
+    assert report["jobs"][0]["failure"] == "no_plan" and not report["success"]
