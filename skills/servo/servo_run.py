@@ -21,6 +21,8 @@ from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 from skills.servo.point_servo import PointServo, PointServoSettings, ServoStep
 from skills.servo.reference_view import ReferenceView
 
+SETTLED_RATE = 0.01  # [rad/s] the arm has reached the rough pre-grasp when every joint is slower
+SETTLE_TIMEOUT = 2.0  # [s] longest wait for it
 LOST_FRAMES = 5  # consecutive frames without enough keypoints that end a run
 STALL_TIME = 1.5  # [s] a run without a 2 % better error has stalled
 STALL_GAIN = 0.98
@@ -90,6 +92,14 @@ class _Session:
     T_world_base: np.ndarray
     log: _Log = field(default_factory=_Log)
 
+    def settle(self) -> None:
+        """Let the arm come to rest on the set-point R1 left (4.3.1: the servo starts "when the robot
+        has reached the rough pre-grasp pose"): starting on a moving arm re-targets it mid-motion."""
+        deadline = self.backend.time() + SETTLE_TIMEOUT
+        self.backend.advance(self.period)  # a set-point given just now has the arm moving one period later
+        while self.backend.time() < deadline and np.max(np.abs(self.backend.joint_state().velocity)) > SETTLED_RATE:
+            self.backend.advance(self.period)
+
     def run(self) -> RunEnd:
         """One run: stream q_cmd += q̇ T at the camera period T until it ends (see the module text)."""
         backend, params = self.backend, self.params
@@ -143,6 +153,7 @@ def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, 
     session = _Session(backend, robot, PointServo(reference, settings, seed), params, camera_frame, period,
                        T_world_base)
     start, end, runs = backend.time(), RunEnd(False, 0), 0
+    session.settle()
     while runs < params.runs and not end.converged:
         runs += 1
         end = session.run()

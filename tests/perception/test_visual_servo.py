@@ -79,3 +79,16 @@ def test_a_servo_out_of_runs_above_tolerance_is_named_not_converged(cell, robot,
         VisualServo(params).run(ctx)
     assert failure.value.kind == "servo_not_converged" and failure.value.runs == 1
     assert failure.value.error > params.tolerance
+
+
+def test_servo_starts_once_the_arm_has_reached_the_rough_pregrasp(cell, robot, product):
+    """4.3.1: the servo is activated when the robot has reached the pre-grasp; started on an arm
+    still moving there, it waits instead of re-targeting it mid-motion, and needs no correction."""
+    P_A = product("P_A")
+    ctx, T_true = stage(cell, robot, P_A, "front", offset=[0.0, 0.0, 0.0], yaw=0.0)
+    q_pregrasp = ctx.backend.joint_state().position.copy()
+    reach(ctx.backend, q_pregrasp + np.array([0.0, 0.05, 0.0, -0.05, 0.0, 0.05, 0.0]))
+    ctx.backend.command_joint_positions(q_pregrasp)  # R1's last set-point, the arm still on its way
+    result = VisualServo().run(ctx)
+    assert result.converged and len(result.error_history) == 1
+    assert np.linalg.norm(result.T_world_object[:3, 3] - T_true[:3, 3]) < 1e-3
