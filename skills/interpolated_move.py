@@ -7,7 +7,7 @@ from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import JointMove, interpolated_move
-from runner.execution.joint_reference import CommandState
+from runner.execution.joint_reference import spline_state
 from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill
 
@@ -27,8 +27,7 @@ def T_base_lift_target(ctx: StageContext, T_base_grasp: np.ndarray) -> np.ndarra
 
 def stream_move(ctx: StageContext, move: JointMove) -> None:
     """Stream a timed joint move through the control loop."""
-    s = move.spline
-    ctx.loop.follow(lambda t: CommandState(s(t), s(t, 1), s(t, 2)), move.duration)
+    ctx.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
 
 
 @skill("interpolated_move")

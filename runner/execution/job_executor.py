@@ -38,6 +38,9 @@ from runner.world import HeldObject, World
 
 OPEN_SPEED = 0.1  # fingers open between jobs [m/s]
 SETTLED = 1e-3  # the arm is at its set-point within this [rad]
+# Camera images go into the recording before and after these stages only:
+# rendering costs about 50 ms a frame, more than a second of simulated grasp control.
+SNAPSHOT_SKILLS = ("visual_servo", "release")
 SETTLE_TIMEOUT = 3.0  # [s]
 # The planner re-checks its paths every 10 ms; between those samples a held object may graze an
 # obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
@@ -129,7 +132,8 @@ class JobExecutor:
         span = StageSpan(stage.name, stage.skill, self.backend.time())
         ctx.trace.stages.append(span)
         self.progress(f"{ctx.job.name}: {stage.name} ({stage.skill}) at t = {span.start:.1f} s")
-        self._snapshot(ctx)
+        if stage.skill in SNAPSHOT_SKILLS:
+            self._snapshot(ctx)
         wall = time.perf_counter()
         try:
             result = skill.run(ctx)
@@ -141,10 +145,12 @@ class JobExecutor:
             span.end, span.wall = self.backend.time(), time.perf_counter() - wall
         if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
             ctx.loop.resync()  # the stage streamed to the backend itself
+        if stage.skill in SNAPSHOT_SKILLS:
+            self._snapshot(ctx)
         return self._absorb(ctx, stage, result)
 
     def _snapshot(self, ctx: StageContext) -> None:
-        """One camera image per stage start: a low rate, and no rendering in between."""
+        """One camera image (half resolution) for the recording; the backend renders only when asked."""
         try:
             ctx.trace.images.append((self.backend.time(), self.backend.rgbd().rgb[::2, ::2].copy()))
         except BackendError:

@@ -34,6 +34,19 @@ class Reference(NamedTuple):
     maneuver: str = ""
 
 
+def spline_state(spline: CubicSpline, t: float) -> CommandState:
+    """q, q', q'' of a cubic spline at t [s] from one interval lookup.
+
+    Three CubicSpline calls (one per derivative) cost three times the lookup and checks; this is
+    the same piecewise polynomial c[0] h³ + c[1] h² + c[2] h + c[3] evaluated once per sample.
+    """
+    x, c = spline.x, spline.c  # c: (4, intervals, 7)
+    i = min(max(int(np.searchsorted(x, t, side="right")) - 1, 0), len(x) - 2)
+    h = t - x[i]
+    c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
+    return CommandState(((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2, 6.0 * c0 * h + 2.0 * c1)
+
+
 class SegmentSpline:
     """A planned segment q(t) (TOPPRA samples, starting and ending at rest) as a clamped cubic spline."""
 
@@ -48,8 +61,7 @@ class SegmentSpline:
         """State at t [s] from the segment start, held at the ends."""
         if self.spline is None or t >= self.duration:
             return CommandState.at_rest(self.q_end)
-        t = max(t, 0.0)
-        return CommandState(self.spline(t), self.spline(t, 1), self.spline(t, 2))
+        return spline_state(self.spline, max(t, 0.0))
 
     def pivot(self, t: float) -> float:
         """Planned virtual joint angle at t [s] [rad]."""

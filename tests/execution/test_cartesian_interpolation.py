@@ -7,6 +7,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from runner.execution.cartesian_interpolation import interpolate_poses, interpolated_move, time_law
+from runner.execution.joint_reference import spline_state
 from runner.robot import Robot
 
 
@@ -56,3 +57,12 @@ def test_the_hint_steers_the_redundant_arm_towards_the_planned_configuration(rob
     steered = interpolated_move(robot, q0, goal, 0.05, 0.5, q_hint=hint)
     assert np.allclose(robot.T_world_grasp(steered.q[-1]), goal, atol=1e-3)
     assert np.linalg.norm(steered.q[-1] - hint) < 0.5 * np.linalg.norm(plain.q[-1] - hint)
+
+
+def test_one_lookup_spline_state_is_the_spline_and_its_derivatives(robot) -> None:
+    q0 = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
+    move = interpolated_move(robot, q0, robot.T_world_grasp(q0) @ _pose([0.1, 0.0, 0.0], [0.03, 0.0, 0.0]), 0.05, 0.5)
+    for t in np.linspace(0.0, move.duration, 17):
+        state = spline_state(move.spline, float(t))
+        assert np.allclose(state.q, move.spline(t)) and np.allclose(state.qd, move.spline(t, 1))
+        assert np.allclose(state.qdd, move.spline(t, 2))
