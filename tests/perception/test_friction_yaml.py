@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import shutil
 
+from runner.config.loader import ConfigLoader
 from runner.config.yaml_source import read_yaml
+from runner.registry import SkillRegistry
 from skills.friction_yaml import rewrite_friction
 
 from tests.perception.conftest import ROOT
@@ -26,3 +28,15 @@ def test_rewrite_changes_only_mu_and_beta_and_keeps_comments(tmp_path):
     data = read_yaml(path).data
     assert (data["mu"], data["beta_A"]) == (0.681, 285000.0)
     assert (data["sim"]["mu"], data["sim"]["beta_A"]) == (0.7, 2.6e5)  # the truth is untouched
+
+
+def test_the_calibrated_product_still_validates(tmp_path):
+    objects = tmp_path / "objects"
+    for part in ("textures/P_A", "images/P_A"):
+        shutil.copytree(ROOT / "objects" / part, objects / part)
+    shutil.copy(ROOT / "objects" / "P_A.yaml", objects / "P_A.yaml")
+    rewrite_friction(objects / "P_A.yaml", mu=0.7123, beta_A=2.6e5).write()
+    loader = ConfigLoader(SkillRegistry())
+    product = loader.load(objects / "P_A.yaml", "object")
+    assert product is not None, loader.issues
+    assert (product.mu, product.beta_A) == (0.712, 2.6e5)
