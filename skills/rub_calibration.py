@@ -121,6 +121,11 @@ def estimate_friction(record: RubRecord, delta: float, gamma: float) -> RubFit:
 
     delta [m/N^γ], gamma [-]: the pad's radius model ρ = δ f_n^γ (2.24), from the cell's `pad:`.
     """
+    # (B.4) reads f_tf "at the end of the translational motion, when v_t = 0"; the thesis does not
+    # say how long after. Taken: the second half of each rest, once the gripper's force loop and
+    # the bristles have settled. What the pads then hold is the stiction left by the stroke, a few
+    # percent under mu f_n on the simulator (the bristles relax as the viscous load vanishes), so
+    # mu comes out slightly low and beta_A, fitted with that mu by (B.5), slightly high.
     rest, sliding = record.phase < 0, record.phase > 0
     v_t = np.where(rest, 0.0, record.v_t)
     keep = rest | sliding
