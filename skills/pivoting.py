@@ -30,6 +30,7 @@ OBSERVER_SUBSTEPS = 2
 # sample) when the CoR jumps between the saturated branch (|c~| = 100) and the patch; such a
 # sample is dropped and the observer restarted from rest instead of feeding C_d(s) with it.
 OMEGA_PLAUSIBLE = 50.0
+REACHED = 0.1  # share of f_nP within which the decay counts as done [-]
 
 
 @dataclass(frozen=True)
@@ -91,10 +92,15 @@ class ModalGraspController:
             self.pivoting.finish()
 
     def ready(self) -> bool:
-        """The modality's force is established: always for slipping avoidance, f_nP reached for pivoting."""
+        """The modality's force is established: always for slipping avoidance, f_nP reached for pivoting.
+
+        f_nP follows the measured f_t, whose noise alone moves it by a few hundredths of a newton:
+        reached means within REACHED of it (or the configured tolerance, if larger).
+        """
         if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE:
             return True
-        return self.pivoting.f_command - self._target <= self.config.pivoting.reach_tolerance
+        tolerance = max(self.config.pivoting.reach_tolerance, REACHED * self._target)
+        return abs(self.pivoting.f_command - self._target) <= tolerance
 
     def step(self, dt: float, left: FingerWrench, right: FingerWrench) -> float:
         """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""

@@ -1,0 +1,69 @@
+"""The grasp controller behind the runner's GraspController protocol, closed on the simulator."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.backends.sim.sim_backend import SimBackend
+from runner.execution.grasp_controller import GraspController
+from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
+from skills.contact import LimitSurface
+from skills.pivoting import GraspControlConfig, ModalGraspController
+
+SAMPLE = 1.0 / 500.0
+
+
+@pytest.fixture(scope="module")
+def limit_surface(standing) -> LimitSurface:
+    return LimitSurface(standing[0].cell.pad.k)
+
+
+def _held(standing, limit_surface, f_n: float = 6.0):
+    """P_B grasped with f_n [N] at the end of its planned lift (R3): upright, hanging from the grasp."""
+    loaded, plan = standing
+    cell, product = loaded.cell, loaded.products["P_B"]
+    lift = next(r for r in plan.jobs[0].chosen.requests if r.name == "R3")
+    backend = SimBackend.from_cell(cell, seed=2, q0=lift.segments[-1].q_end)
+    backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=f_n)
+    config = GraspControlConfig.from_configs(product, cell, 1.1, 10.0, 7.0, 250.0)
+    return backend, ModalGraspController(config, backend.T_grasp_finger, limit_surface), product
+
+
+def _run(backend, controller, seconds: float) -> list:
+    states = []
+    for _ in range(round(seconds / SAMPLE)):
+        backend.advance(SAMPLE)
+        backend.command_grasp_force(controller.step(SAMPLE, backend.finger_wrench("left"),
+                                                    backend.finger_wrench("right")))
+        states.append(controller.state)
+    return states
+
+
+def test_it_is_the_runners_grasp_controller(standing, limit_surface) -> None:
+    assert isinstance(_held(standing, limit_surface)[1], GraspController)
+
+
+def test_slipping_avoidance_lowers_the_force_yet_keeps_the_product_still(standing, limit_surface) -> None:
+    """(3.50): from the 6 N it was grasped with, the force comes down towards k_s f_nLS while the
+    product neither drops nor turns in the fingers (the plant's own angle says so)."""
+    backend, controller, _ = _held(standing, limit_surface)
+    states = _run(backend, controller, 1.5)
+    assert all(s.modality == SLIPPING_AVOIDANCE for s in states)
+    assert states[-1].f_n < 5.0
+    assert not [e for e in backend.events() if e.kind == "drop"]
+    assert abs(backend.sim.object.theta) < 0.05
+
+
+def test_the_pivoting_modality_decays_the_force_to_k_s_f_t_over_mu(standing, limit_surface) -> None:
+    """(3.54): f_nP = k_s f_t / mu of one finger's share, bounded below by the cell's minimum force."""
+    backend, controller, product = _held(standing, limit_surface)
+    _run(backend, controller, 0.5)
+    controller.set_modality(PIVOTING, "gripper_pivot")
+    states = _run(backend, controller, 3.0)
+    f_t_share = 0.5 * np.mean([s.f_t for s in states[-50:]])
+    expected = max(1.1 * f_t_share / product.mu, standing[0].cell.gripper.min_force)
+    assert states[-1].modality == PIVOTING and controller.ready()
+    assert states[-1].f_n == pytest.approx(expected, rel=0.1)
+    controller.set_modality(SLIPPING_AVOIDANCE)
+    assert _run(backend, controller, 0.1)[-1].modality == SLIPPING_AVOIDANCE
