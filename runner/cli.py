@@ -14,7 +14,7 @@ from runner.exceptions import ShelfbotError
 from runner.registry import SkillRegistry
 from runner.validation_report import FORMATS, display_path, format_issues
 
-EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID, EXIT_UNAVAILABLE = 0, 1, 2, 3
+EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -69,7 +69,7 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
     if viewer:
         typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
-        raise typer.Exit(130)
+        raise typer.Exit(EXIT_INTERRUPTED)
     if not result.success:
         raise typer.Exit(EXIT_JOB_FAILED)
 
@@ -88,7 +88,7 @@ def _plan(loaded: LoadedTask, workers: int | None) -> None:
     try:
         result = dry_run(loaded, workers=workers)
     except KeyboardInterrupt:
-        raise _fail("interrupted: nothing was written", 130) from None
+        raise _fail("interrupted: nothing was written", EXIT_INTERRUPTED) from None
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))
@@ -177,6 +177,58 @@ def objects_show(name: str, library: LibraryOpt = Path("objects")) -> None:
     path, product = found[name]
     typer.echo(f"# {display_path(path)}")
     typer.echo(json.dumps(product.model_dump(mode="json"), indent=2))
+
+
+CellOpt = Annotated[Path, typer.Option(help="Cell YAML whose simulator renders or rubs the product.")]
+
+
+def _cell(path: Path):
+    loader = ConfigLoader(_registry())
+    cell = loader.load(path, "cell")
+    if cell is None:
+        raise _fail(format_issues(loader.issues, "text", [path]), EXIT_INVALID)
+    return cell
+
+
+@objects_app.command("capture")
+def objects_capture(name: str, library: LibraryOpt = Path("objects"),
+                    cell: CellOpt = Path("cells/action_cube.yaml"), seed: int = 0) -> None:
+    """Render and store a product's pre-grasp reference views (RGB + depth) on the simulator."""
+    from runner.capture import capture_product, product_file
+
+    the_cell = _cell(cell)
+    try:
+        views = capture_product(the_cell, product_file(library, name), seed=seed)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+    for view in views:
+        typer.echo(f"{name}/{view.grasp}: wrote {display_path(view.image)} and {display_path(view.depth)}")
+
+
+@app.command()
+def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = Path("cells/action_cube.yaml"),
+              yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
+              seed: int = 0) -> None:
+    """Estimate a product's mu and beta_A by the translational rub of appendix B and update its YAML."""
+    the_cell = _cell(cell)
+    found = _library(library)
+    if name not in found:
+        raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
+    path, product = found[name]
+    rub = _registry().get("rub_calibration").cls()
+    try:
+        result = rub.calibrate(the_cell, product, path, seed=seed)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
+    fit = result.calibration.fit
+    typer.echo(f"{name}: mu {product.mu} -> {fit.mu:.3f}, beta_A {product.beta_A:.3g} -> {fit.beta_A:.3g} N s/m^3")
+    typer.echo(result.rewrite.diff() or "(no change)")
+    if not result.rewrite.diff():
+        return
+    if not yes and not typer.confirm(f"write {display_path(path)}?", default=False):
+        raise _fail("not written", EXIT_OK)
+    result.rewrite.write()
+    typer.echo(f"wrote {display_path(path)}")
 
 
 def main() -> None:

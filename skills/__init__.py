@@ -11,4 +11,5 @@ BUILTIN_MODULES: tuple[str, ...] = (
     "skills.release",
     "skills.push",
     "skills.pivot_move",
+    "skills.rub_calibration",
 )

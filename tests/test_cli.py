@@ -7,7 +7,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from runner.cli import EXIT_INVALID, EXIT_UNAVAILABLE, app
+from runner.cli import EXIT_INVALID, app
 
 REPO = Path(__file__).resolve().parents[1]
 runner = CliRunner()
@@ -43,14 +43,40 @@ def test_validate_unknown_format_is_refused():
     assert result.exit_code == EXIT_INVALID and "one of: text, json, github" in result.output
 
 
-def test_run_says_plainly_that_execution_is_not_available_yet():
-    result = runner.invoke(app, ["run", str(REPO / "tasks" / "refill.yaml")])
-    assert result.exit_code == EXIT_UNAVAILABLE
-    assert "not implemented in this version yet; nothing was run" in result.output
-
-
 def test_run_on_a_broken_task_exits_2_with_located_errors():
     bad = REPO / "tests" / "config" / "project" / "bad" / "bad_refs.yaml"
     result = runner.invoke(app, ["run", str(bad)])
     assert result.exit_code == EXIT_INVALID
     assert "bad_refs.yaml:12:14: jobs[0].product: unknown product 'cereal'" in result.output
+
+
+def _project_copy(tmp_path: Path) -> Path:
+    import shutil
+
+    for folder in ("objects", "cells"):
+        shutil.copytree(REPO / folder, tmp_path / folder)
+    return tmp_path
+
+
+def test_objects_capture_renders_every_pregrasp_view_of_a_product(tmp_path, monkeypatch):
+    project = _project_copy(tmp_path)
+    for stale in (project / "objects" / "images" / "tea_box").iterdir():
+        stale.unlink()
+    monkeypatch.chdir(project)
+    result = runner.invoke(app, ["objects", "capture", "tea_box"])
+    assert result.exit_code == 0, result.output
+    assert {p.name for p in (project / "objects" / "images" / "tea_box").iterdir()} == {
+        "top.png", "top.depth.png", "front.png", "front.depth.png"}
+    assert runner.invoke(app, ["validate", "objects/tea_box.yaml"]).exit_code == 0
+
+
+def test_calibrate_shows_the_change_and_writes_only_when_told(tmp_path, monkeypatch):
+    project = _project_copy(tmp_path)
+    monkeypatch.chdir(project)
+    before = (project / "objects" / "P_B.yaml").read_text()
+    declined = runner.invoke(app, ["calibrate", "P_B"], input="n\n")
+    assert "-mu: 0.82" in declined.output and (project / "objects" / "P_B.yaml").read_text() == before
+    accepted = runner.invoke(app, ["calibrate", "P_B", "--yes"])
+    assert accepted.exit_code == 0, accepted.output
+    after = (project / "objects" / "P_B.yaml").read_text()
+    assert "mu: 0.82 " not in after and "# what the controller believes" in after

@@ -1,0 +1,87 @@
+"""Perception numbers: servo convergence per product/grasp from a perturbed pre-grasp, capture time,
+rub calibration errors vs the sim truth. Medians over --runs repetitions for wall times.
+
+    .venv/bin/python bench/bench_perception.py [--runs 3] [--only servo|capture|rub]
+"""
+import argparse, statistics, time
+from pathlib import Path
+from types import SimpleNamespace
+import shutil, tempfile
+import numpy as np
+import pinocchio as pin
+from runner.backends.sim.sim_backend import SimBackend
+from runner.capture import capture_product, pregrasp_configuration, reach, tray_poses
+from runner.config.loader import ConfigLoader
+from runner.registry import SkillRegistry
+from runner.robot import Robot, rot_z
+from skills.rub_calibration import calibrate_on_sim
+from skills.visual_servo import VisualServo
+
+ROOT = Path(__file__).resolve().parents[1]
+NAMES = ["P_A", "P_B", "cracker_box", "pasta_box", "tea_box"]
+
+def servo_case(cell, robot, product, grasp_name, offset, yaw):
+    grasp = product.grasp(grasp_name)
+    rng = np.random.default_rng(0)
+    T_true = next(T for T in tray_poses(cell, product) if pregrasp_configuration(robot, cell, grasp, T, rng) is not None)
+    T_guess = T_true @ rot_z(yaw); T_guess[:3, 3] += offset
+    q = pregrasp_configuration(robot, cell, grasp, T_guess, rng)
+    if q is None:
+        return None
+    be = SimBackend.from_cell(cell, seed=1)
+    reach(be, q)
+    be.add_product(product.name, product, T_true)
+    ctx = SimpleNamespace(backend=be, robot=robot, product=product, grasp=grasp, cell=cell)
+    t = time.perf_counter()
+    try:
+        res = VisualServo().run(ctx)
+    except Exception as exc:
+        return dict(fail=type(exc).__name__, wall=time.perf_counter() - t)
+    wall = time.perf_counter() - t
+    dp = np.linalg.norm(res.T_world_object[:3, 3] - T_true[:3, 3])
+    dr = np.degrees(np.linalg.norm(pin.log3(res.T_world_object[:3, :3].T @ T_true[:3, :3])))
+    return dict(runs=res.runs, err_mm=res.final_error * 1e3, start_mm=res.error_history[0] * 1e3,
+                sim_s=res.duration, wall_s=wall, pose_mm=dp * 1e3, pose_deg=dr)
+
+def main():
+    ap = argparse.ArgumentParser(); ap.add_argument("--runs", type=int, default=3); ap.add_argument("--only", default="servo,capture,rub"); a = ap.parse_args()
+    loader = ConfigLoader(SkillRegistry.default())
+    cell = loader.load(ROOT / "cells/action_cube.yaml", "cell")
+    robot = Robot.load(cell.robot.urdf)
+    products = {n: loader.load(ROOT / f"objects/{n}.yaml", "object") for n in NAMES}
+    if "servo" in a.only: servo_all(cell, robot, products)
+    if "capture" in a.only: capture_all(cell, a)
+    if "rub" in a.only: rub_all(cell, products, a)
+
+def servo_all(cell, robot, products):
+    print("== servo (offset +-[3, -2, 0] cm, yaw +-5 deg: the first whose pre-grasp the arm reaches)")
+    for n, p in products.items():
+        for g in p.grasps:
+            for sign in (1, -1):
+                r = servo_case(cell, robot, p, g.name, [0.03 * sign, -0.02 * sign, 0.0], np.radians(5) * sign)
+                if r is not None:
+                    print(n, g.name, f"sign {sign:+d}", {k: (round(float(v), 3) if not isinstance(v, str) else v) for k, v in r.items()})
+                    break
+
+def capture_all(cell, a):
+    print("== capture wall time per product (2 views), median of", a.runs)
+    for n in NAMES:
+        times = []
+        for _ in range(a.runs):
+            d = Path(tempfile.mkdtemp()); shutil.copytree(ROOT / "objects", d / "objects")
+            t = time.perf_counter(); capture_product(cell, d / f"objects/{n}.yaml"); times.append(time.perf_counter() - t)
+            shutil.rmtree(d)
+        print(n, f"{statistics.median(times):.2f} s")
+
+def rub_all(cell, products, a):
+    print("== rub calibration")
+    for n, p in products.items():
+        times = []
+        for _ in range(a.runs):
+            t = time.perf_counter(); cal = calibrate_on_sim(cell, p); times.append(time.perf_counter() - t)
+        f = cal.fit
+        print(n, f"mu {f.mu:.4f} (truth {p.sim.mu}, {100*(f.mu/p.sim.mu-1):+.1f} %)",
+              f"beta_A {f.beta_A:.4g} (truth {p.sim.beta_A:.4g}, {100*(f.beta_A/p.sim.beta_A-1):+.1f} %)",
+              f"wall {statistics.median(times):.2f} s, sim {cal.record.time[-1]:.2f} s")
+
+main()
