@@ -3,7 +3,7 @@
 Runs `tasks/refill.yaml` end to end as `shelfbot run` does (plan every job, execute each on the
 embedded simulator with the grasp controller in the loop, write report and recording into a
 temporary folder) several times and reports medians: total wall time, planning wall time,
-execution wall time, simulated time, simulated / execution wall time (target >= 10), the same
+execution wall time, simulated time, simulated / execution wall time (target >= 10) and / execution CPU time, the same
 for the job stage loops alone (without homing between jobs and writing the recording), per
 skill simulated vs wall time, and the process CPU time of the whole run (planning runs in
 this process with the task's workers: 1), which other jobs on a shared machine disturb less.
@@ -45,6 +45,7 @@ def once(task: Path, registry: SkillRegistry) -> dict:
     jobs_sim = sum(o.sim_time for o in result.outcomes)
     return {"total_wall": total, "total_cpu": cpu, "planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
             "sim_time": result.sim_time, "real_time_factor": result.real_time_factor,
+            "execution_cpu": result.execution_cpu, "cpu_time_factor": result.sim_time / result.execution_cpu,
             "stage_loop_real_time_factor": jobs_sim / jobs_wall if jobs_wall else float("nan"),
             "outcomes": [o.status for o in result.outcomes], "skills": dict(skills)}
 
@@ -60,7 +61,8 @@ def main() -> None:
     args = parser.parse_args()
     registry = SkillRegistry.default()
     runs = [once(args.task, registry) for _ in range(args.runs)]
-    keys = ("total_wall", "total_cpu", "planning_wall", "execution_wall", "sim_time", "real_time_factor",
+    keys = ("total_wall", "total_cpu", "planning_wall", "execution_wall", "execution_cpu", "sim_time",
+            "real_time_factor", "cpu_time_factor",
             "stage_loop_real_time_factor")
     report = {f"median_{k}": median_of(runs, k) for k in keys}
     names = sorted({name for r in runs for name in r["skills"]})

@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Callable
@@ -44,7 +44,7 @@ class RunResult:
     planning_wall: float = 0.0
     execution_wall: float = 0.0
     sim_time: float = 0.0
-    timings: dict = field(default_factory=dict)
+    execution_cpu: float = 0.0  # process CPU time of the execution [s]
 
     @property
     def success(self) -> bool:
@@ -133,12 +133,13 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
             result.plan = plan_task(loaded.task, loaded.products, loaded.cell, workers=workers)
         result.planning_wall = time.perf_counter() - wall
         backend = backend_factory(loaded)
-        t_sim, wall = backend.time(), time.perf_counter()
+        t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
             result.interrupted = _execute(loaded, result.plan, backend, recording, registry, progress, outcomes,
                                           stager or ProductStager(loaded))
         finally:
             result.execution_wall, result.sim_time = time.perf_counter() - wall, backend.time() - t_sim
+            result.execution_cpu = time.process_time() - cpu
     except KeyboardInterrupt:
         result.interrupted = True
     finally:
@@ -152,7 +153,8 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
         "kind": "run", "task": str(loaded.path), "started": started.isoformat(), "success": result.success,
         "interrupted": result.interrupted, "recording": result.recording.name,
         "clocks": {"planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
-                   "sim_time": result.sim_time, "real_time_factor": result.real_time_factor},
+                   "execution_cpu": result.execution_cpu, "sim_time": result.sim_time,
+                   "real_time_factor": result.real_time_factor},
         "jobs": [o.to_dict() for o in result.outcomes],
         "plan": result.plan.to_dict() if result.plan else None})
 
