@@ -1,0 +1,131 @@
+"""The four pick-and-place experiments of section 4.4 on the simulated action cube.
+
+    .venv/bin/python examples/pick_and_place.py --out DIR [--only exp1 exp3]
+
+Each experiment is a task under examples/tasks/pick_and_place/, planned by the task/grasp planner
+and executed by the executor on the simulator. Reported per experiment: the planned modality
+sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), whether it is the one the
+thesis reports, and where the simulated physics left the product after the fingers opened (the
+scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Callable, NamedTuple
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from experiment_run import ExampleRun, execute, load, modality_sequences, write_metrics  # noqa: E402
+from runner.planning.cell_scene import T_base_world  # noqa: E402
+from runner.robot import Robot  # noqa: E402
+
+GRIPPER_PIVOT, OBJECT_PIVOT = "gripper_pivot", "vertical_object_pivot"
+RELEASE_WINDOW = 0.05  # a drop this close before the place event is the release itself [s]
+
+
+def pivots(sequences: dict, branch: str) -> list[str]:
+    """Requests whose Algorithm 1 branch is `branch`."""
+    return [name for name, s in sequences.items() if s["branch"] == branch]
+
+
+def never_pivots(sequences: dict) -> bool:
+    """Every segment of every request in slipping avoidance (m = 0)."""
+    return bool(sequences) and all(m == 0 for s in sequences.values() for m in s["modalities"])
+
+
+def camera_below_grasp(run: ExampleRun) -> bool:
+    """At the end of R5 (the place) the eye-in-hand camera is below the grasp frame (camera upside down)."""
+    robot = Robot.load(run.loaded.cell.robot.urdf)
+    q = robot.full_q(run.plan.jobs[0].chosen.requests[-1].segments[-1].q_end)
+    cell = run.loaded.cell
+    return bool(robot.frame_pose(q, cell.robot.camera_frame)[2, 3] < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3])
+
+
+class Experiment(NamedTuple):
+    """One experiment: its task file, what the thesis planned, and the check of our plan against it."""
+
+    name: str
+    task: str
+    thesis: str
+    matches: Callable[[dict, ExampleRun], bool]
+
+
+EXPERIMENTS = (
+    Experiment("exp1", "pick_and_place/exp1_pa_narrow_shelf.yaml",
+               "4.4.1: R5 = (gripper pivot m=1, fixed grasp m=0), all others slipping avoidance",
+               lambda seq, run: bool(pivots(seq, GRIPPER_PIVOT)) and set(pivots(seq, GRIPPER_PIVOT)) <= {"R4", "R5"}),
+    Experiment("exp2", "pick_and_place/exp2_pb_standing.yaml",
+               "4.4.2: slipping avoidance in every request, no pivoting",
+               lambda seq, run: never_pivots(seq)),
+    Experiment("exp3", "pick_and_place/exp3_pb_knocked_over.yaml",
+               "4.4.3: R5 = (vertical object pivot with the arm still m=1, fixed grasp m=0)",
+               lambda seq, run: bool(pivots(seq, OBJECT_PIVOT)) and set(pivots(seq, OBJECT_PIVOT)) <= {"R4", "R5"}
+               and not pivots(seq, GRIPPER_PIVOT)),
+    Experiment("exp4", "pick_and_place/exp4_pb_upside_down.yaml",
+               "4.4.4: a grasp with the camera upside down, fixed grasp throughout",
+               lambda seq, run: never_pivots(seq) and camera_below_grasp(run)),
+)
+
+
+def placement(run: ExampleRun) -> dict:
+    """The physics' last word on the product: its last "place" event (facing, offset [m], tilt [rad]).
+
+    drops_before_release: the plant's "drop" events before the fingers opened (opening the
+    fingers itself loses contact, which the plant also reports as a drop).
+    """
+    job = run.loaded.task.jobs[0].name
+    placed = [e for e in run.events("place") if e["product"] == job]
+    released = placed[-1]["time"] if placed else float("inf")
+    keys = ("facing", "offset", "tilt", "upright", "on_facing", "support", "time")
+    return {"placed": {k: placed[-1].get(k) for k in keys} if placed else None,
+            "drops_before_release": [d for d in run.drops() if d["time"] < released - RELEASE_WINDOW]}
+
+
+def run_experiment(experiment: Experiment, out: Path) -> dict:
+    """Plan and execute one experiment; its metrics."""
+    run = execute(load(experiment.task), out / "runs" / experiment.name)
+    job, outcome = run.plan.jobs[0], run.result.outcomes[0]
+    sequences = modality_sequences(job)
+    target = run.loaded.task.jobs[0].place
+    physics = placement(run)
+    placed = physics["placed"] or {}
+    return {"task": experiment.task, "thesis": experiment.thesis, "grasp": job.chosen_grasp,
+            "failed_grasps": {a.grasp: f"{a.failed_request}: {a.reason}" for a in job.attempts if not a.feasible},
+            "requests": sequences, "matches_thesis": bool(sequences) and experiment.matches(sequences, run),
+            "camera_below_grasp_at_place": camera_below_grasp(run) if job.feasible else None,
+            "outcome": outcome.status, "failure": outcome.failure, "message": outcome.message,
+            "target": f"{target.fixture}/{target.layer}/{target.facing}", "target_tilt": target.tilt,
+            **physics, "placed_in_facing": bool(placed.get("on_facing")) and
+            placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
+            and not physics["drops_before_release"],
+            "pivots": outcome.metrics.get("pivots", []), "max_f_n": outcome.metrics.get("max_f_n"),
+            "planning_wall": run.planning_wall, "execution_wall": run.execution_wall, "sim_time": outcome.sim_time}
+
+
+def summary_line(name: str, m: dict) -> str:
+    """One line per experiment for a person."""
+    seq = " ".join(f"{r}{s['modalities']}" for r, s in m["requests"].items()) or "no plan"
+    placed = m["placed"] or {}
+    return (f"{name}: {seq} thesis-match={m['matches_thesis']} outcome={m['outcome']} {m['failure'] or ''} "
+            f"placed={placed.get('facing')} on_facing={placed.get('on_facing')} tilt={placed.get('tilt')}")
+
+
+def main(out: Path, only: list[str] | None = None) -> dict:
+    """Run the experiments (all, or the named ones) and write DIR/metrics.json."""
+    metrics = {e.name: run_experiment(e, out) for e in EXPERIMENTS if not only or e.name in only}
+    write_metrics(out, metrics)
+    for name, m in metrics.items():
+        print(summary_line(name, m))
+    return metrics
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--only", nargs="*", help="experiment names (exp1..exp4); default: all")
+    args = parser.parse_args()
+    main(args.out, args.only)

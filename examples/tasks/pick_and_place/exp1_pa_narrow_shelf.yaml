@@ -1,0 +1,14 @@
+# Section 4.4.1: P_A from the tray (8 cm left of its centre, where the shipped task picks it: from the
+# centre the executor's interpolated lift runs out of IK), label towards the robot, into the centre facing of the
+# narrow bottom layer of the right shelf. The thesis' plan: R5 = (gripper pivot, fixed grasp).
+kind: task
+name: exp1_pa_narrow_shelf
+cell: ../../cells/action_cube.yaml
+pipeline: ../pipelines/pick_and_place.yaml
+products: [../../objects]
+planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
+jobs:
+  - name: exp1
+    product: P_A
+    pick: {xyz: [0.84, 0.08, 0.04], rpy: [0, 0, 3.1415927]}
+    place: {fixture: right_shelf, layer: bottom, facing: center}

@@ -1,0 +1,13 @@
+# Section 4.4.2: P_B standing on the tray, label towards the robot, onto the top layer of the right
+# shelf. The thesis' plan: slipping avoidance in every request, no pivoting.
+kind: task
+name: exp2_pb_standing
+cell: ../../cells/action_cube.yaml
+pipeline: ../pipelines/pick_and_place.yaml
+products: [../../objects]
+planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
+jobs:
+  - name: exp2
+    product: P_B
+    pick: {xyz: [0.84, -0.08, 0.04], rpy: [0, 0, 3.1415927]}
+    place: {fixture: right_shelf, layer: top, facing: center}

@@ -1,0 +1,17 @@
+# Section 4.4.3: P_B knocked over, lying on its label with its top towards the robot, onto the top
+# layer of the right shelf between two facings already stocked, slightly tilted. The thesis' plan:
+# R5 = (vertical object pivot with the arm still, fixed grasp) - line 13 of Algorithm 1.
+kind: task
+name: exp3_pb_knocked_over
+cell: ../../cells/action_cube.yaml
+pipeline: ../pipelines/pick_and_place.yaml
+products: [../../objects]
+planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.2}
+stock:
+  - {product: P_A, fixture: right_shelf, layer: top, facing: left}
+  - {product: P_A, fixture: right_shelf, layer: top, facing: right}
+jobs:
+  - name: exp3
+    product: P_B_lying
+    pick: {xyz: [0.935, 0.0, 0.07], rpy: [0, 1.5707963, 3.1415927]}
+    place: {fixture: right_shelf, layer: top, facing: center, tilt: 0.1}

@@ -1,0 +1,13 @@
+# Section 4.4.4: P_B lying on its back, label up and its top towards the robot, onto the top layer of
+# the right shelf. The thesis' plan: a grasp with the camera upside down, fixed grasp throughout.
+kind: task
+name: exp4_pb_upside_down
+cell: ../../cells/action_cube.yaml
+pipeline: ../pipelines/pick_and_place.yaml
+products: [../../objects]
+planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
+jobs:
+  - name: exp4
+    product: P_B
+    pick: {xyz: [0.935, 0.0, 0.07], rpy: [0, -1.5707963, 0]}
+    place: {fixture: right_shelf, layer: top, facing: center}
