@@ -23,9 +23,11 @@ from runner.world import World
 
 COLLISION_PERIOD = 0.02  # the command is checked against the collision world this often [s]
 WATCH_PERIOD = 0.04  # the watcher is called this often [s]
-# Without a grasp controller nothing needs the tactile rate: set-points then go out at 100 Hz (the
-# arm's servo interpolates between them), which makes the free motions five times cheaper [s].
-FREE_PERIOD = 0.01
+# Without a grasp controller nothing needs the tactile rate: set-points then go out at 250 Hz, the
+# rate the simulated arm servo updates at, which halves the cost of free motions. At 100 Hz the
+# 10 ms staircase drove the servo (a PD saturated at the acceleration limits) into a limit cycle
+# of 0.05 rad on joint 5 that never settled [s].
+FREE_PERIOD = 0.004
 
 
 class ControlLoop:

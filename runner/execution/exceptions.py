@@ -109,3 +109,11 @@ class PlanStartError(ExecutionError):
         super().__init__(f"{request} starts {gap:.3f} rad away from the commanded configuration; "
                          "reach it with a `reconnect` stage first")
         self.request, self.gap = request, gap
+
+
+class HomingError(ExecutionError):
+    """The arm did not settle at home between jobs (the next job's R1 starts there)."""
+
+    def __init__(self, gap: float, q_home) -> None:
+        super().__init__(f"the arm stayed {gap:.3f} rad from its home set-point {list(map(float, q_home))}")
+        self.gap = gap

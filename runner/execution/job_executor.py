@@ -21,7 +21,7 @@ from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
 from runner.execution.control_loop import ControlLoop
-from runner.execution.exceptions import JobFailure, NoPlanFailure, NotExecutableError
+from runner.execution.exceptions import HomingError, JobFailure, NoPlanFailure, NotExecutableError
 from runner.execution.execution_trace import ExecutionTrace, StageSpan
 from runner.execution.homing import home_segment
 from runner.execution.job_metrics import job_metrics
@@ -184,5 +184,6 @@ class JobExecutor:
             path = PlannedPath([segment])
             loop.follow(path, path.duration)
         # The next job's command starts from the measured state: let the servo catch up first.
-        settled = lambda: float(np.abs(self.backend.joint_state().position - loop.command.q).max()) < SETTLED  # noqa: E731
-        loop.until(settled, SETTLE_TIMEOUT)
+        gap = lambda: float(np.abs(self.backend.joint_state().position - loop.command.q).max())  # noqa: E731
+        if not loop.until(lambda: gap() < SETTLED, SETTLE_TIMEOUT):
+            raise HomingError(gap(), loop.command.q)
