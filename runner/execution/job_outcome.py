@@ -37,7 +37,8 @@ class JobOutcome:
         if self.success:
             return head + f"success in {self.sim_time:.1f} s simulated ({self.wall_time:.1f} s wall)"
         at = f" at t = {self.time:.2f} s" if self.time is not None else ""
-        return head + f"{self.status.upper()} {self.failure or ''}{at}: {self.message}"
+        kind = f" {self.failure}" if self.failure else ""
+        return head + f"{self.status.upper()}{kind}{at}: {self.message}"
 
     def to_dict(self) -> dict:
         """JSON-ready."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import dataclasses
 import json
 import re
 import shutil
@@ -16,6 +17,8 @@ import yaml
 from typer.testing import CliRunner
 
 from runner.cli import app
+from runner.config.pipeline import Stage
+from runner.execution.exceptions import NotExecutableError
 from runner.planning.segment import PIVOTING
 from tests.execution.conftest import ROOT, execute
 
@@ -89,3 +92,22 @@ def test_a_failed_job_makes_shelfbot_run_exit_with_1(tmp_path, monkeypatch) -> N
     assert "FAILED no_plan" in result.output
     report = json.loads(next((tmp_path / "runs").glob("*/report.json")).read_text())
     assert report["jobs"][0]["failure"] == "no_plan" and not report["success"]
+
+
+def test_a_pipeline_without_the_reconnection_says_which_stage_is_missing(standing, registry, tmp_path) -> None:
+    """The pipeline is YAML: dropping `reconnect` leaves R5 to start where the lift ended, off its plan."""
+    loaded, plan = standing
+    stages = [s for s in loaded.pipeline.stages if s.skill != "reconnect"]
+    dropped = dataclasses.replace(loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages}))
+    outcome = execute(dropped, plan, tmp_path, registry).outcomes[0]
+    assert outcome.failure == "execution_error" and "reconnect" in outcome.message
+    assert [s["name"] for s in outcome.stages][-1] == "place"
+
+
+def test_a_stage_whose_skill_cannot_execute_is_refused_before_anything_moves(standing, registry, tmp_path) -> None:
+    loaded, plan = standing
+    odd = Stage(name="odd", skill="pivot_move", params={"request": "R4"})
+    pipeline = loaded.pipeline.model_copy(update={"stages": [*loaded.pipeline.stages, odd]})
+    with pytest.raises(NotExecutableError, match="pivot_move"):
+        execute(dataclasses.replace(loaded, pipeline=pipeline), plan, tmp_path, registry)
+    assert next(tmp_path.glob("*/report.json")).exists()
