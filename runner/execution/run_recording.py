@@ -46,6 +46,7 @@ class RunRecording:
         q = np.asarray(trace.q_meas)
         idx = resample(t)
         self._log_robot_columns(t[idx], [self.robot.full_q(q[i], trace.pivot[i], opening) for i in idx])
+        self._log_joints(job, t[idx], np.asarray(trace.q_cmd)[idx], q[idx])
         self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
         for time, name, T, size in objects:
             self.rec.log_object(time, name, T, size)
@@ -70,6 +71,14 @@ class RunRecording:
             quaternion = np.array([p[k][1] for p in placements])
             self.rec.stream.send_columns(f"world/robot/{g.name}", indexes=index,
                                          columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
+
+    def _log_joints(self, job: str, times: np.ndarray, commanded: np.ndarray, measured: np.ndarray) -> None:
+        """Commanded and measured joint angles (figure 4.19's solid lines) [rad], (n, 7) each."""
+        index = [rr.TimeColumn("time", duration=times)]
+        for kind, values in (("commanded", commanded), ("measured", measured)):
+            for j in range(values.shape[1]):
+                self.rec.stream.send_columns(f"series/{job}/joints/{kind}/q{j + 1}", indexes=index,
+                                             columns=rr.Scalars.columns(scalars=values[:, j]))
 
     def _log_signals(self, job: str, trace: ExecutionTrace) -> None:
         """Figure 4.21's series as columns (one call per signal, not per sample)."""

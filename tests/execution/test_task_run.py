@@ -61,7 +61,8 @@ def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry
     for signal in ("f_t", "tau_n", "f_nd", "f_n", "c_tilde", "omega_hat", "modality"):
         assert f"/series/pb_left_top/{signal}" in printed, signal
     for entity in ("/world/robot/", "/camera/pb_left_top", "/world/paths/pb_left_top/executed",
-                   "/world/paths/pb_left_top/planned/R4", "/world/objects/pb_left_top"):
+                   "/world/paths/pb_left_top/planned/R4", "/world/objects/pb_left_top",
+                   "/series/pb_left_top/joints/commanded/q7"):
         assert entity in printed, entity
 
 
