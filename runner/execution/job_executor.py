@@ -93,7 +93,7 @@ class JobExecutor:
         loop = ControlLoop(self.backend, robot, self.period, trace)
         loop.watch = lambda t: trace.objects.extend(product_poses(self.backend, t))
         return StageContext(self.backend, robot, loaded.cell, loaded.task, job, product, grasp, plan.chosen, loop,
-                            trace, held, worlds, T_base_object, opening)
+                            trace, held, worlds, T_base_object, opening, list(obstacles))
 
     def run(self, plan: JobPlan, obstacles: list) -> tuple[JobOutcome, ExecutionTrace]:
         """Execute one planned job; never raises for a job failure (it is the outcome)."""
@@ -164,7 +164,7 @@ class JobExecutor:
             T = T_base_world(ctx.cell) @ np.asarray(T_world, float)
         if T is not None:
             ctx.add_metric("object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3])))
-            ctx.T_base_object = np.asarray(T, float)
+            ctx.correct_object_pose(T)
         metrics = getattr(result, "metrics", None)
         if metrics is None and hasattr(result, "__dict__"):  # e.g. the servo's result: its plain numbers
             metrics = {k: v for k, v in vars(result).items() if isinstance(v, (bool, int, float, str))}

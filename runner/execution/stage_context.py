@@ -24,6 +24,7 @@ from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
+from runner.planning.cell_scene import product_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
 from runner.world import HeldObject, World
@@ -55,6 +56,7 @@ class StageContext:
     worlds: dict[str, World]
     T_base_object: np.ndarray
     approach_opening: float
+    obstacles: list = field(default_factory=list)  # the planner's boxes of this job (no product to pick)
     params: Any = None
     stage: str = ""
     metrics: dict = field(default_factory=dict)
@@ -79,6 +81,15 @@ class StageContext:
         """Check the command against collision world `name` with fingers `opening` [m] apart from centre."""
         self.loop.world = self.worlds[name]
         self.loop.opening = opening
+
+    def correct_object_pose(self, T_base_object: np.ndarray) -> None:
+        """A better estimate of the product's pose (visual servoing): the free world's box moves with it."""
+        self.T_base_object = np.asarray(T_base_object, float)
+        checking_free = self.loop.world is self.worlds.get("free")
+        resting = product_box(f"pick/{self.product.name}", self.product, self.T_base_object)
+        self.worlds["free"] = World(self.robot, [*self.obstacles, resting])
+        if checking_free:
+            self.loop.world = self.worlds["free"]
 
     def add_metric(self, key: str, value: Any) -> None:
         """A metric of the job; list-valued keys accumulate."""

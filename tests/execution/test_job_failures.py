@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 
 from runner.config.task import StockItem
 from runner.execution.simulated_cell import ProductStager
@@ -97,3 +98,16 @@ def test_an_interrupted_run_still_writes_its_report_and_recording(standing, regi
     result = execute(loaded, plan, tmp_path, registry, progress=progress)
     assert result.interrupted and result.outcomes[0].status == "interrupted"
     assert result.report.exists() and result.recording.stat().st_size > 0
+
+
+def test_with_visual_servoing_the_same_misplaced_product_lands_in_its_facing(shipped, standing, registry,
+                                                                             tmp_path) -> None:
+    """The counterpart of the off-facing failure (4.3.1): servoing finds where P_B really stands."""
+    loaded, plan = standing
+    with_servo = variant(shipped, "pb_left_top", skip=("push",))
+    error = np.eye(4)
+    error[1, 3] = 0.03
+    result = execute(with_servo, plan, tmp_path, registry, stager=ProductStager(loaded, {"pb_left_top": error}))
+    outcome = result.outcomes[0]
+    assert outcome.success, outcome.line()
+    assert outcome.metrics["object_pose_correction"][0] == pytest.approx(0.03, abs=0.005)
