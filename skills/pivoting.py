@@ -119,5 +119,7 @@ class ModalGraspController:
         else:
             command = self.pivoting.step(dt, est)
             f_n, f_nd, self._target = command.f_n, 0.0, command.f_target
-        self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, self.modality)
+        # An object pivot hands itself back once f_nP is reached: log the modality actually running.
+        running = SLIPPING_AVOIDANCE if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE else PIVOTING
+        self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
         return f_n

@@ -24,6 +24,8 @@ PIVOT_CHECK_THRESHOLD = 0.05
 PIVOT_FRACTION = 0.5
 # The hanging check averages the last samples of a pivoting segment over this window [s].
 SETTLE_WINDOW = 0.05
+# Segment.kind of Algorithm 1's vertical object pivot (the arm holds still while the object swings).
+OBJECT_PIVOT_KIND = "vertical_object_pivot"
 # Longest hold at the start of a pivoting segment while the force decays to f_nP [s].
 DECAY_TIMEOUT = 3.0
 
@@ -62,10 +64,11 @@ def decay_before_pivot(ctx: StageContext, first: Reference) -> float:
     """Hold still in the pivoting modality until the force has decayed to f_nP; returns the hold [s].
 
     The thesis starts the arm's turn with the force already at f_nP (3.6.2); moving during the
-    decay would turn the object with the gripper.
+    decay would turn the object with the gripper. An object pivot (3.6.1) is the decay itself:
+    its segment holds the arm still anyway, and the swing is awaited after it (`play`).
     """
     controller = ctx.controller
-    if controller is None or first.modality != PIVOTING:
+    if controller is None or first.modality != PIVOTING or first.maneuver == OBJECT_PIVOT_KIND:
         return 0.0
     # Pivoting segments open a request (Algorithm 1), so the arm is at rest here.
     ctx.loop.step(first._replace(state=CommandState.at_rest(ctx.loop.command.q)))
@@ -81,4 +84,6 @@ def play(ctx: StageContext, path: PlannedPath, reference: Callable[[float], Refe
         decay_before_pivot(ctx, reference(start))
         t_start = ctx.backend.time()
         ctx.loop.follow(lambda tau, s=start: reference(s + tau), end - start)
+        if spline.segment.kind == OBJECT_PIVOT_KIND and ctx.controller is not None:
+            ctx.loop.until(ctx.controller.ready, DECAY_TIMEOUT)  # the controller hands back once f_nP is reached
         check_pivot(ctx, spline.segment, t_start, ctx.backend.time())

@@ -13,7 +13,7 @@ from runner.execution.execution_trace import GRASP_SIGNALS, ExecutionTrace
 from runner.planning.cell_scene import product_size
 from runner.planning.task_plan import GraspAttempt
 from runner.recording import Recording, resample
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 
 PLANNED_COLOR = (80, 200, 80, 255)
 EXECUTED_COLOR = (220, 60, 60, 255)
