@@ -48,8 +48,7 @@ class RunRecording:
         self._log_robot_columns(t[idx], [self.robot.full_q(q[i], trace.pivot[i], opening) for i in idx])
         self._log_joints(job, t[idx], np.asarray(trace.q_cmd)[idx], q[idx])
         self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
-        for time, name, T, size in objects:
-            self.rec.log_object(time, name, T, size)
+        self._log_objects(objects)
         for time, rgb in trace.images:
             self.rec.stream.set_time("time", duration=time)
             self.rec.stream.log(f"camera/{job}", rr.Image(rgb))
@@ -70,6 +69,20 @@ class RunRecording:
             translation = np.array([p[k][0] for p in placements])
             quaternion = np.array([p[k][1] for p in placements])
             self.rec.stream.send_columns(f"world/robot/{g.name}", indexes=index,
+                                         columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
+
+    def _log_objects(self, objects: list[tuple[float, str, np.ndarray, np.ndarray]]) -> None:
+        """Each product's poses as one column (its box shape once), not one log call per sample."""
+        by_name: dict[str, list[tuple[float, np.ndarray, np.ndarray]]] = {}
+        for time, name, T, size in objects:
+            by_name.setdefault(name, []).append((time, T, size))
+        for name, samples in by_name.items():
+            size = samples[0][2]
+            self.rec.log_object(samples[0][0], name, samples[0][1], size)
+            times = np.array([t for t, _, _ in samples])
+            translation = np.array([T[:3, 3] for _, T, _ in samples])
+            quaternion = np.array([pin.Quaternion(T[:3, :3]).coeffs() for _, T, _ in samples])
+            self.rec.stream.send_columns(f"world/objects/{name}", indexes=[rr.TimeColumn("time", duration=times)],
                                          columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
 
     def _log_joints(self, job: str, times: np.ndarray, commanded: np.ndarray, measured: np.ndarray) -> None:
