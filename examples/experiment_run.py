@@ -7,11 +7,14 @@ so an example can read what the physics did (its "place" and "drop" events, the 
 
 from __future__ import annotations
 
+import argparse
 import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Callable, NamedTuple, Sequence
+
+import numpy as np
 
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader, LoadedTask
@@ -23,6 +26,45 @@ from runner.registry import SkillRegistry
 
 EXAMPLES = Path(__file__).resolve().parent
 TASKS = EXAMPLES / "tasks"
+
+
+class PlantSample(NamedTuple):
+    """The plant's truth at one instant: time [s], object in the fingers (x, y [m], theta [rad]; NaN when
+    nothing is held), grasp force [N], and whether the held object still rests on a support."""
+
+    t: float
+    x: float
+    y: float
+    theta: float
+    f_n: float
+    supported: bool
+
+
+class PlantProbe:
+    """A SimBackend that also samples the plant's truth after every advance; everything else forwards.
+
+    Examples only: the executor never sees the truth, the probe reads it for the metrics.
+    """
+
+    def __init__(self, backend: SimBackend) -> None:
+        self.backend = backend
+        self.samples: list[PlantSample] = []
+
+    def __getattr__(self, name: str):
+        return getattr(self.backend, name)
+
+    def advance(self, duration: float) -> None:
+        """Simulate `duration` [s] and sample the truth."""
+        self.backend.advance(duration)
+        obj = self.backend.sim.object
+        held = obj is not None and obj.held
+        pose = obj.pose() if held else None
+        self.samples.append(PlantSample(self.backend.time(), *(pose if held else (np.nan,) * 3),
+                                        self.backend.gripper_state().force, bool(held and obj.supported)))
+
+    def series(self) -> np.ndarray:
+        """Samples as columns t, x, y, theta, f_n, supported. Shape (n, 6)."""
+        return np.array(self.samples, dtype=float).reshape(-1, len(PlantSample._fields))
 
 
 @dataclass
@@ -44,6 +86,10 @@ class ExampleRun:
         """
         picks = [e["time"] for e in self.events("pick")]
         return [{**drop, "time": picked + drop["time"]} for picked, drop in zip(picks, self.events("drop"))]
+
+    def drops_before(self, t: float) -> list[dict]:
+        """Drops [backend clock] before t [s]: opening the fingers also loses contact, reported as a drop."""
+        return [d for d in self.drops() if d["time"] < t]
 
     def events(self, kind: str) -> list[dict]:
         """Data of the simulator's events of one kind ("place", "drop", "pick"), oldest first, with time [s]."""
@@ -86,3 +132,23 @@ def write_metrics(out: Path, metrics: dict) -> Path:
     (out / "metrics.json").write_text(text + "\n")
     print(text)
     return out / "metrics.json"
+
+
+def run_selected(cases: Sequence, run_one: Callable[[object, Path], dict], out: Path, only: list[str] | None,
+                 line: Callable[[str, dict], str]) -> dict:
+    """Run the named cases (all when `only` is empty), write DIR/metrics.json, print a line per case."""
+    metrics = {c.name: run_one(c, out) for c in cases if not only or c.name in only}
+    write_metrics(out, metrics)
+    for name, m in metrics.items():
+        print(line(name, m))
+    return metrics
+
+
+def command_line(main: Callable, doc: str, names: Sequence[str] = ()) -> None:
+    """`--out DIR` (and `--only NAME...` when the example has named cases), then main(out[, only])."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    if names:
+        parser.add_argument("--only", nargs="*", choices=list(names), help="cases to run; default: all")
+    args = parser.parse_args()
+    main(args.out, args.only) if names else main(args.out)

@@ -11,7 +11,6 @@ scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 from typing import Callable, NamedTuple
@@ -19,7 +18,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiment_run import ExampleRun, execute, load, modality_sequences, write_metrics  # noqa: E402
+from experiment_run import ExampleRun, command_line, execute, load, modality_sequences, run_selected  # noqa: E402
 from runner.planning.cell_scene import T_base_world  # noqa: E402
 from runner.robot import Robot  # noqa: E402
 
@@ -82,7 +81,7 @@ def placement(run: ExampleRun) -> dict:
     released = placed[-1]["time"] if placed else float("inf")
     keys = ("facing", "offset", "tilt", "upright", "on_facing", "support", "time")
     return {"placed": {k: placed[-1].get(k) for k in keys} if placed else None,
-            "drops_before_release": [d for d in run.drops() if d["time"] < released - RELEASE_WINDOW]}
+            "drops_before_release": run.drops_before(released - RELEASE_WINDOW)}
 
 
 def run_experiment(experiment: Experiment, out: Path) -> dict:
@@ -116,16 +115,8 @@ def summary_line(name: str, m: dict) -> str:
 
 def main(out: Path, only: list[str] | None = None) -> dict:
     """Run the experiments (all, or the named ones) and write DIR/metrics.json."""
-    metrics = {e.name: run_experiment(e, out) for e in EXPERIMENTS if not only or e.name in only}
-    write_metrics(out, metrics)
-    for name, m in metrics.items():
-        print(summary_line(name, m))
-    return metrics
+    return run_selected(EXPERIMENTS, run_experiment, out, only, summary_line)
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--only", nargs="*", help="experiment names (exp1..exp4); default: all")
-    args = parser.parse_args()
-    main(args.out, args.only)
+    command_line(main, __doc__, [e.name for e in EXPERIMENTS])

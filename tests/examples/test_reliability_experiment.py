@@ -1,0 +1,38 @@
+"""Table 4.1 on the simulator: tool motions with P_B held and the modality switch active."""
+
+from __future__ import annotations
+
+import pytest
+
+import reliability_experiment
+
+ACCEPTABLE = 0.2  # 4.1.1: "deviations lower than 0.2 rad are acceptable for a large class of objects" [rad]
+
+
+@pytest.fixture(scope="module")
+def metrics(tmp_path_factory) -> dict:
+    return reliability_experiment.main(tmp_path_factory.mktemp("reliability"))
+
+
+@pytest.mark.slow
+def test_the_robot_never_dropped_the_item(metrics) -> None:
+    assert metrics["outcome"] == "success", metrics["message"]
+    assert metrics["drops_while_held"] == []
+    assert len(metrics["motions"]) == 12 and {r["n"] for r in metrics["table_4_1"].values()} == {6}
+
+
+@pytest.mark.slow
+def test_gripper_pivoting_is_switched_on_only_for_the_rotation_about_the_pivot_axis(metrics) -> None:
+    for name, motion in metrics["motions"].items():
+        if name.startswith("rotation_z"):
+            assert motion["pivoting_share"] > 0.5
+        else:
+            assert motion["pivoting_share"] == 0.0
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="not reproduced: in the slow translation along x the simulated object turns "
+                                       "2.6 rad in the fingers at a 10 N grasp and stays 0.38 rad off (plant anomaly, "
+                                       "reported); the fast rotation about z leaves it 0.35 rad behind")
+def test_fixed_grasp_motions_keep_the_deviation_acceptable(metrics) -> None:
+    assert all(m["deviation"] < ACCEPTABLE for m in metrics["motions"].values())

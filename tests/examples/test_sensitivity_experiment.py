@@ -1,0 +1,32 @@
+"""Section 4.1.1: a wrong controller μ is a named failure of the run, the estimated μ succeeds."""
+
+from __future__ import annotations
+
+import pytest
+
+import sensitivity_experiment
+
+
+def test_mu_under_estimated_by_72_percent_keeps_the_object_from_pivoting(tmp_path) -> None:
+    """Too much force (f_nP = k_s f_t / μ, 3.54): the run names the failure; the estimated μ pivots."""
+    m = sensitivity_experiment.main(tmp_path, ["pa_correct_mu", "pa_mu_under_72"])
+    under, correct = m["pa_mu_under_72"], m["pa_correct_mu"]
+    assert under["mu_error"] == pytest.approx(-0.72, abs=0.02)
+    assert under["outcome"] == "failed" and under["failure"] == "pivot_not_happened" and under["as_thesis"]
+    assert under["pivots"][0]["observed"] < 0.5 * under["pivots"][0]["planned"]
+    assert correct["outcome"] == "success" and correct["pivots"][0]["observed"] > 0.5 * correct["pivots"][0]["planned"]
+
+
+@pytest.mark.slow
+def test_the_estimated_mu_carries_the_cracker_box_through_its_gripper_pivot(tmp_path) -> None:
+    m = sensitivity_experiment.main(tmp_path, ["cracker_correct_mu"])["cracker_correct_mu"]
+    assert m["outcome"] == "success" and m["requests"]["R4"] == [1, 0]
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="not reproduced: with μ 18 % too high the simulated grasp force stays "
+                                       "above the slip threshold through the gripper pivot and the box holds")
+def test_mu_over_estimated_by_18_percent_drops_the_object(tmp_path) -> None:
+    m = sensitivity_experiment.main(tmp_path, ["cracker_mu_over_18"])["cracker_mu_over_18"]
+    assert m["mu_error"] > 0.15 and m["requests"]["R4"] == [1, 0]
+    assert m["failure"] == "object_dropped"
