@@ -8,9 +8,9 @@ angle before and after each: mean 0.104 / 0.112 rad, max 0.181 / 0.194 rad (slow
 
 Here P_B is picked from the tray by the public pipeline (examples/tasks/reliability/); the plan's
 R1-R3 come from plan_task, and its R4, which the pipeline plays through the reconnection (4.9), is
-replaced by the experiment's motion program: a transfer to a hold pose in front of the robot, then
-per tool axis a translation start → +a → −a → start (a = 5 cm) and a rotation likewise (a = 0.3 rad),
-slow and fast. The 4.1 modality switch marks pivoting wherever the hanging angle of the object (the
+replaced by the experiment's motion program: an OMPL-planned fixed-grasp transfer to a hold pose in
+front of the robot (at the tray the arm is too near its limits for the motions), then per tool axis
+a translation start → +a → −a → start (a = 5 cm) and a rotation likewise (a = 0.3 rad), slow and fast. The 4.1 modality switch marks pivoting wherever the hanging angle of the object (the
 virtual joint) changes, which is only the rotation about the grasp axis z. The angle deviation is
 the plant's true in-hand angle after the motion minus before it (what the inclinometer measured).
 Writes DIR/metrics.json and DIR/reliability.png.
@@ -28,21 +28,25 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, write_metrics  # noqa: E402
 from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move  # noqa: E402
+from runner.planning.cell_scene import fixture_boxes  # noqa: E402
+from runner.planning.manipulator_planner import ManipulatorPlanner, Model  # noqa: E402
+from runner.planning.motion_planner import PlannerSettings  # noqa: E402
 from runner.planning.cell_scene import held_object  # noqa: E402
 from runner.planning.ik import ik_solutions  # noqa: E402
-from runner.planning.segment import Segment  # noqa: E402
+from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment  # noqa: E402
 from runner.planning.task_plan import RequestResult, TaskPlan  # noqa: E402
 from runner.planning.task_planner import plan_task  # noqa: E402
 from runner.planning.vertical_object_planner import modality_switches  # noqa: E402
-from runner.robot import GRASP_FRAME, Robot, hanging_angle  # noqa: E402
+from runner.robot import GRASP_FRAME, PIVOT_SPEED, Robot, hanging_angle  # noqa: E402
+from runner.world import HeldObject, World  # noqa: E402
 
 TASK = "reliability/hold_p_b.yaml"
 TABLE_4_1 = {"slow": {"mean": 0.104, "max": 0.181}, "fast": {"mean": 0.112, "max": 0.194}}  # [rad]
 AMPLITUDE = {"translation": 0.05, "rotation": 0.3}  # [m], [rad]
-# Peak tool speeds [m/s], [rad/s] of the quintic time law; fast is five times slow (25x the acceleration).
-SPEEDS = {"slow": (0.05, 0.25), "fast": (0.25, 1.25)}
+# Peak tool speeds [m/s], [rad/s] of the quintic time law. Fast turns at the planner's pivot speed limit
+# (runner.robot.PIVOT_SPEED), the fastest any plan asks the virtual joint to follow; slow at a quarter.
+SPEEDS = {"slow": (0.05, PIVOT_SPEED / 4), "fast": (0.25, PIVOT_SPEED)}
 HOLD_POSITION = np.array([0.75, -0.1, 0.4])  # where the motions start, base frame [m]
-TRANSFER_SPEED = (0.1, 0.5)  # [m/s], [rad/s]
 SAMPLE_STEP = 0.02  # [s]
 
 
@@ -74,15 +78,12 @@ def tool_offset(motion: Motion, amount: float) -> np.ndarray:
     return T
 
 
-def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float],
-                   q_hint: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest: t (n,) [s], q (n, 7).
-
-    q_hint (7,): the configuration wanted at the last goal (steers the arm's self-motion).
-    """
+def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest: t (n,) [s], q (n, 7)."""
     ts, qs, t0, q = [np.zeros(1)], [q0[None]], 0.0, q0
     for T in goals:
-        move = interpolated_move(robot, q, T, *speeds, q_hint=q_hint)
+        move = interpolated_move(robot, q, T, *speeds)
         samples = np.arange(SAMPLE_STEP, move.duration, SAMPLE_STEP).tolist() + [move.duration]
         ts.append(t0 + np.array(samples))
         qs.append(move.spline(samples))
@@ -106,24 +107,32 @@ def motion_legs(robot: Robot, q_hold: np.ndarray, motion: Motion) -> tuple[np.nd
                           SPEEDS[motion.speed])
 
 
-def program_from(robot: Robot, q_lift: np.ndarray, q_hold: np.ndarray, com_grasp0: np.ndarray) -> list[Segment]:
-    """Transfer from the lift to q_hold (a straight grasp-frame move), then every motion as one segment."""
-    transfer = cartesian_legs(robot, q_lift, [robot.T_world_grasp(q_hold)], TRANSFER_SPEED, q_hint=q_hold)
-    segments = [segment(robot, com_grasp0, "transfer", *transfer)]
-    return segments + [segment(robot, com_grasp0, m.name, *motion_legs(robot, q_hold, m)) for m in MOTIONS]
+def planned_transfer(planner: ManipulatorPlanner, q_lift: np.ndarray, q_hold: np.ndarray, opening: float) -> Segment:
+    """A collision-free, TOPPRA-timed fixed-grasp move q_lift → q_hold (7,) [rad] through OMPL, as R3 is planned."""
+    robot = planner.robot
+    q0 = robot.full_q(q_lift, 0.0, opening)
+    arm = robot.index.arm
+    path = planner.plan_path(q0, [robot.full_q(q_hold, 0.0, opening)], planner.active(Model.STANDARD), ())
+    timing = planner.timed(path, planner.validity(q0, arm, ()))
+    return constant_segment("transfer", timing.t, timing.q, np.zeros(len(timing.t)), SLIPPING_AVOIDANCE, 0.0)
 
 
-def motion_program(robot: Robot, q_lift: np.ndarray, com_grasp0: np.ndarray, seed: int = 0) -> list[Segment]:
-    """The program from the first hold configuration (IK at HOLD_POSITION, oriented as after the lift,
-    nearest the lift configuration first) from which the transfer and all twelve motions interpolate."""
+def motion_program(planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldObject, seed: int = 0) -> list[Segment]:
+    """Transfer to a hold configuration, then every motion of MOTIONS as one segment from there.
+
+    The hold configuration: the first IK solution at HOLD_POSITION (oriented as after the lift,
+    nearest the lift configuration first) from which all twelve motions interpolate.
+    """
+    robot = planner.robot
     T_hold = robot.T_world_grasp(q_lift)
     T_hold[:3, 3] = HOLD_POSITION
     arm = robot.index.arm
     for q in ik_solutions(robot, GRASP_FRAME, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)):
         try:
-            return program_from(robot, q_lift, q[arm], com_grasp0)
+            motions = [segment(robot, held.com_grasp0, m.name, *motion_legs(robot, q[arm], m)) for m in MOTIONS]
         except InterpolationError:
             continue
+        return [planned_transfer(planner, q_lift, q[arm], held.opening), *motions]
     raise InterpolationError(0.0, T_hold)
 
 
@@ -149,7 +158,10 @@ def deviations(run: ExampleRun, segments: list[Segment], start: float) -> dict:
     series = run.backend.series()
     starts = start + np.r_[0.0, np.cumsum([s.duration for s in segments])]
     out = {}
-    for s, t0, t1 in zip(segments[1:], starts[1:-1], starts[2:]):
+    names = {m.name for m in MOTIONS}
+    for s, t0, t1 in zip(segments, starts[:-1], starts[1:]):
+        if s.kind not in names:
+            continue
         inside = (series[:, 0] >= t0) & (series[:, 0] <= t1)
         theta0 = theta_at(series, t0)
         out[s.kind] = {"deviation": abs(theta_at(series, t1) - theta0),
@@ -194,8 +206,12 @@ def main(out: Path) -> dict:
     product = loaded.products[plan.jobs[0].product]
     robot = Robot.load(loaded.cell.robot.urdf)
     held = held_object(product, product.grasp(chosen.grasp))
-    segments = motion_program(robot, next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end,
-                              held.com_grasp0)
+    settings = loaded.task.planner
+    planner = ManipulatorPlanner(robot, World(robot, fixture_boxes(loaded.cell), held),
+                                 PlannerSettings(planner=settings.planner, time_limit=settings.time_limit,
+                                                 seed=settings.seed), rng=np.random.default_rng(settings.seed))
+    q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
+    segments = motion_program(planner, q_lift, held)
     run = execute(loaded, out / "runs", with_motions(plan, segments), wrap=PlantProbe)
     outcome = run.result.outcomes[0]
     stage = next((s for s in outcome.stages if s["name"] == "motions"), None)

@@ -31,8 +31,19 @@ def test_gripper_pivoting_is_switched_on_only_for_the_rotation_about_the_pivot_a
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not reproduced: in the slow translation along x the simulated object turns "
-                                       "2.6 rad in the fingers at a 10 N grasp and stays 0.38 rad off (plant anomaly, "
-                                       "reported); the fast rotation about z leaves it 0.35 rad behind")
-def test_fixed_grasp_motions_keep_the_deviation_acceptable(metrics) -> None:
-    assert all(m["deviation"] < ACCEPTABLE for m in metrics["motions"].values())
+def test_motions_in_slipping_avoidance_keep_the_deviation_acceptable(metrics) -> None:
+    fixed = [m["deviation"] for m in metrics["motions"].values() if m["pivoting_share"] == 0.0]
+    assert len(fixed) == 10 and max(fixed) < ACCEPTABLE
+
+
+@pytest.mark.slow
+def test_slow_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
+    slow = metrics["table_4_1"]["slow"]
+    assert slow["mean"] < ACCEPTABLE and slow["max"] < ACCEPTABLE
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="not reproduced: turned about the pivot axis at the planner's pivot speed "
+                                       "(1 rad/s peak) the object lags the gripper pivot and ends 0.66 rad off")
+def test_fast_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
+    assert metrics["table_4_1"]["fast"]["max"] < ACCEPTABLE
