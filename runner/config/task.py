@@ -44,6 +44,9 @@ class Job(StrictModel):
     product: Name = Field(description="Product name from the library.")
     pick: Pose = Field(description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b).")
     place: Target
+    sim_offset: Pose | None = Field(
+        default=None, description="Simulator only: where the product really stands, T_rough_true, relative to "
+                                  "the rough pick pose (what visual servoing has to find).")
 
 
 class StockItem(StrictModel):

@@ -26,7 +26,8 @@ def simulated_cell(loaded: LoadedTask, seed: int | None = None) -> SimBackend:
 class ProductStager:
     """Puts a job's product where it really stands (the rough pick pose times an optional error).
 
-    errors: per job name, T_rough_true (4,4) — visual servoing is there to find the difference.
+    errors: per job name, T_rough_true (4,4), overriding the job's own `sim_offset` — visual
+    servoing is there to find the difference.
     Products are named after their job. Backends without a scene (real cells) are left alone.
     """
 
@@ -36,5 +37,6 @@ class ProductStager:
     def __call__(self, backend, job: Job) -> None:
         if getattr(backend, "scene", None) is None or job.name in backend.scene.products:
             return
-        error = self.errors.get(job.name, np.eye(4))
+        own = job.sim_offset.matrix() if job.sim_offset is not None else np.eye(4)
+        error = self.errors.get(job.name, own)
         backend.add_product(job.name, self.loaded.products[job.product], job.pick.matrix() @ error)
