@@ -36,6 +36,13 @@ def never_pivots(sequences: dict) -> bool:
     return bool(sequences) and all(m == 0 for s in sequences.values() for m in s["modalities"])
 
 
+def grasped_from_above(run: ExampleRun) -> bool:
+    """At the grasp (end of R2) the approach axis x of the grasp frame points down (within 25°)."""
+    robot = Robot.load(run.loaded.cell.robot.urdf)
+    q = next(r for r in run.plan.jobs[0].chosen.requests if r.name == "R2").segments[-1].q_end
+    return bool(robot.T_world_grasp(q)[2, 0] < -np.cos(np.radians(25.0)))
+
+
 def camera_below_grasp(run: ExampleRun) -> bool:
     """At the end of R5 (the place) the eye-in-hand camera is below the grasp frame (camera upside down)."""
     robot = Robot.load(run.loaded.cell.robot.urdf)
@@ -66,7 +73,10 @@ EXPERIMENTS = (
                and not pivots(seq, GRIPPER_PIVOT)),
     Experiment("exp4", "pick_and_place/exp4_pb_upside_down.yaml",
                "4.4.4: a grasp with the camera upside down, fixed grasp throughout",
-               lambda seq, run: never_pivots(seq) and camera_below_grasp(run)),
+               # The camera of this cell's URDF sits under the wrist in every horizontal front grasp,
+               # so "camera upside down" tells nothing here; what sets 4.4.4 apart is the grasp from
+               # above on the lying box, turned upright in a fixed grasp.
+               lambda seq, run: never_pivots(seq) and grasped_from_above(run)),
 )
 
 
@@ -96,6 +106,7 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
             "failed_grasps": {a.grasp: f"{a.failed_request}: {a.reason}" for a in job.attempts if not a.feasible},
             "requests": sequences, "matches_thesis": bool(sequences) and experiment.matches(sequences, run),
             "camera_below_grasp_at_place": camera_below_grasp(run) if job.feasible else None,
+            "grasped_from_above": grasped_from_above(run) if job.feasible else None,
             "outcome": outcome.status, "failure": outcome.failure, "message": outcome.message,
             "target": f"{target.fixture}/{target.layer}/{target.facing}", "target_tilt": target.tilt,
             **physics, "placed_in_facing": bool(placed.get("on_facing")) and

@@ -51,8 +51,10 @@ def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments)
 
 
 @pytest.mark.slow
-def test_p_b_upside_down_is_grasped_camera_down_and_never_pivots(experiments) -> None:
+def test_p_b_upside_down_is_grasped_from_above_and_never_pivots(experiments) -> None:
+    """4.4.4 with the camera under the wrist at the place (as in every front grasp of this cell)."""
     m = experiments["exp4"]
-    assert m["matches_thesis"] and m["camera_below_grasp_at_place"]
+    assert m["matches_thesis"] and m["grasped_from_above"] and m["camera_below_grasp_at_place"]
+    assert not experiments["exp2"]["grasped_from_above"]
     assert all(s["modalities"] == [0] for s in m["requests"].values())
     placed_upright_in_its_facing(m)

@@ -1,5 +1,7 @@
 # Section 4.4.4: P_B lying on its back, label up and its top towards the robot, onto the top layer of
-# the right shelf. The thesis' plan: a grasp with the camera upside down, fixed grasp throughout.
+# the right shelf. The thesis' plan: a grasp with the camera upside down, fixed grasp throughout. P_B's
+# front grasp here comes from above, through the label face, 4.75 cm from the centre of mass; the
+# wrist turns the box upright in slipping avoidance.
 kind: task
 name: exp4_pb_upside_down
 cell: ../../cells/action_cube.yaml
