@@ -90,9 +90,13 @@ class Camera:
         self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
         shape = (NOISE_BANK, params.height, params.width)
         # Unit Gaussian fields drawn once; each frame takes one at a random shift (cheap per frame).
-        self._noise_bank = rng.standard_normal(shape, dtype=np.float32), rng.standard_normal(shape, dtype=np.float32)
+        # Stored tiled twice in each direction: a shifted field is then a view (the same values
+        # np.roll would copy out), see _shifted.
+        self._noise_bank = tuple(np.tile(bank, (1, 2, 2)) for bank in (
+            rng.standard_normal(shape, dtype=np.float32), rng.standard_normal(shape, dtype=np.float32)))
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
+        self._scratch = _Scratch(params.height, params.width)  # per-frame work arrays, reused
 
     def texture(self, path: Path) -> np.ndarray:
         """RGB uint8 (h, w, 3) of an image file, loaded once."""
@@ -103,8 +107,9 @@ class Camera:
     def render(self, T_world_camera: np.ndarray, scene, time: float, frame: str) -> RGBDImage:
         """One noisy RGB-D frame of the scene's fixtures and products."""
         p = self.params
-        rgb = np.tile(BACKGROUND, (p.height, p.width, 1))
-        depth = np.full((p.height, p.width), np.inf)
+        rgb, depth = self._scratch.rgb, self._scratch.depth
+        rgb[:] = BACKGROUND
+        depth.fill(np.inf)
         T_camera_world = np.linalg.inv(T_world_camera)
         for box in scene.boxes:
             for face in FACES:
@@ -136,26 +141,67 @@ class Camera:
         h_t, w_t = tex.shape[:2]
         H = homography(image, np.array([[0, 0], [w_t, 0], [w_t, h_t], [0, h_t]], dtype=float))
         u, v = self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1], None]  # row and column of pixel centres
-        w_h = H[2, 0] * u + (H[2, 1] * v + H[2, 2])  # homogeneous texture coordinates, separably
-        tu = (H[0, 0] * u + (H[0, 1] * v + H[0, 2])) / w_h
-        tv = (H[1, 0] * u + (H[1, 1] * v + H[1, 2])) / w_h
-        p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
-        n_dot_ray = normal[0] / p.fx * (u - p.cx) + (normal[1] / p.fy * (v - p.cy) + normal[2])
-        z = (normal @ corners[0]) / n_dot_ray  # depth along the optical axis [m]
-        window = depth[lo[1]:hi[1], lo[0]:hi[0]]
-        visible = (tu >= 0) & (tu < w_t) & (tv >= 0) & (tv < h_t) & (z > 0) & (z < window)
-        np.copyto(window, z, where=visible)
+        visible = self._visible(H, normal @ corners[0], normal, u, v, (w_t, h_t), depth[lo[1]:hi[1], lo[0]:hi[0]])
         image_window = rgb[lo[1]:hi[1], lo[0]:hi[0]]
         if texture is None:
             np.copyto(image_window, np.uint8(grey), where=visible[..., None])
         else:
             rows, cols = visible.nonzero()
+            tu, tv = self._scratch.window(visible.shape)[:2]
             image_window[rows, cols] = tex[tv[rows, cols].astype(int), tu[rows, cols].astype(int)]
 
+    def _visible(self, H, offset: float, normal, u, v, texture_size, window) -> np.ndarray:
+        """Pixels (h, w) bool of the window inside the face and nearer than the z-buffer, whose
+        depths [m] it takes. offset = n · corner [m]; u (w,), v (h, 1) pixel centres [px].
+
+        Every product is formed into the scratch arrays, in the order a plain expression would."""
+        tu, tv, w_h, z, visible, test = self._scratch.window(window.shape)
+        np.add(H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h)  # homogeneous texture coordinates, separably
+        np.divide(np.add(H[0, 0] * u, H[0, 1] * v + H[0, 2], out=tu), w_h, out=tu)
+        np.divide(np.add(H[1, 0] * u, H[1, 1] * v + H[1, 2], out=tv), w_h, out=tv)
+        p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
+        np.add(normal[0] / p.fx * (u - p.cx), normal[1] / p.fy * (v - p.cy) + normal[2], out=z)
+        np.divide(offset, z, out=z)  # depth along the optical axis [m]
+        np.greater_equal(tu, 0, out=visible)
+        for array, bound in ((tu, texture_size[0]), (tv, texture_size[1]), (z, window)):
+            visible &= np.less(array, bound, out=test)
+        visible &= np.greater_equal(tv, 0, out=test)
+        visible &= np.greater(z, 0, out=test)
+        np.copyto(window, z, where=visible)
+        return visible
+
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
-        p = self.params
+        p, scratch = self.params, self._scratch
         pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
-        intensity, range_noise = (np.roll(bank[pick], (shift_v, shift_u), axis=(0, 1)) for bank in self._noise_bank)
-        noisy = rgb + (p.rgb_noise * intensity)[..., None]  # one intensity draw for the three channels
-        d = np.where(np.isfinite(depth), depth + p.depth_noise * range_noise, 0.0)
-        return RGBDImage(np.clip(noisy, 0, 255).astype(np.uint8), d.astype(np.float32), p.intrinsics(), frame, time)
+        intensity, range_noise = (self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank)
+        noise = np.multiply(intensity, p.rgb_noise, out=scratch.noise)
+        noisy = np.add(rgb, noise[..., None], out=scratch.noisy)  # one intensity draw for the three channels
+        finite = np.isfinite(depth, out=scratch.finite)
+        d = np.add(depth, np.multiply(range_noise, p.depth_noise, out=scratch.noise), out=scratch.noisy_depth)
+        d[~finite] = 0.0
+        return RGBDImage(np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d.astype(np.float32),
+                         p.intrinsics(), frame, time)
+
+    def _shifted(self, tiled: np.ndarray, shift_v: int, shift_u: int) -> np.ndarray:
+        """View (h, w) of a twice-tiled field equal to np.roll(field, (shift_v, shift_u), axis=(0, 1))."""
+        h, w = self.params.height, self.params.width
+        return tiled[h - shift_v:2 * h - shift_v, w - shift_u:2 * w - shift_u]
+
+
+class _Scratch:
+    """Work arrays of one camera's frames, allocated once (fresh ones per face cost page faults)."""
+
+    def __init__(self, height: int, width: int) -> None:
+        self.rgb = np.empty((height, width, 3), dtype=np.uint8)
+        self.depth = np.empty((height, width))  # z-buffer [m]
+        self.noise = np.empty((height, width), dtype=np.float32)
+        self.noisy = np.empty((height, width, 3), dtype=np.float32)
+        self.noisy_depth = np.empty((height, width))
+        self.finite = np.empty((height, width), dtype=bool)
+        self._float = np.empty((4, height, width))  # tu, tv, w_h, z of a face's window
+        self._bool = np.empty((2, height, width), dtype=bool)  # visible, one test
+
+    def window(self, shape: tuple[int, int]) -> tuple[np.ndarray, ...]:
+        """tu, tv, w_h, z (float) and visible, test (bool) views of a window's shape (h, w)."""
+        h, w = shape
+        return (*(a[:h, :w] for a in self._float), *(a[:h, :w] for a in self._bool))
