@@ -113,6 +113,7 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
             placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
             and not physics["drops_before_release"],
             "pivots": outcome.metrics.get("pivots", []), "max_f_n": outcome.metrics.get("max_f_n"),
+            "servo_correction": outcome.metrics.get("object_pose_correction", []),
             "planning_wall": run.planning_wall, "execution_wall": run.execution_wall, "sim_time": outcome.sim_time}
 
 

@@ -24,8 +24,9 @@ def test_the_estimated_mu_carries_the_cracker_box_through_its_gripper_pivot(tmp_
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not reproduced: with μ 18 % too high the simulated grasp force stays "
-                                       "above the slip threshold through the gripper pivot and the box holds")
+@pytest.mark.xfail(strict=True, reason="not reproduced: with μ 18 % too high f_nP = k_s f_t / μ is only 8 % under "
+                                       "the slip threshold (1.78 vs 1.94 N per pad), and the force, decaying with "
+                                       "τ = 0.5 s through a 1 s pivot, stays above it (median 2.6 N): the box holds")
 def test_mu_over_estimated_by_18_percent_drops_the_object(tmp_path) -> None:
     m = sensitivity_experiment.main(tmp_path, ["cracker_mu_over_18"])["cracker_mu_over_18"]
     assert m["mu_error"] > 0.15 and m["requests"]["R4"] == [1, 0]

@@ -12,3 +12,4 @@ jobs:
     product: P_A
     pick: {xyz: [0.84, 0.08, 0.04], rpy: [0, 0, 3.1415927]}
     place: {fixture: right_shelf, layer: bottom, facing: center}
+    sim_offset: {xyz: [0.008, -0.006, 0], rpy: [0, 0, 0.04]}   # placed by hand: ~1 cm off the rough pose, the servo finds it

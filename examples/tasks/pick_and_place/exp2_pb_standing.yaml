@@ -11,3 +11,4 @@ jobs:
     product: P_B
     pick: {xyz: [0.84, -0.08, 0.04], rpy: [0, 0, 3.1415927]}
     place: {fixture: right_shelf, layer: top, facing: center}
+    sim_offset: {xyz: [-0.006, 0.01, 0], rpy: [0, 0, 0.03]}   # placed by hand: ~1 cm off the rough pose, the servo finds it

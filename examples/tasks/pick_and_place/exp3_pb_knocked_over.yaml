@@ -17,3 +17,4 @@ jobs:
     product: P_B_lying
     pick: {xyz: [0.935, 0.0, 0.07], rpy: [0, 1.5707963, 3.1415927]}
     place: {fixture: right_shelf, layer: top, facing: center, tilt: 0.1}
+    sim_offset: {xyz: [0, 0.008, 0.006], rpy: [0.03, 0, 0]}   # ~1 cm off the rough pose on the tray (object x is vertical here)

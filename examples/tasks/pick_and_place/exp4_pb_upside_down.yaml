@@ -13,3 +13,4 @@ jobs:
     product: P_B
     pick: {xyz: [0.935, 0.0, 0.07], rpy: [0, -1.5707963, 0]}
     place: {fixture: right_shelf, layer: top, facing: center}
+    sim_offset: {xyz: [0, 0.006, 0.008], rpy: [-0.03, 0, 0]}   # ~1 cm off the rough pose on the tray (object x is vertical here)
