@@ -23,14 +23,20 @@ def last_placement(events: list[BackendEvent], since: float) -> dict:
     return {k: (float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v) for k, v in data.items()}
 
 
+def _number(placement: dict, key: str) -> float:
+    """A reported number, NaN when the scene had none (e.g. no facing near the product)."""
+    value = placement.get(key)
+    return float(value) if isinstance(value, (int, float)) else float("nan")
+
+
 def placement_failure(target: Target, placement: dict, now: float) -> JobFailure | None:
     """PlacedTilted / PlacedOffFacing unless the product stands upright in the target's facing."""
     facing = facing_name(target)
     if not placement:
         return PlacedOffFacingFailure("no placement was reported after opening the fingers", now)
     if not placement.get("upright", False):
-        return PlacedTiltedFailure(f"tilted by {placement.get('tilt', float('nan')):.2f} rad", now, **placement)
+        return PlacedTiltedFailure(f"tilted by {_number(placement, 'tilt'):.2f} rad", now, **placement)
     if facing is not None and (placement.get("facing") != facing or not placement.get("on_facing", False)):
-        return PlacedOffFacingFailure(f"came to rest {placement.get('offset', float('nan')):.3f} m from the centre "
+        return PlacedOffFacingFailure(f"came to rest {_number(placement, 'offset'):.3f} m from the centre "
                                       f"of {facing} (nearest facing {placement.get('facing')})", now, **placement)
     return None

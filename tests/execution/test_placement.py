@@ -60,3 +60,11 @@ def test_an_upright_product_beside_its_facing_is_off_facing() -> None:
 def test_no_place_event_at_all_is_off_facing(facing) -> None:
     target = Target(fixture="right_shelf", layer="top", facing="left") if facing else Target(fixture="desk")
     assert isinstance(placement_failure(target, {}, 2.0), PlacedOffFacingFailure)
+
+
+def test_a_product_released_away_from_any_facing_is_off_facing_not_a_crash() -> None:
+    """The scene reports no facing and no offset when nothing is near: still a named failure."""
+    target = Target(fixture="left_shelf", layer="top", facing="center")
+    placement = {"upright": True, "tilt": 0.0, "facing": None, "offset": None, "on_facing": False}
+    failure = placement_failure(target, placement, 3.0)
+    assert isinstance(failure, PlacedOffFacingFailure) and "nan m from the centre" in str(failure)
