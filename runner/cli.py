@@ -43,7 +43,7 @@ def _load_task(task: Path, root: Path | None) -> LoadedTask:
 
 TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
-                                                      "(default: nearest folder with cells/, objects/ or tasks/).")]
+                                                      "(default: nearest folder with cells/ and objects/).")]
 
 
 @app.command()

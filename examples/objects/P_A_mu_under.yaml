@@ -15,23 +15,23 @@ grasps:
     pose: {xyz: [0, 0, 0.115], rpy: [-1.5707963, 1.5707963, 0]}
     pregrasp:
       pose: {xyz: [0, 0, 0.265], rpy: [-1.5707963, 1.5707963, 0]}
-      image: images/P_A/top.png
-      depth: images/P_A/top.depth.png
+      image: ../../objects/images/P_A/top.png
+      depth: ../../objects/images/P_A/top.depth.png
   - name: front
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.105], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
       pose: {xyz: [0.12, 0, 0.105], rpy: [1.5707963, 0, 3.1415927]}
-      image: images/P_A/front.png
-      depth: images/P_A/front.depth.png
+      image: ../../objects/images/P_A/front.png
+      depth: ../../objects/images/P_A/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.12                 # [kg]
   com: [0, 0.003, 0.068]
   mu: 0.7
   beta_A: 2.6e+05
   textures:
-    front: textures/P_A/front.png
-    back: textures/P_A/back.png
-    left: textures/P_A/left.png
-    right: textures/P_A/right.png
-    top: textures/P_A/top.png
+    front: ../../objects/textures/P_A/front.png
+    back: ../../objects/textures/P_A/back.png
+    left: ../../objects/textures/P_A/left.png
+    right: ../../objects/textures/P_A/right.png
+    top: ../../objects/textures/P_A/top.png

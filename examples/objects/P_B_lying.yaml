@@ -24,8 +24,8 @@ sim:
   mu: 0.8
   beta_A: 4.2e+05
   textures:
-    front: textures/P_B/front.png
-    back: textures/P_B/back.png
-    left: textures/P_B/left.png
-    right: textures/P_B/right.png
-    top: textures/P_B/top.png
+    front: ../../objects/textures/P_B/front.png
+    back: ../../objects/textures/P_B/back.png
+    left: ../../objects/textures/P_B/left.png
+    right: ../../objects/textures/P_B/right.png
+    top: ../../objects/textures/P_B/top.png

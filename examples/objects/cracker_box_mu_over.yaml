@@ -15,23 +15,23 @@ grasps:
     pose: {xyz: [0, 0, 0.175], rpy: [-1.5707963, 1.5707963, 0]}
     pregrasp:
       pose: {xyz: [0, 0, 0.325], rpy: [-1.5707963, 1.5707963, 0]}
-      image: images/cracker_box/top.png
-      depth: images/cracker_box/top.depth.png
+      image: ../../objects/images/cracker_box/top.png
+      depth: ../../objects/images/cracker_box/top.depth.png
   - name: front
     # approach the label face horizontally, above the centre of mass
     pose: {xyz: [0, 0, 0.15], rpy: [1.5707963, 0, 3.1415927]}
     pregrasp:
       pose: {xyz: [0.12, 0, 0.15], rpy: [1.5707963, 0, 3.1415927]}
-      image: images/cracker_box/front.png
-      depth: images/cracker_box/front.depth.png
+      image: ../../objects/images/cracker_box/front.png
+      depth: ../../objects/images/cracker_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.28                 # [kg]
   com: [0, 0.002, 0.098]
   mu: 0.71
   beta_A: 3.4e+05
   textures:
-    front: textures/cracker_box/front.png
-    back: textures/cracker_box/back.png
-    left: textures/cracker_box/left.png
-    right: textures/cracker_box/right.png
-    top: textures/cracker_box/top.png
+    front: ../../objects/textures/cracker_box/front.png
+    back: ../../objects/textures/cracker_box/back.png
+    left: ../../objects/textures/cracker_box/left.png
+    right: ../../objects/textures/cracker_box/right.png
+    top: ../../objects/textures/cracker_box/top.png

@@ -23,15 +23,23 @@ from runner.registry import SkillRegistry
 KINDS: dict[str, type[BaseModel]] = {
     "object": ObjectConfig, "cell": CellConfig, "pipeline": PipelineConfig, "task": TaskConfig}
 YAML_SUFFIXES = (".yaml", ".yml")
+PROJECT_MARKERS = ("cells", "objects")  # a project: its cells and its product library side by side
 ROOT_MARKERS = ("cells", "objects", "tasks")
 
 
 def find_root(path: Path) -> Path:
-    """The project folder of a config file: the nearest ancestor holding cells/, objects/ or tasks/."""
+    """The project folder of a config file.
+
+    The nearest ancestor holding both cells/ and objects/; failing that, the nearest holding
+    any of cells/, objects/, tasks/; failing that, the file's own folder.
+    """
     start = path.resolve().parent
-    for folder in (start, *start.parents):
-        if any((folder / m).is_dir() for m in ROOT_MARKERS):
-            return folder
+    folders = (start, *start.parents)
+    for markers, need_all in ((PROJECT_MARKERS, True), (ROOT_MARKERS, False)):
+        for folder in folders:
+            found = [(folder / m).is_dir() for m in markers]
+            if all(found) if need_all else any(found):
+                return folder
     return start
 
 

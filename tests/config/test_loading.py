@@ -58,9 +58,12 @@ def test_errors_of_several_files_are_reported_together(tmp_path: Path):
     assert {"cell.yaml", "box.yaml"} <= files
 
 
-def test_root_is_the_nearest_folder_holding_cells_objects_or_tasks():
+def test_root_is_the_nearest_folder_holding_cells_and_objects(tmp_path: Path):
     assert find_root(REPO / "tasks" / "refill.yaml") == REPO
     assert find_root(PROJECT / "bad" / "bad_refs.yaml") == PROJECT
+    assert find_root(REPO / "examples" / "tasks" / "sensitivity" / "pa_mu_under.yaml") == REPO
+    (tmp_path / "tasks").mkdir()
+    assert find_root(tmp_path / "tasks" / "t.yaml") == tmp_path  # fallback: any one of the folders
 
 
 def test_schema_output_validates_every_shipped_file(tmp_path: Path):

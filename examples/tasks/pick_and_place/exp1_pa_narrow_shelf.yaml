@@ -3,9 +3,9 @@
 # narrow bottom layer of the right shelf. The thesis' plan: R5 = (gripper pivot, fixed grasp).
 kind: task
 name: exp1_pa_narrow_shelf
-cell: ../../cells/action_cube.yaml
-pipeline: ../pipelines/pick_and_place.yaml
-products: [../../objects]
+cell: ../../../cells/action_cube.yaml
+pipeline: ../../../tasks/pipelines/pick_and_place.yaml
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: exp1

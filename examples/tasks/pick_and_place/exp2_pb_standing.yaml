@@ -2,9 +2,9 @@
 # shelf. The thesis' plan: slipping avoidance in every request, no pivoting.
 kind: task
 name: exp2_pb_standing
-cell: ../../cells/action_cube.yaml
-pipeline: ../pipelines/pick_and_place.yaml
-products: [../../objects]
+cell: ../../../cells/action_cube.yaml
+pipeline: ../../../tasks/pipelines/pick_and_place.yaml
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: exp2

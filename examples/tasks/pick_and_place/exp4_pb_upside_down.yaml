@@ -4,9 +4,9 @@
 # wrist turns the box upright in slipping avoidance.
 kind: task
 name: exp4_pb_upside_down
-cell: ../../cells/action_cube.yaml
-pipeline: ../pipelines/pick_and_place.yaml
-products: [../../objects]
+cell: ../../../cells/action_cube.yaml
+pipeline: ../../../tasks/pipelines/pick_and_place.yaml
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: exp4

@@ -2,9 +2,9 @@
 # target only completes the planned chain R1-R5; the experiment replaces R4 with its motions.
 kind: task
 name: reliability_hold_p_b
-cell: ../../cells/action_cube.yaml
+cell: ../../../cells/action_cube.yaml
 pipeline: ../pipelines/reliability.yaml
-products: [../../objects]
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.15}
 jobs:
   - name: hold

@@ -1,9 +1,9 @@
 # Section 4.1.1: the same job with mu over-estimated by 18 % (0.85): too little force, the box slips out.
 kind: task
 name: cracker_mu_over
-cell: ../../cells/action_cube.yaml
-pipeline: ../pipelines/pick_and_place.yaml
-products: [../../objects]
+cell: ../../../cells/action_cube.yaml
+pipeline: ../../../tasks/pipelines/pick_and_place.yaml
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: pivot

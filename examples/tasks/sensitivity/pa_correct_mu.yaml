@@ -1,9 +1,9 @@
 # Section 4.1.1: P_A's gripper pivot into the bottom layer with the estimated mu (0.68): succeeds.
 kind: task
 name: pa_correct_mu
-cell: ../../cells/action_cube.yaml
-pipeline: ../pipelines/pick_and_place.yaml
-products: [../../objects]
+cell: ../../../cells/action_cube.yaml
+pipeline: ../../../tasks/pipelines/pick_and_place.yaml
+products: [../../../objects, ../../objects]
 planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: pivot
