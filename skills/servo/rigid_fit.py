@@ -14,6 +14,7 @@ from typing import NamedTuple
 import numpy as np
 
 MIN_SAMPLE = 3
+GEMM_ROWS = 128  # points per matrix product in the hypothesis scoring
 
 
 class RigidFit(NamedTuple):
@@ -47,15 +48,32 @@ def residuals(T: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return np.linalg.norm(dst - moved, axis=-1)
 
 
+def _inlier_counts(T: np.ndarray, src: np.ndarray, dst: np.ndarray, threshold: float) -> np.ndarray:
+    """Points within threshold [m] of each transform T (K, 4, 4) for point sets (N, 3): counts (K,).
+
+    All K rotations applied in one matrix product (src (N, 3) @ [R_1ᵀ … R_Kᵀ] (3, 3K)), squared
+    distances against threshold²: the gate of residuals() < threshold at a third of its cost."""
+    n, k = len(src), len(T)
+    stacked = np.swapaxes(T[:, :3, :3], -1, -2).transpose(1, 0, 2).reshape(3, 3 * k)  # (3, 3K)
+    # In row blocks: one product this small is quick, a large one goes multithreaded in BLAS and
+    # stalls (30x slower) when the machine's other cores are busy.
+    diff = np.concatenate([src[i:i + GEMM_ROWS] @ stacked for i in range(0, n, GEMM_ROWS)]).reshape(n, k, 3)
+    diff += T[:, :3, 3]
+    np.subtract(dst[:, None, :], diff, out=diff)  # (N, K, 3)
+    return (np.einsum("nki,nki->nk", diff, diff) < threshold * threshold).sum(0)
+
+
 def ransac_rigid(src: np.ndarray, dst: np.ndarray, threshold: float, rng: np.random.Generator,
                  iterations: int = 200) -> RigidFit | None:
     """Largest consensus of minimal 3-point Kabsch fits (threshold [m]), refitted on its inliers; None if N < 3."""
     n = len(src)
     if n < MIN_SAMPLE:
         return None
-    samples = np.argsort(rng.random((iterations, n)), axis=1)[:, :MIN_SAMPLE]  # (K, 3) distinct indices
+    # (K, 3) distinct indices: the first three of each row's argsort, by a partial sort (no ties in
+    # uniform draws, so the same indices in the same order)
+    samples = np.argpartition(rng.random((iterations, n)), tuple(range(MIN_SAMPLE)), axis=1)[:, :MIN_SAMPLE]
     hypotheses = kabsch(src[samples], dst[samples])  # (K, 4, 4)
-    counts = (residuals(hypotheses, src[None], dst[None]) < threshold).sum(1)
+    counts = _inlier_counts(hypotheses, src, dst, threshold)
     inliers = residuals(hypotheses[int(np.argmax(counts))], src, dst) < threshold
     for _ in range(2):  # refit on the consensus, then re-gate once with the better transform
         if inliers.sum() < MIN_SAMPLE:
