@@ -49,6 +49,14 @@ class Placement(NamedTuple):
     on_facing: bool
 
 
+def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
+    """False when p_world [m] lies beyond the sphere around the product's box grown by margin [m]
+    (then it is outside the box, and graspable() need not transform into the product frame)."""
+    size = box_size(product.config.geometry)
+    centre = product.T_world_object[:3, :3] @ np.array([0.0, 0.0, size[2] / 2.0]) + product.T_world_object[:3, 3]
+    return float(np.linalg.norm(p_world - centre)) <= float(np.linalg.norm(size)) / 2.0 + margin * math.sqrt(3.0)
+
+
 def _rz(theta: float) -> np.ndarray:
     T = np.eye(4)
     c, s = math.cos(theta), math.sin(theta)
@@ -63,6 +71,11 @@ class Scene:
                  facing_tolerance: float = 0.02) -> None:
         self.fixtures = fixtures
         self.boxes = [box for f in fixtures for box in f.collision_boxes()]
+        # The boxes stand still: their inverse rotations and origins, stacked for support_under.
+        self._R_box_world = np.array([b.T_world_box[:3, :3].T for b in self.boxes]).reshape(-1, 3, 3)
+        self._p_world_box = np.array([b.T_world_box[:3, 3] for b in self.boxes]).reshape(-1, 3)
+        self._half_xy = np.array([np.asarray(b.size[:2], float) / 2.0 for b in self.boxes]).reshape(-1, 2)
+        self._tops = np.array([b.T_world_box[2, 3] + b.size[2] / 2.0 for b in self.boxes])
         self.products = {p.name: p for p in products}
         self.tilt_tolerance, self.facing_tolerance = tilt_tolerance, facing_tolerance
 
@@ -70,12 +83,15 @@ class Scene:
     def support_under(self, xy: np.ndarray, below: float) -> tuple[str | None, float]:
         """Highest box top [m] under the world point xy whose top is at or below `below` [m]."""
         best: tuple[str | None, float] = (None, -math.inf)
-        for box in self.boxes:
-            local = np.linalg.solve(box.T_world_box, np.array([xy[0], xy[1], box.T_world_box[2, 3], 1.0]))
-            top = box.T_world_box[2, 3] + box.size[2] / 2.0
-            inside = abs(local[0]) <= box.size[0] / 2 and abs(local[1]) <= box.size[1] / 2
-            if inside and top <= below + CONTACT_GAP and top > best[1]:
-                best = (box.name, top)
+        if not self.boxes:
+            return best
+        offset = np.zeros((len(self.boxes), 3))  # the point at each box's height, from its origin
+        offset[:, :2] = np.asarray(xy[:2], float) - self._p_world_box[:, :2]
+        local = np.einsum("bij,bj->bi", self._R_box_world, offset)[:, :2]  # (B, 2) in each box frame
+        inside = np.all(np.abs(local) <= self._half_xy, axis=1) & (self._tops <= below + CONTACT_GAP)
+        for i in np.flatnonzero(inside):
+            if self._tops[i] > best[1]:
+                best = (self.boxes[i].name, float(self._tops[i]))
         return best
 
     def resting(self, product: Product, T_world_object: np.ndarray) -> bool:
@@ -88,7 +104,7 @@ class Scene:
     def graspable(self, T_world_grasp: np.ndarray, width: float) -> Product | None:
         """A free product the pads close on: grasp origin inside it, thickness along z_grasp >= width."""
         for product in self.products.values():
-            if product.T_object_grasp is not None:
+            if product.T_object_grasp is not None or not _near(product, T_world_grasp[:3, 3]):
                 continue
             T_object_grasp = np.linalg.solve(product.T_world_object, T_world_grasp)
             inside = product.config.geometry.contains(T_object_grasp[:3, 3].tolist(), margin=0.005)
