@@ -57,12 +57,21 @@ class Simulator:
             raise SimParameterError("adaptive stepping needs an even number of plant steps per tactile "
                                     "sample", (params.dt, tactile.rate))
         fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
-        self.motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
+        self._motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
+        self._motion_due = False  # the arm stepped since _motion was computed
         self.object: InHandObject | None = None
         self.events: list[BackendEvent] = []
         self.steps = 0
         self._force_set: float | None = None
         self._pad_forces = (0.0, 0.0)
+
+    @property
+    def motion(self) -> FrameMotion:
+        """The grasp frame's motion at the last arm update, by forward kinematics on first use after it
+        (the arm has not moved since, so the same numbers as computing it at the update)."""
+        if self._motion_due:
+            self._motion, self._motion_due = self.arm.grasp_motion(), False
+        return self._motion
 
     @property
     def time(self) -> float:
@@ -128,7 +137,7 @@ class Simulator:
         if self.arm is not None and self.steps % self.params.arm_every == 0:
             self.arm.width = self.gripper.width
             self.arm.step(self.params.dt * self.params.arm_every)
-            self.motion = self.arm.grasp_motion()
+            self._motion_due = True  # only a held object reads it: forward kinematics on its first use
         if self._force_set is not None and self.gripper.tick_due(dt):
             self.gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
         held = self.object is not None and self.object.held
