@@ -51,16 +51,21 @@ def residuals(T: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
 def _inlier_counts(T: np.ndarray, src: np.ndarray, dst: np.ndarray, threshold: float) -> np.ndarray:
     """Points within threshold [m] of each transform T (K, 4, 4) for point sets (N, 3): counts (K,).
 
-    All K rotations applied in one matrix product (src (N, 3) @ [R_1ᵀ … R_Kᵀ] (3, 3K)), squared
-    distances against threshold²: the gate of residuals() < threshold at a third of its cost."""
-    n, k = len(src), len(T)
-    stacked = np.swapaxes(T[:, :3, :3], -1, -2).transpose(1, 0, 2).reshape(3, 3 * k)  # (3, 3K)
+    |d - R s - t|² = |d|² + |s|² + |t|² - 2 d·R s - 2 d·t + 2 t·R s is linear in the features
+    (d sᵀ, d, s) of a point: one (N, 15) @ (15, K) product scores all K hypotheses, without the
+    (K, N, 3) residual vectors. The rounding it adds (1e-16 m² at half a metre) is far below
+    threshold² (1.6e-5 m² at 4 mm)."""
+    R, t = T[:, :3, :3], T[:, :3, 3]
+    weights = np.concatenate([-2.0 * R.reshape(-1, 9), -2.0 * t, 2.0 * np.einsum("kij,ki->kj", R, t)], axis=1).T
+    features = np.concatenate([(dst[:, :, None] * src[:, None, :]).reshape(-1, 9), dst, src], axis=1)  # (N, 15)
+    base = np.einsum("ni,ni->n", dst, dst) + np.einsum("ni,ni->n", src, src)
+    counts = np.zeros(len(T), dtype=int)
     # In row blocks: one product this small is quick, a large one goes multithreaded in BLAS and
     # stalls (30x slower) when the machine's other cores are busy.
-    diff = np.concatenate([src[i:i + GEMM_ROWS] @ stacked for i in range(0, n, GEMM_ROWS)]).reshape(n, k, 3)
-    diff += T[:, :3, 3]
-    np.subtract(dst[:, None, :], diff, out=diff)  # (N, K, 3)
-    return (np.einsum("nki,nki->nk", diff, diff) < threshold * threshold).sum(0)
+    for i in range(0, len(src), GEMM_ROWS):
+        squared = features[i:i + GEMM_ROWS] @ weights + base[i:i + GEMM_ROWS, None] + np.einsum("ki,ki->k", t, t)
+        counts += (squared < threshold * threshold).sum(0)
+    return counts
 
 
 def ransac_rigid(src: np.ndarray, dst: np.ndarray, threshold: float, rng: np.random.Generator,
