@@ -23,6 +23,7 @@ from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.object_truth import box_size
 
 NEAR = 0.02  # [m] faces with a corner nearer than this are not drawn
+CULL_MARGIN = 1e-6  # [m] faces the camera is this far behind are culled before their corners are formed
 BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
 FIXTURE_GREY = 170.0
 NOISE_BANK = 4  # pre-drawn noise fields per channel kind
@@ -82,6 +83,17 @@ def face_corners(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, 
     return np.array(local) @ T_world_box[:3, :3].T + T_world_box[:3, 3]
 
 
+def facing_faces(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, p_world_camera: np.ndarray) -> list[str]:
+    """The faces of a box whose outer side the camera is not clearly behind (by more than CULL_MARGIN [m]).
+
+    A cheap first cull, one transform per box: _draw's exact test then decides the rest, so the
+    frames are the same as drawing every face."""
+    p_box = (p_world_camera - T_world_box[:3, 3]) @ T_world_box[:3, :3] - centre  # camera in the box frame
+    half = size / 2.0
+    return [face for face, (n, _) in FACES.items()
+            if sum(n_i * p_i for n_i, p_i in zip(n, p_box)) - np.abs(n) @ half > -CULL_MARGIN]
+
+
 class Camera:
     """Renders the scene from T_world_camera (optical: z forward, x right, y down)."""
 
@@ -112,15 +124,18 @@ class Camera:
         rgb[:] = BACKGROUND
         depth.fill(np.inf)
         T_camera_world = np.linalg.inv(T_world_camera)
+        p_world_camera = T_world_camera[:3, 3]
         for box in scene.boxes:
-            for face in FACES:
-                self._draw(rgb, depth, T_camera_world, face_corners(box.T_world_box, box.size, np.zeros(3), face),
+            size = np.asarray(box.size, dtype=float)
+            for face in facing_faces(box.T_world_box, size, np.zeros(3), p_world_camera):
+                self._draw(rgb, depth, T_camera_world, face_corners(box.T_world_box, size, np.zeros(3), face),
                            None, FIXTURE_GREY * (0.75 + 0.25 * abs(FACES[face][0][2])))
         for product in scene.products.values():
             size = box_size(product.config.geometry)
-            for face in FACES:
+            centre = np.array([0, 0, size[2] / 2])
+            for face in facing_faces(product.T_world_object, size, centre, p_world_camera):
                 path = product.config.sim.textures.get(face)
-                corners = face_corners(product.T_world_object, size, np.array([0, 0, size[2] / 2]), face)
+                corners = face_corners(product.T_world_object, size, centre, face)
                 self._draw(rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0)
         return self._noisy(rgb, depth, time, frame)
 
