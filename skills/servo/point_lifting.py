@@ -32,13 +32,23 @@ def window_depth(pixels: np.ndarray, depth: np.ndarray, half: int, max_spread: f
     r = np.clip(rows[:, None, None] + offsets[None, :, None], 0, h - 1)
     c = np.clip(cols[:, None, None] + offsets[None, None, :], 0, w - 1)
     patch = depth[r, c].reshape(len(pixels), -1).astype(float)  # (N, (2 half + 1)^2)
-    patch[patch <= 0.0] = np.nan  # 0 = no return
-    with warnings.catch_warnings():  # windows with no return at all are expected: NaN is their answer
-        warnings.simplefilter("ignore", RuntimeWarning)
-        z = np.nanmedian(patch, axis=1)
-        spread = np.nanmax(patch, axis=1) - np.nanmin(patch, axis=1)
+    holes = patch <= 0.0  # 0 = no return
+    # Full windows by a partial sort (their odd count makes the median the middle sample, as
+    # nanmedian's), windows with holes by the NaN-aware ones: nanmedian on every window was most of the cost.
+    middle = patch.shape[1] // 2
+    z, spread = np.partition(patch, middle, axis=1)[:, middle], patch.max(1) - patch.min(1)
+    partial = holes.any(1)
+    if partial.any():
+        z[partial], spread[partial] = _nan_window_stats(np.where(holes[partial], np.nan, patch[partial]))
     z[~(spread <= max_spread)] = np.nan
     return z
+
+
+def _nan_window_stats(patch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Median and spread [m] over the non-NaN depths of each window (M, n); NaN for empty windows."""
+    with warnings.catch_warnings():  # windows with no return at all are expected: NaN is their answer
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanmedian(patch, axis=1), np.nanmax(patch, axis=1) - np.nanmin(patch, axis=1)
 
 
 def lift(pixels: np.ndarray, depth: np.ndarray, intrinsics: Intrinsics, half: int = 2,
