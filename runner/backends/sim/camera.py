@@ -94,6 +94,18 @@ def facing_faces(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, 
             if sum(n_i * p_i for n_i, p_i in zip(n, p_box)) - np.abs(n) @ half > -CULL_MARGIN]
 
 
+def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
+    """Texture colours (h, w, 3) at texel coordinates tu, tv (h, w) [px], truncated and clamped
+    into the texture: exact inside it (the visible pixels), arbitrary texels elsewhere.
+
+    One flat gather over the window, cheaper than selecting the visible pixels first."""
+    h_t, w_t = texture.shape[:2]
+    with np.errstate(invalid="ignore"):  # NaN / far coordinates outside the face: clamped below
+        cols = np.clip(tu.astype(np.intp), 0, w_t - 1)
+        rows = np.clip(tv.astype(np.intp), 0, h_t - 1)
+    return np.take(texture.reshape(-1, 3), rows * w_t + cols, axis=0)
+
+
 class Camera:
     """Renders the scene from T_world_camera (optical: z forward, x right, y down)."""
 
@@ -164,9 +176,8 @@ class Camera:
             paint.fill(np.uint8(grey))
             cv2.copyTo(paint, visible.view(np.uint8), image_window)  # writes into the view
         else:
-            rows, cols = visible.nonzero()
             tu, tv = self._scratch.window(visible.shape)[:2]
-            image_window[rows, cols] = tex[tv[rows, cols].astype(int), tu[rows, cols].astype(int)]
+            cv2.copyTo(texels(texture, tu, tv), visible.view(np.uint8), image_window)
 
     def _visible(self, H, offset: float, normal, u, v, texture_size, window) -> np.ndarray:
         """Pixels (h, w) bool of the window inside the face and nearer than the z-buffer, whose
