@@ -18,6 +18,7 @@ from runner.backends.base import FINGERS, FingerWrench
 from runner.backends.sim.exceptions import SimParameterError
 
 BIAS_TIME_CONSTANT = 30.0  # [s] correlation time of the bias drift
+DRAW_BATCH = 500  # samples whose noise is drawn at once (one second at 500 Hz)
 
 
 @dataclass(frozen=True)
@@ -75,13 +76,24 @@ class TactileSensors:
         self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
         self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
         self.last = {f: FingerWrench(np.zeros(3), np.zeros(3), frame, 0.0) for f, frame in zip(FINGERS, self.frames)}
+        self._drift = self._white = np.zeros((0, 2, 6))  # scaled draws of the samples to come
+        self._next = 0
+
+    def _draw_batch(self) -> None:
+        """The next DRAW_BATCH samples' draws at once: the generator yields the very numbers that
+        DRAW_BATCH calls of (2, 12) would (it fills arrays in order), and nothing else draws from it."""
+        draws = self.rng.standard_normal((DRAW_BATCH, 2, 12))
+        self._drift, self._white = self._drift_step * draws[..., :6], self._noise * draws[..., 6:]
+        self._next = 0
 
     def sample(self, time: float, loads: np.ndarray) -> dict[str, FingerWrench]:
         """New readings at `time` [s] of the true loads (2, 6) in the sensor frames."""
-        draws = self.rng.standard_normal((2, 12))
+        if self._next == len(self._drift):
+            self._draw_batch()
+        i, self._next = self._next, self._next + 1
         self.bias *= self._decay
-        self.bias += self._drift_step * draws[:, :6]
-        reading = self._noise * draws[:, 6:]
+        self.bias += self._drift[i]
+        reading = self._white[i].copy()
         reading += self.bias
         reading += loads
         self.last = {f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
