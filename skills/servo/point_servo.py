@@ -17,16 +17,13 @@ from skills.servo.rigid_fit import ransac_rigid
 
 @dataclass(frozen=True)
 class PointServoSettings:
-    """gain λ [1/s] of (4.7); fewest 3D matches; RANSAC threshold [m]; twist limits [m/s], [rad/s];
-    ORB keypoints per frame (800: the servo converges as with 1500 on the shipped products, and
-    brute-force matching, the fit and the lifting cost scale with it)."""
+    """gain λ [1/s] of (4.7); fewest 3D matches; RANSAC threshold [m]; twist limits [m/s], [rad/s]."""
 
     gain: float = 0.8
     min_keypoints: int = 8
     inlier_threshold: float = 0.004
     max_speed: float = 0.05
     max_rate: float = 0.3
-    features: int = 800
 
 
 class ServoStep(NamedTuple):
@@ -51,7 +48,7 @@ class PointServo:
 
     def __init__(self, reference: ReferenceView, settings: PointServoSettings, seed: int = 0) -> None:
         self.reference, self.settings = reference, settings
-        self.matcher = KeypointMatcher(features=settings.features)
+        self.matcher = KeypointMatcher()
         self.reference_features = self.matcher.detect(reference.rgb)
         self.rng = np.random.default_rng(seed)
 
