@@ -29,7 +29,10 @@ def shipped(registry) -> LoadedTask:
 
 def variant(loaded: LoadedTask, job: str, skip: tuple[str, ...] = FAST_SKIP, **changes) -> LoadedTask:
     """One job of the task, without the `skip` skills; changes: task=..., cell=..., products=... models."""
-    task = loaded.task.model_copy(update={"jobs": [j for j in loaded.task.jobs if j.name == job]})
+    jobs = [j for j in loaded.task.jobs if j.name == job]
+    if "visual_servo" in skip:  # nothing would find the product's real pose: stage it at the rough one
+        jobs = [j.model_copy(update={"sim_offset": None}) for j in jobs]
+    task = loaded.task.model_copy(update={"jobs": jobs})
     stages = [s for s in loaded.pipeline.stages if s.skill not in skip]
     pipeline = loaded.pipeline.model_copy(update={"stages": stages})
     return dataclasses.replace(loaded, task=changes.pop("task", task), pipeline=pipeline, **changes)
