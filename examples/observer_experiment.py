@@ -160,7 +160,12 @@ def plot(trace: Trace, path: Path) -> None:
     ax[3].plot(t, np.abs(trace["y"]), "--", label="|y|")
     ax[3].set_ylabel("[N m]")
     ax[3].set_xlabel("t [s]")
-    for a in ax:
+    save_figure(fig, ax, path)
+
+
+def save_figure(fig, axes, path: Path) -> None:
+    """Legends and grids on every axis, then the PNG; the figure is closed."""
+    for a in axes:
         a.legend(loc="upper right")
         a.grid(True)
     fig.tight_layout()
@@ -169,22 +174,26 @@ def plot(trace: Trace, path: Path) -> None:
 
 
 def write(out: Path, name: str, result: dict, trace: Trace, plotter) -> None:
-    """metrics.json and the figure into `out`."""
+    """metrics.json and the figure into `out`, and the metrics on the terminal."""
     out.mkdir(parents=True, exist_ok=True)
     (out / "metrics.json").write_text(json.dumps(result, indent=2))
     plotter(trace, out / f"{name}.png")
+    print(json.dumps(result, indent=2))
+
+
+def experiment_args(doc: str, gravity_torque: float, torque_help: str = "[N m]") -> argparse.Namespace:
+    """--out, --seed and --gravity-torque, shared by the chapter 3 experiments."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--gravity-torque", type=float, default=gravity_torque, help=torque_help)
+    return parser.parse_args()
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--gravity-torque", type=float, default=0.045, help="[N m]")
-    args = parser.parse_args()
+    args = experiment_args(__doc__, 0.045)
     trace = run(args.gravity_torque, args.seed)
-    result = metrics(trace)
-    write(args.out, "observer_experiment", result, trace, plot)
-    print(json.dumps(result, indent=2))
+    write(args.out, "observer_experiment", metrics(trace), trace, plot)
 
 
 if __name__ == "__main__":

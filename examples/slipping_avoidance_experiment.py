@@ -11,8 +11,6 @@ k_s f_nLS alone; the object's rotation after the release is compared.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -20,8 +18,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import (GRAVITY, SAMPLE, TABLE_3_1, Trace, bench, estimate, record,  # noqa: E402
-                                 resin_block, write)
+from observer_experiment import (GRAVITY, SAMPLE, TABLE_3_1, Trace, bench, estimate, experiment_args,  # noqa: E402
+                                 record, resin_block, save_figure, write)
 
 from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.slipping_avoidance_controller import (SlippingAvoidanceConfig,  # noqa: E402
@@ -100,24 +98,15 @@ def plot(traces: dict[str, Trace], path: Path) -> None:
     ax[3].set_xlabel("t [s]")
     for a in ax:
         a.axvline(RELEASE_AT, color="k", lw=0.5)
-        a.legend(loc="upper right")
-        a.grid(True)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, ax, path)
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--gravity-torque", type=float, default=0.045, help="[N m] without the support")
-    args = parser.parse_args()
+    args = experiment_args(__doc__, 0.045, "[N m] without the support")
     traces = {"full": run(True, args.gravity_torque, args.seed),
               "static only": run(False, args.gravity_torque, args.seed)}
     result = metrics(traces["full"], traces["static only"])
     write(args.out, "slipping_avoidance_experiment", result, traces, plot)
-    print(json.dumps(result, indent=2))
 
 
 if __name__ == "__main__":

@@ -10,8 +10,6 @@ k_s f_nLS whenever omega_d is zero.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -19,7 +17,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import SAMPLE, TABLE_3_1, Trace, bench, estimate, integral, record, resin_block, write  # noqa: E402
+from observer_experiment import (SAMPLE, TABLE_3_1, Trace, bench, estimate, experiment_args,  # noqa: E402
+                                 integral, record, resin_block, save_figure, write)
 
 from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.velocity_controller import VelocityController  # noqa: E402
@@ -91,24 +90,13 @@ def plot(trace: Trace, path: Path) -> None:
     ax[3].set_ylim(0.0, 1.5 * np.percentile(np.abs(trace["g"]), 99))  # past the first sample's transient
     ax[3].set_ylabel("[N m]")
     ax[3].set_xlabel("t [s]")
-    for a in ax:
-        a.legend(loc="upper right")
-        a.grid(True)
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save_figure(fig, ax, path)
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--gravity-torque", type=float, default=0.015, help="[N m]")
-    args = parser.parse_args()
+    args = experiment_args(__doc__, 0.015)
     trace = run(args.gravity_torque, args.seed)
-    result = metrics(trace)
-    write(args.out, "velocity_control_experiment", result, trace, plot)
-    print(json.dumps(result, indent=2))
+    write(args.out, "velocity_control_experiment", metrics(trace), trace, plot)
 
 
 if __name__ == "__main__":
