@@ -108,18 +108,29 @@ def table(results: dict[tuple[int, int], dict], rows: range = range(len(LABELS))
     return "\n".join(lines)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def experiment_args(doc: str) -> argparse.Namespace:
+    """--out (created), --seed and --time-limit, shared by the section 4.1.1 experiments."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--time-limit", type=float, default=2.0)
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
+    return args
+
+
+def grid(robot: Robot, obstacles: list, height: float, args: argparse.Namespace) -> dict:
+    """Every (start angle, goal angle) cell of the table for one scene."""
+    return {(i, j): cell(robot, obstacles, goal_pose(height), a, b, args.seed, args.time_limit)
+            for i, a in enumerate(ANGLES) for j, b in enumerate(ANGLES)}
+
+
+def main() -> None:
+    args = experiment_args(__doc__)
     robot = Robot.load()
     metrics = {}
     for name, height in DESKS.items():
-        results = {(i, j): cell(robot, desk(height), goal_pose(height), a, b, args.seed, args.time_limit)
-                   for i, a in enumerate(ANGLES) for j, b in enumerate(ANGLES)}
+        results = grid(robot, desk(height), height, args)
         print(f"\nDesk {name} ({height} m): planning time [s]\n{table(results)}")
         metrics[name] = {"height": height, "cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
                          "solved": sum(r["ok"] for r in results.values())}

@@ -10,13 +10,11 @@ Prints the planning-time table per layer like table 4.5 and writes DIR/metrics.j
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
 
 import numpy as np
 
-from desk_experiment import ANGLES, LABELS, cell, goal_pose, table, translation
+from desk_experiment import ANGLES, LABELS, experiment_args, grid, table, translation
 from runner.config.fixture import Box
 from runner.robot import Robot
 
@@ -38,17 +36,11 @@ def shelf(height: float) -> list[Box]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, required=True)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--time-limit", type=float, default=2.0)
-    args = parser.parse_args()
-    args.out.mkdir(parents=True, exist_ok=True)
+    args = experiment_args(__doc__)
     robot = Robot.load()
     metrics = {}
     for height in LAYERS:
-        results = {(i, j): cell(robot, shelf(height), goal_pose(height), a, b, args.seed, args.time_limit)
-                   for i, a in enumerate(ANGLES) for j, b in enumerate(ANGLES)}
+        results = grid(robot, shelf(height), height, args)
         print(f"\nShelf layer at {height} m: planning time [s]\n{table(results)}")
         metrics[f"{height:.2f}"] = {"cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
                                     "solved": sum(r["ok"] for r in results.values()),
