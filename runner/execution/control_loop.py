@@ -145,10 +145,6 @@ class ControlLoop:
 
 
 def dropped(event: BackendEvent, seen: float) -> ObjectDroppedFailure:
-    """The named failure of a drop event seen at `seen` [s] (backend clock).
-
-    The failure is timed when the loop saw the event (within one sample of it): the simulator
-    stamps drops with the held object's own clock, which starts when it was picked.
-    """
-    return ObjectDroppedFailure(f"object dropped ({event.cause})", seen, cause=event.cause,
-                                reported_time=event.time, **event.data)
+    """The named failure of a drop event stamped by the backend, seen by the loop at `seen` [s] (backend clock)."""
+    return ObjectDroppedFailure(f"object dropped ({event.cause})", event.time, cause=event.cause,
+                                seen_time=seen, **event.data)

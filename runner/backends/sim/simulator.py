@@ -167,8 +167,9 @@ class Simulator:
         self._step_object_forces()
         self.object.step(self.motion, h)
         if not self.object.held:
-            d = self.object.drop
-            self.events.append(BackendEvent(d.time, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))
+            d = self.object.drop  # d.time is the held object's own clock, which starts at the pick
+            now = (self.steps + h) * self.params.dt
+            self.events.append(BackendEvent(now, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))
 
     def _sample_sensors(self) -> None:
         held = self.object is not None and self.object.held
