@@ -126,10 +126,10 @@ def test_a_drop_is_stamped_on_the_backend_clock_not_the_objects(configs) -> None
     """The held object's own clock starts at the pick; the event must be comparable with backend.time()."""
     cell, product = configs
     backend = SimBackend.from_cell(cell, seed=0)
-    backend.advance(1.0)
+    backend.advance(5.0)  # longer than the object can be held below: its own clock cannot reach 5.2
     backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=6.0)
     backend.advance(0.2)
     backend.command_grasp_force(0.05)
     backend.advance(2.0)
     drop = next(e for e in backend.events() if e.kind == "drop")
-    assert 1.2 < drop.time <= backend.time()
+    assert 5.2 < drop.time <= backend.time()
