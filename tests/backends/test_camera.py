@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from runner.backends.sim.camera import Camera, CameraParams, homography
+from runner.backends.sim.camera import Camera, CameraParams, homography, row_spans
 from runner.backends.sim.scene import Product, Scene
 from runner.config.fixture import BoxFixture
 from runner.config.loader import ConfigLoader
@@ -72,3 +72,33 @@ def test_faces_behind_the_camera_are_not_drawn(product_config) -> None:
     T[:3, :3] = -T[:3, :3] @ np.diag([1.0, -1.0, 1.0])  # turned around (still right-handed)
     image = Camera(CameraParams(), np.random.default_rng(0)).render(T, scene, 0.0, "camera_optical_frame")
     assert not np.any(image.depth > 0)
+
+
+def test_row_spans_are_the_pixels_whose_texture_coordinates_fall_in_the_texture() -> None:
+    """The per-row bounds of the four half-planes select what a per-pixel test of H's mapping selects."""
+    rng = np.random.default_rng(4)
+    u, v = np.arange(200) + 0.5, np.arange(150) + 0.5
+    for _ in range(20):
+        image = np.array([[20, 15], [180, 25], [170, 140], [30, 120]], float) + rng.uniform(-15, 15, (4, 2))
+        H = homography(image, np.array([[0, 0], [90, 0], [90, 60], [0, 60]], dtype=float))
+        H = H * np.sign(H[2] @ np.append(image[0], 1.0))
+        w = H[2, 0] * u + H[2, 1] * v[:, None] + H[2, 2]
+        tu = (H[0, 0] * u + H[0, 1] * v[:, None] + H[0, 2]) / w
+        tv = (H[1, 0] * u + H[1, 1] * v[:, None] + H[1, 2]) / w
+        inside = (tu >= 0) & (tu < 90) & (tv >= 0) & (tv < 60) & (w > 0)
+        first, stop = row_spans(H, u, v, (90, 60))
+        columns = np.arange(len(u))
+        assert np.array_equal((columns >= first[:, None]) & (columns < stop[:, None]), inside)
+
+
+def test_boxes_out_of_view_leave_the_frame_as_it_was(product_config) -> None:
+    """Culling boxes wholly outside the view pyramid (or behind the camera) changes no pixel."""
+    behind = BoxFixture(type="box", name="behind", pose=Pose(xyz=[0.6, 0.0, 0.07]), size=[0.05, 0.05, 0.05])
+    aside = BoxFixture(type="box", name="aside", pose=Pose(xyz=[0.0, 2.0, 0.07]), size=[0.05, 0.05, 0.05])
+    params = CameraParams(rgb_noise=0.0, depth_noise=0.0)
+    product = Product("pa", product_config, np.eye(4))
+    alone = Camera(params, np.random.default_rng(0)).render(look_at_front(0.3), Scene([], [product]), 0.0, "c")
+    camera = Camera(params, np.random.default_rng(0))
+    assert not camera._in_view(np.linalg.inv(look_at_front(0.3)), behind.pose.matrix(), np.full(3, 0.05), np.zeros(3))
+    crowded = camera.render(look_at_front(0.3), Scene([behind, aside], [product]), 0.0, "c")
+    assert np.array_equal(alone.rgb, crowded.rgb) and np.array_equal(alone.depth, crowded.depth)

@@ -106,6 +106,30 @@ def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
     return np.take(texture.reshape(-1, 3), rows * w_t + cols, axis=0)
 
 
+def row_spans(H: np.ndarray, u: np.ndarray, v: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """Per row v (h,), the columns [first, stop) of u (w,, ascending) [px] whose texture coordinates
+    (tu, tv) = H (u, v, 1) lie in [0, width) x [0, height) of size: the face's pixels.
+
+    With H scaled so that its w > 0 on the face, 0 <= a/w < W is a >= 0 and W w - a > 0, four
+    half-planes linear in u on each row: one bound per row and half-plane, not a test per pixel
+    (and they imply w > 0, so the ray meets the face in front of the camera)."""
+    first, stop = np.zeros(len(v), dtype=np.intp), np.full(len(v), len(u), dtype=np.intp)
+    for row, extent in ((H[0], size[0]), (H[1], size[1])):
+        for coefficients, strict in ((row, False), (extent * H[2] - row, True)):
+            _tighten(first, stop, coefficients[0], coefficients[1] * v + coefficients[2], u, strict)
+    return first, stop
+
+
+def _tighten(first, stop, alpha: float, beta: np.ndarray, u: np.ndarray, strict: bool) -> None:
+    """Narrow [first, stop) (h,) in place to the columns u (w,) with alpha u + beta >= 0 (> 0 if strict)."""
+    if alpha == 0.0:
+        stop[~((beta > 0) if strict else (beta >= 0))] = 0
+    elif alpha > 0:
+        np.maximum(first, np.searchsorted(u, -beta / alpha, "right" if strict else "left"), out=first)
+    else:
+        np.minimum(stop, np.searchsorted(u, -beta / alpha, "left" if strict else "right"), out=stop)
+
+
 class Camera:
     """Renders the scene from T_world_camera (optical: z forward, x right, y down)."""
 
@@ -122,6 +146,11 @@ class Camera:
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
         self._scratch = _Scratch(params.height, params.width)  # per-frame work arrays, reused
+        # Inward unit normals (4, 3) of the view pyramid's sides through the image borders
+        p = params
+        sides = np.array([[p.fx, 0.0, p.cx], [-p.fx, 0.0, p.width - p.cx],
+                          [0.0, p.fy, p.cy], [0.0, -p.fy, p.height - p.cy]], dtype=float)
+        self._frustum = sides / np.linalg.norm(sides, axis=1, keepdims=True)
 
     def texture(self, path: Path) -> np.ndarray:
         """RGB uint8 (h, w, 3) of an image file, loaded once."""
@@ -133,23 +162,35 @@ class Camera:
         """One noisy RGB-D frame of the scene's fixtures and products."""
         p = self.params
         rgb, depth = self._scratch.rgb, self._scratch.depth
-        rgb[:] = BACKGROUND
+        np.copyto(rgb, self._scratch.background)  # a copy: 100x the broadcast of BACKGROUND
         depth.fill(np.inf)
         T_camera_world = np.linalg.inv(T_world_camera)
         p_world_camera = T_world_camera[:3, 3]
         for box in scene.boxes:
             size = np.asarray(box.size, dtype=float)
+            if not self._in_view(T_camera_world, box.T_world_box, size, np.zeros(3)):
+                continue
             for face in facing_faces(box.T_world_box, size, np.zeros(3), p_world_camera):
                 self._draw(rgb, depth, T_camera_world, face_corners(box.T_world_box, size, np.zeros(3), face),
                            None, FIXTURE_GREY * (0.75 + 0.25 * abs(FACES[face][0][2])))
         for product in scene.products.values():
             size = box_size(product.config.geometry)
             centre = np.array([0, 0, size[2] / 2])
+            if not self._in_view(T_camera_world, product.T_world_object, size, centre):
+                continue
             for face in facing_faces(product.T_world_object, size, centre, p_world_camera):
                 path = product.config.sim.textures.get(face)
                 corners = face_corners(product.T_world_object, size, centre, face)
                 self._draw(rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0)
         return self._noisy(rgb, depth, time, frame)
+
+    def _in_view(self, T_camera_world, T_world_box, size, centre) -> bool:
+        """Whether a box (size (3,) [m], centre (3,) in its frame) may reach the image: its bounding
+        sphere is not wholly outside one side of the view pyramid or nearer than NEAR. A box culled
+        here has no pixel to draw, so the frames are the same as drawing it (and cost a third)."""
+        c = T_camera_world[:3, :3] @ (T_world_box[:3, :3] @ centre + T_world_box[:3, 3]) + T_camera_world[:3, 3]
+        radius = float(np.linalg.norm(size)) / 2.0
+        return c[2] + radius >= NEAR and bool(np.all(self._frustum @ c >= -radius))
 
     def _draw(self, rgb, depth, T_camera_world, corners_world, texture, grey: float) -> None:
         """Warp one face into the image where it is nearer than the z-buffer."""
@@ -165,39 +206,49 @@ class Camera:
         hi = np.clip(np.ceil(image.max(0)).astype(int), 0, [self.params.width, self.params.height])
         if np.any(hi <= lo):
             return
-        tex = texture if texture is not None else np.zeros((2, 2, 3))
-        h_t, w_t = tex.shape[:2]
+        h_t, w_t = texture.shape[:2] if texture is not None else (2, 2)
         H = homography(image, np.array([[0, 0], [w_t, 0], [w_t, h_t], [0, h_t]], dtype=float))
+        H = H * np.sign(H[2] @ np.append(image[0], 1.0))  # w > 0 on the face (its corners are in front)
+        first, stop = row_spans(H, self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1]], (w_t, h_t))
+        rows = np.flatnonzero(first < stop)
+        if len(rows) == 0:
+            return
+        left, top, bottom = first[rows].min(), rows[0], rows[-1] + 1  # the window shrunk to the spans
+        lo, hi = lo + [left, top], lo + [stop[rows].max(), bottom]
+        first, stop = first[top:bottom] - left, stop[top:bottom] - left
         u, v = self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1], None]  # row and column of pixel centres
-        visible = self._visible(H, normal @ corners[0], normal, u, v, (w_t, h_t), depth[lo[1]:hi[1], lo[0]:hi[0]])
+        visible = self._visible(normal @ corners[0], normal, u, v, first, stop, depth[lo[1]:hi[1], lo[0]:hi[0]])
         image_window = rgb[lo[1]:hi[1], lo[0]:hi[0]]
         if texture is None:  # cv2's masked copy: 30x numpy's copyto through a broadcast mask
             paint = self._scratch.paint[:visible.shape[0], :visible.shape[1]]
             paint.fill(np.uint8(grey))
             cv2.copyTo(paint, visible.view(np.uint8), image_window)  # writes into the view
         else:
-            tu, tv = self._scratch.window(visible.shape)[:2]
+            tu, tv = self._texel_coordinates(H, u, v)
             cv2.copyTo(texels(texture, tu, tv), visible.view(np.uint8), image_window)
 
-    def _visible(self, H, offset: float, normal, u, v, texture_size, window) -> np.ndarray:
-        """Pixels (h, w) bool of the window inside the face and nearer than the z-buffer, whose
-        depths [m] it takes. offset = n · corner [m]; u (w,), v (h, 1) pixel centres [px].
+    def _visible(self, offset: float, normal, u, v, first, stop, window) -> np.ndarray:
+        """Pixels (h, w) bool of the window inside the face (columns first..stop-1 of each row, (h,))
+        and nearer than the z-buffer, whose depths [m] it takes. offset = n · corner [m]; u (w,),
+        v (h, 1) pixel centres [px]. Every product is formed into the scratch arrays."""
+        _, _, _, z, visible, test = self._scratch.window(window.shape)
+        p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
+        np.add(normal[0] / p.fx * (u - p.cx), normal[1] / p.fy * (v - p.cy) + normal[2], out=z)
+        np.divide(offset, z, out=z)  # depth along the optical axis [m]; > 0 inside the face (w > 0 there)
+        columns = self._scratch.columns[:window.shape[1]]
+        np.greater_equal(columns, first[:, None], out=visible)
+        visible &= np.less(columns, stop[:, None], out=test)
+        visible &= np.less(z, window, out=test)
+        np.copyto(window, z, where=visible)
+        return visible
 
-        Every product is formed into the scratch arrays, in the order a plain expression would."""
-        tu, tv, w_h, z, visible, test = self._scratch.window(window.shape)
+    def _texel_coordinates(self, H, u, v) -> tuple[np.ndarray, np.ndarray]:
+        """Texture coordinates tu, tv (h, w) [px] of the window's pixel centres u (w,), v (h, 1)."""
+        tu, tv, w_h = self._scratch.window((len(v), len(u)))[:3]
         np.add(H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h)  # homogeneous texture coordinates, separably
         np.divide(np.add(H[0, 0] * u, H[0, 1] * v + H[0, 2], out=tu), w_h, out=tu)
         np.divide(np.add(H[1, 0] * u, H[1, 1] * v + H[1, 2], out=tv), w_h, out=tv)
-        p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
-        np.add(normal[0] / p.fx * (u - p.cx), normal[1] / p.fy * (v - p.cy) + normal[2], out=z)
-        np.divide(offset, z, out=z)  # depth along the optical axis [m]
-        np.greater_equal(tu, 0, out=visible)
-        for array, bound in ((tu, texture_size[0]), (tv, texture_size[1]), (z, window)):
-            visible &= np.less(array, bound, out=test)
-        visible &= np.greater_equal(tv, 0, out=test)
-        visible &= np.greater(z, 0, out=test)
-        np.copyto(window, z, where=visible)
-        return visible
+        return tu, tv
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
         p, scratch = self.params, self._scratch
@@ -225,6 +276,8 @@ class _Scratch:
 
     def __init__(self, height: int, width: int) -> None:
         self.rgb = np.empty((height, width, 3), dtype=np.uint8)
+        self.background = np.empty((height, width, 3), dtype=np.uint8)
+        self.background[:] = BACKGROUND
         self.paint = np.empty((height, width, 3), dtype=np.uint8)  # a face's plain colour
         self.depth = np.empty((height, width))  # z-buffer [m]
         self.noise = np.empty((height, width), dtype=np.float32)
@@ -234,6 +287,7 @@ class _Scratch:
         self.finite = np.empty((height, width), dtype=bool)
         self._float = np.empty((4, height, width))  # tu, tv, w_h, z of a face's window
         self._bool = np.empty((2, height, width), dtype=bool)  # visible, one test
+        self.columns = np.arange(width)  # column indices of a window, compared with its row spans
 
     def window(self, shape: tuple[int, int]) -> tuple[np.ndarray, ...]:
         """tu, tv, w_h, z (float) and visible, test (bool) views of a window's shape (h, w)."""
