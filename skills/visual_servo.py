@@ -8,7 +8,7 @@ from runner.backends.base import Intrinsics
 from runner.config.types import PositiveFloat, StrictModel
 from runner.registry import skill
 from skills.servo.reference_view import ReferenceView, T_grasp_camera
-from skills.servo.servo_run import ServoResult, raise_for_failure, servo_to_pregrasp
+from skills.servo.servo_run import ServoResult, loop_period, raise_for_failure, servo_to_pregrasp
 
 
 @skill("visual_servo")
@@ -22,6 +22,8 @@ class VisualServo:
                                          "of the matched 3D keypoints to their targets [m].")
         timeout: PositiveFloat = Field(default=10.0, description="Longest duration of one run [s].")
         min_keypoints: int = Field(default=8, ge=4, description="Fewest matched keypoints a run may use.")
+        rate: PositiveFloat = Field(default=10.0, description="Servo loop rate [Hz]: the loop works on every "
+                                    "(camera rate / rate)-th frame of the camera, at most on each one.")
 
     def __init__(self, params: "VisualServo.Params | None" = None) -> None:
         self.params = params or VisualServo.Params()
@@ -42,5 +44,5 @@ class VisualServo:
         T_g_c = T_grasp_camera(ctx.robot, robot_cfg.grasp_frame, robot_cfg.camera_frame)
         reference = ReferenceView.load(ctx.grasp.pregrasp, intrinsics, T_g_c)
         result = servo_to_pregrasp(ctx.backend, ctx.robot, reference, self.params, robot_cfg.camera_frame,
-                                   1.0 / cam.rate, robot_cfg.base.matrix())
+                                   loop_period(cam.rate, self.params.rate), robot_cfg.base.matrix())
         return raise_for_failure(result, self.params)

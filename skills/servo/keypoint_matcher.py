@@ -20,10 +20,12 @@ class Features(NamedTuple):
 
 
 class Matches(NamedTuple):
-    """Corresponding pixels [px], current (N, 2) and reference (N, 2), in matched order."""
+    """Corresponding pixels [px], current (N, 2) and reference (N, 2), in matched order, and which
+    reference keypoint each match is (N,) int (rows of the reference Features)."""
 
     current: np.ndarray
     reference: np.ndarray
+    reference_index: np.ndarray
 
 
 def grey(rgb: np.ndarray) -> np.ndarray:
@@ -32,12 +34,11 @@ def grey(rgb: np.ndarray) -> np.ndarray:
 
 
 class KeypointMatcher:
-    """Owns one ORB detector and one Hamming brute-force matcher."""
+    """Owns one ORB detector; matches by brute force on Hamming distances."""
 
     def __init__(self, features: int = 1500, ratio: float = 0.8) -> None:
         self.ratio = ratio
         self._orb = cv2.ORB_create(nfeatures=features)
-        self._bf = cv2.BFMatcher(cv2.NORM_HAMMING)
 
     def detect(self, rgb: np.ndarray) -> Features:
         """ORB keypoints and descriptors of an RGB image."""
@@ -48,12 +49,14 @@ class KeypointMatcher:
     def match(self, current: Features, reference: Features) -> Matches:
         """Matches that pass Lowe's ratio test (best distance < ratio × second best)."""
         if current.descriptors is None or reference.descriptors is None or len(reference.pixels) < 2:
-            return Matches(np.zeros((0, 2)), np.zeros((0, 2)))
-        pairs = self._bf.knnMatch(current.descriptors, reference.descriptors, k=2)
-        good = [p[0] for p in pairs if len(p) == 2 and p[0].distance < self.ratio * p[1].distance]
-        cur = np.array([current.pixels[m.queryIdx] for m in good]).reshape(-1, 2)
-        ref = np.array([reference.pixels[m.trainIdx] for m in good]).reshape(-1, 2)
-        return Matches(cur, ref)
+            return Matches(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0, dtype=int))
+        # The two nearest reference descriptors of each current one as arrays: the distances and
+        # indices of BFMatcher.knnMatch(k=2) without its per-match Python objects (half the time).
+        distance, nearest = cv2.batchDistance(current.descriptors, reference.descriptors, cv2.CV_32S,
+                                              normType=cv2.NORM_HAMMING, K=2)
+        good = np.flatnonzero(distance[:, 0] < self.ratio * distance[:, 1])
+        ref = nearest[good, 0].astype(int)
+        return Matches(current.pixels[good], reference.pixels[ref], ref)
 
 
 def fit_homography(matches: Matches, threshold: float = 3.0) -> tuple[np.ndarray | None, np.ndarray]:

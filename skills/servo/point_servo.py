@@ -50,15 +50,17 @@ class PointServo:
         self.reference, self.settings = reference, settings
         self.matcher = KeypointMatcher()
         self.reference_features = self.matcher.detect(reference.rgb)
+        # s* of every reference keypoint, lifted once: a frame's matches pick theirs by index
+        self.reference_points = lift(self.reference_features.pixels, reference.depth, reference.intrinsics)
         self.rng = np.random.default_rng(seed)
 
     def step(self, image: RGBDImage) -> ServoStep:
         """s from the current frame, s* from the reference, e = s − s* (4.6), v_c = −λ L⁺ e (4.7)."""
         matches = self.matcher.match(self.matcher.detect(image.rgb), self.reference_features)
         cur = lift(matches.current, image.depth, image.intrinsics)
-        ref = lift(matches.reference, self.reference.depth, self.reference.intrinsics)
-        both = cur.valid & ref.valid
-        s, s_star = cur.points[both], ref.points[both]
+        ref_points, ref_valid = (a[matches.reference_index] for a in self.reference_points)
+        both = cur.valid & ref_valid
+        s, s_star = cur.points[both], ref_points[both]
         fit = ransac_rigid(s_star, s, self.settings.inlier_threshold, self.rng)
         found = 0 if fit is None else int(fit.inliers.sum())
         if found < self.settings.min_keypoints:

@@ -88,7 +88,7 @@ class _Session:
     servo: PointServo
     params: object  # VisualServo.Params
     camera_frame: str
-    period: float  # [s] camera frame period
+    period: float  # [s] servo loop period, whole camera frames
     T_world_base: np.ndarray
     log: _Log = field(default_factory=_Log)
 
@@ -101,7 +101,7 @@ class _Session:
             self.backend.advance(self.period)
 
     def run(self) -> RunEnd:
-        """One run: stream q_cmd += q̇ T at the camera period T until it ends (see the module text)."""
+        """One run: stream q_cmd += q̇ T at the loop period T until it ends (see the module text)."""
         backend, params = self.backend, self.params
         q_cmd = backend.joint_state().position.copy()
         start = best_time = backend.time()
@@ -139,13 +139,24 @@ class _Session:
         return q_next
 
 
+def loop_period(camera_rate: float, servo_rate: float) -> float:
+    """Servo loop period [s]: a whole number of camera frame periods (rates [Hz]), the nearest to the
+    servo rate and never shorter than one frame, so that each loop works on a fresh frame.
+
+    ViSP's keypoint servo acts on the latest frame at the rate its detection and matching allow
+    (4.3.1 gives none); the exponential decay of (4.7) depends on λ, not on the loop rate, as
+    long as λ T stays small (0.08 at λ = 0.8 [1/s], T = 0.1 s).
+    """
+    return max(1, round(camera_rate / servo_rate)) / camera_rate
+
+
 def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, params,
                       camera_frame: str = "camera_optical_frame", period: float = 1.0 / 30.0,
                       T_world_base: np.ndarray | None = None, seed: int = 0) -> ServoResult:
     """Up to params.runs servo runs onto the reference view (4.3.1).
 
     params: VisualServo.Params (gain [1/s], runs, tolerance [m], timeout [s] per run,
-    min_keypoints); period [s]: the camera's frame period; T_world_base (4, 4): the robot base
+    min_keypoints); period [s]: the servo loop period (see loop_period); T_world_base (4, 4): the robot base
     in the world (identity by default), so that T_world_object is in the world frame.
     """
     T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)

@@ -17,6 +17,7 @@ from runner.backends.sim.sim_backend import SimBackend
 from runner.capture import pregrasp_configuration, reach, tray_poses
 from runner.robot import rot_z
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
+from skills.servo.servo_run import loop_period
 from skills.visual_servo import VisualServo
 
 
@@ -92,3 +93,10 @@ def test_servo_starts_once_the_arm_has_reached_the_rough_pregrasp(cell, robot, p
     result = VisualServo().run(ctx)
     assert result.converged and len(result.error_history) == 1
     assert np.linalg.norm(result.T_world_object[:3, 3] - T_true[:3, 3]) < 1e-3
+
+
+def test_the_servo_loop_runs_on_whole_camera_frames_never_faster_than_the_camera():
+    """10 Hz on a 30 Hz camera: every third frame; a rate above the camera's: every frame."""
+    assert loop_period(30.0, 10.0) == pytest.approx(0.1)
+    assert loop_period(30.0, 12.0) == pytest.approx(2 / 30)  # the nearest whole number of frames
+    assert loop_period(30.0, 60.0) == pytest.approx(1 / 30)
