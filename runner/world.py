@@ -4,6 +4,9 @@ Pairs are filtered once when the world is built, so a check is a single C++ call
 `pinocchio.computeCollisions`: no Python loop per pair. Excluded pairs: geometries on the same
 or on adjacent joints (they touch at the joint by construction), pairs of static geometries,
 and the held object against the fingers and pads (the fingers hold it).
+
+A `Clearance` turns into coal's per-pair security margin: a pair counts as colliding when its
+distance is below the margin, so "collision-free" means "this far from the cell".
 """
 
 from __future__ import annotations
@@ -23,6 +26,17 @@ HELD_OBJECT = "held_object"
 # The held object starts on its support and ends on the shelf board; shrinking its collision box
 # by this much per side lets it touch them without counting as a collision [m].
 HELD_OBJECT_CLEARANCE = 0.003
+
+
+@dataclass(frozen=True)
+class Clearance:
+    """Distance the robot links and the held object must keep from the static boxes [m]."""
+
+    robot: float = 0.0
+    held_object: float = 0.0
+
+
+NO_CLEARANCE = Clearance()
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,10 +100,12 @@ def _held_object(robot: Robot, held: HeldObject) -> pin.GeometryObject:
 class World:
     """Robot + obstacles (+ held object); answers `in_collision(q)` for augmented configurations."""
 
-    def __init__(self, robot: Robot, boxes: Iterable[Box], held: HeldObject | None = None) -> None:
+    def __init__(self, robot: Robot, boxes: Iterable[Box], held: HeldObject | None = None,
+                 clearance: Clearance = NO_CLEARANCE) -> None:
         self.robot = robot
         self.boxes = tuple(boxes)
         self.held = held
+        self.clearance = clearance
         self.geom = pin.GeometryModel(robot.collision_model)
         for box in self.boxes:
             self.geom.addGeometryObject(_box_object(box))
@@ -98,6 +114,7 @@ class World:
         self._add_pairs()
         self.data = robot.augmented.createData()
         self.geom_data = pin.GeometryData(self.geom)
+        self._set_margins()
 
     def _add_pairs(self) -> None:
         """Register every wanted pair once."""
@@ -107,14 +124,38 @@ class World:
                 if _wanted(self.robot.augmented, self.geom, i, j):
                     self.geom.addCollisionPair(pin.CollisionPair(i, j))
 
+    def pair_margin(self, i: int, j: int) -> float:
+        """Security margin of pair (i, j) [m]: the clearance when one side is a static box.
+
+        The held box is shrunk by HELD_OBJECT_CLEARANCE so it may touch its supports; a clearance
+        is measured from the product's real faces, so the shrink is added back.
+        """
+        a, b = self.geom.geometryObjects[i], self.geom.geometryObjects[j]
+        if (a.parentJoint == 0) == (b.parentJoint == 0):
+            return 0.0
+        moving = b if a.parentJoint == 0 else a
+        if moving.name == HELD_OBJECT:
+            held = self.clearance.held_object
+            return held + HELD_OBJECT_CLEARANCE if held > 0 else 0.0
+        return self.clearance.robot
+
+    def _set_margins(self) -> None:
+        """Write the clearance into coal's collision request of every pair."""
+        for pair, request in zip(self.geom.collisionPairs, self.geom_data.collisionRequests):
+            request.security_margin = self.pair_margin(pair.first, pair.second)
+
     def with_held(self, held: HeldObject | None) -> "World":
         """The same cell with another (or no) held object."""
-        return World(self.robot, self.boxes, held)
+        return World(self.robot, self.boxes, held, self.clearance)
+
+    def with_clearance(self, clearance: Clearance) -> "World":
+        """The same cell and held object, keeping another clearance."""
+        return World(self.robot, self.boxes, self.held, clearance)
 
     def without(self, names: Iterable[str]) -> "World":
         """The same cell without the named boxes (e.g. the product just picked up)."""
         drop = set(names)
-        return World(self.robot, [b for b in self.boxes if b.name not in drop], self.held)
+        return World(self.robot, [b for b in self.boxes if b.name not in drop], self.held, self.clearance)
 
     def in_collision(self, q: np.ndarray) -> bool:
         """True if any wanted pair collides at augmented configuration q."""

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from typing import Literal, Sequence
 
 import numpy as np
@@ -14,6 +13,7 @@ from runner.planning.cartesian_path import cartesian_path
 from runner.planning.exceptions import PathCheckError, PivotNotOfferedError, PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint
+from runner.planning.pivot_aware import PivotResult
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.timing import time_path
 from runner.planning.trajectory_check import check_timed_path
@@ -28,22 +28,9 @@ MIN_COM_DISTANCE = 0.01
 PIVOT_ACCELERATION = 2.0
 # Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
 GRIPPER_PIVOT_CANDIDATES = 4
-MIN_CANDIDATE_TIME = 0.25  # [s]
+MIN_CANDIDATE_ITERATIONS = 2000
 # Tolerance of the pivoting constraint c_p (grasp point held fixed) [m].
 GRASP_POINT_TOLERANCE = 0.005
-
-
-@dataclass(frozen=True)
-class PivotResult:
-    """Q_r (4.2) and M_r (4.3): N in {1, 2} segments; `branch` says which line of Algorithm 1 returned."""
-
-    segments: tuple[Segment, ...]
-    branch: Literal["standard", "vertical_object_pivot", "gripper_pivot"]
-
-    @property
-    def modalities(self) -> tuple[int, ...]:
-        """M_r = (m_r1, ..., m_rN)."""
-        return tuple(s.modality for s in self.segments)
 
 
 def combine_orientations(T_world_object0: np.ndarray, T_object_grasp_v: np.ndarray,
@@ -131,11 +118,11 @@ class PivotingPlan:
         goals.sort(key=lambda q: abs(q[piv] - q_tilde[piv]))
         error: PlanningError | None = None
         candidates = goals[:GRIPPER_PIVOT_CANDIDATES]
-        # The candidates share one request's time limit, so a hopeless pivot costs no more than one plan.
-        budget = max(self.planner.settings.time_limit / len(candidates), MIN_CANDIDATE_TIME)
+        # The candidates share one request's iteration budget, so a hopeless pivot costs no more than one plan.
+        budget = max(self.planner.settings.iterations // len(candidates), MIN_CANDIDATE_ITERATIONS)
         for goal in candidates:
             try:
-                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints, time_limit=budget)[-1]  # l. 17-18
+                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints, iterations=budget)[-1]  # l. 17-18
                 return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints)
             except PlanningError as failure:
                 error = failure
@@ -202,5 +189,5 @@ class PivotMove:
 
     def plan(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
              T_world_goal: np.ndarray) -> PivotResult:
-        """Algorithm 1 for one request."""
+        """Algorithm 1 for one request; the task planner gets it through the registry (PivotAwarePlan)."""
         return PivotingPlan(planner)(q0, T_world_goal, theta0)

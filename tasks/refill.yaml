@@ -8,7 +8,6 @@ pipeline: pipelines/pick_and_place.yaml
 products: [../objects]
 planner:
   planner: RRTConnect
-  time_limit: 2.0
   selection: first_feasible
   workers: 1
   seed: 7

@@ -7,18 +7,35 @@ from typing import Literal
 from pydantic import Field
 
 from runner.config.file_ref import FileRef, FolderRef
-from runner.config.types import unique_names, Name, Pose, PositiveFloat, StrictModel
+from runner.config.types import unique_names, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
 
 # The geometric planners the OMPL 2 Python bindings expose.
 PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "AORRTC", "PRM", "PRMstar", "KPIECE1", "BKPIECE1",
             "LBKPIECE1", "FMT", "BFMT", "BITstar")
 
 
+class Clearance(StrictModel):
+    """Distance kept from the cell on the transfer moves R1 and R4 (4.5) [m].
+
+    At execution the arm is still converging onto R4 (exponential reconnection, 4.9) after the
+    servo moved the grasp to the product's real pose, so the held product and the wrist run up to
+    the servo's correction (~1 cm) off the planned path; with zero clearance they grazed shelves.
+    The approach, lift and place moves (R2, R3, R5) start or end in contact and keep none.
+    """
+
+    held_object: NonNegativeFloat = Field(default=0.01, description="Held product to fixtures [m].")
+    robot: NonNegativeFloat = Field(default=0.01, description="Robot links to fixtures and products [m].")
+
+
 class PlannerSettings(StrictModel):
     """How every motion request of the task is planned."""
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
-    time_limit: PositiveFloat = Field(default=2.0, description="Time limit per planning request [s].")
+    iterations: int = Field(default=2000, ge=1, description="Planner iterations per request: the reproducible "
+                                                            "search budget (same seed, same plan).")
+    time_limit: PositiveFloat = Field(default=30.0, description="Wall-clock guard per request against a hung "
+                                                                "search [s]; reaching it is load-dependent.")
+    clearance: Clearance = Field(default_factory=Clearance, description="Clearance on the transfer moves R1, R4.")
     attempts: int = Field(default=2, ge=1, description="Attempts per request before it fails.")
     selection: Literal["first_feasible", "shortest", "fastest"] = Field(
         default="first_feasible", description="Which grasp's plan is chosen (4.3: the first feasible).")

@@ -52,14 +52,17 @@ class StartInCollisionError(PlanningError):
 
 
 class NoPathError(PlanningError):
-    """The planner found no collision-free path within its time limit."""
+    """The planner found no collision-free path within its iteration budget (or its guard time)."""
 
-    reason = "no_path_within_time_limit"
+    reason = "no_path_within_budget"
 
-    def __init__(self, planner: str, time_limit: float) -> None:
+    def __init__(self, planner: str, iterations: int, timed_out: bool = False, time_limit: float = 0.0) -> None:
         self.planner = planner
+        self.iterations = iterations
+        self.timed_out = timed_out
         self.time_limit = time_limit
-        super().__init__(f"{planner} found no collision-free path within {time_limit:g} s")
+        within = f"the guard time of {time_limit:g} s (load-dependent)" if timed_out else f"{iterations} iterations"
+        super().__init__(f"{planner} found no collision-free path within {within}")
 
 
 class ConstrainedPathError(NoPathError):
@@ -74,7 +77,7 @@ class ConstrainedPathError(NoPathError):
         PlanningError.__init__(self, f"{frame!r} cannot follow its constrained path at "
                                      f"{np.round(self.T_world_stuck[:3, 3], 3).tolist()} m after "
                                      f"{100 * progress:.0f}% of the turn (joint limits or collision)")
-        self.planner, self.time_limit = "constrained path", 0.0
+        self.planner, self.iterations, self.timed_out, self.time_limit = "constrained path", 0, False, 0.0
 
 
 class PathCheckError(PlanningError):
@@ -129,3 +132,13 @@ class UnknownSelectionError(PlanningError):
         self.name = name
         self.valid = sorted(valid)
         super().__init__(f"unknown grasp selection {name!r}; valid: {', '.join(self.valid)}")
+
+
+class NotPivotAwareError(ShelfbotError):
+    """The skill registered for Algorithm 1 has no `plan(planner, q0, theta0, T_world_goal)`."""
+
+    def __init__(self, skill: str, origin: str) -> None:
+        self.skill = skill
+        self.origin = origin
+        super().__init__(f"skill {skill!r} from {origin} has no plan(planner, q0, theta0, T_world_goal) "
+                         f"method, so it cannot plan requests R4/R5 (Algorithm 1)")

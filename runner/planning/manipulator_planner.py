@@ -114,17 +114,17 @@ class ManipulatorPlanner:
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
                   constraints: Sequence[PathConstraint] = (), refine: int = 1,
-                  time_limit: float | None = None) -> np.ndarray:
+                  iterations: int | None = None) -> np.ndarray:
         """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free).
 
         refine > 1 divides the validity-check step, for a re-plan after a failed dense re-check;
-        time_limit [s] overrides the settings' one.
+        iterations overrides the settings' planner iteration budget.
         """
         if self.world.in_collision(q0):
             raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
         valid = self.validity(q0, active, constraints)
         settings = replace(self.settings, check_step=self.settings.check_step / refine,
-                           time_limit=time_limit or self.settings.time_limit)
+                           iterations=iterations or self.settings.iterations)
         sub = straight_or_planned(valid, self.robot.augmented.lowerPositionLimit[active],
                                   self.robot.augmented.upperPositionLimit[active], q0[active],
                                   [g[active] for g in goals], settings)

@@ -1,7 +1,16 @@
-"""OMPL joint-space planning (RRTConnect by default) with path simplification."""
+"""OMPL joint-space planning (RRTConnect by default) with path simplification, reproducible per seed.
+
+A request's outcome must depend on its seed only, never on machine load: OMPL's `solve(time)` and
+`simplifySolution(time)` stop on the wall clock, so the same seed gave other paths (or a timeout)
+on a busy machine. Here the search stops after a fixed number of planner iterations (termination
+checks) and the path is shortened by a fixed number of deterministic PathSimplifier passes; OMPL's
+global seed is reset before each request so every sampler it creates draws the same numbers.
+`time_limit` stays as a guard against a hung search only: with the default budget it does not bind.
+"""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -18,13 +27,28 @@ PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "BKPIEC
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """OMPL planner name, time limit [s], validity-check step [rad], simplification budget [s]."""
+    """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes."""
 
     planner: str = "RRTConnect"
-    time_limit: float = 1.0
+    iterations: int = 2000
+    time_limit: float = 30.0
     check_step: float = 0.02
-    simplify_time: float = 0.05
+    simplify_passes: int = 2
     seed: int = 0
+
+
+class IterationBudget:
+    """Termination after `iterations` checks (deterministic), or past `time_limit` [s] as a guard."""
+
+    def __init__(self, iterations: int, time_limit: float) -> None:
+        self.iterations, self.left = iterations, iterations
+        self.deadline = time.perf_counter() + time_limit
+        self.timed_out = False
+
+    def __call__(self) -> bool:
+        self.left -= 1
+        self.timed_out = self.left > 0 and time.perf_counter() > self.deadline
+        return self.left <= 0 or self.timed_out
 
 
 def _silence_ompl() -> None:
@@ -63,6 +87,22 @@ def _path_array(path: og.PathGeometric, dim: int) -> np.ndarray:
     return np.array([[path.getState(k)[i] for i in range(dim)] for k in range(path.getStateCount())])
 
 
+def simplify(simplifier: og.PathSimplifier, path: og.PathGeometric, passes: int) -> None:
+    """Shorten `path` in place by `passes` rounds of shortcutting and vertex collapsing (no clock).
+
+    ropeShortcutPath tries its shortcuts in a fixed order; reduceVertices, partialShortcutPath and
+    collapseCloseVertices with their default step counts (the number of states) draw a fixed number
+    of shortcuts from the simplifier's own seeded generator.
+    """
+    for _ in range(passes):
+        changed = simplifier.ropeShortcutPath(path)
+        changed = simplifier.reduceVertices(path) or changed
+        changed = simplifier.partialShortcutPath(path) or changed
+        changed = simplifier.collapseCloseVertices(path) or changed
+        if not changed:
+            return
+
+
 def plan_joint_path(valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
                     start: np.ndarray, goals: Sequence[np.ndarray],
                     settings: PlannerSettings = PlannerSettings()) -> np.ndarray:
@@ -71,22 +111,26 @@ def plan_joint_path(valid: Callable[[np.ndarray], bool], lower: np.ndarray, uppe
     ou.RNG.setSeed(int(settings.seed) + 1)
     dim = len(start)
     space = _space(lower, upper)
-    setup = og.SimpleSetup(space)
-    setup.setStateValidityChecker(lambda s: valid(np.array([s[i] for i in range(dim)])))
-    si = setup.getSpaceInformation()
+    si = ob.SpaceInformation(space)
+    si.setStateValidityChecker(lambda s: bool(valid(np.array([s[i] for i in range(dim)]))))
     si.setStateValidityCheckingResolution(settings.check_step / max(space.getMaximumExtent(), 1e-9))
+    si.setup()
+    problem = ob.ProblemDefinition(si)
     goal = ob.GoalStates(si)
     for q in goals:
         goal.addState(_state(space, q))
-    setup.setStartState(_state(space, start))
-    setup.setGoal(goal)
-    setup.setPlanner(_planner(settings.planner, si))
-    status = setup.solve(settings.time_limit)
-    if not setup.haveExactSolutionPath():
-        raise NoPathError(settings.planner, settings.time_limit)
-    if settings.simplify_time > 0:
-        setup.simplifySolution(settings.simplify_time)
-    return _path_array(setup.getSolutionPath(), dim)
+    problem.addStartState(_state(space, start))
+    problem.setGoal(goal)
+    planner = _planner(settings.planner, si)
+    planner.setProblemDefinition(problem)
+    planner.setup()
+    budget = IterationBudget(settings.iterations, settings.time_limit)
+    planner.solve(ob.PlannerTerminationCondition(budget))
+    if not problem.hasExactSolution():
+        raise NoPathError(settings.planner, settings.iterations, budget.timed_out, settings.time_limit)
+    path = problem.getSolutionPath()
+    simplify(og.PathSimplifier(si), path, settings.simplify_passes)
+    return _path_array(path, dim)
 
 
 def straight_line_valid(valid: Callable[[np.ndarray], bool], a: np.ndarray, b: np.ndarray, step: float) -> bool:

@@ -3,6 +3,10 @@
 R1 home -> pre-grasp and R2 -> grasp are standard plans without a held object; R3 lifts with a
 fixed grasp (forced slipping avoidance, 4.3); R4 pre-place and R5 place go through the pivot-aware
 move (Algorithm 1). Grasp candidates are independent, so they can be planned in worker processes.
+
+The transfer moves R1 and R4 keep the task's clearance from the cell (see config Clearance: at
+execution they run ~1 cm off the plan while the servo's correction is absorbed); R2, R3 and R5
+start or end in contact with the product or its support and are planned with none.
 """
 
 from __future__ import annotations
@@ -22,10 +26,10 @@ from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_t
 from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
+from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
 from runner.robot import Robot
-from runner.world import World
-from skills.pivot_move import PivotingPlan, PivotResult
+from runner.world import Clearance, World
 
 SELECTIONS = ("first_feasible", "shortest", "fastest")
 PREPLACE_RISE = 0.02  # the pre-place is also this much above the place [m]
@@ -48,6 +52,8 @@ class GraspProblem:
     attempts: int
     lift_height: float
     preplace_offset: float
+    clearance: Clearance
+    pivot_aware: PivotAwarePlan      # Algorithm 1, from the pivot-aware skill
 
 
 def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]) -> PivotResult:
@@ -73,6 +79,8 @@ class GraspChain:
         resting = product_box(f"pick/{problem.product.name}", problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
+        self.transfer_worlds = {"R1": self.free_world.with_clearance(problem.clearance),
+                                "R4": self.holding_world.with_clearance(problem.clearance)}
 
     def targets(self) -> dict[str, np.ndarray]:
         """Goal poses of (4.5): gripper poses for R1-R3, object poses for R4-R5."""
@@ -97,10 +105,10 @@ class GraspChain:
                                                  Model.STANDARD, kind=name).segment,), "standard")
         return _retrying(self.p.attempts, planner, call)
 
-    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
+    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, world: World, salt: int) -> PivotResult:
         """An object-goal request through Algorithm 1 (R4, R5)."""
-        planner = self.planner(self.holding_world, salt)
-        return _retrying(self.p.attempts, planner, lambda: PivotingPlan(planner)(q, T, theta))
+        planner = self.planner(world, salt)
+        return _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
 
     def run(self) -> GraspAttempt:
         """The chain (4.5); stops at the first failing request and says why.
@@ -133,10 +141,11 @@ class GraspChain:
     def request(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int) -> PivotResult:
         """Dispatch one request of the chain to the right planner and world."""
         if name in ("R1", "R2"):
-            return self.standard(name, q, theta, T, self.free_world, self.approach_opening, index)
+            world = self.transfer_worlds.get(name, self.free_world)
+            return self.standard(name, q, theta, T, world, self.approach_opening, index)
         if name == "R3":
             return self.standard(name, q, theta, T, self.holding_world, self.held.opening, index)
-        return self.pivot_aware(q, theta, T, index)
+        return self.pivot_aware(q, theta, T, self.transfer_worlds.get(name, self.holding_world), index)
 
 
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
@@ -171,29 +180,35 @@ def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExe
 
 
 def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig,
-                   obstacles: list) -> list[GraspProblem]:
+                   obstacles: list, pivot_aware: PivotAwarePlan) -> list[GraspProblem]:
     """One problem per grasp of the product."""
     T = T_base_world(cell)
     s = task.planner
-    settings = PlannerSettings(planner=s.planner, time_limit=s.time_limit, seed=s.seed)
+    settings = PlannerSettings(planner=s.planner, iterations=s.iterations, time_limit=s.time_limit, seed=s.seed)
     place = T @ T_world_target(cell, job.place, product)
+    clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
-                         s.attempts, s.lift_height, s.preplace_offset) for grasp in product.grasps]
+                         s.attempts, s.lift_height, s.preplace_offset, clearance, pivot_aware)
+            for grasp in product.grasps]
 
 
 def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
-              workers: int | None = None) -> TaskPlan:
-    """Plan every job of a task in order; products placed by earlier jobs become obstacles."""
+              workers: int | None = None, pivot_aware: PivotAwarePlan | None = None) -> TaskPlan:
+    """Plan every job of a task in order; products placed by earlier jobs become obstacles.
+
+    pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
+    """
     if task.planner.selection not in SELECTIONS:
         raise UnknownSelectionError(task.planner.selection, SELECTIONS)
     started = time.perf_counter()
     workers = task.planner.workers if workers is None else workers
+    pivot_aware = pivot_aware or registered_pivot_aware()
     obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
     jobs: list[JobPlan] = []
     pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
     try:
         for job in task.jobs:
-            jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool))
+            jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware))
             if jobs[-1].feasible:
                 obstacles.append(product_box(f"placed/{job.name}", library[job.product],
                                              T_base_world(cell) @ T_world_target(cell, job.place, library[job.product])))
@@ -204,10 +219,11 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
 
 
 def plan_job(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig, obstacles: list,
-             pool: ProcessPoolExecutor | None = None) -> JobPlan:
+             pool: ProcessPoolExecutor | None = None, pivot_aware: PivotAwarePlan | None = None) -> JobPlan:
     """All grasp candidates of one job and the chosen one."""
     started = time.perf_counter()
-    attempts = _attempts(grasp_problems(task, job, product, cell, obstacles), task.planner.selection, pool)
+    problems = grasp_problems(task, job, product, cell, obstacles, pivot_aware or registered_pivot_aware())
+    attempts = _attempts(problems, task.planner.selection, pool)
     chosen = choose(attempts, task.planner.selection)
     return JobPlan(job.name, product.name, chosen.grasp if chosen else None, tuple(attempts),
                    time.perf_counter() - started)

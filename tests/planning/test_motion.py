@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -53,7 +55,31 @@ def test_planner_gives_up_when_the_goal_is_walled_in():
     walled = lambda x: not (0.2 < np.max(np.abs(x - 0.6)) < 0.3)  # noqa: E731  a square wall around the goal
     with pytest.raises(NoPathError):
         plan_joint_path(walled, lower, upper, np.array([-0.9, -0.9]), [np.array([0.6, 0.6])],
-                        PlannerSettings(time_limit=0.2))
+                        PlannerSettings(iterations=500))
+
+
+def _slit(x: np.ndarray) -> bool:
+    """A wall at x0 = 0 with a narrow slit near x1 = 0.7: the search needs many iterations."""
+    return abs(x[0]) > 0.05 or abs(x[1] - 0.7) < 0.04
+
+
+def _slowed(valid, delay: float):
+    """The same checker on a loaded machine: every check takes `delay` [s] longer."""
+    def slow(x: np.ndarray) -> bool:
+        time.sleep(delay)
+        return valid(x)
+    return slow
+
+
+def test_same_seed_gives_the_same_path_however_loaded_the_machine_is():
+    lower, upper, start, goal = -np.ones(3), np.ones(3), np.array([-0.8, -0.8, 0.0]), np.array([0.8, -0.8, 0.3])
+    plan = lambda valid, seed: plan_joint_path(valid, lower, upper, start, [goal],  # noqa: E731
+                                               PlannerSettings(seed=seed, check_step=0.05))
+    idle = plan(_slit, 4)
+    assert len(idle) > 2  # the straight line is blocked: the slit had to be found
+    assert np.array_equal(idle, plan(_slit, 4))
+    assert np.array_equal(idle, plan(_slowed(_slit, 2e-5), 4))
+    assert not np.array_equal(idle, plan(_slit, 5))
 
 
 def test_planned_request_goes_around_an_obstacle_and_respects_limits(robot):

@@ -12,9 +12,11 @@ from runner.config.cell import CellConfig
 from runner.config.object import ObjectConfig
 from runner.config.task import TaskConfig
 from runner.dry_run import summary
+from runner.planning.cell_scene import fixture_boxes, held_object
 from runner.planning.task_plan import object_poses
 from runner.planning.task_planner import plan_task
 from runner.robot import DEFAULT_URDF, GRASP_FRAME, Robot
+from runner.world import Clearance, World
 
 HOME = [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]
 TOP = {"xyz": [0.0, 0.0, 0.115], "rpy": [-1.5707963, 1.5707963, 0.0]}
@@ -107,3 +109,31 @@ def test_object_follows_the_fingers_through_the_chosen_plan_and_summary_names_th
     T_end = object_poses(robot, chosen.T_object_grasp, place)[-1]
     assert T_end[2, 3] == pytest.approx(0.45 + 0.01, abs=2e-3)  # on the top board, 1 cm hover
     assert "grasp 'front'" in summary(plan) and "R5" in summary(plan)
+
+
+def _without_clocks(data):
+    """A plan's dict without its wall-clock planning times."""
+    if isinstance(data, dict):
+        return {k: _without_clocks(v) for k, v in data.items() if k != "planning_time"}
+    if isinstance(data, list):
+        return [_without_clocks(v) for v in data]
+    return data
+
+
+def test_two_plans_of_the_same_seed_are_identical(cell, product):
+    first, second = (plan_task(task("shortest", seed=5), {"box_a": product}, cell, workers=1) for _ in range(2))
+    assert _without_clocks(first.to_dict()) == _without_clocks(second.to_dict())
+
+
+def test_transfer_moves_keep_the_clearance_and_the_place_reaches_the_board(cell, product):
+    chosen = plan_task(task("first_feasible"), {"box_a": product}, cell, workers=1).jobs[0].chosen
+    robot = Robot.load()
+    held = held_object(product, next(g for g in product.grasps if g.name == chosen.grasp))
+    boxes = fixture_boxes(cell)
+    clear = Clearance(robot=0.01, held_object=0.01)  # the task's default planner.clearance
+    r4 = World(robot, boxes, held, clear)
+    for segment in chosen.requests[3].segments:
+        assert not any(r4.in_collision(robot.full_q(q, p, held.opening)) for q, p in zip(segment.q, segment.pivot))
+    place = chosen.requests[4].segments[-1]  # R5 keeps none: it ends 1 cm above the board (PLACE_HOVER)
+    near = World(robot, boxes, held, Clearance(held_object=0.015))
+    assert near.in_collision(robot.full_q(place.q_end, place.pivot_end, held.opening))

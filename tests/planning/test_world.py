@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from runner.robot import Robot
-from runner.world import World
+from runner.world import HELD_OBJECT, NO_CLEARANCE, Clearance, World
 from tests.planning import scenes
 
 
@@ -54,3 +54,28 @@ def test_held_object_pose_follows_grasp_and_virtual_joint(robot):
     q = robot.full_q(scenes.HOME, 0.0, world.held.opening)
     T_world_grasp = robot.frame_pose(q, "grasp_frame")
     assert np.allclose(world.object_pose(q) @ T_object_grasp, T_world_grasp)
+
+
+def _first_free_shift(robot, q, direction: np.ndarray, world_of) -> float:
+    """Smallest shift [m] (1 mm steps) along `direction` from the grasp point of a cube free at zero clearance."""
+    centre = robot.frame_pose(q, "grasp_frame")[:3, 3]
+    for shift in np.arange(0.0, 0.3, 0.001):
+        if not world_of(tuple(centre + shift * direction), NO_CLEARANCE).in_collision(q):
+            return float(shift)
+    raise AssertionError("the cube never came free")
+
+
+@pytest.mark.parametrize("held, clearance", [(False, Clearance(robot=0.01)), (True, Clearance(held_object=0.01))])
+def test_clearance_makes_a_box_closer_than_it_count_as_a_collision(robot, held, clearance):
+    obj = scenes.held(scenes.pose(*scenes.TOP_GRASP)) if held else None
+    q = robot.full_q(scenes.HOME, 0.0, obj.opening if held else 0.04)
+    world_of = lambda c, clear: World(robot, [scenes.box("near", c, (0.1, 0.1, 0.1))], obj, clear)  # noqa: E731
+    down = np.array([0.0, 0.0, -1.0])
+    shift = _first_free_shift(robot, q, down, world_of)
+    centre = robot.frame_pose(q, "grasp_frame")[:3, 3]
+    near = tuple(centre + (shift + 0.002) * down)  # ~2 mm from the closest geometry
+    assert not world_of(near, NO_CLEARANCE).in_collision(q)
+    assert world_of(near, clearance).in_collision(q)
+    moving = {a if b == "near" else b for a, b in world_of(near, clearance).colliding_pairs(q)}
+    assert (HELD_OBJECT in moving) == held
+    assert not world_of(tuple(centre + (shift + 0.015) * down), clearance).in_collision(q)

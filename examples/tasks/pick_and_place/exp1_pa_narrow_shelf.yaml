@@ -6,7 +6,7 @@ name: exp1_pa_narrow_shelf
 cell: ../../../cells/action_cube.yaml
 pipeline: ../../../tasks/pipelines/pick_and_place.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: exp1
     product: P_A

@@ -8,7 +8,7 @@ name: exp3_pb_knocked_over
 cell: ../../../cells/action_cube.yaml
 pipeline: ../../../tasks/pipelines/pick_and_place.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.2}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.2}
 stock:
   - {product: P_A, fixture: right_shelf, layer: top, facing: left}
   - {product: P_A, fixture: right_shelf, layer: top, facing: right}

@@ -5,7 +5,7 @@ name: reliability_hold_p_b
 cell: ../../../cells/action_cube.yaml
 pipeline: ../pipelines/reliability.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.15}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7, lift_height: 0.15}
 jobs:
   - name: hold
     product: P_B

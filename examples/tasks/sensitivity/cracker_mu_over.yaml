@@ -4,7 +4,7 @@ name: cracker_mu_over
 cell: ../../../cells/action_cube.yaml
 pipeline: ../../../tasks/pipelines/pick_and_place.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, time_limit: 2.0, selection: first_feasible, workers: 1, seed: 7}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7}
 jobs:
   - name: pivot
     product: cracker_box_mu_over
