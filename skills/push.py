@@ -1,4 +1,15 @@
-"""The blind push of a placed product deeper into its facing (end of 4.4.1)."""
+"""The blind push of a placed product deeper into its facing (end of 4.4.1).
+
+"A last blind pre-programmed maneuver that pushes a bit the object inside the facing to leave
+enough room for a further one": the fingers close, the hand goes down in front of the product to
+`height` above the board, up to `gap` short of where the product's front face should be (the
+target facing's front, the product standing upright in it), strokes `distance` along the facing's
+depth axis, and comes back the same way. The product moves by about distance − gap; how far it
+really moved is the backend's "push" event, reported and judged like a placement.
+
+Pushing low is the thesis' blind choice made explicit: the board's friction, applied as high as the
+grasp (the front grasp holds P_B at 3/4 of its height), tips a tall narrow box over its far edge.
+"""
 
 from __future__ import annotations
 
@@ -6,60 +17,147 @@ import numpy as np
 from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
-from runner.execution.cartesian_interpolation import interpolated_move
+from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move
+from runner.execution.exceptions import CollisionFailure
+from runner.execution.placement import last_push, push_failure
 from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.cell_scene import product_size
+from runner.planning.cell_scene import T_base_world, product_size
 from runner.registry import skill
 from skills.interpolated_move import stream_move
-from skills.release import retreat_direction
 
 CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
-CLEARANCE = 0.01  # the grasp origin stays this far outside the product's box [m]
+PAD_RADIUS = 0.025  # the fingertip pads' radius: the closed hand's front, ahead of the grasp origin [m]
+PAD_HALF_LENGTH = 0.01  # half the two closed pads' thickness along the grasp axis [m]
+HEIGHT_STEP = 0.01  # the push height is raised by this until the hand clears the shelf [m]
+# The fingers close only this far [m] before the face: a product that rocked back upright towards the
+# hand after a tilted release may still stand between the open fingers.
+CLOSING_CLEARANCE = 0.01
 
 
-def depth_behind_face(product, T_object_grasp: np.ndarray) -> float:
-    """Distance [m] from the grasp origin back along −x_grasp to the product's box surface."""
-    size = product_size(product)
-    half, centre = size / 2, np.array([0.0, 0.0, size[2] / 2])
-    p, d = T_object_grasp[:3, 3] - centre, -T_object_grasp[:3, 0]
-    exits = [(half[i] - np.sign(d[i]) * p[i]) / abs(d[i]) for i in range(3) if abs(d[i]) > 1e-9]
-    return float(min(exits))
+class PushGeometry:
+    """Where the push goes, in the base frame: T_base_slot (4, 4) of the target, the product's front face."""
+
+    def __init__(self, ctx: StageContext) -> None:
+        target, cell = ctx.job.place, ctx.cell
+        T_world_slot = cell.fixture(target.fixture).T_world_slot(target.layer, target.facing)
+        self.T_base_slot = T_base_world(cell) @ T_world_slot
+        self.depth = -self.T_base_slot[:3, 0]  # into the facing, unit (3,)
+        self.size = product_size(ctx.product)
+
+    def front(self, T_base_grasp: np.ndarray) -> float:
+        """How far the closed pads reach ahead of the grasp origin along the push direction [m]."""
+        along_axis = abs(float(T_base_grasp[:3, 2] @ self.depth))
+        return PAD_RADIUS * float(np.sqrt(max(1.0 - along_axis ** 2, 0.0))) + PAD_HALF_LENGTH * along_axis
+
+    def gap(self, T_base_grasp: np.ndarray) -> float:
+        """How far [m] the closed pads' front is before the front face of the product upright on the slot."""
+        slot = self.T_base_slot[:3, 3]
+        return float((slot - T_base_grasp[:3, 3]) @ self.depth) - self.size[0] / 2 - self.front(T_base_grasp)
+
+    def height(self, T_base_grasp: np.ndarray) -> float:
+        """Height [m] of the grasp origin above the board."""
+        return float(T_base_grasp[2, 3] - self.T_base_slot[2, 3])
+
+    def standoff(self, T_base_grasp: np.ndarray, gap: float, height: float) -> np.ndarray:
+        """Grasp pose (4, 4): orientation kept, at `height` [m] above the board, the pads `gap` [m] before
+        the front face of the product standing upright on the slot."""
+        p = T_base_grasp[:3, 3] + (self.gap(T_base_grasp) - gap) * self.depth
+        p[2] = self.T_base_slot[2, 3] + height
+        T = T_base_grasp.copy()
+        T[:3, 3] = p
+        return T
 
 
-def translate(ctx: StageContext, direction: np.ndarray, distance: float, speed: float) -> None:
-    """Move the grasp frame by `distance` [m] along the unit vector `direction` (3,), orientation kept."""
-    T_goal = ctx.T_base_grasp()
-    T_goal[:3, 3] += distance * direction
-    stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, speed, 0.5))
+def levelled(T_base_grasp: np.ndarray) -> np.ndarray:
+    """The grasp pose (4, 4) turned about its grasp axis z until the approach axis x is horizontal.
+
+    After a gripper pivot the hand comes from below or above the board's plane; a push with it
+    level keeps the palm and the camera off the board.
+    """
+    z = T_base_grasp[:3, 2]
+    x = T_base_grasp[:3, 0] - (T_base_grasp[:3, 0] @ [0.0, 0.0, 1.0]) * np.array([0.0, 0.0, 1.0])
+    x -= (x @ z) * z
+    if np.linalg.norm(x) < 1e-6:
+        return T_base_grasp.copy()
+    x /= np.linalg.norm(x)
+    T = T_base_grasp.copy()
+    T[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    return T
+
+
+def waypoints(T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth: np.ndarray) -> list[np.ndarray]:
+    """Grasp poses (4, 4) of the push: down in front of the product, to the standoff, `distance` [m] along
+    `depth` (3,), back to the standoff, up, and back to T_back."""
+    T_low, T_pushed = T_standoff.copy(), T_standoff.copy()
+    T_low[:2, 3] = T_back[:2, 3]
+    T_pushed[:3, 3] += distance * depth
+    return [T_low, T_standoff, T_pushed, T_standoff, T_low, T_back]
+
+
+def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float) -> list | None:
+    """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
+    sample of it puts the closed hand into the shelf (the product itself is not in that world)."""
+    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
+    for T in poses:
+        try:
+            move = interpolated_move(ctx.robot, q, T, speed, 0.5)
+        except InterpolationError:
+            return None
+        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, 0.0)) for qk in move.q):
+            return None
+        moves.append(move)
+        q = move.q[-1]
+    return moves
+
+
+def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, float]:
+    """The checked moves of the lowest push from `p.height` up to the current height, the hand as it is
+    or levelled, and that height above the board [m]."""
+    T_now = ctx.T_base_grasp()
+    top = max(geometry.height(T_now), p.height)
+    for h in np.arange(p.height, top + 1e-9, HEIGHT_STEP):
+        for T_hand in (T_now, levelled(T_now)):
+            T_standoff = geometry.standoff(T_hand, p.gap, float(h))
+            moves = checked_moves(ctx, waypoints(T_now, T_standoff, p.distance, geometry.depth), p.speed)
+            if moves is not None:
+                return moves, float(h)
+    raise CollisionFailure(f"no push from {p.height:.3f} m above the board up lets the closed hand clear the "
+                           "shelf", ctx.backend.time())
 
 
 @skill("push")
 class Push:
-    """Close the gripper, touch the product's front face and push it back by `distance`."""
+    """Close the gripper, push the placed product `distance` into its facing, come back."""
 
     class Params(StrictModel):
-        distance: PositiveFloat = Field(default=0.03, description="Push depth into the facing [m].")
+        distance: PositiveFloat = Field(default=0.03, description="Stroke into the facing from the standoff [m].")
+        gap: PositiveFloat = Field(default=0.005, description="Standoff of the closed pads before the face [m].")
+        height: PositiveFloat = Field(default=0.04, description="Grasp origin above the board while pushing [m].")
         speed: PositiveFloat = Field(default=0.03, description="Push speed [m/s].")
-        retreat: PositiveFloat = Field(default=0.08, description="How far the release backed off [m].")
 
     def run(self, ctx: StageContext) -> StageResult:
-        """Closed fingers forward to the front face (+ distance where the backend allows), then back.
-
-        The simulator neither moves placed products on contact nor tells a push from a grasp: a
-        closed hand whose grasp origin enters a product picks it. The stroke therefore stops
-        CLEARANCE short of the face there, and the push depth is reported as not executed.
-        """
+        """Closed fingers down in front of the product, stroke, back; the push event is judged."""
         p, backend = ctx.params, ctx.backend
+        if ctx.job.place.layer is None:
+            return StageResult("no facing to push into (desk target)", {"pushed": 0.0})
+        geometry, T_now = PushGeometry(ctx), ctx.T_base_grasp()
+        if geometry.gap(T_now) < CLOSING_CLEARANCE:
+            T_clear = geometry.standoff(T_now, CLOSING_CLEARANCE, geometry.height(T_now))
+            stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_clear, p.speed, 0.5))
         backend.command_gripper_velocity(-CLOSING_SPEED)
         ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
-        ctx.loop.world, ctx.loop.opening = None, 0.0  # a push touches the product on purpose
-        direction = -retreat_direction(ctx.T_base_grasp())
-        touch = p.retreat - depth_behind_face(ctx.product, ctx.grasp.pose.matrix()) - CLEARANCE
-        pushed = 0.0 if getattr(backend, "scene", None) is not None else p.distance
-        stroke = max(touch + pushed, 0.0)
-        translate(ctx, direction, stroke, p.speed)
-        translate(ctx, -direction, stroke, p.speed)
+        ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
+        since = backend.time()
+        moves, height = push_moves(ctx, geometry, p)
+        for move in moves:
+            stream_move(ctx, move)
         backend.command_gripper_velocity(CLOSING_SPEED)
-        return StageResult(f"stroke {stroke:.3f} m, pushed {pushed:.3f} m of {p.distance:.3f} m",
-                           {"stroke": stroke, "pushed": pushed})
+        push = last_push(backend.events(), since)
+        failure = push_failure(ctx.job.place, push, backend.time())
+        if failure is not None:
+            raise failure
+        moved = float(push.get("moved", 0.0))
+        return StageResult(f"pushed {moved:.4f} m by a {p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
+                           f"{height:.2f} m above the board", {"stroke": p.distance, "pushed": moved,
+                                                               "push_height": height, "yaw": push.get("yaw", 0.0)})

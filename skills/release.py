@@ -2,19 +2,21 @@
 
 from __future__ import annotations
 
-import numpy as np
 from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import interpolated_move
 from runner.execution.placement import last_placement, placement_failure
 from runner.execution.stage_context import StageContext, StageResult
+from runner.planning.cell_scene import PLACE_HOVER
+from runner.planning.retreat import retreat_direction
 from runner.registry import skill
 from skills.interpolated_move import stream_move
 
 RELEASED_FORCE = 0.2  # the force ramp ends here, then the fingers open [N]
 OPENING_SPEED = 0.05  # [m/s]
 RETREAT_SPEED = 0.05  # [m/s]
+SET_DOWN_SPEED = 0.01  # [m/s]
 
 
 def ramp_down(ctx: StageContext, rate: float) -> None:
@@ -28,16 +30,17 @@ def ramp_down(ctx: StageContext, rate: float) -> None:
         ctx.loop.hold(ctx.loop.period)
 
 
-def retreat_direction(T_base_grasp: np.ndarray) -> np.ndarray:
-    """Unit vector (3,) opposite to the approach axis x, made horizontal.
+def set_down(ctx: StageContext, depth: float) -> None:
+    """Lower the grasp frame by `depth` [m] (< 0: raise it) at SET_DOWN_SPEED.
 
-    After a gripper pivot the approach axis is tilted; backing off along it would sweep the
-    hand into the board under or over the product, so the retreat stays level.
+    The planner's place pose leaves the lowest edge PLACE_HOVER above the board. Let go there, a
+    product held tilted (4.4.3) swings in the loosening fingers towards hanging upright and lands
+    off its facing; set down first, the board holds its edge and only then does gravity act on it.
+    The open hand goes back up before it retreats, on the planned place pose's level.
     """
-    d = -T_base_grasp[:3, 0].copy()
-    d[2] = 0.0
-    n = float(np.linalg.norm(d))
-    return d / n if n > 1e-6 else -T_base_grasp[:3, 0]
+    T_goal = ctx.T_base_grasp()
+    T_goal[2, 3] -= depth
+    stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, SET_DOWN_SPEED, 0.5))
 
 
 def retreat(ctx: StageContext, distance: float) -> None:
@@ -56,11 +59,15 @@ class Release:
         force_rate: PositiveFloat = Field(default=2.0, description="Force ramp-down rate [N/s] (FACTS: 2 N/s).")
         opening: PositiveFloat = Field(default=0.02, description="Extra opening beyond the product width [m].")
         retreat: PositiveFloat = Field(default=0.08, description="Retreat distance along −x of the grasp frame, levelled [m].")
+        set_down: float = Field(default=PLACE_HOVER - 0.001, ge=0.0,
+                                description="Lowering onto the board before the release [m] (the place pose hovers).")
 
     def run(self, ctx: StageContext) -> StageResult:
         """Release, check where the product came to rest, retreat."""
         p, backend = ctx.params, ctx.backend
         since = backend.time()
+        if p.set_down > 0.0:
+            set_down(ctx, p.set_down)
         ramp_down(ctx, p.force_rate)
         width = 2.0 * ctx.held.opening + p.opening
         backend.command_gripper_velocity(OPENING_SPEED)
@@ -68,6 +75,8 @@ class Release:
         backend.command_gripper_velocity(0.0)
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
         placement = last_placement(backend.events(), since)
+        if p.set_down > 0.0:
+            set_down(ctx, -p.set_down)
         retreat(ctx, p.retreat)
         failure = placement_failure(ctx.job.place, placement, backend.time())
         if failure is not None:

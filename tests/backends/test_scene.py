@@ -100,16 +100,69 @@ def test_a_placement_on_its_facing_is_reported_settled(shelf_scene) -> None:
     assert product.T_world_object[2, 3] == pytest.approx(T_slot[2, 3])  # settled on the board
 
 
-def test_a_placement_off_its_facing_or_tilted_is_reported(shelf_scene) -> None:
+def tilted_about_y(T: np.ndarray, tilt: float) -> np.ndarray:
+    """T turned by `tilt` [rad] about its own y-axis (the planner's place tilt, 4.4.3): + leans the top to +x."""
+    R = np.eye(4)
+    R[:3, :3] = [[np.cos(tilt), 0, np.sin(tilt)], [0, 1, 0], [-np.sin(tilt), 0, np.cos(tilt)]]
+    return T @ R
+
+
+def test_a_placement_off_its_facing_is_reported(shelf_scene) -> None:
     cell, product_config, scene = shelf_scene
     T = cell.fixture("right_shelf").T_world_slot("middle", "center").copy()
     T[:3, 3] += T[:3, 1] * 0.04  # 4 cm sideways
     off, _ = released_at(scene, product_config, T)
     assert off.upright and not off.on_facing and off.offset == pytest.approx(0.04, abs=1e-6)
-    tilt = 0.4
-    R = np.array([[1, 0, 0], [0, np.cos(tilt), -np.sin(tilt)], [0, np.sin(tilt), np.cos(tilt)]])
-    T_tilted = cell.fixture("right_shelf").T_world_slot("middle", "center").copy()
-    T_tilted[:3, :3] = T_tilted[:3, :3] @ R
-    T_tilted[2, 3] += 0.03
-    tilted, _ = released_at(scene, product_config, T_tilted)
-    assert not tilted.upright and tilted.tilt == pytest.approx(tilt)
+
+
+def test_a_box_let_go_slightly_tilted_rocks_back_upright_about_its_lowest_edge(shelf_scene) -> None:
+    """P_A tilted 0.25 rad towards the robot: its CoM (0.068 m up) still projects inside the front edge
+    (tan 0.25 < 0.025 / 0.068), so gravity turns it back onto its bottom face, the edge staying put."""
+    cell, product_config, scene = shelf_scene
+    T_slot = cell.fixture("right_shelf").T_world_slot("middle", "center")
+    placement, product = released_at(scene, product_config, tilted_about_y(T_slot, 0.25))
+    assert placement.state == "upright" and placement.tilt == pytest.approx(0.0, abs=1e-9)
+    assert placement.release_tilt == pytest.approx(0.25)
+    assert placement.on_facing and placement.offset < 0.01
+    assert product.corners_world()[:, 2].min() == pytest.approx(T_slot[2, 3])
+
+
+def test_a_box_let_go_tilted_beyond_its_footprint_with_nothing_near_falls_over(shelf_scene) -> None:
+    """P_A tilted 0.45 rad towards the open front (tan 0.45 > 0.025 / 0.068): nothing stops it."""
+    cell, product_config, scene = shelf_scene
+    T_slot = cell.fixture("right_shelf").T_world_slot("middle", "center")
+    placement, _ = released_at(scene, product_config, tilted_about_y(T_slot, 0.45))
+    assert placement.state == "fallen" and not placement.on_facing
+    assert placement.tilt == pytest.approx(np.pi / 2, abs=1e-6)
+
+
+def test_a_box_falling_backwards_leans_on_the_back_panel_where_its_top_edge_meets_it(shelf_scene) -> None:
+    """P_A 8 cm from the back panel, let go tilted 0.45 rad towards it: it turns about its back bottom edge
+    (d from the panel) until the top back edge, `height` above that edge, touches the panel: height sin(tilt) = d."""
+    cell, product_config, scene = shelf_scene
+    shelf = cell.fixture("right_shelf")
+    T_slot = shelf.T_world_slot("middle", "center").copy()
+    to_back = 0.08  # back face of the box to the back panel [m]
+    x_back_panel = -shelf.size[0] / 2 + 1.5 * shelf.board
+    T_slot[:3, 3] += T_slot[:3, 0] * (x_back_panel + to_back + 0.025)
+    placement, product = released_at(scene, product_config, tilted_about_y(T_slot, -0.45))
+    assert placement.state == "leaning" and placement.leaning_on == "right_shelf/back"
+    half_depth, height = 0.025, 0.14
+    d = to_back + half_depth * (1 - np.cos(0.45))  # the tilted box's back bottom edge is that far from the panel
+    # within FALL_STEP and the 1 mm the boxes may touch by
+    assert placement.tilt == pytest.approx(np.arcsin(d / height), abs=0.015)
+    assert not placement.upright
+
+
+def test_a_box_falling_sideways_leans_on_its_stocked_neighbour(shelf_scene) -> None:
+    cell, product_config, scene = shelf_scene
+    shelf = cell.fixture("right_shelf")
+    T_slot = shelf.T_world_slot("middle", "center")
+    T_neighbour = T_slot.copy()
+    T_neighbour[:3, 3] += T_slot[:3, 1] * 0.09  # 2 cm between the two boxes' sides
+    scene.products["stock"] = Product("stock", product_config, T_neighbour)
+    R = np.eye(4)
+    R[:3, :3] = [[1, 0, 0], [0, np.cos(0.6), -np.sin(0.6)], [0, np.sin(0.6), np.cos(0.6)]]  # top towards -y...
+    placement, _ = released_at(scene, product_config, T_slot @ np.linalg.inv(R))  # ... so +y: the neighbour
+    assert placement.state == "leaning" and placement.leaning_on == "stock"
+    assert 0.6 < placement.tilt < 0.75

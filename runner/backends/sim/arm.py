@@ -95,6 +95,10 @@ class Arm:
         full[self._fingers] = fingers
         return full
 
+    def full_q(self) -> np.ndarray:
+        """The URDF's configuration (nq,): arm joints and each finger at half the opening [m]."""
+        return self._full(self.q, self.width / 2.0)
+
     def grasp_motion(self) -> FrameMotion:
         """Grasp frame orientation, acceleration (world) and angular rates (grasp frame)."""
         pin.forwardKinematics(self.model, self.data, self._full(self.q, self.width / 2.0),

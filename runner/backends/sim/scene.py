@@ -1,11 +1,13 @@
 """The cell's products: resting on the tray and shelves, picked when the fingers close, placed on release.
 
 A product rests on the highest support (a fixture's collision box) under its centre. It is
-picked when the pads close on it (the grasp origin inside the product, the opening below
-its thickness along the grasp axis); while it still touches its support the support
-carries it and the in-hand physics are frozen. On release it settles on the support under
-it: upright placements are snapped onto the support, tilted ones (beyond `tilt_tolerance`)
-fall over; the facing of the nearest shelf slot and the offset from it are reported.
+picked when the pads close on it from either side (the grasp origin inside the product, the
+opening just below its thickness along the grasp axis: closed fingers pressed into a product
+push it, they do not pick it); while it still touches its support the support carries it and
+the in-hand physics are frozen. On release it settles on the support under it
+(runner.backends.sim.settling: upright, leaning on what it meets, or fallen); a free product the
+hand presses into slides on its board (runner.backends.sim.pushing). The facing of the nearest
+shelf slot and the offset from it are reported.
 """
 
 from __future__ import annotations
@@ -16,10 +18,17 @@ from typing import NamedTuple
 
 import numpy as np
 
+import coal
+
 from runner.backends.sim.in_hand_object import InHandPose
 from runner.backends.sim.object_truth import box_corners, box_size
+from runner.backends.sim.settling import FALLEN, FLAT, LEANING, UPRIGHT, fall, settle, tilt_of
 
 CONTACT_GAP = 0.002  # a product this close above a support [m] rests on it
+# Closing pads meet the faces between two 100 Hz scene ticks: by then they are inside them by at most
+# one tick of closing (4 mm at the WSG's top speed) plus the pad's penetration [m per pad].
+PICK_PENETRATION = 0.006
+OVERLAP_SLACK = 0.001  # boxes touching within this [m] do not overlap (a product against a wall)
 
 
 @dataclass
@@ -36,9 +45,16 @@ class Product:
         T = self.T_world_object if T_world_object is None else T_world_object
         return box_corners(box_size(self.config.geometry)) @ T[:3, :3].T + T[:3, 3]
 
+    def T_world_centre(self, T_world_object: np.ndarray | None = None) -> np.ndarray:
+        """The box's centre frame (the object frame raised half its height). Shape (4, 4)."""
+        T = (self.T_world_object if T_world_object is None else T_world_object).copy()
+        T[:3, 3] += T[:3, 2] * box_size(self.config.geometry)[2] / 2.0
+        return T
+
 
 class Placement(NamedTuple):
-    """Where a released product came to rest: support, tilt [rad], nearest facing and offset [m]."""
+    """Where a released product came to rest: support, resting tilt [rad], state ("upright", "leaning",
+    "fallen") and what it leans on, tilt when let go [rad], nearest facing and offset [m] from its centre."""
 
     product: str
     support: str | None
@@ -47,6 +63,10 @@ class Placement(NamedTuple):
     facing: str | None
     offset: float | None
     on_facing: bool
+    in_facing: bool = False
+    state: str = UPRIGHT
+    leaning_on: str | None = None
+    release_tilt: float = 0.0
 
 
 def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
@@ -55,6 +75,10 @@ def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
     size = box_size(product.config.geometry)
     centre = product.T_world_object[:3, :3] @ np.array([0.0, 0.0, size[2] / 2.0]) + product.T_world_object[:3, 3]
     return float(np.linalg.norm(p_world - centre)) <= float(np.linalg.norm(size)) / 2.0 + margin * math.sqrt(3.0)
+
+
+def _transform(T: np.ndarray) -> coal.Transform3s:
+    return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
 
 
 def _rz(theta: float) -> np.ndarray:
@@ -67,8 +91,7 @@ def _rz(theta: float) -> np.ndarray:
 class Scene:
     """Products among the cell's fixtures (runner.config.cell.CellConfig.fixtures)."""
 
-    def __init__(self, fixtures: list, products: list[Product], tilt_tolerance: float = 0.15,
-                 facing_tolerance: float = 0.02) -> None:
+    def __init__(self, fixtures: list, products: list[Product], facing_tolerance: float = 0.02) -> None:
         self.fixtures = fixtures
         self.boxes = [box for f in fixtures for box in f.collision_boxes()]
         # The boxes stand still: their inverse rotations and origins, stacked for support_under.
@@ -77,7 +100,7 @@ class Scene:
         self._half_xy = np.array([np.asarray(b.size[:2], float) / 2.0 for b in self.boxes]).reshape(-1, 2)
         self._tops = np.array([b.T_world_box[2, 3] + b.size[2] / 2.0 for b in self.boxes])
         self.products = {p.name: p for p in products}
-        self.tilt_tolerance, self.facing_tolerance = tilt_tolerance, facing_tolerance
+        self.facing_tolerance = facing_tolerance
 
     # -- supports -------------------------------------------------------------------------
     def support_under(self, xy: np.ndarray, below: float) -> tuple[str | None, float]:
@@ -102,14 +125,15 @@ class Scene:
 
     # -- picking --------------------------------------------------------------------------
     def graspable(self, T_world_grasp: np.ndarray, width: float) -> Product | None:
-        """A free product the pads close on: grasp origin inside it, thickness along z_grasp >= width."""
+        """A free product the pads close on from either side: grasp origin inside it, its thickness along
+        z_grasp at least the opening `width` [m] but not by more than PICK_PENETRATION per pad."""
         for product in self.products.values():
             if product.T_object_grasp is not None or not _near(product, T_world_grasp[:3, 3]):
                 continue
             T_object_grasp = np.linalg.solve(product.T_world_object, T_world_grasp)
             inside = product.config.geometry.contains(T_object_grasp[:3, 3].tolist(), margin=0.005)
             thickness = float(np.abs(T_object_grasp[:3, 2]) @ box_size(product.config.geometry))
-            if inside and thickness >= width:
+            if inside and width <= thickness <= width + 2.0 * PICK_PENETRATION:
                 return product
         return None
 
@@ -126,34 +150,98 @@ class Scene:
 
     # -- placing --------------------------------------------------------------------------
     def place(self, product: Product, T_world_object: np.ndarray) -> Placement:
-        """Release `product` at T_world_object: settle it on the support below and report."""
+        """Release `product` at T_world_object: lowered onto the support below, settled there, reported."""
         product.T_object_grasp = None
-        z_axis = T_world_object[:3, 2]
-        tilt = math.acos(max(-1.0, min(1.0, float(z_axis[2]))))
         corners = product.corners_world(T_world_object)
         support, top = self.support_under(T_world_object[:3, 3], float(corners[:, 2].max()))
-        settled = T_world_object.copy()
-        upright = tilt <= self.tilt_tolerance
-        if upright:  # snapped upright onto the support, keeping its yaw
-            x_axis = T_world_object[:3, 0]
-            settled = _rz(math.atan2(x_axis[1], x_axis[0]))
-            settled[:3, 3] = T_world_object[:3, 3]
-        settled[2, 3] += (top if support else 0.0) - float(product.corners_world(settled)[:, 2].min())
-        product.T_world_object = settled
-        facing, offset = self.nearest_facing(settled[:3, 3])
-        return Placement(product.name, support, tilt, upright, facing, offset,
-                         upright and offset is not None and offset <= self.facing_tolerance)
+        lowered = T_world_object.copy()
+        lowered[2, 3] += (top if support else 0.0) - float(corners[:, 2].min())
+        rest = settle(self, product, lowered, support)
+        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on,
+                            tilt_of(T_world_object))
+
+    def topple(self, product: Product, direction: np.ndarray) -> Placement:
+        """A product pushed over its leading bottom edge along the horizontal `direction` (2,) falls about it."""
+        support, _ = self.resting_on(product)
+        corners = product.corners_world()
+        bottom = corners[corners[:, 2] <= corners[:, 2].min() + 1e-3]
+        lead = bottom[:, :2] @ direction
+        pivot = bottom[lead >= lead.max() - 1e-3].mean(axis=0)
+        axis = np.cross([0.0, 0.0, 1.0], [direction[0], direction[1], 0.0])
+        rest = fall(self, product, product.T_world_object, pivot, axis / np.linalg.norm(axis), support)
+        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on, 0.0)
+
+    def rest_report(self, product: Product) -> Placement:
+        """Where a free product rests now (after a push), as a Placement."""
+        support, _ = self.resting_on(product)
+        tilt = tilt_of(product.T_world_object)
+        state = UPRIGHT if tilt <= FLAT else (FALLEN if tilt > math.pi / 2 - FLAT else LEANING)
+        return self._rested(product, product.T_world_object, support, state, None, 0.0)
+
+    def _rested(self, product: Product, T_world_object: np.ndarray, support: str | None, state: str,
+                leaning_on: str | None, release_tilt: float) -> Placement:
+        product.T_world_object = T_world_object
+        corners = product.corners_world()
+        facing, offset = self.nearest_facing(np.append(T_world_object[:2, 3], corners[:, 2].min()))
+        on_facing = state != FALLEN and offset is not None and offset <= self.facing_tolerance
+        return Placement(product.name, support, tilt_of(T_world_object), state == UPRIGHT, facing, offset,
+                         on_facing, self.in_facing(facing, corners), state, leaning_on, release_tilt)
+
+    def resting_on(self, product: Product) -> tuple[str | None, float]:
+        """The support (name, top [m]) under a free product's centre."""
+        corners = product.corners_world()
+        return self.support_under(product.T_world_centre()[:3, 3], float(corners[:, 2].min()) + CONTACT_GAP)
+
+    def obstacle_at(self, product: Product, T_world_object: np.ndarray, ignore: set) -> str | None:
+        """The first fixture box or other product the product's box (OVERLAP_SLACK smaller) would overlap
+        at T_world_object (4, 4), the names in `ignore` left out."""
+        box = coal.Box(*np.maximum(box_size(product.config.geometry) - 2 * OVERLAP_SLACK, 1e-4))
+        tf = _transform(product.T_world_centre(T_world_object))
+        request, others = coal.CollisionRequest(), self._obstacles(product, ignore)
+        for name, shape, T in others:
+            if coal.collide(box, tf, shape, _transform(T), request, coal.CollisionResult()):
+                return name
+        return None
+
+    def _obstacles(self, product: Product, ignore: set) -> list:
+        """(name, coal shape, T_world_centre) of every fixture box and other free product."""
+        found = [(b.name, coal.Box(*np.asarray(b.size, float)), b.T_world_box) for b in self.boxes
+                 if b.name not in ignore]
+        found += [(p.name, coal.Box(*box_size(p.config.geometry)), p.T_world_centre())
+                  for p in self.products.values() if p is not product and p.T_object_grasp is None]
+        return found
 
     def nearest_facing(self, p_world: np.ndarray) -> tuple[str | None, float | None]:
         """Nearest shelf slot 'shelf/layer/facing' at this height and the horizontal offset from it [m]."""
         best: tuple[str | None, float | None] = (None, None)
+        for name, shelf, layer, facing in self._slots():
+            T = shelf.T_world_slot(layer.name, facing)
+            if abs(T[2, 3] - p_world[2]) > 0.01:
+                continue
+            d = float(np.hypot(*(T[:2, 3] - p_world[:2])))
+            if best[1] is None or d < best[1]:
+                best = (name, d)
+        return best
+
+    def _slots(self):
+        """(name, shelf, layer, facing) of every shelf facing."""
         for shelf in (f for f in self.fixtures if getattr(f, "type", "") == "shelf"):
             for layer in shelf.layers:
                 for facing in layer.facings:
-                    T = shelf.T_world_slot(layer.name, facing)
-                    if abs(T[2, 3] - p_world[2]) > 0.01:
-                        continue
-                    d = float(np.hypot(*(T[:2, 3] - p_world[:2])))
-                    if best[1] is None or d < best[1]:
-                        best = (f"{shelf.name}/{layer.name}/{facing}", d)
-        return best
+                    yield f"{shelf.name}/{layer.name}/{facing}", shelf, layer, facing
+
+    def in_facing(self, facing: str | None, corners_world: np.ndarray) -> bool:
+        """True when the box corners (8, 3) lie over the facing's part of the board: between the facing's
+        neighbours, in front of the back panel and not beyond the board's front edge."""
+        for name, shelf, layer, slot in self._slots():
+            if name != facing:
+                continue
+            depth, width, _ = shelf.size
+            t = shelf.board
+            local = (corners_world - shelf.T_world_slot(layer.name, slot)[:3, 3]) @ shelf.T_world_slot(
+                layer.name, slot)[:3, :3]  # (8, 3) in the slot frame
+            half_width = (width - 2 * t) / len(layer.facings) / 2
+            x_back, x_front = -depth / 2 + 1.5 * t, depth / 2 + t / 2  # the slot origin is t/2 behind the middle
+            return bool(np.all(np.abs(local[:, 1]) <= half_width + OVERLAP_SLACK)
+                        and np.all(local[:, 0] >= x_back - OVERLAP_SLACK) and np.all(local[:, 0] <= x_front))
+        return False

@@ -3,7 +3,9 @@
 Deterministic given its seed: every noise stream draws from the simulator's one generator
 and the clock advances in whole fixed steps, so a run with the same commands replays exactly.
 With a `Scene`, closing the fingers on a product picks it, opening them places it (events
-"pick", "place"; a product that slips out is a "drop" and then lands where it falls).
+"pick", "place"; a product that slips out is a "drop" and then lands where it falls). The hand's
+shapes pressing into a free product push it on its board; when they let go of it a "push" event
+says how far it moved and where it rests ("pushed", "blocked" at an obstacle, or "tipped").
 """
 
 from __future__ import annotations
@@ -16,8 +18,10 @@ from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
 from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
+from runner.backends.sim.hand_geometry import REACH, HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
-from runner.backends.sim.object_truth import truth_from_config
+from runner.backends.sim.object_truth import box_size, truth_from_config
+from runner.backends.sim.pushing import PushEpisode, push_step
 from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
@@ -40,6 +44,9 @@ class SimBackend:
         self.camera: Camera | None = None  # rgbd() refuses until one is attached
         self._frame: RGBDImage | None = None  # latest rendered frame, replaced at the camera rate
         self._held: Product | None = None
+        self.hand = HandGeometry(simulator.arm.model, simulator.arm.params.urdf)
+        self._pushes: dict[str, PushEpisode] = {}  # free products the hand is in contact with
+        self._let_go: str | None = None  # the product just released, until the opening pads leave it
 
     @staticmethod
     def from_cell(cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3) -> "SimBackend":
@@ -70,6 +77,8 @@ class SimBackend:
         T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.grasp_frame)
         if self._held is None:
             self._try_pick(T_world_grasp)
+            if self._held is None:
+                self._push(T_world_grasp)
             return
         obj, product = self.sim.object, self._held
         if obj.held:
@@ -91,11 +100,47 @@ class SimBackend:
         self._held = product
         self.sim.events.append(BackendEvent(self.sim.time, "pick", "fingers_closed", {"product": product.name}))
 
+    def _push(self, T_world_grasp: np.ndarray) -> None:
+        """Free products near the hand: pushed where its shapes press into them; an episode ends with an event."""
+        near = [p for p in self.scene.products.values() if p.T_object_grasp is None
+                and np.linalg.norm(p.T_world_object[:3, 3] - T_world_grasp[:3, 3]) < REACH]
+        shapes = None
+        for product in near:
+            shapes = shapes or self.hand.place(self.sim.arm.full_q(), self.sim.arm.params.T_world_base)
+            contacts = self.hand.contacts(shapes, box_size(product.config.geometry), product.T_world_centre())
+            if product.name == self._let_go:  # the pads unload as they open: no push
+                self._let_go = product.name if contacts else None
+            elif contacts:
+                self._push_contact(product, contacts)
+        for name in [n for n, e in self._pushes.items() if e.last < self.sim.time]:
+            self._end_push(self._pushes.pop(name))
+
+    def _push_contact(self, product: Product, contacts: list) -> None:
+        episode = self._pushes.setdefault(product.name, PushEpisode(product.name, product.T_world_object.copy(),
+                                                                    self.sim.time))
+        episode.last = self.sim.time
+        support, top = self.scene.resting_on(product)
+        if support is None or episode.tipped:
+            return
+        step = push_step(self.scene, product, contacts, top)
+        episode.add(step)
+        if step.tipped:
+            episode.placement = self.scene.topple(product, step.direction)._asdict()
+
+    def _end_push(self, episode: PushEpisode) -> None:
+        if episode.force == 0.0:  # touched, never pressed
+            return
+        product = self.scene.products[episode.product]
+        placement = episode.placement or self.scene.rest_report(product)._asdict()
+        cause = "tipped" if episode.tipped else ("blocked" if episode.blocked_by else "pushed")
+        self.sim.events.append(BackendEvent(self.sim.time, "push", cause,
+                                            {**placement, **episode.summary(product.T_world_object)}))
+
     def _release(self, product: Product) -> None:
         placement = self.scene.place(product, product.T_world_object)
         self.sim.detach()
-        self._held = None
-        cause = "settled" if placement.upright else "tilted"
+        self._held, self._let_go = None, product.name
+        cause = "settled" if placement.upright else placement.state
         self.sim.events.append(BackendEvent(self.sim.time, "place", cause, placement._asdict()))
 
     # -- arm ------------------------------------------------------------------------------

@@ -1,0 +1,69 @@
+"""The gripper's collision shapes (palm, fingers, fingertip pads, camera) as the plant's contact geometry.
+
+They are the URDF's own collision primitives, placed by Pinocchio's forward kinematics at the
+arm's joint state and finger opening; coal answers how deep they press into a product's box.
+This is the simulator's geometry, built from the URDF the arm already loads, not the planner's.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import NamedTuple
+
+import coal
+import numpy as np
+import pinocchio as pin
+
+HAND_LINKS = ("wsg_palm", "wsg_finger_left", "wsg_fingertip_left", "wsg_finger_right", "wsg_fingertip_right",
+              "camera_link")
+CONTACT_MARGIN = 0.002  # shapes this close to a box [m] still count as touching it (a push goes on)
+REACH = 0.35  # the hand's shapes lie within this of the grasp frame [m]: farther products are skipped
+
+
+class HandContact(NamedTuple):
+    """One hand shape against a box: point p_world (3,) [m], normal (3,) from the hand into the box,
+    signed distance [m] (< 0: pressing in by that much), shape name."""
+
+    p_world: np.ndarray
+    normal: np.ndarray
+    distance: float
+    shape: str
+
+
+def _transform(T: np.ndarray) -> coal.Transform3s:
+    return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
+
+
+class HandGeometry:
+    """Collision primitives of the gripper links of an Arm's URDF (runner.backends.sim.arm.Arm)."""
+
+    def __init__(self, model: pin.Model, urdf: Path) -> None:
+        self.model = model
+        full = pin.buildGeomFromUrdf(model, str(urdf), pin.COLLISION)
+        self.geom = pin.GeometryModel()
+        for obj in full.geometryObjects:
+            if obj.name.rsplit("_", 1)[0] in HAND_LINKS:
+                self.geom.addGeometryObject(obj)
+        self.data = model.createData()
+        self.geom_data = pin.GeometryData(self.geom)
+        self._request = coal.CollisionRequest()
+        self._request.enable_contact = True
+        self._request.security_margin = CONTACT_MARGIN
+
+    def place(self, q_full: np.ndarray, T_world_base: np.ndarray) -> list[tuple[str, object, np.ndarray]]:
+        """(name, coal shape, T_world_shape (4, 4)) of every hand shape at the full configuration q_full."""
+        pin.updateGeometryPlacements(self.model, self.data, self.geom, self.geom_data, q_full)
+        return [(obj.name, obj.geometry, T_world_base @ placement.homogeneous)
+                for obj, placement in zip(self.geom.geometryObjects, self.geom_data.oMg)]
+
+    def contacts(self, shapes: list, size: np.ndarray, T_world_box: np.ndarray) -> list[HandContact]:
+        """Contacts of the placed hand `shapes` (from place()) with a box of full extents `size` [m]
+        centred at T_world_box (4, 4)."""
+        box, tf_box = coal.Box(*np.asarray(size, float)), _transform(T_world_box)
+        found = []
+        for name, shape, T in shapes:
+            result = coal.CollisionResult()
+            if coal.collide(shape, _transform(T), box, tf_box, self._request, result):
+                c = result.getContact(0)
+                found.append(HandContact(np.array(c.pos), np.array(c.normal), float(c.penetration_depth), name))
+        return found
