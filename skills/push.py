@@ -158,6 +158,7 @@ class Push:
         if failure is not None:
             raise failure
         moved = float(push.get("moved", 0.0))
+        metrics = {"stroke": p.distance, "pushed": moved, "push_height": height,
+                   **{k: push[k] for k in ("yaw", "tilt", "in_facing", "force") if k in push}}
         return StageResult(f"pushed {moved:.4f} m by a {p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
-                           f"{height:.2f} m above the board", {"stroke": p.distance, "pushed": moved,
-                                                               "push_height": height, "yaw": push.get("yaw", 0.0)})
+                           f"{height:.2f} m above the board", metrics)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -11,7 +13,9 @@ from runner.config.fixture import BoxFixture
 from runner.config.task import Target
 from runner.config.types import Pose
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement import facing_name, last_placement, placement_failure
+from runner.execution.placement import TILT_TOLERANCE, facing_name, last_placement, placement_failure
+from runner.planning.task_planner import plan_task
+from tests.execution.conftest import execute
 
 
 def _staged(shipped) -> SimBackend:
@@ -68,3 +72,44 @@ def test_a_product_released_away_from_any_facing_is_off_facing_not_a_crash() -> 
     placement = {"upright": True, "tilt": 0.0, "facing": None, "offset": None, "on_facing": False}
     failure = placement_failure(target, placement, 3.0)
     assert isinstance(failure, PlacedOffFacingFailure) and "nan m from the centre" in str(failure)
+
+
+def tilted(loaded, tilt: float):
+    """The standing P_B job with its place tilted by `tilt` [rad] about the grasp axis (4.4.3)."""
+    job = loaded.task.jobs[0]
+    jobs = [job.model_copy(update={"place": job.place.model_copy(update={"tilt": tilt})})]
+    return dataclasses.replace(loaded, task=loaded.task.model_copy(update={"jobs": jobs}))
+
+
+def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(standing, registry,
+                                                                                   tmp_path) -> None:
+    """Its CoM beyond the back bottom edge (tan 0.5 > 0.03 / 0.092), P_B falls back onto the back panel,
+    9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked for."""
+    loaded = tilted(standing[0], -0.5)
+    outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
+    assert outcome.success, outcome.line()
+    placement = outcome.metrics["stages"]["release"]["placement"]
+    assert placement["state"] == "leaning" and placement["leaning_on"] == "left_shelf/back"
+    assert abs(placement["tilt"] - 0.5) <= TILT_TOLERANCE and placement["on_facing"]
+
+
+def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilted(standing, registry,
+                                                                                 tmp_path) -> None:
+    """0.35 rad is past its footprint too: nothing holds it there, it rests on the panel at ~0.5 rad."""
+    loaded = tilted(standing[0], -0.35)
+    outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
+    assert outcome.failure == "placed_tilted", outcome.line()
+    assert outcome.details["state"] == "leaning" and outcome.details["tilt"] - 0.35 > TILT_TOLERANCE
+    assert "asked 0.35 rad" in outcome.message
+
+
+@pytest.mark.parametrize("state, tilt, asked, ok", [("upright", 0.0, 0.3, True), ("leaning", 0.52, -0.5, True),
+                                                   ("leaning", 0.52, 0.35, False), ("fallen", 1.57, 1.5, False),
+                                                   ("leaning", 0.3, 0.0, False)])
+def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(state, tilt, asked,
+                                                                                           ok) -> None:
+    target = Target(fixture="left_shelf", layer="top", facing="center", tilt=asked)
+    placement = {"state": state, "tilt": tilt, "upright": state == "upright", "facing": facing_name(target),
+                 "offset": 0.001, "on_facing": True}
+    failure = placement_failure(target, placement, 1.0)
+    assert (failure is None) == ok and (ok or isinstance(failure, PlacedTiltedFailure))

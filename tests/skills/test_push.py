@@ -1,0 +1,37 @@
+"""The push stage (end of 4.4.1) on the simulator: the placed product really slides deeper into its facing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from runner.config import ConfigLoader
+from runner.execution.task_run import run_task
+from runner.planning.task_planner import plan_task
+from runner.registry import SkillRegistry
+from tests.execution.conftest import variant
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def standing_with_push():
+    """P_B to the top left facing, the shipped pipeline without the servo (staged at its rough pose)."""
+    registry = SkillRegistry.default()
+    loaded = variant(ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"), "pb_left_top",
+                     skip=("visual_servo",))
+    return loaded, plan_task(loaded.task, loaded.products, loaded.cell), registry
+
+
+def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_it_upright_in_its_facing(
+        standing_with_push, tmp_path) -> None:
+    loaded, plan, registry = standing_with_push
+    push = next(s for s in loaded.pipeline.stages if s.skill == "push")
+    assert push.params["distance"] == 0.03
+    outcome = run_task(loaded, plan=plan, runs=tmp_path, registry=registry).outcomes[0]
+    assert outcome.success, outcome.line()
+    pushed = outcome.metrics["stages"]["push"]
+    gap = 0.005  # the skill's default standoff
+    assert 0.03 - gap - 0.003 <= pushed["pushed"] <= 0.03 - gap + 0.002
+    assert pushed["in_facing"] and pushed["tilt"] < 1e-6 and abs(pushed["yaw"]) < 0.01
