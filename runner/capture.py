@@ -2,8 +2,9 @@
 
 The thesis acquires s* "offline by bringing by hand the robot in the desired pregrasp pose"
 (4.3.1); here the product stands on the cell's tray at a nominal pose (label towards the
-robot), the arm goes by IK to each pre-grasp pose, and the eye-in-hand camera's RGB-D frame
-is stored: `<image>` (8-bit RGB PNG) and `<image stem>.depth.png` (16-bit PNG, DEPTH_UNIT per
+robot) or lies there in a given orientation (a knocked-over or upside-down product, 4.4.3-4.4.4,
+whose view has the tray under a different face), the arm goes by IK to each pre-grasp pose, and
+the eye-in-hand camera's RGB-D frame is stored: `<image>` (8-bit RGB PNG) and `<image stem>.depth.png` (16-bit PNG, DEPTH_UNIT per
 count, 0 = no return), at the paths the product YAML names (`pregrasp.image`, `pregrasp.depth`).
 """
 
@@ -14,11 +15,13 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from pydantic import ValidationError
 
-from runner.backends.sim.object_truth import box_size
+from runner.backends.sim.object_truth import box_corners, box_size
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.exceptions import ConfigError
 from runner.config.object import ObjectConfig
+from runner.config.types import Pose
 from runner.config.yaml_source import read_yaml
 from runner.exceptions import ShelfbotError
 from runner.planning.ik import ik_solutions
@@ -45,6 +48,14 @@ class UnknownProductError(ShelfbotError):
     def __init__(self, name: str, valid: list[str]) -> None:
         super().__init__(f"no product {name!r} in the library; products: {', '.join(sorted(valid)) or '(none)'}")
         self.name, self.valid = name, sorted(valid)
+
+
+class UnknownJobError(ShelfbotError):
+    """No job of that name in the task; lists the names there are."""
+
+    def __init__(self, name: str, valid: list[str]) -> None:
+        super().__init__(f"no job {name!r} in the task; jobs: {', '.join(valid) or '(none)'}")
+        self.name, self.valid = name, valid
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,26 +125,45 @@ def load_for_capture(path: Path) -> ObjectConfig:
     return ObjectConfig.model_validate(data)
 
 
-def tray_poses(cell, product: ObjectConfig, count: int = 5) -> list[np.ndarray]:
-    """Candidate T_world_object (4, 4) on the cell's tray, front face towards the robot, nearest first.
+def resting_on_tray(cell, product: ObjectConfig, R_world_object: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """T_world_object (4, 4) with orientation R_world_object (3, 3), its lowest corner on the tray at xy (2,)."""
+    T = np.eye(4)
+    T[:3, :3] = R_world_object
+    lowest = float((box_corners(box_size(product.geometry)) @ R_world_object.T)[:, 2].min())
+    T[:2, 3] = xy
+    T[2, 3] = _tray(cell).T_world_top()[2, 3] - lowest
+    return T
+
+
+def _tray(cell):
+    trays = [f for f in cell.fixtures if getattr(f, "type", "") == "tray"]
+    if not trays:
+        raise ShelfbotError(f"cell {cell.name!r} has no tray to capture products on")
+    return trays[0]
+
+
+def tray_poses(cell, product: ObjectConfig, count: int = 5, R_world_object: np.ndarray | None = None) -> list[np.ndarray]:
+    """Candidate T_world_object (4, 4) on the cell's tray, nearest first: front face towards the robot,
+    or in orientation R_world_object (3, 3) resting on its lowest face.
 
     Several, from the tray's near edge to its far edge: the top pre-grasps of tall products
     are out of reach over the far half and the front pre-grasps too close over the near one.
     The reference view is the camera relative to the object, so where it was taken is free.
     """
-    trays = [f for f in cell.fixtures if getattr(f, "type", "") == "tray"]
-    if not trays:
-        raise ShelfbotError(f"cell {cell.name!r} has no tray to capture products on")
-    tray = trays[0]
+    tray = _tray(cell)
     T_world_top = tray.T_world_top()
     to_base = np.linalg.solve(T_world_top, np.append(cell.robot.base.matrix()[:3, 3], 1.0))[:2]
     axis = int(np.argmax(np.abs(to_base)))
-    room = max(tray.size[axis] / 2 - box_size(product.geometry)[0] / 2 - TRAY_MARGIN, 0.0)
+    facing_robot = rot_z(float(np.arctan2(to_base[1], to_base[0])))
+    R = (T_world_top @ facing_robot)[:3, :3] if R_world_object is None else np.asarray(R_world_object, float)
+    R_top_object = T_world_top[:3, :3].T @ R
+    half = float(np.abs(R_top_object[axis]) @ box_size(product.geometry)) / 2  # extent along the tray axis
+    room = max(tray.size[axis] / 2 - half - TRAY_MARGIN, 0.0)
     poses = []
     for offset in np.linspace(room, -room, count) * np.sign(to_base[axis]):
-        T_top_object = rot_z(float(np.arctan2(to_base[1], to_base[0])))
-        T_top_object[axis, 3] = offset
-        poses.append(T_world_top @ T_top_object)
+        p_top = np.zeros(4)
+        p_top[axis], p_top[3] = offset, 1.0
+        poses.append(resting_on_tray(cell, product, R, (T_world_top @ p_top)[:2]))
     return poses
 
 
@@ -179,13 +209,14 @@ def denoised_depth(depth: np.ndarray) -> np.ndarray:
 
 
 def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.random.Generator,
-                 seed: int = 0) -> CapturedView:
+                 seed: int = 0, poses: list[np.ndarray] | None = None) -> CapturedView:
     """Bring the arm to the grasp's pre-grasp by IK, put the product on the tray, render, write the files.
 
-    A fresh simulator per view, and the product put down once the arm is there: passing
-    through it on the way, the open fingers could close around it and pick it.
+    poses: candidate T_world_object (4, 4) of the product, the first reachable one used (default:
+    tray_poses, standing). A fresh simulator per view, and the product put down once the arm is
+    there: passing through it on the way, the open fingers could close around it and pick it.
     """
-    for T_world_object in tray_poses(cell, product):
+    for T_world_object in tray_poses(cell, product) if poses is None else poses:
         q = pregrasp_configuration(robot, cell, grasp, T_world_object, rng)
         if q is not None:
             break
@@ -208,12 +239,44 @@ def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.rando
     return CapturedView(grasp.name, image, depth_file, T_world_camera, backend.joint_state().position)
 
 
-def capture_product(cell, product_yaml: Path, seed: int = 0) -> list[CapturedView]:
-    """Render and write the reference views of every grasp of the product in `product_yaml`.
+def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.ndarray | None = None,
+                    grasps: list[str] | None = None) -> list[CapturedView]:
+    """Render and write the reference views of the grasps of the product in `product_yaml`.
 
-    cell: a validated runner.config.cell.CellConfig. Returns the views in the order of the grasps.
+    cell: a validated runner.config.cell.CellConfig. T_world_object (4, 4): the product lying there
+    (e.g. a job's pick pose; its orientation kept elsewhere on the tray when that pre-grasp is out
+    of reach), else standing label-out. grasps: only these (default: all). Returns the views in the
+    order of the grasps.
     """
     product = load_for_capture(Path(product_yaml))
+    chosen = [g for g in product.grasps if grasps is None or g.name in grasps]
+    unknown = sorted(set(grasps or []) - {g.name for g in product.grasps})
+    if unknown:
+        raise CaptureError(product.name, unknown[0], f"no such grasp; grasps: {', '.join(g.name for g in product.grasps)}")
+    poses = None
+    if T_world_object is not None:
+        T = np.asarray(T_world_object, float)
+        on_tray = tray_poses(cell, product, R_world_object=T[:3, :3])
+        poses = on_tray if np.allclose(T[:3, 3], 0.0) else [T, *on_tray]  # an orientation only: on the tray
     robot = Robot.load(cell.robot.urdf)
     rng = np.random.default_rng(seed)
-    return [capture_view(robot, cell, product, g, rng, seed) for g in product.grasps]
+    return [capture_view(robot, cell, product, g, rng, seed, poses) for g in chosen]
+
+
+def job_pick_pose(task_yaml: Path, job_name: str) -> np.ndarray:
+    """T_world_object (4, 4) of a job's `pick` in a task YAML, read without validating the task (its
+    products may lack the very views being captured); names the jobs there are."""
+    data = read_yaml(Path(task_yaml)).data
+    jobs = data.get("jobs", []) if isinstance(data, dict) else []
+    for job in (j for j in jobs if isinstance(j, dict)):
+        if job.get("name") == job_name:
+            try:
+                return Pose.model_validate(job.get("pick")).matrix()
+            except ValidationError as exc:
+                raise ShelfbotError(f"{task_yaml}: job {job_name!r} field pick: {exc.errors()[0]['msg']}") from None
+    raise UnknownJobError(job_name, [j.get("name") for j in jobs if isinstance(j, dict)])
+
+
+def pose_from_rpy(rpy: tuple[float, float, float]) -> np.ndarray:
+    """T (4, 4) of roll, pitch, yaw [rad] (the configs' convention), at the origin."""
+    return Pose(xyz=[0.0, 0.0, 0.0], rpy=list(rpy)).matrix()

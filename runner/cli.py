@@ -192,13 +192,22 @@ def _cell(path: Path):
 
 @objects_app.command("capture")
 def objects_capture(name: str, library: LibraryOpt = Path("objects"),
-                    cell: CellOpt = Path("cells/action_cube.yaml"), seed: int = 0) -> None:
+                    cell: CellOpt = Path("cells/action_cube.yaml"), seed: int = 0,
+                    pose: Annotated[Optional[tuple[float, float, float]], typer.Option(
+                        help="Roll pitch yaw (radians) of the product lying on the tray, world frame.")] = None,
+                    task: Annotated[Optional[Path], typer.Option(help="Task YAML of --job.")] = None,
+                    job: Annotated[Optional[str], typer.Option(help="Capture at this job's pick pose.")] = None,
+                    grasp: Annotated[Optional[list[str]], typer.Option(help="Only this grasp (repeatable).")] = None
+                    ) -> None:
     """Render and store a product's pre-grasp reference views (RGB + depth) on the simulator."""
-    from runner.capture import capture_product, product_file
+    from runner.capture import capture_product, job_pick_pose, pose_from_rpy, product_file
 
     the_cell = _cell(cell)
+    if (task is None) != (job is None) or (job is not None and pose is not None):
+        raise _fail("error: --task and --job go together, and not with --pose", EXIT_INVALID)
     try:
-        views = capture_product(the_cell, product_file(library, name), seed=seed)
+        T = job_pick_pose(task, job) if job is not None else (pose_from_rpy(pose) if pose is not None else None)
+        views = capture_product(the_cell, product_file(library, name), seed=seed, T_world_object=T, grasps=grasp)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
     for view in views:

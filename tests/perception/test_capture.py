@@ -3,13 +3,19 @@
 from __future__ import annotations
 
 import shutil
+from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
 
-from runner.capture import (DEPTH_UNIT, UnknownProductError, capture_product, depth_path_for, product_file,
-                            read_depth, write_depth)
+from typer.testing import CliRunner
+
+from runner.backends.sim.sim_backend import SimBackend
+from runner.capture import (DEPTH_UNIT, UnknownJobError, UnknownProductError, averaged_frame, capture_product,
+                            depth_path_for, job_pick_pose, load_for_capture, pose_from_rpy, pregrasp_configuration,
+                            product_file, reach, read_depth, write_depth)
+from runner.cli import app
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
 
@@ -62,3 +68,60 @@ def test_a_new_product_is_found_by_name_before_its_views_exist(tmp_path):
     with pytest.raises(UnknownProductError) as unknown:
         product_file(tmp_path / "objects", "P_Z")
     assert unknown.value.valid == ["P_A"]
+
+
+def lying_product(tmp_path):
+    """examples/objects/P_B_lying.yaml (P_B knocked over, 4.4.3) and P_B's textures in a fresh project folder."""
+    shutil.copytree(ROOT / "objects" / "textures" / "P_B", tmp_path / "objects" / "textures" / "P_B")
+    (tmp_path / "examples" / "objects").mkdir(parents=True)
+    return Path(shutil.copy(ROOT / "examples" / "objects" / "P_B_lying.yaml", tmp_path / "examples" / "objects"))
+
+
+def live_view(cell, robot, path, T_world_object) -> np.ndarray:
+    """BGR image the camera sees at the product's first pre-grasp with the product at T_world_object."""
+    product = load_for_capture(path)
+    q = pregrasp_configuration(robot, cell, product.grasps[0], T_world_object, np.random.default_rng(0))
+    backend = SimBackend.from_cell(cell, seed=1)
+    reach(backend, q)
+    backend.add_product(product.name, product, T_world_object)
+    rgb, _ = averaged_frame(backend, 4, 1.0 / cell.camera.rate)
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR).astype(int)
+
+
+@pytest.mark.slow
+def test_a_product_captured_lying_looks_like_it_will_at_its_pick_pre_grasp_and_standing_it_does_not(
+        tmp_path, cell, robot):
+    """Experiment 3's knocked-over P_B: captured in the job's orientation elsewhere on the tray, the view
+    is the one the camera gets at the job's pre-grasp; captured standing (the default), the tray is under
+    another face and the view is a different image."""
+    path = lying_product(tmp_path)
+    task = ROOT / "examples" / "tasks" / "pick_and_place" / "exp3_pb_knocked_over.yaml"
+    T_pick = job_pick_pose(task, "exp3")
+    live = live_view(cell, robot, path, T_pick)
+    lying = capture_product(cell, path, T_world_object=pose_from_rpy((0.0, 1.5707963, 3.1415927)))[0]
+    assert np.mean(np.abs(cv2.imread(str(lying.image)).astype(int) - live)) < 5.0
+    standing = capture_product(cell, path)[0]
+    assert np.mean(np.abs(cv2.imread(str(standing.image)).astype(int) - live)) > 30.0
+    after = ConfigLoader(SkillRegistry(), root=tmp_path)  # its textures are in the project's objects/
+    assert after.load(path, "object") is not None, after.issues
+
+
+def test_capture_at_a_job_pose_names_the_jobs_when_the_job_is_unknown(tmp_path):
+    task = ROOT / "examples" / "tasks" / "pick_and_place" / "exp3_pb_knocked_over.yaml"
+    with pytest.raises(UnknownJobError) as unknown:
+        job_pick_pose(task, "exp9")
+    assert unknown.value.valid == ["exp3"]
+
+
+def test_the_cli_captures_at_a_job_pick_pose_and_refuses_a_pose_with_a_job(tmp_path, monkeypatch):
+    path = lying_product(tmp_path)
+    task = ROOT / "examples" / "tasks" / "pick_and_place" / "exp3_pb_knocked_over.yaml"
+    base = ["objects", "capture", "P_B_lying", "--library", str(path.parent), "--cell",
+            str(ROOT / "cells" / "action_cube.yaml")]
+    refused = CliRunner().invoke(app, [*base, "--task", str(task), "--job", "exp3", "--pose", "0", "0", "0"])
+    assert refused.exit_code == 2 and "not with --pose" in refused.output
+    done = CliRunner().invoke(app, [*base, "--task", str(task), "--job", "exp3"])
+    assert done.exit_code == 0, done.output
+    assert (path.parent / "images" / "P_B_lying" / "top_camera_up.depth.png").exists()
+    unknown = CliRunner().invoke(app, [*base, "--task", str(task), "--job", "exp9"])
+    assert unknown.exit_code == 2 and "jobs: exp3" in unknown.output
