@@ -28,6 +28,22 @@ class Matches(NamedTuple):
     reference_index: np.ndarray
 
 
+class Window(NamedTuple):
+    """Pixel rectangle [left, right) x [top, bottom) [px] of an image."""
+
+    left: int
+    top: int
+    right: int
+    bottom: int
+
+    @staticmethod
+    def around(pixels: np.ndarray, margin: float, width: int, height: int) -> "Window":
+        """The box of pixels (N, 2) [px], grown by margin [px] and clipped to a width x height image."""
+        lo = np.maximum(np.floor(pixels.min(0) - margin), 0).astype(int)
+        hi = np.minimum(np.ceil(pixels.max(0) + margin), (width, height)).astype(int)
+        return Window(int(lo[0]), int(lo[1]), int(hi[0]), int(hi[1]))
+
+
 def grey(rgb: np.ndarray) -> np.ndarray:
     """Grey uint8 (h, w) of an RGB uint8 image (h, w, 3)."""
     return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
@@ -40,10 +56,14 @@ class KeypointMatcher:
         self.ratio = ratio
         self._orb = cv2.ORB_create(nfeatures=features)
 
-    def detect(self, rgb: np.ndarray) -> Features:
-        """ORB keypoints and descriptors of an RGB image."""
-        keypoints, descriptors = self._orb.detectAndCompute(grey(rgb), None)
-        pixels = np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2) + PIXEL_CENTRE
+    def detect(self, rgb: np.ndarray, window: "Window | None" = None) -> Features:
+        """ORB keypoints and descriptors of an RGB image, or of its window only (pixels in the image's frame)."""
+        image = grey(rgb)
+        left, top = (0, 0) if window is None else (window.left, window.top)
+        if window is not None:
+            image = np.ascontiguousarray(image[window.top:window.bottom, window.left:window.right])
+        keypoints, descriptors = self._orb.detectAndCompute(image, None)
+        pixels = np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2) + PIXEL_CENTRE + (left, top)
         return Features(pixels, descriptors)
 
     def match(self, current: Features, reference: Features) -> Matches:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from skills.servo.keypoint_matcher import KeypointMatcher, fit_homography
+from skills.servo.keypoint_matcher import KeypointMatcher, Window, fit_homography
 
 from tests.perception.conftest import ROOT
 
@@ -46,3 +46,20 @@ def test_unrelated_images_match_almost_nothing():
     blank = np.full((480, 640, 3), 90, np.uint8)
     matches = matcher.match(matcher.detect(blank), matcher.detect(label_image()))
     assert len(matches.current) == 0
+
+
+def test_keypoints_of_a_window_are_in_the_image_frame():
+    """Detected in a window only, the keypoints sit inside it and match the whole image's at the same pixels."""
+    image = np.full((480, 640, 3), 40, np.uint8)
+    image[:, 160:480] = label_image()
+    matcher = KeypointMatcher(500)
+    window = Window.around(np.array([[200.0, 100.0], [420.0, 380.0]]), 10.0, 640, 480)
+    assert window == Window(190, 90, 430, 390)
+    inside = matcher.detect(image, window)
+    assert len(inside.pixels) > 100
+    assert np.all((inside.pixels >= (190, 90)) & (inside.pixels < (430, 390)))
+    matches = matcher.match(inside, matcher.detect(image))
+    assert len(matches.current) > 50
+    gap = np.linalg.norm(matches.current - matches.reference, axis=1)
+    assert np.mean(gap < 1e-6) > 0.15  # full-resolution ones at the very same pixel
+    assert np.median(gap) < 1.5  # the others within a pixel of their coarser pyramid level

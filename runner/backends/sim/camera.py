@@ -257,8 +257,8 @@ class Camera:
         noise = np.multiply(intensity, p.rgb_noise, out=scratch.noise)
         # One intensity draw for the three channels, added in float32 as numpy's rgb + noise[..., None]
         # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
-        noisy = cv2.add(np.copyto(scratch.noisy, rgb) or scratch.noisy,
-                        cv2.merge((noise, noise, noise), dst=scratch.noise3), dst=scratch.noisy)
+        noisy = cv2.add(rgb, cv2.merge((noise, noise, noise), dst=scratch.noise3), dst=scratch.noisy,
+                        dtype=cv2.CV_32F)  # uint8 + float32 in float32, as numpy would
         finite = np.isfinite(depth, out=scratch.finite)
         d = np.add(depth, np.multiply(range_noise, p.depth_noise, out=scratch.noise), out=scratch.noisy_depth)
         np.copyto(d, 0.0, where=np.logical_not(finite, out=finite))
