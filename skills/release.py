@@ -30,14 +30,22 @@ def ramp_down(ctx: StageContext, rate: float) -> None:
         ctx.loop.hold(ctx.loop.period)
 
 
-def set_down(ctx: StageContext, depth: float) -> None:
-    """Lower the grasp frame by `depth` [m] (< 0: raise it) at SET_DOWN_SPEED.
+def set_down_depth(ctx: StageContext) -> float:
+    """How far [m] to lower the product onto the board before letting go.
 
     The planner's place pose leaves the lowest edge PLACE_HOVER above the board. Let go there, a
-    product held tilted (4.4.3) swings in the loosening fingers towards hanging upright and lands
-    off its facing; set down first, the board holds its edge and only then does gravity act on it.
-    The open hand goes back up before it retreats, on the planned place pose's level.
+    product held tilted on purpose (4.4.3) swings in the loosening fingers towards hanging upright
+    and lands off its facing: a tilted target is set down first, so the board holds its edge and
+    gravity then rocks it upright, leans it on what it meets, or lets it fall. An upright target
+    is let go from the hover: whatever the grasp turned it by settles hanging before it lands.
     """
+    if ctx.params.set_down is not None:
+        return ctx.params.set_down
+    return PLACE_HOVER - 0.001 if abs(ctx.job.place.tilt) > 0.0 else 0.0
+
+
+def set_down(ctx: StageContext, depth: float) -> None:
+    """Lower the grasp frame by `depth` [m] (< 0: raise it back, open, before the retreat) at SET_DOWN_SPEED."""
     T_goal = ctx.T_base_grasp()
     T_goal[2, 3] -= depth
     stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, SET_DOWN_SPEED, 0.5))
@@ -59,15 +67,16 @@ class Release:
         force_rate: PositiveFloat = Field(default=2.0, description="Force ramp-down rate [N/s] (FACTS: 2 N/s).")
         opening: PositiveFloat = Field(default=0.02, description="Extra opening beyond the product width [m].")
         retreat: PositiveFloat = Field(default=0.08, description="Retreat distance along −x of the grasp frame, levelled [m].")
-        set_down: float = Field(default=PLACE_HOVER - 0.001, ge=0.0,
-                                description="Lowering onto the board before the release [m] (the place pose hovers).")
+        set_down: float | None = Field(default=None, ge=0.0, description=(
+            "Lowering onto the board before the release [m]; default: the place pose's hover (less 1 mm) "
+            "when the target asks for a tilt, else none."))
 
     def run(self, ctx: StageContext) -> StageResult:
         """Release, check where the product came to rest, retreat."""
         p, backend = ctx.params, ctx.backend
-        since = backend.time()
-        if p.set_down > 0.0:
-            set_down(ctx, p.set_down)
+        since, depth = backend.time(), set_down_depth(ctx)
+        if depth > 0.0:
+            set_down(ctx, depth)
         ramp_down(ctx, p.force_rate)
         width = 2.0 * ctx.held.opening + p.opening
         backend.command_gripper_velocity(OPENING_SPEED)
@@ -75,8 +84,8 @@ class Release:
         backend.command_gripper_velocity(0.0)
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
         placement = last_placement(backend.events(), since)
-        if p.set_down > 0.0:
-            set_down(ctx, -p.set_down)
+        if depth > 0.0:
+            set_down(ctx, -depth)
         retreat(ctx, p.retreat)
         failure = placement_failure(ctx.job.place, placement, backend.time())
         if failure is not None:
