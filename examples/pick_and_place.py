@@ -4,9 +4,17 @@
 
 Each experiment is a task under examples/tasks/pick_and_place/, planned by the task/grasp planner
 and executed by the executor on the simulator. Reported per experiment: the planned modality
-sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), whether it is the one the
-thesis reports, and where the simulated physics left the product after the fingers opened (the
-scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
+sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), which request holds the
+pivot, whether that is the one the thesis reports, and where the simulated physics left the product
+after the fingers opened (the scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
+
+Where the pivot happens (runner/planning/preplace.py gives the reasons). In 4.4 R4 is always a
+fixed grasp (m_41 = 0) and the pivots of exp. 1 and 3 are in R5, at the pre-place. The task
+planner defers a vertical object pivot that Algorithm 1 would do in R4 to R5, so exp. 3 gives
+R5 = (vertical object pivot, fixed) as in the thesis. Exp. 1 keeps its gripper pivot in R4: in
+this cell a level front grasp of the upright P_A cannot reach the pre-place, so the gripper has
+turned before R4 ends (R4 = (gripper pivot, fixed), R5 fixed). `pivot_request` is where the plan
+pivots, `thesis_pivot_request` where the thesis does.
 """
 
 from __future__ import annotations
@@ -51,26 +59,39 @@ def camera_below_grasp(run: ExampleRun) -> bool:
     return bool(robot.frame_pose(q, cell.robot.camera_frame)[2, 3] < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3])
 
 
+def pivot_request(sequences: dict) -> str | None:
+    """The request whose segments include a pivoting one (m = 1); None when nothing pivots."""
+    return next((name for name, s in sequences.items() if 1 in s["modalities"]), None)
+
+
+def pivots_in_r5_only(sequences: dict) -> bool:
+    """R5 = (pivot m=1, fixed m=0) and every other request a single fixed-grasp segment (4.4.1, 4.4.3)."""
+    return bool(sequences) and sequences["R5"]["modalities"] == [1, 0] and \
+        all(s["modalities"] == [0] for name, s in sequences.items() if name != "R5")
+
+
 class Experiment(NamedTuple):
-    """One experiment: its task file, what the thesis planned, and the check of our plan against it."""
+    """One experiment: its task file, what the thesis planned (and its Algorithm 1 branch), our check."""
 
     name: str
     task: str
     thesis: str
     matches: Callable[[dict, ExampleRun], bool]
+    thesis_branch: str | None = None
+    thesis_pivot_request: str | None = None
 
 
 EXPERIMENTS = (
     Experiment("exp1", "pick_and_place/exp1_pa_narrow_shelf.yaml",
                "4.4.1: R5 = (gripper pivot m=1, fixed grasp m=0), all others slipping avoidance",
-               lambda seq, run: bool(pivots(seq, GRIPPER_PIVOT)) and set(pivots(seq, GRIPPER_PIVOT)) <= {"R4", "R5"}),
+               lambda seq, run: len(pivots(seq, GRIPPER_PIVOT)) == 1 and set(pivots(seq, GRIPPER_PIVOT)) <= {"R4", "R5"}
+               and seq[pivots(seq, GRIPPER_PIVOT)[0]]["modalities"] == [1, 0], GRIPPER_PIVOT, "R5"),
     Experiment("exp2", "pick_and_place/exp2_pb_standing.yaml",
                "4.4.2: slipping avoidance in every request, no pivoting",
                lambda seq, run: never_pivots(seq)),
     Experiment("exp3", "pick_and_place/exp3_pb_knocked_over.yaml",
                "4.4.3: R5 = (vertical object pivot with the arm still m=1, fixed grasp m=0)",
-               lambda seq, run: bool(pivots(seq, OBJECT_PIVOT)) and set(pivots(seq, OBJECT_PIVOT)) <= {"R4", "R5"}
-               and not pivots(seq, GRIPPER_PIVOT)),
+               lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, OBJECT_PIVOT) == ["R5"], OBJECT_PIVOT, "R5"),
     Experiment("exp4", "pick_and_place/exp4_pb_upside_down.yaml",
                "4.4.4: a grasp with the camera upside down, fixed grasp throughout",
                # The camera of this cell's URDF sits under the wrist in every horizontal front grasp,
@@ -105,6 +126,9 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
     return {"task": experiment.task, "thesis": experiment.thesis, "grasp": job.chosen_grasp,
             "failed_grasps": {a.grasp: f"{a.failed_request}: {a.reason}" for a in job.attempts if not a.feasible},
             "requests": sequences, "matches_thesis": bool(sequences) and experiment.matches(sequences, run),
+            "pivot_request": pivot_request(sequences),
+            "pivot_branch": sequences[pivot_request(sequences)]["branch"] if pivot_request(sequences) else None,
+            "thesis_branch": experiment.thesis_branch, "thesis_pivot_request": experiment.thesis_pivot_request,
             "camera_below_grasp_at_place": camera_below_grasp(run) if job.feasible else None,
             "grasped_from_above": grasped_from_above(run) if job.feasible else None,
             "outcome": outcome.status, "failure": outcome.failure, "message": outcome.message,

@@ -42,7 +42,8 @@ class PlannerSettings(StrictModel):
     workers: int = Field(default=1, ge=1, description="Worker processes planning grasp candidates in parallel.")
     seed: int = Field(default=0, ge=0, description="Seed of every random choice (IK restarts, sampling).")
     lift_height: PositiveFloat = Field(default=0.10, description="Lift above the pick pose (T_l, 4.3) [m].")
-    preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off from the place pose [m].")
+    preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off out of the facing [m].")
+    preplace_rise: NonNegativeFloat = Field(default=0.02, description="Pre-place height above the place pose [m].")
 
 
 class Target(StrictModel):

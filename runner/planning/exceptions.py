@@ -40,6 +40,20 @@ class GoalInCollisionError(PlanningError):
         super().__init__(f"every IK solution for {frame!r} collides (e.g. {shown})")
 
 
+class GoalRejectedError(PlanningError):
+    """Every collision-free IK solution of the goal failed the planner's goal check (e.g. no retreat)."""
+
+    reason = "goal_rejected"
+
+    def __init__(self, frame: str, T_world_goal: np.ndarray, rejected: int, check: str) -> None:
+        self.frame = frame
+        self.T_world_goal = np.asarray(T_world_goal)
+        self.rejected = rejected
+        self.check = check
+        super().__init__(f"all {rejected} collision-free solutions for {frame!r} at "
+                         f"{np.round(self.T_world_goal[:3, 3], 3).tolist()} m fail: {self.check}")
+
+
 class StartInCollisionError(PlanningError):
     """The start configuration collides."""
 

@@ -9,7 +9,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from runner.planning.exceptions import (GoalInCollisionError, NoHeldObjectError, PathCheckError,
+from runner.planning.exceptions import (GoalInCollisionError, GoalRejectedError, NoHeldObjectError, PathCheckError,
                                         StartInCollisionError, UnreachablePoseError)
 from runner.planning.ik import IKSettings, ik_solutions
 from runner.planning.motion_planner import PlannerSettings, straight_or_planned
@@ -53,13 +53,18 @@ class Plan:
 
 @dataclass(eq=False)
 class ManipulatorPlanner:
-    """Plans single requests in one world; owns its random generator (seeded)."""
+    """Plans single requests in one world; owns its random generator (seeded).
+
+    goal_check: an extra test a collision-free goal configuration must pass (e.g. the place must
+    be left again, runner.planning.retreat); None accepts every one.
+    """
 
     robot: Robot
     world: World
     settings: PlannerSettings = PlannerSettings()
     ik: IKSettings = IKSettings()
     rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
+    goal_check: Callable[[np.ndarray], bool] | None = None
 
     def active(self, model: Model) -> np.ndarray:
         """Coordinates planned: the 7 arm joints, plus the pivot for r_v."""
@@ -102,14 +107,19 @@ class ManipulatorPlanner:
         seeds = self.seeds(q0, active)
         settings = self.ik if len(seeds) == 1 else replace(self.ik, restarts=4, solutions=2)
         solutions: list[np.ndarray] = []
+        rejected = 0
         for _ in range(GOAL_ROUNDS):
             found = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
             solutions += found
             free = [q for q in found if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
-            if free:
-                return sorted(free, key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
+            accepted = [q for q in free if self.goal_check is None or self.goal_check(q)]
+            if accepted:
+                return sorted(accepted, key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
+            rejected += len(free)
             if not solutions:
                 raise UnreachablePoseError(frame, T_goal)
+        if rejected:
+            raise GoalRejectedError(frame, T_goal, rejected, getattr(self.goal_check, "description", "goal check"))
         raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,

@@ -2,7 +2,8 @@
 
 R1 home -> pre-grasp and R2 -> grasp are standard plans without a held object; R3 lifts with a
 fixed grasp (forced slipping avoidance, 4.3); R4 pre-place and R5 place go through the pivot-aware
-move (Algorithm 1). Grasp candidates are independent, so they can be planned in worker processes.
+move (Algorithm 1), a swing of the object in R4 being deferred to R5 (runner.planning.preplace).
+Grasp candidates are independent, so they can be planned in worker processes.
 
 The transfer moves R1 and R4 keep the task's clearance from the cell (see config Clearance: at
 execution they run ~1 cm off the plan while the servo's correction is absorbed); R2, R3 and R5
@@ -27,12 +28,13 @@ from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelect
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
+from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
+from runner.planning.retreat import RetreatCheck
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
 from runner.robot import Robot
 from runner.world import Clearance, World
 
 SELECTIONS = ("first_feasible", "shortest", "fastest")
-PREPLACE_RISE = 0.02  # the pre-place is also this much above the place [m]
 REQUESTS = ("R1", "R2", "R3", "R4", "R5")
 TAIL_SALT = 100  # seed offset of a re-planned R4-R5 tail
 
@@ -52,6 +54,7 @@ class GraspProblem:
     attempts: int
     lift_height: float
     preplace_offset: float
+    preplace_rise: float
     clearance: Clearance
     pivot_aware: PivotAwarePlan      # Algorithm 1, from the pivot-aware skill
 
@@ -81,21 +84,24 @@ class GraspChain:
         self.holding_world = World(robot, problem.obstacles, self.held)
         self.transfer_worlds = {"R1": self.free_world.with_clearance(problem.clearance),
                                 "R4": self.holding_world.with_clearance(problem.clearance)}
+        # R5 must end where the released gripper can back out to the pre-place distance again.
+        self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
 
     def targets(self) -> dict[str, np.ndarray]:
         """Goal poses of (4.5): gripper poses for R1-R3, object poses for R4-R5."""
         T_grasp = self.p.T_base_object @ self.T_object_grasp
         T_lift = T_grasp.copy()
         T_lift[2, 3] += self.p.lift_height
-        T_pre = self.p.T_base_place.copy()
-        T_pre[:3, 3] += self.p.preplace_offset * T_pre[:3, 0] + np.array([0.0, 0.0, PREPLACE_RISE])
+        T_pre = preplace_pose(self.p.T_base_place, self.p.preplace_offset, self.p.preplace_rise)
         return {"R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(), "R2": T_grasp,
                 "R3": T_lift, "R4": T_pre, "R5": self.p.T_base_place}
 
-    def planner(self, world: World, salt: int) -> ManipulatorPlanner:
+    def planner(self, world: World, salt: int, goal_check: Callable[[np.ndarray], bool] | None = None
+                ) -> ManipulatorPlanner:
         """A seeded planner for one request."""
         seed = self.p.settings.seed + salt
-        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed), rng=np.random.default_rng(seed))
+        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed),
+                                  rng=np.random.default_rng(seed), goal_check=goal_check)
 
     def standard(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, world: World, opening: float,
                  salt: int) -> PivotResult:
@@ -105,15 +111,25 @@ class GraspChain:
                                                  Model.STANDARD, kind=name).segment,), "standard")
         return _retrying(self.p.attempts, planner, call)
 
-    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, world: World, salt: int) -> PivotResult:
-        """An object-goal request through Algorithm 1 (R4, R5)."""
-        planner = self.planner(world, salt)
+    def preplace(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
+        """R4 through Algorithm 1; a vertical object pivot is deferred to R5 (runner.planning.preplace)."""
+        planner = self.planner(self.transfer_worlds["R4"], salt)
+        result = _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
+        if result.branch != "vertical_object_pivot":
+            return result
+        q_tilde = self.robot.full_q(q, theta, self.held.opening)
+        return _retrying(self.p.attempts, planner,
+                         lambda: PivotResult((fixed_grasp_preplace(planner, q_tilde, T),), "standard"))
+
+    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
+        """R5: the object-goal request through Algorithm 1, to a place the gripper can retreat from."""
+        planner = self.planner(self.holding_world, salt, self.retreat)
         return _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
 
     def run(self) -> GraspAttempt:
         """The chain (4.5); stops at the first failing request and says why.
 
-        R4's pivot angle decides whether R5 can follow; when R5 fails after R4 succeeded, R4 and R5
+        R4's relative angle at the pre-place decides whether R5 can follow; when R5 fails after R4 succeeded, R4 and R5
         are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
         """
         started = time.perf_counter()
@@ -145,7 +161,9 @@ class GraspChain:
             return self.standard(name, q, theta, T, world, self.approach_opening, index)
         if name == "R3":
             return self.standard(name, q, theta, T, self.holding_world, self.held.opening, index)
-        return self.pivot_aware(q, theta, T, self.transfer_worlds.get(name, self.holding_world), index)
+        if name == "R4":
+            return self.preplace(q, theta, T, index)
+        return self.pivot_aware(q, theta, T, index)
 
 
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
@@ -188,7 +206,7 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
     place = T @ T_world_target(cell, job.place, product)
     clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
-                         s.attempts, s.lift_height, s.preplace_offset, clearance, pivot_aware)
+                         s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance, pivot_aware)
             for grasp in product.grasps]
 
 

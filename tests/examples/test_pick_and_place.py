@@ -22,12 +22,16 @@ def experiments(tmp_path_factory) -> dict:
 
 
 def test_p_a_into_the_narrow_shelf_needs_a_gripper_pivot_and_is_placed(tmp_path) -> None:
-    """4.4.1, the only experiment in the fast suite: R4/R5 pivot the gripper, the rest is fixed grasp."""
+    """4.4.1, the only experiment in the fast suite: one gripper pivot (m = (1, 0)), the rest fixed grasp.
+
+    The thesis pivots in R5; here the pivot is in R4, because a level front grasp of P_A cannot
+    reach the pre-place of this cell (runner/planning/preplace.py).
+    """
     m = pick_and_place.main(tmp_path, ["exp1"])["exp1"]
-    assert m["matches_thesis"]
-    pivoting = [r for r, s in m["requests"].items() if 1 in s["modalities"]]
-    assert pivoting and set(pivoting) <= {"R4", "R5"}
-    assert all(m["requests"][r]["modalities"] == [1, 0] for r in pivoting)
+    assert m["matches_thesis"] and m["pivot_branch"] == m["thesis_branch"] == "gripper_pivot"
+    assert m["pivot_request"] == "R4" and m["thesis_pivot_request"] == "R5"
+    assert m["requests"]["R4"]["modalities"] == [1, 0]
+    assert all(s["modalities"] == [0] for r, s in m["requests"].items() if r != "R4")
     placed_upright_in_its_facing(m)
     assert (tmp_path / "metrics.json").is_file()
 
@@ -43,9 +47,11 @@ def test_p_b_standing_needs_no_pivoting(experiments) -> None:
 def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments) -> None:
     """4.4.3: lying label down, placed between two stocked facings with a tilt; the pivot happens with the arm still."""
     m = experiments["exp3"]
-    assert m["matches_thesis"]
-    pivot = next(s for s in m["requests"].values() if s["branch"] == "vertical_object_pivot")
+    assert m["matches_thesis"] and m["pivot_request"] == "R5"  # line 13 of Algorithm 1, at the pre-place
+    assert m["pivot_branch"] == m["thesis_branch"] == "vertical_object_pivot"
+    pivot = m["requests"]["R5"]
     assert pivot["modalities"] == [1, 0] and pivot["kinds"][0] == "vertical_object_pivot"
+    assert m["requests"]["R4"]["modalities"] == [0]
     assert m["target_tilt"] > 0
     placed_upright_in_its_facing(m)
 

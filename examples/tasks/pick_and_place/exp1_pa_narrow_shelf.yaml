@@ -1,6 +1,8 @@
 # Section 4.4.1: P_A from the tray (8 cm left of its centre, where the shipped task picks it: from the
 # centre the executor's interpolated lift runs out of IK), label towards the robot, into the centre facing of the
-# narrow bottom layer of the right shelf. The thesis' plan: R5 = (gripper pivot, fixed grasp).
+# narrow bottom layer of the right shelf. The thesis' plan: R5 = (gripper pivot, fixed grasp). Here the
+# gripper pivot is in R4: a level front grasp of the upright P_A is out of reach at the pre-place in this
+# cell, so the gripper turns before it gets there (runner/planning/preplace.py).
 kind: task
 name: exp1_pa_narrow_shelf
 cell: ../../../cells/action_cube.yaml

@@ -1,8 +1,8 @@
 # Section 4.4.3: P_B knocked over, lying on its label with its top towards the robot, onto the top
 # layer of the right shelf between two facings already stocked, slightly tilted. The thesis' plan:
-# R5 = (vertical object pivot with the arm still, fixed grasp) - line 13 of Algorithm 1. Here the upright
-# pre-place is out of reach for a horizontal box already, so that pivot opens R4. The lift is raised so
-# the box, hanging from near its top, clears the tray when it swings.
+# R5 = (vertical object pivot with the arm still, fixed grasp) - line 13 of Algorithm 1. R4 keeps the
+# grasp of the lift, so the box reaches the pre-place horizontal and swings upright there, in R5.
+# The lift is raised so the box, held near its top, clears the tray.
 kind: task
 name: exp3_pb_knocked_over
 cell: ../../../cells/action_cube.yaml
