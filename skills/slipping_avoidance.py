@@ -1,6 +1,17 @@
-"""Grasp with slipping avoidance: f_n = k_s f_nLS + |C_d(s) ω̂|, eqs. (3.49)–(3.52)."""
+"""Grasp with slipping avoidance: f_n = k_s f_nLS + |C_d(s) ω̂|, eqs. (3.49)–(3.52).
+
+C_d is the thesis' (k_d 10, z_d 250, p_d 7) unless a stage asks for the author's deployed filter
+(`dynamic_filter: deployed`, FACTS). Measured on the cell's noisy sensors (examples/
+dynamic_filter_experiment.py, examples/reliability_experiment.py): the deployed filter carries a
+product up with a median 1.9 N instead of 3.4 N (peaks 3.0 against 6.4 N), but in the slow rotation
+about the pivot axis of table 4.1 it lets the object turn 0.43 rad against 0.003 rad (the brief
+slipping-avoidance spells between the legs no longer stop it) and the fixed-grasp motions 2-3 mrad
+against 0.1 mrad. Both give the shipped task the same outcomes. The default stays the thesis'.
+"""
 
 from __future__ import annotations
+
+from typing import Literal
 
 from pydantic import Field
 
@@ -9,12 +20,19 @@ from runner.execution.exceptions import GraspFailure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.segment import SLIPPING_AVOIDANCE
 from runner.registry import skill
-from skills.contact import LimitSurface
+from skills.contact import THESIS_GAINS, DynamicGains, LimitSurfaceCache, deployed_gains
 from skills.pivoting import GraspControlConfig, ModalGraspController
 
 CLOSING_SPEED = 0.05  # fingers close this fast [m/s] until just short of the product
 CLOSING_GAP = 0.004  # ... that is, until the opening is this much wider than the product [m]
 CLOSING_TIMEOUT = 3.0  # longest wait for contact [s]
+DEFAULT_FILTER = "thesis"  # see the measurements in the module docstring
+
+
+def dynamic_gains(params: "SlippingAvoidance.Params") -> DynamicGains:
+    """C_d's k_d [N s/rad], z_d, p_d [rad/s]: the named filter's, each overridden where the stage sets it."""
+    base = THESIS_GAINS if params.dynamic_filter == "thesis" else deployed_gains()
+    return DynamicGains(*(base[i] if v is None else v for i, v in enumerate((params.k_d, params.z_d, params.p_d))))
 
 
 @skill("slipping_avoidance")
@@ -23,12 +41,24 @@ class SlippingAvoidance:
 
     class Params(StrictModel):
         k_s: PositiveFloat = Field(default=1.1, description="Static safety gain k_s on f_nLS (3.50) [-].")
-        k_d: PositiveFloat = Field(default=10.0, description="Dynamic gain k_d of C_d(s) (3.51) [N s/rad].")
-        p_d: PositiveFloat = Field(default=7.0, description="Pole p_d of C_d(s) [rad/s].")
-        z_d: PositiveFloat = Field(default=250.0, description="Zero z_d of C_d(s) [rad/s].")
+        dynamic_filter: Literal["thesis", "deployed"] = Field(
+            default=DEFAULT_FILTER, description="C_d(s) of (3.52): 'thesis' k_d 10, z_d 250, p_d 7 (3.5.1); "
+            "'deployed' the author's p + F(s), p 13, DC gain 35, corner 1.43 rad/s = 13 (s+5.28)/(s+1.43).")
+        k_d: PositiveFloat | None = Field(default=None, description="Dynamic gain k_d of C_d(s) (3.51) [N s/rad]; "
+                                          "overrides dynamic_filter's.")
+        p_d: PositiveFloat | None = Field(default=None, description="Pole p_d of C_d(s) [rad/s]; overrides "
+                                          "dynamic_filter's.")
+        z_d: PositiveFloat | None = Field(default=None, description="Zero z_d of C_d(s) [rad/s]; overrides "
+                                          "dynamic_filter's.")
         contact_force: PositiveFloat = Field(default=0.8, description="Force at which contact is declared [N].")
         approach_force: PositiveFloat = Field(default=1.7, description="Force commanded while closing [N].")
         settle_time: PositiveFloat = Field(default=0.5, description="Hold time before the next stage [s].")
+
+    def __init__(self, params: "SlippingAvoidance.Params") -> None:
+        self.params = params
+        # One LimitSurface per pad shape k for the whole run (building one takes ~0.25 s); the
+        # executor builds a skill instance once per run, so the tables live exactly that long.
+        self.surfaces = LimitSurfaceCache()
 
     def run(self, ctx: StageContext) -> StageResult:
         """Close fast to the product, then at the approach force until contact, then hand over to (3.50)."""
@@ -42,8 +72,9 @@ class SlippingAvoidance:
             raise GraspFailure(f"no contact force {p.contact_force} N within {CLOSING_TIMEOUT} s",
                                backend.time(), width=backend.gripper_state().width)
         contact_time = backend.time() - started
-        config = GraspControlConfig.from_configs(ctx.product, ctx.cell, p.k_s, p.k_d, p.p_d, p.z_d)
-        controller = ModalGraspController(config, backend.T_grasp_finger, LimitSurface(ctx.cell.pad.k))
+        gains = dynamic_gains(p)
+        config = GraspControlConfig.from_configs(ctx.product, ctx.cell, p.k_s, gains.k_d, gains.p_d, gains.z_d)
+        controller = ModalGraspController(config, backend.T_grasp_finger, self.surfaces.get(ctx.cell.pad.k))
         controller.set_modality(SLIPPING_AVOIDANCE)
         loop.controller, loop.holding = controller, True
         ctx.use_world("holding", ctx.held.opening)

@@ -12,10 +12,14 @@ def _peak(values: np.ndarray) -> float | None:
 
 
 def grasp_metrics(trace: ExecutionTrace) -> dict:
-    """Peak and mean commanded force [N], peak |ω̂| [rad/s] (max slip rate), peak f_t [N], |τ_n| [N m]."""
+    """Peak and mean commanded force [N], peak |ω̂| [rad/s], peak f_t [N], |τ_n| [N m].
+
+    ω̂ is the slip observer's estimate (3.32), not a measured slip: hence `max_estimated_slip_rate`.
+    The backend's events carry no in-hand angle, and the runner does not read the simulator's.
+    """
     _, f_n = trace.signal("f_n")
     return {"max_f_n": _peak(f_n), "mean_f_n": float(np.mean(f_n)) if len(f_n) else None,
-            "max_slip_rate": _peak(trace.signal("omega_hat")[1]), "max_f_t": _peak(trace.signal("f_t")[1]),
+            "max_estimated_slip_rate": _peak(trace.signal("omega_hat")[1]), "max_f_t": _peak(trace.signal("f_t")[1]),
             "max_tau_n": _peak(trace.signal("tau_n")[1]),
             "max_tracking_error": tracking_error(trace)}
 

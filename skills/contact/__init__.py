@@ -17,9 +17,9 @@ from skills.contact.pressure import (PressureDistribution, contact_radius, f_t_m
                                      xi, xi_nu)
 from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState, integrate_slider
 from skills.contact.slider_friction import max_dry_torque, sigma1, slip_output, torque_about_cor
-from skills.contact.slipping_avoidance_controller import (GraspForceCommand,
+from skills.contact.slipping_avoidance_controller import (THESIS_GAINS, DynamicGains, GraspForceCommand,
                                                           SlippingAvoidanceConfig,
-                                                          SlippingAvoidanceController)
+                                                          SlippingAvoidanceController, deployed_gains)
 from skills.contact.slip_observer import ObserverOutput, SlipObserver, WrenchMeasurement
 from skills.contact.two_fingers import GraspWrench, combine_fingers
 from skills.contact.velocity_controller import (VelocityCommand, VelocityControlConfig,
@@ -31,6 +31,7 @@ from skills.contact.viscous_limit_surface import (Wrench, dry_wrench, friction_w
 __all__ = [
     "RadiusFit", "RubFit", "ShapeFit", "fit_pressure_shape", "fit_radius_model", "fit_rub",
     "k_from_xi_nu", "radius_from_penetration", "xi_nu_from_torque",
+    "THESIS_GAINS", "DynamicGains", "deployed_gains",
     "Feasibility", "GraspEstimate", "GraspEstimator", "GraspForceCommand", "PivotingCommand",
     "PivotingConfig", "PivotingController", "PivotingMode", "SlippingAvoidanceConfig",
     "SlippingAvoidanceController", "VelocityCommand", "VelocityControlConfig",

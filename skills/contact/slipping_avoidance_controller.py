@@ -36,6 +36,30 @@ class SlippingAvoidanceConfig:
             raise ContactModelError("force limits need 0 <= f_min <= f_max", (self.f_min, self.f_max))
 
 
+class DynamicGains(NamedTuple):
+    """C_d(s) = k_d (s + z_d) / (s + p_d) of (3.52): k_d [N s/rad], z_d, p_d [rad/s]."""
+
+    k_d: float
+    z_d: float
+    p_d: float
+
+
+# Section 3.5.1: "tuned in a worst case scenario to the values k_d = 10, p_d = 7, z_d = 250".
+THESIS_GAINS = DynamicGains(10.0, 250.0, 7.0)
+
+
+def deployed_gains(p: float = 13.0, dc_gain: float = 35.0, corner: float = 1.43) -> DynamicGains:
+    """The author's deployed C_d (FACTS): p + F(s), F a first-order low-pass, in the form of (3.52).
+
+    p + K / (1 + s/w_c) = p (s + w_c (1 + K/p)) / (s + w_c): k_d = p [N s/rad], z_d = w_c (1 + K/p),
+    p_d = w_c [rad/s]. With p 13, K 35, w_c 1.43 rad/s: 13 (s + 5.28) / (s + 1.43), DC gain 48
+    (the thesis' gains: 357) and the same high-frequency gain class (13 against 10).
+    """
+    if not (p > 0.0 and dc_gain >= 0.0 and corner > 0.0):
+        raise ContactModelError("deployed C_d needs p > 0, DC gain >= 0, corner > 0", (p, dc_gain, corner))
+    return DynamicGains(p, corner * (1.0 + dc_gain / p), corner)
+
+
 class GraspForceCommand(NamedTuple):
     """Commanded normal force f_n [N] (per finger, limited) with its static and dynamic parts [N]."""
 

@@ -1,8 +1,8 @@
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.slipping_avoidance_controller import (SlippingAvoidanceConfig,
-                                                          SlippingAvoidanceController)
+from skills.contact.slipping_avoidance_controller import (THESIS_GAINS, SlippingAvoidanceConfig,
+                                                          SlippingAvoidanceController, deployed_gains)
 
 from .harness import SliderPlant
 
@@ -66,3 +66,20 @@ def test_sudden_load_is_stopped_with_less_rotation_than_static_only(params, ls):
 def test_invalid_gains_raise():
     with pytest.raises(ContactModelError):
         SlippingAvoidanceConfig(z_d=5.0, p_d=7.0)
+
+
+def test_the_deployed_filter_is_p_plus_a_first_order_low_pass_written_as_3_52():
+    """FACTS: |p ω̂ + F(s) ω̂|, p 13, F of DC gain 35 and corner 1.43 rad/s, is k_d (s+z_d)/(s+p_d)."""
+    gains = deployed_gains()
+    for w in (0.0, 0.3, 1.43, 7.0, 100.0, 1e4):
+        s = 1j * w
+        deployed = 13.0 + 35.0 / (1.0 + s / 1.43)
+        assert gains.k_d * (s + gains.z_d) / (s + gains.p_d) == pytest.approx(deployed, rel=1e-12)
+    assert gains.k_d * gains.z_d / gains.p_d == pytest.approx(48.0)  # DC gain; the thesis' is 10*250/7
+    assert THESIS_GAINS.k_d * THESIS_GAINS.z_d / THESIS_GAINS.p_d == pytest.approx(357.1, abs=0.1)
+    SlippingAvoidanceConfig(k_d=gains.k_d, z_d=gains.z_d, p_d=gains.p_d)  # a valid (3.52) filter
+
+
+def test_the_deployed_filter_needs_positive_parameters():
+    with pytest.raises(ContactModelError):
+        deployed_gains(p=0.0)
