@@ -43,7 +43,8 @@ from runner.world import HeldObject, World  # noqa: E402
 TASK = "reliability/hold_p_b.yaml"
 TABLE_4_1 = {"slow": {"mean": 0.104, "max": 0.181}, "fast": {"mean": 0.112, "max": 0.194}}  # [rad]
 AMPLITUDE = {"translation": 0.05, "rotation": 0.3}  # [m], [rad]
-# Peak tool speeds [m/s], [rad/s] of the quintic time law. Fast turns at the planner's pivot speed limit
+# Peak tool speeds [m/s], [rad/s] of the quintic time law, upper bounds: a leg is slowed further where
+# it would exceed the arm's joint limits (`stretch`). Fast turns at the planner's pivot speed limit
 # (runner.robot.PIVOT_SPEED), the fastest any plan asks the virtual joint to follow; slow at a quarter.
 SPEEDS = {"slow": (0.05, PIVOT_SPEED / 4), "fast": (0.25, PIVOT_SPEED)}
 HOLD_POSITION = np.array([0.75, -0.1, 0.4])  # where the motions start, base frame [m]
@@ -78,16 +79,34 @@ def tool_offset(motion: Motion, amount: float) -> np.ndarray:
     return T
 
 
+def stretch(robot: Robot, move) -> float:
+    """Time-scale factor >= 1 [-] that keeps a move within the arm's joint speed and acceleration limits.
+
+    Slowing the time law by k divides joint speeds by k and accelerations by k^2. A move the arm
+    cannot follow is not a fast motion but a tracking error (1.2 rad before this, with the
+    rotation about z asking 2.8 times joint 5's acceleration limit), and the 4.1 switch, timed
+    on the command, then fires while the real wrist still turns at 1 rad/s; the thesis
+    synchronises the switch with the joint state.
+    """
+    t = np.linspace(0.0, move.duration, 400)
+    speed = np.max(np.abs(move.spline(t, 1)) / robot.velocity_limits)
+    acceleration = np.max(np.abs(move.spline(t, 2)) / robot.acceleration_limits)
+    return max(1.0, float(speed), float(np.sqrt(acceleration)))
+
+
 def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest: t (n,) [s], q (n, 7)."""
+    """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest and within the arm's
+    limits (`stretch`): t (n,) [s], q (n, 7) [rad]."""
     ts, qs, t0, q = [np.zeros(1)], [q0[None]], 0.0, q0
     for T in goals:
         move = interpolated_move(robot, q, T, *speeds)
-        samples = np.arange(SAMPLE_STEP, move.duration, SAMPLE_STEP).tolist() + [move.duration]
-        ts.append(t0 + np.array(samples))
-        qs.append(move.spline(samples))
-        t0, q = t0 + move.duration, move.q[-1]
+        k = stretch(robot, move)
+        duration = k * move.duration
+        samples = np.array(np.arange(SAMPLE_STEP, duration, SAMPLE_STEP).tolist() + [duration])
+        ts.append(t0 + samples)
+        qs.append(move.spline(samples / k))
+        t0, q = t0 + duration, move.q[-1]
     return np.concatenate(ts), np.vstack(qs)
 
 

@@ -41,6 +41,7 @@ class GraspControlConfig:
     slipping_avoidance: SlippingAvoidanceConfig
     pivoting: PivotingConfig
     sigma0: float = 50.0
+    force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
 
     @staticmethod
     def from_configs(product, cell, k_s: float, k_d: float, p_d: float, z_d: float) -> "GraspControlConfig":
@@ -49,7 +50,8 @@ class GraspControlConfig:
         contact = ContactParams(mu=product.mu, beta_A=product.beta_A, delta=pad.delta, gamma=pad.gamma, k=pad.k)
         limits = {"f_min": gripper.min_force, "f_max": gripper.max_force}
         return GraspControlConfig(contact, SlippingAvoidanceConfig(k_s=k_s, k_d=k_d, z_d=z_d, p_d=p_d, **limits),
-                                  PivotingConfig(k_s=k_s, **limits), pad.sigma0)
+                                  PivotingConfig(k_s=k_s, **limits), pad.sigma0,
+                                  gripper.dead_band / gripper.force_gain)
 
 
 def grasp_measurement(left: FingerWrench, right: FingerWrench,
@@ -73,6 +75,7 @@ class ModalGraspController:
         self.modality = SLIPPING_AVOIDANCE
         self._state = GraspSample(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, SLIPPING_AVOIDANCE)
         self._target = 0.0  # f_nP of the latest pivoting step [N]
+        self._f_measured = 0.0  # the pads' latest measured normal force, per pad [N]
         self.rejected = 0  # observer samples dropped as implausible (see OMEGA_PLAUSIBLE)
 
     @property
@@ -88,25 +91,34 @@ class ModalGraspController:
         if modality == PIVOTING:
             mode = PivotingMode.OBJECT_PIVOTING if maneuver == OBJECT_PIVOT else PivotingMode.GRIPPER_PIVOTING
             self.pivoting.start(mode, self._state.f_n)
-        else:
+        elif self.pivoting.mode is not PivotingMode.OBJECT_PIVOTING:
             self.pivoting.finish()
+        # An object pivot ends itself: slipping avoidance comes back once the decay reaches f_nP
+        # (3.6.1), not when the plan's hold segment (or its per-sample switch) says 0 first.
 
     def ready(self) -> bool:
         """The modality's force is established: always for slipping avoidance, f_nP reached for pivoting.
 
-        f_nP follows the measured f_t, whose noise alone moves it by a few hundredths of a newton:
-        reached means within REACHED of it (or the configured tolerance, if larger).
+        f_nP follows the measured f_t, whose noise moves it by a few hundredths of a newton: the
+        object pivot's decaying command counts as reached within REACHED of it (or the configured
+        tolerance). A gripper pivot commands f_nP at once (3.6.2), so there the force the pads
+        measure is judged, and the gripper's force loop does not act on errors under its
+        resolution (appendix C: 5 mm/s dead band), which is then the tolerance if larger.
         """
-        if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE:
+        mode, cfg = self.pivoting.mode, self.config
+        if mode is PivotingMode.SLIPPING_AVOIDANCE:
             return True
-        tolerance = max(self.config.pivoting.reach_tolerance, REACHED * self._target)
-        return abs(self.pivoting.f_command - self._target) <= tolerance
+        tolerance = max(cfg.pivoting.reach_tolerance, REACHED * self._target)
+        if mode is PivotingMode.OBJECT_PIVOTING:
+            return abs(self.pivoting.f_command - self._target) <= tolerance
+        return self._f_measured - self._target <= max(tolerance, cfg.force_resolution)
 
     def step(self, dt: float, left: FingerWrench, right: FingerWrench) -> float:
         """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""
         w = grasp_measurement(left, right, self.frames)
         share = w.per_finger()
         measurement = WrenchMeasurement(share.f_t, share.tau_n, share.f_n)
+        self._f_measured = share.f_n
         for _ in range(OBSERVER_SUBSTEPS):
             est = self.estimator.step(dt / OBSERVER_SUBSTEPS, measurement)
         if not abs(est.omega_hat) <= OMEGA_PLAUSIBLE:

@@ -23,7 +23,7 @@ class PivotingMode(Enum):
 
 @dataclass(frozen=True)
 class PivotingConfig:
-    """time_constant [s] of the decay; reach_tolerance [N] declares f_nP reached;
+    """time_constant [s] of the object pivot's decay; reach_tolerance [N] declares f_nP reached;
     cor_limit [-] |c~| bound for object pivoting (3.6.1); torque_zero [N m] for gripper
     pivoting (3.6.2, FACTS 0.005); f_min, f_max [N] command limits."""
 
@@ -77,10 +77,10 @@ def gripper_pivoting_feasibility(tau_n: float, torque_zero: float) -> Feasibilit
 
 
 class PivotingController:
-    """Exponential decay of the command to f_nP, then hand-back to slipping avoidance.
+    """Object pivoting: exponential decay of the command to f_nP, then hand-back to slipping avoidance.
 
-    Object pivoting hands back on its own once f_nP is reached; gripper pivoting holds
-    f_nP until finish() (the arm's rotation is done).
+    Object pivoting hands back on its own once f_nP is reached; gripper pivoting commands
+    f_nP from its start until finish() (the arm's rotation is done).
     """
 
     def __init__(self, params: ContactParams, config: PivotingConfig = PivotingConfig(),
@@ -114,15 +114,24 @@ class PivotingController:
         return Feasibility(True, "")
 
     def step(self, dt: float, estimate: GraspEstimate) -> PivotingCommand:
-        """One sample: f <- f_nP + (f - f_nP) e^(-dt/T), limited; (3.54) and Section 3.6."""
+        """One sample: object pivoting f <- f_nP + (f - f_nP) e^(-dt/T) (3.6.1); gripper pivoting f = f_nP (3.6.2).
+
+        f_nP = k_s f_t / mu (3.54), limited to [f_min, f_max].
+        """
         cfg = self.config
         f_target = clamp(pivoting_force(estimate.f_t, self.params.mu, cfg.k_s), cfg.f_min, cfg.f_max)
         feasibility = self._feasibility(estimate)
         if self.mode is PivotingMode.SLIPPING_AVOIDANCE:
             command = self.slipping_avoidance.step(dt, estimate)
             return PivotingCommand(command.f_n, command.f_n, self.mode, feasibility)
-        self.f_command = f_target + (self.f_command - f_target) * math.exp(-dt / cfg.time_constant)
-        self.f_command = clamp(self.f_command, cfg.f_min, cfg.f_max)
+        if self.mode is PivotingMode.GRIPPER_PIVOTING:
+            # 3.6.2 keeps the force *at* f_nP while the arm turns, and 4.1 has f_n follow f_nGP from the
+            # switch on (fig. 4.7): no decay, the gripper's own force loop is the only lag. A 0.5 s decay
+            # from the slipping-avoidance force held a fast turn (0.75 s legs) for most of its length.
+            self.f_command = f_target
+        else:  # 3.6.1: the exponential decay is the object pivot itself
+            self.f_command = f_target + (self.f_command - f_target) * math.exp(-dt / cfg.time_constant)
+            self.f_command = clamp(self.f_command, cfg.f_min, cfg.f_max)
         mode = self.mode
         if mode is PivotingMode.OBJECT_PIVOTING and self.f_command - f_target <= cfg.reach_tolerance:
             self._hand_back()

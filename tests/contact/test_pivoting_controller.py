@@ -73,3 +73,12 @@ def test_vertical_object_pivoting_in_the_model_turns_then_stops(params, ls):
 def test_start_needs_a_pivoting_mode(params):
     with pytest.raises(ContactModelError):
         PivotingController(params).start(PivotingMode.SLIPPING_AVOIDANCE, 3.0)
+
+
+def test_gripper_pivoting_keeps_f_nP_from_its_first_sample_3_6_2(params, ls):
+    """3.6.2 keeps the force at f_nP while the arm turns (4.1: f_n follows f_nGP): no decay from 9 N."""
+    plant = SliderPlant(params, ls, c_tilde=0.1, u=0.0, f_t=1.5)
+    ctrl = PivotingController(params, PivotingConfig(time_constant=0.5))
+    ctrl.start(PivotingMode.GRIPPER_PIVOTING, f_n_now=9.0)
+    command = ctrl.step(1e-3, plant.estimate())
+    assert command.f_n == pytest.approx(pivoting_force(1.5, params.mu, 1.1)) and command.f_n < 5.0

@@ -43,7 +43,12 @@ def test_slow_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not reproduced: turned about the pivot axis at the planner's pivot speed "
-                                       "(1 rad/s peak) the object lags the gripper pivot and ends 0.66 rad off")
 def test_fast_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
     assert metrics["table_4_1"]["fast"]["max"] < ACCEPTABLE
+
+
+@pytest.mark.slow
+def test_during_a_gripper_pivot_the_object_stays_hanging_while_the_fingers_turn(metrics) -> None:
+    """3.6.2: the in-hand angle follows the gripper's ±0.3 rad turn, the object's own stays vertical."""
+    for speed in ("slow", "fast"):
+        assert metrics["motions"][f"rotation_z_{speed}"]["max_excursion"] > 0.8 * 0.3

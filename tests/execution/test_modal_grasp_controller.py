@@ -67,3 +67,27 @@ def test_the_pivoting_modality_decays_the_force_to_k_s_f_t_over_mu(standing, lim
     assert states[-1].f_n == pytest.approx(expected, rel=0.1)
     controller.set_modality(SLIPPING_AVOIDANCE)
     assert _run(backend, controller, 0.1)[-1].modality == SLIPPING_AVOIDANCE
+
+
+def test_a_gripper_pivot_is_ready_once_the_pads_measure_f_nP(standing, limit_surface) -> None:
+    """3.6.2: the command is f_nP at once; the arm may turn once the gripper's force loop got there."""
+    backend, controller, _ = _held(standing, limit_surface)
+    _run(backend, controller, 0.2)
+    controller.set_modality(PIVOTING, "gripper_pivot")
+    first = _run(backend, controller, SAMPLE)[-1]
+    assert backend.gripper_state().force > first.f_n + 1.0 and not controller.ready()
+    _run(backend, controller, 0.5)
+    assert controller.ready()
+
+
+def test_an_object_pivot_ends_itself_once_the_force_reaches_f_nP(standing, limit_surface) -> None:
+    """3.6.1: slipping avoidance returns when the decay reaches f_nP, even if the plan's hold says 0 first."""
+    backend, controller, _ = _held(standing, limit_surface)
+    _run(backend, controller, 0.2)
+    controller.set_modality(PIVOTING, "vertical_object_pivot")
+    _run(backend, controller, 0.1)
+    controller.set_modality(SLIPPING_AVOIDANCE)
+    states = _run(backend, controller, 3.0)
+    running = [s.modality for s in states]
+    assert running[0] == PIVOTING and states[0].f_n > states[running.index(SLIPPING_AVOIDANCE) - 1].f_n
+    assert running[-1] == SLIPPING_AVOIDANCE and controller.ready()
