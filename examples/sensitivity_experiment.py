@@ -24,6 +24,9 @@ from experiment_run import (ExampleRun, PlantProbe, command_line, execute, load,
                             run_selected)
 
 
+GRAVITY = 9.81  # [m/s^2]
+
+
 class Case(NamedTuple):
     """One μ case: its task, the thesis' expected outcome (None: success, else the failure kind)."""
 
@@ -42,16 +45,33 @@ CASES = (
 
 def carried(run: ExampleRun) -> dict:
     """The plant's truth while the product hung in the fingers before release: least grasp force [N],
-    largest in-hand slip of the grasp point [m] and turn [rad] from where the fingers first held it."""
+    largest in-hand slide of the grasp point [m] and turn [rad] from where the fingers first held it."""
     stages = run.result.outcomes[0].stages
     end = next((s["start"] for s in stages if s["name"] == "release"), stages[-1]["end"] if stages else 0.0)
     s = run.backend.series()
     held = s[(s[:, 0] < end) & ~np.isnan(s[:, 1]) & (s[:, 5] == 0)]
     if len(held) == 0:
         return {}
-    slip = np.hypot(held[:, 1] - held[0, 1], held[:, 2] - held[0, 2])
-    return {"min_f_n": float(held[:, 4].min()), "mean_f_n": float(held[:, 4].mean()), "max_slip": float(slip.max()),
+    slide = np.hypot(held[:, 1] - held[0, 1], held[:, 2] - held[0, 2])
+    return {"min_f_n": float(held[:, 4].min()), "mean_f_n": float(held[:, 4].mean()), "max_slide": float(slide.max()),
             "max_turn": float(np.abs(held[:, 3] - held[0, 3]).max())}
+
+
+def during_pivots(run: ExampleRun, product) -> list[dict]:
+    """The plant's truth over each checked pivot: pad force [N] against the force at which 2 mu f_n just
+    carries the hanging weight [N] (the translational slip threshold), and how far the grasp point slid [m]."""
+    s = run.backend.series()
+    threshold = product.sim.mass * GRAVITY / (2.0 * product.sim.mu)
+    out = []
+    for pivot in run.result.outcomes[0].metrics.get("pivots", []):
+        inside = s[(s[:, 0] >= pivot["start"]) & (s[:, 0] <= pivot["end"]) & ~np.isnan(s[:, 1])]
+        if len(inside) == 0:
+            continue
+        slide = float(np.hypot(inside[-1, 1] - inside[0, 1], inside[-1, 2] - inside[0, 2]))
+        out.append({"duration": pivot["end"] - pivot["start"], "f_n_median": float(np.median(inside[:, 4])),
+                    "f_n_min": float(inside[:, 4].min()), "slip_threshold_f_n": threshold, "slide": slide,
+                    "slide_rate": slide / max(pivot["end"] - pivot["start"], 1e-9)})
+    return out
 
 
 def run_case(case: Case, out: Path) -> dict:
@@ -66,6 +86,7 @@ def run_case(case: Case, out: Path) -> dict:
             "expected": case.expected or "success", "outcome": outcome.status, "failure": outcome.failure,
             "message": outcome.message, "details": outcome.details, "pivots": outcome.metrics.get("pivots", []),
             "max_f_n": outcome.metrics.get("max_f_n"), "drops": run.drops(), "plant_while_held": carried(run),
+            "plant_during_pivots": during_pivots(run, product),
             "as_thesis": (outcome.failure == case.expected) if case.expected else outcome.success,
             "planning_wall": run.planning_wall, "execution_wall": run.execution_wall}
 

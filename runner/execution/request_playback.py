@@ -53,8 +53,8 @@ def check_pivot(ctx: StageContext, segment: Segment, start: float, end: float) -
         return
     error = hanging_error(ctx, end)
     observer = abs(ctx.trace.integral("omega_hat", start, end))
-    ctx.add_metric("pivot", {"segment": segment.kind, "planned": planned, "angle_error": error,
-                             "observed": max(planned - error, 0.0), "observer_turn": observer})
+    ctx.add_metric("pivot", {"segment": segment.kind, "start": start, "end": end, "planned": planned,
+                             "angle_error": error, "observed": max(planned - error, 0.0), "observer_turn": observer})
     if error > (1.0 - PIVOT_FRACTION) * planned:
         raise PivotNotHappenedFailure(f"{segment.kind}: the object hangs {error:.3f} rad off vertical after a "
                                       f"planned turn of {planned:.3f} rad", end, planned=planned, angle_error=error)
