@@ -9,6 +9,8 @@ really moved is the backend's "push" event, reported and judged like a placement
 
 Pushing low is the thesis' blind choice made explicit: the board's friction, applied as high as the
 grasp (the front grasp holds P_B at 3/4 of its height), tips a tall narrow box over its far edge.
+Where the closed hand cannot get under the product's CoM without touching the shelf (the camera
+hangs 6 cm under the wrist), the push is skipped and the stage says so.
 """
 
 from __future__ import annotations
@@ -18,7 +20,6 @@ from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move
-from runner.execution.exceptions import CollisionFailure
 from runner.execution.placement import last_push, push_failure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import T_base_world, product_size
@@ -111,19 +112,24 @@ def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float) -> l
     return moves
 
 
-def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, float]:
-    """The checked moves of the lowest push from `p.height` up to the current height, the hand as it is
-    or levelled, and that height above the board [m]."""
+def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, float] | None:
+    """The checked moves of the lowest push from `p.height` up to `p.max_height` (default: the product's
+    estimated CoM height), the hand as it is or levelled, and that height above the board [m]; None when
+    none clears the shelf.
+
+    Pushed above its CoM, a box tips over its far edge once the board's friction coefficient
+    exceeds about half its depth over the push height (P_A at 11 cm: 0.3 does it); at or under
+    the CoM it slides for any board up to half the depth over the CoM height (P_A 0.36, P_B 0.32).
+    """
     T_now = ctx.T_base_grasp()
-    top = max(geometry.height(T_now), p.height)
+    top = float(ctx.product.com[2]) if p.max_height is None else p.max_height
     for h in np.arange(p.height, top + 1e-9, HEIGHT_STEP):
         for T_hand in (T_now, levelled(T_now)):
             T_standoff = geometry.standoff(T_hand, p.gap, float(h))
             moves = checked_moves(ctx, waypoints(T_now, T_standoff, p.distance, geometry.depth), p.speed)
             if moves is not None:
                 return moves, float(h)
-    raise CollisionFailure(f"no push from {p.height:.3f} m above the board up lets the closed hand clear the "
-                           "shelf", ctx.backend.time())
+    return None
 
 
 @skill("push")
@@ -133,7 +139,9 @@ class Push:
     class Params(StrictModel):
         distance: PositiveFloat = Field(default=0.03, description="Stroke into the facing from the standoff [m].")
         gap: PositiveFloat = Field(default=0.005, description="Standoff of the closed pads before the face [m].")
-        height: PositiveFloat = Field(default=0.04, description="Grasp origin above the board while pushing [m].")
+        height: PositiveFloat = Field(default=0.04, description="Lowest grasp origin height above the board [m].")
+        max_height: PositiveFloat | None = Field(default=None, description=(
+            "Highest push height tried [m]; default: the product's estimated CoM height (no tipping)."))
         speed: PositiveFloat = Field(default=0.03, description="Push speed [m/s].")
 
     def run(self, ctx: StageContext) -> StageResult:
@@ -145,11 +153,16 @@ class Push:
         if geometry.gap(T_now) < CLOSING_CLEARANCE:
             T_clear = geometry.standoff(T_now, CLOSING_CLEARANCE, geometry.height(T_now))
             stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_clear, p.speed, 0.5))
+        found = push_moves(ctx, geometry, p)
+        if found is None:
+            return StageResult(f"push skipped: the closed hand cannot get low enough (under "
+                               f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
+                               {"pushed": 0.0, "skipped": True})
+        moves, height = found
         backend.command_gripper_velocity(-CLOSING_SPEED)
         ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
         ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
         since = backend.time()
-        moves, height = push_moves(ctx, geometry, p)
         for move in moves:
             stream_move(ctx, move)
         backend.command_gripper_velocity(CLOSING_SPEED)

@@ -35,3 +35,15 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
     gap = 0.005  # the skill's default standoff
     assert 0.03 - gap - 0.003 <= pushed["pushed"] <= 0.03 - gap + 0.002
     assert pushed["in_facing"] and pushed["tilt"] < 1e-6 and abs(pushed["yaw"]) < 0.01
+
+
+def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_said_so(tmp_path) -> None:
+    """P_A in the low bottom facing after its gripper pivot: pushed at 11 cm (the lowest the hand clears the
+    board at), its 14 cm box would tip; the stage skips the push and the placement stands."""
+    registry = SkillRegistry.default()
+    loaded = variant(ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"), "pa_right_bottom",
+                     skip=("visual_servo",))
+    plan = plan_task(loaded.task, loaded.products, loaded.cell)
+    outcome = run_task(loaded, plan=plan, runs=tmp_path, registry=registry).outcomes[0]
+    assert outcome.success, outcome.line()
+    assert outcome.metrics["stages"]["push"] == {"pushed": 0.0, "skipped": True}
