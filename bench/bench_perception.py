@@ -1,7 +1,9 @@
 """Perception numbers: servo convergence per product/grasp from a perturbed pre-grasp, capture time,
-rub calibration errors vs the sim truth. Medians over --runs repetitions for wall times.
+rub calibration errors vs the sim truth, and the cost of one servo frame by part (render, ORB,
+matching, lifting, rigid fit; on P_A and tea_box 1 cm / 2 deg off). Medians over --runs
+repetitions for wall times (--runs 30 or more for `frame`).
 
-    .venv/bin/python bench/bench_perception.py [--runs 3] [--only servo|capture|rub]
+    .venv/bin/python bench/bench_perception.py [--runs 3] [--only servo|capture|rub|frame]
 """
 import argparse, statistics, time
 from pathlib import Path
@@ -15,6 +17,11 @@ from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
 from runner.robot import Robot, rot_z
 from skills.rub_calibration import calibrate_on_sim
+from runner.backends.base import Intrinsics
+from skills.servo.point_lifting import lift
+from skills.servo.point_servo import PointServo, PointServoSettings
+from skills.servo.reference_view import ReferenceView, T_grasp_camera
+from skills.servo.rigid_fit import ransac_rigid
 from skills.visual_servo import VisualServo
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -52,6 +59,7 @@ def main():
     if "servo" in a.only: servo_all(cell, robot, products)
     if "capture" in a.only: capture_all(cell, a)
     if "rub" in a.only: rub_all(cell, products, a)
+    if "frame" in a.only: frame_costs(cell, robot, products, a)
 
 def servo_all(cell, robot, products):
     print("== servo (offset +-[3, -2, 0] cm, yaw +-5 deg: the first whose pre-grasp the arm reaches)")
@@ -62,6 +70,39 @@ def servo_all(cell, robot, products):
                 if r is not None:
                     print(n, g.name, f"sign {sign:+d}", {k: (round(float(v), 3) if not isinstance(v, str) else v) for k, v in r.items()})
                     break
+
+def frame_costs(cell, robot, products, a):
+    print("== one servo frame [ms], median of", a.runs, "(the servo's matcher settings)")
+    for n in ("P_A", "tea_box"):
+        product, grasp = products[n], products[n].grasp("front")
+        rng = np.random.default_rng(0)
+        T_true = next(T for T in tray_poses(cell, product) if pregrasp_configuration(robot, cell, grasp, T, rng) is not None)
+        T_guess = T_true @ rot_z(0.03); T_guess[:3, 3] += [0.008, -0.006, 0.0]
+        be = SimBackend.from_cell(cell, seed=1); reach(be, pregrasp_configuration(robot, cell, grasp, T_guess, rng))
+        be.add_product(n, product, T_true)
+        cam = cell.camera
+        intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
+        ref = ReferenceView.load(grasp.pregrasp, intrinsics, T_grasp_camera(robot, cell.robot.grasp_frame, cell.robot.camera_frame))
+        servo = PointServo(ref, PointServoSettings())
+        frame = be.sim.arm.params.camera_frame
+        T_wc = be.sim.arm.T_world_frame(frame)
+        image = be.camera.render(T_wc, be.scene, 0.0, frame)
+        servo.step(image)  # sets the window, as in a run
+        feats = servo.matcher.detect(image.rgb, servo.window)
+        matches = servo.matcher.match(feats, servo.reference_features)
+        cur = lift(matches.current, image.depth, image.intrinsics)
+        s, s_star = cur.points[cur.valid], servo.reference_points.points[matches.reference_index][cur.valid]
+        parts = {"render": lambda: be.camera.render(T_wc, be.scene, 0.0, frame),
+                 "orb": lambda: servo.matcher.detect(image.rgb, servo.window),
+                 "match": lambda: servo.matcher.match(feats, servo.reference_features),
+                 "lift": lambda: lift(matches.current, image.depth, image.intrinsics),
+                 "fit": lambda: ransac_rigid(s_star, s, 0.004, np.random.default_rng(0)),
+                 "step": lambda: servo.step(image)}
+        costs = {k: round(1e3 * statistics.median(timed(f) for _ in range(a.runs)), 2) for k, f in parts.items()}
+        print(n, f"{len(feats.pixels)} keypoints in {tuple(servo.window)}, {len(matches.current)} matches:", costs)
+
+def timed(f):
+    t = time.perf_counter(); f(); return time.perf_counter() - t
 
 def capture_all(cell, a):
     print("== capture wall time per product (2 views), median of", a.runs)

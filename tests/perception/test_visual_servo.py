@@ -13,10 +13,13 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from runner.backends.base import Intrinsics
 from runner.backends.sim.sim_backend import SimBackend
 from runner.capture import pregrasp_configuration, reach, tray_poses
 from runner.robot import rot_z
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
+from skills.servo.point_servo import PointServo, PointServoSettings
+from skills.servo.reference_view import ReferenceView, T_grasp_camera
 from skills.servo.servo_run import loop_period
 from skills.visual_servo import VisualServo
 
@@ -100,3 +103,21 @@ def test_the_servo_loop_runs_on_whole_camera_frames_never_faster_than_the_camera
     assert loop_period(30.0, 10.0) == pytest.approx(0.1)
     assert loop_period(30.0, 12.0) == pytest.approx(2 / 30)  # the nearest whole number of frames
     assert loop_period(30.0, 60.0) == pytest.approx(1 / 30)
+
+
+def test_frames_are_searched_around_the_product_until_one_is_lost(cell, robot, product):
+    """The tracker of 4.3.1: after a match the next frame is searched in a window around the matched
+    keypoints (and still matches there); a frame without the product sends it back to the whole image."""
+    P_A = product("P_A")
+    seen, _ = stage(cell, robot, P_A, "front", offset=[0.01, 0.0, 0.0], yaw=0.0)
+    empty, _ = stage(cell, robot, P_A, "front", offset=[0.01, 0.0, 0.0], yaw=0.0, with_product=False)
+    cam = cell.camera
+    intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
+    T_g_c = T_grasp_camera(robot, cell.robot.grasp_frame, cell.robot.camera_frame)
+    servo = PointServo(ReferenceView.load(P_A.grasp("front").pregrasp, intrinsics, T_g_c), PointServoSettings())
+    first = servo.step(seen.backend.rgbd())
+    window = servo.window
+    assert first.T_current_reference is not None and window is not None
+    assert (window.right - window.left) * (window.bottom - window.top) < 0.8 * cam.width * cam.height
+    assert servo.step(seen.backend.rgbd()).keypoints >= 0.8 * first.keypoints  # as many within the window
+    assert servo.step(empty.backend.rgbd()).T_current_reference is None and servo.window is None
