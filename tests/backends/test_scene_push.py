@@ -29,11 +29,11 @@ def cell_and_product():
             Robot.load(ROOT / "cells" / "urdf" / "iiwa7_wsg50.urdf"))
 
 
-def T_world_hand(T_slot: np.ndarray, grasp_pose: np.ndarray, gap: float) -> np.ndarray:
-    """The front grasp's orientation, HEIGHT above the board, the closed pads `gap` [m] before P_B's face."""
+def T_world_hand(T_slot: np.ndarray, grasp_pose: np.ndarray, gap: float, height: float) -> np.ndarray:
+    """The front grasp's orientation, `height` above the board, the closed pads `gap` [m] before P_B's face."""
     T = T_slot @ grasp_pose
     T[:3, 3] = T_slot[:3, 3] + T_slot[:3, 0] * (0.03 + gap + PADS)
-    T[2, 3] = T_slot[2, 3] + HEIGHT
+    T[2, 3] = T_slot[2, 3] + height
     return T
 
 
@@ -46,12 +46,11 @@ def stream(backend: SimBackend, robot: Robot, T_world_goal: np.ndarray, speed: f
     backend.advance(0.5)
 
 
-@pytest.fixture
-def closed_hand_before_p_b(cell_and_product):
-    """P_B upright on its facing, the closed hand GAP before its front face."""
+def closed_hand_at(cell_and_product, height: float):
+    """P_B upright on its facing, the closed hand GAP before its front face, `height` [m] above the board."""
     cell, product, robot = cell_and_product
     T_slot = cell.fixture(SHELF).T_world_slot(LAYER, FACING)
-    T_hand = T_world_hand(T_slot, product.grasp("front").pose.matrix(), GAP)
+    T_hand = T_world_hand(T_slot, product.grasp("front").pose.matrix(), GAP, height)
     q = ik_solutions(robot, "grasp_frame", T_hand, robot.full_q(np.asarray(cell.robot.home)), robot.index.arm,
                      np.random.default_rng(0))[0][robot.index.arm]
     backend = SimBackend.from_cell(cell, q0=q)
@@ -60,6 +59,11 @@ def closed_hand_before_p_b(cell_and_product):
     backend.command_gripper_velocity(0.0)
     backend.add_product("pb", product, T_slot)
     return backend, robot, T_slot, T_hand
+
+
+@pytest.fixture
+def closed_hand_before_p_b(cell_and_product):
+    return closed_hand_at(cell_and_product, HEIGHT)
 
 
 def slot_coordinates(T_slot: np.ndarray, T_world_object: np.ndarray) -> np.ndarray:
@@ -98,3 +102,17 @@ def test_a_push_into_the_back_panel_stops_the_product_there(closed_hand_before_p
     x_panel = -shelf.size[0] / 2 + 1.5 * shelf.board  # the back panel's face in the slot frame
     assert x_back_face == pytest.approx(x_panel, abs=0.002)
     assert push.data["moved"] < 0.14 - GAP
+
+
+def test_a_push_at_the_grasp_height_tips_p_b_over_its_far_edge_onto_the_back_panel(cell_and_product) -> None:
+    """At 0.1425 m, mu_b m g (h - mu_c d) = 0.092 N m beats m g d/2 = 0.074 N m: it tips, and falls back
+    until its top meets the back panel 9 cm behind it."""
+    backend, robot, T_slot, T_hand = closed_hand_at(cell_and_product, 0.1425)
+    T_pushed = T_hand.copy()
+    T_pushed[:3, 3] -= T_slot[:3, 0] * 0.03
+    stream(backend, robot, T_pushed)
+    stream(backend, robot, T_hand)
+    push = backend.events()[-1]
+    assert push.kind == "push" and push.cause == "tipped" and push.data["tipped"]
+    assert push.data["state"] == "leaning" and push.data["leaning_on"] == f"{SHELF}/back"
+    assert push.data["tilt"] == pytest.approx(np.arcsin(0.09 / 0.19), abs=0.03)
