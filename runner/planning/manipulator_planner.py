@@ -27,6 +27,8 @@ PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
 GOAL_ROUNDS = 6
 # Division of the OMPL check step when re-planning after a failed dense re-check.
 REFINE = 4
+# Goals a goal check accepts before the rest are left unchecked (each check can cost a Cartesian path).
+CHECKED_GOALS = 3
 
 
 class Target(str, Enum):
@@ -101,26 +103,40 @@ class ManipulatorPlanner:
         """Collision-free IK solutions (augmented q), nearest first; raises unreachable / collision-at-goal.
 
         When every solution of a round collides, further rounds draw fresh random restarts: free
-        solutions near obstacles are rare but often exist.
+        solutions near obstacles are rare but often exist. Free solutions the goal check rejects get
+        one more round only: the check (a retreat) fails for a whole neighbourhood, not by chance.
         """
         frame, T_goal = self.goal_frame(T_world_target, target)
         seeds = self.seeds(q0, active)
         settings = self.ik if len(seeds) == 1 else replace(self.ik, restarts=4, solutions=2)
         solutions: list[np.ndarray] = []
         rejected = 0
-        for _ in range(GOAL_ROUNDS):
+        for round_index in range(GOAL_ROUNDS):
             found = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
             solutions += found
             free = [q for q in found if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
-            accepted = [q for q in free if self.goal_check is None or self.goal_check(q)]
+            free.sort(key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
+            accepted = free if self.goal_check is None else self.checked(free)
             if accepted:
-                return sorted(accepted, key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
+                return accepted
             rejected += len(free)
             if not solutions:
                 raise UnreachablePoseError(frame, T_goal)
+            if rejected and round_index >= 1:
+                break
         if rejected:
             raise GoalRejectedError(frame, T_goal, rejected, getattr(self.goal_check, "description", "goal check"))
         raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
+
+    def checked(self, goals: list[np.ndarray]) -> list[np.ndarray]:
+        """The first CHECKED_GOALS of `goals` (in order) that pass the goal check."""
+        accepted: list[np.ndarray] = []
+        for q in goals:
+            if len(accepted) == CHECKED_GOALS:
+                break
+            if self.goal_check(q):
+                accepted.append(q)
+        return accepted
 
     def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
                   constraints: Sequence[PathConstraint] = (), refine: int = 1,
