@@ -27,8 +27,9 @@ def test_the_estimated_mu_carries_the_cracker_box_through_its_gripper_pivot(tmp_
 @pytest.mark.xfail(strict=True, reason="not reproduced: with μ 20 % too high the pads hold 1.66 N (median) through "
                                        "the gripper pivot, 14 % under the 1.93 N that carries the box, and it does "
                                        "slide, but viscous friction (2 β_A π ρ² ≈ 64 N s/m) keeps it to 6.7 mm/s: "
-                                       "6.5 mm in the 0.98 s pivot, of the ~25 mm that would take it off the pads; "
-                                       "slipping avoidance then catches it")
+                                       "6.5 mm in the 0.98 s pivot; leaving the pads takes 50 mm (the front grasp "
+                                       "is 5 cm under the top edge), ~7 s at that force; slipping avoidance then "
+                                       "catches it")
 def test_mu_over_estimated_by_18_percent_drops_the_object(tmp_path) -> None:
     m = sensitivity_experiment.main(tmp_path, ["cracker_mu_over_18"])["cracker_mu_over_18"]
     assert m["mu_error"] > 0.15 and m["requests"]["R4"] == [1, 0]
