@@ -141,8 +141,10 @@ class Camera:
         # Unit Gaussian fields drawn once; each frame takes one at a random shift (cheap per frame).
         # Stored tiled twice in each direction: a shifted field is then a view (the same values
         # np.roll would copy out), see _shifted.
-        self._noise_bank = tuple(np.tile(bank, (1, 2, 2)) for bank in (
-            rng.standard_normal(shape, dtype=np.float32), rng.standard_normal(shape, dtype=np.float32)))
+        # Scaled by their std once (the float32 products a frame would form).
+        self._noise_bank = tuple(np.tile(bank, (1, 2, 2)) * std for bank, std in (
+            (rng.standard_normal(shape, dtype=np.float32), params.rgb_noise),
+            (rng.standard_normal(shape, dtype=np.float32), params.depth_noise)))
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
         self._scratch = _Scratch(params.height, params.width)  # per-frame work arrays, reused
@@ -253,17 +255,15 @@ class Camera:
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
         p, scratch = self.params, self._scratch
         pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
-        intensity, range_noise = (self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank)
-        noise = np.multiply(intensity, p.rgb_noise, out=scratch.noise)
+        noise, range_noise = (self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank)
         # One intensity draw for the three channels, added in float32 as numpy's rgb + noise[..., None]
         # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
         noisy = cv2.add(rgb, cv2.merge((noise, noise, noise), dst=scratch.noise3), dst=scratch.noisy,
                         dtype=cv2.CV_32F)  # uint8 + float32 in float32, as numpy would
-        finite = np.isfinite(depth, out=scratch.finite)
-        d = np.add(depth, np.multiply(range_noise, p.depth_noise, out=scratch.noise), out=scratch.noisy_depth)
-        np.copyto(d, 0.0, where=np.logical_not(finite, out=finite))
-        return RGBDImage(np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d.astype(np.float32),
-                         p.intrinsics(), frame, time)
+        # depth + noise in float64, stored as float32 (as .astype would); 0 = no return where no face
+        d = np.zeros((p.height, p.width), dtype=np.float32)
+        np.add(depth, range_noise, out=d, where=np.isfinite(depth, out=scratch.finite))
+        return RGBDImage(np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time)
 
     def _shifted(self, tiled: np.ndarray, shift_v: int, shift_u: int) -> np.ndarray:
         """View (h, w) of a twice-tiled field equal to np.roll(field, (shift_v, shift_u), axis=(0, 1))."""
@@ -280,10 +280,8 @@ class _Scratch:
         self.background[:] = BACKGROUND
         self.paint = np.empty((height, width, 3), dtype=np.uint8)  # a face's plain colour
         self.depth = np.empty((height, width))  # z-buffer [m]
-        self.noise = np.empty((height, width), dtype=np.float32)
         self.noisy = np.empty((height, width, 3), dtype=np.float32)
         self.noise3 = np.empty((height, width, 3), dtype=np.float32)
-        self.noisy_depth = np.empty((height, width))
         self.finite = np.empty((height, width), dtype=bool)
         self._float = np.empty((4, height, width))  # tu, tv, w_h, z of a face's window
         self._bool = np.empty((2, height, width), dtype=bool)  # visible, one test
