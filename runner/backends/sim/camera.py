@@ -236,11 +236,14 @@ class Camera:
         _, _, _, z, visible, test = self._scratch.window(window.shape)
         p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
         np.add(normal[0] / p.fx * (u - p.cx), normal[1] / p.fy * (v - p.cy) + normal[2], out=z)
-        np.divide(offset, z, out=z)  # depth along the optical axis [m]; > 0 inside the face (w > 0 there)
-        columns = self._scratch.columns[:window.shape[1]]
-        np.greater_equal(columns, first[:, None], out=visible)
-        visible &= np.less(columns, stop[:, None], out=test)
-        visible &= np.less(z, window, out=test)
+        np.divide(float(offset), z, out=z)  # depth along the optical axis [m]; > 0 inside the face (w > 0 there)
+        if first.max() == 0 and stop.min() == window.shape[1]:  # the face covers its window
+            np.less(z, window, out=visible)
+        else:
+            columns = self._scratch.columns[:window.shape[1]]
+            np.greater_equal(columns, first[:, None], out=visible)
+            visible &= np.less(columns, stop[:, None], out=test)
+            visible &= np.less(z, window, out=test)
         np.copyto(window, z, where=visible)
         return visible
 
@@ -260,7 +263,7 @@ class Camera:
         # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
         noisy = cv2.add(rgb, cv2.merge((noise, noise, noise), dst=scratch.noise3), dst=scratch.noisy,
                         dtype=cv2.CV_32F)  # uint8 + float32 in float32, as numpy would
-        # depth + noise in float64, stored as float32 (as .astype would); 0 = no return where no face
+        # depth + noise where a face was, 0 (no return) elsewhere; float32 throughout
         d = np.zeros((p.height, p.width), dtype=np.float32)
         np.add(depth, range_noise, out=d, where=np.isfinite(depth, out=scratch.finite))
         return RGBDImage(np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time)
@@ -279,15 +282,16 @@ class _Scratch:
         self.background = np.empty((height, width, 3), dtype=np.uint8)
         self.background[:] = BACKGROUND
         self.paint = np.empty((height, width, 3), dtype=np.uint8)  # a face's plain colour
-        self.depth = np.empty((height, width))  # z-buffer [m]
+        self.depth = np.empty((height, width), dtype=np.float32)  # z-buffer [m]; float32 as the frames' depth
         self.noisy = np.empty((height, width, 3), dtype=np.float32)
         self.noise3 = np.empty((height, width, 3), dtype=np.float32)
         self.finite = np.empty((height, width), dtype=bool)
-        self._float = np.empty((4, height, width))  # tu, tv, w_h, z of a face's window
+        self._float = np.empty((3, height, width))  # tu, tv, w_h of a face's window
+        self._z = np.empty((height, width), dtype=np.float32)  # its depths [m]
         self._bool = np.empty((2, height, width), dtype=bool)  # visible, one test
         self.columns = np.arange(width)  # column indices of a window, compared with its row spans
 
     def window(self, shape: tuple[int, int]) -> tuple[np.ndarray, ...]:
-        """tu, tv, w_h, z (float) and visible, test (bool) views of a window's shape (h, w)."""
+        """tu, tv, w_h (float64), z (float32) and visible, test (bool) views of a window's shape (h, w)."""
         h, w = shape
-        return (*(a[:h, :w] for a in self._float), *(a[:h, :w] for a in self._bool))
+        return (*(a[:h, :w] for a in self._float), self._z[:h, :w], *(a[:h, :w] for a in self._bool))
