@@ -104,15 +104,31 @@ def test_a_push_into_the_back_panel_stops_the_product_there(closed_hand_before_p
     assert push.data["moved"] < 0.14 - GAP
 
 
-def test_a_push_at_the_grasp_height_tips_p_b_over_its_far_edge_onto_the_back_panel(cell_and_product) -> None:
-    """At 0.1425 m, mu_b m g (h - mu_c d) = 0.092 N m beats m g d/2 = 0.074 N m: it tips, and falls back
-    until its top meets the back panel 9 cm behind it."""
-    backend, robot, T_slot, T_hand = closed_hand_at(cell_and_product, 0.1425)
+def push_at(cell_and_product, height: float, stroke: float):
+    """The closed hand `height` above the board pushes P_B by `stroke` [m] from GAP off its face and comes back."""
+    backend, robot, T_slot, T_hand = closed_hand_at(cell_and_product, height)
     T_pushed = T_hand.copy()
-    T_pushed[:3, 3] -= T_slot[:3, 0] * 0.03
+    T_pushed[:3, 3] -= T_slot[:3, 0] * stroke
     stream(backend, robot, T_pushed)
     stream(backend, robot, T_hand)
-    push = backend.events()[-1]
+    return backend, backend.events()[-1]
+
+
+def test_a_push_near_the_top_tilts_p_b_about_its_far_edge_and_let_go_it_rocks_back(cell_and_product) -> None:
+    """At 0.18 m the pads' friction (P_B's sim mu 0.8) no longer holds the face down:
+    mu_b m g (h - mu_c d) = 0.097 N m > m g d/2 = 0.074 N m. It tilts as far as the hand advances
+    (0.025 / 0.18 rad) while its CoM stays inside the edge, and falls back onto its bottom when let go."""
+    backend, push = push_at(cell_and_product, 0.18, 0.03)
+    assert push.kind == "push" and push.cause == "pushed" and not push.data["tipped"]
+    assert push.data["state"] == "upright" and push.data["release_tilt"] == pytest.approx(0.025 / 0.18, abs=0.02)
+    assert push.data["moved"] < 0.01  # it turned about its far edge instead of sliding
+    assert backend.scene.products["pb"].T_world_object[2, 2] == pytest.approx(1.0)
+
+
+def test_pushed_on_near_the_top_p_b_tips_over_its_far_edge_onto_the_back_panel(cell_and_product) -> None:
+    """8 cm at 0.18 m turns it past its CoM (0.32 rad over the edge): it falls until its top meets the back
+    panel 9 cm behind it."""
+    _, push = push_at(cell_and_product, 0.18, 0.08)
     assert push.kind == "push" and push.cause == "tipped" and push.data["tipped"]
     assert push.data["state"] == "leaning" and push.data["leaning_on"] == f"{SHELF}/back"
     assert push.data["tilt"] == pytest.approx(np.arcsin(0.09 / 0.19), abs=0.03)

@@ -6,7 +6,9 @@ pusher: its displacement is the penetration, resolved horizontally along the mea
 planar motion; the product never moves farther than the hand pressed it, and it stops where its box
 would enter a fixture or another product (the back wall, a side panel, a neighbour). A push whose
 friction force, applied as high as the contact, beats the CoM's lever over the leading bottom edge
-tips the product over that edge (runner.backends.sim.settling then lets it fall).
+tilts the product about that edge, as far as the pusher advances (quasi-static: the contact
+stays on the pusher); once its CoM passes over the edge it falls (runner.backends.sim.settling),
+and a product let go before that rocks back onto its bottom face.
 """
 
 from __future__ import annotations
@@ -17,10 +19,15 @@ from typing import NamedTuple
 import numpy as np
 
 from runner.backends.sim.object_truth import box_size
+from runner.backends.sim.settling import rocked
 from runner.backends.sim.planar_push import BOARD_FRICTION, HAND_FRICTION, limit_surface_length, push_force, \
     pushed_twist, rotation_about_z, tips
 
-VERTICAL_PUSH = 0.3  # contact normals with a horizontal part under this [-] press down on the board only
+VERTICAL_PUSH = 0.7  # contact normals with a horizontal part under this [-] press down on the board only
+# The most a product moves per scene tick [m] (0.2 m/s at 100 Hz, twice the arm's Cartesian moves): a
+# deeper overlap is geometry changing under the hand, resolved over several ticks, not in one jump.
+MAX_STEP = 0.002
+PADS = ("wsg_fingertip_left", "wsg_fingertip_right")  # their rubber grips the product with its own sim mu
 BLOCK_BISECTIONS = 10  # halvings of a blocked step: the product stops within 2^-10 of it at the obstacle
 
 
@@ -72,30 +79,50 @@ def pusher(contacts: list) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     if horizontal < VERTICAL_PUSH * float(np.linalg.norm(normal)):
         return None
     n = normal[:2] / horizontal
-    depth = float(w.max()) * float(np.linalg.norm(normal)) / horizontal
+    depth = min(float(w.max()) * float(np.linalg.norm(normal)) / horizontal, MAX_STEP)
     return point, n, depth * n
 
 
-def push_step(scene, product, contacts: list, board_top: float, mu_board: float = BOARD_FRICTION,
-              mu_hand: float = HAND_FRICTION) -> PushStep:
+def contact_friction(product, contacts: list) -> float:
+    """Friction [-] of the deepest pressing contact: a fingertip pad's rubber (the product's sim mu) or
+    the hand's housing (HAND_FRICTION)."""
+    deepest = min(contacts, key=lambda c: c.distance)
+    return float(product.config.sim.mu) if deepest.shape.rsplit("_", 1)[0] in PADS else HAND_FRICTION
+
+
+def push_step(scene, product, contacts: list, board_top: float, mu_board: float = BOARD_FRICTION) -> PushStep:
     """Move a resting `product` (runner.backends.sim.scene.Product) as the pressing hand contacts push it."""
     found = pusher(contacts)
     if found is None:
         return NO_PUSH
     point, n, d_pusher = found
-    T = product.T_world_object
+    T, mu_hand = product.T_world_object, contact_friction(product, contacts)
     com = T[:3, :3] @ np.asarray(product.config.sim.com, float) + T[:3, 3]
-    twist = pushed_twist(point[:2] - com[:2], n, d_pusher, limit_surface_length(footprint(product, T)), mu_hand)
     force = push_force(product.config.sim.mass, mu_board)
     bottom = product.corners_world()
     bottom = bottom[bottom[:, 2] <= bottom[:, 2].min() + 1e-3]
     lever, reach = float(np.max((bottom[:, :2] - com[:2]) @ n)), float(np.max((bottom[:, :2] - point[:2]) @ n))
-    if tips(force, float(point[2]) - board_top, lever, reach, product.config.sim.mass, mu_hand):
-        return PushStep(np.zeros(3), 0.0, force, None, True, n)
+    height = float(point[2]) - board_top
+    if tips(force, height, lever, reach, product.config.sim.mass, mu_hand):
+        return tilt_step(product, bottom, n, float(np.linalg.norm(d_pusher)) / max(height, 1e-3), force)
+    twist = pushed_twist(point[:2] - com[:2], n, d_pusher, limit_surface_length(footprint(product, T)), mu_hand)
     fraction, blocked = free_fraction(scene, product, com, twist)
     product.T_world_object = moved_pose(T, com, twist.translation, twist.rotation, fraction)
     moved = np.append(fraction * twist.translation, 0.0)
     return PushStep(moved, fraction * twist.rotation, force, blocked, False, n)
+
+
+def tilt_step(product, bottom: np.ndarray, n: np.ndarray, angle: float, force: float) -> PushStep:
+    """Tilt the product by `angle` [rad] about its leading bottom edge (bottom corners (k, 3), push
+    direction n (2,)); tipped once its CoM is over that edge."""
+    lead = bottom[:, :2] @ n
+    pivot = bottom[lead >= lead.max() - 1e-3].mean(axis=0)
+    axis = np.cross([0.0, 0.0, 1.0], [n[0], n[1], 0.0])
+    T = rocked(product.T_world_object, pivot, axis / np.linalg.norm(axis), angle)
+    moved = T[:3, 3] - product.T_world_object[:3, 3]
+    product.T_world_object = T
+    com = T[:3, :3] @ np.asarray(product.config.sim.com, float) + T[:3, 3]
+    return PushStep(moved, 0.0, force, None, float((com[:2] - pivot[:2]) @ n) >= 0.0, n)
 
 
 def free_fraction(scene, product, com: np.ndarray, twist) -> tuple[float, str | None]:

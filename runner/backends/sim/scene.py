@@ -22,7 +22,7 @@ import coal
 
 from runner.backends.sim.in_hand_object import InHandPose
 from runner.backends.sim.object_truth import box_corners, box_size
-from runner.backends.sim.settling import FALLEN, FLAT, LEANING, UPRIGHT, fall, settle, tilt_of
+from runner.backends.sim.settling import FALLEN, FLAT, UPRIGHT, Rest, fall, settle, tilt_of
 
 CONTACT_GAP = 0.002  # a product this close above a support [m] rests on it
 # Closing pads meet the faces between two 100 Hz scene ticks: by then they are inside them by at most
@@ -171,12 +171,20 @@ class Scene:
         rest = fall(self, product, product.T_world_object, pivot, axis / np.linalg.norm(axis), support)
         return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on, 0.0)
 
-    def rest_report(self, product: Product) -> Placement:
-        """Where a free product rests now (after a push), as a Placement."""
+    def let_go_rest(self, product: Product) -> Rest:
+        """Where a free product the hand stopped pushing would come to rest (a tilted one rocks back or falls);
+        nothing moves yet (see let_go)."""
         support, _ = self.resting_on(product)
         tilt = tilt_of(product.T_world_object)
-        state = UPRIGHT if tilt <= FLAT else (FALLEN if tilt > math.pi / 2 - FLAT else LEANING)
-        return self._rested(product, product.T_world_object, support, state, None, 0.0)
+        if FLAT < tilt < math.pi / 2 - FLAT:
+            return settle(self, product, product.T_world_object, support)
+        return Rest(product.T_world_object, UPRIGHT if tilt <= FLAT else FALLEN, None, tilt)
+
+    def let_go(self, product: Product, rest: Rest) -> Placement:
+        """Put the product at its `rest` (from let_go_rest) and report where it is."""
+        support, _ = self.resting_on(product)
+        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on,
+                            tilt_of(product.T_world_object))
 
     def _rested(self, product: Product, T_world_object: np.ndarray, support: str | None, state: str,
                 leaning_on: str | None, release_tilt: float) -> Placement:

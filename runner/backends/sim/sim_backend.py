@@ -29,6 +29,9 @@ from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
 
 SCENE_EVERY = 10  # plant steps between scene updates (100 Hz at 1 ms)
 RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go [m]
+# A push ends when the hand has not touched the product for this long [s]: a tick without contact
+# mid-stroke (the product tilted or slid a little ahead of the hand) is not a let-go.
+PUSH_LET_GO = 0.1
 
 
 class SimBackend:
@@ -112,8 +115,8 @@ class SimBackend:
                 self._let_go = product.name if contacts else None
             elif contacts:
                 self._push_contact(product, contacts)
-        for name in [n for n, e in self._pushes.items() if e.last < self.sim.time]:
-            self._end_push(self._pushes.pop(name))
+        for name in [n for n, e in self._pushes.items() if e.last < self.sim.time - PUSH_LET_GO]:
+            self._end_push(self._pushes[name], shapes)
 
     def _push_contact(self, product: Product, contacts: list) -> None:
         episode = self._pushes.setdefault(product.name, PushEpisode(product.name, product.T_world_object.copy(),
@@ -127,11 +130,23 @@ class SimBackend:
         if step.tipped:
             episode.placement = self.scene.topple(product, step.direction)._asdict()
 
-    def _end_push(self, episode: PushEpisode) -> None:
+    def _end_push(self, episode: PushEpisode, shapes: list | None) -> None:
+        """The hand left the product: a tilted one rocks back, unless that would put it into the hand (it
+        then leans on the hand, the episode goes on)."""
+        product = self.scene.products[episode.product]
+        if episode.placement is None:
+            rest = self.scene.let_go_rest(product)
+            shapes = shapes or self.hand.place(self.sim.arm.full_q(), self.sim.arm.params.T_world_base)
+            in_hand = self.hand.contacts(shapes, box_size(product.config.geometry), product.T_world_centre(
+                rest.T_world_object))
+            if any(c.distance < 0.0 for c in in_hand):
+                episode.last = self.sim.time
+                return
+            episode.placement = self.scene.let_go(product, rest)._asdict()
+        del self._pushes[episode.product]
         if episode.force == 0.0:  # touched, never pressed
             return
-        product = self.scene.products[episode.product]
-        placement = episode.placement or self.scene.rest_report(product)._asdict()
+        placement = episode.placement
         cause = "tipped" if episode.tipped else ("blocked" if episode.blocked_by else "pushed")
         self.sim.events.append(BackendEvent(self.sim.time, "push", cause,
                                             {**placement, **episode.summary(product.T_world_object)}))
