@@ -60,15 +60,31 @@ def test_an_obstacle_the_plan_did_not_know_is_a_collision_during_execution(stand
     assert outcome.failure == "collision" and "held_object" in outcome.message
 
 
-def test_a_product_off_its_rough_pose_without_servoing_is_placed_off_facing(standing, registry, tmp_path) -> None:
-    """P_B really stands 3 cm sideways of where the task says; without visual servoing it is
-    gripped off-centre and lands 3 cm beside its facing (tolerance 2 cm)."""
+@pytest.mark.parametrize("sideways", [-0.012, 0.012])
+def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_the_closing_pads(
+        standing, registry, tmp_path, sideways) -> None:
+    """P_B 1.2 cm sideways of where the task says, inside the fingers' 1.5 cm approach margin: without
+    visual servoing, the first pad to close slides it onto the grasp axis, and it lands centred in its
+    facing. (Off-facing placements are judged in tests/execution/test_placement.py.)"""
+    loaded, plan = standing
+    error = np.eye(4)
+    error[1, 3] = sideways
+    result = execute(loaded, plan, tmp_path, registry, stager=ProductStager(loaded, {"pb_left_top": error}))
+    outcome = result.outcomes[0]
+    assert outcome.success, outcome.line()
+    placement = outcome.metrics["stages"]["release"]["placement"]
+    assert placement["facing"] == "left_shelf/top/center" and placement["offset"] < 0.005
+
+
+def test_a_product_off_sideways_is_pushed_away_by_the_open_finger_and_the_grasp_fails(standing, registry,
+                                                                                     tmp_path) -> None:
+    """3 cm sideways, more than the fingers' 1.5 cm approach margin: one open finger meets its front face
+    and pushes it back on the tray as the hand advances, the fingers close on nothing."""
     loaded, plan = standing
     error = np.eye(4)
     error[1, 3] = 0.03
     outcome = _only(execute(loaded, plan, tmp_path, registry, stager=ProductStager(loaded, {"pb_left_top": error})))
-    assert outcome.failure == "placed_off_facing"
-    assert outcome.details["facing"] == "left_shelf/top/center" and outcome.details["offset"] > 0.02
+    assert outcome.failure == "grasp_failed"
 
 
 def test_closing_on_nothing_is_a_grasp_failure(standing, registry, tmp_path) -> None:
