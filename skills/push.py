@@ -117,9 +117,11 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
     estimated CoM height), the hand as it is or levelled, and that height above the board [m]; None when
     none clears the shelf.
 
-    Pushed above its CoM, a box tips over its far edge once the board's friction coefficient
-    exceeds about half its depth over the push height (P_A at 11 cm: 0.3 does it); at or under
-    the CoM it slides for any board up to half the depth over the CoM height (P_A 0.36, P_B 0.32).
+    The blind push does not know the board's friction μ_b. At height h a box tips over its far edge
+    once μ_b > lever / (h − μ_c reach) (moments about that edge, the pads' friction μ_c
+    holding the face down): P_A at 11 cm already for μ_b > 0.36, or 0.23 if the pads slip on it. At
+    or under its CoM it slides for any board up to half its depth over the CoM height (P_A 0.36, P_B
+    0.32), whatever the pads do.
     """
     T_now = ctx.T_base_grasp()
     top = float(ctx.product.com[2]) if p.max_height is None else p.max_height

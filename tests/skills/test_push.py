@@ -38,8 +38,9 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
 
 
 def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_said_so(tmp_path) -> None:
-    """P_A in the low bottom facing after its gripper pivot: pushed at 11 cm (the lowest the hand clears the
-    board at), its 14 cm box would tip; the stage skips the push and the placement stands."""
+    """P_A in the low bottom facing after its gripper pivot: the closed hand clears the board only from
+    11 cm up, above P_A's 7 cm CoM, where a board of friction over 0.36 would tip it; the stage skips
+    the push and the placement stands."""
     registry = SkillRegistry.default()
     loaded = variant(ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"), "pa_right_bottom",
                      skip=("visual_servo",))
