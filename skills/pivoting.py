@@ -99,19 +99,21 @@ class ModalGraspController:
     def ready(self) -> bool:
         """The modality's force is established: always for slipping avoidance, f_nP reached for pivoting.
 
-        f_nP follows the measured f_t, whose noise moves it by a few hundredths of a newton: the
-        object pivot's decaying command counts as reached within REACHED of it (or the configured
-        tolerance). A gripper pivot commands f_nP at once (3.6.2), so there the force the pads
-        measure is judged, and the gripper's force loop does not act on errors under its
-        resolution (appendix C: 5 mm/s dead band), which is then the tolerance if larger.
+        An object pivot is ready when it has handed itself back (its decay reached f_nP, 3.6.1): a
+        looser test here let the next segment move the arm while the force was still at f_nP.
+        A gripper pivot commands f_nP at once (3.6.2), so the force the pads measure is judged:
+        f_nP follows the measured f_t, whose noise moves it by a few hundredths of a newton, and
+        the gripper's force loop does not act on errors under its resolution (appendix C: 5 mm/s
+        dead band), so reached is within the largest of REACHED f_nP, the configured tolerance
+        and that resolution.
         """
         mode, cfg = self.pivoting.mode, self.config
         if mode is PivotingMode.SLIPPING_AVOIDANCE:
             return True
-        tolerance = max(cfg.pivoting.reach_tolerance, REACHED * self._target)
         if mode is PivotingMode.OBJECT_PIVOTING:
-            return abs(self.pivoting.f_command - self._target) <= tolerance
-        return self._f_measured - self._target <= max(tolerance, cfg.force_resolution)
+            return False
+        tolerance = max(cfg.pivoting.reach_tolerance, REACHED * self._target, cfg.force_resolution)
+        return self._f_measured - self._target <= tolerance
 
     def step(self, dt: float, left: FingerWrench, right: FingerWrench) -> float:
         """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""
