@@ -72,7 +72,7 @@ def servo_all(cell, robot, products):
                     break
 
 def frame_costs(cell, robot, products, a):
-    print("== one servo frame [ms], median of", a.runs, "(the servo's matcher settings)")
+    print("== one servo frame [ms] by part, of", a.runs, "(the servo's matcher settings)")
     for n in ("P_A", "tea_box"):
         product, grasp = products[n], products[n].grasp("front")
         rng = np.random.default_rng(0)
@@ -98,8 +98,10 @@ def frame_costs(cell, robot, products, a):
                  "lift": lambda: lift(matches.current, image.depth, image.intrinsics),
                  "fit": lambda: ransac_rigid(s_star, s, 0.004, np.random.default_rng(0)),
                  "step": lambda: servo.step(image)}
-        costs = {k: round(1e3 * statistics.median(timed(f) for _ in range(a.runs)), 2) for k, f in parts.items()}
-        print(n, f"{len(feats.pixels)} keypoints in {tuple(servo.window)}, {len(matches.current)} matches:", costs)
+        times = {k: [timed(f) for _ in range(a.runs)] for k, f in parts.items()}
+        print(n, f"{len(feats.pixels)} keypoints in {tuple(servo.window)}, {len(matches.current)} matches; "
+              "median (min, the unloaded cost on a shared machine):",
+              {k: f"{1e3 * statistics.median(t):.2f} ({1e3 * min(t):.2f})" for k, t in times.items()})
 
 def timed(f):
     t = time.perf_counter(); f(); return time.perf_counter() - t
