@@ -30,6 +30,13 @@ class HandContact(NamedTuple):
     shape: str
 
 
+def bounding_radius(shape) -> float:
+    """Radius [m] of the sphere around a coal Box or Cylinder's centre that holds it."""
+    if isinstance(shape, coal.Box):
+        return float(np.linalg.norm(shape.halfSide))
+    return float(np.hypot(shape.radius, shape.halfLength))
+
+
 def _transform(T: np.ndarray) -> coal.Transform3s:
     return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
 
@@ -46,6 +53,7 @@ class HandGeometry:
                 self.geom.addGeometryObject(obj)
         self.data = model.createData()
         self.geom_data = pin.GeometryData(self.geom)
+        self.radii = np.array([bounding_radius(o.geometry) for o in self.geom.geometryObjects])
         self._request = coal.CollisionRequest()
         self._request.enable_contact = True
         self._request.security_margin = CONTACT_MARGIN
@@ -60,8 +68,11 @@ class HandGeometry:
         """Contacts of the placed hand `shapes` (from place()) with a box of full extents `size` [m]
         centred at T_world_box (4, 4)."""
         box, tf_box = coal.Box(*np.asarray(size, float)), _transform(T_world_box)
+        centres = np.array([T[:3, 3] for _, _, T in shapes])  # (S, 3)
+        reach = self.radii + float(np.linalg.norm(size)) / 2.0 + CONTACT_MARGIN
         found = []
-        for name, shape, T in shapes:
+        for k in np.flatnonzero(np.linalg.norm(centres - T_world_box[:3, 3], axis=1) <= reach):
+            name, shape, T = shapes[k]
             result = coal.CollisionResult()
             if coal.collide(shape, _transform(T), box, tf_box, self._request, result):
                 c = result.getContact(0)
