@@ -1,6 +1,6 @@
-# Refill the two side shelves from the pick tray; products lie with their label towards the robot.
-# Each pick pose is the rough estimate of 4.3; a job's `sim_offset` would put the real product off it
-# (the servo then has to find the difference; see examples/pick_and_place.py).
+# tasks/refill.yaml with every product really standing 0.5-1 cm and 1-2.3 deg off its rough pick
+# pose (`sim_offset`): the visual servo of 4.3.1 has to find the difference. Measured by
+# `bench/bench_run.py --offsets`; keep the jobs in step with tasks/refill.yaml.
 kind: task
 name: refill
 cell: ../../cells/action_cube.yaml
@@ -8,7 +8,6 @@ pipeline: ../../tasks/pipelines/pick_and_place.yaml
 products: [../../objects]
 planner:
   planner: RRTConnect
-  time_limit: 2.0
   selection: first_feasible
   workers: 1
   seed: 7
