@@ -8,13 +8,13 @@ sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), which re
 pivot, whether that is the one the thesis reports, and where the simulated physics left the product
 after the fingers opened (the scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
 
-Where the pivot happens (runner/planning/preplace.py gives the reasons). In 4.4 R4 is always a
-fixed grasp (m_41 = 0) and the pivots of exp. 1 and 3 are in R5, at the pre-place. The task
-planner defers a vertical object pivot that Algorithm 1 would do in R4 to R5, so exp. 3 gives
-R5 = (vertical object pivot, fixed) as in the thesis. Exp. 1 keeps its gripper pivot in R4: in
-this cell a level front grasp of the upright P_A cannot reach the pre-place, so the gripper has
-turned before R4 ends (R4 = (gripper pivot, fixed), R5 fixed). `pivot_request` is where the plan
-pivots, `thesis_pivot_request` where the thesis does.
+Where the pivot happens. In 4.4 R4 is always a fixed grasp (m_41 = 0) and the pivots of exp. 1 and 3
+are in R5, at the pre-place. The task planner defers a vertical object pivot that Algorithm 1 would do
+in R4 to R5 (runner/planning/preplace.py), so exp. 3 gives R5 = (vertical object pivot, fixed) as in
+the thesis. Exp. 1 runs in its own cell (examples/tasks/pick_and_place/cells/action_cube_exp1.yaml:
+the shelf where a level grasp reaches the pre-place, its bottom layer too low for the level wrist), so
+Algorithm 1 answers R4 with the standard plan and R5 with the gripper-pivot branch (lines 16-24).
+`pivot_request` is where the plan pivots, `thesis_pivot_request` where the thesis does.
 """
 
 from __future__ import annotations
@@ -84,8 +84,7 @@ class Experiment(NamedTuple):
 EXPERIMENTS = (
     Experiment("exp1", "pick_and_place/exp1_pa_narrow_shelf.yaml",
                "4.4.1: R5 = (gripper pivot m=1, fixed grasp m=0), all others slipping avoidance",
-               lambda seq, run: len(pivots(seq, GRIPPER_PIVOT)) == 1 and set(pivots(seq, GRIPPER_PIVOT)) <= {"R4", "R5"}
-               and seq[pivots(seq, GRIPPER_PIVOT)[0]]["modalities"] == [1, 0], GRIPPER_PIVOT, "R5"),
+               lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, GRIPPER_PIVOT) == ["R5"], GRIPPER_PIVOT, "R5"),
     Experiment("exp2", "pick_and_place/exp2_pb_standing.yaml",
                "4.4.2: slipping avoidance in every request, no pivoting",
                lambda seq, run: never_pivots(seq)),

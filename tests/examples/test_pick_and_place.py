@@ -1,5 +1,6 @@
-"""Section 4.4 on the simulator: each experiment plans the thesis' modality sequence and the physics places
-the product upright in its facing."""
+"""Section 4.4 on the simulator: each experiment plans the thesis' modality sequence, request by request
+(R1..R5 of (4.5), Algorithm 1's branch and m_i1..m_iN), and the physics places the product upright in its
+facing."""
 
 from __future__ import annotations
 
@@ -8,6 +9,24 @@ import pytest
 import pick_and_place
 
 TILT_TOLERANCE = 0.15  # the scene's upright tolerance [rad]
+FIXED = {"branch": "standard", "modalities": [0]}
+# The thesis' plans (4.4.1-4.4.4): R1-R3 always a fixed grasp, R4 too (m_41 = 0); the pivots are in R5.
+THESIS_PLANS = {
+    "exp1": {**{r: FIXED for r in ("R1", "R2", "R3", "R4")},
+             "R5": {"branch": "gripper_pivot", "modalities": [1, 0]}},           # m_51 = 1, m_52 = 0
+    "exp2": {r: FIXED for r in ("R1", "R2", "R3", "R4", "R5")},
+    "exp3": {**{r: FIXED for r in ("R1", "R2", "R3", "R4")},
+             "R5": {"branch": "vertical_object_pivot", "modalities": [1, 0]}},   # line 13 of Algorithm 1
+    "exp4": {r: FIXED for r in ("R1", "R2", "R3", "R4", "R5")},
+}
+
+
+def plans_the_thesis_modalities(name: str, m: dict) -> None:
+    """Every request's branch and modality sequence is the thesis' one."""
+    planned = {r: {"branch": s["branch"], "modalities": s["modalities"]} for r, s in m["requests"].items()}
+    assert planned == THESIS_PLANS[name]
+    assert m["matches_thesis"] and m["pivot_request"] == m["thesis_pivot_request"]
+    assert m["pivot_branch"] == m["thesis_branch"]
 
 
 def placed_upright_in_its_facing(m: dict) -> None:
@@ -18,20 +37,18 @@ def placed_upright_in_its_facing(m: dict) -> None:
 
 @pytest.fixture(scope="module")
 def experiments(tmp_path_factory) -> dict:
-    return pick_and_place.main(tmp_path_factory.mktemp("pick_and_place"))
+    return pick_and_place.main(tmp_path_factory.mktemp("pick_and_place"), ["exp2", "exp3", "exp4"])
 
 
-def test_p_a_into_the_narrow_shelf_needs_a_gripper_pivot_and_is_placed(tmp_path) -> None:
-    """4.4.1, the only experiment in the fast suite: one gripper pivot (m = (1, 0)), the rest fixed grasp.
+def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the_gripper_there(tmp_path) -> None:
+    """4.4.1, the only experiment in the fast suite: R4 fixed grasp, R5 = (gripper pivot, fixed grasp).
 
-    The thesis pivots in R5; here the pivot is in R4, because a level front grasp of P_A cannot
-    reach the pre-place of this cell (runner/planning/preplace.py).
+    Exp. 1 has its own cell (examples/tasks/pick_and_place/cells/action_cube_exp1.yaml): the level
+    wrist does not fit into the bottom layer, the level grasp reaches the pre-place in front of it.
     """
     m = pick_and_place.main(tmp_path, ["exp1"])["exp1"]
-    assert m["matches_thesis"] and m["pivot_branch"] == m["thesis_branch"] == "gripper_pivot"
-    assert m["pivot_request"] == "R4" and m["thesis_pivot_request"] == "R5"
-    assert m["requests"]["R4"]["modalities"] == [1, 0]
-    assert all(s["modalities"] == [0] for r, s in m["requests"].items() if r != "R4")
+    plans_the_thesis_modalities("exp1", m)
+    assert m["requests"]["R5"]["kinds"][0] == "gripper_pivot"
     placed_upright_in_its_facing(m)
     assert (tmp_path / "metrics.json").is_file()
 
@@ -39,7 +56,7 @@ def test_p_a_into_the_narrow_shelf_needs_a_gripper_pivot_and_is_placed(tmp_path)
 @pytest.mark.slow
 def test_p_b_standing_needs_no_pivoting(experiments) -> None:
     m = experiments["exp2"]
-    assert m["matches_thesis"] and all(s["modalities"] == [0] for s in m["requests"].values())
+    plans_the_thesis_modalities("exp2", m)
     placed_upright_in_its_facing(m)
 
 
@@ -47,11 +64,8 @@ def test_p_b_standing_needs_no_pivoting(experiments) -> None:
 def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments) -> None:
     """4.4.3: lying label down, placed between two stocked facings with a tilt; the pivot happens with the arm still."""
     m = experiments["exp3"]
-    assert m["matches_thesis"] and m["pivot_request"] == "R5"  # line 13 of Algorithm 1, at the pre-place
-    assert m["pivot_branch"] == m["thesis_branch"] == "vertical_object_pivot"
-    pivot = m["requests"]["R5"]
-    assert pivot["modalities"] == [1, 0] and pivot["kinds"][0] == "vertical_object_pivot"
-    assert m["requests"]["R4"]["modalities"] == [0]
+    plans_the_thesis_modalities("exp3", m)
+    assert m["requests"]["R5"]["kinds"][0] == "vertical_object_pivot"
     assert m["target_tilt"] > 0
     placed_upright_in_its_facing(m)
 
@@ -60,7 +74,7 @@ def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments)
 def test_p_b_upside_down_is_grasped_from_above_and_never_pivots(experiments) -> None:
     """4.4.4 with the camera under the wrist at the place (as in every front grasp of this cell)."""
     m = experiments["exp4"]
-    assert m["matches_thesis"] and m["grasped_from_above"] and m["camera_below_grasp_at_place"]
+    plans_the_thesis_modalities("exp4", m)
+    assert m["grasped_from_above"] and m["camera_below_grasp_at_place"]
     assert not experiments["exp2"]["grasped_from_above"]
-    assert all(s["modalities"] == [0] for s in m["requests"].values())
     placed_upright_in_its_facing(m)

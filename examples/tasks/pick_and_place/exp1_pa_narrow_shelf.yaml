@@ -1,14 +1,20 @@
 # Section 4.4.1: P_A from the tray (8 cm left of its centre, where the shipped task picks it: from the
 # centre the executor's interpolated lift runs out of IK), label towards the robot, into the centre facing of the
-# narrow bottom layer of the right shelf. The thesis' plan: R5 = (gripper pivot, fixed grasp). Here the
-# gripper pivot is in R4: a level front grasp of the upright P_A is out of reach at the pre-place in this
-# cell, so the gripper turns before it gets there (runner/planning/preplace.py).
+# narrow bottom layer of the right shelf. The thesis' plan: R4 fixed grasp (m_41 = 0), R5 = (gripper pivot
+# m_51 = 1, fixed grasp m_52 = 0).
+# The cell is examples/cells/action_cube_exp1.yaml, not cells/action_cube.yaml: in the shipped cell the
+# shelf stands so close to the iiwa that a level grasp of the upright P_A cannot reach the bottom layer's
+# pre-place within the joint limits (the gripper then has to turn in R4), and its bottom layer lets the
+# level hand in. The thesis' mobile base parks in front of the shelf; the variant puts the shelf where the
+# level pre-place is reachable and makes the bottom layer narrow and deep enough that the level wrist does
+# not fit under the board above, the physical reason for the thesis' gripper pivot at the pre-place.
+# The pre-place backs off 0.25 m, so that P_A (0.21 m deep in the facing) is held in front of the shelf.
 kind: task
 name: exp1_pa_narrow_shelf
-cell: ../../../cells/action_cube.yaml
+cell: cells/action_cube_exp1.yaml
 pipeline: ../../../tasks/pipelines/pick_and_place.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7, preplace_offset: 0.25}
 jobs:
   - name: exp1
     product: P_A

@@ -1,0 +1,75 @@
+# Experiment 1's cell (thesis 4.4.1): cells/action_cube.yaml with the right shelf deeper, narrower in its
+# bottom layer and further from the arm. Only examples/tasks/pick_and_place/exp1_pa_narrow_shelf.yaml uses it.
+# (It lives beside the task, not in examples/cells/: a cells/ folder next to examples/objects/ would make
+# examples/ the project root of every example task, see runner/config/loader.py find_root.)
+#
+# Why it differs. The thesis' exp. 1 ran a UR5 on a mobile base parked in front of the shelf (fig. 4.4);
+# its plan holds P_A level at the pre-place (m_41 = 0) and turns the gripper there (m_51 = 1) because the
+# level hand does not fit into the narrow bottom layer. In the shipped cell the iiwa stands on the table
+# 0.37 m from the shelf's front: there a level grasp of the upright P_A at the bottom layer's pre-place
+# needs the elbow folded past joint 4's 120 deg limit (no level pose for back-offs to 0.26 m and rises to
+# 0.3 m), while at the place itself it fits, so the turn had to happen in R4. Here, as with the mobile
+# base, the shelf stands where the level hand reaches the pre-place, and the layer is what forbids the
+# level entry:
+#   - shelf front 0.58 m from the base (centre 0.78 m), depth 0.40 m: the bottom centre facing is 0.21 m
+#     deep, so a level hand at the place puts the wrist (iiwa link 6, radius 0.058 m) inside the layer;
+#   - middle board at 0.29 m: the bottom layer is 0.17 m high, 2 cm over P_A (0.14 m plus the 1 cm
+#     place hover) and 5.5 cm over the front grasp's axis: fingers, palm (+-2.5 cm), link 7 (radius
+#     0.045 m) and P_A fit, link 6 does not. Tilted about the grasp axis, the hand clears the board.
+# The shelf stands on its own stand at table height (the table ends at y = -0.7 m); fixtures are static.
+kind: cell
+name: action_cube_exp1
+robot:
+  urdf: ../../../../cells/urdf/iiwa7_wsg50.urdf
+  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  home: [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]
+  grasp_frame: grasp_frame
+  camera_frame: camera_optical_frame
+gripper:
+  max_force: 10.0        # per finger in use [N] (20 N hard stop)
+  min_force: 1.0
+  command_rate: 50.0     # WSG-50 script interface (appendix C)
+  dead_band: 0.005       # commands under 5 mm/s are clipped to zero
+  max_width: 0.11
+pad:
+  delta: 0.004824        # (B.1)
+  gamma: 0.2545
+  k: 4.0                 # appendix B.2
+  sigma0: 50.0           # table 3.1
+  radius: 0.025
+tactile:
+  rate: 500.0
+  force_noise: 0.02
+  torque_noise: 0.0002
+camera:                  # RealSense D435i colour stream
+  width: 640
+  height: 480
+  fx: 615.0
+  fy: 615.0
+  cx: 320.0
+  cy: 240.0
+fixtures:
+  - type: box
+    name: table
+    pose: {xyz: [0.3, 0, -0.75], rpy: [0, 0, 0]}
+    size: [1.4, 1.4, 0.75]
+  - type: tray
+    name: pick_tray
+    pose: {xyz: [0.84, 0, 0], rpy: [0, 0, 0]}
+    size: [0.30, 0.40, 0.04]
+  - type: shelf
+    name: right_shelf
+    # open front faces the robot (+y in the world)
+    pose: {xyz: [0.30, -0.78, 0], rpy: [0, 0, 1.5707963]}
+    size: [0.40, 0.66, 0.80]
+    layers:
+      - {name: bottom, height: 0.10, facings: [left, center, right]}
+      - {name: middle, height: 0.29, facings: [left, center, right]}
+      - {name: top, height: 0.58, facings: [left, center, right]}
+  - type: shelf
+    name: left_shelf
+    pose: {xyz: [0.30, 0.52, 0], rpy: [0, 0, -1.5707963]}
+    size: [0.30, 0.66, 0.80]
+    layers:
+      - {name: bottom, height: 0.10, facings: [left, center, right]}
+      - {name: top, height: 0.45, facings: [left, center, right]}
