@@ -11,11 +11,13 @@ to the gripper pose that holds the object at its pre-place pose with a relative 
 augmented model r_v finds feasible there (Algorithm 1 line 17's q_v); the object arrives rotated
 about the grasp axis and R5 (Algorithm 1 to the place) makes the turn in front of the facing.
 
-A gripper pivot stays in R4 when Algorithm 1 needs it there. Exp. 1 pivots the gripper at the
-pre-place in the thesis (R5); in this cell a level front grasp of the upright P_A cannot reach
-the pre-place at all (beyond the joint limits), so the turn must be made before R4 ends. With
-R4 a fixed grasp, R5 would have to swing the tilted P_A upright (a 0.41 rad vertical object
-pivot with a 3.5 cm lever), which the simulated fingers do not let happen (pivot_not_happened).
+A gripper pivot stays in R4 when Algorithm 1 needs it there. In the shipped cell a level front
+grasp of the upright P_A cannot reach the bottom layer's pre-place at all (beyond the joint limits),
+so the turn must be made before R4 ends; with R4 a fixed grasp, R5 would have to swing the tilted
+P_A upright (a 0.41 rad vertical object pivot with a 3.5 cm lever), which the simulated fingers do
+not let happen (pivot_not_happened). Exp. 1 of 4.4 therefore runs in its own cell
+(examples/tasks/pick_and_place/cells/action_cube_exp1.yaml), where R4 is level and R5 pivots the
+gripper, as in the thesis.
 """
 
 from __future__ import annotations
