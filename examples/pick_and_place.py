@@ -26,7 +26,8 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiment_run import ExampleRun, command_line, execute, load, modality_sequences, run_selected  # noqa: E402
+from experiment_run import (ExampleRun, PlantProbe, command_line, execute, load, modality_sequences,  # noqa: E402
+                            run_selected)
 from runner.planning.cell_scene import T_base_world  # noqa: E402
 from runner.robot import Robot  # noqa: E402
 
@@ -114,9 +115,28 @@ def placement(run: ExampleRun) -> dict:
             "drops_before_release": run.drops_before(released - RELEASE_WINDOW)}
 
 
+def planned_turn(job) -> float:
+    """Relative gripper/object turn [rad] the chosen plan asks of its pivoting segments (0 when none)."""
+    if not job.feasible:
+        return 0.0
+    return float(sum(abs(seg.pivot_end - float(seg.pivot[0])) for r in job.chosen.requests
+                     for seg in r.segments if seg.modality == 1))
+
+
+def in_hand_turn(run: ExampleRun, released: float) -> float | None:
+    """The plant's rotation [rad] of the product in the fingers from the pick to before the release.
+
+    The truth the executor never sees (PlantProbe): a pivot that really slid shows here (exp. 3's
+    vertical object pivot), a planned turn the fingers did not let happen does not.
+    """
+    s = run.backend.series()  # columns t, x, y, theta, f_n, supported
+    held = s[~np.isnan(s[:, 3]) & (s[:, 0] < released - RELEASE_WINDOW)]
+    return float(abs(held[-1, 3] - held[0, 3])) if len(held) else None
+
+
 def run_experiment(experiment: Experiment, out: Path) -> dict:
     """Plan and execute one experiment; its metrics."""
-    run = execute(load(experiment.task), out / "runs" / experiment.name)
+    run = execute(load(experiment.task), out / "runs" / experiment.name, wrap=PlantProbe)
     job, outcome = run.plan.jobs[0], run.result.outcomes[0]
     sequences = modality_sequences(job)
     target = run.loaded.task.jobs[0].place
@@ -136,6 +156,7 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
             placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
             and not physics["drops_before_release"],
             "pivots": outcome.metrics.get("pivots", []), "max_f_n": outcome.metrics.get("max_f_n"),
+            "planned_pivot_turn": planned_turn(job), "in_hand_turn": in_hand_turn(run, placed.get("time", float("inf"))),
             "servo_correction": outcome.metrics.get("object_pose_correction", []),
             "planning_wall": run.planning_wall, "execution_wall": run.execution_wall, "sim_time": outcome.sim_time}
 
@@ -145,7 +166,8 @@ def summary_line(name: str, m: dict) -> str:
     seq = " ".join(f"{r}{s['modalities']}" for r, s in m["requests"].items()) or "no plan"
     placed = m["placed"] or {}
     return (f"{name}: {seq} thesis-match={m['matches_thesis']} outcome={m['outcome']} {m['failure'] or ''} "
-            f"placed={placed.get('facing')} on_facing={placed.get('on_facing')} tilt={placed.get('tilt')}")
+            f"placed={placed.get('facing')} on_facing={placed.get('on_facing')} tilt={placed.get('tilt')} "
+            f"turn planned={m['planned_pivot_turn']:.3f} in-hand={m['in_hand_turn']}")
 
 
 def main(out: Path, only: list[str] | None = None) -> dict:

@@ -40,17 +40,31 @@ def experiments(tmp_path_factory) -> dict:
     return pick_and_place.main(tmp_path_factory.mktemp("pick_and_place"), ["exp2", "exp3", "exp4"])
 
 
-def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the_gripper_there(tmp_path) -> None:
+@pytest.fixture(scope="module")
+def exp1(tmp_path_factory) -> tuple[dict, object]:
+    out = tmp_path_factory.mktemp("exp1")
+    return pick_and_place.main(out, ["exp1"])["exp1"], out
+
+
+def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the_gripper_there(exp1) -> None:
     """4.4.1, the only experiment in the fast suite: R4 fixed grasp, R5 = (gripper pivot, fixed grasp).
 
     Exp. 1 has its own cell (examples/tasks/pick_and_place/cells/action_cube_exp1.yaml): the level
     wrist does not fit into the bottom layer, the level grasp reaches the pre-place in front of it.
     """
-    m = pick_and_place.main(tmp_path, ["exp1"])["exp1"]
+    m, out = exp1
     plans_the_thesis_modalities("exp1", m)
-    assert m["requests"]["R5"]["kinds"][0] == "gripper_pivot"
+    assert m["requests"]["R5"]["kinds"][0] == "gripper_pivot" and m["planned_pivot_turn"] > 0
     placed_upright_in_its_facing(m)
-    assert (tmp_path / "metrics.json").is_file()
+    assert (out / "metrics.json").is_file()
+
+
+@pytest.mark.xfail(strict=True, reason="P_A turns with the gripper (in the plant 0.006 of the planned 0.047 rad, "
+                   "the smallest feasible turn Algorithm 1 finds): gravity's torque there, ~0.002 N m, is presumably "
+                   "under the pads' torsional friction at f_nP (not measured)")
+def test_p_a_slides_in_the_fingers_by_the_planned_gripper_pivot(exp1) -> None:
+    m, _ = exp1
+    assert abs(m["in_hand_turn"] - m["planned_pivot_turn"]) < 0.5 * m["planned_pivot_turn"]
 
 
 @pytest.mark.slow
@@ -67,6 +81,7 @@ def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments)
     plans_the_thesis_modalities("exp3", m)
     assert m["requests"]["R5"]["kinds"][0] == "vertical_object_pivot"
     assert m["target_tilt"] > 0
+    assert abs(m["in_hand_turn"] - m["planned_pivot_turn"]) < 0.1  # the plant's truth: it really swung
     placed_upright_in_its_facing(m)
 
 
