@@ -9,6 +9,10 @@
 # level pre-place is reachable and makes the bottom layer narrow and deep enough that the level wrist does
 # not fit under the board above, the physical reason for the thesis' gripper pivot at the pre-place.
 # The pre-place backs off 0.25 m, so that P_A (0.21 m deep in the facing) is held in front of the shelf.
+# Not yet as the thesis: the turn Algorithm 1 finds is small (0.047 rad, the smallest feasible), and in the
+# plant P_A turns with the gripper instead of sliding (0.006 rad in the fingers; the strict xfail in
+# tests/examples/test_pick_and_place.py). Narrower or deeper layers, that would need a larger turn, leave
+# RRTConnect without a path into the layer within its budget.
 kind: task
 name: exp1_pa_narrow_shelf
 cell: cells/action_cube_exp1.yaml
