@@ -7,12 +7,12 @@ execution wall time, simulated time, simulated / execution wall time (target >= 
 for the job stage loops alone (without homing between jobs and writing the recording), per
 skill simulated vs wall time, and the process CPU time of the whole run (planning runs in
 this process with the task's workers: 1), which other jobs on a shared machine disturb less.
-`--offsets` runs bench/tasks/refill_offsets.yaml instead: the shipped jobs with each product
-~1 cm / ~2 deg off its rough pose, so that the visual servo has real work. The first lines
+The shipped jobs put each product 0.5-1 cm / 1-2.3 deg off its rough pose (`sim_offset`), so
+the visual servo has real work. The first lines
 printed are the headline medians: planning wall, execution wall, simulated time, real-time
 factor of the execution and of the servo stage alone.
 
-    python bench/bench_run.py [--runs 3] [--task tasks/refill.yaml | --offsets]
+    python bench/bench_run.py [--runs 3] [--task tasks/refill.yaml]
 """
 
 from __future__ import annotations
@@ -31,7 +31,6 @@ from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = 10.0
-OFFSETS_TASK = ROOT / "bench" / "tasks" / "refill_offsets.yaml"
 
 
 def once(task: Path, registry: SkillRegistry) -> dict:
@@ -78,9 +77,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--task", type=Path, default=ROOT / "tasks" / "refill.yaml")
-    parser.add_argument("--offsets", action="store_true", help=f"run {OFFSETS_TASK.relative_to(ROOT)}")
     args = parser.parse_args()
-    task = OFFSETS_TASK if args.offsets else args.task
+    task = args.task
     registry = SkillRegistry.default()
     runs = [once(task, registry) for _ in range(args.runs)]
     print(headline(runs, task))
