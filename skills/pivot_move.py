@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import Literal, Sequence
 
 import numpy as np
@@ -10,7 +11,7 @@ from pydantic import Field
 
 from runner.config.types import StrictModel
 from runner.planning.cartesian_path import cartesian_path
-from runner.planning.exceptions import PathCheckError, PivotNotOfferedError, PlanningError
+from runner.planning.exceptions import GoalRejectedError, PathCheckError, PivotNotOfferedError, PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint
 from runner.planning.pivot_aware import PivotResult
@@ -28,6 +29,11 @@ MIN_COM_DISTANCE = 0.01
 PIVOT_ACCELERATION = 2.0
 # Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
 GRIPPER_PIVOT_CANDIDATES = 4
+# Gripper pivot turns tried first [rad]: at f_nP the object trails the turning gripper by the angle
+# where gravity's torque overcomes the pads' torsional friction (~0.09 rad in exp. 1, from the tactile
+# torque), and the executor calls a pivot that turned under half its plan not happened; exp. 1's
+# smallest feasible turn, 0.14 rad, turned P_A 0.008 rad in the plant's fingers, 0.21 rad turned it 0.16.
+SLIDING_TURN = 0.2
 MIN_CANDIDATE_ITERATIONS = 2000
 # Tolerance of the pivoting constraint c_p (grasp point held fixed) [m].
 GRASP_POINT_TOLERANCE = 0.005
@@ -108,29 +114,33 @@ class PivotingPlan:
                        constraints: Sequence[PathConstraint]) -> PivotResult:
         """Lines 16-25: r_v plan for a feasible angle, gripper pivot about the fixed grasp point, fixed plan.
 
-        The thesis takes the angle wherever the r_v plan ends. A gripper pivot about a fixed grasp
-        point is often out of reach for large turns, so we plan line 17 towards each feasible r_v
-        goal in turn, smallest turn first, and keep the first whose lines 19-24 succeed.
+        The thesis takes the angle q_v wherever the r_v plan of line 17 ends. A gripper pivot about
+        a fixed grasp point is often out of reach for large turns, so we try each feasible r_v goal
+        in turn, smallest turn first (turns under SLIDING_TURN last: the object would turn with the
+        gripper instead of sliding), and keep the first whose lines 19-24 succeed. Line 17's path is
+        never executed, only its end angle, so it is not planned on its own: lines 19-24 (pivot, then
+        fixed grasp) are themselves an r_v path to that goal's angle, their success shows it exists.
+        (A sampler rarely threads a narrow entry into a layer; the straight insertion does.)
         """
         active = self.planner.active(Model.AUGMENTED)
         goals = self.planner.goals(q_tilde, T_world_goal, Target.OBJECT, active, constraints)
         piv = self.robot.index.pivot
-        goals.sort(key=lambda q: abs(q[piv] - q_tilde[piv]))
+        # Turns that slide in the fingers first, each group smallest turn first.
+        goals.sort(key=lambda q: (abs(q[piv] - q_tilde[piv]) < SLIDING_TURN, abs(q[piv] - q_tilde[piv])))
         error: PlanningError | None = None
         candidates = goals[:GRIPPER_PIVOT_CANDIDATES]
         # The candidates share one request's iteration budget, so a hopeless pivot costs no more than one plan.
         budget = max(self.planner.settings.iterations // len(candidates), MIN_CANDIDATE_ITERATIONS)
-        for goal in candidates:
+        for q_v in candidates:                                                   # lines 17-18
             try:
-                q_v = self.planner.plan_path(q_tilde, [goal], active, constraints, iterations=budget)[-1]  # l. 17-18
-                return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints)
+                return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints, budget)
             except PlanningError as failure:
                 error = failure
         raise error
 
     def _pivot_then_fixed(self, q_tilde: np.ndarray, theta0: float, q_v: np.ndarray, T_world_goal: np.ndarray,
-                          constraints: Sequence[PathConstraint]) -> PivotResult:
-        """Lines 19-24 for the relative angle of q_v."""
+                          constraints: Sequence[PathConstraint], iterations: int) -> PivotResult:
+        """Lines 19-24 for the relative angle of q_v; an OMPL fixed-grasp plan gets `iterations`."""
         started = time.perf_counter()
         T_world_grasp0 = self.robot.frame_pose(q_tilde, GRASP_FRAME)
         c_p = [*constraints, GraspPointBox(T_world_grasp0[:3, 3],
@@ -144,9 +154,38 @@ class PivotingPlan:
         # angle is the one of q_v (the object stayed vertical while the gripper turned to (4.4)),
         # so the fixed-grasp plan starts from the angle actually reached.
         q_tilde[self.robot.index.pivot] = pivot_segment.pivot_end
-        fixed = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints,
-                                  kind="fixed_grasp")                             # lines 23-24
-        return PivotResult((pivot_segment, fixed.segment), "gripper_pivot")
+        fixed = self._fixed_grasp(q_tilde, T_world_goal, constraints, iterations)  # lines 23-24
+        return PivotResult((pivot_segment, fixed), "gripper_pivot")
+
+    def _fixed_grasp(self, q_tilde: np.ndarray, T_world_goal: np.ndarray,
+                     constraints: Sequence[PathConstraint], iterations: int) -> Segment:
+        """Lines 23-24: plan(q~, T_d^b, 'obj', c_t, r_s), as a straight Cartesian move when that is free.
+
+        After the gripper pivot at the pre-place the object only has to go straight into the facing.
+        Through a narrow entry a sampler rarely finds that line, so the straight move of the object
+        (orientation held, IK continuation) is tried first and OMPL only when it is blocked.
+        """
+        try:
+            return self._straight_fixed(q_tilde, T_world_goal, constraints)
+        except PlanningError:
+            planner = replace(self.planner, settings=replace(self.planner.settings, iterations=iterations))
+            return planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints,
+                                kind="fixed_grasp").segment
+
+    def _straight_fixed(self, q_tilde: np.ndarray, T_world_goal: np.ndarray,
+                        constraints: Sequence[PathConstraint]) -> Segment:
+        """The object along the SE(3) geodesic to T_d^b in a fixed grasp (m = 0), timed and re-checked."""
+        started = time.perf_counter()
+        arm, piv = self.robot.index.arm, self.robot.index.pivot
+        frame, T_goal = self.planner.goal_frame(T_world_goal, Target.OBJECT)
+        valid = self.planner.validity(q_tilde, arm, constraints)
+        path = cartesian_path(self.robot, frame, q_tilde, T_goal, arm, lambda q: valid(q[arm]), self.planner.ik)
+        check = self.planner.goal_check
+        if check is not None and not check(path[-1]):
+            raise GoalRejectedError(frame, T_goal, 1, getattr(check, "description", "goal check"))
+        timing = self.planner.timed(path, valid)
+        return constant_segment("fixed_grasp", timing.t, timing.q, np.full(len(timing.t), q_tilde[piv]),
+                                SLIPPING_AVOIDANCE, time.perf_counter() - started)
 
     def _pivot_valid(self, q_template: np.ndarray, constraints: Sequence[PathConstraint]):
         """Validity of x = (arm (7,), virtual joint) during a pivot: collision-free, constraints met."""

@@ -59,11 +59,10 @@ def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the
     assert (out / "metrics.json").is_file()
 
 
-@pytest.mark.xfail(strict=True, reason="P_A turns with the gripper (in the plant 0.006 of the planned 0.047 rad, "
-                   "the smallest feasible turn Algorithm 1 finds): gravity's torque there, ~0.002 N m, is presumably "
-                   "under the pads' torsional friction at f_nP (not measured)")
 def test_p_a_slides_in_the_fingers_by_the_planned_gripper_pivot(exp1) -> None:
+    """4.4.1: the gripper changes its orientation w.r.t. P_A by controlled rotational sliding (the plant's truth)."""
     m, _ = exp1
+    assert m["planned_pivot_turn"] >= 0.2
     assert abs(m["in_hand_turn"] - m["planned_pivot_turn"]) < 0.5 * m["planned_pivot_turn"]
 
 

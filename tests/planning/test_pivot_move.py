@@ -62,6 +62,20 @@ def test_narrow_shelf_takes_gripper_pivot_about_fixed_grasp_point(robot):
     assert reaches_goal(robot, scene, result)
 
 
+def test_after_the_gripper_pivot_the_product_goes_straight_into_the_layer(robot):
+    """Lines 23-24 as a straight Cartesian move: the product keeps its orientation on the line to the place."""
+    scene = scenes.narrow_shelf(robot)
+    fixed = run(robot, scene).segments[1]
+    opening = scene.world.held.opening
+    poses = [scene.world.object_pose(robot.full_q(q, p, opening)) for q, p in zip(fixed.q, fixed.pivot)]
+    start, goal = poses[0][:3, 3], scene.T_goal[:3, 3]
+    line = (goal - start) / np.linalg.norm(goal - start)
+    off_line = [np.linalg.norm((T[:3, 3] - start) - np.dot(T[:3, 3] - start, line) * line) for T in poses]
+    assert max(off_line) < 0.001  # a straight joint-space move bows 2.7 mm off it here
+    assert all(np.allclose(T[:3, :3], scene.T_goal[:3, :3], atol=0.01) for T in poses)
+    assert reaches_goal(robot, scene, run(robot, scene))
+
+
 @pytest.mark.parametrize("make", [scenes.easy_place, scenes.lying_to_standing, scenes.narrow_shelf])
 def test_every_segment_is_collision_free_and_within_limits_when_rechecked_densely(robot, make):
     scene = make(robot)

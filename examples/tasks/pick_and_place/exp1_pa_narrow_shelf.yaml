@@ -8,17 +8,17 @@
 # level hand in. The thesis' mobile base parks in front of the shelf; the variant puts the shelf where the
 # level pre-place is reachable and makes the bottom layer narrow and deep enough that the level wrist does
 # not fit under the board above, the physical reason for the thesis' gripper pivot at the pre-place.
-# The pre-place backs off 0.25 m, so that P_A (0.21 m deep in the facing) is held in front of the shelf.
-# Not yet as the thesis: the turn Algorithm 1 finds is small (0.047 rad, the smallest feasible), and in the
-# plant P_A turns with the gripper instead of sliding (0.006 rad in the fingers; the strict xfail in
-# tests/examples/test_pick_and_place.py). Narrower or deeper layers, that would need a larger turn, leave
-# RRTConnect without a path into the layer within its budget.
+# The pre-place backs off 0.25 m, so that P_A (0.21 m deep in the facing) is held in front of the shelf,
+# at the place's height (no rise): after the gripper pivot P_A goes straight into the layer, whose entry
+# is 5 mm higher than P_A plus its hover (skills/pivot_move.py _fixed_grasp).
+# The gripper pivot turns 0.21 rad (the smallest feasible turn, 0.14 rad, would not slide: SLIDING_TURN
+# in skills/pivot_move.py); in the plant P_A turns 0.16 rad in the fingers.
 kind: task
 name: exp1_pa_narrow_shelf
 cell: cells/action_cube_exp1.yaml
 pipeline: ../../../tasks/pipelines/pick_and_place.yaml
 products: [../../../objects, ../../objects]
-planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7, preplace_offset: 0.25}
+planner: {planner: RRTConnect, selection: first_feasible, workers: 1, seed: 7, preplace_offset: 0.25, preplace_rise: 0.0}
 jobs:
   - name: exp1
     product: P_A

@@ -13,9 +13,10 @@
 # level entry:
 #   - shelf front 0.58 m from the base (centre 0.78 m), depth 0.40 m: the bottom centre facing is 0.21 m
 #     deep, so a level hand at the place puts the wrist (iiwa link 6, radius 0.058 m) inside the layer;
-#   - middle board at 0.29 m: the bottom layer is 0.17 m high, 2 cm over P_A (0.14 m plus the 1 cm
-#     place hover) and 5.5 cm over the front grasp's axis: fingers, palm (+-2.5 cm), link 7 (radius
-#     0.045 m) and P_A fit, link 6 does not. Tilted about the grasp axis, the hand clears the board.
+#   - middle board at 0.275 m: the bottom layer is 0.155 m high, 5 mm over P_A (0.14 m plus the 1 cm
+#     place hover) and 4 cm over the front grasp's axis: fingers, palm (+-2.5 cm) and P_A fit, link 6
+#     does not. Tilted about the grasp axis by 0.14 rad or more, the hand clears the board (with the
+#     board at 0.29 m, 0.05 rad sufficed: too little for P_A to slide in the fingers).
 # The shelf stands on its own stand at table height (the table ends at y = -0.7 m); fixtures are static.
 kind: cell
 name: action_cube_exp1
@@ -64,7 +65,7 @@ fixtures:
     size: [0.40, 0.66, 0.80]
     layers:
       - {name: bottom, height: 0.10, facings: [left, center, right]}
-      - {name: middle, height: 0.29, facings: [left, center, right]}
+      - {name: middle, height: 0.275, facings: [left, center, right]}
       - {name: top, height: 0.58, facings: [left, center, right]}
   - type: shelf
     name: left_shelf
