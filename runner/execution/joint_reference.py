@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from typing import NamedTuple, Sequence
 
 import numpy as np
@@ -56,6 +57,8 @@ class SegmentSpline:
         self.duration = float(t[-1])
         self.spline = CubicSpline(t, q, axis=0, bc_type="clamped") if len(t) > 1 else None
         self.q_end = np.asarray(segment.q[-1], float)
+        self._times = [float(x) for x in segment.t]
+        self._modalities = [int(m) for m in segment.modality_samples]
 
     def state(self, t: float) -> CommandState:
         """State at t [s] from the segment start, held at the ends."""
@@ -69,8 +72,8 @@ class SegmentSpline:
 
     def modality(self, t: float) -> int:
         """Per-sample modality of the segment (the 4.1 switch) at t [s]."""
-        i = int(np.clip(np.searchsorted(self.segment.t, t, side="right") - 1, 0, len(self.segment.t) - 1))
-        return int(self.segment.modality_samples[i])
+        # bisect on a list: np.searchsorted + np.clip cost ~10x more for one scalar, every sample.
+        return self._modalities[min(max(bisect_right(self._times, t) - 1, 0), len(self._times) - 1)]
 
 
 def _strictly_increasing(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -86,10 +89,11 @@ class PlannedPath:
         self.splines = [SegmentSpline(s) for s in segments]
         self.starts = np.r_[0.0, np.cumsum([s.duration for s in self.splines])]
         self.duration = float(self.starts[-1])
+        self._starts = self.starts.tolist()
 
     def index(self, t: float) -> int:
         """Segment playing at t [s]."""
-        return int(np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0, len(self.splines) - 1))
+        return min(max(bisect_right(self._starts, t) - 1, 0), len(self.splines) - 1)
 
     def __call__(self, t: float) -> Reference:
         """Reference at t [s] from the request start (held at the last sample afterwards)."""

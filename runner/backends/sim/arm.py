@@ -72,7 +72,7 @@ class Arm:
         q = np.asarray(q, dtype=float)
         if q.shape != (7,) or not np.all(np.isfinite(q)):
             raise CommandError("arm set-point must be 7 finite joint angles [rad]", q)
-        return np.clip(q, self.lower, self.upper)
+        return np.maximum(np.minimum(q, self.upper), self.lower)  # np.clip's dispatch costs more, every sample
 
     def command(self, q_set: np.ndarray) -> None:
         """New joint position set-point [rad], clipped into the joint limits."""
