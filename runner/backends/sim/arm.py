@@ -70,7 +70,7 @@ class Arm:
 
     def _checked(self, q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=float)
-        if q.shape != (7,) or not np.all(np.isfinite(q)):
+        if q.shape != (7,) or not np.isfinite(q).all():
             raise CommandError("arm set-point must be 7 finite joint angles [rad]", q)
         return np.maximum(np.minimum(q, self.upper), self.lower)  # np.clip's dispatch costs more, every sample
 

@@ -26,6 +26,16 @@ _TINY = 1e-12
 RADIUS_TOLERANCE = 1e-3  # relative change of a contact radius that re-shapes the patch [-]
 
 
+def _reshaped(rho: list[float], rho_old: list[float]) -> bool:
+    """Has a pad's contact radius [m] moved by RADIUS_TOLERANCE, or a contact appeared or vanished?
+
+    Python floats over the n_pads radii: numpy's dispatch on 2 values costs more than the test,
+    and the test runs at every change of the pad force.
+    """
+    return any(abs(r - r0) > RADIUS_TOLERANCE * max(r, _TINY) or (r == 0.0) != (r0 == 0.0)
+               for r, r0 in zip(rho, rho_old))
+
+
 class BristleField:
     """Bristle states of `n_pads` pads centred on the grasp axis, in the pad plane [m]."""
 
@@ -33,6 +43,7 @@ class BristleField:
         self.pad, self.mu, self.beta_A, self.dt, self.n_pads = pad, mu, beta_A, dt, n_pads
         unit = unit_patch(pad.k, pad.rings)
         self._tiled = tuple(np.tile(a, n_pads) for a in (unit.u_x, unit.u_y, unit.area, unit.load))
+        self._unit_xy = np.vstack(self._tiled[:2])  # element directions per unit radius, (2, M)
         self.n_elements = unit.load.size  # per pad
         m = n_pads * self.n_elements
         self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
@@ -50,17 +61,23 @@ class BristleField:
 
     def _set_geometry(self, f_n: np.ndarray) -> None:
         """Element positions and areas for the contact radii (2.24) at normal forces f_n [N]."""
-        u_x, u_y, u_area, _ = self._tiled
+        u_area = self._tiled[2]
         self.rho = self.pad.delta * np.maximum(np.asarray(f_n, dtype=float), 0.0) ** self.pad.gamma
         self.rho_max = float(self.rho.max())  # [m]
         rho = self._per_pad(self.rho)
-        self.P = np.vstack([rho * u_x, rho * u_y])  # element positions [m], (2, M)
-        self.rot = np.vstack([-self.P[1], self.P[0]])  # e_z x P, (2, M)
+        # Filled in place rather than by np.vstack: the patch is re-shaped whenever the force moves.
+        self.P = rho * self._unit_xy  # element positions [m], (2, M)
+        self.rot = np.empty_like(self.P)  # e_z x P, (2, M)
+        np.negative(self.P[1], out=self.rot[0])
+        self.rot[1] = self.P[0]
         area = rho * rho * u_area  # dA [m^2]
         self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
         self._stiffness = {h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)}
-        self._moments = np.vstack([np.ones_like(area), self.P[0], self.P[1], (self.P * self.P).sum(0)])
+        self._moments = np.empty((4, area.size))  # rows 1, x, y, x^2 + y^2, (4, M)
+        self._moments[0] = 1.0
+        self._moments[1:3] = self.P
+        self._moments[3] = (self.P * self.P).sum(0)
 
     def _set_load(self, f_n: np.ndarray) -> None:
         """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n [N]."""
@@ -76,9 +93,9 @@ class BristleField:
         """
         f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
         rho = self.pad.delta * f_n**self.pad.gamma
-        if np.any(np.abs(rho - self.rho) > RADIUS_TOLERANCE * np.maximum(rho, _TINY)) or np.any((rho == 0) != (self.rho == 0)):
+        if _reshaped(rho.tolist(), self.rho.tolist()):
             self._set_geometry(f_n)
-        weaker = bool(np.any(f_n < self.f_n))
+        weaker = any(new < old for new, old in zip(f_n.tolist(), self.f_n.tolist()))
         self._set_load(f_n)
         if weaker:  # only a smaller limit can leave bristles beyond it
             limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
@@ -148,4 +165,7 @@ class BristleField:
         f = -self._sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
         forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
         torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)
-        return np.column_stack([forces.T, torques])
+        wrenches = np.empty((self.n_pads, 3))  # filled in place: np.column_stack's dispatch costs more
+        wrenches[:, :2] = forces.T
+        wrenches[:, 2] = torques
+        return wrenches
