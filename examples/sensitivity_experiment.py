@@ -8,7 +8,10 @@ force that was too low, making the object slip out of the fingers". Under-estima
 controller believes friction weaker, so f_nP = k_s f_t / μ (3.54) and f_nLS grow: too much force to
 pivot. Only the controller-side `mu` of an example product YAML changes (examples/objects/*_mu_*.yaml),
 never the simulator's truth. Each case is one task under examples/tasks/sensitivity/, run in its own
-simulator; the run outcome must name the failure. Writes DIR/metrics.json.
+simulator; the run outcome must name the failure. The thesis states neither object D's size, mass
+and grasp nor how long or fast its gripper pivot turned (4.1.1); our 0.4 rad pivot takes 1 s, too short
+for the box to slide out at +18 % mu, so the cracker cases are also run with the pivot slowed to
+0.05 rad/s (~8 s, task `planner: pivot_speed`). Writes DIR/metrics.json.
 """
 
 from __future__ import annotations
@@ -40,6 +43,9 @@ CASES = (
     Case("pa_mu_under_72", "sensitivity/pa_mu_under.yaml", "pivot_not_happened"),
     Case("cracker_correct_mu", "sensitivity/cracker_correct_mu.yaml", None),
     Case("cracker_mu_over_18", "sensitivity/cracker_mu_over.yaml", "object_dropped"),
+    # The same two with the gripper pivot slowed to 0.05 rad/s (~8 s): the thesis states no pivot speed.
+    Case("cracker_correct_mu_slow_pivot", "sensitivity/cracker_correct_mu_slow_pivot.yaml", None),
+    Case("cracker_mu_over_18_slow_pivot", "sensitivity/cracker_mu_over_slow_pivot.yaml", "object_dropped"),
 )
 
 

@@ -89,6 +89,10 @@ class PivotingPlan:
         q_tilde[self.robot.index.pivot] = theta_v
         return self._gripper_pivot(q_tilde, theta0, T_world_goal, constraints)   # lines 16-25
 
+    def _pivot_speed(self) -> float:
+        """The gripper pivot's virtual-joint speed limit: the task's planner setting, never past the robot's [rad/s]."""
+        return min(self.planner.settings.pivot_speed or PIVOT_SPEED, PIVOT_SPEED)
+
     def _opening(self) -> float:
         """Finger opening while holding [m]."""
         return self.world.held.opening if self.world.held is not None else 0.04
@@ -210,7 +214,7 @@ class PivotingPlan:
         path = cartesian_path(self.robot, GRASP_FRAME, q_tilde, T_g, arm, hanging, self.planner.ik)
         pivots = np.unwrap(np.r_[theta0, [self.vertical_object_pivoting(q) for q in path]])
         joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
-        v_max = np.r_[self.robot.velocity_limits, PIVOT_SPEED]
+        v_max = np.r_[self.robot.velocity_limits, self._pivot_speed()]
         a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
         bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
         timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01, bounds=bounds)

@@ -44,6 +44,9 @@ class PlannerSettings(StrictModel):
     lift_height: PositiveFloat = Field(default=0.10, description="Lift above the pick pose (T_l, 4.3) [m].")
     preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off out of the facing [m].")
     preplace_rise: NonNegativeFloat = Field(default=0.02, description="Pre-place height above the place pose [m].")
+    pivot_speed: PositiveFloat | None = Field(
+        default=None, description="Virtual-joint speed limit of a gripper pivot [rad/s], capped by the robot's "
+                                  "(runner.robot.PIVOT_SPEED); unset: the robot's.")
 
 
 class Target(StrictModel):

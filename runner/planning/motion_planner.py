@@ -27,7 +27,8 @@ PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "BKPIEC
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes."""
+    """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes,
+    and the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED)."""
 
     planner: str = "RRTConnect"
     iterations: int = 2000
@@ -35,6 +36,7 @@ class PlannerSettings:
     check_step: float = 0.02
     simplify_passes: int = 2
     seed: int = 0
+    pivot_speed: float | None = None
 
 
 class IterationBudget:

@@ -202,7 +202,8 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
     """One problem per grasp of the product."""
     T = T_base_world(cell)
     s = task.planner
-    settings = PlannerSettings(planner=s.planner, iterations=s.iterations, time_limit=s.time_limit, seed=s.seed)
+    settings = PlannerSettings(planner=s.planner, iterations=s.iterations, time_limit=s.time_limit, seed=s.seed,
+                               pivot_speed=s.pivot_speed)
     place = T @ T_world_target(cell, job.place, product)
     clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,

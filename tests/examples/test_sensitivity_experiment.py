@@ -24,15 +24,30 @@ def test_the_estimated_mu_carries_the_cracker_box_through_its_gripper_pivot(tmp_
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not reproduced: with μ 20 % too high the pads hold 1.66 N (median) through "
-                                       "the gripper pivot, 14 % under the 1.93 N that carries the box, and it does "
-                                       "slide, but viscous friction (2 β_A π ρ² ≈ 64 N s/m) keeps it to 6.7 mm/s: "
-                                       "6.5 mm in the 0.98 s pivot; leaving the pads takes 50 mm (the front grasp "
-                                       "is 5 cm under the top edge), ~7 s at that force; slipping avoidance then "
-                                       "catches it")
+@pytest.mark.xfail(strict=True, reason="not reproduced with our 1 s gripper pivot: with μ 20 % too high the pads hold "
+                                       "1.66 N (median) through the 0.4 rad, 0.98 s pivot, 14 % under the 1.93 N that "
+                                       "carries the box; it slides, but viscous friction (2 β_A π ρ² ≈ 64 N s/m) keeps "
+                                       "it to 6.7 mm/s: 6.5 mm, and leaving the pads takes 50 mm (the front grasp is "
+                                       "5 cm under the top edge); slipping avoidance then catches it. The thesis "
+                                       "(4.1.1) states neither object D's size, mass and grasp nor its pivot's speed "
+                                       "or length; with an 8 s pivot it drops (next test)")
 def test_mu_over_estimated_by_18_percent_drops_the_object(tmp_path) -> None:
     m = sensitivity_experiment.main(tmp_path, ["cracker_mu_over_18"])["cracker_mu_over_18"]
     assert m["mu_error"] > 0.15 and m["requests"]["R4"] == [1, 0]
     pivot = m["plant_during_pivots"][0]
     assert pivot["f_n_median"] < pivot["slip_threshold_f_n"]  # the force is too low, as in the thesis
     assert m["failure"] == "object_dropped"
+
+
+@pytest.mark.slow
+def test_through_an_8_s_gripper_pivot_mu_over_estimated_by_18_percent_lets_the_box_slide_out(tmp_path) -> None:
+    """Pivot at 0.05 rad/s (planner.pivot_speed): the estimated μ carries the box, 0.85 lets it slide 50 mm out."""
+    m = sensitivity_experiment.main(tmp_path, ["cracker_correct_mu_slow_pivot", "cracker_mu_over_18_slow_pivot"])
+    correct, over = m["cracker_correct_mu_slow_pivot"], m["cracker_mu_over_18_slow_pivot"]
+    assert correct["outcome"] == "success" and correct["requests"]["R4"] == [1, 0]
+    assert correct["plant_during_pivots"][0]["duration"] > 7.5
+    assert correct["plant_while_held"]["max_slide"] < 0.02
+    assert over["mu_error"] > 0.15 and over["requests"]["R4"] == [1, 0]
+    assert over["failure"] == "object_dropped" and over["details"]["cause"] == "grasp_force_too_low"
+    assert over["plant_while_held"]["max_slide"] > 0.045  # slid out of the pads, not let go
+    assert over["as_thesis"]

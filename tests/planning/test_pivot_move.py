@@ -7,8 +7,9 @@ import pytest
 
 from runner.planning.exceptions import PivotNotOfferedError
 from runner.planning.manipulator_planner import ManipulatorPlanner
+from runner.planning.motion_planner import PlannerSettings
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import GRASP_FRAME, PIVOT_SPEED, Robot
 from skills.pivot_move import PivotingPlan
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
@@ -19,8 +20,8 @@ def robot() -> Robot:
     return Robot.load()
 
 
-def run(robot: Robot, scene: scenes.Scene, seed: int = 0):
-    planner = ManipulatorPlanner(robot, scene.world, rng=np.random.default_rng(seed))
+def run(robot: Robot, scene: scenes.Scene, seed: int = 0, settings: PlannerSettings = PlannerSettings()):
+    planner = ManipulatorPlanner(robot, scene.world, settings, rng=np.random.default_rng(seed))
     return PivotingPlan(planner)(scene.q0, scene.T_goal, 0.0)
 
 
@@ -60,6 +61,21 @@ def test_narrow_shelf_takes_gripper_pivot_about_fixed_grasp_point(robot):
     assert np.max(np.linalg.norm(np.array(points) - points[0], axis=1)) < 0.006
     assert abs(pivot.pivot_end - pivot.pivot[0]) > 0.2
     assert reaches_goal(robot, scene, result)
+
+
+def test_the_gripper_pivot_turns_no_faster_than_the_task_allows(robot):
+    """planner.pivot_speed [rad/s] times the virtual joint of the gripper pivot."""
+    pivot = run(robot, scenes.narrow_shelf(robot), settings=PlannerSettings(pivot_speed=0.1)).segments[0]
+    speed = np.abs(np.gradient(pivot.pivot, pivot.t))
+    assert 0.08 < speed.max() <= 0.1 * 1.02
+    assert pivot.duration >= abs(pivot.pivot_end - pivot.pivot[0]) / 0.1
+
+
+def test_a_pivot_speed_above_the_robots_is_capped_at_the_robots(robot):
+    scene = scenes.narrow_shelf(robot)
+    fast = run(robot, scene, settings=PlannerSettings(pivot_speed=5.0)).segments[0]
+    assert np.abs(np.gradient(fast.pivot, fast.t)).max() <= PIVOT_SPEED * 1.02
+    assert fast.duration == pytest.approx(run(robot, scene).segments[0].duration)
 
 
 def test_after_the_gripper_pivot_the_product_goes_straight_into_the_layer(robot):
