@@ -121,8 +121,7 @@ class ModalGraspController:
         share = w.per_finger()
         measurement = WrenchMeasurement(share.f_t, share.tau_n, share.f_n)
         self._f_measured = share.f_n
-        for _ in range(OBSERVER_SUBSTEPS):
-            est = self.estimator.step(dt / OBSERVER_SUBSTEPS, measurement)
+        est = self.estimator.step(dt, measurement, OBSERVER_SUBSTEPS)
         if not abs(est.omega_hat) <= OMEGA_PLAUSIBLE:
             self.estimator.observer.reset()
             self.rejected += 1

@@ -42,9 +42,13 @@ class GraspEstimator:
         self.observer = SlipObserver(params, ls, inertia, sigma0, gain, fingers, cor_config, g_min)
         self.ls = self.observer.ls
 
-    def step(self, dt: float, measurement: WrenchMeasurement) -> GraspEstimate:
-        """Estimate from one wrench sample dt [s] after the previous one."""
-        out = self.observer.step(dt, measurement)
+    def step(self, dt: float, measurement: WrenchMeasurement, substeps: int = 1) -> GraspEstimate:
+        """Estimate from one wrench sample dt [s] after the previous one, the observer in `substeps` steps.
+
+        f_nLS depends on the sample and the VCoR only, so it is computed once, after the last substep.
+        """
+        for _ in range(substeps):
+            out = self.observer.step(dt / substeps, measurement)
         cor = out.cor
         f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
         f_nls = (0.0 if cor.region is CorRegion.NO_LOAD

@@ -40,10 +40,11 @@ def combine_fingers(force_1: np.ndarray, torque_1: np.ndarray, force_2: np.ndarr
 
     Inputs shape (3,), grasp frame; forces [N], torques [N m].
     """
-    f_m = np.asarray(force_1, dtype=float) + np.asarray(force_2, dtype=float)
-    tau_m = np.asarray(torque_1, dtype=float) + np.asarray(torque_2, dtype=float)
-    f_n = abs(float(force_1[2])) + abs(float(force_2[2]))
-    f_t = math.hypot(float(f_m[0]), float(f_m[1]))
+    # Python floats, the same sums as numpy's: called at every control sample, on 3-vectors.
+    (f1x, f1y, f1z), (f2x, f2y, f2z) = (np.asarray(f, dtype=float).tolist() for f in (force_1, force_2))
+    f_x, f_y = f1x + f2x, f1y + f2y
+    tau_n = float(torque_1[2]) + float(torque_2[2])
+    f_t = math.hypot(f_x, f_y)
     # With no tangential load the contact y-axis is arbitrary; grasp y keeps it defined.
-    t_hat = (float(f_m[0]) / f_t, float(f_m[1]) / f_t) if f_t > 0.0 else (0.0, 1.0)
-    return GraspWrench(f_t, float(tau_m[2]), f_n, t_hat)
+    t_hat = (f_x / f_t, f_y / f_t) if f_t > 0.0 else (0.0, 1.0)
+    return GraspWrench(f_t, tau_n, abs(f1z) + abs(f2z), t_hat)
