@@ -79,13 +79,8 @@ class ExampleRun:
     execution_wall: float
 
     def drops(self) -> list[dict]:
-        """The plant's drop events on the backend clock [s].
-
-        The plant stamps a drop with the held object's own clock, which starts at its pick; an
-        object is let go once (dropped or released), so the i-th drop belongs to the i-th pick.
-        """
-        picks = [e["time"] for e in self.events("pick")]
-        return [{**drop, "time": picked + drop["time"]} for picked, drop in zip(picks, self.events("drop"))]
+        """The plant's drop events, stamped on the backend clock [s]."""
+        return self.events("drop")
 
     def drops_before(self, t: float) -> list[dict]:
         """Drops [backend clock] before t [s]: opening the fingers also loses contact, reported as a drop."""
