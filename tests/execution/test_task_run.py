@@ -67,9 +67,8 @@ def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry
 
 
 @pytest.mark.slow
-def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(tmp_path, monkeypatch) -> None:
+def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(tmp_path) -> None:
     """The README's command on tasks/refill.yaml: exit code 0, report and recording written."""
-    monkeypatch.chdir(tmp_path)  # runs/ lands in the working directory: keep it out of the checkout
     result = CliRunner().invoke(app, ["run", str(ROOT / "tasks" / "refill.yaml")])
     assert result.exit_code == 0, result.output
     folder = Path(re.search(r"^report: (\S+)$", result.output, re.M).group(1)).parent
