@@ -53,7 +53,7 @@ class PlacedOffFacingFailure(JobFailure):
 
 
 class PlacedTiltedFailure(JobFailure):
-    """The product came to rest tilted (fell over)."""
+    """The product came to rest tilted other than asked (fell over, or leans more than 0.1 rad off the requested tilt)."""
 
     kind = "placed_tilted"
 
