@@ -11,6 +11,8 @@ distance is below the margin, so "collision-free" means "this far from the cell"
 
 from __future__ import annotations
 
+import re
+from collections import Counter
 from dataclasses import dataclass
 from typing import Iterable
 
@@ -19,13 +21,16 @@ import numpy as np
 import pinocchio as pin
 
 from runner.config.fixture import Box
+from runner.config.placement import CONTACT_ALLOWANCE
 from runner.planning.exceptions import NoHeldObjectError
 from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
 
 HELD_OBJECT = "held_object"
 # The held object starts on its support and ends on the shelf board; shrinking its collision box
 # by this much per side lets it touch them without counting as a collision [m].
-HELD_OBJECT_CLEARANCE = 0.003
+HELD_OBJECT_CLEARANCE = CONTACT_ALLOWANCE
+# Pinocchio numbers the geometries of a URDF link: `<link>_<k>`.
+_GEOMETRY_SUFFIX = re.compile(r"_\d+$")
 
 
 @dataclass(frozen=True)
@@ -167,6 +172,27 @@ class World:
         names = [o.name for o in self.geom.geometryObjects]
         return [(names[p.first], names[p.second])
                 for p, r in zip(self.geom.collisionPairs, self.geom_data.collisionResults) if r.isCollision()]
+
+    def words(self, name: str) -> str:
+        """A geometry of the world as a person names it: the fixture, stock, product or robot link."""
+        if name == HELD_OBJECT and self.held is not None:
+            return f"the held {self.held.name}"
+        box = next((b for b in self.boxes if b.name == name), None)
+        if box is not None:
+            return box.words
+        return f"the robot's link {_GEOMETRY_SUFFIX.sub('', name)!r}"
+
+    def collisions(self, q: np.ndarray) -> list[str]:
+        """Each colliding pair at q in words, the moving part first: "the held P_A hits the board ..."."""
+        static = {b.name for b in self.boxes}
+        return [f"{self.words(a)} hits {self.words(b)}" if a not in static else f"{self.words(b)} hits {self.words(a)}"
+                for a, b in self.colliding_pairs(q)]
+
+    def common_collisions(self, qs: Iterable[np.ndarray], shown: int = 3) -> list[str]:
+        """The collisions most configurations share, most frequent first, with how many they block."""
+        qs = list(qs)
+        counts = Counter(hit for q in qs for hit in dict.fromkeys(self.collisions(q)))
+        return [f"{hit} (in {n} of {len(qs)})" for hit, n in counts.most_common(shown)]
 
     def object_pose(self, q: np.ndarray) -> np.ndarray:
         """T_world_object (4x4) of the held object at augmented configuration q."""

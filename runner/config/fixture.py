@@ -11,11 +11,20 @@ from runner.config.types import require_unique, Name, Pose, PositiveFloat, Stric
 
 
 class Box(NamedTuple):
-    """A collision box: T_world_box puts its centre, size is its full extent [m]. Shapes (4,4), (3,)."""
+    """A collision box: T_world_box puts its centre, size is its full extent [m]. Shapes (4,4), (3,).
+
+    what: the box in a person's words ("the board of layer 'top' of shelf 'left'"), for messages.
+    """
 
     name: str
     T_world_box: np.ndarray
     size: np.ndarray
+    what: str = ""
+
+    @property
+    def words(self) -> str:
+        """`what`, or the quoted name when the box has no words."""
+        return self.what or repr(self.name)
 
 
 def _translation(x: float, y: float, z: float) -> np.ndarray:
@@ -40,7 +49,7 @@ class SolidFixture(StrictModel):
     def collision_boxes(self) -> list[Box]:
         """The fixture as one box in the world frame."""
         T = self.pose.matrix() @ _translation(0.0, 0.0, self.size[2] / 2)
-        return [Box(self.name, T, np.array(self.size))]
+        return [Box(self.name, T, np.array(self.size), f"the {self.type} {self.name!r}")]
 
     def T_world_top(self) -> np.ndarray:
         """Frame at the centre of the top surface, where products rest. Shape (4, 4)."""
@@ -129,12 +138,14 @@ class Shelf(StrictModel):
         """Boards, side panels and back panel in the world frame."""
         depth, width, height = self.size
         t, T = self.board, self.pose.matrix()
+        of = f"of shelf {self.name!r}"
         boxes = [Box(f"{self.name}/{layer.name}", T @ _translation(0, 0, layer.height - t / 2),
-                     np.array([depth, width, t])) for layer in self.layers]
-        for side, y in (("side_neg", -(width - t) / 2), ("side_pos", (width - t) / 2)):
-            boxes.append(Box(f"{self.name}/{side}", T @ _translation(0, y, height / 2), np.array([depth, t, height])))
+                     np.array([depth, width, t]), f"the board of layer {layer.name!r} {of}") for layer in self.layers]
+        for side, y, sign in (("side_neg", -(width - t) / 2, "-"), ("side_pos", (width - t) / 2, "+")):
+            boxes.append(Box(f"{self.name}/{side}", T @ _translation(0, y, height / 2), np.array([depth, t, height]),
+                             f"the {sign}y side panel {of}"))
         boxes.append(Box(f"{self.name}/back", T @ _translation(-(depth - t) / 2, 0, height / 2),
-                         np.array([t, width, height])))
+                         np.array([t, width, height]), f"the back panel {of}"))
         return boxes
 
 

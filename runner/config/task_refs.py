@@ -8,6 +8,7 @@ from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigIssue
 from runner.config.fixture import Shelf
 from runner.config.object import ObjectConfig
+from runner.config.placement_check import check_placements
 from runner.config.task import TaskConfig
 from runner.config.yaml_source import DataPath, YamlSource
 
@@ -45,7 +46,7 @@ def _target_issues(src: YamlSource, path: DataPath, cell: CellConfig, fixture: s
 
 def check_task_refs(src: YamlSource, task: TaskConfig, cell: CellConfig | None,
                     library: Library) -> list[ConfigIssue]:
-    """Every job's and stock item's product and target must exist."""
+    """Every job's and stock item's product and target must exist, and every placement be free."""
     issues: list[ConfigIssue] = []
     for i, job in enumerate(task.jobs):
         issues += _product_issue(src, ("jobs", i, "product"), job.product, library)
@@ -56,4 +57,6 @@ def check_task_refs(src: YamlSource, task: TaskConfig, cell: CellConfig | None,
         issues += _product_issue(src, ("stock", i, "product"), item.product, library)
         if cell is not None:
             issues += _target_issues(src, ("stock", i), cell, item.fixture, item.layer, item.facing)
-    return issues
+    if issues or cell is None:
+        return issues  # placements are only defined once every name resolves
+    return check_placements(src, task, cell, {name: model for name, (_, model) in library.items()})

@@ -7,32 +7,17 @@ from typing import Iterable
 import numpy as np
 
 from runner.config.cell import CellConfig
-from runner.config.fixture import Box, Shelf
-from runner.config.object import BoxGeometry, Grasp, ObjectConfig
-from runner.config.task import StockItem, Target
+from runner.config.fixture import Box
+from runner.config.object import Grasp, ObjectConfig
+from runner.config.placement import (PLACE_HOVER, T_world_target, placed_words, product_box, product_size,
+                                     stock_words)
+from runner.config.task import Job, StockItem
 from runner.world import HeldObject
 
-# Objects are placed this far above the board: the release drops them a hair, and the planner
-# does not have to thread a zero-clearance pocket [m].
-PLACE_HOVER = 0.01
+__all__ = ["PLACE_HOVER", "T_world_target", "product_box", "product_size"]  # re-exported for the planners
+
 # Extra finger opening on each side while approaching a product [m].
 APPROACH_MARGIN = 0.015
-
-
-def product_size(product: ObjectConfig) -> np.ndarray:
-    """Extent (3,) [m] of the product; a cylinder is taken as its bounding box (conservative)."""
-    g = product.geometry
-    if isinstance(g, BoxGeometry):
-        return np.array(g.size, float)
-    return np.array([2 * g.radius, 2 * g.radius, g.height])
-
-
-def product_box(name: str, product: ObjectConfig, T_base_object: np.ndarray) -> Box:
-    """The product standing at T_base_object (frame at its bottom-face centre) as an obstacle box."""
-    size = product_size(product)
-    T_object_centre = np.eye(4)
-    T_object_centre[2, 3] = size[2] / 2
-    return Box(name, T_base_object @ T_object_centre, size)
 
 
 def T_base_world(cell: CellConfig) -> np.ndarray:
@@ -43,18 +28,7 @@ def T_base_world(cell: CellConfig) -> np.ndarray:
 def fixture_boxes(cell: CellConfig) -> list[Box]:
     """Every fixture's collision boxes, in the base frame."""
     T = T_base_world(cell)
-    return [Box(b.name, T @ b.T_world_box, b.size) for f in cell.fixtures for b in f.collision_boxes()]
-
-
-def T_world_target(cell: CellConfig, target: Target, product: ObjectConfig) -> np.ndarray:
-    """Place pose of the object frame on a shelf facing or a desk top, tilted about its y-axis (4.4.3)."""
-    fixture = cell.fixture(target.fixture)
-    T = fixture.T_world_slot(target.layer, target.facing) if isinstance(fixture, Shelf) else fixture.T_world_top()
-    c, s = np.cos(target.tilt), np.sin(target.tilt)
-    tilt = np.eye(4)
-    tilt[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-    tilt[2, 3] = product_size(product)[0] / 2 * abs(s) + PLACE_HOVER  # lowest edge just above the board
-    return T @ tilt
+    return [b._replace(T_world_box=T @ b.T_world_box) for f in cell.fixtures for b in f.collision_boxes()]
 
 
 def stock_boxes(cell: CellConfig, stock: Iterable[StockItem], library: dict[str, ObjectConfig]) -> list[Box]:
@@ -63,8 +37,20 @@ def stock_boxes(cell: CellConfig, stock: Iterable[StockItem], library: dict[str,
     boxes = []
     for i, item in enumerate(stock):
         T_slot = cell.fixture(item.fixture).T_world_slot(item.layer, item.facing)
-        boxes.append(product_box(f"stock{i}/{item.product}", library[item.product], T @ T_slot))
+        words = stock_words(i, item)
+        boxes.append(product_box(f"stock{i}/{item.product}", library[item.product], T @ T_slot, words))
     return boxes
+
+
+def placed_box(cell: CellConfig, job: Job, product: ObjectConfig) -> Box:
+    """The product an earlier job placed at its target, as an obstacle in the base frame."""
+    T = T_base_world(cell) @ T_world_target(cell, job.place, product)
+    return product_box(f"placed/{job.name}", product, T, placed_words(job))
+
+
+def resting_box(product: ObjectConfig, T_base_object: np.ndarray) -> Box:
+    """The product to pick, standing at its rough pick pose (base frame)."""
+    return product_box(f"pick/{product.name}", product, T_base_object, f"the {product.name} to pick")
 
 
 def finger_opening(product: ObjectConfig, T_object_grasp: np.ndarray) -> float:

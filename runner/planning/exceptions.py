@@ -15,16 +15,32 @@ class PlanningError(ShelfbotError):
     reason = "planning_failed"
 
 
+def _xyz(T: np.ndarray) -> list[float]:
+    """Position of a pose, rounded to the millimetre, for messages [m]."""
+    return np.round(np.asarray(T)[:3, 3], 3).tolist()
+
+
 class UnreachablePoseError(PlanningError):
-    """No IK solution within the joint limits reaches the pose."""
+    """No IK solution within the joint limits reaches the pose.
+
+    distance: the pose's distance from the arm's shoulder (joint `shoulder`) [m]; reach: the
+    farthest the frame gets from it [m]. Within the reach, the orientation is what fails.
+    """
 
     reason = "unreachable_pose"
 
-    def __init__(self, frame: str, T_world_target: np.ndarray) -> None:
+    def __init__(self, frame: str, T_world_target: np.ndarray, shoulder: str, distance: float,
+                 reach: float) -> None:
         self.frame = frame
         self.T_world_target = np.asarray(T_world_target)
-        xyz = np.round(self.T_world_target[:3, 3], 3).tolist()
-        super().__init__(f"pose of {frame!r} at {xyz} m is out of reach within the joint limits")
+        self.shoulder, self.distance, self.reach = shoulder, distance, reach
+        where = f"pose of {frame!r} at {_xyz(T_world_target)} m is {distance:.2f} m from the arm's shoulder " \
+                f"(joint {shoulder!r})"
+        if distance > reach:
+            super().__init__(f"{where}, beyond the arm's reach of {reach:.2f} m")
+        else:
+            super().__init__(f"{where}, within the arm's reach of {reach:.2f} m, but no configuration within "
+                             f"the joint limits reaches it in this orientation")
 
 
 class GoalInCollisionError(PlanningError):
@@ -32,12 +48,14 @@ class GoalInCollisionError(PlanningError):
 
     reason = "collision_at_goal"
 
-    def __init__(self, frame: str, T_world_target: np.ndarray, pairs: list[tuple[str, str]]) -> None:
+    def __init__(self, frame: str, T_world_target: np.ndarray, pairs: list[tuple[str, str]],
+                 hits: list[str]) -> None:
         self.frame = frame
         self.T_world_target = np.asarray(T_world_target)
         self.pairs = pairs
-        shown = ", ".join(f"{a}-{b}" for a, b in pairs[:4])
-        super().__init__(f"every IK solution for {frame!r} collides (e.g. {shown})")
+        self.hits = hits
+        super().__init__(f"every IK solution for {frame!r} at {_xyz(T_world_target)} m collides: "
+                         f"{'; '.join(hits)}")
 
 
 class GoalRejectedError(PlanningError):
@@ -51,7 +69,7 @@ class GoalRejectedError(PlanningError):
         self.rejected = rejected
         self.check = check
         super().__init__(f"all {rejected} collision-free solutions for {frame!r} at "
-                         f"{np.round(self.T_world_goal[:3, 3], 3).tolist()} m fail: {self.check}")
+                         f"{_xyz(T_world_goal)} m fail: {self.check}")
 
 
 class StartInCollisionError(PlanningError):
@@ -59,10 +77,11 @@ class StartInCollisionError(PlanningError):
 
     reason = "collision_at_start"
 
-    def __init__(self, q: np.ndarray, pairs: list[tuple[str, str]]) -> None:
+    def __init__(self, q: np.ndarray, pairs: list[tuple[str, str]], hits: list[str]) -> None:
         self.q = np.asarray(q)
         self.pairs = pairs
-        super().__init__(f"start configuration collides: {', '.join(f'{a}-{b}' for a, b in pairs[:4])}")
+        self.hits = hits
+        super().__init__(f"start configuration collides: {'; '.join(hits[:4])}")
 
 
 class NoPathError(PlanningError):

@@ -13,6 +13,7 @@ from runner.planning.exceptions import (GoalInCollisionError, GoalRejectedError,
                                         StartInCollisionError, UnreachablePoseError)
 from runner.planning.ik import IKSettings, ik_solutions
 from runner.planning.motion_planner import PlannerSettings, straight_or_planned
+from runner.planning.reach import arm_reach
 from runner.planning.path_constraint import PathConstraint, all_satisfied
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.timing import TimedPath, time_path
@@ -121,12 +122,18 @@ class ManipulatorPlanner:
                 return accepted
             rejected += len(free)
             if not solutions:
-                raise UnreachablePoseError(frame, T_goal)
+                raise self.unreachable(frame, T_goal)
             if rejected and round_index >= 1:
                 break
         if rejected:
             raise GoalRejectedError(frame, T_goal, rejected, getattr(self.goal_check, "description", "goal check"))
-        raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]))
+        raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]),
+                                   self.world.common_collisions(solutions))
+
+    def unreachable(self, frame: str, T_goal: np.ndarray) -> UnreachablePoseError:
+        """The error for a pose no IK solution reaches, with its distance from the shoulder and the reach."""
+        reach = arm_reach(self.robot, frame)
+        return UnreachablePoseError(frame, T_goal, reach.shoulder, reach.distance(T_goal), reach.radius)
 
     def checked(self, goals: list[np.ndarray]) -> list[np.ndarray]:
         """The first CHECKED_GOALS of `goals` (in order) that pass the goal check."""
@@ -147,7 +154,7 @@ class ManipulatorPlanner:
         iterations overrides the settings' planner iteration budget.
         """
         if self.world.in_collision(q0):
-            raise StartInCollisionError(q0, self.world.colliding_pairs(q0))
+            raise StartInCollisionError(q0, self.world.colliding_pairs(q0), self.world.collisions(q0))
         valid = self.validity(q0, active, constraints)
         settings = replace(self.settings, check_step=self.settings.check_step / refine,
                            iterations=iterations or self.settings.iterations)

@@ -22,8 +22,9 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
+from runner.config.placement import at_target, target_words
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
-                                        held_object, product_box, stock_boxes)
+                                        held_object, placed_box, resting_box, stock_boxes)
 from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
@@ -79,7 +80,7 @@ class GraspChain:
         self.held = held_object(problem.product, problem.grasp)
         max_opening = problem.cell.gripper.max_width / 2
         self.approach_opening = min(finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening)
-        resting = product_box(f"pick/{problem.product.name}", problem.product, problem.T_base_object)
+        resting = resting_box(problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
         self.transfer_worlds = {"R1": self.free_world.with_clearance(problem.clearance),
@@ -95,6 +96,14 @@ class GraspChain:
         T_pre = preplace_pose(self.p.T_base_place, self.p.preplace_offset, self.p.preplace_rise)
         return {"R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(), "R2": T_grasp,
                 "R3": T_lift, "R4": T_pre, "R5": self.p.T_base_place}
+
+    def goal_words(self, name: str) -> str:
+        """What request `name` moves to, as a person names it."""
+        product, target = self.p.product.name, target_words(self.p.job.place)
+        return {"R1": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+                "R2": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+                "R3": f"the lift of the {product} off its pick pose", "R4": f"the pre-place in front of {target}",
+                "R5": f"the place of the {product} {at_target(self.p.job.place)}"}[name]
 
     def planner(self, world: World, salt: int, goal_check: Callable[[np.ndarray], bool] | None = None
                 ) -> ManipulatorPlanner:
@@ -147,8 +156,9 @@ class GraspChain:
                     done.pop()
                     states.pop()
                     continue
-                return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason, str(error),
-                                    time.perf_counter() - started, self.T_object_grasp)
+                return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason,
+                                    f"{self.goal_words(name)}: {error}", time.perf_counter() - started,
+                                    self.T_object_grasp)
             done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
             states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
         return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started,
@@ -229,8 +239,7 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
         for job in task.jobs:
             jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware))
             if jobs[-1].feasible:
-                obstacles.append(product_box(f"placed/{job.name}", library[job.product],
-                                             T_base_world(cell) @ T_world_target(cell, job.place, library[job.product])))
+                obstacles.append(placed_box(cell, job, library[job.product]))
     finally:
         if pool is not None:
             pool.shutdown()

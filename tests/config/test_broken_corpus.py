@@ -26,7 +26,8 @@ def test_corpus_covers_every_kind_of_mistake():
     names = {p.stem for p in CASES}
     assert {"wrong_type", "unknown_key", "missing_field", "bad_pose", "bad_refs", "unknown_skill",
             "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
-            "image_missing", "missing_file"} <= names
+            "image_missing", "missing_file", "facing_stocked", "facing_claimed_twice",
+            "inside_fixture"} <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 

@@ -1,0 +1,22 @@
+# The test cell with its shelf's two boards 0.10 m apart: too low for the 0.12 m box.
+kind: cell
+name: low_shelf_cell
+robot:
+  urdf: urdf/arm3.urdf
+  home: [0.0, 0.1, 0.2]
+fixtures:
+  - type: tray
+    name: tray
+    pose: {xyz: [0.5, 0, 0], rpy: [0, 0, 0]}
+    size: [0.3, 0.4, 0.04]
+  - type: shelf
+    name: shelf
+    pose: {xyz: [0.3, -0.6, 0], rpy: [0, 0, 1.5707963]}
+    size: [0.3, 0.6, 0.8]
+    layers:
+      - {name: low, height: 0.1, facings: [a, b, c]}
+      - {name: high, height: 0.2, facings: [a, b, c]}
+  - type: desk
+    name: desk
+    pose: {xyz: [0.0, 0.6, 0], quat: [1, 0, 0, 0]}
+    size: [0.5, 0.5, 0.7]
