@@ -1,0 +1,58 @@
+# The shipped cell (cells/action_cube.yaml) with seven facings on the right shelf's bottom layer:
+# 8.9 cm apart, a box fits beside a stocked neighbour, the gripper's fingers do not.
+kind: cell
+name: narrow_facings
+robot:
+  urdf: ../../../cells/urdf/iiwa7_wsg50.urdf
+  base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  home: [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]
+  grasp_frame: grasp_frame
+  camera_frame: camera_optical_frame
+gripper:
+  max_force: 10.0        # per finger in use [N] (20 N hard stop)
+  min_force: 1.0
+  command_rate: 50.0     # WSG-50 script interface (appendix C)
+  dead_band: 0.005       # commands under 5 mm/s are clipped to zero
+  max_width: 0.11
+pad:
+  delta: 0.004824        # (B.1)
+  gamma: 0.2545
+  k: 4.0                 # appendix B.2
+  sigma0: 50.0           # table 3.1
+  radius: 0.025
+tactile:
+  rate: 500.0
+  force_noise: 0.02
+  torque_noise: 0.0002
+camera:                  # RealSense D435i colour stream
+  width: 640
+  height: 480
+  fx: 615.0
+  fy: 615.0
+  cx: 320.0
+  cy: 240.0
+fixtures:
+  - type: box
+    name: table
+    pose: {xyz: [0.3, 0, -0.75], rpy: [0, 0, 0]}
+    size: [1.4, 1.4, 0.75]
+  - type: tray
+    name: pick_tray
+    pose: {xyz: [0.84, 0, 0], rpy: [0, 0, 0]}
+    size: [0.30, 0.40, 0.04]
+  - type: shelf
+    name: right_shelf
+    # open front faces the robot (+y in the world)
+    pose: {xyz: [0.30, -0.52, 0], rpy: [0, 0, 1.5707963]}
+    size: [0.30, 0.66, 0.80]
+    layers:
+      - {name: bottom, height: 0.10, facings: [f1, f2, f3, f4, f5, f6, f7]}
+      - {name: middle, height: 0.33, facings: [left, center, right]}
+      - {name: top, height: 0.58, facings: [left, center, right]}
+  - type: shelf
+    name: left_shelf
+    pose: {xyz: [0.30, 0.52, 0], rpy: [0, 0, -1.5707963]}
+    size: [0.30, 0.66, 0.80]
+    layers:
+      - {name: bottom, height: 0.10, facings: [left, center, right]}
+      - {name: top, height: 0.45, facings: [left, center, right]}
