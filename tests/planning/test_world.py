@@ -79,3 +79,24 @@ def test_clearance_makes_a_box_closer_than_it_count_as_a_collision(robot, held, 
     moving = {a if b == "near" else b for a, b in world_of(near, clearance).colliding_pairs(q)}
     assert (HELD_OBJECT in moving) == held
     assert not world_of(tuple(centre + (shift + 0.015) * down), clearance).in_collision(q)
+
+
+def test_collisions_in_words_put_the_moving_part_first_and_name_the_box_as_written(robot):
+    q = robot.full_q(scenes.HOME)
+    grasp = robot.frame_pose(q, "grasp_frame")[:3, 3]
+    board = scenes.box("s/top", tuple(grasp), (0.1, 0.1, 0.1))._replace(what="the board of layer 'top' of shelf 's'")
+    world = World(robot, [board])
+    assert "the robot's link 'wsg_fingertip_left' hits the board of layer 'top' of shelf 's'" in world.collisions(q)
+    unnamed = World(robot, [scenes.box("crate", tuple(grasp), (0.1, 0.1, 0.1))])
+    assert "the robot's link 'wsg_fingertip_left' hits 'crate'" in unnamed.collisions(q)
+
+
+def test_common_collisions_count_how_many_configurations_each_blocks(robot):
+    held = scenes.held(scenes.pose(*scenes.TOP_GRASP))
+    q = robot.full_q(scenes.HOME, 0.0, held.opening)
+    centre = tuple(robot.frame_pose(q, "grasp_frame")[:3, 3] + [0.0, 0.0, -0.06])
+    world = World(robot, [scenes.box("wall", centre, (0.02, 0.3, 0.02))._replace(what="the wall")], held)
+    free = robot.full_q(np.zeros(7), 0.0, held.opening)
+    hits = world.common_collisions([q, q, free])
+    assert hits and all(h.endswith("(in 2 of 3)") for h in hits)
+    assert any(h.startswith("the held product hits the wall") for h in hits)

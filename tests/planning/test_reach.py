@@ -1,0 +1,28 @@
+"""The arm's reach: a sphere about the shoulder that no configuration within the limits leaves."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.planning.reach import arm_reach
+from runner.robot import GRASP_FRAME, Robot
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    return Robot.load()
+
+
+def test_the_shoulder_is_the_iiwa_second_joint_on_the_first_axis(robot):
+    reach = arm_reach(robot, GRASP_FRAME)
+    assert reach.shoulder == "iiwa_joint_2"
+    assert np.allclose(reach.centre, [0.0, 0.0, 0.34], atol=1e-6)
+
+
+def test_no_configuration_puts_the_grasp_frame_beyond_the_reach_and_some_come_close(robot):
+    reach = arm_reach(robot, GRASP_FRAME)
+    rng = np.random.default_rng(3)
+    distances = [reach.distance(robot.T_world_grasp(q)) for q in rng.uniform(robot.lower, robot.upper, (500, 7))]
+    assert max(distances) <= reach.radius + 1e-9
+    assert reach.distance(robot.T_world_grasp(np.zeros(7))) == pytest.approx(reach.radius)  # stretched straight up
