@@ -185,8 +185,8 @@ class World:
     def collisions(self, q: np.ndarray) -> list[str]:
         """Each colliding pair at q in words, the moving part first: "the held P_A hits the board ..."."""
         static = {b.name for b in self.boxes}
-        return [f"{self.words(a)} hits {self.words(b)}" if a not in static else f"{self.words(b)} hits {self.words(a)}"
-                for a, b in self.colliding_pairs(q)]
+        ordered = [(b, a) if a in static else (a, b) for a, b in self.colliding_pairs(q)]
+        return [f"{self.words(moving)} hits {self.words(other)}" for moving, other in ordered]
 
     def common_collisions(self, qs: Iterable[np.ndarray], shown: int = 3) -> list[str]:
         """The collisions most configurations share, most frequent first, with how many they block."""

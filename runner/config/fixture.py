@@ -140,10 +140,11 @@ class Shelf(StrictModel):
         t, T = self.board, self.pose.matrix()
         of = f"of shelf {self.name!r}"
         boxes = [Box(f"{self.name}/{layer.name}", T @ _translation(0, 0, layer.height - t / 2),
-                     np.array([depth, width, t]), f"the board of layer {layer.name!r} {of}") for layer in self.layers]
+                     np.array([depth, width, t]), f"the board of layer {layer.name!r} {of}")
+                 for layer in self.layers]
         for side, y, sign in (("side_neg", -(width - t) / 2, "-"), ("side_pos", (width - t) / 2, "+")):
-            boxes.append(Box(f"{self.name}/{side}", T @ _translation(0, y, height / 2), np.array([depth, t, height]),
-                             f"the {sign}y side panel {of}"))
+            boxes.append(Box(f"{self.name}/{side}", T @ _translation(0, y, height / 2),
+                             np.array([depth, t, height]), f"the {sign}y side panel {of}"))
         boxes.append(Box(f"{self.name}/back", T @ _translation(-(depth - t) / 2, 0, height / 2),
                          np.array([t, width, height]), f"the back panel {of}"))
         return boxes

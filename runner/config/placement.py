@@ -36,7 +36,8 @@ def product_box(name: str, product: ObjectConfig, T_object: np.ndarray, what: st
 def T_world_target(cell: CellConfig, target: Target, product: ObjectConfig) -> np.ndarray:
     """Place pose of the object frame on a shelf facing or a desk top, tilted about its y-axis (4.4.3)."""
     fixture = cell.fixture(target.fixture)
-    T = fixture.T_world_slot(target.layer, target.facing) if isinstance(fixture, Shelf) else fixture.T_world_top()
+    shelf = isinstance(fixture, Shelf)
+    T = fixture.T_world_slot(target.layer, target.facing) if shelf else fixture.T_world_top()
     c, s = np.cos(target.tilt), np.sin(target.tilt)
     tilt = np.eye(4)
     tilt[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]

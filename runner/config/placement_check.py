@@ -36,7 +36,8 @@ def _stock_claim(cell: CellConfig, products: Products, i: int, item: StockItem) 
 
 def _job_claim(cell: CellConfig, products: Products, i: int, job: Job) -> Claim:
     product = products[job.product]
-    box = product_box(f"placed/{job.name}", product, T_world_target(cell, job.place, product), placed_words(job))
+    T = T_world_target(cell, job.place, product)
+    box = product_box(f"placed/{job.name}", product, T, placed_words(job))
     return Claim(f"claimed by job {job.name!r} (jobs[{i}])", box)
 
 
@@ -94,7 +95,8 @@ class PlacementCheck:
                    _job_claim(self.cell, self.products, i, job), f"{_sized(product)} placed {at_target(t)}")
 
 
-def check_placements(src: YamlSource, task: TaskConfig, cell: CellConfig, products: Products) -> list[ConfigIssue]:
+def check_placements(src: YamlSource, task: TaskConfig, cell: CellConfig,
+                     products: Products) -> list[ConfigIssue]:
     """Every product must go into a free facing and stand clear of fixtures and other products."""
     check = PlacementCheck(src, cell, products)
     for i, item in enumerate(task.stock):

@@ -34,8 +34,8 @@ class UnreachablePoseError(PlanningError):
         self.frame = frame
         self.T_world_target = np.asarray(T_world_target)
         self.shoulder, self.distance, self.reach = shoulder, distance, reach
-        where = f"pose of {frame!r} at {_xyz(T_world_target)} m is {distance:.2f} m from the arm's shoulder " \
-                f"(joint {shoulder!r})"
+        where = (f"pose of {frame!r} at {_xyz(T_world_target)} m is {distance:.2f} m from the arm's "
+                 f"shoulder (joint {shoulder!r})")
         if distance > reach:
             super().__init__(f"{where}, beyond the arm's reach of {reach:.2f} m")
         else:

@@ -102,7 +102,8 @@ class GraspChain:
         product, target = self.p.product.name, target_words(self.p.job.place)
         return {"R1": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
                 "R2": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
-                "R3": f"the lift of the {product} off its pick pose", "R4": f"the pre-place in front of {target}",
+                "R3": f"the lift of the {product} off its pick pose",
+                "R4": f"the pre-place in front of {target}",
                 "R5": f"the place of the {product} {at_target(self.p.job.place)}"}[name]
 
     def planner(self, world: World, salt: int, goal_check: Callable[[np.ndarray], bool] | None = None

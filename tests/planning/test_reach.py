@@ -23,6 +23,7 @@ def test_the_shoulder_is_the_iiwa_second_joint_on_the_first_axis(robot):
 def test_no_configuration_puts_the_grasp_frame_beyond_the_reach_and_some_come_close(robot):
     reach = arm_reach(robot, GRASP_FRAME)
     rng = np.random.default_rng(3)
-    distances = [reach.distance(robot.T_world_grasp(q)) for q in rng.uniform(robot.lower, robot.upper, (500, 7))]
-    assert max(distances) <= reach.radius + 1e-9
-    assert reach.distance(robot.T_world_grasp(np.zeros(7))) == pytest.approx(reach.radius)  # stretched straight up
+    arms = rng.uniform(robot.lower, robot.upper, (500, 7))
+    assert max(reach.distance(robot.T_world_grasp(q)) for q in arms) <= reach.radius + 1e-9
+    straight_up = robot.T_world_grasp(np.zeros(7))
+    assert reach.distance(straight_up) == pytest.approx(reach.radius)

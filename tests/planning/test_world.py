@@ -84,9 +84,9 @@ def test_clearance_makes_a_box_closer_than_it_count_as_a_collision(robot, held, 
 def test_collisions_in_words_put_the_moving_part_first_and_name_the_box_as_written(robot):
     q = robot.full_q(scenes.HOME)
     grasp = robot.frame_pose(q, "grasp_frame")[:3, 3]
-    board = scenes.box("s/top", tuple(grasp), (0.1, 0.1, 0.1))._replace(what="the board of layer 'top' of shelf 's'")
-    world = World(robot, [board])
-    assert "the robot's link 'wsg_fingertip_left' hits the board of layer 'top' of shelf 's'" in world.collisions(q)
+    words = "the board of layer 'top' of shelf 's'"
+    world = World(robot, [scenes.box("s/top", tuple(grasp), (0.1, 0.1, 0.1))._replace(what=words)])
+    assert f"the robot's link 'wsg_fingertip_left' hits {words}" in world.collisions(q)
     unnamed = World(robot, [scenes.box("crate", tuple(grasp), (0.1, 0.1, 0.1))])
     assert "the robot's link 'wsg_fingertip_left' hits 'crate'" in unnamed.collisions(q)
 
