@@ -3,3 +3,12 @@
 
 class ShelfbotError(Exception):
     """Root exception: anything shelfbot raises deliberately derives from it."""
+
+
+class RobotModelError(ShelfbotError):
+    """A URDF loads, but lacks joints or frames the engine drives; carries every gap and what is there."""
+
+    def __init__(self, urdf, gaps, joints: list[str], links: list[str]) -> None:
+        self.urdf, self.gaps, self.joints, self.links = urdf, gaps, joints, links
+        missing = [*gaps.arm, *gaps.fingers, *gaps.frames, *gaps.multi_coordinate]
+        super().__init__(f"{urdf}: the engine needs {', '.join(missing)}; joints there: {', '.join(joints)}")

@@ -15,6 +15,8 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
+from runner.exceptions import RobotModelError
+
 ARM_JOINTS = tuple(f"iiwa_joint_{i}" for i in range(1, 8))
 FINGER_JOINTS = ("wsg_finger_left_joint", "wsg_finger_right_joint")
 GRASP_FRAME = "grasp_frame"
@@ -35,6 +37,35 @@ class JointIndex(NamedTuple):
     arm: np.ndarray      # (7,) int
     fingers: np.ndarray  # (2,) int
     pivot: int
+
+
+class EngineGaps(NamedTuple):
+    """What of the engine's joints and frames a URDF model lacks (each list empty when all is there)."""
+
+    arm: list[str]               # ARM_JOINTS not in the model
+    fingers: list[str]           # FINGER_JOINTS not in the model
+    frames: list[str]            # GRASP_FRAME, when not in the model
+    multi_coordinate: list[str]  # named joints with more than one coordinate (continuous, planar, ...)
+
+
+def engine_gaps(model: pin.Model) -> EngineGaps:
+    """The engine's joint and frame names that `model` lacks, or has as multi-coordinate joints."""
+    present = [n for n in (*ARM_JOINTS, *FINGER_JOINTS) if model.existJointName(n)]
+    return EngineGaps([n for n in ARM_JOINTS if n not in present], [n for n in FINGER_JOINTS if n not in present],
+                      [] if model.existFrame(GRASP_FRAME) else [GRASP_FRAME],
+                      [n for n in present if model.joints[model.getJointId(n)].nq != 1])
+
+
+def link_names(model: pin.Model) -> list[str]:
+    """The model's links (body frames) in model order."""
+    return [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+
+
+def _require_engine_names(model: pin.Model, urdf: Path) -> None:
+    """Raise RobotModelError naming every joint or frame the engine needs that `model` lacks."""
+    gaps = engine_gaps(model)
+    if any(gaps):
+        raise RobotModelError(urdf, gaps, list(model.names)[1:], link_names(model))
 
 
 def _add_pivot_joint(model: pin.Model) -> pin.Model:
@@ -71,8 +102,9 @@ class Robot:
     @classmethod
     def load(cls, urdf: Path | str = DEFAULT_URDF,
              acceleration_limits: tuple[float, ...] = DEFAULT_ACCELERATION) -> "Robot":
-        """Build r_s from the URDF and r_v from r_s."""
+        """Build r_s from the URDF and r_v from r_s; RobotModelError when the URDF lacks the engine's names."""
         standard = pin.buildModelFromUrdf(str(urdf))
+        _require_engine_names(standard, Path(urdf))
         augmented = _add_pivot_joint(standard)
         collision = pin.buildGeomFromUrdf(standard, str(urdf), pin.COLLISION)
         return cls(standard, augmented, collision, _joint_index(augmented),

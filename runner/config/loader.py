@@ -14,9 +14,9 @@ from runner.config.file_ref import RefContext
 from runner.config.model_check import check, issues_from
 from runner.config.object import ObjectConfig
 from runner.config.pipeline import PipelineConfig
+from runner.config.robot_check import UrdfCheck, check_urdf, robot_issues
 from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
-from runner.config.urdf_summary import read_urdf_summary
 from runner.config.yaml_source import YamlSource, read_yaml
 from runner.registry import SkillRegistry
 
@@ -73,6 +73,7 @@ class ConfigLoader:
     issues: list[ConfigIssue] = field(default_factory=list)
     _loaded: dict[Path, Any] = field(default_factory=dict)
     _sources: dict[Path, YamlSource] = field(default_factory=dict)
+    _urdfs: dict[Path, UrdfCheck] = field(default_factory=dict)  # each URDF is loaded once
 
     def load(self, path: Path, expected: str | None = None, root: Path | None = None) -> Any:
         """The validated model of `path`, or None after recording its issues."""
@@ -112,11 +113,19 @@ class ConfigLoader:
 
     def _check_semantics(self, src: YamlSource, model: Any, root: Path) -> None:
         if model.kind == "cell":
-            _check_cell(src, model)
+            self._check_cell(src, model)
         elif model.kind == "pipeline":
             self._check_pipeline(src, model)
         elif model.kind == "task":
             self._check_task(src, model, root)
+
+    def _check_cell(self, src: YamlSource, cell: CellConfig) -> None:
+        urdf = cell.robot.urdf
+        if urdf not in self._urdfs:
+            self._urdfs[urdf] = check_urdf(urdf)
+        issues = robot_issues(src, cell, self._urdfs[urdf])
+        if issues:
+            raise ConfigError(issues)
 
     def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
         issues = []
@@ -177,20 +186,3 @@ class ConfigLoader:
         return LoadedTask(path.resolve(), root, task, self._loaded[task.cell], self._loaded[task.pipeline],
                           {n: m for n, (_, m) in library.items()}, {n: f for n, (f, _) in library.items()})
 
-
-def _check_cell(src: YamlSource, cell: CellConfig) -> None:
-    try:
-        urdf = read_urdf_summary(cell.robot.urdf)
-    except ValueError as exc:
-        raise ConfigError([src.issue(("robot", "urdf"), str(exc))]) from None
-    issues = []
-    if len(cell.robot.home) != len(urdf.arm_joints):
-        issues.append(src.issue(("robot", "home"), f"has {len(cell.robot.home)} values but the URDF has "
-                                                   f"{len(urdf.arm_joints)} arm joints ({', '.join(urdf.arm_joints)})"))
-    for key in ("grasp_frame", "camera_frame"):
-        name = getattr(cell.robot, key)
-        if name not in urdf.frames:
-            issues.append(src.issue(("robot", key), f"frame {name!r} is not in the URDF; "
-                                                    f"frames: {', '.join(sorted(urdf.frames))}"))
-    if issues:
-        raise ConfigError(issues)

@@ -22,11 +22,23 @@ def expectations(path: Path) -> list[str]:
             if line.startswith("# expect: ")]
 
 
+def other_file_expectations(path: Path) -> list[str]:
+    """The `# expect-file: other/file:line:col: message` lines (a file the corpus file references,
+    relative to it), as the report shows them."""
+    found = []
+    for line in path.read_text().splitlines():
+        if line.startswith("# expect-file: "):
+            other, rest = line.removeprefix("# expect-file: ").split(":", 1)
+            found.append(f"{display_path(path.parent / other)}:{rest}")
+    return found
+
+
 def test_corpus_covers_every_kind_of_mistake():
     names = {p.stem for p in CASES}
     assert {"wrong_type", "unknown_key", "missing_field", "bad_pose", "bad_refs", "unknown_skill",
             "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
-            "image_missing", "missing_file"} <= names
+            "image_missing", "missing_file", "renamed_joints", "missing_parent", "missing_frames",
+            "home_limits", "urdf_syntax"} <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 
@@ -40,6 +52,9 @@ def test_broken_file_reports_located_errors_and_exits_2(path: Path):
         assert any(line.startswith(f"{shown}:{expected}") for line in reported), \
             f"missing {expected!r} in:\n{result.output}"
     assert len(reported) == len(expectations(path)), result.output
+    for expected in other_file_expectations(path):
+        assert any(line.startswith(expected) for line in result.output.splitlines()), \
+            f"missing {expected!r} in:\n{result.output}"
     assert "Traceback" not in result.output
 
 

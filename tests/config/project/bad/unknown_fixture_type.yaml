@@ -2,7 +2,7 @@
 kind: cell
 name: unknown_fixture_type
 robot:
-  urdf: ../cells/urdf/arm3.urdf
-  home: [0, 0, 0]
+  urdf: ../cells/urdf/arm7.urdf
+  home: [0, 0, 0, 0, 0, 0, 0]
 fixtures:
   - {type: table, name: t, pose: {xyz: [0, 0, 0]}, size: [1, 1, 1]}
