@@ -7,6 +7,7 @@ geometry:
 mu: 0.72                     # what the controller believes (table 4.6)
 beta_A: 3.5e+05             # [N s/m^3]
 com: [0, 0, 0.1]          # estimated centre of mass [m], object frame
+mass: 0.25                # estimated mass [kg]
 grasps:
   - name: top
     # fingers close along the object's y; approach from above, near the top edge

@@ -9,6 +9,7 @@ geometry:
 mu: 0.19                    # what the controller believes: 0.68 under-estimated by 72 %
 beta_A: 2.5e+05             # [N s/m^3]
 com: [0, 0, 0.07]          # estimated centre of mass [m], object frame
+mass: 0.12                 # estimated mass [kg]
 grasps:
   - name: top
     # fingers close along the object's y; approach from above, near the top edge

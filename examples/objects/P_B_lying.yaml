@@ -12,6 +12,7 @@ geometry:
 mu: 0.82
 beta_A: 4.4e+05
 com: [0, 0, 0.095]
+mass: 0.25
 grasps:
   - name: top_camera_up
     pose: {xyz: [0, 0, 0.165], rpy: [1.5707963, 1.5707963, 0]}

@@ -9,6 +9,7 @@ geometry:
 mu: 0.85                     # what the controller believes: 0.72 over-estimated by 18 % (4.1.1)
 beta_A: 3.5e+05             # [N s/m^3]
 com: [0, 0, 0.1]          # estimated centre of mass [m], object frame
+mass: 0.25                # estimated mass [kg]
 grasps:
   - name: top
     # fingers close along the object's y; approach from above, near the top edge

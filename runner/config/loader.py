@@ -11,6 +11,7 @@ from pydantic import BaseModel, ValidationError
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigError, ConfigIssue
 from runner.config.file_ref import RefContext
+from runner.config.grasp_check import product_issues
 from runner.config.model_check import check, issues_from
 from runner.config.object import ObjectConfig
 from runner.config.pipeline import PipelineConfig
@@ -151,8 +152,32 @@ class ConfigLoader:
             self._record([src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")])
         products = self.library(src, task, root)
         issues = check_task_refs(src, task, cell, products)
+        if cell is not None:
+            issues += self._check_products(src, task, cell, pipeline, products)
         if issues:
             raise ConfigError(issues)
+
+    def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig, pipeline: PipelineConfig | None,
+                        products: dict[str, tuple[Path, ObjectConfig]]) -> list[ConfigIssue]:
+        """Record, in each product file, why the cell cannot pick it; name those products at the jobs."""
+        k_s = self._safety_gain(pipeline)
+        unpickable = set()
+        for name, (path, product) in products.items():
+            found = product_issues(self._sources[path], product, cell, k_s)
+            self._record(found)
+            unpickable |= {name} if found else set()
+        return [src.issue(("jobs", i, "product"), f"product {job.product!r} cannot be picked with cell "
+                                                  f"{cell.name!r} (see its errors)")
+                for i, job in enumerate(task.jobs) if job.product in unpickable]
+
+    def _safety_gain(self, pipeline: PipelineConfig | None) -> float:
+        """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has one."""
+        gains = [1.0]
+        for stage in pipeline.stages if pipeline else []:
+            model = self.registry.get(stage.skill).params_model
+            if "k_s" in model.model_fields:
+                gains.append(model.model_validate(stage.params).k_s)
+        return max(gains)
 
     def library(self, src: YamlSource, task: TaskConfig, root: Path) -> dict[str, tuple[Path, ObjectConfig]]:
         """Product name -> (file, model) of every product the task's library lists."""

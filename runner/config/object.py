@@ -91,6 +91,8 @@ class ObjectConfig(StrictModel):
     mu: PositiveFloat = Field(description="Friction coefficient the controller believes (table 4.6) [-].")
     beta_A: NonNegativeFloat = Field(description="Viscous coefficient the controller believes (2.64) [N s/m^3].")
     com: Vec3 = Field(description="Estimated centre of mass in the object frame [m]; the planner uses it.")
+    mass: PositiveFloat = Field(description="Estimated mass [kg]; `validate` checks the grip can carry it "
+                                "(k_s m g <= 2 mu max_force).")
     grasps: list[Grasp] = Field(min_length=1, description="Grasp candidates, tried in order (4.5).")
     sim: SimTruth
 

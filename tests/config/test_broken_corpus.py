@@ -38,7 +38,8 @@ def test_corpus_covers_every_kind_of_mistake():
     assert {"wrong_type", "unknown_key", "missing_field", "bad_pose", "bad_refs", "unknown_skill",
             "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
             "image_missing", "missing_file", "renamed_joints", "missing_parent", "missing_frames",
-            "home_limits", "urdf_syntax"} <= names
+            "home_limits", "urdf_syntax", "grasp_above", "grasp_too_wide", "grasp_off_face",
+            "too_heavy"} <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 

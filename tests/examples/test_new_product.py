@@ -21,6 +21,7 @@ geometry:
 mu: 0.74
 beta_A: 3.0e+05
 com: [0, 0, 0.08]
+mass: 0.17
 grasps:
   - name: front
     pose: {xyz: [0, 0, 0.12], rpy: [1.5707963, 0, 3.1415927]}

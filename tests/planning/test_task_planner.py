@@ -44,7 +44,7 @@ def product() -> ObjectConfig:
     grasps = [grasp("beyond_reach", TOP, [0.0, 0.0, 1.5]),  # pre-grasp 1.5 m above the product
               grasp("front", FRONT, [0.15, 0.0, 0.105]), grasp("top", TOP, [0.0, 0.0, 0.265])]
     return ObjectConfig(kind="object", name="box_a", geometry={"type": "box", "size": [0.05, 0.07, 0.14]},
-                        mu=0.68, beta_A=2.5e5, com=[0.0, 0.0, 0.07], grasps=grasps,
+                        mu=0.68, beta_A=2.5e5, com=[0.0, 0.0, 0.07], mass=0.12, grasps=grasps,
                         sim={"mass": 0.12, "com": [0.0, 0.0, 0.07], "mu": 0.7, "beta_A": 2.6e5})
 
 

@@ -17,3 +17,4 @@ grasps:
       quat: [1, 1, 0, 0]
     pregrasp: {pose: {xyz: [0, 0, 0.2]}, image: ../objects/images/top.png}
 sim: {mass: 0.1, com: [0, 0, 0.06], mu: 0.7, beta_A: 3e5}
+mass: 0.1

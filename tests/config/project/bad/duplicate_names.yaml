@@ -16,3 +16,4 @@ grasps:
 sim: {mass: 0.1, com: [0, 0, 0.06], mu: 0.7, beta_A: 3e5}
 # a key written twice is an error too, never silently the last one
 mu: 0.8
+mass: 0.1

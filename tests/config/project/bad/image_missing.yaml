@@ -11,3 +11,4 @@ grasps:
     pose: {xyz: [0, 0, 0.1], rpy: [0, 0, 0]}
     pregrasp: {pose: {xyz: [0, 0, 0.2]}, image: images/nope.png}
 sim: {mass: 0.1, com: [0, 0, 0.06], mu: 0.7, beta_A: 3e5, textures: {front: front.png}}
+mass: 0.1

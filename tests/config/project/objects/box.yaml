@@ -4,6 +4,7 @@ geometry: {type: box, size: [0.05, 0.06, 0.12]}
 mu: 0.7
 beta_A: 3e5
 com: [0, 0, 0.06]
+mass: 0.1
 grasps:
   - name: top
     pose: {xyz: [0, 0, 0.1], rpy: [-1.5707963, 1.5707963, 0]}

@@ -1,0 +1,5 @@
+kind: pipeline
+name: grip
+stages:
+  - {name: to_pregrasp, skill: planned_move, params: {request: R1}}
+  - {name: close, skill: slipping_avoidance, params: {k_s: 1.1}}
