@@ -160,7 +160,7 @@ class ConfigLoader:
     def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig, pipeline: PipelineConfig | None,
                         products: dict[str, tuple[Path, ObjectConfig]]) -> list[ConfigIssue]:
         """Record, in each product file, why the cell cannot pick it; name those products at the jobs."""
-        k_s = self._safety_gain(pipeline)
+        k_s = self.safety_gain(pipeline)
         unpickable = set()
         for name, (path, product) in products.items():
             found = product_issues(self._sources[path], product, cell, k_s)
@@ -170,7 +170,7 @@ class ConfigLoader:
                                                   f"{cell.name!r} (see its errors)")
                 for i, job in enumerate(task.jobs) if job.product in unpickable]
 
-    def _safety_gain(self, pipeline: PipelineConfig | None) -> float:
+    def safety_gain(self, pipeline: PipelineConfig | None) -> float:
         """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has one."""
         gains = [1.0]
         for stage in pipeline.stages if pipeline else []:
