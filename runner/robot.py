@@ -51,7 +51,8 @@ class EngineGaps(NamedTuple):
 def engine_gaps(model: pin.Model) -> EngineGaps:
     """The engine's joint and frame names that `model` lacks, or has as multi-coordinate joints."""
     present = [n for n in (*ARM_JOINTS, *FINGER_JOINTS) if model.existJointName(n)]
-    return EngineGaps([n for n in ARM_JOINTS if n not in present], [n for n in FINGER_JOINTS if n not in present],
+    return EngineGaps([n for n in ARM_JOINTS if n not in present],
+                      [n for n in FINGER_JOINTS if n not in present],
                       [] if model.existFrame(GRASP_FRAME) else [GRASP_FRAME],
                       [n for n in present if model.joints[model.getJointId(n)].nq != 1])
 
@@ -102,7 +103,7 @@ class Robot:
     @classmethod
     def load(cls, urdf: Path | str = DEFAULT_URDF,
              acceleration_limits: tuple[float, ...] = DEFAULT_ACCELERATION) -> "Robot":
-        """Build r_s from the URDF and r_v from r_s; RobotModelError when the URDF lacks the engine's names."""
+        """Build r_s from the URDF and r_v from r_s; RobotModelError when it lacks the engine's names."""
         standard = pin.buildModelFromUrdf(str(urdf))
         _require_engine_names(standard, Path(urdf))
         augmented = _add_pivot_joint(standard)

@@ -37,7 +37,7 @@ class Contact(NamedTuple):
 
 
 def contact_radius(cell: CellConfig) -> float:
-    """Radius of each pad's contact patch at the gripper's largest force, a = delta f^gamma (2.24) [m]."""
+    """Radius of a pad's contact patch at the gripper's largest force, a = delta f^gamma (2.24) [m]."""
     return cell.pad.delta * cell.gripper.max_force ** cell.pad.gamma
 
 
@@ -58,24 +58,31 @@ def _beyond(axis: int, sign: float) -> str:
 def _square_problem(angle: float, reference: str) -> list[str]:
     if angle <= SQUARE_TOLERANCE:
         return []
-    return [f"the closing axis (grasp z) is {math.degrees(angle):.0f} deg off {reference}; the pads need "
-            f"two opposite faces square to it (within {math.degrees(SQUARE_TOLERANCE):.0f} deg)"]
+    return [f"the closing axis (grasp z) is {math.degrees(angle):.0f} deg off {reference}; the pads "
+            f"need two opposite faces square to it (within {math.degrees(SQUARE_TOLERANCE):.0f} deg)"]
 
 
-def _face_problems(p: np.ndarray, offset: float, half: float, axis: int, faces: str, a: float) -> list[str]:
-    """The grasp point's `offset` from the centre along in-face `axis`, against the face's `half` extent."""
+def _patch(a: float) -> str:
+    return f"the pads' contact patch (radius {_mm(a)} at gripper.max_force)"
+
+
+def _face_problems(p: np.ndarray, offset: float, half: float, axis: int, faces: str,
+                   a: float) -> list[str]:
+    """The grasp point `p` lies `offset` from the centre along the in-face `axis`; the face spans
+    `half` to either side [m]."""
     off = abs(offset) - half
     if off > EPS:
-        return [f"grasp point {_fmt(p)} lies {off:.3g} m {_beyond(axis, offset)}: the pads would close on nothing"]
+        where = _beyond(axis, offset)
+        return [f"grasp point {_fmt(p)} lies {off:.3g} m {where}: the pads would close on nothing"]
     if off + a > EPS:
         edge = BOX_FACES[axis][0 if offset >= 0 else 1]
-        return [f"the pads' contact patch (radius {_mm(a)} at gripper.max_force) overhangs the {edge} edge of the "
-                f"{faces} by {_mm(off + a)}; keep the grasp point {_mm(a)} inside the faces"]
+        return [f"{_patch(a)} overhangs the {edge} edge of the {faces} by {_mm(off + a)}; "
+                f"keep the grasp point {_mm(a)} inside the faces"]
     return []
 
 
 def box_contact(box: BoxGeometry, p: np.ndarray, z: np.ndarray, a: float) -> Contact:
-    """Closing axis `z` through `p` (object frame) against a box whose pads have patch radius `a` [m]."""
+    """Closing axis `z` through `p` (object frame, [m]) against a box; pad patch radius `a` [m]."""
     half = np.array(box.size) / 2
     d = p - np.array([0.0, 0.0, half[2]])
     k = int(np.argmax(np.abs(z)))
@@ -96,24 +103,24 @@ def _across_ends(cyl: CylinderGeometry, p: np.ndarray, angle: float, a: float) -
         problems.append(f"grasp point {_fmt(p)} lies {rho - cyl.radius:.3g} m beside the cylinder: "
                         "the pads would close on nothing")
     elif rho + a > cyl.radius + EPS:
-        problems.append(f"the pads' contact patch (radius {_mm(a)} at gripper.max_force) overhangs the rim of the "
-                        f"end faces by {_mm(rho + a - cyl.radius)}")
+        problems.append(f"{_patch(a)} overhangs the rim of the end faces by {_mm(rho + a - cyl.radius)}")
     return Contact("end faces", cyl.height, problems)
 
 
-def _across_diameter(cyl: CylinderGeometry, p: np.ndarray, z: np.ndarray, angle: float, a: float) -> Contact:
+def _across_diameter(cyl: CylinderGeometry, p: np.ndarray, z: np.ndarray, angle: float,
+                     a: float) -> Contact:
     problems = _square_problem(angle, "the cylinder's cross-section")
     across = np.array([z[0], z[1]]) / max(math.hypot(z[0], z[1]), EPS)
     sideways = abs(p[0] * across[1] - p[1] * across[0])  # off the diameter: the pads meet a chord
     if sideways > cyl.radius * math.sin(SQUARE_TOLERANCE):
-        problems.append(f"grasp point {_fmt(p)} is {_mm(sideways)} off the cylinder's axis: the pads would "
-                        "meet its side at a slant, not across the diameter")
+        problems.append(f"grasp point {_fmt(p)} is {_mm(sideways)} off the cylinder's axis: the pads "
+                        "would meet its side at a slant, not across the diameter")
     problems += _face_problems(p, p[2] - cyl.height / 2, cyl.height / 2, 2, "side", a)
     return Contact("side, across the diameter", 2 * cyl.radius, problems)
 
 
 def cylinder_contact(cyl: CylinderGeometry, p: np.ndarray, z: np.ndarray, a: float) -> Contact:
-    """Closing axis `z` through `p` against an upright cylinder: across its end faces or its diameter."""
+    """Closing axis `z` through `p` against an upright cylinder: across its ends or its diameter."""
     along = math.acos(min(1.0, abs(z[2])))
     if along <= math.pi / 4:
         return _across_ends(cyl, p, along, a)
@@ -141,21 +148,25 @@ def grasp_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig) -> li
     issues = []
     for i, grasp in enumerate(product.grasps):
         contact = grasp_contact(product, grasp, a)
-        issues += [src.issue(("grasps", i, "pose"), m) for m in contact.problems + _width_problem(contact, cell)]
+        problems = contact.problems + _width_problem(contact, cell)
+        issues += [src.issue(("grasps", i, "pose"), m) for m in problems]
     return issues
 
 
-def weight_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig, k_s: float) -> list[ConfigIssue]:
-    """The product when its weight with the safety gain exceeds what friction on two pads can hold."""
-    need = k_s * product.mass * GRAVITY
-    grip = 2 * product.mu * cell.gripper.max_force
+def weight_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig,
+                  k_s: float) -> list[ConfigIssue]:
+    """The product when its weight times the safety gain k_s exceeds what two pads' friction holds."""
+    m, mu, f_max = product.mass, product.mu, cell.gripper.max_force
+    need = k_s * m * GRAVITY
+    grip = 2 * mu * f_max
     if need <= grip:
         return []
-    return [src.issue(("mass",), f"{product.mass:g} kg needs k_s m g = {k_s:g} * {product.mass:g} * {GRAVITY} = "
-                                 f"{need:.3g} N of friction, but two pads hold at most 2 mu max_force = 2 * "
-                                 f"{product.mu:g} * {cell.gripper.max_force:g} = {grip:.3g} N (cell {cell.name!r})")]
+    return [src.issue(("mass",), f"{m:g} kg needs k_s m g = {k_s:g} * {m:g} * {GRAVITY} = {need:.3g} N "
+                                 f"of friction, but two pads hold at most 2 mu max_force = 2 * {mu:g} * "
+                                 f"{f_max:g} = {grip:.3g} N (cell {cell.name!r})")]
 
 
-def product_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig, k_s: float) -> list[ConfigIssue]:
+def product_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig,
+                   k_s: float) -> list[ConfigIssue]:
     """Why `product` cannot be picked with `cell`'s gripper: its grasps, then its weight."""
     return grasp_issues(src, product, cell) + weight_issues(src, product, cell, k_s)

@@ -157,21 +157,23 @@ class ConfigLoader:
         if issues:
             raise ConfigError(issues)
 
-    def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig, pipeline: PipelineConfig | None,
+    def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig,
+                        pipeline: PipelineConfig | None,
                         products: dict[str, tuple[Path, ObjectConfig]]) -> list[ConfigIssue]:
-        """Record, in each product file, why the cell cannot pick it; name those products at the jobs."""
+        """Record in each product file why the cell cannot pick it; name those products at the jobs."""
         k_s = self.safety_gain(pipeline)
-        unpickable = set()
+        unpickable: set[str] = set()
         for name, (path, product) in products.items():
             found = product_issues(self._sources[path], product, cell, k_s)
             self._record(found)
-            unpickable |= {name} if found else set()
+            if found:
+                unpickable.add(name)
         return [src.issue(("jobs", i, "product"), f"product {job.product!r} cannot be picked with cell "
                                                   f"{cell.name!r} (see its errors)")
                 for i, job in enumerate(task.jobs) if job.product in unpickable]
 
     def safety_gain(self, pipeline: PipelineConfig | None) -> float:
-        """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has one."""
+        """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has."""
         gains = [1.0]
         for stage in pipeline.stages if pipeline else []:
             model = self.registry.get(stage.skill).params_model

@@ -47,8 +47,9 @@ def _reference_issue(source: UrdfSource, joint: str, role: str, ref: UrdfLink | 
         return [source.issue(at, f"joint {joint}", f"has no <{role}> link")]
     if ref.name in links:
         return []
-    return [source.issue(ref.at, f"joint {joint}", f"{role} link {ref.name!r} does not exist"
-                                                   f"{_did_you_mean(ref.name, links)}; links: {_listing(links)}")]
+    hint = _did_you_mean(ref.name, links)
+    message = f"{role} link {ref.name!r} does not exist{hint}; links: {_listing(links)}"
+    return [source.issue(ref.at, f"joint {joint}", message)]
 
 
 def _duplicate_issues(source: UrdfSource) -> list[ConfigIssue]:
@@ -57,7 +58,8 @@ def _duplicate_issues(source: UrdfSource) -> list[ConfigIssue]:
         for item in items:
             seen = first.setdefault((kind, item.name), item.at)
             if seen != item.at:
-                issues.append(source.issue(item.at, f"{kind} {item.name}", f"defined twice; first at line {seen.line}"))
+                message = f"defined twice; first at line {seen.line}"
+                issues.append(source.issue(item.at, f"{kind} {item.name}", message))
     return issues
 
 
@@ -73,13 +75,14 @@ def structure_issues(source: UrdfSource) -> list[ConfigIssue]:
 
 def _gap_problems(exc: RobotModelError) -> list[str]:
     name, gaps = Path(exc.urdf).name, exc.gaps
-    problems = [f"{name} lacks the {what} the engine drives: {_listing(missing)}; its joints: {_listing(exc.joints)}"
-                for what, missing in (("arm joints", gaps.arm), ("finger joints", gaps.fingers)) if missing]
+    joints = (("arm joints", gaps.arm), ("finger joints", gaps.fingers))
+    problems = [f"{name} lacks the {what} the engine drives: {_listing(missing)}; "
+                f"its joints: {_listing(exc.joints)}" for what, missing in joints if missing]
     problems += [f"{name} lacks the frame {frame!r} the planner moves; links: {_listing(exc.links)}"
                  for frame in gaps.frames]
     if gaps.multi_coordinate:
-        problems.append(f"joints {_listing(gaps.multi_coordinate)} of {name} have more than one coordinate; "
-                        "the engine drives revolute arm joints and prismatic fingers")
+        problems.append(f"joints {_listing(gaps.multi_coordinate)} of {name} have more than one "
+                        "coordinate; the engine drives revolute arm joints and prismatic fingers")
     return problems
 
 
@@ -126,11 +129,11 @@ def _frame_issues(src: YamlSource, cell: CellConfig, robot: Robot) -> list[Confi
 def _home_issues(src: YamlSource, cell: CellConfig, robot: Robot) -> list[ConfigIssue]:
     home = cell.robot.home
     if len(home) != len(ARM_JOINTS):
-        return [src.issue(("robot", "home"), f"has {len(home)} values but the engine drives {len(ARM_JOINTS)} "
-                                             f"arm joints ({', '.join(ARM_JOINTS)})")]
-    limits = zip(ARM_JOINTS, home, robot.lower, robot.upper)
+        return [src.issue(("robot", "home"), f"has {len(home)} values but the engine drives "
+                                             f"{len(ARM_JOINTS)} arm joints ({', '.join(ARM_JOINTS)})")]
+    limits = enumerate(zip(ARM_JOINTS, home, robot.lower, robot.upper))
     return [src.issue(("robot", "home", i), f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad")
-            for i, (name, q, lo, hi) in enumerate(limits) if not lo <= q <= hi]
+            for i, (name, q, lo, hi) in limits if not lo <= q <= hi]
 
 
 def robot_issues(src: YamlSource, cell: CellConfig, urdf: UrdfCheck) -> list[ConfigIssue]:

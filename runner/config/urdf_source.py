@@ -16,7 +16,7 @@ from runner.config.yaml_source import Position
 
 
 class UrdfLink(NamedTuple):
-    """A named element of the robot (a link, a joint's parent or child reference) and where it stands."""
+    """A link, or a joint's reference to one (its parent or child), and where it is written."""
 
     name: str
     at: Position
@@ -73,8 +73,8 @@ class _Reader:
             self.links.append(UrdfLink(attrs.get("name", ""), self.here()))
         elif self.depth == 2 and tag == "joint":
             self.in_joint = True
-            self.joints.append({"name": attrs.get("name", ""), "type": attrs.get("type", ""), "at": self.here(),
-                                "parent": None, "child": None})
+            self.joints.append({"name": attrs.get("name", ""), "type": attrs.get("type", ""),
+                                "at": self.here(), "parent": None, "child": None})
         elif self.depth == 3 and tag in ("parent", "child") and self.in_joint:
             self.joints[-1][tag] = UrdfLink(attrs.get("link", ""), self.here())
 
@@ -96,6 +96,7 @@ def read_urdf(path: Path) -> UrdfSource:
         raise UrdfSyntaxError(path, Position(1, 1), f"cannot read file: {exc}") from None
     except expat.ExpatError as exc:
         message = expat.errors.messages[exc.code]
-        raise UrdfSyntaxError(path, Position(exc.lineno, exc.offset + 1), f"not well-formed XML: {message}") from None
+        at = Position(exc.lineno, exc.offset + 1)
+        raise UrdfSyntaxError(path, at, f"not well-formed XML: {message}") from None
     joints = [UrdfJoint(j["name"], j["type"], j["at"], j["parent"], j["child"]) for j in reader.joints]
     return UrdfSource(path, reader.links, joints)

@@ -9,7 +9,8 @@ import pytest
 
 from runner.config import ConfigLoader
 from runner.config.cell import CellConfig
-from runner.config.grasp_check import box_contact, contact_radius, cylinder_contact, grasp_issues, weight_issues
+from runner.config.grasp_check import (box_contact, contact_radius, cylinder_contact, grasp_issues,
+                                       weight_issues)
 from runner.config.object import BoxGeometry, CylinderGeometry
 from runner.config.yaml_source import read_yaml
 from runner.registry import SkillRegistry
@@ -32,7 +33,8 @@ def loaded(loader: ConfigLoader, path: Path):
 
 
 def test_the_patch_radius_is_the_radius_model_at_the_largest_force():
-    cell = CellConfig(kind="cell", name="c", robot={"urdf": PROJECT / "cells" / "urdf" / "arm7.urdf", "home": [0.0]})
+    robot = {"urdf": PROJECT / "cells" / "urdf" / "arm7.urdf", "home": [0.0]}
+    cell = CellConfig(kind="cell", name="c", robot=robot)
     assert contact_radius(cell) == pytest.approx(0.004824 * 10.0 ** 0.2545)
     assert contact_radius(cell) == pytest.approx(A, abs=1e-4)
 
@@ -56,7 +58,8 @@ def test_thesafety_gain_decides_whether_a_product_is_too_heavy(loader: ConfigLoa
 def test_thesafety_gain_is_the_pipelines_and_1_without_a_grasp_law(loader: ConfigLoader):
     grip = loader.load(PROJECT / "tasks" / "pipelines" / "grip.yaml")
     plain = loader.load(PROJECT / "tasks" / "pipelines" / "pipe.yaml")
-    assert (loader.safety_gain(grip), loader.safety_gain(plain), loader.safety_gain(None)) == (1.1, 1.0, 1.0)
+    gains = (loader.safety_gain(grip), loader.safety_gain(plain), loader.safety_gain(None))
+    assert gains == (1.1, 1.0, 1.0)
 
 
 def test_a_can_held_across_its_diameter_works_and_off_its_axis_does_not():
@@ -68,7 +71,8 @@ def test_a_can_held_across_its_diameter_works_and_off_its_axis_does_not():
 
 def test_a_can_held_across_its_diameter_near_its_top_overhangs_the_top_edge():
     [problem] = cylinder_contact(CAN, np.array([0.0, 0.0, 0.115]), ACROSS_Y, A).problems
-    assert problem.startswith("the pads' contact patch (radius 8.7 mm at gripper.max_force) overhangs the top edge")
+    assert problem.startswith("the pads' contact patch (radius 8.7 mm at gripper.max_force) "
+                              "overhangs the top edge")
 
 
 def test_a_can_held_across_its_end_faces_must_keep_the_patch_inside_the_rim():
@@ -76,7 +80,8 @@ def test_a_can_held_across_its_end_faces_must_keep_the_patch_inside_the_rim():
     [problem] = cylinder_contact(CAN, np.array([0.03, 0.0, 0.06]), ALONG_Z, A).problems
     assert problem.endswith("overhangs the rim of the end faces by 5.7 mm")
     [beside] = cylinder_contact(CAN, np.array([0.05, 0.0, 0.06]), ALONG_Z, A).problems
-    assert beside == "grasp point [0.05, 0, 0.06] lies 0.017 m beside the cylinder: the pads would close on nothing"
+    assert beside == ("grasp point [0.05, 0, 0.06] lies 0.017 m beside the cylinder: "
+                      "the pads would close on nothing")
 
 
 def test_a_can_squeezed_at_45_degrees_is_refused():

@@ -47,7 +47,8 @@ def test_a_missing_grasp_frame_is_named_with_the_links_there(tmp_path: Path):
     urdf = variant(tmp_path, 'link name="grasp_frame"', 'link name="tcp"').read_text()
     (tmp_path / "v.urdf").write_text(urdf.replace('child link="grasp_frame"', 'child link="tcp"'))
     [problem] = check_urdf(tmp_path / "v.urdf").problems
-    assert problem.startswith(f"v.urdf lacks the frame {GRASP_FRAME!r} the planner moves; links: iiwa_link_0,")
+    assert problem.startswith(f"v.urdf lacks the frame {GRASP_FRAME!r} the planner moves; "
+                              "links: iiwa_link_0,")
     assert "tcp" in problem
 
 
@@ -59,7 +60,8 @@ def test_a_continuous_arm_joint_is_refused_for_its_two_coordinates(tmp_path: Pat
 
 
 def test_a_link_defined_twice_is_located_at_its_second_definition(tmp_path: Path):
-    urdf = variant(tmp_path, '  <link name="iiwa_link_2"/>', '  <link name="iiwa_link_2"/><link name="iiwa_link_2"/>')
+    twice = '  <link name="iiwa_link_2"/><link name="iiwa_link_2"/>'
+    urdf = variant(tmp_path, '  <link name="iiwa_link_2"/>', twice)
     [issue] = structure_issues(read_urdf(urdf))
     assert (issue.line, issue.col, issue.field) == (8, 29, "link iiwa_link_2")
     assert issue.message == "defined twice; first at line 8"
@@ -68,7 +70,8 @@ def test_a_link_defined_twice_is_located_at_its_second_definition(tmp_path: Path
 def test_a_joint_without_a_child_is_located_at_the_joint(tmp_path: Path):
     urdf = variant(tmp_path, '<child link="iiwa_link_5"/>', "")
     [issue] = structure_issues(read_urdf(urdf))
-    assert (issue.line, issue.col, issue.field, issue.message) == (15, 3, "joint iiwa_joint_5", "has no <child> link")
+    assert (issue.line, issue.col, issue.field) == (15, 3, "joint iiwa_joint_5")
+    assert issue.message == "has no <child> link"
 
 
 def test_validate_in_a_real_process_prints_only_the_report_not_the_parsers_noise():
@@ -77,8 +80,8 @@ def test_validate_in_a_real_process_prints_only_the_report_not_the_parsers_noise
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2
     assert proc.stderr.splitlines() == [
-        f"{display_path(cell)}:7:9: robot.urdf: Pinocchio cannot load no_limit.urdf: Joint [iiwa_joint_2] is of "
-        "type REVOLUTE but it does not specify limits; joint xml is not initialized correctly",
+        f"{display_path(cell)}:7:9: robot.urdf: Pinocchio cannot load no_limit.urdf: Joint [iiwa_joint_2] "
+        "is of type REVOLUTE but it does not specify limits; joint xml is not initialized correctly",
         "1 error(s) in 1 file(s)"]
 
 
@@ -92,6 +95,7 @@ def test_run_refuses_a_cell_with_renamed_joints_before_starting(tmp_path: Path):
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.splitlines()[0].startswith(
-        "cells/cell.yaml:4:9: robot.urdf: renamed_joints.urdf lacks the arm joints the engine drives: iiwa_joint_1,")
+        "cells/cell.yaml:4:9: robot.urdf: renamed_joints.urdf lacks the arm joints the engine drives: "
+        "iiwa_joint_1,")
     assert "Traceback" not in proc.stderr + proc.stdout
     assert not (project / "runs").exists()
