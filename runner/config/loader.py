@@ -11,12 +11,13 @@ from pydantic import BaseModel, ValidationError
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigError, ConfigIssue
 from runner.config.file_ref import RefContext
+from runner.config.grasp_check import product_issues
 from runner.config.model_check import check, issues_from
 from runner.config.object import ObjectConfig
 from runner.config.pipeline import PipelineConfig
+from runner.config.robot_check import UrdfCheck, check_urdf, robot_issues
 from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
-from runner.config.urdf_summary import read_urdf_summary
 from runner.config.yaml_source import YamlSource, read_yaml
 from runner.registry import SkillRegistry
 
@@ -73,6 +74,7 @@ class ConfigLoader:
     issues: list[ConfigIssue] = field(default_factory=list)
     _loaded: dict[Path, Any] = field(default_factory=dict)
     _sources: dict[Path, YamlSource] = field(default_factory=dict)
+    _urdfs: dict[Path, UrdfCheck] = field(default_factory=dict)  # each URDF is loaded once
 
     def load(self, path: Path, expected: str | None = None, root: Path | None = None) -> Any:
         """The validated model of `path`, or None after recording its issues."""
@@ -112,11 +114,19 @@ class ConfigLoader:
 
     def _check_semantics(self, src: YamlSource, model: Any, root: Path) -> None:
         if model.kind == "cell":
-            _check_cell(src, model)
+            self._check_cell(src, model)
         elif model.kind == "pipeline":
             self._check_pipeline(src, model)
         elif model.kind == "task":
             self._check_task(src, model, root)
+
+    def _check_cell(self, src: YamlSource, cell: CellConfig) -> None:
+        urdf = cell.robot.urdf
+        if urdf not in self._urdfs:
+            self._urdfs[urdf] = check_urdf(urdf)
+        issues = robot_issues(src, cell, self._urdfs[urdf])
+        if issues:
+            raise ConfigError(issues)
 
     def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
         issues = []
@@ -142,8 +152,34 @@ class ConfigLoader:
             self._record([src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")])
         products = self.library(src, task, root)
         issues = check_task_refs(src, task, cell, products)
+        if cell is not None:
+            issues += self._check_products(src, task, cell, pipeline, products)
         if issues:
             raise ConfigError(issues)
+
+    def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig,
+                        pipeline: PipelineConfig | None,
+                        products: dict[str, tuple[Path, ObjectConfig]]) -> list[ConfigIssue]:
+        """Record in each product file why the cell cannot pick it; name those products at the jobs."""
+        k_s = self.safety_gain(pipeline)
+        unpickable: set[str] = set()
+        for name, (path, product) in products.items():
+            found = product_issues(self._sources[path], product, cell, k_s)
+            self._record(found)
+            if found:
+                unpickable.add(name)
+        return [src.issue(("jobs", i, "product"), f"product {job.product!r} cannot be picked with cell "
+                                                  f"{cell.name!r} (see its errors)")
+                for i, job in enumerate(task.jobs) if job.product in unpickable]
+
+    def safety_gain(self, pipeline: PipelineConfig | None) -> float:
+        """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has."""
+        gains = [1.0]
+        for stage in pipeline.stages if pipeline else []:
+            model = self.registry.get(stage.skill).params_model
+            if "k_s" in model.model_fields:
+                gains.append(model.model_validate(stage.params).k_s)
+        return max(gains)
 
     def library(self, src: YamlSource, task: TaskConfig, root: Path) -> dict[str, tuple[Path, ObjectConfig]]:
         """Product name -> (file, model) of every product the task's library lists."""
@@ -177,20 +213,3 @@ class ConfigLoader:
         return LoadedTask(path.resolve(), root, task, self._loaded[task.cell], self._loaded[task.pipeline],
                           {n: m for n, (_, m) in library.items()}, {n: f for n, (f, _) in library.items()})
 
-
-def _check_cell(src: YamlSource, cell: CellConfig) -> None:
-    try:
-        urdf = read_urdf_summary(cell.robot.urdf)
-    except ValueError as exc:
-        raise ConfigError([src.issue(("robot", "urdf"), str(exc))]) from None
-    issues = []
-    if len(cell.robot.home) != len(urdf.arm_joints):
-        issues.append(src.issue(("robot", "home"), f"has {len(cell.robot.home)} values but the URDF has "
-                                                   f"{len(urdf.arm_joints)} arm joints ({', '.join(urdf.arm_joints)})"))
-    for key in ("grasp_frame", "camera_frame"):
-        name = getattr(cell.robot, key)
-        if name not in urdf.frames:
-            issues.append(src.issue(("robot", key), f"frame {name!r} is not in the URDF; "
-                                                    f"frames: {', '.join(sorted(urdf.frames))}"))
-    if issues:
-        raise ConfigError(issues)
