@@ -2,8 +2,8 @@
 kind: cell
 name: low_shelf_cell
 robot:
-  urdf: urdf/arm3.urdf
-  home: [0.0, 0.1, 0.2]
+  urdf: urdf/arm7.urdf
+  home: [0.0, 0.1, 0.2, -0.3, 0.0, 0.4, 0.0]
 fixtures:
   - type: tray
     name: tray
