@@ -25,9 +25,9 @@ from runner.config.types import Pose
 from runner.config.yaml_source import read_yaml
 from runner.exceptions import ShelfbotError
 from runner.planning.ik import ik_solutions
+from runner.reference_image import DEPTH_UNIT, depth_counts, depth_path_for, store_png
 from runner.robot import Robot, rot_z
 
-DEPTH_UNIT = 1e-4  # [m] per count of the 16-bit depth PNG: 0.1 mm, up to 6.5 m
 SETTLE_TOLERANCE = 1e-6  # [rad] joint error at which the arm has reached the pre-grasp
 SETTLE_TIMEOUT = 10.0  # [s] of simulated time the arm may take to get there
 TRAY_MARGIN = 0.01  # [m] between the product's front edge and the tray's edge
@@ -60,33 +60,15 @@ class UnknownJobError(ShelfbotError):
 
 @dataclass(frozen=True, eq=False)
 class CapturedView:
-    """One stored view: grasp name, files written, camera pose T_world_camera (4, 4), arm q (7,) [rad]."""
+    """One stored view: grasp name, its files, camera pose T_world_camera (4, 4), arm q (7,) [rad],
+    and those of its files the capture wrote (the others held the view already)."""
 
     grasp: str
     image: Path
     depth: Path
     T_world_camera: np.ndarray
     q: np.ndarray
-
-
-def depth_path_for(image: Path) -> Path:
-    """The default depth file beside a reference image: images/P_A/top.png -> images/P_A/top.depth.png."""
-    return image.with_name(f"{image.stem}.depth.png")
-
-
-def write_depth(path: Path, depth: np.ndarray) -> None:
-    """Depth [m] (h, w) as a 16-bit PNG in DEPTH_UNIT counts."""
-    counts = np.clip(np.round(np.nan_to_num(depth) / DEPTH_UNIT), 0, np.iinfo(np.uint16).max).astype(np.uint16)
-    if not cv2.imwrite(str(path), counts, [cv2.IMWRITE_PNG_COMPRESSION, 9]):
-        raise OSError(f"cannot write {path}")
-
-
-def read_depth(path: Path) -> np.ndarray:
-    """Depth [m] float32 (h, w) from a 16-bit PNG written by write_depth."""
-    counts = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if counts is None or counts.dtype != np.uint16 or counts.ndim != 2:
-        raise OSError(f"{path} is not a 16-bit single-channel depth PNG")
-    return (counts.astype(np.float32) * DEPTH_UNIT).astype(np.float32)
+    written: tuple[Path, ...] = ()
 
 
 def product_file(library: Path, name: str) -> Path:
@@ -204,8 +186,7 @@ def denoised_depth(depth: np.ndarray) -> np.ndarray:
     Medians keep planes planar to well under DEPTH_UNIT at these slopes, and the residual
     noise would otherwise make the 16-bit PNG incompressible.
     """
-    counts = np.clip(np.round(depth / DEPTH_UNIT), 0, np.iinfo(np.uint16).max).astype(np.uint16)
-    return cv2.medianBlur(counts, 5).astype(np.float32) * DEPTH_UNIT
+    return cv2.medianBlur(depth_counts(depth), 5).astype(np.float32) * DEPTH_UNIT
 
 
 def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.random.Generator,
@@ -227,16 +208,16 @@ def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.rando
     reach(backend, q)
     backend.add_product(product.name, product, T_world_object)
     rgb, depth = averaged_frame(backend, FRAMES, 1.0 / cell.camera.rate)
-    depth = denoised_depth(depth)
-    image, depth_file = Path(grasp.pregrasp.image), Path(grasp.pregrasp.depth)
-    image.parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(image), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_PNG_COMPRESSION, 9]):
-        raise CaptureError(product.name, grasp.name, f"cannot write {image}")
-    write_depth(depth_file, depth)
-    if backend.events():
+    if backend.events():  # checked before writing: a disturbed view must not replace a good one
         raise CaptureError(product.name, grasp.name, f"the scene changed while capturing: {backend.events()}")
+    image, depth_file = Path(grasp.pregrasp.image), Path(grasp.pregrasp.depth)
+    pixels = {image: cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), depth_file: depth_counts(denoised_depth(depth))}
+    try:
+        written = tuple(path for path, values in pixels.items() if store_png(path, values))
+    except OSError as exc:
+        raise CaptureError(product.name, grasp.name, str(exc)) from None
     T_world_camera = backend.sim.arm.T_world_frame(cell.robot.camera_frame)
-    return CapturedView(grasp.name, image, depth_file, T_world_camera, backend.joint_state().position)
+    return CapturedView(grasp.name, image, depth_file, T_world_camera, backend.joint_state().position, written)
 
 
 def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.ndarray | None = None,

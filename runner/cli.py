@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -42,13 +43,15 @@ def _load_task(task: Path, root: Path | None) -> LoadedTask:
 
 
 TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
+# min=1: fewer than one planning process plans nothing; typer refuses it as a usage error (exit 2).
+WorkersOpt = Annotated[Optional[int], typer.Option(min=1, help="Planning worker processes (>= 1).")]
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
 
 
 @app.command()
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
-        workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
+        workers: WorkersOpt = None,
         viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
         root: RootOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
@@ -75,7 +78,7 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
 
 
 @app.command()
-def plan(task: TaskArg, workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
+def plan(task: TaskArg, workers: WorkersOpt = None,
          root: RootOpt = None) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
     _plan(_load_task(task, root), workers)
@@ -211,7 +214,14 @@ def objects_capture(name: str, library: LibraryOpt = Path("objects"),
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
     for view in views:
-        typer.echo(f"{name}/{view.grasp}: wrote {display_path(view.image)} and {display_path(view.depth)}")
+        typer.echo(f"{name}/{view.grasp}: {_stored(view.image, view.depth, view.written)}")
+
+
+def _stored(image: Path, depth: Path, written: tuple[Path, ...]) -> str:
+    """'wrote A and B', 'A and B unchanged' or 'wrote A; B unchanged' of a captured view's files."""
+    wrote = " and ".join(display_path(p) for p in (image, depth) if p in written)
+    kept = " and ".join(display_path(p) for p in (image, depth) if p not in written)
+    return "; ".join(([f"wrote {wrote}"] if wrote else []) + ([f"{kept} unchanged"] if kept else []))
 
 
 @app.command()
@@ -224,6 +234,9 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
     if name not in found:
         raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
     path, product = found[name]
+    if not yes and not sys.stdin.isatty():  # refused before the rub: nobody could answer after it
+        raise _fail(f"error: refusing to write {display_path(path)} without a terminal; pass --yes",
+                    EXIT_INVALID)
     rub = _registry().get("rub_calibration").cls()
     try:
         result = rub.calibrate(the_cell, product, path, seed=seed)
@@ -234,10 +247,18 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
     typer.echo(result.rewrite.diff() or "(no change)")
     if not result.rewrite.diff():
         return
-    if not yes and not typer.confirm(f"write {display_path(path)}?", default=False):
+    if not yes and not _confirmed(f"write {display_path(path)}?"):
         raise _fail("not written", EXIT_OK)
     result.rewrite.write()
     typer.echo(f"wrote {display_path(path)}")
+
+
+def _confirmed(question: str) -> bool:
+    """The user's answer at the terminal; Ctrl-C or Ctrl-D there interrupts, nothing written."""
+    try:
+        return typer.confirm(question, default=False)
+    except typer.Abort:
+        raise _fail("\ninterrupted: not written", EXIT_INTERRUPTED) from None
 
 
 def main() -> None:

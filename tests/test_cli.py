@@ -3,11 +3,18 @@
 from __future__ import annotations
 
 import json
+import os
+import select
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
+import pytest
 from typer.testing import CliRunner
 
-from runner.cli import EXIT_INVALID, app
+from runner.cli import EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, app
 
 REPO = Path(__file__).resolve().parents[1]
 runner = CliRunner()
@@ -60,23 +67,103 @@ def _project_copy(tmp_path: Path) -> Path:
 
 def test_objects_capture_renders_every_pregrasp_view_of_a_product(tmp_path, monkeypatch):
     project = _project_copy(tmp_path)
-    for stale in (project / "objects" / "images" / "tea_box").iterdir():
+    images = project / "objects" / "images" / "tea_box"
+    for stale in images.iterdir():
         stale.unlink()
     monkeypatch.chdir(project)
     result = runner.invoke(app, ["objects", "capture", "tea_box"])
     assert result.exit_code == 0, result.output
-    assert {p.name for p in (project / "objects" / "images" / "tea_box").iterdir()} == {
-        "top.png", "top.depth.png", "front.png", "front.depth.png"}
+    assert {p.name for p in images.iterdir()} == {"top.png", "top.depth.png", "front.png", "front.depth.png"}
+    assert result.output.splitlines()[0] == ("tea_box/top: wrote objects/images/tea_box/top.png and "
+                                             "objects/images/tea_box/top.depth.png")
     assert runner.invoke(app, ["validate", "objects/tea_box.yaml"]).exit_code == 0
+    first = {p.name: p.read_bytes() for p in images.iterdir()}
+    again = runner.invoke(app, ["objects", "capture", "tea_box"])
+    assert again.exit_code == 0, again.output
+    assert {p.name: p.read_bytes() for p in images.iterdir()} == first
+    assert again.output.splitlines()[1] == ("tea_box/front: objects/images/tea_box/front.png and "
+                                            "objects/images/tea_box/front.depth.png unchanged")
 
 
-def test_calibrate_shows_the_change_and_writes_only_when_told(tmp_path, monkeypatch):
+def test_objects_capture_of_an_unchanged_product_leaves_the_shipped_files_alone(tmp_path, monkeypatch):
+    """The shipped views were rendered before the float32 z-buffer; a count or two differ by one."""
     project = _project_copy(tmp_path)
+    images = project / "objects" / "images" / "P_A"
+    before = {p.name: (p.read_bytes(), p.stat().st_mtime_ns) for p in images.iterdir()}
     monkeypatch.chdir(project)
+    result = runner.invoke(app, ["objects", "capture", "P_A"])
+    assert result.exit_code == 0, result.output
+    assert {p.name: (p.read_bytes(), p.stat().st_mtime_ns) for p in images.iterdir()} == before
+    assert result.output.splitlines() == [
+        f"P_A/{g}: objects/images/P_A/{g}.png and objects/images/P_A/{g}.depth.png unchanged" for g in ("top", "front")]
+
+
+@pytest.mark.parametrize("command", ["run", "plan"])
+@pytest.mark.parametrize("workers", ["0", "-2"])
+def test_fewer_than_one_worker_is_a_usage_error(command, workers):
+    result = runner.invoke(app, [command, str(REPO / "tasks" / "refill.yaml"), "--workers", workers])
+    assert result.exit_code == EXIT_INVALID
+    assert "Invalid value for '--workers': Input should be greater than or equal to 1" in result.output
+    assert "planning" not in result.output
+
+
+def shelfbot(args: list[str], cwd: Path, **kwargs) -> subprocess.Popen:
+    """`python -m runner *args` as a real process in `cwd`, importing this checkout's code."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])}
+    return subprocess.Popen([sys.executable, "-m", "runner", *args], cwd=cwd, env=env, **kwargs)
+
+
+def at_a_terminal(args: list[str], cwd: Path, prompt: bytes, answer) -> tuple[int, str]:
+    """Run shelfbot on a pseudo-terminal; at `prompt`, answer(process, terminal fd). Exit code, screen."""
+    master, slave = os.openpty()
+    process = shelfbot(args, cwd, stdin=slave, stdout=slave, stderr=slave, start_new_session=True)
+    os.close(slave)
+    screen, answered, deadline = b"", False, time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if not select.select([master], [], [], 1.0)[0]:
+            continue
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # EIO: the process closed the terminal
+            break
+        screen += chunk
+        if not answered and prompt in screen:
+            answer(process, master)
+            answered = True
+    os.close(master)
+    return process.wait(timeout=30), screen.decode().replace("\r\n", "\n")
+
+
+def test_calibrate_without_a_terminal_refuses_and_writes_nothing(tmp_path):
+    project = _project_copy(tmp_path)
+    before = (project / "objects" / "P_B.yaml").read_bytes()
+    process = shelfbot(["calibrate", "P_B"], project, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True)
+    out, err = process.communicate(timeout=120)
+    assert process.returncode == EXIT_INVALID
+    assert err == "error: refusing to write objects/P_B.yaml without a terminal; pass --yes\n" and out == ""
+    assert (project / "objects" / "P_B.yaml").read_bytes() == before
+
+
+def test_calibrate_at_a_terminal_asks_and_writes_only_when_told(tmp_path, monkeypatch):
+    project = _project_copy(tmp_path)
     before = (project / "objects" / "P_B.yaml").read_text()
-    declined = runner.invoke(app, ["calibrate", "P_B"], input="n\n")
-    assert "-mu: 0.82" in declined.output and (project / "objects" / "P_B.yaml").read_text() == before
+    code, screen = at_a_terminal(["calibrate", "P_B"], project, b"write objects/P_B.yaml? [y/N]",
+                                 lambda process, terminal: os.write(terminal, b"n\n"))
+    assert code == EXIT_OK and "-mu: 0.82" in screen and screen.rstrip().endswith("not written")
+    assert (project / "objects" / "P_B.yaml").read_text() == before
+    monkeypatch.chdir(project)
     accepted = runner.invoke(app, ["calibrate", "P_B", "--yes"])
     assert accepted.exit_code == 0, accepted.output
     after = (project / "objects" / "P_B.yaml").read_text()
     assert "mu: 0.82 " not in after and "# what the controller believes" in after
+
+
+def test_calibrate_interrupted_at_the_question_writes_nothing(tmp_path):
+    project = _project_copy(tmp_path)
+    before = (project / "objects" / "P_B.yaml").read_bytes()
+    code, screen = at_a_terminal(["calibrate", "P_B"], project, b"write objects/P_B.yaml? [y/N]",
+                                 lambda process, terminal: process.send_signal(signal.SIGINT))
+    assert code == EXIT_INTERRUPTED and screen.rstrip().endswith("interrupted: not written")
+    assert "Traceback" not in screen and "Aborted" not in screen
+    assert (project / "objects" / "P_B.yaml").read_bytes() == before

@@ -9,7 +9,7 @@ import cv2
 import numpy as np
 
 from runner.backends.base import Intrinsics
-from runner.capture import depth_path_for, read_depth
+from runner.reference_image import depth_path_for, read_depth
 from runner.robot import Robot
 from skills.servo.exceptions import ReferenceViewError
 

@@ -12,11 +12,12 @@ import pytest
 from typer.testing import CliRunner
 
 from runner.backends.sim.sim_backend import SimBackend
-from runner.capture import (DEPTH_UNIT, UnknownJobError, UnknownProductError, averaged_frame, capture_product,
-                            depth_path_for, job_pick_pose, load_for_capture, pose_from_rpy, pregrasp_configuration,
-                            product_file, reach, read_depth, write_depth)
+from runner.capture import (UnknownJobError, UnknownProductError, averaged_frame, capture_product,
+                            job_pick_pose, load_for_capture, pose_from_rpy, pregrasp_configuration,
+                            product_file, reach)
 from runner.cli import app
 from runner.config.loader import ConfigLoader
+from runner.reference_image import DEPTH_UNIT, depth_path_for, read_depth, write_depth
 from runner.registry import SkillRegistry
 
 from tests.perception.conftest import ROOT
