@@ -3,16 +3,19 @@
 A skill is a class with a `name`, a one-line `summary` and a pydantic `Params`
 model of its stage parameters, so `shelfbot validate` checks a pipeline's
 parameters before anything runs. Plugins are checked when they register, not
-when they are first used (the stevedore/pluggy discipline).
+when they are first used (the stevedore/pluggy discipline). The built-ins are
+declared (name, summary, Params, where the class is) and their classes imported
+on first use: validating needs none of their planning or simulation code.
 """
 
 from __future__ import annotations
 
+import functools
 import importlib
 import typing
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib.metadata import entry_points
-from typing import Any, Callable, Iterable, TypeVar
+from typing import Any, Callable, Iterable, NamedTuple, TypeVar
 
 from pydantic import BaseModel
 
@@ -59,15 +62,60 @@ def _type_name(annotation: Any) -> str:
     return getattr(annotation, "__name__", str(annotation))
 
 
-@dataclass(frozen=True)
-class SkillInfo:
-    """One registered skill: its class, parameter model and where it came from."""
+class SkillDeclaration(NamedTuple):
+    """A skill known before its class is imported: its name, the class as 'module:Class', its
+    Params model and its one-line summary."""
 
     name: str
-    cls: type
+    implementation: str
+    params: type[BaseModel]
+    summary: str
+
+
+def _checked_name(name: Any, origin: str) -> str:
+    """The skill's name; RegistryError unless it is an identifier."""
+    if not isinstance(name, str) or not name.isidentifier():
+        raise RegistryError("needs a name that is an identifier (use @skill('name'))",
+                            skill=str(name), origin=origin)
+    return name
+
+
+def _check_params(params: Any, name: str, origin: str) -> None:
+    """RegistryError unless `params` is a pydantic model class."""
+    if not (isinstance(params, type) and issubclass(params, BaseModel)):
+        raise RegistryError("needs a `Params` pydantic model of its stage parameters",
+                            skill=name, origin=origin)
+
+
+def _summary(cls: type) -> str:
+    """The first line of the class's docstring ('' without one)."""
+    return cls.__doc__.strip().splitlines()[0] if cls.__doc__ and cls.__doc__.strip() else ""
+
+
+def _import_declared(declaration: SkillDeclaration, origin: str) -> type:
+    """The class of a declared skill; RegistryError unless its Params is the declared model."""
+    module_name, _, attribute = declaration.implementation.partition(":")
+    cls = getattr(importlib.import_module(module_name), attribute)
+    if getattr(cls, "Params", None) is not declaration.params:
+        raise RegistryError(f"{declaration.implementation}.Params is not the declared model "
+                            f"{declaration.params.__name__}", skill=declaration.name, origin=origin)
+    return cls
+
+
+@dataclass(frozen=True)
+class SkillInfo:
+    """One registered skill: its parameter model, summary, where it came from, and its class."""
+
+    name: str
     params_model: type[BaseModel]
     summary: str
     origin: str
+    load: Callable[[], type] = field(repr=False, compare=False)
+
+    @property
+    def cls(self) -> type:
+        """The skill's class; a declared one is imported here, the first time it is asked for."""
+        return self.load()
 
     def parameters(self) -> list[tuple[str, str, Any, str]]:
         """Rows (name, type, default, description) of the skill's parameters."""
@@ -88,13 +136,22 @@ class SkillRegistry:
     @classmethod
     def default(cls) -> "SkillRegistry":
         """Built-in skills plus every installed `shelfbot.skills` entry point."""
-        from skills import BUILTIN_MODULES
+        from skills.catalog import BUILTIN_SKILLS
 
         registry = cls()
-        for module_name in BUILTIN_MODULES:
-            registry.register_module(importlib.import_module(module_name))
+        for declaration in BUILTIN_SKILLS:
+            registry.declare(declaration)
         registry.register_entry_points()
         return registry
+
+    def declare(self, declaration: SkillDeclaration) -> SkillInfo:
+        """Add a skill whose class is imported on first use; raises RegistryError when malformed."""
+        module_name = declaration.implementation.partition(":")[0]
+        origin = f"module {module_name}"
+        name = _checked_name(declaration.name, origin)
+        _check_params(declaration.params, name, origin)
+        load = functools.cache(functools.partial(_import_declared, declaration, origin))
+        return self._add(SkillInfo(name, declaration.params, declaration.summary, origin, load))
 
     def register_module(self, module: Any) -> None:
         """Register every `@skill`-marked class defined in `module`."""
@@ -114,19 +171,15 @@ class SkillRegistry:
 
     def register(self, cls: type, *, origin: str = "code") -> SkillInfo:
         """Check and add one skill class; raises RegistryError when it is malformed."""
-        name = getattr(cls, _MARK, None) or getattr(cls, "name", None)
-        if not isinstance(name, str) or not name.isidentifier():
-            raise RegistryError("needs a name that is an identifier (use @skill('name'))",
-                                skill=str(name), origin=origin)
+        name = _checked_name(getattr(cls, _MARK, None) or getattr(cls, "name", None), origin)
         params = getattr(cls, "Params", None)
-        if not (isinstance(params, type) and issubclass(params, BaseModel)):
-            raise RegistryError("needs a `Params` pydantic model of its stage parameters",
-                                skill=name, origin=origin)
+        _check_params(params, name, origin)
         if name in self._skills and self._skills[name].cls is not cls:
             raise RegistryError(f"name already taken by {self._skills[name].origin}", skill=name, origin=origin)
-        summary = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
-        info = SkillInfo(name=name, cls=cls, params_model=params, summary=summary, origin=origin)
-        self._skills[name] = info
+        return self._add(SkillInfo(name, params, _summary(cls), origin, lambda: cls))
+
+    def _add(self, info: SkillInfo) -> SkillInfo:
+        self._skills[info.name] = info
         return info
 
     def get(self, name: str) -> SkillInfo:

@@ -1,15 +1,12 @@
 """Cartesian interpolation of the grasp frame (approach (4.8) and lift, 4.3.2)."""
 
-from typing import Literal
-
 import numpy as np
-from pydantic import Field
 
-from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import JointMove, interpolated_move
 from runner.execution.joint_reference import spline_state
 from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill
+from skills.catalog import InterpolatedMoveParams
 
 
 def T_base_grasp_target(ctx: StageContext, T_base_pregrasp: np.ndarray) -> np.ndarray:
@@ -34,11 +31,7 @@ def stream_move(ctx: StageContext, move: JointMove) -> None:
 class InterpolatedMove:
     """Move the grasp frame linearly in translation and by slerp in rotation to a target."""
 
-    class Params(StrictModel):
-        target: Literal["grasp", "lift"] = Field(description="grasp: T_g (4.8) from the servoed pre-grasp; "
-                                                             "lift: T_l straight up.")
-        speed: PositiveFloat = Field(default=0.05, description="Translational speed [m/s].")
-        angular_speed: PositiveFloat = Field(default=0.5, description="Rotational speed [rad/s].")
+    Params = InterpolatedMoveParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Interpolate from the commanded grasp pose to the target, IK per sample."""

@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import time
 from dataclasses import replace
-from typing import Literal, Sequence
+from typing import Sequence
 
 import numpy as np
-from pydantic import Field
 
-from runner.config.types import StrictModel
 from runner.planning.cartesian_path import cartesian_path
 from runner.planning.exceptions import GoalRejectedError, PathCheckError, PivotNotOfferedError, PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
@@ -19,6 +17,7 @@ from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment, const
 from runner.planning.timing import time_path
 from runner.planning.trajectory_check import check_timed_path
 from runner.registry import skill
+from skills.catalog import PivotMoveParams
 from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
 
 # FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
@@ -227,8 +226,7 @@ class PivotingPlan:
 class PivotMove:
     """Move the held object to the pre-place or place pose, pivoting in the fingers when needed (Alg. 1)."""
 
-    class Params(StrictModel):
-        request: Literal["R4", "R5"] = Field(description="Which planned request of the chain (4.5) to execute.")
+    Params = PivotMoveParams
 
     def plan(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
              T_world_goal: np.ndarray) -> PivotResult:

@@ -1,15 +1,11 @@
 """Execute one planned request of the chain (4.5) as planned, segment by segment with its modalities."""
 
-from typing import Literal
-
-from pydantic import Field
-
-from runner.config.types import StrictModel
 from runner.execution.exceptions import PlanStartError
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.request_playback import play
 from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill
+from skills.catalog import PlannedMoveParams
 
 # The plan is played as it is only from where it starts: farther than this, use `reconnect` [rad].
 START_TOLERANCE = 0.02
@@ -19,8 +15,7 @@ START_TOLERANCE = 0.02
 class PlannedMove:
     """Follow a planned request's timed joint trajectory (R1: to the rough pre-grasp; R5: place, 4.3.2)."""
 
-    class Params(StrictModel):
-        request: Literal["R1", "R2", "R3", "R4", "R5"] = Field(description="Which planned request to execute.")
+    Params = PlannedMoveParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Stream R_i; the modality of each segment goes to the grasp controller as it starts."""

@@ -16,14 +16,13 @@ hangs 6 cm under the wrist), the push is skipped and the stage says so.
 from __future__ import annotations
 
 import numpy as np
-from pydantic import Field
 
-from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move
 from runner.execution.placement import last_push, push_failure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import T_base_world, product_size
 from runner.registry import skill
+from skills.catalog import PushParams
 from skills.interpolated_move import stream_move
 
 CLOSING_SPEED = 0.05  # [m/s]
@@ -138,13 +137,7 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
 class Push:
     """Close the gripper, push the placed product `distance` into its facing, come back."""
 
-    class Params(StrictModel):
-        distance: PositiveFloat = Field(default=0.03, description="Stroke into the facing from the standoff [m].")
-        gap: PositiveFloat = Field(default=0.005, description="Standoff of the closed pads before the face [m].")
-        height: PositiveFloat = Field(default=0.04, description="Lowest grasp origin height above the board [m].")
-        max_height: PositiveFloat | None = Field(default=None, description=(
-            "Highest push height tried [m]; default: the product's estimated CoM height (no tipping)."))
-        speed: PositiveFloat = Field(default=0.03, description="Push speed [m/s].")
+    Params = PushParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Closed fingers down in front of the product, stroke, back; the push event is judged."""

@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-from pydantic import Field
-
-from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.cartesian_interpolation import interpolated_move
 from runner.execution.placement import last_placement, placement_failure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import PLACE_HOVER
 from runner.planning.retreat import retreat_direction
 from runner.registry import skill
+from skills.catalog import ReleaseParams
 from skills.interpolated_move import stream_move
 
 RELEASED_FORCE = 0.2  # the force ramp ends here, then the fingers open [N]
@@ -63,13 +61,7 @@ def retreat(ctx: StageContext, distance: float) -> None:
 class Release:
     """Ramp the grasp force down, open by `opening`, retreat along the approach axis."""
 
-    class Params(StrictModel):
-        force_rate: PositiveFloat = Field(default=2.0, description="Force ramp-down rate [N/s] (FACTS: 2 N/s).")
-        opening: PositiveFloat = Field(default=0.02, description="Extra opening beyond the product width [m].")
-        retreat: PositiveFloat = Field(default=0.08, description="Retreat distance along −x of the grasp frame, levelled [m].")
-        set_down: float | None = Field(default=None, ge=0.0, description=(
-            "Lowering onto the board before the release [m]; default: the place pose's hover (less 1 mm) "
-            "when the target asks for a tilt, else none."))
+    Params = ReleaseParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Release, check where the product came to rest, retreat."""

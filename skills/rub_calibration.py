@@ -15,12 +15,11 @@ from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
-from pydantic import Field
 
 from runner.backends.base import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
-from runner.config.types import PositiveFloat, StrictModel
 from runner.registry import skill
+from skills.catalog import RubCalibrationParams
 from runner.robot import Robot
 from skills.contact import RubFit, combine_fingers, fit_rub
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
@@ -172,13 +171,7 @@ def calibrate_product(cell, product, product_yaml: Path, grasp: str | None = Non
 class RubCalibration:
     """Translational rub of appendix B.2: μ (B.4) and β_A (B.5) of a product, written back to its YAML."""
 
-    class Params(StrictModel):
-        f_n: PositiveFloat = Field(default=5.0, description="Grasp force per pad during the rub [N].")
-        speeds: list[PositiveFloat] = Field(default=[0.01, 0.02, 0.035, 0.05], min_length=2,
-                                            description="Rub speeds, one stroke each [m/s].")
-        stroke: PositiveFloat = Field(default=0.008, description="Length of each stroke [m].")
-        rest: PositiveFloat = Field(default=0.3, description="Rest after each stroke, read for (B.4) [s].")
-        grasp: str | None = Field(default=None, description="Grasp to rub in (default: the product's first).")
+    Params = RubCalibrationParams
 
     def __init__(self, params: "RubCalibration.Params | None" = None) -> None:
         self.params = params or RubCalibration.Params()

@@ -11,22 +11,17 @@ against 0.1 mrad. Both give the shipped task the same outcomes. The default stay
 
 from __future__ import annotations
 
-from typing import Literal
-
-from pydantic import Field
-
-from runner.config.types import PositiveFloat, StrictModel
 from runner.execution.exceptions import GraspFailure
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.segment import SLIPPING_AVOIDANCE
 from runner.registry import skill
+from skills.catalog import SlippingAvoidanceParams
 from skills.contact import THESIS_GAINS, DynamicGains, LimitSurfaceCache, deployed_gains
 from skills.pivoting import GraspControlConfig, ModalGraspController
 
 CLOSING_SPEED = 0.05  # fingers close this fast [m/s] until just short of the product
 CLOSING_GAP = 0.004  # ... that is, until the opening is this much wider than the product [m]
 CLOSING_TIMEOUT = 3.0  # longest wait for contact [s]
-DEFAULT_FILTER = "thesis"  # see the measurements in the module docstring
 
 
 def dynamic_gains(params: "SlippingAvoidance.Params") -> DynamicGains:
@@ -39,20 +34,7 @@ def dynamic_gains(params: "SlippingAvoidance.Params") -> DynamicGains:
 class SlippingAvoidance:
     """Close the fingers and hold with the static + dynamic slipping-avoidance force (3.5)."""
 
-    class Params(StrictModel):
-        k_s: PositiveFloat = Field(default=1.1, description="Static safety gain k_s on f_nLS (3.50) [-].")
-        dynamic_filter: Literal["thesis", "deployed"] = Field(
-            default=DEFAULT_FILTER, description="C_d(s) of (3.52): 'thesis' k_d 10, z_d 250, p_d 7 (3.5.1); "
-            "'deployed' the author's p + F(s), p 13, DC gain 35, corner 1.43 rad/s = 13 (s+5.28)/(s+1.43).")
-        k_d: PositiveFloat | None = Field(default=None, description="Dynamic gain k_d of C_d(s) (3.51) [N s/rad]; "
-                                          "overrides dynamic_filter's.")
-        p_d: PositiveFloat | None = Field(default=None, description="Pole p_d of C_d(s) [rad/s]; overrides "
-                                          "dynamic_filter's.")
-        z_d: PositiveFloat | None = Field(default=None, description="Zero z_d of C_d(s) [rad/s]; overrides "
-                                          "dynamic_filter's.")
-        contact_force: PositiveFloat = Field(default=0.8, description="Force at which contact is declared [N].")
-        approach_force: PositiveFloat = Field(default=1.7, description="Force commanded while closing [N].")
-        settle_time: PositiveFloat = Field(default=0.5, description="Hold time before the next stage [s].")
+    Params = SlippingAvoidanceParams
 
     def __init__(self, params: "SlippingAvoidance.Params") -> None:
         self.params = params

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-from pydantic import Field
-
 from runner.backends.base import Intrinsics
-from runner.config.types import PositiveFloat, StrictModel
 from runner.registry import skill
+from skills.catalog import VisualServoParams
 from skills.servo.reference_view import ReferenceView, T_grasp_camera
 from skills.servo.servo_run import ServoResult, loop_period, raise_for_failure, servo_to_pregrasp
 
@@ -15,15 +13,7 @@ from skills.servo.servo_run import ServoResult, loop_period, raise_for_failure, 
 class VisualServo:
     """Camera twist v = −λ L e (4.7) on matched 3D keypoints, repeated until the error is small."""
 
-    class Params(StrictModel):
-        gain: PositiveFloat = Field(default=0.8, description="Control gain λ of (4.7) [1/s].")
-        runs: int = Field(default=3, ge=1, le=10, description="Servo runs in a row (the thesis runs three).")
-        tolerance: PositiveFloat = Field(default=0.001, description="Stop under this 3D feature error: RMS distance "
-                                         "of the matched 3D keypoints to their targets [m].")
-        timeout: PositiveFloat = Field(default=10.0, description="Longest duration of one run [s].")
-        min_keypoints: int = Field(default=8, ge=4, description="Fewest matched keypoints a run may use.")
-        rate: PositiveFloat = Field(default=10.0, description="Servo loop rate [Hz]: the loop works on every "
-                                    "(camera rate / rate)-th frame of the camera, at most on each one.")
+    Params = VisualServoParams
 
     def __init__(self, params: "VisualServo.Params | None" = None) -> None:
         self.params = params or VisualServo.Params()

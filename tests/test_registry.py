@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 import sys
 import textwrap
 from pathlib import Path
@@ -9,7 +10,10 @@ from pathlib import Path
 import pytest
 from pydantic import BaseModel
 
-from runner.registry import RegistryError, SkillRegistry, UnknownSkillError, skill
+from runner.registry import (RegistryError, SkillDeclaration, SkillRegistry, UnknownSkillError,
+                             skill)
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def install_plugin(tmp_path: Path, monkeypatch, body: str, name: str = "wipe") -> None:
@@ -82,3 +86,82 @@ def test_unknown_skill_lists_the_valid_names():
     with pytest.raises(UnknownSkillError) as err:
         SkillRegistry.default().get("teleport")
     assert "planned_move" in err.value.valid and "visual_servo" in str(err.value)
+
+
+def test_every_builtin_class_carries_its_declared_params_and_summary():
+    """Declarations and classes cannot drift apart: each class loads, with the declared model."""
+    from skills.catalog import BUILTIN_SKILLS
+
+    registry = SkillRegistry.default()
+    for declaration in BUILTIN_SKILLS:
+        info = registry.get(declaration.name)
+        assert info.cls.Params is declaration.params is info.params_model
+        assert info.cls.__doc__.strip().splitlines()[0] == declaration.summary == info.summary
+        assert info.cls.__module__ == declaration.implementation.partition(":")[0]
+
+
+def test_a_declared_class_whose_params_differ_is_refused_when_first_used(tmp_path, monkeypatch):
+    (tmp_path / "acme_drift.py").write_text(textwrap.dedent("""
+        from pydantic import BaseModel
+
+        class Wipe:
+            '''Wipe the shelf board before placing.'''
+            class Params(BaseModel):
+                passes: int = 2
+    """))
+    monkeypatch.syspath_prepend(str(tmp_path))
+
+    class Declared(BaseModel):
+        passes: int = 3
+
+    registry = SkillRegistry()
+    info = registry.declare(SkillDeclaration("wipe", "acme_drift:Wipe", Declared, "Wipe the board."))
+    assert "acme_drift" not in sys.modules  # declared, not imported
+    assert registry.get("wipe").parameters() == [("passes", "int", 3, "")]
+    with pytest.raises(RegistryError, match="acme_drift:Wipe.Params is not the declared model Declared"):
+        info.cls
+
+
+# Run in a fresh interpreter: validate the shipped tree as `shelfbot validate` does, list the
+# skills, optionally use one skill's class (argv[1]), print the heavy modules then imported.
+VALIDATE_AND_LIST = """
+import sys
+from pathlib import Path
+import runner.cli
+from runner.config import ConfigLoader, yaml_files
+from runner.registry import SkillRegistry
+from skills.catalog import BUILTIN_SKILLS
+
+registry = SkillRegistry.default()
+loader = ConfigLoader(registry)
+for f in yaml_files([Path("tasks"), Path("objects"), Path("cells")]):
+    loader.load(f)
+assert not loader.issues, loader.issues
+assert all(registry.get(name).parameters() is not None for name in registry.names())
+if sys.argv[1:]:
+    registry.get(sys.argv[1]).cls
+heavy = ("toppra", "scipy", "matplotlib", "pinocchio", "coal", "cv2", "ompl", "rerun",
+         "runner.backends", "runner.planning", "runner.execution", "runner.capture",
+         "skills.contact", "skills.servo", *(d.implementation.split(":")[0] for d in BUILTIN_SKILLS))
+held = [m for m in sys.modules if any(m == h or m.startswith(h + ".") for h in heavy)]
+print(" ".join(sorted(held)))
+"""
+
+
+def imported_by_validation(*use: str) -> list[str]:
+    """Heavy modules a fresh interpreter holds after validating the shipped tree (and using `use`)."""
+    done = subprocess.run([sys.executable, "-c", VALIDATE_AND_LIST, *use], cwd=REPO,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return done.stdout.split()
+
+
+def test_validating_the_shipped_tree_imports_no_planning_simulation_or_plotting():
+    """The start-up guard (the speed is measured in bench/bench_cli.py): validation needs each
+    skill's name, summary and Params, none of its implementation."""
+    assert imported_by_validation() == []
+
+
+def test_the_guard_sees_a_skill_class_once_it_is_used():
+    imported = imported_by_validation("pivot_move")
+    assert {"skills.pivot_move", "toppra", "runner.planning.timing", "pinocchio"} <= set(imported)
