@@ -60,7 +60,8 @@ def main() -> None:
     results = {" ".join(c): measure(c, args.runs) for c in COMMANDS}
     for name, r in results.items():
         print(f"shelfbot {name:<30} wall median {r['median_wall']:.3f} s (min {r['min_wall']:.3f} s), "
-              f"cpu median {r['median_cpu']:.3f} s over {r['runs']} runs\n    reproduce: {r['command']}")
+              f"cpu median {r['median_cpu']:.3f} s over {r['runs']} runs\n"
+              f"    reproduce: {r['command']}")
     validate = results[" ".join(COMMANDS[0])]
     report = {"results": results, "target_wall": TARGET, "target_met": validate["median_wall"] < TARGET}
     print(json.dumps(report, indent=2))

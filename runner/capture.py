@@ -211,13 +211,15 @@ def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.rando
     if backend.events():  # checked before writing: a disturbed view must not replace a good one
         raise CaptureError(product.name, grasp.name, f"the scene changed while capturing: {backend.events()}")
     image, depth_file = Path(grasp.pregrasp.image), Path(grasp.pregrasp.depth)
-    pixels = {image: cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), depth_file: depth_counts(denoised_depth(depth))}
+    pixels = {image: cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR),
+              depth_file: depth_counts(denoised_depth(depth))}
     try:
         written = tuple(path for path, values in pixels.items() if store_png(path, values))
     except OSError as exc:
         raise CaptureError(product.name, grasp.name, str(exc)) from None
     T_world_camera = backend.sim.arm.T_world_frame(cell.robot.camera_frame)
-    return CapturedView(grasp.name, image, depth_file, T_world_camera, backend.joint_state().position, written)
+    q = backend.joint_state().position
+    return CapturedView(grasp.name, image, depth_file, T_world_camera, q, written)
 
 
 def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.ndarray | None = None,

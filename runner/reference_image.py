@@ -15,13 +15,14 @@ DEPTH_UNIT = 1e-4  # [m] per count of the 16-bit depth PNG: 0.1 mm, up to 6.5 m
 
 
 def depth_path_for(image: Path) -> Path:
-    """The default depth file beside a reference image: images/P_A/top.png -> images/P_A/top.depth.png."""
+    """The default depth file beside a reference image: images/P_A/top.png -> top.depth.png there."""
     return image.with_name(f"{image.stem}.depth.png")
 
 
 def depth_counts(depth: np.ndarray) -> np.ndarray:
     """Depth [m] (h, w) as uint16 DEPTH_UNIT counts (0 = no return), the pixels of a depth PNG."""
-    return np.clip(np.round(np.nan_to_num(depth) / DEPTH_UNIT), 0, np.iinfo(np.uint16).max).astype(np.uint16)
+    counts = np.round(np.nan_to_num(depth) / DEPTH_UNIT)
+    return np.clip(counts, 0, np.iinfo(np.uint16).max).astype(np.uint16)
 
 
 def write_png(path: Path, pixels: np.ndarray) -> None:

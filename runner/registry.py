@@ -93,9 +93,14 @@ def _summary(cls: type) -> str:
 
 
 def _import_declared(declaration: SkillDeclaration, origin: str) -> type:
-    """The class of a declared skill; RegistryError unless its Params is the declared model."""
+    """The class of a declared skill; RegistryError when it cannot be imported (a broken
+    environment: a missing planner, simulator...) or its Params is not the declared model."""
     module_name, _, attribute = declaration.implementation.partition(":")
-    cls = getattr(importlib.import_module(module_name), attribute)
+    try:
+        cls = getattr(importlib.import_module(module_name), attribute)
+    except Exception as exc:  # surfaces where the skill is first used, as a plugin's would at start
+        raise RegistryError(f"cannot be imported: {exc}", skill=declaration.name,
+                            origin=origin) from exc
     if getattr(cls, "Params", None) is not declaration.params:
         raise RegistryError(f"{declaration.implementation}.Params is not the declared model "
                             f"{declaration.params.__name__}", skill=declaration.name, origin=origin)

@@ -73,7 +73,8 @@ def test_objects_capture_renders_every_pregrasp_view_of_a_product(tmp_path, monk
     monkeypatch.chdir(project)
     result = runner.invoke(app, ["objects", "capture", "tea_box"])
     assert result.exit_code == 0, result.output
-    assert {p.name for p in images.iterdir()} == {"top.png", "top.depth.png", "front.png", "front.depth.png"}
+    assert {p.name for p in images.iterdir()} == {
+        "top.png", "top.depth.png", "front.png", "front.depth.png"}
     assert result.output.splitlines()[0] == ("tea_box/top: wrote objects/images/tea_box/top.png and "
                                              "objects/images/tea_box/top.depth.png")
     assert runner.invoke(app, ["validate", "objects/tea_box.yaml"]).exit_code == 0
@@ -95,7 +96,8 @@ def test_objects_capture_of_an_unchanged_product_leaves_the_shipped_files_alone(
     assert result.exit_code == 0, result.output
     assert {p.name: (p.read_bytes(), p.stat().st_mtime_ns) for p in images.iterdir()} == before
     assert result.output.splitlines() == [
-        f"P_A/{g}: objects/images/P_A/{g}.png and objects/images/P_A/{g}.depth.png unchanged" for g in ("top", "front")]
+        f"P_A/{g}: objects/images/P_A/{g}.png and objects/images/P_A/{g}.depth.png unchanged"
+        for g in ("top", "front")]
 
 
 @pytest.mark.parametrize("command", ["run", "plan"])
@@ -109,7 +111,8 @@ def test_fewer_than_one_worker_is_a_usage_error(command, workers):
 
 def shelfbot(args: list[str], cwd: Path, **kwargs) -> subprocess.Popen:
     """`python -m runner *args` as a real process in `cwd`, importing this checkout's code."""
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])}
+    path = os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])
+    env = {**os.environ, "PYTHONPATH": path}
     return subprocess.Popen([sys.executable, "-m", "runner", *args], cwd=cwd, env=env, **kwargs)
 
 
@@ -141,7 +144,8 @@ def test_calibrate_without_a_terminal_refuses_and_writes_nothing(tmp_path):
                        stderr=subprocess.PIPE, text=True)
     out, err = process.communicate(timeout=120)
     assert process.returncode == EXIT_INVALID
-    assert err == "error: refusing to write objects/P_B.yaml without a terminal; pass --yes\n" and out == ""
+    assert out == ""
+    assert err == "error: refusing to write objects/P_B.yaml without a terminal; pass --yes\n"
     assert (project / "objects" / "P_B.yaml").read_bytes() == before
 
 

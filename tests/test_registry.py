@@ -165,3 +165,18 @@ def test_validating_the_shipped_tree_imports_no_planning_simulation_or_plotting(
 def test_the_guard_sees_a_skill_class_once_it_is_used():
     imported = imported_by_validation("pivot_move")
     assert {"skills.pivot_move", "toppra", "runner.planning.timing", "pinocchio"} <= set(imported)
+
+
+def test_a_declared_class_that_fails_to_import_names_itself_when_first_used(tmp_path, monkeypatch):
+    (tmp_path / "acme_broken.py").write_text("raise ImportError('no toppra here')\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+
+    class Declared(BaseModel):
+        passes: int = 3
+
+    registry = SkillRegistry()
+    info = registry.declare(SkillDeclaration("wipe", "acme_broken:Wipe", Declared, "Wipe the board."))
+    assert info.summary == "Wipe the board." and info.origin == "module acme_broken"
+    expected = "'wipe' from module acme_broken: cannot be imported: no toppra here"
+    with pytest.raises(RegistryError, match=expected):
+        info.cls
