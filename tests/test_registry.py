@@ -140,7 +140,8 @@ assert not loader.issues, loader.issues
 assert all(registry.get(name).parameters() is not None for name in registry.names())
 if sys.argv[1:]:
     registry.get(sys.argv[1]).cls
-heavy = ("toppra", "scipy", "matplotlib", "pinocchio", "coal", "cv2", "ompl", "rerun",
+# Pinocchio (and coal beneath it) stays: validation builds the cell's URDF with Robot.load, as run does.
+heavy = ("toppra", "scipy", "matplotlib", "cv2", "ompl", "rerun",
          "runner.backends", "runner.planning", "runner.execution", "runner.capture",
          "skills.contact", "skills.servo", *(d.implementation.split(":")[0] for d in BUILTIN_SKILLS))
 held = [m for m in sys.modules if any(m == h or m.startswith(h + ".") for h in heavy)]
@@ -164,7 +165,7 @@ def test_validating_the_shipped_tree_imports_no_planning_simulation_or_plotting(
 
 def test_the_guard_sees_a_skill_class_once_it_is_used():
     imported = imported_by_validation("pivot_move")
-    assert {"skills.pivot_move", "toppra", "runner.planning.timing", "pinocchio"} <= set(imported)
+    assert {"skills.pivot_move", "toppra", "runner.planning.timing", "ompl"} <= set(imported)
 
 
 def test_a_declared_class_that_fails_to_import_names_itself_when_first_used(tmp_path, monkeypatch):
