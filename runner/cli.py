@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Callable, Optional
 
 import typer
 
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
 from runner.config.loader import KINDS
-from runner.exceptions import ShelfbotError
+from runner.exceptions import OutputFolderError, ShelfbotError
+from runner.interruption import exit_code, install, signal_name
 from runner.registry import SkillRegistry
+from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
 
-EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130 SIGINT, 143 SIGTERM)
 
 app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -44,56 +47,89 @@ def _load_task(task: Path, root: Path | None) -> LoadedTask:
 TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
+WorkersOpt = Annotated[Optional[int], typer.Option(help="Planning worker processes.")]
+OutOpt = Annotated[Optional[Path], typer.Option("--out", help="Folder that receives the <timestamp>/ run "
+                                                              "folders (default: <project root>/runs).")]
+
+
+def _interruptible(command: Callable) -> Callable:
+    """The command exits 128 + the signal's number when interrupted (not click's "Aborted!", exit 1)."""
+    @functools.wraps(command)
+    def interruptible(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except KeyboardInterrupt as interruption:
+            name = signal_name(interruption)
+            raise _fail(f"interrupted by {name}", exit_code(name)) from None
+    return interruptible
+
+
+def _output(loaded: LoadedTask, out: Path | None) -> Path:
+    """The output folder, checked before any planning (exit 2 when it cannot receive a run folder)."""
+    try:
+        return check_output(out or loaded.root / RUNS)
+    except OutputFolderError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
+def _files(report: Path, recording: Path) -> str:
+    return (f"report: {display_path(report)}\nrecording: {display_path(recording)} "
+            f"(open with `rerun {display_path(recording)}`)")
+
+
+def _progress(line: str) -> None:
+    typer.echo(f"  {line}", err=True)
 
 
 @app.command()
+@_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
-        workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
-        viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
-        root: RootOpt = None) -> None:
+        workers: WorkersOpt = None, viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
+        root: RootOpt = None, out: OutOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
     loaded = _load_task(task, root)
+    runs = _output(loaded, out)
     if dry_run:
-        _plan(loaded, workers)
+        _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, workers=workers, registry=_registry(),
-                          progress=lambda line: typer.echo(f"  {line}", err=True))
+        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(), progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
-    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
-               f"(open with `rerun {display_path(result.recording)}`)")
+    typer.echo(_files(result.report, result.recording))
     if viewer:
         typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
-        raise typer.Exit(EXIT_INTERRUPTED)
+        raise _fail(f"interrupted by {result.signal}: report and recording written", exit_code(result.signal))
     if not result.success:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
-def plan(task: TaskArg, workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
-         root: RootOpt = None) -> None:
+@_interruptible
+def plan(task: TaskArg, workers: WorkersOpt = None, root: RootOpt = None, out: OutOpt = None) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
-    _plan(_load_task(task, root), workers)
+    loaded = _load_task(task, root)
+    _plan(loaded, workers, _output(loaded, out))
 
 
-def _plan(loaded: LoadedTask, workers: int | None) -> None:
+def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
     from runner.dry_run import dry_run, summary
 
-    typer.echo(f"planning {len(loaded.task.jobs)} job(s) of {display_path(loaded.path)} …", err=True)
+    jobs = len(loaded.task.jobs)
+    typer.echo(f"planning {jobs} job(s) of {display_path(loaded.path)} …", err=True)
     try:
-        result = dry_run(loaded, workers=workers)
-    except KeyboardInterrupt:
-        raise _fail("interrupted: nothing was written", EXIT_INTERRUPTED) from None
+        result = dry_run(loaded, workers=workers, runs=runs, progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))
-    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
-               f"(open with `rerun {display_path(result.recording)}`)")
+    typer.echo(_files(result.report, result.recording))
+    if result.interrupted:
+        raise _fail(f"interrupted by {result.signal} with {len(result.plan.jobs)} of {jobs} job(s) planned: "
+                    "report and recording written", exit_code(result.signal))
     if not result.plan.feasible:
         raise typer.Exit(EXIT_JOB_FAILED)
 
@@ -241,5 +277,6 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
 
 
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point: SIGTERM ends a run as Ctrl-C does, report and recording written."""
+    install()
     app()

@@ -1,33 +1,46 @@
-"""`shelfbot plan` / `run --dry-run`: plan every job, then write report.json, a recording and a summary."""
+"""`shelfbot plan` / `run --dry-run`: plan every job, then write report.json, a recording and a summary.
+
+Interrupted (SIGINT, SIGTERM) while planning, the jobs planned so far are recorded and reported;
+interrupted while recording, the recording is closed where it got to and the report is complete.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
 from runner.config import LoadedTask
 from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, held_object, product_size
+from runner.interruption import deferred, run_then_finish, signal_name
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
-from runner.planning.task_planner import plan_task
+from runner.planning.task_planner import plan_until_interrupted
 from runner.recording import Recording, resample
-from runner.report import new_run_dir, write_json
 from runner.robot import PIVOT_FRAME, Robot
+from runner.run_folder import RUNS, new_run_dir
+from runner.strict_json import write_json
 
 MODALITY_NAMES = {0: "slipping avoidance", 1: "pivoting"}
 HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
 
 
-@dataclass(frozen=True)
+@dataclass
 class DryRun:
-    """What a dry run produced."""
+    """What a dry run produced; `signal` names the signal that interrupted it (None: it finished)."""
 
     run_dir: Path
     plan: TaskPlan
     report: Path
     recording: Path
+    signal: str | None = None
+
+    @property
+    def interrupted(self) -> bool:
+        """A signal cut planning or recording short."""
+        return self.signal is not None
 
 
 def _request_line(request) -> str:
@@ -85,26 +98,46 @@ def _record_job(rec: Recording, robot: Robot, loaded: LoadedTask, job: JobPlan, 
     return t
 
 
-def record(path: Path, loaded: LoadedTask, plan: TaskPlan) -> Path:
-    """A rerun recording of the cell and every planned job, one after the other."""
-    robot = Robot.load(loaded.cell.robot.urdf)
-    rec = Recording(path, robot, fixture_boxes(loaded.cell))
+def record(rec: Recording, loaded: LoadedTask, plan: TaskPlan) -> None:
+    """Log the cell and every planned job into rec, one job after the other."""
     t = 0.0
-    rec.log_robot(t, robot.full_q(np.asarray(loaded.cell.robot.home, float)))
+    rec.log_robot(t, rec.robot.full_q(np.asarray(loaded.cell.robot.home, float)))
     for job in plan.jobs:
         if job.feasible:
-            t = _record_job(rec, robot, loaded, job, t)
-    rec.close()
-    return path
+            t = _record_job(rec, rec.robot, loaded, job, t)
 
 
-def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None = None) -> DryRun:
-    """Plan the task and write `runs/<timestamp>/{report.json, plan.rrd}` below the project root."""
+def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None = None,
+            progress: Callable[[str], None] = lambda _: None) -> DryRun:
+    """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs)."""
     started = datetime.now(timezone.utc)
-    plan = plan_task(loaded.task, loaded.products, loaded.cell, workers=workers)
-    run_dir = new_run_dir(runs or loaded.root / "runs", started)
-    recording = record(run_dir / "plan.rrd", loaded, plan)
-    report = write_json(run_dir / "report.json", {
+    robot = Robot.load(loaded.cell.robot.urdf)  # before the run folder: a model that fails leaves none
+    plan, interruption = plan_until_interrupted(loaded.task, loaded.products, loaded.cell, workers=workers,
+                                                progress=progress)
+    with deferred() as opening:  # the folder and its open recording exist together or not at all
+        run_dir = new_run_dir(runs or loaded.root / RUNS, started)
+        rec = Recording(run_dir / "plan.rrd", robot, fixture_boxes(loaded.cell))
+    result = DryRun(run_dir, plan, run_dir / "report.json", rec.path,
+                    signal_name(interruption) if interruption else opening.signal)
+
+    def work() -> str | None:
+        progress(f"writing {rec.path.name} …")
+        record(rec, loaded, plan)
+        return result.signal
+
+    def finish(signal: str | None) -> None:
+        result.signal = signal
+        rec.close()
+        _write_report(result, loaded, started)
+
+    result.signal = run_then_finish(work, finish)
+    return result
+
+
+def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None:
+    write_json(result.report, {
         "kind": "dry_run", "task": str(loaded.path), "started": started.isoformat(),
-        "feasible": plan.feasible, "recording": recording.name, "plan": plan.to_dict()})
-    return DryRun(run_dir, plan, report, recording)
+        "feasible": result.plan.feasible and len(result.plan.jobs) == len(loaded.task.jobs),
+        "interrupted": result.interrupted,
+        "signal": result.signal, "jobs_planned": len(result.plan.jobs), "jobs": len(loaded.task.jobs),
+        "recording": result.recording.name, "plan": result.plan.to_dict()})

@@ -29,6 +29,7 @@ from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcom
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.run_recording import product_poses
 from runner.execution.stage_context import StageContext, StageResult
+from runner.interruption import signal_name
 from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, product_box
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.task_plan import JobPlan
@@ -114,8 +115,9 @@ class JobExecutor:
         except JobFailure as failure:
             outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
             outcome.details = failure.data
-        except KeyboardInterrupt:
-            outcome.status, outcome.message = INTERRUPTED, "interrupted by the user (Ctrl-C)"
+        except KeyboardInterrupt as interruption:
+            outcome.status, outcome.message = INTERRUPTED, f"interrupted by {signal_name(interruption)}"
+            outcome.details = {"signal": signal_name(interruption)}
         except ShelfbotError as error:  # a skill's own named error (e.g. the servo's) keeps its kind
             kind = getattr(error, "kind", None)
             outcome.status, outcome.message = FAILED, str(error)

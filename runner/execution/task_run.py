@@ -1,7 +1,8 @@
 """`shelfbot run`: plan every job, execute each on a backend, write report.json + run.rrd, summarise.
 
-The pure driver behind the CLI's `run` command. A Ctrl-C during planning or execution
-still writes the report and the recording of whatever ran (the interrupted job is marked).
+The pure driver behind the CLI's `run` command. A signal (SIGINT, SIGTERM) during planning or
+execution still writes the report — with the jobs planned so far — and the recording of whatever
+ran (the interrupted job is marked); a signal while they are written waits for them.
 """
 
 from __future__ import annotations
@@ -23,12 +24,14 @@ from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.run_recording import RunRecording, product_poses
 from runner.execution.simulated_cell import ProductStager, simulated_cell
+from runner.interruption import deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, product_box, stock_boxes
 from runner.planning.task_plan import TaskPlan
-from runner.planning.task_planner import plan_task
+from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
-from runner.report import new_run_dir, write_json
 from runner.robot import Robot
+from runner.run_folder import RUNS, new_run_dir
+from runner.strict_json import number, write_json
 
 
 @dataclass
@@ -40,11 +43,17 @@ class RunResult:
     outcomes: list[JobOutcome]
     report: Path
     recording: Path
-    interrupted: bool = False
+    signal: str | None = None  # the signal that interrupted the run
+    job_count: int = 0  # jobs of the task, planned or not
     planning_wall: float = 0.0
     execution_wall: float = 0.0
     sim_time: float = 0.0
     execution_cpu: float = 0.0  # process CPU time of the execution [s]
+
+    @property
+    def interrupted(self) -> bool:
+        """A signal cut the run short."""
+        return self.signal is not None
 
     @property
     def success(self) -> bool:
@@ -74,7 +83,7 @@ def job_obstacles(loaded: LoadedTask, plan: TaskPlan) -> list[list]:
 def summary(result: RunResult) -> str:
     """The run for a person: one line per job, then the clocks."""
     done = sum(o.success for o in result.outcomes)
-    total = len(result.plan.jobs) if result.plan else len(result.outcomes)
+    total = max(result.job_count, len(result.outcomes))
     lines = [f"{done}/{total} jobs succeeded" + (" (INTERRUPTED)" if result.interrupted else "")]
     lines += [f"  {o.line()}" for o in result.outcomes]
     executed = (f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
@@ -85,8 +94,8 @@ def summary(result: RunResult) -> str:
 
 def _execute(loaded: LoadedTask, plan: TaskPlan, backend: Backend, recording: RunRecording,
              registry: SkillRegistry, progress: Callable[[str], None], outcomes: list[JobOutcome],
-             stager: Callable) -> bool:
-    """Run every job in order, appending outcomes; returns True when interrupted."""
+             stager: Callable) -> str | None:
+    """Run every job in order, appending outcomes; returns the interrupting signal's name, if any."""
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
     for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
@@ -98,63 +107,99 @@ def _execute(loaded: LoadedTask, plan: TaskPlan, backend: Backend, recording: Ru
         trace.objects.extend(product_poses(backend, backend.time()))
         if outcome.status == INTERRUPTED:
             recording.log_execution(job_plan.job, trace, opening, trace.objects)
-            return True
+            return outcome.details.get("signal", "SIGINT")
         try:
             executor.go_home(opening, obstacles, trace)
-        except KeyboardInterrupt:
-            return True
+        except KeyboardInterrupt as interruption:
+            return signal_name(interruption)
         except ShelfbotError as error:  # the next job's R1 will not start at home: it fails, named
             outcome.metrics["homing_error"] = str(error)
         finally:
             recording.log_execution(job_plan.job, trace, opening, trace.objects)
-    return False
+    return None
+
+
+@dataclass
+class _Run:
+    """One run in progress: what it plans and executes with, and where it records."""
+
+    loaded: LoadedTask
+    result: RunResult
+    recording: RunRecording
+    registry: SkillRegistry
+    progress: Callable[[str], None]
+    started: datetime
+
+    def work(self, workers: int | None, backend_factory: Callable[[LoadedTask], Backend], stager: Callable
+             ) -> str | None:
+        """Plan, then execute unless interrupted; the signal that stopped either, if any."""
+        if not self.result.interrupted:
+            self.plan(workers)
+        if not self.result.interrupted:
+            self.execute(backend_factory, stager)
+        return self.result.signal
+
+    def finish(self, signal: str | None) -> None:
+        """Close the recording and write the report (with signals held back by the caller)."""
+        self.result.signal = signal
+        self.recording.close()
+        _write_report(self.result, self.loaded, self.started)
+
+    def plan(self, workers: int | None) -> None:
+        """Plan every job unless a plan was given; interrupted, keep the jobs planned so far."""
+        wall = time.perf_counter()
+        if self.result.plan is None:
+            self.progress(f"planning {len(self.loaded.task.jobs)} job(s) …")
+            task, products, cell = self.loaded.task, self.loaded.products, self.loaded.cell
+            self.result.plan, interruption = plan_until_interrupted(
+                task, products, cell, workers=workers, progress=self.progress)
+            self.result.signal = signal_name(interruption) if interruption else None
+        self.result.planning_wall = time.perf_counter() - wall
+
+    def execute(self, backend_factory: Callable[[LoadedTask], Backend], stager: Callable) -> None:
+        """Execute the plan on a fresh backend, timing it."""
+        backend = backend_factory(self.loaded)
+        result = self.result
+        t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
+        try:
+            result.signal = _execute(self.loaded, result.plan, backend, self.recording, self.registry,
+                                     self.progress, result.outcomes, stager)
+        finally:
+            result.execution_wall, result.sim_time = time.perf_counter() - wall, backend.time() - t_sim
+            result.execution_cpu = time.process_time() - cpu
 
 
 def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend] = simulated_cell, *,
              workers: int | None = None, runs: Path | None = None, registry: SkillRegistry | None = None,
              plan: TaskPlan | None = None, progress: Callable[[str], None] = lambda _: None,
              stager: Callable | None = None) -> RunResult:
-    """Plan (unless `plan` is given) and execute the task; writes runs/<timestamp>/{report.json, run.rrd}.
+    """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/{report.json, run.rrd}.
 
-    stager(backend, job) puts a job's product into a simulated scene (default: ProductStager at the
-    rough pick pose); a hardware backend factory passes `lambda backend, job: None`.
+    runs: the output folder (default <project root>/runs). stager(backend, job) puts a job's product
+    into a simulated scene (default: ProductStager at the rough pick pose); a hardware backend
+    factory passes `lambda backend, job: None`.
     """
     started = datetime.now(timezone.utc)
     registry = registry or SkillRegistry.default()
-    run_dir = new_run_dir(runs or loaded.root / "runs", started)
-    robot = Robot.load(loaded.cell.robot.urdf)
-    recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
-    outcomes: list[JobOutcome] = []
-    result = RunResult(run_dir, plan, outcomes, run_dir / "report.json", run_dir / "run.rrd")
-    wall = time.perf_counter()
-    try:
-        if plan is None:
-            progress(f"planning {len(loaded.task.jobs)} job(s) …")
-            result.plan = plan_task(loaded.task, loaded.products, loaded.cell, workers=workers)
-        result.planning_wall = time.perf_counter() - wall
-        backend = backend_factory(loaded)
-        t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
-        try:
-            result.interrupted = _execute(loaded, result.plan, backend, recording, registry, progress, outcomes,
-                                          stager or ProductStager(loaded))
-        finally:
-            result.execution_wall, result.sim_time = time.perf_counter() - wall, backend.time() - t_sim
-            result.execution_cpu = time.process_time() - cpu
-    except KeyboardInterrupt:
-        result.interrupted = True
-    finally:
-        recording.close()
-        _write_report(result, loaded, started)
+    robot = Robot.load(loaded.cell.robot.urdf)  # before the run folder: a model that fails leaves none
+    with deferred() as opening:  # the folder and its open recording exist together or not at all
+        run_dir = new_run_dir(runs or loaded.root / RUNS, started)
+        recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
+    result = RunResult(run_dir, plan, [], run_dir / "report.json", run_dir / "run.rrd", opening.signal,
+                       job_count=len(loaded.task.jobs))
+    run = _Run(loaded, result, recording, registry, progress, started)
+    result.signal = run_then_finish(lambda: run.work(workers, backend_factory, stager or ProductStager(loaded)),
+                                    run.finish)
     return result
 
 
 def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> None:
     write_json(result.report, {
         "kind": "run", "task": str(loaded.path), "started": started.isoformat(), "success": result.success,
-        "interrupted": result.interrupted, "recording": result.recording.name,
+        "interrupted": result.interrupted, "signal": result.signal, "recording": result.recording.name,
         "clocks": {"planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
                    "execution_cpu": result.execution_cpu, "sim_time": result.sim_time,
-                   "real_time_factor": result.real_time_factor},
+                   "real_time_factor": number(result.real_time_factor, "nothing executed")},
         "jobs": [o.to_dict() for o in result.outcomes],
         "plan": result.plan.to_dict() if result.plan else None})
 

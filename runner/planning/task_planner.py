@@ -12,6 +12,7 @@ start or end in contact with the product or its support and are planned with non
 
 from __future__ import annotations
 
+import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
@@ -22,6 +23,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
+from runner.interruption import worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, product_box, stock_boxes)
 from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
@@ -212,10 +214,12 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
 
 
 def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
-              workers: int | None = None, pivot_aware: PivotAwarePlan | None = None) -> TaskPlan:
+              workers: int | None = None, pivot_aware: PivotAwarePlan | None = None,
+              on_job: Callable[[JobPlan], None] = lambda _: None) -> TaskPlan:
     """Plan every job of a task in order; products placed by earlier jobs become obstacles.
 
     pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
+    on_job: told of each job as soon as it is planned (what an interruption keeps).
     """
     if task.planner.selection not in SELECTIONS:
         raise UnknownSelectionError(task.planner.selection, SELECTIONS)
@@ -224,17 +228,53 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
     pivot_aware = pivot_aware or registered_pivot_aware()
     obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
     jobs: list[JobPlan] = []
-    pool = ProcessPoolExecutor(max_workers=workers) if workers > 1 else None
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
             jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware))
+            on_job(jobs[-1])
             if jobs[-1].feasible:
                 obstacles.append(product_box(f"placed/{job.name}", library[job.product],
                                              T_base_world(cell) @ T_world_target(cell, job.place, library[job.product])))
+    except KeyboardInterrupt:
+        if pool is not None:
+            _abandon(pool)
+            pool = None
+        raise
     finally:
         if pool is not None:
             pool.shutdown()
     return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started)
+
+
+def _abandon(pool: ProcessPoolExecutor) -> None:
+    """Stop an interrupted pool now: its queued grasps are dropped and its workers end mid-plan."""
+    pool.shutdown(wait=False, cancel_futures=True)
+    for worker in multiprocessing.active_children():  # the pool's workers: planning starts no others
+        worker.terminate()
+        worker.join(timeout=5)
+
+
+def planned_line(job: JobPlan) -> str:
+    """The progress line of one planned job."""
+    return f"planned {job.job}: " + (f"grasp {job.chosen_grasp!r}" if job.feasible else "NO PLAN")
+
+
+def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
+                           workers: int | None = None, progress: Callable[[str], None] = lambda _: None
+                           ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
+    """plan_task, saying each planned job to progress; interrupted, the jobs planned so far and the interruption."""
+    started = time.perf_counter()
+    jobs: list[JobPlan] = []
+
+    def finished(job: JobPlan) -> None:
+        jobs.append(job)
+        progress(planned_line(job))
+
+    try:
+        return plan_task(task, library, cell, workers=workers, on_job=finished), None
+    except KeyboardInterrupt as interruption:
+        return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
 
 
 def plan_job(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig, obstacles: list,

@@ -1,0 +1,93 @@
+"""Interruption: SIGINT (Ctrl-C) and SIGTERM (`kill`, `docker stop`, a CI timeout) alike.
+
+Both are raised as a KeyboardInterrupt in the main thread, so every `finally` runs and a run's
+report and recording are written whole. While they are being written, signals are held back
+(`deferred`), so a second signal cannot cut a file in half.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Callable, Iterator
+
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+class Interrupted(KeyboardInterrupt):
+    """A termination signal, raised where the main thread was; `signum` says which."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def signal_name(interruption: BaseException) -> str:
+    """The signal behind a KeyboardInterrupt: its own, else Ctrl-C's SIGINT (Python's default)."""
+    return signal.Signals(getattr(interruption, "signum", signal.SIGINT)).name
+
+
+def exit_code(name: str) -> int:
+    """The shell's convention for a process ended by a signal: 128 + its number (130, 143)."""
+    return 128 + signal.Signals[name].value
+
+
+def _raise(signum: int, _frame: object) -> None:
+    raise Interrupted(signum)
+
+
+def install() -> None:
+    """From now on SIGINT and SIGTERM raise Interrupted in the main thread."""
+    for number in SIGNALS:
+        signal.signal(number, _raise)
+
+
+def worker_init() -> None:
+    """In a planning worker: Ctrl-C is the parent's to handle (no traceback per worker), SIGTERM ends it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+@dataclass
+class Held:
+    """The first signal that arrived while signals were deferred (its name), if any."""
+
+    signal: str | None = None
+
+    def hold(self, signum: int, _frame: object) -> None:
+        """Signal handler: remember the signal instead of raising it."""
+        self.signal = self.signal or signal.Signals(signum).name
+
+
+@contextmanager
+def deferred() -> Iterator[Held]:
+    """Hold SIGINT and SIGTERM back inside the block; the caller reads which arrived from `Held`."""
+    held = Held()
+    if threading.current_thread() is not threading.main_thread():  # only the main thread gets signals
+        yield held
+        return
+    previous = [signal.signal(number, held.hold) for number in SIGNALS]
+    try:
+        yield held
+    finally:
+        for number, handler in zip(SIGNALS, previous):
+            signal.signal(number, signal.SIG_DFL if handler is None else handler)
+
+
+def run_then_finish(work: Callable[[], str | None], finish: Callable[[str | None], None]) -> str | None:
+    """work(), which a signal may cut short, then finish(signal) whole with signals held back.
+
+    work returns the name of a signal it stopped at itself (or None); the result is the first
+    signal that interrupted work or arrived while finish ran (None: neither happened).
+    """
+    name = None
+    try:
+        name = work()
+    except KeyboardInterrupt as interruption:
+        name = signal_name(interruption)
+    finally:
+        with deferred() as held:
+            finish(name)
+    return name or held.signal
