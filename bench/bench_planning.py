@@ -12,7 +12,6 @@ machine: a standard request under 0.2 s median, a full job under 3 s median.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import time
@@ -24,6 +23,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from runner import strict_json  # noqa: E402
 from runner.config.loader import ConfigLoader  # noqa: E402
 from runner.planning.cell_scene import fixture_boxes, stock_boxes  # noqa: E402
 from runner.planning.exceptions import PlanningError  # noqa: E402
@@ -115,7 +115,7 @@ def main() -> None:
     print(table("\nFull jobs (all grasps, all five requests):", jobs))
     result = {"requests": requests, "algorithm1": algorithm1, "jobs": jobs, "seeds": args.seeds}
     if args.out is not None:
-        args.out.write_text(json.dumps(result, indent=2))
+        args.out.write_text(strict_json.dumps(result, indent=2))
 
 
 if __name__ == "__main__":

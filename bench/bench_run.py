@@ -18,13 +18,13 @@ factor of the execution and of the servo stage alone.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import tempfile
 import time
 from collections import defaultdict
 from pathlib import Path
 
+from runner import strict_json
 from runner.config import ConfigLoader
 from runner.execution.task_run import run_task
 from runner.registry import SkillRegistry
@@ -96,7 +96,7 @@ def main() -> None:
     report["runs_real_time_factor"] = [round(r["real_time_factor"], 2) for r in runs]
     report["target"] = TARGET
     report["target_met"] = report["median_real_time_factor"] >= TARGET
-    print(json.dumps(report, indent=2))
+    print(strict_json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

@@ -17,7 +17,6 @@ Also reports the median time to render one RGB-D frame of the cell with P_A on t
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
 import time
@@ -25,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from runner import strict_json
 from runner.backends.base import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
@@ -115,7 +115,7 @@ def main() -> None:
     report["load_average_1min"] = os.getloadavg()[0]  # other jobs on the machine slow every number
     report["target"] = 10.0
     report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
-    print(json.dumps(report, indent=2))
+    print(strict_json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

@@ -16,12 +16,12 @@ the gripper away from the robot.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 
+from runner import strict_json
 from runner.config.fixture import Box
 from runner.planning.exceptions import PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner
@@ -134,7 +134,7 @@ def main() -> None:
         print(f"\nDesk {name} ({height} m): planning time [s]\n{table(results)}")
         metrics[name] = {"height": height, "cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
                          "solved": sum(r["ok"] for r in results.values())}
-    (args.out / "metrics.json").write_text(json.dumps(metrics, indent=2))
+    (args.out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
 
 
 if __name__ == "__main__":

@@ -8,7 +8,6 @@ so an example can read what the physics did (its "place" and "drop" events, the 
 from __future__ import annotations
 
 import argparse
-import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +15,7 @@ from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
 
+from runner import strict_json
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader, LoadedTask
 from runner.execution.simulated_cell import simulated_cell
@@ -123,7 +123,7 @@ def modality_sequences(job: JobPlan) -> dict[str, dict]:
 def write_metrics(out: Path, metrics: dict) -> Path:
     """DIR/metrics.json, and the same JSON on stdout."""
     out.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(metrics, indent=2, default=float)
+    text = strict_json.dumps(metrics, indent=2, default=float)
     (out / "metrics.json").write_text(text + "\n")
     print(text)
     return out / "metrics.json"

@@ -9,7 +9,6 @@ DIR/metrics.json (max |fast - reference| of f~* and tau~* over c~ in [-1e3, 1e3]
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import time
 from pathlib import Path
@@ -20,6 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from runner import strict_json  # noqa: E402
 from skills.contact import LimitSurface  # noqa: E402
 
 SHAPES = {"Hertzian (k = 2)": 2.0, "uniform (k -> inf)": math.inf}
@@ -100,8 +100,8 @@ def main() -> None:
         max(v["ft_star_max_abs_error"], v["tau_star_max_abs_error"]) < 1e-3
         for v in metrics["fast_vs_reference"].values())
     metrics["seconds"] = round(time.perf_counter() - started, 2)
-    (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
-    print(json.dumps(metrics, indent=2))
+    (out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
+    print(strict_json.dumps(metrics, indent=2))
 
 
 if __name__ == "__main__":

@@ -18,7 +18,6 @@ This module also holds the bench shared by the other two examples of chapter 3.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,6 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from runner import strict_json  # noqa: E402
 from runner.backends.base import FINGERS, pad_wrench_on_object  # noqa: E402
 from runner.backends.sim.contact_patch import PadParams  # noqa: E402
 from runner.backends.sim.gripper import GripperParams  # noqa: E402
@@ -176,9 +176,9 @@ def save_figure(fig, axes, path: Path) -> None:
 def write(out: Path, name: str, result: dict, trace: Trace, plotter) -> None:
     """metrics.json and the figure into `out`, and the metrics on the terminal."""
     out.mkdir(parents=True, exist_ok=True)
-    (out / "metrics.json").write_text(json.dumps(result, indent=2))
+    (out / "metrics.json").write_text(strict_json.dumps(result, indent=2))
     plotter(trace, out / f"{name}.png")
-    print(json.dumps(result, indent=2))
+    print(strict_json.dumps(result, indent=2))
 
 
 def experiment_args(doc: str, gravity_torque: float, torque_help: str = "[N m]") -> argparse.Namespace:

@@ -10,11 +10,11 @@ Prints the planning-time table per layer like table 4.5 and writes DIR/metrics.j
 
 from __future__ import annotations
 
-import json
 
 import numpy as np
 
 from desk_experiment import ANGLES, LABELS, experiment_args, grid, table, translation
+from runner import strict_json
 from runner.config.fixture import Box
 from runner.robot import Robot
 
@@ -46,7 +46,7 @@ def main() -> None:
                                     "solved": sum(r["ok"] for r in results.values()),
                                     "solved_fixed_angles": sum(r["ok"] for (i, j), r in results.items()
                                                                if ANGLES[i] is not None and ANGLES[j] is not None)}
-    (args.out / "metrics.json").write_text(json.dumps(metrics, indent=2))
+    (args.out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
 
 
 if __name__ == "__main__":

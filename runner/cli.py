@@ -17,7 +17,7 @@ from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
 
-EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130 SIGINT, 143 SIGTERM)
+EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130, 143)
 
 app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -48,12 +48,13 @@ TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
 WorkersOpt = Annotated[Optional[int], typer.Option(help="Planning worker processes.")]
-OutOpt = Annotated[Optional[Path], typer.Option("--out", help="Folder that receives the <timestamp>/ run "
-                                                              "folders (default: <project root>/runs).")]
+ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
+OutOpt = Annotated[Optional[Path], typer.Option(
+    "--out", help="Folder receiving the <timestamp>/ run folders (default: <project root>/runs).")]
 
 
 def _interruptible(command: Callable) -> Callable:
-    """The command exits 128 + the signal's number when interrupted (not click's "Aborted!", exit 1)."""
+    """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1)."""
     @functools.wraps(command)
     def interruptible(*args, **kwargs):
         try:
@@ -65,7 +66,7 @@ def _interruptible(command: Callable) -> Callable:
 
 
 def _output(loaded: LoadedTask, out: Path | None) -> Path:
-    """The output folder, checked before any planning (exit 2 when it cannot receive a run folder)."""
+    """The output folder, checked before any planning (exit 2 when it cannot hold a run)."""
     try:
         return check_output(out or loaded.root / RUNS)
     except OutputFolderError as exc:
@@ -84,8 +85,8 @@ def _progress(line: str) -> None:
 @app.command()
 @_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
-        workers: WorkersOpt = None, viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
-        root: RootOpt = None, out: OutOpt = None) -> None:
+        workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
+        out: OutOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
@@ -95,7 +96,8 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
         _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(), progress=_progress)
+        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(),
+                          progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
@@ -103,14 +105,16 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
     if viewer:
         typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
-        raise _fail(f"interrupted by {result.signal}: report and recording written", exit_code(result.signal))
+        raise _fail(f"interrupted by {result.signal}: report and recording written",
+                    exit_code(result.signal))
     if not result.success:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
 @_interruptible
-def plan(task: TaskArg, workers: WorkersOpt = None, root: RootOpt = None, out: OutOpt = None) -> None:
+def plan(task: TaskArg, workers: WorkersOpt = None, root: RootOpt = None,
+         out: OutOpt = None) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
     loaded = _load_task(task, root)
     _plan(loaded, workers, _output(loaded, out))
@@ -128,8 +132,9 @@ def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
     typer.echo(summary(result.plan))
     typer.echo(_files(result.report, result.recording))
     if result.interrupted:
-        raise _fail(f"interrupted by {result.signal} with {len(result.plan.jobs)} of {jobs} job(s) planned: "
-                    "report and recording written", exit_code(result.signal))
+        planned = f"{len(result.plan.jobs)} of {jobs} job(s) planned"
+        raise _fail(f"interrupted by {result.signal} with {planned}: report and recording written",
+                    exit_code(result.signal))
     if not result.plan.feasible:
         raise typer.Exit(EXIT_JOB_FAILED)
 
@@ -277,6 +282,6 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
 
 
 def main() -> None:
-    """Console-script entry point: SIGTERM ends a run as Ctrl-C does, report and recording written."""
+    """Console-script entry point: SIGTERM ends a run as Ctrl-C does (report and recording kept)."""
     install()
     app()

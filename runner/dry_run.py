@@ -1,4 +1,4 @@
-"""`shelfbot plan` / `run --dry-run`: plan every job, then write report.json, a recording and a summary.
+"""`shelfbot plan` / `run --dry-run`: plan every job; write report.json, a recording, a summary.
 
 Interrupted (SIGINT, SIGTERM) while planning, the jobs planned so far are recorded and reported;
 interrupted while recording, the recording is closed where it got to and the report is complete.
@@ -29,7 +29,7 @@ HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
 
 @dataclass
 class DryRun:
-    """What a dry run produced; `signal` names the signal that interrupted it (None: it finished)."""
+    """What a dry run produced; `signal` names the signal that interrupted it (None: none)."""
 
     run_dir: Path
     plan: TaskPlan
@@ -111,9 +111,9 @@ def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None
             progress: Callable[[str], None] = lambda _: None) -> DryRun:
     """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs)."""
     started = datetime.now(timezone.utc)
-    robot = Robot.load(loaded.cell.robot.urdf)  # before the run folder: a model that fails leaves none
-    plan, interruption = plan_until_interrupted(loaded.task, loaded.products, loaded.cell, workers=workers,
-                                                progress=progress)
+    robot = Robot.load(loaded.cell.robot.urdf)  # first: a model that fails leaves no run folder
+    plan, interruption = plan_until_interrupted(loaded.task, loaded.products, loaded.cell,
+                                                workers=workers, progress=progress)
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
         rec = Recording(run_dir / "plan.rrd", robot, fixture_boxes(loaded.cell))
@@ -139,5 +139,6 @@ def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None
         "kind": "dry_run", "task": str(loaded.path), "started": started.isoformat(),
         "feasible": result.plan.feasible and len(result.plan.jobs) == len(loaded.task.jobs),
         "interrupted": result.interrupted,
-        "signal": result.signal, "jobs_planned": len(result.plan.jobs), "jobs": len(loaded.task.jobs),
+        "signal": result.signal, "jobs_planned": len(result.plan.jobs),
+        "jobs": len(loaded.task.jobs),
         "recording": result.recording.name, "plan": result.plan.to_dict()})

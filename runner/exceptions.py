@@ -6,7 +6,7 @@ class ShelfbotError(Exception):
 
 
 class OutputFolderError(ShelfbotError):
-    """The folder that receives the run folders cannot be created or written; `why` says which way."""
+    """The folder that receives the run folders cannot be created or written; `why` says why."""
 
     def __init__(self, path: object, why: str) -> None:
         self.path = path

@@ -45,7 +45,7 @@ def install() -> None:
 
 
 def worker_init() -> None:
-    """In a planning worker: Ctrl-C is the parent's to handle (no traceback per worker), SIGTERM ends it."""
+    """In a planning worker: Ctrl-C is the parent's to handle (no traceback), SIGTERM ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
@@ -65,7 +65,7 @@ class Held:
 def deferred() -> Iterator[Held]:
     """Hold SIGINT and SIGTERM back inside the block; the caller reads which arrived from `Held`."""
     held = Held()
-    if threading.current_thread() is not threading.main_thread():  # only the main thread gets signals
+    if threading.current_thread() is not threading.main_thread():  # signals go to the main one
         yield held
         return
     previous = [signal.signal(number, held.hold) for number in SIGNALS]
@@ -76,7 +76,8 @@ def deferred() -> Iterator[Held]:
             signal.signal(number, signal.SIG_DFL if handler is None else handler)
 
 
-def run_then_finish(work: Callable[[], str | None], finish: Callable[[str | None], None]) -> str | None:
+def run_then_finish(work: Callable[[], str | None],
+                    finish: Callable[[str | None], None]) -> str | None:
     """work(), which a signal may cut short, then finish(signal) whole with signals held back.
 
     work returns the name of a signal it stopped at itself (or None); the result is the first

@@ -1,4 +1,4 @@
-"""The run folder: `<out>/<timestamp>/`, checked before any planning, created once the run has loaded."""
+"""The run folder `<out>/<timestamp>/`: `<out>` checked before planning, made once all has loaded."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ RUNS = "runs"  # the default output folder, below the project root
 
 
 def _existing_ancestor(path: Path) -> Path:
-    """The nearest of path and its parents that exists (as anything, even a broken link's target)."""
+    """The nearest of path and its parents that exists (as anything, even a broken link)."""
     for candidate in (path, *path.parents):
         if candidate.exists() or candidate.is_symlink():
             return candidate
@@ -20,7 +20,8 @@ def _existing_ancestor(path: Path) -> Path:
 
 
 def _not_a_folder(path: Path) -> str:
-    return "a broken symbolic link" if path.is_symlink() and not path.exists() else "a file, not a folder"
+    broken_link = path.is_symlink() and not path.exists()
+    return "a broken symbolic link" if broken_link else "a file, not a folder"
 
 
 def _writable(folder: Path) -> bool:
@@ -37,7 +38,7 @@ def output_problem(out: Path) -> str | None:
         return None if _writable(found) else "not writable (permission denied)"
     if not found.is_dir():
         return f"cannot be created: {found} is {_not_a_folder(found)}"
-    return None if _writable(found) else f"cannot be created: {found} is not writable (permission denied)"
+    return None if _writable(found) else f"cannot be created: {found} is not writable"
 
 
 def check_output(out: Path) -> Path:

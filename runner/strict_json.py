@@ -1,4 +1,4 @@
-"""Strict JSON: every file and output shelfbot writes parses in any JSON reader (no NaN, no Infinity).
+"""Strict JSON: what shelfbot writes parses in any JSON reader (no NaN, no Infinity).
 
 The convention: a number without a finite value is written as `null`, and the key `<name>_reason`
 beside it says why — the producer's reason (`Undefined("nothing executed")`), else
@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 import os
 import tempfile
 from dataclasses import dataclass
@@ -35,13 +36,14 @@ def _why(value: Any) -> str | None:
     """Why value cannot be a JSON number, or None when it can (or is no number)."""
     if isinstance(value, Undefined):
         return value.reason
-    if isinstance(value, float) and not math.isfinite(value):
-        return f"not finite: {value}"
+    real = isinstance(value, numbers.Real) and not isinstance(value, numbers.Integral)  # numpy's too
+    if real and not math.isfinite(value):
+        return f"not finite: {float(value)}"
     return None
 
 
 def _strict_list(values: list | tuple) -> tuple[list, str | None]:
-    """The list with non-finite entries (at any depth) as None, and the reason naming their indices."""
+    """The list with non-finite entries (at any depth) as None; the reason names their indices."""
     out, bad = [], []
     for i, value in enumerate(values):
         value, why = _strict_value(value)
@@ -82,13 +84,13 @@ def dumps(content: dict, **kwargs: Any) -> str:
 
 
 def write_json(path: Path, content: dict) -> Path:
-    """Write strict JSON through a temporary file and a rename, so a reader never sees half a file."""
+    """Write strict JSON through a temporary file and a rename: a reader never sees half a file."""
     text = dumps(content, indent=2) + "\n"
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; a report is for everyone who can read the run
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; a report is for all who can read the run
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

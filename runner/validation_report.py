@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
+from runner import strict_json
 from runner.config.exceptions import ConfigIssue
 
 FORMATS = ("text", "json", "github")
@@ -33,7 +33,7 @@ def format_issues(issues: list[ConfigIssue], fmt: str, checked: list[Path]) -> s
     """All issues in one of FORMATS; an empty list gives a one-line all-clear (text) or []."""
     if fmt == "json":
         rows = [dict(issue._replace(file=display_path(issue.file))._asdict()) for issue in issues]
-        return json.dumps({"files": [display_path(p) for p in checked], "errors": rows}, indent=2)
+        return strict_json.dumps({"files": [display_path(p) for p in checked], "errors": rows}, indent=2)
     if fmt == "github":
         return "\n".join(_github(i) for i in issues)
     if not issues:

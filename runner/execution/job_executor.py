@@ -116,8 +116,9 @@ class JobExecutor:
             outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
             outcome.details = failure.data
         except KeyboardInterrupt as interruption:
-            outcome.status, outcome.message = INTERRUPTED, f"interrupted by {signal_name(interruption)}"
-            outcome.details = {"signal": signal_name(interruption)}
+            name = signal_name(interruption)
+            outcome.status, outcome.message = INTERRUPTED, f"interrupted by {name}"
+            outcome.details = {"signal": name}
         except ShelfbotError as error:  # a skill's own named error (e.g. the servo's) keeps its kind
             kind = getattr(error, "kind", None)
             outcome.status, outcome.message = FAILED, str(error)

@@ -95,7 +95,7 @@ def summary(result: RunResult) -> str:
 def _execute(loaded: LoadedTask, plan: TaskPlan, backend: Backend, recording: RunRecording,
              registry: SkillRegistry, progress: Callable[[str], None], outcomes: list[JobOutcome],
              stager: Callable) -> str | None:
-    """Run every job in order, appending outcomes; returns the interrupting signal's name, if any."""
+    """Run every job in order, appending outcomes; returns the interrupting signal, if any."""
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
     for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
@@ -130,8 +130,8 @@ class _Run:
     progress: Callable[[str], None]
     started: datetime
 
-    def work(self, workers: int | None, backend_factory: Callable[[LoadedTask], Backend], stager: Callable
-             ) -> str | None:
+    def work(self, workers: int | None, backend_factory: Callable[[LoadedTask], Backend],
+             stager: Callable) -> str | None:
         """Plan, then execute unless interrupted; the signal that stopped either, if any."""
         if not self.result.interrupted:
             self.plan(workers)
@@ -162,10 +162,11 @@ class _Run:
         result = self.result
         t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
-            result.signal = _execute(self.loaded, result.plan, backend, self.recording, self.registry,
-                                     self.progress, result.outcomes, stager)
+            result.signal = _execute(self.loaded, result.plan, backend, self.recording,
+                                     self.registry, self.progress, result.outcomes, stager)
         finally:
-            result.execution_wall, result.sim_time = time.perf_counter() - wall, backend.time() - t_sim
+            result.execution_wall = time.perf_counter() - wall
+            result.sim_time = backend.time() - t_sim
             result.execution_cpu = time.process_time() - cpu
 
 
@@ -173,30 +174,32 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
              workers: int | None = None, runs: Path | None = None, registry: SkillRegistry | None = None,
              plan: TaskPlan | None = None, progress: Callable[[str], None] = lambda _: None,
              stager: Callable | None = None) -> RunResult:
-    """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/{report.json, run.rrd}.
+    """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/.
 
-    runs: the output folder (default <project root>/runs). stager(backend, job) puts a job's product
+    The run folder gets report.json and run.rrd; runs: the output folder (default
+    <project root>/runs). stager(backend, job) puts a job's product
     into a simulated scene (default: ProductStager at the rough pick pose); a hardware backend
     factory passes `lambda backend, job: None`.
     """
     started = datetime.now(timezone.utc)
     registry = registry or SkillRegistry.default()
-    robot = Robot.load(loaded.cell.robot.urdf)  # before the run folder: a model that fails leaves none
+    robot = Robot.load(loaded.cell.robot.urdf)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
         recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
-    result = RunResult(run_dir, plan, [], run_dir / "report.json", run_dir / "run.rrd", opening.signal,
-                       job_count=len(loaded.task.jobs))
+    result = RunResult(run_dir, plan, [], run_dir / "report.json", run_dir / "run.rrd",
+                       opening.signal, job_count=len(loaded.task.jobs))
     run = _Run(loaded, result, recording, registry, progress, started)
-    result.signal = run_then_finish(lambda: run.work(workers, backend_factory, stager or ProductStager(loaded)),
-                                    run.finish)
+    stager = stager or ProductStager(loaded)
+    result.signal = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
     return result
 
 
 def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> None:
     write_json(result.report, {
         "kind": "run", "task": str(loaded.path), "started": started.isoformat(), "success": result.success,
-        "interrupted": result.interrupted, "signal": result.signal, "recording": result.recording.name,
+        "interrupted": result.interrupted, "signal": result.signal,
+        "recording": result.recording.name,
         "clocks": {"planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
                    "execution_cpu": result.execution_cpu, "sim_time": result.sim_time,
                    "real_time_factor": number(result.real_time_factor, "nothing executed")},

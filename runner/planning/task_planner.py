@@ -228,7 +228,7 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
     pivot_aware = pivot_aware or registered_pivot_aware()
     obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
     jobs: list[JobPlan] = []
-    pool = ProcessPoolExecutor(max_workers=workers, initializer=worker_init) if workers > 1 else None
+    pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
             jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware))
@@ -250,7 +250,7 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
 def _abandon(pool: ProcessPoolExecutor) -> None:
     """Stop an interrupted pool now: its queued grasps are dropped and its workers end mid-plan."""
     pool.shutdown(wait=False, cancel_futures=True)
-    for worker in multiprocessing.active_children():  # the pool's workers: planning starts no others
+    for worker in multiprocessing.active_children():  # the pool's: planning starts no others
         worker.terminate()
         worker.join(timeout=5)
 
@@ -261,9 +261,10 @@ def planned_line(job: JobPlan) -> str:
 
 
 def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
-                           workers: int | None = None, progress: Callable[[str], None] = lambda _: None
+                           workers: int | None = None,
+                           progress: Callable[[str], None] = lambda _: None
                            ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
-    """plan_task, saying each planned job to progress; interrupted, the jobs planned so far and the interruption."""
+    """plan_task, telling progress of each planned job; interrupted, the jobs planned so far too."""
     started = time.perf_counter()
     jobs: list[JobPlan] = []
 
