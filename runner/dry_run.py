@@ -126,11 +126,12 @@ def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None
         return result.signal
 
     def finish(signal: str | None) -> None:
-        result.signal = signal
+        result.signal = result.signal or signal  # the first signal is the one that stopped the run
         rec.close()
         _write_report(result, loaded, started)
 
-    result.signal = run_then_finish(work, finish)
+    late = run_then_finish(work, finish)
+    result.signal = result.signal or late
     return result
 
 

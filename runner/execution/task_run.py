@@ -141,7 +141,7 @@ class _Run:
 
     def finish(self, signal: str | None) -> None:
         """Close the recording and write the report (with signals held back by the caller)."""
-        self.result.signal = signal
+        self.result.signal = self.result.signal or signal  # the first one stopped the run
         self.recording.close()
         _write_report(self.result, self.loaded, self.started)
 
@@ -191,7 +191,8 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
                        opening.signal, job_count=len(loaded.task.jobs))
     run = _Run(loaded, result, recording, registry, progress, started)
     stager = stager or ProductStager(loaded)
-    result.signal = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
+    late = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
+    result.signal = result.signal or late
     return result
 
 
