@@ -228,6 +228,7 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
     pivot_aware = pivot_aware or registered_pivot_aware()
     obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
     jobs: list[JobPlan] = []
+    others = set(multiprocessing.active_children())  # children that are not the pool's workers
     pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
@@ -238,7 +239,7 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
                                              T_base_world(cell) @ T_world_target(cell, job.place, library[job.product])))
     except KeyboardInterrupt:
         if pool is not None:
-            _abandon(pool)
+            _abandon(pool, others)
             pool = None
         raise
     finally:
@@ -247,10 +248,10 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
     return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started)
 
 
-def _abandon(pool: ProcessPoolExecutor) -> None:
+def _abandon(pool: ProcessPoolExecutor, others: set) -> None:
     """Stop an interrupted pool now: its queued grasps are dropped and its workers end mid-plan."""
     pool.shutdown(wait=False, cancel_futures=True)
-    for worker in multiprocessing.active_children():  # the pool's: planning starts no others
+    for worker in set(multiprocessing.active_children()) - others:
         worker.terminate()
         worker.join(timeout=5)
 
