@@ -2,20 +2,24 @@
 
 from __future__ import annotations
 
-import json
+import functools
 import sys
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Callable, Optional
 
 import typer
 
+from runner import strict_json
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
 from runner.config.loader import KINDS
-from runner.exceptions import ShelfbotError
+from runner.exceptions import OutputFolderError, ShelfbotError
+from runner.interruption import exit_code, install, signal_name
 from runner.registry import SkillRegistry
+from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
 
-EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130, 143)
+EXIT_INTERRUPTED = exit_code("SIGINT")  # Ctrl-C, also at a terminal question
 
 app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -47,61 +51,99 @@ TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml
 WorkersOpt = Annotated[Optional[int], typer.Option(min=1, help="Planning worker processes (>= 1).")]
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
+ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
+OutOpt = Annotated[Optional[Path], typer.Option(
+    "--out", help="Folder receiving the <timestamp>/ run folders (default: <project root>/runs).")]
+
+
+def _interruptible(command: Callable) -> Callable:
+    """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1)."""
+    @functools.wraps(command)
+    def interruptible(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except KeyboardInterrupt as interruption:
+            name = signal_name(interruption)
+            raise _fail(f"interrupted by {name}", exit_code(name)) from None
+    return interruptible
+
+
+def _output(loaded: LoadedTask, out: Path | None) -> Path:
+    """The output folder, checked before any planning (exit 2 when it cannot hold a run)."""
+    try:
+        return check_output(out or loaded.root / RUNS)
+    except OutputFolderError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
+def _files(report: Path, recording: Path) -> str:
+    return (f"report: {display_path(report)}\nrecording: {display_path(recording)} "
+            f"(open with `rerun {display_path(recording)}`)")
+
+
+def _progress(line: str) -> None:
+    typer.echo(f"  {line}", err=True)
 
 
 @app.command()
+@_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
-        workers: WorkersOpt = None,
-        viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
-        root: RootOpt = None) -> None:
+        workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
+        out: OutOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
     loaded = _load_task(task, root)
+    runs = _output(loaded, out)
     if dry_run:
-        _plan(loaded, workers)
+        _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, workers=workers, registry=_registry(),
-                          progress=lambda line: typer.echo(f"  {line}", err=True))
+        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(),
+                          progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
-    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
-               f"(open with `rerun {display_path(result.recording)}`)")
+    typer.echo(_files(result.report, result.recording))
     if viewer:
         typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
-        raise typer.Exit(EXIT_INTERRUPTED)
+        raise _fail(f"interrupted by {result.signal}: report and recording written",
+                    exit_code(result.signal))
     if not result.success:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
-def plan(task: TaskArg, workers: WorkersOpt = None,
-         root: RootOpt = None) -> None:
+@_interruptible
+def plan(task: TaskArg, workers: WorkersOpt = None, root: RootOpt = None,
+         out: OutOpt = None) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
-    _plan(_load_task(task, root), workers)
+    loaded = _load_task(task, root)
+    _plan(loaded, workers, _output(loaded, out))
 
 
-def _plan(loaded: LoadedTask, workers: int | None) -> None:
+def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
     from runner.dry_run import dry_run, summary
 
-    typer.echo(f"planning {len(loaded.task.jobs)} job(s) of {display_path(loaded.path)} …", err=True)
+    jobs = len(loaded.task.jobs)
+    typer.echo(f"planning {jobs} job(s) of {display_path(loaded.path)} …", err=True)
     try:
-        result = dry_run(loaded, workers=workers)
-    except KeyboardInterrupt:
-        raise _fail("interrupted: nothing was written", EXIT_INTERRUPTED) from None
+        result = dry_run(loaded, workers=workers, runs=runs, progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))
-    typer.echo(f"report: {display_path(result.report)}\nrecording: {display_path(result.recording)} "
-               f"(open with `rerun {display_path(result.recording)}`)")
+    typer.echo(_files(result.report, result.recording))
+    if result.interrupted:
+        planned = f"{len(result.plan.jobs)} of {jobs} job(s) planned"
+        raise _fail(f"interrupted by {result.signal} with {planned}: report and recording written",
+                    exit_code(result.signal))
     if not result.plan.feasible:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
+@_interruptible
 def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
              format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
              root: RootOpt = None) -> None:
@@ -130,7 +172,7 @@ def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema
     out.mkdir(parents=True, exist_ok=True)
     for kind, model in KINDS.items():
         target = out / f"{kind}.schema.json"
-        target.write_text(json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8")
+        target.write_text(strict_json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8")
         typer.echo(f"wrote {display_path(target)}")
     typer.echo(f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file")
 
@@ -179,7 +221,7 @@ def objects_show(name: str, library: LibraryOpt = Path("objects")) -> None:
         raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
     path, product = found[name]
     typer.echo(f"# {display_path(path)}")
-    typer.echo(json.dumps(product.model_dump(mode="json"), indent=2))
+    typer.echo(strict_json.dumps(product.model_dump(mode="json"), indent=2))
 
 
 CellOpt = Annotated[Path, typer.Option(help="Cell YAML whose simulator renders or rubs the product.")]
@@ -194,6 +236,7 @@ def _cell(path: Path):
 
 
 @objects_app.command("capture")
+@_interruptible
 def objects_capture(name: str, library: LibraryOpt = Path("objects"),
                     cell: CellOpt = Path("cells/action_cube.yaml"), seed: int = 0,
                     pose: Annotated[Optional[tuple[float, float, float]], typer.Option(
@@ -225,6 +268,7 @@ def _stored(image: Path, depth: Path, written: tuple[Path, ...]) -> str:
 
 
 @app.command()
+@_interruptible
 def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = Path("cells/action_cube.yaml"),
               yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
               seed: int = 0) -> None:
@@ -262,5 +306,6 @@ def _confirmed(question: str) -> bool:
 
 
 def main() -> None:
-    """Console-script entry point."""
+    """Console-script entry point: SIGTERM ends a run as Ctrl-C does (report and recording kept)."""
+    install()
     app()

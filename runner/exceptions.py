@@ -12,3 +12,12 @@ class RobotModelError(ShelfbotError):
         self.urdf, self.gaps, self.joints, self.links = urdf, gaps, joints, links
         missing = [*gaps.arm, *gaps.fingers, *gaps.frames, *gaps.multi_coordinate]
         super().__init__(f"{urdf}: the engine needs {', '.join(missing)}; joints there: {', '.join(joints)}")
+
+
+class OutputFolderError(ShelfbotError):
+    """The folder that receives the run folders cannot be created or written; `why` says why."""
+
+    def __init__(self, path: object, why: str) -> None:
+        self.path = path
+        self.why = why
+        super().__init__(f"output folder {path}: {why}; choose another with --out DIR")
