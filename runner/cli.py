@@ -10,6 +10,7 @@ import typer
 
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
 from runner.config.loader import KINDS
+from runner.config.yaml_limits import YamlLimits
 from runner.exceptions import ShelfbotError
 from runner.registry import SkillRegistry
 from runner.validation_report import FORMATS, display_path, format_issues
@@ -34,9 +35,9 @@ def _registry() -> SkillRegistry:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
 
 
-def _load_task(task: Path, root: Path | None) -> LoadedTask:
+def _load_task(task: Path, root: Path | None, limits: YamlLimits) -> LoadedTask:
     try:
-        return ConfigLoader(_registry(), root=root).load_task(task)
+        return ConfigLoader(_registry(), root=root, limits=limits).load_task(task)
     except ConfigError as exc:
         raise _fail(format_issues(exc.issues, "text", [task]), EXIT_INVALID) from None
 
@@ -44,17 +45,26 @@ def _load_task(task: Path, root: Path | None) -> LoadedTask:
 TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
+# The YAML reading limits, shared by every command that reads a task or config tree.
+YAML = YamlLimits()
+MaxBytesOpt = Annotated[int, typer.Option("--max-yaml-bytes", min=1,
+                                          help="Refuse a YAML file of more bytes than this.")]
+MaxDepthOpt = Annotated[int, typer.Option("--max-yaml-depth", min=1,
+                                          help="Refuse YAML nested more levels deep than this.")]
+MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
+                                          help="Refuse a YAML file of more nodes, aliases expanded.")]
 
 
 @app.command()
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
         workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
         viewer: Annotated[bool, typer.Option(help="Open the rerun viewer.")] = False,
-        root: RootOpt = None) -> None:
+        root: RootOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
+        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
-    loaded = _load_task(task, root)
+    loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
     if dry_run:
         _plan(loaded, workers)
         return
@@ -76,9 +86,10 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
 
 @app.command()
 def plan(task: TaskArg, workers: Annotated[Optional[int], typer.Option(help="Planning worker processes.")] = None,
-         root: RootOpt = None) -> None:
+         root: RootOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
+         max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
-    _plan(_load_task(task, root), workers)
+    _plan(_load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes)), workers)
 
 
 def _plan(loaded: LoadedTask, workers: int | None) -> None:
@@ -101,7 +112,9 @@ def _plan(loaded: LoadedTask, workers: int | None) -> None:
 @app.command()
 def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
              format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
-             root: RootOpt = None) -> None:
+             root: RootOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
+             max_depth: MaxDepthOpt = YAML.max_depth,
+             max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
     """Check config files and everything they reference; exit 2 on any error."""
     if format not in FORMATS:
         raise _fail(f"unknown --format {format!r}; one of: {', '.join(FORMATS)}", EXIT_INVALID)
@@ -109,7 +122,7 @@ def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or fol
     if missing:
         raise _fail("\n".join(f"{display_path(p)}: no such file or folder" for p in missing), EXIT_INVALID)
     files = yaml_files(paths)
-    loader = ConfigLoader(_registry(), root=root)
+    loader = ConfigLoader(_registry(), root=root, limits=YamlLimits(max_bytes, max_depth, max_nodes))
     for f in files:
         loader.load(f)
     issues = sorted(loader.issues, key=lambda i: (str(i.file), i.line, i.col))

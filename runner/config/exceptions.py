@@ -28,3 +28,12 @@ class ConfigError(ShelfbotError):
     def __init__(self, issues: list[ConfigIssue]) -> None:
         self.issues = list(issues)
         super().__init__("\n".join(str(i) for i in self.issues))
+
+
+class YamlLimitError(ConfigError):
+    """A YAML file exceeds one of its YamlLimits: `limit` names it, `bound` is its value."""
+
+    def __init__(self, issue: ConfigIssue, limit: str, bound: int) -> None:
+        self.limit = limit
+        self.bound = bound
+        super().__init__([issue])

@@ -17,6 +17,7 @@ from runner.config.pipeline import PipelineConfig
 from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
 from runner.config.urdf_summary import read_urdf_summary
+from runner.config.yaml_limits import YamlLimits
 from runner.config.yaml_source import YamlSource, read_yaml
 from runner.registry import SkillRegistry
 
@@ -70,6 +71,7 @@ class ConfigLoader:
 
     registry: SkillRegistry
     root: Path | None = None
+    limits: YamlLimits = field(default_factory=YamlLimits)
     issues: list[ConfigIssue] = field(default_factory=list)
     _loaded: dict[Path, Any] = field(default_factory=dict)
     _sources: dict[Path, YamlSource] = field(default_factory=dict)
@@ -93,7 +95,7 @@ class ConfigLoader:
             self._record([ConfigIssue(path, 1, 1, "", "file not found")])
             return None
         try:
-            src = read_yaml(path)
+            src = read_yaml(path, self.limits)
             self._sources[path] = src
             self._record(src.duplicates)
             model = check(self._kind_of(src), src, context={"refs": RefContext(path.parent, root)})

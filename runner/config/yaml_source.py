@@ -2,38 +2,19 @@
 
 from __future__ import annotations
 
-import re
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import Any, Iterator, NamedTuple
 
 import yaml
 
 from runner.config.exceptions import ConfigError, ConfigIssue
+from runner.config.yaml_limits import YamlLimits
+from runner.config.yaml_loader import YamlLoader
+from runner.config.yaml_position import DataPath, Position, format_path, mark_position
+from runner.config.yaml_text import read_text
 
-DataPath = tuple[str | int, ...]
-
-
-class Position(NamedTuple):
-    """1-based line and column in a file."""
-
-    line: int
-    col: int
-
-
-class _Loader(yaml.SafeLoader):
-    """The safe loader, reading floats as YAML 1.2 does (`2e5` is a number, not a string)."""
-
-
-_FLOAT_1_2 = re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-    |[-+]?\.(?:inf|Inf|INF)
-    |\.(?:nan|NaN|NAN))$""", re.X)
-_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
-
-
-def _position(node: yaml.Node) -> Position:
-    return Position(node.start_mark.line + 1, node.start_mark.column + 1)
+__all__ = ["DataPath", "Position", "YamlSource", "format_path", "read_yaml"]
 
 
 class YamlSource(NamedTuple):
@@ -59,55 +40,90 @@ class YamlSource(NamedTuple):
         line, col = self.position(path, key=key)
         return ConfigIssue(self.path, line, col, format_path(path), message)
 
-
-def format_path(path: DataPath) -> str:
-    """('jobs', 0, 'place') -> 'jobs[0].place'."""
-    out = ""
-    for part in path:
-        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
-    return out
+    def path_at(self, position: Position) -> DataPath | None:
+        """The first data path written at `position`, if any."""
+        return next((p for p, at in self.values.items() if at == position), None)
 
 
-def _walk(node: yaml.Node, path: DataPath, src: YamlSource, issues: list[ConfigIssue]) -> None:
-    src.values[path] = _position(node)
-    if isinstance(node, yaml.MappingNode):
+@dataclass
+class _Walk:
+    """One pass over a composed document, aliases expanded: positions, duplicate keys, limits.
+
+    It runs before construction, so that an alias bomb or a self-reference is stopped here
+    instead of inside PyYAML's constructor or its recursive merge-key flattening.
+    """
+
+    src: YamlSource
+    loader: YamlLoader
+    nodes: int = 1
+    ancestors: set[int] = field(default_factory=set)
+
+    def visit(self, node: yaml.Node, path: DataPath, via: Position | None) -> None:
+        """Record `node`'s children at `path`; `via` is where the outermost alias above it is used."""
+        self.ancestors.add(id(node))
+        for i, part, child in self._children(node, path):
+            use = self.loader.aliases.get((id(node), i))
+            here = Position(use.line, use.col) if use else mark_position(child.start_mark)
+            if id(child) in self.ancestors:
+                raise self._self_reference(path + (part,), here, use.anchor if use else "")
+            self._count(path + (part,), via or here)
+            self.src.values[path + (part,)] = here
+            self.visit(child, path + (part,), via or (here if use else None))
+        self.ancestors.discard(id(node))
+
+    def _children(self, node: yaml.Node, path: DataPath) -> Iterator[tuple[int, str | int, yaml.Node]]:
+        if isinstance(node, yaml.SequenceNode):
+            yield from ((i, i, item) for i, item in enumerate(node.value))
+        if not isinstance(node, yaml.MappingNode):
+            return
         seen: set[str] = set()
-        for key_node, value_node in node.value:
+        for i, (key_node, value_node) in enumerate(node.value):
+            if not isinstance(key_node, yaml.ScalarNode):
+                continue  # the constructor rejects it: a list or mapping cannot be a key
             key = key_node.value
+            at = mark_position(key_node.start_mark)
             if key in seen:
-                line, col = _position(key_node)
-                issues.append(ConfigIssue(src.path, line, col, format_path(path + (key,)),
-                                          f"duplicate key {key!r}"))
+                self.src.duplicates.append(ConfigIssue(self.src.path, at.line, at.col,
+                                                       format_path(path + (key,)), f"duplicate key {key!r}"))
             seen.add(key)
-            src.keys[path + (key,)] = _position(key_node)
-            _walk(value_node, path + (key,), src, issues)
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            _walk(item, path + (i,), src, issues)
+            self.src.keys[path + (key,)] = at
+            yield i, key, value_node
+
+    def _count(self, path: DataPath, at: Position) -> None:
+        limits = self.loader.limits
+        self.nodes += 1
+        if len(path) > limits.max_depth:
+            raise limits.too_deep(self.src.path, at.line, at.col, format_path(path))
+        if self.nodes > limits.max_nodes:
+            raise limits.too_many_nodes(self.src.path, at.line, at.col, format_path(path))
+
+    def _self_reference(self, path: DataPath, at: Position, anchor: str) -> ConfigError:
+        message = f"alias *{anchor} refers to a collection that contains it (a self-reference)"
+        return ConfigError([ConfigIssue(self.src.path, at.line, at.col, format_path(path), message)])
 
 
-def _read_text(path: Path) -> str:
-    try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError([ConfigIssue(path, 1, 1, "", f"cannot read file: {exc}")]) from exc
-
-
-def read_yaml(path: Path) -> YamlSource:
-    """Parse `path` with the safe loader; syntax errors and tags raise ConfigError, duplicate keys are kept."""
-    loader = _Loader(_read_text(path))
+def read_yaml(path: Path, limits: YamlLimits = YamlLimits()) -> YamlSource:
+    """Parse `path` with the safe loader within `limits`; syntax errors, tags and limits raise
+    ConfigError, duplicate keys are kept."""
+    loader = YamlLoader(read_text(path, limits), path, limits)
+    src = YamlSource(path, None, {}, {}, [])
     try:
         node = loader.get_single_node()
-        data = loader.construct_document(node) if node is not None else None
+        if node is not None:
+            src.values[()] = mark_position(node.start_mark)
+            _Walk(src, loader).visit(node, (), None)
+        return src._replace(data=loader.construct_document(node) if node is not None else None)
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        raise ConfigError([ConfigIssue(path, line, col, "", f"YAML error: {exc.problem or exc}")]) from exc
+        raise _yaml_error(src, exc) from exc
     except yaml.YAMLError as exc:
         raise ConfigError([ConfigIssue(path, 1, 1, "", f"YAML error: {exc}")]) from exc
     finally:
         loader.dispose()
-    src = YamlSource(path, data, {}, {}, [])
-    if node is not None:
-        _walk(node, (), src, src.duplicates)
-    return src
+
+
+def _yaml_error(src: YamlSource, exc: yaml.MarkedYAMLError) -> ConfigError:
+    mark = exc.problem_mark or exc.context_mark
+    line, col = mark_position(mark) if mark else (1, 1)
+    written = src.path_at(Position(line, col))
+    field_path = format_path(written) if written else ""
+    return ConfigError([ConfigIssue(src.path, line, col, field_path, f"YAML error: {exc.problem or exc}")])

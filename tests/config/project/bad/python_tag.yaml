@@ -1,3 +1,3 @@
-# expect: 3:7: YAML error: could not determine a constructor for the tag 'tag:yaml.org,2002:python/object/apply:os.system'
+# expect: 3:7: name: YAML error: could not determine a constructor for the tag 'tag:yaml.org,2002:python/object/apply:os.system'
 kind: object
 name: !!python/object/apply:os.system ["echo pwned"]
