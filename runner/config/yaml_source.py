@@ -45,6 +45,13 @@ class YamlSource(NamedTuple):
         return next((p for p, at in self.values.items() if at == position), None)
 
 
+class _Written(NamedTuple):
+    """Where a value is written, and the data path it is reached by."""
+
+    position: Position
+    path: DataPath
+
+
 @dataclass
 class _Walk:
     """One pass over a composed document, aliases expanded: positions, duplicate keys, limits.
@@ -58,17 +65,22 @@ class _Walk:
     nodes: int = 1
     ancestors: set[int] = field(default_factory=set)
 
-    def visit(self, node: yaml.Node, path: DataPath, via: Position | None) -> None:
-        """Record `node`'s children at `path`; `via` is where the outermost alias above it is used."""
+    def visit(self, node: yaml.Node, path: DataPath, via: _Written | None) -> None:
+        """Record `node`'s children at `path`; `via` is the outermost alias above it, if any.
+
+        A limit crossed inside an alias' expansion is reported at that alias: the nodes it
+        expands to are each fine where they are written.
+        """
         self.ancestors.add(id(node))
         for i, part, child in self._children(node, path):
             use = self.loader.aliases.get((id(node), i))
-            here = Position(use.line, use.col) if use else mark_position(child.start_mark)
+            here = _Written(Position(use.line, use.col) if use else mark_position(child.start_mark),
+                            path + (part,))
             if id(child) in self.ancestors:
-                raise self._self_reference(path + (part,), here, use.anchor if use else "")
-            self._count(path + (part,), via or here)
-            self.src.values[path + (part,)] = here
-            self.visit(child, path + (part,), via or (here if use else None))
+                raise self._self_reference(here, use.anchor if use else "")
+            self._count(len(here.path), via or here)
+            self.src.values[here.path] = here.position
+            self.visit(child, here.path, via or (here if use else None))
         self.ancestors.discard(id(node))
 
     def _children(self, node: yaml.Node, path: DataPath) -> Iterator[tuple[int, str | int, yaml.Node]]:
@@ -89,17 +101,19 @@ class _Walk:
             self.src.keys[path + (key,)] = at
             yield i, key, value_node
 
-    def _count(self, path: DataPath, at: Position) -> None:
+    def _count(self, depth: int, at: _Written) -> None:
         limits = self.loader.limits
         self.nodes += 1
-        if len(path) > limits.max_depth:
-            raise limits.too_deep(self.src.path, at.line, at.col, format_path(path))
+        (line, col), field_path = at.position, format_path(at.path)
+        if depth > limits.max_depth:
+            raise limits.too_deep(self.src.path, line, col, field_path)
         if self.nodes > limits.max_nodes:
-            raise limits.too_many_nodes(self.src.path, at.line, at.col, format_path(path))
+            raise limits.too_many_nodes(self.src.path, line, col, field_path)
 
-    def _self_reference(self, path: DataPath, at: Position, anchor: str) -> ConfigError:
+    def _self_reference(self, at: _Written, anchor: str) -> ConfigError:
         message = f"alias *{anchor} refers to a collection that contains it (a self-reference)"
-        return ConfigError([ConfigIssue(self.src.path, at.line, at.col, format_path(path), message)])
+        (line, col), field_path = at.position, format_path(at.path)
+        return ConfigError([ConfigIssue(self.src.path, line, col, field_path, message)])
 
 
 def read_yaml(path: Path, limits: YamlLimits = YamlLimits()) -> YamlSource:

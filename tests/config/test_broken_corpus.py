@@ -18,15 +18,16 @@ CASES = sorted(BAD.glob("*.yaml"))
 
 def expectations(path: Path) -> list[str]:
     """The `# expect: line:col: field: message` lines at the top of a corpus file."""
-    return [line.removeprefix("# expect: ") for line in path.read_text().splitlines()
-            if line.startswith("# expect: ")]
+    lines = path.read_text(errors="replace").splitlines()  # not_utf8.yaml is not UTF-8 on purpose
+    return [line.removeprefix("# expect: ") for line in lines if line.startswith("# expect: ")]
 
 
 def test_corpus_covers_every_kind_of_mistake():
     names = {p.stem for p in CASES}
     assert {"wrong_type", "unknown_key", "missing_field", "bad_pose", "bad_refs", "unknown_skill",
             "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
-            "image_missing", "missing_file"} <= names
+            "image_missing", "missing_file", "alias_bomb", "large_file", "deep_nesting",
+            "self_reference", "control_character", "not_utf8"} <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 
