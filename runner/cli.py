@@ -10,7 +10,7 @@ import typer
 
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
 from runner.config.loader import KINDS
-from runner.config.yaml_limits import YamlLimits
+from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import ShelfbotError
 from runner.registry import SkillRegistry
 from runner.validation_report import FORMATS, display_path, format_issues
@@ -49,7 +49,7 @@ RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references m
 YAML = YamlLimits()
 MaxBytesOpt = Annotated[int, typer.Option("--max-yaml-bytes", min=1,
                                           help="Refuse a YAML file of more bytes than this.")]
-MaxDepthOpt = Annotated[int, typer.Option("--max-yaml-depth", min=1,
+MaxDepthOpt = Annotated[int, typer.Option("--max-yaml-depth", min=1, max=MAX_DEPTH_CEILING,
                                           help="Refuse YAML nested more levels deep than this.")]
 MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
                                           help="Refuse a YAML file of more nodes, aliases expanded.")]

@@ -6,6 +6,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from runner.config.exceptions import ConfigIssue, YamlLimitError
+from runner.config.yaml_position import Position
+
+# Deeper than this, PyYAML's recursive composer (3 frames a level) meets Python's recursion limit
+# (1000 frames; it failed near 350 levels under the CLI): the most --max-yaml-depth accepts.
+MAX_DEPTH_CEILING = 200
 
 
 @dataclass(frozen=True)
@@ -22,16 +27,21 @@ class YamlLimits:
 
     def too_large(self, file: Path, size: int) -> YamlLimitError:
         """The error for a file of `size` [bytes] over max_bytes."""
-        message = f"file is {size} bytes, over the limit of {self.max_bytes} (--max-yaml-bytes)"
-        return YamlLimitError(ConfigIssue(file, 1, 1, "", message), "max_bytes", self.max_bytes)
+        message = f"file is {size} bytes, over the limit of {self.max_bytes}"
+        return self._error("max_bytes", file, Position(1, 1), "", message)
 
-    def too_deep(self, file: Path, line: int, col: int, field: str) -> YamlLimitError:
-        """The error for a value nested more than max_depth levels, written at line:col."""
-        message = f"nested deeper than the limit of {self.max_depth} levels (--max-yaml-depth)"
-        return YamlLimitError(ConfigIssue(file, line, col, field, message), "max_depth", self.max_depth)
+    def too_deep(self, file: Path, at: Position, field: str) -> YamlLimitError:
+        """The error for a value nested more than max_depth levels, written `at`."""
+        message = f"nested deeper than the limit of {self.max_depth} levels"
+        return self._error("max_depth", file, at, field, message)
 
-    def too_many_nodes(self, file: Path, line: int, col: int, field: str) -> YamlLimitError:
-        """The error for a file whose node max_nodes + 1 (aliases expanded) is at line:col."""
-        message = (f"more than the limit of {self.max_nodes} nodes, counting every alias expansion "
-                   "(--max-yaml-nodes)")
-        return YamlLimitError(ConfigIssue(file, line, col, field, message), "max_nodes", self.max_nodes)
+    def too_many_nodes(self, file: Path, at: Position, field: str) -> YamlLimitError:
+        """The error for a file whose node number max_nodes + 1 (aliases expanded) is `at`."""
+        message = f"more than the limit of {self.max_nodes} nodes, counting every alias expansion"
+        return self._error("max_nodes", file, at, field, message)
+
+    def _error(self, limit: str, file: Path, at: Position, field: str,
+               message: str) -> YamlLimitError:
+        option = "--max-yaml-" + limit.removeprefix("max_")  # the CLI option that raises it
+        issue = ConfigIssue(file, at.line, at.col, field, f"{message} ({option})")
+        return YamlLimitError(issue, limit, getattr(self, limit))

@@ -35,29 +35,29 @@ class YamlLoader(yaml.SafeLoader):
         self.file = file
         self.limits = limits
         self.aliases: dict[Slot, AliasUse] = {}
-        self._path: list[str | int | None] = []  # the node being composed; None for a key
+        self._path: list[str | int | None] = []  # of the node being composed; None: a complex key
         self._composed = 0
 
     def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node:
+        event = self.peek_event()
+        self._composed += 1
         if parent is None:
             return super().compose_node(parent, index)
-        self._path.append(_path_part(index))
+        self._path.append(_path_part(index, event))
         try:
-            self._check(parent, index)
+            self._check(parent, index, event)
             return super().compose_node(parent, index)
         finally:
             self._path.pop()
 
-    def _check(self, parent: yaml.Node, index: Any) -> None:
-        event = self.peek_event()
-        line, col = mark_position(event.start_mark)
-        self._composed += 1
+    def _check(self, parent: yaml.Node, index: Any, event: yaml.Event) -> None:
+        at = mark_position(event.start_mark)
         if len(self._path) > self.limits.max_depth:
-            raise self.limits.too_deep(self.file, line, col, self._field())
+            raise self.limits.too_deep(self.file, at, self._field())
         if self._composed > self.limits.max_nodes:
-            raise self.limits.too_many_nodes(self.file, line, col, self._field())
+            raise self.limits.too_many_nodes(self.file, at, self._field())
         if isinstance(event, yaml.AliasEvent) and index is not None:
-            self.aliases[(id(parent), len(parent.value))] = AliasUse(event.anchor, line, col)
+            self.aliases[(id(parent), len(parent.value))] = AliasUse(event.anchor, *at)
 
     def _field(self) -> str:
         return format_path(tuple(p for p in self._path if p is not None))
@@ -69,16 +69,18 @@ class YamlLoader(yaml.SafeLoader):
             # Python rejects some well-formed scalars (2024-13-45, a 5000-digit int): locate them.
             # Only the reason before any ';' is kept: the rest is advice to Python programmers.
             reason = str(exc).split(";")[0]
-            raise yaml.constructor.ConstructorError(
-                None, None, f"cannot read {_excerpt(node)} as {node.tag.rsplit(':', 1)[-1]}: {reason}",
-                node.start_mark) from exc
+            kind = node.tag.rsplit(":", 1)[-1]
+            message = f"cannot read {_excerpt(node)} as {kind}: {reason}"
+            raise yaml.constructor.ConstructorError(None, None, message, node.start_mark) from exc
 
 
-def _path_part(index: Any) -> str | int | None:
-    """The data-path part of what compose_node is given: a key node, an item index or None (a key)."""
+def _path_part(index: Any, event: yaml.Event) -> str | int | None:
+    """The data-path part of the node composed from `event`, given compose_node's `index`."""
     if isinstance(index, yaml.ScalarNode):
-        return index.value
-    return index if isinstance(index, int) else None
+        return index.value  # a value, under this key
+    if isinstance(index, int):
+        return index  # an item
+    return event.value if isinstance(event, yaml.ScalarEvent) else None  # a key: itself
 
 
 def _excerpt(node: yaml.Node) -> str:

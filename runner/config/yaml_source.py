@@ -45,6 +45,9 @@ class YamlSource(NamedTuple):
         return next((p for p, at in self.values.items() if at == position), None)
 
 
+_Child = tuple[int, str | int, yaml.Node]  # slot in its collection, data-path part, node
+
+
 class _Written(NamedTuple):
     """Where a value is written, and the data path it is reached by."""
 
@@ -78,12 +81,13 @@ class _Walk:
                             path + (part,))
             if id(child) in self.ancestors:
                 raise self._self_reference(here, use.anchor if use else "")
-            self._count(len(here.path), via or here)
+            self._count(len(here.path), via or here, 2 if isinstance(node, yaml.MappingNode) else 1)
             self.src.values[here.path] = here.position
             self.visit(child, here.path, via or (here if use else None))
         self.ancestors.discard(id(node))
 
-    def _children(self, node: yaml.Node, path: DataPath) -> Iterator[tuple[int, str | int, yaml.Node]]:
+    def _children(self, node: yaml.Node, path: DataPath) -> Iterator[_Child]:
+        """(slot, path part, child) of every item or value of `node`; duplicate keys are noted."""
         if isinstance(node, yaml.SequenceNode):
             yield from ((i, i, item) for i, item in enumerate(node.value))
         if not isinstance(node, yaml.MappingNode):
@@ -95,20 +99,20 @@ class _Walk:
             key = key_node.value
             at = mark_position(key_node.start_mark)
             if key in seen:
-                self.src.duplicates.append(ConfigIssue(self.src.path, at.line, at.col,
-                                                       format_path(path + (key,)), f"duplicate key {key!r}"))
+                field_path = format_path(path + (key,))
+                self.src.duplicates.append(ConfigIssue(self.src.path, *at, field_path, f"duplicate key {key!r}"))
             seen.add(key)
             self.src.keys[path + (key,)] = at
             yield i, key, value_node
 
-    def _count(self, depth: int, at: _Written) -> None:
+    def _count(self, depth: int, at: _Written, nodes: int) -> None:
+        """Count `nodes` more (a value and its key, or an item) at `depth` [levels]."""
         limits = self.loader.limits
-        self.nodes += 1
-        (line, col), field_path = at.position, format_path(at.path)
+        self.nodes += nodes
         if depth > limits.max_depth:
-            raise limits.too_deep(self.src.path, line, col, field_path)
+            raise limits.too_deep(self.src.path, at.position, format_path(at.path))
         if self.nodes > limits.max_nodes:
-            raise limits.too_many_nodes(self.src.path, line, col, field_path)
+            raise limits.too_many_nodes(self.src.path, at.position, format_path(at.path))
 
     def _self_reference(self, at: _Written, anchor: str) -> ConfigError:
         message = f"alias *{anchor} refers to a collection that contains it (a self-reference)"
@@ -140,4 +144,5 @@ def _yaml_error(src: YamlSource, exc: yaml.MarkedYAMLError) -> ConfigError:
     line, col = mark_position(mark) if mark else (1, 1)
     written = src.path_at(Position(line, col))
     field_path = format_path(written) if written else ""
-    return ConfigError([ConfigIssue(src.path, line, col, field_path, f"YAML error: {exc.problem or exc}")])
+    message = f"YAML error: {exc.problem or exc}"
+    return ConfigError([ConfigIssue(src.path, line, col, field_path, message)])

@@ -18,7 +18,7 @@ NON_PRINTABLE = yaml.reader.Reader.NON_PRINTABLE
 
 
 def read_text(path: Path, limits: YamlLimits) -> str:
-    """The text of `path`; ConfigError if unreadable, over limits.max_bytes, not UTF-8 or unprintable."""
+    """The text of `path`; ConfigError if unreadable, over max_bytes, not UTF-8 or unprintable."""
     data = _read_bytes(path, limits)
     try:
         text = data.decode("utf-8")
@@ -67,7 +67,8 @@ def _unprintable(path: Path, text: str, index: int, limits: YamlLimits) -> Confi
 
 def _located(path: Path, text: str, index: int, message: str, limits: YamlLimits) -> ConfigError:
     line, col = text_position(text, index)
-    return ConfigError([ConfigIssue(path, line, col, _field_at(path, text, index, limits), message)])
+    field_path = _field_at(path, text, index, limits)
+    return ConfigError([ConfigIssue(path, line, col, field_path, message)])
 
 
 def _field_at(path: Path, text: str, index: int, limits: YamlLimits) -> str:
