@@ -96,14 +96,17 @@ class _Walk:
         for i, (key_node, value_node) in enumerate(node.value):
             if not isinstance(key_node, yaml.ScalarNode):
                 continue  # the constructor rejects it: a list or mapping cannot be a key
-            key = key_node.value
-            at = mark_position(key_node.start_mark)
-            if key in seen:
-                field_path = format_path(path + (key,))
-                self.src.duplicates.append(ConfigIssue(self.src.path, *at, field_path, f"duplicate key {key!r}"))
-            seen.add(key)
-            self.src.keys[path + (key,)] = at
-            yield i, key, value_node
+            yield i, self._key(key_node, path, seen), value_node
+
+    def _key(self, key_node: yaml.ScalarNode, path: DataPath, seen: set[str]) -> str:
+        """Record where the key under `path` is written, noting it if `seen` already."""
+        key, at = key_node.value, mark_position(key_node.start_mark)
+        if key in seen:
+            issue = ConfigIssue(self.src.path, *at, format_path(path + (key,)), f"duplicate key {key!r}")
+            self.src.duplicates.append(issue)
+        seen.add(key)
+        self.src.keys[path + (key,)] = at
+        return key
 
     def _count(self, depth: int, at: _Written, nodes: int) -> None:
         """Count `nodes` more (a value and its key, or an item) at `depth` [levels]."""
