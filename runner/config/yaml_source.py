@@ -40,9 +40,11 @@ class YamlSource(NamedTuple):
         line, col = self.position(path, key=key)
         return ConfigIssue(self.path, line, col, format_path(path), message)
 
-    def path_at(self, position: Position) -> DataPath | None:
-        """The first data path written at `position`, if any."""
-        return next((p for p, at in self.values.items() if at == position), None)
+    def path_at(self, position: Position) -> DataPath:
+        """The deepest data path whose value or key is written at `position`; () if none."""
+        # A block mapping starts where its first key does: the key is the likelier subject.
+        written = [p for table in (self.values, self.keys) for p, at in table.items() if at == position]
+        return max(written, key=len, default=())
 
 
 _Child = tuple[int, str | int, yaml.Node]  # slot in its collection, data-path part, node
@@ -145,7 +147,6 @@ def read_yaml(path: Path, limits: YamlLimits = YamlLimits()) -> YamlSource:
 def _yaml_error(src: YamlSource, exc: yaml.MarkedYAMLError) -> ConfigError:
     mark = exc.problem_mark or exc.context_mark
     line, col = mark_position(mark) if mark else (1, 1)
-    written = src.path_at(Position(line, col))
-    field_path = format_path(written) if written else ""
+    field_path = format_path(src.path_at(Position(line, col)))
     message = f"YAML error: {exc.problem or exc}"
     return ConfigError([ConfigIssue(src.path, line, col, field_path, message)])

@@ -167,3 +167,10 @@ def test_the_limit_error_carries_the_limit_it_crossed():
 def test_a_character_position_counts_the_line_breaks_pyyaml_counts(text: str,
                                                                     position: tuple[int, int]):
     assert text_position(text, text.index("\x07")) == position
+
+
+def test_a_key_python_cannot_build_is_named_as_the_field(tmp_path: Path):
+    path = tmp_path / "date_key.yaml"
+    path.write_text("2024-13-45: x\n")
+    assert first_error(path) == \
+        "1:1: 2024-13-45: YAML error: cannot read '2024-13-45' as timestamp: month must be in 1..12"
