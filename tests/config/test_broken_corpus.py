@@ -18,15 +18,15 @@ CASES = sorted(BAD.glob("*.yaml"))
 
 def expectations(path: Path) -> list[str]:
     """The `# expect: line:col: field: message` lines at the top of a corpus file."""
-    return [line.removeprefix("# expect: ") for line in path.read_text().splitlines()
-            if line.startswith("# expect: ")]
+    lines = path.read_text(errors="replace").splitlines()  # not_utf8.yaml is not UTF-8 on purpose
+    return [line.removeprefix("# expect: ") for line in lines if line.startswith("# expect: ")]
 
 
 def other_file_expectations(path: Path) -> list[str]:
     """The `# expect-file: other/file:line:col: message` lines (a file the corpus file references,
     relative to it), as the report shows them."""
     found = []
-    for line in path.read_text().splitlines():
+    for line in path.read_text(errors="replace").splitlines():
         if line.startswith("# expect-file: "):
             other, rest = line.removeprefix("# expect-file: ").split(":", 1)
             found.append(f"{display_path(path.parent / other)}:{rest}")
@@ -39,7 +39,8 @@ def test_corpus_covers_every_kind_of_mistake():
             "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
             "image_missing", "missing_file", "renamed_joints", "missing_parent", "missing_frames",
             "home_limits", "urdf_syntax", "grasp_above", "grasp_too_wide", "grasp_off_face",
-            "too_heavy", "facing_stocked", "facing_claimed_twice", "inside_fixture"} <= names
+            "too_heavy", "facing_stocked", "facing_claimed_twice", "inside_fixture", "alias_bomb", "large_file",
+            "deep_nesting", "self_reference", "control_character", "not_utf8"} <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 
