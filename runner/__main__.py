@@ -1,5 +1,5 @@
 """`python -m runner` is the `shelfbot` command."""
 
-from runner.cli import main
+from runner.entry_point import main
 
 main()

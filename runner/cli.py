@@ -14,7 +14,7 @@ from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, y
 from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
-from runner.interruption import exit_code, install, signal_name
+from runner.interruption import arm, exit_code, signal_name
 from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
@@ -58,10 +58,17 @@ OutOpt = Annotated[Optional[Path], typer.Option(
 
 
 def _interruptible(command: Callable) -> Callable:
-    """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1)."""
+    """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1).
+
+    `run` and `plan` arm the signals themselves once their run folder exists (see main()).
+    """
+    writes_a_run = command.__name__ in ("run", "plan")
+
     @functools.wraps(command)
     def interruptible(*args, **kwargs):
         try:
+            if not writes_a_run:
+                arm()
             return command(*args, **kwargs)
         except KeyboardInterrupt as interruption:
             name = signal_name(interruption)
@@ -181,6 +188,7 @@ def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or fol
 
 
 @app.command()
+@_interruptible
 def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema.json into.")] = Path("schemas")
            ) -> None:
     """Write JSON Schemas of the four kinds of file, for editor completion."""
@@ -193,6 +201,7 @@ def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema
 
 
 @app.command()
+@_interruptible
 def skills() -> None:
     """List the registered skills and their parameters."""
     registry = _registry()
@@ -219,6 +228,7 @@ def _library(library: Path) -> dict[str, tuple[Path, ObjectConfig]]:
 
 
 @objects_app.command("list")
+@_interruptible
 def objects_list(library: LibraryOpt = Path("objects")) -> None:
     """List the valid products of the library."""
     found = _library(library)
@@ -229,6 +239,7 @@ def objects_list(library: LibraryOpt = Path("objects")) -> None:
 
 
 @objects_app.command("show")
+@_interruptible
 def objects_show(name: str, library: LibraryOpt = Path("objects")) -> None:
     """Show one product as the loader sees it."""
     found = _library(library)
@@ -319,8 +330,3 @@ def _confirmed(question: str) -> bool:
     except typer.Abort:
         raise _fail("\ninterrupted: not written", EXIT_INTERRUPTED) from None
 
-
-def main() -> None:
-    """Console-script entry point: SIGTERM ends a run as Ctrl-C does (report and recording kept)."""
-    install()
-    app()

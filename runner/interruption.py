@@ -44,6 +44,31 @@ def install() -> None:
         signal.signal(number, _raise)
 
 
+def hold() -> "Held":
+    """Until `arm()`, SIGINT and SIGTERM are remembered, not raised (the command's start-up).
+
+    A run cannot write a report before its run folder exists: a signal that arrives while the
+    command imports, loads its configuration and makes that folder waits for `arm()` there.
+    """
+    held = Held()
+    for number in SIGNALS:
+        signal.signal(number, held.hold)
+    return held
+
+
+def arm() -> None:
+    """End `hold()`: signals raise from now on, and one that arrived meanwhile raises at once.
+
+    Does nothing where `hold()` is not in force (a library caller keeps its own handlers).
+    """
+    held = getattr(signal.getsignal(signal.SIGINT), "__self__", None)
+    if not isinstance(held, Held):
+        return
+    install()
+    if held.signal is not None:
+        raise Interrupted(signal.Signals[held.signal].value)
+
+
 def worker_init() -> None:
     """In a planning worker: Ctrl-C is the parent's to handle (no traceback), SIGTERM ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -13,7 +13,8 @@ import time
 
 import pytest
 
-from runner.interruption import Interrupted, deferred, exit_code, install, run_then_finish, signal_name
+from runner.interruption import (Interrupted, arm, deferred, exit_code, hold, install, run_then_finish,
+                                 signal_name)
 from tests.shelfbot_process import (TWO_JOBS, process_with_argument, rerun_verify, shelfbot, signal_after,
                                     strict_load, the_run_folder)
 
@@ -95,6 +96,51 @@ def test_planning_workers_end_with_the_run_and_print_no_traceback(tmp_path, sign
                              signum, start_new_session=signum == signal.SIGINT)
     assert _planned(report) == ["pb_left_top"]
     assert process_with_argument(str(tmp_path)) == []
+
+
+@pytest.mark.parametrize("args, delay", [(["run"], 0.3), (["run", "--dry-run"], 0.3), (["plan"], 0.9)],
+                         ids=["run-at-0.3s", "dry-run-at-0.3s", "plan-at-0.9s"])
+def test_sigterm_while_the_command_starts_still_leaves_a_report_and_a_recording(tmp_path, args, delay):
+    """No marker: the signal lands while the command imports, loads its files or makes its folder.
+
+    It is held until the run folder exists, then stops the run there (nothing planned, or the
+    jobs planned by then).
+    """
+    process = shelfbot([*args, str(TWO_JOBS), "--out", str(tmp_path)])
+    time.sleep(delay)
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=180)
+    assert process.returncode == 143, err
+    assert "Traceback" not in err
+    folder = the_run_folder(tmp_path)
+    report = strict_load(folder / "report.json")
+    assert report["interrupted"] is True and report["signal"] == "SIGTERM"
+    assert rerun_verify(folder / report["recording"]).returncode == 0
+
+
+@pytest.fixture
+def restored():
+    """The handlers of this process restored after the test."""
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    yield
+    for number, handler in previous.items():
+        signal.signal(number, handler)
+
+
+def test_a_signal_held_at_start_up_is_raised_when_the_command_arms(restored):
+    hold()
+    os.kill(os.getpid(), signal.SIGTERM)
+    held_through = True  # hold() remembers it: nothing is raised here
+    with pytest.raises(Interrupted) as raised:
+        arm()
+    assert held_through and signal_name(raised.value) == "SIGTERM"
+    arm()  # armed already: nothing held, nothing raised
+
+
+def test_arm_leaves_a_library_callers_handlers_alone(restored):
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    arm()
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
 
 
 @pytest.fixture

@@ -24,7 +24,7 @@ from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.run_recording import RunRecording, product_poses
 from runner.execution.simulated_cell import ProductStager, simulated_cell
-from runner.interruption import deferred, run_then_finish, signal_name
+from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, product_box, stock_boxes
 from runner.planning.task_plan import TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
@@ -133,6 +133,7 @@ class _Run:
     def work(self, workers: int | None, backend_factory: Callable[[LoadedTask], Backend],
              stager: Callable) -> str | None:
         """Plan, then execute unless interrupted; the signal that stopped either, if any."""
+        arm()  # the run folder and its recording exist: a held signal may stop the run now
         if not self.result.interrupted:
             self.plan(workers)
         if not self.result.interrupted:

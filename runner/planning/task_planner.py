@@ -24,7 +24,7 @@ from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
 from runner.config.placement import at_target, target_words
-from runner.interruption import worker_init
+from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, placed_box, resting_box, stock_boxes)
 from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
@@ -284,6 +284,7 @@ def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], c
         progress(planned_line(job))
 
     try:
+        arm()  # a signal held while the command started stops the planning before it begins
         return plan_task(task, library, cell, workers=workers, on_job=finished), None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
