@@ -99,7 +99,8 @@ class ControlLoop:
         q = self.robot.full_q(self.command.q, self.pivot, self.opening)
         if self.world.in_collision(q):
             pairs = self.world.colliding_pairs(q)
-            raise CollisionFailure(f"commanded configuration collides: {pairs}", self.backend.time(),
+            words = "; ".join(self.world.collisions(q))
+            raise CollisionFailure(f"commanded configuration collides: {words}", self.backend.time(),
                                    pairs=[list(p) for p in pairs], q=self.command.q.tolist())
 
     # -- motions ----------------------------------------------------------------------------

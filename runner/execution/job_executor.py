@@ -30,7 +30,7 @@ from runner.execution.joint_reference import PlannedPath
 from runner.execution.run_recording import product_poses
 from runner.execution.stage_context import StageContext, StageResult
 from runner.interruption import signal_name
-from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, product_box
+from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, resting_box
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.task_plan import JobPlan
 from runner.registry import SkillRegistry
@@ -88,7 +88,7 @@ class JobExecutor:
         held = held_object(product, grasp)
         T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
         opening = min(finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN, loaded.cell.gripper.max_width / 2)
-        resting = product_box(f"pick/{product.name}", product, T_base_object)
+        resting = resting_box(product, T_base_object)
         worlds = {"free": World(robot, [*obstacles, resting]), "holding": World(robot, obstacles, checked(held)),
                   "placed": World(robot, obstacles)}
         loop = ControlLoop(self.backend, robot, self.period, trace)

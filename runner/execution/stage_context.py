@@ -24,7 +24,7 @@ from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
-from runner.planning.cell_scene import product_box
+from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
 from runner.world import HeldObject, World
@@ -86,7 +86,7 @@ class StageContext:
         """A better estimate of the product's pose (visual servoing): the free world's box moves with it."""
         self.T_base_object = np.asarray(T_base_object, float)
         checking_free = self.loop.world is self.worlds.get("free")
-        resting = product_box(f"pick/{self.product.name}", self.product, self.T_base_object)
+        resting = resting_box(self.product, self.T_base_object)
         self.worlds["free"] = World(self.robot, [*self.obstacles, resting])
         if checking_free:
             self.loop.world = self.worlds["free"]

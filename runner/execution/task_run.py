@@ -25,7 +25,7 @@ from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.run_recording import RunRecording, product_poses
 from runner.execution.simulated_cell import ProductStager, simulated_cell
 from runner.interruption import arm, deferred, run_then_finish, signal_name
-from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, product_box, stock_boxes
+from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.task_plan import TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
@@ -69,14 +69,13 @@ class RunResult:
 
 def job_obstacles(loaded: LoadedTask, plan: TaskPlan) -> list[list]:
     """Per job, the planner's obstacles: fixtures, stock, products placed by earlier planned jobs."""
-    cell, T = loaded.cell, T_base_world(loaded.cell)
+    cell = loaded.cell
     obstacles = fixture_boxes(cell) + stock_boxes(cell, loaded.task.stock, loaded.products)
     out = []
     for job, job_plan in zip(loaded.task.jobs, plan.jobs):
         out.append(list(obstacles))
         if job_plan.feasible:
-            product = loaded.products[job.product]
-            obstacles.append(product_box(f"placed/{job.name}", product, T @ T_world_target(cell, job.place, product)))
+            obstacles.append(placed_box(cell, job, loaded.products[job.product]))
     return out
 
 

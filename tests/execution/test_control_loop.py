@@ -1,0 +1,29 @@
+"""The control loop's collision guard names what the commanded arm hits, in the user's words."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.config.fixture import Box
+from runner.execution.control_loop import ControlLoop
+from runner.execution.exceptions import CollisionFailure
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.simulated_cell import simulated_cell
+from runner.robot import Robot
+from runner.world import World
+
+
+def test_a_commanded_collision_names_the_link_and_the_fixture_it_hits(shipped):
+    robot = Robot.load(shipped.cell.robot.urdf)
+    backend = simulated_cell(shipped)
+    loop = ControlLoop(backend, robot, 0.002, ExecutionTrace())
+    T_grasp = robot.T_world_grasp(loop.command.q)
+    T_box = np.eye(4)
+    T_box[:3, 3] = T_grasp[:3, 3]  # a box where the hand is: a fixture the arm is inside
+    loop.world = World(robot, [Box("blocker", T_box, np.full(3, 0.2), "the test's blocker box")])
+    with pytest.raises(CollisionFailure) as failure:
+        loop.check_collision()
+    message = str(failure.value)
+    assert "commanded configuration collides: the robot's link " in message
+    assert "hits the test's blocker box" in message
