@@ -57,7 +57,9 @@ def test_an_obstacle_the_plan_did_not_know_is_a_collision_during_execution(stand
     blocked = loaded.task.model_copy(update={"stock": [StockItem(product="P_A", fixture="left_shelf", layer="top",
                                                                  facing="center")]})
     outcome = _only(execute(dataclasses.replace(loaded, task=blocked), plan, tmp_path, registry))
-    assert outcome.failure == "collision" and "held_object" in outcome.message
+    assert outcome.failure == "collision"
+    assert ("the held P_B hits the stocked P_A (stock[0]) in facing 'center' of layer 'top' of shelf "
+            "'left_shelf'") in outcome.message
 
 
 @pytest.mark.parametrize("sideways", [-0.012, 0.012])
