@@ -175,3 +175,14 @@ class NotPivotAwareError(ShelfbotError):
         self.origin = origin
         super().__init__(f"skill {skill!r} from {origin} has no plan(planner, q0, theta0, T_world_goal) "
                          f"method, so it cannot plan requests R4/R5 (Algorithm 1)")
+
+
+class WorkerLostError(PlanningError):
+    """A planning worker process died (killed, out of memory) before it returned its grasp plans."""
+
+    reason = "worker_lost"
+
+    def __init__(self, job: str, cause: str) -> None:
+        self.job, self.cause = job, cause
+        super().__init__(f"a planning worker died while planning job {job!r} ({cause}); "
+                         f"the machine may be short of memory: try fewer --workers")

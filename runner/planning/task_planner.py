@@ -15,6 +15,7 @@ from __future__ import annotations
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, replace
 from typing import Callable
 
@@ -27,7 +28,7 @@ from runner.config.placement import at_target, target_words
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, placed_box, resting_box, stock_boxes)
-from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError
+from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError, WorkerLostError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
@@ -201,7 +202,11 @@ def choose(attempts: list[GraspAttempt], selection: str) -> GraspAttempt | None:
 def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExecutor | None) -> list[GraspAttempt]:
     """Plan the grasp candidates, inline (stopping at the first success for first_feasible) or in a pool."""
     if pool is not None:
-        return list(pool.map(plan_grasp, problems))
+        try:
+            return list(pool.map(plan_grasp, problems))
+        except BrokenProcessPool as broken:
+            job = problems[0].job.name if problems else "?"
+            raise WorkerLostError(job, str(broken) or type(broken).__name__) from None
     out: list[GraspAttempt] = []
     for problem in problems:
         out.append(plan_grasp(problem))
