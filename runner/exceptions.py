@@ -21,3 +21,12 @@ class OutputFolderError(ShelfbotError):
         self.path = path
         self.why = why
         super().__init__(f"output folder {path}: {why}; choose another with --out DIR")
+
+
+class FileWriteError(ShelfbotError):
+    """A result file could not be written (disk full, quota); nothing half-written is left."""
+
+    def __init__(self, path: object, why: str) -> None:
+        self.path = path
+        self.why = why
+        super().__init__(f"cannot write {path}: {why}")

@@ -52,3 +52,25 @@ def test_write_json_replaces_the_file_whole_and_readable_by_all(tmp_path):
     assert strict_load(path) == {"rate": None, "rate_reason": "nothing executed"}
     assert stat.S_IMODE(path.stat().st_mode) == 0o644
     assert [p.name for p in tmp_path.iterdir()] == ["report.json"]
+
+
+def test_a_report_that_does_not_fit_on_disk_is_a_named_error_leaving_nothing(tmp_path):
+    """A full disk, simulated by a file-size limit (EFBIG, as ENOSPC would fail the same write)."""
+    import resource
+    import signal
+
+    from runner.exceptions import FileWriteError
+    from runner.strict_json import write_json
+
+    target = tmp_path / "report.json"
+    limits = resource.getrlimit(resource.RLIMIT_FSIZE)
+    previous = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write fails instead of killing
+    resource.setrlimit(resource.RLIMIT_FSIZE, (1024, limits[1]))
+    try:
+        with pytest.raises(FileWriteError) as failure:
+            write_json(target, {"samples": list(range(10_000))})
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, limits)
+        signal.signal(signal.SIGXFSZ, previous)
+    assert str(failure.value).startswith(f"cannot write {target}: File too large")
+    assert list(tmp_path.iterdir()) == []
