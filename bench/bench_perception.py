@@ -12,12 +12,12 @@ import shutil, tempfile
 import numpy as np
 import pinocchio as pin
 from runner.backends.sim.sim_backend import SimBackend
-from runner.capture import capture_product, pregrasp_configuration, reach, tray_poses
+from runner.backends.sim.capture import capture_product, pregrasp_configuration, reach, tray_poses
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
 from runner.robot import Robot, rot_z
-from skills.rub_calibration import calibrate_on_sim
-from runner.backends.base import Intrinsics
+from skills.rub_calibration import calibrate_on
+from runner.api.observations import Intrinsics
 from skills.servo.point_lifting import lift
 from skills.servo.point_servo import PointServo, PointServoSettings
 from skills.servo.reference_view import ReferenceView, T_grasp_camera
@@ -121,7 +121,7 @@ def rub_all(cell, products, a):
     for n, p in products.items():
         times = []
         for _ in range(a.runs):
-            t = time.perf_counter(); cal = calibrate_on_sim(cell, p); times.append(time.perf_counter() - t)
+            t = time.perf_counter(); cal = calibrate_on(SimBackend.from_cell(cell, seed=0), cell, p); times.append(time.perf_counter() - t)
         f = cal.fit
         print(n, f"mu {f.mu:.4f} (truth {p.sim.mu}, {100*(f.mu/p.sim.mu-1):+.1f} %)",
               f"beta_A {f.beta_A:.4g} (truth {p.sim.beta_A:.4g}, {100*(f.beta_A/p.sim.beta_A-1):+.1f} %)",

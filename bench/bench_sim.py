@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from runner import strict_json
-from runner.backends.base import FINGERS, pad_wrench_on_object
+from runner.api.observations import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry

@@ -18,7 +18,7 @@ import numpy as np
 from runner import strict_json
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader, LoadedTask
-from runner.execution.simulated_cell import simulated_cell
+from runner.backends.sim.plugin import simulated_cell
 from runner.execution.task_run import RunResult, run_task
 from runner.planning.task_plan import JobPlan, TaskPlan
 from runner.planning.task_planner import plan_task

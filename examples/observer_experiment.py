@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from runner import strict_json  # noqa: E402
-from runner.backends.base import FINGERS, pad_wrench_on_object  # noqa: E402
+from runner.api.observations import FINGERS, pad_wrench_on_object  # noqa: E402
 from runner.backends.sim.contact_patch import PadParams  # noqa: E402
 from runner.backends.sim.gripper import GripperParams  # noqa: E402
 from runner.backends.sim.object_truth import ObjectTruth  # noqa: E402

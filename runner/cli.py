@@ -10,6 +10,7 @@ from typing import Annotated, Callable, Optional
 import typer
 
 from runner import strict_json
+from runner.backend_registry import BackendRegistry
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
 from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
@@ -40,6 +41,22 @@ def _registry() -> SkillRegistry:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
 
 
+def _backends() -> BackendRegistry:
+    try:
+        return BackendRegistry.default()
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
+def _backend(name: str) -> str:
+    """`name` when a backend plugin has it; exit 2 listing the registered ones otherwise."""
+    backends = _backends()
+    if name not in backends:
+        raise _fail(f"error: unknown backend {name!r}; registered backends: {', '.join(backends.names())}",
+                    EXIT_INVALID)
+    return name
+
+
 def _load_task(task: Path, root: Path | None, limits: YamlLimits) -> LoadedTask:
     try:
         return ConfigLoader(_registry(), root=root, limits=limits).load_task(task)
@@ -53,6 +70,8 @@ WorkersOpt = Annotated[Optional[int], typer.Option(min=1, help="Planning worker 
 RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
                                                       "(default: nearest folder with cells/ and objects/).")]
 ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
+BackendOpt = Annotated[Optional[str], typer.Option(
+    "--backend", help="Backend plugin to run on (default: the cell's `backend:`; see `shelfbot backends`).")]
 OutOpt = Annotated[Optional[Path], typer.Option(
     "--out", help="Folder receiving the <timestamp>/ run folders (default: <project root>/runs).")]
 
@@ -107,19 +126,20 @@ MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
 @_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
         workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
-        out: OutOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
+        out: OutOpt = None, backend: BackendOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
         max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
-    """Plan and execute every job of TASK on the embedded simulator."""
+    """Plan and execute every job of TASK on its cell's backend (the embedded simulator by default)."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
+    backend = _backend(backend or loaded.cell.backend)
     runs = _output(loaded, out)
     if dry_run:
         _plan(loaded, workers, runs)
         return
     try:
         result = run_task(loaded, workers=workers, runs=runs, registry=_registry(),
-                          progress=_progress)
+                          progress=_progress, backend=backend)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
@@ -212,6 +232,16 @@ def skills() -> None:
             typer.echo(f"    {param}: {kind} = {default!r}  {text}")
 
 
+@app.command()
+@_interruptible
+def backends() -> None:
+    """List the registered backend plugins, where each comes from, and what it is."""
+    registry = _backends()
+    for name in registry.names():
+        info = registry.get(name)
+        typer.echo(f"{name}  ({info.origin})\n    {info.summary}")
+
+
 LibraryOpt = Annotated[Path, typer.Option(help="Folder of product YAML files.")]
 
 
@@ -272,7 +302,7 @@ def objects_capture(name: str, library: LibraryOpt = Path("objects"),
                     grasp: Annotated[Optional[list[str]], typer.Option(help="Only this grasp (repeatable).")] = None
                     ) -> None:
     """Render and store a product's pre-grasp reference views (RGB + depth) on the simulator."""
-    from runner.capture import capture_product, job_pick_pose, pose_from_rpy, product_file
+    from runner.backends.sim.capture import capture_product, job_pick_pose, pose_from_rpy, product_file
 
     the_cell = _cell(cell)
     if (task is None) != (job is None) or (job is not None and pose is not None):
@@ -309,7 +339,7 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
                     EXIT_INVALID)
     rub = _registry().get("rub_calibration").cls()
     try:
-        result = rub.calibrate(the_cell, product, path, seed=seed)
+        result = _rub(rub, the_cell, product, path, seed)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     fit = result.calibration.fit
@@ -321,6 +351,16 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
         raise _fail("not written", EXIT_OK)
     result.rewrite.write()
     typer.echo(f"wrote {display_path(path)}")
+
+
+def _rub(rub, cell, product: ObjectConfig, path: Path, seed: int):
+    """The calibration skill's rub on the cell's backend, connected for it and closed after."""
+    backend = _backends().get(_backend(cell.backend)).create(cell, seed=seed)
+    backend.connect()
+    try:
+        return rub.calibrate(backend, cell, product, path)
+    finally:
+        backend.close()
 
 
 def _confirmed(question: str) -> bool:

@@ -28,21 +28,29 @@ T = TypeVar("T", bound=type)
 
 
 class RegistryError(ShelfbotError):
-    """A skill plugin is malformed or clashes with another one."""
+    """A plugin (a skill; `what` says which kind) is malformed or clashes with another one."""
 
-    def __init__(self, message: str, *, skill: str, origin: str) -> None:
-        super().__init__(f"skill {skill!r} from {origin}: {message}")
+    def __init__(self, message: str, *, skill: str, origin: str, what: str = "skill") -> None:
+        super().__init__(f"{what} {skill!r} from {origin}: {message}")
         self.skill = skill
         self.origin = origin
 
 
-class UnknownSkillError(ShelfbotError):
-    """A pipeline names a skill nobody registered."""
+class UnknownNameError(ShelfbotError):
+    """A name nobody registered (`what`: the kind of plugin); lists the registered ones."""
+
+    what = "plugin"
 
     def __init__(self, name: str, valid: Iterable[str]) -> None:
         self.name = name
         self.valid = sorted(valid)
-        super().__init__(f"unknown skill {name!r}; registered skills: {', '.join(self.valid)}")
+        super().__init__(f"unknown {self.what} {name!r}; registered {self.what}s: {', '.join(self.valid)}")
+
+
+class UnknownSkillError(UnknownNameError):
+    """A pipeline names a skill nobody registered."""
+
+    what = "skill"
 
 
 def skill(name: str) -> Callable[[T], T]:

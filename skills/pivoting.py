@@ -14,7 +14,7 @@ from typing import Callable
 
 import numpy as np
 
-from runner.backends.base import FingerWrench, pad_wrench_on_object
+from runner.api.observations import FingerWrench, pad_wrench_on_object
 from runner.execution.grasp_controller import GraspSample
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
 from skills.contact import (ContactParams, GraspEstimator, LimitSurface, PivotingConfig, PivotingController,

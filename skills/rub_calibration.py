@@ -5,6 +5,9 @@ speeds, back and forth, resting after each stroke. Per finger (the symmetric con
 (B.6)–(B.8)) the friction while sliding is f_tf = μ f_n + β_A π ρ² v_t (B.3); μ = f_tf / f_n
 at the end of the motion, when v_t = 0 (B.4); β_A from the sliding samples by (B.5), in least
 squares over every speed (skills.contact.identification.fit_rub).
+
+The backend holds the product through the contract (`runner.api.backend.RubbingBackend`): the
+simulator with its vise, a real cell with a clamp; this module never builds one itself.
 """
 
 from __future__ import annotations
@@ -16,14 +19,14 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.backends.base import FINGERS, pad_wrench_on_object
-from runner.backends.sim.sim_backend import SimBackend
+from runner.api.backend import Backend, RubbingBackend, RubRig
+from runner.api.observations import FINGERS, pad_wrench_on_object
 from runner.registry import skill
 from skills.catalog import RubCalibrationParams
 from runner.robot import Robot
+from skills.exceptions import NoRubRigError
 from skills.contact import RubFit, combine_fingers, fit_rub
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
-from skills.rub_rig import RubRig, SimRubRig
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 
 SAMPLE_EVERY = 2  # control ticks per recorded sample: the tactile rate (500 Hz at 1 ms ticks)
@@ -94,7 +97,7 @@ class _Rub:
             self.q_cmd = self.q_cmd + limited_joint_velocity(J, twist, self.q_cmd, robot.lower, robot.upper,
                                                              s.tick) * s.tick
             self.backend.command_joint_positions(self.q_cmd)
-            self.rig.hold(self.backend)
+            self.rig.hold()
             self.backend.advance(s.tick)
             if i % SAMPLE_EVERY == 0:
                 speed = abs(_grasp_speed(self.backend, robot, self.frame, axis))
@@ -104,7 +107,7 @@ class _Rub:
 def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
                       frame: str = "grasp_frame") -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
-    rig.grip(backend, settings.f_n)
+    rig.grip(settings.f_n)
     rub = _Rub(backend, robot, rig, settings, frame)
     rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
@@ -131,38 +134,42 @@ def estimate_friction(record: RubRecord, delta: float, gamma: float) -> RubFit:
     return fit_rub(record.f_t[keep], record.f_n[keep], v_t[keep], delta, gamma)
 
 
-class SimCalibration(NamedTuple):
+class Calibration(NamedTuple):
     """The fit, and the rub it came from."""
 
     fit: RubFit
     record: RubRecord
 
 
-def calibrate_on_sim(cell, product, grasp: str | None = None, settings: RubSettings = RubSettings(),
-                     seed: int = 0) -> SimCalibration:
-    """The rub of appendix B.2 on the simulator, in the product's `grasp` (default: its first), at home."""
+def calibrate_on(backend: Backend, cell, product, grasp: str | None = None,
+                 settings: RubSettings = RubSettings()) -> Calibration:
+    """The rub of appendix B.2 on a connected `backend`, in the product's `grasp` (default: its first).
+
+    The backend steps its clock by settings.tick [s]; its rig holds the product.
+    """
+    if not isinstance(backend, RubbingBackend):
+        raise NoRubRigError(backend)
     chosen = product.grasp(grasp) if grasp else product.grasps[0]
-    backend = SimBackend.from_cell(cell, seed=seed, dt=settings.tick)
     robot = Robot.load(cell.robot.urdf)
-    rig = SimRubRig(product, chosen.pose.matrix(), robot, cell.robot.grasp_frame, cell.robot.base.matrix()[:3, :3])
+    rig = backend.rub_rig(product, chosen.pose.matrix())
     record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
-    return SimCalibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)
+    return Calibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)
 
 
 class ProductCalibration(NamedTuple):
     """What `shelfbot calibrate NAME` shows and writes: the rub's fit and record, the file change."""
 
-    calibration: SimCalibration
+    calibration: Calibration
     rewrite: FrictionRewrite
 
 
-def calibrate_product(cell, product, product_yaml: Path, grasp: str | None = None,
-                      settings: RubSettings = RubSettings(), seed: int = 0) -> ProductCalibration:
-    """Rub the product on the simulator and prepare (not write) its YAML with the new μ and β_A.
+def calibrate_product(backend: Backend, cell, product, product_yaml: Path, grasp: str | None = None,
+                      settings: RubSettings = RubSettings()) -> ProductCalibration:
+    """Rub the product on `backend` and prepare (not write) its YAML with the new μ and β_A.
 
     Show `result.rewrite.diff()`, then `result.rewrite.write()` once the user agreed.
     """
-    calibration = calibrate_on_sim(cell, product, grasp, settings, seed)
+    calibration = calibrate_on(backend, cell, product, grasp, settings)
     return ProductCalibration(calibration, rewrite_friction(product_yaml, calibration.fit.mu,
                                                             calibration.fit.beta_A))
 
@@ -181,6 +188,6 @@ class RubCalibration:
         p = self.params
         return RubSettings(f_n=p.f_n, speeds=tuple(p.speeds), stroke=p.stroke, rest=p.rest)
 
-    def calibrate(self, cell, product, product_yaml: Path, seed: int = 0) -> ProductCalibration:
-        """calibrate_product with these parameters (on the simulator)."""
-        return calibrate_product(cell, product, product_yaml, self.params.grasp, self.settings(), seed)
+    def calibrate(self, backend: Backend, cell, product, product_yaml: Path) -> ProductCalibration:
+        """calibrate_product with these parameters on a connected `backend` (a RubbingBackend)."""
+        return calibrate_product(backend, cell, product, product_yaml, self.params.grasp, self.settings())

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from runner.backends.base import Intrinsics
+from runner.api.observations import Intrinsics
 from runner.registry import skill
 from skills.catalog import VisualServoParams
 from skills.servo.reference_view import ReferenceView, T_grasp_camera
@@ -21,7 +21,7 @@ class VisualServo:
     def run(self, ctx) -> ServoResult:
         """Servo from wherever R1 left the arm onto the grasp's pre-grasp view; the corrected object pose.
 
-        ctx fields read (by attribute): backend (runner.backends.base.Backend), robot
+        ctx fields read (by attribute): backend (runner.api.backend.Backend), robot
         (runner.robot.Robot), grasp (the loaded Grasp being executed, file paths resolved: its
         pregrasp pose, image and depth), cell (CellConfig: camera intrinsics and rate, frame
         names, robot base). The product itself is not needed: the grasp carries the view.

@@ -142,7 +142,7 @@ if sys.argv[1:]:
     registry.get(sys.argv[1]).cls
 # Pinocchio (and coal beneath it) stays: validation builds the cell's URDF with Robot.load, as run does.
 heavy = ("toppra", "scipy", "matplotlib", "cv2", "ompl", "rerun",
-         "runner.backends", "runner.planning", "runner.execution", "runner.capture",
+         "runner.backends", "runner.planning", "runner.execution",
          "skills.contact", "skills.servo", *(d.implementation.split(":")[0] for d in BUILTIN_SKILLS))
 held = [m for m in sys.modules if any(m == h or m.startswith(h + ".") for h in heavy)]
 print(" ".join(sorted(held)))

@@ -5,7 +5,7 @@
 Textures are synthetic packaging art (a colour, the product name, and shapes
 rich in corners so keypoint matching has something to hold on to). The
 pre-grasp reference images and depths are not made here: `shelfbot objects
-capture NAME` renders them on the simulator (runner/capture.py). Needs
+capture NAME` renders them on the simulator (runner/backends/sim/capture.py). Needs
 matplotlib (the dev extra).
 """
 

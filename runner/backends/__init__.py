@@ -1,17 +1,5 @@
-"""Backends the executor runs on: the `Backend` protocol and its embedded simulator (`sim/`)."""
+"""Backends the executor runs on: the embedded simulator (`sim/`), the built-in `sim` plugin.
 
-from runner.backends.base import (
-    FINGERS,
-    Backend,
-    BackendEvent,
-    FingerWrench,
-    GripperState,
-    Intrinsics,
-    JointState,
-    RGBDImage,
-    WristWrench,
-    pad_wrench_on_object,
-)
-
-__all__ = ["FINGERS", "Backend", "BackendEvent", "FingerWrench", "GripperState", "Intrinsics", "JointState",
-           "RGBDImage", "WristWrench", "pad_wrench_on_object"]
+The contract they implement lives in `runner.api` (`runner.api.backend.Backend`); plugins are
+found by `runner.backend_registry`.
+"""

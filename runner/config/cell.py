@@ -81,6 +81,8 @@ class CellConfig(StrictModel):
     tactile: TactileConfig = Field(default_factory=TactileConfig)
     camera: CameraConfig = Field(default_factory=CameraConfig)
     fixtures: list[Fixture] = Field(default_factory=list, description="Tray, shelves, desks, boxes.")
+    backend: Name = Field(default="sim", description="Backend plugin the cell runs on (`shelfbot backends` "
+                          "lists them; `run --backend` overrides it).")
 
     _unique_fixtures = unique_names("fixtures", "fixture")
 

@@ -20,6 +20,7 @@ from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
 from runner.config.yaml_limits import YamlLimits
 from runner.config.yaml_source import YamlSource, read_yaml
+from runner.backend_registry import BackendRegistry
 from runner.registry import SkillRegistry
 
 KINDS: dict[str, type[BaseModel]] = {
@@ -73,6 +74,7 @@ class ConfigLoader:
     registry: SkillRegistry
     root: Path | None = None
     limits: YamlLimits = field(default_factory=YamlLimits)
+    backends: BackendRegistry = field(default_factory=BackendRegistry.default)
     issues: list[ConfigIssue] = field(default_factory=list)
     _loaded: dict[Path, Any] = field(default_factory=dict)
     _sources: dict[Path, YamlSource] = field(default_factory=dict)
@@ -127,6 +129,9 @@ class ConfigLoader:
         if urdf not in self._urdfs:
             self._urdfs[urdf] = check_urdf(urdf)
         issues = robot_issues(src, cell, self._urdfs[urdf])
+        if cell.backend not in self.backends:
+            valid = ", ".join(self.backends.names())
+            issues.append(src.issue(("backend",), f"unknown backend {cell.backend!r}; registered: {valid}"))
         if issues:
             raise ConfigError(issues)
 

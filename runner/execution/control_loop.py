@@ -2,8 +2,8 @@
 
 Every sample the commanded joint state goes to the backend, time advances by the tactile
 period, both fingers are read and the grasp controller (when one is installed) turns them
-into a grasp-force set-point. New backend events are checked on every sample (a drop while
-holding ends the job), the commanded configuration is checked against the planner's
+into a grasp-force set-point. The backend's fault state and its new events are checked on every
+sample (a fault ends the job, as does a drop while holding), the commanded configuration is checked against the planner's
 collision world every few samples.
 """
 
@@ -13,8 +13,9 @@ from typing import Callable
 
 import numpy as np
 
-from runner.backends.base import Backend, BackendEvent
-from runner.execution.exceptions import CollisionFailure, ObjectDroppedFailure
+from runner.api.backend import Backend
+from runner.api.observations import BackendEvent
+from runner.execution.exceptions import BackendFaultFailure, CollisionFailure, ObjectDroppedFailure
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
 from runner.execution.joint_reference import CommandState, Reference
@@ -62,6 +63,7 @@ class ControlLoop:
         self._switch(reference)
         self.backend.command_joint_positions(self.command.q)
         self.backend.advance(self.period if period is None else period)
+        self._check_fault()
         now = self.backend.time()
         self.trace.add(now, self.command.q, self.backend.joint_state().position, self.pivot)
         if self.controller is not None:
@@ -86,6 +88,11 @@ class ControlLoop:
         f_n = self.controller.step(self.period, b.finger_wrench("left"), b.finger_wrench("right"))
         b.command_grasp_force(f_n)
         self.trace.add_grasp(now, self.controller.state)
+
+    def _check_fault(self) -> None:
+        fault = self.backend.fault()
+        if fault is not None:
+            raise BackendFaultFailure(f"{fault.kind}: {fault.message}", fault.time, fault=fault.kind)
 
     def _check_events(self) -> None:
         events = self.backend.events()

@@ -40,6 +40,12 @@ class ObjectDroppedFailure(JobFailure):
     kind = "object_dropped"
 
 
+class BackendFaultFailure(JobFailure):
+    """The backend reported a fault (runner.api.observations.BackendFault) during the job; data: its kind."""
+
+    kind = "backend_fault"
+
+
 class PivotNotHappenedFailure(JobFailure):
     """A pivoting segment ended with the object turned much less than planned."""
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import NamedTuple, Protocol, runtime_checkable
 
-from runner.backends.base import FingerWrench
+from runner.api.observations import FingerWrench
 
 
 class GraspSample(NamedTuple):

@@ -3,7 +3,8 @@
 Each pipeline stage names a registered skill; its parameters are validated against the
 skill's `Params` and the skill's `run(ctx) -> StageResult` is called with the job's
 StageContext (ctx.params holds the stage's parameters). A JobFailure raised anywhere ends
-the job with that named failure; Ctrl-C ends it as interrupted.
+the job with that named failure; Ctrl-C ends it as interrupted. A job that fails or is
+interrupted halts the backend (`Backend.stop()`) before its outcome is written.
 """
 
 from __future__ import annotations
@@ -15,8 +16,8 @@ from typing import Callable
 
 import numpy as np
 
-from runner.backends.base import Backend
-from runner.backends.exceptions import BackendError
+from runner.api.backend import Backend
+from runner.api.exceptions import BackendError
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
@@ -124,10 +125,19 @@ class JobExecutor:
             outcome.status, outcome.message = FAILED, str(error)
             outcome.failure = kind if isinstance(kind, str) else "execution_error"
             outcome.time = self.backend.time()
+        if outcome.status != SUCCESS:
+            self._halt(outcome)
         outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
         outcome.stages = [vars(s).copy() for s in trace.stages]
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
         return outcome, trace
+
+    def _halt(self, outcome: JobOutcome) -> None:
+        """Stop the backend after a failed or interrupted job; a refusal is kept in the outcome."""
+        try:
+            self.backend.stop()
+        except BackendError as error:
+            outcome.details = {**outcome.details, "stop_error": str(error)}
 
     def _run_stage(self, ctx: StageContext, stage: Stage) -> StageResult:
         skill, params = self.skills[stage.name]

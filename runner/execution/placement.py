@@ -8,7 +8,7 @@ TILT_TOLERANCE of the requested tilt are what was asked for; a fall, or any othe
 
 from __future__ import annotations
 
-from runner.backends.base import BackendEvent
+from runner.api.observations import BackendEvent
 from runner.config.task import Target
 from runner.execution.exceptions import JobFailure, PlacedOffFacingFailure, PlacedTiltedFailure
 

@@ -1,7 +1,7 @@
 """What every stage of a job sees: the backend, the plan, the commanded state, the grasp controller, the trace.
 
 Attribute names are the interface skills (also third-party ones) rely on:
-backend (runner.backends.base.Backend), robot (runner.robot.Robot), cell, product (ObjectConfig),
+backend (runner.api.backend.Backend), robot (runner.robot.Robot), cell, product (ObjectConfig),
 grasp (config Grasp), job (config Job), task (TaskConfig), plan (the chosen GraspAttempt),
 loop (ControlLoop: command, controller, step/follow/hold), trace (ExecutionTrace), params
 (the stage's validated Params), stage (its name), T_base_object (the object pose estimate,
@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from runner.backends.base import Backend
+from runner.api.backend import Backend
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig

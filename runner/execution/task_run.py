@@ -3,6 +3,9 @@
 The pure driver behind the CLI's `run` command. A signal (SIGINT, SIGTERM) during planning or
 execution still writes the report — with the jobs planned so far — and the recording of whatever
 ran (the interrupted job is marked); a signal while they are written waits for them.
+
+The backend is a plugin (`runner.backend_registry`): the cell's `backend:`, or the one named. It
+is connected before the first job and closed after the last, also when a signal cut the run short.
 """
 
 from __future__ import annotations
@@ -17,13 +20,13 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Callable
 
-from runner.backends.base import Backend
+from runner.api.backend import Backend
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
 from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.run_recording import RunRecording, product_poses
-from runner.execution.simulated_cell import ProductStager, simulated_cell
+from runner.execution.product_stager import ProductStager, task_backend
 from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, product_box, stock_boxes
 from runner.planning.task_plan import TaskPlan
@@ -158,8 +161,15 @@ class _Run:
         self.result.planning_wall = time.perf_counter() - wall
 
     def execute(self, backend_factory: Callable[[LoadedTask], Backend], stager: Callable) -> None:
-        """Execute the plan on a fresh backend, timing it."""
+        """Execute the plan on a fresh backend, connected first and closed at the end, timing it."""
         backend = backend_factory(self.loaded)
+        backend.connect()
+        try:
+            self._timed(backend, stager)
+        finally:
+            backend.close()
+
+    def _timed(self, backend: Backend, stager: Callable) -> None:
         result = self.result
         t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
@@ -171,19 +181,31 @@ class _Run:
             result.execution_cpu = time.process_time() - cpu
 
 
-def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend] = simulated_cell, *,
+def backend_of(loaded: LoadedTask, name: str | None = None,
+               backends: BackendRegistry | None = None) -> Callable[[LoadedTask], Backend]:
+    """The factory of the backend plugin `name` (default: the cell's `backend:`) for this task.
+
+    UnknownBackendError lists the registered names.
+    """
+    info = (backends or BackendRegistry.default()).get(name or loaded.cell.backend)
+    return task_backend(info.create)
+
+
+def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend] | None = None, *,
              workers: int | None = None, runs: Path | None = None, registry: SkillRegistry | None = None,
              plan: TaskPlan | None = None, progress: Callable[[str], None] = lambda _: None,
-             stager: Callable | None = None) -> RunResult:
+             stager: Callable | None = None, backend: str | None = None) -> RunResult:
     """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/.
 
     The run folder gets report.json and run.rrd; runs: the output folder (default
-    <project root>/runs). stager(backend, job) puts a job's product
-    into a simulated scene (default: ProductStager at the rough pick pose); a hardware backend
-    factory passes `lambda backend, job: None`.
+    <project root>/runs). backend_factory(loaded) builds the (unconnected) backend; default: the
+    plugin `backend` names, else the cell's `backend:` (backend_of). stager(backend, job) puts a
+    job's product into a simulated scene (default: ProductStager at the rough pick pose; a backend
+    without a scene is left alone).
     """
     started = datetime.now(timezone.utc)
     registry = registry or SkillRegistry.default()
+    backend_factory = backend_factory or backend_of(loaded, backend)
     robot = Robot.load(loaded.cell.robot.urdf)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)

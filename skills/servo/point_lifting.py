@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.backends.base import Intrinsics
+from runner.api.observations import Intrinsics
 
 
 class LiftedPoints(NamedTuple):

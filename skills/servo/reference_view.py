@@ -8,7 +8,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from runner.backends.base import Intrinsics
+from runner.api.observations import Intrinsics
 from runner.reference_image import depth_path_for, read_depth
 from runner.robot import Robot
 from skills.servo.exceptions import ReferenceViewError

@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.backends.base import Backend
+from runner.api.backend import Backend
 from runner.robot import Robot
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity

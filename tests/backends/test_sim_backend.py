@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.backends.base import FINGERS, Backend, pad_wrench_on_object
+from runner.api.backend import Backend
+from runner.api.observations import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry

@@ -5,7 +5,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from runner.capture import capture_product
+from runner.backends.sim.capture import capture_product
 from runner.config import ConfigLoader
 from runner.execution.task_run import run_task
 from runner.registry import SkillRegistry

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from runner.config.task import StockItem
-from runner.execution.simulated_cell import ProductStager
+from runner.execution.product_stager import ProductStager
 from runner.planning.task_planner import plan_task
 from tests.execution.conftest import execute, variant, with_product
 

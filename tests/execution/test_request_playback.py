@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from runner.execution.job_executor import JobExecutor
-from runner.execution.simulated_cell import ProductStager, simulated_cell
+from runner.backends.sim.plugin import simulated_cell
+from runner.execution.product_stager import ProductStager
 from runner.execution.task_run import job_obstacles
 from runner.planning.segment import PIVOTING
 from runner.robot import Robot

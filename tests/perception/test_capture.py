@@ -12,7 +12,7 @@ import pytest
 from typer.testing import CliRunner
 
 from runner.backends.sim.sim_backend import SimBackend
-from runner.capture import (UnknownJobError, UnknownProductError, averaged_frame, capture_product,
+from runner.backends.sim.capture import (UnknownJobError, UnknownProductError, averaged_frame, capture_product,
                             job_pick_pose, load_for_capture, pose_from_rpy, pregrasp_configuration,
                             product_file, reach)
 from runner.cli import app

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.backends.base import Intrinsics
+from runner.api.observations import Intrinsics
 from skills.servo.point_lifting import lift
 
 K = Intrinsics(615.0, 615.0, 320.0, 240.0, 640, 480)

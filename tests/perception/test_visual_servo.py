@@ -13,9 +13,9 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from runner.backends.base import Intrinsics
+from runner.api.observations import Intrinsics
 from runner.backends.sim.sim_backend import SimBackend
-from runner.capture import pregrasp_configuration, reach, tray_poses
+from runner.backends.sim.capture import pregrasp_configuration, reach, tray_poses
 from runner.robot import rot_z
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
 from skills.servo.point_servo import PointServo, PointServoSettings

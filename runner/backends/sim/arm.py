@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from runner.backends.exceptions import CommandError, UnknownFrameError
+from runner.api.exceptions import CommandError, UnknownFrameError
 from runner.backends.sim.in_hand_object import FrameMotion
 
 ARM_JOINTS = tuple(f"iiwa_joint_{i}" for i in range(1, 8))

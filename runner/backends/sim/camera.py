@@ -18,7 +18,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
-from runner.backends.base import Intrinsics, RGBDImage
+from runner.api.observations import Intrinsics, RGBDImage
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.object_truth import box_size
 

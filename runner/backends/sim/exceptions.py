@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from runner.backends.exceptions import BackendError
+from runner.api.exceptions import BackendError
 
 
 class SimError(BackendError):

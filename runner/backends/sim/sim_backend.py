@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
-from runner.backends.exceptions import BackendError, UnknownFrameError
+from runner.api.observations import (FINGERS, BackendEvent, BackendFault, FingerWrench, GripperState, JointState,
+                                     RGBDImage)
+from runner.api.exceptions import BackendError, UnknownFrameError
 from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
 from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
@@ -22,6 +23,7 @@ from runner.backends.sim.hand_geometry import REACH, HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
 from runner.backends.sim.object_truth import box_size, truth_from_config
 from runner.backends.sim.pushing import PushEpisode, push_step
+from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
@@ -62,6 +64,23 @@ class SimBackend:
         # Its own stream: looking (or not) at the camera leaves the tactile noise unchanged.
         backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng.spawn(1)[0])
         return backend
+
+    # -- lifecycle ------------------------------------------------------------------------
+    def connect(self) -> None:
+        """Nothing to reach: the plant is in this process."""
+
+    def close(self) -> None:
+        """Halt; the plant stays inspectable (its scene, its events) after the run."""
+        self.stop()
+
+    def stop(self) -> None:
+        """Hold the measured arm position and stop the fingers (a force set-point is cancelled)."""
+        self.sim.arm.command(self.sim.arm.q.copy())
+        self.sim.command_gripper_velocity(0.0)
+
+    def fault(self) -> BackendFault | None:
+        """Never: the simulated arm refuses bad commands with a CommandError instead."""
+        return None
 
     # -- clock ----------------------------------------------------------------------------
     def time(self) -> float:
@@ -214,6 +233,14 @@ class SimBackend:
         product = Product(name, obj, np.asarray(T_world_object, dtype=float))
         self.scene.products[name] = product
         return product
+
+    def has_product(self, name: str) -> bool:
+        """A product of that name is in the scene."""
+        return self.scene is not None and name in self.scene.products
+
+    def rub_rig(self, product, T_object_grasp: np.ndarray) -> SimRubRig:
+        """The vise holding `product` (ObjectConfig) in the grasp T_object_grasp (4, 4) for the rub of B.2."""
+        return SimRubRig(self, product, T_object_grasp)
 
     def attach_object(self, obj, T_object_grasp: np.ndarray, f_n: float | None = None) -> InHandObject:
         """Put a product between the pads in grasp T_object_grasp, already grasped with f_n [N] if given.

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.backends.base import BackendEvent, FingerWrench, GripperState
-from runner.backends.exceptions import UnknownFrameError
+from runner.api.observations import BackendEvent, FingerWrench, GripperState
+from runner.api.exceptions import UnknownFrameError
 from runner.backends.sim.arm import Arm
 from runner.backends.sim.contact_patch import PadParams, penetration_from_force
 from runner.backends.sim.exceptions import SimParameterError

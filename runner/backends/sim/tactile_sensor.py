@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.backends.base import FINGERS, FingerWrench
+from runner.api.observations import FINGERS, FingerWrench
 from runner.backends.sim.exceptions import SimParameterError
 
 BIAS_TIME_CONSTANT = 30.0  # [s] correlation time of the bias drift

@@ -1,4 +1,4 @@
-"""Errors of the backends: what the executor can catch when the robot (real or simulated) refuses."""
+"""Errors of the backend contract: what the executor catches when the robot (real or simulated) refuses."""
 
 from __future__ import annotations
 
@@ -24,3 +24,11 @@ class CommandError(BackendError):
     def __init__(self, message: str, value: object) -> None:
         super().__init__(f"{message}: {value!r}")
         self.value = value
+
+
+class BackendConnectionError(BackendError):
+    """A backend could not connect to (or cleanly close) its robot; names the backend."""
+
+    def __init__(self, backend: str, message: str) -> None:
+        super().__init__(f"backend {backend!r}: {message}")
+        self.backend = backend

@@ -1,11 +1,11 @@
-"""The backend-neutral helpers of base.py."""
+"""The backend-neutral helpers of the contract's observations (runner/api/observations.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from runner.backends.base import FingerWrench, Intrinsics, pad_wrench_on_object
+from runner.api.observations import FingerWrench, Intrinsics, pad_wrench_on_object
 
 
 def test_pad_wrench_on_object_is_the_reaction_moved_to_the_grasp_origin() -> None:

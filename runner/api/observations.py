@@ -1,13 +1,8 @@
-"""The `Backend` protocol the executor talks to, and the typed measurements it returns.
+"""The typed observations a backend returns: joint states, finger wrenches, gripper, RGB-D, events.
 
-Nothing here knows a simulator: a ROS 2 or hardware backend implements the same
-protocol. Conventions every backend keeps:
+Part of the contract (`runner.api`) that skills and backends import. Conventions:
 
 - SI units, radians; timestamps are backend clock time [s] from `Backend.time()`.
-- Time passes only through `Backend.advance(duration)` (a simulator integrates, a
-  hardware backend sleeps while its drivers run); commands are held in between.
-- The grasp force is the squeeze force f_n [N] each pad applies to the object
-  (equal on both pads); it is set through the gripper's velocity interface (appendix C).
 - Finger wrenches are what the object applies to each pad, in that finger's sensor
   frame `tactile_<finger>`: origin at the pad centre, z along the normal load (from the
   object into the pad, so f_z = f_n > 0), x along the grasp frame's x (approach).
@@ -17,7 +12,6 @@ protocol. Conventions every backend keeps:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -136,52 +130,12 @@ def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tu
     return np.array(f), np.array(t)
 
 
-@runtime_checkable
-class Backend(Protocol):
-    """Arm, force-controlled gripper, two tactile fingers, eye-in-hand RGB-D camera, a clock."""
+@dataclass(frozen=True)
+class BackendFault:
+    """A fault the backend is in (an emergency stop, a protective stop, a lost driver): while one is
+    reported no command is executed. `kind` names it (e.g. "protective_stop"), `message` says why,
+    `time` [s] is when it was raised (backend clock)."""
 
-    joint_names: tuple[str, ...]
-
-    def time(self) -> float:
-        """Backend clock [s]."""
-        ...
-
-    def advance(self, duration: float) -> None:
-        """Let `duration` [s] pass with the current commands held."""
-        ...
-
-    def command_joint_positions(self, q: np.ndarray) -> None:
-        """Stream an arm joint position set-point [rad], shape (n,)."""
-        ...
-
-    def joint_state(self) -> JointState:
-        """Latest arm joint state."""
-        ...
-
-    def command_grasp_force(self, f_n: float) -> None:
-        """Grasp (squeeze) force set-point [N], reached through the gripper's velocity interface."""
-        ...
-
-    def command_gripper_velocity(self, velocity: float) -> None:
-        """Open (>0) or close (<0) the pads at `velocity` [m/s]; cancels any force set-point."""
-        ...
-
-    def gripper_state(self) -> GripperState:
-        """Latest opening and grasp force."""
-        ...
-
-    def finger_wrench(self, finger: str) -> FingerWrench:
-        """Latest sample of the tactile sensor of `finger` (one of FINGERS)."""
-        ...
-
-    def T_grasp_finger(self, finger: str) -> np.ndarray:
-        """Pose of the finger's sensor frame in the grasp frame. Shape (4, 4)."""
-        ...
-
-    def rgbd(self) -> RGBDImage:
-        """Latest eye-in-hand RGB-D frame."""
-        ...
-
-    def events(self) -> list[BackendEvent]:
-        """Events since the start (drops, failed placements), oldest first."""
-        ...
+    kind: str
+    message: str
+    time: float
