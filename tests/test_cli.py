@@ -171,3 +171,18 @@ def test_calibrate_interrupted_at_the_question_writes_nothing(tmp_path):
     assert code == EXIT_INTERRUPTED and screen.rstrip().endswith("interrupted: not written")
     assert "Traceback" not in screen and "Aborted" not in screen
     assert (project / "objects" / "P_B.yaml").read_bytes() == before
+
+
+def test_backends_lists_the_builtin_simulator_with_its_origin():
+    result = runner.invoke(app, ["backends"])
+    assert result.exit_code == EXIT_OK
+    assert "sim  (built-in runner.backends.sim.plugin:sim_backend)" in result.output
+    assert "The embedded simulator" in result.output
+
+
+def test_run_on_an_unknown_backend_exits_2_listing_the_registered_ones(tmp_path):
+    result = runner.invoke(app, ["run", str(REPO / "tasks" / "refill.yaml"), "--backend", "ros2",
+                                 "--out", str(tmp_path)])
+    assert result.exit_code == EXIT_INVALID
+    assert "unknown backend 'ros2'; registered backends: sim" in result.output
+    assert list(tmp_path.iterdir()) == []  # refused before any run folder
