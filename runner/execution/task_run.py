@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Callable
 
 from runner.api.backend import Backend
+from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
 from runner.execution.job_executor import JobExecutor
