@@ -9,7 +9,7 @@ from runner.config.fixture import Box
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import CollisionFailure
 from runner.execution.execution_trace import ExecutionTrace
-from runner.execution.simulated_cell import simulated_cell
+from runner.backends.sim.plugin import simulated_cell
 from runner.robot import Robot
 from runner.world import World
 
