@@ -54,7 +54,7 @@ def main():
     ap = argparse.ArgumentParser(); ap.add_argument("--runs", type=int, default=3); ap.add_argument("--only", default="servo,capture,rub"); a = ap.parse_args()
     loader = ConfigLoader(SkillRegistry.default())
     cell = loader.load(ROOT / "cells/action_cube.yaml", "cell")
-    robot = Robot.load(cell.robot.urdf)
+    robot = Robot.from_cell(cell)
     products = {n: loader.load(ROOT / f"objects/{n}.yaml", "object") for n in NAMES}
     if "servo" in a.only: servo_all(cell, robot, products)
     if "capture" in a.only: capture_all(cell, a)
@@ -84,7 +84,7 @@ def frame_costs(cell, robot, products, a):
         intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
         ref = ReferenceView.load(grasp.pregrasp, intrinsics, T_grasp_camera(robot, cell.robot.grasp_frame, cell.robot.camera_frame))
         servo = PointServo(ref, PointServoSettings())
-        frame = be.sim.arm.params.camera_frame
+        frame = be.sim.arm.params.spec.camera_frame
         T_wc = be.sim.arm.T_world_frame(frame)
         image = be.camera.render(T_wc, be.scene, 0.0, frame)
         servo.step(image)  # sets the window, as in a run

@@ -31,9 +31,9 @@ from runner.planning.manipulator_planner import ManipulatorPlanner  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402
 from runner.planning.task_planner import plan_job  # noqa: E402
 from runner.registry import SkillRegistry  # noqa: E402
-from runner.robot import Robot  # noqa: E402
 from skills.pivot_move import PivotingPlan  # noqa: E402
 from tests.planning import scenes  # noqa: E402
+from tests.shipped import shipped_robot  # noqa: E402
 
 SCENES = {"alg1_standard": scenes.easy_place, "alg1_vertical_object_pivot": scenes.lying_to_standing,
           "alg1_gripper_pivot": scenes.narrow_shelf}
@@ -74,7 +74,7 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
 
 def bench_scenes(seeds: int) -> dict:
     """Algorithm 1 on the figure 4.11 scenes, over seeds; success = the expected branch."""
-    robot = Robot.load()
+    robot = shipped_robot()
     out = {}
     for kind, make in SCENES.items():
         times, ok = [], 0

@@ -22,16 +22,19 @@ from pathlib import Path
 import numpy as np
 
 from runner import strict_json
+from runner.config import ConfigLoader
 from runner.config.fixture import Box
 from runner.planning.exceptions import PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.vertical_object_planner import VerticalObjectPlanner
+from runner.registry import SkillRegistry
 from runner.robot import Robot
 from runner.world import HeldObject, World
 
 ANGLES: list[float | None] = [-math.pi / 2, -math.pi / 4, 0.0, math.pi / 4, math.pi / 2, None]
 LABELS = ["-pi/2", "-pi/4", "0", "pi/4", "pi/2", "free"]
+SHIPPED_CELL = Path(__file__).resolve().parent.parent / "cells" / "action_cube.yaml"
 DESKS = {"low": 0.2, "high": 0.9}
 HOME = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
 SIZE = np.array([0.06, 0.075, 0.19])       # object E stand-in, P_B-sized [m]
@@ -108,6 +111,15 @@ def table(results: dict[tuple[int, int], dict], rows: range = range(len(LABELS))
     return "\n".join(lines)
 
 
+def shipped_robot() -> Robot:
+    """The arm of the shipped cell (cells/action_cube.yaml), validated as `run` loads it."""
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(SHIPPED_CELL, "cell")
+    if cell is None:
+        raise SystemExit("\n".join(str(issue) for issue in loader.issues))
+    return Robot.from_cell(cell)
+
+
 def experiment_args(doc: str) -> argparse.Namespace:
     """--out (created), --seed and --time-limit, shared by the section 4.1.1 experiments."""
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
@@ -127,7 +139,7 @@ def grid(robot: Robot, obstacles: list, height: float, args: argparse.Namespace)
 
 def main() -> None:
     args = experiment_args(__doc__)
-    robot = Robot.load()
+    robot = shipped_robot()
     metrics = {}
     for name, height in DESKS.items():
         results = grid(robot, desk(height), height, args)

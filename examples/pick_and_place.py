@@ -47,14 +47,14 @@ def never_pivots(sequences: dict) -> bool:
 
 def grasped_from_above(run: ExampleRun) -> bool:
     """At the grasp (end of R2) the approach axis x of the grasp frame points down (within 25°)."""
-    robot = Robot.load(run.loaded.cell.robot.urdf)
+    robot = Robot.from_cell(run.loaded.cell)
     q = next(r for r in run.plan.jobs[0].chosen.requests if r.name == "R2").segments[-1].q_end
     return bool(robot.T_world_grasp(q)[2, 0] < -np.cos(np.radians(25.0)))
 
 
 def camera_below_grasp(run: ExampleRun) -> bool:
     """At the end of R5 (the place) the eye-in-hand camera is below the grasp frame (camera upside down)."""
-    robot = Robot.load(run.loaded.cell.robot.urdf)
+    robot = Robot.from_cell(run.loaded.cell)
     q = robot.full_q(run.plan.jobs[0].chosen.requests[-1].segments[-1].q_end)
     cell = run.loaded.cell
     return bool(robot.frame_pose(q, cell.robot.camera_frame)[2, 3] < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3])

@@ -37,7 +37,7 @@ from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segmen
 from runner.planning.task_plan import RequestResult, TaskPlan  # noqa: E402
 from runner.planning.task_planner import plan_task  # noqa: E402
 from runner.planning.vertical_object_planner import modality_switches  # noqa: E402
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, Robot, hanging_angle  # noqa: E402
+from runner.robot import PIVOT_SPEED, Robot, hanging_angle  # noqa: E402
 from runner.world import HeldObject, World  # noqa: E402
 
 TASK = "reliability/hold_p_b.yaml"
@@ -127,7 +127,7 @@ def motion_legs(robot: Robot, q_hold: np.ndarray, motion: Motion) -> tuple[np.nd
 
 
 def planned_transfer(planner: ManipulatorPlanner, q_lift: np.ndarray, q_hold: np.ndarray, opening: float) -> Segment:
-    """A collision-free, TOPPRA-timed fixed-grasp move q_lift → q_hold (7,) [rad] through OMPL, as R3 is planned."""
+    """A collision-free, TOPPRA-timed fixed-grasp move q_lift → q_hold (n,) [rad] through OMPL, as R3 is planned."""
     robot = planner.robot
     q0 = robot.full_q(q_lift, 0.0, opening)
     arm = robot.index.arm
@@ -146,7 +146,7 @@ def motion_program(planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldOb
     T_hold = robot.T_world_grasp(q_lift)
     T_hold[:3, 3] = HOLD_POSITION
     arm = robot.index.arm
-    for q in ik_solutions(robot, GRASP_FRAME, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)):
+    for q in ik_solutions(robot, robot.grasp_frame, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)):
         try:
             motions = [segment(robot, held.com_grasp0, m.name, *motion_legs(robot, q[arm], m)) for m in MOTIONS]
         except InterpolationError:
@@ -223,7 +223,7 @@ def main(out: Path) -> dict:
     plan = plan_task(loaded.task, loaded.products, loaded.cell)
     chosen = plan.jobs[0].chosen
     product = loaded.products[plan.jobs[0].product]
-    robot = Robot.load(loaded.cell.robot.urdf)
+    robot = Robot.from_cell(loaded.cell)
     held = held_object(product, product.grasp(chosen.grasp))
     settings = loaded.task.planner
     planner = ManipulatorPlanner(robot, World(robot, fixture_boxes(loaded.cell), held),

@@ -13,10 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from desk_experiment import ANGLES, LABELS, experiment_args, grid, table, translation
+from desk_experiment import ANGLES, LABELS, experiment_args, grid, shipped_robot, table, translation
 from runner import strict_json
 from runner.config.fixture import Box
-from runner.robot import Robot
 
 LAYERS = (0.2, 0.45, 0.7, 0.9)
 CLEARANCE = 0.3   # board to the board above [m]
@@ -37,7 +36,7 @@ def shelf(height: float) -> list[Box]:
 
 def main() -> None:
     args = experiment_args(__doc__)
-    robot = Robot.load()
+    robot = shipped_robot()
     metrics = {}
     for height in LAYERS:
         results = grid(robot, shelf(height), height, args)

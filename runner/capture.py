@@ -60,7 +60,7 @@ class UnknownJobError(ShelfbotError):
 
 @dataclass(frozen=True, eq=False)
 class CapturedView:
-    """One stored view: grasp name, its files, camera pose T_world_camera (4, 4), arm q (7,) [rad],
+    """One stored view: grasp name, its files, camera pose T_world_camera (4, 4), arm q (n,) [rad],
     and those of its files the capture wrote (the others held the view already)."""
 
     grasp: str
@@ -151,7 +151,7 @@ def tray_poses(cell, product: ObjectConfig, count: int = 5, R_world_object: np.n
 
 def pregrasp_configuration(robot: Robot, cell, grasp, T_world_object: np.ndarray,
                            rng: np.random.Generator) -> np.ndarray | None:
-    """Arm angles (7,) [rad] putting the grasp frame at the grasp's pre-grasp, or None when out of reach."""
+    """Arm angles (n,) [rad] putting the grasp frame at the grasp's pre-grasp, or None when out of reach."""
     T_base_pregrasp = np.linalg.solve(cell.robot.base.matrix(), T_world_object @ grasp.pregrasp.pose.matrix())
     template = robot.full_q(np.asarray(cell.robot.home))
     solutions = ik_solutions(robot, cell.robot.grasp_frame, T_base_pregrasp, template, robot.index.arm, rng)
@@ -159,7 +159,7 @@ def pregrasp_configuration(robot: Robot, cell, grasp, T_world_object: np.ndarray
 
 
 def reach(backend: SimBackend, q: np.ndarray) -> None:
-    """Stream q (7,) [rad] and let the arm settle on it."""
+    """Stream q (n,) [rad] and let the arm settle on it."""
     backend.command_joint_positions(q)
     deadline = backend.time() + SETTLE_TIMEOUT
     while backend.time() < deadline and np.max(np.abs(backend.joint_state().position - q)) > SETTLE_TOLERANCE:
@@ -241,7 +241,7 @@ def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.
         T = np.asarray(T_world_object, float)
         on_tray = tray_poses(cell, product, R_world_object=T[:3, :3])
         poses = on_tray if np.allclose(T[:3, 3], 0.0) else [T, *on_tray]  # an orientation only: on the tray
-    robot = Robot.load(cell.robot.urdf)
+    robot = Robot.from_cell(cell)
     rng = np.random.default_rng(seed)
     return [capture_view(robot, cell, product, g, rng, seed, poses) for g in chosen]
 

@@ -111,7 +111,7 @@ def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None
             progress: Callable[[str], None] = lambda _: None) -> DryRun:
     """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs)."""
     started = datetime.now(timezone.utc)
-    robot = Robot.load(loaded.cell.robot.urdf)  # first: a model that fails leaves no run folder
+    robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     plan, interruption = plan_until_interrupted(loaded.task, loaded.products, loaded.cell,
                                                 workers=workers, progress=progress)
     with deferred() as opening:  # the folder and its open recording exist together or not at all

@@ -15,16 +15,12 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
+from runner.api.robot_spec import RobotSpec, joint_positions
+from runner.config.cell import CellConfig
 from runner.exceptions import RobotModelError
 
-ARM_JOINTS = tuple(f"iiwa_joint_{i}" for i in range(1, 8))
-FINGER_JOINTS = ("wsg_finger_left_joint", "wsg_finger_right_joint")
-GRASP_FRAME = "grasp_frame"
 PIVOT_JOINT = "pivot_joint"
 PIVOT_FRAME = "pivot_frame"
-DEFAULT_URDF = Path(__file__).resolve().parent.parent / "cells" / "urdf" / "iiwa7_wsg50.urdf"
-# KUKA publishes no joint acceleration limits; these are conservative planning values [rad/s^2].
-DEFAULT_ACCELERATION = (3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0)
 # The virtual joint can turn freely through the half-plane below the grasp point [rad].
 PIVOT_LIMIT = np.pi
 # Pivoting is driven by gravity at low grasp force; the planner never asks for more [rad/s].
@@ -34,26 +30,27 @@ PIVOT_SPEED = 1.0
 class JointIndex(NamedTuple):
     """Positions of the arm, finger and pivot coordinates in the augmented q vector."""
 
-    arm: np.ndarray      # (7,) int
-    fingers: np.ndarray  # (2,) int
+    arm: np.ndarray      # (n,) int, n arm joints in RobotSpec.arm_joints order
+    fingers: np.ndarray  # (f,) int
     pivot: int
 
 
 class EngineGaps(NamedTuple):
-    """What of the engine's joints and frames a URDF model lacks (each list empty when all is there)."""
+    """What of the spec's joints and frames a URDF model lacks (each list empty when all is there)."""
 
-    arm: list[str]               # ARM_JOINTS not in the model
-    fingers: list[str]           # FINGER_JOINTS not in the model
-    frames: list[str]            # GRASP_FRAME, when not in the model
+    arm: list[str]               # spec arm joints not in the model
+    fingers: list[str]           # spec finger joints not in the model
+    frames: list[str]            # the spec's grasp and camera frames not in the model
     multi_coordinate: list[str]  # named joints with more than one coordinate (continuous, planar, ...)
 
 
-def engine_gaps(model: pin.Model) -> EngineGaps:
-    """The engine's joint and frame names that `model` lacks, or has as multi-coordinate joints."""
-    present = [n for n in (*ARM_JOINTS, *FINGER_JOINTS) if model.existJointName(n)]
-    return EngineGaps([n for n in ARM_JOINTS if n not in present],
-                      [n for n in FINGER_JOINTS if n not in present],
-                      [] if model.existFrame(GRASP_FRAME) else [GRASP_FRAME],
+def engine_gaps(model: pin.Model, spec: RobotSpec) -> EngineGaps:
+    """The spec's joint and frame names that `model` lacks, or has as multi-coordinate joints."""
+    present = [n for n in (*spec.arm_joints, *spec.finger_joints) if model.existJointName(n)]
+    frames = (spec.grasp_frame, spec.camera_frame)
+    return EngineGaps([n for n in spec.arm_joints if n not in present],
+                      [n for n in spec.finger_joints if n not in present],
+                      [f for f in frames if not model.existFrame(f)],
                       [n for n in present if model.joints[model.getJointId(n)].nq != 1])
 
 
@@ -62,17 +59,17 @@ def link_names(model: pin.Model) -> list[str]:
     return [f.name for f in model.frames if f.type == pin.FrameType.BODY]
 
 
-def _require_engine_names(model: pin.Model, urdf: Path) -> None:
-    """Raise RobotModelError naming every joint or frame the engine needs that `model` lacks."""
-    gaps = engine_gaps(model)
+def _require_engine_names(model: pin.Model, spec: RobotSpec) -> None:
+    """Raise RobotModelError naming every joint or frame of the spec that `model` lacks."""
+    gaps = engine_gaps(model, spec)
     if any(gaps):
-        raise RobotModelError(urdf, gaps, list(model.names)[1:], link_names(model))
+        raise RobotModelError(spec.urdf, gaps, list(model.names)[1:], link_names(model))
 
 
-def _add_pivot_joint(model: pin.Model) -> pin.Model:
+def _add_pivot_joint(model: pin.Model, grasp_frame: str) -> pin.Model:
     """r_v from r_s: a revolute joint about grasp z placed at the grasp frame (4.2)."""
     augmented = pin.Model(model)
-    grasp = augmented.frames[augmented.getFrameId(GRASP_FRAME)]
+    grasp = augmented.frames[augmented.getFrameId(grasp_frame)]
     joint_id = augmented.addJoint(grasp.parentJoint, pin.JointModelRZ(), grasp.placement,
                                   PIVOT_JOINT, np.array([10.0]), np.array([PIVOT_SPEED]),
                                   np.array([-PIVOT_LIMIT]), np.array([PIVOT_LIMIT]))
@@ -81,49 +78,68 @@ def _add_pivot_joint(model: pin.Model) -> pin.Model:
     return augmented
 
 
-def _joint_index(model: pin.Model) -> JointIndex:
-    """Index arrays into q for the named joints."""
-    idx = lambda name: model.joints[model.getJointId(name)].idx_q  # noqa: E731
-    return JointIndex(np.array([idx(n) for n in ARM_JOINTS]), np.array([idx(n) for n in FINGER_JOINTS]),
-                      idx(PIVOT_JOINT))
+def _joint_index(model: pin.Model, spec: RobotSpec) -> JointIndex:
+    """Index arrays into q for the spec's joints and the pivot."""
+    return JointIndex(joint_positions(model, spec.arm_joints), joint_positions(model, spec.finger_joints),
+                      int(joint_positions(model, (PIVOT_JOINT,))[0]))
 
 
 @dataclass(frozen=True, eq=False)
 class Robot:
     """The arm in its two kinematic models; all poses are 4x4 in the base frame `world`."""
 
-    standard: pin.Model            # r_s: 7 arm + 2 finger coordinates
+    standard: pin.Model            # r_s: the URDF's arm and finger coordinates
     augmented: pin.Model           # r_v: r_s + pivot_joint
     collision_model: pin.GeometryModel  # primitives of r_v (the pivot body holds none)
     index: JointIndex
-    acceleration_limits: np.ndarray  # (7,) [rad/s^2]
-    urdf: Path
+    acceleration_limits: np.ndarray  # (n,) [rad/s^2]
+    spec: RobotSpec
     data: pin.Data = field(repr=False)
 
     @classmethod
-    def load(cls, urdf: Path | str = DEFAULT_URDF,
-             acceleration_limits: tuple[float, ...] = DEFAULT_ACCELERATION) -> "Robot":
-        """Build r_s from the URDF and r_v from r_s; RobotModelError when it lacks the engine's names."""
-        standard = pin.buildModelFromUrdf(str(urdf))
-        _require_engine_names(standard, Path(urdf))
-        augmented = _add_pivot_joint(standard)
-        collision = pin.buildGeomFromUrdf(standard, str(urdf), pin.COLLISION)
-        return cls(standard, augmented, collision, _joint_index(augmented),
-                   np.asarray(acceleration_limits, float), Path(urdf), augmented.createData())
+    def load(cls, spec: RobotSpec) -> "Robot":
+        """Build r_s from the spec's URDF and r_v from r_s; RobotModelError when it lacks the spec's names."""
+        urdf = str(spec.urdf)
+        standard = pin.buildModelFromUrdf(urdf)
+        _require_engine_names(standard, spec)
+        augmented = _add_pivot_joint(standard, spec.grasp_frame)
+        collision = pin.buildGeomFromUrdf(standard, urdf, pin.COLLISION)
+        return cls(standard, augmented, collision, _joint_index(augmented, spec),
+                   np.asarray(spec.acceleration_limits, float), spec, augmented.createData())
+
+    @classmethod
+    def from_cell(cls, cell: CellConfig) -> "Robot":
+        """The robot of a cell (runner.config.cell.CellConfig): `load` of its RobotSpec."""
+        return cls.load(RobotSpec.from_cell(cell))
+
+    @property
+    def urdf(self) -> Path:
+        """The URDF both models were built from."""
+        return self.spec.urdf
+
+    @property
+    def grasp_frame(self) -> str:
+        """The frame the planner moves: the cell's grasp frame."""
+        return self.spec.grasp_frame
+
+    @property
+    def n_arm(self) -> int:
+        """Number of arm joints n."""
+        return self.spec.n_arm
 
     @property
     def lower(self) -> np.ndarray:
-        """Arm lower joint limits (7,) [rad]."""
+        """Arm lower joint limits (n,) [rad]."""
         return self.augmented.lowerPositionLimit[self.index.arm]
 
     @property
     def upper(self) -> np.ndarray:
-        """Arm upper joint limits (7,) [rad]."""
+        """Arm upper joint limits (n,) [rad]."""
         return self.augmented.upperPositionLimit[self.index.arm]
 
     @property
     def velocity_limits(self) -> np.ndarray:
-        """Arm joint speed limits (7,) [rad/s]."""
+        """Arm joint speed limits (n,) [rad/s]."""
         return self.augmented.velocityLimit[self.index.arm]
 
     def full_q(self, arm: np.ndarray, pivot: float = 0.0, opening: float = 0.04) -> np.ndarray:
@@ -141,8 +157,8 @@ class Robot:
         return self.data.oMf[frame_id].homogeneous.copy()
 
     def T_world_grasp(self, arm: np.ndarray) -> np.ndarray:
-        """Grasp frame pose (4x4) for arm angles (7,) [rad]."""
-        return self.frame_pose(self.full_q(arm), GRASP_FRAME)
+        """Grasp frame pose (4x4) for arm angles (n,) [rad]."""
+        return self.frame_pose(self.full_q(arm), self.grasp_frame)
 
 
 def rot_z(angle: float) -> np.ndarray:

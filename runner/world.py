@@ -23,7 +23,7 @@ import pinocchio as pin
 from runner.config.fixture import Box
 from runner.config.placement import CONTACT_ALLOWANCE
 from runner.planning.exceptions import NoHeldObjectError
-from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
+from runner.robot import PIVOT_JOINT, Robot
 
 HELD_OBJECT = "held_object"
 # The held object starts on its support and ends on the shelf board; shrinking its collision box
@@ -70,20 +70,20 @@ def _adjacent(model: pin.Model, a: int, b: int) -> bool:
     return a == b or model.parents[a] == b or model.parents[b] == a
 
 
-def _finger_joint_ids(model: pin.Model) -> set[int]:
-    """Joint ids of the two prismatic fingers."""
-    return {model.getJointId(name) for name in FINGER_JOINTS}
+def _finger_joint_ids(robot: Robot) -> set[int]:
+    """Joint ids of the prismatic fingers."""
+    return {robot.augmented.getJointId(name) for name in robot.spec.finger_joints}
 
 
-def _wanted(model: pin.Model, geom: pin.GeometryModel, i: int, j: int) -> bool:
+def _wanted(robot: Robot, geom: pin.GeometryModel, i: int, j: int) -> bool:
     """Whether pair (i, j) can collide in a way that matters."""
     oi, oj = geom.geometryObjects[i], geom.geometryObjects[j]
     if HELD_OBJECT in (oi.name, oj.name):
         other = oj if oi.name == HELD_OBJECT else oi
-        return other.parentJoint not in _finger_joint_ids(model)
+        return other.parentJoint not in _finger_joint_ids(robot)
     if oi.parentJoint == 0 and oj.parentJoint == 0:
         return False
-    return not _adjacent(model, oi.parentJoint, oj.parentJoint)
+    return not _adjacent(robot.augmented, oi.parentJoint, oj.parentJoint)
 
 
 def _box_object(box: Box) -> pin.GeometryObject:
@@ -126,7 +126,7 @@ class World:
         n = len(self.geom.geometryObjects)
         for i in range(n):
             for j in range(i + 1, n):
-                if _wanted(self.robot.augmented, self.geom, i, j):
+                if _wanted(self.robot, self.geom, i, j):
                     self.geom.addCollisionPair(pin.CollisionPair(i, j))
 
     def pair_margin(self, i: int, j: int) -> float:

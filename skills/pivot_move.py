@@ -18,7 +18,7 @@ from runner.planning.timing import time_path
 from runner.planning.trajectory_check import check_timed_path
 from runner.registry import skill
 from skills.catalog import PivotMoveParams
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+from runner.robot import PIVOT_SPEED, hanging_angle, rot_z
 
 # FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
 VERTICAL_PIVOT_THRESHOLD = 0.05
@@ -66,7 +66,7 @@ class PivotingPlan:
 
     def __call__(self, q0: np.ndarray, T_world_goal: np.ndarray, theta0: float = 0.0,
                  constraints: Sequence[PathConstraint] = ()) -> PivotResult:
-        """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) for arm q0 (7,) [rad] with the virtual joint at theta0 [rad]."""
+        """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) for arm q0 (n,) [rad] with the virtual joint at theta0 [rad]."""
         q_tilde = self.robot.full_q(q0, theta0, self._opening())                # lines 2-4
         try:                                                                      # line 5
             plan = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints)
@@ -98,7 +98,7 @@ class PivotingPlan:
 
     def vertical_object_pivoting(self, q_tilde: np.ndarray) -> float:
         """Virtual joint angle with the CoM below the grasp point at the current arm pose (4.1) [rad]."""
-        R_world_grasp = self.robot.frame_pose(q_tilde, GRASP_FRAME)[:3, :3]
+        R_world_grasp = self.robot.frame_pose(q_tilde, self.robot.grasp_frame)[:3, :3]
         return hanging_angle(R_world_grasp, self.world.held.com_grasp0)
 
     def _hold(self, q0: np.ndarray, theta0: float, theta_v: float, planning_time: float) -> Segment:
@@ -145,7 +145,7 @@ class PivotingPlan:
                           constraints: Sequence[PathConstraint], iterations: int) -> PivotResult:
         """Lines 19-24 for the relative angle of q_v; an OMPL fixed-grasp plan gets `iterations`."""
         started = time.perf_counter()
-        T_world_grasp0 = self.robot.frame_pose(q_tilde, GRASP_FRAME)
+        T_world_grasp0 = self.robot.frame_pose(q_tilde, self.robot.grasp_frame)
         c_p = [*constraints, GraspPointBox(T_world_grasp0[:3, 3],
                                            np.full(3, GRASP_POINT_TOLERANCE))]    # line 19
         T_object_grasp_v = np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-q_v[self.robot.index.pivot])
@@ -191,12 +191,12 @@ class PivotingPlan:
                                 SLIPPING_AVOIDANCE, time.perf_counter() - started)
 
     def _pivot_valid(self, q_template: np.ndarray, constraints: Sequence[PathConstraint]):
-        """Validity of x = (arm (7,), virtual joint) during a pivot: collision-free, constraints met."""
-        arm, piv = self.robot.index.arm, self.robot.index.pivot
+        """Validity of x = (arm (n,), virtual joint) during a pivot: collision-free, constraints met."""
+        arm, piv, n = self.robot.index.arm, self.robot.index.pivot, self.robot.n_arm
 
         def valid(x: np.ndarray) -> bool:
             q = q_template.copy()
-            q[arm], q[piv] = x[:7], x[7]
+            q[arm], q[piv] = x[:n], x[n]
             return not self.world.in_collision(q) and all(c(self.robot, q) for c in constraints)
         return valid
 
@@ -210,7 +210,7 @@ class PivotingPlan:
         valid = self._pivot_valid(q_tilde, c_p)
         arm = self.robot.index.arm
         hanging = lambda q: valid(np.r_[q[arm], self.vertical_object_pivoting(q)])  # noqa: E731
-        path = cartesian_path(self.robot, GRASP_FRAME, q_tilde, T_g, arm, hanging, self.planner.ik)
+        path = cartesian_path(self.robot, self.robot.grasp_frame, q_tilde, T_g, arm, hanging, self.planner.ik)
         pivots = np.unwrap(np.r_[theta0, [self.vertical_object_pivoting(q) for q in path]])
         joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
         v_max = np.r_[self.robot.velocity_limits, self._pivot_speed()]
@@ -218,7 +218,8 @@ class PivotingPlan:
         bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
         timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01, bounds=bounds)
         check_timed_path(timed.t, timed.q, timed.qd, *bounds, v_max, valid)
-        return constant_segment("gripper_pivot", timed.t, timed.q[:, :7], timed.q[:, 7], PIVOTING,
+        n = self.robot.n_arm
+        return constant_segment("gripper_pivot", timed.t, timed.q[:, :n], timed.q[:, n], PIVOTING,
                                 time.perf_counter() - started)
 
 

@@ -102,10 +102,10 @@ class _Rub:
 
 
 def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
-                      frame: str = "grasp_frame") -> RubRecord:
+                      frame: str | None = None) -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
     rig.grip(backend, settings.f_n)
-    rub = _Rub(backend, robot, rig, settings, frame)
+    rub = _Rub(backend, robot, rig, settings, robot.grasp_frame if frame is None else frame)
     rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
         twist = np.zeros(6)
@@ -143,7 +143,7 @@ def calibrate_on_sim(cell, product, grasp: str | None = None, settings: RubSetti
     """The rub of appendix B.2 on the simulator, in the product's `grasp` (default: its first), at home."""
     chosen = product.grasp(grasp) if grasp else product.grasps[0]
     backend = SimBackend.from_cell(cell, seed=seed, dt=settings.tick)
-    robot = Robot.load(cell.robot.urdf)
+    robot = Robot.from_cell(cell)
     rig = SimRubRig(product, chosen.pose.matrix(), robot, cell.robot.grasp_frame, cell.robot.base.matrix()[:3, :3])
     record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
     return SimCalibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)

@@ -37,10 +37,10 @@ class SimRubRig:
     single plant steps. Reads the simulator's object state: simulator-only by nature.
     """
 
-    def __init__(self, product, T_object_grasp: np.ndarray, robot: Robot, grasp_frame: str = "grasp_frame",
+    def __init__(self, product, T_object_grasp: np.ndarray, robot: Robot, grasp_frame: str | None = None,
                  R_world_base: np.ndarray | None = None, tau: float = 2e-3, k_p: float = 50.0) -> None:
         self.product, self.T_object_grasp = product, np.asarray(T_object_grasp, float)
-        self.robot, self.grasp_frame = robot, grasp_frame
+        self.robot, self.grasp_frame = robot, robot.grasp_frame if grasp_frame is None else grasp_frame
         self.R_world_base = np.eye(3) if R_world_base is None else np.asarray(R_world_base)
         self.tau, self.k_p = tau, k_p
         self._p0: np.ndarray | None = None  # gripped CoM position in the world [m] (3,)
@@ -52,7 +52,7 @@ class SimRubRig:
 
     def _com_world(self, backend) -> np.ndarray:
         obj, sim = backend.sim.object, backend.sim
-        T_world_grasp = sim.arm.T_world_frame(sim.arm.params.grasp_frame)
+        T_world_grasp = sim.arm.T_world_frame(sim.arm.params.spec.grasp_frame)
         return T_world_grasp[:3, :3] @ np.array([obj.c[0], obj.c[1], 0.0]) + T_world_grasp[:3, 3]
 
     def hold(self, backend) -> None:

@@ -12,10 +12,27 @@ from runner.config.types import unique_names, IDENTITY_POSE, Name, NonNegativeFl
 
 
 class RobotConfig(StrictModel):
-    """The arm and the frames the planner and executor use."""
+    """The arm and the frames the planner and executor use.
+
+    The joints and hand links are required, not derived from the URDF: `arm_joints` fixes the order
+    of `home` and of every joint vector the engine reports, which a URDF's tree does not say to
+    the user writing `home`; and a URDF may hold more than the arm (a rail, a pan-tilt camera, a
+    second arm), where a guess would silently drive the wrong joints. Named, each is checked
+    against the URDF by `validate`, which lists the valid names.
+    """
 
     urdf: FileRef = Field(description="URDF of arm + gripper + camera, relative to this file.")
     base: Pose = Field(default=IDENTITY_POSE, description="T_world_base of the robot base [m, rad].")
+    arm_joints: list[str] = Field(min_length=1, description="The arm's URDF joints, base to flange: the "
+                                  "order of `home` and of every joint vector (one coordinate each).")
+    finger_joints: list[str] = Field(min_length=1, description="The gripper's prismatic URDF finger "
+                                     "joints, each at half the opening.")
+    hand_links: list[str] = Field(min_length=1, description="URDF links of the hand (palm, fingers, "
+                                  "pads, camera) whose collision shapes touch products in the simulator.")
+    pad_links: list[str] = Field(min_length=1, description="URDF links of the fingertip pads, whose "
+                                 "rubber grips a product with its own friction.")
+    acceleration_limits: list[PositiveFloat] = Field(min_length=1, description="Acceleration limit "
+                                                     "per arm joint [rad/s^2] (URDFs carry none).")
     home: list[float] = Field(min_length=1, description="Home joint configuration, one value per arm joint [rad].")
     grasp_frame: str = Field(default="grasp_frame", description="URDF frame between the pads; z = actuation axis.")
     camera_frame: str = Field(default="camera_optical_frame", description="URDF frame of the eye-in-hand camera.")

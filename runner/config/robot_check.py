@@ -1,9 +1,11 @@
-"""Whether a cell's robot is one the engine can drive: its URDF loaded exactly as `run` loads it.
+"""Whether a cell's robot is one the engine can drive: its URDF loaded as `run` loads it.
 
-The URDF goes through `Robot.load`, the very call `run` makes; what it cannot load, or loads
-without the joints and frames the engine relies on (runner.robot: ARM_JOINTS, FINGER_JOINTS,
-GRASP_FRAME) and the cell names (grasp_frame, camera_frame), becomes located issues: at the
-cell's `robot` lines, and at the URDF's own line where one element is at fault.
+The URDF is parsed by Pinocchio, models and collision shapes, as `Robot.load` parses it; what it
+cannot load becomes located issues at the cell's `robot.urdf` line, or at the URDF's own line where
+one element is at fault. Then every name the cell gives (runner.api.RobotSpec: arm and finger
+joints, hand and pad links, grasp and camera frames) is checked against that model, each at its
+own line in the cell, listing the names the URDF has; and home and the acceleration limits must
+have one value per arm joint, home within the joint limits.
 """
 
 from __future__ import annotations
@@ -12,21 +14,23 @@ import difflib
 from pathlib import Path
 from typing import NamedTuple
 
+import pinocchio as pin
+
 from runner.config.captured_stderr import captured_stderr
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigIssue
 from runner.config.urdf_source import UrdfLink, UrdfSource, UrdfSyntaxError, read_urdf
 from runner.config.yaml_source import Position, YamlSource
-from runner.exceptions import RobotModelError
-from runner.robot import ARM_JOINTS, Robot, link_names
+from runner.api.robot_spec import joint_positions
+from runner.robot import link_names
 
 URDF_FIELD = ("robot", "urdf")
 
 
 class UrdfCheck(NamedTuple):
-    """One URDF loaded as `run` loads it: the robot, or why not."""
+    """One URDF loaded as `run` loads it: its kinematic model, or why not."""
 
-    robot: Robot | None
+    model: pin.Model | None
     problems: list[str]         # said at the cell's robot.urdf line
     located: list[ConfigIssue]  # said at the URDF's own lines
 
@@ -73,19 +77,6 @@ def structure_issues(source: UrdfSource) -> list[ConfigIssue]:
     return issues
 
 
-def _gap_problems(exc: RobotModelError) -> list[str]:
-    name, gaps = Path(exc.urdf).name, exc.gaps
-    joints = (("arm joints", gaps.arm), ("finger joints", gaps.fingers))
-    problems = [f"{name} lacks the {what} the engine drives: {_listing(missing)}; "
-                f"its joints: {_listing(exc.joints)}" for what, missing in joints if missing]
-    problems += [f"{name} lacks the frame {frame!r} the planner moves; links: {_listing(exc.links)}"
-                 for frame in gaps.frames]
-    if gaps.multi_coordinate:
-        problems.append(f"joints {_listing(gaps.multi_coordinate)} of {name} have more than one "
-                        "coordinate; the engine drives revolute arm joints and prismatic fingers")
-    return problems
-
-
 def _parser_reason(said: list[str], exc: Exception) -> str:
     """urdfdom's own words (its `Error:` lines) when it printed any, else the exception's."""
     words = [line.removeprefix("Error:").strip() for line in said if line.startswith("Error:")]
@@ -95,16 +86,16 @@ def _parser_reason(said: list[str], exc: Exception) -> str:
 def _load(path: Path) -> UrdfCheck:
     with captured_stderr() as said:
         try:
-            return UrdfCheck(Robot.load(path), [], [])
-        except RobotModelError as exc:
-            return UrdfCheck(None, _gap_problems(exc), [])
+            model = pin.buildModelFromUrdf(str(path))
+            pin.buildGeomFromUrdf(model, str(path), pin.COLLISION)
+            return UrdfCheck(model, [], [])
         except (ValueError, RuntimeError) as exc:
             error = exc
     return UrdfCheck(None, [f"Pinocchio cannot load {path.name}: {_parser_reason(said, error)}"], [])
 
 
 def check_urdf(path: Path) -> UrdfCheck:
-    """Read `path` with locations, then load it with `Robot.load` when its structure is sound."""
+    """Read `path` with locations, then load it with Pinocchio when its structure is sound."""
     try:
         source = read_urdf(path)
     except UrdfSyntaxError as exc:
@@ -116,29 +107,70 @@ def check_urdf(path: Path) -> UrdfCheck:
     return _load(path)
 
 
-def _frame_issues(src: YamlSource, cell: CellConfig, robot: Robot) -> list[ConfigIssue]:
+def _missing(src: YamlSource, key: str, names: list[str], valid: list[str], what: str,
+             urdf: Path) -> list[ConfigIssue]:
+    """An issue at robot.<key>[i] for each name that is not one of `valid`."""
+    return [src.issue(("robot", key, i), f"{what} {name!r} is not in {urdf.name}"
+                                         f"{_did_you_mean(name, valid)}; {what}s: {_listing(valid)}")
+            for i, name in enumerate(names) if name not in valid]
+
+
+def _joint_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
+    joints, urdf = list(model.names)[1:], Path(cell.robot.urdf)
     issues = []
-    for key in ("grasp_frame", "camera_frame"):
-        name = getattr(cell.robot, key)
-        if not robot.standard.existFrame(name):
-            issues.append(src.issue(("robot", key), f"frame {name!r} is not in {robot.urdf.name}; "
-                                                    f"links: {_listing(link_names(robot.standard))}"))
+    for key in ("arm_joints", "finger_joints"):
+        names = getattr(cell.robot, key)
+        issues += _missing(src, key, names, joints, "joint", urdf)
+        issues += [src.issue(("robot", key, i), f"joint {name!r} of {urdf.name} has more than one "
+                                                "coordinate; the engine drives one-coordinate joints "
+                                                "(revolute arm joints, prismatic fingers)")
+                   for i, name in enumerate(names)
+                   if name in joints and model.joints[model.getJointId(name)].nq != 1]
     return issues
 
 
-def _home_issues(src: YamlSource, cell: CellConfig, robot: Robot) -> list[ConfigIssue]:
-    home = cell.robot.home
-    if len(home) != len(ARM_JOINTS):
-        return [src.issue(("robot", "home"), f"has {len(home)} values but the engine drives "
-                                             f"{len(ARM_JOINTS)} arm joints ({', '.join(ARM_JOINTS)})")]
-    limits = enumerate(zip(ARM_JOINTS, home, robot.lower, robot.upper))
+def _link_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
+    links, urdf = link_names(model), Path(cell.robot.urdf)
+    return [issue for key in ("hand_links", "pad_links")
+            for issue in _missing(src, key, getattr(cell.robot, key), links, "link", urdf)]
+
+
+def _frame_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
+    issues = []
+    for key in ("grasp_frame", "camera_frame"):
+        name = getattr(cell.robot, key)
+        if not model.existFrame(name):
+            issues.append(src.issue(("robot", key), f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
+                                                    f"links: {_listing(link_names(model))}"))
+    return issues
+
+
+def _length_issues(src: YamlSource, cell: CellConfig) -> list[ConfigIssue]:
+    arm = cell.robot.arm_joints
+    return [src.issue(("robot", key), f"has {len(values)} values but the cell's arm_joints name "
+                                      f"{len(arm)} arm joints ({', '.join(arm)})")
+            for key, values in (("home", cell.robot.home), ("acceleration_limits",
+                                                             cell.robot.acceleration_limits))
+            if len(values) != len(arm)]
+
+
+def _home_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
+    arm = tuple(cell.robot.arm_joints)
+    index = joint_positions(model, arm)
+    limits = enumerate(zip(arm, cell.robot.home, model.lowerPositionLimit[index],
+                           model.upperPositionLimit[index]))
     return [src.issue(("robot", "home", i), f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad")
             for i, (name, q, lo, hi) in limits if not lo <= q <= hi]
 
 
 def robot_issues(src: YamlSource, cell: CellConfig, urdf: UrdfCheck) -> list[ConfigIssue]:
-    """Every reason the cell's robot cannot be driven: its URDF's, then the cell's frames and home."""
+    """Every reason the cell's robot cannot be driven: its URDF's, then the cell's names, then home."""
     issues = [src.issue(URDF_FIELD, problem) for problem in urdf.problems] + urdf.located
-    if urdf.robot is None:
+    if urdf.model is None:
         return issues
-    return issues + _frame_issues(src, cell, urdf.robot) + _home_issues(src, cell, urdf.robot)
+    names = (_joint_issues(src, cell, urdf.model) + _link_issues(src, cell, urdf.model)
+             + _frame_issues(src, cell, urdf.model))
+    lengths = _length_issues(src, cell)
+    if names or lengths:
+        return issues + names + lengths
+    return issues + _home_issues(src, cell, urdf.model)

@@ -14,7 +14,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from runner.execution.exceptions import ExecutionError
 from runner.planning.ik import IKSettings, solve_ik
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 
 SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
 MIN_DURATION = 0.2  # shortest interpolated move [s]
@@ -66,9 +66,9 @@ class JointMove(NamedTuple):
 def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, speed: float,
                       angular_speed: float, q_hint: np.ndarray | None = None,
                       settings: IKSettings = IKSettings()) -> JointMove:
-    """Joint path taking the grasp frame from its pose at arm q0 (7,) to T_world_goal (4,4).
+    """Joint path taking the grasp frame from its pose at arm q0 (n,) to T_world_goal (4,4).
 
-    The arm is redundant: q_hint (7,), the planned configuration at (about) the goal, steers the
+    The arm is redundant: q_hint (n,), the planned configuration at (about) the goal, steers the
     self-motion. Each sample's IK is seeded by the previous solution moved by the same share of
     q_hint − q0 as the pose moved along the path, so the move ends near the plan and the later
     reconnection (4.9) has only the servoing correction to absorb, not a different elbow.
@@ -79,12 +79,12 @@ def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, sp
     s = time_law(t / duration)
     poses = interpolate_poses(T_start, T_world_goal, s)
     arm = robot.index.arm
-    drift = np.zeros(7) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
+    drift = np.zeros(len(q0)) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
     q_full, path = robot.full_q(q0), [np.asarray(q0, float)]
     for k, T in enumerate(poses[1:], start=1):
         seed = q_full.copy()
         seed[arm] += drift * (s[k] - s[k - 1])
-        q_full = solve_ik(robot, GRASP_FRAME, T, seed, arm, settings)
+        q_full = solve_ik(robot, robot.grasp_frame, T, seed, arm, settings)
         if q_full is None:
             raise InterpolationError(k / (len(poses) - 1), T_world_goal)
         path.append(q_full[arm].copy())

@@ -25,7 +25,7 @@ class StageSpan:
 
 @dataclass
 class ExecutionTrace:
-    """Per tactile sample: t [s], q commanded / measured (7,) [rad], pivot [rad], grasp signals."""
+    """Per tactile sample: t [s], q commanded / measured (n,) [rad], pivot [rad], grasp signals."""
 
     t: list[float] = field(default_factory=list)
     q_cmd: list[np.ndarray] = field(default_factory=list)

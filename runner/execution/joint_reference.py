@@ -12,7 +12,7 @@ from runner.planning.segment import Segment
 
 
 class CommandState(NamedTuple):
-    """Commanded joint position [rad], velocity [rad/s], acceleration [rad/s^2]; shapes (7,)."""
+    """Commanded joint position [rad], velocity [rad/s], acceleration [rad/s^2]; shapes (n,)."""
 
     q: np.ndarray
     qd: np.ndarray

@@ -184,7 +184,7 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
     """
     started = datetime.now(timezone.utc)
     registry = registry or SkillRegistry.default()
-    robot = Robot.load(loaded.cell.robot.urdf)  # first: a model that fails leaves no run folder
+    robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
         recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))

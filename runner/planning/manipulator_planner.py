@@ -18,7 +18,7 @@ from runner.planning.path_constraint import PathConstraint, all_satisfied
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.timing import TimedPath, time_path
 from runner.planning.trajectory_check import check_timed_path
-from runner.robot import GRASP_FRAME, PIVOT_FRAME, Robot
+from runner.robot import PIVOT_FRAME, Robot
 from runner.world import World
 
 
@@ -70,7 +70,7 @@ class ManipulatorPlanner:
     goal_check: Callable[[np.ndarray], bool] | None = None
 
     def active(self, model: Model) -> np.ndarray:
-        """Coordinates planned: the 7 arm joints, plus the pivot for r_v."""
+        """Coordinates planned: the n arm joints, plus the pivot for r_v."""
         idx = self.robot.index
         return idx.arm if model == Model.STANDARD else np.r_[idx.arm, idx.pivot]
 
@@ -86,7 +86,7 @@ class ManipulatorPlanner:
     def goal_frame(self, T_world_target: np.ndarray, target: Target) -> tuple[str, np.ndarray]:
         """Frame to put at a pose: the pivot frame for object goals, the grasp frame for gripper goals."""
         if target == Target.GRIPPER:
-            return GRASP_FRAME, T_world_target
+            return self.robot.grasp_frame, T_world_target
         if self.world.held is None:
             raise NoHeldObjectError("an object goal")
         return PIVOT_FRAME, T_world_target @ np.linalg.inv(self.world.held.T_grasp_object0)

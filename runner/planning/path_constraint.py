@@ -7,7 +7,7 @@ from typing import Protocol, Sequence
 
 import numpy as np
 
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 
 
 class PathConstraint(Protocol):
@@ -25,7 +25,7 @@ class GraspPointBox:
 
     def __call__(self, robot: Robot, q: np.ndarray) -> bool:
         """Whether the grasp point of q lies in the box."""
-        p = robot.frame_pose(q, GRASP_FRAME)[:3, 3]
+        p = robot.frame_pose(q, robot.grasp_frame)[:3, 3]
         return bool(np.all(np.abs(p - self.centre) <= self.half_extents))
 
 
@@ -37,7 +37,7 @@ class GraspAxisTilt:
 
     def __call__(self, robot: Robot, q: np.ndarray) -> bool:
         """Whether the grasp axis of q is near horizontal."""
-        z = robot.frame_pose(q, GRASP_FRAME)[:3, 2]
+        z = robot.frame_pose(q, robot.grasp_frame)[:3, 2]
         return bool(abs(np.arcsin(np.clip(z[2], -1.0, 1.0))) <= self.max_tilt)
 
 

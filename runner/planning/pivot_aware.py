@@ -36,7 +36,7 @@ class PivotResult:
 
 
 class PivotAwarePlan(Protocol):
-    """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) of Algorithm 1: arm q0 (7,) [rad], pivot theta0 [rad]."""
+    """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) of Algorithm 1: arm q0 (n,) [rad], pivot theta0 [rad]."""
 
     def __call__(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
                  T_world_goal: np.ndarray) -> PivotResult: ...

@@ -27,7 +27,6 @@ import numpy as np
 from runner.planning.exceptions import PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.segment import Segment
-from runner.robot import GRASP_FRAME
 
 # Feasible relative angles at the pre-place tried for the fixed-grasp R4, smallest turn first.
 PREPLACE_CANDIDATES = 4
@@ -70,4 +69,4 @@ def feasible_grips(planner: ManipulatorPlanner, q_tilde: np.ndarray, T_world_obj
     goals = planner.goals(q_tilde, T_world_object, Target.OBJECT, planner.active(Model.AUGMENTED), ())
     pivot = planner.robot.index.pivot
     goals.sort(key=lambda q: abs(q[pivot] - q_tilde[pivot]))
-    return [planner.robot.frame_pose(q, GRASP_FRAME) for q in goals]
+    return [planner.robot.frame_pose(q, planner.robot.grasp_frame) for q in goals]

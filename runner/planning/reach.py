@@ -8,7 +8,7 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.robot import ARM_JOINTS, Robot
+from runner.robot import Robot
 
 # Random arm configurations that tell a joint origin no joint moves from one that moves.
 PROBES = 8
@@ -28,10 +28,10 @@ class Reach(NamedTuple):
 
 
 def _chain_points(robot: Robot, q: np.ndarray, frame: str) -> np.ndarray:
-    """Origins of the arm joints, then of `frame`, at q (8, 3) [m]."""
+    """Origins of the n arm joints, then of `frame`, at q (n + 1, 3) [m]."""
     model, data = robot.augmented, robot.data
     pin.framesForwardKinematics(model, data, q)
-    joints = [data.oMi[model.getJointId(name)].translation for name in ARM_JOINTS]
+    joints = [data.oMi[model.getJointId(name)].translation for name in robot.spec.arm_joints]
     return np.array([*joints, data.oMf[model.getFrameId(frame)].translation])
 
 
@@ -42,6 +42,6 @@ def arm_reach(robot: Robot, frame: str) -> Reach:
     lo, hi = robot.lower, robot.upper
     probes = np.array([_chain_points(robot, robot.full_q(rng.uniform(lo, hi)), frame) for _ in range(PROBES)])
     fixed = np.ptp(probes, axis=0).max(axis=1) < FIXED_SPREAD
-    k = int(np.flatnonzero(fixed[:len(ARM_JOINTS)]).max(initial=0))
+    k = int(np.flatnonzero(fixed[:robot.n_arm]).max(initial=0))
     links = np.linalg.norm(np.diff(probes[0, k:], axis=0), axis=1)
-    return Reach(ARM_JOINTS[k], probes[0, k], float(links.sum()))
+    return Reach(robot.spec.arm_joints[k], probes[0, k], float(links.sum()))

@@ -16,7 +16,7 @@ import numpy as np
 from runner.planning.cartesian_path import cartesian_path
 from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.ik import IKSettings
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 from runner.world import World
 
 
@@ -50,12 +50,12 @@ class RetreatCheck:
         return f"no level retreat of {self.distance:g} m from there (the release's back-off)"
 
     def __call__(self, q: np.ndarray) -> bool:
-        T = self.robot.frame_pose(q, GRASP_FRAME)
+        T = self.robot.frame_pose(q, self.robot.grasp_frame)
         T_goal = T.copy()
         T_goal[:3, 3] += self.distance * retreat_direction(T)
         free = lambda x: not self.world.in_collision(x)  # noqa: E731
         try:
-            cartesian_path(self.robot, GRASP_FRAME, q, T_goal, self.robot.index.arm, free, self.ik)
+            cartesian_path(self.robot, self.robot.grasp_frame, q, T_goal, self.robot.index.arm, free, self.ik)
         except ConstrainedPathError:
             return False
         return True

@@ -38,7 +38,7 @@ class Segment:
 
     @property
     def q_end(self) -> np.ndarray:
-        """Last arm configuration (7,) [rad]."""
+        """Last arm configuration (n,) [rad]."""
         return self.q[-1]
 
     @property

@@ -181,7 +181,7 @@ class GraspChain:
 
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
     """Worker entry point: load the robot, plan one grasp candidate."""
-    return GraspChain(problem, Robot.load(problem.cell.robot.urdf)).run()
+    return GraspChain(problem, Robot.from_cell(problem.cell)).run()
 
 
 def choose(attempts: list[GraspAttempt], selection: str) -> GraspAttempt | None:

@@ -21,7 +21,7 @@ from runner.planning.path_constraint import GraspAxisTilt
 from runner.planning.segment import Segment
 from runner.planning.timing import densify, time_path
 from runner.planning.trajectory_check import check_timed_path
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+from runner.robot import PIVOT_SPEED, hanging_angle, rot_z
 
 # Section 4.1: below this virtual-joint speed the slipping avoidance is active [rad/s].
 SWITCH_THRESHOLD = 0.01
@@ -68,11 +68,11 @@ class VerticalObjectPlanner:
 
     def theta(self, q: np.ndarray) -> float:
         """Hanging virtual joint angle at augmented q [rad]."""
-        R = self.robot.frame_pose(q, GRASP_FRAME)[:3, :3]
+        R = self.robot.frame_pose(q, self.robot.grasp_frame)[:3, :3]
         return hanging_angle(R, self.world.held.com_grasp0)
 
     def hanging(self, arm: np.ndarray, q_template: np.ndarray) -> np.ndarray:
-        """Augmented q for arm angles (7,) with the object hanging."""
+        """Augmented q for arm angles (n,) with the object hanging."""
         q = q_template.copy()
         q[self.robot.index.arm] = arm
         q[self.robot.index.pivot] = self.theta(q)
@@ -99,7 +99,7 @@ class VerticalObjectPlanner:
         # The object must hang there: only solutions whose alpha is the hanging angle are physical.
         hanging = [q for q in solutions if abs(np.angle(np.exp(1j * (self.theta(q) - q[self.robot.index.pivot])))) < 0.05]
         if not hanging:
-            raise GoalInCollisionError(GRASP_FRAME, T_world_object, [("held_object", "not hanging vertical")],
+            raise GoalInCollisionError(self.robot.grasp_frame, T_world_object, [("held_object", "not hanging vertical")],
                                        ["no collision-free solution lets the held object hang vertical"])
         return hanging
 
@@ -122,7 +122,7 @@ class VerticalObjectPlanner:
                                   time.perf_counter() - started)
 
     def _path(self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1) -> np.ndarray:
-        """Arm path [n, 7]: straight when free, else OMPL (check step divided by refine)."""
+        """Arm path (m, n): straight when free, else OMPL (check step divided by refine)."""
         settings = replace(self.planner.settings, check_step=self.planner.settings.check_step / refine)
         return straight_or_planned(valid, self.robot.lower, self.robot.upper, start, goals, settings)
 
@@ -134,9 +134,10 @@ class VerticalObjectPlanner:
         a_max = np.r_[self.robot.acceleration_limits, PIVOT_ACCELERATION]
         bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
         timed = time_path(np.c_[dense, pivots], v_max, a_max, waypoint_step=0.02, bounds=bounds)
-        check_timed_path(timed.t, timed.q[:, :7], timed.qd[:, :7], self.robot.lower, self.robot.upper,
+        n = self.robot.n_arm
+        check_timed_path(timed.t, timed.q[:, :n], timed.qd[:, :n], self.robot.lower, self.robot.upper,
                          self.robot.velocity_limits, valid)
-        pivot = timed.q[:, 7]
+        pivot = timed.q[:, n]
         modes, _ = modality_switches(timed.t, pivot)
-        return Segment("vertical_object", timed.t, timed.q[:, :7], pivot, int(modes.max(initial=0)), modes,
+        return Segment("vertical_object", timed.t, timed.q[:, :n], pivot, int(modes.max(initial=0)), modes,
                        planning_time)

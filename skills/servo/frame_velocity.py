@@ -10,7 +10,7 @@ from runner.robot import Robot
 
 def frame_jacobian(robot: Robot, q_arm: np.ndarray, frame: str,
                    reference: pin.ReferenceFrame = pin.LOCAL) -> np.ndarray:
-    """J (6, 7) of `frame` w.r.t. the arm joints at q_arm (7,) [rad]; rows (v [m/s], ω [rad/s])."""
+    """J (6, n) of `frame` w.r.t. the arm joints at q_arm (n,) [rad]; rows (v [m/s], ω [rad/s])."""
     model, data = robot.augmented, robot.data
     q = robot.full_q(q_arm)
     pin.computeJointJacobians(model, data, q)
@@ -20,14 +20,14 @@ def frame_jacobian(robot: Robot, q_arm: np.ndarray, frame: str,
 
 
 def dls_joint_velocity(J: np.ndarray, twist: np.ndarray, damping: float = 1e-3) -> np.ndarray:
-    """q̇ = Jᵀ (J Jᵀ + d² I)⁻¹ twist (7,) [rad/s]: damped least squares, bounded near singularities."""
+    """q̇ = Jᵀ (J Jᵀ + d² I)⁻¹ twist (n,) [rad/s]: damped least squares, bounded near singularities."""
     return J.T @ np.linalg.solve(J @ J.T + damping**2 * np.eye(J.shape[0]), twist)
 
 
 def limited_joint_velocity(J: np.ndarray, twist: np.ndarray, q: np.ndarray, lower: np.ndarray,
                            upper: np.ndarray, dt: float, margin: float = 0.02,
                            damping: float = 1e-3) -> np.ndarray:
-    """DLS joint rates (7,) [rad/s] that keep q + q̇ dt within [lower + margin, upper − margin] [rad].
+    """DLS joint rates (n,) [rad/s] that keep q + q̇ dt within [lower + margin, upper − margin] [rad].
 
     A joint that would cross its limit is taken out of the solution and the twist is shared
     by the others (the redundancy of the 7-joint arm), repeated until no joint crosses: a

@@ -131,7 +131,7 @@ class _Session:
         return step
 
     def _command(self, q_cmd: np.ndarray, twist: np.ndarray) -> np.ndarray:
-        """Next joint set-point (7,) [rad] for the camera twist (6,), within the joint limits."""
+        """Next joint set-point (n,) [rad] for the camera twist (6,), within the joint limits."""
         robot = self.robot
         J = frame_jacobian(robot, q_cmd, self.camera_frame)
         q_next = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, self.period) * self.period
@@ -151,15 +151,17 @@ def loop_period(camera_rate: float, servo_rate: float) -> float:
 
 
 def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, params,
-                      camera_frame: str = "camera_optical_frame", period: float = 1.0 / 30.0,
+                      camera_frame: str | None = None, period: float = 1.0 / 30.0,
                       T_world_base: np.ndarray | None = None, seed: int = 0) -> ServoResult:
     """Up to params.runs servo runs onto the reference view (4.3.1).
 
     params: VisualServo.Params (gain [1/s], runs, tolerance [m], timeout [s] per run,
-    min_keypoints); period [s]: the servo loop period (see loop_period); T_world_base (4, 4): the robot base
+    min_keypoints); camera_frame: the camera's URDF frame (default: the robot spec's);
+    period [s]: the servo loop period (see loop_period); T_world_base (4, 4): the robot base
     in the world (identity by default), so that T_world_object is in the world frame.
     """
     T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)
+    camera_frame = robot.spec.camera_frame if camera_frame is None else camera_frame
     settings = PointServoSettings(gain=params.gain, min_keypoints=params.min_keypoints)
     session = _Session(backend, robot, PointServo(reference, settings, seed), params, camera_frame, period,
                        T_world_base)

@@ -25,8 +25,8 @@ GAP = 0.005
 @pytest.fixture(scope="module")
 def cell_and_product():
     loader = ConfigLoader(SkillRegistry())
-    return (loader.load(ROOT / "cells" / "action_cube.yaml", "cell"), loader.load(ROOT / "objects" / "P_B.yaml", "object"),
-            Robot.load(ROOT / "cells" / "urdf" / "iiwa7_wsg50.urdf"))
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    return cell, loader.load(ROOT / "objects" / "P_B.yaml", "object"), Robot.from_cell(cell)
 
 
 def T_world_hand(T_slot: np.ndarray, grasp_pose: np.ndarray, gap: float, height: float) -> np.ndarray:
@@ -51,7 +51,7 @@ def closed_hand_at(cell_and_product, height: float):
     cell, product, robot = cell_and_product
     T_slot = cell.fixture(SHELF).T_world_slot(LAYER, FACING)
     T_hand = T_world_hand(T_slot, product.grasp("front").pose.matrix(), GAP, height)
-    q = ik_solutions(robot, "grasp_frame", T_hand, robot.full_q(np.asarray(cell.robot.home)), robot.index.arm,
+    q = ik_solutions(robot, robot.grasp_frame, T_hand, robot.full_q(np.asarray(cell.robot.home)), robot.index.arm,
                      np.random.default_rng(0))[0][robot.index.arm]
     backend = SimBackend.from_cell(cell, q0=q)
     backend.command_gripper_velocity(-0.05)

@@ -14,6 +14,7 @@ from runner.config.grasp_check import (box_contact, contact_radius, cylinder_con
 from runner.config.object import BoxGeometry, CylinderGeometry
 from runner.config.yaml_source import read_yaml
 from runner.registry import SkillRegistry
+from tests.shipped import shipped_cell
 
 REPO = Path(__file__).resolve().parents[2]
 PROJECT = Path(__file__).parent / "project"
@@ -33,8 +34,7 @@ def loaded(loader: ConfigLoader, path: Path):
 
 
 def test_the_patch_radius_is_the_radius_model_at_the_largest_force():
-    robot = {"urdf": PROJECT / "cells" / "urdf" / "arm7.urdf", "home": [0.0]}
-    cell = CellConfig(kind="cell", name="c", robot=robot)
+    cell = CellConfig(kind="cell", name="c", robot=shipped_cell().robot)
     assert contact_radius(cell) == pytest.approx(0.004824 * 10.0 ** 0.2545)
     assert contact_radius(cell) == pytest.approx(A, abs=1e-4)
 

@@ -9,11 +9,12 @@ from scipy.spatial.transform import Rotation
 from runner.execution.cartesian_interpolation import interpolate_poses, interpolated_move, time_law
 from runner.execution.joint_reference import spline_state
 from runner.robot import Robot
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def _pose(rotvec, p) -> np.ndarray:

@@ -16,7 +16,7 @@ def test_the_hanging_error_agrees_with_the_tilt_the_simulator_shows(pivoting, re
     infers from τ_n and f_t is compared with the held product's true tilt (the scene's pose of it)."""
     loaded, plan = pivoting
     backend = simulated_cell(loaded)
-    executor = JobExecutor(backend, Robot.load(loaded.cell.robot.urdf), loaded, registry,
+    executor = JobExecutor(backend, Robot.from_cell(loaded.cell), loaded, registry,
                            stage_product=ProductStager(loaded))
     outcome, trace = executor.run(plan.jobs[0], job_obstacles(loaded, plan)[0])
     assert outcome.success, outcome.line()

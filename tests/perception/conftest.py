@@ -27,7 +27,7 @@ def cell(loader):
 
 @pytest.fixture(scope="session")
 def robot(cell) -> Robot:
-    return Robot.load(cell.robot.urdf)
+    return Robot.from_cell(cell)
 
 
 @pytest.fixture(scope="session")

@@ -13,25 +13,26 @@ from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Targe
 from runner.planning.motion_planner import PlannerSettings, plan_joint_path
 from runner.planning.path_constraint import GraspPointBox
 from runner.planning.timing import time_path
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 from runner.world import World
+from tests.shipped import shipped_robot
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def test_ik_finds_several_distinct_solutions_within_limits(robot):
     rng = np.random.default_rng(0)
     arm = np.array([0.4, 0.7, -0.3, -1.3, 0.5, 0.8, -0.2])
     T = robot.T_world_grasp(arm)
-    found = ik_solutions(robot, GRASP_FRAME, T, robot.full_q(np.zeros(7)), robot.index.arm, rng)
+    found = ik_solutions(robot, robot.grasp_frame, T, robot.full_q(np.zeros(7)), robot.index.arm, rng)
     assert len(found) >= 3
     for q in found:
-        assert np.allclose(robot.frame_pose(q, GRASP_FRAME), T, atol=1e-3)
+        assert np.allclose(robot.frame_pose(q, robot.grasp_frame), T, atol=1e-3)
         assert np.all(q[robot.index.arm] >= robot.lower) and np.all(q[robot.index.arm] <= robot.upper)
     gaps = [np.linalg.norm(a - b) for i, a in enumerate(found) for b in found[i + 1:]]
     assert min(gaps) > 0.4

@@ -9,15 +9,16 @@ from runner.planning.exceptions import PivotNotOfferedError
 from runner.planning.manipulator_planner import ManipulatorPlanner
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, Robot
+from runner.robot import PIVOT_SPEED, Robot
 from skills.pivot_move import PivotingPlan
+from tests.shipped import shipped_robot
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def run(robot: Robot, scene: scenes.Scene, seed: int = 0, settings: PlannerSettings = PlannerSettings()):
@@ -57,7 +58,7 @@ def test_narrow_shelf_takes_gripper_pivot_about_fixed_grasp_point(robot):
     assert result.modalities == (PIVOTING, SLIPPING_AVOIDANCE)
     pivot = result.segments[0]
     opening = scene.world.held.opening
-    points = [robot.frame_pose(robot.full_q(q, p, opening), GRASP_FRAME)[:3, 3] for q, p in zip(pivot.q, pivot.pivot)]
+    points = [robot.frame_pose(robot.full_q(q, p, opening), robot.grasp_frame)[:3, 3] for q, p in zip(pivot.q, pivot.pivot)]
     assert np.max(np.linalg.norm(np.array(points) - points[0], axis=1)) < 0.006
     assert abs(pivot.pivot_end - pivot.pivot[0]) > 0.2
     assert reaches_goal(robot, scene, result)

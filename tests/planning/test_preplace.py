@@ -10,14 +10,15 @@ from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Targe
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
 from runner.planning.retreat import RetreatCheck, retreat_direction
 from runner.planning.segment import SLIPPING_AVOIDANCE
-from runner.robot import GRASP_FRAME, PIVOT_FRAME, Robot
+from runner.robot import PIVOT_FRAME, Robot
 from runner.world import World
+from tests.shipped import shipped_robot
 from tests.planning import scenes
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def planner(robot: Robot, world: World, **kwargs) -> ManipulatorPlanner:
@@ -57,7 +58,7 @@ def test_preplace_out_of_reach_of_the_fixed_grasp_keeps_the_grasp_and_leaves_the
 
 def test_retreat_check_rejects_a_configuration_with_a_wall_behind_the_hand(robot):
     q = robot.full_q(scenes.HOME)
-    T = robot.frame_pose(q, GRASP_FRAME)
+    T = robot.frame_pose(q, robot.grasp_frame)
     behind = T[:3, 3] + 0.06 * retreat_direction(T)
     open_space = RetreatCheck(robot, World(robot, [scenes.floor()]), 0.08)
     walled = RetreatCheck(robot, World(robot, [scenes.floor(), scenes.box("wall", tuple(behind), (0.02, 0.4, 0.4))]), 0.08)

@@ -6,22 +6,23 @@ import numpy as np
 import pytest
 
 from runner.planning.reach import arm_reach
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def test_the_shoulder_is_the_iiwa_second_joint_on_the_first_axis(robot):
-    reach = arm_reach(robot, GRASP_FRAME)
+    reach = arm_reach(robot, robot.grasp_frame)
     assert reach.shoulder == "iiwa_joint_2"
     assert np.allclose(reach.centre, [0.0, 0.0, 0.34], atol=1e-6)
 
 
 def test_no_configuration_puts_the_grasp_frame_beyond_the_reach_and_some_come_close(robot):
-    reach = arm_reach(robot, GRASP_FRAME)
+    reach = arm_reach(robot, robot.grasp_frame)
     rng = np.random.default_rng(3)
     arms = rng.uniform(robot.lower, robot.upper, (500, 7))
     assert max(reach.distance(robot.T_world_grasp(q)) for q in arms) <= reach.radius + 1e-9

@@ -5,14 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.robot import ARM_JOINTS, GRASP_FRAME, PIVOT_FRAME, Robot, T_world_object, hanging_angle
+from runner.robot import PIVOT_FRAME, Robot, T_world_object, hanging_angle
+from tests.shipped import shipped_robot
 
 DEG = np.pi / 180
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def test_link_offsets_follow_the_iiwa7_data_sheet(robot):
@@ -32,7 +33,7 @@ def test_joint_limits_and_speeds_follow_the_data_sheet(robot):
 
 def test_grasp_z_axis_joins_the_pad_centres_and_x_points_to_the_fingertips(robot):
     q = robot.full_q(np.array([0.3, 0.5, -0.2, -1.2, 0.4, 0.9, 0.1]), opening=0.03)
-    T = robot.frame_pose(q, GRASP_FRAME)
+    T = robot.frame_pose(q, robot.grasp_frame)
     left = robot.frame_pose(q, "wsg_fingertip_left")[:3, 3]
     right = robot.frame_pose(q, "wsg_fingertip_right")[:3, 3]
     assert np.allclose((left + right) / 2, T[:3, 3], atol=1e-9)
@@ -44,20 +45,20 @@ def test_grasp_z_axis_joins_the_pad_centres_and_x_points_to_the_fingertips(robot
 def test_camera_optical_frame_looks_along_the_approach(robot):
     q = robot.full_q(np.array([0.0, 0.4, 0.0, -1.0, 0.0, 0.8, 0.0]))
     camera = robot.frame_pose(q, "camera_optical_frame")
-    grasp = robot.frame_pose(q, GRASP_FRAME)
+    grasp = robot.frame_pose(q, robot.grasp_frame)
     assert camera[:3, 2] @ grasp[:3, 0] == pytest.approx(1.0)
 
 
 def test_augmented_model_has_one_more_joint_than_the_standard(robot):
     assert robot.augmented.nq == robot.standard.nq + 1
-    assert all(robot.standard.existJointName(name) for name in ARM_JOINTS)
+    assert all(robot.standard.existJointName(name) for name in robot.spec.arm_joints)
 
 
 def test_virtual_joint_turns_about_the_grasp_axis_keeping_the_grasp_point(robot):
     arm = np.array([0.2, 0.6, 0.0, -1.1, 0.0, 0.7, 0.0])
     T0 = robot.frame_pose(robot.full_q(arm, 0.0), PIVOT_FRAME)
     T1 = robot.frame_pose(robot.full_q(arm, 0.7), PIVOT_FRAME)
-    grasp = robot.frame_pose(robot.full_q(arm, 0.7), GRASP_FRAME)
+    grasp = robot.frame_pose(robot.full_q(arm, 0.7), robot.grasp_frame)
     assert np.allclose(T1[:3, 3], T0[:3, 3])
     assert np.allclose(T1[:3, 2], grasp[:3, 2])
     assert np.arccos(np.clip(T0[:3, 0] @ T1[:3, 0], -1, 1)) == pytest.approx(0.7)

@@ -15,8 +15,9 @@ from runner.dry_run import summary
 from runner.planning.cell_scene import fixture_boxes, held_object
 from runner.planning.task_plan import object_poses
 from runner.planning.task_planner import plan_task
-from runner.robot import DEFAULT_URDF, GRASP_FRAME, Robot
+from runner.robot import Robot
 from runner.world import Clearance, World
+from tests.shipped import shipped_cell, shipped_robot
 
 HOME = [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]
 TOP = {"xyz": [0.0, 0.0, 0.115], "rpy": [-1.5707963, 1.5707963, 0.0]}
@@ -35,7 +36,7 @@ def cell() -> CellConfig:
                                                  {"name": "top", "height": 0.45, "facings": ["a", "b", "c"]}]}
     tray = {"type": "tray", "name": "tray", "pose": {"xyz": [0.84, 0.0, 0.0]}, "size": [0.3, 0.4, 0.04]}
     table = {"type": "box", "name": "table", "pose": {"xyz": [0.3, 0.0, -0.75]}, "size": [1.4, 1.4, 0.75]}
-    return CellConfig(kind="cell", name="test_cell", robot={"urdf": DEFAULT_URDF, "home": HOME},
+    return CellConfig(kind="cell", name="test_cell", robot=shipped_cell().robot.model_copy(update={"home": HOME}),
                       fixtures=[table, tray, shelf])
 
 
@@ -68,7 +69,7 @@ def test_chain_plans_five_requests_and_the_lift_rises_straight_up(cell, product)
     plan = plan_task(task("first_feasible"), {"box_a": product}, cell, workers=1)
     chosen = plan.jobs[0].chosen
     assert [r.name for r in chosen.requests] == ["R1", "R2", "R3", "R4", "R5"]
-    robot = Robot.load()
+    robot = shipped_robot()
     grasp_end = robot.T_world_grasp(chosen.requests[1].segments[-1].q_end)
     lift_end = robot.T_world_grasp(chosen.requests[2].segments[-1].q_end)
     assert np.allclose(lift_end[:3, 3] - grasp_end[:3, 3], [0.0, 0.0, 0.10], atol=1e-3)
@@ -101,7 +102,7 @@ def test_plan_is_json_serialisable_with_segments_and_modalities(cell, product):
 def test_object_follows_the_fingers_through_the_chosen_plan_and_summary_names_the_grasp(cell, product):
     plan = plan_task(task("first_feasible"), {"box_a": product}, cell, workers=1)
     chosen = plan.jobs[0].chosen
-    robot = Robot.load()
+    robot = shipped_robot()
     lift = chosen.requests[2].segments[-1]
     T_start = object_poses(robot, chosen.T_object_grasp, lift)[0]
     assert np.allclose(T_start[:3, 3], [0.84, 0.0, 0.04], atol=2e-3)  # picked where it stood
@@ -127,7 +128,7 @@ def test_two_plans_of_the_same_seed_are_identical(cell, product):
 
 def test_transfer_moves_keep_the_clearance_and_the_place_reaches_the_board(cell, product):
     chosen = plan_task(task("first_feasible"), {"box_a": product}, cell, workers=1).jobs[0].chosen
-    robot = Robot.load()
+    robot = shipped_robot()
     held = held_object(product, next(g for g in product.grasps if g.name == chosen.grasp))
     boxes = fixture_boxes(cell)
     clear = Clearance(robot=0.01, held_object=0.01)  # the task's default planner.clearance

@@ -9,14 +9,15 @@ from runner.config.fixture import Box
 from runner.planning.manipulator_planner import ManipulatorPlanner
 from runner.planning.vertical_object_planner import (MAX_AXIS_TILT, SWITCH_THRESHOLD, VerticalObjectPlanner,
                                                      modality_switches)
-from runner.robot import GRASP_FRAME, Robot
+from runner.robot import Robot
 from runner.world import World
+from tests.shipped import shipped_robot
 from tests.planning import scenes
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 def test_switch_marks_pivoting_only_where_the_virtual_joint_moves_faster_than_the_threshold():
@@ -45,7 +46,7 @@ def test_object_hangs_vertical_through_the_motion_and_reaches_the_goal_angle(rob
     for q, theta in zip(plan.segment.q[::5], plan.segment.pivot[::5]):
         full = robot.full_q(q, theta, held.opening)
         com = world.object_pose(full) @ np.r_[held.com, 1.0]
-        down = com[:3] - robot.frame_pose(full, GRASP_FRAME)[:3, 3]
+        down = com[:3] - robot.frame_pose(full, robot.grasp_frame)[:3, 3]
         angle = np.arccos(np.clip(-down[2] / np.linalg.norm(down), -1, 1))  # (4.1)
         assert angle <= MAX_AXIS_TILT + 0.02
     assert plan.segment.modality_samples.max() == 1  # alpha changed, so it pivoted somewhere

@@ -7,12 +7,13 @@ import pytest
 
 from runner.robot import Robot
 from runner.world import HELD_OBJECT, NO_CLEARANCE, Clearance, World
+from tests.shipped import shipped_robot
 from tests.planning import scenes
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 @pytest.mark.parametrize("arm", [scenes.HOME, np.zeros(7)])

@@ -1,42 +1,36 @@
 """The arm: the cell's URDF through Pinocchio, joint set-point tracking within limits.
 
-The joint servo is a critically damped second-order tracker (the iiwa's position mode
-seen from outside) saturated by the URDF's position and velocity limits and by
-acceleration limits. The grasp frame's orientation, linear acceleration, angular velocity
+The joint servo is a critically damped second-order tracker (an industrial arm's position
+mode seen from outside) saturated by the URDF's position and velocity limits and by the
+cell's acceleration limits. Which joints are the arm and the fingers the cell says
+(runner.api.RobotSpec). The grasp frame's orientation, linear acceleration, angular velocity
 and angular acceleration come from Pinocchio's forward kinematics; they load the object.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
+from runner.api.robot_spec import RobotSpec, joint_positions
 from runner.backends.exceptions import CommandError, UnknownFrameError
 from runner.backends.sim.in_hand_object import FrameMotion
-
-ARM_JOINTS = tuple(f"iiwa_joint_{i}" for i in range(1, 8))
-FINGER_JOINTS = ("wsg_finger_left_joint", "wsg_finger_right_joint")
-# KUKA publishes no acceleration limits; these are the values the servo saturates at [rad/s^2].
-ACCELERATION_LIMITS = (3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0)
 
 
 @dataclass(frozen=True)
 class ArmParams:
-    """urdf path; T_world_base (4,4); grasp/camera frame names; servo bandwidth [rad/s]."""
+    """The cell's robot spec; T_world_base (4,4); servo bandwidth [rad/s]."""
 
-    urdf: Path
+    spec: RobotSpec
     T_world_base: np.ndarray
-    grasp_frame: str = "grasp_frame"
-    camera_frame: str = "camera_optical_frame"
     bandwidth: float = 40.0
 
     @staticmethod
-    def from_config(robot) -> "ArmParams":
-        """From a cell's `robot:` block (runner.config.cell.RobotConfig)."""
-        return ArmParams(Path(robot.urdf), robot.base.matrix(), robot.grasp_frame, robot.camera_frame)
+    def from_cell(cell) -> "ArmParams":
+        """From a cell (runner.config.cell.CellConfig): its robot spec and base."""
+        return ArmParams(RobotSpec.from_cell(cell), cell.robot.base.matrix())
 
 
 def _frame_id(model: pin.Model, name: str) -> int:
@@ -46,32 +40,32 @@ def _frame_id(model: pin.Model, name: str) -> int:
 
 
 class Arm:
-    """Seven joints tracking streamed set-points; `step(dt)` advances the servo."""
+    """The n arm joints tracking streamed set-points; `step(dt)` advances the servo."""
 
     def __init__(self, params: ArmParams, q0: np.ndarray) -> None:
         self.params = params
-        self.model = pin.buildModelFromUrdf(str(params.urdf))
+        self.model = pin.buildModelFromUrdf(str(params.spec.urdf))
         self.data = self.model.createData()
-        idx = lambda n: self.model.joints[self.model.getJointId(n)].idx_q  # noqa: E731
-        self._arm = np.array([idx(n) for n in ARM_JOINTS])
-        self._fingers = np.array([idx(n) for n in FINGER_JOINTS])
+        self._arm = joint_positions(self.model, params.spec.arm_joints)
+        self._fingers = joint_positions(self.model, params.spec.finger_joints)
         self.lower = self.model.lowerPositionLimit[self._arm].copy()
         self.upper = self.model.upperPositionLimit[self._arm].copy()
         self.v_max = self.model.velocityLimit[self._arm].copy()
-        self.a_max = np.array(ACCELERATION_LIMITS)
+        self.a_max = np.array(params.spec.acceleration_limits, float)
         self.q = self._checked(q0)
-        self.v = np.zeros(7)
-        self.a = np.zeros(7)
+        self.v = np.zeros(len(self._arm))
+        self.a = np.zeros(len(self._arm))
         self.q_set = self.q.copy()
         self.width = 0.0
-        self.grasp_id = _frame_id(self.model, params.grasp_frame)
-        self.camera_id = _frame_id(self.model, params.camera_frame)
+        self.grasp_id = _frame_id(self.model, params.spec.grasp_frame)
+        self.camera_id = _frame_id(self.model, params.spec.camera_frame)
         self._R_world_base = np.asarray(params.T_world_base)[:3, :3]
 
     def _checked(self, q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=float)
-        if q.shape != (7,) or not np.isfinite(q).all():
-            raise CommandError("arm set-point must be 7 finite joint angles [rad]", q)
+        n = len(self._arm)
+        if q.shape != (n,) or not np.isfinite(q).all():
+            raise CommandError(f"arm set-point must be {n} finite joint angles [rad]", q)
         return np.maximum(np.minimum(q, self.upper), self.lower)  # np.clip's dispatch costs more, every sample
 
     def command(self, q_set: np.ndarray) -> None:

@@ -1,4 +1,4 @@
-"""The gripper's collision shapes (palm, fingers, fingertip pads, camera) as the plant's contact geometry.
+"""The hand's collision shapes (palm, fingers, fingertip pads, camera) as the plant's contact geometry.
 
 They are the URDF's own collision primitives, placed by Pinocchio's forward kinematics at the
 arm's joint state and finger opening; coal answers how deep they press into a product's box.
@@ -14,20 +14,19 @@ import coal
 import numpy as np
 import pinocchio as pin
 
-HAND_LINKS = ("wsg_palm", "wsg_finger_left", "wsg_fingertip_left", "wsg_finger_right", "wsg_fingertip_right",
-              "camera_link")
 CONTACT_MARGIN = 0.002  # shapes this close to a box [m] still count as touching it (a push goes on)
 REACH = 0.35  # the hand's shapes lie within this of the grasp frame [m]: farther products are skipped
 
 
 class HandContact(NamedTuple):
     """One hand shape against a box: point p_world (3,) [m], normal (3,) from the hand into the box,
-    signed distance [m] (< 0: pressing in by that much), shape name."""
+    signed distance [m] (< 0: pressing in by that much), shape name, whether it is a fingertip pad's."""
 
     p_world: np.ndarray
     normal: np.ndarray
     distance: float
     shape: str
+    on_pad: bool = False
 
 
 def bounding_radius(shape) -> float:
@@ -41,16 +40,24 @@ def _transform(T: np.ndarray) -> coal.Transform3s:
     return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
 
 
-class HandGeometry:
-    """Collision primitives of the gripper links of an Arm's URDF (runner.backends.sim.arm.Arm)."""
+def _link(model: pin.Model, obj: pin.GeometryObject) -> str:
+    """The URDF link a collision shape belongs to."""
+    return model.frames[obj.parentFrame].name
 
-    def __init__(self, model: pin.Model, urdf: Path) -> None:
+
+class HandGeometry:
+    """Collision primitives of the hand links of an Arm's URDF (runner.backends.sim.arm.Arm):
+    `hand_links` and, of them, the fingertip pads `pad_links` (runner.api.RobotSpec)."""
+
+    def __init__(self, model: pin.Model, urdf: Path, hand_links: tuple[str, ...],
+                 pad_links: tuple[str, ...]) -> None:
         self.model = model
         full = pin.buildGeomFromUrdf(model, str(urdf), pin.COLLISION)
         self.geom = pin.GeometryModel()
         for obj in full.geometryObjects:
-            if obj.name.rsplit("_", 1)[0] in HAND_LINKS:
+            if _link(model, obj) in hand_links:
                 self.geom.addGeometryObject(obj)
+        self.pads = frozenset(o.name for o in self.geom.geometryObjects if _link(model, o) in pad_links)
         self.data = model.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self.radii = np.array([bounding_radius(o.geometry) for o in self.geom.geometryObjects])
@@ -76,5 +83,6 @@ class HandGeometry:
             result = coal.CollisionResult()
             if coal.collide(shape, _transform(T), box, tf_box, self._request, result):
                 c = result.getContact(0)
-                found.append(HandContact(np.array(c.pos), np.array(c.normal), float(c.penetration_depth), name))
+                found.append(HandContact(np.array(c.pos), np.array(c.normal), float(c.penetration_depth),
+                                         name, name in self.pads))
         return found

@@ -27,7 +27,6 @@ VERTICAL_PUSH = 0.7  # contact normals with a horizontal part under this [-] pre
 # The most a product moves per scene tick [m] (0.2 m/s at 100 Hz, twice the arm's Cartesian moves): a
 # deeper overlap is geometry changing under the hand, resolved over several ticks, not in one jump.
 MAX_STEP = 0.002
-PADS = ("wsg_fingertip_left", "wsg_fingertip_right")  # their rubber grips the product with its own sim mu
 BLOCK_BISECTIONS = 10  # halvings of a blocked step: the product stops within 2^-10 of it at the obstacle
 
 
@@ -87,7 +86,7 @@ def contact_friction(product, contacts: list) -> float:
     """Friction [-] of the deepest pressing contact: a fingertip pad's rubber (the product's sim mu) or
     the hand's housing (HAND_FRICTION)."""
     deepest = min(contacts, key=lambda c: c.distance)
-    return float(product.config.sim.mu) if deepest.shape.rsplit("_", 1)[0] in PADS else HAND_FRICTION
+    return float(product.config.sim.mu) if deepest.on_pad else HAND_FRICTION
 
 
 def push_step(scene, product, contacts: list, board_top: float, mu_board: float = BOARD_FRICTION) -> PushStep:

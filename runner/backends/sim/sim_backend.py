@@ -14,7 +14,7 @@ import numpy as np
 
 from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
 from runner.backends.exceptions import BackendError, UnknownFrameError
-from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
+from runner.backends.sim.arm import Arm, ArmParams
 from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
@@ -37,8 +37,6 @@ PUSH_LET_GO = 0.1
 class SimBackend:
     """Arm, gripper, tactile fingers (and, when a camera is attached, RGB-D) of the simulator."""
 
-    joint_names: tuple[str, ...] = ARM_JOINTS
-
     def __init__(self, simulator: Simulator, scene: Scene | None = None) -> None:
         if simulator.arm is None:
             raise BackendError("a SimBackend needs a simulator with an arm")
@@ -47,14 +45,16 @@ class SimBackend:
         self.camera: Camera | None = None  # rgbd() refuses until one is attached
         self._frame: RGBDImage | None = None  # latest rendered frame, replaced at the camera rate
         self._held: Product | None = None
-        self.hand = HandGeometry(simulator.arm.model, simulator.arm.params.urdf)
+        spec = simulator.arm.params.spec
+        self.joint_names: tuple[str, ...] = spec.arm_joints
+        self.hand = HandGeometry(simulator.arm.model, spec.urdf, spec.hand_links, spec.pad_links)
         self._pushes: dict[str, PushEpisode] = {}  # free products the hand is in contact with
         self._let_go: str | None = None  # the product just released, until the opening pads leave it
 
     @staticmethod
     def from_cell(cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3) -> "SimBackend":
         """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home."""
-        arm = Arm(ArmParams.from_config(cell.robot), np.asarray(cell.robot.home if q0 is None else q0))
+        arm = Arm(ArmParams.from_cell(cell), np.asarray(cell.robot.home if q0 is None else q0))
         sim = Simulator(PadParams.from_config(cell.pad), GripperParams.from_config(cell.gripper),
                         TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
                         width=cell.gripper.max_width)
@@ -77,7 +77,7 @@ class SimBackend:
                 self._scene_tick()
 
     def _scene_tick(self) -> None:
-        T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.grasp_frame)
+        T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.spec.grasp_frame)
         if self._held is None:
             self._try_pick(T_world_grasp)
             if self._held is None:
@@ -160,7 +160,7 @@ class SimBackend:
 
     # -- arm ------------------------------------------------------------------------------
     def command_joint_positions(self, q: np.ndarray) -> None:
-        """Joint position set-point [rad], shape (7,)."""
+        """Joint position set-point [rad], shape (n,)."""
         self.sim.arm.command(q)
 
     def joint_state(self) -> JointState:
@@ -199,7 +199,7 @@ class SimBackend:
             raise BackendError("this SimBackend has no camera or no scene to render")
         period = 1.0 / self.camera.params.rate
         if self._frame is None or self.sim.time - self._frame.timestamp >= period - 1e-9:
-            frame = self.sim.arm.params.camera_frame
+            frame = self.sim.arm.params.spec.camera_frame
             stamp = period * int(self.sim.time / period + 1e-9)  # frames come at the camera's own clock
             self._frame = self.camera.render(self.sim.arm.T_world_frame(frame), self.scene, stamp, frame)
         return self._frame

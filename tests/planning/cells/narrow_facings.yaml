@@ -8,6 +8,15 @@ robot:
   home: [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]
   grasp_frame: grasp_frame
   camera_frame: camera_optical_frame
+  arm_joints: [iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4,
+               iiwa_joint_5, iiwa_joint_6, iiwa_joint_7]
+  finger_joints: [wsg_finger_left_joint, wsg_finger_right_joint]
+  # the links whose shapes touch products in the simulator; of them, the pads' rubber grips
+  hand_links: [wsg_palm, wsg_finger_left, wsg_fingertip_left, wsg_finger_right,
+               wsg_fingertip_right, camera_link]
+  pad_links: [wsg_fingertip_left, wsg_fingertip_right]
+  # KUKA publishes no acceleration limits: conservative planning values [rad/s^2]
+  acceleration_limits: [3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0]
 gripper:
   max_force: 10.0        # per finger in use [N] (20 N hard stop)
   min_force: 1.0

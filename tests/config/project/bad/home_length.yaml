@@ -1,4 +1,4 @@
-# expect: 7:9: robot.home: has 2 values but the engine drives 7 arm joints (iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4, iiwa_joint_5, iiwa_joint_6, iiwa_joint_7)
+# expect: 7:9: robot.home: has 2 values but the cell's arm_joints name 7 arm joints (iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4, iiwa_joint_5, iiwa_joint_6, iiwa_joint_7)
 # expect: 8:16: robot.grasp_frame: frame 'tcp' is not in arm7.urdf
 kind: cell
 name: home_length
@@ -6,3 +6,9 @@ robot:
   urdf: ../cells/urdf/arm7.urdf
   home: [0, 0]
   grasp_frame: tcp
+  arm_joints: [iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4,
+               iiwa_joint_5, iiwa_joint_6, iiwa_joint_7]
+  finger_joints: [wsg_finger_left_joint, wsg_finger_right_joint]
+  hand_links: [wsg_finger_left, wsg_finger_right]
+  pad_links: [wsg_finger_left, wsg_finger_right]
+  acceleration_limits: [3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0]
