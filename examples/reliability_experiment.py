@@ -97,7 +97,7 @@ def stretch(robot: Robot, move) -> float:
 def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
                    ) -> tuple[np.ndarray, np.ndarray]:
     """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest and within the arm's
-    limits (`stretch`): t (n,) [s], q (n, 7) [rad]."""
+    limits (`stretch`): t (m,) [s], q (m, n) [rad]."""
     ts, qs, t0, q = [np.zeros(1)], [q0[None]], 0.0, q0
     for T in goals:
         move = interpolated_move(robot, q, T, *speeds)
@@ -119,7 +119,7 @@ def segment(robot: Robot, com_grasp0: np.ndarray, kind: str, t: np.ndarray, q: n
 
 
 def motion_legs(robot: Robot, q_hold: np.ndarray, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
-    """start → +a → −a → start along / about one tool axis: t (n,) [s], q (n, 7) [rad]."""
+    """start → +a → −a → start along / about one tool axis: t (m,) [s], q (m, n) [rad]."""
     T_hold = robot.T_world_grasp(q_hold)
     a = AMPLITUDE[motion.kind]
     return cartesian_legs(robot, q_hold, [T_hold @ tool_offset(motion, x) for x in (a, -a, 0.0)],

@@ -51,7 +51,7 @@ def move_duration(T_start: np.ndarray, T_goal: np.ndarray, speed: float, angular
 
 
 class JointMove(NamedTuple):
-    """A timed joint path: t (n,) [s], q (n, 7) [rad] and its C2 spline."""
+    """A timed joint path: t (m,) [s], q (m, n) [rad] (n arm joints) and its C2 spline."""
 
     t: np.ndarray
     q: np.ndarray

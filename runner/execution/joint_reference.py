@@ -41,7 +41,7 @@ def spline_state(spline: CubicSpline, t: float) -> CommandState:
     Three CubicSpline calls (one per derivative) cost three times the lookup and checks; this is
     the same piecewise polynomial c[0] h³ + c[1] h² + c[2] h + c[3] evaluated once per sample.
     """
-    x, c = spline.x, spline.c  # c: (4, intervals, 7)
+    x, c = spline.x, spline.c  # c: (4, intervals, n)
     i = min(max(int(np.searchsorted(x, t, side="right")) - 1, 0), len(x) - 2)
     h = t - x[i]
     c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]

@@ -20,7 +20,7 @@ EXECUTED_COLOR = (220, 60, 60, 255)
 
 
 def grasp_path(robot: Robot, q: np.ndarray) -> np.ndarray:
-    """Grasp-frame positions (n, 3) [m] along arm configurations q (n, 7)."""
+    """Grasp-frame positions (n, 3) [m] along arm configurations q (m, n)."""
     return np.array([robot.T_world_grasp(qi)[:3, 3] for qi in q]) if len(q) else np.zeros((0, 3))
 
 
@@ -86,7 +86,7 @@ class RunRecording:
                                          columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
 
     def _log_joints(self, job: str, times: np.ndarray, commanded: np.ndarray, measured: np.ndarray) -> None:
-        """Commanded and measured joint angles (figure 4.19's solid lines) [rad], (n, 7) each."""
+        """Commanded and measured joint angles (figure 4.19's solid lines) [rad], (m, n) each."""
         index = [rr.TimeColumn("time", duration=times)]
         for kind, values in (("commanded", commanded), ("measured", measured)):
             for j in range(values.shape[1]):

@@ -12,7 +12,7 @@ PIVOTING = 1
 
 @dataclass(frozen=True, eq=False)
 class Segment:
-    """Timed joint trajectory: t (n,) [s], q (n, 7) [rad], pivot (n,) virtual joint [rad].
+    """Timed joint trajectory: t (m,) [s], q (m, n) [rad] (n arm joints), pivot (m,) virtual joint [rad].
 
     modality: m_ri of (4.3) for the whole segment (0 slipping avoidance, 1 pivoting);
     modality_samples (n,): per-sample modality (the 4.1 modality switch); kind names the maneuver.
