@@ -10,14 +10,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
 from runner.api.robot_spec import RobotSpec, joint_positions
-from runner.config.cell import CellConfig
 from runner.exceptions import RobotModelError
+
+if TYPE_CHECKING:  # a type only: the config package imports this module for validation
+    from runner.config.cell import CellConfig
 
 PIVOT_JOINT = "pivot_joint"
 PIVOT_FRAME = "pivot_frame"
