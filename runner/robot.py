@@ -100,7 +100,7 @@ class Robot:
 
     @classmethod
     def load(cls, spec: RobotSpec) -> "Robot":
-        """Build r_s from the spec's URDF and r_v from r_s; RobotModelError when it lacks the spec's names."""
+        """r_s from the spec's URDF, r_v from r_s; RobotModelError when it lacks the spec's names."""
         urdf = str(spec.urdf)
         standard = pin.buildModelFromUrdf(urdf)
         _require_engine_names(standard, spec)

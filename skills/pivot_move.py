@@ -210,7 +210,8 @@ class PivotingPlan:
         valid = self._pivot_valid(q_tilde, c_p)
         arm = self.robot.index.arm
         hanging = lambda q: valid(np.r_[q[arm], self.vertical_object_pivoting(q)])  # noqa: E731
-        path = cartesian_path(self.robot, self.robot.grasp_frame, q_tilde, T_g, arm, hanging, self.planner.ik)
+        path = cartesian_path(self.robot, self.robot.grasp_frame, q_tilde, T_g, arm, hanging,
+                              self.planner.ik)
         pivots = np.unwrap(np.r_[theta0, [self.vertical_object_pivoting(q) for q in path]])
         joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
         v_max = np.r_[self.robot.velocity_limits, self._pivot_speed()]

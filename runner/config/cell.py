@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
@@ -34,6 +34,16 @@ class RobotConfig(StrictModel):
     acceleration_limits: list[PositiveFloat] = Field(min_length=1, description="Acceleration limit "
                                                      "per arm joint [rad/s^2] (URDFs carry none).")
     home: list[float] = Field(min_length=1, description="Home joint configuration, one value per arm joint [rad].")
+
+    @field_validator("arm_joints", "finger_joints")
+    @classmethod
+    def _distinct_joints(cls, names: list[str], info: ValidationInfo) -> list[str]:
+        """Each joint drives one coordinate: none named twice, no finger among the arm joints."""
+        arm = info.data.get("arm_joints", []) if info.field_name == "finger_joints" else []
+        twice = sorted({n for n in names if names.count(n) > 1 or n in arm})
+        if twice:
+            raise ValueError(f"{', '.join(twice)} named twice (in arm_joints or finger_joints)")
+        return names
     grasp_frame: str = Field(default="grasp_frame", description="URDF frame between the pads; z = actuation axis.")
     camera_frame: str = Field(default="camera_optical_frame", description="URDF frame of the eye-in-hand camera.")
 

@@ -140,8 +140,9 @@ def _frame_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[C
     for key in ("grasp_frame", "camera_frame"):
         name = getattr(cell.robot, key)
         if not model.existFrame(name):
-            issues.append(src.issue(("robot", key), f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
-                                                    f"links: {_listing(link_names(model))}"))
+            message = (f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
+                       f"links: {_listing(link_names(model))}")
+            issues.append(src.issue(("robot", key), message))
     return issues
 
 

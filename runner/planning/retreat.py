@@ -55,7 +55,8 @@ class RetreatCheck:
         T_goal[:3, 3] += self.distance * retreat_direction(T)
         free = lambda x: not self.world.in_collision(x)  # noqa: E731
         try:
-            cartesian_path(self.robot, self.robot.grasp_frame, q, T_goal, self.robot.index.arm, free, self.ik)
+            cartesian_path(self.robot, self.robot.grasp_frame, q, T_goal, self.robot.index.arm, free,
+                           self.ik)
         except ConstrainedPathError:
             return False
         return True

@@ -99,7 +99,8 @@ class VerticalObjectPlanner:
         # The object must hang there: only solutions whose alpha is the hanging angle are physical.
         hanging = [q for q in solutions if abs(np.angle(np.exp(1j * (self.theta(q) - q[self.robot.index.pivot])))) < 0.05]
         if not hanging:
-            raise GoalInCollisionError(self.robot.grasp_frame, T_world_object, [("held_object", "not hanging vertical")],
+            raise GoalInCollisionError(self.robot.grasp_frame, T_world_object,
+                                       [("held_object", "not hanging vertical")],
                                        ["no collision-free solution lets the held object hang vertical"])
         return hanging
 

@@ -88,6 +88,12 @@ def test_an_unknown_hand_link_is_located_with_a_suggestion_and_the_links_there(t
                             "(did you mean 'wsg_finger_left'?); links: iiwa_link_0, iiwa_link_1,")
 
 
+def test_a_joint_named_twice_is_refused_where_it_is_named(tmp_path: Path):
+    [issue] = cell_issues(tmp_path, ARM7, "iiwa_joint_7]", "wsg_finger_left_joint]")
+    assert issue == ("8:18: robot.finger_joints: wsg_finger_left_joint named twice "
+                     "(in arm_joints or finger_joints)")
+
+
 def test_acceleration_limits_need_one_value_per_arm_joint(tmp_path: Path):
     [issue] = cell_issues(tmp_path, ARM7, "acceleration_limits: [3.0, 3.0, ", "acceleration_limits: [")
     assert issue == ("11:24: robot.acceleration_limits: has 5 values but the cell's arm_joints name 7 arm "

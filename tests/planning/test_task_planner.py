@@ -36,7 +36,8 @@ def cell() -> CellConfig:
                                                  {"name": "top", "height": 0.45, "facings": ["a", "b", "c"]}]}
     tray = {"type": "tray", "name": "tray", "pose": {"xyz": [0.84, 0.0, 0.0]}, "size": [0.3, 0.4, 0.04]}
     table = {"type": "box", "name": "table", "pose": {"xyz": [0.3, 0.0, -0.75]}, "size": [1.4, 1.4, 0.75]}
-    return CellConfig(kind="cell", name="test_cell", robot=shipped_cell().robot.model_copy(update={"home": HOME}),
+    robot = shipped_cell().robot.model_copy(update={"home": HOME})
+    return CellConfig(kind="cell", name="test_cell", robot=robot,
                       fixtures=[table, tray, shelf])
 
 
