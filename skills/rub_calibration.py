@@ -105,10 +105,10 @@ class _Rub:
 
 
 def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
-                      frame: str = "grasp_frame") -> RubRecord:
+                      frame: str | None = None) -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
     rig.grip(settings.f_n)
-    rub = _Rub(backend, robot, rig, settings, frame)
+    rub = _Rub(backend, robot, rig, settings, robot.grasp_frame if frame is None else frame)
     rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
         twist = np.zeros(6)
@@ -150,7 +150,7 @@ def calibrate_on(backend: Backend, cell, product, grasp: str | None = None,
     if not isinstance(backend, RubbingBackend):
         raise NoRubRigError(backend)
     chosen = product.grasp(grasp) if grasp else product.grasps[0]
-    robot = Robot.load(cell.robot.urdf)
+    robot = Robot.from_cell(cell)
     rig = backend.rub_rig(product, chosen.pose.matrix())
     record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
     return Calibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)

@@ -26,7 +26,7 @@ class FakeBackend:
     """The contract's Backend (lifecycle, clock, arm, gripper, fingers, camera, events) and SceneBackend."""
 
     def __init__(self, cell, seed: int = 0, fault_at: float | None = None) -> None:
-        self.cell, self.robot = cell, Robot.load(cell.robot.urdf)
+        self.cell, self.robot = cell, Robot.from_cell(cell)
         self.joint_names = tuple(f"joint_{i}" for i in range(len(cell.robot.home)))
         self.q = np.asarray(cell.robot.home, float)
         self.v = np.zeros_like(self.q)

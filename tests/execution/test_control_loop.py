@@ -15,7 +15,7 @@ from runner.world import World
 
 
 def test_a_commanded_collision_names_the_link_and_the_fixture_it_hits(shipped):
-    robot = Robot.load(shipped.cell.robot.urdf)
+    robot = Robot.from_cell(shipped.cell)
     backend = simulated_cell(shipped)
     loop = ControlLoop(backend, robot, 0.002, ExecutionTrace())
     T_grasp = robot.T_world_grasp(loop.command.q)

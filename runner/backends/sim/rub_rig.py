@@ -36,7 +36,7 @@ class SimRubRig:
 
     def _com_world(self) -> np.ndarray:
         sim = self.backend.sim
-        T_world_grasp = sim.arm.T_world_frame(sim.arm.params.grasp_frame)
+        T_world_grasp = sim.arm.T_world_frame(sim.arm.params.spec.grasp_frame)
         return T_world_grasp[:3, :3] @ np.array([sim.object.c[0], sim.object.c[1], 0.0]) + T_world_grasp[:3, 3]
 
     def hold(self) -> None:
