@@ -147,22 +147,23 @@ def finger(side: str, sign: int) -> str:
     return body + joint + pad + pad_joint
 
 
-def end_effector() -> str:
-    """Flange, WSG-50 housing, fingers, camera and the named frames."""
+def end_effector(wrist: str = "iiwa_link_7", flange: str = "iiwa_link_ee",
+                 flange_joint: str = "iiwa_joint_ee", flange_z: float = FLANGE_Z) -> str:
+    """Flange `flange_z` [m] beyond the `wrist` link, WSG-50 housing, fingers, camera, frames."""
     palm_xyz = f"0 0 {PALM_Z + PALM_SIZE[2] / 2:.4f}"
     cam_xyz = " ".join(f"{v}" for v in CAMERA_XYZ)
     # grasp_frame: x = flange z (approach), z = flange y (actuation axis, left finger side).
     # camera_optical_frame: z = flange z (forward), x = flange y, y = -flange x.
-    return (frame_link("iiwa_link_ee")
-            + fixed_joint("iiwa_joint_ee", "iiwa_link_7", "iiwa_link_ee", f"0 0 {FLANGE_Z}")
+    return (frame_link(flange)
+            + fixed_joint(flange_joint, wrist, flange, f"0 0 {flange_z}")
             + box_link("wsg_palm", PALM_SIZE, 1.2, palm_xyz)
-            + fixed_joint("wsg_palm_joint", "iiwa_link_ee", "wsg_palm", "0 0 0")
+            + fixed_joint("wsg_palm_joint", flange, "wsg_palm", "0 0 0")
             + finger("left", 1) + finger("right", -1)
             + frame_link("grasp_frame")
-            + fixed_joint("grasp_frame_joint", "iiwa_link_ee", "grasp_frame",
+            + fixed_joint("grasp_frame_joint", flange, "grasp_frame",
                           f"0 0 {GRASP_Z:.4f}", f"{-math.pi / 2:.10f} {-math.pi / 2:.10f} 0")
             + box_link("camera_link", CAMERA_SIZE, 0.072, "0 0 0")
-            + fixed_joint("camera_joint", "iiwa_link_ee", "camera_link", cam_xyz)
+            + fixed_joint("camera_joint", flange, "camera_link", cam_xyz)
             + frame_link("camera_optical_frame")
             + fixed_joint("camera_optical_joint", "camera_link", "camera_optical_frame",
                           f"0 0 {CAMERA_SIZE[2] / 2}", f"0 0 {math.pi / 2:.10f}"))
