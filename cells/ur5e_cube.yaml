@@ -1,6 +1,9 @@
 # A UR5e-like 6-DOF arm in a cell like the action cube (section 4.4): the same WSG-50 hand,
 # fingertip pads and eye-in-hand camera, a pick tray in front, shelves on both sides.
-# The UR5e reaches 0.85 m from its shoulder, the iiwa 1.06 m: everything stands closer.
+# The tray (0.55 m ahead, not 0.84 m) and the shelves (0.22 m ahead and 0.48 m to the side,
+# not 0.30 m and 0.52 m) stand nearer the base, within the UR5e's published 0.85 m reach
+# (shoulder to flange) with the hand's 0.13 m to the grasp point and the wrist behind it;
+# shelf sizes and layers are the action cube's.
 # World frame: robot base on the table top, x forward (towards the tray), z up.
 kind: cell
 name: ur5e_cube

@@ -1,7 +1,7 @@
 # tasks/refill.yaml on the UR5e-like 6-DOF arm of cells/ur5e_cube.yaml: the same products, the
 # same pipeline, planned and run by the same engine and skills (issue 11; thesis 4.1 used a UR5).
-# The cell is smaller than the action cube (the UR5e reaches 0.85 m, the iiwa 1.06 m), so pick
-# poses sit 0.29 m nearer the robot; the rough estimates and `sim_offset`s are refill.yaml's.
+# The cell's tray stands 0.29 m nearer the base than the action cube's (the UR5e's reach), so the
+# pick poses do too; their spread, the rough estimates and the `sim_offset`s are refill.yaml's.
 # Within this reach the top grasp is feasible where the iiwa could not reach it, and the engine
 # takes the first feasible grasp: P_A reaches the bottom board hanging in the fingers, the
 # gripper turning 1.5 rad about it (a gripper pivot in R4 and R5).

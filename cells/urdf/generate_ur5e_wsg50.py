@@ -35,7 +35,8 @@ class DHJoint(NamedTuple):
 
 
 class Cylinder(NamedTuple):
-    """A cylinder in its link's frame: centre (3,) [m], rpy [rad] (axis = local z), radius, length [m]."""
+    """A cylinder in its link frame: centre (3,) [m], rpy [rad] (its axis is local z), radius,
+    length [m]."""
 
     centre: tuple[float, float, float]
     rpy: tuple[float, float, float]
@@ -115,7 +116,8 @@ def urdf() -> str:
              '<robot name="ur5e_wsg50">\n', arm_link(LINKS[0])]
     for i, joint in enumerate(ARM):
         previous = ARM[i - 1] if i else None
-        parts += [arm_link(LINKS[i + 1]), arm_joint(joint, LINKS[i].name, LINKS[i + 1].name, previous)]
+        parent, child = LINKS[i].name, LINKS[i + 1].name
+        parts += [arm_link(LINKS[i + 1]), arm_joint(joint, parent, child, previous)]
     parts += [flange(), "</robot>\n"]
     return "".join(parts)
 
