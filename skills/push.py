@@ -5,7 +5,7 @@ enough room for a further one": the fingers close, the hand goes down in front o
 `height` above the board, up to `gap` short of where the product's front face should be (the
 target facing's front, the product standing upright in it), strokes `distance` along the facing's
 depth axis, and comes back the same way. The product moves by about distance − gap; how far it
-really moved is the backend's "push" event, reported and judged like a placement.
+really moved the camera sees, from a view before (the release's) and one after, judged like a placement.
 
 Pushing low is the thesis' blind choice made explicit: the board's friction, applied as high as the
 grasp (the front grasp holds P_B at 3/4 of its height), tips a tall narrow box over its far edge.
@@ -17,13 +17,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move
-from runner.execution.placement import last_push, push_failure
+from runner.execution.cartesian_interpolation import interpolated_move
+from runner.execution.placement_record import PUSH
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import T_base_world, product_size
 from runner.registry import skill
 from skills.catalog import PushParams
 from skills.interpolated_move import stream_move
+from skills.placement_look import checked_moves, inspection
 
 CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
@@ -95,22 +96,6 @@ def waypoints(T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth
     return [T_low, T_standoff, T_pushed, T_standoff, T_low, T_back]
 
 
-def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float) -> list | None:
-    """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
-    sample of it puts the closed hand into the shelf (the product itself is not in that world)."""
-    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
-    for T in poses:
-        try:
-            move = interpolated_move(ctx.robot, q, T, speed, 0.5)
-        except InterpolationError:
-            return None
-        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, 0.0)) for qk in move.q):
-            return None
-        moves.append(move)
-        q = move.q[-1]
-    return moves
-
-
 def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, float] | None:
     """The checked moves of the lowest push from `p.height` up to `p.max_height` (default: the product's
     estimated CoM height), the hand as it is or levelled, and that height above the board [m]; None when
@@ -157,16 +142,14 @@ class Push:
         backend.command_gripper_velocity(-CLOSING_SPEED)
         ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
         ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
-        since = backend.time()
         for move in moves:
             stream_move(ctx, move)
         backend.command_gripper_velocity(CLOSING_SPEED)
-        push = last_push(backend.events(), since)
-        failure = push_failure(ctx.job.place, push, backend.time())
+        record, failure = inspection(ctx, PUSH)
         if failure is not None:
             raise failure
-        moved = float(push.get("moved", 0.0))
-        metrics = {"stroke": p.distance, "pushed": moved, "push_height": height,
-                   **{k: push[k] for k in ("yaw", "tilt", "in_facing", "force") if k in push}}
-        return StageResult(f"pushed {moved:.4f} m by a {p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
-                           f"{height:.2f} m above the board", metrics)
+        seen = record.camera
+        metrics = {"stroke": p.distance, "pushed": seen.moved, "push_height": height, "tilt": seen.tilt,
+                   "in_facing": seen.in_area}
+        return StageResult(f"pushed {seen.moved or 0.0:.4f} m (by the camera) by a {p.distance:.3f} m stroke "
+                           f"from {p.gap:.3f} m off the face, {height:.2f} m above the board", metrics)

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from runner.execution.cartesian_interpolation import interpolated_move
-from runner.execution.placement import last_placement, placement_failure
+from runner.execution.placement_record import PLACE
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import PLACE_HOVER
 from runner.planning.retreat import retreat_direction
 from runner.registry import skill
 from skills.catalog import ReleaseParams
 from skills.interpolated_move import stream_move
+from skills.placement_look import inspection
 
 RELEASED_FORCE = 0.2  # the force ramp ends here, then the fingers open [N]
 OPENING_SPEED = 0.05  # [m/s]
@@ -64,9 +65,9 @@ class Release:
     Params = ReleaseParams
 
     def run(self, ctx: StageContext) -> StageResult:
-        """Release, check where the product came to rest, retreat."""
+        """Release, retreat, look at where the product came to rest and judge it."""
         p, backend = ctx.params, ctx.backend
-        since, depth = backend.time(), set_down_depth(ctx)
+        depth = set_down_depth(ctx)
         if depth > 0.0:
             set_down(ctx, depth)
         ramp_down(ctx, p.force_rate)
@@ -75,13 +76,13 @@ class Release:
         ctx.loop.until(lambda: backend.gripper_state().width >= width, 2.0)
         backend.command_gripper_velocity(0.0)
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
-        placement = last_placement(backend.events(), since)
         if depth > 0.0:
             set_down(ctx, -depth)
         retreat(ctx, p.retreat)
-        failure = placement_failure(ctx.job.place, placement, backend.time())
+        record, failure = inspection(ctx, PLACE)
         if failure is not None:
             raise failure
-        return StageResult(f"placed in {placement.get('facing')} (offset {placement.get('offset')} m, "
-                           f"tilt {placement.get('tilt', float('nan')):.3f} rad)", {"placement": placement})
-
+        seen = record.camera
+        return StageResult(f"placed {seen.state} in {record.area.facing or 'the desk top'} (offset "
+                           f"{seen.distance:.3f} m, tilt {seen.tilt:.3f} rad, by the camera)",
+                           {"placement": {"target": record.area.facing, **seen.to_dict()}})

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from runner.exceptions import ShelfbotError
+
+if TYPE_CHECKING:
+    from runner.execution.placement_observation import PlacementObservation
 
 
 class ExecutionError(ShelfbotError):
@@ -46,13 +51,22 @@ class PivotNotHappenedFailure(JobFailure):
     kind = "pivot_not_happened"
 
 
-class PlacedOffFacingFailure(JobFailure):
-    """The product came to rest away from its target facing."""
+class PlacementFailure(JobFailure):
+    """Where the product came to rest is not what was asked; `observation` is what the verdict read
+    (runner.execution.placement_observation.PlacementObservation), its fields the failure's data."""
+
+    def __init__(self, message: str, time: float | None, observation: "PlacementObservation") -> None:
+        super().__init__(message, time, **observation.to_dict())
+        self.observation = observation
+
+
+class PlacedOffFacingFailure(PlacementFailure):
+    """The product came to rest away from its target facing (or stayed in the fingers, or is not seen)."""
 
     kind = "placed_off_facing"
 
 
-class PlacedTiltedFailure(JobFailure):
+class PlacedTiltedFailure(PlacementFailure):
     """The product came to rest tilted other than asked (fell over, or leans more than 0.1 rad off the requested tilt)."""
 
     kind = "placed_tilted"

@@ -16,6 +16,7 @@ from typing import Callable
 import numpy as np
 
 from runner.backends.base import Backend
+from runner.api.ground_truth import ground_truth_of
 from runner.backends.exceptions import BackendError
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
@@ -27,6 +28,7 @@ from runner.execution.homing import home_segment
 from runner.execution.job_metrics import job_metrics
 from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcome
 from runner.execution.joint_reference import PlannedPath
+from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
 from runner.execution.stage_context import StageContext, StageResult
 from runner.interruption import signal_name
@@ -127,6 +129,7 @@ class JobExecutor:
         outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
         outcome.stages = [vars(s).copy() for s in trace.stages]
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
+        outcome.inspections = list(ctx.inspections) if ctx else []
         return outcome, trace
 
     def _run_stage(self, ctx: StageContext, stage: Stage) -> StageResult:
@@ -146,6 +149,7 @@ class JobExecutor:
             raise
         finally:
             span.end, span.wall = self.backend.time(), time.perf_counter() - wall
+            record_truth(ctx.inspections, ground_truth_of(self.backend))  # beside the verdict, for the report
         if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
             ctx.loop.resync()  # the stage streamed to the backend itself
         if stage.skill in SNAPSHOT_SKILLS:

@@ -5,7 +5,8 @@ backend (runner.backends.base.Backend), robot (runner.robot.Robot), cell, produc
 grasp (config Grasp), job (config Job), task (TaskConfig), plan (the chosen GraspAttempt),
 loop (ControlLoop: command, controller, step/follow/hold), trace (ExecutionTrace), params
 (the stage's validated Params), stage (its name), T_base_object (the object pose estimate,
-corrected by visual servoing), worlds (collision worlds "free" and "holding"), metrics.
+corrected by visual servoing), worlds (collision worlds "free" and "holding"), metrics, inspections
+(the placement inspections of the job, runner.execution.placement_record.Inspection).
 Poses named T_base_* are in the robot base frame, the planner's frame.
 """
 
@@ -24,6 +25,7 @@ from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
+from runner.execution.placement_record import Inspection
 from runner.planning.cell_scene import product_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
@@ -60,6 +62,7 @@ class StageContext:
     params: Any = None
     stage: str = ""
     metrics: dict = field(default_factory=dict)
+    inspections: list[Inspection] = field(default_factory=list)
 
     @property
     def controller(self) -> GraspController | None:

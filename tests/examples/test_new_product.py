@@ -76,5 +76,5 @@ def test_a_new_product_is_captured_validated_and_placed_with_no_code_change(tmp_
     outcome = result.outcomes[0]
     assert result.success, outcome.line()
     placement = outcome.metrics["stages"]["release"]["placement"]
-    assert placement["facing"] == "left_shelf/top/center" and placement["on_facing"]
+    assert placement["target"] == "left_shelf/top/center" and placement["in_target"]
     assert result.report.is_file()

@@ -73,7 +73,7 @@ def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_t
     outcome = result.outcomes[0]
     assert outcome.success, outcome.line()
     placement = outcome.metrics["stages"]["release"]["placement"]
-    assert placement["facing"] == "left_shelf/top/center" and placement["offset"] < 0.005
+    assert placement["target"] == "left_shelf/top/center" and placement["offset"] < 0.005
 
 
 def test_a_product_off_sideways_is_pushed_away_by_the_open_finger_and_the_grasp_fails(standing, registry,

@@ -1,4 +1,4 @@
-"""Where a released product came to rest is judged from the simulator's own "place" event."""
+"""The placement verdict reads a PlacementObservation; end to end it is the camera's, the truth beside it."""
 
 from __future__ import annotations
 
@@ -7,71 +7,67 @@ import dataclasses
 import numpy as np
 import pytest
 
-from runner.backends.sim.scene import Scene
-from runner.backends.sim.sim_backend import SimBackend
-from runner.config.fixture import BoxFixture
 from runner.config.task import Target
-from runner.config.types import Pose
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement import TILT_TOLERANCE, facing_name, last_placement, placement_failure
+from runner.execution.placement import TILT_TOLERANCE, placement_failure, push_failure
+from runner.execution.placement_observation import HELD, UNSEEN, not_resting, observed, target_area
 from runner.planning.task_planner import plan_task
+from runner.execution.placement_inspection import CAMERA
 from tests.execution.conftest import execute
 
-
-def _staged(shipped) -> SimBackend:
-    """P_A upright on a stand with its 'top' grasp point at the home grasp frame."""
-    cell, product = shipped.cell, shipped.products["P_A"]
-    backend = SimBackend.from_cell(cell)
-    T_world_object = np.eye(4)
-    T_world_object[:3, 3] = backend.sim.arm.T_world_frame("grasp_frame")[:3, 3] - np.array([0.0, 0.0, 0.115])
-    x, y, top = (float(v) for v in T_world_object[:3, 3])
-    backend.scene = Scene([BoxFixture(type="box", name="stand", pose=Pose(xyz=[x, y, 0.0]), size=[0.2, 0.2, top])], [])
-    backend.add_product("pa", product, T_world_object)
-    return backend
+CENTRE = Target(fixture="left_shelf", layer="top", facing="center")
 
 
-def _move(backend: SimBackend, joint: int, delta: float) -> None:
-    q = backend.sim.arm.q_set.copy()
-    q[joint] += delta
-    backend.command_joint_positions(q)
-    backend.advance(1.5)
+def leaning_back(area, tilt: float) -> np.ndarray:
+    """T_world_object (4, 4) of the product at the target turned back by `tilt` [rad] about its back
+    bottom edge (the top towards the back panel)."""
+    depth, c, s = area.size[0], np.cos(tilt), np.sin(tilt)
+    T = np.eye(4)
+    T[:3, :3] = [[c, 0, -s], [0, 1, 0], [s, 0, c]]
+    T[:3, 3] = [-depth / 2 + depth / 2 * c, 0.0, depth / 2 * s]
+    return area.T_world_target @ T
 
 
-def test_a_product_released_tilted_falls_over_and_is_reported_tilted(shipped) -> None:
-    """Held firmly, lifted, the wrist tilted by 0.5 rad, lowered and let go: the product does not stand."""
-    backend = _staged(shipped)
-    backend.command_grasp_force(8.0)
-    backend.advance(1.0)
-    _move(backend, 3, +0.15)
-    _move(backend, 5, +0.5)
-    _move(backend, 3, -0.12)
-    since = backend.time()
-    backend.command_gripper_velocity(0.05)
-    backend.advance(0.5)
-    placement = last_placement(backend.events(), since)
-    failure = placement_failure(Target(fixture="stand"), placement, backend.time())
-    assert isinstance(failure, PlacedTiltedFailure) and failure.data["tilt"] > 0.15
+def shifted(area, dx: float, dy: float) -> np.ndarray:
+    """T_world_object (4, 4) upright at the target moved by (dx, dy) [m] in the target frame."""
+    T = area.T_world_target.copy()
+    T[:3, 3] += area.T_world_target[:3, :2] @ [dx, dy]
+    return T
 
 
-def test_an_upright_product_beside_its_facing_is_off_facing() -> None:
-    target = Target(fixture="left_shelf", layer="top", facing="center")
-    placement = {"upright": True, "tilt": 0.01, "facing": facing_name(target), "offset": 0.03, "on_facing": False}
-    assert isinstance(placement_failure(target, placement, 1.0), PlacedOffFacingFailure)
-    assert placement_failure(target, {**placement, "offset": 0.004, "on_facing": True}, 1.0) is None
+@pytest.fixture(scope="module")
+def area(shipped):
+    return target_area(shipped.cell, CENTRE, shipped.products["P_B"])
 
 
-@pytest.mark.parametrize("facing", ["right_shelf/top/left", None])
-def test_no_place_event_at_all_is_off_facing(facing) -> None:
-    target = Target(fixture="right_shelf", layer="top", facing="left") if facing else Target(fixture="desk")
-    assert isinstance(placement_failure(target, {}, 2.0), PlacedOffFacingFailure)
+def test_an_upright_product_in_its_facing_passes_and_3_cm_beside_it_is_off_facing(area) -> None:
+    assert placement_failure(observed(CAMERA, shifted(area, 0.004, 0.003), area), area, 1.0) is None
+    failure = placement_failure(observed(CAMERA, shifted(area, 0.0, 0.03), area), area, 1.0)
+    assert isinstance(failure, PlacedOffFacingFailure) and "0.030 m from the centre" in failure.message
+    assert failure.observation.in_area and failure.data["dy"] == pytest.approx(0.03)
 
 
-def test_a_product_released_away_from_any_facing_is_off_facing_not_a_crash() -> None:
-    """The scene reports no facing and no offset when nothing is near: still a named failure."""
-    target = Target(fixture="left_shelf", layer="top", facing="center")
-    placement = {"upright": True, "tilt": 0.0, "facing": None, "offset": None, "on_facing": False}
-    failure = placement_failure(target, placement, 3.0)
-    assert isinstance(failure, PlacedOffFacingFailure) and "nan m from the centre" in str(failure)
+@pytest.mark.parametrize("state", [HELD, UNSEEN])
+def test_a_product_still_in_the_fingers_or_not_seen_is_off_facing(area, state) -> None:
+    failure = placement_failure(not_resting(CAMERA, state), area, 2.0)
+    assert isinstance(failure, PlacedOffFacingFailure) and failure.data["state"] == state
+
+
+@pytest.mark.parametrize("tilt, asked, ok", [(0.0, 0.3, True), (0.52, -0.5, True), (0.52, 0.35, False),
+                                             (1.5, 1.5, False), (0.3, 0.0, False)])
+def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(area, tilt, asked,
+                                                                                           ok) -> None:
+    asking = dataclasses.replace(area, asked_tilt=asked)
+    failure = placement_failure(observed(CAMERA, leaning_back(area, tilt), asking), asking, 1.0)
+    assert (failure is None) == ok and (ok or isinstance(failure, PlacedTiltedFailure))
+
+
+def test_pushed_deeper_is_in_the_facing_and_pushed_through_the_side_is_not(area) -> None:
+    before = observed(CAMERA, area.T_world_target, area)
+    deeper = observed(CAMERA, shifted(area, -0.03, 0.0), area, before=before)
+    assert push_failure(deeper, area, 1.0) is None and deeper.moved == pytest.approx(0.03)
+    sideways = observed(CAMERA, shifted(area, -0.03, area.half_width), area, before=before)
+    assert isinstance(push_failure(sideways, area, 1.0), PlacedOffFacingFailure)
 
 
 def tilted(loaded, tilt: float):
@@ -84,13 +80,16 @@ def tilted(loaded, tilt: float):
 def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(standing, registry,
                                                                                    tmp_path) -> None:
     """Its CoM beyond the back bottom edge (tan 0.5 > 0.03 / 0.092), P_B falls back onto the back panel,
-    9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked for."""
+    9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked for.
+    The camera sees it leaning as asked; the simulator's truth agrees."""
     loaded = tilted(standing[0], -0.5)
     outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
     assert outcome.success, outcome.line()
     placement = outcome.metrics["stages"]["release"]["placement"]
-    assert placement["state"] == "leaning" and placement["leaning_on"] == "left_shelf/back"
-    assert abs(placement["tilt"] - 0.5) <= TILT_TOLERANCE and placement["on_facing"]
+    assert placement["state"] == "leaning" and placement["source"] == "camera"
+    assert abs(placement["tilt"] - 0.5) <= TILT_TOLERANCE and placement["in_target"]
+    record = outcome.to_dict()["inspections"][0]
+    assert record["ground_truth"]["leaning_on"] == "left_shelf/back" and record["verdict_matches_truth"]
 
 
 def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilted(standing, registry,
@@ -100,16 +99,4 @@ def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilt
     outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
     assert outcome.failure == "placed_tilted", outcome.line()
     assert outcome.details["state"] == "leaning" and outcome.details["tilt"] - 0.35 > TILT_TOLERANCE
-    assert "asked 0.35 rad" in outcome.message
-
-
-@pytest.mark.parametrize("state, tilt, asked, ok", [("upright", 0.0, 0.3, True), ("leaning", 0.52, -0.5, True),
-                                                   ("leaning", 0.52, 0.35, False), ("fallen", 1.57, 1.5, False),
-                                                   ("leaning", 0.3, 0.0, False)])
-def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(state, tilt, asked,
-                                                                                           ok) -> None:
-    target = Target(fixture="left_shelf", layer="top", facing="center", tilt=asked)
-    placement = {"state": state, "tilt": tilt, "upright": state == "upright", "facing": facing_name(target),
-                 "offset": 0.001, "on_facing": True}
-    failure = placement_failure(target, placement, 1.0)
-    assert (failure is None) == ok and (ok or isinstance(failure, PlacedTiltedFailure))
+    assert "asked 0.35 rad" in outcome.message and outcome.verdict_matches_truth

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from runner.api.ground_truth import TrueRest
 from runner.backends.base import FINGERS, BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
 from runner.backends.exceptions import BackendError, UnknownFrameError
 from runner.backends.sim.arm import ARM_JOINTS, Arm, ArmParams
@@ -221,3 +222,18 @@ class SimBackend:
         Outside the scene: nothing picks or places it, it is held until it drops.
         """
         return self.sim.attach(truth_from_config(obj, T_object_grasp), f_n)
+
+    # -- ground truth (runner.api.ground_truth.GroundTruth) --------------------------------
+    def true_product_pose(self, name: str) -> np.ndarray:
+        """T_world_object (4, 4) [m] of the scene's product `name`; UnknownFrameError lists the names."""
+        if self.scene is None or name not in self.scene.products:
+            raise UnknownFrameError(name, list(self.scene.products) if self.scene is not None else [])
+        return self.scene.products[name].T_world_object.copy()
+
+    def true_rest(self, name: str) -> TrueRest:
+        """The product `name` as the scene has it, with the words of its last "place" or "push" event."""
+        T_world_object = self.true_product_pose(name)
+        rested = [e.data for e in self.sim.events if e.kind in ("place", "push") and e.data.get("product") == name]
+        words = rested[-1] if rested else {}
+        return TrueRest(name, T_world_object, self.scene.products[name].T_object_grasp is not None,
+                        words.get("support"), words.get("state"), words.get("leaning_on"))

@@ -1,0 +1,1 @@
+"""The typed public contract that skills and backends import (issue 11)."""

@@ -1,0 +1,188 @@
+"""Where a released product rests, seen by the eye-in-hand RGB-D camera (and felt by the fingers).
+
+The depth image is lifted into the world through the camera pose T_world_camera (measured
+joints through the kinematic model) and the intrinsics; the points over the target's part of the
+board, off every fixture, are the product's. A seeded RANSAC plane fit finds its largest visible
+face; the product's known size and the target frame (which face looks where) turn that face into
+a pose T_world_object: a near-vertical face is a side face (its normal gives the tilt, its
+visible edges the position), a near-horizontal one the top of a standing product or a side of a
+fallen one. Pads that still carry load mean the product never left the fingers.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from runner.backends.base import RGBDImage
+from runner.config.fixture import Box
+from runner.execution.placement_observation import (HELD, UNSEEN, PlacementObservation, TargetArea,
+                                                     box_corners_world, not_resting, observed)
+
+STRIDE = 2  # every STRIDE-th pixel in each direction is lifted [px]
+OFF_FIXTURE = 0.005  # points this close to a fixture box are the fixture's [m]
+ABOVE_BOARD = 0.004  # points this close above the target's board are the board's [m]
+MIN_POINTS = 150  # fewer product points than this: the camera does not see the product
+RANSAC_ITERATIONS = 200
+RANSAC_THRESHOLD = 0.004  # [m], four times the depth noise of the shipped camera
+RANSAC_SAMPLE = 3000  # points the hypotheses are scored on
+HELD_LOAD = 0.5  # a pad pressed this hard [N] after opening still holds the product
+TOP_HEIGHT = 0.03  # a horizontal face this close to the product's height [m] is its top
+CAMERA = "camera"
+
+
+class Plane(NamedTuple):
+    """A fitted plane: unit normal (3,) towards the camera, a point (3,) on it [m], the inlier mask
+    (n,) of the points it was fitted to, their RMS distance [m]."""
+
+    normal: np.ndarray
+    point: np.ndarray
+    inliers: np.ndarray
+    residual: float
+
+
+def lifted_points(image: RGBDImage, T_world_camera: np.ndarray, stride: int = STRIDE) -> np.ndarray:
+    """World points (n, 3) [m] of the depth image's returns, every `stride`-th pixel."""
+    k = image.intrinsics
+    depth = image.depth[::stride, ::stride].astype(float)
+    v, u = np.mgrid[0:image.depth.shape[0]:stride, 0:image.depth.shape[1]:stride] + 0.5  # pixel centres
+    seen = np.isfinite(depth) & (depth > 0.0)
+    z = depth[seen]
+    p_camera = np.column_stack([(u[seen] - k.cx) / k.fx * z, (v[seen] - k.cy) / k.fy * z, z])
+    return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
+
+
+def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTURE) -> np.ndarray:
+    """The points (n, 3) farther than `margin` [m] from every fixture box."""
+    keep = np.ones(len(points), bool)
+    for box in boxes:
+        local = np.abs((points - box.T_world_box[:3, 3]) @ box.T_world_box[:3, :3]) - np.asarray(box.size) / 2
+        keep &= np.linalg.norm(np.maximum(local, 0.0), axis=1) > margin
+    return points[keep]
+
+
+def over_target(points: np.ndarray, area: TargetArea) -> np.ndarray:
+    """The points (n, 3) above the target's part of the board, up to the product's largest size, and in
+    front of it by as much (where a product fallen forward lies)."""
+    local, reach = area.local(points), float(area.size.max())
+    inside = ((local[:, 0] >= area.x_back - 0.01) & (local[:, 0] <= area.x_front + reach)
+              & (np.abs(local[:, 1]) <= area.half_width + 0.005)
+              & (local[:, 2] >= ABOVE_BOARD) & (local[:, 2] <= reach + 0.03))
+    return points[inside]
+
+
+def fitted_plane(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """Least-squares plane of points (n, 3): unit normal, centroid [m], RMS distance [m]."""
+    centroid = points.mean(axis=0)
+    _, s, vt = np.linalg.svd(points - centroid, full_matrices=False)
+    return vt[2], centroid, float(s[2] / np.sqrt(len(points)))
+
+
+def ransac_plane(points: np.ndarray, p_world_camera: np.ndarray, rng: np.random.Generator,
+                 iterations: int = RANSAC_ITERATIONS, threshold: float = RANSAC_THRESHOLD) -> Plane:
+    """The plane most points (n, 3) lie within `threshold` [m] of, refined on its inliers."""
+    sample = points[rng.choice(len(points), min(len(points), RANSAC_SAMPLE), replace=False)]
+    best, best_count = None, -1
+    for _ in range(iterations):
+        a, b, c = sample[rng.choice(len(sample), 3, replace=False)]
+        normal = np.cross(b - a, c - a)
+        if np.linalg.norm(normal) < 1e-9:
+            continue
+        normal /= np.linalg.norm(normal)
+        count = int(np.count_nonzero(np.abs((sample - a) @ normal) <= threshold))
+        if count > best_count:
+            best, best_count = (normal, a), count
+    normal, a = best
+    inliers = np.abs((points - a) @ normal) <= threshold
+    normal, centroid, residual = fitted_plane(points[inliers])
+    normal = normal if (p_world_camera - centroid) @ normal > 0.0 else -normal
+    return Plane(normal, centroid, inliers, residual)
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    """v (3,) scaled to length 1."""
+    return v / np.linalg.norm(v)
+
+
+def pose(x_axis: np.ndarray, z_axis: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """T_world_object (4, 4) with the given x and (re-orthogonalised) z axes and origin [m]."""
+    T = np.eye(4)
+    z = unit(z_axis - (z_axis @ x_axis) * x_axis)
+    T[:3, :3] = np.column_stack([x_axis, np.cross(z, x_axis), z])
+    T[:3, 3] = origin
+    return T
+
+
+def extent(values: np.ndarray) -> tuple[float, float]:
+    """Robust (low, high) of the values (n,): their 1st and 99th percentiles."""
+    low, high = np.percentile(values, [1.0, 99.0])
+    return float(low), float(high)
+
+
+def side_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
+    """T_world_object (4, 4) of a product whose near-vertical face (points (n, 3) on the plane) is seen.
+
+    Which face it is comes from the target frame (the horizontal box axis closest to its normal);
+    its z axis is the face's direction closest to vertical; the origin is found from the face's
+    horizontal middle and its bottom edge (or its middle when the whole face is seen)."""
+    n, up = plane.normal, np.array([0.0, 0.0, 1.0])
+    z = unit(up - (up @ n) * n)
+    dots = area.T_world_target[:3, :2].T @ n
+    k = int(np.argmax(np.abs(dots)))
+    axis = np.sign(dots[k]) * n  # the object's x (k = 0) or y (k = 1) axis
+    x = axis if k == 0 else np.cross(axis, z)
+    across = np.cross(z, n)
+    a_low, a_high = extent(face @ across)
+    t_low, t_high = extent(face @ z)
+    size = area.size
+    height = t_low if t_high - t_low < size[2] - 0.01 else 0.5 * (t_low + t_high) - size[2] / 2
+    on_face = plane.point + (0.5 * (a_low + a_high) - plane.point @ across) * across \
+        + (height - plane.point @ z) * z
+    return on_board(pose(x, z, on_face - n * size[k] / 2), area)
+
+
+def on_board(T_world_object: np.ndarray, area: TargetArea) -> np.ndarray:
+    """The pose (4, 4) slid along its own z axis (within the seen face's plane) until its lowest
+    corner touches the target's board: a face whose bottom edge is hidden still rests on it."""
+    lowest = float(box_corners_world(T_world_object, area.size)[:, 2].min())
+    T = T_world_object.copy()
+    T[:3, 3] += (area.T_world_target[2, 3] - lowest) / T[2, 2] * T[:3, 2]
+    return T
+
+
+def lying_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
+    """T_world_object (4, 4) of a product whose near-horizontal face is seen: the top of a standing
+    product at its height, else a side face of a fallen one (z along the face's longest spread)."""
+    n, size = plane.normal, area.size
+    height = float(plane.point[2] - area.T_world_target[2, 3])
+    centre = np.array([np.mean(extent(face[:, i])) for i in range(3)])
+    if abs(height - size[2]) <= TOP_HEIGHT:
+        x_target = area.T_world_target[:3, 0]
+        return pose(unit(x_target - (x_target @ n) * n), n, centre - n * size[2])
+    _, _, vt = np.linalg.svd(face - face.mean(axis=0), full_matrices=False)
+    z = unit(vt[0] - (vt[0] @ n) * n)
+    return pose(n, z, centre - z * size[2] / 2 - n * min(size[:2]) / 2)
+
+
+def estimated_pose(points: np.ndarray, p_world_camera: np.ndarray, area: TargetArea,
+                   rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
+    """T_world_object (4, 4) from the product's points (n, 3), and the face plane it rests on."""
+    plane = ransac_plane(points, p_world_camera, rng)
+    face = points[plane.inliers]
+    if abs(plane.normal[2]) < np.cos(np.pi / 4):
+        return side_face_pose(face, plane, area), plane
+    return lying_face_pose(face, plane, area), plane
+
+
+def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
+            pad_loads: tuple[float, ...], seed: int = 0,
+            before: PlacementObservation | None = None) -> PlacementObservation:
+    """The camera's PlacementObservation of the product at `area` (pad_loads: the fingers' f_n [N])."""
+    if max(pad_loads, default=0.0) > HELD_LOAD:
+        return not_resting(CAMERA, HELD)
+    points = off_fixtures(over_target(lifted_points(image, T_world_camera), area), boxes)
+    if len(points) < MIN_POINTS:
+        return not_resting(CAMERA, UNSEEN)
+    T_world_object, plane = estimated_pose(points, T_world_camera[:3, 3], area, np.random.default_rng(seed))
+    return observed(CAMERA, T_world_object, area, int(plane.inliers.sum()), plane.residual, before)

@@ -1,0 +1,109 @@
+"""Look at a placed product with the eye-in-hand camera and judge it (after release and after the push).
+
+From where the hand is, a short "look" move shifts the grasp frame (its orientation kept) until
+the camera's optical axis passes through the centre of the product standing at its target, far
+enough for the whole product, grown by LOOK_MARGIN, to fit in the image. The camera pose is the
+measured joints through the kinematic model; the verdict is runner.execution.placement's on the
+camera's observation (runner.execution.placement_inspection). The hand then goes back where it
+was, so the next stage starts from the same pose. Where no look move clears the shelf, the camera
+looks from where it is.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from runner.backends.base import FINGERS
+from runner.execution.cartesian_interpolation import InterpolationError, JointMove, interpolated_move
+from runner.execution.exceptions import JobFailure
+from runner.execution.placement import placement_failure, push_failure, verdict
+from runner.execution.placement_inspection import inspect
+from runner.execution.placement_observation import TargetArea, target_area
+from runner.execution.placement_record import PLACE, Inspection
+from runner.execution.stage_context import StageContext
+from runner.planning.cell_scene import T_base_world
+from skills.interpolated_move import stream_move
+
+LOOK_SPEED = 0.1  # [m/s]
+LOOK_MARGIN = 0.03  # the image holds the product's bounding sphere grown by this [m]
+LOOK_SHORTER = (1.0, 0.8, 0.6)  # fractions of the look distance tried, farthest first
+SETTLE = 0.2  # the arm comes to rest this long [s] before the frame is taken
+INSPECTION_SEED = 0  # the RANSAC's seed
+
+
+def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float,
+                  opening: float = 0.0) -> list[JointMove] | None:
+    """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
+    sample of it puts the hand, its fingers `opening` [m] apart from the centre, into the shelf
+    (the product itself is not in that world)."""
+    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
+    for T in poses:
+        try:
+            move = interpolated_move(ctx.robot, q, T, speed, 0.5)
+        except InterpolationError:
+            return None
+        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, opening)) for qk in move.q):
+            return None
+        moves.append(move)
+        q = move.q[-1]
+    return moves
+
+
+def T_base_camera(ctx: StageContext, q: np.ndarray) -> np.ndarray:
+    """The camera's optical frame (4, 4) in the base frame at arm angles q [rad]."""
+    return ctx.robot.frame_pose(ctx.robot.full_q(q), ctx.cell.robot.camera_frame)
+
+
+def look_distance(area: TargetArea, ctx: StageContext) -> float:
+    """Camera-to-centre distance [m] at which the grown bounding sphere fits in the image."""
+    c = ctx.cell.camera
+    half_angle = min(np.arctan2(min(c.cx, c.width - c.cx), c.fx), np.arctan2(min(c.cy, c.height - c.cy), c.fy))
+    return (float(np.linalg.norm(area.size)) / 2 + LOOK_MARGIN) / float(np.sin(half_angle))
+
+
+def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
+    """Grasp poses (4, 4), base frame, that put the target's centre on the optical axis, farthest first."""
+    T_centre = T_base_world(ctx.cell) @ area.T_world_target
+    centre = T_centre[:3, 3] + T_centre[:3, 2] * area.size[2] / 2
+    T_camera, T_grasp = T_base_camera(ctx, ctx.loop.command.q), ctx.T_base_grasp()
+    poses = []
+    for fraction in LOOK_SHORTER:
+        T = T_grasp.copy()
+        T[:3, 3] += centre - fraction * look_distance(area, ctx) * T_camera[:3, 2] - T_camera[:3, 3]
+        poses.append(T)
+    return poses
+
+
+def look(ctx: StageContext, area: TargetArea) -> list[JointMove]:
+    """Stream the first look move that clears the shelf ([] when none does); returns it."""
+    for T in look_poses(ctx, area):
+        moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.loop.opening)
+        if moves is not None:
+            stream_move(ctx, moves[0])
+            return moves
+    return []
+
+
+def seen(ctx: StageContext, area: TargetArea, before):
+    """The camera's observation of the product at `area` from the pose the arm settled at."""
+    ctx.loop.hold(SETTLE)
+    backend = ctx.backend
+    T_world_camera = np.linalg.inv(T_base_world(ctx.cell)) @ T_base_camera(ctx, backend.joint_state().position)
+    boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
+    loads = tuple(backend.finger_wrench(f).f_n for f in FINGERS)
+    return inspect(backend.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
+
+
+def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | None]:
+    """Look at the product, judge what the camera sees (a PLACE or a PUSH), come back; recorded on ctx."""
+    area = target_area(ctx.cell, ctx.job.place, ctx.product)
+    placed = [i.camera for i in ctx.inspections if i.kind == PLACE and i.product == ctx.job.name]
+    before = placed[-1] if kind != PLACE and placed else None
+    T_back, moves = ctx.T_base_grasp(), look(ctx, area)
+    observation = seen(ctx, area, before)
+    if moves:
+        stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_back, LOOK_SPEED, 0.5))
+    failure = (placement_failure if kind == PLACE else push_failure)(observation, area, ctx.backend.time())
+    record = Inspection(ctx.stage, kind, ctx.job.name, area, observation, verdict(failure))
+    ctx.inspections.append(record)
+    return record, failure
