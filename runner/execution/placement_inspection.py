@@ -162,17 +162,56 @@ def lying_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndar
         return pose(unit(x_target - (x_target @ n) * n), n, centre - n * size[2])
     _, _, vt = np.linalg.svd(face - face.mean(axis=0), full_matrices=False)
     z = unit(vt[0] - (vt[0] @ n) * n)
+    z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z  # it fell about its bottom edge
     return pose(n, z, centre - z * size[2] / 2 - n * min(size[:2]) / 2)
 
 
-def estimated_pose(points: np.ndarray, p_world_camera: np.ndarray, area: TargetArea,
-                   rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
-    """T_world_object (4, 4) from the product's points (n, 3), and the face plane it rests on."""
-    plane = ransac_plane(points, p_world_camera, rng)
-    face = points[plane.inliers]
+def face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
+    """T_world_object (4, 4) explaining the seen face (points (n, 3) on `plane`)."""
     if abs(plane.normal[2]) < np.cos(np.pi / 4):
-        return side_face_pose(face, plane, area), plane
-    return lying_face_pose(face, plane, area), plane
+        return side_face_pose(face, plane, area)
+    return lying_face_pose(face, plane, area)
+
+
+def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
+               threshold: float = RANSAC_THRESHOLD) -> int:
+    """How many points (n, 3) lie within `threshold` [m] of the surface of the box at T_world_object."""
+    local = (points - T_world_object[:3, 3]) @ T_world_object[:3, :3] - [0.0, 0.0, size[2] / 2]
+    q = np.abs(local) - size / 2
+    signed = np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
+    return int(np.count_nonzero(np.abs(signed) <= threshold))
+
+
+def seen_through(points: np.ndarray, p_world_camera: np.ndarray, T_world_object: np.ndarray,
+                 size: np.ndarray, margin: float = OFF_FIXTURE) -> int:
+    """How many points (n, 3) the camera sees through the box at T_world_object (shrunk by `margin`
+    [m]): their rays cross it before they end, so a product standing there would have hidden them."""
+    R, half = T_world_object[:3, :3], size / 2 - margin
+    centre = T_world_object[:3, 3] + R[:, 2] * size[2] / 2
+    start = (p_world_camera - centre) @ R
+    ray = (points - centre) @ R - start  # (n, 3), the point at parameter 1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1, t2 = (-half - start) / ray, (half - start) / ray
+    t_in = np.nanmax(np.minimum(t1, t2), axis=1)
+    t_out = np.nanmin(np.maximum(t1, t2), axis=1)
+    return int(np.count_nonzero((t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)))
+
+
+def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.ndarray, area: TargetArea,
+                   rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
+    """T_world_object (4, 4) from the product's points (n, 3), and the face plane it was found from.
+
+    The two largest planes each explain the product one way (a standing product's front, or the
+    bottom of a fallen one); the pose that puts more of the points on the box's surface, less the
+    points of the whole `scene` (m, 3) the camera sees through it, wins."""
+    first = ransac_plane(points, p_world_camera, rng)
+    candidates = [(face_pose(points[first.inliers], first, area), first)]
+    rest = points[~first.inliers]
+    if len(rest) >= MIN_POINTS:
+        second = ransac_plane(rest, p_world_camera, rng)
+        candidates.append((face_pose(rest[second.inliers], second, area), second))
+    return max(candidates, key=lambda c: on_surface(points, c[0], area.size)
+               - seen_through(scene, p_world_camera, c[0], area.size))
 
 
 def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
@@ -181,8 +220,10 @@ def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxe
     """The camera's PlacementObservation of the product at `area` (pad_loads: the fingers' f_n [N])."""
     if max(pad_loads, default=0.0) > HELD_LOAD:
         return not_resting(CAMERA, HELD)
-    points = off_fixtures(over_target(lifted_points(image, T_world_camera), area), boxes)
+    scene = lifted_points(image, T_world_camera)
+    points = off_fixtures(over_target(scene, area), boxes)
     if len(points) < MIN_POINTS:
         return not_resting(CAMERA, UNSEEN)
-    T_world_object, plane = estimated_pose(points, T_world_camera[:3, 3], area, np.random.default_rng(seed))
+    T_world_object, plane = estimated_pose(points, scene[::4], T_world_camera[:3, 3], area,
+                                           np.random.default_rng(seed))
     return observed(CAMERA, T_world_object, area, int(plane.inliers.sum()), plane.residual, before)

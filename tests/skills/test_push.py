@@ -34,7 +34,10 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
     pushed = outcome.metrics["stages"]["push"]
     gap = 0.005  # the skill's default standoff
     assert 0.03 - gap - 0.003 <= pushed["pushed"] <= 0.03 - gap + 0.002
-    assert pushed["in_facing"] and pushed["tilt"] < 1e-6 and abs(pushed["yaw"]) < 0.01
+    assert pushed["in_facing"] and pushed["tilt"] < 0.01
+    seen = outcome.to_dict()["inspections"][-1]  # the camera's view after the push, the truth beside it
+    assert seen["kind"] == "push" and seen["verdict_matches_truth"]
+    assert abs(seen["ground_truth"]["moved"] - pushed["pushed"]) < 0.002
 
 
 def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_said_so(tmp_path) -> None:

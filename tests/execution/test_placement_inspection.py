@@ -1,0 +1,120 @@
+"""The camera's placement inspection on rendered scenes whose truth is known (the simulator's camera,
+its seeded depth noise): the same verdict as the truth, the pose within millimetres."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from runner.backends.base import FINGERS
+from runner.backends.sim.sim_backend import SimBackend
+from runner.config.task import Target
+from runner.execution.placement_inspection import CAMERA, inspect
+from runner.execution.placement_observation import HELD, UNSEEN, observed, target_area
+from runner.execution.placement_record import PLACE, estimate_errors, judged
+from tests.execution.test_placement import leaning_back, shifted
+
+CENTRE = Target(fixture="left_shelf", layer="top", facing="center")
+FRAME = "camera_optical_frame"
+
+
+def fallen_forward(area) -> np.ndarray:
+    """T_world_object (4, 4): fallen forward about its front bottom edge, label face down, its top
+    out over the board's front edge."""
+    T = np.eye(4)
+    T[:3, :3] = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]
+    T[:3, 3] = [area.size[0] / 2, 0.0, area.size[0] / 2]
+    return area.T_world_target @ T
+
+
+def T_world_camera(area, distance: float, rise: float) -> np.ndarray:
+    """An optical frame (4, 4) `distance` [m] in front of the target's centre, `rise` [m] above it,
+    looking at it (x right, y down)."""
+    T_target = area.T_world_target
+    centre = T_target[:3, 3] + T_target[:3, 2] * area.size[2] / 2
+    eye = centre + distance * T_target[:3, 0] + [0.0, 0.0, rise]
+    z = (centre - eye) / np.linalg.norm(centre - eye)
+    x = np.cross(z, [0.0, 0.0, -1.0])
+    x /= np.linalg.norm(x)
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    T[:3, 3] = eye
+    return T
+
+
+@pytest.fixture(scope="module")
+def cell_view(shipped):
+    """A simulator of the shipped cell (seeded camera noise), P_B's target area, the fixture boxes."""
+    backend = SimBackend.from_cell(shipped.cell, seed=11)
+    area = target_area(shipped.cell, CENTRE, shipped.products["P_B"])
+    boxes = [b for f in shipped.cell.fixtures for b in f.collision_boxes()]
+    return backend, area, boxes, shipped.products["P_B"]
+
+
+def seen_at(cell_view, T_world_object, area=None, distance=0.35, rise=0.0):
+    """(camera observation, truth observation) of P_B rendered at T_world_object."""
+    backend, own_area, boxes, product = cell_view
+    area = area or own_area
+    backend.scene.products.clear()
+    backend.add_product("pb", product, T_world_object)
+    T_camera = T_world_camera(own_area, distance, rise)
+    image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
+    return inspect(image, T_camera, area, boxes, (0.0, 0.0)), observed("ground_truth", T_world_object, area)
+
+
+@pytest.mark.parametrize("case, verdict", [("upright", "success"), ("3 cm sideways", "placed_off_facing"),
+                                           ("leaning back 0.5 rad as asked", "success"),
+                                           ("leaning back 0.5 rad unasked", "placed_tilted"),
+                                           ("fallen forward", "placed_tilted")])
+@pytest.mark.parametrize("rise", [0.0, 0.12])
+def test_the_camera_judges_a_rendered_placement_as_its_truth_within_millimetres(cell_view, case, verdict,
+                                                                             rise) -> None:
+    area = cell_view[1]
+    poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
+             "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
+             "leaning back 0.5 rad unasked": leaning_back(area, 0.5), "fallen forward": fallen_forward(area)}
+    asking = dataclasses.replace(area, asked_tilt=-0.5 if case.endswith("as asked") else 0.0)
+    camera, truth = seen_at(cell_view, poses[case], asking, rise=rise)
+    assert judged(PLACE, camera, asking) == judged(PLACE, truth, asking) == verdict
+    errors = estimate_errors(camera, truth)
+    assert errors["tilt_error"] < 0.02 and camera.state == truth.state
+    assert errors["position_error"] < (0.004 if truth.state != "fallen" else 0.03)
+
+
+def test_the_inspection_is_seeded_the_same_image_gives_the_same_estimate(cell_view) -> None:
+    backend, area, boxes, product = cell_view
+    backend.scene.products.clear()
+    backend.add_product("pb", product, leaning_back(area, 0.3))
+    T_camera = T_world_camera(area, 0.3, 0.05)
+    image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
+    first, second = (inspect(image, T_camera, area, boxes, (0.0, 0.0), seed=4) for _ in range(2))
+    assert np.array_equal(first.T_world_object, second.T_world_object) and first.points > 1000
+
+
+def test_an_empty_facing_is_unseen(cell_view) -> None:
+    backend, area, boxes, _ = cell_view
+    backend.scene.products.clear()
+    T_camera = T_world_camera(area, 0.35, 0.0)
+    image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
+    assert inspect(image, T_camera, area, boxes, (0.0, 0.0)).state == UNSEEN
+
+
+def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_sees(shipped, cell_view) -> None:
+    """Grasped with 5 N, the pads read the load: the inspection says held (and the verdict off facing)."""
+    backend = SimBackend.from_cell(shipped.cell, seed=2)
+    T_object_grasp = np.eye(4)
+    T_object_grasp[:3, :3] = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
+    T_object_grasp[:3, 3] = [0.0, 0.0, 0.14]
+    backend.attach_object(shipped.products["P_B"], T_object_grasp, f_n=5.0)
+    backend.advance(0.05)
+    loads = tuple(backend.finger_wrench(f).f_n for f in FINGERS)
+    _, area, boxes, product = cell_view
+    cell_view[0].scene.products.clear()
+    cell_view[0].add_product("pb", product, area.T_world_target)
+    T_camera = T_world_camera(area, 0.35, 0.0)
+    image = cell_view[0].camera.render(T_camera, cell_view[0].scene, 0.0, FRAME)
+    seen = inspect(image, T_camera, area, boxes, loads)
+    assert min(loads) > 1.0 and seen.state == HELD and judged(PLACE, seen, area) == "placed_off_facing"
+    assert inspect(image, T_camera, area, boxes, (0.01, -0.02)).source == CAMERA
