@@ -6,8 +6,8 @@ Each experiment is a task under examples/tasks/pick_and_place/, planned by the t
 and executed by the executor on the simulator. Reported per experiment: the planned modality
 sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), which request holds the
 pivot, whether that is the one the thesis reports, and where the simulated physics left the product
-after the fingers opened (the scene's "place" event: facing, offset, tilt), beside the camera's verdict
-(`inspections`, `verdict_matches_truth`). Writes DIR/metrics.json.
+after the fingers opened (the scene's "place" event: facing, offset, tilt), beside the camera's
+verdict (`inspections`, `verdict_matches_truth`). Writes DIR/metrics.json.
 
 Where the pivot happens. In 4.4 R4 is always a fixed grasp (m_41 = 0) and the pivots of exp. 1 and 3
 are in R5, at the pre-place. The task planner defers a vertical object pivot that Algorithm 1 would do

@@ -1,4 +1,4 @@
-"""Look at a placed product with the eye-in-hand camera and judge it (after release and after the push).
+"""Look at a placed product with the eye-in-hand camera and judge it (after release, after a push).
 
 From where the hand is, a short "look" move shifts the grasp frame (its orientation kept) until
 the camera's optical axis passes through the centre of the product standing at its target, far
@@ -14,12 +14,13 @@ from __future__ import annotations
 import numpy as np
 
 from runner.backends.base import FINGERS
-from runner.execution.cartesian_interpolation import InterpolationError, JointMove, interpolated_move
+from runner.execution.cartesian_interpolation import (InterpolationError, JointMove,
+                                                      interpolated_move)
 from runner.execution.exceptions import JobFailure
-from runner.execution.placement import placement_failure, push_failure, verdict
+from runner.execution.placement import verdict
 from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import TargetArea, target_area
-from runner.execution.placement_record import PLACE, Inspection
+from runner.execution.placement_record import JUDGES, PLACE, Inspection
 from runner.execution.stage_context import StageContext
 from runner.planning.cell_scene import T_base_world
 from skills.interpolated_move import stream_move
@@ -57,12 +58,14 @@ def T_base_camera(ctx: StageContext, q: np.ndarray) -> np.ndarray:
 def look_distance(area: TargetArea, ctx: StageContext) -> float:
     """Camera-to-centre distance [m] at which the grown bounding sphere fits in the image."""
     c = ctx.cell.camera
-    half_angle = min(np.arctan2(min(c.cx, c.width - c.cx), c.fx), np.arctan2(min(c.cy, c.height - c.cy), c.fy))
+    half_angle = min(np.arctan2(min(c.cx, c.width - c.cx), c.fx),
+                     np.arctan2(min(c.cy, c.height - c.cy), c.fy))
     return (float(np.linalg.norm(area.size)) / 2 + LOOK_MARGIN) / float(np.sin(half_angle))
 
 
 def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
-    """Grasp poses (4, 4), base frame, that put the target's centre on the optical axis, farthest first."""
+    """Grasp poses (4, 4), base frame, putting the target's centre on the optical axis, farthest
+    first."""
     T_centre = T_base_world(ctx.cell) @ area.T_world_target
     centre = T_centre[:3, 3] + T_centre[:3, 2] * area.size[2] / 2
     T_camera, T_grasp = T_base_camera(ctx, ctx.loop.command.q), ctx.T_base_grasp()
@@ -88,14 +91,16 @@ def seen(ctx: StageContext, area: TargetArea, before):
     """The camera's observation of the product at `area` from the pose the arm settled at."""
     ctx.loop.hold(SETTLE)
     backend = ctx.backend
-    T_world_camera = np.linalg.inv(T_base_world(ctx.cell)) @ T_base_camera(ctx, backend.joint_state().position)
+    T_base_camera_now = T_base_camera(ctx, backend.joint_state().position)  # the measured joints
+    T_world_camera = np.linalg.inv(T_base_world(ctx.cell)) @ T_base_camera_now
     boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
     loads = tuple(backend.finger_wrench(f).f_n for f in FINGERS)
     return inspect(backend.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
 
 
 def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | None]:
-    """Look at the product, judge what the camera sees (a PLACE or a PUSH), come back; recorded on ctx."""
+    """Look at the product, judge what the camera sees (a PLACE or a PUSH), come back; recorded on
+    ctx."""
     area = target_area(ctx.cell, ctx.job.place, ctx.product)
     placed = [i.camera for i in ctx.inspections if i.kind == PLACE and i.product == ctx.job.name]
     before = placed[-1] if kind != PLACE and placed else None
@@ -103,7 +108,7 @@ def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | N
     observation = seen(ctx, area, before)
     if moves:
         stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_back, LOOK_SPEED, 0.5))
-    failure = (placement_failure if kind == PLACE else push_failure)(observation, area, ctx.backend.time())
+    failure = JUDGES[kind](observation, area, ctx.backend.time())
     record = Inspection(ctx.stage, kind, ctx.job.name, area, observation, verdict(failure))
     ctx.inspections.append(record)
     return record, failure

@@ -5,7 +5,8 @@ enough room for a further one": the fingers close, the hand goes down in front o
 `height` above the board, up to `gap` short of where the product's front face should be (the
 target facing's front, the product standing upright in it), strokes `distance` along the facing's
 depth axis, and comes back the same way. The product moves by about distance − gap; how far it
-really moved the camera sees, from a view before (the release's) and one after, judged like a placement.
+really moved the camera sees, from a view before (the release's) and one after, judged like a
+placement.
 
 Pushing low is the thesis' blind choice made explicit: the board's friction, applied as high as the
 grasp (the front grasp holds P_B at 3/4 of its height), tips a tall narrow box over its far edge.
@@ -149,7 +150,8 @@ class Push:
         if failure is not None:
             raise failure
         seen = record.camera
-        metrics = {"stroke": p.distance, "pushed": seen.moved, "push_height": height, "tilt": seen.tilt,
-                   "in_facing": seen.in_area}
-        return StageResult(f"pushed {seen.moved or 0.0:.4f} m (by the camera) by a {p.distance:.3f} m stroke "
-                           f"from {p.gap:.3f} m off the face, {height:.2f} m above the board", metrics)
+        metrics = {"stroke": p.distance, "pushed": seen.moved, "push_height": height,
+                   "tilt": seen.tilt, "in_facing": seen.in_area}
+        return StageResult(f"pushed {seen.moved or 0.0:.4f} m (by the camera) by a "
+                           f"{p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
+                           f"{height:.2f} m above the board", metrics)

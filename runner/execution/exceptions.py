@@ -55,13 +55,14 @@ class PlacementFailure(JobFailure):
     """Where the product came to rest is not what was asked; `observation` is what the verdict read
     (runner.execution.placement_observation.PlacementObservation), its fields the failure's data."""
 
-    def __init__(self, message: str, time: float | None, observation: "PlacementObservation") -> None:
+    def __init__(self, message: str, time: float | None,
+                 observation: "PlacementObservation") -> None:
         super().__init__(message, time, **observation.to_dict())
         self.observation = observation
 
 
 class PlacedOffFacingFailure(PlacementFailure):
-    """The product came to rest away from its target facing (or stayed in the fingers, or is not seen)."""
+    """The product came to rest away from its target facing (or stayed held, or is unseen)."""
 
     kind = "placed_off_facing"
 

@@ -149,7 +149,7 @@ class JobExecutor:
             raise
         finally:
             span.end, span.wall = self.backend.time(), time.perf_counter() - wall
-            record_truth(ctx.inspections, ground_truth_of(self.backend))  # beside the verdict, for the report
+            record_truth(ctx.inspections, ground_truth_of(self.backend))  # beside the verdict
         if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
             ctx.loop.resync()  # the stage streamed to the backend itself
         if stage.skill in SNAPSHOT_SKILLS:

@@ -27,7 +27,7 @@ class JobOutcome:
     stages: list[dict] = field(default_factory=list)
     metrics: dict = field(default_factory=dict)
     details: dict = field(default_factory=dict)  # the failure's data (drop cause, placement, colliding pairs)
-    inspections: list[Inspection] = field(default_factory=list)  # placement verdicts, the truth beside them
+    inspections: list[Inspection] = field(default_factory=list)  # placement verdicts, truth beside
 
     @property
     def verdict_matches_truth(self) -> bool | None:
@@ -52,6 +52,7 @@ class JobOutcome:
         """JSON-ready."""
         return {"job": self.job, "product": self.product, "grasp": self.grasp, "status": self.status,
                 "failure": self.failure, "message": self.message, "time": self.time, "sim_time": self.sim_time,
-                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics, "details": self.details,
+                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics,
+                "details": self.details,
                 "inspections": [i.to_dict() for i in self.inspections],
                 "verdict_matches_truth": self.verdict_matches_truth}

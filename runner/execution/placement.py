@@ -10,20 +10,23 @@ The same functions judge the camera's observation and (beside it, for the report
 from __future__ import annotations
 
 from runner.execution.exceptions import JobFailure, PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement_observation import FALLEN, HELD, UNSEEN, PlacementObservation, TargetArea
+from runner.execution.placement_observation import (FALLEN, HELD, UNSEEN, PlacementObservation,
+                                                     TargetArea)
 
 TILT_TOLERANCE = 0.1  # resting tilt [rad] accepted off upright or off the requested lean (~6 deg)
 
 
 def where(area: TargetArea) -> str:
-    """The target in words: its facing, or "the desk"."""
+    """The target in words: its facing, or "the desk top"."""
     return area.facing or "the desk top"
 
 
-def unresting_failure(seen: PlacementObservation, area: TargetArea, now: float) -> JobFailure | None:
+def not_placed_failure(seen: PlacementObservation, area: TargetArea,
+                       now: float) -> JobFailure | None:
     """PlacedOffFacing when the fingers still hold the product or the camera cannot find it."""
     if seen.state == HELD:
-        return PlacedOffFacingFailure("the product is still in the fingers after they opened", now, seen)
+        return PlacedOffFacingFailure("the product is still in the fingers after they opened", now,
+                                      seen)
     if seen.state == UNSEEN:
         return PlacedOffFacingFailure(f"the camera sees no product at {where(area)}", now, seen)
     return None
@@ -31,28 +34,33 @@ def unresting_failure(seen: PlacementObservation, area: TargetArea, now: float) 
 
 def tilt_failure(seen: PlacementObservation, area: TargetArea, now: float,
                  tolerance: float = TILT_TOLERANCE) -> PlacedTiltedFailure | None:
-    """PlacedTilted unless the product rests upright or leans within `tolerance` [rad] of the asked tilt."""
+    """PlacedTilted unless the product rests upright or leans within `tolerance` [rad] of the
+    asked tilt."""
     asked = abs(area.asked_tilt)
     if seen.state == FALLEN:
         return PlacedTiltedFailure(f"fell over (resting tilt {seen.tilt:.2f} rad)", now, seen)
     if seen.tilt <= tolerance or abs(seen.tilt - asked) <= tolerance:
         return None
-    return PlacedTiltedFailure(f"rests {seen.state} at {seen.tilt:.2f} rad, asked {asked:.2f} rad", now, seen)
+    return PlacedTiltedFailure(f"rests {seen.state} at {seen.tilt:.2f} rad, asked {asked:.2f} rad",
+                               now, seen)
 
 
-def placement_failure(seen: PlacementObservation, area: TargetArea, now: float) -> JobFailure | None:
-    """PlacedTilted / PlacedOffFacing unless the product rests as asked (upright or leaning) at its target."""
-    failure = unresting_failure(seen, area, now) or tilt_failure(seen, area, now)
+def placement_failure(seen: PlacementObservation, area: TargetArea,
+                      now: float) -> JobFailure | None:
+    """PlacedTilted / PlacedOffFacing unless the product rests as asked (upright or leaning) at
+    its target."""
+    failure = not_placed_failure(seen, area, now) or tilt_failure(seen, area, now)
     if failure is None and not seen.in_target:
-        failure = PlacedOffFacingFailure(f"came to rest {seen.distance:.3f} m from the centre of {where(area)}",
-                                         now, seen)
+        failure = PlacedOffFacingFailure(
+            f"came to rest {seen.distance:.3f} m from the centre of {where(area)}", now, seen)
     return failure
 
 
 def push_failure(seen: PlacementObservation, area: TargetArea, now: float) -> JobFailure | None:
     """After the push: PlacedTilted if it tipped the product, PlacedOffFacing if it left the facing
-    (deeper in it is the point of the push; the facing's slot is wider than the placement tolerance)."""
-    failure = unresting_failure(seen, area, now) or tilt_failure(seen, area, now)
+    (deeper in it is the point of the push; the facing's slot is wider than the placement
+    tolerance)."""
+    failure = not_placed_failure(seen, area, now) or tilt_failure(seen, area, now)
     if failure is None and not seen.in_area:
         failure = PlacedOffFacingFailure(f"pushed out of {where(area)}", now, seen)
     return failure

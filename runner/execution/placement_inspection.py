@@ -46,7 +46,8 @@ def lifted_points(image: RGBDImage, T_world_camera: np.ndarray, stride: int = ST
     """World points (n, 3) [m] of the depth image's returns, every `stride`-th pixel."""
     k = image.intrinsics
     depth = image.depth[::stride, ::stride].astype(float)
-    v, u = np.mgrid[0:image.depth.shape[0]:stride, 0:image.depth.shape[1]:stride] + 0.5  # pixel centres
+    h, w = image.depth.shape
+    v, u = np.mgrid[0:h:stride, 0:w:stride] + 0.5  # pixel centres [px]
     seen = np.isfinite(depth) & (depth > 0.0)
     z = depth[seen]
     p_camera = np.column_stack([(u[seen] - k.cx) / k.fx * z, (v[seen] - k.cy) / k.fy * z, z])
@@ -57,14 +58,15 @@ def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTU
     """The points (n, 3) farther than `margin` [m] from every fixture box."""
     keep = np.ones(len(points), bool)
     for box in boxes:
-        local = np.abs((points - box.T_world_box[:3, 3]) @ box.T_world_box[:3, :3]) - np.asarray(box.size) / 2
+        T = box.T_world_box
+        local = np.abs((points - T[:3, 3]) @ T[:3, :3]) - np.asarray(box.size) / 2
         keep &= np.linalg.norm(np.maximum(local, 0.0), axis=1) > margin
     return points[keep]
 
 
 def over_target(points: np.ndarray, area: TargetArea) -> np.ndarray:
-    """The points (n, 3) above the target's part of the board, up to the product's largest size, and in
-    front of it by as much (where a product fallen forward lies)."""
+    """The points (n, 3) above the target's part of the board, up to the product's largest size,
+    and in front of it by as much (where a product fallen forward lies)."""
     local, reach = area.local(points), float(area.size.max())
     inside = ((local[:, 0] >= area.x_back - 0.01) & (local[:, 0] <= area.x_front + reach)
               & (np.abs(local[:, 1]) <= area.half_width + 0.005)
@@ -121,7 +123,7 @@ def extent(values: np.ndarray) -> tuple[float, float]:
 
 
 def side_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
-    """T_world_object (4, 4) of a product whose near-vertical face (points (n, 3) on the plane) is seen.
+    """T_world_object (4, 4) of a product whose near-vertical face (points (n, 3) on it) is seen.
 
     Which face it is comes from the target frame (the horizontal box axis closest to its normal);
     its z axis is the face's direction closest to vertical; the origin is found from the face's
@@ -162,7 +164,7 @@ def lying_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndar
         return pose(unit(x_target - (x_target @ n) * n), n, centre - n * size[2])
     _, _, vt = np.linalg.svd(face - face.mean(axis=0), full_matrices=False)
     z = unit(vt[0] - (vt[0] @ n) * n)
-    z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z  # it fell about its bottom edge
+    z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z  # fell about its bottom edge
     return pose(n, z, centre - z * size[2] / 2 - n * min(size[:2]) / 2)
 
 
@@ -175,7 +177,7 @@ def face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
 
 def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
                threshold: float = RANSAC_THRESHOLD) -> int:
-    """How many points (n, 3) lie within `threshold` [m] of the surface of the box at T_world_object."""
+    """How many points (n, 3) lie within `threshold` [m] of the box's surface at T_world_object."""
     local = (points - T_world_object[:3, 3]) @ T_world_object[:3, :3] - [0.0, 0.0, size[2] / 2]
     q = np.abs(local) - size / 2
     signed = np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
@@ -185,7 +187,7 @@ def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
 def seen_through(points: np.ndarray, p_world_camera: np.ndarray, T_world_object: np.ndarray,
                  size: np.ndarray, margin: float = OFF_FIXTURE) -> int:
     """How many points (n, 3) the camera sees through the box at T_world_object (shrunk by `margin`
-    [m]): their rays cross it before they end, so a product standing there would have hidden them."""
+    [m]): their rays cross it before they end, so a product standing there would hide them."""
     R, half = T_world_object[:3, :3], size / 2 - margin
     centre = T_world_object[:3, 3] + R[:, 2] * size[2] / 2
     start = (p_world_camera - centre) @ R
@@ -197,8 +199,8 @@ def seen_through(points: np.ndarray, p_world_camera: np.ndarray, T_world_object:
     return int(np.count_nonzero((t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)))
 
 
-def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.ndarray, area: TargetArea,
-                   rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
+def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.ndarray,
+                   area: TargetArea, rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
     """T_world_object (4, 4) from the product's points (n, 3), and the face plane it was found from.
 
     The two largest planes each explain the product one way (a standing product's front, or the
@@ -217,7 +219,7 @@ def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.nda
 def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
             pad_loads: tuple[float, ...], seed: int = 0,
             before: PlacementObservation | None = None) -> PlacementObservation:
-    """The camera's PlacementObservation of the product at `area` (pad_loads: the fingers' f_n [N])."""
+    """The camera's PlacementObservation of the product at `area` (pad_loads: fingers' f_n [N])."""
     if max(pad_loads, default=0.0) > HELD_LOAD:
         return not_resting(CAMERA, HELD)
     scene = lifted_points(image, T_world_camera)

@@ -30,7 +30,7 @@ UPRIGHT, LEANING, FALLEN, HELD, UNSEEN = "upright", "leaning", "fallen", "held",
 class TargetArea:
     """A job's target: T_world_target (4, 4) the upright place frame (bottom-face centre, x out of
     the facing), the facing's name (None on a desk), the board's part that belongs to it in that
-    frame (x_back..x_front, |y| <= half_width [m]), the asked tilt [rad] and the product's size (3,)."""
+    frame (x_back..x_front, |y| <= half_width [m]), the asked tilt [rad], the product size (3,)."""
 
     T_world_target: np.ndarray
     facing: str | None
@@ -57,13 +57,15 @@ def target_area(cell: CellConfig, target: Target, product: ObjectConfig) -> Targ
     fixture, size = cell.fixture(target.fixture), product_size(product)
     if not isinstance(fixture, Shelf):
         depth, width, _ = fixture.size
-        return TargetArea(fixture.T_world_top(), None, -depth / 2, depth / 2, width / 2, target.tilt, size)
+        return TargetArea(fixture.T_world_top(), None, -depth / 2, depth / 2, width / 2,
+                          target.tilt, size)
     depth, width, _ = fixture.size
     t, facings = fixture.board, fixture.layer(target.layer).facings
     slack = 0.001  # a product touching a neighbour or a side panel is still in its facing [m]
     return TargetArea(fixture.T_world_slot(target.layer, target.facing),
-                      f"{target.fixture}/{target.layer}/{target.facing}", -depth / 2 + 1.5 * t - slack,
-                      depth / 2 + t / 2, (width - 2 * t) / len(facings) / 2 + slack, target.tilt, size)
+                      f"{target.fixture}/{target.layer}/{target.facing}",
+                      -depth / 2 + 1.5 * t - slack, depth / 2 + t / 2,
+                      (width - 2 * t) / len(facings) / 2 + slack, target.tilt, size)
 
 
 @dataclass(frozen=True)
@@ -95,11 +97,12 @@ class PlacementObservation:
 
     def to_dict(self) -> dict:
         """JSON-ready (the pose as xyz [m] and the tilt; NaN-free: an unseen product has None)."""
-        p = None if self.T_world_object is None else [round(float(v), 5) for v in self.T_world_object[:3, 3]]
         nan = self.T_world_object is None
+        p = None if nan else [round(float(v), 5) for v in self.T_world_object[:3, 3]]
         return {"source": self.source, "state": self.state, "xyz": p,
                 "offset": None if nan else round(self.distance, 5),
-                "dx": None if nan else round(self.offset[0], 5), "dy": None if nan else round(self.offset[1], 5),
+                "dx": None if nan else round(self.offset[0], 5),
+                "dy": None if nan else round(self.offset[1], 5),
                 "tilt": None if nan else round(self.tilt, 4), "in_target": self.in_target,
                 "in_area": self.in_area, "points": self.points, "residual": round(self.residual, 5),
                 "moved": None if self.moved is None else round(self.moved, 5)}
@@ -122,8 +125,10 @@ def box_corners_world(T_world_object: np.ndarray, size: np.ndarray) -> np.ndarra
 
 
 def observed(source: str, T_world_object: np.ndarray, area: TargetArea, points: int = 0,
-             residual: float = 0.0, before: PlacementObservation | None = None) -> PlacementObservation:
-    """The observation of a product resting at T_world_object (4, 4); `before`: the view before a push."""
+             residual: float = 0.0,
+             before: PlacementObservation | None = None) -> PlacementObservation:
+    """The observation of a product resting at T_world_object (4, 4); `before`: the view before a
+    push."""
     dx, dy = (float(v) for v in area.local(T_world_object[:3, 3][None])[0, :2])
     tilt = tilt_of(T_world_object)
     in_area = area.contains(box_corners_world(T_world_object, area.size))

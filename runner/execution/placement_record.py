@@ -1,4 +1,4 @@
-"""One placement inspection of a job as the report keeps it: the camera's verdict, the truth beside it.
+"""One placement inspection of a job as the report keeps it: the camera's verdict, the truth beside.
 
 A stage that looks at a placed product (release, push) records an Inspection on the stage context:
 what the camera saw and its verdict. After the stage the executor asks a backend with the
@@ -14,7 +14,8 @@ from dataclasses import dataclass
 
 from runner.api.ground_truth import GroundTruth, TrueRest
 from runner.execution.placement import placement_failure, push_failure, verdict
-from runner.execution.placement_observation import HELD, PlacementObservation, TargetArea, not_resting, observed
+from runner.execution.placement_observation import (HELD, PlacementObservation, TargetArea,
+                                                     not_resting, observed)
 
 PLACE, PUSH = "place", "push"
 TRUTH = "ground_truth"
@@ -43,9 +44,10 @@ class Inspection:
     def to_dict(self) -> dict:
         """JSON-ready: the camera's placement, the ground truth beside it, and their differences."""
         truth = None if self.truth is None else {**self.truth.to_dict(), **_sim_words(self.rest)}
-        return {"stage": self.stage, "kind": self.kind, "placement": self.camera.to_dict(), "verdict": self.verdict,
-                "ground_truth": truth, "truth_verdict": self.truth_verdict,
-                "verdict_matches_truth": self.matches_truth, **estimate_errors(self.camera, self.truth)}
+        return {"stage": self.stage, "kind": self.kind, "placement": self.camera.to_dict(),
+                "verdict": self.verdict, "ground_truth": truth, "truth_verdict": self.truth_verdict,
+                "verdict_matches_truth": self.matches_truth,
+                **estimate_errors(self.camera, self.truth)}
 
 
 def _sim_words(rest: TrueRest | None) -> dict:
@@ -56,35 +58,41 @@ def _sim_words(rest: TrueRest | None) -> dict:
 
 
 def estimate_errors(camera: PlacementObservation, truth: PlacementObservation | None) -> dict:
-    """position_error [m] (horizontal, of the origin) and tilt_error [rad] of the camera against the truth;
-    None where either has no pose."""
+    """position_error [m] (horizontal, of the origin) and tilt_error [rad] of the camera against the
+    truth;    None where either has no pose."""
     if truth is None or camera.T_world_object is None or truth.T_world_object is None:
         return {"position_error": None, "tilt_error": None}
     d = camera.T_world_object[:2, 3] - truth.T_world_object[:2, 3]
-    return {"position_error": round(float(math.hypot(*d)), 5), "tilt_error": round(abs(camera.tilt - truth.tilt), 5)}
+    return {"position_error": round(float(math.hypot(*d)), 5),
+            "tilt_error": round(abs(camera.tilt - truth.tilt), 5)}
+
+
+JUDGES = {PLACE: placement_failure, PUSH: push_failure}  # kind: (seen, area, time) -> failure
 
 
 def judged(kind: str, seen: PlacementObservation, area: TargetArea) -> str:
     """The verdict on an observation of a PLACE or a PUSH."""
-    return verdict((placement_failure if kind == PLACE else push_failure)(seen, area, 0.0))
+    return verdict(JUDGES[kind](seen, area, 0.0))
 
 
-def with_truth(inspection: Inspection, truth: GroundTruth, before: PlacementObservation | None) -> Inspection:
+def with_truth(inspection: Inspection, truth: GroundTruth,
+               before: PlacementObservation | None) -> Inspection:
     """The inspection with the truth beside it; `before`: the truth of the view before a push."""
-    rest = truth.true_rest(inspection.product)
-    seen = not_resting(TRUTH, HELD) if rest.held else observed(TRUTH, rest.T_world_object, inspection.area,
+    rest, area = truth.true_rest(inspection.product), inspection.area
+    seen = not_resting(TRUTH, HELD) if rest.held else observed(TRUTH, rest.T_world_object, area,
                                                                 before=before)
-    return dataclasses.replace(inspection, truth=seen, rest=rest, truth_verdict=judged(inspection.kind, seen,
-                                                                                      inspection.area))
+    return dataclasses.replace(inspection, truth=seen, rest=rest,
+                               truth_verdict=judged(inspection.kind, seen, area))
 
 
 def record_truth(inspections: list[Inspection], truth: GroundTruth | None) -> None:
-    """Fill in the truth of the inspections that have none yet (in place; nothing without a GroundTruth)."""
+    """Fill in the truth of inspections that have none yet (in place; not without GroundTruth)."""
     if truth is None:
         return
     for i, inspection in enumerate(inspections):
         if inspection.truth is None:
-            placed = [p.truth for p in inspections[:i] if p.kind == PLACE and p.product == inspection.product]
+            placed = [p.truth for p in inspections[:i]
+                      if p.kind == PLACE and p.product == inspection.product]
             before = placed[-1] if inspection.kind == PUSH and placed else None
             inspections[i] = with_truth(inspection, truth, before)
 

@@ -1,5 +1,5 @@
-"""The GroundTruth capability: the simulator has it, reports where a product really is and how it rests;
-a backend without it reports no truth, and the verdict never depends on it."""
+"""The GroundTruth capability: the simulator has it, reports where a product really is and how it
+rests; a backend without it reports no truth, and the verdict never depends on it."""
 
 from __future__ import annotations
 
@@ -61,7 +61,7 @@ def test_a_backend_without_the_capability_has_no_ground_truth() -> None:
 
 
 def test_the_truth_is_recorded_beside_the_camera_s_verdict_never_instead_of_it(placed) -> None:
-    """A camera that (say) saw the product 3 cm off keeps its verdict; the truth says 1 cm off, success."""
+    """A camera that (say) saw the product 3 cm off keeps its verdict; the truth says 1 cm off."""
     backend, area, T = placed
     T_seen = T.copy()
     T_seen[:3, 3] += 0.02 * area.T_world_target[:3, 1]
@@ -76,5 +76,5 @@ def test_the_truth_is_recorded_beside_the_camera_s_verdict_never_instead_of_it(p
     assert outcome["inspections"][0]["position_error"] == pytest.approx(0.02, abs=1e-5)
     without = [Inspection("release", PLACE, "pb", area, seen, "placed_off_facing")]
     record_truth(without, ground_truth_of(object()))
-    assert without[0].truth is None and JobOutcome("j", "P_B", None, SUCCESS, inspections=without).to_dict()[
-        "verdict_matches_truth"] is None
+    untold = JobOutcome("j", "P_B", None, SUCCESS, inspections=without).to_dict()
+    assert without[0].truth is None and untold["verdict_matches_truth"] is None

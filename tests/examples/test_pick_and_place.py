@@ -33,7 +33,7 @@ def placed_upright_in_its_facing(m: dict) -> None:
     assert m["outcome"] == "success", m["message"]
     assert m["placed_in_facing"] and m["drops_before_release"] == []
     assert m["placed"]["facing"] == m["target"] and m["placed"]["tilt"] < TILT_TOLERANCE
-    assert m["verdict_matches_truth"] and m["inspections"]  # the camera's verdict is the simulator's truth
+    assert m["verdict_matches_truth"] and m["inspections"]  # camera verdict = the truth
 
 
 @pytest.fixture(scope="module")

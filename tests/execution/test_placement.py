@@ -1,4 +1,4 @@
-"""The placement verdict reads a PlacementObservation; end to end it is the camera's, the truth beside it."""
+"""The placement verdict reads a PlacementObservation; end to end the camera's, the truth beside."""
 
 from __future__ import annotations
 
@@ -43,7 +43,8 @@ def area(shipped):
 def test_an_upright_product_in_its_facing_passes_and_3_cm_beside_it_is_off_facing(area) -> None:
     assert placement_failure(observed(CAMERA, shifted(area, 0.004, 0.003), area), area, 1.0) is None
     failure = placement_failure(observed(CAMERA, shifted(area, 0.0, 0.03), area), area, 1.0)
-    assert isinstance(failure, PlacedOffFacingFailure) and "0.030 m from the centre" in failure.message
+    assert isinstance(failure, PlacedOffFacingFailure)
+    assert "0.030 m from the centre" in failure.message
     assert failure.observation.in_area and failure.data["dy"] == pytest.approx(0.03)
 
 
@@ -53,10 +54,11 @@ def test_a_product_still_in_the_fingers_or_not_seen_is_off_facing(area, state) -
     assert isinstance(failure, PlacedOffFacingFailure) and failure.data["state"] == state
 
 
-@pytest.mark.parametrize("tilt, asked, ok", [(0.0, 0.3, True), (0.52, -0.5, True), (0.52, 0.35, False),
-                                             (1.5, 1.5, False), (0.3, 0.0, False)])
-def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(area, tilt, asked,
-                                                                                           ok) -> None:
+@pytest.mark.parametrize("tilt, asked, ok", [(0.0, 0.3, True), (0.52, -0.5, True),
+                                             (0.52, 0.35, False), (1.5, 1.5, False),
+                                             (0.3, 0.0, False)])
+def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(
+        area, tilt, asked, ok) -> None:
     asking = dataclasses.replace(area, asked_tilt=asked)
     failure = placement_failure(observed(CAMERA, leaning_back(area, tilt), asking), asking, 1.0)
     assert (failure is None) == ok and (ok or isinstance(failure, PlacedTiltedFailure))
@@ -80,7 +82,8 @@ def tilted(loaded, tilt: float):
 def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(standing, registry,
                                                                                    tmp_path) -> None:
     """Its CoM beyond the back bottom edge (tan 0.5 > 0.03 / 0.092), P_B falls back onto the back panel,
-    9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked for.
+    9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked
+    for.
     The camera sees it leaning as asked; the simulator's truth agrees."""
     loaded = tilted(standing[0], -0.5)
     outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
@@ -89,7 +92,8 @@ def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_ask
     assert placement["state"] == "leaning" and placement["source"] == "camera"
     assert abs(placement["tilt"] - 0.5) <= TILT_TOLERANCE and placement["in_target"]
     record = outcome.to_dict()["inspections"][0]
-    assert record["ground_truth"]["leaning_on"] == "left_shelf/back" and record["verdict_matches_truth"]
+    assert record["ground_truth"]["leaning_on"] == "left_shelf/back"
+    assert record["verdict_matches_truth"]
 
 
 def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilted(standing, registry,

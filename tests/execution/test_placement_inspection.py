@@ -1,5 +1,5 @@
-"""The camera's placement inspection on rendered scenes whose truth is known (the simulator's camera,
-its seeded depth noise): the same verdict as the truth, the pose within millimetres."""
+"""The camera's placement inspection on rendered scenes whose truth is known (the simulator's
+camera, its seeded depth noise): the same verdict as the truth, the pose within millimetres."""
 
 from __future__ import annotations
 
@@ -46,7 +46,7 @@ def T_world_camera(area, distance: float, rise: float) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def cell_view(shipped):
-    """A simulator of the shipped cell (seeded camera noise), P_B's target area, the fixture boxes."""
+    """A simulator of the shipped cell (seeded camera noise), P_B's target area, fixture boxes."""
     backend = SimBackend.from_cell(shipped.cell, seed=11)
     area = target_area(shipped.cell, CENTRE, shipped.products["P_B"])
     boxes = [b for f in shipped.cell.fixtures for b in f.collision_boxes()]
@@ -61,20 +61,23 @@ def seen_at(cell_view, T_world_object, area=None, distance=0.35, rise=0.0):
     backend.add_product("pb", product, T_world_object)
     T_camera = T_world_camera(own_area, distance, rise)
     image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
-    return inspect(image, T_camera, area, boxes, (0.0, 0.0)), observed("ground_truth", T_world_object, area)
+    truth = observed("ground_truth", T_world_object, area)
+    return inspect(image, T_camera, area, boxes, (0.0, 0.0)), truth
 
 
-@pytest.mark.parametrize("case, verdict", [("upright", "success"), ("3 cm sideways", "placed_off_facing"),
+@pytest.mark.parametrize("case, verdict", [("upright", "success"),
+                                           ("3 cm sideways", "placed_off_facing"),
                                            ("leaning back 0.5 rad as asked", "success"),
                                            ("leaning back 0.5 rad unasked", "placed_tilted"),
                                            ("fallen forward", "placed_tilted")])
 @pytest.mark.parametrize("rise", [0.0, 0.12])
-def test_the_camera_judges_a_rendered_placement_as_its_truth_within_millimetres(cell_view, case, verdict,
-                                                                             rise) -> None:
+def test_the_camera_judges_a_rendered_placement_as_its_truth_within_millimetres(
+        cell_view, case, verdict, rise) -> None:
     area = cell_view[1]
     poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
              "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
-             "leaning back 0.5 rad unasked": leaning_back(area, 0.5), "fallen forward": fallen_forward(area)}
+             "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
+             "fallen forward": fallen_forward(area)}
     asking = dataclasses.replace(area, asked_tilt=-0.5 if case.endswith("as asked") else 0.0)
     camera, truth = seen_at(cell_view, poses[case], asking, rise=rise)
     assert judged(PLACE, camera, asking) == judged(PLACE, truth, asking) == verdict
@@ -101,8 +104,9 @@ def test_an_empty_facing_is_unseen(cell_view) -> None:
     assert inspect(image, T_camera, area, boxes, (0.0, 0.0)).state == UNSEEN
 
 
-def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_sees(shipped, cell_view) -> None:
-    """Grasped with 5 N, the pads read the load: the inspection says held (and the verdict off facing)."""
+def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_sees(
+        shipped, cell_view) -> None:
+    """Grasped with 5 N the pads read the load: the inspection says held, the verdict off facing."""
     backend = SimBackend.from_cell(shipped.cell, seed=2)
     T_object_grasp = np.eye(4)
     T_object_grasp[:3, :3] = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
@@ -116,5 +120,6 @@ def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_
     T_camera = T_world_camera(area, 0.35, 0.0)
     image = cell_view[0].camera.render(T_camera, cell_view[0].scene, 0.0, FRAME)
     seen = inspect(image, T_camera, area, boxes, loads)
-    assert min(loads) > 1.0 and seen.state == HELD and judged(PLACE, seen, area) == "placed_off_facing"
+    assert min(loads) > 1.0 and seen.state == HELD
+    assert judged(PLACE, seen, area) == "placed_off_facing"
     assert inspect(image, T_camera, area, boxes, (0.01, -0.02)).source == CAMERA

@@ -1,5 +1,5 @@
-"""Done-when of issue 11, item 2: on every job of the shipped task the camera's placement verdict is the
-simulator's ground truth, and the camera's estimate is within millimetres of the true pose."""
+"""Done-when of issue 11, item 2: on every job of the shipped task the camera's placement verdict is
+the simulator's ground truth, and the camera's estimate is within millimetres of the true pose."""
 
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ TILT_ERROR = 0.01  # [rad]
 
 
 @pytest.mark.slow
-def test_every_placement_verdict_of_the_shipped_task_matches_the_simulator_s_truth(shipped, registry,
-                                                                                 tmp_path) -> None:
+def test_every_placement_verdict_of_the_shipped_task_matches_the_simulator_s_truth(
+        shipped, registry, tmp_path) -> None:
     result = run_task(shipped, runs=tmp_path, registry=registry)
     jobs = json.loads(result.report.read_text())["jobs"]
     assert [j["job"] for j in jobs] == [j.name for j in shipped.task.jobs]
@@ -23,5 +23,6 @@ def test_every_placement_verdict_of_the_shipped_task_matches_the_simulator_s_tru
         assert job["status"] == "success", job["message"]
         assert job["inspections"] and job["verdict_matches_truth"] is True, job["job"]
         for seen in job["inspections"]:
-            assert seen["placement"]["source"] == "camera" and seen["ground_truth"]["source"] == "ground_truth"
+            assert seen["placement"]["source"] == "camera"
+            assert seen["ground_truth"]["source"] == "ground_truth"
             assert seen["position_error"] < POSITION_ERROR and seen["tilt_error"] < TILT_ERROR, seen

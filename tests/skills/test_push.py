@@ -35,7 +35,7 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
     gap = 0.005  # the skill's default standoff
     assert 0.03 - gap - 0.003 <= pushed["pushed"] <= 0.03 - gap + 0.002
     assert pushed["in_facing"] and pushed["tilt"] < 0.01
-    seen = outcome.to_dict()["inspections"][-1]  # the camera's view after the push, the truth beside it
+    seen = outcome.to_dict()["inspections"][-1]  # the view after the push, truth beside
     assert seen["kind"] == "push" and seen["verdict_matches_truth"]
     assert abs(seen["ground_truth"]["moved"] - pushed["pushed"]) < 0.002
 

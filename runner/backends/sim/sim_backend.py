@@ -225,15 +225,16 @@ class SimBackend:
 
     # -- ground truth (runner.api.ground_truth.GroundTruth) --------------------------------
     def true_product_pose(self, name: str) -> np.ndarray:
-        """T_world_object (4, 4) [m] of the scene's product `name`; UnknownFrameError lists the names."""
+        """T_world_object (4, 4) [m] of the scene's product `name` (UnknownFrameError: no such)."""
         if self.scene is None or name not in self.scene.products:
-            raise UnknownFrameError(name, list(self.scene.products) if self.scene is not None else [])
+            raise UnknownFrameError(name, list(self.scene.products) if self.scene else [])
         return self.scene.products[name].T_world_object.copy()
 
     def true_rest(self, name: str) -> TrueRest:
-        """The product `name` as the scene has it, with the words of its last "place" or "push" event."""
+        """The product `name` as the scene has it, in the words of its last "place"/"push" event."""
         T_world_object = self.true_product_pose(name)
-        rested = [e.data for e in self.sim.events if e.kind in ("place", "push") and e.data.get("product") == name]
+        rested = [e.data for e in self.sim.events
+                  if e.kind in ("place", "push") and e.data.get("product") == name]
         words = rested[-1] if rested else {}
         return TrueRest(name, T_world_object, self.scene.products[name].T_object_grasp is not None,
                         words.get("support"), words.get("state"), words.get("leaning_on"))
