@@ -10,7 +10,9 @@ import pytest
 
 from runner.backends.base import FINGERS
 from runner.backends.sim.sim_backend import SimBackend
+from runner.config.fixture import Desk
 from runner.config.task import Target
+from runner.config.types import Pose
 from runner.execution.placement_inspection import CAMERA, inspect
 from runner.execution.placement_observation import HELD, UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
@@ -123,3 +125,21 @@ def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_
     assert min(loads) > 1.0 and seen.state == HELD
     assert judged(PLACE, seen, area) == "placed_off_facing"
     assert inspect(image, T_camera, area, boxes, (0.01, -0.02)).source == CAMERA
+
+
+@pytest.mark.parametrize("along, verdict", [(0.0, "success"), (0.14, "placed_off_facing")])
+def test_on_a_desk_the_product_must_stand_on_its_top(shipped, along, verdict) -> None:
+    """P_A on a 30 cm desk: in the middle it is placed; 14 cm off the middle it overhangs the edge."""
+    desk = Desk(type="desk", name="desk", pose=Pose(xyz=[0.5, 0.4, 0.0]), size=[0.3, 0.4, 0.5])
+    cell = shipped.cell.model_copy(update={"fixtures": [desk]})
+    backend, product = SimBackend.from_cell(cell, seed=5), shipped.products["P_A"]
+    area = target_area(cell, Target(fixture="desk"), product)
+    T = area.T_world_target.copy()
+    T[:3, 3] += along * area.T_world_target[:3, 0]
+    backend.add_product("pa", product, T)
+    T_camera = T_world_camera(area, 0.35, 0.1)
+    image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
+    camera = inspect(image, T_camera, area, desk.collision_boxes(), (0.0, 0.0))
+    truth = observed("ground_truth", T, area)
+    assert judged(PLACE, camera, area) == judged(PLACE, truth, area) == verdict
+    assert estimate_errors(camera, truth)["position_error"] < 0.004
