@@ -19,6 +19,7 @@ from runner.config.fixture import Shelf
 from runner.config.placement import product_size
 from runner.config.object import ObjectConfig
 from runner.config.task import Target
+from runner.strict_json import number
 
 UPRIGHT_TILT = 0.1  # a product tilted at most this much [rad] stands upright (~6 deg)
 FALLEN_TILT = 1.2  # from this tilt on [rad] it lies on a side face (~69 deg)
@@ -96,16 +97,19 @@ class PlacementObservation:
         return math.hypot(*self.offset)
 
     def to_dict(self) -> dict:
-        """JSON-ready (the pose as xyz [m] and the tilt; NaN-free: an unseen product has None)."""
-        nan = self.T_world_object is None
-        p = None if nan else [round(float(v), 5) for v in self.T_world_object[:3, 3]]
+        """JSON-ready: the pose as xyz [m] (None when there is none), the numbers strict (an unseen
+        or held product's are Undefined, saying why)."""
+        why = f"no pose: the product is {self.state}"
+        p = None if self.T_world_object is None else [round(float(v), 5)
+                                                      for v in self.T_world_object[:3, 3]]
+        moved = math.nan if self.moved is None else self.moved
         return {"source": self.source, "state": self.state, "xyz": p,
-                "offset": None if nan else round(self.distance, 5),
-                "dx": None if nan else round(self.offset[0], 5),
-                "dy": None if nan else round(self.offset[1], 5),
-                "tilt": None if nan else round(self.tilt, 4), "in_target": self.in_target,
+                "offset": number(round(self.distance, 5), why),
+                "dx": number(round(self.offset[0], 5), why),
+                "dy": number(round(self.offset[1], 5), why),
+                "tilt": number(round(self.tilt, 4), why), "in_target": self.in_target,
                 "in_area": self.in_area, "points": self.points, "residual": round(self.residual, 5),
-                "moved": None if self.moved is None else round(self.moved, 5)}
+                "moved": number(round(moved, 5), "no view before a push")}
 
 
 def tilt_of(T_world_object: np.ndarray) -> float:

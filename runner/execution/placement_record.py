@@ -16,6 +16,7 @@ from runner.api.ground_truth import GroundTruth, TrueRest
 from runner.execution.placement import placement_failure, push_failure, verdict
 from runner.execution.placement_observation import (HELD, PlacementObservation, TargetArea,
                                                      not_resting, observed)
+from runner.strict_json import Undefined
 
 PLACE, PUSH = "place", "push"
 TRUTH = "ground_truth"
@@ -59,9 +60,10 @@ def _sim_words(rest: TrueRest | None) -> dict:
 
 def estimate_errors(camera: PlacementObservation, truth: PlacementObservation | None) -> dict:
     """position_error [m] (horizontal, of the origin) and tilt_error [rad] of the camera against the
-    truth;    None where either has no pose."""
+    truth; Undefined where either has no pose."""
     if truth is None or camera.T_world_object is None or truth.T_world_object is None:
-        return {"position_error": None, "tilt_error": None}
+        why = Undefined("no ground truth" if truth is None else "no pose to compare")
+        return {"position_error": why, "tilt_error": why}
     d = camera.T_world_object[:2, 3] - truth.T_world_object[:2, 3]
     return {"position_error": round(float(math.hypot(*d)), 5),
             "tilt_error": round(abs(camera.tilt - truth.tilt), 5)}

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 
 import numpy as np
 import pytest
 
+from runner import strict_json
 from runner.config.task import Target
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
 from runner.execution.placement import TILT_TOLERANCE, placement_failure, push_failure
@@ -52,6 +54,8 @@ def test_an_upright_product_in_its_facing_passes_and_3_cm_beside_it_is_off_facin
 def test_a_product_still_in_the_fingers_or_not_seen_is_off_facing(area, state) -> None:
     failure = placement_failure(not_resting(CAMERA, state), area, 2.0)
     assert isinstance(failure, PlacedOffFacingFailure) and failure.data["state"] == state
+    written = json.loads(strict_json.dumps(failure.data))  # what the report says: no NaN, and why
+    assert written["offset"] is None and written["offset_reason"] == f"no pose: the product is {state}"
 
 
 @pytest.mark.parametrize("tilt, asked, ok", [(0.0, 0.3, True), (0.52, -0.5, True),
