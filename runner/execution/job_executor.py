@@ -18,6 +18,7 @@ import numpy as np
 
 from runner.api.backend import Backend
 from runner.api.exceptions import BackendError
+from runner.api.ground_truth import ground_truth_of
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
@@ -28,6 +29,7 @@ from runner.execution.homing import home_segment
 from runner.execution.job_metrics import job_metrics
 from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcome
 from runner.execution.joint_reference import PlannedPath
+from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
 from runner.execution.stage_context import StageContext, StageResult
 from runner.interruption import signal_name
@@ -130,6 +132,7 @@ class JobExecutor:
         outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
         outcome.stages = [vars(s).copy() for s in trace.stages]
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
+        outcome.inspections = list(ctx.inspections) if ctx else []
         return outcome, trace
 
     def _halt(self, outcome: JobOutcome) -> None:
@@ -156,6 +159,7 @@ class JobExecutor:
             raise
         finally:
             span.end, span.wall = self.backend.time(), time.perf_counter() - wall
+            record_truth(ctx.inspections, ground_truth_of(self.backend))  # beside the verdict
         if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
             ctx.loop.resync()  # the stage streamed to the backend itself
         if stage.skill in SNAPSHOT_SKILLS:
