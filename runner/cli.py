@@ -60,9 +60,9 @@ OutOpt = Annotated[Optional[Path], typer.Option(
 def _interruptible(command: Callable) -> Callable:
     """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1).
 
-    `run` and `plan` arm the signals themselves once their run folder exists (see main()).
+    `run`, `plan` and `campaign` arm the signals themselves once their folder exists (see main()).
     """
-    writes_a_run = command.__name__ in ("run", "plan")
+    writes_a_run = command.__name__ in ("run", "plan", "campaign")
 
     @functools.wraps(command)
     def interruptible(*args, **kwargs):
@@ -103,22 +103,42 @@ MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
                                           help="Refuse a YAML file of more nodes, aliases expanded.")]
 
 
+VariationOpt = Annotated[Optional[str], typer.Option(
+    help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N.")]
+
+
+def _varied(loaded: LoadedTask, ref: str | None) -> tuple[LoadedTask, Callable]:
+    """The task and its simulator factory, with a campaign trial's variation applied if asked."""
+    from runner.campaign.trial import varied_run
+    from runner.campaign.variation_file import load_variation
+    from runner.execution.simulated_cell import simulated_cell
+
+    if ref is None:
+        return loaded, simulated_cell
+    try:
+        return varied_run(loaded, load_variation(ref))
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
 @app.command()
 @_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
         workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
         out: OutOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
-        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
+        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes,
+        variation: VariationOpt = None) -> None:
     """Plan and execute every job of TASK on the embedded simulator."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
+    loaded, backend = _varied(loaded, variation)
     runs = _output(loaded, out)
     if dry_run:
         _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(),
+        result = run_task(loaded, backend, workers=workers, runs=runs, registry=_registry(),
                           progress=_progress)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
@@ -330,3 +350,85 @@ def _confirmed(question: str) -> bool:
     except typer.Abort:
         raise _fail("\ninterrupted: not written", EXIT_INTERRUPTED) from None
 
+
+
+PoseErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
+    "Each product really stands within ±M m (x, y) and ±DEG degrees (yaw) of its rough pick pose "
+    "(default: the jobs' own sim_offset)."))]
+PickErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
+    "The rough pick pose itself moves within ±M m and ±DEG degrees: perception's error, the plan "
+    "changes with it (default: the jobs' own pick)."))]
+RateOpt = Annotated[Optional[float], typer.Option(min=0, max=1, help=(
+    "Exit 1 when the campaign's job success rate is below this fraction."))]
+
+
+@app.command()
+@_interruptible
+def campaign(task: TaskArg,
+             trials: Annotated[int, typer.Option(min=1, help="Seeded variations to run.")] = 10,
+             seed: Annotated[int, typer.Option(min=0, help="Campaign seed (trial i draws from the seeds seed, i).")] = 0,
+             pose_error: PoseErrorOpt = None, pick_error: PickErrorOpt = None,
+             mu_error: Annotated[Optional[float], typer.Option(metavar="FRAC", min=0, help=(
+                 "True mu, beta_A within ±FRAC of the belief (default: the products' sim: truths)."))] = None,
+             workers: Annotated[Optional[int], typer.Option(min=1, help=(
+                 "Trials in parallel (default: one per CPU, at most --trials)."))] = None,
+             ray: Annotated[Optional[str], typer.Option(metavar="ADDRESS", help=(
+                 "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray extra."))] = None,
+             min_success: RateOpt = None, root: RootOpt = None,
+             out: Annotated[Optional[Path], typer.Option("--out", help=(
+                 "Folder of campaign.json and the trials' run folders "
+                 "(default: <project root>/runs/campaign-<timestamp>)."))] = None) -> None:
+    """Run seeded variations of TASK on the simulator and report the job success rate.
+
+    Each trial draws true poses, friction and sensor noise seeds within the spread asked for.
+    Exit 0 when the campaign ran (1 below --min-success or when a worker was lost), 2 bad input,
+    130/143 interrupted; OUT/campaign.json holds the trials done in every case.
+    """
+    from runner.campaign.campaign import run_campaign
+    from runner.campaign.campaign_report import all_jobs, summary_table, tally
+    from runner.campaign.progress_bar import ProgressBar
+
+    loaded = _load_task(task, root, YAML)
+    settings = _campaign_settings(trials, seed, pose_error, pick_error, mu_error, workers, ray)
+    folder = _output(loaded, out or _campaign_folder(loaded))
+    try:
+        with ProgressBar(trials) as bar:
+            result = run_campaign(loaded, settings, folder, on_trial=bar)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc} ({display_path(folder / 'campaign.json')} keeps the trials done)",
+                    EXIT_JOB_FAILED) from None
+    typer.echo(summary_table(result))
+    typer.echo(f"campaign: {display_path(result.file)}")
+    if result.interrupted:
+        raise _fail(f"interrupted by {result.signal}: campaign.json written with "
+                    f"{len(result.trials)} trial(s) done", exit_code(result.signal))
+    rate = tally(all_jobs(result.trials)).rate
+    if min_success is not None and not rate >= min_success:
+        raise _fail(f"success rate {rate:.1%} is below --min-success {min_success:.1%}", EXIT_JOB_FAILED)
+
+
+def _campaign_settings(trials: int, seed: int, pose: tuple[float, float] | None,
+                       pick: tuple[float, float] | None, mu: float | None, workers: int | None,
+                       ray: str | None):
+    """The campaign's settings from the options; a spread or a missing Ray is bad input (exit 2)."""
+    import os
+
+    from runner.campaign.campaign import CampaignSettings
+    from runner.campaign.ray_pool import require_ray
+    from runner.campaign.spread import PlanarSpread, Spread
+
+    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))
+    try:
+        if ray is not None:
+            require_ray(ray)
+        spread = Spread(pose=planar(pose, "--pose-error"), pick=planar(pick, "--pick-error"), mu=mu)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+    workers = workers or max(1, min(trials, os.cpu_count() or 1))
+    return CampaignSettings(trials, seed, spread, workers, ray)
+
+
+def _campaign_folder(loaded: LoadedTask) -> Path:
+    from datetime import datetime, timezone
+
+    return loaded.root / RUNS / datetime.now(timezone.utc).strftime("campaign-%Y%m%d-%H%M%S")
