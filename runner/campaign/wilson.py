@@ -23,4 +23,6 @@ def wilson_interval(successes: int, trials: int, z: float = Z_95) -> Interval:
     z2n = z * z / trials
     centre = (p + z2n / 2) / (1 + z2n)
     half = z * math.sqrt(p * (1 - p) / trials + z2n / (4 * trials)) / (1 + z2n)
-    return Interval(max(0.0, centre - half), min(1.0, centre + half))
+    low = 0.0 if successes == 0 else max(0.0, centre - half)  # exact at the ends, not 1 - 1e-16
+    high = 1.0 if successes == trials else min(1.0, centre + half)
+    return Interval(low, high)
