@@ -24,7 +24,8 @@ from runner.config import ConfigLoader
 from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parent.parent
-STORE = Spread(pose=PlanarSpread.from_degrees(0.01, 5), mu=0.15)  # the spread: ±1 cm, ±5°, ±15 %
+# the spread: ±1 cm, ±5°, ±15 %
+STORE = Spread(pose=PlanarSpread.from_degrees(0.01, 5), mu=0.15)
 
 
 def once(task: Path, trials: int, workers: int, seed: int) -> dict:
@@ -45,14 +46,16 @@ def main() -> None:
     parser.add_argument("--task", type=Path, default=ROOT / "tasks" / "refill.yaml")
     args = parser.parse_args()
     runs = [once(args.task, args.trials, args.workers, seed) for seed in range(args.runs)]
-    median = {k: statistics.median(r[k] for r in runs) for k in ("jobs_per_minute_per_worker", "trial_wall")}
+    keys = ("jobs_per_minute_per_worker", "trial_wall")
+    median = {k: statistics.median(r[k] for r in runs) for k in keys}
     print(f"{args.task.name}: medians of {len(runs)} campaign(s) of {args.trials} trial(s) on "
           f"{args.workers} worker(s)\n"
           f"  throughput         {median['jobs_per_minute_per_worker']:7.2f} jobs / min / worker\n"
           f"  wall per trial     {median['trial_wall']:7.1f} s\n"
           f"reproduce: python bench/bench_campaign.py --runs {args.runs} --trials {args.trials} "
           f"--workers {args.workers} --task {args.task}")
-    print(strict_json.dumps({"median_" + k: v for k, v in median.items()} | {"runs": runs}, indent=2))
+    report = {"median_" + k: v for k, v in median.items()} | {"runs": runs}
+    print(strict_json.dumps(report, indent=2))
 
 
 if __name__ == "__main__":

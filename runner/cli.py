@@ -366,14 +366,17 @@ RateOpt = Annotated[Optional[float], typer.Option(min=0, max=1, help=(
 @_interruptible
 def campaign(task: TaskArg,
              trials: Annotated[int, typer.Option(min=1, help="Seeded variations to run.")] = 10,
-             seed: Annotated[int, typer.Option(min=0, help="Campaign seed (trial i draws from the seeds seed, i).")] = 0,
+             seed: Annotated[int, typer.Option(min=0, help=(
+                 "Campaign seed (trial i draws from the seeds seed, i)."))] = 0,
              pose_error: PoseErrorOpt = None, pick_error: PickErrorOpt = None,
              mu_error: Annotated[Optional[float], typer.Option(metavar="FRAC", min=0, help=(
-                 "True mu, beta_A within ±FRAC of the belief (default: the products' sim: truths)."))] = None,
+                 "True mu, beta_A within ±FRAC of the belief (default: their sim: truth)."
+             ))] = None,
              workers: Annotated[Optional[int], typer.Option(min=1, help=(
                  "Trials in parallel (default: one per CPU, at most --trials)."))] = None,
              ray: Annotated[Optional[str], typer.Option(metavar="ADDRESS", help=(
-                 "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray extra."))] = None,
+                 "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray "
+                 "extra."))] = None,
              min_success: RateOpt = None, root: RootOpt = None,
              out: Annotated[Optional[Path], typer.Option("--out", help=(
                  "Folder of campaign.json and the trials' run folders "
@@ -395,8 +398,8 @@ def campaign(task: TaskArg,
         with ProgressBar(trials) as bar:
             result = run_campaign(loaded, settings, folder, on_trial=bar)
     except ShelfbotError as exc:
-        raise _fail(f"error: {exc} ({display_path(folder / 'campaign.json')} keeps the trials done)",
-                    EXIT_JOB_FAILED) from None
+        kept = display_path(folder / "campaign.json")
+        raise _fail(f"error: {exc} ({kept} keeps the trials done)", EXIT_JOB_FAILED) from None
     typer.echo(summary_table(result))
     typer.echo(f"campaign: {display_path(result.file)}")
     if result.interrupted:
@@ -404,7 +407,8 @@ def campaign(task: TaskArg,
                     f"{len(result.trials)} trial(s) done", exit_code(result.signal))
     rate = tally(all_jobs(result.trials)).rate
     if min_success is not None and not rate >= min_success:
-        raise _fail(f"success rate {rate:.1%} is below --min-success {min_success:.1%}", EXIT_JOB_FAILED)
+        raise _fail(f"success rate {rate:.1%} is below --min-success {min_success:.1%}",
+                    EXIT_JOB_FAILED)
 
 
 def _campaign_settings(trials: int, seed: int, pose: tuple[float, float] | None,

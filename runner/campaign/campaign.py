@@ -30,7 +30,7 @@ CAMPAIGN_FILE = "campaign.json"
 
 @dataclass(frozen=True)
 class CampaignSettings:
-    """trials [-] seeded `seed`, drawn within `spread`; `workers` processes, or a Ray `ray` address."""
+    """`trials` seeded `seed` within `spread`, on `workers` processes or at Ray address `ray`."""
 
     trials: int
     seed: int

@@ -71,7 +71,8 @@ def per_job(trials: list[TrialResult]) -> dict[str, Tally]:
 
 def reproduce_command(result: "CampaignResult", trial: int) -> str:
     """The `shelfbot run` that runs trial `trial` alone."""
-    return f"shelfbot run {display_path(result.task)} --variation {display_path(result.file)}#trial-{trial}"
+    task, file = display_path(result.task), display_path(result.file)
+    return f"shelfbot run {task} --variation {file}#trial-{trial}"
 
 
 def throughput(result: "CampaignResult") -> float:
@@ -124,7 +125,7 @@ def summary_table(result: "CampaignResult") -> str:
     head = (f"{len(result.trials)}/{result.settings.trials} trials"
             + (f" (INTERRUPTED by {result.signal})" if result.interrupted else "")
             + f", {total.drops} drop(s), {result.wall:.0f} s wall")
-    lines = [head, f"{'':<24} {'jobs':>9} {'rate':>6}  {'95 % Wilson':<16} failures"]
+    lines = [head, f"{'':<24} {'jobs':^9} {'rate':>6}  {'95 % Wilson':<16} failures"]
     lines += [_rate_line(name, t) for name, t in per_job(result.trials).items()]
     lines.append(_rate_line("all jobs", total))
     failed = [t.trial for t in sorted(result.trials, key=lambda t: t.trial)

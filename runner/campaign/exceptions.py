@@ -1,4 +1,4 @@
-"""Errors of a campaign: a variation that cannot be read or applied, a missing Ray, a lost worker."""
+"""Errors of a campaign: a variation that cannot be read or applied, no Ray, a lost worker."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ class CampaignError(ShelfbotError):
 
 
 class VariationError(CampaignError):
-    """A `FILE#trial-N` reference that names no trial of a readable campaign.json, or does not fit the task."""
+    """A `FILE#trial-N` reference naming no trial of a readable campaign.json."""
 
     def __init__(self, ref: str, problem: str) -> None:
         super().__init__(f"{ref}: {problem}")

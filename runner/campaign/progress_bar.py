@@ -1,4 +1,4 @@
-"""The campaign's progress on stderr: a rich progress bar, and one line per finished trial above it."""
+"""The campaign's progress on stderr: a rich progress bar, one line per finished trial above it."""
 
 from __future__ import annotations
 
@@ -13,7 +13,8 @@ from runner.campaign.trial import TrialResult
 def trial_line(trial: TrialResult) -> str:
     """'trial-3: 3/4 jobs succeeded in 31 s; pb_left_top execution_error: …' for a person."""
     ok = sum(j.success for j in trial.jobs)
-    failed = "; ".join(f"{j.job} {j.failure or j.status}: {j.message}" for j in trial.jobs if not j.success)
+    failed = "; ".join(f"{j.job} {j.failure or j.status}: {j.message}"
+                       for j in trial.jobs if not j.success)
     line = f"trial-{trial.trial}: {ok}/{len(trial.jobs)} jobs succeeded in {trial.wall:.0f} s"
     return line + (f"; {failed}" if failed else "")
 
@@ -33,7 +34,8 @@ class ProgressBar:
         self.progress.start()
         return self
 
-    def __exit__(self, kind: type | None, error: BaseException | None, tb: TracebackType | None) -> None:
+    def __exit__(self, kind: type | None, error: BaseException | None,
+                 tb: TracebackType | None) -> None:
         self.progress.stop()
 
     def __call__(self, trial: TrialResult) -> None:
@@ -41,4 +43,5 @@ class ProgressBar:
         self.jobs += len(trial.jobs)
         self.succeeded += sum(j.success for j in trial.jobs)
         self.progress.console.print(trial_line(trial), markup=False, soft_wrap=True)
-        self.progress.update(self.task, advance=1, jobs=f"{self.succeeded}/{self.jobs} jobs succeeded")
+        jobs = f"{self.succeeded}/{self.jobs} jobs succeeded"
+        self.progress.update(self.task, advance=1, jobs=jobs)

@@ -47,7 +47,7 @@ def ray_results(address: str, calls: list[tuple]) -> Iterator[TrialResult]:
 
 
 def require_ray(address: str) -> None:
-    """Raise RayMissingError unless the optional extra is installed (checked before anything runs)."""
+    """Raise RayMissingError unless the optional extra is installed (checked before any run)."""
     try:
         import ray  # noqa: F401
     except ImportError:

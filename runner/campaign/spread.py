@@ -27,7 +27,7 @@ class PlanarSpread:
 
     @staticmethod
     def from_degrees(xy: float, yaw_deg: float, name: str = "spread") -> "PlanarSpread":
-        """From the command line's (metres, degrees); errors name the bound `name M` or `name DEG`."""
+        """From the command line's (metres, degrees); errors name `name M` or `name DEG`."""
         _check(f"{name} M", xy)
         _check(f"{name} DEG", yaw_deg)
         return PlanarSpread(xy, math.radians(yaw_deg))

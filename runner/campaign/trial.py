@@ -1,4 +1,4 @@
-"""One trial of a campaign: the task with its variation applied, run by `run_task` in its own folder.
+"""One trial of a campaign: the task with its variation applied, run by `run_task` in its folder.
 
 The same inputs reproduce it alone: `shelfbot run TASK --variation DIR/campaign.json#trial-N`
 applies the variation stored for trial N the same way (`varied_run`).
@@ -73,8 +73,8 @@ def run_trial(loaded: LoadedTask, variation: Variation, out: Path) -> TrialResul
     started = time.perf_counter()
     varied = varied_run(loaded, variation)
     try:
-        result = run_task(varied.loaded, varied.backend_factory, runs=out / f"trial-{variation.trial}",
-                          registry=SkillRegistry.default())
+        result = run_task(varied.loaded, varied.backend_factory,
+                          runs=out / f"trial-{variation.trial}", registry=SkillRegistry.default())
     except ShelfbotError as error:
         jobs = tuple(_raised(job.name, job.product, error) for job in loaded.task.jobs)
         return TrialResult(variation, jobs, None, time.perf_counter() - started)

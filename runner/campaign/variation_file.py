@@ -56,7 +56,8 @@ def load_variation(ref: str) -> Variation:
     trial = _named(trials, name)
     if trial is None:
         names = [t.get("name") for t in trials if isinstance(t, dict)]
-        raise VariationError(ref, f"no trial {name!r}; trials: {', '.join(map(str, names)) or '(none)'}")
+        valid = ", ".join(map(str, names)) or "(none)"
+        raise VariationError(ref, f"no trial {name!r}; trials: {valid}")
     try:
         return Variation.model_validate(trial.get("variation"))
     except ValidationError as error:

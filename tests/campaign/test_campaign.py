@@ -1,4 +1,4 @@
-"""A small real campaign: the one-job task in worker processes, campaign.json, a trial run alone, a signal.
+"""A small real campaign: one job in worker processes, campaign.json, a trial alone, a signal.
 
 Every trial plans and executes on the simulator (the visual servo and the push included), so
 these take a minute or two each on a shared machine: marked slow.
@@ -14,7 +14,8 @@ import pytest
 from runner.campaign.campaign import CampaignSettings, run_campaign
 from runner.campaign.spread import PlanarSpread, Spread
 from tests.campaign.conftest import ONE_JOB
-from tests.shelfbot_process import process_with_argument, shelfbot, signal_after, strict_load, the_run_folder
+from tests.shelfbot_process import (process_with_argument, shelfbot, signal_after, strict_load,
+                                    the_run_folder)
 
 STORE = Spread(pose=PlanarSpread.from_degrees(0.01, 5), mu=0.15)
 
@@ -26,7 +27,8 @@ def small(one_job, tmp_path_factory):
     """Three trials of the one-job task on two worker processes, and what they wrote."""
     out = tmp_path_factory.mktemp("campaign")
     seen = []
-    result = run_campaign(one_job, CampaignSettings(3, 4, STORE, workers=2), out, on_trial=seen.append)
+    settings = CampaignSettings(3, 4, STORE, workers=2)
+    result = run_campaign(one_job, settings, out, on_trial=seen.append)
     return result, strict_load(out / "campaign.json"), seen
 
 
@@ -38,12 +40,14 @@ def test_every_trial_is_reported_once_as_it_finishes(small):
 
 def test_campaign_json_holds_each_trial_s_truths_and_consistent_totals(small):
     result, content, _ = small
-    assert content["kind"] == "campaign" and content["trials_done"] == 3 and content["interrupted"] is False
+    head = (content["kind"], content["trials_done"], content["interrupted"])
+    assert head == ("campaign", 3, False)
     trials = content["trials"]
     assert [t["name"] for t in trials] == ["trial-0", "trial-1", "trial-2"]
     for t in trials:
         offset = t["variation"]["jobs"]["tea_right_top"]["sim_offset"]
-        assert max(abs(v) for v in offset["xyz"]) <= 0.01 and abs(offset["rpy"][2]) <= math.radians(5)
+        assert max(abs(v) for v in offset["xyz"]) <= 0.01
+        assert abs(offset["rpy"][2]) <= math.radians(5)
         assert t["variation"]["products"]["tea_box"]["mu"] != pytest.approx(0.7, abs=1e-9)
         assert (the_run_folder(result.out / t["name"]) / "report.json").is_file()
         assert t["reproduce"].endswith(f"--variation {result.file}#{t['name']}")

@@ -17,15 +17,15 @@ import pytest
 from tests.campaign.conftest import ONE_JOB
 from tests.shelfbot_process import REPO, TIMEOUT, strict_load
 
-pytest.importorskip("ray", reason="ray is not installed (the optional extra: pip install 'shelfbot[ray]')")
+pytest.importorskip("ray", reason="ray is not installed (the extra: pip install 'shelfbot[ray]')")
 pytestmark = pytest.mark.slow
 
 
 def _loopback_only() -> list[str]:
     """The command prefix of a private network namespace with only the loopback up."""
     unshare = shutil.which("unshare")
-    if unshare is None or subprocess.run([unshare, "-rn", "true"], capture_output=True).returncode != 0:
-        pytest.skip("no private network namespace (unshare -rn) to keep Ray's servers off the network")
+    if unshare is None or subprocess.run([unshare, "-rn", "true"], capture_output=True).returncode:
+        pytest.skip("no private network namespace (unshare -rn) keeping Ray off the network")
     return [unshare, "-rn", "sh", "-c", 'ip link set lo up && exec "$@"', "sh"]
 
 
@@ -33,10 +33,10 @@ def test_a_campaign_on_a_local_ray_instance_writes_every_trial(tmp_path):
     out = tmp_path / "c"
     path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
     env = dict(os.environ, PYTHONPATH=path, PYTHONUNBUFFERED="1")
-    args = [sys.executable, "-m", "runner", "campaign", str(ONE_JOB), "--trials", "2", "--seed", "3",
-            "--pose-error", "0.005", "2", "--ray", "local", "--out", str(out)]
-    done = subprocess.run([*_loopback_only(), *args], cwd=REPO, env=env, capture_output=True, text=True,
-                          timeout=3 * TIMEOUT)
+    args = [sys.executable, "-m", "runner", "campaign", str(ONE_JOB), "--trials", "2",
+            "--seed", "3", "--pose-error", "0.005", "2", "--ray", "local", "--out", str(out)]
+    done = subprocess.run([*_loopback_only(), *args], cwd=REPO, env=env, capture_output=True,
+                          text=True, timeout=3 * TIMEOUT)
     assert done.returncode == 0, done.stderr
     content = strict_load(out / "campaign.json")
     assert content["settings"]["ray"] == "local" and content["trials_done"] == 2

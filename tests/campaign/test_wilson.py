@@ -1,4 +1,4 @@
-"""The 95 % Wilson score interval against published values (Newcombe 1998, table I; Brown et al. 2001)."""
+"""The 95 % Wilson score interval against published values (Newcombe 1998, table I)."""
 
 from __future__ import annotations
 
