@@ -7,4 +7,5 @@
 - `wilson`          the 95 % Wilson score interval of a success rate
 - `campaign`        the trials in parallel: worker processes here, or a Ray cluster (`ray_pool`)
 - `campaign_report` campaign.json and the summary table
+- `progress_bar`    the progress on stderr while it runs
 """
