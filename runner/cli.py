@@ -415,24 +415,15 @@ def _campaign_settings(trials: int, seed: int, pose: tuple[float, float] | None,
                        pick: tuple[float, float] | None, mu: float | None, workers: int | None,
                        ray: str | None):
     """The campaign's settings from the options; a spread or a missing Ray is bad input (exit 2)."""
-    import os
+    from runner.campaign.campaign import settings_from_options
 
-    from runner.campaign.campaign import CampaignSettings
-    from runner.campaign.ray_pool import require_ray
-    from runner.campaign.spread import PlanarSpread, Spread
-
-    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))
     try:
-        if ray is not None:
-            require_ray(ray)
-        spread = Spread(pose=planar(pose, "--pose-error"), pick=planar(pick, "--pick-error"), mu=mu)
+        return settings_from_options(trials, seed, pose, pick, mu, workers, ray)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
-    workers = workers or max(1, min(trials, os.cpu_count() or 1))
-    return CampaignSettings(trials, seed, spread, workers, ray)
 
 
 def _campaign_folder(loaded: LoadedTask) -> Path:
-    from datetime import datetime, timezone
+    from runner.campaign.campaign import default_folder
 
-    return loaded.root / RUNS / datetime.now(timezone.utc).strftime("campaign-%Y%m%d-%H%M%S")
+    return default_folder(loaded.root / RUNS)

@@ -9,6 +9,7 @@ stops the workers at once and abandons the trials still running.
 from __future__ import annotations
 
 import multiprocessing
+import os
 import time
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -19,7 +20,7 @@ from typing import Callable, Iterator
 
 from runner.campaign.campaign_report import write_campaign
 from runner.campaign.exceptions import TrialLostError
-from runner.campaign.spread import Spread
+from runner.campaign.spread import PlanarSpread, Spread
 from runner.campaign.trial import TrialResult, run_trial
 from runner.campaign.variation import Variation, draw
 from runner.config import LoadedTask
@@ -60,6 +61,28 @@ class CampaignResult:
     def interrupted(self) -> bool:
         """A signal cut the campaign short."""
         return self.signal is not None
+
+
+def settings_from_options(trials: int, seed: int, pose: tuple[float, float] | None,
+                          pick: tuple[float, float] | None, mu: float | None, workers: int | None,
+                          ray: str | None) -> CampaignSettings:
+    """From the command line's options (spreads in metres and degrees); raises CampaignError.
+
+    workers: default one per CPU, at most one per trial; a Ray address needs ray installed.
+    """
+    from runner.campaign.ray_pool import require_ray
+
+    if ray is not None:
+        require_ray(ray)
+    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))
+    spread = Spread(pose=planar(pose, "--pose-error"), pick=planar(pick, "--pick-error"), mu=mu)
+    workers = workers or max(1, min(trials, os.cpu_count() or 1))
+    return CampaignSettings(trials, seed, spread, workers, ray)
+
+
+def default_folder(runs: Path) -> Path:
+    """runs/campaign-<UTC timestamp>."""
+    return runs / datetime.now(timezone.utc).strftime("campaign-%Y%m%d-%H%M%S")
 
 
 def variations(loaded: LoadedTask, settings: CampaignSettings) -> list[Variation]:
