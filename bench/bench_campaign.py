@@ -22,6 +22,7 @@ from runner.campaign.campaign_report import all_jobs, tally, throughput
 from runner.campaign.spread import PlanarSpread, Spread
 from runner.config import ConfigLoader
 from runner.registry import SkillRegistry
+from runner.validation_report import display_path
 
 ROOT = Path(__file__).resolve().parent.parent
 # the spread: ±1 cm, ±5°, ±15 %
@@ -53,7 +54,7 @@ def main() -> None:
           f"  throughput         {median['jobs_per_minute_per_worker']:7.2f} jobs / min / worker\n"
           f"  wall per trial     {median['trial_wall']:7.1f} s\n"
           f"reproduce: python bench/bench_campaign.py --runs {args.runs} --trials {args.trials} "
-          f"--workers {args.workers} --task {args.task}")
+          f"--workers {args.workers} --task {display_path(args.task)}")
     report = {"median_" + k: v for k, v in median.items()} | {"runs": runs}
     print(strict_json.dumps(report, indent=2))
 
