@@ -16,6 +16,7 @@ from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
+from runner.api.skill import Calibration, ToolSkill
 from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
@@ -223,11 +224,12 @@ def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema
 @app.command()
 @_interruptible
 def skills() -> None:
-    """List the registered skills and their parameters."""
+    """List the registered skills: role (stage, motion_planning, tool), origin, parameters."""
     registry = _registry()
     for name in registry.names():
         info = registry.get(name)
-        typer.echo(f"{name}  ({info.origin})\n    {info.summary}")
+        snapshots = ", snapshots" if info.snapshots else ""
+        typer.echo(f"{name}  [{info.role}{snapshots}]  ({info.origin})\n    {info.summary}")
         for param, kind, default, text in info.parameters():
             typer.echo(f"    {param}: {kind} = {default!r}  {text}")
 
@@ -327,7 +329,10 @@ def _stored(image: Path, depth: Path, written: tuple[Path, ...]) -> str:
 @_interruptible
 def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = Path("cells/action_cube.yaml"),
               yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
-              seed: int = 0) -> None:
+              seed: int = 0,
+              tool: Annotated[str | None, typer.Option(
+                  "--tool", help="The calibration tool skill (default: the only one, or the built-in).")] = None
+              ) -> None:
     """Estimate a product's mu and beta_A by the translational rub of appendix B and update its YAML."""
     the_cell = _cell(cell)
     found = _library(library)
@@ -337,23 +342,26 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
     if not yes and not sys.stdin.isatty():  # refused before the rub: nobody could answer after it
         raise _fail(f"error: refusing to write {display_path(path)} without a terminal; pass --yes",
                     EXIT_INVALID)
-    rub = _registry().get("rub_calibration").cls()
+    try:
+        rub = _registry().for_role("tool", tool).create()
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
     try:
         result = _rub(rub, the_cell, product, path, seed)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
-    fit = result.calibration.fit
-    typer.echo(f"{name}: mu {product.mu} -> {fit.mu:.3f}, beta_A {product.beta_A:.3g} -> {fit.beta_A:.3g} N s/m^3")
-    typer.echo(result.rewrite.diff() or "(no change)")
-    if not result.rewrite.diff():
+    typer.echo(f"{name}: mu {product.mu} -> {result.mu:.3f}, beta_A {product.beta_A:.3g} -> "
+               f"{result.beta_A:.3g} N s/m^3")
+    typer.echo(result.diff() or "(no change)")
+    if not result.diff():
         return
     if not yes and not _confirmed(f"write {display_path(path)}?"):
         raise _fail("not written", EXIT_OK)
-    result.rewrite.write()
+    result.write()
     typer.echo(f"wrote {display_path(path)}")
 
 
-def _rub(rub, cell, product: ObjectConfig, path: Path, seed: int):
+def _rub(rub: ToolSkill, cell, product: ObjectConfig, path: Path, seed: int) -> Calibration:
     """The calibration skill's rub on the cell's backend, connected for it and closed after."""
     backend = _backends().get(_backend(cell.backend)).create(cell, seed=seed)
     backend.connect()

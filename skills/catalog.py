@@ -13,8 +13,8 @@ from typing import Literal
 
 from pydantic import Field
 
-from runner.config.types import PositiveFloat, StrictModel
-from runner.registry import SkillDeclaration
+from runner.api.config import PositiveFloat, StrictModel
+from runner.api.skill import SkillDeclaration
 
 DEFAULT_FILTER = "thesis"  # slipping avoidance's C_d; why: skills.slipping_avoidance
 
@@ -119,14 +119,12 @@ class PushParams(StrictModel):
 
 
 class PivotMoveParams(StrictModel):
-    """The parameters of a `pivot_move` stage."""
-
-    request: Literal["R4", "R5"] = Field(
-        description="Which planned request of the chain (4.5) to execute.")
+    """The parameters of the `pivot_move` motion-planning skill: none; Algorithm 1 takes its
+    settings (planner, time limit, seed, clearance) from the task's `planner:` section."""
 
 
 class RubCalibrationParams(StrictModel):
-    """The parameters of a `rub_calibration` stage."""
+    """The parameters of the `rub_calibration` tool (`shelfbot calibrate`)."""
 
     f_n: PositiveFloat = Field(default=5.0,
                                description="Grasp force per pad during the rub [N].")
@@ -146,7 +144,8 @@ BUILTIN_SKILLS: tuple[SkillDeclaration, ...] = (
         "4.3.2)."),
     SkillDeclaration(
         "visual_servo", "skills.visual_servo:VisualServo", VisualServoParams,
-        "Camera twist v = −λ L e (4.7) on matched 3D keypoints, repeated until the error is small."),
+        "Camera twist v = −λ L e (4.7) on matched 3D keypoints, repeated until the error is small.",
+        snapshots=True),
     SkillDeclaration(
         "interpolated_move", "skills.interpolated_move:InterpolatedMove", InterpolatedMoveParams,
         "Move the grasp frame linearly in translation and by slerp in rotation to a target."),
@@ -158,16 +157,17 @@ BUILTIN_SKILLS: tuple[SkillDeclaration, ...] = (
         "q(t) = (q_l − q̂(t)) e^(−α(t−t0)) + q̂(t): converge onto a planned request (4.9)."),
     SkillDeclaration(
         "release", "skills.release:Release", ReleaseParams,
-        "Ramp the grasp force down, open by `opening`, retreat along the approach axis."),
+        "Ramp the grasp force down, open by `opening`, retreat along the approach axis.",
+        snapshots=True),
     SkillDeclaration(
         "push", "skills.push:Push", PushParams,
         "Close the gripper, push the placed product `distance` into its facing, come back."),
     SkillDeclaration(
         "pivot_move", "skills.pivot_move:PivotMove", PivotMoveParams,
         "Move the held object to the pre-place or place pose, pivoting in the fingers when needed "
-        "(Alg. 1)."),
+        "(Alg. 1).", role="motion_planning"),
     SkillDeclaration(
         "rub_calibration", "skills.rub_calibration:RubCalibration", RubCalibrationParams,
         "Translational rub of appendix B.2: μ (B.4) and β_A (B.5) of a product, written back to "
-        "its YAML."),
+        "its YAML.", role="tool"),
 )

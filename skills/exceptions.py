@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from runner.exceptions import ShelfbotError
+from runner.api import ShelfbotError
 
 
 class NoRubRigError(ShelfbotError):

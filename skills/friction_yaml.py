@@ -7,8 +7,8 @@ import re
 from pathlib import Path
 from typing import NamedTuple
 
-from runner.config.yaml_source import YamlSource, read_yaml
-from runner.exceptions import ShelfbotError
+from runner.api import ShelfbotError
+from runner.api.config import YamlSource, read_yaml
 
 # A plain YAML scalar token: runs to the first space, comma, closing bracket or comment.
 _TOKEN = re.compile(r"[^\s,#\]}]+")

@@ -2,10 +2,7 @@
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import JointMove, interpolated_move
-from runner.execution.joint_reference import spline_state
-from runner.execution.stage_context import StageContext, StageResult
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
 from skills.catalog import InterpolatedMoveParams
 
 
@@ -22,13 +19,8 @@ def T_base_lift_target(ctx: StageContext, T_base_grasp: np.ndarray) -> np.ndarra
     return T
 
 
-def stream_move(ctx: StageContext, move: JointMove) -> None:
-    """Stream a timed joint move through the control loop."""
-    ctx.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
-
-
 @skill("interpolated_move")
-class InterpolatedMove:
+class InterpolatedMove(StageSkill):
     """Move the grasp frame linearly in translation and by slerp in rotation to a target."""
 
     Params = InterpolatedMoveParams
@@ -41,8 +33,6 @@ class InterpolatedMove:
         else:
             T_goal, planned = T_base_lift_target(ctx, T_now), "R3"
         q_hint = ctx.request(planned).segments[-1].q_end  # the plan's configuration there
-        move = interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, ctx.params.speed, ctx.params.angular_speed,
-                                 q_hint)
-        stream_move(ctx, move)
+        move = ctx.move_to(T_goal, ctx.params.speed, ctx.params.angular_speed, q_hint)
         error = float(np.linalg.norm(ctx.T_base_grasp()[:3, 3] - T_goal[:3, 3]))
         return StageResult(f"{ctx.params.target}: {move.duration:.2f} s", {"position_error": error})

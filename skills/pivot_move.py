@@ -8,17 +8,13 @@ from typing import Sequence
 
 import numpy as np
 
-from runner.planning.cartesian_path import cartesian_path
-from runner.planning.exceptions import GoalRejectedError, PathCheckError, PivotNotOfferedError, PlanningError
-from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
-from runner.planning.path_constraint import GraspPointBox, PathConstraint
-from runner.planning.pivot_aware import PivotResult
-from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment, constant_segment
-from runner.planning.timing import time_path
-from runner.planning.trajectory_check import check_timed_path
-from runner.registry import skill
+from runner.api import MotionPlanningSkill, skill
+from runner.api.planning import (PIVOTING, SLIPPING_AVOIDANCE, GoalRejectedError, GraspPointBox, ManipulatorPlanner,
+                                 Model, PathCheckError, PathConstraint, PivotNotOfferedError, PivotResult,
+                                 PlanningError, Segment, Target, cartesian_path, check_timed_path,
+                                 constant_segment, time_path)
+from runner.api.robot_model import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
 from skills.catalog import PivotMoveParams
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
 
 # FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
 VERTICAL_PIVOT_THRESHOLD = 0.05
@@ -222,8 +218,8 @@ class PivotingPlan:
                                 time.perf_counter() - started)
 
 
-@skill("pivot_move")
-class PivotMove:
+@skill("pivot_move", role="motion_planning")
+class PivotMove(MotionPlanningSkill):
     """Move the held object to the pre-place or place pose, pivoting in the fingers when needed (Alg. 1)."""
 
     Params = PivotMoveParams

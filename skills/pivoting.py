@@ -14,9 +14,8 @@ from typing import Callable
 
 import numpy as np
 
-from runner.api.observations import FingerWrench, pad_wrench_on_object
-from runner.execution.grasp_controller import GraspSample
-from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
+from runner.api import FingerWrench, pad_wrench_on_object
+from runner.api.motion import PIVOTING, SLIPPING_AVOIDANCE, GraspSample
 from skills.contact import (ContactParams, GraspEstimator, LimitSurface, PivotingConfig, PivotingController,
                             PivotingMode, SlippingAvoidanceConfig, SlippingAvoidanceController, combine_fingers)
 from skills.contact.slip_observer import WrenchMeasurement

@@ -17,13 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move
-from runner.execution.placement import last_push, push_failure
-from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.cell_scene import T_base_world, product_size
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.api.failures import last_push, push_failure
+from runner.api.motion import InterpolationError, T_base_world, interpolated_move, product_size
 from skills.catalog import PushParams
-from skills.interpolated_move import stream_move
 
 CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
@@ -98,13 +95,13 @@ def waypoints(T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth
 def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float) -> list | None:
     """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
     sample of it puts the closed hand into the shelf (the product itself is not in that world)."""
-    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
+    q, moves = ctx.command.q, []
     for T in poses:
         try:
             move = interpolated_move(ctx.robot, q, T, speed, 0.5)
         except InterpolationError:
             return None
-        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, 0.0)) for qk in move.q):
+        if any(ctx.collides("placed", qk) for qk in move.q):
             return None
         moves.append(move)
         q = move.q[-1]
@@ -134,35 +131,35 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
 
 
 @skill("push")
-class Push:
+class Push(StageSkill):
     """Close the gripper, push the placed product `distance` into its facing, come back."""
 
     Params = PushParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Closed fingers down in front of the product, stroke, back; the push event is judged."""
-        p, backend = ctx.params, ctx.backend
+        p = ctx.params
         if ctx.job.place.layer is None:
             return StageResult("no facing to push into (desk target)", {"pushed": 0.0})
         geometry, T_now = PushGeometry(ctx), ctx.T_base_grasp()
         if geometry.gap(T_now) < CLOSING_CLEARANCE:
             T_clear = geometry.standoff(T_now, CLOSING_CLEARANCE, geometry.height(T_now))
-            stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_clear, p.speed, 0.5))
+            ctx.move_to(T_clear, p.speed, 0.5)
         found = push_moves(ctx, geometry, p)
         if found is None:
             return StageResult(f"push skipped: the closed hand cannot get low enough (under "
                                f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
                                {"pushed": 0.0, "skipped": True})
         moves, height = found
-        backend.command_gripper_velocity(-CLOSING_SPEED)
-        ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
+        ctx.command_gripper_velocity(-CLOSING_SPEED)
+        ctx.until(lambda: ctx.gripper_state().width <= CLOSED, 3.0)
         ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
-        since = backend.time()
+        since = ctx.time()
         for move in moves:
-            stream_move(ctx, move)
-        backend.command_gripper_velocity(CLOSING_SPEED)
-        push = last_push(backend.events(), since)
-        failure = push_failure(ctx.job.place, push, backend.time())
+            ctx.move(move)
+        ctx.command_gripper_velocity(CLOSING_SPEED)
+        push = last_push(ctx.events(), since)
+        failure = push_failure(ctx.job.place, push, ctx.time())
         if failure is not None:
             raise failure
         moved = float(push.get("moved", 0.0))

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-from runner.execution.cartesian_interpolation import interpolated_move
-from runner.execution.placement import last_placement, placement_failure
-from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.cell_scene import PLACE_HOVER
-from runner.planning.retreat import retreat_direction
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.api.config import PLACE_HOVER
+from runner.api.failures import last_placement, placement_failure
+from runner.api.motion import retreat_direction
 from skills.catalog import ReleaseParams
-from skills.interpolated_move import stream_move
 
 RELEASED_FORCE = 0.2  # the force ramp ends here, then the fingers open [N]
 OPENING_SPEED = 0.05  # [m/s]
@@ -19,13 +16,13 @@ SET_DOWN_SPEED = 0.01  # [m/s]
 
 def ramp_down(ctx: StageContext, rate: float) -> None:
     """Grasp force from the last command down to RELEASED_FORCE at `rate` [N/s]; the controller stops."""
-    f0 = ctx.controller.state.f_n if ctx.controller is not None else ctx.backend.gripper_state().force
-    ctx.loop.controller, ctx.loop.holding = None, False
+    f0 = ctx.controller.state.f_n if ctx.controller is not None else ctx.gripper_state().force
+    ctx.remove_controller()
     duration = max(f0 - RELEASED_FORCE, 0.0) / rate
-    end = ctx.backend.time() + duration
-    while ctx.backend.time() < end - 1e-9:
-        ctx.backend.command_grasp_force(RELEASED_FORCE + rate * (end - ctx.backend.time()))
-        ctx.loop.hold(ctx.loop.period)
+    end = ctx.time() + duration
+    while ctx.time() < end - 1e-9:
+        ctx.command_grasp_force(RELEASED_FORCE + rate * (end - ctx.time()))
+        ctx.hold(ctx.period)
 
 
 def set_down_depth(ctx: StageContext) -> float:
@@ -46,7 +43,7 @@ def set_down(ctx: StageContext, depth: float) -> None:
     """Lower the grasp frame by `depth` [m] (< 0: raise it back, open, before the retreat) at SET_DOWN_SPEED."""
     T_goal = ctx.T_base_grasp()
     T_goal[2, 3] -= depth
-    stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, SET_DOWN_SPEED, 0.5))
+    ctx.move_to(T_goal, SET_DOWN_SPEED, 0.5)
 
 
 def retreat(ctx: StageContext, distance: float) -> None:
@@ -54,32 +51,32 @@ def retreat(ctx: StageContext, distance: float) -> None:
     T = ctx.T_base_grasp()
     T_goal = T.copy()
     T_goal[:3, 3] += distance * retreat_direction(T)
-    stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_goal, RETREAT_SPEED, 0.5))
+    ctx.move_to(T_goal, RETREAT_SPEED, 0.5)
 
 
-@skill("release")
-class Release:
+@skill("release", snapshots=True)
+class Release(StageSkill):
     """Ramp the grasp force down, open by `opening`, retreat along the approach axis."""
 
     Params = ReleaseParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Release, check where the product came to rest, retreat."""
-        p, backend = ctx.params, ctx.backend
-        since, depth = backend.time(), set_down_depth(ctx)
+        p = ctx.params
+        since, depth = ctx.time(), set_down_depth(ctx)
         if depth > 0.0:
             set_down(ctx, depth)
         ramp_down(ctx, p.force_rate)
         width = 2.0 * ctx.held.opening + p.opening
-        backend.command_gripper_velocity(OPENING_SPEED)
-        ctx.loop.until(lambda: backend.gripper_state().width >= width, 2.0)
-        backend.command_gripper_velocity(0.0)
+        ctx.command_gripper_velocity(OPENING_SPEED)
+        ctx.until(lambda: ctx.gripper_state().width >= width, 2.0)
+        ctx.command_gripper_velocity(0.0)
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
-        placement = last_placement(backend.events(), since)
+        placement = last_placement(ctx.events(), since)
         if depth > 0.0:
             set_down(ctx, -depth)
         retreat(ctx, p.retreat)
-        failure = placement_failure(ctx.job.place, placement, backend.time())
+        failure = placement_failure(ctx.job.place, placement, ctx.time())
         if failure is not None:
             raise failure
         return StageResult(f"placed in {placement.get('facing')} (offset {placement.get('offset')} m, "

@@ -19,11 +19,9 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.api.backend import Backend, RubbingBackend, RubRig
-from runner.api.observations import FINGERS, pad_wrench_on_object
-from runner.registry import skill
+from runner.api import FINGERS, Backend, RubbingBackend, RubRig, ToolSkill, pad_wrench_on_object, skill
+from runner.api.robot_model import Robot
 from skills.catalog import RubCalibrationParams
-from runner.robot import Robot
 from skills.exceptions import NoRubRigError
 from skills.contact import RubFit, combine_fingers, fit_rub
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
@@ -162,6 +160,24 @@ class ProductCalibration(NamedTuple):
     calibration: Calibration
     rewrite: FrictionRewrite
 
+    @property
+    def mu(self) -> float:
+        """The fitted Coulomb coefficient μ (B.4) [-]."""
+        return self.calibration.fit.mu
+
+    @property
+    def beta_A(self) -> float:
+        """The fitted viscous coefficient β_A (B.5) [N s/m³]."""
+        return self.calibration.fit.beta_A
+
+    def diff(self) -> str:
+        """The unified diff of the product's YAML ('' when unchanged)."""
+        return self.rewrite.diff()
+
+    def write(self) -> None:
+        """Write the new μ and β_A into the product's YAML."""
+        self.rewrite.write()
+
 
 def calibrate_product(backend: Backend, cell, product, product_yaml: Path, grasp: str | None = None,
                       settings: RubSettings = RubSettings()) -> ProductCalibration:
@@ -174,14 +190,14 @@ def calibrate_product(backend: Backend, cell, product, product_yaml: Path, grasp
                                                             calibration.fit.beta_A))
 
 
-@skill("rub_calibration")
-class RubCalibration:
+@skill("rub_calibration", role="tool")
+class RubCalibration(ToolSkill):
     """Translational rub of appendix B.2: μ (B.4) and β_A (B.5) of a product, written back to its YAML."""
 
     Params = RubCalibrationParams
 
     def __init__(self, params: "RubCalibration.Params | None" = None) -> None:
-        self.params = params or RubCalibration.Params()
+        super().__init__(params or RubCalibration.Params())
 
     def settings(self) -> RubSettings:
         """The rub's RubSettings from the parameters."""

@@ -11,10 +11,9 @@ against 0.1 mrad. Both give the shipped task the same outcomes. The default stay
 
 from __future__ import annotations
 
-from runner.execution.exceptions import GraspFailure
-from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.segment import SLIPPING_AVOIDANCE
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.api.failures import GraspFailure
+from runner.api.motion import SLIPPING_AVOIDANCE
 from skills.catalog import SlippingAvoidanceParams
 from skills.contact import THESIS_GAINS, DynamicGains, LimitSurfaceCache, deployed_gains
 from skills.pivoting import GraspControlConfig, ModalGraspController
@@ -31,35 +30,35 @@ def dynamic_gains(params: "SlippingAvoidance.Params") -> DynamicGains:
 
 
 @skill("slipping_avoidance")
-class SlippingAvoidance:
+class SlippingAvoidance(StageSkill):
     """Close the fingers and hold with the static + dynamic slipping-avoidance force (3.5)."""
 
     Params = SlippingAvoidanceParams
 
     def __init__(self, params: "SlippingAvoidance.Params") -> None:
-        self.params = params
+        super().__init__(params)
         # One LimitSurface per pad shape k for the whole run (building one takes ~0.25 s); the
         # executor builds a skill instance once per run, so the tables live exactly that long.
         self.surfaces = LimitSurfaceCache()
 
     def run(self, ctx: StageContext) -> StageResult:
         """Close fast to the product, then at the approach force until contact, then hand over to (3.50)."""
-        p, loop, backend = ctx.params, ctx.loop, ctx.backend
+        p = ctx.params
         width = 2.0 * ctx.held.opening  # the product's extent along the grasp axis [m]
-        backend.command_gripper_velocity(-CLOSING_SPEED)
-        loop.until(lambda: backend.gripper_state().width <= width + CLOSING_GAP, CLOSING_TIMEOUT)
-        backend.command_grasp_force(p.approach_force)
-        started = backend.time()
-        if not loop.until(lambda: backend.gripper_state().force >= p.contact_force, CLOSING_TIMEOUT):
+        ctx.command_gripper_velocity(-CLOSING_SPEED)
+        ctx.until(lambda: ctx.gripper_state().width <= width + CLOSING_GAP, CLOSING_TIMEOUT)
+        ctx.command_grasp_force(p.approach_force)
+        started = ctx.time()
+        if not ctx.until(lambda: ctx.gripper_state().force >= p.contact_force, CLOSING_TIMEOUT):
             raise GraspFailure(f"no contact force {p.contact_force} N within {CLOSING_TIMEOUT} s",
-                               backend.time(), width=backend.gripper_state().width)
-        contact_time = backend.time() - started
+                               ctx.time(), width=ctx.gripper_state().width)
+        contact_time = ctx.time() - started
         gains = dynamic_gains(p)
         config = GraspControlConfig.from_configs(ctx.product, ctx.cell, p.k_s, gains.k_d, gains.p_d, gains.z_d)
-        controller = ModalGraspController(config, backend.T_grasp_finger, self.surfaces.get(ctx.cell.pad.k))
+        controller = ModalGraspController(config, ctx.T_grasp_finger, self.surfaces.get(ctx.cell.pad.k))
         controller.set_modality(SLIPPING_AVOIDANCE)
-        loop.controller, loop.holding = controller, True
+        ctx.install_controller(controller)
         ctx.use_world("holding", ctx.held.opening)
-        loop.hold(p.settle_time)
-        return StageResult(f"contact after {contact_time:.2f} s at {backend.gripper_state().force:.2f} N",
+        ctx.hold(p.settle_time)
+        return StageResult(f"contact after {contact_time:.2f} s at {ctx.gripper_state().force:.2f} N",
                            {"contact_time": contact_time})

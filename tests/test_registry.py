@@ -1,4 +1,4 @@
-"""Skills register by decorator or entry point and are checked when they register."""
+"""Skills register by decorator or entry point and are checked against their role when they register."""
 
 from __future__ import annotations
 
@@ -10,13 +10,17 @@ from pathlib import Path
 import pytest
 from pydantic import BaseModel
 
-from runner.registry import (RegistryError, SkillDeclaration, SkillRegistry, UnknownSkillError,
-                             skill)
+from typer.testing import CliRunner
+
+from runner.api import MotionPlanningSkill, StageResult, StageSkill
+from runner.cli import app
+from runner.registry import (RegistryError, RoleNotUniqueError, SkillDeclaration, SkillRegistry,
+                             UnknownSkillError, WrongRoleError, skill)
 
 REPO = Path(__file__).resolve().parents[1]
 
 
-def install_plugin(tmp_path: Path, monkeypatch, body: str, name: str = "wipe") -> None:
+def install_plugin(tmp_path: Path, monkeypatch, body: str, name: str = "wipe") -> Path:
     """A real installed distribution on sys.path declaring a `shelfbot.skills` entry point."""
     (tmp_path / "acme_skills.py").write_text(textwrap.dedent(body))
     dist = tmp_path / "acme_skills-1.0.dist-info"
@@ -25,17 +29,21 @@ def install_plugin(tmp_path: Path, monkeypatch, body: str, name: str = "wipe") -
     (dist / "entry_points.txt").write_text(f"[shelfbot.skills]\n{name} = acme_skills:Wipe\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     sys.modules.pop("acme_skills", None)
+    return tmp_path / "acme_skills.py"
 
 
 PLUGIN = """
     from pydantic import BaseModel
-    from runner.registry import skill
+    from runner.api import StageContext, StageResult, StageSkill, skill
 
     @skill("wipe")
-    class Wipe:
+    class Wipe(StageSkill):
         '''Wipe the shelf board before placing.'''
         class Params(BaseModel):
             passes: int = 2
+
+        def run(self, ctx: StageContext) -> StageResult:
+            return StageResult(f"{self.params.passes} passes")
 """
 
 
@@ -65,16 +73,24 @@ def test_plugin_that_fails_to_import_names_itself(tmp_path, monkeypatch):
         SkillRegistry.default()
 
 
+class Idle(StageSkill):
+    """A stage that does nothing (a base for the tests' skills)."""
+
+    class Params(BaseModel):
+        pass
+
+    def run(self, ctx) -> StageResult:
+        return StageResult("idle")
+
+
 def test_two_skills_may_not_share_a_name():
     @skill("dup")
-    class A:
-        class Params(BaseModel):
-            pass
+    class A(Idle):
+        pass
 
     @skill("dup")
-    class B:
-        class Params(BaseModel):
-            pass
+    class B(Idle):
+        pass
 
     registry = SkillRegistry()
     registry.register(A)
@@ -181,3 +197,89 @@ def test_a_declared_class_that_fails_to_import_names_itself_when_first_used(tmp_
     expected = "'wipe' from module acme_broken: cannot be imported: no toppra here"
     with pytest.raises(RegistryError, match=expected):
         info.cls
+
+
+def test_a_skill_that_does_not_subclass_its_role_is_refused_where_it_is_defined(tmp_path, monkeypatch):
+    path = install_plugin(tmp_path, monkeypatch, PLUGIN.replace("class Wipe(StageSkill)", "class Wipe"))
+    with pytest.raises(RegistryError, match=rf"'wipe' from entry point .*{path}:5: a stage skill must "
+                                            r"subclass runner.api.StageSkill"):
+        SkillRegistry.default()
+
+
+def test_a_stage_skill_without_run_is_refused_at_registration(tmp_path, monkeypatch):
+    install_plugin(tmp_path, monkeypatch, PLUGIN.replace("def run(", "def execute("))
+    with pytest.raises(RegistryError, match=r"acme_skills.py:5: a stage skill needs run\(\)"):
+        SkillRegistry.default()
+
+
+def test_a_run_taking_other_arguments_is_refused_naming_both_signatures(tmp_path, monkeypatch):
+    install_plugin(tmp_path, monkeypatch, PLUGIN.replace("def run(self, ctx: StageContext)",
+                                                         "def run(self, ctx: StageContext, speed)"))
+    with pytest.raises(RegistryError, match=r"acme_skills.py:5: Wipe.run\(self, ctx, speed\) does not take the "
+                                            r"arguments of StageSkill.run\(self, ctx\)"):
+        SkillRegistry.default()
+
+
+def test_a_constructor_without_params_is_refused():
+    @skill("bare")
+    class Bare(Idle):
+        def __init__(self) -> None:
+            super().__init__(Idle.Params())
+
+    with pytest.raises(RegistryError, match=r"Bare.__init__\(self\) does not take the arguments"):
+        SkillRegistry().register(Bare)
+
+
+def test_a_declared_role_the_class_does_not_play_is_refused_when_first_used(tmp_path, monkeypatch):
+    (tmp_path / "acme_role.py").write_text(textwrap.dedent(PLUGIN))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    from acme_role import Wipe
+
+    registry = SkillRegistry()
+    info = registry.declare(SkillDeclaration("wipe", "acme_role:Wipe", Wipe.Params, "Wipe.", role="tool"))
+    assert info.role == "tool"  # declared: known without importing the class
+    with pytest.raises(RegistryError, match="@skill says role 'stage'.*declared 'tool'"):
+        info.cls
+
+
+def test_builtin_skills_declare_their_roles_and_snapshots():
+    registry = SkillRegistry.default()
+    assert registry.names("motion_planning") == ["pivot_move"]
+    assert registry.names("tool") == ["rub_calibration"]
+    assert "planned_move" in registry.names("stage") and "pivot_move" not in registry.names("stage")
+    assert [n for n in registry.names() if registry.get(n).snapshots] == ["release", "visual_servo"]
+    for name in registry.names():
+        registry.get(name).cls  # every built-in class plays its declared role
+
+
+def test_the_runner_finds_a_role_by_name_or_takes_the_builtin_over_a_plugin():
+    registry = SkillRegistry.default()
+
+    @skill("straight_line", role="motion_planning")
+    class StraightLine(MotionPlanningSkill):
+        """Never pivots."""
+
+        Params = Idle.Params
+
+        def plan(self, planner, q0, theta0, T_world_goal):
+            raise NotImplementedError
+
+    registry.register(StraightLine)
+    assert registry.for_role("motion_planning").name == "pivot_move"
+    assert registry.for_role("motion_planning", "straight_line").cls is StraightLine
+    alone = SkillRegistry()
+    alone.register(StraightLine)
+    assert alone.for_role("motion_planning").name == "straight_line"
+    with pytest.raises(RoleNotUniqueError, match="0 tool skills registered"):
+        alone.for_role("tool")
+    with pytest.raises(WrongRoleError, match="'planned_move' is a stage skill, not a motion_planning one; "
+                                             "motion_planning skills: pivot_move, straight_line"):
+        registry.for_role("motion_planning", "planned_move")
+
+
+def test_shelfbot_skills_shows_each_role(tmp_path, monkeypatch):
+    install_plugin(tmp_path, monkeypatch, PLUGIN)
+    output = CliRunner().invoke(app, ["skills"]).output
+    assert "pivot_move  [motion_planning]  (module skills.pivot_move)" in output
+    assert "rub_calibration  [tool]" in output and "visual_servo  [stage, snapshots]" in output
+    assert "wipe  [stage]  (entry point wipe = acme_skills:Wipe)" in output

@@ -32,3 +32,11 @@ class BackendConnectionError(BackendError):
     def __init__(self, backend: str, message: str) -> None:
         super().__init__(f"backend {backend!r}: {message}")
         self.backend = backend
+
+
+class StageResultError(ShelfbotError):
+    """A stage built a StageResult the contract does not allow (untyped metrics, a bad pose)."""
+
+    def __init__(self, message: str, value: object) -> None:
+        super().__init__(f"{message}: {value!r}")
+        self.value = value

@@ -1,8 +1,9 @@
 """The stage loop of section 4.3.2: one job's pipeline, stage by stage, on a backend.
 
-Each pipeline stage names a registered skill; its parameters are validated against the
-skill's `Params` and the skill's `run(ctx) -> StageResult` is called with the job's
-StageContext (ctx.params holds the stage's parameters). A JobFailure raised anywhere ends
+Each pipeline stage names a registered stage skill (runner.api.skill.StageSkill), built once
+per run with its validated `Params`; its `run(ctx) -> StageResult` is called with the job's
+StageContext (ctx.params holds the stage's parameters). A skill that declares `snapshots` gets
+a camera image into the recording before and after its stage. A JobFailure raised anywhere ends
 the job with that named failure; Ctrl-C ends it as interrupted. A job that fails or is
 interrupted halts the backend (`Backend.stop()`) before its outcome is written.
 """
@@ -10,14 +11,14 @@ interrupted halts the backend (`Backend.stop()`) before its outcome is written.
 from __future__ import annotations
 
 import dataclasses
-import inspect
 import time
 from typing import Callable
 
 import numpy as np
 
 from runner.api.backend import Backend
-from runner.api.exceptions import BackendError
+from runner.api.exceptions import BackendError, StageResultError
+from runner.api.skill import StageResult, StageSkill
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
@@ -29,20 +30,17 @@ from runner.execution.job_metrics import job_metrics
 from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcome
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.run_recording import product_poses
-from runner.execution.stage_context import StageContext, StageResult
+from runner.execution.stage_context import JobStageContext
 from runner.interruption import signal_name
 from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, resting_box
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.task_plan import JobPlan
-from runner.registry import SkillRegistry
+from runner.registry import SkillInfo, SkillRegistry
 from runner.robot import Robot
 from runner.world import HeldObject, World
 
 OPEN_SPEED = 0.1  # fingers open between jobs [m/s]
 SETTLED = 1e-3  # the arm is at its set-point within this [rad]
-# Camera images go into the recording before and after these stages only:
-# rendering costs about 50 ms a frame, more than a second of simulated grasp control.
-SNAPSHOT_SKILLS = ("visual_servo", "release")
 SETTLE_TIMEOUT = 3.0  # [s]
 # The planner re-checks its paths every 10 ms; between those samples a held object may graze an
 # obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
@@ -67,20 +65,15 @@ class JobExecutor:
         self.period = 1.0 / loaded.cell.tactile.rate
         self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
 
-    def _skill(self, stage: Stage) -> tuple[object, object]:
-        """(skill instance, validated params) of a stage; NotExecutableError without run().
-
-        A skill whose constructor takes an argument gets its params there too.
-        """
+    def _skill(self, stage: Stage) -> tuple[StageSkill, SkillInfo]:
+        """(skill built with its validated params, its registration) of a stage; NotExecutableError
+        unless the skill plays the stage role."""
         info = self.registry.get(stage.skill)
-        if not callable(getattr(info.cls, "run", None)):
-            executable = [n for n in self.registry.names() if callable(getattr(self.registry.get(n).cls, "run", None))]
-            raise NotExecutableError(stage.skill, executable)
-        params = info.params_model(**stage.params)
-        takes_params = len(inspect.signature(info.cls).parameters) > 0
-        return (info.cls(params) if takes_params else info.cls()), params
+        if info.role != "stage":
+            raise NotExecutableError(stage.skill, self.registry.names("stage"))
+        return info.create(info.params_model(**stage.params)), info
 
-    def context(self, plan: JobPlan, obstacles: list, trace: ExecutionTrace) -> StageContext:
+    def context(self, plan: JobPlan, obstacles: list, trace: ExecutionTrace) -> JobStageContext:
         """The StageContext of a planned job (its collision worlds built like the planner's)."""
         loaded, robot = self.loaded, self.robot
         job = next(j for j in loaded.task.jobs if j.name == plan.job)
@@ -94,7 +87,7 @@ class JobExecutor:
                   "placed": World(robot, obstacles)}
         loop = ControlLoop(self.backend, robot, self.period, trace)
         loop.watch = lambda t: trace.objects.extend(product_poses(self.backend, t))
-        return StageContext(self.backend, robot, loaded.cell, loaded.task, job, product, grasp, plan.chosen, loop,
+        return JobStageContext(self.backend, robot, loaded.cell, loaded.task, job, product, grasp, plan.chosen, loop,
                             trace, held, worlds, T_base_object, opening, list(obstacles))
 
     def run(self, plan: JobPlan, obstacles: list) -> tuple[JobOutcome, ExecutionTrace]:
@@ -139,13 +132,13 @@ class JobExecutor:
         except BackendError as error:
             outcome.details = {**outcome.details, "stop_error": str(error)}
 
-    def _run_stage(self, ctx: StageContext, stage: Stage) -> StageResult:
-        skill, params = self.skills[stage.name]
-        ctx.params, ctx.stage = params, stage.name
+    def _run_stage(self, ctx: JobStageContext, stage: Stage) -> StageResult:
+        skill, info = self.skills[stage.name]
+        ctx.params, ctx.stage = skill.params, stage.name
         span = StageSpan(stage.name, stage.skill, self.backend.time())
         ctx.trace.stages.append(span)
         self.progress(f"{ctx.job.name}: {stage.name} ({stage.skill}) at t = {span.start:.1f} s")
-        if stage.skill in SNAPSHOT_SKILLS:
+        if info.snapshots:
             self._snapshot(ctx)
         wall = time.perf_counter()
         try:
@@ -157,33 +150,32 @@ class JobExecutor:
         finally:
             span.end, span.wall = self.backend.time(), time.perf_counter() - wall
         if abs(self.backend.time() - (ctx.trace.t[-1] if ctx.trace.t else -1.0)) > 1e-9:
-            ctx.loop.resync()  # the stage streamed to the backend itself
-        if stage.skill in SNAPSHOT_SKILLS:
+            ctx.loop.resync()  # the stage let time pass without the loop (it should not)
+        if info.snapshots:
             self._snapshot(ctx)
         return self._absorb(ctx, stage, result)
 
-    def _snapshot(self, ctx: StageContext) -> None:
+    def _snapshot(self, ctx: JobStageContext) -> None:
         """One camera image (half resolution) for the recording; the backend renders only when asked."""
         try:
             ctx.trace.images.append((self.backend.time(), self.backend.rgbd().rgb[::2, ::2].copy()))
         except BackendError:
             pass  # a backend without a camera records no images
 
-    def _absorb(self, ctx: StageContext, stage: Stage, result: object) -> StageResult:
-        """Keep a stage's metrics and its object-pose correction (visual servoing)."""
-        T = getattr(result, "T_base_object", None)
-        T_world = getattr(result, "T_world_object", None)
-        if T is None and T_world is not None:
-            T = T_base_world(ctx.cell) @ np.asarray(T_world, float)
+    def _absorb(self, ctx: JobStageContext, stage: Stage, result: StageResult) -> StageResult:
+        """Keep a stage's metrics and its object-pose correction (visual servoing);
+        StageResultError when the skill returned something else."""
+        if not isinstance(result, StageResult):
+            raise StageResultError(f"stage {stage.name!r} ({stage.skill}) returned no StageResult",
+                                   type(result).__name__)
+        T = result.T_base_object
         if T is not None:
             ctx.add_metric("object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3])))
             ctx.correct_object_pose(T)
-        metrics = getattr(result, "metrics", None)
-        if metrics is None and hasattr(result, "__dict__"):  # e.g. the servo's result: its plain numbers
-            metrics = {k: v for k, v in vars(result).items() if isinstance(v, (bool, int, float, str))}
-        if metrics:
-            ctx.metrics.setdefault("stages", {})[stage.name] = metrics
-        return result if isinstance(result, StageResult) else StageResult(str(result))
+        if result.metrics:
+            ctx.metrics.setdefault("stages", {})[stage.name] = {
+                k: v if isinstance(v, (bool, int, float, str)) else dict(v) for k, v in result.metrics.items()}
+        return result
 
     def go_home(self, ctx_opening: float, obstacles: list, trace: ExecutionTrace) -> None:
         """Open the fingers (letting go of anything still held) and return to home along a planned path."""

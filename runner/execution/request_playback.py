@@ -9,14 +9,16 @@ turn (judged from the gravity torque the pads carry) did not pivot.
 
 from __future__ import annotations
 
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
 from runner.execution.exceptions import PivotNotHappenedFailure
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference
-from runner.execution.stage_context import StageContext
 from runner.planning.segment import PIVOTING, Segment
+
+if TYPE_CHECKING:
+    from runner.execution.stage_context import JobStageContext as StageContext
 
 # FACTS: the author's planner skipped pivots under 0.05 rad; smaller planned turns are not checked.
 PIVOT_CHECK_THRESHOLD = 0.05

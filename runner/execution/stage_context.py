@@ -1,46 +1,40 @@
-"""What every stage of a job sees: the backend, the plan, the commanded state, the grasp controller, the trace.
+"""The executor's implementation of the stage contract (runner.api.stage.StageContext) for one job.
 
-Attribute names are the interface skills (also third-party ones) rely on:
-backend (runner.api.backend.Backend), robot (runner.robot.Robot), cell, product (ObjectConfig),
-grasp (config Grasp), job (config Job), task (TaskConfig), plan (the chosen GraspAttempt),
-loop (ControlLoop: command, controller, step/follow/hold), trace (ExecutionTrace), params
-(the stage's validated Params), stage (its name), T_base_object (the object pose estimate,
-corrected by visual servoing), worlds (collision worlds "free" and "holding"), metrics.
-Poses named T_base_* are in the robot base frame, the planner's frame.
+It owns what a stage must not hold: the backend, the control loop, the execution trace and the
+collision worlds. A stage reaches them only through the protocol's methods, so every arm
+set-point goes through the loop's collision, fault and drop checks. Poses named T_base_* are in
+the robot base frame, the planner's frame.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple
+from typing import Any, Callable
 
 import numpy as np
+from pydantic import BaseModel
 
 from runner.api.backend import Backend
+from runner.api.observations import BackendEvent, FingerWrench, GripperState, JointState, RGBDImage
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
+from runner.execution.cartesian_interpolation import JointMove, interpolated_move
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
+from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
+from runner.execution.request_playback import play
 from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
 from runner.world import HeldObject, World
 
 
-class StageResult(NamedTuple):
-    """What a stage reports: a message, its metrics, and (servoing) a corrected object pose T_base_object."""
-
-    message: str = ""
-    metrics: dict | None = None
-    T_base_object: np.ndarray | None = None
-
-
 @dataclass
-class StageContext:
-    """Shared, explicit state of one job's execution (see the module docstring for the field names)."""
+class JobStageContext:
+    """One job's execution state; stages see it as runner.api.stage.StageContext."""
 
     backend: Backend
     robot: Robot
@@ -57,15 +51,11 @@ class StageContext:
     T_base_object: np.ndarray
     approach_opening: float
     obstacles: list = field(default_factory=list)  # the planner's boxes of this job (no product to pick)
-    params: Any = None
+    params: BaseModel | None = None
     stage: str = ""
     metrics: dict = field(default_factory=dict)
 
-    @property
-    def controller(self) -> GraspController | None:
-        """The installed grasp controller (None until the fingers closed)."""
-        return self.loop.controller
-
+    # -- facts ------------------------------------------------------------------------------------
     def request(self, name: str) -> RequestResult:
         """The planned request R_i of the chosen plan."""
         for request in self.plan.requests:
@@ -77,11 +67,109 @@ class StageContext:
         """Grasp frame at the commanded configuration (4,4), base frame."""
         return self.robot.T_world_grasp(self.loop.command.q)
 
+    # -- motions ----------------------------------------------------------------------------------
+    @property
+    def command(self) -> CommandState:
+        """The commanded arm state."""
+        return self.loop.command
+
+    @property
+    def period(self) -> float:
+        """The loop's current sample period [s]."""
+        return self.loop.period
+
+    def step(self, setpoint: Reference | CommandState) -> None:
+        """One checked sample of the loop."""
+        self.loop.step(setpoint)
+
+    def follow(self, reference: Callable[[float], Reference | CommandState], duration: float) -> None:
+        """Stream reference(τ) through the loop for `duration` [s]."""
+        self.loop.follow(reference, duration)
+
+    def play(self, path: PlannedPath, reference: Callable[[float], Reference], duration: float) -> None:
+        """Play a planned path segment by segment with its pivot checks (request_playback.play)."""
+        play(self, path, reference, duration)
+
+    def move(self, move: JointMove) -> None:
+        """Stream a timed joint move through the loop."""
+        self.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
+
+    def move_to(self, T_base_goal: np.ndarray, speed: float, angular_speed: float = 0.5,
+                q_hint: np.ndarray | None = None) -> JointMove:
+        """Interpolate the grasp frame from the command to T_base_goal and stream it."""
+        move = interpolated_move(self.robot, self.loop.command.q, T_base_goal, speed, angular_speed, q_hint)
+        self.move(move)
+        return move
+
+    def hold(self, duration: float) -> None:
+        """Keep the commanded position for `duration` [s]."""
+        self.loop.hold(duration)
+
+    def until(self, done: Callable[[], bool], timeout: float) -> bool:
+        """Hold until done() or `timeout` [s]."""
+        return self.loop.until(done, timeout)
+
     def use_world(self, name: str, opening: float) -> None:
         """Check the command against collision world `name` with fingers `opening` [m] apart from centre."""
         self.loop.world = self.worlds[name]
         self.loop.opening = opening
 
+    def collides(self, world: str, q: np.ndarray, opening: float = 0.0) -> bool:
+        """q (n,) with the fingers `opening` [m] hits world `world` (no pivot)."""
+        return self.worlds[world].in_collision(self.robot.full_q(q, 0.0, opening))
+
+    # -- controller slot and gripper --------------------------------------------------------------
+    @property
+    def controller(self) -> GraspController | None:
+        """The installed grasp controller (None until the fingers closed)."""
+        return self.loop.controller
+
+    def install_controller(self, controller: GraspController) -> None:
+        """Run `controller` every sample; a drop now ends the job."""
+        self.loop.controller, self.loop.holding = controller, True
+
+    def remove_controller(self) -> None:
+        """No grasp control; nothing held."""
+        self.loop.controller, self.loop.holding = None, False
+
+    def command_grasp_force(self, f_n: float) -> None:
+        """Grasp-force set-point [N]."""
+        self.backend.command_grasp_force(f_n)
+
+    def command_gripper_velocity(self, velocity: float) -> None:
+        """Finger velocity [m/s], > 0 opens."""
+        self.backend.command_gripper_velocity(velocity)
+
+    # -- sensors ----------------------------------------------------------------------------------
+    def time(self) -> float:
+        """Backend clock [s]."""
+        return self.backend.time()
+
+    def joint_state(self) -> JointState:
+        """Measured arm joint state."""
+        return self.backend.joint_state()
+
+    def gripper_state(self) -> GripperState:
+        """Measured opening and force."""
+        return self.backend.gripper_state()
+
+    def finger_wrench(self, finger: str) -> FingerWrench:
+        """Latest tactile sample of `finger`."""
+        return self.backend.finger_wrench(finger)
+
+    def T_grasp_finger(self, finger: str) -> np.ndarray:
+        """The finger's sensor frame in the grasp frame (4, 4)."""
+        return self.backend.T_grasp_finger(finger)
+
+    def rgbd(self) -> RGBDImage:
+        """Latest eye-in-hand RGB-D frame."""
+        return self.backend.rgbd()
+
+    def events(self) -> list[BackendEvent]:
+        """Backend events since the start."""
+        return self.backend.events()
+
+    # -- engine side (not part of the stage contract) ---------------------------------------------
     def correct_object_pose(self, T_base_object: np.ndarray) -> None:
         """A better estimate of the product's pose (visual servoing): the free world's box moves with it."""
         self.T_base_object = np.asarray(T_base_object, float)

@@ -31,6 +31,7 @@ from runner.execution.product_stager import ProductStager, task_backend
 from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.task_plan import TaskPlan
+from runner.planning.pivot_aware import registered_pivot_aware
 from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
 from runner.robot import Robot
@@ -156,7 +157,8 @@ class _Run:
             self.progress(f"planning {len(self.loaded.task.jobs)} job(s) …")
             task, products, cell = self.loaded.task, self.loaded.products, self.loaded.cell
             self.result.plan, interruption = plan_until_interrupted(
-                task, products, cell, workers=workers, progress=self.progress)
+                task, products, cell, workers=workers, progress=self.progress,
+                pivot_aware=registered_pivot_aware(self.registry))
             self.result.signal = signal_name(interruption) if interruption else None
         self.result.planning_wall = time.perf_counter() - wall
 

@@ -1,9 +1,10 @@
 """The pivot-aware move (Algorithm 1) as the task planner sees it: its result and its provider.
 
-Algorithm 1 lives in the `pivot_move` skill (DESIGN.md: skills/pivot_move.py). The runner never
-imports skills: it asks the skill registry for the skill and calls its `plan`, or is handed such
-a function. A bound `plan` of a module-level skill class pickles by reference, so worker
-processes planning grasp candidates get it too.
+Algorithm 1 lives in a motion-planning skill (runner.api.skill.MotionPlanningSkill; the built-in
+is `pivot_move`, skills/pivot_move.py). The runner never imports skills: it asks the skill
+registry for the skill of that role (the only one, the built-in, or the one named) and calls its
+`plan`, or is handed such a function. A bound `plan` of a module-level skill class pickles by
+reference, so worker processes planning grasp candidates get it too.
 """
 
 from __future__ import annotations
@@ -13,13 +14,9 @@ from typing import Literal, Protocol
 
 import numpy as np
 
-from runner.planning.exceptions import NotPivotAwareError
 from runner.planning.manipulator_planner import ManipulatorPlanner
 from runner.planning.segment import Segment
 from runner.registry import SkillRegistry
-
-# The skill whose `plan` is Algorithm 1 for requests R4 and R5 of the chain (4.5).
-PIVOT_AWARE_SKILL = "pivot_move"
 
 
 @dataclass(frozen=True)
@@ -42,10 +39,8 @@ class PivotAwarePlan(Protocol):
                  T_world_goal: np.ndarray) -> PivotResult: ...
 
 
-def registered_pivot_aware(registry: SkillRegistry | None = None) -> PivotAwarePlan:
-    """The `plan` of the registered pivot-aware skill (built-ins and plugins when no registry is given)."""
-    info = (registry or SkillRegistry.default()).get(PIVOT_AWARE_SKILL)
-    plan = getattr(info.cls(), "plan", None)
-    if not callable(plan):
-        raise NotPivotAwareError(PIVOT_AWARE_SKILL, info.origin)
-    return plan
+def registered_pivot_aware(registry: SkillRegistry | None = None, name: str | None = None) -> PivotAwarePlan:
+    """The `plan` of the registry's motion-planning skill (`name`, else the one of that role);
+    built-ins and plugins when no registry is given. The registry checked its `plan` signature."""
+    info = (registry or SkillRegistry.default()).for_role("motion_planning", name)
+    return info.create().plan

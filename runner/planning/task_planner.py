@@ -278,9 +278,11 @@ def planned_line(job: JobPlan) -> str:
 
 def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
                            workers: int | None = None,
-                           progress: Callable[[str], None] = lambda _: None
+                           progress: Callable[[str], None] = lambda _: None,
+                           pivot_aware: PivotAwarePlan | None = None,
                            ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
-    """plan_task, telling progress of each planned job; interrupted, the jobs planned so far too."""
+    """plan_task (with `pivot_aware`, as there), telling progress of each planned job; interrupted,
+    the jobs planned so far too."""
     started = time.perf_counter()
     jobs: list[JobPlan] = []
 
@@ -290,7 +292,7 @@ def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], c
 
     try:
         arm()  # a signal held while the command started stops the planning before it begins
-        return plan_task(task, library, cell, workers=workers, on_job=finished), None
+        return plan_task(task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware), None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
 

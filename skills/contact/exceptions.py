@@ -1,6 +1,6 @@
 """Errors of the soft contact model."""
 
-from runner.exceptions import ShelfbotError
+from runner.api import ShelfbotError
 
 
 class ContactModelError(ShelfbotError):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from runner.exceptions import ShelfbotError
+from runner.api import ShelfbotError
 
 
 class VisualServoError(ShelfbotError):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from runner.robot import Robot
+from runner.api.robot_model import Robot
 
 
 def frame_jacobian(robot: Robot, q_arm: np.ndarray, frame: str,

@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.api.observations import Intrinsics
+from runner.api import Intrinsics
 
 
 class LiftedPoints(NamedTuple):

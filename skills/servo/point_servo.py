@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.api.observations import RGBDImage
+from runner.api import RGBDImage
 from skills.servo.interaction_matrix import camera_twist, feature_error
 from skills.servo.keypoint_matcher import KeypointMatcher, Window
 from skills.servo.point_lifting import lift

@@ -8,9 +8,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from runner.api.observations import Intrinsics
-from runner.reference_image import depth_path_for, read_depth
-from runner.robot import Robot
+from runner.api import Intrinsics
+from runner.api.images import depth_path_for, read_depth
+from runner.api.robot_model import Robot
 from skills.servo.exceptions import ReferenceViewError
 
 

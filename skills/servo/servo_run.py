@@ -1,4 +1,7 @@
-"""Visual servoing on a backend: runs of (4.7) streamed as joint set-points at the camera rate (4.3.1).
+"""Visual servoing in a stage: runs of (4.7) streamed as joint set-points at the camera rate (4.3.1).
+
+Every set-point goes through the stage context (the executor's control loop), so the loop's
+collision, fault and drop checks apply to the servo as to any other motion.
 
 The thesis executes the servo "three times in a row" because a far first view may match too
 few keypoints; each run here re-detects and re-matches on every frame, and ends at the
@@ -14,8 +17,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.api.backend import Backend
-from runner.robot import Robot
+from runner.api import StageContext
+from runner.api.motion import CommandState
+from runner.api.robot_model import Robot
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 from skills.servo.point_servo import PointServo, PointServoSettings, ServoStep
@@ -81,9 +85,9 @@ class RunEnd(NamedTuple):
 
 @dataclass
 class _Session:
-    """One servo_to_pregrasp call: the backend and models it drives, and what it logged."""
+    """One servo_to_pregrasp call: the stage it moves the arm through, its models, what it logged."""
 
-    backend: Backend
+    ctx: StageContext
     robot: Robot
     servo: PointServo
     params: object  # VisualServo.Params
@@ -95,47 +99,50 @@ class _Session:
     def settle(self) -> None:
         """Let the arm come to rest on the set-point R1 left (4.3.1: the servo starts "when the robot
         has reached the rough pre-grasp pose"): starting on a moving arm re-targets it mid-motion."""
-        deadline = self.backend.time() + SETTLE_TIMEOUT
-        self.backend.advance(self.period)  # a set-point given just now has the arm moving one period later
-        while self.backend.time() < deadline and np.max(np.abs(self.backend.joint_state().velocity)) > SETTLED_RATE:
-            self.backend.advance(self.period)
+        ctx = self.ctx
+        deadline = ctx.time() + SETTLE_TIMEOUT
+        ctx.hold(self.period)  # a set-point given just now has the arm moving one period later
+        while ctx.time() < deadline and np.max(np.abs(ctx.joint_state().velocity)) > SETTLED_RATE:
+            ctx.hold(self.period)
 
     def run(self) -> RunEnd:
         """One run: stream q_cmd += q̇ T at the loop period T until it ends (see the module text)."""
-        backend, params = self.backend, self.params
-        q_cmd = backend.joint_state().position.copy()
-        start = best_time = backend.time()
+        ctx, params = self.ctx, self.params
+        q_cmd = ctx.joint_state().position.copy()
+        start = best_time = ctx.time()
         lost, best, step = 0, np.inf, None
-        while backend.time() - start < params.timeout and backend.time() - best_time < STALL_TIME:
+        while ctx.time() - start < params.timeout and ctx.time() - best_time < STALL_TIME:
             step = self._observe()
             if step.T_current_reference is None:
                 lost += 1
                 if lost >= LOST_FRAMES:
                     break
+                ctx.hold(self.period)
             elif step.error < params.tolerance:
                 return RunEnd(True, step.keypoints)
             else:
                 lost = 0
                 if step.error < STALL_GAIN * best:
-                    best, best_time = step.error, backend.time()
+                    best, best_time = step.error, ctx.time()
                 q_cmd = self._command(q_cmd, step.twist)
-            backend.advance(self.period)
-        backend.command_joint_positions(backend.joint_state().position)  # stop where the run ended
+        ctx.step(CommandState.at_rest(ctx.joint_state().position))  # stop where the run ended
         return RunEnd(False, 0 if step is None else step.keypoints)
 
     def _observe(self) -> ServoStep:
         """A servo step on the latest frame, logged with the camera pose it was taken from."""
-        q = self.backend.joint_state().position
-        step = self.servo.step(self.backend.rgbd())
+        q = self.ctx.joint_state().position
+        step = self.servo.step(self.ctx.rgbd())
         self.log.add(step, self.T_world_base @ self.robot.frame_pose(self.robot.full_q(q), self.camera_frame))
         return step
 
     def _command(self, q_cmd: np.ndarray, twist: np.ndarray) -> np.ndarray:
-        """Next joint set-point (7,) [rad] for the camera twist (6,), within the joint limits."""
+        """The next joint set-point (n,) [rad] for the camera twist (6,), within the joint limits,
+        streamed through the stage for one servo period."""
         robot = self.robot
         J = frame_jacobian(robot, q_cmd, self.camera_frame)
         q_next = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, self.period) * self.period
-        self.backend.command_joint_positions(q_next)
+        setpoint = CommandState.at_rest(q_next)
+        self.ctx.follow(lambda _: setpoint, self.period)
         return q_next
 
 
@@ -150,10 +157,10 @@ def loop_period(camera_rate: float, servo_rate: float) -> float:
     return max(1, round(camera_rate / servo_rate)) / camera_rate
 
 
-def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, params,
+def servo_to_pregrasp(ctx: StageContext, robot: Robot, reference: ReferenceView, params,
                       camera_frame: str = "camera_optical_frame", period: float = 1.0 / 30.0,
                       T_world_base: np.ndarray | None = None, seed: int = 0) -> ServoResult:
-    """Up to params.runs servo runs onto the reference view (4.3.1).
+    """Up to params.runs servo runs onto the reference view (4.3.1), streamed through `ctx`.
 
     params: VisualServo.Params (gain [1/s], runs, tolerance [m], timeout [s] per run,
     min_keypoints); period [s]: the servo loop period (see loop_period); T_world_base (4, 4): the robot base
@@ -161,14 +168,14 @@ def servo_to_pregrasp(backend: Backend, robot: Robot, reference: ReferenceView, 
     """
     T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)
     settings = PointServoSettings(gain=params.gain, min_keypoints=params.min_keypoints)
-    session = _Session(backend, robot, PointServo(reference, settings, seed), params, camera_frame, period,
+    session = _Session(ctx, robot, PointServo(reference, settings, seed), params, camera_frame, period,
                        T_world_base)
-    start, end, runs = backend.time(), RunEnd(False, 0), 0
+    start, end, runs = ctx.time(), RunEnd(False, 0), 0
     session.settle()
     while runs < params.runs and not end.converged:
         runs += 1
         end = session.run()
-    return _result(end, runs, session.log, reference, backend.time() - start, params)
+    return _result(end, runs, session.log, reference, ctx.time() - start, params)
 
 
 def _result(end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duration: float, params) -> ServoResult:

@@ -1,0 +1,17 @@
+"""The configuration a skill reads, as the contract exposes it: the loaded models of a cell, a
+product, a task and its jobs, the pydantic base of a skill's `Params`, YAML with positions.
+
+Re-exports of runner.config (the engine's loader); a skill imports them from here.
+"""
+
+from runner.config.cell import CellConfig
+from runner.config.object import Grasp, ObjectConfig, PreGrasp
+from runner.config.placement import PLACE_HOVER
+from runner.config.task import Job, Target, TaskConfig
+from runner.config.types import PositiveFloat, StrictModel
+from runner.config.yaml_source import YamlSource, read_yaml
+
+__all__ = [
+    "CellConfig", "Grasp", "ObjectConfig", "PreGrasp", "Job", "Target", "TaskConfig",
+    "PLACE_HOVER", "PositiveFloat", "StrictModel", "YamlSource", "read_yaml",
+]
