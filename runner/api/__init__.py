@@ -6,6 +6,7 @@
 - `runner.api.skill`         the skill roles (`StageSkill`, `MotionPlanningSkill`, `ToolSkill`),
                              `@skill`, `SkillDeclaration`, `StageResult`
 - `runner.api.stage`         the `StageContext` a stage skill runs in
+- `runner.api.robot_spec`    `RobotSpec`: the arm, fingers, frames and pad the cell describes
 - facades of engine services a skill may use (imported on their own, they load the engine):
   `runner.api.config` (config models, YAML), `runner.api.motion` (references, interpolated
   moves, reconnection), `runner.api.planning` (Algorithm 1's planners and timing),
@@ -15,6 +16,7 @@
 from runner.api.backend import Backend, BackendFactory, RubbingBackend, RubRig, SceneBackend
 from runner.api.exceptions import (BackendConnectionError, BackendError, CommandError, StageResultError,
                                    UnknownFrameError)
+from runner.api.robot_spec import RobotSpec
 from runner.api.observations import (FINGERS, BackendEvent, BackendFault, FingerWrench, GripperState, Intrinsics,
                                      JointState, RGBDImage, WristWrench, pad_wrench_on_object)
 from runner.api.skill import (ROLES, Calibration, MotionPlanningSkill, Role, SkillDeclaration, StageResult,
@@ -29,5 +31,5 @@ __all__ = [
     "FINGERS", "BackendEvent", "BackendFault", "FingerWrench", "GripperState", "Intrinsics", "JointState",
     "RGBDImage", "WristWrench", "pad_wrench_on_object",
     "ROLES", "Calibration", "MotionPlanningSkill", "Role", "SkillDeclaration", "StageResult", "StageSkill",
-    "ToolSkill", "skill", "StageContext",
+    "ToolSkill", "skill", "StageContext", "RobotSpec",
 ]

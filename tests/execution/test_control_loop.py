@@ -9,13 +9,13 @@ from runner.config.fixture import Box
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import CollisionFailure
 from runner.execution.execution_trace import ExecutionTrace
-from runner.execution.simulated_cell import simulated_cell
+from runner.backends.sim.plugin import simulated_cell
 from runner.robot import Robot
 from runner.world import World
 
 
 def test_a_commanded_collision_names_the_link_and_the_fixture_it_hits(shipped):
-    robot = Robot.load(shipped.cell.robot.urdf)
+    robot = Robot.from_cell(shipped.cell)
     backend = simulated_cell(shipped)
     loop = ControlLoop(backend, robot, 0.002, ExecutionTrace())
     T_grasp = robot.T_world_grasp(loop.command.q)
