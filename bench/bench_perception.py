@@ -7,13 +7,15 @@ repetitions for wall times (--runs 30 or more for `frame`).
 """
 import argparse, statistics, time
 from pathlib import Path
-from types import SimpleNamespace
 import shutil, tempfile
 import numpy as np
 import pinocchio as pin
 from runner.backends.sim.sim_backend import SimBackend
 from runner.backends.sim.capture import capture_product, pregrasp_configuration, reach, tray_poses
 from runner.config.loader import ConfigLoader
+from runner.execution.control_loop import ControlLoop
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.stage_context import JobStageContext
 from runner.registry import SkillRegistry
 from runner.robot import Robot, rot_z
 from skills.rub_calibration import calibrate_on
@@ -38,10 +40,12 @@ def servo_case(cell, robot, product, grasp_name, offset, yaw):
     be = SimBackend.from_cell(cell, seed=1)
     reach(be, q)
     be.add_product(product.name, product, T_true)
-    ctx = SimpleNamespace(backend=be, robot=robot, product=product, grasp=grasp, cell=cell)
+    trace = ExecutionTrace()  # the servo streams through a stage context's control loop, as in a run
+    loop = ControlLoop(be, robot, 1.0 / cell.tactile.rate, trace)
+    ctx = JobStageContext(be, robot, cell, None, None, product, grasp, None, loop, trace, None, {}, np.eye(4), 0.0)
     t = time.perf_counter()
     try:
-        res = VisualServo().run(ctx)
+        res = VisualServo().servo(ctx)
     except Exception as exc:
         return dict(fail=type(exc).__name__, wall=time.perf_counter() - t)
     wall = time.perf_counter() - t

@@ -7,8 +7,6 @@ object pose estimate, as after R1 with the rough pose of (4.5).
 
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -16,6 +14,10 @@ import pytest
 from runner.api.observations import Intrinsics
 from runner.backends.sim.sim_backend import SimBackend
 from runner.backends.sim.capture import pregrasp_configuration, reach, tray_poses
+from runner.execution.control_loop import ControlLoop
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.joint_reference import CommandState
+from runner.execution.stage_context import JobStageContext
 from runner.robot import rot_z
 from skills.servo.exceptions import ServoNotConvergedError, TooFewKeypointsError
 from skills.servo.point_servo import PointServo, PointServoSettings
@@ -35,8 +37,16 @@ def stage(cell, robot, product, grasp_name: str, offset, yaw: float, with_produc
     reach(backend, pregrasp_configuration(robot, cell, grasp, T_guess, rng))
     if with_product:
         backend.add_product(product.name, product, T_true)
-    ctx = SimpleNamespace(backend=backend, robot=robot, product=product, grasp=grasp, cell=cell)
-    return ctx, T_true
+    return servo_context(backend, robot, cell, product, grasp), T_true
+
+
+def servo_context(backend, robot, cell, product, grasp) -> JobStageContext:
+    """The executor's stage context with what the servo reads (no plan, no collision world: R1 is
+    replaced by `reach`); its control loop streams the servo's set-points."""
+    trace = ExecutionTrace()
+    loop = ControlLoop(backend, robot, 1.0 / cell.tactile.rate, trace)
+    return JobStageContext(backend, robot, cell, None, None, product, grasp, None, loop, trace, None, {},
+                           np.eye(4), 0.0)
 
 
 @pytest.mark.slow
@@ -44,7 +54,7 @@ def test_servo_converges_from_a_perturbed_pregrasp_under_1_mm(cell, robot, produ
     """3 cm and 5 deg off: under 1 mm feature error in at most three runs; object pose corrected."""
     P_B = product("P_B")
     ctx, T_true = stage(cell, robot, P_B, "front", offset=[0.03, -0.02, 0.0], yaw=np.radians(5))
-    result = VisualServo().run(ctx)
+    result = VisualServo().servo(ctx)
     assert result.converged and result.runs <= 3
     assert result.final_error < 1e-3
     assert result.error_history[0] > 0.02  # it started well off
@@ -61,7 +71,7 @@ def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, ro
     ctx, _ = stage(cell, robot, P_A, "front", offset=[0.0, 0.0, 0.0], yaw=0.0, with_product=False)
     params = VisualServo.Params(runs=3)
     with pytest.raises(TooFewKeypointsError) as failure:
-        VisualServo(params).run(ctx)
+        VisualServo(params).servo(ctx)
     assert failure.value.runs == 3
     assert failure.value.found < params.min_keypoints
 
@@ -70,7 +80,7 @@ def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, ro
 def test_a_run_cut_short_is_continued_by_the_next_run(cell, robot, product):
     """Runs in a row (4.3.1): with 2 s per run the first ends above tolerance, a later one converges."""
     ctx, _ = stage(cell, robot, product("P_A"), "front", offset=[0.02, -0.02, 0.0], yaw=np.radians(3))
-    result = VisualServo(VisualServo.Params(timeout=2.0)).run(ctx)
+    result = VisualServo(VisualServo.Params(timeout=2.0)).servo(ctx)
     assert result.converged and 2 <= result.runs <= 3
     assert result.final_error < 1e-3
 
@@ -80,7 +90,7 @@ def test_a_servo_out_of_runs_above_tolerance_is_named_not_converged(cell, robot,
     ctx, _ = stage(cell, robot, product("P_A"), "front", offset=[0.03, 0.0, 0.0], yaw=0.0)
     params = VisualServo.Params(runs=1, timeout=0.3)
     with pytest.raises(ServoNotConvergedError) as failure:
-        VisualServo(params).run(ctx)
+        VisualServo(params).servo(ctx)
     assert failure.value.kind == "servo_not_converged" and failure.value.runs == 1
     assert failure.value.error > params.tolerance
 
@@ -92,10 +102,13 @@ def test_servo_starts_once_the_arm_has_reached_the_rough_pregrasp(cell, robot, p
     ctx, T_true = stage(cell, robot, P_A, "front", offset=[0.0, 0.0, 0.0], yaw=0.0)
     q_pregrasp = ctx.backend.joint_state().position.copy()
     reach(ctx.backend, q_pregrasp + np.array([0.0, 0.05, 0.0, -0.05, 0.0, 0.05, 0.0]))
-    ctx.backend.command_joint_positions(q_pregrasp)  # R1's last set-point, the arm still on its way
+    ctx.loop.command = CommandState.at_rest(q_pregrasp)  # R1's last set-point, the arm still on its way
     result = VisualServo().run(ctx)
-    assert result.converged and len(result.error_history) == 1
-    assert np.linalg.norm(result.T_world_object[:3, 3] - T_true[:3, 3]) < 1e-3
+    assert result.metrics["converged"] and result.metrics["frames"] == 1
+    T_base_true = np.linalg.solve(cell.robot.base.matrix(), T_true)
+    assert np.linalg.norm(result.T_base_object[:3, 3] - T_base_true[:3, 3]) < 1e-3
+    # Every set-point went through the control loop (its checks): the trace reaches the clock.
+    assert len(ctx.trace.t) > 10 and ctx.trace.t[-1] == pytest.approx(ctx.backend.time())
 
 
 def test_the_servo_loop_runs_on_whole_camera_frames_never_faster_than_the_camera():
