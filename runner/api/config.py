@@ -5,13 +5,14 @@ Re-exports of runner.config (the engine's loader); a skill imports them from her
 """
 
 from runner.config.cell import CellConfig
+from runner.config.exceptions import ConfigError
 from runner.config.object import Grasp, ObjectConfig, PreGrasp
 from runner.config.placement import PLACE_HOVER
 from runner.config.task import Job, Target, TaskConfig
-from runner.config.types import PositiveFloat, StrictModel
+from runner.config.types import Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
 
 __all__ = [
-    "CellConfig", "Grasp", "ObjectConfig", "PreGrasp", "Job", "Target", "TaskConfig",
-    "PLACE_HOVER", "PositiveFloat", "StrictModel", "YamlSource", "read_yaml",
+    "CellConfig", "ConfigError", "Grasp", "ObjectConfig", "PreGrasp", "Job", "Target", "TaskConfig",
+    "PLACE_HOVER", "Pose", "PositiveFloat", "StrictModel", "YamlSource", "read_yaml",
 ]

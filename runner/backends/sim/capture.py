@@ -19,14 +19,11 @@ from pydantic import ValidationError
 
 from runner.backends.sim.object_truth import box_corners, box_size
 from runner.backends.sim.sim_backend import SimBackend
-from runner.config.exceptions import ConfigError
-from runner.config.object import ObjectConfig
-from runner.config.types import Pose
-from runner.config.yaml_source import read_yaml
-from runner.exceptions import ShelfbotError
-from runner.planning.ik import ik_solutions
-from runner.reference_image import DEPTH_UNIT, depth_counts, depth_path_for, store_png
-from runner.robot import Robot, rot_z
+from runner.api import ShelfbotError
+from runner.api.config import ConfigError, ObjectConfig, Pose, read_yaml
+from runner.api.images import DEPTH_UNIT, depth_counts, depth_path_for, store_png
+from runner.api.planning import ik_solutions
+from runner.api.robot_model import Robot, rot_z
 
 SETTLE_TOLERANCE = 1e-6  # [rad] joint error at which the arm has reached the pre-grasp
 SETTLE_TIMEOUT = 10.0  # [s] of simulated time the arm may take to get there

@@ -7,7 +7,7 @@ Registered as `sim = "runner.backends.sim.plugin:sim_backend"` in the entry-poin
 from __future__ import annotations
 
 from runner.backends.sim.sim_backend import SimBackend
-from runner.execution.product_stager import stage_stock
+from runner.api.scene import stage_stock
 
 
 def sim_backend(cell, seed: int = 0) -> SimBackend:
