@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from runner.api import StageContext, StageResult, StageSkill, skill
 from runner.api.config import PLACE_HOVER
-from runner.api.failures import last_placement, placement_failure
+from runner.api.failures import PLACE
 from runner.api.motion import retreat_direction
 from skills.catalog import ReleaseParams
+from skills.placement_look import inspection
 
 RELEASED_FORCE = 0.2  # the force ramp ends here, then the fingers open [N]
 OPENING_SPEED = 0.05  # [m/s]
@@ -61,9 +62,9 @@ class Release(StageSkill):
     Params = ReleaseParams
 
     def run(self, ctx: StageContext) -> StageResult:
-        """Release, check where the product came to rest, retreat."""
+        """Release, retreat, look at where the product came to rest and judge it."""
         p = ctx.params
-        since, depth = ctx.time(), set_down_depth(ctx)
+        depth = set_down_depth(ctx)
         if depth > 0.0:
             set_down(ctx, depth)
         ramp_down(ctx, p.force_rate)
@@ -72,13 +73,13 @@ class Release(StageSkill):
         ctx.until(lambda: ctx.gripper_state().width >= width, 2.0)
         ctx.command_gripper_velocity(0.0)
         ctx.use_world("placed", ctx.held.opening + p.opening / 2)
-        placement = last_placement(ctx.events(), since)
         if depth > 0.0:
             set_down(ctx, -depth)
         retreat(ctx, p.retreat)
-        failure = placement_failure(ctx.job.place, placement, ctx.time())
+        record, failure = inspection(ctx, PLACE)
         if failure is not None:
             raise failure
-        return StageResult(f"placed in {placement.get('facing')} (offset {placement.get('offset')} m, "
-                           f"tilt {placement.get('tilt', float('nan')):.3f} rad)", {"placement": placement})
-
+        seen = record.camera
+        return StageResult(f"placed {seen.state} in {record.area.facing or 'the desk top'} (offset "
+                           f"{seen.distance:.3f} m, tilt {seen.tilt:.3f} rad, by the camera)",
+                           {"placement": {"target": record.area.facing, **seen.to_dict()}})

@@ -126,7 +126,8 @@ def test_no_runner_module_but_the_registry_imports_skills_even_inside_a_function
                          ids=lambda p: p.name)
 def test_the_contract_core_loads_nothing_of_the_engine(path):
     """Typing-only imports (under `if TYPE_CHECKING:`) name engine types without loading them."""
-    loaded = [m for m in module_level_imports(path, typing_only=False) if m != "runner.exceptions"]
+    engine_free = ("runner.exceptions", "runner.strict_json")  # the root error, the report's numbers
+    loaded = [m for m in module_level_imports(path, typing_only=False) if m not in engine_free]
     assert _outside_contract(loaded) == []
 
 

@@ -1,12 +1,19 @@
 """The named failures a stage raises to end its job, and the placement verdicts it judges by.
 
 A `JobFailure` (kind, message, backend time, data) ends the job with that named failure; any
-other `ShelfbotError` ends it as "execution_error" (or its own `kind`). Re-exports of
-runner.execution; a skill imports them from here.
+other `ShelfbotError` ends it as "execution_error" (or its own `kind`). A placement (PLACE) or a
+push (PUSH) is judged from the eye-in-hand camera: `inspect` turns an RGB-D frame into a
+PlacementObservation of the `TargetArea`, `JUDGES[kind]` into a failure or None, `verdict` into
+its word; the stage records the `Inspection` on its context. Re-exports of runner.execution; a
+skill imports them from here.
 """
 
 from runner.execution.exceptions import GraspFailure, JobFailure, PlanStartError
-from runner.execution.placement import last_placement, last_push, placement_failure, push_failure
+from runner.execution.placement import placement_failure, push_failure, verdict
+from runner.execution.placement_inspection import inspect
+from runner.execution.placement_observation import PlacementObservation, TargetArea, target_area
+from runner.execution.placement_record import JUDGES, PLACE, PUSH, Inspection
 
-__all__ = ["GraspFailure", "JobFailure", "PlanStartError", "last_placement", "last_push",
-           "placement_failure", "push_failure"]
+__all__ = ["GraspFailure", "JobFailure", "PlanStartError", "placement_failure", "push_failure", "verdict",
+           "inspect", "PlacementObservation", "TargetArea", "target_area", "JUDGES", "PLACE", "PUSH",
+           "Inspection"]

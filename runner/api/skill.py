@@ -25,6 +25,7 @@ import numpy as np
 from pydantic import BaseModel
 
 from runner.api.exceptions import StageResultError
+from runner.strict_json import Undefined
 
 if TYPE_CHECKING:
     from runner.api.backend import Backend
@@ -37,8 +38,11 @@ if TYPE_CHECKING:
 Role = Literal["stage", "motion_planning", "tool"]
 ROLES: tuple[Role, ...] = ("stage", "motion_planning", "tool")
 Scalar = Union[bool, int, float, str]
-# A metric is a number, a flag or a name, or a named group of them (a placement's readings).
-Metric = Union[Scalar, Mapping[str, Union[Scalar, None]]]
+# A reading: a number, flag or name; None or Undefined (a number without a value, and why) when
+# not taken; or a vector of numbers (a position xyz [m]).
+Reading = Union[Scalar, None, Undefined, tuple[float, ...]]
+# A metric is a reading, or a named group of readings (a placement's).
+Metric = Union[Reading, Mapping[str, Reading]]
 SCALAR_TYPES = (bool, int, float, str)
 MARK = "__shelfbot_skill__"
 
@@ -78,7 +82,8 @@ class SkillDeclaration(NamedTuple):
 
 @dataclass(frozen=True)
 class StageResult:
-    """What a stage reports: a one-line message, its metrics (name -> bool|int|float|str), and
+    """What a stage reports: a one-line message, its metrics (name -> a Reading: bool, int, float,
+    str, None or Undefined when not taken, a vector of numbers; or a named group of readings), and
     optionally a corrected estimate of the product's pose T_base_object (4, 4) in the robot base
     frame (the visual servo's), which the executor then uses for the rest of the job."""
 
@@ -90,9 +95,9 @@ class StageResult:
         object.__setattr__(self, "metrics", {k: _plain(v) for k, v in self.metrics.items()})
         bad = {k: v for k, v in self.metrics.items() if not isinstance(k, str) or not _is_metric(v)}
         if bad:
-            raise StageResultError("metrics must map names to bool, int, float or str (or a group "
-                                   "of those)", bad)
-        frozen = {k: v if isinstance(v, SCALAR_TYPES) else types.MappingProxyType(dict(v))
+            raise StageResultError("metrics must map names to readings (bool, int, float, str, "
+                                   "None, Undefined, a vector of numbers) or groups of them", bad)
+        frozen = {k: types.MappingProxyType(dict(v)) if isinstance(v, Mapping) else v
                   for k, v in self.metrics.items()}
         object.__setattr__(self, "metrics", types.MappingProxyType(frozen))
         if self.T_base_object is not None:
@@ -103,21 +108,33 @@ class StageResult:
             object.__setattr__(self, "T_base_object", T)
 
 
-def _plain(value: object) -> object:
-    """numpy scalars as Python ones (np.bool_ is no bool), in groups too."""
+def _reading(value: object) -> object:
+    """numpy scalars as Python ones (np.bool_ is no bool), vectors as tuples of floats."""
     if isinstance(value, np.generic):
         return value.item()
-    if isinstance(value, Mapping):
-        return {k: v.item() if isinstance(v, np.generic) else v for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)) and all(
+            isinstance(v, (int, float, np.number)) and not isinstance(v, bool) for v in value):
+        return tuple(float(v) for v in value)
     return value
 
 
+def _plain(value: object) -> object:
+    """_reading of a value, or of each value of a group."""
+    if isinstance(value, Mapping):
+        return {k: _reading(v) for k, v in value.items()}
+    return _reading(value)
+
+
+def _is_reading(value: object) -> bool:
+    return value is None or isinstance(value, (*SCALAR_TYPES, Undefined)) or (
+        isinstance(value, tuple) and all(isinstance(v, float) for v in value))
+
+
 def _is_metric(value: object) -> bool:
-    """A scalar, or a mapping of names to scalars (or None)."""
-    if isinstance(value, SCALAR_TYPES):
-        return True
-    return isinstance(value, Mapping) and all(
-        isinstance(k, str) and (v is None or isinstance(v, SCALAR_TYPES)) for k, v in value.items())
+    """A reading, or a mapping of names to readings."""
+    if isinstance(value, Mapping):
+        return all(isinstance(k, str) and _is_reading(v) for k, v in value.items())
+    return _is_reading(value)
 
 
 class Skill(ABC):

@@ -11,7 +11,7 @@ cell's world frame; SI units, radians; times are backend clock time [s].
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Callable, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 from pydantic import BaseModel
@@ -25,6 +25,7 @@ if TYPE_CHECKING:
     from runner.execution.cartesian_interpolation import JointMove
     from runner.execution.grasp_controller import GraspController
     from runner.execution.joint_reference import CommandState, PlannedPath, Reference
+    from runner.execution.placement_record import Inspection
     from runner.planning.task_plan import RequestResult
     from runner.robot import Robot
     from runner.world import HeldObject
@@ -142,6 +143,11 @@ class StageContext(Protocol):
         fingers `opening` [m] apart from the grasp centre."""
         ...
 
+    @property
+    def opening(self) -> float:
+        """The finger opening [m] from the grasp centre the collision checks use now."""
+        ...
+
     def collides(self, world: str, q: np.ndarray, opening: float = 0.0) -> bool:
         """Arm configuration q (n,) [rad] with the fingers `opening` [m] hits collision world `world`."""
         ...
@@ -197,7 +203,17 @@ class StageContext(Protocol):
         """What the backend observed since the start (drops, placements, pushes), oldest first."""
         ...
 
-    # -- metrics ------------------------------------------------------------------------------------
+    # -- placement inspections and metrics -----------------------------------------------------------
+    @property
+    def inspections(self) -> "Sequence[Inspection]":
+        """The job's placement inspections so far, oldest first (runner.api.failures.Inspection)."""
+        ...
+
+    def record_inspection(self, inspection: "Inspection") -> None:
+        """Keep what the camera saw of a placement or push and its verdict (the run reports it,
+        with the simulator's truth beside it when the backend has one)."""
+        ...
+
     def add_metric(self, key: str, value: Any) -> None:
         """A metric of the job beyond the stage's result; values of one key accumulate in a list."""
         ...

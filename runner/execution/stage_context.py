@@ -4,6 +4,7 @@ It owns what a stage must not hold: the backend, the control loop, the execution
 collision worlds. A stage reaches them only through the protocol's methods, so every arm
 set-point goes through the loop's collision, fault and drop checks. Poses named T_base_* are in
 the robot base frame, the planner's frame.
+Its `inspections` are the job's placement inspections (runner.execution.placement_record).
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
 from runner.execution.request_playback import play
+from runner.execution.placement_record import Inspection
 from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
@@ -54,6 +56,7 @@ class JobStageContext:
     params: BaseModel | None = None
     stage: str = ""
     metrics: dict = field(default_factory=dict)
+    inspections: list[Inspection] = field(default_factory=list)
 
     # -- facts ------------------------------------------------------------------------------------
     def request(self, name: str) -> RequestResult:
@@ -113,6 +116,11 @@ class JobStageContext:
         """Check the command against collision world `name` with fingers `opening` [m] apart from centre."""
         self.loop.world = self.worlds[name]
         self.loop.opening = opening
+
+    @property
+    def opening(self) -> float:
+        """The finger opening [m] the loop's collision checks use."""
+        return self.loop.opening
 
     def collides(self, world: str, q: np.ndarray, opening: float = 0.0) -> bool:
         """q (n,) with the fingers `opening` [m] hits world `world` (no pivot)."""
@@ -178,6 +186,10 @@ class JobStageContext:
         self.worlds["free"] = World(self.robot, [*self.obstacles, resting])
         if checking_free:
             self.loop.world = self.worlds["free"]
+
+    def record_inspection(self, inspection: Inspection) -> None:
+        """Keep a placement inspection of the job."""
+        self.inspections.append(inspection)
 
     def add_metric(self, key: str, value: Any) -> None:
         """A metric of the job; list-valued keys accumulate."""

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.api import StageResult, StageResultError
+from runner.api import StageResult, StageResultError, Undefined
 
 
 def test_metrics_are_frozen_plain_values_numpy_scalars_included():
@@ -18,9 +18,17 @@ def test_metrics_are_frozen_plain_values_numpy_scalars_included():
         result.metrics["placement"]["offset"] = 1.0
 
 
-def test_a_metric_that_is_no_number_flag_or_name_is_refused_naming_it():
-    with pytest.raises(StageResultError, match=r"'history': \[1, 2\]"):
-        StageResult("bad", {"history": [1, 2]})
+def test_a_metric_that_is_no_reading_is_refused_naming_it():
+    with pytest.raises(StageResultError, match=r"'names': \['a', 'b'\]"):
+        StageResult("bad", {"names": ["a", "b"]})
+    with pytest.raises(StageResultError, match=r"'nested'"):
+        StageResult("bad", {"nested": {"group": {"x": 1.0}}})
+
+
+def test_vectors_and_undefined_numbers_are_readings():
+    result = StageResult("ok", {"placement": {"xyz": np.array([0.3, 0.5, 0.45]), "moved": Undefined("no view")}})
+    assert result.metrics["placement"]["xyz"] == (0.3, 0.5, 0.45)
+    assert result.metrics["placement"]["moved"].reason == "no view"
 
 
 def test_the_object_pose_must_be_a_finite_transform():
