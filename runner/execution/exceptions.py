@@ -105,10 +105,10 @@ class MissingContextError(ExecutionError):
 
 
 class NotExecutableError(ExecutionError):
-    """A pipeline stage names a skill that has no `run(ctx)` method."""
+    """A pipeline stage names a skill that does not play the stage role (runner.api.StageSkill)."""
 
     def __init__(self, skill: str, executable: list[str]) -> None:
-        super().__init__(f"skill {skill!r} cannot be executed (no run method); executable skills: "
+        super().__init__(f"skill {skill!r} cannot be executed as a stage (not a stage skill); stage skills: "
                          f"{', '.join(sorted(executable))}")
         self.skill = skill
         self.executable = sorted(executable)
