@@ -71,8 +71,8 @@ class RoleNotUniqueError(ShelfbotError):
 
     def __init__(self, role: str, valid: Iterable[str]) -> None:
         self.role, self.valid = role, sorted(valid)
-        super().__init__(f"{len(self.valid)} {role} skills registered ({', '.join(self.valid) or 'none'});"
-                         f" need one, or one named")
+        found = ", ".join(self.valid) or "none"
+        super().__init__(f"{len(self.valid)} {role} skills registered ({found}); need one, or one named")
 
 
 def _type_name(annotation: Any) -> str:
@@ -126,7 +126,8 @@ def _check_role(cls: Any, role: Any, name: str, origin: str) -> None:
     """RegistryError unless `cls` subclasses its role's base (runner.api.skill) and implements
     each of its methods with the base's arguments; the message says where the class is."""
     if role not in ROLES:
-        raise RegistryError(f"declares the role {role!r}; roles: {', '.join(ROLES)}", skill=name, origin=origin)
+        raise RegistryError(f"declares the role {role!r}; roles: {', '.join(ROLES)}",
+                            skill=name, origin=origin)
     base = ROLE_BASES[role]
     if not (isinstance(cls, type) and issubclass(cls, base)):
         raise RegistryError(f"{_where(cls)}: a {role} skill must subclass runner.api.{base.__name__}",
@@ -156,8 +157,8 @@ def _import_declared(declaration: SkillDeclaration, origin: str) -> type:
                             f"{declaration.params.__name__}", skill=declaration.name, origin=origin)
     mark = getattr(cls, MARK, None)
     if mark is not None and (mark.role, mark.snapshots) != (declaration.role, declaration.snapshots):
-        raise RegistryError(f"{_where(cls)}: @skill says role {mark.role!r}, snapshots {mark.snapshots}; "
-                            f"declared {declaration.role!r}, {declaration.snapshots}",
+        raise RegistryError(f"{_where(cls)}: @skill says role {mark.role!r}, snapshots "
+                            f"{mark.snapshots}; declared {declaration.role!r}, {declaration.snapshots}",
                             skill=declaration.name, origin=origin)
     _check_role(cls, declaration.role, declaration.name, origin)
     return cls

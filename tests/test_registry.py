@@ -14,8 +14,15 @@ from typer.testing import CliRunner
 
 from runner.api import MotionPlanningSkill, StageResult, StageSkill
 from runner.cli import app
-from runner.registry import (RegistryError, RoleNotUniqueError, SkillDeclaration, SkillRegistry,
-                             UnknownSkillError, WrongRoleError, skill)
+from runner.registry import (
+    RegistryError,
+    RoleNotUniqueError,
+    SkillDeclaration,
+    SkillRegistry,
+    UnknownSkillError,
+    WrongRoleError,
+    skill,
+)
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -49,7 +56,9 @@ PLUGIN = """
 
 def test_builtin_skills_are_registered_with_their_parameters():
     registry = SkillRegistry.default()
-    assert {"planned_move", "visual_servo", "slipping_avoidance", "reconnect"} <= set(registry.names())
+    assert {"planned_move", "visual_servo", "slipping_avoidance", "reconnect"} <= set(
+        registry.names()
+    )
     servo = registry.get("visual_servo")
     assert ("runs", "int", 3, "Servo runs in a row (the thesis runs three).") in servo.parameters()
 
@@ -62,7 +71,11 @@ def test_third_party_skill_arrives_through_the_entry_point_group(tmp_path, monke
 
 
 def test_plugin_without_params_model_is_refused_at_registration(tmp_path, monkeypatch):
-    install_plugin(tmp_path, monkeypatch, PLUGIN.replace("class Params(BaseModel)", "class Settings(BaseModel)"))
+    install_plugin(
+        tmp_path,
+        monkeypatch,
+        PLUGIN.replace("class Params(BaseModel)", "class Settings(BaseModel)"),
+    )
     with pytest.raises(RegistryError, match="needs a `Params` pydantic model"):
         SkillRegistry.default()
 
@@ -117,24 +130,30 @@ def test_every_builtin_class_carries_its_declared_params_and_summary():
 
 
 def test_a_declared_class_whose_params_differ_is_refused_when_first_used(tmp_path, monkeypatch):
-    (tmp_path / "acme_drift.py").write_text(textwrap.dedent("""
+    (tmp_path / "acme_drift.py").write_text(
+        textwrap.dedent("""
         from pydantic import BaseModel
 
         class Wipe:
             '''Wipe the shelf board before placing.'''
             class Params(BaseModel):
                 passes: int = 2
-    """))
+    """)
+    )
     monkeypatch.syspath_prepend(str(tmp_path))
 
     class Declared(BaseModel):
         passes: int = 3
 
     registry = SkillRegistry()
-    info = registry.declare(SkillDeclaration("wipe", "acme_drift:Wipe", Declared, "Wipe the board."))
+    info = registry.declare(
+        SkillDeclaration("wipe", "acme_drift:Wipe", Declared, "Wipe the board.")
+    )
     assert "acme_drift" not in sys.modules  # declared, not imported
     assert registry.get("wipe").parameters() == [("passes", "int", 3, "")]
-    with pytest.raises(RegistryError, match="acme_drift:Wipe.Params is not the declared model Declared"):
+    with pytest.raises(
+        RegistryError, match="acme_drift:Wipe.Params is not the declared model Declared"
+    ):
         info.cls
 
 
@@ -167,8 +186,13 @@ print(" ".join(sorted(held)))
 
 def imported_by_validation(*use: str) -> list[str]:
     """Heavy modules a fresh interpreter holds after validating the shipped tree (and using `use`)."""
-    done = subprocess.run([sys.executable, "-c", VALIDATE_AND_LIST, *use], cwd=REPO,
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-c", VALIDATE_AND_LIST, *use],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 0, done.stderr
     return done.stdout.split()
 
@@ -192,17 +216,26 @@ def test_a_declared_class_that_fails_to_import_names_itself_when_first_used(tmp_
         passes: int = 3
 
     registry = SkillRegistry()
-    info = registry.declare(SkillDeclaration("wipe", "acme_broken:Wipe", Declared, "Wipe the board."))
+    info = registry.declare(
+        SkillDeclaration("wipe", "acme_broken:Wipe", Declared, "Wipe the board.")
+    )
     assert info.summary == "Wipe the board." and info.origin == "module acme_broken"
     expected = "'wipe' from module acme_broken: cannot be imported: no toppra here"
     with pytest.raises(RegistryError, match=expected):
         info.cls
 
 
-def test_a_skill_that_does_not_subclass_its_role_is_refused_where_it_is_defined(tmp_path, monkeypatch):
-    path = install_plugin(tmp_path, monkeypatch, PLUGIN.replace("class Wipe(StageSkill)", "class Wipe"))
-    with pytest.raises(RegistryError, match=rf"'wipe' from entry point .*{path}:5: a stage skill must "
-                                            r"subclass runner.api.StageSkill"):
+def test_a_skill_that_does_not_subclass_its_role_is_refused_where_it_is_defined(
+    tmp_path, monkeypatch
+):
+    path = install_plugin(
+        tmp_path, monkeypatch, PLUGIN.replace("class Wipe(StageSkill)", "class Wipe")
+    )
+    with pytest.raises(
+        RegistryError,
+        match=rf"'wipe' from entry point .*{path}:5: a stage skill must "
+        r"subclass runner.api.StageSkill",
+    ):
         SkillRegistry.default()
 
 
@@ -213,10 +246,18 @@ def test_a_stage_skill_without_run_is_refused_at_registration(tmp_path, monkeypa
 
 
 def test_a_run_taking_other_arguments_is_refused_naming_both_signatures(tmp_path, monkeypatch):
-    install_plugin(tmp_path, monkeypatch, PLUGIN.replace("def run(self, ctx: StageContext)",
-                                                         "def run(self, ctx: StageContext, speed)"))
-    with pytest.raises(RegistryError, match=r"acme_skills.py:5: Wipe.run\(self, ctx, speed\) does not take the "
-                                            r"arguments of StageSkill.run\(self, ctx\)"):
+    install_plugin(
+        tmp_path,
+        monkeypatch,
+        PLUGIN.replace(
+            "def run(self, ctx: StageContext)", "def run(self, ctx: StageContext, speed)"
+        ),
+    )
+    with pytest.raises(
+        RegistryError,
+        match=r"acme_skills.py:5: Wipe.run\(self, ctx, speed\) does not take the "
+        r"arguments of StageSkill.run\(self, ctx\)",
+    ):
         SkillRegistry.default()
 
 
@@ -236,7 +277,9 @@ def test_a_declared_role_the_class_does_not_play_is_refused_when_first_used(tmp_
     from acme_role import Wipe
 
     registry = SkillRegistry()
-    info = registry.declare(SkillDeclaration("wipe", "acme_role:Wipe", Wipe.Params, "Wipe.", role="tool"))
+    info = registry.declare(
+        SkillDeclaration("wipe", "acme_role:Wipe", Wipe.Params, "Wipe.", role="tool")
+    )
     assert info.role == "tool"  # declared: known without importing the class
     with pytest.raises(RegistryError, match="@skill says role 'stage'.*declared 'tool'"):
         info.cls
@@ -272,8 +315,11 @@ def test_the_runner_finds_a_role_by_name_or_takes_the_builtin_over_a_plugin():
     assert alone.for_role("motion_planning").name == "straight_line"
     with pytest.raises(RoleNotUniqueError, match="0 tool skills registered"):
         alone.for_role("tool")
-    with pytest.raises(WrongRoleError, match="'planned_move' is a stage skill, not a motion_planning one; "
-                                             "motion_planning skills: pivot_move, straight_line"):
+    with pytest.raises(
+        WrongRoleError,
+        match="'planned_move' is a stage skill, not a motion_planning one; "
+        "motion_planning skills: pivot_move, straight_line",
+    ):
         registry.for_role("motion_planning", "planned_move")
 
 

@@ -15,25 +15,77 @@
 """
 
 from runner.api.backend import Backend, BackendFactory, RubbingBackend, RubRig, SceneBackend
-from runner.api.exceptions import (BackendConnectionError, BackendError, CommandError, StageResultError,
-                                   UnknownFrameError)
+from runner.api.exceptions import (
+    BackendConnectionError,
+    BackendError,
+    CommandError,
+    StageResultError,
+    UnknownFrameError,
+)
 from runner.api.ground_truth import GroundTruth, TrueRest, ground_truth_of
 from runner.api.robot_spec import RobotSpec
-from runner.api.observations import (FINGERS, BackendEvent, BackendFault, FingerWrench, GripperState, Intrinsics,
-                                     JointState, RGBDImage, WristWrench, pad_wrench_on_object)
-from runner.api.skill import (ROLES, Calibration, MotionPlanningSkill, Role, SkillDeclaration, StageResult,
-                              StageSkill, ToolSkill, skill)
+from runner.api.observations import (
+    FINGERS,
+    BackendEvent,
+    BackendFault,
+    FingerWrench,
+    GripperState,
+    Intrinsics,
+    JointState,
+    RGBDImage,
+    WristWrench,
+    pad_wrench_on_object,
+)
+from runner.api.skill import (
+    ROLES,
+    Calibration,
+    MotionPlanningSkill,
+    Role,
+    SkillDeclaration,
+    StageResult,
+    StageSkill,
+    ToolSkill,
+    skill,
+)
 from runner.api.stage import StageContext
 from runner.exceptions import ShelfbotError
 from runner.strict_json import Undefined
 
 __all__ = [
-    "Backend", "BackendFactory", "RubbingBackend", "RubRig", "SceneBackend",
-    "BackendConnectionError", "BackendError", "CommandError", "StageResultError", "UnknownFrameError",
-    "ShelfbotError", "Undefined",
-    "FINGERS", "BackendEvent", "BackendFault", "FingerWrench", "GripperState", "Intrinsics", "JointState",
-    "RGBDImage", "WristWrench", "pad_wrench_on_object",
-    "ROLES", "Calibration", "MotionPlanningSkill", "Role", "SkillDeclaration", "StageResult", "StageSkill",
-    "ToolSkill", "skill", "StageContext", "RobotSpec",
-    "GroundTruth", "TrueRest", "ground_truth_of",
+    "Backend",
+    "BackendFactory",
+    "RubbingBackend",
+    "RubRig",
+    "SceneBackend",
+    "BackendConnectionError",
+    "BackendError",
+    "CommandError",
+    "StageResultError",
+    "UnknownFrameError",
+    "ShelfbotError",
+    "Undefined",
+    "FINGERS",
+    "BackendEvent",
+    "BackendFault",
+    "FingerWrench",
+    "GripperState",
+    "Intrinsics",
+    "JointState",
+    "RGBDImage",
+    "WristWrench",
+    "pad_wrench_on_object",
+    "ROLES",
+    "Calibration",
+    "MotionPlanningSkill",
+    "Role",
+    "SkillDeclaration",
+    "StageResult",
+    "StageSkill",
+    "ToolSkill",
+    "skill",
+    "StageContext",
+    "RobotSpec",
+    "GroundTruth",
+    "TrueRest",
+    "ground_truth_of",
 ]

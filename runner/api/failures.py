@@ -14,6 +14,19 @@ from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import PlacementObservation, TargetArea, target_area
 from runner.execution.placement_record import JUDGES, PLACE, PUSH, Inspection
 
-__all__ = ["GraspFailure", "JobFailure", "PlanStartError", "placement_failure", "push_failure", "verdict",
-           "inspect", "PlacementObservation", "TargetArea", "target_area", "JUDGES", "PLACE", "PUSH",
-           "Inspection"]
+__all__ = [
+    "GraspFailure",
+    "JobFailure",
+    "PlanStartError",
+    "placement_failure",
+    "push_failure",
+    "verdict",
+    "inspect",
+    "PlacementObservation",
+    "TargetArea",
+    "target_area",
+    "JUDGES",
+    "PLACE",
+    "PUSH",
+    "Inspection",
+]

@@ -6,7 +6,11 @@ Re-exports of the engine's runner.execution and runner.planning; a skill imports
 """
 
 from runner.config.placement import product_size
-from runner.execution.cartesian_interpolation import InterpolationError, JointMove, interpolated_move
+from runner.execution.cartesian_interpolation import (
+    InterpolationError,
+    JointMove,
+    interpolated_move,
+)
 from runner.execution.grasp_controller import GraspController, GraspSample
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
 from runner.execution.reconnection import ExponentialReconnection
@@ -15,7 +19,19 @@ from runner.planning.retreat import retreat_direction
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
 
 __all__ = [
-    "InterpolationError", "JointMove", "interpolated_move", "GraspController", "GraspSample",
-    "CommandState", "PlannedPath", "Reference", "spline_state", "ExponentialReconnection",
-    "T_base_world", "product_size", "retreat_direction", "PIVOTING", "SLIPPING_AVOIDANCE",
+    "InterpolationError",
+    "JointMove",
+    "interpolated_move",
+    "GraspController",
+    "GraspSample",
+    "CommandState",
+    "PlannedPath",
+    "Reference",
+    "spline_state",
+    "ExponentialReconnection",
+    "T_base_world",
+    "product_size",
+    "retreat_direction",
+    "PIVOTING",
+    "SLIPPING_AVOIDANCE",
 ]

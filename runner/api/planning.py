@@ -6,7 +6,12 @@ Re-exports of runner.planning; a skill imports them from here.
 """
 
 from runner.planning.cartesian_path import cartesian_path
-from runner.planning.exceptions import GoalRejectedError, PathCheckError, PivotNotOfferedError, PlanningError
+from runner.planning.exceptions import (
+    GoalRejectedError,
+    PathCheckError,
+    PivotNotOfferedError,
+    PlanningError,
+)
 from runner.planning.ik import ik_solutions
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint
@@ -16,7 +21,22 @@ from runner.planning.timing import time_path
 from runner.planning.trajectory_check import check_timed_path
 
 __all__ = [
-    "cartesian_path", "ik_solutions", "GoalRejectedError", "PathCheckError", "PivotNotOfferedError", "PlanningError",
-    "ManipulatorPlanner", "Model", "Target", "GraspPointBox", "PathConstraint", "PivotResult",
-    "PIVOTING", "SLIPPING_AVOIDANCE", "Segment", "constant_segment", "time_path", "check_timed_path",
+    "cartesian_path",
+    "ik_solutions",
+    "GoalRejectedError",
+    "PathCheckError",
+    "PivotNotOfferedError",
+    "PlanningError",
+    "ManipulatorPlanner",
+    "Model",
+    "Target",
+    "GraspPointBox",
+    "PathConstraint",
+    "PivotResult",
+    "PIVOTING",
+    "SLIPPING_AVOIDANCE",
+    "Segment",
+    "constant_segment",
+    "time_path",
+    "check_timed_path",
 ]

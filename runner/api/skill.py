@@ -95,10 +95,15 @@ class StageResult:
         object.__setattr__(self, "metrics", {k: _plain(v) for k, v in self.metrics.items()})
         bad = {k: v for k, v in self.metrics.items() if not isinstance(k, str) or not _is_metric(v)}
         if bad:
-            raise StageResultError("metrics must map names to readings (bool, int, float, str, "
-                                   "None, Undefined, a vector of numbers) or groups of them", bad)
-        frozen = {k: types.MappingProxyType(dict(v)) if isinstance(v, Mapping) else v
-                  for k, v in self.metrics.items()}
+            raise StageResultError(
+                "metrics must map names to readings (bool, int, float, str, "
+                "None, Undefined, a vector of numbers) or groups of them",
+                bad,
+            )
+        frozen = {
+            k: types.MappingProxyType(dict(v)) if isinstance(v, Mapping) else v
+            for k, v in self.metrics.items()
+        }
         object.__setattr__(self, "metrics", types.MappingProxyType(frozen))
         if self.T_base_object is not None:
             T = np.array(self.T_base_object, dtype=float)
@@ -113,7 +118,8 @@ def _reading(value: object) -> object:
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, (list, tuple, np.ndarray)) and all(
-            isinstance(v, (int, float, np.number)) and not isinstance(v, bool) for v in value):
+        isinstance(v, (int, float, np.number)) and not isinstance(v, bool) for v in value
+    ):
         return tuple(float(v) for v in value)
     return value
 
@@ -126,8 +132,11 @@ def _plain(value: object) -> object:
 
 
 def _is_reading(value: object) -> bool:
-    return value is None or isinstance(value, (*SCALAR_TYPES, Undefined)) or (
-        isinstance(value, tuple) and all(isinstance(v, float) for v in value))
+    return (
+        value is None
+        or isinstance(value, (*SCALAR_TYPES, Undefined))
+        or (isinstance(value, tuple) and all(isinstance(v, float) for v in value))
+    )
 
 
 def _is_metric(value: object) -> bool:
@@ -162,8 +171,9 @@ class MotionPlanningSkill(Skill):
     """
 
     @abstractmethod
-    def plan(self, planner: "ManipulatorPlanner", q0: np.ndarray, theta0: float,
-             T_world_goal: np.ndarray) -> "PivotResult":
+    def plan(
+        self, planner: "ManipulatorPlanner", q0: np.ndarray, theta0: float, T_world_goal: np.ndarray
+    ) -> "PivotResult":
         """Segments from arm q0 [rad] and pivot theta0 [rad] to the grasp goal T_world_goal (4, 4)."""
 
 
@@ -189,10 +199,14 @@ class ToolSkill(Skill):
     """A tool run outside a task on a connected backend (`shelfbot calibrate`)."""
 
     @abstractmethod
-    def calibrate(self, backend: "Backend", cell: "CellConfig", product: "ObjectConfig",
-                  product_yaml: Path) -> Calibration:
+    def calibrate(
+        self, backend: "Backend", cell: "CellConfig", product: "ObjectConfig", product_yaml: Path
+    ) -> Calibration:
         """Measure `product` (loaded from product_yaml) on `backend`; nothing written yet."""
 
 
-ROLE_BASES: dict[Role, type[Skill]] = {"stage": StageSkill, "motion_planning": MotionPlanningSkill,
-                                       "tool": ToolSkill}
+ROLE_BASES: dict[Role, type[Skill]] = {
+    "stage": StageSkill,
+    "motion_planning": MotionPlanningSkill,
+    "tool": ToolSkill,
+}

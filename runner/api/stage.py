@@ -31,7 +31,6 @@ if TYPE_CHECKING:
     from runner.world import HeldObject
 
 
-
 @runtime_checkable
 class StageContext(Protocol):
     """One job's execution as a stage sees it (see the module docstring)."""
@@ -110,12 +109,15 @@ class StageContext(Protocol):
         """Stream one set-point and let one period pass, checks and grasp controller included."""
         ...
 
-    def follow(self, reference: Callable[[float], "Reference | CommandState"], duration: float) -> None:
+    def follow(
+        self, reference: Callable[[float], "Reference | CommandState"], duration: float
+    ) -> None:
         """Stream reference(τ) for τ from one period to `duration` [s]."""
         ...
 
-    def play(self, path: "PlannedPath", reference: Callable[[float], "Reference"],
-             duration: float) -> None:
+    def play(
+        self, path: "PlannedPath", reference: Callable[[float], "Reference"], duration: float
+    ) -> None:
         """Stream a planned path's reference(τ) for τ in [0, duration] [s], segment by segment,
         switching the controller's modality and checking each pivot when it ends."""
         ...
@@ -124,8 +126,13 @@ class StageContext(Protocol):
         """Stream a timed joint move (an interpolated Cartesian move, runner.api.motion)."""
         ...
 
-    def move_to(self, T_base_goal: np.ndarray, speed: float, angular_speed: float = 0.5,
-                q_hint: np.ndarray | None = None) -> "JointMove":
+    def move_to(
+        self,
+        T_base_goal: np.ndarray,
+        speed: float,
+        angular_speed: float = 0.5,
+        q_hint: np.ndarray | None = None,
+    ) -> "JointMove":
         """The grasp frame moved from the command to T_base_goal (4, 4) in a straight line and by
         slerp at speed [m/s], angular_speed [rad/s]; returns the streamed move."""
         ...

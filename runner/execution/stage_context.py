@@ -52,7 +52,9 @@ class JobStageContext:
     worlds: dict[str, World]
     T_base_object: np.ndarray
     approach_opening: float
-    obstacles: list = field(default_factory=list)  # the planner's boxes of this job (no product to pick)
+    obstacles: list = field(
+        default_factory=list
+    )  # the planner's boxes of this job (no product to pick)
     params: BaseModel | None = None
     stage: str = ""
     metrics: dict = field(default_factory=dict)
@@ -85,11 +87,15 @@ class JobStageContext:
         """One checked sample of the loop."""
         self.loop.step(setpoint)
 
-    def follow(self, reference: Callable[[float], Reference | CommandState], duration: float) -> None:
+    def follow(
+        self, reference: Callable[[float], Reference | CommandState], duration: float
+    ) -> None:
         """Stream reference(τ) through the loop for `duration` [s]."""
         self.loop.follow(reference, duration)
 
-    def play(self, path: PlannedPath, reference: Callable[[float], Reference], duration: float) -> None:
+    def play(
+        self, path: PlannedPath, reference: Callable[[float], Reference], duration: float
+    ) -> None:
         """Play a planned path segment by segment with its pivot checks (request_playback.play)."""
         play(self, path, reference, duration)
 
@@ -97,10 +103,17 @@ class JobStageContext:
         """Stream a timed joint move through the loop."""
         self.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
 
-    def move_to(self, T_base_goal: np.ndarray, speed: float, angular_speed: float = 0.5,
-                q_hint: np.ndarray | None = None) -> JointMove:
+    def move_to(
+        self,
+        T_base_goal: np.ndarray,
+        speed: float,
+        angular_speed: float = 0.5,
+        q_hint: np.ndarray | None = None,
+    ) -> JointMove:
         """Interpolate the grasp frame from the command to T_base_goal and stream it."""
-        move = interpolated_move(self.robot, self.loop.command.q, T_base_goal, speed, angular_speed, q_hint)
+        move = interpolated_move(
+            self.robot, self.loop.command.q, T_base_goal, speed, angular_speed, q_hint
+        )
         self.move(move)
         return move
 

@@ -39,7 +39,8 @@ class PivotAwarePlan(Protocol):
                  T_world_goal: np.ndarray) -> PivotResult: ...
 
 
-def registered_pivot_aware(registry: SkillRegistry | None = None, name: str | None = None) -> PivotAwarePlan:
+def registered_pivot_aware(registry: SkillRegistry | None = None,
+                           name: str | None = None) -> PivotAwarePlan:
     """The `plan` of the registry's motion-planning skill (`name`, else the one of that role);
     built-ins and plugins when no registry is given. The registry checked its `plan` signature."""
     info = (registry or SkillRegistry.default()).for_role("motion_planning", name)

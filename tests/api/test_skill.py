@@ -9,8 +9,15 @@ from runner.api import StageResult, StageResultError, Undefined
 
 
 def test_metrics_are_frozen_plain_values_numpy_scalars_included():
-    result = StageResult("ok", {"error": np.float64(0.002), "converged": np.bool_(True), "runs": 2,
-                                "placement": {"facing": "left/top/center", "offset": None}})
+    result = StageResult(
+        "ok",
+        {
+            "error": np.float64(0.002),
+            "converged": np.bool_(True),
+            "runs": 2,
+            "placement": {"facing": "left/top/center", "offset": None},
+        },
+    )
     assert result.metrics["converged"] is True and type(result.metrics["error"]) is float
     with pytest.raises(TypeError):
         result.metrics["runs"] = 3
@@ -26,7 +33,9 @@ def test_a_metric_that_is_no_reading_is_refused_naming_it():
 
 
 def test_vectors_and_undefined_numbers_are_readings():
-    result = StageResult("ok", {"placement": {"xyz": np.array([0.3, 0.5, 0.45]), "moved": Undefined("no view")}})
+    result = StageResult(
+        "ok", {"placement": {"xyz": np.array([0.3, 0.5, 0.45]), "moved": Undefined("no view")}}
+    )
     assert result.metrics["placement"]["xyz"] == (0.3, 0.5, 0.45)
     assert result.metrics["placement"]["moved"].reason == "no view"
 

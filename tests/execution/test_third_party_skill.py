@@ -76,8 +76,10 @@ def acme(tmp_path, monkeypatch) -> Path:
     dist = tmp_path / "acme_skills-1.0.dist-info"
     dist.mkdir()
     (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: acme-skills\nVersion: 1.0\n")
-    (dist / "entry_points.txt").write_text("[shelfbot.skills]\nhold_still = acme_skills:HoldStill\n"
-                                           "never_pivot = acme_skills:NeverPivot\n")
+    (dist / "entry_points.txt").write_text(
+        "[shelfbot.skills]\nhold_still = acme_skills:HoldStill\n"
+        "never_pivot = acme_skills:NeverPivot\n"
+    )
     monkeypatch.syspath_prepend(str(tmp_path))
     sys.modules.pop("acme_skills", None)
     return module
@@ -95,12 +97,18 @@ def test_a_third_party_stage_runs_in_the_pipeline_through_the_contract(acme, sta
     stages = list(loaded.pipeline.stages)
     after_lift = next(i for i, s in enumerate(stages) if s.name == "lift") + 1
     stages.insert(after_lift, Stage(name="pause", skill="hold_still", params={"duration": 0.3}))
-    loaded = dataclasses.replace(loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages}))
-    result = execute(loaded, plan, tmp_path, registry, backend_factory=lambda task: FakeBackend(task.cell))
+    loaded = dataclasses.replace(
+        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
+    )
+    result = execute(
+        loaded, plan, tmp_path, registry, backend_factory=lambda task: FakeBackend(task.cell)
+    )
     outcome = result.outcomes[0]
     assert outcome.status == SUCCESS, outcome.message
     pause = next(s for s in outcome.stages if s["name"] == "pause")
-    assert pause["status"] == "done" and pause["end"] - pause["start"] == pytest.approx(0.3, abs=0.01)
+    assert pause["status"] == "done" and pause["end"] - pause["start"] == pytest.approx(
+        0.3, abs=0.01
+    )
     metrics = outcome.metrics["stages"]["pause"]
     assert metrics["controlled"] is True and metrics["product"] == "P_B"
     assert metrics["min_f_n"] > 0.5 and metrics["held_for"] == pytest.approx(0.3, abs=0.01)
@@ -110,12 +118,19 @@ def test_the_registry_given_to_run_task_plans_the_pivot_aware_requests(acme, sta
     """With the built-in planner this job plans (`standing`); with acme's alone, R4 is refused."""
     loaded, _ = standing
     registry = SkillRegistry()
-    registry.register(importlib.import_module("acme_skills").NeverPivot, origin="entry point never_pivot")
+    registry.register(
+        importlib.import_module("acme_skills").NeverPivot, origin="entry point never_pivot"
+    )
     for declaration in BUILTIN_SKILLS:
         if declaration.role == "stage":
             registry.declare(declaration)
-    result = run_task(loaded, registry=registry, runs=tmp_path, workers=1,
-                      backend_factory=lambda task: FakeBackend(task.cell))
+    result = run_task(
+        loaded,
+        registry=registry,
+        runs=tmp_path,
+        workers=1,
+        backend_factory=lambda task: FakeBackend(task.cell),
+    )
     attempts = result.plan.jobs[0].attempts
     past_r3 = [a for a in attempts if a.failed_request not in ("R1", "R2", "R3")]
     assert past_r3 and {(a.failed_request, a.reason) for a in past_r3} == {("R4", "acme_refused")}
