@@ -103,13 +103,8 @@ class JobStageContext:
         """Stream a timed joint move through the loop."""
         self.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
 
-    def move_to(
-        self,
-        T_base_goal: np.ndarray,
-        speed: float,
-        angular_speed: float = 0.5,
-        q_hint: np.ndarray | None = None,
-    ) -> JointMove:
+    def move_to(self, T_base_goal: np.ndarray, speed: float, angular_speed: float = 0.5,
+                q_hint: np.ndarray | None = None) -> JointMove:
         """Interpolate the grasp frame from the command to T_base_goal and stream it."""
         move = interpolated_move(
             self.robot, self.loop.command.q, T_base_goal, speed, angular_speed, q_hint
