@@ -227,8 +227,8 @@ def main(out: Path) -> dict:
     held = held_object(product, product.grasp(chosen.grasp))
     settings = loaded.task.planner
     planner = ManipulatorPlanner(robot, World(robot, fixture_boxes(loaded.cell), held),
-                                 PlannerSettings(planner=settings.planner, time_limit=settings.time_limit,
-                                                 seed=settings.seed), rng=np.random.default_rng(settings.seed))
+                                 PlannerSettings.from_config(settings),
+                                 rng=np.random.default_rng(settings.seed))
     q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
     segments = motion_program(planner, q_lift, held)
     run = execute(loaded, out / "runs", with_motions(plan, segments), wrap=PlantProbe)

@@ -22,6 +22,7 @@ import pinocchio as pin
 
 from runner.config.fixture import Box
 from runner.config.placement import CONTACT_ALLOWANCE
+from runner.config.task import ClearanceConfig
 from runner.planning.exceptions import NoHeldObjectError
 from runner.robot import FINGER_JOINTS, PIVOT_JOINT, Robot
 
@@ -35,10 +36,19 @@ _GEOMETRY_SUFFIX = re.compile(r"_\d+$")
 
 @dataclass(frozen=True)
 class Clearance:
-    """Distance the robot links and the held object must keep from the static boxes [m]."""
+    """Distance the robot links and the held object must keep from the static boxes [m].
+
+    The collision world's own: a task's `planner.clearance` (config ClearanceConfig, the edge)
+    becomes one through `from_config`, the only conversion.
+    """
 
     robot: float = 0.0
     held_object: float = 0.0
+
+    @classmethod
+    def from_config(cls, config: ClearanceConfig) -> "Clearance":
+        """The clearance a task asks for on its transfer moves."""
+        return cls(robot=config.robot, held_object=config.held_object)
 
 
 NO_CLEARANCE = Clearance()

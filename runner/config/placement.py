@@ -7,7 +7,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.fixture import Box, Shelf
 from runner.config.object import BoxGeometry, ObjectConfig
-from runner.config.task import Job, StockItem, Target
+from runner.config.task import Job, StockItem, PlaceTarget
 
 # Objects are placed this far above the board: the release drops them a hair, and the planner
 # does not have to thread a zero-clearance pocket [m].
@@ -33,7 +33,7 @@ def product_box(name: str, product: ObjectConfig, T_object: np.ndarray, what: st
     return Box(name, T_object @ T_object_centre, size, what)
 
 
-def T_world_target(cell: CellConfig, target: Target, product: ObjectConfig) -> np.ndarray:
+def T_world_target(cell: CellConfig, target: PlaceTarget, product: ObjectConfig) -> np.ndarray:
     """Place pose of the object frame on a shelf facing or a desk top, tilted about its y-axis (4.4.3)."""
     fixture = cell.fixture(target.fixture)
     shelf = isinstance(fixture, Shelf)
@@ -45,14 +45,14 @@ def T_world_target(cell: CellConfig, target: Target, product: ObjectConfig) -> n
     return T @ tilt
 
 
-def target_words(target: Target | StockItem) -> str:
+def target_words(target: PlaceTarget | StockItem) -> str:
     """A target as a person names it: "facing 'b' of layer 'top' of shelf 's'", or the top of a desk."""
     if target.layer is None:
         return f"the top of {target.fixture!r}"
     return f"facing {target.facing!r} of layer {target.layer!r} of shelf {target.fixture!r}"
 
 
-def at_target(target: Target | StockItem) -> str:
+def at_target(target: PlaceTarget | StockItem) -> str:
     """The target with its preposition: "in facing ..." on a shelf, "on the top of ..." elsewhere."""
     return f"{'in' if target.layer is not None else 'on'} {target_words(target)}"
 

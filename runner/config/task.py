@@ -9,33 +9,44 @@ from pydantic import Field
 from runner.config.file_ref import FileRef, FolderRef
 from runner.config.types import unique_names, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
 
-# The geometric planners the OMPL 2 Python bindings expose.
-PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "AORRTC", "PRM", "PRMstar", "KPIECE1", "BKPIECE1",
-            "LBKPIECE1", "FMT", "BFMT", "BITstar")
+# The geometric planners of the OMPL 2 Python bindings a task may name: the one list, which
+# runner.planning.motion_planner instantiates by name (ompl.geometric.<name>). Not PRM, PRMstar:
+# with the Python termination condition their solve() never returns, idle (they grow the
+# roadmap in a second thread; seen as a deadlock that even time_limit cannot end).
+PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "SORRTstar", "AORRTC",
+            "KPIECE1", "BKPIECE1", "LBKPIECE1", "FMT", "BFMT", "BITstar")
 
 
-class Clearance(StrictModel):
+class ClearanceConfig(StrictModel):
     """Distance kept from the cell on the transfer moves R1 and R4 (4.5) [m].
 
     At execution the arm is still converging onto R4 (exponential reconnection, 4.9) after the
     servo moved the grasp to the product's real pose, so the held product and the wrist run up to
     the servo's correction (~1 cm) off the planned path; with zero clearance they grazed shelves.
     The approach, lift and place moves (R2, R3, R5) start or end in contact and keep none.
+    Planning converts it once into the collision world's `runner.world.Clearance`
+    (`Clearance.from_config`).
     """
 
     held_object: NonNegativeFloat = Field(default=0.01, description="Held product to fixtures [m].")
     robot: NonNegativeFloat = Field(default=0.01, description="Robot links to fixtures and products [m].")
 
 
-class PlannerSettings(StrictModel):
-    """How every motion request of the task is planned."""
+class PlannerConfig(StrictModel):
+    """How every motion request of the task is planned.
+
+    The OMPL request settings in it (planner, iterations, time_limit, seed, pivot_speed) are
+    converted once into `runner.planning.motion_planner.PlannerSettings.from_config`, which every
+    planner of a run uses (the task planner and homing alike).
+    """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
     iterations: int = Field(default=2000, ge=1, description="Planner iterations per request: the reproducible "
                                                             "search budget (same seed, same plan).")
     time_limit: PositiveFloat = Field(default=30.0, description="Wall-clock guard per request against a hung "
                                                                 "search [s]; reaching it is load-dependent.")
-    clearance: Clearance = Field(default_factory=Clearance, description="Clearance on the transfer moves R1, R4.")
+    clearance: ClearanceConfig = Field(default_factory=ClearanceConfig,
+                                       description="Clearance on the transfer moves R1, R4.")
     attempts: int = Field(default=2, ge=1, description="Attempts per request before it fails.")
     selection: Literal["first_feasible", "shortest", "fastest"] = Field(
         default="first_feasible", description="Which grasp's plan is chosen (4.3: the first feasible).")
@@ -49,7 +60,7 @@ class PlannerSettings(StrictModel):
                                   "(runner.robot.PIVOT_SPEED); unset: the robot's.")
 
 
-class Target(StrictModel):
+class PlaceTarget(StrictModel):
     """Where a product goes: a facing of a shelf layer (or the top of a desk)."""
 
     fixture: Name = Field(description="Fixture name in the cell.")
@@ -64,7 +75,7 @@ class Job(StrictModel):
     name: Name = Field(description="Job name, unique in the task.")
     product: Name = Field(description="Product name from the library.")
     pick: Pose = Field(description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b).")
-    place: Target
+    place: PlaceTarget
     sim_offset: Pose | None = Field(
         default=None, description="Simulator only: where the product really stands, T_rough_true, relative to "
                                   "the rough pick pose (what visual servoing has to find).")
@@ -87,7 +98,7 @@ class TaskConfig(StrictModel):
     cell: FileRef = Field(description="Cell YAML, relative to this file.")
     pipeline: FileRef = Field(description="Pipeline YAML, relative to this file.")
     products: list[FolderRef] = Field(min_length=1, description="Product YAML files or folders of them.")
-    planner: PlannerSettings = Field(default_factory=PlannerSettings)
+    planner: PlannerConfig = Field(default_factory=PlannerConfig)
     stock: list[StockItem] = Field(default_factory=list, description="Products already on the shelves.")
     jobs: list[Job] = Field(min_length=1, description="Jobs, executed in order.")
 

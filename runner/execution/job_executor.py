@@ -189,10 +189,9 @@ class JobExecutor:
         """Open the fingers (letting go of anything still held) and return to home along a planned path."""
         self.backend.command_gripper_velocity(OPEN_SPEED)
         loop = ControlLoop(self.backend, self.robot, self.period, trace)
-        s = self.loaded.task.planner
         segment = home_segment(self.robot, World(self.robot, obstacles), loop.command.q,
                                np.asarray(self.loaded.cell.robot.home, float), ctx_opening,
-                               PlannerSettings(planner=s.planner, time_limit=s.time_limit, seed=s.seed))
+                               PlannerSettings.from_config(self.loaded.task.planner))
         if segment is not None:
             path = PlannedPath([segment])
             loop.follow(path, path.duration)

@@ -9,13 +9,13 @@ TILT_TOLERANCE of the requested tilt are what was asked for; a fall, or any othe
 from __future__ import annotations
 
 from runner.api.observations import BackendEvent
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.execution.exceptions import JobFailure, PlacedOffFacingFailure, PlacedTiltedFailure
 
 TILT_TOLERANCE = 0.1  # resting tilt [rad] accepted off upright or off the requested lean (~6 deg)
 
 
-def facing_name(target: Target) -> str | None:
+def facing_name(target: PlaceTarget) -> str | None:
     """'shelf/layer/facing' of a shelf target (the backend's facing names), None for a desk top."""
     if target.layer is None or target.facing is None:
         return None
@@ -47,7 +47,7 @@ def _number(placement: dict, key: str) -> float:
     return float(value) if isinstance(value, (int, float)) else float("nan")
 
 
-def tilt_failure(target: Target, placement: dict, now: float,
+def tilt_failure(target: PlaceTarget, placement: dict, now: float,
                  tolerance: float = TILT_TOLERANCE) -> PlacedTiltedFailure | None:
     """PlacedTilted unless the product rests upright or leans within `tolerance` [rad] of the asked tilt."""
     state = placement.get("state", "upright" if placement.get("upright", False) else "fallen")
@@ -60,7 +60,7 @@ def tilt_failure(target: Target, placement: dict, now: float,
                                f"(on {placement.get('leaning_on')})", now, **placement)
 
 
-def placement_failure(target: Target, placement: dict, now: float) -> JobFailure | None:
+def placement_failure(target: PlaceTarget, placement: dict, now: float) -> JobFailure | None:
     """PlacedTilted / PlacedOffFacing unless the product rests as asked (upright or leaning) in the target's facing."""
     facing = facing_name(target)
     if not placement:
@@ -74,7 +74,7 @@ def placement_failure(target: Target, placement: dict, now: float) -> JobFailure
     return None
 
 
-def push_failure(target: Target, push: dict, now: float) -> JobFailure | None:
+def push_failure(target: PlaceTarget, push: dict, now: float) -> JobFailure | None:
     """After the push: PlacedTilted if it tipped the product, PlacedOffFacing if it left the facing
     (deeper in it is the point of the push; the facing's slot is wider than the placement tolerance)."""
     if not push:

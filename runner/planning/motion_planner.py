@@ -19,24 +19,35 @@ from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
 
+from runner.config.task import PLANNERS, PlannerConfig
 from runner.planning.exceptions import NoPathError, UnknownPlannerError
 
-PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "BKPIECE1", "LBKPIECE1",
-            "BITstar", "AORRTC", "FMT", "BFMT", "InformedRRTstar", "SORRTstar")
+_TASK_DEFAULT = PlannerConfig()  # a task without `planner:` keys: the defaults' one definition
 
 
 @dataclass(frozen=True)
 class PlannerSettings:
     """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes,
-    and the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED)."""
+    and the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED).
 
-    planner: str = "RRTConnect"
-    iterations: int = 2000
-    time_limit: float = 30.0
+    The request settings inside the planner: a task's `planner:` (config PlannerConfig, the edge)
+    becomes one through `from_config`, the only conversion; check_step and simplify_passes are
+    the engine's own; the others default to a task's defaults.
+    """
+
+    planner: str = _TASK_DEFAULT.planner
+    iterations: int = _TASK_DEFAULT.iterations
+    time_limit: float = _TASK_DEFAULT.time_limit
     check_step: float = 0.02
     simplify_passes: int = 2
-    seed: int = 0
-    pivot_speed: float | None = None
+    seed: int = _TASK_DEFAULT.seed
+    pivot_speed: float | None = _TASK_DEFAULT.pivot_speed
+
+    @classmethod
+    def from_config(cls, config: PlannerConfig) -> "PlannerSettings":
+        """The request settings of a task's `planner:` block."""
+        return cls(planner=config.planner, iterations=config.iterations,
+                   time_limit=config.time_limit, seed=config.seed, pivot_speed=config.pivot_speed)
 
 
 class IterationBudget:

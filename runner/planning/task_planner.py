@@ -220,10 +220,9 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
     """One problem per grasp of the product."""
     T = T_base_world(cell)
     s = task.planner
-    settings = PlannerSettings(planner=s.planner, iterations=s.iterations, time_limit=s.time_limit, seed=s.seed,
-                               pivot_speed=s.pivot_speed)
+    settings = PlannerSettings.from_config(s)
     place = T @ T_world_target(cell, job.place, product)
-    clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
+    clearance = Clearance.from_config(s.clearance)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
                          s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance, pivot_aware)
             for grasp in product.grasps]

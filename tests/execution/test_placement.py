@@ -10,7 +10,7 @@ import pytest
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.fixture import BoxFixture
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.config.types import Pose
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
 from runner.execution.placement import TILT_TOLERANCE, facing_name, last_placement, placement_failure
@@ -49,12 +49,12 @@ def test_a_product_released_tilted_falls_over_and_is_reported_tilted(shipped) ->
     backend.command_gripper_velocity(0.05)
     backend.advance(0.5)
     placement = last_placement(backend.events(), since)
-    failure = placement_failure(Target(fixture="stand"), placement, backend.time())
+    failure = placement_failure(PlaceTarget(fixture="stand"), placement, backend.time())
     assert isinstance(failure, PlacedTiltedFailure) and failure.data["tilt"] > 0.15
 
 
 def test_an_upright_product_beside_its_facing_is_off_facing() -> None:
-    target = Target(fixture="left_shelf", layer="top", facing="center")
+    target = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
     placement = {"upright": True, "tilt": 0.01, "facing": facing_name(target), "offset": 0.03, "on_facing": False}
     assert isinstance(placement_failure(target, placement, 1.0), PlacedOffFacingFailure)
     assert placement_failure(target, {**placement, "offset": 0.004, "on_facing": True}, 1.0) is None
@@ -62,13 +62,14 @@ def test_an_upright_product_beside_its_facing_is_off_facing() -> None:
 
 @pytest.mark.parametrize("facing", ["right_shelf/top/left", None])
 def test_no_place_event_at_all_is_off_facing(facing) -> None:
-    target = Target(fixture="right_shelf", layer="top", facing="left") if facing else Target(fixture="desk")
+    shelf = PlaceTarget(fixture="right_shelf", layer="top", facing="left")
+    target = shelf if facing else PlaceTarget(fixture="desk")
     assert isinstance(placement_failure(target, {}, 2.0), PlacedOffFacingFailure)
 
 
 def test_a_product_released_away_from_any_facing_is_off_facing_not_a_crash() -> None:
     """The scene reports no facing and no offset when nothing is near: still a named failure."""
-    target = Target(fixture="left_shelf", layer="top", facing="center")
+    target = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
     placement = {"upright": True, "tilt": 0.0, "facing": None, "offset": None, "on_facing": False}
     failure = placement_failure(target, placement, 3.0)
     assert isinstance(failure, PlacedOffFacingFailure) and "nan m from the centre" in str(failure)
@@ -108,7 +109,7 @@ def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilt
                                                    ("leaning", 0.3, 0.0, False)])
 def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(state, tilt, asked,
                                                                                            ok) -> None:
-    target = Target(fixture="left_shelf", layer="top", facing="center", tilt=asked)
+    target = PlaceTarget(fixture="left_shelf", layer="top", facing="center", tilt=asked)
     placement = {"state": state, "tilt": tilt, "upright": state == "upright", "facing": facing_name(target),
                  "offset": 0.001, "on_facing": True}
     failure = placement_failure(target, placement, 1.0)

@@ -7,6 +7,7 @@ import time
 import numpy as np
 import pytest
 
+from runner.config.task import PLANNERS, PlannerConfig
 from runner.planning.exceptions import GoalInCollisionError, NoPathError, UnknownPlannerError, UnreachablePoseError
 from runner.planning.ik import ik_solutions
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
@@ -121,3 +122,25 @@ def test_path_constraint_holds_on_every_state_of_the_plan(robot):
     planner = ManipulatorPlanner(robot, world, PlannerSettings(seed=1), rng=np.random.default_rng(1))
     segment = planner.plan(start, T_goal, Target.GRIPPER, Model.STANDARD, [box]).segment
     assert all(box(robot, robot.full_q(q)) for q in segment.q)
+
+
+@pytest.mark.parametrize("name", PLANNERS)
+def test_every_planner_a_task_may_name_finds_a_way_around_a_wall(name):
+    lower, upper = -np.ones(2), np.ones(2)
+    wall = lambda x: not (abs(x[0]) < 0.05 and x[1] < 0.5)  # noqa: E731  a wall from below to y = 0.5
+    start, goal = np.array([-0.5, 0.0]), np.array([0.5, 0.0])
+    settings = PlannerSettings.from_config(PlannerConfig(planner=name, seed=1))
+    path = plan_joint_path(wall, lower, upper, start, [goal], settings)
+    assert np.allclose(path[0], start) and np.allclose(path[-1], goal)
+    assert np.max(path[:, 1]) > 0.45  # over the wall's end, not through it
+
+
+def test_a_task_s_planner_block_becomes_the_request_settings_field_by_field():
+    config = PlannerConfig(planner="BITstar", iterations=77, time_limit=3.0, seed=5, pivot_speed=0.4)
+    settings = PlannerSettings.from_config(config)
+    assert (settings.planner, settings.iterations, settings.time_limit, settings.seed,
+            settings.pivot_speed) == ("BITstar", 77, 3.0, 5, 0.4)
+
+
+def test_the_request_settings_default_to_a_task_s_defaults():
+    assert PlannerSettings.from_config(PlannerConfig()) == PlannerSettings()

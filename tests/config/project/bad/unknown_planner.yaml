@@ -1,0 +1,9 @@
+# expect: 7:20: planner.planner: Input should be
+kind: task
+name: unknown_planner
+cell: ../cells/cell.yaml
+pipeline: ../tasks/pipelines/pipe.yaml
+products: [../objects]
+planner: {planner: PRM}
+jobs:
+  - {name: one, product: box, pick: {xyz: [0.5, 0, 0.04]}, place: {fixture: desk}}
