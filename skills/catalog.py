@@ -15,6 +15,7 @@ from pydantic import Field
 
 from runner.config.types import PositiveFloat, StrictModel
 from runner.registry import SkillDeclaration
+from skills.safety_gain import STATIC_SAFETY_GAIN
 
 DEFAULT_FILTER = "thesis"  # slipping avoidance's C_d; why: skills.slipping_avoidance
 
@@ -55,7 +56,7 @@ class InterpolatedMoveParams(StrictModel):
 class SlippingAvoidanceParams(StrictModel):
     """The parameters of a `slipping_avoidance` stage."""
 
-    k_s: PositiveFloat = Field(default=1.1,
+    k_s: PositiveFloat = Field(default=STATIC_SAFETY_GAIN,
                                description="Static safety gain k_s on f_nLS (3.50) [-].")
     dynamic_filter: Literal["thesis", "deployed"] = Field(
         default=DEFAULT_FILTER,

@@ -11,6 +11,7 @@ from skills.contact.contact_params import ContactParams
 from skills.contact.exceptions import ContactModelError
 from skills.contact.grasp_estimator import GraspEstimate
 from skills.contact.slipping_avoidance_controller import SlippingAvoidanceController, clamp
+from skills.safety_gain import STATIC_SAFETY_GAIN
 
 
 class PivotingMode(Enum):
@@ -27,7 +28,7 @@ class PivotingConfig:
     cor_limit [-] |c~| bound for object pivoting (3.6.1); torque_zero [N m] for gripper
     pivoting (3.6.2, FACTS 0.005); f_min, f_max [N] command limits."""
 
-    k_s: float = 1.1
+    k_s: float = STATIC_SAFETY_GAIN
     time_constant: float = 0.5
     reach_tolerance: float = 0.05
     cor_limit: float = 1.0

@@ -8,17 +8,18 @@ from typing import NamedTuple
 from skills.contact.discrete_transfer_function import DiscreteTransferFunction
 from skills.contact.exceptions import ContactModelError
 from skills.contact.grasp_estimator import GraspEstimate
+from skills.safety_gain import STATIC_SAFETY_GAIN
 
 
 @dataclass(frozen=True)
 class SlippingAvoidanceConfig:
-    """k_s [-] (FACTS 1.1); C_d = k_d (s+z_d)/(s+p_d), k_d [N s/rad], z_d, p_d [rad/s] (Section 3.5.1).
+    """k_s [-] (skills.safety_gain); C_d = k_d (s+z_d)/(s+p_d), k_d [N s/rad], z_d, p_d [rad/s] (Section 3.5.1).
 
     f_min, f_max [N] bound the command (FACTS: 1 N minimum, 10 N per finger in use);
     dynamic_max [N] bounds |C_d omega_hat| (FACTS: the deployed loop saturated it at 10 N).
     """
 
-    k_s: float = 1.1
+    k_s: float = STATIC_SAFETY_GAIN
     k_d: float = 10.0
     z_d: float = 250.0
     p_d: float = 7.0

@@ -11,6 +11,7 @@ from skills.contact.exceptions import ContactModelError
 from skills.contact.grasp_estimator import GraspEstimate
 from skills.contact.pivoting_controller import Feasibility, object_pivoting_feasibility
 from skills.contact.slipping_avoidance_controller import clamp
+from skills.safety_gain import STATIC_SAFETY_GAIN
 
 
 @dataclass(frozen=True)
@@ -22,7 +23,7 @@ class VelocityControlConfig:
     t12: float = 8.681
     t21: float = 5.081e-1
     t22: float = 7.53e-2
-    k_s: float = 1.1
+    k_s: float = STATIC_SAFETY_GAIN
     f_min: float = 1.0
     f_max: float = 10.0
     cor_limit: float = 1.0  # |c~| bound: (3.57)-(3.58) assume |c~| << 1 (object pivoting, 3.6.1)
