@@ -27,7 +27,6 @@ from skills.interpolated_move import stream_move
 
 CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
-PAD_RADIUS = 0.025  # the fingertip pads' radius: the closed hand's front, ahead of the grasp origin [m]
 PAD_HALF_LENGTH = 0.01  # half the two closed pads' thickness along the grasp axis [m]
 HEIGHT_STEP = 0.01  # the push height is raised by this until the hand clears the shelf [m]
 # The fingers close only this far [m] before the face: a product that rocked back upright towards the
@@ -36,7 +35,10 @@ CLOSING_CLEARANCE = 0.01
 
 
 class PushGeometry:
-    """Where the push goes, in the base frame: T_base_slot (4, 4) of the target, the product's front face."""
+    """Where the push goes, in the base frame: T_base_slot (4, 4) of the target, the product's front face.
+
+    pad_radius [m]: the cell's `pad.radius`, the closed hand's front ahead of the grasp origin.
+    """
 
     def __init__(self, ctx: StageContext) -> None:
         target, cell = ctx.job.place, ctx.cell
@@ -44,11 +46,13 @@ class PushGeometry:
         self.T_base_slot = T_base_world(cell) @ T_world_slot
         self.depth = -self.T_base_slot[:3, 0]  # into the facing, unit (3,)
         self.size = product_size(ctx.product)
+        self.pad_radius = cell.pad.radius
 
     def front(self, T_base_grasp: np.ndarray) -> float:
         """How far the closed pads reach ahead of the grasp origin along the push direction [m]."""
         along_axis = abs(float(T_base_grasp[:3, 2] @ self.depth))
-        return PAD_RADIUS * float(np.sqrt(max(1.0 - along_axis ** 2, 0.0))) + PAD_HALF_LENGTH * along_axis
+        across = float(np.sqrt(max(1.0 - along_axis ** 2, 0.0)))
+        return self.pad_radius * across + PAD_HALF_LENGTH * along_axis
 
     def gap(self, T_base_grasp: np.ndarray) -> float:
         """How far [m] the closed pads' front is before the front face of the product upright on the slot."""

@@ -11,7 +11,6 @@ from scipy.optimize import brentq, curve_fit
 from skills.contact.exceptions import ContactModelError
 from skills.contact.pressure import xi_nu
 
-PAD_RADIUS = 0.025  # [m] hemispherical SUNTouch pad (appendix B)
 _K_SEARCH_MAX = 1e4  # beyond this xi_k nu_k equals 1/3 to 1e-4: the uniform limit
 
 
@@ -39,8 +38,9 @@ class RubFit(NamedTuple):
     beta_A: float
 
 
-def radius_from_penetration(delta_z: np.ndarray, pad_radius: float = PAD_RADIUS) -> np.ndarray:
-    """rho = sqrt(2 r_p dz - dz^2) [m] for a penetration dz [m] of a spherical pad, eq. (B.1)."""
+def radius_from_penetration(delta_z: np.ndarray, pad_radius: float) -> np.ndarray:
+    """rho = sqrt(2 r_p dz - dz^2) [m] for a penetration dz [m] of a spherical pad of radius
+    r_p = pad_radius [m] (the cell's `pad.radius`), eq. (B.1)."""
     dz = np.asarray(delta_z, dtype=float)
     return np.sqrt(np.clip(2.0 * pad_radius * dz - dz * dz, 0.0, None))
 

@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.identification import (PAD_RADIUS, fit_pressure_shape, fit_radius_model,
-                                           fit_rub, k_from_xi_nu, radius_from_penetration)
+from runner.config.cell import PadConfig
+from skills.contact.identification import (fit_pressure_shape, fit_radius_model, fit_rub,
+                                           k_from_xi_nu, radius_from_penetration)
 from skills.contact.pressure import xi_nu
 
 DELTA, GAMMA = 0.004824, 0.2545
+PAD_RADIUS = PadConfig().radius  # a cell's pad unless it says otherwise [m]
 
 
 def test_delta_and_gamma_are_recovered_from_penetration_samples_b1():
@@ -19,7 +21,7 @@ def test_delta_and_gamma_are_recovered_from_penetration_samples_b1():
     f_n = np.linspace(0.5, 20.0, 60)
     rho = DELTA * f_n**GAMMA
     delta_z = PAD_RADIUS - np.sqrt(PAD_RADIUS**2 - rho**2)  # inverse of (B.1)
-    measured = radius_from_penetration(delta_z + rng.normal(0.0, 2e-6, delta_z.shape))
+    measured = radius_from_penetration(delta_z + rng.normal(0.0, 2e-6, delta_z.shape), PAD_RADIUS)
     fit = fit_radius_model(f_n, measured)
     assert fit.delta == pytest.approx(0.004824, rel=5e-3)
     assert fit.gamma == pytest.approx(0.2545, rel=5e-3)
