@@ -1,4 +1,15 @@
-"""Joint path that moves a frame along the SE(3) geodesic between two poses (IK continuation)."""
+"""Joint path that moves a frame along the SE(3) geodesic between two poses (IK continuation).
+
+The planner's Cartesian path, apart on purpose from the execution-time move
+(runner.execution.cartesian_interpolation): this one is geometric (waypoints ANGLE_STEP,
+LINEAR_STEP apart, untimed: the planner times the whole request with TOPPRA afterwards), moves
+any frame with any active joints (the augmented model's virtual pivot too), checks each
+waypoint's validity (collisions, path constraints) and refuses a jump to another IK branch,
+so a pivot or retreat it returns is collision-free. The execution-time move is timed per sample
+from the arm's measured start and checks no collisions. With a rotation the pose curves differ
+(here the screw motion exp(s log(T_start⁻¹ T_goal)), there linear + slerp as 4.8 states); at
+fixed orientation both are the same straight line.
+"""
 
 from __future__ import annotations
 
