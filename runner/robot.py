@@ -29,6 +29,8 @@ DEFAULT_ACCELERATION = (3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0)
 PIVOT_LIMIT = np.pi
 # Pivoting is driven by gravity at low grasp force; the planner never asks for more [rad/s].
 PIVOT_SPEED = 1.0
+# Angular acceleration allowed to the virtual joint when timing a pivoting segment [rad/s^2].
+PIVOT_ACCELERATION = 2.0
 
 
 class JointIndex(NamedTuple):

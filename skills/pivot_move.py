@@ -18,14 +18,12 @@ from runner.planning.timing import time_path
 from runner.planning.trajectory_check import check_timed_path
 from runner.registry import skill
 from skills.catalog import PivotMoveParams
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+from runner.robot import GRASP_FRAME, PIVOT_ACCELERATION, PIVOT_SPEED, hanging_angle, rot_z
 
 # FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
 VERTICAL_PIVOT_THRESHOLD = 0.05
 # Pivoting needs a gravity torque about the grasp axis: CoM at least this far from it [m].
 MIN_COM_DISTANCE = 0.01
-# Angular acceleration allowed to the virtual joint when timing a pivoting segment [rad/s^2].
-PIVOT_ACCELERATION = 2.0
 # Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
 GRIPPER_PIVOT_CANDIDATES = 4
 # Gripper pivot turns tried first [rad]: at f_nP the object trails the turning gripper by the angle

@@ -21,13 +21,12 @@ from runner.planning.path_constraint import GraspAxisTilt
 from runner.planning.segment import Segment
 from runner.planning.timing import densify, time_path
 from runner.planning.trajectory_check import check_timed_path
-from runner.robot import GRASP_FRAME, PIVOT_SPEED, hanging_angle, rot_z
+from runner.robot import GRASP_FRAME, PIVOT_ACCELERATION, PIVOT_SPEED, hanging_angle, rot_z
 
 # Section 4.1: below this virtual-joint speed the slipping avoidance is active [rad/s].
 SWITCH_THRESHOLD = 0.01
 # The grasp axis may tilt this far from horizontal, so the hanging object stays near vertical [rad].
 MAX_AXIS_TILT = 0.35
-PIVOT_ACCELERATION = 2.0  # [rad/s^2]
 
 
 class Switch(NamedTuple):
