@@ -28,7 +28,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from experiment_run import (ExampleRun, PlantProbe, command_line, execute, load, modality_sequences,  # noqa: E402
                             run_selected)
-from runner.planning.cell_scene import T_base_world  # noqa: E402
 from runner.robot import Robot  # noqa: E402
 
 GRIPPER_PIVOT, OBJECT_PIVOT = "gripper_pivot", "vertical_object_pivot"

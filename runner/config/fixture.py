@@ -113,7 +113,7 @@ class Shelf(StrictModel):
         for layer in self.layers:
             if layer.name == name:
                 return layer
-        raise KeyError(f"shelf {self.name!r} has no layer {name!r}; layers: {[l.name for l in self.layers]}")
+        raise KeyError(f"shelf {self.name!r} has no layer {name!r}; layers: {[each.name for each in self.layers]}")
 
     def clearance(self, layer_name: str) -> float:
         """Free height above a layer's board up to the next board or the shelf top [m]."""

@@ -33,7 +33,7 @@ def _target_issues(src: YamlSource, path: DataPath, cell: CellConfig, fixture: s
             return [src.issue(path + ("layer" if layer else "facing",),
                               f"fixture {fixture!r} is a {target.type}; only shelves have layers and facings")]
         return []
-    layers = [l.name for l in target.layers]
+    layers = [each.name for each in target.layers]
     if layer not in layers:
         what = "missing layer" if layer is None else f"unknown layer {layer!r}"
         return [src.issue(path + ("layer",), f"{what} of shelf {fixture!r}; layers: {', '.join(layers)}")]

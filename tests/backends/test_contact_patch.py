@@ -15,7 +15,7 @@ from runner.backends.sim.contact_patch import (PadParams, contact_radius, force_
 def test_pressure_2_23_integrates_to_the_normal_force() -> None:
     """int p dA = f_n: xi_k of (2.25) normalises (1 - r~^k)^(1/k) over the unit disk."""
     for k in (2.0, 4.0, 10.0):
-        integral = quad(lambda r: 2 * math.pi * r * float(pressure_shape(r, k)), 0, 1)[0]
+        integral = quad(lambda r, k=k: 2 * math.pi * r * float(pressure_shape(r, k)), 0, 1)[0]
         assert xi_k(k) / math.pi * integral == pytest.approx(1.0, rel=1e-6)
 
 

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from skills.contact.limit_surface import LimitSurface, LimitSurfaceCache, sigma_abs_of_wrench
+from skills.contact.limit_surface import LimitSurfaceCache, sigma_abs_of_wrench
 
 
 @pytest.mark.parametrize("k", [2.0, 4.0, math.inf])

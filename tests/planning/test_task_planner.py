@@ -15,7 +15,7 @@ from runner.dry_run import summary
 from runner.planning.cell_scene import fixture_boxes, held_object
 from runner.planning.task_plan import object_poses
 from runner.planning.task_planner import plan_task
-from runner.robot import DEFAULT_URDF, GRASP_FRAME, Robot
+from runner.robot import DEFAULT_URDF, Robot
 from runner.world import Clearance, World
 
 HOME = [0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0]

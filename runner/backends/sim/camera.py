@@ -162,7 +162,6 @@ class Camera:
 
     def render(self, T_world_camera: np.ndarray, scene, time: float, frame: str) -> RGBDImage:
         """One noisy RGB-D frame of the scene's fixtures and products."""
-        p = self.params
         rgb, depth = self._scratch.rgb, self._scratch.depth
         np.copyto(rgb, self._scratch.background)  # a copy: 100x the broadcast of BACKGROUND
         depth.fill(np.inf)
