@@ -6,7 +6,8 @@ Each experiment is a task under examples/tasks/pick_and_place/, planned by the t
 and executed by the executor on the simulator. Reported per experiment: the planned modality
 sequence of every request R1..R5 (Algorithm 1's branch and m_i1..m_iN), which request holds the
 pivot, whether that is the one the thesis reports, and where the simulated physics left the product
-after the fingers opened (the scene's "place" event: facing, offset, tilt). Writes DIR/metrics.json.
+after the fingers opened (the scene's "place" event: facing, offset, tilt), beside the camera's
+verdict (`inspections`, `verdict_matches_truth`). Writes DIR/metrics.json.
 
 Where the pivot happens. In 4.4 R4 is always a fixed grasp (m_41 = 0) and the pivots of exp. 1 and 3
 are in R5, at the pre-place. The task planner defers a vertical object pivot that Algorithm 1 would do
@@ -46,14 +47,14 @@ def never_pivots(sequences: dict) -> bool:
 
 def grasped_from_above(run: ExampleRun) -> bool:
     """At the grasp (end of R2) the approach axis x of the grasp frame points down (within 25°)."""
-    robot = Robot.load(run.loaded.cell.robot.urdf)
+    robot = Robot.from_cell(run.loaded.cell)
     q = next(r for r in run.plan.jobs[0].chosen.requests if r.name == "R2").segments[-1].q_end
     return bool(robot.T_world_grasp(q)[2, 0] < -np.cos(np.radians(25.0)))
 
 
 def camera_below_grasp(run: ExampleRun) -> bool:
     """At the end of R5 (the place) the eye-in-hand camera is below the grasp frame (camera upside down)."""
-    robot = Robot.load(run.loaded.cell.robot.urdf)
+    robot = Robot.from_cell(run.loaded.cell)
     q = robot.full_q(run.plan.jobs[0].chosen.requests[-1].segments[-1].q_end)
     cell = run.loaded.cell
     return bool(robot.frame_pose(q, cell.robot.camera_frame)[2, 3] < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3])
@@ -154,6 +155,8 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
             **physics, "placed_in_facing": bool(placed.get("on_facing")) and
             placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
             and not physics["drops_before_release"],
+            "verdict_matches_truth": outcome.verdict_matches_truth,
+            "inspections": [i.to_dict() for i in outcome.inspections],
             "pivots": outcome.metrics.get("pivots", []), "max_f_n": outcome.metrics.get("max_f_n"),
             "planned_pivot_turn": planned_turn(job), "in_hand_turn": in_hand_turn(run, placed.get("time", float("inf"))),
             "servo_correction": outcome.metrics.get("object_pose_correction", []),

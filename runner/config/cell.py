@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
@@ -12,11 +12,38 @@ from runner.config.types import unique_names, IDENTITY_POSE, Name, NonNegativeFl
 
 
 class RobotConfig(StrictModel):
-    """The arm and the frames the planner and executor use."""
+    """The arm and the frames the planner and executor use.
+
+    The joints and hand links are required, not derived from the URDF: `arm_joints` fixes the order
+    of `home` and of every joint vector the engine reports, which a URDF's tree does not say to
+    the user writing `home`; and a URDF may hold more than the arm (a rail, a pan-tilt camera, a
+    second arm), where a guess would silently drive the wrong joints. Named, each is checked
+    against the URDF by `validate`, which lists the valid names.
+    """
 
     urdf: FileRef = Field(description="URDF of arm + gripper + camera, relative to this file.")
     base: Pose = Field(default=IDENTITY_POSE, description="T_world_base of the robot base [m, rad].")
+    arm_joints: list[str] = Field(min_length=1, description="The arm's URDF joints, base to flange: the "
+                                  "order of `home` and of every joint vector (one coordinate each).")
+    finger_joints: list[str] = Field(min_length=1, description="The gripper's prismatic URDF finger "
+                                     "joints, each at half the opening.")
+    hand_links: list[str] = Field(min_length=1, description="URDF links of the hand (palm, fingers, "
+                                  "pads, camera) whose collision shapes touch products in the simulator.")
+    pad_links: list[str] = Field(min_length=1, description="URDF links of the fingertip pads, whose "
+                                 "rubber grips a product with its own friction.")
+    acceleration_limits: list[PositiveFloat] = Field(min_length=1, description="Acceleration limit "
+                                                     "per arm joint [rad/s^2] (URDFs carry none).")
     home: list[float] = Field(min_length=1, description="Home joint configuration, one value per arm joint [rad].")
+
+    @field_validator("arm_joints", "finger_joints")
+    @classmethod
+    def _distinct_joints(cls, names: list[str], info: ValidationInfo) -> list[str]:
+        """Each joint drives one coordinate: none named twice, no finger among the arm joints."""
+        arm = info.data.get("arm_joints", []) if info.field_name == "finger_joints" else []
+        twice = sorted({n for n in names if names.count(n) > 1 or n in arm})
+        if twice:
+            raise ValueError(f"{', '.join(twice)} named twice (in arm_joints or finger_joints)")
+        return names
     grasp_frame: str = Field(default="grasp_frame", description="URDF frame between the pads; z = actuation axis.")
     camera_frame: str = Field(default="camera_optical_frame", description="URDF frame of the eye-in-hand camera.")
 

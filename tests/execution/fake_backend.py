@@ -3,7 +3,8 @@
 Perfect joint tracking; a gripper whose width follows velocity commands and which, given a force
 set-point, closes until the pads meet the product and then squeezes with exactly that force;
 tactile wrenches from a trivial model of the held product (the squeeze, and each pad carrying
-half the weight); a camera that returns a blank frame; a scene of products the runner stages
+half the weight); a depth camera that ray-casts the products' boxes (no texture, no noise, no
+fixtures: the inspection ignores points on fixtures anyway); a scene of products the runner stages
 (a `SceneBackend`), picked when the pads close on one, placed where the hand lets go, reported
 as "pick" and "place" events. It records its lifecycle calls in `calls`, and can be told to go
 into a fault at a given time.
@@ -26,7 +27,7 @@ class FakeBackend:
     """The contract's Backend (lifecycle, clock, arm, gripper, fingers, camera, events) and SceneBackend."""
 
     def __init__(self, cell, seed: int = 0, fault_at: float | None = None) -> None:
-        self.cell, self.robot = cell, Robot.load(cell.robot.urdf)
+        self.cell, self.robot = cell, Robot.from_cell(cell)
         self.joint_names = tuple(f"joint_{i}" for i in range(len(cell.robot.home)))
         self.q = np.asarray(cell.robot.home, float)
         self.v = np.zeros_like(self.q)
@@ -101,8 +102,22 @@ class FakeBackend:
     def rgbd(self) -> RGBDImage:
         c = self.cell.camera
         intrinsics = Intrinsics(c.fx, c.fy, c.cx, c.cy, c.width, c.height)
-        return RGBDImage(np.zeros((c.height, c.width, 3), np.uint8), np.zeros((c.height, c.width), np.float32),
-                         intrinsics, self.cell.robot.camera_frame, self.t)
+        u, v = np.meshgrid(np.arange(c.width) + 0.5, np.arange(c.height) + 0.5)
+        rays = np.stack([(u - c.cx) / c.fx, (v - c.cy) / c.fy, np.ones_like(u)], -1).reshape(-1, 3)
+        depth = np.full(len(rays), np.inf)
+        T_world_camera = self.T_world_frame(self.cell.robot.camera_frame)
+        for name, (product, _) in self.products.items():
+            depth = np.minimum(depth, _box_depth(T_world_camera, self.T_world_object(name), product, rays))
+        depth[~np.isfinite(depth)] = 0.0  # no return
+        rgb = np.zeros((c.height, c.width, 3), np.uint8)
+        return RGBDImage(rgb, depth.reshape(c.height, c.width).astype(np.float32), intrinsics,
+                         self.cell.robot.camera_frame, self.t)
+
+    def T_world_object(self, name: str) -> np.ndarray:
+        """Where a product is now: in the hand while held, else where it was put (4, 4)."""
+        if self.held is not None and self.held[0] == name:
+            return self.T_world_grasp() @ self.held[1]
+        return self.products[name][1]
 
     def events(self) -> list[BackendEvent]:
         return list(self._events)
@@ -116,8 +131,11 @@ class FakeBackend:
 
     def T_world_grasp(self) -> np.ndarray:
         """The grasp frame in the world (4, 4) at the measured joints."""
-        T_base_grasp = self.robot.frame_pose(self.robot.full_q(self.q), self.cell.robot.grasp_frame)
-        return self.cell.robot.base.matrix() @ T_base_grasp
+        return self.T_world_frame(self.cell.robot.grasp_frame)
+
+    def T_world_frame(self, frame: str) -> np.ndarray:
+        """A robot frame in the world (4, 4) at the measured joints."""
+        return self.cell.robot.base.matrix() @ self.robot.frame_pose(self.robot.full_q(self.q), frame)
 
     def _squeeze(self) -> None:
         """Close on the product between the pads (picking it), or on nothing."""
@@ -160,3 +178,21 @@ class FakeBackend:
         tilt = float(np.arccos(np.clip(T_world_object[2, 2], -1.0, 1.0)))
         return {"state": "upright", "upright": True, "tilt": tilt, "facing": facing,
                 "offset": offsets[facing], "on_facing": offsets[facing] < ON_FACING}
+
+
+def _box_depth(T_world_camera: np.ndarray, T_world_object: np.ndarray, product, rays: np.ndarray
+               ) -> np.ndarray:
+    """Depth [m] along the optical axis where each ray (n, 3), z = 1, first meets the product's box.
+
+    Slab test in the box frame (its centre half a height above the object frame's bottom face).
+    """
+    size = np.asarray(product.geometry.size, float)
+    T_box_camera = np.linalg.solve(T_world_object, T_world_camera)
+    origin = T_box_camera[:3, 3] - [0.0, 0.0, size[2] / 2]
+    directions = rays @ T_box_camera[:3, :3].T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (-size / 2 - origin) / directions
+        t2 = (size / 2 - origin) / directions
+    near = np.nanmax(np.minimum(t1, t2), axis=1)
+    far = np.nanmin(np.maximum(t1, t2), axis=1)
+    return np.where((near <= far) & (near > 0.0), near, np.inf)

@@ -13,13 +13,14 @@ from runner.planning.motion_planner import PlannerSettings
 from runner.robot import Robot
 from runner.world import World
 from tests.planning import scenes
+from tests.shipped import shipped_robot
 
 OPENING = 0.04  # [m]
 
 
 @pytest.fixture(scope="module")
 def robot() -> Robot:
-    return Robot.load()
+    return shipped_robot()
 
 
 @pytest.fixture(scope="module")
