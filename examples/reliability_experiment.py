@@ -27,7 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, write_metrics  # noqa: E402
-from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move  # noqa: E402
+from runner.execution.timed_cartesian_move import InterpolationError, interpolated_move  # noqa: E402
 from runner.planning.cell_scene import fixture_boxes  # noqa: E402
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402

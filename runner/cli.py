@@ -18,7 +18,7 @@ from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
 from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
-from runner.validation_report import FORMATS, display_path, format_issues
+from runner.config.issue_report import FORMATS, display_path, format_issues
 
 EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130, 143)
 EXIT_INTERRUPTED = exit_code("SIGINT")  # Ctrl-C, also at a terminal question

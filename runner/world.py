@@ -21,7 +21,7 @@ import numpy as np
 import pinocchio as pin
 
 from runner.config.fixture import Box
-from runner.config.placement import CONTACT_ALLOWANCE
+from runner.config.product_box import CONTACT_ALLOWANCE
 from runner.config.task import ClearanceConfig
 from runner.planning.exceptions import NoHeldObjectError
 from runner.robot import PIVOT_JOINT, Robot

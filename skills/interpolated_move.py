@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import JointMove, interpolated_move
+from runner.execution.timed_cartesian_move import JointMove, interpolated_move
 from runner.execution.joint_reference import spline_state
 from runner.execution.stage_context import StageContext, StageResult
 from runner.registry import skill

@@ -8,7 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
-from runner.planning.cartesian_path import cartesian_path
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import GoalRejectedError, PathCheckError, PivotNotOfferedError, PlanningError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint

@@ -3,7 +3,7 @@
 From where the hand is, a short "look" move shifts the grasp frame (its orientation kept) until
 the camera's optical axis passes through the centre of the product standing at its target, far
 enough for the whole product, grown by LOOK_MARGIN, to fit in the image. The camera pose is the
-measured joints through the kinematic model; the verdict is runner.execution.placement's on the
+measured joints through the kinematic model; the verdict is runner.execution.placement_verdict's on the
 camera's observation (runner.execution.placement_inspection). The hand then goes back where it
 was, so the next stage starts from the same pose. Where no look move clears the shelf, the camera
 looks from where it is.
@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 
 from runner.api.observations import FINGERS
-from runner.execution.cartesian_interpolation import (InterpolationError, JointMove,
+from runner.execution.timed_cartesian_move import (InterpolationError, JointMove,
                                                       interpolated_move)
 from runner.execution.exceptions import JobFailure
-from runner.execution.placement import verdict
+from runner.execution.placement_verdict import verdict
 from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import TargetArea, target_area
 from runner.execution.placement_record import JUDGES, PLACE, Inspection

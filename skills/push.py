@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import interpolated_move
+from runner.execution.timed_cartesian_move import interpolated_move
 from runner.execution.placement_record import PUSH
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import T_base_world, product_size

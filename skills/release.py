@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from runner.execution.cartesian_interpolation import interpolated_move
+from runner.execution.timed_cartesian_move import interpolated_move
 from runner.execution.placement_record import PLACE
 from runner.execution.stage_context import StageContext, StageResult
 from runner.planning.cell_scene import PLACE_HOVER

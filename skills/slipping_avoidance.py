@@ -17,7 +17,7 @@ from runner.planning.segment import SLIPPING_AVOIDANCE
 from runner.registry import skill
 from skills.catalog import SlippingAvoidanceParams
 from skills.contact import THESIS_GAINS, DynamicGains, LimitSurfaceCache, deployed_gains
-from skills.pivoting import GraspControlConfig, ModalGraspController
+from skills.modal_grasp import GraspControlConfig, ModalGraspController
 
 CLOSING_SPEED = 0.05  # fingers close this fast [m/s] until just short of the product
 CLOSING_GAP = 0.004  # ... that is, until the opening is this much wider than the product [m]

@@ -13,7 +13,7 @@ from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigIssue
 from runner.config.fixture import Box
 from runner.config.object import ObjectConfig
-from runner.config.placement import (CONTACT_ALLOWANCE, T_world_target, at_target, overlap_depth, placed_words,
+from runner.config.product_box import (CONTACT_ALLOWANCE, T_world_target, at_target, overlap_depth, placed_words,
                                      product_box, product_size, stock_words, target_words)
 from runner.config.task import Job, StockItem, TaskConfig
 from runner.config.yaml_source import DataPath, YamlSource

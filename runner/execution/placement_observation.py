@@ -3,7 +3,7 @@
 The camera's estimate (runner.execution.placement_inspection) and a backend's ground truth
 (runner.api.ground_truth) both end here: a pose T_world_object (4, 4) [m] of the product's
 bottom-face centre becomes a PlacementObservation by the same geometry, so the verdict of
-runner.execution.placement reads the same fields from either. The state is the tilt's: within
+runner.execution.placement_verdict reads the same fields from either. The state is the tilt's: within
 UPRIGHT_TILT upright, from FALLEN_TILT on fallen (lying on a side), leaning in between.
 """
 
@@ -16,7 +16,7 @@ import numpy as np
 
 from runner.config.cell import CellConfig
 from runner.config.fixture import Shelf
-from runner.config.placement import product_size
+from runner.config.product_box import product_size
 from runner.config.object import ObjectConfig
 from runner.config.task import PlaceTarget
 from runner.strict_json import number

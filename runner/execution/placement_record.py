@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 
 from runner.api.ground_truth import GroundTruth, TrueRest
-from runner.execution.placement import placement_failure, push_failure, verdict
+from runner.execution.placement_verdict import placement_failure, push_failure, verdict
 from runner.execution.placement_observation import (HELD, PlacementObservation, TargetArea,
                                                      not_resting, observed)
 from runner.strict_json import Undefined

@@ -9,7 +9,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.fixture import Box
 from runner.config.object import Grasp, ObjectConfig
-from runner.config.placement import (PLACE_HOVER, T_world_target, placed_words, product_box, product_size,
+from runner.config.product_box import (PLACE_HOVER, T_world_target, placed_words, product_box, product_size,
                                      stock_words)
 from runner.config.task import Job, StockItem
 from runner.world import HeldObject

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.planning.cartesian_path import cartesian_path
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.ik import IKSettings
 from runner.robot import Robot

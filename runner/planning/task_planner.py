@@ -24,7 +24,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
-from runner.config.placement import at_target, target_words
+from runner.config.product_box import at_target, target_words
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, placed_box, resting_box, stock_boxes)

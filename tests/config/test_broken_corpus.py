@@ -10,7 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 from runner.cli import app
-from runner.validation_report import display_path
+from runner.config.issue_report import display_path
 
 BAD = Path(__file__).parent / "project" / "bad"
 CASES = sorted(BAD.glob("*.yaml"))

@@ -17,7 +17,7 @@ from runner.config.urdf_source import read_urdf
 from runner.exceptions import RobotModelError
 from runner.registry import SkillRegistry
 from runner.robot import Robot, engine_gaps
-from runner.validation_report import display_path
+from runner.config.issue_report import display_path
 from tests.shipped import SHIPPED_URDF, shipped_spec
 
 PROJECT = Path(__file__).parent / "project"

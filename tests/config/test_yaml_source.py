@@ -15,7 +15,7 @@ from runner.config.exceptions import ConfigError, YamlLimitError
 from runner.config.yaml_limits import YamlLimits
 from runner.config.yaml_position import text_position
 from runner.config.yaml_source import read_yaml
-from runner.validation_report import display_path
+from runner.config.issue_report import display_path
 
 REPO = Path(__file__).resolve().parents[2]
 BAD = Path(__file__).parent / "project" / "bad"

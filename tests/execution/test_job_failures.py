@@ -67,7 +67,7 @@ def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_t
         standing, registry, tmp_path, sideways) -> None:
     """P_B 1.2 cm sideways of where the task says, inside the fingers' 1.5 cm approach margin: without
     visual servoing, the first pad to close slides it onto the grasp axis, and it lands centred in its
-    facing. (Off-facing placements are judged in tests/execution/test_placement.py.)"""
+    facing. (Off-facing placements are judged in tests/execution/test_placement_verdict.py.)"""
     loaded, plan = standing
     error = np.eye(4)
     error[1, 3] = sideways

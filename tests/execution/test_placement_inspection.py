@@ -16,7 +16,7 @@ from runner.config.types import Pose
 from runner.execution.placement_inspection import CAMERA, inspect
 from runner.execution.placement_observation import HELD, UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
-from tests.execution.test_placement import leaning_back, shifted
+from tests.execution.test_placement_verdict import leaning_back, shifted
 
 CENTRE = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
 FRAME = "camera_optical_frame"

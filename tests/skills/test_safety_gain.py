@@ -9,7 +9,7 @@ from runner.config import ConfigLoader
 from runner.registry import SkillRegistry
 from skills.catalog import SlippingAvoidanceParams
 from skills.contact import PivotingConfig, SlippingAvoidanceConfig, VelocityControlConfig
-from skills.pivoting import GraspControlConfig
+from skills.modal_grasp import GraspControlConfig
 from skills.safety_gain import STATIC_SAFETY_GAIN
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -6,7 +6,7 @@ opening just below its thickness along the grasp axis: closed fingers pressed in
 push it, they do not pick it); while it still touches its support the support carries it and
 the in-hand physics are frozen. On release it settles on the support under it
 (runner.backends.sim.settling: upright, leaning on what it meets, or fallen); a free product the
-hand presses into slides on its board (runner.backends.sim.pushing). The facing of the nearest
+hand presses into slides on its board (runner.backends.sim.push_episode). The facing of the nearest
 shelf slot and the offset from it are reported.
 """
 

@@ -23,7 +23,7 @@ from runner.backends.sim.gripper import GripperParams
 from runner.backends.sim.hand_geometry import REACH, HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
 from runner.backends.sim.object_truth import box_size, truth_from_config
-from runner.backends.sim.pushing import PushEpisode, push_step
+from runner.backends.sim.push_episode import PushEpisode, push_step
 from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.simulator import SimParams, Simulator

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.backends.sim.planar_push import (GRAVITY, contact_velocity, limit_surface_length, push_force,
+from runner.backends.sim.planar_push_law import (GRAVITY, contact_velocity, limit_surface_length, push_force,
                                              pushed_twist, sticking_twist, tips)
 
 C = limit_surface_length((0.06, 0.075))  # P_B's footprint

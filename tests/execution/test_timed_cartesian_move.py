@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from runner.execution.cartesian_interpolation import interpolate_poses, interpolated_move, time_law
+from runner.execution.timed_cartesian_move import interpolate_poses, interpolated_move, time_law
 from runner.execution.joint_reference import spline_state
 from runner.robot import Robot
 from tests.shipped import shipped_robot

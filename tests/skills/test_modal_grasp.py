@@ -9,7 +9,7 @@ from runner.backends.sim.sim_backend import SimBackend
 from runner.execution.grasp_controller import GraspController
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
 from skills.contact import LimitSurface
-from skills.pivoting import GraspControlConfig, ModalGraspController
+from skills.modal_grasp import GraspControlConfig, ModalGraspController
 
 SAMPLE = 1.0 / 500.0
 

@@ -11,7 +11,7 @@ import pytest
 from runner import strict_json
 from runner.config.task import PlaceTarget
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement import TILT_TOLERANCE, placement_failure, push_failure
+from runner.execution.placement_verdict import TILT_TOLERANCE, placement_failure, push_failure
 from runner.execution.placement_observation import HELD, UNSEEN, not_resting, observed, target_area
 from runner.planning.task_planner import plan_task
 from runner.execution.placement_inspection import CAMERA

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from runner.config.fixture import Box
-from runner.config.placement import overlap_depth
+from runner.config.product_box import overlap_depth
 
 
 def box(x: float, y: float, z: float, size: tuple[float, float, float], yaw: float = 0.0) -> Box:

@@ -4,7 +4,7 @@ The time law is the quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ so the move star
 zero acceleration (the thesis does not say; a linear time law would jump the joint velocity).
 
 The execution-time Cartesian move, apart on purpose from the planner's
-(runner.planning.cartesian_path): this one is timed (one IK per time sample, a C2 spline the
+(runner.planning.geodesic_path): this one is timed (one IK per time sample, a C2 spline the
 control loop streams), moves the grasp frame with the arm joints from where the arm is *now*
 (after the servo's correction, so it cannot be planned ahead), steers the redundancy towards
 the planned configuration, and checks no collisions (a caller that needs it checks the samples,

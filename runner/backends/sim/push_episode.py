@@ -2,7 +2,7 @@
 
 Each tick, the hand shapes pressing into the product's box (coal's signed distance < 0) define the
 pusher: its displacement is the penetration, resolved horizontally along the mean contact normal
-(the board carries any vertical push). runner.backends.sim.planar_push turns that into the slider's
+(the board carries any vertical push). runner.backends.sim.planar_push_law turns that into the slider's
 planar motion; the product never moves farther than the hand pressed it, and it stops where its box
 would enter a fixture or another product (the back wall, a side panel, a neighbour). A push whose
 friction force, applied as high as the contact, beats the CoM's lever over the leading bottom edge
@@ -20,7 +20,7 @@ import numpy as np
 
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.settling import rocked
-from runner.backends.sim.planar_push import BOARD_FRICTION, HAND_FRICTION, limit_surface_length, push_force, \
+from runner.backends.sim.planar_push_law import BOARD_FRICTION, HAND_FRICTION, limit_surface_length, push_force, \
     pushed_twist, rotation_about_z, tips
 
 VERTICAL_PUSH = 0.7  # contact normals with a horizontal part under this [-] press down on the board only

@@ -10,7 +10,7 @@ import pytest
 
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
-from runner.execution.cartesian_interpolation import interpolated_move
+from runner.execution.timed_cartesian_move import interpolated_move
 from runner.planning.ik import ik_solutions
 from runner.registry import SkillRegistry
 from runner.robot import Robot

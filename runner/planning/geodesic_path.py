@@ -1,7 +1,7 @@
 """Joint path that moves a frame along the SE(3) geodesic between two poses (IK continuation).
 
 The planner's Cartesian path, apart on purpose from the execution-time move
-(runner.execution.cartesian_interpolation): this one is geometric (waypoints ANGLE_STEP,
+(runner.execution.timed_cartesian_move): this one is geometric (waypoints ANGLE_STEP,
 LINEAR_STEP apart, untimed: the planner times the whole request with TOPPRA afterwards), moves
 any frame with any active joints (the augmented model's virtual pivot too), checks each
 waypoint's validity (collisions, path constraints) and refuses a jump to another IK branch,
