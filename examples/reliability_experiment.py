@@ -27,7 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, write_metrics  # noqa: E402
-from runner.execution.cartesian_interpolation import InterpolationError, interpolated_move  # noqa: E402
+from runner.execution.timed_cartesian_move import InterpolationError, interpolated_move  # noqa: E402
 from runner.planning.cell_scene import fixture_boxes  # noqa: E402
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402
@@ -227,8 +227,8 @@ def main(out: Path) -> dict:
     held = held_object(product, product.grasp(chosen.grasp))
     settings = loaded.task.planner
     planner = ManipulatorPlanner(robot, World(robot, fixture_boxes(loaded.cell), held),
-                                 PlannerSettings(planner=settings.planner, time_limit=settings.time_limit,
-                                                 seed=settings.seed), rng=np.random.default_rng(settings.seed))
+                                 PlannerSettings.from_config(settings),
+                                 rng=np.random.default_rng(settings.seed))
     q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
     segments = motion_program(planner, q_lift, held)
     run = execute(loaded, out / "runs", with_motions(plan, segments), wrap=PlantProbe)

@@ -13,15 +13,13 @@ from runner.api.planning import (PIVOTING, SLIPPING_AVOIDANCE, GoalRejectedError
                                  Model, PathCheckError, PathConstraint, PivotNotOfferedError, PivotResult,
                                  PlanningError, Segment, Target, cartesian_path, check_timed_path,
                                  constant_segment, time_path)
-from runner.api.robot_model import PIVOT_SPEED, hanging_angle, rot_z
+from runner.api.robot_model import PIVOT_ACCELERATION, PIVOT_SPEED, hanging_angle, rot_z
 from skills.catalog import PivotMoveParams
 
 # FACTS: the author's planner skipped the vertical pivot under 0.05 rad.
 VERTICAL_PIVOT_THRESHOLD = 0.05
 # Pivoting needs a gravity torque about the grasp axis: CoM at least this far from it [m].
 MIN_COM_DISTANCE = 0.01
-# Angular acceleration allowed to the virtual joint when timing a pivoting segment [rad/s^2].
-PIVOT_ACCELERATION = 2.0
 # Feasible relative angles tried for the gripper pivot (see PivotingPlan._gripper_pivot).
 GRIPPER_PIVOT_CANDIDATES = 4
 # Gripper pivot turns tried first [rad]: at f_nP the object trails the turning gripper by the angle

@@ -9,7 +9,7 @@ skill imports them from here.
 """
 
 from runner.execution.exceptions import GraspFailure, JobFailure, PlanStartError
-from runner.execution.placement import placement_failure, push_failure, verdict
+from runner.execution.placement_verdict import placement_failure, push_failure, verdict
 from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import PlacementObservation, TargetArea, target_area
 from runner.execution.placement_record import JUDGES, PLACE, PUSH, Inspection

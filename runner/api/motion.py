@@ -5,8 +5,8 @@ exponential reconnection (4.9), the grasp-controller slot's interface and the mo
 Re-exports of the engine's runner.execution and runner.planning; a skill imports them from here.
 """
 
-from runner.config.placement import product_size
-from runner.execution.cartesian_interpolation import (
+from runner.config.product_box import product_size
+from runner.execution.timed_cartesian_move import (
     InterpolationError,
     JointMove,
     interpolated_move,

@@ -5,7 +5,7 @@ timing and the dense re-check, the segments and result it returns, and the plann
 Re-exports of runner.planning; a skill imports them from here.
 """
 
-from runner.planning.cartesian_path import cartesian_path
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import (
     GoalRejectedError,
     PathCheckError,

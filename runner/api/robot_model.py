@@ -4,6 +4,6 @@ frame poses, Jacobians, joint limits, the virtual pivot joint of 4.2, and rotati
 Re-exports of runner.robot; a skill imports them from here.
 """
 
-from runner.robot import PIVOT_SPEED, Robot, hanging_angle, rot_z
+from runner.robot import PIVOT_ACCELERATION, PIVOT_SPEED, Robot, hanging_angle, rot_z
 
-__all__ = ["PIVOT_SPEED", "Robot", "hanging_angle", "rot_z"]
+__all__ = ["PIVOT_ACCELERATION", "PIVOT_SPEED", "Robot", "hanging_angle", "rot_z"]

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from runner.config.cell import CellConfig
     from runner.config.object import Grasp, ObjectConfig
     from runner.config.task import Job, TaskConfig
-    from runner.execution.cartesian_interpolation import JointMove
+    from runner.execution.timed_cartesian_move import JointMove
     from runner.execution.grasp_controller import GraspController
     from runner.execution.joint_reference import CommandState, PlannedPath, Reference
     from runner.execution.placement_record import Inspection

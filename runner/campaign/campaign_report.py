@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 from runner.campaign.trial import JobResult, TrialResult
 from runner.campaign.wilson import Interval, wilson_interval
 from runner.strict_json import Undefined, write_json
-from runner.validation_report import display_path
+from runner.config.issue_report import display_path
 
 if TYPE_CHECKING:
     from runner.campaign.campaign import CampaignResult

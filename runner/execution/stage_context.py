@@ -20,7 +20,7 @@ from runner.api.observations import BackendEvent, FingerWrench, GripperState, Jo
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
-from runner.execution.cartesian_interpolation import JointMove, interpolated_move
+from runner.execution.timed_cartesian_move import JointMove, interpolated_move
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace

@@ -13,7 +13,7 @@ from runner.api.backend import Backend
 from runner.api.exceptions import UnknownFrameError
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.execution.job_outcome import SUCCESS, JobOutcome
 from runner.execution.placement_inspection import CAMERA
 from runner.execution.placement_observation import observed, target_area
@@ -32,8 +32,8 @@ def shipped():
 def placed(shipped):
     """A simulator with P_B standing 1 cm off the centre of its facing, and that target's area."""
     backend = SimBackend.from_cell(shipped.cell)
-    area = target_area(shipped.cell, Target(fixture="left_shelf", layer="top", facing="center"),
-                       shipped.products["P_B"])
+    centre = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
+    area = target_area(shipped.cell, centre, shipped.products["P_B"])
     T = area.T_world_target.copy()
     T[:3, 3] += 0.01 * area.T_world_target[:3, 1]
     backend.add_product("pb", shipped.products["P_B"], T)

@@ -9,15 +9,15 @@ import numpy as np
 import pytest
 
 from runner import strict_json
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement import TILT_TOLERANCE, placement_failure, push_failure
+from runner.execution.placement_verdict import TILT_TOLERANCE, placement_failure, push_failure
 from runner.execution.placement_observation import HELD, UNSEEN, not_resting, observed, target_area
 from runner.planning.task_planner import plan_task
 from runner.execution.placement_inspection import CAMERA
 from tests.execution.conftest import execute
 
-CENTRE = Target(fixture="left_shelf", layer="top", facing="center")
+CENTRE = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
 
 
 def leaning_back(area, tilt: float) -> np.ndarray:
