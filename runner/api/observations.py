@@ -110,7 +110,7 @@ class BackendEvent:
     time: float
     kind: str
     cause: str
-    data: dict = field(default_factory=dict)
+    data: dict[str, object] = field(default_factory=dict)  # the event's own details, for the report
 
 
 def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

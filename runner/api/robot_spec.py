@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -47,7 +47,7 @@ class RobotSpec:
         return len(self.arm_joints)
 
 
-def joint_positions(model, names: tuple[str, ...]) -> np.ndarray:
+def joint_positions(model: Any, names: tuple[str, ...]) -> np.ndarray:  # model: pinocchio.Model
     """Indices into q (nq,) of the one-coordinate joints `names` of a pinocchio.Model, in that order
     (int array); the model is passed in, so this module needs no Pinocchio."""
     return np.array([model.joints[model.getJointId(n)].idx_q for n in names], dtype=int)
