@@ -16,6 +16,7 @@ import numpy as np
 from runner.config import LoadedTask
 from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, held_object, product_size
 from runner.interruption import deferred, run_then_finish, signal_name
+from runner.planning.pose_spread import UNREACHED
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
 from runner.recording import Recording, resample
@@ -55,6 +56,30 @@ def _failure_line(attempt: GraspAttempt) -> str:
     return f"    grasp {attempt.grasp!r}: {attempt.failed_request} failed ({attempt.reason}): {attempt.message}"
 
 
+def spread_line(attempt: GraspAttempt) -> str:
+    """The joint margin of the chosen grasp over the pose spread, as a person reads it."""
+    spread = attempt.spread
+    if spread is None:
+        return "    pose spread: not checked"
+    if spread.margin <= UNREACHED:
+        return f"    pose spread: NOT REACHED at a corner ({spread.joint} fails)"
+    return f"    pose spread: joint margin {spread.margin:.3f} rad ({spread.joint})"
+
+
+def spread_report(plan: TaskPlan) -> list[dict]:
+    """Per job: the chosen grasp's smallest joint-limit margin over the pose spread [rad], the joint."""
+    return [{"job": job.job, "grasp": job.chosen_grasp, **_spread_entry(job)} for job in plan.jobs]
+
+
+def _spread_entry(job: JobPlan) -> dict:
+    """The margin of one job, or null and why."""
+    if not job.feasible:
+        return {"margin": None, "margin_reason": "no plan"}
+    if job.chosen.spread is None:
+        return {"margin": None, "margin_reason": "not checked"}
+    return job.chosen.spread.to_dict()
+
+
 def job_summary(job: JobPlan) -> list[str]:
     """Readable lines for one job: chosen grasp, requests, or why every grasp failed."""
     head = f"{job.job} ({job.product}): "
@@ -62,7 +87,7 @@ def job_summary(job: JobPlan) -> list[str]:
         return [head + f"NO PLAN after {job.planning_time:.2f} s", *(_failure_line(a) for a in job.attempts)]
     lines = [head + f"grasp {job.chosen_grasp!r}, planned in {job.planning_time:.2f} s"]
     lines += [_failure_line(a) for a in job.attempts if not a.feasible]
-    return lines + [_request_line(r) for r in job.chosen.requests]
+    return lines + [_request_line(r) for r in job.chosen.requests] + [spread_line(job.chosen)]
 
 
 def summary(plan: TaskPlan) -> str:
@@ -142,4 +167,5 @@ def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None
         "interrupted": result.interrupted,
         "signal": result.signal, "jobs_planned": len(result.plan.jobs),
         "jobs": len(loaded.task.jobs),
-        "recording": result.recording.name, "plan": result.plan.to_dict()})
+        "recording": result.recording.name, "pose_spread": spread_report(result.plan),
+        "plan": result.plan.to_dict()})

@@ -46,3 +46,16 @@ def test_summary_names_each_job_and_each_request(planned):
     for job in loaded.task.jobs:
         assert job.name in text
     assert "R5 [" in text
+
+
+def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(planned):
+    loaded, result = planned
+    report = json.loads(result.report.read_text())
+    spread = report["pose_spread"]
+    assert [s["job"] for s in spread] == [j.name for j in loaded.task.jobs]
+    required = loaded.task.planner.pose_uncertainty.joint_margin
+    joints = loaded.cell.robot.arm_joints
+    for entry in spread:
+        assert entry["reached"] and entry["margin"] >= required, entry
+        assert entry["joint"] in joints
+    assert summary(result.plan).count("pose spread: joint margin") == len(loaded.task.jobs)

@@ -27,6 +27,21 @@ class Clearance(StrictModel):
     robot: NonNegativeFloat = Field(default=0.01, description="Robot links to fixtures and products [m].")
 
 
+class PoseUncertainty(StrictModel):
+    """How far a product may stand off its rough pick pose, and the joint margin kept for that.
+
+    The planner checks each grasp's approach and lift at the corners of this spread (T_rough_true
+    = translation ±xy in x and y, rotation ±yaw about z) and prefers a grasp and an arm
+    configuration that reach all of them with every joint at least `joint_margin` inside its limits:
+    the visual servo's correction then cannot push the lift over a limit.
+    """
+
+    xy: NonNegativeFloat = Field(default=0.01, description="Spread in x and y, each way [m].")
+    yaw: NonNegativeFloat = Field(default=0.087, le=0.8, description="Yaw spread about z, each way [rad].")
+    joint_margin: NonNegativeFloat = Field(
+        default=0.02, le=0.5, description="Distance to the joint limits kept over the spread [rad].")
+
+
 class PlannerSettings(StrictModel):
     """How every motion request of the task is planned."""
 
@@ -44,6 +59,10 @@ class PlannerSettings(StrictModel):
     lift_height: PositiveFloat = Field(default=0.10, description="Lift above the pick pose (T_l, 4.3) [m].")
     preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off out of the facing [m].")
     preplace_rise: NonNegativeFloat = Field(default=0.02, description="Pre-place height above the place pose [m].")
+    pose_uncertainty: PoseUncertainty = Field(
+        default_factory=PoseUncertainty,
+        description="Spread of the true product pose around its rough pick pose that the approach "
+                    "and the lift must hold up to, with joint margin.")
     pivot_speed: PositiveFloat | None = Field(
         default=None, description="Virtual-joint speed limit of a gripper pivot [rad/s], capped by the robot's "
                                   "(runner.robot.PIVOT_SPEED); unset: the robot's.")

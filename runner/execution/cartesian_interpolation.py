@@ -13,7 +13,7 @@ from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from runner.execution.exceptions import ExecutionError
-from runner.planning.ik import IKSettings, solve_ik
+from runner.planning.ik import FOLLOW_IK, IKSettings, solve_ik
 from runner.robot import Robot
 
 SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
@@ -65,7 +65,7 @@ class JointMove(NamedTuple):
 
 def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, speed: float,
                       angular_speed: float, q_hint: np.ndarray | None = None,
-                      settings: IKSettings = IKSettings()) -> JointMove:
+                      settings: IKSettings = FOLLOW_IK) -> JointMove:
     """Joint path taking the grasp frame from its pose at arm q0 (n,) to T_world_goal (4,4).
 
     The arm is redundant: q_hint (n,), the planned configuration at (about) the goal, steers the

@@ -1,8 +1,16 @@
-"""Inverse kinematics: damped least squares on Pinocchio frame Jacobians, with random restarts."""
+"""Inverse kinematics: damped least squares on Pinocchio frame Jacobians, with random restarts.
+
+A redundant arm (more active joints than the 6 pose constraints) has a self-motion: the null
+space of the frame Jacobian. There DLS runs a second task (Liégeois' gradient projection) that
+pushes every joint out of a zone `limit_zone` [rad] wide inside its limits, so a solution keeps
+a margin a later pose correction (visual servoing moves the grasp by ~1 cm, a few degrees) can use.
+Joints outside the zone feel nothing: mid-range solutions are those of plain DLS.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -12,7 +20,10 @@ from runner.robot import Robot
 
 @dataclass(frozen=True)
 class IKSettings:
-    """DLS parameters: damping [-], tolerance on |log6| [m, rad], iterations, restarts, distinctness [rad]."""
+    """DLS parameters: damping [-], tolerance on |log6| [m, rad], iterations, restarts,
+    distinctness [rad]; and the limit task of a redundant arm (off by default): the zone inside
+    each limit it acts in [rad] (0: off), its gain [-], the extra iterations it may take once the
+    pose is reached."""
 
     damping: float = 1e-4
     tolerance: float = 1e-4
@@ -20,34 +31,87 @@ class IKSettings:
     restarts: int = 40
     solutions: int = 6
     min_distance: float = 0.4
+    limit_zone: float = 0.0
+    limit_gain: float = 0.5
+    limit_iterations: int = 20
+
+
+# The limit task as the gripper-goal requests R1-R3 use it: a goal joint closer than 0.5 rad to a
+# limit is pushed out along the self-motion.
+MARGIN_IK = IKSettings(limit_zone=0.5, limit_gain=0.5)
+# The limit task of an interpolated move at execution: only a joint within 0.15 rad of its limit
+# is pushed, so a move with margin follows the plan's self-motion (what the reconnection expects).
+FOLLOW_IK = IKSettings(limit_zone=0.15, limit_gain=0.5)
+
+
+class JointMargin(NamedTuple):
+    """Smallest distance of a configuration's joints to their limits [rad], which joint (0-based)."""
+
+    margin: float
+    joint: int
+
+
+def joint_margin(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> JointMargin:
+    """Smallest min(q − lower, upper − q) over the joints of q (n,) [rad] and its index."""
+    m = np.minimum(np.asarray(q) - lower, upper - np.asarray(q))
+    return JointMargin(float(m.min()), int(m.argmin()))
+
+
+def limit_push(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, zone: float) -> np.ndarray:
+    """Joint velocity direction (n,) out of the zone [rad] inside each limit; zero outside it."""
+    up = np.clip(zone - (q - lower), 0.0, None)
+    down = np.clip(zone - (upper - q), 0.0, None)
+    return up - down
+
+
+def _null_space_step(J: np.ndarray, J_pinv: np.ndarray, push: np.ndarray) -> np.ndarray:
+    """push projected onto the null space of J: (I − J⁺J) push."""
+    return push - J_pinv @ (J @ push)
 
 
 def _step(robot: Robot, q: np.ndarray, frame_id: int, target: pin.SE3, active: np.ndarray,
-          damping: float) -> tuple[np.ndarray, float]:
-    """One DLS step on the active coordinates; returns (q_next, |error|)."""
+          settings: IKSettings) -> tuple[np.ndarray, float, bool]:
+    """One DLS step on the active coordinates and the limit task: (q_next, |error|, task acted)."""
     model, data = robot.augmented, robot.data
+    lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
     pin.framesForwardKinematics(model, data, q)
     iMd = data.oMf[frame_id].actInv(target)
     err = pin.log6(iMd).vector
     J = pin.computeFrameJacobian(model, data, q, frame_id, pin.LOCAL)[:, active]
     J = -pin.Jlog6(iMd.inverse()) @ J
-    dq = -J.T @ np.linalg.solve(J @ J.T + damping * np.eye(6), err)
+    J_pinv = J.T @ np.linalg.inv(J @ J.T + settings.damping * np.eye(6))
+    dq = -J_pinv @ err
+    push = np.zeros(len(active))
+    if settings.limit_zone > 0.0 and len(active) > 6:
+        push = settings.limit_gain * limit_push(q[active], lo, hi, settings.limit_zone)
+        dq += _null_space_step(J, J_pinv, push)
     q_next = q.copy()
-    q_next[active] = np.clip(q[active] + dq, model.lowerPositionLimit[active], model.upperPositionLimit[active])
-    return q_next, float(np.linalg.norm(err))
+    q_next[active] = np.clip(q[active] + dq, lo, hi)
+    return q_next, float(np.linalg.norm(err)), bool(np.abs(push).max(initial=0.0) > 1e-4)
 
 
 def solve_ik(robot: Robot, frame: str, T_world_target: np.ndarray, q_seed: np.ndarray,
              active: np.ndarray, settings: IKSettings = IKSettings()) -> np.ndarray | None:
-    """A configuration (augmented q) placing `frame` at T_world_target, or None if DLS stalls."""
+    """A configuration (augmented q) placing `frame` at T_world_target, or None if DLS stalls.
+
+    Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
+    steps let the limit task move the self-motion; the last configuration on the pose is returned.
+    """
     frame_id = robot.augmented.getFrameId(frame)
     target = pin.SE3(np.asarray(T_world_target, float))
-    q = q_seed.copy()
-    for _ in range(settings.iterations):
-        q, err = _step(robot, q, frame_id, target, active, settings.damping)
+    q, reached, extra = q_seed.copy(), None, 0
+    for i in range(settings.iterations + settings.limit_iterations):
+        q_next, err, pushing = _step(robot, q, frame_id, target, active, settings)
         if err < settings.tolerance:
-            return q
-    return None
+            if not pushing:
+                return q_next
+            reached, extra = q, extra + 1
+            if extra > settings.limit_iterations:
+                return reached
+        elif reached is None and i + 1 >= settings.iterations:
+            return None
+        q = q_next
+    return reached
 
 
 def _random_seed(robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: np.random.Generator,

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from runner.planning.pose_spread import SpreadMargin
 from runner.planning.segment import Segment
 from runner.robot import Robot, T_world_object
 
@@ -41,6 +42,11 @@ class GraspAttempt:
     message: str
     planning_time: float
     T_object_grasp: np.ndarray = field(default_factory=lambda: np.eye(4))  # catalogued grasp (4x4)
+    spread: SpreadMargin | None = None  # joint margin of approach and lift over the pose spread
+
+    def holds(self, required: float) -> bool:
+        """Feasible, its approach and lift keeping `required` joint margin [rad] over the spread."""
+        return self.feasible and self.spread is not None and self.spread.margin >= required
 
     @property
     def feasible(self) -> bool:
@@ -53,6 +59,11 @@ class GraspAttempt:
         return sum(s.length for r in self.requests for s in r.segments)
 
     @property
+    def pivots(self) -> int:
+        """Segments of the chain that pivot the object in the fingers (modality 1)."""
+        return sum(m == 1 for r in self.requests for m in r.modalities)
+
+    @property
     def duration(self) -> float:
         """Execution time of the whole chain [s]."""
         return sum(s.duration for r in self.requests for s in r.segments)
@@ -63,6 +74,7 @@ class GraspAttempt:
                 "feasible": self.feasible, "failed_request": self.failed_request,
                 "reason": self.reason, "message": self.message, "planning_time": self.planning_time,
                 "length": self.length, "duration": self.duration,
+                "spread_margin": self.spread.to_dict() if self.spread is not None else None,
                 "requests": [r.to_dict(samples) for r in self.requests]}
 
 

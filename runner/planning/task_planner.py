@@ -23,14 +23,16 @@ import numpy as np
 
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
-from runner.config.task import Job, TaskConfig
+from runner.config.task import Job, PoseUncertainty, TaskConfig
 from runner.config.placement import at_target, target_words
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, placed_box, resting_box, stock_boxes)
+from runner.planning.ik import MARGIN_IK, IKSettings
 from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError, WorkerLostError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
+from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
 from runner.planning.retreat import RetreatCheck
@@ -61,6 +63,7 @@ class GraspProblem:
     preplace_rise: float
     clearance: Clearance
     pivot_aware: PivotAwarePlan      # Algorithm 1, from the pivot-aware skill
+    spread: PoseUncertainty = PoseUncertainty()  # true pose's spread approach and lift hold up to
 
 
 def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]) -> PivotResult:
@@ -90,6 +93,8 @@ class GraspChain:
                                 "R4": self.holding_world.with_clearance(problem.clearance)}
         # R5 must end where the released gripper can back out to the pre-place distance again.
         self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
+        self.spread = spread_check(problem, robot)
+        self.robust = False  # R1-R3 with the IK's limit task, R1 to a goal passing the spread check
 
     def targets(self) -> dict[str, np.ndarray]:
         """Goal poses of (4.5): gripper poses for R1-R3, object poses for R4-R5."""
@@ -109,20 +114,32 @@ class GraspChain:
                 "R4": f"the pre-place in front of {target}",
                 "R5": f"the place of the {product} {at_target(self.p.job.place)}"}[name]
 
-    def planner(self, world: World, salt: int, goal_check: Callable[[np.ndarray], bool] | None = None
-                ) -> ManipulatorPlanner:
+    def planner(self, world: World, salt: int,
+                goal_check: Callable[[np.ndarray], bool] | None = None,
+                ik: IKSettings = IKSettings()) -> ManipulatorPlanner:
         """A seeded planner for one request."""
         seed = self.p.settings.seed + salt
-        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed),
+        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed), ik=ik,
                                   rng=np.random.default_rng(seed), goal_check=goal_check)
 
     def standard(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, world: World, opening: float,
-                 salt: int) -> PivotResult:
-        """A gripper-goal request with the pivot fixed (R1-R3)."""
-        planner = self.planner(world, salt)
+                 salt: int, goal_check: Callable[[np.ndarray], bool] | None = None) -> PivotResult:
+        """A gripper-goal request with the pivot fixed (R1-R3); `robust`: its goals off the joint limits."""
+        planner = self.planner(world, salt, goal_check, ik=MARGIN_IK if self.robust else IKSettings())
         call = lambda: PivotResult((planner.plan(self.robot.full_q(q, theta, opening), T, Target.GRIPPER,  # noqa: E731
                                                  Model.STANDARD, kind=name).segment,), "standard")
         return _retrying(self.p.attempts, planner, call)
+
+    def pregrasp(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
+        """R1; `robust`: to a pre-grasp whose approach and lift hold up over the pose spread."""
+        check = self.spread if self.robust else None
+        world = self.transfer_worlds["R1"]
+        return self.standard("R1", q, theta, T, world, self.approach_opening, salt, check)
+
+    def spread_margin(self, requests: list[RequestResult]) -> SpreadMargin:
+        """The margin over the pose spread from R1's planned pre-grasp configuration."""
+        q_pregrasp = requests[0].segments[-1].q_end
+        return self.spread.margin(self.robot.full_q(q_pregrasp, 0.0, self.approach_opening))
 
     def preplace(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
         """R4 through Algorithm 1; a vertical object pivot is deferred to R5 (runner.planning.preplace)."""
@@ -140,7 +157,25 @@ class GraspChain:
         return _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
 
     def run(self) -> GraspAttempt:
-        """The chain (4.5); stops at the first failing request and says why.
+        """The chain (4.5), holding up over the pose spread when the nearest configuration does not.
+
+        The chain is planned from the nearest pre-grasp configuration first; when its approach or
+        lift lacks the joint margin over the spread, it is planned again with R1-R3's goals pushed
+        off the joint limits (the IK's limit task) and R1 to a pre-grasp configuration that passes
+        the spread check (often another branch of the arm's self-motion), and
+        that chain is kept unless it needs more in-hand pivots (the riskier modality).
+        """
+        nearest = self.chain()
+        if nearest.holds(self.spread.required):
+            return nearest
+        self.robust = True
+        robust = self.chain()
+        if robust.feasible and (not nearest.feasible or robust.pivots <= nearest.pivots):
+            return robust
+        return nearest
+
+    def chain(self) -> GraspAttempt:
+        """The chain (4.5) once; stops at the first failing request and says why.
 
         R4's relative angle at the pre-place decides whether R5 can follow; when R5 fails after R4 succeeded, R4 and R5
         are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
@@ -166,13 +201,14 @@ class GraspChain:
             done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
             states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
         return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started,
-                            self.T_object_grasp)
+                            self.T_object_grasp, self.spread_margin(done))
 
     def request(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int) -> PivotResult:
         """Dispatch one request of the chain to the right planner and world."""
-        if name in ("R1", "R2"):
-            world = self.transfer_worlds.get(name, self.free_world)
-            return self.standard(name, q, theta, T, world, self.approach_opening, index)
+        if name == "R1":
+            return self.pregrasp(q, theta, T, index)
+        if name == "R2":
+            return self.standard(name, q, theta, T, self.free_world, self.approach_opening, index)
         if name == "R3":
             return self.standard(name, q, theta, T, self.holding_world, self.held.opening, index)
         if name == "R4":
@@ -180,14 +216,25 @@ class GraspChain:
         return self.pivot_aware(q, theta, T, index)
 
 
+def spread_check(problem: GraspProblem, robot: Robot) -> SpreadCheck:
+    """The pose-spread check of one grasp candidate (runner.planning.pose_spread)."""
+    s = problem.spread
+    corners = tuple(spread_corners(s.xy, s.yaw))
+    return SpreadCheck(robot, problem.T_base_object, problem.grasp.pregrasp.pose.matrix(),
+                       problem.grasp.pose.matrix(), problem.lift_height, corners, s.joint_margin)
+
+
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
     """Worker entry point: load the robot, plan one grasp candidate."""
     return GraspChain(problem, Robot.from_cell(problem.cell)).run()
 
 
-def choose(attempts: list[GraspAttempt], selection: str) -> GraspAttempt | None:
-    """The chosen feasible attempt: the first (4.3), the shortest in joint space, or the fastest."""
+def choose(attempts: list[GraspAttempt], selection: str,
+           required: float = 0.0) -> GraspAttempt | None:
+    """The chosen feasible attempt: the first (4.3), the shortest in joint space, or the fastest;
+    among those holding `required` joint margin over the pose spread [rad] when any does."""
     feasible = [a for a in attempts if a.feasible]
+    feasible = [a for a in feasible if a.holds(required)] or feasible
     if not feasible:
         return None
     if selection == "first_feasible":
@@ -200,7 +247,8 @@ def choose(attempts: list[GraspAttempt], selection: str) -> GraspAttempt | None:
 
 
 def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExecutor | None) -> list[GraspAttempt]:
-    """Plan the grasp candidates, inline (stopping at the first success for first_feasible) or in a pool."""
+    """Plan the grasp candidates, inline (for first_feasible stopping at the first success that
+    holds the spread margin) or in a pool."""
     if pool is not None:
         try:
             return list(pool.map(plan_grasp, problems))
@@ -210,7 +258,7 @@ def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExe
     out: list[GraspAttempt] = []
     for problem in problems:
         out.append(plan_grasp(problem))
-        if selection == "first_feasible" and out[-1].feasible:
+        if selection == "first_feasible" and out[-1].holds(problem.spread.joint_margin):
             break
     return out
 
@@ -225,7 +273,8 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
     place = T @ T_world_target(cell, job.place, product)
     clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
-                         s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance, pivot_aware)
+                         s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance,
+                         pivot_aware, s.pose_uncertainty)
             for grasp in product.grasps]
 
 
@@ -301,6 +350,6 @@ def plan_job(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig
     started = time.perf_counter()
     problems = grasp_problems(task, job, product, cell, obstacles, pivot_aware or registered_pivot_aware())
     attempts = _attempts(problems, task.planner.selection, pool)
-    chosen = choose(attempts, task.planner.selection)
+    chosen = choose(attempts, task.planner.selection, task.planner.pose_uncertainty.joint_margin)
     return JobPlan(job.name, product.name, chosen.grasp if chosen else None, tuple(attempts),
                    time.perf_counter() - started)

@@ -1,0 +1,61 @@
+"""Joint margin of a grasp's approach and lift over the spread of the product's true pose (issue 12)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.config import ConfigLoader
+from runner.planning.cell_scene import T_base_world, fixture_boxes
+from runner.planning.pose_spread import UNREACHED, SpreadCheck, spread_corners
+from runner.planning.task_planner import plan_job
+from runner.registry import SkillRegistry
+from runner.robot import Robot
+from tests.shipped import ROOT
+
+# R1's pre-grasp configuration plain DLS chose for P_B's front grasp on the left of the tray
+# (pb_left_top): joint 5 near its limit, which a few degrees of yaw push the lift over.
+PLAIN_PREGRASP = np.array([-0.35, 1.01, 0.22, -1.81, 2.89, 1.21, -0.1])
+
+
+@pytest.fixture(scope="module")
+def loaded():
+    return ConfigLoader(SkillRegistry.default()).load_task(ROOT / "tasks" / "refill.yaml")
+
+
+def check(loaded, job_name: str, xy: float, yaw: float) -> tuple[Robot, SpreadCheck]:
+    robot = Robot.from_cell(loaded.cell)
+    job = next(j for j in loaded.task.jobs if j.name == job_name)
+    grasp = loaded.products[job.product].grasp("front")
+    T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
+    return robot, SpreadCheck(robot, T_base_object, grasp.pregrasp.pose.matrix(), grasp.pose.matrix(),
+                              loaded.task.planner.lift_height, tuple(spread_corners(xy, yaw)), 0.02)
+
+
+def test_the_spread_has_eight_corners_at_plus_minus_xy_and_yaw() -> None:
+    corners = spread_corners(0.01, 0.05)
+    assert len(corners) == 8
+    assert {tuple(np.round(c[:2, 3], 3)) for c in corners} == {(-0.01, -0.01), (-0.01, 0.01), (0.01, -0.01),
+                                                               (0.01, 0.01)}
+    yaws = {round(float(np.arctan2(c[1, 0], c[0, 0])), 3) for c in corners}
+    assert yaws == {-0.05, 0.05}
+    assert len(spread_corners(0.0, 0.0)) == 1 and np.allclose(spread_corners(0.0, 0.0)[0], np.eye(4))
+
+
+def test_the_near_limit_configuration_fails_the_spread_of_a_few_degrees(loaded) -> None:
+    robot, spread = check(loaded, "pb_left_top", 0.01, 0.087)
+    at_rough = check(loaded, "pb_left_top", 0.0, 0.0)[1]
+    q = robot.full_q(PLAIN_PREGRASP)
+    assert at_rough.margin(q).margin > UNREACHED  # at the rough pose it still works ...
+    worst = spread.margin(q)
+    assert worst.margin < 0.02 and not spread(q)  # ... but not over the spread
+    assert worst.joint in ("iiwa_joint_5", "pre-grasp", "path")
+
+
+def test_the_planner_chooses_a_pregrasp_configuration_that_holds_over_the_spread(loaded) -> None:
+    job = next(j for j in loaded.task.jobs if j.name == "pb_left_top")
+    plan = plan_job(loaded.task, job, loaded.products[job.product], loaded.cell, fixture_boxes(loaded.cell))
+    assert plan.feasible
+    spread = plan.chosen.spread
+    assert spread.margin >= loaded.task.planner.pose_uncertainty.joint_margin
+    assert spread.joint in loaded.cell.robot.arm_joints
