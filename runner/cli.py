@@ -16,6 +16,7 @@ from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
+from runner.api.skill import Calibration, ToolSkill
 from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
 from runner.validation_report import FORMATS, display_path, format_issues
@@ -79,9 +80,9 @@ OutOpt = Annotated[Optional[Path], typer.Option(
 def _interruptible(command: Callable) -> Callable:
     """Interrupted, the command exits 128 + the signal's number (not click's "Aborted!", 1).
 
-    `run` and `plan` arm the signals themselves once their run folder exists (see main()).
+    `run`, `plan` and `campaign` arm the signals themselves once their folder exists (see main()).
     """
-    writes_a_run = command.__name__ in ("run", "plan")
+    writes_a_run = command.__name__ in ("run", "plan", "campaign")
 
     @functools.wraps(command)
     def interruptible(*args, **kwargs):
@@ -122,23 +123,44 @@ MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
                                           help="Refuse a YAML file of more nodes, aliases expanded.")]
 
 
+VariationOpt = Annotated[Optional[str], typer.Option(
+    help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N.")]
+
+
+def _varied(loaded: LoadedTask, ref: str | None, backend: str) -> tuple[LoadedTask, Callable | None]:
+    """The task and its backend factory (None: the plugin's), with a campaign trial's variation."""
+    from runner.campaign.trial import varied_run
+    from runner.campaign.variation_file import load_variation
+
+    if ref is None:
+        return loaded, None
+    if backend != "sim":  # a variation draws the simulator's truths: no other backend has them
+        raise _fail(f"error: --variation needs the sim backend, not {backend!r}", EXIT_INVALID)
+    try:
+        return varied_run(loaded, load_variation(ref))
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
 @app.command()
 @_interruptible
 def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
         workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
         out: OutOpt = None, backend: BackendOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
-        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
+        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes,
+        variation: VariationOpt = None) -> None:
     """Plan and execute every job of TASK on its cell's backend (the embedded simulator by default)."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
     backend = _backend(backend or loaded.cell.backend)
+    loaded, factory = _varied(loaded, variation, backend)
     runs = _output(loaded, out)
     if dry_run:
         _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, workers=workers, runs=runs, registry=_registry(),
+        result = run_task(loaded, factory, workers=workers, runs=runs, registry=_registry(),
                           progress=_progress, backend=backend)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
@@ -223,11 +245,12 @@ def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema
 @app.command()
 @_interruptible
 def skills() -> None:
-    """List the registered skills and their parameters."""
+    """List the registered skills: role (stage, motion_planning, tool), origin, parameters."""
     registry = _registry()
     for name in registry.names():
         info = registry.get(name)
-        typer.echo(f"{name}  ({info.origin})\n    {info.summary}")
+        snapshots = ", snapshots" if info.snapshots else ""
+        typer.echo(f"{name}  [{info.role}{snapshots}]  ({info.origin})\n    {info.summary}")
         for param, kind, default, text in info.parameters():
             typer.echo(f"    {param}: {kind} = {default!r}  {text}")
 
@@ -327,7 +350,10 @@ def _stored(image: Path, depth: Path, written: tuple[Path, ...]) -> str:
 @_interruptible
 def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = Path("cells/action_cube.yaml"),
               yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
-              seed: int = 0) -> None:
+              seed: int = 0,
+              tool: Annotated[str | None, typer.Option(
+                  "--tool", help="The calibration tool skill (default: the only one, or the built-in).")] = None
+              ) -> None:
     """Estimate a product's mu and beta_A by the translational rub of appendix B and update its YAML."""
     the_cell = _cell(cell)
     found = _library(library)
@@ -337,23 +363,26 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
     if not yes and not sys.stdin.isatty():  # refused before the rub: nobody could answer after it
         raise _fail(f"error: refusing to write {display_path(path)} without a terminal; pass --yes",
                     EXIT_INVALID)
-    rub = _registry().get("rub_calibration").cls()
+    try:
+        rub = _registry().for_role("tool", tool).create()
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
     try:
         result = _rub(rub, the_cell, product, path, seed)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
-    fit = result.calibration.fit
-    typer.echo(f"{name}: mu {product.mu} -> {fit.mu:.3f}, beta_A {product.beta_A:.3g} -> {fit.beta_A:.3g} N s/m^3")
-    typer.echo(result.rewrite.diff() or "(no change)")
-    if not result.rewrite.diff():
+    typer.echo(f"{name}: mu {product.mu} -> {result.mu:.3f}, beta_A {product.beta_A:.3g} -> "
+               f"{result.beta_A:.3g} N s/m^3")
+    typer.echo(result.diff() or "(no change)")
+    if not result.diff():
         return
     if not yes and not _confirmed(f"write {display_path(path)}?"):
         raise _fail("not written", EXIT_OK)
-    result.rewrite.write()
+    result.write()
     typer.echo(f"wrote {display_path(path)}")
 
 
-def _rub(rub, cell, product: ObjectConfig, path: Path, seed: int):
+def _rub(rub: ToolSkill, cell, product: ObjectConfig, path: Path, seed: int) -> Calibration:
     """The calibration skill's rub on the cell's backend, connected for it and closed after."""
     backend = _backends().get(_backend(cell.backend)).create(cell, seed=seed)
     backend.connect()
@@ -370,3 +399,80 @@ def _confirmed(question: str) -> bool:
     except typer.Abort:
         raise _fail("\ninterrupted: not written", EXIT_INTERRUPTED) from None
 
+
+
+PoseErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
+    "Each product really stands within ±M m (x, y) and ±DEG degrees (yaw) of its rough pick pose "
+    "(default: the jobs' own sim_offset)."))]
+PickErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
+    "The rough pick pose itself moves within ±M m and ±DEG degrees: perception's error, the plan "
+    "changes with it (default: the jobs' own pick)."))]
+RateOpt = Annotated[Optional[float], typer.Option(min=0, max=1, help=(
+    "Exit 1 when the campaign's job success rate is below this fraction."))]
+
+
+@app.command()
+@_interruptible
+def campaign(task: TaskArg,
+             trials: Annotated[int, typer.Option(min=1, help="Seeded variations to run.")] = 10,
+             seed: Annotated[int, typer.Option(min=0, help=(
+                 "Campaign seed (trial i draws from the seeds seed, i)."))] = 0,
+             pose_error: PoseErrorOpt = None, pick_error: PickErrorOpt = None,
+             mu_error: Annotated[Optional[float], typer.Option(metavar="FRAC", min=0, help=(
+                 "True mu, beta_A within ±FRAC of the belief (default: their sim: truth)."
+             ))] = None,
+             workers: Annotated[Optional[int], typer.Option(min=1, help=(
+                 "Trials in parallel (default: one per CPU, at most --trials)."))] = None,
+             ray: Annotated[Optional[str], typer.Option(metavar="ADDRESS", help=(
+                 "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray "
+                 "extra."))] = None,
+             min_success: RateOpt = None, root: RootOpt = None,
+             out: Annotated[Optional[Path], typer.Option("--out", help=(
+                 "Folder of campaign.json and the trials' run folders "
+                 "(default: <project root>/runs/campaign-<timestamp>)."))] = None) -> None:
+    """Run seeded variations of TASK on the simulator and report the job success rate.
+
+    Each trial draws true poses, friction and sensor noise seeds within the spread asked for.
+    Exit 0 when the campaign ran (1 below --min-success or when a worker was lost), 2 bad input,
+    130/143 interrupted; OUT/campaign.json holds the trials done in every case.
+    """
+    from runner.campaign.campaign import run_campaign
+    from runner.campaign.campaign_report import all_jobs, summary_table, tally
+    from runner.campaign.progress_bar import ProgressBar
+
+    loaded = _load_task(task, root, YAML)
+    settings = _campaign_settings(trials, seed, pose_error, pick_error, mu_error, workers, ray)
+    folder = _output(loaded, out or _campaign_folder(loaded))
+    try:
+        with ProgressBar(trials) as bar:
+            result = run_campaign(loaded, settings, folder, on_trial=bar)
+    except ShelfbotError as exc:
+        kept = display_path(folder / "campaign.json")
+        raise _fail(f"error: {exc} ({kept} keeps the trials done)", EXIT_JOB_FAILED) from None
+    typer.echo(summary_table(result))
+    typer.echo(f"campaign: {display_path(result.file)}")
+    if result.interrupted:
+        raise _fail(f"interrupted by {result.signal}: campaign.json written with "
+                    f"{len(result.trials)} trial(s) done", exit_code(result.signal))
+    rate = tally(all_jobs(result.trials)).rate
+    if min_success is not None and not rate >= min_success:
+        raise _fail(f"success rate {rate:.1%} is below --min-success {min_success:.1%}",
+                    EXIT_JOB_FAILED)
+
+
+def _campaign_settings(trials: int, seed: int, pose: tuple[float, float] | None,
+                       pick: tuple[float, float] | None, mu: float | None, workers: int | None,
+                       ray: str | None):
+    """The campaign's settings from the options; a spread or a missing Ray is bad input (exit 2)."""
+    from runner.campaign.campaign import settings_from_options
+
+    try:
+        return settings_from_options(trials, seed, pose, pick, mu, workers, ray)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+
+
+def _campaign_folder(loaded: LoadedTask) -> Path:
+    from runner.campaign.campaign import default_folder
+
+    return default_folder(loaded.root / RUNS)

@@ -13,17 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.api.observations import FINGERS
-from runner.execution.cartesian_interpolation import (InterpolationError, JointMove,
-                                                      interpolated_move)
-from runner.execution.exceptions import JobFailure
-from runner.execution.placement import verdict
-from runner.execution.placement_inspection import inspect
-from runner.execution.placement_observation import TargetArea, target_area
-from runner.execution.placement_record import JUDGES, PLACE, Inspection
-from runner.execution.stage_context import StageContext
-from runner.planning.cell_scene import T_base_world
-from skills.interpolated_move import stream_move
+from runner.api import FINGERS, StageContext
+from runner.api.failures import JUDGES, PLACE, Inspection, JobFailure, TargetArea, inspect, target_area, verdict
+from runner.api.motion import InterpolationError, JointMove, T_base_world, interpolated_move
 
 LOOK_SPEED = 0.1  # [m/s]
 LOOK_MARGIN = 0.03  # the image holds the product's bounding sphere grown by this [m]
@@ -37,13 +29,13 @@ def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float,
     """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
     sample of it puts the hand, its fingers `opening` [m] apart from the centre, into the shelf
     (the product itself is not in that world)."""
-    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
+    q, moves = ctx.command.q, []
     for T in poses:
         try:
             move = interpolated_move(ctx.robot, q, T, speed, 0.5)
         except InterpolationError:
             return None
-        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, opening)) for qk in move.q):
+        if any(ctx.collides("placed", qk, opening) for qk in move.q):
             return None
         moves.append(move)
         q = move.q[-1]
@@ -68,7 +60,7 @@ def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
     first."""
     T_centre = T_base_world(ctx.cell) @ area.T_world_target
     centre = T_centre[:3, 3] + T_centre[:3, 2] * area.size[2] / 2
-    T_camera, T_grasp = T_base_camera(ctx, ctx.loop.command.q), ctx.T_base_grasp()
+    T_camera, T_grasp = T_base_camera(ctx, ctx.command.q), ctx.T_base_grasp()
     poses = []
     for fraction in LOOK_SHORTER:
         T = T_grasp.copy()
@@ -80,22 +72,21 @@ def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
 def look(ctx: StageContext, area: TargetArea) -> list[JointMove]:
     """Stream the first look move that clears the shelf ([] when none does); returns it."""
     for T in look_poses(ctx, area):
-        moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.loop.opening)
+        moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.opening)
         if moves is not None:
-            stream_move(ctx, moves[0])
+            ctx.move(moves[0])
             return moves
     return []
 
 
 def seen(ctx: StageContext, area: TargetArea, before):
     """The camera's observation of the product at `area` from the pose the arm settled at."""
-    ctx.loop.hold(SETTLE)
-    backend = ctx.backend
-    T_base_camera_now = T_base_camera(ctx, backend.joint_state().position)  # the measured joints
+    ctx.hold(SETTLE)
+    T_base_camera_now = T_base_camera(ctx, ctx.joint_state().position)  # the measured joints
     T_world_camera = np.linalg.inv(T_base_world(ctx.cell)) @ T_base_camera_now
     boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
-    loads = tuple(backend.finger_wrench(f).f_n for f in FINGERS)
-    return inspect(backend.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
+    loads = tuple(ctx.finger_wrench(f).f_n for f in FINGERS)
+    return inspect(ctx.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
 
 
 def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | None]:
@@ -107,8 +98,8 @@ def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | N
     T_back, moves = ctx.T_base_grasp(), look(ctx, area)
     observation = seen(ctx, area, before)
     if moves:
-        stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_back, LOOK_SPEED, 0.5))
-    failure = JUDGES[kind](observation, area, ctx.backend.time())
+        ctx.move_to(T_back, LOOK_SPEED, 0.5)
+    failure = JUDGES[kind](observation, area, ctx.time())
     record = Inspection(ctx.stage, kind, ctx.job.name, area, observation, verdict(failure))
-    ctx.inspections.append(record)
+    ctx.record_inspection(record)
     return record, failure

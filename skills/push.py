@@ -18,13 +18,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import interpolated_move
-from runner.execution.placement_record import PUSH
-from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.cell_scene import T_base_world, product_size
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.api.failures import PUSH
+from runner.api.motion import T_base_world, product_size
 from skills.catalog import PushParams
-from skills.interpolated_move import stream_move
 from skills.placement_look import checked_moves, inspection
 
 CLOSING_SPEED = 0.05  # [m/s]
@@ -120,32 +117,32 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
 
 
 @skill("push")
-class Push:
+class Push(StageSkill):
     """Close the gripper, push the placed product `distance` into its facing, come back."""
 
     Params = PushParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Closed fingers down in front of the product, stroke, back; the push event is judged."""
-        p, backend = ctx.params, ctx.backend
+        p = ctx.params
         if ctx.job.place.layer is None:
             return StageResult("no facing to push into (desk target)", {"pushed": 0.0})
         geometry, T_now = PushGeometry(ctx), ctx.T_base_grasp()
         if geometry.gap(T_now) < CLOSING_CLEARANCE:
             T_clear = geometry.standoff(T_now, CLOSING_CLEARANCE, geometry.height(T_now))
-            stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_clear, p.speed, 0.5))
+            ctx.move_to(T_clear, p.speed, 0.5)
         found = push_moves(ctx, geometry, p)
         if found is None:
             return StageResult(f"push skipped: the closed hand cannot get low enough (under "
                                f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
                                {"pushed": 0.0, "skipped": True})
         moves, height = found
-        backend.command_gripper_velocity(-CLOSING_SPEED)
-        ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
+        ctx.command_gripper_velocity(-CLOSING_SPEED)
+        ctx.until(lambda: ctx.gripper_state().width <= CLOSED, 3.0)
         ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
         for move in moves:
-            stream_move(ctx, move)
-        backend.command_gripper_velocity(CLOSING_SPEED)
+            ctx.move(move)
+        ctx.command_gripper_velocity(CLOSING_SPEED)
         record, failure = inspection(ctx, PUSH)
         if failure is not None:
             raise failure
