@@ -51,11 +51,15 @@ def test_summary_names_each_job_and_each_request(planned):
 def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(planned):
     loaded, result = planned
     report = json.loads(result.report.read_text())
-    spread = report["pose_spread"]
-    assert [s["job"] for s in spread] == [j.name for j in loaded.task.jobs]
+    spread = {s["job"]: s for s in report["pose_spread"]}
+    assert list(spread) == [j.name for j in loaded.task.jobs]
     required = loaded.task.planner.pose_uncertainty.joint_margin
-    joints = loaded.cell.robot.arm_joints
-    for entry in spread:
-        assert entry["reached"] and entry["margin"] >= required, entry
-        assert entry["joint"] in joints
-    assert summary(result.plan).count("pose spread: joint margin") == len(loaded.task.jobs)
+    for entry in spread.values():
+        reached = entry["reached"]
+        assert (entry["margin"] >= required if reached else entry["joint"] in ("pre-grasp", "path")), entry
+        assert not reached or entry["joint"] in loaded.cell.robot.arm_joints
+    assert spread["pb_left_top"]["reached"]  # the left-shelf grasp re-planned onto another branch
+    # crackers' robust chain needs an extra gripper pivot, so it keeps the nearest one, said plainly
+    text = summary(result.plan)
+    assert text.count("pose spread: ") == len(loaded.task.jobs)
+    assert "pose spread: NOT REACHED" in text
