@@ -46,3 +46,20 @@ def test_summary_names_each_job_and_each_request(planned):
     for job in loaded.task.jobs:
         assert job.name in text
     assert "R5 [" in text
+
+
+def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(planned):
+    loaded, result = planned
+    report = json.loads(result.report.read_text())
+    spread = {s["job"]: s for s in report["pose_spread"]}
+    assert list(spread) == [j.name for j in loaded.task.jobs]
+    required = loaded.task.planner.pose_uncertainty.joint_margin
+    for entry in spread.values():
+        reached = entry["reached"]
+        assert (entry["margin"] >= required if reached else entry["joint"] in ("pre-grasp", "path")), entry
+        assert not reached or entry["joint"] in loaded.cell.robot.arm_joints
+    assert spread["pb_left_top"]["reached"]  # the left-shelf grasp re-planned onto another branch
+    # crackers' robust chain needs an extra gripper pivot, so it keeps the nearest one, said plainly
+    text = summary(result.plan)
+    assert text.count("pose spread: ") == len(loaded.task.jobs)
+    assert "pose spread: NOT REACHED" in text
