@@ -1,12 +1,14 @@
 """Look at a placed product with the eye-in-hand camera and judge it (after release, after a push).
 
-From where the hand is, a short "look" move shifts the grasp frame (its orientation kept) until
-the camera's optical axis passes through the centre of the product standing at its target, far
-enough for the whole product, grown by LOOK_MARGIN, to fit in the image. The camera pose is the
-measured joints through the kinematic model; the verdict is runner.execution.placement's on the
-camera's observation (runner.execution.placement_inspection). The hand then goes back where it
-was, so the next stage starts from the same pose. Where no look move clears the shelf, the camera
-looks from where it is.
+From where the hand is, a short "look" move takes the camera to a viewpoint that sees the whole
+product standing at its target (skills.look_viewpoint): first the grasp frame shifted, its
+orientation kept, until the optical axis passes through the product's centre, far enough for the
+product, grown by LOOK_MARGIN, to fit in the image; else no move if the camera sees it from where
+it is; else the camera turned to aim at it, from where it is or from the target's front, low to
+straight above, whatever way the hand holds it. The camera pose is the measured joints through
+the kinematic model; the verdict is runner.execution.placement's on the camera's observation
+(runner.execution.placement_inspection). The hand then goes back where it was, so the next stage
+starts from the same pose. Where no look move clears the shelf, the camera looks from where it is.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from runner.execution.placement_record import JUDGES, PLACE, Inspection
 from runner.execution.stage_context import StageContext
 from runner.planning.cell_scene import T_base_world
 from skills.interpolated_move import stream_move
+from skills.look_viewpoint import sees_target, viewpoints
 
 LOOK_SPEED = 0.1  # [m/s]
 LOOK_MARGIN = 0.03  # the image holds the product's bounding sphere grown by this [m]
@@ -64,22 +67,26 @@ def look_distance(area: TargetArea, ctx: StageContext) -> float:
 
 
 def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
-    """Grasp poses (4, 4), base frame, putting the target's centre on the optical axis, farthest
-    first."""
-    T_centre = T_base_world(ctx.cell) @ area.T_world_target
-    centre = T_centre[:3, 3] + T_centre[:3, 2] * area.size[2] / 2
-    T_camera, T_grasp = T_base_camera(ctx, ctx.loop.command.q), ctx.T_base_grasp()
-    poses = []
-    for fraction in LOOK_SHORTER:
-        T = T_grasp.copy()
-        T[:3, 3] += centre - fraction * look_distance(area, ctx) * T_camera[:3, 2] - T_camera[:3, 3]
-        poses.append(T)
-    return poses
+    """Grasp poses (4, 4), base frame, from which the camera sees the product upright at its
+    target (skills.look_viewpoint), in the order tried; the commanded pose among them where the
+    camera sees it from there."""
+    T_base_world_ = T_base_world(ctx.cell)
+    T_base_camera_now = T_base_camera(ctx, ctx.loop.command.q)
+    T_world_camera = np.linalg.inv(T_base_world_) @ T_base_camera_now
+    T_camera_grasp = np.linalg.inv(T_base_camera_now) @ ctx.T_base_grasp()
+    boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
+    distances = [fraction * look_distance(area, ctx) for fraction in LOOK_SHORTER]
+    return [T_base_world_ @ T @ T_camera_grasp for T in viewpoints(T_world_camera, area, distances)
+            if sees_target(T, area, boxes, ctx.cell.camera)]
 
 
 def look(ctx: StageContext, area: TargetArea) -> list[JointMove]:
-    """Stream the first look move that clears the shelf ([] when none does); returns it."""
+    """Stream the first look move that clears the shelf; returns it ([] when the camera sees the
+    target from where it is, or when no move clears the shelf)."""
+    T_now = ctx.T_base_grasp()
     for T in look_poses(ctx, area):
+        if np.allclose(T, T_now, atol=1e-9):
+            return []
         moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.loop.opening)
         if moves is not None:
             stream_move(ctx, moves[0])

@@ -184,19 +184,28 @@ def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
     return int(np.count_nonzero(np.abs(signed) <= threshold))
 
 
+def segments_crossing(start: np.ndarray, ends: np.ndarray, T_world_box: np.ndarray,
+                      half: np.ndarray) -> np.ndarray:
+    """Which segments start (3,) → ends (n, 3) [m] cross the box of half sizes `half` (3,) [m]
+    centred at T_world_box (4, 4) (slab test): (n,) bool."""
+    R, centre = T_world_box[:3, :3], T_world_box[:3, 3]
+    origin = (start - centre) @ R
+    ray = (ends - centre) @ R - origin  # (n, 3), the end at parameter 1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1, t2 = (-half - origin) / ray, (half - origin) / ray
+    t_in = np.nanmax(np.minimum(t1, t2), axis=1)
+    t_out = np.nanmin(np.maximum(t1, t2), axis=1)
+    return (t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)
+
+
 def seen_through(points: np.ndarray, p_world_camera: np.ndarray, T_world_object: np.ndarray,
                  size: np.ndarray, margin: float = OFF_FIXTURE) -> int:
     """How many points (n, 3) the camera sees through the box at T_world_object (shrunk by `margin`
     [m]): their rays cross it before they end, so a product standing there would hide them."""
-    R, half = T_world_object[:3, :3], size / 2 - margin
-    centre = T_world_object[:3, 3] + R[:, 2] * size[2] / 2
-    start = (p_world_camera - centre) @ R
-    ray = (points - centre) @ R - start  # (n, 3), the point at parameter 1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1, t2 = (-half - start) / ray, (half - start) / ray
-    t_in = np.nanmax(np.minimum(t1, t2), axis=1)
-    t_out = np.nanmin(np.maximum(t1, t2), axis=1)
-    return int(np.count_nonzero((t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)))
+    T_world_box = T_world_object.copy()
+    T_world_box[:3, 3] += T_world_object[:3, 2] * size[2] / 2
+    return int(np.count_nonzero(segments_crossing(p_world_camera, points, T_world_box,
+                                                  size / 2 - margin)))
 
 
 def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.ndarray,
