@@ -7,8 +7,9 @@ the camera turned by the smallest rotation that aims it at the centre from where
 aimed from the target's front at rising elevations, up to straight above (a front view into a
 facing, a steep one onto an open board). Whatever way the hand holds the camera after a release
 (a front grasp looks into the shelf, a top grasp looks down), one of them sees the target. A
-viewpoint counts only when it sees the product's corners: in the image, and along lines of
-sight that miss every fixture box (a board above or a side panel would hide the product).
+viewpoint counts only when it sees the product's corners: in the image with VIEW_MARGIN around
+them, and along lines of sight that miss every fixture box (a board above or a side panel would
+hide the product).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from runner.execution.placement_observation import TargetArea, box_corners_world
 
 ELEVATIONS = np.radians([0.0, 30.0, 60.0, 90.0])  # front views' elevations above the board [rad]
 SIGHT_MARGIN = 0.01  # the corners sighted lie this far inside the product's box [m]
+VIEW_MARGIN = 0.03  # the image holds the product's box grown by this on each side [m]
 
 
 def target_centre(area: TargetArea) -> np.ndarray:
@@ -76,11 +78,13 @@ def viewpoints(T_world_camera: np.ndarray, area: TargetArea,
             + [aimed(T_world_camera, d, centre, r) for d in others for r in distances])
 
 
-def sighted_corners(area: TargetArea, margin: float = SIGHT_MARGIN) -> np.ndarray:
-    """The corners (8, 3) [m] of the product's box upright at its target, shrunk by `margin`."""
+def target_corners(area: TargetArea, horizontal: float, vertical: float = 0.0) -> np.ndarray:
+    """The corners (8, 3) [m] of the product's box upright at its target, grown by `horizontal`
+    [m] on each side and `vertical` [m] at the bottom and top (< 0: shrunk)."""
     T = area.T_world_target.copy()
-    T[:3, 3] += T[:3, 2] * margin
-    return box_corners_world(T, np.asarray(area.size) - 2.0 * margin)
+    T[:3, 3] -= T[:3, 2] * vertical
+    return box_corners_world(T, np.asarray(area.size) + 2.0 * np.array([horizontal, horizontal,
+                                                                         vertical]))
 
 
 def in_image(T_world_camera: np.ndarray, points: np.ndarray, camera: CameraConfig) -> bool:
@@ -100,7 +104,9 @@ def in_sight(p_world_eye: np.ndarray, corners: np.ndarray, boxes: list[Box]) -> 
 
 def sees_target(T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
                 camera: CameraConfig) -> bool:
-    """Whether the camera at T_world_camera (4, 4) sees the whole product upright at its target."""
-    corners = sighted_corners(area)
-    return in_image(T_world_camera, corners, camera) and in_sight(T_world_camera[:3, 3], corners,
-                                                                   boxes)
+    """Whether the camera at T_world_camera (4, 4) sees the whole product upright at its target:
+    the box grown by VIEW_MARGIN in the image (a product landed or pushed that far off is too),
+    the corners of the box shrunk by SIGHT_MARGIN past every fixture."""
+    return (in_image(T_world_camera, target_corners(area, VIEW_MARGIN), camera)
+            and in_sight(T_world_camera[:3, 3], target_corners(area, -SIGHT_MARGIN, -SIGHT_MARGIN),
+                         boxes))
