@@ -88,6 +88,50 @@ def test_the_camera_judges_a_rendered_placement_as_its_truth_within_millimetres(
     assert errors["position_error"] < (0.004 if truth.state != "fallen" else 0.03)
 
 
+def T_world_camera_above(area, elevation: float, distance: float) -> np.ndarray:
+    """An optical frame (4, 4) `distance` [m] from the target's centre, `elevation` [rad] above its
+    front (pi/2: straight above, as a top grasp leaves the camera), looking at it (x along the
+    facing's width)."""
+    T_target = area.T_world_target
+    centre = T_target[:3, 3] + T_target[:3, 2] * area.size[2] / 2
+    towards_eye = np.cos(elevation) * T_target[:3, 0] + np.sin(elevation) * T_target[:3, 2]
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([T_target[:3, 1], np.cross(-towards_eye, T_target[:3, 1]),
+                                 -towards_eye])
+    T[:3, 3] = centre + distance * towards_eye
+    return T
+
+
+@pytest.mark.parametrize("case, verdict", [("upright", "success"),
+                                           ("3 cm sideways", "placed_off_facing"),
+                                           ("2.5 cm deeper", "placed_off_facing"),
+                                           ("leaning back 0.5 rad as asked", "success"),
+                                           ("leaning back 0.5 rad unasked", "placed_tilted"),
+                                           ("fallen forward", "placed_tilted")])
+@pytest.mark.parametrize("elevation", [np.pi / 4, np.pi / 2])
+def test_seen_from_above_the_top_face_gives_the_truth_s_verdict_within_millimetres(
+        cell_view, case, verdict, elevation) -> None:
+    """A top-down placement's view: the top face (alone from straight above) is fitted."""
+    backend, area, boxes, product = cell_view
+    poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
+             "2.5 cm deeper": shifted(area, -0.025, 0.0),
+             "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
+             "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
+             "fallen forward": fallen_forward(area)}
+    asking = dataclasses.replace(area, asked_tilt=-0.5 if case.endswith("as asked") else 0.0)
+    backend.scene.products.clear()
+    backend.add_product("pb", product, poses[case])
+    T_camera = T_world_camera_above(area, elevation, 0.3)
+    image = backend.camera.render(T_camera, backend.scene, 0.0, FRAME)
+    camera = inspect(image, T_camera, asking, boxes, (0.0, 0.0))
+    truth = observed("ground_truth", poses[case], asking)
+    assert judged(PLACE, camera, asking) == judged(PLACE, truth, asking) == verdict
+    errors = estimate_errors(camera, truth)
+    assert errors["tilt_error"] < 0.01 and camera.state == truth.state
+    if truth.state != "fallen":
+        assert errors["position_error"] < 0.001
+
+
 def test_the_inspection_is_seeded_the_same_image_gives_the_same_estimate(cell_view) -> None:
     backend, area, boxes, product = cell_view
     backend.scene.products.clear()
