@@ -153,26 +153,35 @@ def on_board(T_world_object: np.ndarray, area: TargetArea) -> np.ndarray:
     return T
 
 
-def lying_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
+def lying_face_poses(face: np.ndarray, plane: Plane, area: TargetArea) -> list[np.ndarray]:
     """T_world_object (4, 4) of a product whose near-horizontal face is seen: the top of a standing
-    product at its height, else a side face of a fallen one (z along the face's longest spread)."""
+    product at its height, else a side face of a fallen one, z along either in-plane axis of the
+    face's spread (the longer first: a face cut by the image's border may be the shorter)."""
     n, size = plane.normal, area.size
     height = float(plane.point[2] - area.T_world_target[2, 3])
     centre = np.array([np.mean(extent(face[:, i])) for i in range(3)])
     if abs(height - size[2]) <= TOP_HEIGHT:
         x_target = area.T_world_target[:3, 0]
-        return pose(unit(x_target - (x_target @ n) * n), n, centre - n * size[2])
+        return [pose(unit(x_target - (x_target @ n) * n), n, centre - n * size[2])]
     _, _, vt = np.linalg.svd(face - face.mean(axis=0), full_matrices=False)
-    z = unit(vt[0] - (vt[0] @ n) * n)
-    z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z  # fell about its bottom edge
-    return pose(n, z, centre - z * size[2] / 2 - n * min(size[:2]) / 2)
+    return [fallen_pose(face, n, unit(axis - (axis @ n) * n), centre, area) for axis in vt[:2]]
 
 
-def face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarray:
-    """T_world_object (4, 4) explaining the seen face (points (n, 3) on `plane`)."""
+def fallen_pose(face: np.ndarray, n: np.ndarray, z: np.ndarray, centre: np.ndarray,
+                area: TargetArea) -> np.ndarray:
+    """T_world_object (4, 4) of a product fallen on the face (points (n, 3), normal n (3,), centre
+    (3,) [m]) with its z axis along ±z (3,): the way away from the target (it fell about its
+    bottom edge), the origin at the face's bottom end (in view when the top is not)."""
+    z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z
+    bottom = extent(face @ z)[0]
+    return pose(n, z, centre + (bottom - centre @ z) * z - n * min(area.size[:2]) / 2)
+
+
+def face_poses(face: np.ndarray, plane: Plane, area: TargetArea) -> list[np.ndarray]:
+    """The T_world_object (4, 4) that could explain the seen face (points (n, 3) on `plane`)."""
     if abs(plane.normal[2]) < np.cos(np.pi / 4):
-        return side_face_pose(face, plane, area)
-    return lying_face_pose(face, plane, area)
+        return [side_face_pose(face, plane, area)]
+    return lying_face_poses(face, plane, area)
 
 
 def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
@@ -216,11 +225,11 @@ def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.nda
     bottom of a fallen one); the pose that puts more of the points on the box's surface, less the
     points of the whole `scene` (m, 3) the camera sees through it, wins."""
     first = ransac_plane(points, p_world_camera, rng)
-    candidates = [(face_pose(points[first.inliers], first, area), first)]
+    candidates = [(T, first) for T in face_poses(points[first.inliers], first, area)]
     rest = points[~first.inliers]
     if len(rest) >= MIN_POINTS:
         second = ransac_plane(rest, p_world_camera, rng)
-        candidates.append((face_pose(rest[second.inliers], second, area), second))
+        candidates += [(T, second) for T in face_poses(rest[second.inliers], second, area)]
     return max(candidates, key=lambda c: on_surface(points, c[0], area.size)
                - seen_through(scene, p_world_camera, c[0], area.size))
 

@@ -111,7 +111,8 @@ def T_world_camera_above(area, elevation: float, distance: float) -> np.ndarray:
 @pytest.mark.parametrize("elevation", [np.pi / 4, np.pi / 2])
 def test_seen_from_above_the_top_face_gives_the_truth_s_verdict_within_millimetres(
         cell_view, case, verdict, elevation) -> None:
-    """A top-down placement's view: the top face (alone from straight above) is fitted."""
+    """A top-down placement's view: the top face (alone from straight above) is fitted; a product
+    fallen forward, its top out of the image, is placed by the bottom end of the face it lies on."""
     backend, area, boxes, product = cell_view
     poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
              "2.5 cm deeper": shifted(area, -0.025, 0.0),
@@ -128,8 +129,7 @@ def test_seen_from_above_the_top_face_gives_the_truth_s_verdict_within_millimetr
     assert judged(PLACE, camera, asking) == judged(PLACE, truth, asking) == verdict
     errors = estimate_errors(camera, truth)
     assert errors["tilt_error"] < 0.01 and camera.state == truth.state
-    if truth.state != "fallen":
-        assert errors["position_error"] < 0.001
+    assert errors["position_error"] < (0.001 if truth.state != "fallen" else 0.003)
 
 
 def test_the_inspection_is_seeded_the_same_image_gives_the_same_estimate(cell_view) -> None:
