@@ -22,7 +22,7 @@ from runner.campaign.campaign_report import all_jobs, tally, throughput
 from runner.campaign.spread import PlanarSpread, Spread
 from runner.config import ConfigLoader
 from runner.registry import SkillRegistry
-from runner.validation_report import display_path
+from runner.config.issue_report import display_path
 
 ROOT = Path(__file__).resolve().parent.parent
 # the issue's spread: ±1 cm, ±5°, ±15 %

@@ -16,10 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.config.cell import CameraConfig
-from runner.config.fixture import Box
-from runner.execution.placement_inspection import segments_crossing
-from runner.execution.placement_observation import TargetArea, box_corners_world
+from runner.api.config import Box, CameraConfig
+from runner.api.failures import TargetArea, box_corners_world, segments_crossing
 
 ELEVATIONS = np.radians([0.0, 30.0, 60.0, 90.0])  # front views' elevations above the board [rad]
 SIGHT_MARGIN = 0.01  # the corners sighted lie this far inside the product's box [m]

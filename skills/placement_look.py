@@ -6,26 +6,19 @@ orientation kept, until the optical axis passes through the product's centre, fa
 product, grown by LOOK_MARGIN, to fit in the image; else no move if the camera sees it from where
 it is; else the camera turned to aim at it, from where it is or from the target's front, low to
 straight above, whatever way the hand holds it. The camera pose is the measured joints through
-the kinematic model; the verdict is runner.execution.placement's on the camera's observation
-(runner.execution.placement_inspection). The hand then goes back where it was, so the next stage
-starts from the same pose. Where no look move clears the shelf, the camera looks from where it is.
+the kinematic model; the verdict is runner.execution.placement_verdict's on the camera's
+observation (runner.execution.placement_inspection). The hand then goes back where it was, so the
+next stage starts from the same pose. Where no look move clears the shelf, the camera looks from
+where it is.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from runner.api.observations import FINGERS
-from runner.execution.cartesian_interpolation import (InterpolationError, JointMove,
-                                                      interpolated_move)
-from runner.execution.exceptions import JobFailure
-from runner.execution.placement import verdict
-from runner.execution.placement_inspection import inspect
-from runner.execution.placement_observation import TargetArea, target_area
-from runner.execution.placement_record import JUDGES, PLACE, Inspection
-from runner.execution.stage_context import StageContext
-from runner.planning.cell_scene import T_base_world
-from skills.interpolated_move import stream_move
+from runner.api import FINGERS, StageContext
+from runner.api.failures import JUDGES, PLACE, Inspection, JobFailure, TargetArea, inspect, target_area, verdict
+from runner.api.motion import InterpolationError, JointMove, T_base_world, interpolated_move
 from skills.look_viewpoint import sees_target, viewpoints
 
 LOOK_SPEED = 0.1  # [m/s]
@@ -40,13 +33,13 @@ def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float,
     """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
     sample of it puts the hand, its fingers `opening` [m] apart from the centre, into the shelf
     (the product itself is not in that world)."""
-    world, q, moves = ctx.worlds["placed"], ctx.loop.command.q, []
+    q, moves = ctx.command.q, []
     for T in poses:
         try:
             move = interpolated_move(ctx.robot, q, T, speed, 0.5)
         except InterpolationError:
             return None
-        if any(world.in_collision(ctx.robot.full_q(qk, 0.0, opening)) for qk in move.q):
+        if any(ctx.collides("placed", qk, opening) for qk in move.q):
             return None
         moves.append(move)
         q = move.q[-1]
@@ -71,7 +64,7 @@ def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
     target (skills.look_viewpoint), in the order tried; the commanded pose among them where the
     camera sees it from there."""
     T_base_world_ = T_base_world(ctx.cell)
-    T_base_camera_now = T_base_camera(ctx, ctx.loop.command.q)
+    T_base_camera_now = T_base_camera(ctx, ctx.command.q)
     T_world_camera = np.linalg.inv(T_base_world_) @ T_base_camera_now
     T_camera_grasp = np.linalg.inv(T_base_camera_now) @ ctx.T_base_grasp()
     boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
@@ -87,22 +80,21 @@ def look(ctx: StageContext, area: TargetArea) -> list[JointMove]:
     for T in look_poses(ctx, area):
         if np.allclose(T, T_now, atol=1e-9):
             return []
-        moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.loop.opening)
+        moves = checked_moves(ctx, [T], LOOK_SPEED, ctx.opening)
         if moves is not None:
-            stream_move(ctx, moves[0])
+            ctx.move(moves[0])
             return moves
     return []
 
 
 def seen(ctx: StageContext, area: TargetArea, before):
     """The camera's observation of the product at `area` from the pose the arm settled at."""
-    ctx.loop.hold(SETTLE)
-    backend = ctx.backend
-    T_base_camera_now = T_base_camera(ctx, backend.joint_state().position)  # the measured joints
+    ctx.hold(SETTLE)
+    T_base_camera_now = T_base_camera(ctx, ctx.joint_state().position)  # the measured joints
     T_world_camera = np.linalg.inv(T_base_world(ctx.cell)) @ T_base_camera_now
     boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
-    loads = tuple(backend.finger_wrench(f).f_n for f in FINGERS)
-    return inspect(backend.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
+    loads = tuple(ctx.finger_wrench(f).f_n for f in FINGERS)
+    return inspect(ctx.rgbd(), T_world_camera, area, boxes, loads, INSPECTION_SEED, before)
 
 
 def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | None]:
@@ -114,8 +106,8 @@ def inspection(ctx: StageContext, kind: str) -> tuple[Inspection, JobFailure | N
     T_back, moves = ctx.T_base_grasp(), look(ctx, area)
     observation = seen(ctx, area, before)
     if moves:
-        stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_back, LOOK_SPEED, 0.5))
-    failure = JUDGES[kind](observation, area, ctx.backend.time())
+        ctx.move_to(T_back, LOOK_SPEED, 0.5)
+    failure = JUDGES[kind](observation, area, ctx.time())
     record = Inspection(ctx.stage, kind, ctx.job.name, area, observation, verdict(failure))
-    ctx.inspections.append(record)
+    ctx.record_inspection(record)
     return record, failure

@@ -18,18 +18,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.cartesian_interpolation import interpolated_move
-from runner.execution.placement_record import PUSH
-from runner.execution.stage_context import StageContext, StageResult
-from runner.planning.cell_scene import T_base_world, product_size
-from runner.registry import skill
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.api.failures import PUSH
+from runner.api.motion import T_base_world, product_size
 from skills.catalog import PushParams
-from skills.interpolated_move import stream_move
 from skills.placement_look import checked_moves, inspection
 
 CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
-PAD_RADIUS = 0.025  # the fingertip pads' radius: the closed hand's front, ahead of the grasp origin [m]
 PAD_HALF_LENGTH = 0.01  # half the two closed pads' thickness along the grasp axis [m]
 HEIGHT_STEP = 0.01  # the push height is raised by this until the hand clears the shelf [m]
 # The fingers close only this far [m] before the face: a product that rocked back upright towards the
@@ -38,7 +34,10 @@ CLOSING_CLEARANCE = 0.01
 
 
 class PushGeometry:
-    """Where the push goes, in the base frame: T_base_slot (4, 4) of the target, the product's front face."""
+    """Where the push goes, in the base frame: T_base_slot (4, 4) of the target, the product's front face.
+
+    pad_radius [m]: the cell's `pad.radius`, the closed hand's front ahead of the grasp origin.
+    """
 
     def __init__(self, ctx: StageContext) -> None:
         target, cell = ctx.job.place, ctx.cell
@@ -46,11 +45,13 @@ class PushGeometry:
         self.T_base_slot = T_base_world(cell) @ T_world_slot
         self.depth = -self.T_base_slot[:3, 0]  # into the facing, unit (3,)
         self.size = product_size(ctx.product)
+        self.pad_radius = cell.pad.radius
 
     def front(self, T_base_grasp: np.ndarray) -> float:
         """How far the closed pads reach ahead of the grasp origin along the push direction [m]."""
         along_axis = abs(float(T_base_grasp[:3, 2] @ self.depth))
-        return PAD_RADIUS * float(np.sqrt(max(1.0 - along_axis ** 2, 0.0))) + PAD_HALF_LENGTH * along_axis
+        across = float(np.sqrt(max(1.0 - along_axis ** 2, 0.0)))
+        return self.pad_radius * across + PAD_HALF_LENGTH * along_axis
 
     def gap(self, T_base_grasp: np.ndarray) -> float:
         """How far [m] the closed pads' front is before the front face of the product upright on the slot."""
@@ -120,32 +121,32 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
 
 
 @skill("push")
-class Push:
+class Push(StageSkill):
     """Close the gripper, push the placed product `distance` into its facing, come back."""
 
     Params = PushParams
 
     def run(self, ctx: StageContext) -> StageResult:
         """Closed fingers down in front of the product, stroke, back; the push event is judged."""
-        p, backend = ctx.params, ctx.backend
+        p = ctx.params
         if ctx.job.place.layer is None:
             return StageResult("no facing to push into (desk target)", {"pushed": 0.0})
         geometry, T_now = PushGeometry(ctx), ctx.T_base_grasp()
         if geometry.gap(T_now) < CLOSING_CLEARANCE:
             T_clear = geometry.standoff(T_now, CLOSING_CLEARANCE, geometry.height(T_now))
-            stream_move(ctx, interpolated_move(ctx.robot, ctx.loop.command.q, T_clear, p.speed, 0.5))
+            ctx.move_to(T_clear, p.speed, 0.5)
         found = push_moves(ctx, geometry, p)
         if found is None:
             return StageResult(f"push skipped: the closed hand cannot get low enough (under "
                                f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
                                {"pushed": 0.0, "skipped": True})
         moves, height = found
-        backend.command_gripper_velocity(-CLOSING_SPEED)
-        ctx.loop.until(lambda: backend.gripper_state().width <= CLOSED, 3.0)
+        ctx.command_gripper_velocity(-CLOSING_SPEED)
+        ctx.until(lambda: ctx.gripper_state().width <= CLOSED, 3.0)
         ctx.use_world("placed", 0.0)  # the shelf is checked; the product is touched on purpose
         for move in moves:
-            stream_move(ctx, move)
-        backend.command_gripper_velocity(CLOSING_SPEED)
+            ctx.move(move)
+        ctx.command_gripper_velocity(CLOSING_SPEED)
         record, failure = inspection(ctx, PUSH)
         if failure is not None:
             raise failure

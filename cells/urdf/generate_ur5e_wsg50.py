@@ -17,7 +17,7 @@ import math
 from pathlib import Path
 from typing import NamedTuple
 
-from generate_iiwa7_wsg50 import cylinder_inertia, end_effector, fixed_joint, geometry_pair
+from generate_iiwa7_wsg50 import cylinder_inertia, end_effector, geometry_pair
 
 HALF_PI = math.pi / 2
 

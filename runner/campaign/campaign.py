@@ -74,7 +74,7 @@ def settings_from_options(trials: int, seed: int, pose: tuple[float, float] | No
 
     if ray is not None:
         require_ray(ray)
-    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))
+    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))  # noqa: E731
     spread = Spread(pose=planar(pose, "--pose-error"), pick=planar(pick, "--pick-error"), mu=mu)
     workers = workers or max(1, min(trials, os.cpu_count() or 1))
     return CampaignSettings(trials, seed, spread, workers, ray)

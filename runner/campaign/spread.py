@@ -52,10 +52,15 @@ class Spread:
 
     def to_dict(self) -> dict:
         """JSON-ready: bounds in metres and degrees, null where the files are kept."""
-        planar = (lambda s: None if s is None else {"xy_m": s.xy, "yaw_deg": math.degrees(s.yaw)})
-        return {"pose": planar(self.pose), "pick": planar(self.pick), "mu_fraction": self.mu}
+        return {"pose": _planar_dict(self.pose), "pick": _planar_dict(self.pick),
+                "mu_fraction": self.mu}
 
 
 def _check(field: str, value: float) -> None:
     if not (math.isfinite(value) and value >= 0):
         raise SpreadError(field, value)
+
+
+def _planar_dict(spread: PlanarSpread | None) -> dict | None:
+    """A planar spread's bounds, JSON-ready: metres and degrees; None when the files are kept."""
+    return None if spread is None else {"xy_m": spread.xy, "yaw_deg": math.degrees(spread.yaw)}

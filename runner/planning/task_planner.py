@@ -24,7 +24,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
-from runner.config.placement import at_target, target_words
+from runner.config.product_box import at_target, target_words
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
                                         held_object, placed_box, resting_box, stock_boxes)
@@ -220,10 +220,9 @@ def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: Cell
     """One problem per grasp of the product."""
     T = T_base_world(cell)
     s = task.planner
-    settings = PlannerSettings(planner=s.planner, iterations=s.iterations, time_limit=s.time_limit, seed=s.seed,
-                               pivot_speed=s.pivot_speed)
+    settings = PlannerSettings.from_config(s)
     place = T @ T_world_target(cell, job.place, product)
-    clearance = Clearance(robot=s.clearance.robot, held_object=s.clearance.held_object)
+    clearance = Clearance.from_config(s.clearance)
     return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
                          s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance, pivot_aware)
             for grasp in product.grasps]
@@ -278,9 +277,11 @@ def planned_line(job: JobPlan) -> str:
 
 def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
                            workers: int | None = None,
-                           progress: Callable[[str], None] = lambda _: None
+                           progress: Callable[[str], None] = lambda _: None,
+                           pivot_aware: PivotAwarePlan | None = None,
                            ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
-    """plan_task, telling progress of each planned job; interrupted, the jobs planned so far too."""
+    """plan_task (with `pivot_aware`, as there), telling progress of each planned job; interrupted,
+    the jobs planned so far too."""
     started = time.perf_counter()
     jobs: list[JobPlan] = []
 
@@ -290,7 +291,7 @@ def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], c
 
     try:
         arm()  # a signal held while the command started stops the planning before it begins
-        return plan_task(task, library, cell, workers=workers, on_job=finished), None
+        return plan_task(task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware), None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
 

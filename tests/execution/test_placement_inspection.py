@@ -11,14 +11,14 @@ import pytest
 from runner.api.observations import FINGERS
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.fixture import Desk
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.config.types import Pose
 from runner.execution.placement_inspection import CAMERA, inspect
 from runner.execution.placement_observation import HELD, UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
-from tests.execution.test_placement import leaning_back, shifted
+from tests.execution.test_placement_verdict import leaning_back, shifted
 
-CENTRE = Target(fixture="left_shelf", layer="top", facing="center")
+CENTRE = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
 FRAME = "camera_optical_frame"
 
 
@@ -177,7 +177,7 @@ def test_on_a_desk_the_product_must_stand_on_its_top(shipped, along, verdict) ->
     desk = Desk(type="desk", name="desk", pose=Pose(xyz=[0.5, 0.4, 0.0]), size=[0.3, 0.4, 0.5])
     cell = shipped.cell.model_copy(update={"fixtures": [desk]})
     backend, product = SimBackend.from_cell(cell, seed=5), shipped.products["P_A"]
-    area = target_area(cell, Target(fixture="desk"), product)
+    area = target_area(cell, PlaceTarget(fixture="desk"), product)
     T = area.T_world_target.copy()
     T[:3, 3] += along * area.T_world_target[:3, 0]
     backend.add_product("pa", product, T)

@@ -15,7 +15,6 @@ from runner.dry_run import summary
 from runner.planning.cell_scene import fixture_boxes, held_object
 from runner.planning.task_plan import object_poses
 from runner.planning.task_planner import plan_task
-from runner.robot import Robot
 from runner.world import Clearance, World
 from tests.shipped import shipped_cell, shipped_robot
 

@@ -11,7 +11,7 @@ import pytest
 
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader
-from runner.config.task import Target
+from runner.config.task import PlaceTarget
 from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
@@ -34,7 +34,8 @@ def ur5e():
     """The UR5e task's cell, its fixture boxes and P_B's area on left_shelf/top/center."""
     loaded = ConfigLoader(SkillRegistry.default()).load_task(ROOT / "tasks" / "refill_ur5e.yaml")
     cell, product = loaded.cell, loaded.products["P_B"]
-    area = target_area(cell, Target(fixture="left_shelf", layer="top", facing="center"), product)
+    target = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
+    area = target_area(cell, target, product)
     boxes = [b for f in cell.fixtures for b in f.collision_boxes()]
     return cell, product, area, boxes
 
@@ -70,7 +71,7 @@ def test_the_camera_looking_down_beside_the_product_does_not_see_it_a_turned_one
 
 def test_a_board_above_hides_a_bottom_facing_from_straight_above_not_from_its_front(ur5e) -> None:
     cell, product, _, boxes = ur5e
-    area = target_area(cell, Target(fixture="left_shelf", layer="bottom", facing="center"),
+    area = target_area(cell, PlaceTarget(fixture="left_shelf", layer="bottom", facing="center"),
                        product)
     centre, corners = target_centre(area), target_corners(area, -0.01, -0.01)
     assert not in_sight(centre + [0.0, 0.0, 0.5], corners, boxes)
