@@ -4,8 +4,9 @@ product, a task and its jobs, the pydantic base of a skill's `Params`, YAML with
 Re-exports of runner.config (the engine's loader); a skill imports them from here.
 """
 
-from runner.config.cell import CellConfig
+from runner.config.cell import CameraConfig, CellConfig
 from runner.config.exceptions import ConfigError
+from runner.config.fixture import Box
 from runner.config.object import Grasp, ObjectConfig, PreGrasp
 from runner.config.product_box import PLACE_HOVER
 from runner.config.task import Job, PlaceTarget, TaskConfig
@@ -13,6 +14,7 @@ from runner.config.types import Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
 
 __all__ = [
-    "CellConfig", "ConfigError", "Grasp", "ObjectConfig", "PreGrasp", "Job", "PlaceTarget", "TaskConfig",
+    "Box", "CameraConfig", "CellConfig", "ConfigError", "Grasp", "ObjectConfig", "PreGrasp", "Job",
+    "PlaceTarget", "TaskConfig",
     "PLACE_HOVER", "Pose", "PositiveFloat", "StrictModel", "YamlSource", "read_yaml",
 ]
