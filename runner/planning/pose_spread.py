@@ -16,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.planning.cartesian_path import cartesian_path
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, solve_ik
 from runner.robot import Robot, rot_z
