@@ -21,8 +21,8 @@ from runner.campaign.campaign import CampaignSettings, run_campaign
 from runner.campaign.campaign_report import all_jobs, tally, throughput
 from runner.campaign.spread import PlanarSpread, Spread
 from runner.config import ConfigLoader
-from runner.registry import SkillRegistry
 from runner.config.issue_report import display_path
+from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parent.parent
 # the issue's spread: ±1 cm, ±5°, ±15 %
@@ -34,9 +34,13 @@ def once(task: Path, trials: int, workers: int, seed: int) -> dict:
     loaded = ConfigLoader(SkillRegistry.default()).load_task(task)
     with tempfile.TemporaryDirectory() as out:
         result = run_campaign(loaded, CampaignSettings(trials, seed, STORE, workers), Path(out))
-    return {"jobs_per_minute_per_worker": throughput(result), "jobs": len(all_jobs(result.trials)),
-            "wall": result.wall, "trial_wall": statistics.median(t.wall for t in result.trials),
-            "success_rate": tally(all_jobs(result.trials)).rate}
+    return {
+        "jobs_per_minute_per_worker": throughput(result),
+        "jobs": len(all_jobs(result.trials)),
+        "wall": result.wall,
+        "trial_wall": statistics.median(t.wall for t in result.trials),
+        "success_rate": tally(all_jobs(result.trials)).rate,
+    }
 
 
 def main() -> None:
@@ -49,12 +53,14 @@ def main() -> None:
     runs = [once(args.task, args.trials, args.workers, seed) for seed in range(args.runs)]
     keys = ("jobs_per_minute_per_worker", "trial_wall")
     median = {k: statistics.median(r[k] for r in runs) for k in keys}
-    print(f"{args.task.name}: medians of {len(runs)} campaign(s) of {args.trials} trial(s) on "
-          f"{args.workers} worker(s)\n"
-          f"  throughput         {median['jobs_per_minute_per_worker']:7.2f} jobs / min / worker\n"
-          f"  wall per trial     {median['trial_wall']:7.1f} s\n"
-          f"reproduce: python bench/bench_campaign.py --runs {args.runs} --trials {args.trials} "
-          f"--workers {args.workers} --task {display_path(args.task)}")
+    print(
+        f"{args.task.name}: medians of {len(runs)} campaign(s) of {args.trials} trial(s) on "
+        f"{args.workers} worker(s)\n"
+        f"  throughput         {median['jobs_per_minute_per_worker']:7.2f} jobs / min / worker\n"
+        f"  wall per trial     {median['trial_wall']:7.1f} s\n"
+        f"reproduce: python bench/bench_campaign.py --runs {args.runs} --trials {args.trials} "
+        f"--workers {args.workers} --task {display_path(args.task)}"
+    )
     report = {"median_" + k: v for k, v in median.items()} | {"runs": runs}
     print(strict_json.dumps(report, indent=2))
 

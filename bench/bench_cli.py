@@ -48,9 +48,13 @@ def measure(args: tuple[str, ...], runs: int) -> dict:
     once(argv)  # warm-up: bytecode and disk cache
     times = [once(argv) for _ in range(runs)]
     walls = [wall for wall, _ in times]
-    return {"command": f"cd {shlex.quote(str(ROOT))} && {shlex.join(argv)}",
-            "median_wall": statistics.median(walls), "min_wall": min(walls),
-            "median_cpu": statistics.median(cpu for _, cpu in times), "runs": runs}
+    return {
+        "command": f"cd {shlex.quote(str(ROOT))} && {shlex.join(argv)}",
+        "median_wall": statistics.median(walls),
+        "min_wall": min(walls),
+        "median_cpu": statistics.median(cpu for _, cpu in times),
+        "runs": runs,
+    }
 
 
 def main() -> None:
@@ -59,11 +63,17 @@ def main() -> None:
     args = parser.parse_args()
     results = {" ".join(c): measure(c, args.runs) for c in COMMANDS}
     for name, r in results.items():
-        print(f"shelfbot {name:<30} wall median {r['median_wall']:.3f} s (min {r['min_wall']:.3f} s), "
-              f"cpu median {r['median_cpu']:.3f} s over {r['runs']} runs\n"
-              f"    reproduce: {r['command']}")
+        print(
+            f"shelfbot {name:<30} wall median {r['median_wall']:.3f} s (min {r['min_wall']:.3f} s), "
+            f"cpu median {r['median_cpu']:.3f} s over {r['runs']} runs\n"
+            f"    reproduce: {r['command']}"
+        )
     validate = results[" ".join(COMMANDS[0])]
-    report = {"results": results, "target_wall": TARGET, "target_met": validate["median_wall"] < TARGET}
+    report = {
+        "results": results,
+        "target_wall": TARGET,
+        "target_met": validate["median_wall"] < TARGET,
+    }
     print(json.dumps(report, indent=2))
 
 

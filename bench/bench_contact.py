@@ -14,8 +14,15 @@ import time
 
 import numpy as np
 
-from skills.contact import (ContactParams, GraspEstimator, LimitSurface, SlippingAvoidanceController,
-                            WrenchMeasurement, dry_wrench, friction_wrench)
+from skills.contact import (
+    ContactParams,
+    GraspEstimator,
+    LimitSurface,
+    SlippingAvoidanceController,
+    WrenchMeasurement,
+    dry_wrench,
+    friction_wrench,
+)
 
 RUNS = 7
 
@@ -48,8 +55,11 @@ def wrench_sequence(params: ContactParams, ls: LimitSurface) -> list[WrenchMeasu
     return seq
 
 
-PHASES = {"held (inside LS)": slice(0, 1000), "sliding (viscous branch)": slice(1000, 2000),
-          "no load (f_t noise only)": slice(2000, 3000)}
+PHASES = {
+    "held (inside LS)": slice(0, 1000),
+    "sliding (viscous branch)": slice(1000, 2000),
+    "no load (f_t noise only)": slice(2000, 3000),
+}
 
 
 def bench_step(params: ContactParams, ls: LimitSurface, dt: float) -> dict[str, float]:
@@ -65,8 +75,10 @@ def bench_step(params: ContactParams, ls: LimitSurface, dt: float) -> dict[str, 
             controller.step(dt, estimator.step(dt, m))
             times.append(time.perf_counter() - start)
         per_run.append(times)
-    result = {"all": statistics.median(statistics.median(t) for t in per_run),
-              "best run": min(statistics.median(t) for t in per_run)}
+    result = {
+        "all": statistics.median(statistics.median(t) for t in per_run),
+        "best run": min(statistics.median(t) for t in per_run),
+    }
     for name, span in PHASES.items():
         result[name] = statistics.median(statistics.median(t[span]) for t in per_run)
     return result
@@ -79,14 +91,20 @@ def main() -> None:
     build = time.perf_counter() - start
     print(f"command: {sys.executable} {' '.join(sys.argv)}")
     print(f"LimitSurface(k=4) table build: {build * 1e3:.0f} ms")
-    print(f"fast LS, batch of 1e6 (f~* and tau~*): {bench_batch(ls) * 1e6:.3f} us per point (target < 2)")
-    print(f"fast LS, scalar star(): {median_seconds(lambda: ls.star(0.7), 20000) * 1e6:.2f} us per call")
+    print(
+        f"fast LS, batch of 1e6 (f~* and tau~*): {bench_batch(ls) * 1e6:.3f} us per point (target < 2)"
+    )
+    print(
+        f"fast LS, scalar star(): {median_seconds(lambda: ls.star(0.7), 20000) * 1e6:.2f} us per call"
+    )
     for rate in (2000.0, 1000.0, 500.0):
         cost = bench_step(params, ls, 1.0 / rate)
         phases = ", ".join(f"{name} {cost[name] * 1e6:.1f}" for name in PHASES)
-        print(f"full step at {rate:.0f} Hz (CoR + observer + f_nLS + controller): "
-              f"{cost['all'] * 1e6:.1f} us median (target < 50), best run {cost['best run'] * 1e6:.1f}; "
-              f"by phase [us]: {phases}")
+        print(
+            f"full step at {rate:.0f} Hz (CoR + observer + f_nLS + controller): "
+            f"{cost['all'] * 1e6:.1f} us median (target < 50), best run {cost['best run'] * 1e6:.1f}; "
+            f"by phase [us]: {phases}"
+        )
 
 
 if __name__ == "__main__":

@@ -35,14 +35,21 @@ from skills.pivot_move import PivotingPlan  # noqa: E402
 from tests.planning import scenes  # noqa: E402
 from tests.shipped import shipped_robot  # noqa: E402
 
-SCENES = {"alg1_standard": scenes.easy_place, "alg1_vertical_object_pivot": scenes.lying_to_standing,
-          "alg1_gripper_pivot": scenes.narrow_shelf}
+SCENES = {
+    "alg1_standard": scenes.easy_place,
+    "alg1_vertical_object_pivot": scenes.lying_to_standing,
+    "alg1_gripper_pivot": scenes.narrow_shelf,
+}
 
 
 def summary(times: list[float], successes: int, runs: int) -> dict:
     """Median, max and success rate."""
-    return {"median_s": statistics.median(times) if times else None, "max_s": max(times) if times else None,
-            "success_rate": successes / runs if runs else None, "runs": runs}
+    return {
+        "median_s": statistics.median(times) if times else None,
+        "max_s": max(times) if times else None,
+        "success_rate": successes / runs if runs else None,
+        "runs": runs,
+    }
 
 
 def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
@@ -52,8 +59,11 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
     requests: dict[str, list[tuple[float, bool]]] = defaultdict(list)
     jobs: dict[str, list[tuple[float, bool]]] = defaultdict(list)
     for seed in range(seeds):
-        seeded = task.model_copy(update={"planner": task.planner.model_copy(update={"seed": seed,
-                                                                                     "selection": "shortest"})})
+        seeded = task.model_copy(
+            update={
+                "planner": task.planner.model_copy(update={"seed": seed, "selection": "shortest"})
+            }
+        )
         obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
         for job in task.jobs:
             started = time.perf_counter()
@@ -68,8 +78,13 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
                     spent = attempt.planning_time - sum(r.planning_time for r in attempt.requests)
                     requests[attempt.failed_request].append((spent, False))
     jobs["all jobs"] = [x for v in list(jobs.values()) for x in v]
-    return ({k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v)) for k, v in sorted(requests.items())},
-            {k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v)) for k, v in jobs.items()})
+    return (
+        {
+            k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v))
+            for k, v in sorted(requests.items())
+        },
+        {k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v)) for k, v in jobs.items()},
+    )
 
 
 def bench_scenes(seeds: int) -> dict:
@@ -80,7 +95,9 @@ def bench_scenes(seeds: int) -> dict:
         times, ok = [], 0
         for seed in range(seeds):
             scene = make(robot)
-            planner = ManipulatorPlanner(robot, scene.world, PlannerSettings(seed=seed), rng=np.random.default_rng(seed))
+            planner = ManipulatorPlanner(
+                robot, scene.world, PlannerSettings(seed=seed), rng=np.random.default_rng(seed)
+            )
             started = time.perf_counter()
             try:
                 result = PivotingPlan(planner)(scene.q0, scene.T_goal, 0.0)

@@ -48,12 +48,22 @@ def once(task: Path, registry: SkillRegistry) -> dict:
     servo_sim, servo_wall = skills.get("visual_servo", (float("nan"), float("nan")))
     jobs_wall = sum(o.wall_time for o in result.outcomes)
     jobs_sim = sum(o.sim_time for o in result.outcomes)
-    return {"total_wall": total, "total_cpu": cpu, "planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
-            "sim_time": result.sim_time, "real_time_factor": result.real_time_factor,
-            "execution_cpu": result.execution_cpu, "cpu_time_factor": result.sim_time / result.execution_cpu,
-            "stage_loop_real_time_factor": jobs_sim / jobs_wall if jobs_wall else float("nan"),
-            "servo_sim": servo_sim, "servo_wall": servo_wall, "servo_real_time_factor": servo_sim / servo_wall,
-            "outcomes": [o.status for o in result.outcomes], "skills": dict(skills)}
+    return {
+        "total_wall": total,
+        "total_cpu": cpu,
+        "planning_wall": result.planning_wall,
+        "execution_wall": result.execution_wall,
+        "sim_time": result.sim_time,
+        "real_time_factor": result.real_time_factor,
+        "execution_cpu": result.execution_cpu,
+        "cpu_time_factor": result.sim_time / result.execution_cpu,
+        "stage_loop_real_time_factor": jobs_sim / jobs_wall if jobs_wall else float("nan"),
+        "servo_sim": servo_sim,
+        "servo_wall": servo_wall,
+        "servo_real_time_factor": servo_sim / servo_wall,
+        "outcomes": [o.status for o in result.outcomes],
+        "skills": dict(skills),
+    }
 
 
 def median_of(runs: list[dict], key: str) -> float:
@@ -62,15 +72,27 @@ def median_of(runs: list[dict], key: str) -> float:
 
 def headline(runs: list[dict], task: Path) -> str:
     """The medians the issue asks for, one per line."""
-    m = {k: median_of(runs, k) for k in ("planning_wall", "execution_wall", "sim_time", "real_time_factor",
-                                         "servo_sim", "servo_wall", "servo_real_time_factor")}
-    return (f"{task.name}: medians of {len(runs)} run(s)\n"
-            f"  planning wall      {m['planning_wall']:7.2f} s\n"
-            f"  execution wall     {m['execution_wall']:7.2f} s\n"
-            f"  simulated time     {m['sim_time']:7.2f} s\n"
-            f"  real-time factor   {m['real_time_factor']:7.2f} x (target {TARGET:g})\n"
-            f"  servo stage        {m['servo_sim']:7.2f} s simulated in {m['servo_wall']:.2f} s wall: "
-            f"{m['servo_real_time_factor']:.2f} x")
+    m = {
+        k: median_of(runs, k)
+        for k in (
+            "planning_wall",
+            "execution_wall",
+            "sim_time",
+            "real_time_factor",
+            "servo_sim",
+            "servo_wall",
+            "servo_real_time_factor",
+        )
+    }
+    return (
+        f"{task.name}: medians of {len(runs)} run(s)\n"
+        f"  planning wall      {m['planning_wall']:7.2f} s\n"
+        f"  execution wall     {m['execution_wall']:7.2f} s\n"
+        f"  simulated time     {m['sim_time']:7.2f} s\n"
+        f"  real-time factor   {m['real_time_factor']:7.2f} x (target {TARGET:g})\n"
+        f"  servo stage        {m['servo_sim']:7.2f} s simulated in {m['servo_wall']:.2f} s wall: "
+        f"{m['servo_real_time_factor']:.2f} x"
+    )
 
 
 def main() -> None:
@@ -82,16 +104,35 @@ def main() -> None:
     registry = SkillRegistry.default()
     runs = [once(task, registry) for _ in range(args.runs)]
     print(headline(runs, task))
-    keys = ("total_wall", "total_cpu", "planning_wall", "execution_wall", "execution_cpu", "sim_time",
-            "real_time_factor", "cpu_time_factor", "stage_loop_real_time_factor",
-            "servo_sim", "servo_wall", "servo_real_time_factor")
+    keys = (
+        "total_wall",
+        "total_cpu",
+        "planning_wall",
+        "execution_wall",
+        "execution_cpu",
+        "sim_time",
+        "real_time_factor",
+        "cpu_time_factor",
+        "stage_loop_real_time_factor",
+        "servo_sim",
+        "servo_wall",
+        "servo_real_time_factor",
+    )
     report = {f"median_{k}": median_of(runs, k) for k in keys}
     names = sorted({name for r in runs for name in r["skills"]})
     report["median_per_skill_sim_over_wall"] = {
-        n: statistics.median(r["skills"][n][0] / r["skills"][n][1] for r in runs if n in r["skills"]) for n in names}
+        n: statistics.median(
+            r["skills"][n][0] / r["skills"][n][1] for r in runs if n in r["skills"]
+        )
+        for n in names
+    }
     report["median_per_skill_sim_and_wall"] = {
-        n: [round(statistics.median(r["skills"][n][i] for r in runs if n in r["skills"]), 3) for i in (0, 1)]
-        for n in names}
+        n: [
+            round(statistics.median(r["skills"][n][i] for r in runs if n in r["skills"]), 3)
+            for i in (0, 1)
+        ]
+        for n in names
+    }
     report["outcomes"] = [r["outcomes"] for r in runs]
     report["runs_real_time_factor"] = [round(r["real_time_factor"], 2) for r in runs]
     report["target"] = TARGET

@@ -59,12 +59,16 @@ def set_point(home: np.ndarray, t: float) -> np.ndarray:
 
 def measurement(backend: SimBackend) -> WrenchMeasurement:
     """One finger's share of the combined tactile wrench (B.6)-(B.8), remark 3.4."""
-    parts = [pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f)) for f in FINGERS]
+    parts = [
+        pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f)) for f in FINGERS
+    ]
     w = combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1]).per_finger()
     return WrenchMeasurement(w.f_t, w.tau_n, w.f_n)
 
 
-def run_once(cell, product, ls: LimitSurface, seconds: float, controllers: bool) -> tuple[float, float]:
+def run_once(
+    cell, product, ls: LimitSurface, seconds: float, controllers: bool
+) -> tuple[float, float]:
     """(simulated s per wall s, simulated s per CPU s) of one run."""
     backend = SimBackend.from_cell(cell, seed=1)
     backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=FIRM_FORCE)
@@ -108,9 +112,11 @@ def main() -> None:
     report = {}
     for name, controllers in (("plant_and_controllers", True), ("plant_only", False)):
         runs = [run_once(cell, product, ls, args.seconds, controllers) for _ in range(args.runs)]
-        report[name] = {"median_real_time_factor": statistics.median(r[0] for r in runs),
-                        "median_cpu_time_factor": statistics.median(r[1] for r in runs),
-                        "runs_wall": [round(r[0], 2) for r in runs]}
+        report[name] = {
+            "median_real_time_factor": statistics.median(r[0] for r in runs),
+            "median_cpu_time_factor": statistics.median(r[1] for r in runs),
+            "runs_wall": [round(r[0], 2) for r in runs],
+        }
     report["camera_frame_ms"] = camera_frame_ms(cell, product)
     report["load_average_1min"] = os.getloadavg()[0]  # other jobs on the machine slow every number
     report["target"] = 10.0

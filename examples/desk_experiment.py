@@ -37,8 +37,8 @@ LABELS = ["-pi/2", "-pi/4", "0", "pi/4", "pi/2", "free"]
 SHIPPED_CELL = Path(__file__).resolve().parent.parent / "cells" / "action_cube.yaml"
 DESKS = {"low": 0.2, "high": 0.9}
 HOME = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
-SIZE = np.array([0.06, 0.075, 0.19])       # object E stand-in, P_B-sized [m]
-GRASP_Z = 0.165                            # top grasp 2.5 cm under the top face [m]
+SIZE = np.array([0.06, 0.075, 0.19])  # object E stand-in, P_B-sized [m]
+GRASP_Z = 0.165  # top grasp 2.5 cm under the top face [m]
 
 
 def translation(x: float, y: float, z: float) -> np.ndarray:
@@ -57,8 +57,13 @@ def T_object_grasp() -> np.ndarray:
 
 def held_object() -> HeldObject:
     """Object E stand-in held with the top grasp; CoM at its centre."""
-    return HeldObject("object_E", SIZE, np.linalg.inv(T_object_grasp()), np.array([0.0, 0.0, SIZE[2] / 2]),
-                      SIZE[1] / 2)
+    return HeldObject(
+        "object_E",
+        SIZE,
+        np.linalg.inv(T_object_grasp()),
+        np.array([0.0, 0.0, SIZE[2] / 2]),
+        SIZE[1] / 2,
+    )
 
 
 def floor() -> Box:
@@ -78,25 +83,47 @@ def goal_pose(height: float) -> np.ndarray:
     return goal
 
 
-def cell(robot: Robot, boxes: list[Box], goal: np.ndarray, alpha_s: float | None, alpha_g: float | None,
-         seed: int, time_limit: float) -> dict:
+def cell(
+    robot: Robot,
+    boxes: list[Box],
+    goal: np.ndarray,
+    alpha_s: float | None,
+    alpha_g: float | None,
+    seed: int,
+    time_limit: float,
+) -> dict:
     """One table cell: planning time [s] and the angles, or the failure reason."""
     world = World(robot, [floor(), *boxes], held_object())
-    planner = ManipulatorPlanner(robot, world, PlannerSettings(time_limit=time_limit, seed=seed),
-                                 rng=np.random.default_rng(seed))
+    planner = ManipulatorPlanner(
+        robot,
+        world,
+        PlannerSettings(time_limit=time_limit, seed=seed),
+        rng=np.random.default_rng(seed),
+    )
     start = translation(0.6, 0.0, 0.0)
     try:
-        plan = VerticalObjectPlanner(planner).plan(start, goal, alpha_s, alpha_g, robot.full_q(HOME, 0.0, SIZE[1] / 2))
+        plan = VerticalObjectPlanner(planner).plan(
+            start, goal, alpha_s, alpha_g, robot.full_q(HOME, 0.0, SIZE[1] / 2)
+        )
     except PlanningError as error:
         return {"ok": False, "reason": error.reason}
     pivoting = float(np.mean(plan.segment.modality_samples))
-    return {"ok": True, "planning_time": plan.planning_time, "alpha_start": plan.alpha_start,
-            "alpha_goal": plan.alpha_goal, "duration": plan.segment.duration, "pivoting_fraction": pivoting,
-            "switches": len(plan.switches)}
+    return {
+        "ok": True,
+        "planning_time": plan.planning_time,
+        "alpha_start": plan.alpha_start,
+        "alpha_goal": plan.alpha_goal,
+        "duration": plan.segment.duration,
+        "pivoting_fraction": pivoting,
+        "switches": len(plan.switches),
+    }
 
 
-def table(results: dict[tuple[int, int], dict], rows: range = range(len(LABELS)),
-          columns: range = range(len(LABELS))) -> str:
+def table(
+    results: dict[tuple[int, int], dict],
+    rows: range = range(len(LABELS)),
+    columns: range = range(len(LABELS)),
+) -> str:
     """Text table like 4.2/4.3/4.5: rows alpha_s, columns alpha_g."""
     lines = ["alpha_s \\ alpha_g".ljust(18) + "".join(LABELS[j].rjust(22) for j in columns)]
     for i in rows:
@@ -133,8 +160,11 @@ def experiment_args(doc: str) -> argparse.Namespace:
 
 def grid(robot: Robot, obstacles: list, height: float, args: argparse.Namespace) -> dict:
     """Every (start angle, goal angle) cell of the table for one scene."""
-    return {(i, j): cell(robot, obstacles, goal_pose(height), a, b, args.seed, args.time_limit)
-            for i, a in enumerate(ANGLES) for j, b in enumerate(ANGLES)}
+    return {
+        (i, j): cell(robot, obstacles, goal_pose(height), a, b, args.seed, args.time_limit)
+        for i, a in enumerate(ANGLES)
+        for j, b in enumerate(ANGLES)
+    }
 
 
 def main() -> None:
@@ -144,8 +174,11 @@ def main() -> None:
     for name, height in DESKS.items():
         results = grid(robot, desk(height), height, args)
         print(f"\nDesk {name} ({height} m): planning time [s]\n{table(results)}")
-        metrics[name] = {"height": height, "cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
-                         "solved": sum(r["ok"] for r in results.values())}
+        metrics[name] = {
+            "height": height,
+            "cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
+            "solved": sum(r["ok"] for r in results.values()),
+        }
     (args.out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
 
 

@@ -19,8 +19,8 @@ from typing import NamedTuple
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy as np  # noqa: E402
-
 from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, run_selected  # noqa: E402
+
 from runner.config import LoadedTask  # noqa: E402
 
 TASK = Path(__file__).resolve().parent.parent / "tasks" / "refill.yaml"
@@ -56,9 +56,13 @@ def with_filter(loaded: LoadedTask, dynamic_filter: str) -> LoadedTask:
     for stage in loaded.pipeline.stages:
         if stage.skill == CLOSE_SKILL:
             params = {k: v for k, v in stage.params.items() if k not in ("k_d", "p_d", "z_d")}
-            stage = stage.model_copy(update={"params": {**params, "dynamic_filter": dynamic_filter}})
+            stage = stage.model_copy(
+                update={"params": {**params, "dynamic_filter": dynamic_filter}}
+            )
         stages.append(stage)
-    return dataclasses.replace(loaded, pipeline=loaded.pipeline.model_copy(update={"stages": tuple(stages)}))
+    return dataclasses.replace(
+        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": tuple(stages)})
+    )
 
 
 def window(stages: list[dict], name: str) -> tuple[float, float]:
@@ -72,39 +76,62 @@ def job_numbers(run: ExampleRun, outcome) -> dict:
     commands = np.array(run.backend.commands).reshape(-1, 2)
     series = run.backend.series()
     close, lift = window(outcome.stages, "close"), window(outcome.stages, "lift")
-    resting = commands[(commands[:, 0] > close[1] - 0.4) & (commands[:, 0] <= close[1])]  # the settle hold
-    lifting = series[(series[:, 0] >= lift[0]) & (series[:, 0] <= lift[1]) & ~np.isnan(series[:, 3])]
+    resting = commands[
+        (commands[:, 0] > close[1] - 0.4) & (commands[:, 0] <= close[1])
+    ]  # the settle hold
+    lifting = series[
+        (series[:, 0] >= lift[0]) & (series[:, 0] <= lift[1]) & ~np.isnan(series[:, 3])
+    ]
     turn = float(np.abs(lifting[:, 3] - lifting[0, 3]).max()) if len(lifting) else None
     carried = commands[(commands[:, 0] > 0.5 * (lift[0] + lift[1])) & (commands[:, 0] <= lift[1])]
-    return {"status": outcome.status, "failure": outcome.failure, "failed_stage": failed_stage(outcome),
-            "rest_force_median": float(np.median(resting[:, 1])), "rest_force_max": float(resting[:, 1].max()),
-            "lift_force_median": float(np.median(carried[:, 1])), "lift_force_max": float(carried[:, 1].max()),
-            "lift_turn_max": turn}
+    return {
+        "status": outcome.status,
+        "failure": outcome.failure,
+        "failed_stage": failed_stage(outcome),
+        "rest_force_median": float(np.median(resting[:, 1])),
+        "rest_force_max": float(resting[:, 1].max()),
+        "lift_force_median": float(np.median(carried[:, 1])),
+        "lift_force_max": float(carried[:, 1].max()),
+        "lift_turn_max": turn,
+    }
 
 
 def failed_stage(outcome) -> str | None:
     """The stage a failed job ended in."""
-    return next((s["name"] for s in outcome.stages if s["status"] != "done"), None) if not outcome.success else None
+    return (
+        next((s["name"] for s in outcome.stages if s["status"] != "done"), None)
+        if not outcome.success
+        else None
+    )
 
 
 def run_case(case: Case, out: Path) -> dict:
     """Run refill with one filter; per-job numbers and their summary."""
-    run = execute(with_filter(load(TASK), case.dynamic_filter), out / "runs" / case.name, wrap=CommandProbe)
+    run = execute(
+        with_filter(load(TASK), case.dynamic_filter), out / "runs" / case.name, wrap=CommandProbe
+    )
     jobs = {o.job: job_numbers(run, o) for o in run.result.outcomes if o.stages}
     values = lambda key: [j[key] for j in jobs.values() if j[key] is not None]  # noqa: E731
-    return {"dynamic_filter": case.dynamic_filter, "succeeded": sum(o.success for o in run.result.outcomes),
-            "jobs_total": len(run.result.outcomes), "jobs": jobs,
-            "rest_force_median": float(np.median(values("rest_force_median"))),
-            "rest_force_max": max(values("rest_force_max")), "lift_turn_max": max(values("lift_turn_max")),
-            "lift_force_median": float(np.median(values("lift_force_median"))),
-            "lift_force_max": max(values("lift_force_max"))}
+    return {
+        "dynamic_filter": case.dynamic_filter,
+        "succeeded": sum(o.success for o in run.result.outcomes),
+        "jobs_total": len(run.result.outcomes),
+        "jobs": jobs,
+        "rest_force_median": float(np.median(values("rest_force_median"))),
+        "rest_force_max": max(values("rest_force_max")),
+        "lift_turn_max": max(values("lift_turn_max")),
+        "lift_force_median": float(np.median(values("lift_force_median"))),
+        "lift_force_max": max(values("lift_force_max")),
+    }
 
 
 def line(name: str, m: dict) -> str:
     """One filter for a person."""
-    return (f"{name}: {m['succeeded']}/{m['jobs_total']} jobs, force at rest median {m['rest_force_median']:.2f} N "
-            f"max {m['rest_force_max']:.2f} N; carried (second half of the lift) median {m['lift_force_median']:.2f} N "
-            f"max {m['lift_force_max']:.2f} N; in-hand turn during lift max {m['lift_turn_max']:.4f} rad")
+    return (
+        f"{name}: {m['succeeded']}/{m['jobs_total']} jobs, force at rest median {m['rest_force_median']:.2f} N "
+        f"max {m['rest_force_max']:.2f} N; carried (second half of the lift) median {m['lift_force_median']:.2f} N "
+        f"max {m['lift_force_max']:.2f} N; in-hand turn during lift max {m['lift_turn_max']:.4f} rad"
+    )
 
 
 def main(out: Path, only: list[str] | None = None) -> dict:

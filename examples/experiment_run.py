@@ -9,16 +9,17 @@ from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, NamedTuple, Sequence
+from typing import NamedTuple
 
 import numpy as np
 
 from runner import strict_json
+from runner.backends.sim.plugin import simulated_cell
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader, LoadedTask
-from runner.backends.sim.plugin import simulated_cell
 from runner.execution.task_run import RunResult, run_task
 from runner.planning.task_plan import JobPlan, TaskPlan
 from runner.planning.task_planner import plan_task
@@ -59,8 +60,14 @@ class PlantProbe:
         obj = self.backend.sim.object
         held = obj is not None and obj.held
         pose = obj.pose() if held else None
-        self.samples.append(PlantSample(self.backend.time(), *(pose if held else (np.nan,) * 3),
-                                        self.backend.gripper_state().force, bool(held and obj.supported)))
+        self.samples.append(
+            PlantSample(
+                self.backend.time(),
+                *(pose if held else (np.nan,) * 3),
+                self.backend.gripper_state().force,
+                bool(held and obj.supported),
+            )
+        )
 
     def series(self) -> np.ndarray:
         """Samples as columns t, x, y, theta, f_n, supported. Shape (n, 6)."""
@@ -88,7 +95,11 @@ class ExampleRun:
 
     def events(self, kind: str) -> list[dict]:
         """Data of the simulator's events of one kind ("place", "drop", "pick"), oldest first, with time [s]."""
-        return [{"time": e.time, "cause": e.cause, **e.data} for e in self.backend.events() if e.kind == kind]
+        return [
+            {"time": e.time, "cause": e.cause, **e.data}
+            for e in self.backend.events()
+            if e.kind == kind
+        ]
 
 
 def load(task: Path | str, registry: SkillRegistry | None = None) -> LoadedTask:
@@ -96,8 +107,12 @@ def load(task: Path | str, registry: SkillRegistry | None = None) -> LoadedTask:
     return ConfigLoader(registry or SkillRegistry.default()).load_task(TASKS / task)
 
 
-def execute(loaded: LoadedTask, runs: Path, plan: TaskPlan | None = None,
-            wrap: Callable[[SimBackend], SimBackend] = lambda backend: backend) -> ExampleRun:
+def execute(
+    loaded: LoadedTask,
+    runs: Path,
+    plan: TaskPlan | None = None,
+    wrap: Callable[[SimBackend], SimBackend] = lambda backend: backend,
+) -> ExampleRun:
     """Plan (unless given) and run the task on the simulator; `wrap` may put a probe around the backend."""
     started = time.perf_counter()
     plan = plan or plan_task(loaded.task, loaded.products, loaded.cell)
@@ -109,15 +124,23 @@ def execute(loaded: LoadedTask, runs: Path, plan: TaskPlan | None = None,
         return backends[-1]
 
     result = run_task(loaded, factory, plan=plan, runs=runs)
-    return ExampleRun(loaded, plan, result, backends[0], planned - started, time.perf_counter() - planned)
+    return ExampleRun(
+        loaded, plan, result, backends[0], planned - started, time.perf_counter() - planned
+    )
 
 
 def modality_sequences(job: JobPlan) -> dict[str, dict]:
     """Per request R_i of the chosen plan: Algorithm 1's branch, (m_i1, ..., m_iN), segment kinds."""
     if not job.feasible:
         return {}
-    return {r.name: {"branch": r.branch, "modalities": list(r.modalities), "kinds": [s.kind for s in r.segments]}
-            for r in job.chosen.requests}
+    return {
+        r.name: {
+            "branch": r.branch,
+            "modalities": list(r.modalities),
+            "kinds": [s.kind for s in r.segments],
+        }
+        for r in job.chosen.requests
+    }
 
 
 def write_metrics(out: Path, metrics: dict) -> Path:
@@ -129,8 +152,13 @@ def write_metrics(out: Path, metrics: dict) -> Path:
     return out / "metrics.json"
 
 
-def run_selected(cases: Sequence, run_one: Callable[[object, Path], dict], out: Path, only: list[str] | None,
-                 line: Callable[[str, dict], str]) -> dict:
+def run_selected(
+    cases: Sequence,
+    run_one: Callable[[object, Path], dict],
+    out: Path,
+    only: list[str] | None,
+    line: Callable[[str, dict], str],
+) -> dict:
     """Run the named cases (all when `only` is empty), write DIR/metrics.json, print a line per case."""
     metrics = {c.name: run_one(c, out) for c in cases if not only or c.name in only}
     write_metrics(out, metrics)
@@ -144,6 +172,8 @@ def command_line(main: Callable, doc: str, names: Sequence[str] = ()) -> None:
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True)
     if names:
-        parser.add_argument("--only", nargs="*", choices=list(names), help="cases to run; default: all")
+        parser.add_argument(
+            "--only", nargs="*", choices=list(names), help="cases to run; default: all"
+        )
     args = parser.parse_args()
     main(args.out, args.only) if names else main(args.out)

@@ -33,9 +33,19 @@ def figure_2_5(surfaces: dict[str, LimitSurface], out: Path) -> None:
     for (label, ls), style in zip(surfaces.items(), ("-", "--")):
         f, tau = ls.ft_star_reference(c), ls.tau_star_reference(c)
         for s in (-1.0, 1.0):  # s = -sign(omega)
-            ax.plot(s * f, s * tau, style, color="C0" if style == "-" else "C1",
-                    label=label if s > 0 else None)
-    ax.set(xlabel=r"$\tilde f_t$", ylabel=r"$\tilde\tau_n$", title="Fig. 2.5: normalized LS", aspect="equal")
+            ax.plot(
+                s * f,
+                s * tau,
+                style,
+                color="C0" if style == "-" else "C1",
+                label=label if s > 0 else None,
+            )
+    ax.set(
+        xlabel=r"$\tilde f_t$",
+        ylabel=r"$\tilde\tau_n$",
+        title="Fig. 2.5: normalized LS",
+        aspect="equal",
+    )
     ax.grid(True)
     ax.legend()
     fig.savefig(out / "fig_2_5_normalized_ls.png", dpi=120)
@@ -65,7 +75,11 @@ def figure_2_8(surfaces: dict[str, LimitSurface], out: Path) -> None:
     for label, ls in surfaces.items():
         f, tau = ls.ft_star_reference(c), ls.tau_star_reference(c)
         ax.plot(c, np.abs(f) ** (GAMMA + 1.0) / tau, label=label)
-    ax.set(xlabel=r"$\tilde c$", ylabel=r"$|\sigma|$", title=rf"Fig. 2.8: $|\sigma|$, $\gamma$ = {GAMMA}")
+    ax.set(
+        xlabel=r"$\tilde c$",
+        ylabel=r"$|\sigma|$",
+        title=rf"Fig. 2.8: $|\sigma|$, $\gamma$ = {GAMMA}",
+    )
     ax.grid(True)
     ax.legend()
     fig.savefig(out / "fig_2_8_sigma.png", dpi=120)
@@ -94,11 +108,15 @@ def main() -> None:
     figure_2_5(surfaces, out)
     figure_2_6(surfaces, out)
     figure_2_8(surfaces, out)
-    metrics = {"c_tilde_range": [-1e3, 1e3], "requirement_abs_error": 1e-3,
-               "fast_vs_reference": {str(k): fast_error(LimitSurface(k)) for k in (2.0, 4.0, math.inf)}}
+    metrics = {
+        "c_tilde_range": [-1e3, 1e3],
+        "requirement_abs_error": 1e-3,
+        "fast_vs_reference": {str(k): fast_error(LimitSurface(k)) for k in (2.0, 4.0, math.inf)},
+    }
     metrics["all_within_requirement"] = all(
         max(v["ft_star_max_abs_error"], v["tau_star_max_abs_error"]) < 1e-3
-        for v in metrics["fast_vs_reference"].values())
+        for v in metrics["fast_vs_reference"].values()
+    )
     metrics["seconds"] = round(time.perf_counter() - started, 2)
     (out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
     print(strict_json.dumps(metrics, indent=2))

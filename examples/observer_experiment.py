@@ -51,22 +51,38 @@ def resin_block(gravity_torque: float, mass: float = 0.2) -> ObjectTruth:
     """A 15 x 5 x 3 cm block (truth = table 3.1's mu, beta_A) gripped so gravity makes gravity_torque [N m]."""
     offset = gravity_torque / (mass * GRAVITY)  # CoM from the pad centre, horizontal [m]
     inertia = mass * (0.15**2 + 0.05**2) / 12.0
-    return ObjectTruth(mass=mass, inertia=inertia, com=(offset, 0.0), mu=TABLE_3_1.mu,
-                       beta_A=TABLE_3_1.beta_A, face_min=(-0.075 + offset, -0.025),
-                       face_max=(0.075 + offset, 0.025), thickness=0.03)
+    return ObjectTruth(
+        mass=mass,
+        inertia=inertia,
+        com=(offset, 0.0),
+        mu=TABLE_3_1.mu,
+        beta_A=TABLE_3_1.beta_A,
+        face_min=(-0.075 + offset, -0.025),
+        face_max=(0.075 + offset, 0.025),
+        thickness=0.03,
+    )
 
 
 def bench(truth: ObjectTruth, f_n: float, seed: int) -> Simulator:
     """The still gripper of section 3.4.1 holding `truth` with f_n [N] per pad."""
-    sim = Simulator(PadParams(), GripperParams(), TactileParams(), SimParams(seed=seed),
-                    R_world_grasp=R_WORLD_GRASP, width=0.05)
+    sim = Simulator(
+        PadParams(),
+        GripperParams(),
+        TactileParams(),
+        SimParams(seed=seed),
+        R_world_grasp=R_WORLD_GRASP,
+        width=0.05,
+    )
     sim.attach(truth, f_n=f_n)
     return sim
 
 
 def grasp_wrench(sim: Simulator) -> GraspWrench:
     """Both fingers' latest samples combined as (B.6)-(B.8)."""
-    parts = [pad_wrench_on_object(sim.finger_wrench(f), T_grasp_tactile(f, sim.gripper.width)) for f in FINGERS]
+    parts = [
+        pad_wrench_on_object(sim.finger_wrench(f), T_grasp_tactile(f, sim.gripper.width))
+        for f in FINGERS
+    ]
     return combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1])
 
 
@@ -96,14 +112,30 @@ class Trace:
 def record(trace: Trace, sim: Simulator, est: GraspEstimate, **extra: float) -> None:
     """The truth (the IMU's role) next to the estimate."""
     obj = sim.object
-    trace.add(t=sim.time, omega=obj.twist().omega, theta=obj.theta, omega_hat=est.omega_hat,
-              f_n=sim.measured_force(), tau_n=2.0 * est.tau_n, g=est.g, y=est.y, c_tilde=est.c_tilde,
-              held=obj.held, **extra)
+    trace.add(
+        t=sim.time,
+        omega=obj.twist().omega,
+        theta=obj.theta,
+        omega_hat=est.omega_hat,
+        f_n=sim.measured_force(),
+        tau_n=2.0 * est.tau_n,
+        g=est.g,
+        y=est.y,
+        c_tilde=est.c_tilde,
+        held=obj.held,
+        **extra,
+    )
 
 
 def ramp(t: float, start: float, f0: float, f1: float, rate: float) -> float:
     """f0 until `start` [s], then towards f1 at `rate` [N/s]."""
-    return f0 if t < start else max(f1, f0 - rate * (t - start)) if f1 < f0 else min(f1, f0 + rate * (t - start))
+    return (
+        f0
+        if t < start
+        else max(f1, f0 - rate * (t - start))
+        if f1 < f0
+        else min(f1, f0 + rate * (t - start))
+    )
 
 
 def run(gravity_torque: float, seed: int, duration: float = 6.0) -> Trace:
@@ -130,14 +162,21 @@ def metrics(trace: Trace) -> dict:
     theta, theta_hat = integral(t, w), integral(t, w_hat)
     after = np.nonzero((t > t[i]) & (np.abs(w) < 0.05 * abs(w[i])))[0]
     k = int(after[0]) if after.size else len(t) - 1  # the slip is over here
-    return {"t_slip_over": float(t[k]), "theta_error_after_slip": float(theta_hat[k] - theta[k]),
-            "theta_after_slip": float(theta[k]),"peak_omega": float(w[i]), "peak_omega_hat": float(w_hat[j]),
-            "peak_ratio": float(w_hat[j] / w[i]) if w[i] else math.nan,
-            "t_peak_omega": float(t[i]), "t_peak_omega_hat": float(t[j]),
-            "final_theta": float(theta[-1]), "final_theta_hat": float(theta_hat[-1]),
-            "max_theta_error": float(np.max(np.abs(theta - theta_hat))),
-            "rms_omega_error": float(np.sqrt(np.mean((w - w_hat) ** 2))),
-            "dropped": bool(np.any(trace["held"] == 0.0))}
+    return {
+        "t_slip_over": float(t[k]),
+        "theta_error_after_slip": float(theta_hat[k] - theta[k]),
+        "theta_after_slip": float(theta[k]),
+        "peak_omega": float(w[i]),
+        "peak_omega_hat": float(w_hat[j]),
+        "peak_ratio": float(w_hat[j] / w[i]) if w[i] else math.nan,
+        "t_peak_omega": float(t[i]),
+        "t_peak_omega_hat": float(t[j]),
+        "final_theta": float(theta[-1]),
+        "final_theta_hat": float(theta_hat[-1]),
+        "max_theta_error": float(np.max(np.abs(theta - theta_hat))),
+        "rms_omega_error": float(np.sqrt(np.mean((w - w_hat) ** 2))),
+        "dropped": bool(np.any(trace["held"] == 0.0)),
+    }
 
 
 def plot(trace: Trace, path: Path) -> None:
@@ -181,7 +220,9 @@ def write(out: Path, name: str, result: dict, trace: Trace, plotter) -> None:
     print(strict_json.dumps(result, indent=2))
 
 
-def experiment_args(doc: str, gravity_torque: float, torque_help: str = "[N m]") -> argparse.Namespace:
+def experiment_args(
+    doc: str, gravity_torque: float, torque_help: str = "[N m]"
+) -> argparse.Namespace:
     """--out, --seed and --gravity-torque, shared by the chapter 3 experiments."""
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True)

@@ -21,14 +21,23 @@ Algorithm 1 answers R4 with the standard plan and R5 with the gripper-pivot bran
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiment_run import (ExampleRun, PlantProbe, command_line, execute, load, modality_sequences,  # noqa: E402
-                            run_selected)
+from experiment_run import (
+    ExampleRun,
+    PlantProbe,
+    command_line,
+    execute,
+    load,
+    modality_sequences,  # noqa: E402
+    run_selected,
+)
+
 from runner.robot import Robot  # noqa: E402
 
 GRIPPER_PIVOT, OBJECT_PIVOT = "gripper_pivot", "vertical_object_pivot"
@@ -57,7 +66,10 @@ def camera_below_grasp(run: ExampleRun) -> bool:
     robot = Robot.from_cell(run.loaded.cell)
     q = robot.full_q(run.plan.jobs[0].chosen.requests[-1].segments[-1].q_end)
     cell = run.loaded.cell
-    return bool(robot.frame_pose(q, cell.robot.camera_frame)[2, 3] < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3])
+    return bool(
+        robot.frame_pose(q, cell.robot.camera_frame)[2, 3]
+        < robot.frame_pose(q, cell.robot.grasp_frame)[2, 3]
+    )
 
 
 def pivot_request(sequences: dict) -> str | None:
@@ -67,8 +79,11 @@ def pivot_request(sequences: dict) -> str | None:
 
 def pivots_in_r5_only(sequences: dict) -> bool:
     """R5 = (pivot m=1, fixed m=0) and every other request a single fixed-grasp segment (4.4.1, 4.4.3)."""
-    return bool(sequences) and sequences["R5"]["modalities"] == [1, 0] and \
-        all(s["modalities"] == [0] for name, s in sequences.items() if name != "R5")
+    return (
+        bool(sequences)
+        and sequences["R5"]["modalities"] == [1, 0]
+        and all(s["modalities"] == [0] for name, s in sequences.items() if name != "R5")
+    )
 
 
 class Experiment(NamedTuple):
@@ -83,21 +98,37 @@ class Experiment(NamedTuple):
 
 
 EXPERIMENTS = (
-    Experiment("exp1", "pick_and_place/exp1_pa_narrow_shelf.yaml",
-               "4.4.1: R5 = (gripper pivot m=1, fixed grasp m=0), all others slipping avoidance",
-               lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, GRIPPER_PIVOT) == ["R5"], GRIPPER_PIVOT, "R5"),
-    Experiment("exp2", "pick_and_place/exp2_pb_standing.yaml",
-               "4.4.2: slipping avoidance in every request, no pivoting",
-               lambda seq, run: never_pivots(seq)),
-    Experiment("exp3", "pick_and_place/exp3_pb_knocked_over.yaml",
-               "4.4.3: R5 = (vertical object pivot with the arm still m=1, fixed grasp m=0)",
-               lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, OBJECT_PIVOT) == ["R5"], OBJECT_PIVOT, "R5"),
-    Experiment("exp4", "pick_and_place/exp4_pb_upside_down.yaml",
-               "4.4.4: a grasp with the camera upside down, fixed grasp throughout",
-               # The camera of this cell's URDF sits under the wrist in every horizontal front grasp,
-               # so "camera upside down" tells nothing here; what sets 4.4.4 apart is the grasp from
-               # above on the lying box, turned upright in a fixed grasp.
-               lambda seq, run: never_pivots(seq) and grasped_from_above(run)),
+    Experiment(
+        "exp1",
+        "pick_and_place/exp1_pa_narrow_shelf.yaml",
+        "4.4.1: R5 = (gripper pivot m=1, fixed grasp m=0), all others slipping avoidance",
+        lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, GRIPPER_PIVOT) == ["R5"],
+        GRIPPER_PIVOT,
+        "R5",
+    ),
+    Experiment(
+        "exp2",
+        "pick_and_place/exp2_pb_standing.yaml",
+        "4.4.2: slipping avoidance in every request, no pivoting",
+        lambda seq, run: never_pivots(seq),
+    ),
+    Experiment(
+        "exp3",
+        "pick_and_place/exp3_pb_knocked_over.yaml",
+        "4.4.3: R5 = (vertical object pivot with the arm still m=1, fixed grasp m=0)",
+        lambda seq, run: pivots_in_r5_only(seq) and pivots(seq, OBJECT_PIVOT) == ["R5"],
+        OBJECT_PIVOT,
+        "R5",
+    ),
+    Experiment(
+        "exp4",
+        "pick_and_place/exp4_pb_upside_down.yaml",
+        "4.4.4: a grasp with the camera upside down, fixed grasp throughout",
+        # The camera of this cell's URDF sits under the wrist in every horizontal front grasp,
+        # so "camera upside down" tells nothing here; what sets 4.4.4 apart is the grasp from
+        # above on the lying box, turned upright in a fixed grasp.
+        lambda seq, run: never_pivots(seq) and grasped_from_above(run),
+    ),
 )
 
 
@@ -111,16 +142,24 @@ def placement(run: ExampleRun) -> dict:
     placed = [e for e in run.events("place") if e["product"] == job]
     released = placed[-1]["time"] if placed else float("inf")
     keys = ("facing", "offset", "tilt", "upright", "on_facing", "support", "time")
-    return {"placed": {k: placed[-1].get(k) for k in keys} if placed else None,
-            "drops_before_release": run.drops_before(released - RELEASE_WINDOW)}
+    return {
+        "placed": {k: placed[-1].get(k) for k in keys} if placed else None,
+        "drops_before_release": run.drops_before(released - RELEASE_WINDOW),
+    }
 
 
 def planned_turn(job) -> float:
     """Relative gripper/object turn [rad] the chosen plan asks of its pivoting segments (0 when none)."""
     if not job.feasible:
         return 0.0
-    return float(sum(abs(seg.pivot_end - float(seg.pivot[0])) for r in job.chosen.requests
-                     for seg in r.segments if seg.modality == 1))
+    return float(
+        sum(
+            abs(seg.pivot_end - float(seg.pivot[0]))
+            for r in job.chosen.requests
+            for seg in r.segments
+            if seg.modality == 1
+        )
+    )
 
 
 def in_hand_turn(run: ExampleRun, released: float) -> float | None:
@@ -142,34 +181,54 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
     target = run.loaded.task.jobs[0].place
     physics = placement(run)
     placed = physics["placed"] or {}
-    return {"task": experiment.task, "thesis": experiment.thesis, "grasp": job.chosen_grasp,
-            "failed_grasps": {a.grasp: f"{a.failed_request}: {a.reason}" for a in job.attempts if not a.feasible},
-            "requests": sequences, "matches_thesis": bool(sequences) and experiment.matches(sequences, run),
-            "pivot_request": pivot_request(sequences),
-            "pivot_branch": sequences[pivot_request(sequences)]["branch"] if pivot_request(sequences) else None,
-            "thesis_branch": experiment.thesis_branch, "thesis_pivot_request": experiment.thesis_pivot_request,
-            "camera_below_grasp_at_place": camera_below_grasp(run) if job.feasible else None,
-            "grasped_from_above": grasped_from_above(run) if job.feasible else None,
-            "outcome": outcome.status, "failure": outcome.failure, "message": outcome.message,
-            "target": f"{target.fixture}/{target.layer}/{target.facing}", "target_tilt": target.tilt,
-            **physics, "placed_in_facing": bool(placed.get("on_facing")) and
-            placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
-            and not physics["drops_before_release"],
-            "verdict_matches_truth": outcome.verdict_matches_truth,
-            "inspections": [i.to_dict() for i in outcome.inspections],
-            "pivots": outcome.metrics.get("pivots", []), "max_f_n": outcome.metrics.get("max_f_n"),
-            "planned_pivot_turn": planned_turn(job), "in_hand_turn": in_hand_turn(run, placed.get("time", float("inf"))),
-            "servo_correction": outcome.metrics.get("object_pose_correction", []),
-            "planning_wall": run.planning_wall, "execution_wall": run.execution_wall, "sim_time": outcome.sim_time}
+    return {
+        "task": experiment.task,
+        "thesis": experiment.thesis,
+        "grasp": job.chosen_grasp,
+        "failed_grasps": {
+            a.grasp: f"{a.failed_request}: {a.reason}" for a in job.attempts if not a.feasible
+        },
+        "requests": sequences,
+        "matches_thesis": bool(sequences) and experiment.matches(sequences, run),
+        "pivot_request": pivot_request(sequences),
+        "pivot_branch": sequences[pivot_request(sequences)]["branch"]
+        if pivot_request(sequences)
+        else None,
+        "thesis_branch": experiment.thesis_branch,
+        "thesis_pivot_request": experiment.thesis_pivot_request,
+        "camera_below_grasp_at_place": camera_below_grasp(run) if job.feasible else None,
+        "grasped_from_above": grasped_from_above(run) if job.feasible else None,
+        "outcome": outcome.status,
+        "failure": outcome.failure,
+        "message": outcome.message,
+        "target": f"{target.fixture}/{target.layer}/{target.facing}",
+        "target_tilt": target.tilt,
+        **physics,
+        "placed_in_facing": bool(placed.get("on_facing"))
+        and placed.get("facing") == f"{target.fixture}/{target.layer}/{target.facing}"
+        and not physics["drops_before_release"],
+        "verdict_matches_truth": outcome.verdict_matches_truth,
+        "inspections": [i.to_dict() for i in outcome.inspections],
+        "pivots": outcome.metrics.get("pivots", []),
+        "max_f_n": outcome.metrics.get("max_f_n"),
+        "planned_pivot_turn": planned_turn(job),
+        "in_hand_turn": in_hand_turn(run, placed.get("time", float("inf"))),
+        "servo_correction": outcome.metrics.get("object_pose_correction", []),
+        "planning_wall": run.planning_wall,
+        "execution_wall": run.execution_wall,
+        "sim_time": outcome.sim_time,
+    }
 
 
 def summary_line(name: str, m: dict) -> str:
     """One line per experiment for a person."""
     seq = " ".join(f"{r}{s['modalities']}" for r, s in m["requests"].items()) or "no plan"
     placed = m["placed"] or {}
-    return (f"{name}: {seq} thesis-match={m['matches_thesis']} outcome={m['outcome']} {m['failure'] or ''} "
-            f"placed={placed.get('facing')} on_facing={placed.get('on_facing')} tilt={placed.get('tilt')} "
-            f"turn planned={m['planned_pivot_turn']:.3f} in-hand={m['in_hand_turn']}")
+    return (
+        f"{name}: {seq} thesis-match={m['matches_thesis']} outcome={m['outcome']} {m['failure'] or ''} "
+        f"placed={placed.get('facing')} on_facing={placed.get('on_facing')} tilt={placed.get('tilt')} "
+        f"turn planned={m['planned_pivot_turn']:.3f} in-hand={m['in_hand_turn']}"
+    )
 
 
 def main(out: Path, only: list[str] | None = None) -> dict:

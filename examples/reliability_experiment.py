@@ -27,12 +27,15 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, write_metrics  # noqa: E402
+
 from runner.execution.timed_cartesian_move import InterpolationError, interpolated_move  # noqa: E402
-from runner.planning.cell_scene import fixture_boxes  # noqa: E402
+from runner.planning.cell_scene import (
+    fixture_boxes,  # noqa: E402
+    held_object,  # noqa: E402
+)
+from runner.planning.ik import ik_solutions  # noqa: E402
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402
-from runner.planning.cell_scene import held_object  # noqa: E402
-from runner.planning.ik import ik_solutions  # noqa: E402
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment  # noqa: E402
 from runner.planning.task_plan import RequestResult, TaskPlan  # noqa: E402
 from runner.planning.task_planner import plan_task  # noqa: E402
@@ -94,8 +97,9 @@ def stretch(robot: Robot, move) -> float:
     return max(1.0, float(speed), float(np.sqrt(acceleration)))
 
 
-def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
-                   ) -> tuple[np.ndarray, np.ndarray]:
+def cartesian_legs(
+    robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
     """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest and within the arm's
     limits (`stretch`): t (m,) [s], q (m, n) [rad]."""
     ts, qs, t0, q = [np.zeros(1)], [q0[None]], 0.0, q0
@@ -110,7 +114,9 @@ def cartesian_legs(robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds
     return np.concatenate(ts), np.vstack(qs)
 
 
-def segment(robot: Robot, com_grasp0: np.ndarray, kind: str, t: np.ndarray, q: np.ndarray) -> Segment:
+def segment(
+    robot: Robot, com_grasp0: np.ndarray, kind: str, t: np.ndarray, q: np.ndarray
+) -> Segment:
     """A segment whose virtual joint is the object's hanging angle, with the 4.1 per-sample modality."""
     hanging = np.unwrap([hanging_angle(robot.T_world_grasp(qi)[:3, :3], com_grasp0) for qi in q])
     pivot = hanging - hanging[0]
@@ -122,21 +128,30 @@ def motion_legs(robot: Robot, q_hold: np.ndarray, motion: Motion) -> tuple[np.nd
     """start → +a → −a → start along / about one tool axis: t (m,) [s], q (m, n) [rad]."""
     T_hold = robot.T_world_grasp(q_hold)
     a = AMPLITUDE[motion.kind]
-    return cartesian_legs(robot, q_hold, [T_hold @ tool_offset(motion, x) for x in (a, -a, 0.0)],
-                          SPEEDS[motion.speed])
+    return cartesian_legs(
+        robot, q_hold, [T_hold @ tool_offset(motion, x) for x in (a, -a, 0.0)], SPEEDS[motion.speed]
+    )
 
 
-def planned_transfer(planner: ManipulatorPlanner, q_lift: np.ndarray, q_hold: np.ndarray, opening: float) -> Segment:
+def planned_transfer(
+    planner: ManipulatorPlanner, q_lift: np.ndarray, q_hold: np.ndarray, opening: float
+) -> Segment:
     """A collision-free, TOPPRA-timed fixed-grasp move q_lift → q_hold (n,) [rad] through OMPL, as R3 is planned."""
     robot = planner.robot
     q0 = robot.full_q(q_lift, 0.0, opening)
     arm = robot.index.arm
-    path = planner.plan_path(q0, [robot.full_q(q_hold, 0.0, opening)], planner.active(Model.STANDARD), ())
+    path = planner.plan_path(
+        q0, [robot.full_q(q_hold, 0.0, opening)], planner.active(Model.STANDARD), ()
+    )
     timing = planner.timed(path, planner.validity(q0, arm, ()))
-    return constant_segment("transfer", timing.t, timing.q, np.zeros(len(timing.t)), SLIPPING_AVOIDANCE, 0.0)
+    return constant_segment(
+        "transfer", timing.t, timing.q, np.zeros(len(timing.t)), SLIPPING_AVOIDANCE, 0.0
+    )
 
 
-def motion_program(planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldObject, seed: int = 0) -> list[Segment]:
+def motion_program(
+    planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldObject, seed: int = 0
+) -> list[Segment]:
     """Transfer to a hold configuration, then every motion of MOTIONS as one segment from there.
 
     The hold configuration: the first IK solution at HOLD_POSITION (oriented as after the lift,
@@ -146,9 +161,14 @@ def motion_program(planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldOb
     T_hold = robot.T_world_grasp(q_lift)
     T_hold[:3, 3] = HOLD_POSITION
     arm = robot.index.arm
-    for q in ik_solutions(robot, robot.grasp_frame, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)):
+    for q in ik_solutions(
+        robot, robot.grasp_frame, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)
+    ):
         try:
-            motions = [segment(robot, held.com_grasp0, m.name, *motion_legs(robot, q[arm], m)) for m in MOTIONS]
+            motions = [
+                segment(robot, held.com_grasp0, m.name, *motion_legs(robot, q[arm], m))
+                for m in MOTIONS
+            ]
         except InterpolationError:
             continue
         return [planned_transfer(planner, q_lift, q[arm], held.opening), *motions]
@@ -159,8 +179,10 @@ def with_motions(plan: TaskPlan, segments: list[Segment]) -> TaskPlan:
     """The plan with its R4 replaced by the motion program."""
     job = plan.jobs[0]
     chosen = job.chosen
-    requests = tuple(RequestResult("R4", tuple(segments), "reliability_motions", 0.0) if r.name == "R4" else r
-                     for r in chosen.requests)
+    requests = tuple(
+        RequestResult("R4", tuple(segments), "reliability_motions", 0.0) if r.name == "R4" else r
+        for r in chosen.requests
+    )
     attempt = dataclasses.replace(chosen, requests=requests)
     attempts = tuple(attempt if a.grasp == chosen.grasp else a for a in job.attempts)
     return dataclasses.replace(plan, jobs=(dataclasses.replace(job, attempts=attempts),))
@@ -183,9 +205,12 @@ def deviations(run: ExampleRun, segments: list[Segment], start: float) -> dict:
             continue
         inside = (series[:, 0] >= t0) & (series[:, 0] <= t1)
         theta0 = theta_at(series, t0)
-        out[s.kind] = {"deviation": abs(theta_at(series, t1) - theta0),
-                       "max_excursion": float(np.nanmax(np.abs(series[inside, 3] - theta0))),
-                       "pivoting_share": float(np.mean(s.modality_samples)), "duration": s.duration}
+        out[s.kind] = {
+            "deviation": abs(theta_at(series, t1) - theta0),
+            "max_excursion": float(np.nanmax(np.abs(series[inside, 3] - theta0))),
+            "pivoting_share": float(np.mean(s.modality_samples)),
+            "duration": s.duration,
+        }
     return out
 
 
@@ -194,16 +219,22 @@ def table(per_motion: dict) -> dict:
     rows = {}
     for speed in SPEEDS:
         values = [m["deviation"] for name, m in per_motion.items() if name.endswith(speed)]
-        rows[speed] = {"mean": float(np.nanmean(values)), "max": float(np.nanmax(values)), "n": len(values),
-                       "thesis": TABLE_4_1[speed]}
+        rows[speed] = {
+            "mean": float(np.nanmean(values)),
+            "max": float(np.nanmax(values)),
+            "n": len(values),
+            "thesis": TABLE_4_1[speed],
+        }
     return rows
 
 
 def plot(run: ExampleRun, out: Path) -> Path:
     """In-hand angle and grasp force over the run."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     s = run.backend.series()
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(9, 5))
     ax1.plot(s[:, 0], s[:, 3])
@@ -226,25 +257,39 @@ def main(out: Path) -> dict:
     robot = Robot.from_cell(loaded.cell)
     held = held_object(product, product.grasp(chosen.grasp))
     settings = loaded.task.planner
-    planner = ManipulatorPlanner(robot, World(robot, fixture_boxes(loaded.cell), held),
-                                 PlannerSettings.from_config(settings),
-                                 rng=np.random.default_rng(settings.seed))
+    planner = ManipulatorPlanner(
+        robot,
+        World(robot, fixture_boxes(loaded.cell), held),
+        PlannerSettings.from_config(settings),
+        rng=np.random.default_rng(settings.seed),
+    )
     q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
     segments = motion_program(planner, q_lift, held)
     run = execute(loaded, out / "runs", with_motions(plan, segments), wrap=PlantProbe)
     outcome = run.result.outcomes[0]
     stage = next((s for s in outcome.stages if s["name"] == "motions"), None)
-    per_motion = deviations(run, segments, stage["start"]) if stage and stage["status"] == "done" else {}
-    metrics = {"product": product.name, "grasp": chosen.grasp, "outcome": outcome.status,
-               "failure": outcome.failure, "message": outcome.message,
-               "drops_while_held": run.drops_before(stage["end"]) if stage else run.drops(),
-               "motions": per_motion, "table_4_1": table(per_motion) if per_motion else None,
-               "planning_wall": run.planning_wall, "execution_wall": run.execution_wall}
+    per_motion = (
+        deviations(run, segments, stage["start"]) if stage and stage["status"] == "done" else {}
+    )
+    metrics = {
+        "product": product.name,
+        "grasp": chosen.grasp,
+        "outcome": outcome.status,
+        "failure": outcome.failure,
+        "message": outcome.message,
+        "drops_while_held": run.drops_before(stage["end"]) if stage else run.drops(),
+        "motions": per_motion,
+        "table_4_1": table(per_motion) if per_motion else None,
+        "planning_wall": run.planning_wall,
+        "execution_wall": run.execution_wall,
+    }
     write_metrics(out, metrics)
     plot(run, out)
     for speed, row in (metrics["table_4_1"] or {}).items():
-        print(f"{speed}: mean {row['mean']:.3f} rad, max {row['max']:.3f} rad "
-              f"(thesis {row['thesis']['mean']} / {row['thesis']['max']})")
+        print(
+            f"{speed}: mean {row['mean']:.3f} rad, max {row['max']:.3f} rad "
+            f"(thesis {row['thesis']['mean']} / {row['thesis']['max']})"
+        )
     return metrics
 
 

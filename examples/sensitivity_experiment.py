@@ -22,10 +22,15 @@ from typing import NamedTuple
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy as np  # noqa: E402
-
-from experiment_run import (ExampleRun, PlantProbe, command_line, execute, load, modality_sequences,  # noqa: E402
-                            run_selected)
-
+from experiment_run import (
+    ExampleRun,
+    PlantProbe,
+    command_line,
+    execute,
+    load,
+    modality_sequences,  # noqa: E402
+    run_selected,
+)
 
 GRAVITY = 9.81  # [m/s^2]
 
@@ -45,7 +50,11 @@ CASES = (
     Case("cracker_mu_over_18", "sensitivity/cracker_mu_over.yaml", "object_dropped"),
     # The same two with the gripper pivot slowed to 0.05 rad/s (~8 s): the thesis states no pivot speed.
     Case("cracker_correct_mu_slow_pivot", "sensitivity/cracker_correct_mu_slow_pivot.yaml", None),
-    Case("cracker_mu_over_18_slow_pivot", "sensitivity/cracker_mu_over_slow_pivot.yaml", "object_dropped"),
+    Case(
+        "cracker_mu_over_18_slow_pivot",
+        "sensitivity/cracker_mu_over_slow_pivot.yaml",
+        "object_dropped",
+    ),
 )
 
 
@@ -53,14 +62,20 @@ def carried(run: ExampleRun) -> dict:
     """The plant's truth while the product hung in the fingers before release: least grasp force [N],
     largest in-hand slide of the grasp point [m] and turn [rad] from where the fingers first held it."""
     stages = run.result.outcomes[0].stages
-    end = next((s["start"] for s in stages if s["name"] == "release"), stages[-1]["end"] if stages else 0.0)
+    end = next(
+        (s["start"] for s in stages if s["name"] == "release"), stages[-1]["end"] if stages else 0.0
+    )
     s = run.backend.series()
     held = s[(s[:, 0] < end) & ~np.isnan(s[:, 1]) & (s[:, 5] == 0)]
     if len(held) == 0:
         return {}
     slide = np.hypot(held[:, 1] - held[0, 1], held[:, 2] - held[0, 2])
-    return {"min_f_n": float(held[:, 4].min()), "mean_f_n": float(held[:, 4].mean()), "max_slide": float(slide.max()),
-            "max_turn": float(np.abs(held[:, 3] - held[0, 3]).max())}
+    return {
+        "min_f_n": float(held[:, 4].min()),
+        "mean_f_n": float(held[:, 4].mean()),
+        "max_slide": float(slide.max()),
+        "max_turn": float(np.abs(held[:, 3] - held[0, 3]).max()),
+    }
 
 
 def during_pivots(run: ExampleRun, product) -> list[dict]:
@@ -74,9 +89,16 @@ def during_pivots(run: ExampleRun, product) -> list[dict]:
         if len(inside) == 0:
             continue
         slide = float(np.hypot(inside[-1, 1] - inside[0, 1], inside[-1, 2] - inside[0, 2]))
-        out.append({"duration": pivot["end"] - pivot["start"], "f_n_median": float(np.median(inside[:, 4])),
-                    "f_n_min": float(inside[:, 4].min()), "slip_threshold_f_n": threshold, "slide": slide,
-                    "slide_rate": slide / max(pivot["end"] - pivot["start"], 1e-9)})
+        out.append(
+            {
+                "duration": pivot["end"] - pivot["start"],
+                "f_n_median": float(np.median(inside[:, 4])),
+                "f_n_min": float(inside[:, 4].min()),
+                "slip_threshold_f_n": threshold,
+                "slide": slide,
+                "slide_rate": slide / max(pivot["end"] - pivot["start"], 1e-9),
+            }
+        )
     return out
 
 
@@ -86,21 +108,35 @@ def run_case(case: Case, out: Path) -> dict:
     run = execute(loaded, out / "runs" / case.name, wrap=PlantProbe)
     outcome, job = run.result.outcomes[0], run.plan.jobs[0]
     product = loaded.products[job.product]
-    return {"task": case.task, "product": job.product, "mu_controller": product.mu, "mu_true": product.sim.mu,
-            "mu_error": product.mu / product.sim.mu - 1.0,
-            "requests": {r: s["modalities"] for r, s in modality_sequences(job).items()},
-            "expected": case.expected or "success", "outcome": outcome.status, "failure": outcome.failure,
-            "message": outcome.message, "details": outcome.details, "pivots": outcome.metrics.get("pivots", []),
-            "max_f_n": outcome.metrics.get("max_f_n"), "drops": run.drops(), "plant_while_held": carried(run),
-            "plant_during_pivots": during_pivots(run, product),
-            "as_thesis": (outcome.failure == case.expected) if case.expected else outcome.success,
-            "planning_wall": run.planning_wall, "execution_wall": run.execution_wall}
+    return {
+        "task": case.task,
+        "product": job.product,
+        "mu_controller": product.mu,
+        "mu_true": product.sim.mu,
+        "mu_error": product.mu / product.sim.mu - 1.0,
+        "requests": {r: s["modalities"] for r, s in modality_sequences(job).items()},
+        "expected": case.expected or "success",
+        "outcome": outcome.status,
+        "failure": outcome.failure,
+        "message": outcome.message,
+        "details": outcome.details,
+        "pivots": outcome.metrics.get("pivots", []),
+        "max_f_n": outcome.metrics.get("max_f_n"),
+        "drops": run.drops(),
+        "plant_while_held": carried(run),
+        "plant_during_pivots": during_pivots(run, product),
+        "as_thesis": (outcome.failure == case.expected) if case.expected else outcome.success,
+        "planning_wall": run.planning_wall,
+        "execution_wall": run.execution_wall,
+    }
 
 
 def line(name: str, m: dict) -> str:
     """One case for a person."""
-    return (f"{name}: mu {m['mu_controller']} (truth {m['mu_true']}, {m['mu_error']:+.0%}) -> "
-            f"{m['outcome']} {m['failure'] or ''} (thesis: {m['expected']}) as_thesis={m['as_thesis']}")
+    return (
+        f"{name}: mu {m['mu_controller']} (truth {m['mu_true']}, {m['mu_error']:+.0%}) -> "
+        f"{m['outcome']} {m['failure'] or ''} (thesis: {m['expected']}) as_thesis={m['as_thesis']}"
+    )
 
 
 def main(out: Path, only: list[str] | None = None) -> dict:

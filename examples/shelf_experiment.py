@@ -10,27 +10,35 @@ Prints the planning-time table per layer like table 4.5 and writes DIR/metrics.j
 
 from __future__ import annotations
 
-
 import numpy as np
-
 from desk_experiment import ANGLES, LABELS, experiment_args, grid, shipped_robot, table, translation
+
 from runner import strict_json
 from runner.config.fixture import Box
 
 LAYERS = (0.2, 0.45, 0.7, 0.9)
-CLEARANCE = 0.3   # board to the board above [m]
-BOARD = 0.02      # board thickness [m]
+CLEARANCE = 0.3  # board to the board above [m]
+BOARD = 0.02  # board thickness [m]
 
 
 def shelf(height: float) -> list[Box]:
     """Shelf to the robot's left, open towards it: the layer's board, the board above and a back panel."""
     depth, width = 0.3, 0.6
     centre = (0.0, 0.75)
-    boards = [Box(f"board@{z:.2f}", translation(*centre, z - BOARD / 2), np.array([width, depth, BOARD]))
-              for z in (height, height + CLEARANCE + BOARD)]
-    legs = Box("below", translation(*centre, (height - BOARD) / 2), np.array([width, depth, height - BOARD]))
-    back = Box("back", translation(centre[0], centre[1] + depth / 2, (height + CLEARANCE) / 2 + 0.1),
-               np.array([width, BOARD, height + CLEARANCE + 0.2]))
+    boards = [
+        Box(f"board@{z:.2f}", translation(*centre, z - BOARD / 2), np.array([width, depth, BOARD]))
+        for z in (height, height + CLEARANCE + BOARD)
+    ]
+    legs = Box(
+        "below",
+        translation(*centre, (height - BOARD) / 2),
+        np.array([width, depth, height - BOARD]),
+    )
+    back = Box(
+        "back",
+        translation(centre[0], centre[1] + depth / 2, (height + CLEARANCE) / 2 + 0.1),
+        np.array([width, BOARD, height + CLEARANCE + 0.2]),
+    )
     return boards + [legs, back]
 
 
@@ -41,10 +49,15 @@ def main() -> None:
     for height in LAYERS:
         results = grid(robot, shelf(height), height, args)
         print(f"\nShelf layer at {height} m: planning time [s]\n{table(results)}")
-        metrics[f"{height:.2f}"] = {"cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
-                                    "solved": sum(r["ok"] for r in results.values()),
-                                    "solved_fixed_angles": sum(r["ok"] for (i, j), r in results.items()
-                                                               if ANGLES[i] is not None and ANGLES[j] is not None)}
+        metrics[f"{height:.2f}"] = {
+            "cells": {f"{LABELS[i]}|{LABELS[j]}": r for (i, j), r in results.items()},
+            "solved": sum(r["ok"] for r in results.values()),
+            "solved_fixed_angles": sum(
+                r["ok"]
+                for (i, j), r in results.items()
+                if ANGLES[i] is not None and ANGLES[j] is not None
+            ),
+        }
     (args.out / "metrics.json").write_text(strict_json.dumps(metrics, indent=2))
 
 

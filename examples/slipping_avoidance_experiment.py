@@ -18,12 +18,25 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import (GRAVITY, SAMPLE, TABLE_3_1, Trace, bench, estimate, experiment_args,  # noqa: E402
-                                 record, resin_block, save_figure, write)
+from observer_experiment import (
+    GRAVITY,
+    SAMPLE,
+    TABLE_3_1,
+    Trace,
+    bench,
+    estimate,
+    experiment_args,  # noqa: E402
+    record,
+    resin_block,
+    save_figure,
+    write,
+)
 
 from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
-from skills.contact.slipping_avoidance_controller import (SlippingAvoidanceConfig,  # noqa: E402
-                                                          SlippingAvoidanceController)
+from skills.contact.slipping_avoidance_controller import (
+    SlippingAvoidanceConfig,  # noqa: E402
+    SlippingAvoidanceController,
+)
 
 RELEASE_AT = 1.0  # [s]
 RELEASE_TIME = 0.01  # the support disappears within [s]
@@ -52,7 +65,14 @@ def run(dynamic: bool, gravity_torque: float, seed: int, duration: float = 3.0) 
         est = estimate(estimator, sim)
         command = controller.step(SAMPLE, est)
         sim.command_grasp_force(command.f_n)
-        record(trace, sim, est, f_cmd=command.f_n, f_static=command.f_static, f_dynamic=command.f_dynamic)
+        record(
+            trace,
+            sim,
+            est,
+            f_cmd=command.f_n,
+            f_static=command.f_static,
+            f_dynamic=command.f_dynamic,
+        )
     return trace
 
 
@@ -67,13 +87,17 @@ def metrics(full: Trace, static: Trace) -> dict:
     """Rotation with the full law vs the static contribution only, and the forces involved."""
     rot_full, rot_static = rotation_after_release(full), rotation_after_release(static)
     after = full["t"] >= RELEASE_AT
-    return {"rotation_full": rot_full, "rotation_static_only": rot_static,
-            "ratio_static_over_full": rot_static / rot_full if rot_full > 0 else float("inf"),
-            "f_n_before_release": float(full["f_n"][~after][-1]),
-            "f_n_max_full": float(full["f_n"].max()), "f_n_max_static_only": float(static["f_n"].max()),
-            "peak_omega_full": float(np.abs(full["omega"]).max()),
-            "peak_omega_static_only": float(np.abs(static["omega"]).max()),
-            "dropped": bool(np.any(full["held"] == 0.0) or np.any(static["held"] == 0.0))}
+    return {
+        "rotation_full": rot_full,
+        "rotation_static_only": rot_static,
+        "ratio_static_over_full": rot_static / rot_full if rot_full > 0 else float("inf"),
+        "f_n_before_release": float(full["f_n"][~after][-1]),
+        "f_n_max_full": float(full["f_n"].max()),
+        "f_n_max_static_only": float(static["f_n"].max()),
+        "peak_omega_full": float(np.abs(full["omega"]).max()),
+        "peak_omega_static_only": float(np.abs(static["omega"]).max()),
+        "dropped": bool(np.any(full["held"] == 0.0) or np.any(static["held"] == 0.0)),
+    }
 
 
 def plot(traces: dict[str, Trace], path: Path) -> None:
@@ -103,8 +127,10 @@ def plot(traces: dict[str, Trace], path: Path) -> None:
 
 def main() -> None:
     args = experiment_args(__doc__, 0.045, "[N m] without the support")
-    traces = {"full": run(True, args.gravity_torque, args.seed),
-              "static only": run(False, args.gravity_torque, args.seed)}
+    traces = {
+        "full": run(True, args.gravity_torque, args.seed),
+        "static only": run(False, args.gravity_torque, args.seed),
+    }
     result = metrics(traces["full"], traces["static only"])
     write(args.out, "slipping_avoidance_experiment", result, traces, plot)
 

@@ -17,8 +17,19 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import (SAMPLE, TABLE_3_1, Trace, bench, estimate, experiment_args,  # noqa: E402
-                                 integral, record, resin_block, save_figure, write)
+from observer_experiment import (
+    SAMPLE,
+    TABLE_3_1,
+    Trace,
+    bench,
+    estimate,
+    experiment_args,  # noqa: E402
+    integral,
+    record,
+    resin_block,
+    save_figure,
+    write,
+)
 
 from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.velocity_controller import VelocityController  # noqa: E402
@@ -56,15 +67,18 @@ def metrics(trace: Trace) -> dict:
     plateau = (t > T0 + T_RAMP + 0.5) & (t < T0 + T_RAMP + T_HOLD)
     moving = (t > T0) & (t < T0 + 2 * T_RAMP + T_HOLD)
     theta, theta_d = integral(t, w), integral(t, w_d)
-    return {"omega_peak_reference": OMEGA_PEAK,
-            "plateau_mean_omega": float(w[plateau].mean()),
-            "plateau_mean_omega_hat": float(w_hat[plateau].mean()),
-            "plateau_rms_error": float(np.sqrt(np.mean((w - w_d)[plateau] ** 2))),
-            "rms_error_while_moving": float(np.sqrt(np.mean((w - w_d)[moving] ** 2))),
-            "max_theta_error_while_moving": float(np.max(np.abs(theta - theta_d)[moving])),
-            "final_theta": float(theta[-1]), "final_theta_d": float(theta_d[-1]),
-            "final_theta_hat": float(integral(t, w_hat)[-1]),
-            "dropped": bool(np.any(trace["held"] == 0.0))}
+    return {
+        "omega_peak_reference": OMEGA_PEAK,
+        "plateau_mean_omega": float(w[plateau].mean()),
+        "plateau_mean_omega_hat": float(w_hat[plateau].mean()),
+        "plateau_rms_error": float(np.sqrt(np.mean((w - w_d)[plateau] ** 2))),
+        "rms_error_while_moving": float(np.sqrt(np.mean((w - w_d)[moving] ** 2))),
+        "max_theta_error_while_moving": float(np.max(np.abs(theta - theta_d)[moving])),
+        "final_theta": float(theta[-1]),
+        "final_theta_d": float(theta_d[-1]),
+        "final_theta_hat": float(integral(t, w_hat)[-1]),
+        "dropped": bool(np.any(trace["held"] == 0.0)),
+    }
 
 
 def plot(trace: Trace, path: Path) -> None:
@@ -87,7 +101,9 @@ def plot(trace: Trace, path: Path) -> None:
     right.set_ylabel("[N m]")
     ax[3].plot(t, np.abs(trace["g"]), label="g")
     ax[3].plot(t, np.abs(trace["y"]), "--", label="|y|")
-    ax[3].set_ylim(0.0, 1.5 * np.percentile(np.abs(trace["g"]), 99))  # past the first sample's transient
+    ax[3].set_ylim(
+        0.0, 1.5 * np.percentile(np.abs(trace["g"]), 99)
+    )  # past the first sample's transient
     ax[3].set_ylabel("[N m]")
     ax[3].set_xlabel("t [s]")
     save_figure(fig, ax, path)

@@ -12,9 +12,10 @@ from __future__ import annotations
 import functools
 import importlib
 import inspect
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from importlib.metadata import EntryPoint, entry_points
-from typing import Any, Callable, Iterable, NamedTuple
+from typing import Any, NamedTuple
 
 from runner.api.backend import Backend, BackendFactory
 from runner.registry import RegistryError, UnknownNameError
@@ -46,9 +47,12 @@ class BackendDeclaration(NamedTuple):
 
 
 BUILTIN_BACKENDS: tuple[BackendDeclaration, ...] = (
-    BackendDeclaration("sim", "runner.backends.sim.plugin:sim_backend",
-                       "The embedded simulator: soft pads, WSG-50 gripper, tactile fingers, RGB-D camera, "
-                       "quasi-static scene."),
+    BackendDeclaration(
+        "sim",
+        "runner.backends.sim.plugin:sim_backend",
+        "The embedded simulator: soft pads, WSG-50 gripper, tactile fingers, RGB-D camera, "
+        "quasi-static scene.",
+    ),
 )
 
 
@@ -57,8 +61,11 @@ def _checked_factory(factory: Any, name: str, origin: str) -> BackendFactory:
     try:
         inspect.signature(factory).bind(object(), seed=0)
     except (TypeError, ValueError):
-        raise BackendPluginError(f"{factory!r} cannot be called as factory(cell, seed=0) -> Backend",
-                                 backend=name, origin=origin) from None
+        raise BackendPluginError(
+            f"{factory!r} cannot be called as factory(cell, seed=0) -> Backend",
+            backend=name,
+            origin=origin,
+        ) from None
     return factory
 
 
@@ -74,7 +81,9 @@ def _import(declaration: BackendDeclaration, origin: str) -> BackendFactory:
     try:
         factory = getattr(importlib.import_module(module_name), attribute)
     except Exception as exc:  # a broken environment surfaces where the backend is first used
-        raise BackendPluginError(f"cannot be imported: {exc}", backend=declaration.name, origin=origin) from exc
+        raise BackendPluginError(
+            f"cannot be imported: {exc}", backend=declaration.name, origin=origin
+        ) from exc
     return _checked_factory(factory, declaration.name, origin)
 
 
@@ -98,8 +107,12 @@ class BackendInfo:
         backend = self.factory(cell, seed=seed)
         missing = [m for m in _protocol_members() if not hasattr(backend, m)]
         if missing:
-            raise BackendPluginError(f"built a {type(backend).__name__} lacking {', '.join(missing)} "
-                                     "of the Backend protocol", backend=self.name, origin=self.origin)
+            raise BackendPluginError(
+                f"built a {type(backend).__name__} lacking {', '.join(missing)} "
+                "of the Backend protocol",
+                backend=self.name,
+                origin=self.origin,
+            )
         return backend
 
 
@@ -117,7 +130,7 @@ class BackendRegistry:
         self._backends: dict[str, BackendInfo] = {}
 
     @classmethod
-    def default(cls) -> "BackendRegistry":
+    def default(cls) -> BackendRegistry:
         """The built-in backends plus every installed `shelfbot.backends` entry point."""
         registry = cls()
         for declaration in BUILTIN_BACKENDS:
@@ -129,7 +142,9 @@ class BackendRegistry:
         """Add a backend whose factory is imported on first use."""
         origin = f"built-in {declaration.implementation}"
         load = functools.cache(functools.partial(_import, declaration, origin))
-        info = BackendInfo(declaration.name, declaration.summary, origin, load, declaration.implementation)
+        info = BackendInfo(
+            declaration.name, declaration.summary, origin, load, declaration.implementation
+        )
         return self._add(info)
 
     def register_entry_points(self, found: Iterable[EntryPoint]) -> None:
@@ -142,17 +157,22 @@ class BackendRegistry:
             try:
                 factory = ep.load()
             except Exception as exc:  # a broken plugin must not take the CLI down
-                raise BackendPluginError(f"cannot be imported: {exc}", backend=ep.name, origin=origin) from exc
+                raise BackendPluginError(
+                    f"cannot be imported: {exc}", backend=ep.name, origin=origin
+                ) from exc
             self.register(ep.name, factory, origin=origin)
 
     def register(self, name: str, factory: Any, *, origin: str = "code") -> BackendInfo:
         """Check and add one backend factory; BackendPluginError when malformed or the name is taken."""
         if not isinstance(name, str) or not name.isidentifier():
-            raise BackendPluginError("needs a name that is an identifier", backend=str(name), origin=origin)
+            raise BackendPluginError(
+                "needs a name that is an identifier", backend=str(name), origin=origin
+            )
         checked = _checked_factory(factory, name, origin)
         if name in self._backends and self._backends[name].load() is not factory:
-            raise BackendPluginError(f"name already taken by {self._backends[name].origin}",
-                                     backend=name, origin=origin)
+            raise BackendPluginError(
+                f"name already taken by {self._backends[name].origin}", backend=name, origin=origin
+            )
         return self._add(BackendInfo(name, _summary(factory), origin, lambda: checked))
 
     def _add(self, info: BackendInfo) -> BackendInfo:

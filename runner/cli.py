@@ -4,28 +4,33 @@ from __future__ import annotations
 
 import functools
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Callable, Optional
+from typing import Annotated
 
 import typer
 
 from runner import strict_json
+from runner.api.skill import Calibration, ToolSkill
 from runner.backend_registry import BackendRegistry
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
+from runner.config.issue_report import FORMATS, display_path, format_issues
 from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
-from runner.api.skill import Calibration, ToolSkill
 from runner.registry import SkillRegistry
 from runner.run_folder import RUNS, check_output
-from runner.config.issue_report import FORMATS, display_path, format_issues
 
 EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130, 143)
 EXIT_INTERRUPTED = exit_code("SIGINT")  # Ctrl-C, also at a terminal question
 
-app = typer.Typer(help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
-                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+app = typer.Typer(
+    help="shelfbot: plan and run shelf-refill tasks with soft-fingertip pivoting grasps.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
 objects_app = typer.Typer(help="The product library.", add_completion=False)
 app.add_typer(objects_app, name="objects")
 
@@ -53,8 +58,10 @@ def _backend(name: str) -> str:
     """`name` when a backend plugin has it; exit 2 listing the registered ones otherwise."""
     backends = _backends()
     if name not in backends:
-        raise _fail(f"error: unknown backend {name!r}; registered backends: {', '.join(backends.names())}",
-                    EXIT_INVALID)
+        raise _fail(
+            f"error: unknown backend {name!r}; registered backends: {', '.join(backends.names())}",
+            EXIT_INVALID,
+        )
     return name
 
 
@@ -67,14 +74,29 @@ def _load_task(task: Path, root: Path | None, limits: YamlLimits) -> LoadedTask:
 
 TaskArg = Annotated[Path, typer.Argument(help="Task YAML, e.g. tasks/refill.yaml.")]
 # min=1: fewer than one planning process plans nothing; typer refuses it as a usage error (exit 2).
-WorkersOpt = Annotated[Optional[int], typer.Option(min=1, help="Planning worker processes (>= 1).")]
-RootOpt = Annotated[Optional[Path], typer.Option(help="Project root references must stay inside "
-                                                      "(default: nearest folder with cells/ and objects/).")]
+WorkersOpt = Annotated[int | None, typer.Option(min=1, help="Planning worker processes (>= 1).")]
+RootOpt = Annotated[
+    Path | None,
+    typer.Option(
+        help="Project root references must stay inside "
+        "(default: nearest folder with cells/ and objects/)."
+    ),
+]
 ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
-BackendOpt = Annotated[Optional[str], typer.Option(
-    "--backend", help="Backend plugin to run on (default: the cell's `backend:`; see `shelfbot backends`).")]
-OutOpt = Annotated[Optional[Path], typer.Option(
-    "--out", help="Folder receiving the <timestamp>/ run folders (default: <project root>/runs).")]
+BackendOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--backend",
+        help="Backend plugin to run on (default: the cell's `backend:`; see `shelfbot backends`).",
+    ),
+]
+OutOpt = Annotated[
+    Path | None,
+    typer.Option(
+        "--out",
+        help="Folder receiving the <timestamp>/ run folders (default: <project root>/runs).",
+    ),
+]
 
 
 def _interruptible(command: Callable) -> Callable:
@@ -93,6 +115,7 @@ def _interruptible(command: Callable) -> Callable:
         except KeyboardInterrupt as interruption:
             name = signal_name(interruption)
             raise _fail(f"interrupted by {name}", exit_code(name)) from None
+
     return interruptible
 
 
@@ -105,8 +128,10 @@ def _output(loaded: LoadedTask, out: Path | None) -> Path:
 
 
 def _files(report: Path, recording: Path) -> str:
-    return (f"report: {display_path(report)}\nrecording: {display_path(recording)} "
-            f"(open with `rerun {display_path(recording)}`)")
+    return (
+        f"report: {display_path(report)}\nrecording: {display_path(recording)} "
+        f"(open with `rerun {display_path(recording)}`)"
+    )
 
 
 def _progress(line: str) -> None:
@@ -115,19 +140,37 @@ def _progress(line: str) -> None:
 
 # The YAML reading limits, shared by every command that reads a task or config tree.
 YAML = YamlLimits()
-MaxBytesOpt = Annotated[int, typer.Option("--max-yaml-bytes", min=1,
-                                          help="Refuse a YAML file of more bytes than this.")]
-MaxDepthOpt = Annotated[int, typer.Option("--max-yaml-depth", min=1, max=MAX_DEPTH_CEILING,
-                                          help="Refuse YAML nested more levels deep than this.")]
-MaxNodesOpt = Annotated[int, typer.Option("--max-yaml-nodes", min=1,
-                                          help="Refuse a YAML file of more nodes, aliases expanded.")]
+MaxBytesOpt = Annotated[
+    int, typer.Option("--max-yaml-bytes", min=1, help="Refuse a YAML file of more bytes than this.")
+]
+MaxDepthOpt = Annotated[
+    int,
+    typer.Option(
+        "--max-yaml-depth",
+        min=1,
+        max=MAX_DEPTH_CEILING,
+        help="Refuse YAML nested more levels deep than this.",
+    ),
+]
+MaxNodesOpt = Annotated[
+    int,
+    typer.Option(
+        "--max-yaml-nodes", min=1, help="Refuse a YAML file of more nodes, aliases expanded."
+    ),
+]
 
 
-VariationOpt = Annotated[Optional[str], typer.Option(
-    help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N.")]
+VariationOpt = Annotated[
+    str | None,
+    typer.Option(
+        help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N."
+    ),
+]
 
 
-def _varied(loaded: LoadedTask, ref: str | None, backend: str) -> tuple[LoadedTask, Callable | None]:
+def _varied(
+    loaded: LoadedTask, ref: str | None, backend: str
+) -> tuple[LoadedTask, Callable | None]:
     """The task and its backend factory (None: the plugin's), with a campaign trial's variation."""
     from runner.campaign.trial import varied_run
     from runner.campaign.variation_file import load_variation
@@ -144,11 +187,19 @@ def _varied(loaded: LoadedTask, ref: str | None, backend: str) -> tuple[LoadedTa
 
 @app.command()
 @_interruptible
-def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
-        workers: WorkersOpt = None, viewer: ViewerOpt = False, root: RootOpt = None,
-        out: OutOpt = None, backend: BackendOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
-        max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes,
-        variation: VariationOpt = None) -> None:
+def run(
+    task: TaskArg,
+    dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
+    workers: WorkersOpt = None,
+    viewer: ViewerOpt = False,
+    root: RootOpt = None,
+    out: OutOpt = None,
+    backend: BackendOpt = None,
+    max_bytes: MaxBytesOpt = YAML.max_bytes,
+    max_depth: MaxDepthOpt = YAML.max_depth,
+    max_nodes: MaxNodesOpt = YAML.max_nodes,
+    variation: VariationOpt = None,
+) -> None:
     """Plan and execute every job of TASK on its cell's backend (the embedded simulator by default)."""
     from runner.execution.task_run import open_viewer, run_task, summary
 
@@ -160,8 +211,15 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
         _plan(loaded, workers, runs)
         return
     try:
-        result = run_task(loaded, factory, workers=workers, runs=runs, registry=_registry(),
-                          progress=_progress, backend=backend)
+        result = run_task(
+            loaded,
+            factory,
+            workers=workers,
+            runs=runs,
+            registry=_registry(),
+            progress=_progress,
+            backend=backend,
+        )
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
@@ -169,17 +227,25 @@ def run(task: TaskArg, dry_run: Annotated[bool, typer.Option("--dry-run", help="
     if viewer:
         typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
-        raise _fail(f"interrupted by {result.signal}: report and recording written",
-                    exit_code(result.signal))
+        raise _fail(
+            f"interrupted by {result.signal}: report and recording written",
+            exit_code(result.signal),
+        )
     if not result.success:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
 @_interruptible
-def plan(task: TaskArg, workers: WorkersOpt = None, root: RootOpt = None,
-         out: OutOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
-         max_depth: MaxDepthOpt = YAML.max_depth, max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
+def plan(
+    task: TaskArg,
+    workers: WorkersOpt = None,
+    root: RootOpt = None,
+    out: OutOpt = None,
+    max_bytes: MaxBytesOpt = YAML.max_bytes,
+    max_depth: MaxDepthOpt = YAML.max_depth,
+    max_nodes: MaxNodesOpt = YAML.max_nodes,
+) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
     _plan(loaded, workers, _output(loaded, out))
@@ -198,27 +264,36 @@ def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
     typer.echo(_files(result.report, result.recording))
     if result.interrupted:
         planned = f"{len(result.plan.jobs)} of {jobs} job(s) planned"
-        raise _fail(f"interrupted by {result.signal} with {planned}: report and recording written",
-                    exit_code(result.signal))
+        raise _fail(
+            f"interrupted by {result.signal} with {planned}: report and recording written",
+            exit_code(result.signal),
+        )
     if not result.plan.feasible:
         raise typer.Exit(EXIT_JOB_FAILED)
 
 
 @app.command()
 @_interruptible
-def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
-             format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
-             root: RootOpt = None, max_bytes: MaxBytesOpt = YAML.max_bytes,
-             max_depth: MaxDepthOpt = YAML.max_depth,
-             max_nodes: MaxNodesOpt = YAML.max_nodes) -> None:
+def validate(
+    paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
+    format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
+    root: RootOpt = None,
+    max_bytes: MaxBytesOpt = YAML.max_bytes,
+    max_depth: MaxDepthOpt = YAML.max_depth,
+    max_nodes: MaxNodesOpt = YAML.max_nodes,
+) -> None:
     """Check config files and everything they reference; exit 2 on any error."""
     if format not in FORMATS:
         raise _fail(f"unknown --format {format!r}; one of: {', '.join(FORMATS)}", EXIT_INVALID)
     missing = [p for p in paths if not p.exists()]
     if missing:
-        raise _fail("\n".join(f"{display_path(p)}: no such file or folder" for p in missing), EXIT_INVALID)
+        raise _fail(
+            "\n".join(f"{display_path(p)}: no such file or folder" for p in missing), EXIT_INVALID
+        )
     files = yaml_files(paths)
-    loader = ConfigLoader(_registry(), root=root, limits=YamlLimits(max_bytes, max_depth, max_nodes))
+    loader = ConfigLoader(
+        _registry(), root=root, limits=YamlLimits(max_bytes, max_depth, max_nodes)
+    )
     for f in files:
         loader.load(f)
     issues = sorted(loader.issues, key=lambda i: (str(i.file), i.line, i.col))
@@ -231,15 +306,22 @@ def validate(paths: Annotated[list[Path], typer.Argument(help="YAML files or fol
 
 @app.command()
 @_interruptible
-def schema(out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema.json into.")] = Path("schemas")
-           ) -> None:
+def schema(
+    out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema.json into.")] = Path(
+        "schemas"
+    ),
+) -> None:
     """Write JSON Schemas of the four kinds of file, for editor completion."""
     out.mkdir(parents=True, exist_ok=True)
     for kind, model in KINDS.items():
         target = out / f"{kind}.schema.json"
-        target.write_text(strict_json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8")
+        target.write_text(
+            strict_json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8"
+        )
         typer.echo(f"wrote {display_path(target)}")
-    typer.echo(f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file")
+    typer.echo(
+        f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file"
+    )
 
 
 @app.command()
@@ -288,7 +370,9 @@ def objects_list(library: LibraryOpt = Path("objects")) -> None:
     if not found:
         raise _fail(f"no valid products in {display_path(library)}", EXIT_INVALID)
     for name, (path, product) in sorted(found.items()):
-        typer.echo(f"{name:<16} {len(product.grasps)} grasp(s)  {display_path(path)}  {product.description}")
+        typer.echo(
+            f"{name:<16} {len(product.grasps)} grasp(s)  {display_path(path)}  {product.description}"
+        )
 
 
 @objects_app.command("show")
@@ -297,13 +381,18 @@ def objects_show(name: str, library: LibraryOpt = Path("objects")) -> None:
     """Show one product as the loader sees it."""
     found = _library(library)
     if name not in found:
-        raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
+        raise _fail(
+            f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}",
+            EXIT_INVALID,
+        )
     path, product = found[name]
     typer.echo(f"# {display_path(path)}")
     typer.echo(strict_json.dumps(product.model_dump(mode="json"), indent=2))
 
 
-CellOpt = Annotated[Path, typer.Option(help="Cell YAML whose simulator renders or rubs the product.")]
+CellOpt = Annotated[
+    Path, typer.Option(help="Cell YAML whose simulator renders or rubs the product.")
+]
 
 
 def _cell(path: Path):
@@ -316,23 +405,41 @@ def _cell(path: Path):
 
 @objects_app.command("capture")
 @_interruptible
-def objects_capture(name: str, library: LibraryOpt = Path("objects"),
-                    cell: CellOpt = Path("cells/action_cube.yaml"), seed: int = 0,
-                    pose: Annotated[Optional[tuple[float, float, float]], typer.Option(
-                        help="Roll pitch yaw (radians) of the product lying on the tray, world frame.")] = None,
-                    task: Annotated[Optional[Path], typer.Option(help="Task YAML of --job.")] = None,
-                    job: Annotated[Optional[str], typer.Option(help="Capture at this job's pick pose.")] = None,
-                    grasp: Annotated[Optional[list[str]], typer.Option(help="Only this grasp (repeatable).")] = None
-                    ) -> None:
+def objects_capture(
+    name: str,
+    library: LibraryOpt = Path("objects"),
+    cell: CellOpt = Path("cells/action_cube.yaml"),
+    seed: int = 0,
+    pose: Annotated[
+        tuple[float, float, float] | None,
+        typer.Option(
+            help="Roll pitch yaw (radians) of the product lying on the tray, world frame."
+        ),
+    ] = None,
+    task: Annotated[Path | None, typer.Option(help="Task YAML of --job.")] = None,
+    job: Annotated[str | None, typer.Option(help="Capture at this job's pick pose.")] = None,
+    grasp: Annotated[list[str] | None, typer.Option(help="Only this grasp (repeatable).")] = None,
+) -> None:
     """Render and store a product's pre-grasp reference views (RGB + depth) on the simulator."""
-    from runner.backends.sim.capture import capture_product, job_pick_pose, pose_from_rpy, product_file
+    from runner.backends.sim.capture import (
+        capture_product,
+        job_pick_pose,
+        pose_from_rpy,
+        product_file,
+    )
 
     the_cell = _cell(cell)
     if (task is None) != (job is None) or (job is not None and pose is not None):
         raise _fail("error: --task and --job go together, and not with --pose", EXIT_INVALID)
     try:
-        T = job_pick_pose(task, job) if job is not None else (pose_from_rpy(pose) if pose is not None else None)
-        views = capture_product(the_cell, product_file(library, name), seed=seed, T_world_object=T, grasps=grasp)
+        T = (
+            job_pick_pose(task, job)
+            if job is not None
+            else (pose_from_rpy(pose) if pose is not None else None)
+        )
+        views = capture_product(
+            the_cell, product_file(library, name), seed=seed, T_world_object=T, grasps=grasp
+        )
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
     for view in views:
@@ -343,26 +450,40 @@ def _stored(image: Path, depth: Path, written: tuple[Path, ...]) -> str:
     """'wrote A and B', 'A and B unchanged' or 'wrote A; B unchanged' of a captured view's files."""
     wrote = " and ".join(display_path(p) for p in (image, depth) if p in written)
     kept = " and ".join(display_path(p) for p in (image, depth) if p not in written)
-    return "; ".join(([f"wrote {wrote}"] if wrote else []) + ([f"{kept} unchanged"] if kept else []))
+    return "; ".join(
+        ([f"wrote {wrote}"] if wrote else []) + ([f"{kept} unchanged"] if kept else [])
+    )
 
 
 @app.command()
 @_interruptible
-def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = Path("cells/action_cube.yaml"),
-              yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
-              seed: int = 0,
-              tool: Annotated[str | None, typer.Option(
-                  "--tool", help="The calibration tool skill (default: the only one, or the built-in).")] = None
-              ) -> None:
+def calibrate(
+    name: str,
+    library: LibraryOpt = Path("objects"),
+    cell: CellOpt = Path("cells/action_cube.yaml"),
+    yes: Annotated[bool, typer.Option("--yes", help="Write without asking.")] = False,
+    seed: int = 0,
+    tool: Annotated[
+        str | None,
+        typer.Option(
+            "--tool", help="The calibration tool skill (default: the only one, or the built-in)."
+        ),
+    ] = None,
+) -> None:
     """Estimate a product's mu and beta_A by the translational rub of appendix B and update its YAML."""
     the_cell = _cell(cell)
     found = _library(library)
     if name not in found:
-        raise _fail(f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}", EXIT_INVALID)
+        raise _fail(
+            f"unknown product {name!r}; products: {', '.join(sorted(found)) or '(none)'}",
+            EXIT_INVALID,
+        )
     path, product = found[name]
     if not yes and not sys.stdin.isatty():  # refused before the rub: nobody could answer after it
-        raise _fail(f"error: refusing to write {display_path(path)} without a terminal; pass --yes",
-                    EXIT_INVALID)
+        raise _fail(
+            f"error: refusing to write {display_path(path)} without a terminal; pass --yes",
+            EXIT_INVALID,
+        )
     try:
         rub = _registry().for_role("tool", tool).create()
     except ShelfbotError as exc:
@@ -371,8 +492,10 @@ def calibrate(name: str, library: LibraryOpt = Path("objects"), cell: CellOpt = 
         result = _rub(rub, the_cell, product, path, seed)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
-    typer.echo(f"{name}: mu {product.mu} -> {result.mu:.3f}, beta_A {product.beta_A:.3g} -> "
-               f"{result.beta_A:.3g} N s/m^3")
+    typer.echo(
+        f"{name}: mu {product.mu} -> {result.mu:.3f}, beta_A {product.beta_A:.3g} -> "
+        f"{result.beta_A:.3g} N s/m^3"
+    )
     typer.echo(result.diff() or "(no change)")
     if not result.diff():
         return
@@ -400,36 +523,78 @@ def _confirmed(question: str) -> bool:
         raise _fail("\ninterrupted: not written", EXIT_INTERRUPTED) from None
 
 
-
-PoseErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
-    "Each product really stands within ±M m (x, y) and ±DEG degrees (yaw) of its rough pick pose "
-    "(default: the jobs' own sim_offset)."))]
-PickErrorOpt = Annotated[Optional[tuple[float, float]], typer.Option(metavar="M DEG", help=(
-    "The rough pick pose itself moves within ±M m and ±DEG degrees: perception's error, the plan "
-    "changes with it (default: the jobs' own pick)."))]
-RateOpt = Annotated[Optional[float], typer.Option(min=0, max=1, help=(
-    "Exit 1 when the campaign's job success rate is below this fraction."))]
+PoseErrorOpt = Annotated[
+    tuple[float, float] | None,
+    typer.Option(
+        metavar="M DEG",
+        help=(
+            "Each product really stands within ±M m (x, y) and ±DEG degrees (yaw) of its rough pick pose "
+            "(default: the jobs' own sim_offset)."
+        ),
+    ),
+]
+PickErrorOpt = Annotated[
+    tuple[float, float] | None,
+    typer.Option(
+        metavar="M DEG",
+        help=(
+            "The rough pick pose itself moves within ±M m and ±DEG degrees: perception's error, the plan "
+            "changes with it (default: the jobs' own pick)."
+        ),
+    ),
+]
+RateOpt = Annotated[
+    float | None,
+    typer.Option(
+        min=0, max=1, help=("Exit 1 when the campaign's job success rate is below this fraction.")
+    ),
+]
 
 
 @app.command()
 @_interruptible
-def campaign(task: TaskArg,
-             trials: Annotated[int, typer.Option(min=1, help="Seeded variations to run.")] = 10,
-             seed: Annotated[int, typer.Option(min=0, help=(
-                 "Campaign seed (trial i draws from the seeds seed, i)."))] = 0,
-             pose_error: PoseErrorOpt = None, pick_error: PickErrorOpt = None,
-             mu_error: Annotated[Optional[float], typer.Option(metavar="FRAC", min=0, help=(
-                 "True mu, beta_A within ±FRAC of the belief (default: their sim: truth)."
-             ))] = None,
-             workers: Annotated[Optional[int], typer.Option(min=1, help=(
-                 "Trials in parallel (default: one per CPU, at most --trials)."))] = None,
-             ray: Annotated[Optional[str], typer.Option(metavar="ADDRESS", help=(
-                 "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray "
-                 "extra."))] = None,
-             min_success: RateOpt = None, root: RootOpt = None,
-             out: Annotated[Optional[Path], typer.Option("--out", help=(
-                 "Folder of campaign.json and the trials' run folders "
-                 "(default: <project root>/runs/campaign-<timestamp>)."))] = None) -> None:
+def campaign(
+    task: TaskArg,
+    trials: Annotated[int, typer.Option(min=1, help="Seeded variations to run.")] = 10,
+    seed: Annotated[
+        int, typer.Option(min=0, help=("Campaign seed (trial i draws from the seeds seed, i)."))
+    ] = 0,
+    pose_error: PoseErrorOpt = None,
+    pick_error: PickErrorOpt = None,
+    mu_error: Annotated[
+        float | None,
+        typer.Option(
+            metavar="FRAC",
+            min=0,
+            help=("True mu, beta_A within ±FRAC of the belief (default: their sim: truth)."),
+        ),
+    ] = None,
+    workers: Annotated[
+        int | None,
+        typer.Option(min=1, help=("Trials in parallel (default: one per CPU, at most --trials).")),
+    ] = None,
+    ray: Annotated[
+        str | None,
+        typer.Option(
+            metavar="ADDRESS",
+            help=(
+                "Run the trials on a Ray cluster (HOST:PORT, auto, or local); needs the ray extra."
+            ),
+        ),
+    ] = None,
+    min_success: RateOpt = None,
+    root: RootOpt = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out",
+            help=(
+                "Folder of campaign.json and the trials' run folders "
+                "(default: <project root>/runs/campaign-<timestamp>)."
+            ),
+        ),
+    ] = None,
+) -> None:
     """Run seeded variations of TASK on the simulator and report the job success rate.
 
     Each trial draws true poses, friction and sensor noise seeds within the spread asked for.
@@ -452,17 +617,27 @@ def campaign(task: TaskArg,
     typer.echo(summary_table(result))
     typer.echo(f"campaign: {display_path(result.file)}")
     if result.interrupted:
-        raise _fail(f"interrupted by {result.signal}: campaign.json written with "
-                    f"{len(result.trials)} trial(s) done", exit_code(result.signal))
+        raise _fail(
+            f"interrupted by {result.signal}: campaign.json written with "
+            f"{len(result.trials)} trial(s) done",
+            exit_code(result.signal),
+        )
     rate = tally(all_jobs(result.trials)).rate
     if min_success is not None and not rate >= min_success:
-        raise _fail(f"success rate {rate:.1%} is below --min-success {min_success:.1%}",
-                    EXIT_JOB_FAILED)
+        raise _fail(
+            f"success rate {rate:.1%} is below --min-success {min_success:.1%}", EXIT_JOB_FAILED
+        )
 
 
-def _campaign_settings(trials: int, seed: int, pose: tuple[float, float] | None,
-                       pick: tuple[float, float] | None, mu: float | None, workers: int | None,
-                       ray: str | None):
+def _campaign_settings(
+    trials: int,
+    seed: int,
+    pose: tuple[float, float] | None,
+    pick: tuple[float, float] | None,
+    mu: float | None,
+    workers: int | None,
+    ray: str | None,
+):
     """The campaign's settings from the options; a spread or a missing Ray is bad input (exit 2)."""
     from runner.campaign.campaign import settings_from_options
 

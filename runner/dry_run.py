@@ -6,16 +6,22 @@ interrupted while recording, the recording is closed where it got to and the rep
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
 from runner.config import LoadedTask
-from runner.planning.cell_scene import T_base_world, T_world_target, fixture_boxes, held_object, product_size
 from runner.interruption import deferred, run_then_finish, signal_name
+from runner.planning.cell_scene import (
+    T_base_world,
+    T_world_target,
+    fixture_boxes,
+    held_object,
+    product_size,
+)
 from runner.planning.pose_spread import UNREACHED
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
@@ -84,7 +90,10 @@ def job_summary(job: JobPlan) -> list[str]:
     """Readable lines for one job: chosen grasp, requests, or why every grasp failed."""
     head = f"{job.job} ({job.product}): "
     if not job.feasible:
-        return [head + f"NO PLAN after {job.planning_time:.2f} s", *(_failure_line(a) for a in job.attempts)]
+        return [
+            head + f"NO PLAN after {job.planning_time:.2f} s",
+            *(_failure_line(a) for a in job.attempts),
+        ]
     lines = [head + f"grasp {job.chosen_grasp!r}, planned in {job.planning_time:.2f} s"]
     lines += [_failure_line(a) for a in job.attempts if not a.feasible]
     return lines + [_request_line(r) for r in job.chosen.requests] + [spread_line(job.chosen)]
@@ -92,8 +101,10 @@ def job_summary(job: JobPlan) -> list[str]:
 
 def summary(plan: TaskPlan) -> str:
     """The whole plan for a person."""
-    lines = [f"task {plan.task}: {sum(j.feasible for j in plan.jobs)}/{len(plan.jobs)} jobs planned "
-             f"in {plan.planning_time:.2f} s"]
+    lines = [
+        f"task {plan.task}: {sum(j.feasible for j in plan.jobs)}/{len(plan.jobs)} jobs planned "
+        f"in {plan.planning_time:.2f} s"
+    ]
     for job in plan.jobs:
         lines += job_summary(job)
     return "\n".join(lines)
@@ -132,18 +143,29 @@ def record(rec: Recording, loaded: LoadedTask, plan: TaskPlan) -> None:
             t = _record_job(rec, rec.robot, loaded, job, t)
 
 
-def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None = None,
-            progress: Callable[[str], None] = lambda _: None) -> DryRun:
+def dry_run(
+    loaded: LoadedTask,
+    *,
+    workers: int | None = None,
+    runs: Path | None = None,
+    progress: Callable[[str], None] = lambda _: None,
+) -> DryRun:
     """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs)."""
-    started = datetime.now(timezone.utc)
+    started = datetime.now(UTC)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
-    plan, interruption = plan_until_interrupted(loaded.task, loaded.products, loaded.cell,
-                                                workers=workers, progress=progress)
+    plan, interruption = plan_until_interrupted(
+        loaded.task, loaded.products, loaded.cell, workers=workers, progress=progress
+    )
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
         rec = Recording(run_dir / "plan.rrd", robot, fixture_boxes(loaded.cell))
-    result = DryRun(run_dir, plan, run_dir / "report.json", rec.path,
-                    signal_name(interruption) if interruption else opening.signal)
+    result = DryRun(
+        run_dir,
+        plan,
+        run_dir / "report.json",
+        rec.path,
+        signal_name(interruption) if interruption else opening.signal,
+    )
 
     def work() -> str | None:
         progress(f"writing {rec.path.name} …")
@@ -161,11 +183,19 @@ def dry_run(loaded: LoadedTask, *, workers: int | None = None, runs: Path | None
 
 
 def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None:
-    write_json(result.report, {
-        "kind": "dry_run", "task": str(loaded.path), "started": started.isoformat(),
-        "feasible": result.plan.feasible and len(result.plan.jobs) == len(loaded.task.jobs),
-        "interrupted": result.interrupted,
-        "signal": result.signal, "jobs_planned": len(result.plan.jobs),
-        "jobs": len(loaded.task.jobs),
-        "recording": result.recording.name, "pose_spread": spread_report(result.plan),
-        "plan": result.plan.to_dict()})
+    write_json(
+        result.report,
+        {
+            "kind": "dry_run",
+            "task": str(loaded.path),
+            "started": started.isoformat(),
+            "feasible": result.plan.feasible and len(result.plan.jobs) == len(loaded.task.jobs),
+            "interrupted": result.interrupted,
+            "signal": result.signal,
+            "jobs_planned": len(result.plan.jobs),
+            "jobs": len(loaded.task.jobs),
+            "recording": result.recording.name,
+            "pose_spread": spread_report(result.plan),
+            "plan": result.plan.to_dict(),
+        },
+    )

@@ -11,7 +11,9 @@ class RobotModelError(ShelfbotError):
     def __init__(self, urdf, gaps, joints: list[str], links: list[str]) -> None:
         self.urdf, self.gaps, self.joints, self.links = urdf, gaps, joints, links
         missing = [*gaps.arm, *gaps.fingers, *gaps.frames, *gaps.multi_coordinate]
-        super().__init__(f"{urdf}: the engine needs {', '.join(missing)}; joints there: {', '.join(joints)}")
+        super().__init__(
+            f"{urdf}: the engine needs {', '.join(missing)}; joints there: {', '.join(joints)}"
+        )
 
 
 class OutputFolderError(ShelfbotError):

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import signal
 import threading
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Iterator
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
@@ -44,7 +44,7 @@ def install() -> None:
         signal.signal(number, _raise)
 
 
-def hold() -> "Held":
+def hold() -> Held:
     """Until `arm()`, SIGINT and SIGTERM are remembered, not raised (the command's start-up).
 
     A run cannot write a report before its run folder exists: a signal that arrives while the
@@ -101,8 +101,9 @@ def deferred() -> Iterator[Held]:
             signal.signal(number, signal.SIG_DFL if handler is None else handler)
 
 
-def run_then_finish(work: Callable[[], str | None],
-                    finish: Callable[[str | None], None]) -> str | None:
+def run_then_finish(
+    work: Callable[[], str | None], finish: Callable[[str | None], None]
+) -> str | None:
     """work(), which a signal may cut short, then finish(signal) whole with signals held back.
 
     work returns the name of a signal it stopped at itself (or None); the result is the first

@@ -14,18 +14,28 @@ import functools
 import importlib
 import inspect
 import typing
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from importlib.metadata import entry_points
-from typing import Any, Callable, Iterable
+from typing import Any
 
 from pydantic import BaseModel
 
 from runner.api.skill import MARK, ROLE_BASES, ROLES, Role, SkillDeclaration, SkillMark, skill
 from runner.exceptions import ShelfbotError
 
-__all__ = ["ENTRY_POINT_GROUP", "RegistryError", "UnknownNameError", "UnknownSkillError",
-           "WrongRoleError", "RoleNotUniqueError",
-           "SkillDeclaration", "SkillInfo", "SkillRegistry", "skill"]
+__all__ = [
+    "ENTRY_POINT_GROUP",
+    "RegistryError",
+    "UnknownNameError",
+    "UnknownSkillError",
+    "WrongRoleError",
+    "RoleNotUniqueError",
+    "SkillDeclaration",
+    "SkillInfo",
+    "SkillRegistry",
+    "skill",
+]
 
 ENTRY_POINT_GROUP = "shelfbot.skills"
 
@@ -47,7 +57,9 @@ class UnknownNameError(ShelfbotError):
     def __init__(self, name: str, valid: Iterable[str]) -> None:
         self.name = name
         self.valid = sorted(valid)
-        super().__init__(f"unknown {self.what} {name!r}; registered {self.what}s: {', '.join(self.valid)}")
+        super().__init__(
+            f"unknown {self.what} {name!r}; registered {self.what}s: {', '.join(self.valid)}"
+        )
 
 
 class UnknownSkillError(UnknownNameError):
@@ -62,8 +74,10 @@ class WrongRoleError(ShelfbotError):
 
     def __init__(self, name: str, role: str, actual: str, valid: Iterable[str]) -> None:
         self.name, self.role, self.actual, self.valid = name, role, actual, sorted(valid)
-        super().__init__(f"skill {name!r} is a {actual} skill, not a {role} one; {role} skills: "
-                         f"{', '.join(self.valid) or '(none)'}")
+        super().__init__(
+            f"skill {name!r} is a {actual} skill, not a {role} one; {role} skills: "
+            f"{', '.join(self.valid) or '(none)'}"
+        )
 
 
 class RoleNotUniqueError(ShelfbotError):
@@ -72,7 +86,9 @@ class RoleNotUniqueError(ShelfbotError):
     def __init__(self, role: str, valid: Iterable[str]) -> None:
         self.role, self.valid = role, sorted(valid)
         found = ", ".join(self.valid) or "none"
-        super().__init__(f"{len(self.valid)} {role} skills registered ({found}); need one, or one named")
+        super().__init__(
+            f"{len(self.valid)} {role} skills registered ({found}); need one, or one named"
+        )
 
 
 def _type_name(annotation: Any) -> str:
@@ -85,16 +101,20 @@ def _type_name(annotation: Any) -> str:
 def _checked_name(name: Any, origin: str) -> str:
     """The skill's name; RegistryError unless it is an identifier."""
     if not isinstance(name, str) or not name.isidentifier():
-        raise RegistryError("needs a name that is an identifier (use @skill('name'))",
-                            skill=str(name), origin=origin)
+        raise RegistryError(
+            "needs a name that is an identifier (use @skill('name'))",
+            skill=str(name),
+            origin=origin,
+        )
     return name
 
 
 def _check_params(params: Any, name: str, origin: str) -> None:
     """RegistryError unless `params` is a pydantic model class."""
     if not (isinstance(params, type) and issubclass(params, BaseModel)):
-        raise RegistryError("needs a `Params` pydantic model of its stage parameters",
-                            skill=name, origin=origin)
+        raise RegistryError(
+            "needs a `Params` pydantic model of its stage parameters", skill=name, origin=origin
+        )
 
 
 def _summary(cls: type) -> str:
@@ -117,8 +137,10 @@ def _check_signature(cls: type, base: type, method: str) -> str | None:
     try:
         actual.bind(*[None] * len(expected.parameters))
     except TypeError:
-        return f"{cls.__name__}.{method}({', '.join(actual.parameters)}) does not take the " \
-               f"arguments of {base.__name__}.{method}({', '.join(expected.parameters)})"
+        return (
+            f"{cls.__name__}.{method}({', '.join(actual.parameters)}) does not take the "
+            f"arguments of {base.__name__}.{method}({', '.join(expected.parameters)})"
+        )
     return None
 
 
@@ -126,16 +148,21 @@ def _check_role(cls: Any, role: Any, name: str, origin: str) -> None:
     """RegistryError unless `cls` subclasses its role's base (runner.api.skill) and implements
     each of its methods with the base's arguments; the message says where the class is."""
     if role not in ROLES:
-        raise RegistryError(f"declares the role {role!r}; roles: {', '.join(ROLES)}",
-                            skill=name, origin=origin)
+        raise RegistryError(
+            f"declares the role {role!r}; roles: {', '.join(ROLES)}", skill=name, origin=origin
+        )
     base = ROLE_BASES[role]
     if not (isinstance(cls, type) and issubclass(cls, base)):
-        raise RegistryError(f"{_where(cls)}: a {role} skill must subclass runner.api.{base.__name__}",
-                            skill=name, origin=origin)
+        raise RegistryError(
+            f"{_where(cls)}: a {role} skill must subclass runner.api.{base.__name__}",
+            skill=name,
+            origin=origin,
+        )
     missing = sorted(getattr(cls, "__abstractmethods__", ()))
     if missing:
-        raise RegistryError(f"{_where(cls)}: a {role} skill needs {', '.join(missing)}()",
-                            skill=name, origin=origin)
+        raise RegistryError(
+            f"{_where(cls)}: a {role} skill needs {', '.join(missing)}()", skill=name, origin=origin
+        )
     for method in ("__init__", *sorted(base.__abstractmethods__)):
         problem = _check_signature(cls, base, method)
         if problem is not None:
@@ -150,16 +177,27 @@ def _import_declared(declaration: SkillDeclaration, origin: str) -> type:
     try:
         cls = getattr(importlib.import_module(module_name), attribute)
     except Exception as exc:  # surfaces where the skill is first used, as a plugin's would at start
-        raise RegistryError(f"cannot be imported: {exc}", skill=declaration.name,
-                            origin=origin) from exc
+        raise RegistryError(
+            f"cannot be imported: {exc}", skill=declaration.name, origin=origin
+        ) from exc
     if getattr(cls, "Params", None) is not declaration.params:
-        raise RegistryError(f"{declaration.implementation}.Params is not the declared model "
-                            f"{declaration.params.__name__}", skill=declaration.name, origin=origin)
+        raise RegistryError(
+            f"{declaration.implementation}.Params is not the declared model "
+            f"{declaration.params.__name__}",
+            skill=declaration.name,
+            origin=origin,
+        )
     mark = getattr(cls, MARK, None)
-    if mark is not None and (mark.role, mark.snapshots) != (declaration.role, declaration.snapshots):
-        raise RegistryError(f"{_where(cls)}: @skill says role {mark.role!r}, snapshots "
-                            f"{mark.snapshots}; declared {declaration.role!r}, {declaration.snapshots}",
-                            skill=declaration.name, origin=origin)
+    if mark is not None and (mark.role, mark.snapshots) != (
+        declaration.role,
+        declaration.snapshots,
+    ):
+        raise RegistryError(
+            f"{_where(cls)}: @skill says role {mark.role!r}, snapshots "
+            f"{mark.snapshots}; declared {declaration.role!r}, {declaration.snapshots}",
+            skill=declaration.name,
+            origin=origin,
+        )
     _check_role(cls, declaration.role, declaration.name, origin)
     return cls
 
@@ -169,8 +207,11 @@ def _mark_of(cls: type) -> SkillMark:
     mark = getattr(cls, MARK, None)
     if isinstance(mark, SkillMark):
         return mark
-    return SkillMark(getattr(cls, "name", None), getattr(cls, "role", "stage"),
-                     bool(getattr(cls, "snapshots", False)))
+    return SkillMark(
+        getattr(cls, "name", None),
+        getattr(cls, "role", "stage"),
+        bool(getattr(cls, "snapshots", False)),
+    )
 
 
 @dataclass(frozen=True)
@@ -199,7 +240,9 @@ class SkillInfo:
         """Rows (name, type, default, description) of the skill's parameters."""
         rows = []
         for field_name, info in self.params_model.model_fields.items():
-            default = "required" if info.is_required() else info.get_default(call_default_factory=True)
+            default = (
+                "required" if info.is_required() else info.get_default(call_default_factory=True)
+            )
             kind = _type_name(info.annotation)
             rows.append((field_name, kind, default, info.description or ""))
         return rows
@@ -212,7 +255,7 @@ class SkillRegistry:
         self._skills: dict[str, SkillInfo] = {}
 
     @classmethod
-    def default(cls) -> "SkillRegistry":
+    def default(cls) -> SkillRegistry:
         """Built-in skills plus every installed `shelfbot.skills` entry point."""
         from skills.catalog import BUILTIN_SKILLS
 
@@ -229,16 +272,32 @@ class SkillRegistry:
         name = _checked_name(declaration.name, origin)
         _check_params(declaration.params, name, origin)
         if declaration.role not in ROLES:
-            raise RegistryError(f"declares the role {declaration.role!r}; roles: {', '.join(ROLES)}",
-                                skill=name, origin=origin)
+            raise RegistryError(
+                f"declares the role {declaration.role!r}; roles: {', '.join(ROLES)}",
+                skill=name,
+                origin=origin,
+            )
         load = functools.cache(functools.partial(_import_declared, declaration, origin))
-        return self._add(SkillInfo(name, declaration.params, declaration.summary, origin, load,
-                                   declaration.role, declaration.snapshots))
+        return self._add(
+            SkillInfo(
+                name,
+                declaration.params,
+                declaration.summary,
+                origin,
+                load,
+                declaration.role,
+                declaration.snapshots,
+            )
+        )
 
     def register_module(self, module: Any) -> None:
         """Register every `@skill`-marked class defined in `module`."""
         for value in vars(module).values():
-            if isinstance(value, type) and value.__module__ == module.__name__ and hasattr(value, MARK):
+            if (
+                isinstance(value, type)
+                and value.__module__ == module.__name__
+                and hasattr(value, MARK)
+            ):
                 self.register(value, origin=f"module {module.__name__}")
 
     def register_entry_points(self) -> None:
@@ -248,7 +307,9 @@ class SkillRegistry:
             try:
                 loaded = ep.load()
             except Exception as exc:  # a broken plugin must not take the CLI down
-                raise RegistryError(f"cannot be imported: {exc}", skill=ep.name, origin=origin) from exc
+                raise RegistryError(
+                    f"cannot be imported: {exc}", skill=ep.name, origin=origin
+                ) from exc
             self.register(loaded, origin=origin)
 
     def register(self, cls: type, *, origin: str = "code") -> SkillInfo:
@@ -260,9 +321,12 @@ class SkillRegistry:
         _check_params(params, name, origin)
         _check_role(cls, mark.role, name, origin)
         if name in self._skills and self._skills[name].cls is not cls:
-            raise RegistryError(f"name already taken by {self._skills[name].origin}", skill=name, origin=origin)
-        return self._add(SkillInfo(name, params, _summary(cls), origin, lambda: cls, mark.role,
-                                   mark.snapshots))
+            raise RegistryError(
+                f"name already taken by {self._skills[name].origin}", skill=name, origin=origin
+            )
+        return self._add(
+            SkillInfo(name, params, _summary(cls), origin, lambda: cls, mark.role, mark.snapshots)
+        )
 
     def _add(self, info: SkillInfo) -> SkillInfo:
         self._skills[info.name] = info

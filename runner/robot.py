@@ -34,7 +34,7 @@ PIVOT_ACCELERATION = 2.0
 class JointIndex(NamedTuple):
     """Positions of the arm, finger and pivot coordinates in the augmented q vector."""
 
-    arm: np.ndarray      # (n,) int, n arm joints in RobotSpec.arm_joints order
+    arm: np.ndarray  # (n,) int, n arm joints in RobotSpec.arm_joints order
     fingers: np.ndarray  # (f,) int
     pivot: int
 
@@ -42,20 +42,24 @@ class JointIndex(NamedTuple):
 class EngineGaps(NamedTuple):
     """What of the spec's joints and frames a URDF model lacks (each list empty when all is there)."""
 
-    arm: list[str]               # spec arm joints not in the model
-    fingers: list[str]           # spec finger joints not in the model
-    frames: list[str]            # the spec's grasp and camera frames not in the model
-    multi_coordinate: list[str]  # named joints with more than one coordinate (continuous, planar, ...)
+    arm: list[str]  # spec arm joints not in the model
+    fingers: list[str]  # spec finger joints not in the model
+    frames: list[str]  # the spec's grasp and camera frames not in the model
+    multi_coordinate: list[
+        str
+    ]  # named joints with more than one coordinate (continuous, planar, ...)
 
 
 def engine_gaps(model: pin.Model, spec: RobotSpec) -> EngineGaps:
     """The spec's joint and frame names that `model` lacks, or has as multi-coordinate joints."""
     present = [n for n in (*spec.arm_joints, *spec.finger_joints) if model.existJointName(n)]
     frames = (spec.grasp_frame, spec.camera_frame)
-    return EngineGaps([n for n in spec.arm_joints if n not in present],
-                      [n for n in spec.finger_joints if n not in present],
-                      [f for f in frames if not model.existFrame(f)],
-                      [n for n in present if model.joints[model.getJointId(n)].nq != 1])
+    return EngineGaps(
+        [n for n in spec.arm_joints if n not in present],
+        [n for n in spec.finger_joints if n not in present],
+        [f for f in frames if not model.existFrame(f)],
+        [n for n in present if model.joints[model.getJointId(n)].nq != 1],
+    )
 
 
 def link_names(model: pin.Model) -> list[str]:
@@ -74,26 +78,38 @@ def _add_pivot_joint(model: pin.Model, grasp_frame: str) -> pin.Model:
     """r_v from r_s: a revolute joint about grasp z placed at the grasp frame (4.2)."""
     augmented = pin.Model(model)
     grasp = augmented.frames[augmented.getFrameId(grasp_frame)]
-    joint_id = augmented.addJoint(grasp.parentJoint, pin.JointModelRZ(), grasp.placement,
-                                  PIVOT_JOINT, np.array([10.0]), np.array([PIVOT_SPEED]),
-                                  np.array([-PIVOT_LIMIT]), np.array([PIVOT_LIMIT]))
+    joint_id = augmented.addJoint(
+        grasp.parentJoint,
+        pin.JointModelRZ(),
+        grasp.placement,
+        PIVOT_JOINT,
+        np.array([10.0]),
+        np.array([PIVOT_SPEED]),
+        np.array([-PIVOT_LIMIT]),
+        np.array([PIVOT_LIMIT]),
+    )
     augmented.appendBodyToJoint(joint_id, pin.Inertia.Zero(), pin.SE3.Identity())
-    augmented.addFrame(pin.Frame(PIVOT_FRAME, joint_id, 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME))
+    augmented.addFrame(
+        pin.Frame(PIVOT_FRAME, joint_id, 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME)
+    )
     return augmented
 
 
 def _joint_index(model: pin.Model, spec: RobotSpec) -> JointIndex:
     """Index arrays into q for the spec's joints and the pivot."""
-    return JointIndex(joint_positions(model, spec.arm_joints), joint_positions(model, spec.finger_joints),
-                      int(joint_positions(model, (PIVOT_JOINT,))[0]))
+    return JointIndex(
+        joint_positions(model, spec.arm_joints),
+        joint_positions(model, spec.finger_joints),
+        int(joint_positions(model, (PIVOT_JOINT,))[0]),
+    )
 
 
 @dataclass(frozen=True, eq=False)
 class Robot:
     """The arm in its two kinematic models; all poses are 4x4 in the base frame `world`."""
 
-    standard: pin.Model            # r_s: the URDF's arm and finger coordinates
-    augmented: pin.Model           # r_v: r_s + pivot_joint
+    standard: pin.Model  # r_s: the URDF's arm and finger coordinates
+    augmented: pin.Model  # r_v: r_s + pivot_joint
     collision_model: pin.GeometryModel  # primitives of r_v (the pivot body holds none)
     index: JointIndex
     acceleration_limits: np.ndarray  # (n,) [rad/s^2]
@@ -101,18 +117,25 @@ class Robot:
     data: pin.Data = field(repr=False)
 
     @classmethod
-    def load(cls, spec: RobotSpec) -> "Robot":
+    def load(cls, spec: RobotSpec) -> Robot:
         """r_s from the spec's URDF, r_v from r_s; RobotModelError when it lacks the spec's names."""
         urdf = str(spec.urdf)
         standard = pin.buildModelFromUrdf(urdf)
         _require_engine_names(standard, spec)
         augmented = _add_pivot_joint(standard, spec.grasp_frame)
         collision = pin.buildGeomFromUrdf(standard, urdf, pin.COLLISION)
-        return cls(standard, augmented, collision, _joint_index(augmented, spec),
-                   np.asarray(spec.acceleration_limits, float), spec, augmented.createData())
+        return cls(
+            standard,
+            augmented,
+            collision,
+            _joint_index(augmented, spec),
+            np.asarray(spec.acceleration_limits, float),
+            spec,
+            augmented.createData(),
+        )
 
     @classmethod
-    def from_cell(cls, cell: CellConfig) -> "Robot":
+    def from_cell(cls, cell: CellConfig) -> Robot:
         """The robot of a cell (runner.config.cell.CellConfig): `load` of its RobotSpec."""
         return cls.load(RobotSpec.from_cell(cell))
 
@@ -173,7 +196,9 @@ def rot_z(angle: float) -> np.ndarray:
     return T
 
 
-def T_world_object(T_world_grasp: np.ndarray, theta: float, T_grasp_object0: np.ndarray) -> np.ndarray:
+def T_world_object(
+    T_world_grasp: np.ndarray, theta: float, T_grasp_object0: np.ndarray
+) -> np.ndarray:
     """Object pose through the virtual joint: T_world_grasp · Rz(theta) · T_grasp_object0 (4.2)."""
     return T_world_grasp @ rot_z(theta) @ T_grasp_object0
 

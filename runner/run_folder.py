@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 from runner.exceptions import OutputFolderError
@@ -51,7 +51,7 @@ def check_output(out: Path) -> Path:
 
 def new_run_dir(base: Path, now: datetime | None = None) -> Path:
     """Create and return a fresh `base/<UTC timestamp>` folder (suffixed when taken)."""
-    stamp = (now or datetime.now(timezone.utc)).strftime("%Y%m%d-%H%M%S")
+    stamp = (now or datetime.now(UTC)).strftime("%Y%m%d-%H%M%S")
     check_output(base)
     for n in range(1000):
         folder = base / (stamp if n == 0 else f"{stamp}-{n}")

@@ -38,7 +38,9 @@ def _why(value: Any) -> str | None:
     """Why value cannot be a JSON number, or None when it can (or is no number)."""
     if isinstance(value, Undefined):
         return value.reason
-    real = isinstance(value, numbers.Real) and not isinstance(value, numbers.Integral)  # numpy's too
+    real = isinstance(value, numbers.Real) and not isinstance(
+        value, numbers.Integral
+    )  # numpy's too
     if real and not math.isfinite(value):
         return f"not finite: {float(value)}"
     return None

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import re
 from collections import Counter
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Iterable
 
 import coal
 import numpy as np
@@ -46,7 +46,7 @@ class Clearance:
     held_object: float = 0.0
 
     @classmethod
-    def from_config(cls, config: ClearanceConfig) -> "Clearance":
+    def from_config(cls, config: ClearanceConfig) -> Clearance:
         """The clearance a task asks for on its transfer moves."""
         return cls(robot=config.robot, held_object=config.held_object)
 
@@ -115,8 +115,13 @@ def _held_object(robot: Robot, held: HeldObject) -> pin.GeometryObject:
 class World:
     """Robot + obstacles (+ held object); answers `in_collision(q)` for augmented configurations."""
 
-    def __init__(self, robot: Robot, boxes: Iterable[Box], held: HeldObject | None = None,
-                 clearance: Clearance = NO_CLEARANCE) -> None:
+    def __init__(
+        self,
+        robot: Robot,
+        boxes: Iterable[Box],
+        held: HeldObject | None = None,
+        clearance: Clearance = NO_CLEARANCE,
+    ) -> None:
         self.robot = robot
         self.boxes = tuple(boxes)
         self.held = held
@@ -159,29 +164,38 @@ class World:
         for pair, request in zip(self.geom.collisionPairs, self.geom_data.collisionRequests):
             request.security_margin = self.pair_margin(pair.first, pair.second)
 
-    def with_held(self, held: HeldObject | None) -> "World":
+    def with_held(self, held: HeldObject | None) -> World:
         """The same cell with another (or no) held object."""
         return World(self.robot, self.boxes, held, self.clearance)
 
-    def with_clearance(self, clearance: Clearance) -> "World":
+    def with_clearance(self, clearance: Clearance) -> World:
         """The same cell and held object, keeping another clearance."""
         return World(self.robot, self.boxes, self.held, clearance)
 
-    def without(self, names: Iterable[str]) -> "World":
+    def without(self, names: Iterable[str]) -> World:
         """The same cell without the named boxes (e.g. the product just picked up)."""
         drop = set(names)
-        return World(self.robot, [b for b in self.boxes if b.name not in drop], self.held, self.clearance)
+        return World(
+            self.robot, [b for b in self.boxes if b.name not in drop], self.held, self.clearance
+        )
 
     def in_collision(self, q: np.ndarray) -> bool:
         """True if any wanted pair collides at augmented configuration q."""
-        return bool(pin.computeCollisions(self.robot.augmented, self.data, self.geom, self.geom_data, q, True))
+        return bool(
+            pin.computeCollisions(
+                self.robot.augmented, self.data, self.geom, self.geom_data, q, True
+            )
+        )
 
     def colliding_pairs(self, q: np.ndarray) -> list[tuple[str, str]]:
         """Names of all colliding pairs at q (diagnostics; slower than in_collision)."""
         pin.computeCollisions(self.robot.augmented, self.data, self.geom, self.geom_data, q, False)
         names = [o.name for o in self.geom.geometryObjects]
-        return [(names[p.first], names[p.second])
-                for p, r in zip(self.geom.collisionPairs, self.geom_data.collisionResults) if r.isCollision()]
+        return [
+            (names[p.first], names[p.second])
+            for p, r in zip(self.geom.collisionPairs, self.geom_data.collisionResults)
+            if r.isCollision()
+        ]
 
     def words(self, name: str) -> str:
         """A geometry of the world as a person names it: the fixture, stock, product or robot link."""

@@ -10,5 +10,7 @@ class NoRubRigError(ShelfbotError):
 
     def __init__(self, backend: object) -> None:
         self.backend = type(backend).__name__
-        super().__init__(f"backend {self.backend} cannot hold a product for the rub of appendix B.2 "
-                         "(it has no rub_rig)")
+        super().__init__(
+            f"backend {self.backend} cannot hold a product for the rub of appendix B.2 "
+            "(it has no rub_rig)"
+        )

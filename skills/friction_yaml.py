@@ -33,8 +33,14 @@ class FrictionRewrite(NamedTuple):
     def diff(self) -> str:
         """Unified diff old → new, for showing before writing."""
         name = str(self.path)
-        return "".join(difflib.unified_diff(self.old.splitlines(keepends=True), self.new.splitlines(keepends=True),
-                                            fromfile=name, tofile=f"{name} (calibrated)"))
+        return "".join(
+            difflib.unified_diff(
+                self.old.splitlines(keepends=True),
+                self.new.splitlines(keepends=True),
+                fromfile=name,
+                tofile=f"{name} (calibrated)",
+            )
+        )
 
     def write(self) -> None:
         """Replace the file with the new text."""
@@ -58,8 +64,11 @@ def replace_scalars(text: str, source: YamlSource, values: dict[str, str]) -> st
         match = _TOKEN.match(line, start)
         if match is None:
             raise FrictionYamlError(source.path, key, f"no plain scalar at line {position.line}")
-        lines[position.line - 1] = line[:start] + token + _keep_comment_column(line[match.end():],
-                                                                            len(token) - len(match.group()))
+        lines[position.line - 1] = (
+            line[:start]
+            + token
+            + _keep_comment_column(line[match.end() :], len(token) - len(match.group()))
+        )
     return "".join(lines)
 
 
@@ -75,5 +84,7 @@ def rewrite_friction(path: Path, mu: float, beta_A: float) -> FrictionRewrite:
     """The product file at `path` with its top-level `mu:` and `beta_A:` set to the given values [-], [N s/m^3]."""
     source = read_yaml(Path(path))
     old = Path(path).read_text(encoding="utf-8")
-    new = replace_scalars(old, source, {"mu": format_value("mu", mu), "beta_A": format_value("beta_A", beta_A)})
+    new = replace_scalars(
+        old, source, {"mu": format_value("mu", mu), "beta_A": format_value("beta_A", beta_A)}
+    )
     return FrictionRewrite(Path(path), old, new)

@@ -54,8 +54,9 @@ def view_directions(T_world_camera: np.ndarray, area: TargetArea) -> list[np.nda
     return directions + [np.cos(e) * front + np.sin(e) * up for e in ELEVATIONS]
 
 
-def aimed(T_world_camera: np.ndarray, direction: np.ndarray, centre: np.ndarray,
-          distance: float) -> np.ndarray:
+def aimed(
+    T_world_camera: np.ndarray, direction: np.ndarray, centre: np.ndarray, distance: float
+) -> np.ndarray:
     """The camera frame (4, 4) turned by the smallest rotation to look along -direction (3,), its
     eye `distance` [m] from `centre` (3,) along `direction`."""
     R = T_world_camera[:3, :3]
@@ -65,15 +66,19 @@ def aimed(T_world_camera: np.ndarray, direction: np.ndarray, centre: np.ndarray,
     return T
 
 
-def viewpoints(T_world_camera: np.ndarray, area: TargetArea,
-               distances: list[float]) -> list[np.ndarray]:
+def viewpoints(
+    T_world_camera: np.ndarray, area: TargetArea, distances: list[float]
+) -> list[np.ndarray]:
     """Optical frames (4, 4) in the order tried: aimed at the target's centre along the optical
     axis at each of `distances` [m] (farthest first), T_world_camera itself, then aimed from the
     other view directions at each distance."""
     centre = target_centre(area)
     own, *others = view_directions(T_world_camera, area)
-    return ([aimed(T_world_camera, own, centre, r) for r in distances] + [T_world_camera]
-            + [aimed(T_world_camera, d, centre, r) for d in others for r in distances])
+    return (
+        [aimed(T_world_camera, own, centre, r) for r in distances]
+        + [T_world_camera]
+        + [aimed(T_world_camera, d, centre, r) for d in others for r in distances]
+    )
 
 
 def target_corners(area: TargetArea, horizontal: float, vertical: float = 0.0) -> np.ndarray:
@@ -81,8 +86,9 @@ def target_corners(area: TargetArea, horizontal: float, vertical: float = 0.0) -
     [m] on each side and `vertical` [m] at the bottom and top (< 0: shrunk)."""
     T = area.T_world_target.copy()
     T[:3, 3] -= T[:3, 2] * vertical
-    return box_corners_world(T, np.asarray(area.size) + 2.0 * np.array([horizontal, horizontal,
-                                                                         vertical]))
+    return box_corners_world(
+        T, np.asarray(area.size) + 2.0 * np.array([horizontal, horizontal, vertical])
+    )
 
 
 def in_image(T_world_camera: np.ndarray, points: np.ndarray, camera: CameraConfig) -> bool:
@@ -96,15 +102,18 @@ def in_image(T_world_camera: np.ndarray, points: np.ndarray, camera: CameraConfi
 
 def in_sight(p_world_eye: np.ndarray, corners: np.ndarray, boxes: list[Box]) -> bool:
     """Whether the eye at p_world_eye (3,) [m] sees every corner (n, 3) past every fixture box."""
-    return not any(segments_crossing(p_world_eye, corners, box.T_world_box,
-                                     np.asarray(box.size) / 2).any() for box in boxes)
+    return not any(
+        segments_crossing(p_world_eye, corners, box.T_world_box, np.asarray(box.size) / 2).any()
+        for box in boxes
+    )
 
 
-def sees_target(T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
-                camera: CameraConfig) -> bool:
+def sees_target(
+    T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box], camera: CameraConfig
+) -> bool:
     """Whether the camera at T_world_camera (4, 4) sees the whole product upright at its target:
     the box grown by VIEW_MARGIN in the image (a product landed or pushed that far off is too),
     the corners of the box shrunk by SIGHT_MARGIN past every fixture."""
-    return (in_image(T_world_camera, target_corners(area, VIEW_MARGIN), camera)
-            and in_sight(T_world_camera[:3, 3], target_corners(area, -SIGHT_MARGIN, -SIGHT_MARGIN),
-                         boxes))
+    return in_image(T_world_camera, target_corners(area, VIEW_MARGIN), camera) and in_sight(
+        T_world_camera[:3, 3], target_corners(area, -SIGHT_MARGIN, -SIGHT_MARGIN), boxes
+    )

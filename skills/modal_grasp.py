@@ -9,15 +9,24 @@ parameters; never the simulator's truth.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
 from runner.api import FingerWrench, pad_wrench_on_object
 from runner.api.motion import PIVOTING, SLIPPING_AVOIDANCE, GraspSample
-from skills.contact import (ContactParams, GraspEstimator, LimitSurface, PivotingConfig, PivotingController,
-                            PivotingMode, SlippingAvoidanceConfig, SlippingAvoidanceController, combine_fingers)
+from skills.contact import (
+    ContactParams,
+    GraspEstimator,
+    LimitSurface,
+    PivotingConfig,
+    PivotingController,
+    PivotingMode,
+    SlippingAvoidanceConfig,
+    SlippingAvoidanceController,
+    combine_fingers,
+)
 from skills.contact.slip_observer import WrenchMeasurement
 
 OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
@@ -43,18 +52,25 @@ class GraspControlConfig:
     force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
 
     @staticmethod
-    def from_configs(product, cell, k_s: float, k_d: float, p_d: float, z_d: float) -> "GraspControlConfig":
+    def from_configs(
+        product, cell, k_s: float, k_d: float, p_d: float, z_d: float
+    ) -> GraspControlConfig:
         """From a product (its believed μ, β_A), a cell (pad, force limits) and the law's gains."""
         pad, gripper = cell.pad, cell.gripper
-        contact = ContactParams(mu=product.mu, beta_A=product.beta_A, delta=pad.delta, gamma=pad.gamma, k=pad.k)
+        contact = ContactParams(
+            mu=product.mu, beta_A=product.beta_A, delta=pad.delta, gamma=pad.gamma, k=pad.k
+        )
         limits = {"f_min": gripper.min_force, "f_max": gripper.max_force}
-        return GraspControlConfig(contact, SlippingAvoidanceConfig(k_s=k_s, k_d=k_d, z_d=z_d, p_d=p_d, **limits),
-                                  PivotingConfig(k_s=k_s, **limits), pad.sigma0,
-                                  gripper.dead_band / gripper.force_gain)
+        return GraspControlConfig(
+            contact,
+            SlippingAvoidanceConfig(k_s=k_s, k_d=k_d, z_d=z_d, p_d=p_d, **limits),
+            PivotingConfig(k_s=k_s, **limits),
+            pad.sigma0,
+            gripper.dead_band / gripper.force_gain,
+        )
 
 
-def grasp_measurement(left: FingerWrench, right: FingerWrench,
-                      frames: Callable[[str], np.ndarray]):
+def grasp_measurement(left: FingerWrench, right: FingerWrench, frames: Callable[[str], np.ndarray]):
     """Both fingers combined (B.6)-(B.8) in the grasp frame: the GraspWrench of the whole grasp."""
     fl, tl = pad_wrench_on_object(left, frames("left"))
     fr, tr = pad_wrench_on_object(right, frames("right"))
@@ -64,8 +80,12 @@ def grasp_measurement(left: FingerWrench, right: FingerWrench,
 class ModalGraspController:
     """Estimator (CoR, observer, f_nLS) + slipping avoidance + pivoting, switched by modality (4.3)."""
 
-    def __init__(self, config: GraspControlConfig, frames: Callable[[str], np.ndarray],
-                 ls: LimitSurface | None = None) -> None:
+    def __init__(
+        self,
+        config: GraspControlConfig,
+        frames: Callable[[str], np.ndarray],
+        ls: LimitSurface | None = None,
+    ) -> None:
         self.config = config
         self.frames = frames  # Backend.T_grasp_finger
         self.estimator = GraspEstimator(config.contact, ls, sigma0=config.sigma0, fingers=2)
@@ -88,7 +108,11 @@ class ModalGraspController:
             return
         self.modality = modality
         if modality == PIVOTING:
-            mode = PivotingMode.OBJECT_PIVOTING if maneuver == OBJECT_PIVOT else PivotingMode.GRIPPER_PIVOTING
+            mode = (
+                PivotingMode.OBJECT_PIVOTING
+                if maneuver == OBJECT_PIVOT
+                else PivotingMode.GRIPPER_PIVOTING
+            )
             self.pivoting.start(mode, self._state.f_n)
         elif self.pivoting.mode is not PivotingMode.OBJECT_PIVOTING:
             self.pivoting.finish()
@@ -132,6 +156,10 @@ class ModalGraspController:
             command = self.pivoting.step(dt, est)
             f_n, f_nd, self._target = command.f_n, 0.0, command.f_target
         # An object pivot hands itself back once f_nP is reached: log the modality actually running.
-        running = SLIPPING_AVOIDANCE if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE else PIVOTING
+        running = (
+            SLIPPING_AVOIDANCE
+            if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE
+            else PIVOTING
+        )
         self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
         return f_n

@@ -3,16 +3,31 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import replace
-from typing import Sequence
 
 import numpy as np
 
 from runner.api import MotionPlanningSkill, skill
-from runner.api.planning import (PIVOTING, SLIPPING_AVOIDANCE, GoalRejectedError, GraspPointBox, ManipulatorPlanner,
-                                 Model, PathCheckError, PathConstraint, PivotNotOfferedError, PivotResult,
-                                 PlanningError, Segment, Target, cartesian_path, check_timed_path,
-                                 constant_segment, time_path)
+from runner.api.planning import (
+    PIVOTING,
+    SLIPPING_AVOIDANCE,
+    GoalRejectedError,
+    GraspPointBox,
+    ManipulatorPlanner,
+    Model,
+    PathCheckError,
+    PathConstraint,
+    PivotNotOfferedError,
+    PivotResult,
+    PlanningError,
+    Segment,
+    Target,
+    cartesian_path,
+    check_timed_path,
+    constant_segment,
+    time_path,
+)
 from runner.api.robot_model import PIVOT_ACCELERATION, PIVOT_SPEED, hanging_angle, rot_z
 from skills.catalog import PivotMoveParams
 
@@ -32,8 +47,9 @@ MIN_CANDIDATE_ITERATIONS = 2000
 GRASP_POINT_TOLERANCE = 0.005
 
 
-def combine_orientations(T_world_object0: np.ndarray, T_object_grasp_v: np.ndarray,
-                         p_world_grasp0: np.ndarray) -> np.ndarray:
+def combine_orientations(
+    T_world_object0: np.ndarray, T_object_grasp_v: np.ndarray, p_world_grasp0: np.ndarray
+) -> np.ndarray:
     """Gripper target of the pivot: R_g^b = R_o^b(q~0) R_g^o(q_v) (4.4), at the current grasp point."""
     T = np.eye(4)
     T[:3, :3] = T_world_object0[:3, :3] @ T_object_grasp_v[:3, :3]
@@ -58,29 +74,38 @@ class PivotingPlan:
             return f"grasp is within {MIN_COM_DISTANCE} m of the centre of mass"
         return None
 
-    def __call__(self, q0: np.ndarray, T_world_goal: np.ndarray, theta0: float = 0.0,
-                 constraints: Sequence[PathConstraint] = ()) -> PivotResult:
+    def __call__(
+        self,
+        q0: np.ndarray,
+        T_world_goal: np.ndarray,
+        theta0: float = 0.0,
+        constraints: Sequence[PathConstraint] = (),
+    ) -> PivotResult:
         """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) for arm q0 (n,) [rad] with the virtual joint at theta0 [rad]."""
-        q_tilde = self.robot.full_q(q0, theta0, self._opening())                # lines 2-4
-        try:                                                                      # line 5
-            plan = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints)
-            return PivotResult((plan.segment,), "standard")                       # lines 6-8
+        q_tilde = self.robot.full_q(q0, theta0, self._opening())  # lines 2-4
+        try:  # line 5
+            plan = self.planner.plan(
+                q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints
+            )
+            return PivotResult((plan.segment,), "standard")  # lines 6-8
         except PlanningError as error:
             why = self.pivot_offered()
             if why is not None:
                 raise PivotNotOfferedError(why, error) from error
         started = time.perf_counter()
-        theta_v = self.vertical_object_pivoting(q_tilde)                          # line 10
+        theta_v = self.vertical_object_pivoting(q_tilde)  # line 10
         if abs(theta_v - theta0) >= VERTICAL_PIVOT_THRESHOLD:
             q_tilde[self.robot.index.pivot] = theta_v
-            try:                                                                  # line 11
-                plan = self.planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints)
+            try:  # line 11
+                plan = self.planner.plan(
+                    q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints
+                )
                 hold = self._hold(q0, theta0, theta_v, time.perf_counter() - started)
                 return PivotResult((hold, plan.segment), "vertical_object_pivot")  # lines 12-14
             except PlanningError:
                 pass
         q_tilde[self.robot.index.pivot] = theta_v
-        return self._gripper_pivot(q_tilde, theta0, T_world_goal, constraints)   # lines 16-25
+        return self._gripper_pivot(q_tilde, theta0, T_world_goal, constraints)  # lines 16-25
 
     def _pivot_speed(self) -> float:
         """The gripper pivot's virtual-joint speed limit: the task's planner setting, never past the robot's [rad/s]."""
@@ -104,11 +129,17 @@ class PivotingPlan:
         swing = next((ti for ti, p in zip(t, pivot) if not valid(np.r_[q0, p])), None)
         if swing is not None:
             raise PathCheckError(float(swing), "collision of the swinging object")
-        return constant_segment("vertical_object_pivot", t, np.tile(q0, (len(t), 1)), pivot, PIVOTING,
-                                planning_time)
+        return constant_segment(
+            "vertical_object_pivot", t, np.tile(q0, (len(t), 1)), pivot, PIVOTING, planning_time
+        )
 
-    def _gripper_pivot(self, q_tilde: np.ndarray, theta0: float, T_world_goal: np.ndarray,
-                       constraints: Sequence[PathConstraint]) -> PivotResult:
+    def _gripper_pivot(
+        self,
+        q_tilde: np.ndarray,
+        theta0: float,
+        T_world_goal: np.ndarray,
+        constraints: Sequence[PathConstraint],
+    ) -> PivotResult:
         """Lines 16-25: r_v plan for a feasible angle, gripper pivot about the fixed grasp point, fixed plan.
 
         The thesis takes the angle q_v wherever the r_v plan of line 17 ends. A gripper pivot about
@@ -123,30 +154,46 @@ class PivotingPlan:
         goals = self.planner.goals(q_tilde, T_world_goal, Target.OBJECT, active, constraints)
         piv = self.robot.index.pivot
         # Turns that slide in the fingers first, each group smallest turn first.
-        goals.sort(key=lambda q: (abs(q[piv] - q_tilde[piv]) < SLIDING_TURN, abs(q[piv] - q_tilde[piv])))
+        goals.sort(
+            key=lambda q: (abs(q[piv] - q_tilde[piv]) < SLIDING_TURN, abs(q[piv] - q_tilde[piv]))
+        )
         error: PlanningError | None = None
         candidates = goals[:GRIPPER_PIVOT_CANDIDATES]
         # The candidates share one request's iteration budget, so a hopeless pivot costs no more than one plan.
         budget = max(self.planner.settings.iterations // len(candidates), MIN_CANDIDATE_ITERATIONS)
-        for q_v in candidates:                                                   # lines 17-18
+        for q_v in candidates:  # lines 17-18
             try:
-                return self._pivot_then_fixed(q_tilde.copy(), theta0, q_v, T_world_goal, constraints, budget)
+                return self._pivot_then_fixed(
+                    q_tilde.copy(), theta0, q_v, T_world_goal, constraints, budget
+                )
             except PlanningError as failure:
                 error = failure
         raise error
 
-    def _pivot_then_fixed(self, q_tilde: np.ndarray, theta0: float, q_v: np.ndarray, T_world_goal: np.ndarray,
-                          constraints: Sequence[PathConstraint], iterations: int) -> PivotResult:
+    def _pivot_then_fixed(
+        self,
+        q_tilde: np.ndarray,
+        theta0: float,
+        q_v: np.ndarray,
+        T_world_goal: np.ndarray,
+        constraints: Sequence[PathConstraint],
+        iterations: int,
+    ) -> PivotResult:
         """Lines 19-24 for the relative angle of q_v; an OMPL fixed-grasp plan gets `iterations`."""
         started = time.perf_counter()
         T_world_grasp0 = self.robot.frame_pose(q_tilde, self.robot.grasp_frame)
-        c_p = [*constraints, GraspPointBox(T_world_grasp0[:3, 3],
-                                           np.full(3, GRASP_POINT_TOLERANCE))]    # line 19
-        T_object_grasp_v = np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-q_v[self.robot.index.pivot])
-        T_g = combine_orientations(self.world.object_pose(q_tilde), T_object_grasp_v,
-                                   T_world_grasp0[:3, 3])                         # line 20
-        pivot_segment = self._pivot_segment(q_tilde, theta0, T_g, c_p, started)   # line 21
-        q_tilde[self.robot.index.arm] = pivot_segment.q_end                       # line 22
+        c_p = [
+            *constraints,
+            GraspPointBox(T_world_grasp0[:3, 3], np.full(3, GRASP_POINT_TOLERANCE)),
+        ]  # line 19
+        T_object_grasp_v = np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(
+            -q_v[self.robot.index.pivot]
+        )
+        T_g = combine_orientations(
+            self.world.object_pose(q_tilde), T_object_grasp_v, T_world_grasp0[:3, 3]
+        )  # line 20
+        pivot_segment = self._pivot_segment(q_tilde, theta0, T_g, c_p, started)  # line 21
+        q_tilde[self.robot.index.arm] = pivot_segment.q_end  # line 22
         # Algorithm 1 leaves q~0.end() at the vertical angle; after the gripper pivot the relative
         # angle is the one of q_v (the object stayed vertical while the gripper turned to (4.4)),
         # so the fixed-grasp plan starts from the angle actually reached.
@@ -154,8 +201,13 @@ class PivotingPlan:
         fixed = self._fixed_grasp(q_tilde, T_world_goal, constraints, iterations)  # lines 23-24
         return PivotResult((pivot_segment, fixed), "gripper_pivot")
 
-    def _fixed_grasp(self, q_tilde: np.ndarray, T_world_goal: np.ndarray,
-                     constraints: Sequence[PathConstraint], iterations: int) -> Segment:
+    def _fixed_grasp(
+        self,
+        q_tilde: np.ndarray,
+        T_world_goal: np.ndarray,
+        constraints: Sequence[PathConstraint],
+        iterations: int,
+    ) -> Segment:
         """Lines 23-24: plan(q~, T_d^b, 'obj', c_t, r_s), as a straight Cartesian move when that is free.
 
         After the gripper pivot at the pre-place the object only has to go straight into the facing.
@@ -165,24 +217,41 @@ class PivotingPlan:
         try:
             return self._straight_fixed(q_tilde, T_world_goal, constraints)
         except PlanningError:
-            planner = replace(self.planner, settings=replace(self.planner.settings, iterations=iterations))
-            return planner.plan(q_tilde, T_world_goal, Target.OBJECT, Model.STANDARD, constraints,
-                                kind="fixed_grasp").segment
+            planner = replace(
+                self.planner, settings=replace(self.planner.settings, iterations=iterations)
+            )
+            return planner.plan(
+                q_tilde,
+                T_world_goal,
+                Target.OBJECT,
+                Model.STANDARD,
+                constraints,
+                kind="fixed_grasp",
+            ).segment
 
-    def _straight_fixed(self, q_tilde: np.ndarray, T_world_goal: np.ndarray,
-                        constraints: Sequence[PathConstraint]) -> Segment:
+    def _straight_fixed(
+        self, q_tilde: np.ndarray, T_world_goal: np.ndarray, constraints: Sequence[PathConstraint]
+    ) -> Segment:
         """The object along the SE(3) geodesic to T_d^b in a fixed grasp (m = 0), timed and re-checked."""
         started = time.perf_counter()
         arm, piv = self.robot.index.arm, self.robot.index.pivot
         frame, T_goal = self.planner.goal_frame(T_world_goal, Target.OBJECT)
         valid = self.planner.validity(q_tilde, arm, constraints)
-        path = cartesian_path(self.robot, frame, q_tilde, T_goal, arm, lambda q: valid(q[arm]), self.planner.ik)
+        path = cartesian_path(
+            self.robot, frame, q_tilde, T_goal, arm, lambda q: valid(q[arm]), self.planner.ik
+        )
         check = self.planner.goal_check
         if check is not None and not check(path[-1]):
             raise GoalRejectedError(frame, T_goal, 1, getattr(check, "description", "goal check"))
         timing = self.planner.timed(path, valid)
-        return constant_segment("fixed_grasp", timing.t, timing.q, np.full(len(timing.t), q_tilde[piv]),
-                                SLIPPING_AVOIDANCE, time.perf_counter() - started)
+        return constant_segment(
+            "fixed_grasp",
+            timing.t,
+            timing.q,
+            np.full(len(timing.t), q_tilde[piv]),
+            SLIPPING_AVOIDANCE,
+            time.perf_counter() - started,
+        )
 
     def _pivot_valid(self, q_template: np.ndarray, constraints: Sequence[PathConstraint]):
         """Validity of x = (arm (n,), virtual joint) during a pivot: collision-free, constraints met."""
@@ -192,10 +261,17 @@ class PivotingPlan:
             q = q_template.copy()
             q[arm], q[piv] = x[:n], x[n]
             return not self.world.in_collision(q) and all(c(self.robot, q) for c in constraints)
+
         return valid
 
-    def _pivot_segment(self, q_tilde: np.ndarray, theta0: float, T_g: np.ndarray,
-                       c_p: Sequence[PathConstraint], started: float) -> Segment:
+    def _pivot_segment(
+        self,
+        q_tilde: np.ndarray,
+        theta0: float,
+        T_g: np.ndarray,
+        c_p: Sequence[PathConstraint],
+        started: float,
+    ) -> Segment:
         """Gripper pivoting q_r1(t) with the grasp point fixed (m_r1 = 1), timed with the pivot rate limited.
 
         The object hangs vertical throughout, so the virtual joint follows the arm; a vertical object
@@ -204,8 +280,9 @@ class PivotingPlan:
         valid = self._pivot_valid(q_tilde, c_p)
         arm = self.robot.index.arm
         hanging = lambda q: valid(np.r_[q[arm], self.vertical_object_pivoting(q)])  # noqa: E731
-        path = cartesian_path(self.robot, self.robot.grasp_frame, q_tilde, T_g, arm, hanging,
-                              self.planner.ik)
+        path = cartesian_path(
+            self.robot, self.robot.grasp_frame, q_tilde, T_g, arm, hanging, self.planner.ik
+        )
         pivots = np.unwrap(np.r_[theta0, [self.vertical_object_pivoting(q) for q in path]])
         joint_path = np.c_[np.vstack([path[:1, arm], path[:, arm]]), pivots]
         v_max = np.r_[self.robot.velocity_limits, self._pivot_speed()]
@@ -214,8 +291,14 @@ class PivotingPlan:
         timed = time_path(joint_path, v_max, a_max, waypoint_step=0.01, bounds=bounds)
         check_timed_path(timed.t, timed.q, timed.qd, *bounds, v_max, valid)
         n = self.robot.n_arm
-        return constant_segment("gripper_pivot", timed.t, timed.q[:, :n], timed.q[:, n], PIVOTING,
-                                time.perf_counter() - started)
+        return constant_segment(
+            "gripper_pivot",
+            timed.t,
+            timed.q[:, :n],
+            timed.q[:, n],
+            PIVOTING,
+            time.perf_counter() - started,
+        )
 
 
 @skill("pivot_move", role="motion_planning")
@@ -224,7 +307,8 @@ class PivotMove(MotionPlanningSkill):
 
     Params = PivotMoveParams
 
-    def plan(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
-             T_world_goal: np.ndarray) -> PivotResult:
+    def plan(
+        self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float, T_world_goal: np.ndarray
+    ) -> PivotResult:
         """Algorithm 1 for one request; the task planner gets it through the registry (PivotAwarePlan)."""
         return PivotingPlan(planner)(q0, T_world_goal, theta0)

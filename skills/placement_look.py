@@ -17,7 +17,16 @@ from __future__ import annotations
 import numpy as np
 
 from runner.api import FINGERS, StageContext
-from runner.api.failures import JUDGES, PLACE, Inspection, JobFailure, TargetArea, inspect, target_area, verdict
+from runner.api.failures import (
+    JUDGES,
+    PLACE,
+    Inspection,
+    JobFailure,
+    TargetArea,
+    inspect,
+    target_area,
+    verdict,
+)
 from runner.api.motion import InterpolationError, JointMove, T_base_world, interpolated_move
 from skills.look_viewpoint import sees_target, viewpoints
 
@@ -28,8 +37,9 @@ SETTLE = 0.2  # the arm comes to rest this long [s] before the frame is taken
 INSPECTION_SEED = 0  # the RANSAC's seed
 
 
-def checked_moves(ctx: StageContext, poses: list[np.ndarray], speed: float,
-                  opening: float = 0.0) -> list[JointMove] | None:
+def checked_moves(
+    ctx: StageContext, poses: list[np.ndarray], speed: float, opening: float = 0.0
+) -> list[JointMove] | None:
     """Interpolated moves through `poses` from the commanded q, None when one cannot be solved or a
     sample of it puts the hand, its fingers `opening` [m] apart from the centre, into the shelf
     (the product itself is not in that world)."""
@@ -54,8 +64,9 @@ def T_base_camera(ctx: StageContext, q: np.ndarray) -> np.ndarray:
 def look_distance(area: TargetArea, ctx: StageContext) -> float:
     """Camera-to-centre distance [m] at which the grown bounding sphere fits in the image."""
     c = ctx.cell.camera
-    half_angle = min(np.arctan2(min(c.cx, c.width - c.cx), c.fx),
-                     np.arctan2(min(c.cy, c.height - c.cy), c.fy))
+    half_angle = min(
+        np.arctan2(min(c.cx, c.width - c.cx), c.fx), np.arctan2(min(c.cy, c.height - c.cy), c.fy)
+    )
     return (float(np.linalg.norm(area.size)) / 2 + LOOK_MARGIN) / float(np.sin(half_angle))
 
 
@@ -69,8 +80,11 @@ def look_poses(ctx: StageContext, area: TargetArea) -> list[np.ndarray]:
     T_camera_grasp = np.linalg.inv(T_base_camera_now) @ ctx.T_base_grasp()
     boxes = [b for f in ctx.cell.fixtures for b in f.collision_boxes()]
     distances = [fraction * look_distance(area, ctx) for fraction in LOOK_SHORTER]
-    return [T_base_world_ @ T @ T_camera_grasp for T in viewpoints(T_world_camera, area, distances)
-            if sees_target(T, area, boxes, ctx.cell.camera)]
+    return [
+        T_base_world_ @ T @ T_camera_grasp
+        for T in viewpoints(T_world_camera, area, distances)
+        if sees_target(T, area, boxes, ctx.cell.camera)
+    ]
 
 
 def look(ctx: StageContext, area: TargetArea) -> list[JointMove]:

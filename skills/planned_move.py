@@ -24,6 +24,8 @@ class PlannedMove(StageSkill):
             # Not a failure of the job but of the pipeline: the plan starts elsewhere.
             raise PlanStartError(request.name, gap)
         ctx.play(path, path, path.duration)
-        return StageResult(f"{request.name}: {len(request.segments)} segment(s), modalities "
-                           f"{list(request.modalities)}", {"start_gap": gap})
-
+        return StageResult(
+            f"{request.name}: {len(request.segments)} segment(s), modalities "
+            f"{list(request.modalities)}",
+            {"start_gap": gap},
+        )

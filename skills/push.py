@@ -50,13 +50,17 @@ class PushGeometry:
     def front(self, T_base_grasp: np.ndarray) -> float:
         """How far the closed pads reach ahead of the grasp origin along the push direction [m]."""
         along_axis = abs(float(T_base_grasp[:3, 2] @ self.depth))
-        across = float(np.sqrt(max(1.0 - along_axis ** 2, 0.0)))
+        across = float(np.sqrt(max(1.0 - along_axis**2, 0.0)))
         return self.pad_radius * across + PAD_HALF_LENGTH * along_axis
 
     def gap(self, T_base_grasp: np.ndarray) -> float:
         """How far [m] the closed pads' front is before the front face of the product upright on the slot."""
         slot = self.T_base_slot[:3, 3]
-        return float((slot - T_base_grasp[:3, 3]) @ self.depth) - self.size[0] / 2 - self.front(T_base_grasp)
+        return (
+            float((slot - T_base_grasp[:3, 3]) @ self.depth)
+            - self.size[0] / 2
+            - self.front(T_base_grasp)
+        )
 
     def height(self, T_base_grasp: np.ndarray) -> float:
         """Height [m] of the grasp origin above the board."""
@@ -89,7 +93,9 @@ def levelled(T_base_grasp: np.ndarray) -> np.ndarray:
     return T
 
 
-def waypoints(T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth: np.ndarray) -> list[np.ndarray]:
+def waypoints(
+    T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth: np.ndarray
+) -> list[np.ndarray]:
     """Grasp poses (4, 4) of the push: down in front of the product, to the standoff, `distance` [m] along
     `depth` (3,), back to the standoff, up, and back to T_back."""
     T_low, T_pushed = T_standoff.copy(), T_standoff.copy()
@@ -114,7 +120,9 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
     for h in np.arange(p.height, top + 1e-9, HEIGHT_STEP):
         for T_hand in (T_now, levelled(T_now)):
             T_standoff = geometry.standoff(T_hand, p.gap, float(h))
-            moves = checked_moves(ctx, waypoints(T_now, T_standoff, p.distance, geometry.depth), p.speed)
+            moves = checked_moves(
+                ctx, waypoints(T_now, T_standoff, p.distance, geometry.depth), p.speed
+            )
             if moves is not None:
                 return moves, float(h)
     return None
@@ -137,9 +145,11 @@ class Push(StageSkill):
             ctx.move_to(T_clear, p.speed, 0.5)
         found = push_moves(ctx, geometry, p)
         if found is None:
-            return StageResult(f"push skipped: the closed hand cannot get low enough (under "
-                               f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
-                               {"pushed": 0.0, "skipped": True})
+            return StageResult(
+                f"push skipped: the closed hand cannot get low enough (under "
+                f"{p.max_height or ctx.product.com[2]:.3f} m) without touching the shelf",
+                {"pushed": 0.0, "skipped": True},
+            )
         moves, height = found
         ctx.command_gripper_velocity(-CLOSING_SPEED)
         ctx.until(lambda: ctx.gripper_state().width <= CLOSED, 3.0)
@@ -151,8 +161,16 @@ class Push(StageSkill):
         if failure is not None:
             raise failure
         seen = record.camera
-        metrics = {"stroke": p.distance, "pushed": seen.moved, "push_height": height,
-                   "tilt": seen.tilt, "in_facing": seen.in_area}
-        return StageResult(f"pushed {seen.moved or 0.0:.4f} m (by the camera) by a "
-                           f"{p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
-                           f"{height:.2f} m above the board", metrics)
+        metrics = {
+            "stroke": p.distance,
+            "pushed": seen.moved,
+            "push_height": height,
+            "tilt": seen.tilt,
+            "in_facing": seen.in_area,
+        }
+        return StageResult(
+            f"pushed {seen.moved or 0.0:.4f} m (by the camera) by a "
+            f"{p.distance:.3f} m stroke from {p.gap:.3f} m off the face, "
+            f"{height:.2f} m above the board",
+            metrics,
+        )

@@ -29,6 +29,11 @@ class Reconnect(StageSkill):
             waited += ctx.period
             ctx.step(reference(path.duration + waited))
         residual = connection.residual(path.duration + waited)
-        return StageResult(f"{request.name} reconnected, residual {residual:.1e} rad",
-                           {"initial_offset": float(abs(connection.coefficients.a).max()), "residual": residual,
-                            "extra_wait": waited})
+        return StageResult(
+            f"{request.name} reconnected, residual {residual:.1e} rad",
+            {
+                "initial_offset": float(abs(connection.coefficients.a).max()),
+                "residual": residual,
+                "extra_wait": waited,
+            },
+        )

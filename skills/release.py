@@ -80,6 +80,8 @@ class Release(StageSkill):
         if failure is not None:
             raise failure
         seen = record.camera
-        return StageResult(f"placed {seen.state} in {record.area.facing or 'the desk top'} (offset "
-                           f"{seen.distance:.3f} m, tilt {seen.tilt:.3f} rad, by the camera)",
-                           {"placement": {"target": record.area.facing, **seen.to_dict()}})
+        return StageResult(
+            f"placed {seen.state} in {record.area.facing or 'the desk top'} (offset "
+            f"{seen.distance:.3f} m, tilt {seen.tilt:.3f} rad, by the camera)",
+            {"placement": {"target": record.area.facing, **seen.to_dict()}},
+        )

@@ -19,11 +19,19 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.api import FINGERS, Backend, RubbingBackend, RubRig, ToolSkill, pad_wrench_on_object, skill
+from runner.api import (
+    FINGERS,
+    Backend,
+    RubbingBackend,
+    RubRig,
+    ToolSkill,
+    pad_wrench_on_object,
+    skill,
+)
 from runner.api.robot_model import Robot
 from skills.catalog import RubCalibrationParams
-from skills.exceptions import NoRubRigError
 from skills.contact import RubFit, combine_fingers, fit_rub
+from skills.exceptions import NoRubRigError
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 
@@ -61,7 +69,10 @@ class _Recorder:
         self.rows: list[tuple[float, float, float, float, int]] = []
 
     def sample(self, backend, v_t: float, phase: int) -> None:
-        parts = [pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f)) for f in FINGERS]
+        parts = [
+            pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f))
+            for f in FINGERS
+        ]
         w = combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1]).per_finger()
         self.rows.append((backend.time(), w.f_t, w.f_n, v_t, phase))
 
@@ -80,8 +91,16 @@ def _grasp_speed(backend, robot: Robot, frame: str, axis: np.ndarray) -> float:
 class _Rub:
     """One rub on a backend: the streamed set-point and the samples (owned by one translational_rub call)."""
 
-    def __init__(self, backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str) -> None:
-        self.backend, self.robot, self.rig, self.settings, self.frame = backend, robot, rig, settings, frame
+    def __init__(
+        self, backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str
+    ) -> None:
+        self.backend, self.robot, self.rig, self.settings, self.frame = (
+            backend,
+            robot,
+            rig,
+            settings,
+            frame,
+        )
         self.recorder = _Recorder()
         self.q_cmd = backend.joint_state().position.copy()
 
@@ -92,18 +111,28 @@ class _Rub:
         axis = np.array([1.0, 0.0, 0.0])  # the rub is along the grasp x (approach) axis
         for i in range(ticks):
             J = frame_jacobian(robot, self.q_cmd, self.frame, pin.LOCAL)
-            self.q_cmd = self.q_cmd + limited_joint_velocity(J, twist, self.q_cmd, robot.lower, robot.upper,
-                                                             s.tick) * s.tick
+            self.q_cmd = (
+                self.q_cmd
+                + limited_joint_velocity(J, twist, self.q_cmd, robot.lower, robot.upper, s.tick)
+                * s.tick
+            )
             self.backend.command_joint_positions(self.q_cmd)
             self.rig.hold()
             self.backend.advance(s.tick)
             if i % SAMPLE_EVERY == 0:
                 speed = abs(_grasp_speed(self.backend, robot, self.frame, axis))
-                self.recorder.sample(self.backend, speed, phase if i >= s.settle_fraction * ticks else 0)
+                self.recorder.sample(
+                    self.backend, speed, phase if i >= s.settle_fraction * ticks else 0
+                )
 
 
-def translational_rub(backend, robot: Robot, rig: RubRig, settings: RubSettings = RubSettings(),
-                      frame: str | None = None) -> RubRecord:
+def translational_rub(
+    backend,
+    robot: Robot,
+    rig: RubRig,
+    settings: RubSettings = RubSettings(),
+    frame: str | None = None,
+) -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
     rig.grip(settings.f_n)
     rub = _Rub(backend, robot, rig, settings, robot.grasp_frame if frame is None else frame)
@@ -139,8 +168,9 @@ class Calibration(NamedTuple):
     record: RubRecord
 
 
-def calibrate_on(backend: Backend, cell, product, grasp: str | None = None,
-                 settings: RubSettings = RubSettings()) -> Calibration:
+def calibrate_on(
+    backend: Backend, cell, product, grasp: str | None = None, settings: RubSettings = RubSettings()
+) -> Calibration:
     """The rub of appendix B.2 on a connected `backend`, in the product's `grasp` (default: its first).
 
     The backend steps its clock by settings.tick [s]; its rig holds the product.
@@ -179,15 +209,22 @@ class ProductCalibration(NamedTuple):
         self.rewrite.write()
 
 
-def calibrate_product(backend: Backend, cell, product, product_yaml: Path, grasp: str | None = None,
-                      settings: RubSettings = RubSettings()) -> ProductCalibration:
+def calibrate_product(
+    backend: Backend,
+    cell,
+    product,
+    product_yaml: Path,
+    grasp: str | None = None,
+    settings: RubSettings = RubSettings(),
+) -> ProductCalibration:
     """Rub the product on `backend` and prepare (not write) its YAML with the new μ and β_A.
 
     Show `result.rewrite.diff()`, then `result.rewrite.write()` once the user agreed.
     """
     calibration = calibrate_on(backend, cell, product, grasp, settings)
-    return ProductCalibration(calibration, rewrite_friction(product_yaml, calibration.fit.mu,
-                                                            calibration.fit.beta_A))
+    return ProductCalibration(
+        calibration, rewrite_friction(product_yaml, calibration.fit.mu, calibration.fit.beta_A)
+    )
 
 
 @skill("rub_calibration", role="tool")
@@ -196,7 +233,7 @@ class RubCalibration(ToolSkill):
 
     Params = RubCalibrationParams
 
-    def __init__(self, params: "RubCalibration.Params | None" = None) -> None:
+    def __init__(self, params: RubCalibration.Params | None = None) -> None:
         super().__init__(params or RubCalibration.Params())
 
     def settings(self) -> RubSettings:
@@ -206,4 +243,6 @@ class RubCalibration(ToolSkill):
 
     def calibrate(self, backend: Backend, cell, product, product_yaml: Path) -> ProductCalibration:
         """calibrate_product with these parameters on a connected `backend` (a RubbingBackend)."""
-        return calibrate_product(backend, cell, product, product_yaml, self.params.grasp, self.settings())
+        return calibrate_product(
+            backend, cell, product, product_yaml, self.params.grasp, self.settings()
+        )

@@ -23,10 +23,12 @@ CLOSING_GAP = 0.004  # ... that is, until the opening is this much wider than th
 CLOSING_TIMEOUT = 3.0  # longest wait for contact [s]
 
 
-def dynamic_gains(params: "SlippingAvoidance.Params") -> DynamicGains:
+def dynamic_gains(params: SlippingAvoidance.Params) -> DynamicGains:
     """C_d's k_d [N s/rad], z_d, p_d [rad/s]: the named filter's, each overridden where the stage sets it."""
     base = THESIS_GAINS if params.dynamic_filter == "thesis" else deployed_gains()
-    return DynamicGains(*(base[i] if v is None else v for i, v in enumerate((params.k_d, params.z_d, params.p_d))))
+    return DynamicGains(
+        *(base[i] if v is None else v for i, v in enumerate((params.k_d, params.z_d, params.p_d)))
+    )
 
 
 @skill("slipping_avoidance")
@@ -35,7 +37,7 @@ class SlippingAvoidance(StageSkill):
 
     Params = SlippingAvoidanceParams
 
-    def __init__(self, params: "SlippingAvoidance.Params") -> None:
+    def __init__(self, params: SlippingAvoidance.Params) -> None:
         super().__init__(params)
         # One LimitSurface per pad shape k for the whole run (building one takes ~0.25 s); the
         # executor builds a skill instance once per run, so the tables live exactly that long.
@@ -50,15 +52,24 @@ class SlippingAvoidance(StageSkill):
         ctx.command_grasp_force(p.approach_force)
         started = ctx.time()
         if not ctx.until(lambda: ctx.gripper_state().force >= p.contact_force, CLOSING_TIMEOUT):
-            raise GraspFailure(f"no contact force {p.contact_force} N within {CLOSING_TIMEOUT} s",
-                               ctx.time(), width=ctx.gripper_state().width)
+            raise GraspFailure(
+                f"no contact force {p.contact_force} N within {CLOSING_TIMEOUT} s",
+                ctx.time(),
+                width=ctx.gripper_state().width,
+            )
         contact_time = ctx.time() - started
         gains = dynamic_gains(p)
-        config = GraspControlConfig.from_configs(ctx.product, ctx.cell, p.k_s, gains.k_d, gains.p_d, gains.z_d)
-        controller = ModalGraspController(config, ctx.T_grasp_finger, self.surfaces.get(ctx.cell.pad.k))
+        config = GraspControlConfig.from_configs(
+            ctx.product, ctx.cell, p.k_s, gains.k_d, gains.p_d, gains.z_d
+        )
+        controller = ModalGraspController(
+            config, ctx.T_grasp_finger, self.surfaces.get(ctx.cell.pad.k)
+        )
         controller.set_modality(SLIPPING_AVOIDANCE)
         ctx.install_controller(controller)
         ctx.use_world("holding", ctx.held.opening)
         ctx.hold(p.settle_time)
-        return StageResult(f"contact after {contact_time:.2f} s at {ctx.gripper_state().force:.2f} N",
-                           {"contact_time": contact_time})
+        return StageResult(
+            f"contact after {contact_time:.2f} s at {ctx.gripper_state().force:.2f} N",
+            {"contact_time": contact_time},
+        )

@@ -16,7 +16,7 @@ class VisualServo(StageSkill):
 
     Params = VisualServoParams
 
-    def __init__(self, params: "VisualServo.Params | None" = None) -> None:
+    def __init__(self, params: VisualServo.Params | None = None) -> None:
         super().__init__(params or VisualServo.Params())
 
     def run(self, ctx: StageContext) -> StageResult:
@@ -39,6 +39,13 @@ class VisualServo(StageSkill):
         intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
         T_g_c = T_grasp_camera(ctx.robot, robot_cfg.grasp_frame, robot_cfg.camera_frame)
         reference = ReferenceView.load(ctx.grasp.pregrasp, intrinsics, T_g_c)
-        result = servo_to_pregrasp(ctx, ctx.robot, reference, self.params, robot_cfg.camera_frame,
-                                   loop_period(cam.rate, self.params.rate), robot_cfg.base.matrix())
+        result = servo_to_pregrasp(
+            ctx,
+            ctx.robot,
+            reference,
+            self.params,
+            robot_cfg.camera_frame,
+            loop_period(cam.rate, self.params.rate),
+            robot_cfg.base.matrix(),
+        )
         return raise_for_failure(result, self.params)

@@ -10,19 +10,29 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-TWO_JOBS = REPO / "tests" / "tasks" / "two_jobs.yaml"  # P_B plans in ~0.5 s, the cracker box in ~2 s
+TWO_JOBS = (
+    REPO / "tests" / "tasks" / "two_jobs.yaml"
+)  # P_B plans in ~0.5 s, the cracker box in ~2 s
 TIMEOUT = 180  # [s] a guard against a hang, never a speed assertion
 
 
 def shelfbot(args: list[str], prefix: tuple[str, ...] = (), **popen) -> subprocess.Popen:
     """Start `python -m runner ARGS` on this checkout, stdout and stderr piped as text."""
     env = dict(os.environ, PYTHONPATH=str(REPO), PYTHONUNBUFFERED="1")
-    return subprocess.Popen([*prefix, sys.executable, "-m", "runner", *args], cwd=REPO, env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, **popen)
+    return subprocess.Popen(
+        [*prefix, sys.executable, "-m", "runner", *args],
+        cwd=REPO,
+        env=env,
+        text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        **popen,
+    )
 
 
-def signal_after(process: subprocess.Popen, marker: str, signum: int, group: bool = False
-                 ) -> tuple[int, str, str]:
+def signal_after(
+    process: subprocess.Popen, marker: str, signum: int, group: bool = False
+) -> tuple[int, str, str]:
     """Send signum once a stderr line holds marker (to the process group: a terminal's Ctrl-C).
 
     Returns (exit code, stdout, stderr); fails when the process ends before the marker.
@@ -41,16 +51,19 @@ def signal_after(process: subprocess.Popen, marker: str, signum: int, group: boo
 
 def strict_load(path: Path) -> dict:
     """Parse JSON as the strictest readers do: NaN, Infinity and -Infinity are errors."""
+
     def refuse(constant: str) -> None:
         raise ValueError(f"{path}: {constant} is not JSON")
+
     return json.loads(path.read_text(encoding="utf-8"), parse_constant=refuse)
 
 
 def rerun_verify(recording: Path) -> subprocess.CompletedProcess:
     """`rerun rrd verify FILE` with the rerun CLI installed beside this Python."""
     rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
-    return subprocess.run([rerun, "rrd", "verify", str(recording)], capture_output=True, text=True,
-                          timeout=TIMEOUT)
+    return subprocess.run(
+        [rerun, "rrd", "verify", str(recording)], capture_output=True, text=True, timeout=TIMEOUT
+    )
 
 
 def the_run_folder(out: Path) -> Path:
@@ -65,9 +78,10 @@ def process_with_argument(text: str) -> list[int]:
     found = []
     for proc in Path("/proc").iterdir():
         try:
-            if proc.name.isdigit() and text in (proc / "cmdline").read_bytes().decode(errors="replace"):
+            if proc.name.isdigit() and text in (proc / "cmdline").read_bytes().decode(
+                errors="replace"
+            ):
                 found.append(int(proc.name))
         except OSError:  # the process ended while being looked at
             continue
     return found
-

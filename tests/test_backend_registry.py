@@ -9,8 +9,12 @@ from pathlib import Path
 
 import pytest
 
-from runner.backend_registry import (ENTRY_POINT_GROUP, BackendPluginError, BackendRegistry,
-                                     UnknownBackendError)
+from runner.backend_registry import (
+    ENTRY_POINT_GROUP,
+    BackendPluginError,
+    BackendRegistry,
+    UnknownBackendError,
+)
 from runner.config.loader import ConfigLoader
 from runner.registry import RegistryError, SkillRegistry
 
@@ -38,7 +42,8 @@ def plugin_dist(tmp_path, monkeypatch):
     info.mkdir()
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: acme-backend\nVersion: 1.0\n")
     (info / "entry_points.txt").write_text(
-        f"[{ENTRY_POINT_GROUP}]\nacme = acme_backend:good\nbroken = acme_backend:no_cell\n")
+        f"[{ENTRY_POINT_GROUP}]\nacme = acme_backend:good\nbroken = acme_backend:no_cell\n"
+    )
     monkeypatch.syspath_prepend(str(tmp_path))
     yield tmp_path
     sys.modules.pop("acme_backend", None)
@@ -73,22 +78,29 @@ def test_an_installed_plugin_registers_from_its_dist_info(plugin_dist):
 
 def test_a_plugin_whose_factory_takes_no_cell_is_refused_naming_it(plugin_dist):
     registry = BackendRegistry()
-    with pytest.raises(RegistryError, match=r"backend 'broken' from entry point broken = acme_backend:no_cell: "
-                                            r".*cannot be called as factory\(cell, seed=0\)"):
+    with pytest.raises(
+        RegistryError,
+        match=r"backend 'broken' from entry point broken = acme_backend:no_cell: "
+        r".*cannot be called as factory\(cell, seed=0\)",
+    ):
         registry.register_entry_points(_entry_points(plugin_dist, "broken"))
     assert "broken" not in registry
 
 
 def test_a_plugin_that_cannot_be_imported_is_refused_naming_it():
     missing = EntryPoint("ghost", "no_such_module_anywhere:factory", ENTRY_POINT_GROUP)
-    with pytest.raises(BackendPluginError, match="backend 'ghost' from entry point .* cannot be imported"):
+    with pytest.raises(
+        BackendPluginError, match="backend 'ghost' from entry point .* cannot be imported"
+    ):
         BackendRegistry().register_entry_points([missing])
 
 
 def test_a_factory_that_builds_no_backend_is_refused_with_what_it_lacks(plugin_dist):
     registry = BackendRegistry()
     registry.register_entry_points(_entry_points(plugin_dist, "acme"))
-    with pytest.raises(BackendPluginError, match=r"built a object lacking .*advance.*connect.*fault"):
+    with pytest.raises(
+        BackendPluginError, match=r"built a object lacking .*advance.*connect.*fault"
+    ):
         registry.get("acme").create(cell=None)
 
 
@@ -100,7 +112,9 @@ def test_two_plugins_may_not_share_a_name():
 
 
 def test_an_unknown_backend_lists_the_registered_ones():
-    with pytest.raises(UnknownBackendError, match="unknown backend 'ros2'; registered backends: sim"):
+    with pytest.raises(
+        UnknownBackendError, match="unknown backend 'ros2'; registered backends: sim"
+    ):
         BackendRegistry.default().get("ros2")
 
 

@@ -74,19 +74,28 @@ def test_objects_capture_renders_every_pregrasp_view_of_a_product(tmp_path, monk
     result = runner.invoke(app, ["objects", "capture", "tea_box"])
     assert result.exit_code == 0, result.output
     assert {p.name for p in images.iterdir()} == {
-        "top.png", "top.depth.png", "front.png", "front.depth.png"}
-    assert result.output.splitlines()[0] == ("tea_box/top: wrote objects/images/tea_box/top.png and "
-                                             "objects/images/tea_box/top.depth.png")
+        "top.png",
+        "top.depth.png",
+        "front.png",
+        "front.depth.png",
+    }
+    assert result.output.splitlines()[0] == (
+        "tea_box/top: wrote objects/images/tea_box/top.png and objects/images/tea_box/top.depth.png"
+    )
     assert runner.invoke(app, ["validate", "objects/tea_box.yaml"]).exit_code == 0
     first = {p.name: p.read_bytes() for p in images.iterdir()}
     again = runner.invoke(app, ["objects", "capture", "tea_box"])
     assert again.exit_code == 0, again.output
     assert {p.name: p.read_bytes() for p in images.iterdir()} == first
-    assert again.output.splitlines()[1] == ("tea_box/front: objects/images/tea_box/front.png and "
-                                            "objects/images/tea_box/front.depth.png unchanged")
+    assert again.output.splitlines()[1] == (
+        "tea_box/front: objects/images/tea_box/front.png and "
+        "objects/images/tea_box/front.depth.png unchanged"
+    )
 
 
-def test_objects_capture_of_an_unchanged_product_leaves_the_shipped_files_alone(tmp_path, monkeypatch):
+def test_objects_capture_of_an_unchanged_product_leaves_the_shipped_files_alone(
+    tmp_path, monkeypatch
+):
     """The shipped views were rendered before the float32 z-buffer; a count or two differ by one."""
     project = _project_copy(tmp_path)
     images = project / "objects" / "images" / "P_A"
@@ -97,15 +106,20 @@ def test_objects_capture_of_an_unchanged_product_leaves_the_shipped_files_alone(
     assert {p.name: (p.read_bytes(), p.stat().st_mtime_ns) for p in images.iterdir()} == before
     assert result.output.splitlines() == [
         f"P_A/{g}: objects/images/P_A/{g}.png and objects/images/P_A/{g}.depth.png unchanged"
-        for g in ("top", "front")]
+        for g in ("top", "front")
+    ]
 
 
 @pytest.mark.parametrize("command", ["run", "plan"])
 @pytest.mark.parametrize("workers", ["0", "-2"])
 def test_fewer_than_one_worker_is_a_usage_error(command, workers):
-    result = runner.invoke(app, [command, str(REPO / "tasks" / "refill.yaml"), "--workers", workers])
+    result = runner.invoke(
+        app, [command, str(REPO / "tasks" / "refill.yaml"), "--workers", workers]
+    )
     assert result.exit_code == EXIT_INVALID
-    assert "Invalid value for '--workers': Input should be greater than or equal to 1" in result.output
+    assert (
+        "Invalid value for '--workers': Input should be greater than or equal to 1" in result.output
+    )
     assert "planning" not in result.output
 
 
@@ -140,8 +154,14 @@ def at_a_terminal(args: list[str], cwd: Path, prompt: bytes, answer) -> tuple[in
 def test_calibrate_without_a_terminal_refuses_and_writes_nothing(tmp_path):
     project = _project_copy(tmp_path)
     before = (project / "objects" / "P_B.yaml").read_bytes()
-    process = shelfbot(["calibrate", "P_B"], project, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                       stderr=subprocess.PIPE, text=True)
+    process = shelfbot(
+        ["calibrate", "P_B"],
+        project,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     out, err = process.communicate(timeout=120)
     assert process.returncode == EXIT_INVALID
     assert out == ""
@@ -152,8 +172,12 @@ def test_calibrate_without_a_terminal_refuses_and_writes_nothing(tmp_path):
 def test_calibrate_at_a_terminal_asks_and_writes_only_when_told(tmp_path, monkeypatch):
     project = _project_copy(tmp_path)
     before = (project / "objects" / "P_B.yaml").read_text()
-    code, screen = at_a_terminal(["calibrate", "P_B"], project, b"write objects/P_B.yaml? [y/N]",
-                                 lambda process, terminal: os.write(terminal, b"n\n"))
+    code, screen = at_a_terminal(
+        ["calibrate", "P_B"],
+        project,
+        b"write objects/P_B.yaml? [y/N]",
+        lambda process, terminal: os.write(terminal, b"n\n"),
+    )
     assert code == EXIT_OK and "-mu: 0.82" in screen and screen.rstrip().endswith("not written")
     assert (project / "objects" / "P_B.yaml").read_text() == before
     monkeypatch.chdir(project)
@@ -166,8 +190,12 @@ def test_calibrate_at_a_terminal_asks_and_writes_only_when_told(tmp_path, monkey
 def test_calibrate_interrupted_at_the_question_writes_nothing(tmp_path):
     project = _project_copy(tmp_path)
     before = (project / "objects" / "P_B.yaml").read_bytes()
-    code, screen = at_a_terminal(["calibrate", "P_B"], project, b"write objects/P_B.yaml? [y/N]",
-                                 lambda process, terminal: process.send_signal(signal.SIGINT))
+    code, screen = at_a_terminal(
+        ["calibrate", "P_B"],
+        project,
+        b"write objects/P_B.yaml? [y/N]",
+        lambda process, terminal: process.send_signal(signal.SIGINT),
+    )
     assert code == EXIT_INTERRUPTED and screen.rstrip().endswith("interrupted: not written")
     assert "Traceback" not in screen and "Aborted" not in screen
     assert (project / "objects" / "P_B.yaml").read_bytes() == before
@@ -181,8 +209,10 @@ def test_backends_lists_the_builtin_simulator_with_its_origin():
 
 
 def test_run_on_an_unknown_backend_exits_2_listing_the_registered_ones(tmp_path):
-    result = runner.invoke(app, ["run", str(REPO / "tasks" / "refill.yaml"), "--backend", "ros2",
-                                 "--out", str(tmp_path)])
+    result = runner.invoke(
+        app,
+        ["run", str(REPO / "tasks" / "refill.yaml"), "--backend", "ros2", "--out", str(tmp_path)],
+    )
     assert result.exit_code == EXIT_INVALID
     assert "unknown backend 'ros2'; registered backends: sim" in result.output
     assert list(tmp_path.iterdir()) == []  # refused before any run folder

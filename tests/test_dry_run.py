@@ -56,7 +56,9 @@ def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(pla
     required = loaded.task.planner.pose_uncertainty.joint_margin
     for entry in spread.values():
         reached = entry["reached"]
-        assert (entry["margin"] >= required if reached else entry["joint"] in ("pre-grasp", "path")), entry
+        assert (
+            entry["margin"] >= required if reached else entry["joint"] in ("pre-grasp", "path")
+        ), entry
         assert not reached or entry["joint"] in loaded.cell.robot.arm_joints
     assert spread["pb_left_top"]["reached"]  # the left-shelf grasp re-planned onto another branch
     # crackers' robust chain needs an extra gripper pivot, so it keeps the nearest one, said plainly

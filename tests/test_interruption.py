@@ -13,18 +13,37 @@ import time
 
 import pytest
 
-from runner.interruption import (Interrupted, arm, deferred, exit_code, hold, install, run_then_finish,
-                                 signal_name)
-from tests.shelfbot_process import (TWO_JOBS, process_with_argument, rerun_verify, shelfbot, signal_after,
-                                    strict_load, the_run_folder)
+from runner.interruption import (
+    Interrupted,
+    arm,
+    deferred,
+    exit_code,
+    hold,
+    install,
+    run_then_finish,
+    signal_name,
+)
+from tests.shelfbot_process import (
+    TWO_JOBS,
+    process_with_argument,
+    rerun_verify,
+    shelfbot,
+    signal_after,
+    strict_load,
+    the_run_folder,
+)
 
 RUN_DONE = "interrupted by {}: report and recording written"
 
 
 def _interrupted(tmp_path, args: list[str], marker: str, signum: int, **popen) -> tuple[dict, str]:
     """Run shelfbot ARGS --out tmp_path, signal it at marker; the report and stderr, once checked."""
-    code, _, err = signal_after(shelfbot([*args, "--out", str(tmp_path)], **popen), marker, signum,
-                                group=popen.get("start_new_session", False))
+    code, _, err = signal_after(
+        shelfbot([*args, "--out", str(tmp_path)], **popen),
+        marker,
+        signum,
+        group=popen.get("start_new_session", False),
+    )
     assert code == 128 + signum, err
     assert "Traceback" not in err
     folder = the_run_folder(tmp_path)
@@ -41,7 +60,9 @@ def _planned(report: dict) -> list[str]:
 
 
 def test_sigterm_while_planning_a_run_keeps_the_first_job_plan_and_executes_nothing(tmp_path):
-    report, err = _interrupted(tmp_path, ["run", str(TWO_JOBS)], "planned pb_left_top", signal.SIGTERM)
+    report, err = _interrupted(
+        tmp_path, ["run", str(TWO_JOBS)], "planned pb_left_top", signal.SIGTERM
+    )
     assert _planned(report) == ["pb_left_top"] and report["jobs"] == []
     assert report["clocks"]["real_time_factor"] is None
     assert report["clocks"]["real_time_factor_reason"] == "nothing executed"
@@ -49,21 +70,26 @@ def test_sigterm_while_planning_a_run_keeps_the_first_job_plan_and_executes_noth
 
 
 def test_sigint_while_executing_marks_the_job_interrupted_by_sigint(tmp_path):
-    report, err = _interrupted(tmp_path, ["run", str(TWO_JOBS)], "pb_left_top: lift (", signal.SIGINT)
+    report, err = _interrupted(
+        tmp_path, ["run", str(TWO_JOBS)], "pb_left_top: lift (", signal.SIGINT
+    )
     assert _planned(report) == ["pb_left_top", "crackers_left_bottom"]
     assert [(j["job"], j["status"], j["message"]) for j in report["jobs"]] == [
-        ("pb_left_top", "interrupted", "interrupted by SIGINT")]
+        ("pb_left_top", "interrupted", "interrupted by SIGINT")
+    ]
     assert report["clocks"]["sim_time"] > 0 and report["clocks"]["real_time_factor"] > 0
     assert err.splitlines()[-1] == RUN_DONE.format("SIGINT")
 
 
 def test_sigint_while_a_dry_run_plans_records_the_jobs_planned_so_far(tmp_path):
-    report, err = _interrupted(tmp_path, ["run", str(TWO_JOBS), "--dry-run"], "planned pb_left_top",
-                               signal.SIGINT)
+    report, err = _interrupted(
+        tmp_path, ["run", str(TWO_JOBS), "--dry-run"], "planned pb_left_top", signal.SIGINT
+    )
     assert report["kind"] == "dry_run" and not report["feasible"]
     assert (report["jobs_planned"], report["jobs"], _planned(report)) == (1, 2, ["pb_left_top"])
-    assert err.splitlines()[-1] == ("interrupted by SIGINT with 1 of 2 job(s) planned: "
-                                    "report and recording written")
+    assert err.splitlines()[-1] == (
+        "interrupted by SIGINT with 1 of 2 job(s) planned: report and recording written"
+    )
 
 
 def test_sigterm_while_a_dry_run_writes_its_recording_keeps_the_whole_plan(tmp_path):
@@ -89,18 +115,30 @@ def test_a_second_signal_soon_after_the_first_changes_nothing(tmp_path):
     assert rerun_verify(folder / "plan.rrd").returncode == 0
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c-to-the-group", "sigterm"])
+@pytest.mark.parametrize(
+    "signum", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c-to-the-group", "sigterm"]
+)
 def test_planning_workers_end_with_the_run_and_print_no_traceback(tmp_path, signum):
     """With --workers 2: Ctrl-C reaches the whole process group, SIGTERM only the parent."""
-    report, _ = _interrupted(tmp_path, ["run", str(TWO_JOBS), "--workers", "2"], "planned pb_left_top",
-                             signum, start_new_session=signum == signal.SIGINT)
+    report, _ = _interrupted(
+        tmp_path,
+        ["run", str(TWO_JOBS), "--workers", "2"],
+        "planned pb_left_top",
+        signum,
+        start_new_session=signum == signal.SIGINT,
+    )
     assert _planned(report) == ["pb_left_top"]
     assert process_with_argument(str(tmp_path)) == []
 
 
-@pytest.mark.parametrize("args, delay", [(["run"], 0.3), (["run", "--dry-run"], 0.3), (["plan"], 0.9)],
-                         ids=["run-at-0.3s", "dry-run-at-0.3s", "plan-at-0.9s"])
-def test_sigterm_while_the_command_starts_still_leaves_a_report_and_a_recording(tmp_path, args, delay):
+@pytest.mark.parametrize(
+    "args, delay",
+    [(["run"], 0.3), (["run", "--dry-run"], 0.3), (["plan"], 0.9)],
+    ids=["run-at-0.3s", "dry-run-at-0.3s", "plan-at-0.9s"],
+)
+def test_sigterm_while_the_command_starts_still_leaves_a_report_and_a_recording(
+    tmp_path, args, delay
+):
     """No marker: the signal lands while the command imports, loads its files or makes its folder.
 
     It is held until the run folder exists, then stops the run there (nothing planned, or the

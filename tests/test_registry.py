@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pytest
 from pydantic import BaseModel
-
 from typer.testing import CliRunner
 
 from runner.api import MotionPlanningSkill, StageResult, StageSkill

@@ -21,7 +21,15 @@ from tests.shelfbot_process import REPO, TIMEOUT, shelfbot
 RENAMES = {"iiwa_": "arm_", "wsg_": "hand_"}
 JOB = "pb_left_top"  # P_B into the left shelf's top layer: the shortest job of tasks/refill.yaml
 # Report keys that measure the computer, not the plan or the run: wall-clock times and places.
-MACHINE_KEYS = ("planning_time", "started", "task", "wall_time", "wall", "clocks", "real_time_factor")
+MACHINE_KEYS = (
+    "planning_time",
+    "started",
+    "task",
+    "wall_time",
+    "wall",
+    "clocks",
+    "real_time_factor",
+)
 
 
 def renamed(text: str) -> str:
@@ -54,8 +62,10 @@ def project(root: Path, rename) -> Path:
 @pytest.fixture(scope="module")
 def tasks(tmp_path_factory) -> tuple[Path, Path]:
     """(the original project's task, its renamed twin's)."""
-    return (project(tmp_path_factory.mktemp("original"), lambda text: text),
-            project(tmp_path_factory.mktemp("renamed"), renamed))
+    return (
+        project(tmp_path_factory.mktemp("original"), lambda text: text),
+        project(tmp_path_factory.mktemp("renamed"), renamed),
+    )
 
 
 def shelfbot_report(args: list[str], out: Path) -> tuple[int, dict]:
@@ -105,8 +115,9 @@ def test_validate_passes_on_both(tasks):
 
 
 def test_plan_gives_the_same_plans(tasks, tmp_path):
-    (code, original), (twin_code, twin) = (shelfbot_report(["plan", str(task)], tmp_path / str(i))
-                                           for i, task in enumerate(tasks))
+    (code, original), (twin_code, twin) = (
+        shelfbot_report(["plan", str(task)], tmp_path / str(i)) for i, task in enumerate(tasks)
+    )
     assert code == twin_code == 0
     [job] = original["plan"]["jobs"]
     assert job["feasible"] and job["chosen_grasp"]
@@ -117,8 +128,9 @@ def test_plan_gives_the_same_plans(tasks, tmp_path):
 
 @pytest.mark.slow
 def test_run_of_one_job_ends_the_same(tasks, tmp_path):
-    (code, original), (twin_code, twin) = (shelfbot_report(["run", str(task)], tmp_path / str(i))
-                                           for i, task in enumerate(tasks))
+    (code, original), (twin_code, twin) = (
+        shelfbot_report(["run", str(task)], tmp_path / str(i)) for i, task in enumerate(tasks)
+    )
     assert code == twin_code
     [result] = original["jobs"]
     assert result["status"] == "success", result

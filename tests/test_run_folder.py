@@ -46,8 +46,10 @@ def test_an_output_folder_under_a_regular_file_is_refused(tmp_path):
     (tmp_path / "notes.txt").write_text("a file")
     out = tmp_path / "notes.txt" / "runs"
     err = _refused(["run", str(TWO_JOBS), "--dry-run", "--out", str(out)], tmp_path)
-    assert err == f"error: output folder {out}: cannot be created: {tmp_path / 'notes.txt'} " \
-                  f"is a file, not a folder{HINT}\n"
+    assert (
+        err == f"error: output folder {out}: cannot be created: {tmp_path / 'notes.txt'} "
+        f"is a file, not a folder{HINT}\n"
+    )
 
 
 def test_the_default_output_folder_is_runs_below_the_project_root(tmp_path):
@@ -75,7 +77,9 @@ def _unprivileged() -> tuple[str, ...]:
         return ()
     setpriv = shutil.which("setpriv")
     if setpriv is None:
-        pytest.skip("running as root without setpriv: nothing here makes a folder read-only for root")
+        pytest.skip(
+            "running as root without setpriv: nothing here makes a folder read-only for root"
+        )
     drop = "-dac_override,-dac_read_search"
     return (setpriv, f"--inh-caps={drop}", f"--bounding-set={drop}", "--")
 
@@ -84,11 +88,17 @@ def _unprivileged() -> tuple[str, ...]:
 def test_a_read_only_output_folder_is_refused_in_one_line(tmp_path, below):
     read_only = tmp_path / "read_only"
     read_only.mkdir()
-    read_only.chmod(stat.S_IRUSR | stat.S_IXUSR | stat.S_IRGRP | stat.S_IXGRP | stat.S_IROTH | stat.S_IXOTH)
+    read_only.chmod(
+        stat.S_IRUSR | stat.S_IXUSR | stat.S_IRGRP | stat.S_IXGRP | stat.S_IROTH | stat.S_IXOTH
+    )
     out = read_only / "runs" if below else read_only
     process = shelfbot(["plan", str(TWO_JOBS), "--out", str(out)], prefix=_unprivileged())
     _, err = process.communicate(timeout=120)
-    why = f"cannot be created: {read_only} is not writable" if below else "not writable (permission denied)"
+    why = (
+        f"cannot be created: {read_only} is not writable"
+        if below
+        else "not writable (permission denied)"
+    )
     assert (process.returncode, err) == (EXIT_INVALID, f"error: output folder {out}: {why}{HINT}\n")
     assert list(read_only.iterdir()) == []
 
@@ -101,4 +111,6 @@ def test_output_problem_creates_nothing_and_accepts_a_missing_folder_below_a_wri
 
 def test_new_run_dir_makes_a_fresh_folder_each_time(tmp_path):
     first, second = new_run_dir(tmp_path / "runs"), new_run_dir(tmp_path / "runs")
-    assert first != second and first.is_dir() and second.is_dir() and first.parent == tmp_path / "runs"
+    assert (
+        first != second and first.is_dir() and second.is_dir() and first.parent == tmp_path / "runs"
+    )

@@ -53,12 +53,29 @@ def make_texture(name: str, face: str, w: float, h: float, seed: int) -> np.ndar
     fig.patch.set_facecolor(rng.uniform(0.3, 0.9, 3))
     for _ in range(25):
         x, y, s = rng.uniform(0, w), rng.uniform(0, h), rng.uniform(0.004, 0.015)
-        shape = plt.Rectangle((x, y), s, s * rng.uniform(0.5, 2), angle=rng.uniform(0, 90),
-                              color=rng.uniform(0, 1, 3)) if rng.random() < 0.5 else \
-            plt.Circle((x, y), s / 2, color=rng.uniform(0, 1, 3))
+        shape = (
+            plt.Rectangle(
+                (x, y),
+                s,
+                s * rng.uniform(0.5, 2),
+                angle=rng.uniform(0, 90),
+                color=rng.uniform(0, 1, 3),
+            )
+            if rng.random() < 0.5
+            else plt.Circle((x, y), s / 2, color=rng.uniform(0, 1, 3))
+        )
         ax.add_patch(shape)
-    ax.text(w / 2, h / 2, name, ha="center", va="center", rotation=0 if w > h else 90,
-            fontsize=min(w, h) * 260, weight="bold", color="white")
+    ax.text(
+        w / 2,
+        h / 2,
+        name,
+        ha="center",
+        va="center",
+        rotation=0 if w > h else 90,
+        fontsize=min(w, h) * 260,
+        weight="bold",
+        color="white",
+    )
     ax.text(w / 2, h * 0.1, face, ha="center", fontsize=min(w, h) * 80, color="black")
     fig.canvas.draw()
     img = np.asarray(fig.canvas.buffer_rgba())[..., :3] / 255.0

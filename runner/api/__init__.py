@@ -23,7 +23,6 @@ from runner.api.exceptions import (
     UnknownFrameError,
 )
 from runner.api.ground_truth import GroundTruth, TrueRest, ground_truth_of
-from runner.api.robot_spec import RobotSpec
 from runner.api.observations import (
     FINGERS,
     BackendEvent,
@@ -36,6 +35,7 @@ from runner.api.observations import (
     WristWrench,
     pad_wrench_on_object,
 )
+from runner.api.robot_spec import RobotSpec
 from runner.api.skill import (
     ROLES,
     Calibration,

@@ -23,7 +23,14 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
-from runner.api.observations import BackendEvent, BackendFault, FingerWrench, GripperState, JointState, RGBDImage
+from runner.api.observations import (
+    BackendEvent,
+    BackendFault,
+    FingerWrench,
+    GripperState,
+    JointState,
+    RGBDImage,
+)
 
 if TYPE_CHECKING:
     from runner.config.cell import CellConfig
@@ -103,7 +110,7 @@ class Backend(Protocol):
 class BackendFactory(Protocol):
     """What a backend plugin registers: builds the backend of a cell (not yet connected)."""
 
-    def __call__(self, cell: "CellConfig", seed: int = 0) -> Backend:
+    def __call__(self, cell: CellConfig, seed: int = 0) -> Backend:
         """The backend of `cell` (runner.config.cell.CellConfig); `seed` seeds any randomness."""
         ...
 
@@ -124,7 +131,7 @@ class RubRig(Protocol):
 class RubbingBackend(Protocol):
     """A backend that can hold a product for the rub of appendix B.2 (a clamp, or the simulator's vise)."""
 
-    def rub_rig(self, product: "ObjectConfig", T_object_grasp: np.ndarray) -> RubRig:
+    def rub_rig(self, product: ObjectConfig, T_object_grasp: np.ndarray) -> RubRig:
         """The rig holding `product` gripped in the grasp T_object_grasp (4, 4)."""
         ...
 
@@ -140,6 +147,6 @@ class SceneBackend(Protocol):
         """A product of that name is in the scene."""
         ...
 
-    def add_product(self, name: str, product: "ObjectConfig", T_world_object: np.ndarray) -> object:
+    def add_product(self, name: str, product: ObjectConfig, T_world_object: np.ndarray) -> object:
         """Put `product` into the scene at T_world_object (4, 4)."""
         ...

@@ -14,7 +14,20 @@ from runner.config.types import Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
 
 __all__ = [
-    "Box", "CameraConfig", "CellConfig", "ConfigError", "Grasp", "ObjectConfig", "PreGrasp", "Job",
-    "PlaceTarget", "TaskConfig",
-    "PLACE_HOVER", "Pose", "PositiveFloat", "StrictModel", "YamlSource", "read_yaml",
+    "Box",
+    "CameraConfig",
+    "CellConfig",
+    "ConfigError",
+    "Grasp",
+    "ObjectConfig",
+    "PreGrasp",
+    "Job",
+    "PlaceTarget",
+    "TaskConfig",
+    "PLACE_HOVER",
+    "Pose",
+    "PositiveFloat",
+    "StrictModel",
+    "YamlSource",
+    "read_yaml",
 ]

@@ -10,11 +10,15 @@ Re-exports of runner.execution; a skill imports them from here.
 """
 
 from runner.execution.exceptions import GraspFailure, JobFailure, PlanStartError
-from runner.execution.placement_verdict import placement_failure, push_failure, verdict
 from runner.execution.placement_inspection import inspect, segments_crossing
-from runner.execution.placement_observation import (PlacementObservation, TargetArea,
-                                                     box_corners_world, target_area)
+from runner.execution.placement_observation import (
+    PlacementObservation,
+    TargetArea,
+    box_corners_world,
+    target_area,
+)
 from runner.execution.placement_record import JUDGES, PLACE, PUSH, Inspection
+from runner.execution.placement_verdict import placement_failure, push_failure, verdict
 
 __all__ = [
     "GraspFailure",

@@ -6,14 +6,14 @@ Re-exports of the engine's runner.execution and runner.planning; a skill imports
 """
 
 from runner.config.product_box import product_size
+from runner.execution.grasp_controller import GraspController, GraspSample
+from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
+from runner.execution.reconnection import ExponentialReconnection
 from runner.execution.timed_cartesian_move import (
     InterpolationError,
     JointMove,
     interpolated_move,
 )
-from runner.execution.grasp_controller import GraspController, GraspSample
-from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
-from runner.execution.reconnection import ExponentialReconnection
 from runner.planning.cell_scene import T_base_world
 from runner.planning.retreat import retreat_direction
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE

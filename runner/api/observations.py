@@ -113,7 +113,9 @@ class BackendEvent:
     data: dict[str, object] = field(default_factory=dict)  # the event's own details, for the report
 
 
-def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def pad_wrench_on_object(
+    wrench: FingerWrench, T_grasp_finger: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """What the pad applies to the object (the reaction of `wrench`), in the grasp frame about its origin.
 
     This is the per-finger input of (B.6)-(B.7): force [N], torque [N m], shapes (3,).
@@ -122,11 +124,16 @@ def pad_wrench_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tu
     (r0, r1, r2), (rx, ry, rz) = T_grasp_finger[:3, :3].tolist(), T_grasp_finger[:3, 3].tolist()
     (fx, fy, fz), (tx, ty, tz) = wrench.force.tolist(), wrench.torque.tolist()
     # Plain floats: for 3-vectors this is several times faster than numpy's small products.
-    f = [-(r0[0] * fx + r0[1] * fy + r0[2] * fz), -(r1[0] * fx + r1[1] * fy + r1[2] * fz),
-         -(r2[0] * fx + r2[1] * fy + r2[2] * fz)]
-    t = [-(r0[0] * tx + r0[1] * ty + r0[2] * tz) + ry * f[2] - rz * f[1],
-         -(r1[0] * tx + r1[1] * ty + r1[2] * tz) + rz * f[0] - rx * f[2],
-         -(r2[0] * tx + r2[1] * ty + r2[2] * tz) + rx * f[1] - ry * f[0]]
+    f = [
+        -(r0[0] * fx + r0[1] * fy + r0[2] * fz),
+        -(r1[0] * fx + r1[1] * fy + r1[2] * fz),
+        -(r2[0] * fx + r2[1] * fy + r2[2] * fz),
+    ]
+    t = [
+        -(r0[0] * tx + r0[1] * ty + r0[2] * tz) + ry * f[2] - rz * f[1],
+        -(r1[0] * tx + r1[1] * ty + r1[2] * tz) + rz * f[0] - rx * f[2],
+        -(r2[0] * tx + r2[1] * ty + r2[2] * tz) + rx * f[1] - ry * f[0],
+    ]
     return np.array(f), np.array(t)
 
 

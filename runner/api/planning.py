@@ -5,13 +5,13 @@ timing and the dense re-check, the segments and result it returns, and the plann
 Re-exports of runner.planning; a skill imports them from here.
 """
 
-from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import (
     GoalRejectedError,
     PathCheckError,
     PivotNotOfferedError,
     PlanningError,
 )
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.ik import ik_solutions
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.path_constraint import GraspPointBox, PathConstraint

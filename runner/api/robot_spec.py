@@ -14,7 +14,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-if TYPE_CHECKING:  # a type only: importing the config package would load the validation's URDF check
+if (
+    TYPE_CHECKING
+):  # a type only: importing the config package would load the validation's URDF check
     from runner.config.cell import CellConfig
 
 
@@ -23,23 +25,30 @@ class RobotSpec:
     """Names and limits of the cell's arm and hand; frames are URDF frames, limits per arm joint."""
 
     urdf: Path
-    arm_joints: tuple[str, ...]              # base to flange, the order of every joint vector
-    finger_joints: tuple[str, ...]           # prismatic, each at half the opening
-    grasp_frame: str                         # between the pads; z = actuation (and pivot) axis
-    camera_frame: str                        # the eye-in-hand camera's optical frame
-    hand_links: tuple[str, ...]              # palm, fingers, pads, camera: what touches products
-    pad_links: tuple[str, ...]               # the fingertip pads' links (their rubber grips)
-    pad_radius: float                        # hemispherical pad radius r_p [m]
-    acceleration_limits: tuple[float, ...]   # per arm joint [rad/s^2]
+    arm_joints: tuple[str, ...]  # base to flange, the order of every joint vector
+    finger_joints: tuple[str, ...]  # prismatic, each at half the opening
+    grasp_frame: str  # between the pads; z = actuation (and pivot) axis
+    camera_frame: str  # the eye-in-hand camera's optical frame
+    hand_links: tuple[str, ...]  # palm, fingers, pads, camera: what touches products
+    pad_links: tuple[str, ...]  # the fingertip pads' links (their rubber grips)
+    pad_radius: float  # hemispherical pad radius r_p [m]
+    acceleration_limits: tuple[float, ...]  # per arm joint [rad/s^2]
 
     @classmethod
-    def from_cell(cls, cell: CellConfig) -> "RobotSpec":
+    def from_cell(cls, cell: CellConfig) -> RobotSpec:
         """The spec of `cell`'s robot block and pad."""
         robot = cell.robot
-        return cls(Path(robot.urdf), tuple(robot.arm_joints), tuple(robot.finger_joints),
-                   robot.grasp_frame, robot.camera_frame, tuple(robot.hand_links),
-                   tuple(robot.pad_links), float(cell.pad.radius),
-                   tuple(float(a) for a in robot.acceleration_limits))
+        return cls(
+            Path(robot.urdf),
+            tuple(robot.arm_joints),
+            tuple(robot.finger_joints),
+            robot.grasp_frame,
+            robot.camera_frame,
+            tuple(robot.hand_links),
+            tuple(robot.pad_links),
+            float(cell.pad.radius),
+            tuple(float(a) for a in robot.acceleration_limits),
+        )
 
     @property
     def n_arm(self) -> int:

@@ -17,9 +17,10 @@ from __future__ import annotations
 
 import types
 from abc import ABC, abstractmethod
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Literal, Mapping, NamedTuple, Protocol, TypeVar, Union
+from typing import TYPE_CHECKING, Literal, NamedTuple, Protocol, TypeVar
 
 import numpy as np
 from pydantic import BaseModel
@@ -37,12 +38,12 @@ if TYPE_CHECKING:
 
 Role = Literal["stage", "motion_planning", "tool"]
 ROLES: tuple[Role, ...] = ("stage", "motion_planning", "tool")
-Scalar = Union[bool, int, float, str]
+Scalar = bool | int | float | str
 # A reading: a number, flag or name; None or Undefined (a number without a value, and why) when
 # not taken; or a vector of numbers (a position xyz [m]).
-Reading = Union[Scalar, None, Undefined, tuple[float, ...]]
+Reading = Scalar | None | Undefined | tuple[float, ...]
 # A metric is a reading, or a named group of readings (a placement's).
-Metric = Union[Reading, Mapping[str, Reading]]
+Metric = Reading | Mapping[str, Reading]
 SCALAR_TYPES = (bool, int, float, str)
 MARK = "__shelfbot_skill__"
 
@@ -159,7 +160,7 @@ class StageSkill(Skill):
     """A pipeline stage: what it may do and read is the StageContext (runner.api.stage)."""
 
     @abstractmethod
-    def run(self, ctx: "StageContext") -> StageResult:
+    def run(self, ctx: StageContext) -> StageResult:
         """Execute the stage with `ctx.params` on the job `ctx` describes; raise a named error
         (runner.api.exceptions) to fail the job."""
 
@@ -172,8 +173,8 @@ class MotionPlanningSkill(Skill):
 
     @abstractmethod
     def plan(
-        self, planner: "ManipulatorPlanner", q0: np.ndarray, theta0: float, T_world_goal: np.ndarray
-    ) -> "PivotResult":
+        self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float, T_world_goal: np.ndarray
+    ) -> PivotResult:
         """Segments from arm q0 [rad] and pivot theta0 [rad] to the grasp goal T_world_goal (4, 4)."""
 
 
@@ -200,7 +201,7 @@ class ToolSkill(Skill):
 
     @abstractmethod
     def calibrate(
-        self, backend: "Backend", cell: "CellConfig", product: "ObjectConfig", product_yaml: Path
+        self, backend: Backend, cell: CellConfig, product: ObjectConfig, product_yaml: Path
     ) -> Calibration:
         """Measure `product` (loaded from product_yaml) on `backend`; nothing written yet."""
 

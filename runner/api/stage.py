@@ -11,7 +11,8 @@ cell's world frame; SI units, radians; times are backend clock time [s].
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Callable, Protocol, Sequence, runtime_checkable
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 from pydantic import BaseModel
@@ -22,10 +23,10 @@ if TYPE_CHECKING:
     from runner.config.cell import CellConfig
     from runner.config.object import Grasp, ObjectConfig
     from runner.config.task import Job, TaskConfig
-    from runner.execution.timed_cartesian_move import JointMove
     from runner.execution.grasp_controller import GraspController
     from runner.execution.joint_reference import CommandState, PlannedPath, Reference
     from runner.execution.placement_record import Inspection
+    from runner.execution.timed_cartesian_move import JointMove
     from runner.planning.task_plan import RequestResult
     from runner.robot import Robot
     from runner.world import HeldObject
@@ -47,37 +48,37 @@ class StageContext(Protocol):
         ...
 
     @property
-    def cell(self) -> "CellConfig":
+    def cell(self) -> CellConfig:
         """The cell: robot (URDF, frames, base), gripper, pad, camera, fixtures."""
         ...
 
     @property
-    def robot(self) -> "Robot":
+    def robot(self) -> Robot:
         """The controller's kinematic model of the cell's arm (runner.api.robot_model.Robot)."""
         ...
 
     @property
-    def task(self) -> "TaskConfig":
+    def task(self) -> TaskConfig:
         """The task (its planner settings: lift height, clearances)."""
         ...
 
     @property
-    def job(self) -> "Job":
+    def job(self) -> Job:
         """The job being executed: product, pick and place targets."""
         ...
 
     @property
-    def product(self) -> "ObjectConfig":
+    def product(self) -> ObjectConfig:
         """The product being handled (its controller-side parameters)."""
         ...
 
     @property
-    def grasp(self) -> "Grasp":
+    def grasp(self) -> Grasp:
         """The planned grasp being executed (its pose, pre-grasp, reference view)."""
         ...
 
     @property
-    def held(self) -> "HeldObject":
+    def held(self) -> HeldObject:
         """The product as held in the grasp: half opening [m], CoM in the grasp frame [m]."""
         ...
 
@@ -86,7 +87,7 @@ class StageContext(Protocol):
         """The current estimate of the product's pose (4, 4), corrected by a stage's result."""
         ...
 
-    def request(self, name: str) -> "RequestResult":
+    def request(self, name: str) -> RequestResult:
         """The planned request R_i (R1..R5) of the chosen grasp; UnknownRequestError lists them."""
         ...
 
@@ -96,7 +97,7 @@ class StageContext(Protocol):
 
     # -- the commanded arm and its motions --------------------------------------------------------
     @property
-    def command(self) -> "CommandState":
+    def command(self) -> CommandState:
         """The arm's commanded state (q [rad], qd [rad/s], qdd [rad/s²]), shapes (n,)."""
         ...
 
@@ -105,24 +106,24 @@ class StageContext(Protocol):
         """The control loop's current sample period [s]."""
         ...
 
-    def step(self, setpoint: "Reference | CommandState") -> None:
+    def step(self, setpoint: Reference | CommandState) -> None:
         """Stream one set-point and let one period pass, checks and grasp controller included."""
         ...
 
     def follow(
-        self, reference: Callable[[float], "Reference | CommandState"], duration: float
+        self, reference: Callable[[float], Reference | CommandState], duration: float
     ) -> None:
         """Stream reference(τ) for τ from one period to `duration` [s]."""
         ...
 
     def play(
-        self, path: "PlannedPath", reference: Callable[[float], "Reference"], duration: float
+        self, path: PlannedPath, reference: Callable[[float], Reference], duration: float
     ) -> None:
         """Stream a planned path's reference(τ) for τ in [0, duration] [s], segment by segment,
         switching the controller's modality and checking each pivot when it ends."""
         ...
 
-    def move(self, move: "JointMove") -> None:
+    def move(self, move: JointMove) -> None:
         """Stream a timed joint move (an interpolated Cartesian move, runner.api.motion)."""
         ...
 
@@ -132,7 +133,7 @@ class StageContext(Protocol):
         speed: float,
         angular_speed: float = 0.5,
         q_hint: np.ndarray | None = None,
-    ) -> "JointMove":
+    ) -> JointMove:
         """The grasp frame moved from the command to T_base_goal (4, 4) in a straight line and by
         slerp at speed [m/s], angular_speed [rad/s]; returns the streamed move."""
         ...
@@ -161,11 +162,11 @@ class StageContext(Protocol):
 
     # -- the grasp controller slot and the gripper ------------------------------------------------
     @property
-    def controller(self) -> "GraspController | None":
+    def controller(self) -> GraspController | None:
         """The installed grasp controller (None until the fingers closed)."""
         ...
 
-    def install_controller(self, controller: "GraspController") -> None:
+    def install_controller(self, controller: GraspController) -> None:
         """Run `controller` on every sample from now on; the product counts as held (a drop fails)."""
         ...
 
@@ -212,11 +213,11 @@ class StageContext(Protocol):
 
     # -- placement inspections and metrics -----------------------------------------------------------
     @property
-    def inspections(self) -> "Sequence[Inspection]":
+    def inspections(self) -> Sequence[Inspection]:
         """The job's placement inspections so far, oldest first (runner.api.failures.Inspection)."""
         ...
 
-    def record_inspection(self, inspection: "Inspection") -> None:
+    def record_inspection(self, inspection: Inspection) -> None:
         """Keep what the camera saw of a placement or push and its verdict (the run reports it,
         with the simulator's truth beside it when the backend has one)."""
         ...

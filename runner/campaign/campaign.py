@@ -11,12 +11,12 @@ from __future__ import annotations
 import multiprocessing
 import os
 import time
+from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
-from typing import Callable, Iterator
 
 from runner.campaign.campaign_report import write_campaign
 from runner.campaign.exceptions import TrialLostError
@@ -63,9 +63,15 @@ class CampaignResult:
         return self.signal is not None
 
 
-def settings_from_options(trials: int, seed: int, pose: tuple[float, float] | None,
-                          pick: tuple[float, float] | None, mu: float | None, workers: int | None,
-                          ray: str | None) -> CampaignSettings:
+def settings_from_options(
+    trials: int,
+    seed: int,
+    pose: tuple[float, float] | None,
+    pick: tuple[float, float] | None,
+    mu: float | None,
+    workers: int | None,
+    ray: str | None,
+) -> CampaignSettings:
     """From the command line's options (spreads in metres and degrees); raises CampaignError.
 
     workers: default one per CPU, at most one per trial; a Ray address needs ray installed.
@@ -74,7 +80,7 @@ def settings_from_options(trials: int, seed: int, pose: tuple[float, float] | No
 
     if ray is not None:
         require_ray(ray)
-    planar = (lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name))  # noqa: E731
+    planar = lambda p, name: None if p is None else PlanarSpread.from_degrees(*p, name)  # noqa: E731
     spread = Spread(pose=planar(pose, "--pose-error"), pick=planar(pick, "--pick-error"), mu=mu)
     workers = workers or max(1, min(trials, os.cpu_count() or 1))
     return CampaignSettings(trials, seed, spread, workers, ray)
@@ -82,7 +88,7 @@ def settings_from_options(trials: int, seed: int, pose: tuple[float, float] | No
 
 def default_folder(runs: Path) -> Path:
     """runs/campaign-<UTC timestamp>."""
-    return runs / datetime.now(timezone.utc).strftime("campaign-%Y%m%d-%H%M%S")
+    return runs / datetime.now(UTC).strftime("campaign-%Y%m%d-%H%M%S")
 
 
 def variations(loaded: LoadedTask, settings: CampaignSettings) -> list[Variation]:
@@ -90,10 +96,14 @@ def variations(loaded: LoadedTask, settings: CampaignSettings) -> list[Variation
     return [draw(loaded, settings.spread, settings.seed, i) for i in range(settings.trials)]
 
 
-def run_campaign(loaded: LoadedTask, settings: CampaignSettings, out: Path,
-                 on_trial: Callable[[TrialResult], None] = lambda _: None) -> CampaignResult:
+def run_campaign(
+    loaded: LoadedTask,
+    settings: CampaignSettings,
+    out: Path,
+    on_trial: Callable[[TrialResult], None] = lambda _: None,
+) -> CampaignResult:
     """Run every trial; out/campaign.json holds the trials done after each one and at the end."""
-    result = CampaignResult(loaded.path, settings, out, datetime.now(timezone.utc))
+    result = CampaignResult(loaded.path, settings, out, datetime.now(UTC))
     started = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
 

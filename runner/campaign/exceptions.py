@@ -48,8 +48,10 @@ class VariationMismatchError(CampaignError):
     """A variation names jobs or products the task does not have."""
 
     def __init__(self, what: str, unknown: list[str], valid: list[str]) -> None:
-        super().__init__(f"the variation names {what} {', '.join(unknown)} the task does not have; "
-                         f"the task's {what}: {', '.join(valid)}")
+        super().__init__(
+            f"the variation names {what} {', '.join(unknown)} the task does not have; "
+            f"the task's {what}: {', '.join(valid)}"
+        )
         self.what = what
         self.unknown = unknown
         self.valid = valid

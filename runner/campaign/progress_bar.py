@@ -13,8 +13,9 @@ from runner.campaign.trial import TrialResult
 def trial_line(trial: TrialResult) -> str:
     """'trial-3: 3/4 jobs succeeded in 31 s; pb_left_top execution_error: …' for a person."""
     ok = sum(j.success for j in trial.jobs)
-    failed = "; ".join(f"{j.job} {j.failure or j.status}: {j.message}"
-                       for j in trial.jobs if not j.success)
+    failed = "; ".join(
+        f"{j.job} {j.failure or j.status}: {j.message}" for j in trial.jobs if not j.success
+    )
     line = f"trial-{trial.trial}: {ok}/{len(trial.jobs)} jobs succeeded in {trial.wall:.0f} s"
     return line + (f"; {failed}" if failed else "")
 
@@ -24,18 +25,25 @@ class ProgressBar:
 
     def __init__(self, total: int) -> None:
         self.console = Console(stderr=True, highlight=False)
-        self.progress = Progress(TextColumn("campaign"), BarColumn(), MofNCompleteColumn(),
-                                 TextColumn("trials · {task.fields[jobs]}"), TimeElapsedColumn(),
-                                 console=self.console, transient=True)
+        self.progress = Progress(
+            TextColumn("campaign"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("trials · {task.fields[jobs]}"),
+            TimeElapsedColumn(),
+            console=self.console,
+            transient=True,
+        )
         self.task = self.progress.add_task("trials", total=total, jobs="no job yet")
         self.jobs = self.succeeded = 0
 
-    def __enter__(self) -> "ProgressBar":
+    def __enter__(self) -> ProgressBar:
         self.progress.start()
         return self
 
-    def __exit__(self, kind: type | None, error: BaseException | None,
-                 tb: TracebackType | None) -> None:
+    def __exit__(
+        self, kind: type | None, error: BaseException | None, tb: TracebackType | None
+    ) -> None:
         self.progress.stop()
 
     def __call__(self, trial: TrialResult) -> None:

@@ -12,7 +12,7 @@ node that ran it.
 
 from __future__ import annotations
 
-from typing import Iterator
+from collections.abc import Iterator
 
 from runner.campaign.exceptions import RayMissingError
 from runner.campaign.trial import TrialResult, run_trial

@@ -26,7 +26,7 @@ class PlanarSpread:
         _check("yaw", self.yaw)
 
     @staticmethod
-    def from_degrees(xy: float, yaw_deg: float, name: str = "spread") -> "PlanarSpread":
+    def from_degrees(xy: float, yaw_deg: float, name: str = "spread") -> PlanarSpread:
         """From the command line's (metres, degrees); errors name `name M` or `name DEG`."""
         _check(f"{name} M", xy)
         _check(f"{name} DEG", yaw_deg)
@@ -52,8 +52,11 @@ class Spread:
 
     def to_dict(self) -> dict:
         """JSON-ready: bounds in metres and degrees, null where the files are kept."""
-        return {"pose": _planar_dict(self.pose), "pick": _planar_dict(self.pick),
-                "mu_fraction": self.mu}
+        return {
+            "pose": _planar_dict(self.pose),
+            "pick": _planar_dict(self.pick),
+            "mu_fraction": self.mu,
+        }
 
 
 def _check(field: str, value: float) -> None:

@@ -8,16 +8,17 @@ from __future__ import annotations
 
 import functools
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, NamedTuple
+from typing import NamedTuple
 
 from runner.api.backend import Backend
+from runner.backends.sim.plugin import simulated_cell
 from runner.campaign.variation import Variation, apply
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
 from runner.execution.job_outcome import FAILED, JobOutcome
-from runner.backends.sim.plugin import simulated_cell
 from runner.execution.task_run import run_task
 from runner.registry import SkillRegistry
 
@@ -73,8 +74,12 @@ def run_trial(loaded: LoadedTask, variation: Variation, out: Path) -> TrialResul
     started = time.perf_counter()
     varied = varied_run(loaded, variation)
     try:
-        result = run_task(varied.loaded, varied.backend_factory,
-                          runs=out / f"trial-{variation.trial}", registry=SkillRegistry.default())
+        result = run_task(
+            varied.loaded,
+            varied.backend_factory,
+            runs=out / f"trial-{variation.trial}",
+            registry=SkillRegistry.default(),
+        )
     except ShelfbotError as error:
         jobs = tuple(_raised(job.name, job.product, error) for job in loaded.task.jobs)
         return TrialResult(variation, jobs, None, time.perf_counter() - started)
@@ -88,8 +93,11 @@ def _job_results(loaded: LoadedTask, outcomes: list[JobOutcome]) -> tuple[JobRes
     results = []
     for job in loaded.task.jobs:
         o = by_name.get(job.name)
-        results.append(JobResult(job.name, job.product, NOT_RUN, None, "") if o is None
-                       else JobResult(o.job, o.product, o.status, o.failure, o.message))
+        results.append(
+            JobResult(job.name, job.product, NOT_RUN, None, "")
+            if o is None
+            else JobResult(o.job, o.product, o.status, o.failure, o.message)
+        )
     return tuple(results)
 
 

@@ -30,12 +30,20 @@ NOISE_SEEDS = 2**31  # simulator noise seeds are drawn from [0, NOISE_SEEDS)
 class JobTruth(StrictModel):
     """One job's drawn poses; None keeps the task's own."""
 
-    sim_offset: Pose | None = Field(default=None, description=(
-        "T_rough_true: where the product really stands relative to the rough pick pose "
-        "(the task's `sim_offset`)."))
-    pick: Pose | None = Field(default=None, description=(
-        "The rough pick pose T_world_object the trial plans from (the task's `pick`), moved by "
-        "the perception spread."))
+    sim_offset: Pose | None = Field(
+        default=None,
+        description=(
+            "T_rough_true: where the product really stands relative to the rough pick pose "
+            "(the task's `sim_offset`)."
+        ),
+    )
+    pick: Pose | None = Field(
+        default=None,
+        description=(
+            "The rough pick pose T_world_object the trial plans from (the task's `pick`), moved by "
+            "the perception spread."
+        ),
+    )
 
 
 class ProductTruth(StrictModel):
@@ -51,10 +59,12 @@ class Variation(StrictModel):
     trial: int = Field(ge=0, description="Index of the trial in its campaign.")
     seed: int = Field(ge=0, description="The campaign's seed.")
     noise_seed: int = Field(ge=0, description="Seed of the simulator's noise (sensors, contact).")
-    jobs: dict[str, JobTruth] = Field(default_factory=dict,
-                                      description="Per job name, its drawn poses.")
-    products: dict[str, ProductTruth] = Field(default_factory=dict,
-                                              description="Per product name, its true friction.")
+    jobs: dict[str, JobTruth] = Field(
+        default_factory=dict, description="Per job name, its drawn poses."
+    )
+    products: dict[str, ProductTruth] = Field(
+        default_factory=dict, description="Per product name, its true friction."
+    )
 
 
 def draw(loaded: LoadedTask, spread: Spread, seed: int, trial: int) -> Variation:
@@ -86,13 +96,15 @@ def _planar_pose(unit: tuple[float, float, float], spread: PlanarSpread) -> Pose
     return Pose(xyz=[x, y, 0.0], rpy=[0.0, 0.0, yaw])
 
 
-def _product_truth(product: ObjectConfig, fraction: float | None,
-                   rng: np.random.Generator) -> ProductTruth | None:
+def _product_truth(
+    product: ObjectConfig, fraction: float | None, rng: np.random.Generator
+) -> ProductTruth | None:
     u_mu, u_beta = (float(u) for u in rng.uniform(-1.0, 1.0, 2))
     if fraction is None:
         return None
-    return ProductTruth(mu=product.mu * (1 + u_mu * fraction),
-                        beta_A=product.beta_A * (1 + u_beta * fraction))
+    return ProductTruth(
+        mu=product.mu * (1 + u_mu * fraction), beta_A=product.beta_A * (1 + u_beta * fraction)
+    )
 
 
 def moved(pick: Pose, shift: Pose) -> Pose:
@@ -118,8 +130,10 @@ def apply(loaded: LoadedTask, variation: Variation) -> LoadedTask:
     _check_names("jobs", list(variation.jobs), [j.name for j in loaded.task.jobs])
     _check_names("products", list(variation.products), list(loaded.products))
     jobs = [_varied_job(job, variation.jobs.get(job.name)) for job in loaded.task.jobs]
-    products = {name: _varied_product(p, variation.products.get(name))
-                for name, p in loaded.products.items()}
+    products = {
+        name: _varied_product(p, variation.products.get(name))
+        for name, p in loaded.products.items()
+    }
     task = loaded.task.model_copy(update={"jobs": jobs})
     return dataclasses.replace(loaded, task=task, products=products)
 

@@ -9,5 +9,18 @@ from runner.config.pipeline import PipelineConfig
 from runner.config.task import TaskConfig
 from runner.config.types import Pose
 
-__all__ = ["Box", "CellConfig", "ConfigError", "ConfigIssue", "ConfigLoader", "LoadedTask", "ObjectConfig",
-           "PipelineConfig", "Pose", "Shelf", "TaskConfig", "find_root", "yaml_files"]
+__all__ = [
+    "Box",
+    "CellConfig",
+    "ConfigError",
+    "ConfigIssue",
+    "ConfigLoader",
+    "LoadedTask",
+    "ObjectConfig",
+    "PipelineConfig",
+    "Pose",
+    "Shelf",
+    "TaskConfig",
+    "find_root",
+    "yaml_files",
+]

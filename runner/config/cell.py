@@ -8,7 +8,15 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
-from runner.config.types import unique_names, IDENTITY_POSE, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
+from runner.config.types import (
+    IDENTITY_POSE,
+    Name,
+    NonNegativeFloat,
+    Pose,
+    PositiveFloat,
+    StrictModel,
+    unique_names,
+)
 
 
 class RobotConfig(StrictModel):
@@ -22,18 +30,34 @@ class RobotConfig(StrictModel):
     """
 
     urdf: FileRef = Field(description="URDF of arm + gripper + camera, relative to this file.")
-    base: Pose = Field(default=IDENTITY_POSE, description="T_world_base of the robot base [m, rad].")
-    arm_joints: list[str] = Field(min_length=1, description="The arm's URDF joints, base to flange: the "
-                                  "order of `home` and of every joint vector (one coordinate each).")
-    finger_joints: list[str] = Field(min_length=1, description="The gripper's prismatic URDF finger "
-                                     "joints, each at half the opening.")
-    hand_links: list[str] = Field(min_length=1, description="URDF links of the hand (palm, fingers, "
-                                  "pads, camera) whose collision shapes touch products in the simulator.")
-    pad_links: list[str] = Field(min_length=1, description="URDF links of the fingertip pads, whose "
-                                 "rubber grips a product with its own friction.")
-    acceleration_limits: list[PositiveFloat] = Field(min_length=1, description="Acceleration limit "
-                                                     "per arm joint [rad/s^2] (URDFs carry none).")
-    home: list[float] = Field(min_length=1, description="Home joint configuration, one value per arm joint [rad].")
+    base: Pose = Field(
+        default=IDENTITY_POSE, description="T_world_base of the robot base [m, rad]."
+    )
+    arm_joints: list[str] = Field(
+        min_length=1,
+        description="The arm's URDF joints, base to flange: the "
+        "order of `home` and of every joint vector (one coordinate each).",
+    )
+    finger_joints: list[str] = Field(
+        min_length=1,
+        description="The gripper's prismatic URDF finger joints, each at half the opening.",
+    )
+    hand_links: list[str] = Field(
+        min_length=1,
+        description="URDF links of the hand (palm, fingers, "
+        "pads, camera) whose collision shapes touch products in the simulator.",
+    )
+    pad_links: list[str] = Field(
+        min_length=1,
+        description="URDF links of the fingertip pads, whose "
+        "rubber grips a product with its own friction.",
+    )
+    acceleration_limits: list[PositiveFloat] = Field(
+        min_length=1, description="Acceleration limit per arm joint [rad/s^2] (URDFs carry none)."
+    )
+    home: list[float] = Field(
+        min_length=1, description="Home joint configuration, one value per arm joint [rad]."
+    )
 
     @field_validator("arm_joints", "finger_joints")
     @classmethod
@@ -44,34 +68,58 @@ class RobotConfig(StrictModel):
         if twice:
             raise ValueError(f"{', '.join(twice)} named twice (in arm_joints or finger_joints)")
         return names
-    grasp_frame: str = Field(default="grasp_frame", description="URDF frame between the pads; z = actuation axis.")
-    camera_frame: str = Field(default="camera_optical_frame", description="URDF frame of the eye-in-hand camera.")
+
+    grasp_frame: str = Field(
+        default="grasp_frame", description="URDF frame between the pads; z = actuation axis."
+    )
+    camera_frame: str = Field(
+        default="camera_optical_frame", description="URDF frame of the eye-in-hand camera."
+    )
 
 
 class GripperConfig(StrictModel):
     """The parallel gripper's force loop as the WSG-50 script interface runs it (appendix C)."""
 
-    max_force: PositiveFloat = Field(default=10.0, description="Largest grasp force commanded, per finger [N].")
-    min_force: PositiveFloat = Field(default=1.0, description="Smallest grasp force kept while holding [N].")
+    max_force: PositiveFloat = Field(
+        default=10.0, description="Largest grasp force commanded, per finger [N]."
+    )
+    min_force: PositiveFloat = Field(
+        default=1.0, description="Smallest grasp force kept while holding [N]."
+    )
     command_rate: PositiveFloat = Field(default=50.0, description="Velocity command rate [Hz].")
-    dead_band: NonNegativeFloat = Field(default=0.005, description="Velocity commands below this are clipped to 0 [m/s].")
-    max_width: PositiveFloat = Field(default=0.11, description="Largest opening between the pads [m].")
-    force_gain: PositiveFloat = Field(default=0.01, description="Force loop: finger velocity per force error [m/(s N)] (FACTS: 5–20 mm/s/N).")
+    dead_band: NonNegativeFloat = Field(
+        default=0.005, description="Velocity commands below this are clipped to 0 [m/s]."
+    )
+    max_width: PositiveFloat = Field(
+        default=0.11, description="Largest opening between the pads [m]."
+    )
+    force_gain: PositiveFloat = Field(
+        default=0.01,
+        description="Force loop: finger velocity per force error [m/(s N)] (FACTS: 5–20 mm/s/N).",
+    )
 
     @model_validator(mode="after")
-    def _range(self) -> "GripperConfig":
+    def _range(self) -> GripperConfig:
         if self.min_force >= self.max_force:
-            raise ValueError(f"min_force {self.min_force} N must be below max_force {self.max_force} N")
+            raise ValueError(
+                f"min_force {self.min_force} N must be below max_force {self.max_force} N"
+            )
         return self
 
 
 class PadConfig(StrictModel):
     """The soft fingertip: radius model (2.24), pressure class k (2.23), LuGre stiffness (table 3.1)."""
 
-    delta: PositiveFloat = Field(default=0.004824, description="Radius model coefficient δ [m/N^γ] (B.1).")
+    delta: PositiveFloat = Field(
+        default=0.004824, description="Radius model coefficient δ [m/N^γ] (B.1)."
+    )
     gamma: PositiveFloat = Field(default=0.2545, description="Radius model exponent γ [-] (B.1).")
-    k: PositiveFloat = Field(default=4.0, description="Pressure distribution class k [-] (2.23), appendix B.2.")
-    sigma0: PositiveFloat = Field(default=50.0, description="Rotational asperity stiffness σ0 [N m/rad] (table 3.1).")
+    k: PositiveFloat = Field(
+        default=4.0, description="Pressure distribution class k [-] (2.23), appendix B.2."
+    )
+    sigma0: PositiveFloat = Field(
+        default=50.0, description="Rotational asperity stiffness σ0 [N m/rad] (table 3.1)."
+    )
     radius: PositiveFloat = Field(default=0.025, description="Hemispherical pad radius r_p [m].")
 
 
@@ -79,9 +127,15 @@ class TactileConfig(StrictModel):
     """Each finger's 6-axis force/tactile sensor."""
 
     rate: PositiveFloat = Field(default=500.0, description="Sample rate [Hz].")
-    force_noise: NonNegativeFloat = Field(default=0.02, description="Force noise standard deviation [N].")
-    torque_noise: NonNegativeFloat = Field(default=2e-4, description="Torque noise standard deviation [N m].")
-    bias_drift: NonNegativeFloat = Field(default=0.005, description="Bias random-walk intensity [N/sqrt(s)].")
+    force_noise: NonNegativeFloat = Field(
+        default=0.02, description="Force noise standard deviation [N]."
+    )
+    torque_noise: NonNegativeFloat = Field(
+        default=2e-4, description="Torque noise standard deviation [N m]."
+    )
+    bias_drift: NonNegativeFloat = Field(
+        default=0.005, description="Bias random-walk intensity [N/sqrt(s)]."
+    )
 
 
 class CameraConfig(StrictModel):
@@ -94,7 +148,9 @@ class CameraConfig(StrictModel):
     cx: float = Field(default=320.0, description="Principal point x [px].")
     cy: float = Field(default=240.0, description="Principal point y [px].")
     rate: PositiveFloat = Field(default=30.0, description="Frame rate [Hz].")
-    depth_noise: NonNegativeFloat = Field(default=0.001, description="Depth noise standard deviation [m].")
+    depth_noise: NonNegativeFloat = Field(
+        default=0.001, description="Depth noise standard deviation [m]."
+    )
 
 
 class CellConfig(StrictModel):
@@ -107,9 +163,14 @@ class CellConfig(StrictModel):
     pad: PadConfig = Field(default_factory=PadConfig)
     tactile: TactileConfig = Field(default_factory=TactileConfig)
     camera: CameraConfig = Field(default_factory=CameraConfig)
-    fixtures: list[Fixture] = Field(default_factory=list, description="Tray, shelves, desks, boxes.")
-    backend: Name = Field(default="sim", description="Backend plugin the cell runs on (`shelfbot backends` "
-                          "lists them; `run --backend` overrides it).")
+    fixtures: list[Fixture] = Field(
+        default_factory=list, description="Tray, shelves, desks, boxes."
+    )
+    backend: Name = Field(
+        default="sim",
+        description="Backend plugin the cell runs on (`shelfbot backends` "
+        "lists them; `run --backend` overrides it).",
+    )
 
     _unique_fixtures = unique_names("fixtures", "fixture")
 
@@ -118,7 +179,9 @@ class CellConfig(StrictModel):
         for f in self.fixtures:
             if f.name == name:
                 return f
-        raise KeyError(f"cell {self.name!r} has no fixture {name!r}; fixtures: {[f.name for f in self.fixtures]}")
+        raise KeyError(
+            f"cell {self.name!r} has no fixture {name!r}; fixtures: {[f.name for f in self.fixtures]}"
+        )
 
     def shelves(self) -> list[Shelf]:
         """The cell's shelves."""

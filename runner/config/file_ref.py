@@ -33,7 +33,9 @@ def _existing(value: Path, info: ValidationInfo) -> Path:
 
 
 def _image(value: Path, info: ValidationInfo) -> Path:
-    return _resolve(value, info, must_exist=True, hint="; it is the camera view at the pre-grasp pose")
+    return _resolve(
+        value, info, must_exist=True, hint="; it is the camera view at the pre-grasp pose"
+    )
 
 
 def _maybe(value: Path, info: ValidationInfo) -> Path:

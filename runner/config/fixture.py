@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, NamedTuple, Union
+from typing import Annotated, Literal, NamedTuple
 
 import numpy as np
 from pydantic import Field, model_validator
 
-from runner.config.types import require_unique, Name, Pose, PositiveFloat, StrictModel, Vec3
+from runner.config.types import Name, Pose, PositiveFloat, StrictModel, Vec3, require_unique
 
 
 class Box(NamedTuple):
@@ -41,7 +41,7 @@ class SolidFixture(StrictModel):
     size: Vec3 = Field(description="Extent along the fixture's x, y, z [m].")
 
     @model_validator(mode="after")
-    def _sizes(self) -> "SolidFixture":
+    def _sizes(self) -> SolidFixture:
         if any(s <= 0 for s in self.size):
             raise ValueError(f"size must be > 0 in every component, got {self.size}")
         return self
@@ -78,8 +78,12 @@ class Layer(StrictModel):
     """One shelf board: its height and its facings (slots), evenly spread across the width."""
 
     name: Name = Field(description="Unique within the shelf, e.g. 'bottom'.")
-    height: PositiveFloat = Field(description="Height of the board's top surface above the shelf base [m].")
-    facings: list[Name] = Field(min_length=1, description="Facing names from the shelf's -y side to its +y side.")
+    height: PositiveFloat = Field(
+        description="Height of the board's top surface above the shelf base [m]."
+    )
+    facings: list[Name] = Field(
+        min_length=1, description="Facing names from the shelf's -y side to its +y side."
+    )
 
 
 class Shelf(StrictModel):
@@ -97,14 +101,16 @@ class Shelf(StrictModel):
     layers: list[Layer] = Field(min_length=1, description="Boards, bottom to top.")
 
     @model_validator(mode="after")
-    def _layout(self) -> "Shelf":
+    def _layout(self) -> Shelf:
         if any(s <= 0 for s in self.size):
             raise ValueError(f"size must be > 0 in every component, got {self.size}")
         require_unique([layer.name for layer in self.layers], "layer")
         for layer in self.layers:
             if not self.board <= layer.height <= self.size[2]:
-                raise ValueError(f"layer {layer.name!r} height {layer.height} m is outside the shelf "
-                                 f"(board {self.board} m to height {self.size[2]} m)")
+                raise ValueError(
+                    f"layer {layer.name!r} height {layer.height} m is outside the shelf "
+                    f"(board {self.board} m to height {self.size[2]} m)"
+                )
             require_unique(layer.facings, f"facing (layer {layer.name!r})")
         return self
 
@@ -113,7 +119,9 @@ class Shelf(StrictModel):
         for layer in self.layers:
             if layer.name == name:
                 return layer
-        raise KeyError(f"shelf {self.name!r} has no layer {name!r}; layers: {[each.name for each in self.layers]}")
+        raise KeyError(
+            f"shelf {self.name!r} has no layer {name!r}; layers: {[each.name for each in self.layers]}"
+        )
 
     def clearance(self, layer_name: str) -> float:
         """Free height above a layer's board up to the next board or the shelf top [m]."""
@@ -126,8 +134,10 @@ class Shelf(StrictModel):
         """Place frame of a facing: centre of its footprint on the board top, x to the front. Shape (4, 4)."""
         layer = self.layer(layer_name)
         if facing not in layer.facings:
-            raise KeyError(f"layer {layer_name!r} of shelf {self.name!r} has no facing {facing!r}; "
-                           f"facings: {layer.facings}")
+            raise KeyError(
+                f"layer {layer_name!r} of shelf {self.name!r} has no facing {facing!r}; "
+                f"facings: {layer.facings}"
+            )
         depth, width, _ = self.size
         inner = width - 2 * self.board
         slot = inner / len(layer.facings)
@@ -139,15 +149,36 @@ class Shelf(StrictModel):
         depth, width, height = self.size
         t, T = self.board, self.pose.matrix()
         of = f"of shelf {self.name!r}"
-        boxes = [Box(f"{self.name}/{layer.name}", T @ _translation(0, 0, layer.height - t / 2),
-                     np.array([depth, width, t]), f"the board of layer {layer.name!r} {of}")
-                 for layer in self.layers]
-        for side, y, sign in (("side_neg", -(width - t) / 2, "-"), ("side_pos", (width - t) / 2, "+")):
-            boxes.append(Box(f"{self.name}/{side}", T @ _translation(0, y, height / 2),
-                             np.array([depth, t, height]), f"the {sign}y side panel {of}"))
-        boxes.append(Box(f"{self.name}/back", T @ _translation(-(depth - t) / 2, 0, height / 2),
-                         np.array([t, width, height]), f"the back panel {of}"))
+        boxes = [
+            Box(
+                f"{self.name}/{layer.name}",
+                T @ _translation(0, 0, layer.height - t / 2),
+                np.array([depth, width, t]),
+                f"the board of layer {layer.name!r} {of}",
+            )
+            for layer in self.layers
+        ]
+        for side, y, sign in (
+            ("side_neg", -(width - t) / 2, "-"),
+            ("side_pos", (width - t) / 2, "+"),
+        ):
+            boxes.append(
+                Box(
+                    f"{self.name}/{side}",
+                    T @ _translation(0, y, height / 2),
+                    np.array([depth, t, height]),
+                    f"the {sign}y side panel {of}",
+                )
+            )
+        boxes.append(
+            Box(
+                f"{self.name}/back",
+                T @ _translation(-(depth - t) / 2, 0, height / 2),
+                np.array([t, width, height]),
+                f"the back panel {of}",
+            )
+        )
         return boxes
 
 
-Fixture = Annotated[Union[Tray, Shelf, Desk, BoxFixture], Field(discriminator="type")]
+Fixture = Annotated[Tray | Shelf | Desk | BoxFixture, Field(discriminator="type")]

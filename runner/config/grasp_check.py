@@ -31,14 +31,14 @@ BOX_FACES = (("front", "back"), ("left", "right"), ("top", "bottom"))
 class Contact(NamedTuple):
     """Where the closing axis through the grasp point meets the product, and what keeps the pads off."""
 
-    faces: str           # the faces the pads press on, for messages
-    width: float         # their distance apart along the closing axis [m]
+    faces: str  # the faces the pads press on, for messages
+    width: float  # their distance apart along the closing axis [m]
     problems: list[str]  # why the pads would not sit on them (empty when they do)
 
 
 def contact_radius(cell: CellConfig) -> float:
     """Radius of a pad's contact patch at the gripper's largest force, a = delta f^gamma (2.24) [m]."""
-    return cell.pad.delta * cell.gripper.max_force ** cell.pad.gamma
+    return cell.pad.delta * cell.gripper.max_force**cell.pad.gamma
 
 
 def _fmt(p: np.ndarray) -> str:
@@ -52,22 +52,26 @@ def _mm(length: float) -> str:
 def _beyond(axis: int, sign: float) -> str:
     face = BOX_FACES[axis][0 if sign > 0 else 1]
     return {"top": "above the product's top", "bottom": "below the product's bottom"}.get(
-        face, f"beyond the product's {face} face")
+        face, f"beyond the product's {face} face"
+    )
 
 
 def _square_problem(angle: float, reference: str) -> list[str]:
     if angle <= SQUARE_TOLERANCE:
         return []
-    return [f"the closing axis (grasp z) is {math.degrees(angle):.0f} deg off {reference}; the pads "
-            f"need two opposite faces square to it (within {math.degrees(SQUARE_TOLERANCE):.0f} deg)"]
+    return [
+        f"the closing axis (grasp z) is {math.degrees(angle):.0f} deg off {reference}; the pads "
+        f"need two opposite faces square to it (within {math.degrees(SQUARE_TOLERANCE):.0f} deg)"
+    ]
 
 
 def _patch(a: float) -> str:
     return f"the pads' contact patch (radius {_mm(a)} at gripper.max_force)"
 
 
-def _face_problems(p: np.ndarray, offset: float, half: float, axis: int, faces: str,
-                   a: float) -> list[str]:
+def _face_problems(
+    p: np.ndarray, offset: float, half: float, axis: int, faces: str, a: float
+) -> list[str]:
     """The grasp point `p` lies `offset` from the centre along the in-face `axis`; the face spans
     `half` to either side [m]."""
     off = abs(offset) - half
@@ -76,8 +80,10 @@ def _face_problems(p: np.ndarray, offset: float, half: float, axis: int, faces: 
         return [f"grasp point {_fmt(p)} lies {off:.3g} m {where}: the pads would close on nothing"]
     if off + a > EPS:
         edge = BOX_FACES[axis][0 if offset >= 0 else 1]
-        return [f"{_patch(a)} overhangs the {edge} edge of the {faces} by {_mm(off + a)}; "
-                f"keep the grasp point {_mm(a)} inside the faces"]
+        return [
+            f"{_patch(a)} overhangs the {edge} edge of the {faces} by {_mm(off + a)}; "
+            f"keep the grasp point {_mm(a)} inside the faces"
+        ]
     return []
 
 
@@ -89,8 +95,10 @@ def box_contact(box: BoxGeometry, p: np.ndarray, z: np.ndarray, a: float) -> Con
     faces = "/".join(BOX_FACES[k]) + " faces"
     problems = _square_problem(math.acos(min(1.0, abs(z[k]))), f"the normal of the {faces}")
     if abs(d[k]) >= half[k]:
-        problems.append(f"grasp point {_fmt(p)} lies {abs(d[k]) - half[k]:.3g} m {_beyond(k, d[k])}, "
-                        "outside the product along the closing axis")
+        problems.append(
+            f"grasp point {_fmt(p)} lies {abs(d[k]) - half[k]:.3g} m {_beyond(k, d[k])}, "
+            "outside the product along the closing axis"
+        )
     for i in (i for i in range(3) if i != k):
         problems += _face_problems(p, d[i], half[i], i, faces, a)
     return Contact(faces, float(box.size[k]), problems)
@@ -100,21 +108,28 @@ def _across_ends(cyl: CylinderGeometry, p: np.ndarray, angle: float, a: float) -
     problems = _square_problem(angle, "the cylinder's axis")
     rho = math.hypot(p[0], p[1])
     if rho > cyl.radius + EPS:
-        problems.append(f"grasp point {_fmt(p)} lies {rho - cyl.radius:.3g} m beside the cylinder: "
-                        "the pads would close on nothing")
+        problems.append(
+            f"grasp point {_fmt(p)} lies {rho - cyl.radius:.3g} m beside the cylinder: "
+            "the pads would close on nothing"
+        )
     elif rho + a > cyl.radius + EPS:
-        problems.append(f"{_patch(a)} overhangs the rim of the end faces by {_mm(rho + a - cyl.radius)}")
+        problems.append(
+            f"{_patch(a)} overhangs the rim of the end faces by {_mm(rho + a - cyl.radius)}"
+        )
     return Contact("end faces", cyl.height, problems)
 
 
-def _across_diameter(cyl: CylinderGeometry, p: np.ndarray, z: np.ndarray, angle: float,
-                     a: float) -> Contact:
+def _across_diameter(
+    cyl: CylinderGeometry, p: np.ndarray, z: np.ndarray, angle: float, a: float
+) -> Contact:
     problems = _square_problem(angle, "the cylinder's cross-section")
     across = np.array([z[0], z[1]]) / max(math.hypot(z[0], z[1]), EPS)
     sideways = abs(p[0] * across[1] - p[1] * across[0])  # off the diameter: the pads meet a chord
     if sideways > cyl.radius * math.sin(SQUARE_TOLERANCE):
-        problems.append(f"grasp point {_fmt(p)} is {_mm(sideways)} off the cylinder's axis: the pads "
-                        "would meet its side at a slant, not across the diameter")
+        problems.append(
+            f"grasp point {_fmt(p)} is {_mm(sideways)} off the cylinder's axis: the pads "
+            "would meet its side at a slant, not across the diameter"
+        )
     problems += _face_problems(p, p[2] - cyl.height / 2, cyl.height / 2, 2, "side", a)
     return Contact("side, across the diameter", 2 * cyl.radius, problems)
 
@@ -138,8 +153,10 @@ def grasp_contact(product: ObjectConfig, grasp: Grasp, a: float) -> Contact:
 def _width_problem(contact: Contact, cell: CellConfig) -> list[str]:
     if contact.width <= cell.gripper.max_width:
         return []
-    return [f"the pads close across the {contact.faces}, {contact.width:.3g} m apart: wider than cell "
-            f"{cell.name!r} opens (gripper.max_width {cell.gripper.max_width:.3g} m)"]
+    return [
+        f"the pads close across the {contact.faces}, {contact.width:.3g} m apart: wider than cell "
+        f"{cell.name!r} opens (gripper.max_width {cell.gripper.max_width:.3g} m)"
+    ]
 
 
 def grasp_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig) -> list[ConfigIssue]:
@@ -153,20 +170,27 @@ def grasp_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig) -> li
     return issues
 
 
-def weight_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig,
-                  k_s: float) -> list[ConfigIssue]:
+def weight_issues(
+    src: YamlSource, product: ObjectConfig, cell: CellConfig, k_s: float
+) -> list[ConfigIssue]:
     """The product when its weight times the safety gain k_s exceeds what two pads' friction holds."""
     m, mu, f_max = product.mass, product.mu, cell.gripper.max_force
     need = k_s * m * GRAVITY
     grip = 2 * mu * f_max
     if need <= grip:
         return []
-    return [src.issue(("mass",), f"{m:g} kg needs k_s m g = {k_s:g} * {m:g} * {GRAVITY} = {need:.3g} N "
-                                 f"of friction, but two pads hold at most 2 mu max_force = 2 * {mu:g} * "
-                                 f"{f_max:g} = {grip:.3g} N (cell {cell.name!r})")]
+    return [
+        src.issue(
+            ("mass",),
+            f"{m:g} kg needs k_s m g = {k_s:g} * {m:g} * {GRAVITY} = {need:.3g} N "
+            f"of friction, but two pads hold at most 2 mu max_force = 2 * {mu:g} * "
+            f"{f_max:g} = {grip:.3g} N (cell {cell.name!r})",
+        )
+    ]
 
 
-def product_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig,
-                   k_s: float) -> list[ConfigIssue]:
+def product_issues(
+    src: YamlSource, product: ObjectConfig, cell: CellConfig, k_s: float
+) -> list[ConfigIssue]:
     """Why `product` cannot be picked with `cell`'s gripper: its grasps, then its weight."""
     return grasp_issues(src, product, cell) + weight_issues(src, product, cell, k_s)

@@ -14,7 +14,9 @@ FORMATS = ("text", "json", "github")
 def display_path(path: Path) -> str:
     """`path` relative to the working directory when it lies below it."""
     try:
-        return os.path.relpath(path) if Path(path).resolve().is_relative_to(Path.cwd()) else str(path)
+        return (
+            os.path.relpath(path) if Path(path).resolve().is_relative_to(Path.cwd()) else str(path)
+        )
     except ValueError:
         return str(path)
 
@@ -33,7 +35,9 @@ def format_issues(issues: list[ConfigIssue], fmt: str, checked: list[Path]) -> s
     """All issues in one of FORMATS; an empty list gives a one-line all-clear (text) or []."""
     if fmt == "json":
         rows = [dict(issue._replace(file=display_path(issue.file))._asdict()) for issue in issues]
-        return strict_json.dumps({"files": [display_path(p) for p in checked], "errors": rows}, indent=2)
+        return strict_json.dumps(
+            {"files": [display_path(p) for p in checked], "errors": rows}, indent=2
+        )
     if fmt == "github":
         return "\n".join(_github(i) for i in issues)
     if not issues:

@@ -8,6 +8,7 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
+from runner.backend_registry import BackendRegistry
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigError, ConfigIssue
 from runner.config.file_ref import RefContext
@@ -20,11 +21,14 @@ from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
 from runner.config.yaml_limits import YamlLimits
 from runner.config.yaml_source import YamlSource, read_yaml
-from runner.backend_registry import BackendRegistry
 from runner.registry import SkillRegistry
 
 KINDS: dict[str, type[BaseModel]] = {
-    "object": ObjectConfig, "cell": CellConfig, "pipeline": PipelineConfig, "task": TaskConfig}
+    "object": ObjectConfig,
+    "cell": CellConfig,
+    "pipeline": PipelineConfig,
+    "task": TaskConfig,
+}
 YAML_SUFFIXES = (".yaml", ".yml")
 PROJECT_MARKERS = ("cells", "objects")  # a project: its cells and its product library side by side
 ROOT_MARKERS = ("cells", "objects", "tasks")
@@ -50,7 +54,9 @@ def yaml_files(paths: list[Path]) -> list[Path]:
     """The files named, and every YAML file under the folders named, sorted and unique."""
     found: list[Path] = []
     for p in paths:
-        found.extend(sorted(q for q in p.rglob("*") if q.suffix in YAML_SUFFIXES) if p.is_dir() else [p])
+        found.extend(
+            sorted(q for q in p.rglob("*") if q.suffix in YAML_SUFFIXES) if p.is_dir() else [p]
+        )
     return list(dict.fromkeys(q.resolve() for q in found))
 
 
@@ -87,7 +93,13 @@ class ConfigLoader:
             self._loaded[path] = self._load_new(path, root or self.root or find_root(path))
         model = self._loaded[path]
         if model is not None and expected and model.kind != expected:
-            self._record([self._sources[path].issue(("kind",), f"expected a {expected} file, got {model.kind!r}")])
+            self._record(
+                [
+                    self._sources[path].issue(
+                        ("kind",), f"expected a {expected} file, got {model.kind!r}"
+                    )
+                ]
+            )
             return None
         return model
 
@@ -113,7 +125,9 @@ class ConfigLoader:
         kind = src.data.get("kind") if isinstance(src.data, dict) else None
         if kind not in KINDS:
             what = "missing 'kind'" if kind is None else f"unknown kind {kind!r}"
-            raise ConfigError([src.issue(("kind",), f"{what}; one of: {', '.join(KINDS)}", key=True)])
+            raise ConfigError(
+                [src.issue(("kind",), f"{what}; one of: {', '.join(KINDS)}", key=True)]
+            )
         return KINDS[kind]
 
     def _check_semantics(self, src: YamlSource, model: Any, root: Path) -> None:
@@ -131,7 +145,9 @@ class ConfigLoader:
         issues = robot_issues(src, cell, self._urdfs[urdf])
         if cell.backend not in self.backends:
             valid = ", ".join(self.backends.names())
-            issues.append(src.issue(("backend",), f"unknown backend {cell.backend!r}; registered: {valid}"))
+            issues.append(
+                src.issue(("backend",), f"unknown backend {cell.backend!r}; registered: {valid}")
+            )
         if issues:
             raise ConfigError(issues)
 
@@ -140,7 +156,12 @@ class ConfigLoader:
         for i, stage in enumerate(pipeline.stages):
             if stage.skill not in self.registry:
                 valid = ", ".join(self.registry.names())
-                issues.append(src.issue(("stages", i, "skill"), f"unknown skill {stage.skill!r}; registered: {valid}"))
+                issues.append(
+                    src.issue(
+                        ("stages", i, "skill"),
+                        f"unknown skill {stage.skill!r}; registered: {valid}",
+                    )
+                )
                 continue
             params_model = self.registry.get(stage.skill).params_model
             try:
@@ -156,7 +177,9 @@ class ConfigLoader:
             self._record([src.issue(("cell",), "the cell file is invalid (see its errors)")])
         pipeline = self.load(task.pipeline, "pipeline", root)
         if pipeline is None:
-            self._record([src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")])
+            self._record(
+                [src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")]
+            )
         products = self.library(src, task, root)
         issues = check_task_refs(src, task, cell, products)
         if cell is not None:
@@ -164,9 +187,14 @@ class ConfigLoader:
         if issues:
             raise ConfigError(issues)
 
-    def _check_products(self, src: YamlSource, task: TaskConfig, cell: CellConfig,
-                        pipeline: PipelineConfig | None,
-                        products: dict[str, tuple[Path, ObjectConfig]]) -> list[ConfigIssue]:
+    def _check_products(
+        self,
+        src: YamlSource,
+        task: TaskConfig,
+        cell: CellConfig,
+        pipeline: PipelineConfig | None,
+        products: dict[str, tuple[Path, ObjectConfig]],
+    ) -> list[ConfigIssue]:
         """Record in each product file why the cell cannot pick it; name those products at the jobs."""
         k_s = self.safety_gain(pipeline)
         unpickable: set[str] = set()
@@ -175,9 +203,15 @@ class ConfigLoader:
             self._record(found)
             if found:
                 unpickable.add(name)
-        return [src.issue(("jobs", i, "product"), f"product {job.product!r} cannot be picked with cell "
-                                                  f"{cell.name!r} (see its errors)")
-                for i, job in enumerate(task.jobs) if job.product in unpickable]
+        return [
+            src.issue(
+                ("jobs", i, "product"),
+                f"product {job.product!r} cannot be picked with cell "
+                f"{cell.name!r} (see its errors)",
+            )
+            for i, job in enumerate(task.jobs)
+            if job.product in unpickable
+        ]
 
     def safety_gain(self, pipeline: PipelineConfig | None) -> float:
         """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has."""
@@ -188,7 +222,9 @@ class ConfigLoader:
                 gains.append(model.model_validate(stage.params).k_s)
         return max(gains)
 
-    def library(self, src: YamlSource, task: TaskConfig, root: Path) -> dict[str, tuple[Path, ObjectConfig]]:
+    def library(
+        self, src: YamlSource, task: TaskConfig, root: Path
+    ) -> dict[str, tuple[Path, ObjectConfig]]:
         """Product name -> (file, model) of every product the task's library lists."""
         found: dict[str, tuple[Path, ObjectConfig]] = {}
         for i, entry in enumerate(task.products):
@@ -199,14 +235,21 @@ class ConfigLoader:
                 self._add_product(f, root, found)
         return found
 
-    def _add_product(self, path: Path, root: Path, found: dict[str, tuple[Path, ObjectConfig]]) -> None:
+    def _add_product(
+        self, path: Path, root: Path, found: dict[str, tuple[Path, ObjectConfig]]
+    ) -> None:
         product = self.load(path, "object", root)
         if product is None:
             return
         if product.name in found and found[product.name][0] != path.resolve():
             other = found[product.name][0]
-            self._record([self._sources[path.resolve()].issue(("name",), f"duplicate product name {product.name!r} "
-                                                                      f"(also in {other})")])
+            self._record(
+                [
+                    self._sources[path.resolve()].issue(
+                        ("name",), f"duplicate product name {product.name!r} (also in {other})"
+                    )
+                ]
+            )
             return
         found[product.name] = (path.resolve(), product)
 
@@ -217,6 +260,12 @@ class ConfigLoader:
             raise ConfigError(self.issues)
         root = self.root or find_root(path)
         library = self.library(self._sources[path.resolve()], task, root)
-        return LoadedTask(path.resolve(), root, task, self._loaded[task.cell], self._loaded[task.pipeline],
-                          {n: m for n, (_, m) in library.items()}, {n: f for n, (f, _) in library.items()})
-
+        return LoadedTask(
+            path.resolve(),
+            root,
+            task,
+            self._loaded[task.cell],
+            self._loaded[task.pipeline],
+            {n: m for n, (_, m) in library.items()},
+            {n: f for n, (f, _) in library.items()},
+        )

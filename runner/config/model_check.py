@@ -72,19 +72,26 @@ def field_names_at(root: type[BaseModel], data: Any, path: DataPath) -> list[str
         annotation = _step(annotation, part, data)
         data = data[part] if isinstance(data, (dict, list)) and _has(data, part) else None
     model = _model_for(annotation, data)
-    return list(model.model_fields) if isinstance(model, type) and issubclass(model, BaseModel) else []
+    return (
+        list(model.model_fields) if isinstance(model, type) and issubclass(model, BaseModel) else []
+    )
 
 
 def _has(data: Any, part: Any) -> bool:
     return (isinstance(data, dict) and part in data) or (
-        isinstance(data, list) and isinstance(part, int) and 0 <= part < len(data))
+        isinstance(data, list) and isinstance(part, int) and 0 <= part < len(data)
+    )
 
 
 def _message(error: dict, valid: list[str], key: str) -> str:
     kind = error["type"]
     if kind == "extra_forbidden":
         close = difflib.get_close_matches(key, valid, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else (f"; valid keys: {', '.join(valid)}" if valid else "")
+        hint = (
+            f"; did you mean {close[0]!r}?"
+            if close
+            else (f"; valid keys: {', '.join(valid)}" if valid else "")
+        )
         return f"unknown key {key!r}{hint}"
     if kind == "missing":
         return f"missing required field {key!r}"
@@ -94,8 +101,9 @@ def _message(error: dict, valid: list[str], key: str) -> str:
     return msg
 
 
-def issues_from(error: ValidationError, src: YamlSource, model: type[BaseModel],
-                prefix: DataPath = ()) -> list[ConfigIssue]:
+def issues_from(
+    error: ValidationError, src: YamlSource, model: type[BaseModel], prefix: DataPath = ()
+) -> list[ConfigIssue]:
     """Translate every pydantic error into a located ConfigIssue."""
     issues = []
     for e in error.errors(include_url=False):
@@ -105,8 +113,12 @@ def issues_from(error: ValidationError, src: YamlSource, model: type[BaseModel],
         on_key = e["type"] in ("extra_forbidden",)
         at = path[:-1] if e["type"] == "missing" else path
         key = str(path[-1]) if path else ""
-        valid = field_names_at(model, _at(src.data, prefix), path[len(prefix):-1]) if on_key else []
-        issues.append(src.issue(at, _message(e, valid, key), key=on_key)._replace(field=format_path(path)))
+        valid = (
+            field_names_at(model, _at(src.data, prefix), path[len(prefix) : -1]) if on_key else []
+        )
+        issues.append(
+            src.issue(at, _message(e, valid, key), key=on_key)._replace(field=format_path(path))
+        )
     return issues
 
 

@@ -2,13 +2,21 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef, ImageRef
-from runner.config.types import unique_names, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel, Vec3
+from runner.config.types import (
+    Name,
+    NonNegativeFloat,
+    Pose,
+    PositiveFloat,
+    StrictModel,
+    Vec3,
+    unique_names,
+)
 
 FACES = ("front", "back", "left", "right", "top", "bottom")
 Face = Literal["front", "back", "left", "right", "top", "bottom"]
@@ -23,10 +31,12 @@ class BoxGeometry(StrictModel):
     """A box; the object frame sits at the centre of its bottom face, x out of the front face."""
 
     type: Literal["box"] = "box"
-    size: Vec3 = Field(description="Extent along the object's x (depth), y (width), z (height) [m].")
+    size: Vec3 = Field(
+        description="Extent along the object's x (depth), y (width), z (height) [m]."
+    )
 
     @model_validator(mode="after")
-    def _sizes(self) -> "BoxGeometry":
+    def _sizes(self) -> BoxGeometry:
         _positive(self.size, "size")
         return self
 
@@ -50,23 +60,32 @@ class CylinderGeometry(StrictModel):
         return bool(np.hypot(x, y) <= self.radius + margin and -margin <= z <= self.height + margin)
 
 
-Geometry = Annotated[Union[BoxGeometry, CylinderGeometry], Field(discriminator="type")]
+Geometry = Annotated[BoxGeometry | CylinderGeometry, Field(discriminator="type")]
 
 
 class PreGrasp(StrictModel):
     """Where the eye-in-hand camera looks at the product before the approach (4.3)."""
 
-    pose: Pose = Field(description="T_object_pregrasp: grasp frame at the pre-grasp, in the object frame.")
-    image: ImageRef = Field(description="Reference RGB image taken at this pose (visual servo target s*).")
-    depth: ImageRef | None = Field(default=None, description="Reference depth at this pose, 16-bit PNG "
-                                   "[0.1 mm] (lifts s* to 3D); default: the image's `<stem>.depth.png`.")
+    pose: Pose = Field(
+        description="T_object_pregrasp: grasp frame at the pre-grasp, in the object frame."
+    )
+    image: ImageRef = Field(
+        description="Reference RGB image taken at this pose (visual servo target s*)."
+    )
+    depth: ImageRef | None = Field(
+        default=None,
+        description="Reference depth at this pose, 16-bit PNG "
+        "[0.1 mm] (lifts s* to 3D); default: the image's `<stem>.depth.png`.",
+    )
 
 
 class Grasp(StrictModel):
     """One grasp candidate T_object_grasp with its pre-grasp (4.3)."""
 
     name: Name = Field(description="Unique within the product.")
-    pose: Pose = Field(description="T_object_grasp: grasp frame (z = actuation axis) in the object frame.")
+    pose: Pose = Field(
+        description="T_object_grasp: grasp frame (z = actuation axis) in the object frame."
+    )
     pregrasp: PreGrasp
 
 
@@ -76,9 +95,12 @@ class SimTruth(StrictModel):
     mass: PositiveFloat = Field(description="Mass [kg].")
     com: Vec3 = Field(description="True centre of mass in the object frame [m].")
     mu: PositiveFloat = Field(description="True friction coefficient pad/product [-].")
-    beta_A: NonNegativeFloat = Field(description="True viscous friction coefficient per area [N s/m^3].")
-    textures: dict[Face, FileRef] = Field(default_factory=dict,
-                                          description="Image per face (front, back, left, right, top, bottom).")
+    beta_A: NonNegativeFloat = Field(
+        description="True viscous friction coefficient per area [N s/m^3]."
+    )
+    textures: dict[Face, FileRef] = Field(
+        default_factory=dict, description="Image per face (front, back, left, right, top, bottom)."
+    )
 
 
 class ObjectConfig(StrictModel):
@@ -88,11 +110,19 @@ class ObjectConfig(StrictModel):
     name: Name = Field(description="Product name jobs refer to; unique in the library.")
     description: str = Field(default="", description="Free text for people.")
     geometry: Geometry
-    mu: PositiveFloat = Field(description="Friction coefficient the controller believes (table 4.6) [-].")
-    beta_A: NonNegativeFloat = Field(description="Viscous coefficient the controller believes (2.64) [N s/m^3].")
-    com: Vec3 = Field(description="Estimated centre of mass in the object frame [m]; the planner uses it.")
-    mass: PositiveFloat = Field(description="Estimated mass [kg]; `validate` checks the grip can carry it "
-                                "(k_s m g <= 2 mu max_force).")
+    mu: PositiveFloat = Field(
+        description="Friction coefficient the controller believes (table 4.6) [-]."
+    )
+    beta_A: NonNegativeFloat = Field(
+        description="Viscous coefficient the controller believes (2.64) [N s/m^3]."
+    )
+    com: Vec3 = Field(
+        description="Estimated centre of mass in the object frame [m]; the planner uses it."
+    )
+    mass: PositiveFloat = Field(
+        description="Estimated mass [kg]; `validate` checks the grip can carry it "
+        "(k_s m g <= 2 mu max_force)."
+    )
     grasps: list[Grasp] = Field(min_length=1, description="Grasp candidates, tried in order (4.5).")
     sim: SimTruth
 
@@ -107,7 +137,7 @@ class ObjectConfig(StrictModel):
         return com
 
     @model_validator(mode="after")
-    def _true_com_inside(self) -> "ObjectConfig":
+    def _true_com_inside(self) -> ObjectConfig:
         if not self.geometry.contains(self.sim.com):
             raise ValueError(f"sim.com {self.sim.com} lies outside the product geometry")
         return self
@@ -117,4 +147,6 @@ class ObjectConfig(StrictModel):
         for g in self.grasps:
             if g.name == name:
                 return g
-        raise KeyError(f"product {self.name!r} has no grasp {name!r}; grasps: {[g.name for g in self.grasps]}")
+        raise KeyError(
+            f"product {self.name!r} has no grasp {name!r}; grasps: {[g.name for g in self.grasps]}"
+        )

@@ -6,7 +6,7 @@ from typing import Any, Literal
 
 from pydantic import Field
 
-from runner.config.types import unique_names, Name, StrictModel
+from runner.config.types import Name, StrictModel, unique_names
 
 
 class Stage(StrictModel):
@@ -14,7 +14,9 @@ class Stage(StrictModel):
 
     name: Name = Field(description="Stage name, unique in the pipeline; shown in reports.")
     skill: Name = Field(description="Registered skill name (see `shelfbot skills`).")
-    params: dict[str, Any] = Field(default_factory=dict, description="Skill parameters, checked against the skill.")
+    params: dict[str, Any] = Field(
+        default_factory=dict, description="Skill parameters, checked against the skill."
+    )
 
 
 class PipelineConfig(StrictModel):

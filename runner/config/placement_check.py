@@ -7,14 +7,24 @@ pick pose, sinks into a board, a panel, another fixture or a product already sta
 
 from __future__ import annotations
 
-from typing import Iterable, NamedTuple
+from collections.abc import Iterable
+from typing import NamedTuple
 
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigIssue
 from runner.config.fixture import Box
 from runner.config.object import ObjectConfig
-from runner.config.product_box import (CONTACT_ALLOWANCE, T_world_target, at_target, overlap_depth, placed_words,
-                                     product_box, product_size, stock_words, target_words)
+from runner.config.product_box import (
+    CONTACT_ALLOWANCE,
+    T_world_target,
+    at_target,
+    overlap_depth,
+    placed_words,
+    product_box,
+    product_size,
+    stock_words,
+    target_words,
+)
 from runner.config.task import Job, StockItem, TaskConfig
 from runner.config.yaml_source import DataPath, YamlSource
 
@@ -83,20 +93,33 @@ class PlacementCheck:
     def stock(self, i: int, item: StockItem) -> None:
         target = target_words(item)
         what = f"{_sized(self.products[item.product])} stocked {at_target(item)}"
-        self.claim(("stock", i), (item.fixture, item.layer, item.facing), target,
-                   _stock_claim(self.cell, self.products, i, item), what)
+        self.claim(
+            ("stock", i),
+            (item.fixture, item.layer, item.facing),
+            target,
+            _stock_claim(self.cell, self.products, i, item),
+            what,
+        )
 
     def job(self, i: int, job: Job) -> None:
         product = self.products[job.product]
         pick = product_box(f"pick/{product.name}", product, job.pick.matrix())
-        self.report(("jobs", i, "pick"), _inside(f"{_sized(product)} at its pick pose", pick, self.fixtures))
+        self.report(
+            ("jobs", i, "pick"), _inside(f"{_sized(product)} at its pick pose", pick, self.fixtures)
+        )
         t = job.place
-        self.claim(("jobs", i, "place"), (t.fixture, t.layer, t.facing), target_words(t),
-                   _job_claim(self.cell, self.products, i, job), f"{_sized(product)} placed {at_target(t)}")
+        self.claim(
+            ("jobs", i, "place"),
+            (t.fixture, t.layer, t.facing),
+            target_words(t),
+            _job_claim(self.cell, self.products, i, job),
+            f"{_sized(product)} placed {at_target(t)}",
+        )
 
 
-def check_placements(src: YamlSource, task: TaskConfig, cell: CellConfig,
-                     products: Products) -> list[ConfigIssue]:
+def check_placements(
+    src: YamlSource, task: TaskConfig, cell: CellConfig, products: Products
+) -> list[ConfigIssue]:
     """Every product must go into a free facing and stand clear of fixtures and other products."""
     check = PlacementCheck(src, cell, products)
     for i, item in enumerate(task.stock):

@@ -7,7 +7,7 @@ import numpy as np
 from runner.config.cell import CellConfig
 from runner.config.fixture import Box, Shelf
 from runner.config.object import BoxGeometry, ObjectConfig
-from runner.config.task import Job, StockItem, PlaceTarget
+from runner.config.task import Job, PlaceTarget, StockItem
 
 # Objects are placed this far above the board: the release drops them a hair, and the planner
 # does not have to thread a zero-clearance pocket [m].
@@ -41,7 +41,9 @@ def T_world_target(cell: CellConfig, target: PlaceTarget, product: ObjectConfig)
     c, s = np.cos(target.tilt), np.sin(target.tilt)
     tilt = np.eye(4)
     tilt[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-    tilt[2, 3] = product_size(product)[0] / 2 * abs(s) + PLACE_HOVER  # lowest edge just above the board
+    tilt[2, 3] = (
+        product_size(product)[0] / 2 * abs(s) + PLACE_HOVER
+    )  # lowest edge just above the board
     return T @ tilt
 
 
@@ -59,8 +61,10 @@ def at_target(target: PlaceTarget | StockItem) -> str:
 
 def stock_words(index: int, item: StockItem) -> str:
     """A stock item as a person names it."""
-    return (f"the stocked {item.product} (stock[{index}]) in facing {item.facing!r} of layer {item.layer!r} "
-            f"of shelf {item.fixture!r}")
+    return (
+        f"the stocked {item.product} (stock[{index}]) in facing {item.facing!r} of layer {item.layer!r} "
+        f"of shelf {item.fixture!r}"
+    )
 
 
 def placed_words(job: Job) -> str:

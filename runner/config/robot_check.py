@@ -16,12 +16,12 @@ from typing import NamedTuple
 
 import pinocchio as pin
 
+from runner.api.robot_spec import joint_positions
 from runner.config.captured_stderr import captured_stderr
 from runner.config.cell import CellConfig
 from runner.config.exceptions import ConfigIssue
 from runner.config.urdf_source import UrdfLink, UrdfSource, UrdfSyntaxError, read_urdf
 from runner.config.yaml_source import Position, YamlSource
-from runner.api.robot_spec import joint_positions
 from runner.robot import link_names
 
 URDF_FIELD = ("robot", "urdf")
@@ -31,7 +31,7 @@ class UrdfCheck(NamedTuple):
     """One URDF loaded as `run` loads it: its kinematic model, or why not."""
 
     model: pin.Model | None
-    problems: list[str]         # said at the cell's robot.urdf line
+    problems: list[str]  # said at the cell's robot.urdf line
     located: list[ConfigIssue]  # said at the URDF's own lines
 
 
@@ -44,8 +44,9 @@ def _did_you_mean(name: str, valid: list[str]) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def _reference_issue(source: UrdfSource, joint: str, role: str, ref: UrdfLink | None,
-                     at: Position) -> list[ConfigIssue]:
+def _reference_issue(
+    source: UrdfSource, joint: str, role: str, ref: UrdfLink | None, at: Position
+) -> list[ConfigIssue]:
     links = [link.name for link in source.links]
     if ref is None:
         return [source.issue(at, f"joint {joint}", f"has no <{role}> link")]
@@ -91,7 +92,9 @@ def _load(path: Path) -> UrdfCheck:
             return UrdfCheck(model, [], [])
         except (ValueError, RuntimeError) as exc:
             error = exc
-    return UrdfCheck(None, [f"Pinocchio cannot load {path.name}: {_parser_reason(said, error)}"], [])
+    return UrdfCheck(
+        None, [f"Pinocchio cannot load {path.name}: {_parser_reason(said, error)}"], []
+    )
 
 
 def check_urdf(path: Path) -> UrdfCheck:
@@ -99,20 +102,30 @@ def check_urdf(path: Path) -> UrdfCheck:
     try:
         source = read_urdf(path)
     except UrdfSyntaxError as exc:
-        return UrdfCheck(None, [f"{path.name} is not a URDF (see its errors)"],
-                         [ConfigIssue(path, exc.at.line, exc.at.col, "", str(exc))])
+        return UrdfCheck(
+            None,
+            [f"{path.name} is not a URDF (see its errors)"],
+            [ConfigIssue(path, exc.at.line, exc.at.col, "", str(exc))],
+        )
     located = structure_issues(source)
     if located:
         return UrdfCheck(None, [f"{path.name} does not load (see its errors)"], located)
     return _load(path)
 
 
-def _missing(src: YamlSource, key: str, names: list[str], valid: list[str], what: str,
-             urdf: Path) -> list[ConfigIssue]:
+def _missing(
+    src: YamlSource, key: str, names: list[str], valid: list[str], what: str, urdf: Path
+) -> list[ConfigIssue]:
     """An issue at robot.<key>[i] for each name that is not one of `valid`."""
-    return [src.issue(("robot", key, i), f"{what} {name!r} is not in {urdf.name}"
-                                         f"{_did_you_mean(name, valid)}; {what}s: {_listing(valid)}")
-            for i, name in enumerate(names) if name not in valid]
+    return [
+        src.issue(
+            ("robot", key, i),
+            f"{what} {name!r} is not in {urdf.name}"
+            f"{_did_you_mean(name, valid)}; {what}s: {_listing(valid)}",
+        )
+        for i, name in enumerate(names)
+        if name not in valid
+    ]
 
 
 def _joint_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
@@ -121,18 +134,26 @@ def _joint_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[C
     for key in ("arm_joints", "finger_joints"):
         names = getattr(cell.robot, key)
         issues += _missing(src, key, names, joints, "joint", urdf)
-        issues += [src.issue(("robot", key, i), f"joint {name!r} of {urdf.name} has more than one "
-                                                "coordinate; the engine drives one-coordinate joints "
-                                                "(revolute arm joints, prismatic fingers)")
-                   for i, name in enumerate(names)
-                   if name in joints and model.joints[model.getJointId(name)].nq != 1]
+        issues += [
+            src.issue(
+                ("robot", key, i),
+                f"joint {name!r} of {urdf.name} has more than one "
+                "coordinate; the engine drives one-coordinate joints "
+                "(revolute arm joints, prismatic fingers)",
+            )
+            for i, name in enumerate(names)
+            if name in joints and model.joints[model.getJointId(name)].nq != 1
+        ]
     return issues
 
 
 def _link_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
     links, urdf = link_names(model), Path(cell.robot.urdf)
-    return [issue for key in ("hand_links", "pad_links")
-            for issue in _missing(src, key, getattr(cell.robot, key), links, "link", urdf)]
+    return [
+        issue
+        for key in ("hand_links", "pad_links")
+        for issue in _missing(src, key, getattr(cell.robot, key), links, "link", urdf)
+    ]
 
 
 def _frame_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
@@ -140,28 +161,43 @@ def _frame_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[C
     for key in ("grasp_frame", "camera_frame"):
         name = getattr(cell.robot, key)
         if not model.existFrame(name):
-            message = (f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
-                       f"links: {_listing(link_names(model))}")
+            message = (
+                f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
+                f"links: {_listing(link_names(model))}"
+            )
             issues.append(src.issue(("robot", key), message))
     return issues
 
 
 def _length_issues(src: YamlSource, cell: CellConfig) -> list[ConfigIssue]:
     arm = cell.robot.arm_joints
-    return [src.issue(("robot", key), f"has {len(values)} values but the cell's arm_joints name "
-                                      f"{len(arm)} arm joints ({', '.join(arm)})")
-            for key, values in (("home", cell.robot.home), ("acceleration_limits",
-                                                             cell.robot.acceleration_limits))
-            if len(values) != len(arm)]
+    return [
+        src.issue(
+            ("robot", key),
+            f"has {len(values)} values but the cell's arm_joints name "
+            f"{len(arm)} arm joints ({', '.join(arm)})",
+        )
+        for key, values in (
+            ("home", cell.robot.home),
+            ("acceleration_limits", cell.robot.acceleration_limits),
+        )
+        if len(values) != len(arm)
+    ]
 
 
 def _home_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[ConfigIssue]:
     arm = tuple(cell.robot.arm_joints)
     index = joint_positions(model, arm)
-    limits = enumerate(zip(arm, cell.robot.home, model.lowerPositionLimit[index],
-                           model.upperPositionLimit[index]))
-    return [src.issue(("robot", "home", i), f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad")
-            for i, (name, q, lo, hi) in limits if not lo <= q <= hi]
+    limits = enumerate(
+        zip(arm, cell.robot.home, model.lowerPositionLimit[index], model.upperPositionLimit[index])
+    )
+    return [
+        src.issue(
+            ("robot", "home", i), f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad"
+        )
+        for i, (name, q, lo, hi) in limits
+        if not lo <= q <= hi
+    ]
 
 
 def robot_issues(src: YamlSource, cell: CellConfig, urdf: UrdfCheck) -> list[ConfigIssue]:
@@ -169,8 +205,11 @@ def robot_issues(src: YamlSource, cell: CellConfig, urdf: UrdfCheck) -> list[Con
     issues = [src.issue(URDF_FIELD, problem) for problem in urdf.problems] + urdf.located
     if urdf.model is None:
         return issues
-    names = (_joint_issues(src, cell, urdf.model) + _link_issues(src, cell, urdf.model)
-             + _frame_issues(src, cell, urdf.model))
+    names = (
+        _joint_issues(src, cell, urdf.model)
+        + _link_issues(src, cell, urdf.model)
+        + _frame_issues(src, cell, urdf.model)
+    )
     lengths = _length_issues(src, cell)
     if names or lengths:
         return issues + names + lengths

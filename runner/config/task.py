@@ -7,14 +7,33 @@ from typing import Literal
 from pydantic import Field
 
 from runner.config.file_ref import FileRef, FolderRef
-from runner.config.types import unique_names, Name, NonNegativeFloat, Pose, PositiveFloat, StrictModel
+from runner.config.types import (
+    Name,
+    NonNegativeFloat,
+    Pose,
+    PositiveFloat,
+    StrictModel,
+    unique_names,
+)
 
 # The geometric planners of the OMPL 2 Python bindings a task may name: the one list, which
 # runner.planning.motion_planner instantiates by name (ompl.geometric.<name>). Not PRM, PRMstar:
 # with the Python termination condition their solve() never returns, idle (they grow the
 # roadmap in a second thread; seen as a deadlock that even time_limit cannot end).
-PLANNERS = ("RRTConnect", "RRT", "RRTstar", "InformedRRTstar", "SORRTstar", "AORRTC",
-            "KPIECE1", "BKPIECE1", "LBKPIECE1", "FMT", "BFMT", "BITstar")
+PLANNERS = (
+    "RRTConnect",
+    "RRT",
+    "RRTstar",
+    "InformedRRTstar",
+    "SORRTstar",
+    "AORRTC",
+    "KPIECE1",
+    "BKPIECE1",
+    "LBKPIECE1",
+    "FMT",
+    "BFMT",
+    "BITstar",
+)
 
 
 class ClearanceConfig(StrictModel):
@@ -29,7 +48,9 @@ class ClearanceConfig(StrictModel):
     """
 
     held_object: NonNegativeFloat = Field(default=0.01, description="Held product to fixtures [m].")
-    robot: NonNegativeFloat = Field(default=0.01, description="Robot links to fixtures and products [m].")
+    robot: NonNegativeFloat = Field(
+        default=0.01, description="Robot links to fixtures and products [m]."
+    )
 
 
 class PoseUncertainty(StrictModel):
@@ -42,9 +63,12 @@ class PoseUncertainty(StrictModel):
     """
 
     xy: NonNegativeFloat = Field(default=0.01, description="Spread in x and y, each way [m].")
-    yaw: NonNegativeFloat = Field(default=0.087, le=0.8, description="Yaw spread about z, each way [rad].")
+    yaw: NonNegativeFloat = Field(
+        default=0.087, le=0.8, description="Yaw spread about z, each way [rad]."
+    )
     joint_margin: NonNegativeFloat = Field(
-        default=0.02, le=0.5, description="Distance to the joint limits kept over the spread [rad].")
+        default=0.02, le=0.5, description="Distance to the joint limits kept over the spread [rad]."
+    )
 
 
 class PlannerConfig(StrictModel):
@@ -56,27 +80,50 @@ class PlannerConfig(StrictModel):
     """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
-    iterations: int = Field(default=2000, ge=1, description="Planner iterations per request: the reproducible "
-                                                            "search budget (same seed, same plan).")
-    time_limit: PositiveFloat = Field(default=30.0, description="Wall-clock guard per request against a hung "
-                                                                "search [s]; reaching it is load-dependent.")
-    clearance: ClearanceConfig = Field(default_factory=ClearanceConfig,
-                                       description="Clearance on the transfer moves R1, R4.")
+    iterations: int = Field(
+        default=2000,
+        ge=1,
+        description="Planner iterations per request: the reproducible "
+        "search budget (same seed, same plan).",
+    )
+    time_limit: PositiveFloat = Field(
+        default=30.0,
+        description="Wall-clock guard per request against a hung "
+        "search [s]; reaching it is load-dependent.",
+    )
+    clearance: ClearanceConfig = Field(
+        default_factory=ClearanceConfig, description="Clearance on the transfer moves R1, R4."
+    )
     attempts: int = Field(default=2, ge=1, description="Attempts per request before it fails.")
     selection: Literal["first_feasible", "shortest", "fastest"] = Field(
-        default="first_feasible", description="Which grasp's plan is chosen (4.3: the first feasible).")
-    workers: int = Field(default=1, ge=1, description="Worker processes planning grasp candidates in parallel.")
-    seed: int = Field(default=0, ge=0, description="Seed of every random choice (IK restarts, sampling).")
-    lift_height: PositiveFloat = Field(default=0.10, description="Lift above the pick pose (T_l, 4.3) [m].")
-    preplace_offset: PositiveFloat = Field(default=0.08, description="Pre-place back-off out of the facing [m].")
-    preplace_rise: NonNegativeFloat = Field(default=0.02, description="Pre-place height above the place pose [m].")
+        default="first_feasible",
+        description="Which grasp's plan is chosen (4.3: the first feasible).",
+    )
+    workers: int = Field(
+        default=1, ge=1, description="Worker processes planning grasp candidates in parallel."
+    )
+    seed: int = Field(
+        default=0, ge=0, description="Seed of every random choice (IK restarts, sampling)."
+    )
+    lift_height: PositiveFloat = Field(
+        default=0.10, description="Lift above the pick pose (T_l, 4.3) [m]."
+    )
+    preplace_offset: PositiveFloat = Field(
+        default=0.08, description="Pre-place back-off out of the facing [m]."
+    )
+    preplace_rise: NonNegativeFloat = Field(
+        default=0.02, description="Pre-place height above the place pose [m]."
+    )
     pose_uncertainty: PoseUncertainty = Field(
         default_factory=PoseUncertainty,
         description="Spread of the true product pose around its rough pick pose that the approach "
-                    "and the lift must hold up to, with joint margin.")
+        "and the lift must hold up to, with joint margin.",
+    )
     pivot_speed: PositiveFloat | None = Field(
-        default=None, description="Virtual-joint speed limit of a gripper pivot [rad/s], capped by the robot's "
-                                  "(runner.robot.PIVOT_SPEED); unset: the robot's.")
+        default=None,
+        description="Virtual-joint speed limit of a gripper pivot [rad/s], capped by the robot's "
+        "(runner.robot.PIVOT_SPEED); unset: the robot's.",
+    )
 
 
 class PlaceTarget(StrictModel):
@@ -84,8 +131,12 @@ class PlaceTarget(StrictModel):
 
     fixture: Name = Field(description="Fixture name in the cell.")
     layer: Name | None = Field(default=None, description="Shelf layer; required for shelves.")
-    facing: Name | None = Field(default=None, description="Facing of the layer; required for shelves.")
-    tilt: float = Field(default=0.0, ge=-1.6, le=1.6, description="Place tilt about the grasp axis [rad] (4.4.3).")
+    facing: Name | None = Field(
+        default=None, description="Facing of the layer; required for shelves."
+    )
+    tilt: float = Field(
+        default=0.0, ge=-1.6, le=1.6, description="Place tilt about the grasp axis [rad] (4.4.3)."
+    )
 
 
 class Job(StrictModel):
@@ -93,11 +144,15 @@ class Job(StrictModel):
 
     name: Name = Field(description="Job name, unique in the task.")
     product: Name = Field(description="Product name from the library.")
-    pick: Pose = Field(description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b).")
+    pick: Pose = Field(
+        description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b)."
+    )
     place: PlaceTarget
     sim_offset: Pose | None = Field(
-        default=None, description="Simulator only: where the product really stands, T_rough_true, relative to "
-                                  "the rough pick pose (what visual servoing has to find).")
+        default=None,
+        description="Simulator only: where the product really stands, T_rough_true, relative to "
+        "the rough pick pose (what visual servoing has to find).",
+    )
 
 
 class StockItem(StrictModel):
@@ -116,9 +171,13 @@ class TaskConfig(StrictModel):
     name: Name = Field(description="Task name.")
     cell: FileRef = Field(description="Cell YAML, relative to this file.")
     pipeline: FileRef = Field(description="Pipeline YAML, relative to this file.")
-    products: list[FolderRef] = Field(min_length=1, description="Product YAML files or folders of them.")
+    products: list[FolderRef] = Field(
+        min_length=1, description="Product YAML files or folders of them."
+    )
     planner: PlannerConfig = Field(default_factory=PlannerConfig)
-    stock: list[StockItem] = Field(default_factory=list, description="Products already on the shelves.")
+    stock: list[StockItem] = Field(
+        default_factory=list, description="Products already on the shelves."
+    )
     jobs: list[Job] = Field(min_length=1, description="Jobs, executed in order.")
 
     _unique_jobs = unique_names("jobs", "job")

@@ -15,37 +15,62 @@ from runner.config.yaml_source import DataPath, YamlSource
 Library = dict[str, tuple[Path, ObjectConfig]]
 
 
-def _product_issue(src: YamlSource, path: DataPath, name: str, library: Library) -> list[ConfigIssue]:
+def _product_issue(
+    src: YamlSource, path: DataPath, name: str, library: Library
+) -> list[ConfigIssue]:
     if name in library:
         return []
     valid = ", ".join(sorted(library)) or "(the library is empty)"
     return [src.issue(path, f"unknown product {name!r}; products: {valid}")]
 
 
-def _target_issues(src: YamlSource, path: DataPath, cell: CellConfig, fixture: str,
-                   layer: str | None, facing: str | None) -> list[ConfigIssue]:
+def _target_issues(
+    src: YamlSource,
+    path: DataPath,
+    cell: CellConfig,
+    fixture: str,
+    layer: str | None,
+    facing: str | None,
+) -> list[ConfigIssue]:
     names = [f.name for f in cell.fixtures]
     if fixture not in names:
-        return [src.issue(path + ("fixture",), f"unknown fixture {fixture!r}; fixtures: {', '.join(names)}")]
+        return [
+            src.issue(
+                path + ("fixture",), f"unknown fixture {fixture!r}; fixtures: {', '.join(names)}"
+            )
+        ]
     target = cell.fixture(fixture)
     if not isinstance(target, Shelf):
         if layer is not None or facing is not None:
-            return [src.issue(path + ("layer" if layer else "facing",),
-                              f"fixture {fixture!r} is a {target.type}; only shelves have layers and facings")]
+            return [
+                src.issue(
+                    path + ("layer" if layer else "facing",),
+                    f"fixture {fixture!r} is a {target.type}; only shelves have layers and facings",
+                )
+            ]
         return []
     layers = [each.name for each in target.layers]
     if layer not in layers:
         what = "missing layer" if layer is None else f"unknown layer {layer!r}"
-        return [src.issue(path + ("layer",), f"{what} of shelf {fixture!r}; layers: {', '.join(layers)}")]
+        return [
+            src.issue(
+                path + ("layer",), f"{what} of shelf {fixture!r}; layers: {', '.join(layers)}"
+            )
+        ]
     facings = target.layer(layer).facings
     if facing not in facings:
         what = "missing facing" if facing is None else f"unknown facing {facing!r}"
-        return [src.issue(path + ("facing",), f"{what} of layer {layer!r}; facings: {', '.join(facings)}")]
+        return [
+            src.issue(
+                path + ("facing",), f"{what} of layer {layer!r}; facings: {', '.join(facings)}"
+            )
+        ]
     return []
 
 
-def check_task_refs(src: YamlSource, task: TaskConfig, cell: CellConfig | None,
-                    library: Library) -> list[ConfigIssue]:
+def check_task_refs(
+    src: YamlSource, task: TaskConfig, cell: CellConfig | None, library: Library
+) -> list[ConfigIssue]:
     """Every job's and stock item's product and target must exist, and every placement be free."""
     issues: list[ConfigIssue] = []
     for i, job in enumerate(task.jobs):

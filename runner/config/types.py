@@ -26,22 +26,32 @@ Name = Annotated[str, Field(min_length=1, pattern=r"^[A-Za-z0-9_.\-]+$")]
 
 def rpy_to_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
     """Rotation R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention. Shape (3, 3)."""
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch),
-                              math.sin(pitch), math.cos(yaw), math.sin(yaw))
-    return np.array([
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ])
+    cr, sr, cp, sp, cy, sy = (
+        math.cos(roll),
+        math.sin(roll),
+        math.cos(pitch),
+        math.sin(pitch),
+        math.cos(yaw),
+        math.sin(yaw),
+    )
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
 
 
 def quat_to_matrix(w: float, x: float, y: float, z: float) -> np.ndarray:
     """Rotation matrix of a unit quaternion given scalar-first. Shape (3, 3)."""
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 class Pose(StrictModel):
@@ -52,13 +62,15 @@ class Pose(StrictModel):
     quat: Vec4 | None = Field(default=None, description="Unit quaternion [w, x, y, z].")
 
     @model_validator(mode="after")
-    def _one_rotation(self) -> "Pose":
+    def _one_rotation(self) -> Pose:
         if self.rpy is not None and self.quat is not None:
             raise ValueError("give either rpy or quat, not both")
         if self.quat is not None:
             norm = math.sqrt(sum(q * q for q in self.quat))
             if abs(norm - 1.0) > QUAT_NORM_TOLERANCE:
-                raise ValueError(f"quat must be a unit quaternion [w, x, y, z]; its norm is {norm:.4g}")
+                raise ValueError(
+                    f"quat must be a unit quaternion [w, x, y, z]; its norm is {norm:.4g}"
+                )
         return self
 
     def rotation(self) -> np.ndarray:
@@ -81,7 +93,6 @@ def require_unique(names: list[str], what: str) -> None:
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:
         raise ValueError(f"{what} names must be unique; repeated: {', '.join(repeated)}")
-
 
 
 def unique_names(field: str, what: str) -> Any:

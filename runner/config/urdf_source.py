@@ -68,13 +68,22 @@ class _Reader:
     def start(self, tag: str, attrs: dict[str, str]) -> None:
         self.depth += 1
         if self.depth == 1 and tag != "robot":
-            raise UrdfSyntaxError(self.path, self.here(), f"root element is <{tag}>, expected <robot>")
+            raise UrdfSyntaxError(
+                self.path, self.here(), f"root element is <{tag}>, expected <robot>"
+            )
         if self.depth == 2 and tag == "link":
             self.links.append(UrdfLink(attrs.get("name", ""), self.here()))
         elif self.depth == 2 and tag == "joint":
             self.in_joint = True
-            self.joints.append({"name": attrs.get("name", ""), "type": attrs.get("type", ""),
-                                "at": self.here(), "parent": None, "child": None})
+            self.joints.append(
+                {
+                    "name": attrs.get("name", ""),
+                    "type": attrs.get("type", ""),
+                    "at": self.here(),
+                    "parent": None,
+                    "child": None,
+                }
+            )
         elif self.depth == 3 and tag in ("parent", "child") and self.in_joint:
             self.joints[-1][tag] = UrdfLink(attrs.get("link", ""), self.here())
 
@@ -98,5 +107,7 @@ def read_urdf(path: Path) -> UrdfSource:
         message = expat.errors.messages[exc.code]
         at = Position(exc.lineno, exc.offset + 1)
         raise UrdfSyntaxError(path, at, f"not well-formed XML: {message}") from None
-    joints = [UrdfJoint(j["name"], j["type"], j["at"], j["parent"], j["child"]) for j in reader.joints]
+    joints = [
+        UrdfJoint(j["name"], j["type"], j["at"], j["parent"], j["child"]) for j in reader.joints
+    ]
     return UrdfSource(path, reader.links, joints)

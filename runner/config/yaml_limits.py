@@ -40,8 +40,9 @@ class YamlLimits:
         message = f"more than the limit of {self.max_nodes} nodes, counting every alias expansion"
         return self._error("max_nodes", file, at, field, message)
 
-    def _error(self, limit: str, file: Path, at: Position, field: str,
-               message: str) -> YamlLimitError:
+    def _error(
+        self, limit: str, file: Path, at: Position, field: str, message: str
+    ) -> YamlLimitError:
         option = "--max-yaml-" + limit.removeprefix("max_")  # the CLI option that raises it
         issue = ConfigIssue(file, at.line, at.col, field, f"{message} ({option})")
         return YamlLimitError(issue, limit, getattr(self, limit))

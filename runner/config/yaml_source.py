@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator, NamedTuple
+from typing import Any, NamedTuple
 
 import yaml
 
@@ -43,7 +44,9 @@ class YamlSource(NamedTuple):
     def path_at(self, position: Position) -> DataPath:
         """The deepest data path whose value or key is written at `position`; () if none."""
         # A block mapping starts where its first key does: the key is the likelier subject.
-        written = [p for table in (self.values, self.keys) for p, at in table.items() if at == position]
+        written = [
+            p for table in (self.values, self.keys) for p, at in table.items() if at == position
+        ]
         return max(written, key=len, default=())
 
 
@@ -79,8 +82,10 @@ class _Walk:
         self.ancestors.add(id(node))
         for i, part, child in self._children(node, path):
             use = self.loader.aliases.get((id(node), i))
-            here = _Written(Position(use.line, use.col) if use else mark_position(child.start_mark),
-                            path + (part,))
+            here = _Written(
+                Position(use.line, use.col) if use else mark_position(child.start_mark),
+                path + (part,),
+            )
             if id(child) in self.ancestors:
                 raise self._self_reference(here, use.anchor if use else "")
             self._count(len(here.path), via or here, 2 if isinstance(node, yaml.MappingNode) else 1)
@@ -104,7 +109,9 @@ class _Walk:
         """Record where the key under `path` is written, noting it if `seen` already."""
         key, at = key_node.value, mark_position(key_node.start_mark)
         if key in seen:
-            issue = ConfigIssue(self.src.path, *at, format_path(path + (key,)), f"duplicate key {key!r}")
+            issue = ConfigIssue(
+                self.src.path, *at, format_path(path + (key,)), f"duplicate key {key!r}"
+            )
             self.src.duplicates.append(issue)
         seen.add(key)
         self.src.keys[path + (key,)] = at

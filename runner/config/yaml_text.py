@@ -60,8 +60,10 @@ def _unprintable(path: Path, text: str, index: int, limits: YamlLimits) -> Confi
     code = ord(text[index])
     kind = "control character" if unicodedata.category(text[index]) == "Cc" else "character"
     escape = f"\\x{code:02X}" if code <= 0xFF else f"\\u{code:04X}"
-    message = (f"{kind} U+{code:04X} is not allowed in YAML; remove it or write it as "
-               f'"{escape}" inside double quotes')
+    message = (
+        f"{kind} U+{code:04X} is not allowed in YAML; remove it or write it as "
+        f'"{escape}" inside double quotes'
+    )
     return _located(path, text, index, message, limits)
 
 
@@ -86,8 +88,14 @@ def _field_at(path: Path, text: str, index: int, limits: YamlLimits) -> str:
 def _path_to(node: yaml.Node, index: int, max_depth: int) -> DataPath:
     path: DataPath = ()
     for _ in range(max_depth):  # an alias may lead back to an ancestor: never loop forever
-        inner = next(((part, child) for part, child in _parts(node)
-                      if child is not node and _spans(child, index)), None)
+        inner = next(
+            (
+                (part, child)
+                for part, child in _parts(node)
+                if child is not node and _spans(child, index)
+            ),
+            None,
+        )
         if inner is None:
             break
         path, node = path + (inner[0],), inner[1]

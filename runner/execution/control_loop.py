@@ -9,7 +9,7 @@ collision world every few samples.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -34,7 +34,9 @@ FREE_PERIOD = 0.004
 class ControlLoop:
     """Owns the commanded state, the controller slot and the trace of one job."""
 
-    def __init__(self, backend: Backend, robot: Robot, period: float, trace: ExecutionTrace) -> None:
+    def __init__(
+        self, backend: Backend, robot: Robot, period: float, trace: ExecutionTrace
+    ) -> None:
         self.backend, self.robot, self.tactile_period, self.trace = backend, robot, period, trace
         self.command = CommandState.at_rest(backend.joint_state().position)
         self.controller: GraspController | None = None
@@ -43,14 +45,20 @@ class ControlLoop:
         self.opening = 0.04  # finger opening [m] used for collision checks
         self.pivot = 0.0  # virtual joint angle [rad] of the held object for collision checks
         self.modality: int | None = None
-        self.watch: Callable[[float], None] | None = None  # called every WATCH_EVERY samples with the time
+        self.watch: Callable[[float], None] | None = (
+            None  # called every WATCH_EVERY samples with the time
+        )
         self._events_seen = len(backend.events())
         self._next_check = self._next_watch = backend.time()
 
     @property
     def period(self) -> float:
         """Time one step advances [s]: the tactile period while a grasp controller runs, else FREE_PERIOD."""
-        return self.tactile_period if self.controller is not None else max(FREE_PERIOD, self.tactile_period)
+        return (
+            self.tactile_period
+            if self.controller is not None
+            else max(FREE_PERIOD, self.tactile_period)
+        )
 
     # -- one sample -------------------------------------------------------------------------
     def step(self, reference: Reference | CommandState, period: float | None = None) -> None:
@@ -92,11 +100,13 @@ class ControlLoop:
     def _check_fault(self) -> None:
         fault = self.backend.fault()
         if fault is not None:
-            raise BackendFaultFailure(f"{fault.kind}: {fault.message}", fault.time, fault=fault.kind)
+            raise BackendFaultFailure(
+                f"{fault.kind}: {fault.message}", fault.time, fault=fault.kind
+            )
 
     def _check_events(self) -> None:
         events = self.backend.events()
-        new, self._events_seen = events[self._events_seen:], len(events)
+        new, self._events_seen = events[self._events_seen :], len(events)
         drop = next((e for e in new if e.kind == "drop"), None)
         if drop is not None and self.holding:
             raise dropped(drop, self.backend.time())
@@ -107,11 +117,17 @@ class ControlLoop:
         if self.world.in_collision(q):
             pairs = self.world.colliding_pairs(q)
             words = "; ".join(self.world.collisions(q))
-            raise CollisionFailure(f"commanded configuration collides: {words}", self.backend.time(),
-                                   pairs=[list(p) for p in pairs], q=self.command.q.tolist())
+            raise CollisionFailure(
+                f"commanded configuration collides: {words}",
+                self.backend.time(),
+                pairs=[list(p) for p in pairs],
+                q=self.command.q.tolist(),
+            )
 
     # -- motions ----------------------------------------------------------------------------
-    def follow(self, reference: Callable[[float], Reference | CommandState], duration: float) -> None:
+    def follow(
+        self, reference: Callable[[float], Reference | CommandState], duration: float
+    ) -> None:
         """Stream reference(τ) for τ from one period to `duration` [s] (the end included).
 
         The set-point for τ is sent at the start of the period ending at τ: a position interface
@@ -149,10 +165,17 @@ class ControlLoop:
     def resync(self) -> None:
         """Take the measured joint state as the command (after a stage streamed on its own)."""
         js = self.backend.joint_state()
-        self.command = CommandState(js.position.copy(), js.velocity.copy(), np.zeros_like(js.position))
+        self.command = CommandState(
+            js.position.copy(), js.velocity.copy(), np.zeros_like(js.position)
+        )
 
 
 def dropped(event: BackendEvent, seen: float) -> ObjectDroppedFailure:
     """The named failure of a drop event stamped by the backend, seen by the loop at `seen` [s] (backend clock)."""
-    return ObjectDroppedFailure(f"object dropped ({event.cause})", event.time, cause=event.cause,
-                                seen_time=seen, **event.data)
+    return ObjectDroppedFailure(
+        f"object dropped ({event.cause})",
+        event.time,
+        cause=event.cause,
+        seen_time=seen,
+        **event.data,
+    )

@@ -61,8 +61,7 @@ class PlacementFailure(JobFailure):
     """Where the product came to rest is not what was asked; `observation` is what the verdict read
     (runner.execution.placement_observation.PlacementObservation), its fields the failure's data."""
 
-    def __init__(self, message: str, time: float | None,
-                 observation: "PlacementObservation") -> None:
+    def __init__(self, message: str, time: float | None, observation: PlacementObservation) -> None:
         super().__init__(message, time, **observation.to_dict())
         self.observation = observation
 
@@ -92,8 +91,15 @@ class GraspFailure(JobFailure):
 
 
 FAILURE_KINDS: tuple[type[JobFailure], ...] = (
-    NoPlanFailure, ServoNotConvergedFailure, ObjectDroppedFailure, PivotNotHappenedFailure,
-    PlacedOffFacingFailure, PlacedTiltedFailure, CollisionFailure, GraspFailure)
+    NoPlanFailure,
+    ServoNotConvergedFailure,
+    ObjectDroppedFailure,
+    PivotNotHappenedFailure,
+    PlacedOffFacingFailure,
+    PlacedTiltedFailure,
+    CollisionFailure,
+    GraspFailure,
+)
 
 
 class MissingContextError(ExecutionError):
@@ -108,8 +114,10 @@ class NotExecutableError(ExecutionError):
     """A pipeline stage names a skill that does not play the stage role (runner.api.StageSkill)."""
 
     def __init__(self, skill: str, executable: list[str]) -> None:
-        super().__init__(f"skill {skill!r} cannot be executed as a stage (not a stage skill); stage skills: "
-                         f"{', '.join(sorted(executable))}")
+        super().__init__(
+            f"skill {skill!r} cannot be executed as a stage (not a stage skill); stage skills: "
+            f"{', '.join(sorted(executable))}"
+        )
         self.skill = skill
         self.executable = sorted(executable)
 
@@ -127,8 +135,10 @@ class PlanStartError(ExecutionError):
     """A planned request is played from a configuration it does not start at (a pipeline error)."""
 
     def __init__(self, request: str, gap: float) -> None:
-        super().__init__(f"{request} starts {gap:.3f} rad away from the commanded configuration; "
-                         "reach it with a `reconnect` stage first")
+        super().__init__(
+            f"{request} starts {gap:.3f} rad away from the commanded configuration; "
+            "reach it with a `reconnect` stage first"
+        )
         self.request, self.gap = request, gap
 
 
@@ -136,5 +146,7 @@ class HomingError(ExecutionError):
     """The arm did not settle at home between jobs (the next job's R1 starts there)."""
 
     def __init__(self, gap: float, q_home) -> None:
-        super().__init__(f"the arm stayed {gap:.3f} rad from its home set-point {list(map(float, q_home))}")
+        super().__init__(
+            f"the arm stayed {gap:.3f} rad from its home set-point {list(map(float, q_home))}"
+        )
         self.gap = gap

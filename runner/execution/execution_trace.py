@@ -36,7 +36,9 @@ class ExecutionTrace:
     grasp: list[GraspSample] = field(default_factory=list)
     stages: list[StageSpan] = field(default_factory=list)
     images: list[tuple[float, np.ndarray]] = field(default_factory=list)
-    objects: list[tuple[float, str, np.ndarray, np.ndarray]] = field(default_factory=list)  # t, name, T, size
+    objects: list[tuple[float, str, np.ndarray, np.ndarray]] = field(
+        default_factory=list
+    )  # t, name, T, size
 
     def add(self, t: float, q_cmd: np.ndarray, q_meas: np.ndarray, pivot: float) -> None:
         """One sample of the arm."""
@@ -51,7 +53,9 @@ class ExecutionTrace:
         self.grasp_t.append(t)
         self.grasp.append(sample)
 
-    def signal(self, name: str, start: float = -np.inf, end: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
+    def signal(
+        self, name: str, start: float = -np.inf, end: float = np.inf
+    ) -> tuple[np.ndarray, np.ndarray]:
         """(t, values) of one grasp signal (a GraspSample field) within [start, end] [s]."""
         t = np.asarray(self.grasp_t)
         column = GRASP_SIGNALS.index(name)

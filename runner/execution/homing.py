@@ -13,8 +13,14 @@ from runner.world import World
 AT_HOME = 1e-3  # [rad]
 
 
-def home_segment(robot: Robot, world: World, q_from: np.ndarray, q_home: np.ndarray, opening: float,
-                 settings: PlannerSettings) -> Segment | None:
+def home_segment(
+    robot: Robot,
+    world: World,
+    q_from: np.ndarray,
+    q_home: np.ndarray,
+    opening: float,
+    settings: PlannerSettings,
+) -> Segment | None:
     """A planned, timed, collision-checked path q_from -> q_home (None when already there)."""
     if float(np.abs(np.asarray(q_from) - q_home).max()) < AT_HOME:
         return None
@@ -23,4 +29,6 @@ def home_segment(robot: Robot, world: World, q_from: np.ndarray, q_home: np.ndar
     arm = robot.index.arm
     path = planner.plan_path(start, [goal], arm)
     timed = planner.timed(path, planner.validity(start, arm))
-    return constant_segment("home", timed.t, timed.q, np.zeros(len(timed.t)), SLIPPING_AVOIDANCE, 0.0)
+    return constant_segment(
+        "home", timed.t, timed.q, np.zeros(len(timed.t)), SLIPPING_AVOIDANCE, 0.0
+    )

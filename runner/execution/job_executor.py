@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from typing import Callable, Mapping
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
 from runner.api.backend import Backend
 from runner.api.exceptions import BackendError, StageResultError
-from runner.api.skill import StageResult, StageSkill
 from runner.api.ground_truth import ground_truth_of
+from runner.api.skill import StageResult, StageSkill
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
@@ -34,7 +34,13 @@ from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
 from runner.execution.stage_context import JobStageContext
 from runner.interruption import signal_name
-from runner.planning.cell_scene import APPROACH_MARGIN, T_base_world, finger_opening, held_object, resting_box
+from runner.planning.cell_scene import (
+    APPROACH_MARGIN,
+    T_base_world,
+    finger_opening,
+    held_object,
+    resting_box,
+)
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.task_plan import JobPlan
 from runner.registry import SkillInfo, SkillRegistry
@@ -58,9 +64,15 @@ def checked(held: HeldObject) -> HeldObject:
 class JobExecutor:
     """Runs the pipeline of a task for each of its planned jobs on one backend."""
 
-    def __init__(self, backend: Backend, robot: Robot, loaded: LoadedTask, registry: SkillRegistry,
-                 progress: Callable[[str], None] = lambda _: None,
-                 stage_product: Callable[[Backend, object], None] = lambda backend, job: None) -> None:
+    def __init__(
+        self,
+        backend: Backend,
+        robot: Robot,
+        loaded: LoadedTask,
+        registry: SkillRegistry,
+        progress: Callable[[str], None] = lambda _: None,
+        stage_product: Callable[[Backend, object], None] = lambda backend, job: None,
+    ) -> None:
         self.backend, self.robot, self.loaded, self.registry = backend, robot, loaded, registry
         self.stage_product = stage_product  # puts the job's product into a simulated scene
         self.progress = progress
@@ -83,14 +95,35 @@ class JobExecutor:
         grasp = product.grasp(plan.chosen_grasp)
         held = held_object(product, grasp)
         T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
-        opening = min(finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN, loaded.cell.gripper.max_width / 2)
+        opening = min(
+            finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN,
+            loaded.cell.gripper.max_width / 2,
+        )
         resting = resting_box(product, T_base_object)
-        worlds = {"free": World(robot, [*obstacles, resting]), "holding": World(robot, obstacles, checked(held)),
-                  "placed": World(robot, obstacles)}
+        worlds = {
+            "free": World(robot, [*obstacles, resting]),
+            "holding": World(robot, obstacles, checked(held)),
+            "placed": World(robot, obstacles),
+        }
         loop = ControlLoop(self.backend, robot, self.period, trace)
         loop.watch = lambda t: trace.objects.extend(product_poses(self.backend, t))
-        return JobStageContext(self.backend, robot, loaded.cell, loaded.task, job, product, grasp, plan.chosen, loop,
-                            trace, held, worlds, T_base_object, opening, list(obstacles))
+        return JobStageContext(
+            self.backend,
+            robot,
+            loaded.cell,
+            loaded.task,
+            job,
+            product,
+            grasp,
+            plan.chosen,
+            loop,
+            trace,
+            held,
+            worlds,
+            T_base_object,
+            opening,
+            list(obstacles),
+        )
 
     def run(self, plan: JobPlan, obstacles: list) -> tuple[JobOutcome, ExecutionTrace]:
         """Execute one planned job; never raises for a job failure (it is the outcome)."""
@@ -100,8 +133,10 @@ class JobExecutor:
         ctx = None
         try:
             if not plan.feasible:
-                raise NoPlanFailure("no grasp planned through: " + "; ".join(
-                    f"{a.grasp}: {a.failed_request} {a.reason}" for a in plan.attempts))
+                raise NoPlanFailure(
+                    "no grasp planned through: "
+                    + "; ".join(f"{a.grasp}: {a.failed_request} {a.reason}" for a in plan.attempts)
+                )
             ctx = self.context(plan, obstacles, trace)
             self.stage_product(self.backend, ctx.job)
             self.backend.command_gripper_velocity(OPEN_SPEED)
@@ -109,20 +144,30 @@ class JobExecutor:
             for stage in self.loaded.pipeline.stages:
                 self._run_stage(ctx, stage)
         except JobFailure as failure:
-            outcome.status, outcome.failure, outcome.message, outcome.time = FAILED, failure.kind, failure.message, failure.time
+            outcome.status, outcome.failure, outcome.message, outcome.time = (
+                FAILED,
+                failure.kind,
+                failure.message,
+                failure.time,
+            )
             outcome.details = failure.data
         except KeyboardInterrupt as interruption:
             name = signal_name(interruption)
             outcome.status, outcome.message = INTERRUPTED, f"interrupted by {name}"
             outcome.details = {"signal": name}
-        except ShelfbotError as error:  # a skill's own named error (e.g. the servo's) keeps its kind
+        except (
+            ShelfbotError
+        ) as error:  # a skill's own named error (e.g. the servo's) keeps its kind
             kind = getattr(error, "kind", None)
             outcome.status, outcome.message = FAILED, str(error)
             outcome.failure = kind if isinstance(kind, str) else "execution_error"
             outcome.time = self.backend.time()
         if outcome.status != SUCCESS:
             self._halt(outcome)
-        outcome.sim_time, outcome.wall_time = self.backend.time() - t0, time.perf_counter() - started
+        outcome.sim_time, outcome.wall_time = (
+            self.backend.time() - t0,
+            time.perf_counter() - started,
+        )
         outcome.stages = [vars(s).copy() for s in trace.stages]
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
         outcome.inspections = list(ctx.inspections) if ctx else []
@@ -170,24 +215,34 @@ class JobExecutor:
         """Keep a stage's metrics and its object-pose correction (visual servoing);
         StageResultError when the skill returned something else."""
         if not isinstance(result, StageResult):
-            raise StageResultError(f"stage {stage.name!r} ({stage.skill}) returned no StageResult",
-                                   type(result).__name__)
+            raise StageResultError(
+                f"stage {stage.name!r} ({stage.skill}) returned no StageResult",
+                type(result).__name__,
+            )
         T = result.T_base_object
         if T is not None:
-            ctx.add_metric("object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3])))
+            ctx.add_metric(
+                "object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3]))
+            )
             ctx.correct_object_pose(T)
         if result.metrics:
             ctx.metrics.setdefault("stages", {})[stage.name] = {
-                k: dict(v) if isinstance(v, Mapping) else v for k, v in result.metrics.items()}
+                k: dict(v) if isinstance(v, Mapping) else v for k, v in result.metrics.items()
+            }
         return result
 
     def go_home(self, ctx_opening: float, obstacles: list, trace: ExecutionTrace) -> None:
         """Open the fingers (letting go of anything still held) and return to home along a planned path."""
         self.backend.command_gripper_velocity(OPEN_SPEED)
         loop = ControlLoop(self.backend, self.robot, self.period, trace)
-        segment = home_segment(self.robot, World(self.robot, obstacles), loop.command.q,
-                               np.asarray(self.loaded.cell.robot.home, float), ctx_opening,
-                               PlannerSettings.from_config(self.loaded.task.planner))
+        segment = home_segment(
+            self.robot,
+            World(self.robot, obstacles),
+            loop.command.q,
+            np.asarray(self.loaded.cell.robot.home, float),
+            ctx_opening,
+            PlannerSettings.from_config(self.loaded.task.planner),
+        )
         if segment is not None:
             path = PlannedPath([segment])
             loop.follow(path, path.duration)

@@ -18,10 +18,14 @@ def grasp_metrics(trace: ExecutionTrace) -> dict:
     The backend's events carry no in-hand angle, and the runner does not read the simulator's.
     """
     _, f_n = trace.signal("f_n")
-    return {"max_f_n": _peak(f_n), "mean_f_n": float(np.mean(f_n)) if len(f_n) else None,
-            "max_estimated_slip_rate": _peak(trace.signal("omega_hat")[1]), "max_f_t": _peak(trace.signal("f_t")[1]),
-            "max_tau_n": _peak(trace.signal("tau_n")[1]),
-            "max_tracking_error": tracking_error(trace)}
+    return {
+        "max_f_n": _peak(f_n),
+        "mean_f_n": float(np.mean(f_n)) if len(f_n) else None,
+        "max_estimated_slip_rate": _peak(trace.signal("omega_hat")[1]),
+        "max_f_t": _peak(trace.signal("f_t")[1]),
+        "max_tau_n": _peak(trace.signal("tau_n")[1]),
+        "max_tracking_error": tracking_error(trace),
+    }
 
 
 def tracking_error(trace: ExecutionTrace) -> float | None:
@@ -37,6 +41,8 @@ def job_metrics(trace: ExecutionTrace, stage_metrics: dict) -> dict:
     pivots = stage_metrics.get("pivot", [])
     out["pivots"] = pivots
     out["max_pivot_angle_error"] = max((p["angle_error"] for p in pivots), default=None)
-    out["object_pose_correction"] = stage_metrics.get("object_pose_correction", [])  # [m], from servoing
+    out["object_pose_correction"] = stage_metrics.get(
+        "object_pose_correction", []
+    )  # [m], from servoing
     out["stages"] = stage_metrics.get("stages", {})
     return out

@@ -26,7 +26,9 @@ class JobOutcome:
     wall_time: float = 0.0  # [s]
     stages: list[dict] = field(default_factory=list)
     metrics: dict = field(default_factory=dict)
-    details: dict = field(default_factory=dict)  # the failure's data (drop cause, placement, colliding pairs)
+    details: dict = field(
+        default_factory=dict
+    )  # the failure's data (drop cause, placement, colliding pairs)
     inspections: list[Inspection] = field(default_factory=list)  # placement verdicts, truth beside
 
     @property
@@ -43,16 +45,28 @@ class JobOutcome:
         """One summary line for a person."""
         head = f"{self.job} ({self.product}, grasp {self.grasp or '-'}): "
         if self.success:
-            return head + f"success in {self.sim_time:.1f} s simulated ({self.wall_time:.1f} s wall)"
+            return (
+                head + f"success in {self.sim_time:.1f} s simulated ({self.wall_time:.1f} s wall)"
+            )
         at = f" at t = {self.time:.2f} s" if self.time is not None else ""
         kind = f" {self.failure}" if self.failure else ""
         return head + f"{self.status.upper()}{kind}{at}: {self.message}"
 
     def to_dict(self) -> dict:
         """JSON-ready."""
-        return {"job": self.job, "product": self.product, "grasp": self.grasp, "status": self.status,
-                "failure": self.failure, "message": self.message, "time": self.time, "sim_time": self.sim_time,
-                "wall_time": self.wall_time, "stages": self.stages, "metrics": self.metrics,
-                "details": self.details,
-                "inspections": [i.to_dict() for i in self.inspections],
-                "verdict_matches_truth": self.verdict_matches_truth}
+        return {
+            "job": self.job,
+            "product": self.product,
+            "grasp": self.grasp,
+            "status": self.status,
+            "failure": self.failure,
+            "message": self.message,
+            "time": self.time,
+            "sim_time": self.sim_time,
+            "wall_time": self.wall_time,
+            "stages": self.stages,
+            "metrics": self.metrics,
+            "details": self.details,
+            "inspections": [i.to_dict() for i in self.inspections],
+            "verdict_matches_truth": self.verdict_matches_truth,
+        }

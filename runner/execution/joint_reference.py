@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from bisect import bisect_right
-from typing import NamedTuple, Sequence
+from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 from scipy.interpolate import CubicSpline
@@ -19,7 +20,7 @@ class CommandState(NamedTuple):
     qdd: np.ndarray
 
     @staticmethod
-    def at_rest(q: np.ndarray) -> "CommandState":
+    def at_rest(q: np.ndarray) -> CommandState:
         """Standing still at q."""
         q = np.asarray(q, float)
         return CommandState(q.copy(), np.zeros_like(q), np.zeros_like(q))
@@ -45,7 +46,11 @@ def spline_state(spline: CubicSpline, t: float) -> CommandState:
     i = min(max(int(np.searchsorted(x, t, side="right")) - 1, 0), len(x) - 2)
     h = t - x[i]
     c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
-    return CommandState(((c0 * h + c1) * h + c2) * h + c3, (3.0 * c0 * h + 2.0 * c1) * h + c2, 6.0 * c0 * h + 2.0 * c1)
+    return CommandState(
+        ((c0 * h + c1) * h + c2) * h + c3,
+        (3.0 * c0 * h + 2.0 * c1) * h + c2,
+        6.0 * c0 * h + 2.0 * c1,
+    )
 
 
 class SegmentSpline:
@@ -99,4 +104,6 @@ class PlannedPath:
         """Reference at t [s] from the request start (held at the last sample afterwards)."""
         i = self.index(t)
         spline, local = self.splines[i], t - self.starts[i]
-        return Reference(spline.state(local), spline.modality(local), spline.pivot(local), spline.segment.kind)
+        return Reference(
+            spline.state(local), spline.modality(local), spline.pivot(local), spline.segment.kind
+        )

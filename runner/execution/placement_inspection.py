@@ -17,8 +17,15 @@ import numpy as np
 
 from runner.api.observations import RGBDImage
 from runner.config.fixture import Box
-from runner.execution.placement_observation import (HELD, UNSEEN, PlacementObservation, TargetArea,
-                                                     box_corners_world, not_resting, observed)
+from runner.execution.placement_observation import (
+    HELD,
+    UNSEEN,
+    PlacementObservation,
+    TargetArea,
+    box_corners_world,
+    not_resting,
+    observed,
+)
 
 STRIDE = 2  # every STRIDE-th pixel in each direction is lifted [px]
 OFF_FIXTURE = 0.005  # points this close to a fixture box are the fixture's [m]
@@ -68,9 +75,13 @@ def over_target(points: np.ndarray, area: TargetArea) -> np.ndarray:
     """The points (n, 3) above the target's part of the board, up to the product's largest size,
     and in front of it by as much (where a product fallen forward lies)."""
     local, reach = area.local(points), float(area.size.max())
-    inside = ((local[:, 0] >= area.x_back - 0.01) & (local[:, 0] <= area.x_front + reach)
-              & (np.abs(local[:, 1]) <= area.half_width + 0.005)
-              & (local[:, 2] >= ABOVE_BOARD) & (local[:, 2] <= reach + 0.03))
+    inside = (
+        (local[:, 0] >= area.x_back - 0.01)
+        & (local[:, 0] <= area.x_front + reach)
+        & (np.abs(local[:, 1]) <= area.half_width + 0.005)
+        & (local[:, 2] >= ABOVE_BOARD)
+        & (local[:, 2] <= reach + 0.03)
+    )
     return points[inside]
 
 
@@ -81,8 +92,13 @@ def fitted_plane(points: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     return vt[2], centroid, float(s[2] / np.sqrt(len(points)))
 
 
-def ransac_plane(points: np.ndarray, p_world_camera: np.ndarray, rng: np.random.Generator,
-                 iterations: int = RANSAC_ITERATIONS, threshold: float = RANSAC_THRESHOLD) -> Plane:
+def ransac_plane(
+    points: np.ndarray,
+    p_world_camera: np.ndarray,
+    rng: np.random.Generator,
+    iterations: int = RANSAC_ITERATIONS,
+    threshold: float = RANSAC_THRESHOLD,
+) -> Plane:
     """The plane most points (n, 3) lie within `threshold` [m] of, refined on its inliers."""
     sample = points[rng.choice(len(points), min(len(points), RANSAC_SAMPLE), replace=False)]
     best, best_count = None, -1
@@ -139,8 +155,11 @@ def side_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarr
     t_low, t_high = extent(face @ z)
     size = area.size
     height = t_low if t_high - t_low < size[2] - 0.01 else 0.5 * (t_low + t_high) - size[2] / 2
-    on_face = plane.point + (0.5 * (a_low + a_high) - plane.point @ across) * across \
+    on_face = (
+        plane.point
+        + (0.5 * (a_low + a_high) - plane.point @ across) * across
         + (height - plane.point @ z) * z
+    )
     return on_board(pose(x, z, on_face - n * size[k] / 2), area)
 
 
@@ -167,8 +186,9 @@ def lying_face_poses(face: np.ndarray, plane: Plane, area: TargetArea) -> list[n
     return [fallen_pose(face, n, unit(axis - (axis @ n) * n), centre, area) for axis in vt[:2]]
 
 
-def fallen_pose(face: np.ndarray, n: np.ndarray, z: np.ndarray, centre: np.ndarray,
-                area: TargetArea) -> np.ndarray:
+def fallen_pose(
+    face: np.ndarray, n: np.ndarray, z: np.ndarray, centre: np.ndarray, area: TargetArea
+) -> np.ndarray:
     """T_world_object (4, 4) of a product fallen on the face (points (n, 3), normal n (3,), centre
     (3,) [m]) with its z axis along ±z (3,): the way away from the target (it fell about its
     bottom edge), the origin at the face's bottom end (in view when the top is not)."""
@@ -184,8 +204,12 @@ def face_poses(face: np.ndarray, plane: Plane, area: TargetArea) -> list[np.ndar
     return lying_face_poses(face, plane, area)
 
 
-def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
-               threshold: float = RANSAC_THRESHOLD) -> int:
+def on_surface(
+    points: np.ndarray,
+    T_world_object: np.ndarray,
+    size: np.ndarray,
+    threshold: float = RANSAC_THRESHOLD,
+) -> int:
     """How many points (n, 3) lie within `threshold` [m] of the box's surface at T_world_object."""
     local = (points - T_world_object[:3, 3]) @ T_world_object[:3, :3] - [0.0, 0.0, size[2] / 2]
     q = np.abs(local) - size / 2
@@ -193,8 +217,9 @@ def on_surface(points: np.ndarray, T_world_object: np.ndarray, size: np.ndarray,
     return int(np.count_nonzero(np.abs(signed) <= threshold))
 
 
-def segments_crossing(start: np.ndarray, ends: np.ndarray, T_world_box: np.ndarray,
-                      half: np.ndarray) -> np.ndarray:
+def segments_crossing(
+    start: np.ndarray, ends: np.ndarray, T_world_box: np.ndarray, half: np.ndarray
+) -> np.ndarray:
     """Which segments start (3,) → ends (n, 3) [m] cross the box of half sizes `half` (3,) [m]
     centred at T_world_box (4, 4) (slab test): (n,) bool."""
     R, centre = T_world_box[:3, :3], T_world_box[:3, 3]
@@ -207,18 +232,29 @@ def segments_crossing(start: np.ndarray, ends: np.ndarray, T_world_box: np.ndarr
     return (t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)
 
 
-def seen_through(points: np.ndarray, p_world_camera: np.ndarray, T_world_object: np.ndarray,
-                 size: np.ndarray, margin: float = OFF_FIXTURE) -> int:
+def seen_through(
+    points: np.ndarray,
+    p_world_camera: np.ndarray,
+    T_world_object: np.ndarray,
+    size: np.ndarray,
+    margin: float = OFF_FIXTURE,
+) -> int:
     """How many points (n, 3) the camera sees through the box at T_world_object (shrunk by `margin`
     [m]): their rays cross it before they end, so a product standing there would hide them."""
     T_world_box = T_world_object.copy()
     T_world_box[:3, 3] += T_world_object[:3, 2] * size[2] / 2
-    return int(np.count_nonzero(segments_crossing(p_world_camera, points, T_world_box,
-                                                  size / 2 - margin)))
+    return int(
+        np.count_nonzero(segments_crossing(p_world_camera, points, T_world_box, size / 2 - margin))
+    )
 
 
-def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.ndarray,
-                   area: TargetArea, rng: np.random.Generator) -> tuple[np.ndarray, Plane]:
+def estimated_pose(
+    points: np.ndarray,
+    scene: np.ndarray,
+    p_world_camera: np.ndarray,
+    area: TargetArea,
+    rng: np.random.Generator,
+) -> tuple[np.ndarray, Plane]:
     """T_world_object (4, 4) from the product's points (n, 3), and the face plane it was found from.
 
     The two largest planes each explain the product one way (a standing product's front, or the
@@ -230,13 +266,24 @@ def estimated_pose(points: np.ndarray, scene: np.ndarray, p_world_camera: np.nda
     if len(rest) >= MIN_POINTS:
         second = ransac_plane(rest, p_world_camera, rng)
         candidates += [(T, second) for T in face_poses(rest[second.inliers], second, area)]
-    return max(candidates, key=lambda c: on_surface(points, c[0], area.size)
-               - seen_through(scene, p_world_camera, c[0], area.size))
+    return max(
+        candidates,
+        key=lambda c: (
+            on_surface(points, c[0], area.size)
+            - seen_through(scene, p_world_camera, c[0], area.size)
+        ),
+    )
 
 
-def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxes: list[Box],
-            pad_loads: tuple[float, ...], seed: int = 0,
-            before: PlacementObservation | None = None) -> PlacementObservation:
+def inspect(
+    image: RGBDImage,
+    T_world_camera: np.ndarray,
+    area: TargetArea,
+    boxes: list[Box],
+    pad_loads: tuple[float, ...],
+    seed: int = 0,
+    before: PlacementObservation | None = None,
+) -> PlacementObservation:
     """The camera's PlacementObservation of the product at `area` (pad_loads: fingers' f_n [N])."""
     if max(pad_loads, default=0.0) > HELD_LOAD:
         return not_resting(CAMERA, HELD)
@@ -244,6 +291,7 @@ def inspect(image: RGBDImage, T_world_camera: np.ndarray, area: TargetArea, boxe
     points = off_fixtures(over_target(scene, area), boxes)
     if len(points) < MIN_POINTS:
         return not_resting(CAMERA, UNSEEN)
-    T_world_object, plane = estimated_pose(points, scene[::4], T_world_camera[:3, 3], area,
-                                           np.random.default_rng(seed))
+    T_world_object, plane = estimated_pose(
+        points, scene[::4], T_world_camera[:3, 3], area, np.random.default_rng(seed)
+    )
     return observed(CAMERA, T_world_object, area, int(plane.inliers.sum()), plane.residual, before)

@@ -16,8 +16,8 @@ import numpy as np
 
 from runner.config.cell import CellConfig
 from runner.config.fixture import Shelf
-from runner.config.product_box import product_size
 from runner.config.object import ObjectConfig
+from runner.config.product_box import product_size
 from runner.config.task import PlaceTarget
 from runner.strict_json import number
 
@@ -49,8 +49,13 @@ class TargetArea:
     def contains(self, p_world: np.ndarray) -> bool:
         """Whether every point (n, 3) lies over the target's part of the board."""
         local = self.local(p_world)
-        return bool(np.all((local[:, 0] >= self.x_back) & (local[:, 0] <= self.x_front)
-                           & (np.abs(local[:, 1]) <= self.half_width)))
+        return bool(
+            np.all(
+                (local[:, 0] >= self.x_back)
+                & (local[:, 0] <= self.x_front)
+                & (np.abs(local[:, 1]) <= self.half_width)
+            )
+        )
 
 
 def target_area(cell: CellConfig, target: PlaceTarget, product: ObjectConfig) -> TargetArea:
@@ -58,15 +63,21 @@ def target_area(cell: CellConfig, target: PlaceTarget, product: ObjectConfig) ->
     fixture, size = cell.fixture(target.fixture), product_size(product)
     if not isinstance(fixture, Shelf):
         depth, width, _ = fixture.size
-        return TargetArea(fixture.T_world_top(), None, -depth / 2, depth / 2, width / 2,
-                          target.tilt, size)
+        return TargetArea(
+            fixture.T_world_top(), None, -depth / 2, depth / 2, width / 2, target.tilt, size
+        )
     depth, width, _ = fixture.size
     t, facings = fixture.board, fixture.layer(target.layer).facings
     slack = 0.001  # a product touching a neighbour or a side panel is still in its facing [m]
-    return TargetArea(fixture.T_world_slot(target.layer, target.facing),
-                      f"{target.fixture}/{target.layer}/{target.facing}",
-                      -depth / 2 + 1.5 * t - slack, depth / 2 + t / 2,
-                      (width - 2 * t) / len(facings) / 2 + slack, target.tilt, size)
+    return TargetArea(
+        fixture.T_world_slot(target.layer, target.facing),
+        f"{target.fixture}/{target.layer}/{target.facing}",
+        -depth / 2 + 1.5 * t - slack,
+        depth / 2 + t / 2,
+        (width - 2 * t) / len(facings) / 2 + slack,
+        target.tilt,
+        size,
+    )
 
 
 @dataclass(frozen=True)
@@ -100,16 +111,26 @@ class PlacementObservation:
         """JSON-ready: the pose as xyz [m] (None when there is none), the numbers strict (an unseen
         or held product's are Undefined, saying why)."""
         why = f"no pose: the product is {self.state}"
-        p = None if self.T_world_object is None else [round(float(v), 5)
-                                                      for v in self.T_world_object[:3, 3]]
+        p = (
+            None
+            if self.T_world_object is None
+            else [round(float(v), 5) for v in self.T_world_object[:3, 3]]
+        )
         moved = math.nan if self.moved is None else self.moved
-        return {"source": self.source, "state": self.state, "xyz": p,
-                "offset": number(round(self.distance, 5), why),
-                "dx": number(round(self.offset[0], 5), why),
-                "dy": number(round(self.offset[1], 5), why),
-                "tilt": number(round(self.tilt, 4), why), "in_target": self.in_target,
-                "in_area": self.in_area, "points": self.points, "residual": round(self.residual, 5),
-                "moved": number(round(moved, 5), "no view before a push")}
+        return {
+            "source": self.source,
+            "state": self.state,
+            "xyz": p,
+            "offset": number(round(self.distance, 5), why),
+            "dx": number(round(self.offset[0], 5), why),
+            "dy": number(round(self.offset[1], 5), why),
+            "tilt": number(round(self.tilt, 4), why),
+            "in_target": self.in_target,
+            "in_area": self.in_area,
+            "points": self.points,
+            "residual": round(self.residual, 5),
+            "moved": number(round(moved, 5), "no view before a push"),
+        }
 
 
 def tilt_of(T_world_object: np.ndarray) -> float:
@@ -128,9 +149,14 @@ def box_corners_world(T_world_object: np.ndarray, size: np.ndarray) -> np.ndarra
     return (signs * size) @ T_world_object[:3, :3].T + T_world_object[:3, 3]
 
 
-def observed(source: str, T_world_object: np.ndarray, area: TargetArea, points: int = 0,
-             residual: float = 0.0,
-             before: PlacementObservation | None = None) -> PlacementObservation:
+def observed(
+    source: str,
+    T_world_object: np.ndarray,
+    area: TargetArea,
+    points: int = 0,
+    residual: float = 0.0,
+    before: PlacementObservation | None = None,
+) -> PlacementObservation:
     """The observation of a product resting at T_world_object (4, 4); `before`: the view before a
     push."""
     dx, dy = (float(v) for v in area.local(T_world_object[:3, 3][None])[0, :2])
@@ -140,8 +166,18 @@ def observed(source: str, T_world_object: np.ndarray, area: TargetArea, points: 
     moved = None
     if before is not None and before.T_world_object is not None:
         moved = float(np.hypot(*(T_world_object[:2, 3] - before.T_world_object[:2, 3])))
-    return PlacementObservation(source, T_world_object, (dx, dy), tilt, state_of(tilt),
-                                in_target and tilt < FALLEN_TILT, in_area, points, residual, moved)
+    return PlacementObservation(
+        source,
+        T_world_object,
+        (dx, dy),
+        tilt,
+        state_of(tilt),
+        in_target and tilt < FALLEN_TILT,
+        in_area,
+        points,
+        residual,
+        moved,
+    )
 
 
 def not_resting(source: str, state: str) -> PlacementObservation:

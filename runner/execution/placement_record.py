@@ -13,9 +13,14 @@ import math
 from dataclasses import dataclass
 
 from runner.api.ground_truth import GroundTruth, TrueRest
+from runner.execution.placement_observation import (
+    HELD,
+    PlacementObservation,
+    TargetArea,
+    not_resting,
+    observed,
+)
 from runner.execution.placement_verdict import placement_failure, push_failure, verdict
-from runner.execution.placement_observation import (HELD, PlacementObservation, TargetArea,
-                                                     not_resting, observed)
 from runner.strict_json import Undefined
 
 PLACE, PUSH = "place", "push"
@@ -45,10 +50,16 @@ class Inspection:
     def to_dict(self) -> dict:
         """JSON-ready: the camera's placement, the ground truth beside it, and their differences."""
         truth = None if self.truth is None else {**self.truth.to_dict(), **_sim_words(self.rest)}
-        return {"stage": self.stage, "kind": self.kind, "placement": self.camera.to_dict(),
-                "verdict": self.verdict, "ground_truth": truth, "truth_verdict": self.truth_verdict,
-                "verdict_matches_truth": self.matches_truth,
-                **estimate_errors(self.camera, self.truth)}
+        return {
+            "stage": self.stage,
+            "kind": self.kind,
+            "placement": self.camera.to_dict(),
+            "verdict": self.verdict,
+            "ground_truth": truth,
+            "truth_verdict": self.truth_verdict,
+            "verdict_matches_truth": self.matches_truth,
+            **estimate_errors(self.camera, self.truth),
+        }
 
 
 def _sim_words(rest: TrueRest | None) -> dict:
@@ -65,8 +76,10 @@ def estimate_errors(camera: PlacementObservation, truth: PlacementObservation | 
         why = Undefined("no ground truth" if truth is None else "no pose to compare")
         return {"position_error": why, "tilt_error": why}
     d = camera.T_world_object[:2, 3] - truth.T_world_object[:2, 3]
-    return {"position_error": round(float(math.hypot(*d)), 5),
-            "tilt_error": round(abs(camera.tilt - truth.tilt), 5)}
+    return {
+        "position_error": round(float(math.hypot(*d)), 5),
+        "tilt_error": round(abs(camera.tilt - truth.tilt), 5),
+    }
 
 
 JUDGES = {PLACE: placement_failure, PUSH: push_failure}  # kind: (seen, area, time) -> failure
@@ -77,14 +90,19 @@ def judged(kind: str, seen: PlacementObservation, area: TargetArea) -> str:
     return verdict(JUDGES[kind](seen, area, 0.0))
 
 
-def with_truth(inspection: Inspection, truth: GroundTruth,
-               before: PlacementObservation | None) -> Inspection:
+def with_truth(
+    inspection: Inspection, truth: GroundTruth, before: PlacementObservation | None
+) -> Inspection:
     """The inspection with the truth beside it; `before`: the truth of the view before a push."""
     rest, area = truth.true_rest(inspection.product), inspection.area
-    seen = not_resting(TRUTH, HELD) if rest.held else observed(TRUTH, rest.T_world_object, area,
-                                                                before=before)
-    return dataclasses.replace(inspection, truth=seen, rest=rest,
-                               truth_verdict=judged(inspection.kind, seen, area))
+    seen = (
+        not_resting(TRUTH, HELD)
+        if rest.held
+        else observed(TRUTH, rest.T_world_object, area, before=before)
+    )
+    return dataclasses.replace(
+        inspection, truth=seen, rest=rest, truth_verdict=judged(inspection.kind, seen, area)
+    )
 
 
 def record_truth(inspections: list[Inspection], truth: GroundTruth | None) -> None:
@@ -93,8 +111,11 @@ def record_truth(inspections: list[Inspection], truth: GroundTruth | None) -> No
         return
     for i, inspection in enumerate(inspections):
         if inspection.truth is None:
-            placed = [p.truth for p in inspections[:i]
-                      if p.kind == PLACE and p.product == inspection.product]
+            placed = [
+                p.truth
+                for p in inspections[:i]
+                if p.kind == PLACE and p.product == inspection.product
+            ]
             before = placed[-1] if inspection.kind == PUSH and placed else None
             inspections[i] = with_truth(inspection, truth, before)
 

@@ -10,8 +10,13 @@ The same functions judge the camera's observation and (beside it, for the report
 from __future__ import annotations
 
 from runner.execution.exceptions import JobFailure, PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement_observation import (FALLEN, HELD, UNSEEN, PlacementObservation,
-                                                     TargetArea)
+from runner.execution.placement_observation import (
+    FALLEN,
+    HELD,
+    UNSEEN,
+    PlacementObservation,
+    TargetArea,
+)
 
 TILT_TOLERANCE = 0.1  # resting tilt [rad] accepted off upright or off the requested lean (~6 deg)
 
@@ -21,19 +26,22 @@ def where(area: TargetArea) -> str:
     return area.facing or "the desk top"
 
 
-def not_placed_failure(seen: PlacementObservation, area: TargetArea,
-                       now: float) -> JobFailure | None:
+def not_placed_failure(
+    seen: PlacementObservation, area: TargetArea, now: float
+) -> JobFailure | None:
     """PlacedOffFacing when the fingers still hold the product or the camera cannot find it."""
     if seen.state == HELD:
-        return PlacedOffFacingFailure("the product is still in the fingers after they opened", now,
-                                      seen)
+        return PlacedOffFacingFailure(
+            "the product is still in the fingers after they opened", now, seen
+        )
     if seen.state == UNSEEN:
         return PlacedOffFacingFailure(f"the camera sees no product at {where(area)}", now, seen)
     return None
 
 
-def tilt_failure(seen: PlacementObservation, area: TargetArea, now: float,
-                 tolerance: float = TILT_TOLERANCE) -> PlacedTiltedFailure | None:
+def tilt_failure(
+    seen: PlacementObservation, area: TargetArea, now: float, tolerance: float = TILT_TOLERANCE
+) -> PlacedTiltedFailure | None:
     """PlacedTilted unless the product rests upright or leans within `tolerance` [rad] of the
     asked tilt."""
     asked = abs(area.asked_tilt)
@@ -41,18 +49,21 @@ def tilt_failure(seen: PlacementObservation, area: TargetArea, now: float,
         return PlacedTiltedFailure(f"fell over (resting tilt {seen.tilt:.2f} rad)", now, seen)
     if seen.tilt <= tolerance or abs(seen.tilt - asked) <= tolerance:
         return None
-    return PlacedTiltedFailure(f"rests {seen.state} at {seen.tilt:.2f} rad, asked {asked:.2f} rad",
-                               now, seen)
+    return PlacedTiltedFailure(
+        f"rests {seen.state} at {seen.tilt:.2f} rad, asked {asked:.2f} rad", now, seen
+    )
 
 
-def placement_failure(seen: PlacementObservation, area: TargetArea,
-                      now: float) -> JobFailure | None:
+def placement_failure(
+    seen: PlacementObservation, area: TargetArea, now: float
+) -> JobFailure | None:
     """PlacedTilted / PlacedOffFacing unless the product rests as asked (upright or leaning) at
     its target."""
     failure = not_placed_failure(seen, area, now) or tilt_failure(seen, area, now)
     if failure is None and not seen.in_target:
         failure = PlacedOffFacingFailure(
-            f"came to rest {seen.distance:.3f} m from the centre of {where(area)}", now, seen)
+            f"came to rest {seen.distance:.3f} m from the centre of {where(area)}", now, seen
+        )
     return failure
 
 

@@ -8,9 +8,9 @@ cell's products are already there.
 
 from __future__ import annotations
 
-import numpy as np
+from collections.abc import Callable
 
-from typing import Callable
+import numpy as np
 
 from runner.api.backend import Backend, BackendFactory, SceneBackend
 from runner.config import LoadedTask

@@ -31,7 +31,9 @@ class OffsetCoefficients(NamedTuple):
     c: np.ndarray
 
 
-def offset_coefficients(start: CommandState, planned: CommandState, alpha: float) -> OffsetCoefficients:
+def offset_coefficients(
+    start: CommandState, planned: CommandState, alpha: float
+) -> OffsetCoefficients:
     """Coefficients making q = q̂ + δ continuous in q, q', q'' at t0 [α in 1/s]."""
     a = start.q - planned.q
     b = (start.qd - planned.qd) + alpha * a
@@ -45,7 +47,9 @@ def offset(coefficients: OffsetCoefficients, alpha: float, tau: float) -> Comman
     e = np.exp(-alpha * tau)
     p = a + b * tau + c * tau * tau
     dp = b + 2.0 * c * tau
-    return CommandState(p * e, (dp - alpha * p) * e, (2.0 * c - 2.0 * alpha * dp + alpha * alpha * p) * e)
+    return CommandState(
+        p * e, (dp - alpha * p) * e, (2.0 * c - 2.0 * alpha * dp + alpha * alpha * p) * e
+    )
 
 
 class ExponentialReconnection:

@@ -9,7 +9,8 @@ turn (judged from the gravity torque the pads carry) did not pivot.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -45,7 +46,9 @@ def hanging_error(ctx: StageContext, end: float) -> float:
     d = float(np.linalg.norm(ctx.held.com_grasp0[:2]))
     if len(tau_n) == 0 or d <= 0.0:
         return 0.0
-    return float(np.arcsin(min(1.0, abs(float(np.mean(tau_n))) / max(float(np.mean(f_t)) * d, 1e-9))))
+    return float(
+        np.arcsin(min(1.0, abs(float(np.mean(tau_n))) / max(float(np.mean(f_t)) * d, 1e-9)))
+    )
 
 
 def check_pivot(ctx: StageContext, segment: Segment, start: float, end: float) -> None:
@@ -55,11 +58,26 @@ def check_pivot(ctx: StageContext, segment: Segment, start: float, end: float) -
         return
     error = hanging_error(ctx, end)
     observer = abs(ctx.trace.integral("omega_hat", start, end))
-    ctx.add_metric("pivot", {"segment": segment.kind, "start": start, "end": end, "planned": planned,
-                             "angle_error": error, "observed": max(planned - error, 0.0), "observer_turn": observer})
+    ctx.add_metric(
+        "pivot",
+        {
+            "segment": segment.kind,
+            "start": start,
+            "end": end,
+            "planned": planned,
+            "angle_error": error,
+            "observed": max(planned - error, 0.0),
+            "observer_turn": observer,
+        },
+    )
     if error > (1.0 - PIVOT_FRACTION) * planned:
-        raise PivotNotHappenedFailure(f"{segment.kind}: the object hangs {error:.3f} rad off vertical after a "
-                                      f"planned turn of {planned:.3f} rad", end, planned=planned, angle_error=error)
+        raise PivotNotHappenedFailure(
+            f"{segment.kind}: the object hangs {error:.3f} rad off vertical after a "
+            f"planned turn of {planned:.3f} rad",
+            end,
+            planned=planned,
+            angle_error=error,
+        )
 
 
 def decay_before_pivot(ctx: StageContext, first: Reference) -> float:
@@ -79,7 +97,9 @@ def decay_before_pivot(ctx: StageContext, first: Reference) -> float:
     return ctx.backend.time() - started
 
 
-def play(ctx: StageContext, path: PlannedPath, reference: Callable[[float], Reference], duration: float) -> None:
+def play(
+    ctx: StageContext, path: PlannedPath, reference: Callable[[float], Reference], duration: float
+) -> None:
     """Stream reference(τ) for τ in [0, duration] [s], checking each pivoting segment of `path` when it ends."""
     for i, spline in enumerate(path.splines):
         start, end = path.starts[i], path.starts[i + 1] if i + 1 < len(path.splines) else duration
@@ -87,5 +107,7 @@ def play(ctx: StageContext, path: PlannedPath, reference: Callable[[float], Refe
         t_start = ctx.backend.time()
         ctx.loop.follow(lambda tau, s=start: reference(s + tau), end - start)
         if spline.segment.kind == OBJECT_PIVOT_KIND and ctx.controller is not None:
-            ctx.loop.until(ctx.controller.ready, DECAY_TIMEOUT)  # the controller hands back once f_nP is reached
+            ctx.loop.until(
+                ctx.controller.ready, DECAY_TIMEOUT
+            )  # the controller hands back once f_nP is reached
         check_pivot(ctx, spline.segment, t_start, ctx.backend.time())

@@ -35,17 +35,26 @@ class RunRecording:
         """The chosen plan's grasp-frame path, one line per request."""
         for request in attempt.requests if attempt else ():
             q = np.vstack([s.q for s in request.segments])
-            self.rec.log_path(f"{job}/planned/{request.name}", grasp_path(self.robot, q[::5]), PLANNED_COLOR)
+            self.rec.log_path(
+                f"{job}/planned/{request.name}", grasp_path(self.robot, q[::5]), PLANNED_COLOR
+            )
 
-    def log_execution(self, job: str, trace: ExecutionTrace, opening: float,
-                      objects: list[tuple[float, str, np.ndarray, np.ndarray]]) -> None:
+    def log_execution(
+        self,
+        job: str,
+        trace: ExecutionTrace,
+        opening: float,
+        objects: list[tuple[float, str, np.ndarray, np.ndarray]],
+    ) -> None:
         """Robot (measured joints, 25 Hz), executed grasp path, object poses, images, signals."""
         if not trace.t:
             return
         t = np.asarray(trace.t)
         q = np.asarray(trace.q_meas)
         idx = resample(t)
-        self._log_robot_columns(t[idx], [self.robot.full_q(q[i], trace.pivot[i], opening) for i in idx])
+        self._log_robot_columns(
+            t[idx], [self.robot.full_q(q[i], trace.pivot[i], opening) for i in idx]
+        )
         self._log_joints(job, t[idx], np.asarray(trace.q_cmd)[idx], q[idx])
         self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
         self._log_objects(objects)
@@ -62,14 +71,21 @@ class RunRecording:
         for q in configurations:
             pin.forwardKinematics(model, data, q)
             pin.updateGeometryPlacements(model, data, geom, geom_data)
-            placements.append([(m.translation.copy(), pin.Quaternion(m.rotation).coeffs().copy())
-                               for m in geom_data.oMg])
+            placements.append(
+                [
+                    (m.translation.copy(), pin.Quaternion(m.rotation).coeffs().copy())
+                    for m in geom_data.oMg
+                ]
+            )
         index = [rr.TimeColumn("time", duration=np.asarray(times, float))]
         for k, g in enumerate(geom.geometryObjects):
             translation = np.array([p[k][0] for p in placements])
             quaternion = np.array([p[k][1] for p in placements])
-            self.rec.stream.send_columns(f"world/robot/{g.name}", indexes=index,
-                                         columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
+            self.rec.stream.send_columns(
+                f"world/robot/{g.name}",
+                indexes=index,
+                columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion),
+            )
 
     def _log_objects(self, objects: list[tuple[float, str, np.ndarray, np.ndarray]]) -> None:
         """Each product's poses as one column (its box shape once), not one log call per sample."""
@@ -82,16 +98,24 @@ class RunRecording:
             times = np.array([t for t, _, _ in samples])
             translation = np.array([T[:3, 3] for _, T, _ in samples])
             quaternion = np.array([pin.Quaternion(T[:3, :3]).coeffs() for _, T, _ in samples])
-            self.rec.stream.send_columns(f"world/objects/{name}", indexes=[rr.TimeColumn("time", duration=times)],
-                                         columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion))
+            self.rec.stream.send_columns(
+                f"world/objects/{name}",
+                indexes=[rr.TimeColumn("time", duration=times)],
+                columns=rr.Transform3D.columns(translation=translation, quaternion=quaternion),
+            )
 
-    def _log_joints(self, job: str, times: np.ndarray, commanded: np.ndarray, measured: np.ndarray) -> None:
+    def _log_joints(
+        self, job: str, times: np.ndarray, commanded: np.ndarray, measured: np.ndarray
+    ) -> None:
         """Commanded and measured joint angles (figure 4.19's solid lines) [rad], (m, n) each."""
         index = [rr.TimeColumn("time", duration=times)]
         for kind, values in (("commanded", commanded), ("measured", measured)):
             for j in range(values.shape[1]):
-                self.rec.stream.send_columns(f"series/{job}/joints/{kind}/q{j + 1}", indexes=index,
-                                             columns=rr.Scalars.columns(scalars=values[:, j]))
+                self.rec.stream.send_columns(
+                    f"series/{job}/joints/{kind}/q{j + 1}",
+                    indexes=index,
+                    columns=rr.Scalars.columns(scalars=values[:, j]),
+                )
 
     def _log_signals(self, job: str, trace: ExecutionTrace) -> None:
         """Figure 4.21's series as columns (one call per signal, not per sample)."""
@@ -100,8 +124,11 @@ class RunRecording:
         times = rr.TimeColumn("time", duration=np.asarray(trace.grasp_t))
         values = np.asarray(trace.grasp, float)  # (n, 7) in GRASP_SIGNALS order
         for k, name in enumerate(GRASP_SIGNALS):
-            self.rec.stream.send_columns(f"series/{job}/{name}", indexes=[times],
-                                         columns=rr.Scalars.columns(scalars=values[:, k]))
+            self.rec.stream.send_columns(
+                f"series/{job}/{name}",
+                indexes=[times],
+                columns=rr.Scalars.columns(scalars=values[:, k]),
+            )
 
     def close(self) -> None:
         """Flush the file."""
@@ -113,4 +140,7 @@ def product_poses(backend, time: float) -> list[tuple[float, str, np.ndarray, np
     scene = getattr(backend, "scene", None)
     if scene is None:
         return []
-    return [(time, name, p.T_world_object.copy(), product_size(p.config)) for name, p in scene.products.items()]
+    return [
+        (time, name, p.T_world_object.copy(), product_size(p.config))
+        for name, p in scene.products.items()
+    ]

@@ -9,8 +9,9 @@ Its `inspections` are the job's placement inspections (runner.execution.placemen
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 from pydantic import BaseModel
@@ -20,14 +21,14 @@ from runner.api.observations import BackendEvent, FingerWrench, GripperState, Jo
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.task import Job, TaskConfig
-from runner.execution.timed_cartesian_move import JointMove, interpolated_move
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
-from runner.execution.request_playback import play
 from runner.execution.placement_record import Inspection
+from runner.execution.request_playback import play
+from runner.execution.timed_cartesian_move import JointMove, interpolated_move
 from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
@@ -103,8 +104,13 @@ class JobStageContext:
         """Stream a timed joint move through the loop."""
         self.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
 
-    def move_to(self, T_base_goal: np.ndarray, speed: float, angular_speed: float = 0.5,
-                q_hint: np.ndarray | None = None) -> JointMove:
+    def move_to(
+        self,
+        T_base_goal: np.ndarray,
+        speed: float,
+        angular_speed: float = 0.5,
+        q_hint: np.ndarray | None = None,
+    ) -> JointMove:
         """Interpolate the grasp frame from the command to T_base_goal and stream it."""
         move = interpolated_move(
             self.robot, self.loop.command.q, T_base_goal, speed, angular_speed, q_hint

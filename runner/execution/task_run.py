@@ -15,10 +15,10 @@ import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
-from typing import Callable
 
 from runner.api.backend import Backend
 from runner.backend_registry import BackendRegistry
@@ -26,12 +26,12 @@ from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
 from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
-from runner.execution.run_recording import RunRecording, product_poses
 from runner.execution.product_stager import ProductStager, task_backend
+from runner.execution.run_recording import RunRecording, product_poses
 from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
-from runner.planning.task_plan import TaskPlan
 from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.task_plan import TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
 from runner.robot import Robot
@@ -63,8 +63,12 @@ class RunResult:
     @property
     def success(self) -> bool:
         """Every job planned and succeeded, nothing interrupted."""
-        return (not self.interrupted and self.plan is not None and len(self.outcomes) == len(self.plan.jobs)
-                and all(o.success for o in self.outcomes))
+        return (
+            not self.interrupted
+            and self.plan is not None
+            and len(self.outcomes) == len(self.plan.jobs)
+            and all(o.success for o in self.outcomes)
+        )
 
     @property
     def real_time_factor(self) -> float:
@@ -90,15 +94,26 @@ def summary(result: RunResult) -> str:
     total = max(result.job_count, len(result.outcomes))
     lines = [f"{done}/{total} jobs succeeded" + (" (INTERRUPTED)" if result.interrupted else "")]
     lines += [f"  {o.line()}" for o in result.outcomes]
-    executed = (f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
-                f"({result.real_time_factor:.1f}x real time)" if result.sim_time > 0 else "nothing executed")
+    executed = (
+        f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
+        f"({result.real_time_factor:.1f}x real time)"
+        if result.sim_time > 0
+        else "nothing executed"
+    )
     lines.append(f"planning {result.planning_wall:.1f} s wall; {executed}")
     return "\n".join(lines)
 
 
-def _execute(loaded: LoadedTask, plan: TaskPlan, backend: Backend, recording: RunRecording,
-             registry: SkillRegistry, progress: Callable[[str], None], outcomes: list[JobOutcome],
-             stager: Callable) -> str | None:
+def _execute(
+    loaded: LoadedTask,
+    plan: TaskPlan,
+    backend: Backend,
+    recording: RunRecording,
+    registry: SkillRegistry,
+    progress: Callable[[str], None],
+    outcomes: list[JobOutcome],
+    stager: Callable,
+) -> str | None:
     """Run every job in order, appending outcomes; returns the interrupting signal, if any."""
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
@@ -134,8 +149,12 @@ class _Run:
     progress: Callable[[str], None]
     started: datetime
 
-    def work(self, workers: int | None, backend_factory: Callable[[LoadedTask], Backend],
-             stager: Callable) -> str | None:
+    def work(
+        self,
+        workers: int | None,
+        backend_factory: Callable[[LoadedTask], Backend],
+        stager: Callable,
+    ) -> str | None:
         """Plan, then execute unless interrupted; the signal that stopped either, if any."""
         arm()  # the run folder and its recording exist: a held signal may stop the run now
         if not self.result.interrupted:
@@ -157,8 +176,13 @@ class _Run:
             self.progress(f"planning {len(self.loaded.task.jobs)} job(s) …")
             task, products, cell = self.loaded.task, self.loaded.products, self.loaded.cell
             self.result.plan, interruption = plan_until_interrupted(
-                task, products, cell, workers=workers, progress=self.progress,
-                pivot_aware=registered_pivot_aware(self.registry))
+                task,
+                products,
+                cell,
+                workers=workers,
+                progress=self.progress,
+                pivot_aware=registered_pivot_aware(self.registry),
+            )
             self.result.signal = signal_name(interruption) if interruption else None
         self.result.planning_wall = time.perf_counter() - wall
 
@@ -175,16 +199,25 @@ class _Run:
         result = self.result
         t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
-            result.signal = _execute(self.loaded, result.plan, backend, self.recording,
-                                     self.registry, self.progress, result.outcomes, stager)
+            result.signal = _execute(
+                self.loaded,
+                result.plan,
+                backend,
+                self.recording,
+                self.registry,
+                self.progress,
+                result.outcomes,
+                stager,
+            )
         finally:
             result.execution_wall = time.perf_counter() - wall
             result.sim_time = backend.time() - t_sim
             result.execution_cpu = time.process_time() - cpu
 
 
-def backend_of(loaded: LoadedTask, name: str | None = None,
-               backends: BackendRegistry | None = None) -> Callable[[LoadedTask], Backend]:
+def backend_of(
+    loaded: LoadedTask, name: str | None = None, backends: BackendRegistry | None = None
+) -> Callable[[LoadedTask], Backend]:
     """The factory of the backend plugin `name` (default: the cell's `backend:`) for this task.
 
     UnknownBackendError lists the registered names.
@@ -193,10 +226,18 @@ def backend_of(loaded: LoadedTask, name: str | None = None,
     return task_backend(info.create)
 
 
-def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend] | None = None, *,
-             workers: int | None = None, runs: Path | None = None, registry: SkillRegistry | None = None,
-             plan: TaskPlan | None = None, progress: Callable[[str], None] = lambda _: None,
-             stager: Callable | None = None, backend: str | None = None) -> RunResult:
+def run_task(
+    loaded: LoadedTask,
+    backend_factory: Callable[[LoadedTask], Backend] | None = None,
+    *,
+    workers: int | None = None,
+    runs: Path | None = None,
+    registry: SkillRegistry | None = None,
+    plan: TaskPlan | None = None,
+    progress: Callable[[str], None] = lambda _: None,
+    stager: Callable | None = None,
+    backend: str | None = None,
+) -> RunResult:
     """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/.
 
     The run folder gets report.json and run.rrd; runs: the output folder (default
@@ -205,15 +246,22 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
     job's product into a simulated scene (default: ProductStager at the rough pick pose; a backend
     without a scene is left alone).
     """
-    started = datetime.now(timezone.utc)
+    started = datetime.now(UTC)
     registry = registry or SkillRegistry.default()
     backend_factory = backend_factory or backend_of(loaded, backend)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
         recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
-    result = RunResult(run_dir, plan, [], run_dir / "report.json", run_dir / "run.rrd",
-                       opening.signal, job_count=len(loaded.task.jobs))
+    result = RunResult(
+        run_dir,
+        plan,
+        [],
+        run_dir / "report.json",
+        run_dir / "run.rrd",
+        opening.signal,
+        job_count=len(loaded.task.jobs),
+    )
     run = _Run(loaded, result, recording, registry, progress, started)
     stager = stager or ProductStager(loaded)
     late = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
@@ -222,15 +270,27 @@ def run_task(loaded: LoadedTask, backend_factory: Callable[[LoadedTask], Backend
 
 
 def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> None:
-    write_json(result.report, {
-        "kind": "run", "task": str(loaded.path), "started": started.isoformat(), "success": result.success,
-        "interrupted": result.interrupted, "signal": result.signal,
-        "recording": result.recording.name,
-        "clocks": {"planning_wall": result.planning_wall, "execution_wall": result.execution_wall,
-                   "execution_cpu": result.execution_cpu, "sim_time": result.sim_time,
-                   "real_time_factor": number(result.real_time_factor, "nothing executed")},
-        "jobs": [o.to_dict() for o in result.outcomes],
-        "plan": result.plan.to_dict() if result.plan else None})
+    write_json(
+        result.report,
+        {
+            "kind": "run",
+            "task": str(loaded.path),
+            "started": started.isoformat(),
+            "success": result.success,
+            "interrupted": result.interrupted,
+            "signal": result.signal,
+            "recording": result.recording.name,
+            "clocks": {
+                "planning_wall": result.planning_wall,
+                "execution_wall": result.execution_wall,
+                "execution_cpu": result.execution_cpu,
+                "sim_time": result.sim_time,
+                "real_time_factor": number(result.real_time_factor, "nothing executed"),
+            },
+            "jobs": [o.to_dict() for o in result.outcomes],
+            "plan": result.plan.to_dict() if result.plan else None,
+        },
+    )
 
 
 def open_viewer(recording: Path) -> str:

@@ -22,7 +22,7 @@ from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from runner.execution.exceptions import ExecutionError
-from runner.planning.ik import FOLLOW_IK, IKSettings, solve_ik
+from runner.planning.ik import IKSettings, solve_ik
 from runner.robot import Robot
 
 SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
@@ -33,8 +33,10 @@ class InterpolationError(ExecutionError):
     """IK lost the interpolated pose path (out of reach, or a joint limit)."""
 
     def __init__(self, fraction: float, T_world_target: np.ndarray) -> None:
-        super().__init__(f"IK failed {fraction:.0%} along the interpolated move to "
-                         f"{np.round(T_world_target[:3, 3], 3).tolist()} m")
+        super().__init__(
+            f"IK failed {fraction:.0%} along the interpolated move to "
+            f"{np.round(T_world_target[:3, 3], 3).tolist()} m"
+        )
         self.fraction = fraction
 
 
@@ -52,7 +54,9 @@ def interpolate_poses(T_start: np.ndarray, T_goal: np.ndarray, s: np.ndarray) ->
     return T
 
 
-def move_duration(T_start: np.ndarray, T_goal: np.ndarray, speed: float, angular_speed: float) -> float:
+def move_duration(
+    T_start: np.ndarray, T_goal: np.ndarray, speed: float, angular_speed: float
+) -> float:
     """Duration [s] so the peak speeds of the quintic law (1.875 × mean) stay under speed [m/s], angular_speed [rad/s]."""
     distance = float(np.linalg.norm(T_goal[:3, 3] - T_start[:3, 3]))
     angle = float(Rotation.from_matrix(T_start[:3, :3].T @ T_goal[:3, :3]).magnitude())
@@ -72,9 +76,15 @@ class JointMove(NamedTuple):
         return float(self.t[-1])
 
 
-def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, speed: float,
-                      angular_speed: float, q_hint: np.ndarray | None = None,
-                      settings: IKSettings = FOLLOW_IK) -> JointMove:
+def interpolated_move(
+    robot: Robot,
+    q0: np.ndarray,
+    T_world_goal: np.ndarray,
+    speed: float,
+    angular_speed: float,
+    q_hint: np.ndarray | None = None,
+    settings: IKSettings = IKSettings(),
+) -> JointMove:
     """Joint path taking the grasp frame from its pose at arm q0 (n,) to T_world_goal (4,4).
 
     The arm is redundant: q_hint (n,), the planned configuration at (about) the goal, steers the
@@ -88,7 +98,9 @@ def interpolated_move(robot: Robot, q0: np.ndarray, T_world_goal: np.ndarray, sp
     s = time_law(t / duration)
     poses = interpolate_poses(T_start, T_world_goal, s)
     arm = robot.index.arm
-    drift = np.zeros(len(q0)) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
+    drift = (
+        np.zeros(len(q0)) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
+    )
     q_full, path = robot.full_q(q0), [np.asarray(q0, float)]
     for k, T in enumerate(poses[1:], start=1):
         seed = q_full.copy()

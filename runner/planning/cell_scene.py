@@ -2,19 +2,30 @@
 
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
 from runner.config.cell import CellConfig
 from runner.config.fixture import Box
 from runner.config.object import Grasp, ObjectConfig
-from runner.config.product_box import (PLACE_HOVER, T_world_target, placed_words, product_box, product_size,
-                                     stock_words)
+from runner.config.product_box import (
+    PLACE_HOVER,
+    T_world_target,
+    placed_words,
+    product_box,
+    product_size,
+    stock_words,
+)
 from runner.config.task import Job, StockItem
 from runner.world import HeldObject
 
-__all__ = ["PLACE_HOVER", "T_world_target", "product_box", "product_size"]  # re-exported for the planners
+__all__ = [
+    "PLACE_HOVER",
+    "T_world_target",
+    "product_box",
+    "product_size",
+]  # re-exported for the planners
 
 # Extra finger opening on each side while approaching a product [m].
 APPROACH_MARGIN = 0.015
@@ -28,17 +39,25 @@ def T_base_world(cell: CellConfig) -> np.ndarray:
 def fixture_boxes(cell: CellConfig) -> list[Box]:
     """Every fixture's collision boxes, in the base frame."""
     T = T_base_world(cell)
-    return [b._replace(T_world_box=T @ b.T_world_box) for f in cell.fixtures for b in f.collision_boxes()]
+    return [
+        b._replace(T_world_box=T @ b.T_world_box)
+        for f in cell.fixtures
+        for b in f.collision_boxes()
+    ]
 
 
-def stock_boxes(cell: CellConfig, stock: Iterable[StockItem], library: dict[str, ObjectConfig]) -> list[Box]:
+def stock_boxes(
+    cell: CellConfig, stock: Iterable[StockItem], library: dict[str, ObjectConfig]
+) -> list[Box]:
     """Products already standing in facings, as obstacles in the base frame."""
     T = T_base_world(cell)
     boxes = []
     for i, item in enumerate(stock):
         T_slot = cell.fixture(item.fixture).T_world_slot(item.layer, item.facing)
         words = stock_words(i, item)
-        boxes.append(product_box(f"stock{i}/{item.product}", library[item.product], T @ T_slot, words))
+        boxes.append(
+            product_box(f"stock{i}/{item.product}", library[item.product], T @ T_slot, words)
+        )
     return boxes
 
 
@@ -50,7 +69,9 @@ def placed_box(cell: CellConfig, job: Job, product: ObjectConfig) -> Box:
 
 def resting_box(product: ObjectConfig, T_base_object: np.ndarray) -> Box:
     """The product to pick, standing at its rough pick pose (base frame)."""
-    return product_box(f"pick/{product.name}", product, T_base_object, f"the {product.name} to pick")
+    return product_box(
+        f"pick/{product.name}", product, T_base_object, f"the {product.name} to pick"
+    )
 
 
 def finger_opening(product: ObjectConfig, T_object_grasp: np.ndarray) -> float:
@@ -62,5 +83,10 @@ def finger_opening(product: ObjectConfig, T_object_grasp: np.ndarray) -> float:
 def held_object(product: ObjectConfig, grasp: Grasp) -> HeldObject:
     """The product as held with `grasp` (the controller's CoM estimate, never the sim truth)."""
     T_object_grasp = grasp.pose.matrix()
-    return HeldObject(product.name, product_size(product), np.linalg.inv(T_object_grasp),
-                      np.array(product.com, float), finger_opening(product, T_object_grasp))
+    return HeldObject(
+        product.name,
+        product_size(product),
+        np.linalg.inv(T_object_grasp),
+        np.array(product.com, float),
+        finger_opening(product, T_object_grasp),
+    )

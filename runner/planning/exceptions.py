@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -29,18 +29,23 @@ class UnreachablePoseError(PlanningError):
 
     reason = "unreachable_pose"
 
-    def __init__(self, frame: str, T_world_target: np.ndarray, shoulder: str, distance: float,
-                 reach: float) -> None:
+    def __init__(
+        self, frame: str, T_world_target: np.ndarray, shoulder: str, distance: float, reach: float
+    ) -> None:
         self.frame = frame
         self.T_world_target = np.asarray(T_world_target)
         self.shoulder, self.distance, self.reach = shoulder, distance, reach
-        where = (f"pose of {frame!r} at {_xyz(T_world_target)} m is {distance:.2f} m from the arm's "
-                 f"shoulder (joint {shoulder!r})")
+        where = (
+            f"pose of {frame!r} at {_xyz(T_world_target)} m is {distance:.2f} m from the arm's "
+            f"shoulder (joint {shoulder!r})"
+        )
         if distance > reach:
             super().__init__(f"{where}, beyond the arm's reach of {reach:.2f} m")
         else:
-            super().__init__(f"{where}, within the arm's reach of {reach:.2f} m, but no configuration within "
-                             f"the joint limits reaches it in this orientation")
+            super().__init__(
+                f"{where}, within the arm's reach of {reach:.2f} m, but no configuration within "
+                f"the joint limits reaches it in this orientation"
+            )
 
 
 class GoalInCollisionError(PlanningError):
@@ -48,14 +53,17 @@ class GoalInCollisionError(PlanningError):
 
     reason = "collision_at_goal"
 
-    def __init__(self, frame: str, T_world_target: np.ndarray, pairs: list[tuple[str, str]],
-                 hits: list[str]) -> None:
+    def __init__(
+        self, frame: str, T_world_target: np.ndarray, pairs: list[tuple[str, str]], hits: list[str]
+    ) -> None:
         self.frame = frame
         self.T_world_target = np.asarray(T_world_target)
         self.pairs = pairs
         self.hits = hits
-        super().__init__(f"every IK solution for {frame!r} at {_xyz(T_world_target)} m collides: "
-                         f"{'; '.join(hits)}")
+        super().__init__(
+            f"every IK solution for {frame!r} at {_xyz(T_world_target)} m collides: "
+            f"{'; '.join(hits)}"
+        )
 
 
 class GoalRejectedError(PlanningError):
@@ -68,8 +76,10 @@ class GoalRejectedError(PlanningError):
         self.T_world_goal = np.asarray(T_world_goal)
         self.rejected = rejected
         self.check = check
-        super().__init__(f"all {rejected} collision-free solutions for {frame!r} at "
-                         f"{_xyz(T_world_goal)} m fail: {self.check}")
+        super().__init__(
+            f"all {rejected} collision-free solutions for {frame!r} at "
+            f"{_xyz(T_world_goal)} m fail: {self.check}"
+        )
 
 
 class StartInCollisionError(PlanningError):
@@ -89,12 +99,18 @@ class NoPathError(PlanningError):
 
     reason = "no_path_within_budget"
 
-    def __init__(self, planner: str, iterations: int, timed_out: bool = False, time_limit: float = 0.0) -> None:
+    def __init__(
+        self, planner: str, iterations: int, timed_out: bool = False, time_limit: float = 0.0
+    ) -> None:
         self.planner = planner
         self.iterations = iterations
         self.timed_out = timed_out
         self.time_limit = time_limit
-        within = f"the guard time of {time_limit:g} s (load-dependent)" if timed_out else f"{iterations} iterations"
+        within = (
+            f"the guard time of {time_limit:g} s (load-dependent)"
+            if timed_out
+            else f"{iterations} iterations"
+        )
         super().__init__(f"{planner} found no collision-free path within {within}")
 
 
@@ -107,10 +123,18 @@ class ConstrainedPathError(NoPathError):
         self.frame = frame
         self.T_world_stuck = np.asarray(T_world_stuck)
         self.progress = progress
-        PlanningError.__init__(self, f"{frame!r} cannot follow its constrained path at "
-                                     f"{np.round(self.T_world_stuck[:3, 3], 3).tolist()} m after "
-                                     f"{100 * progress:.0f}% of the turn (joint limits or collision)")
-        self.planner, self.iterations, self.timed_out, self.time_limit = "constrained path", 0, False, 0.0
+        PlanningError.__init__(
+            self,
+            f"{frame!r} cannot follow its constrained path at "
+            f"{np.round(self.T_world_stuck[:3, 3], 3).tolist()} m after "
+            f"{100 * progress:.0f}% of the turn (joint limits or collision)",
+        )
+        self.planner, self.iterations, self.timed_out, self.time_limit = (
+            "constrained path",
+            0,
+            False,
+            0.0,
+        )
 
 
 class PathCheckError(PlanningError):
@@ -173,8 +197,10 @@ class NotPivotAwareError(ShelfbotError):
     def __init__(self, skill: str, origin: str) -> None:
         self.skill = skill
         self.origin = origin
-        super().__init__(f"skill {skill!r} from {origin} has no plan(planner, q0, theta0, T_world_goal) "
-                         f"method, so it cannot plan requests R4/R5 (Algorithm 1)")
+        super().__init__(
+            f"skill {skill!r} from {origin} has no plan(planner, q0, theta0, T_world_goal) "
+            f"method, so it cannot plan requests R4/R5 (Algorithm 1)"
+        )
 
 
 class WorkerLostError(PlanningError):
@@ -184,5 +210,7 @@ class WorkerLostError(PlanningError):
 
     def __init__(self, job: str, cause: str) -> None:
         self.job, self.cause = job, cause
-        super().__init__(f"a planning worker died while planning job {job!r} ({cause}); "
-                         f"the machine may be short of memory: try fewer --workers")
+        super().__init__(
+            f"a planning worker died while planning job {job!r} ({cause}); "
+            f"the machine may be short of memory: try fewer --workers"
+        )

@@ -13,7 +13,7 @@ fixed orientation both are the same straight line.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 import pinocchio as pin
@@ -40,12 +40,28 @@ def geodesic(T_start: np.ndarray, T_goal: np.ndarray, n: int) -> list[np.ndarray
 def steps_needed(T_start: np.ndarray, T_goal: np.ndarray) -> int:
     """Number of waypoints so each step stays under ANGLE_STEP and LINEAR_STEP."""
     twist = pin.log6(pin.SE3(T_start).actInv(pin.SE3(T_goal)))
-    return max(int(np.ceil(max(np.linalg.norm(twist.angular) / ANGLE_STEP,
-                               np.linalg.norm(twist.linear) / LINEAR_STEP))), 1)
+    return max(
+        int(
+            np.ceil(
+                max(
+                    np.linalg.norm(twist.angular) / ANGLE_STEP,
+                    np.linalg.norm(twist.linear) / LINEAR_STEP,
+                )
+            )
+        ),
+        1,
+    )
 
 
-def cartesian_path(robot: Robot, frame: str, q0: np.ndarray, T_goal: np.ndarray, active: np.ndarray,
-                   valid: Callable[[np.ndarray], bool], settings: IKSettings = IKSettings()) -> np.ndarray:
+def cartesian_path(
+    robot: Robot,
+    frame: str,
+    q0: np.ndarray,
+    T_goal: np.ndarray,
+    active: np.ndarray,
+    valid: Callable[[np.ndarray], bool],
+    settings: IKSettings = IKSettings(),
+) -> np.ndarray:
     """Augmented joint path [n, nq] following the geodesic from the current pose of `frame` to T_goal.
 
     A waypoint that cannot be followed means no path along the constraint (ConstrainedPathError),
@@ -63,15 +79,26 @@ def cartesian_path(robot: Robot, frame: str, q0: np.ndarray, T_goal: np.ndarray,
     return np.array(path)
 
 
-def _next_waypoint(robot: Robot, frame: str, T: np.ndarray, q_prev: np.ndarray, active: np.ndarray,
-                   valid: Callable[[np.ndarray], bool], settings: IKSettings,
-                   rng: np.random.Generator) -> np.ndarray | None:
+def _next_waypoint(
+    robot: Robot,
+    frame: str,
+    T: np.ndarray,
+    q_prev: np.ndarray,
+    active: np.ndarray,
+    valid: Callable[[np.ndarray], bool],
+    settings: IKSettings,
+    rng: np.random.Generator,
+) -> np.ndarray | None:
     """IK for the next pose near q_prev (None if it cannot be followed); re-seeds get DLS off a limit."""
     for attempt in range(CONTINUATION_RESEEDS + 1):
         seed = q_prev.copy()
         if attempt:
             seed[active] += rng.normal(0.0, 0.1, len(active))
         q = solve_ik(robot, frame, T, seed, active, settings)
-        if q is not None and np.max(np.abs(q[active] - q_prev[active])) <= MAX_JOINT_JUMP and valid(q):
+        if (
+            q is not None
+            and np.max(np.abs(q[active] - q_prev[active])) <= MAX_JOINT_JUMP
+            and valid(q)
+        ):
             return q
     return None

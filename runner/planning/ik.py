@@ -39,9 +39,9 @@ class IKSettings:
 # The limit task as the gripper-goal requests R1-R3 use it: a goal joint closer than 0.5 rad to a
 # limit is pushed out along the self-motion.
 MARGIN_IK = IKSettings(limit_zone=0.5, limit_gain=0.5)
-# The limit task of an interpolated move at execution: only a joint within 0.15 rad of its limit
-# is pushed, so a move with margin follows the plan's self-motion (what the reconnection expects).
-FOLLOW_IK = IKSettings(limit_zone=0.15, limit_gain=0.5)
+# Interpolated moves at execution keep plain DLS: the margin is planned in (MARGIN_IK on R1-R3 over
+# the pose spread); a limit push while following drifted a new product's lift off its planned
+# self-motion into a shelf's side panel (tests/examples/test_new_product.py).
 
 
 class JointMargin(NamedTuple):
@@ -69,8 +69,14 @@ def _null_space_step(J: np.ndarray, J_pinv: np.ndarray, push: np.ndarray) -> np.
     return push - J_pinv @ (J @ push)
 
 
-def _step(robot: Robot, q: np.ndarray, frame_id: int, target: pin.SE3, active: np.ndarray,
-          settings: IKSettings) -> tuple[np.ndarray, float, bool]:
+def _step(
+    robot: Robot,
+    q: np.ndarray,
+    frame_id: int,
+    target: pin.SE3,
+    active: np.ndarray,
+    settings: IKSettings,
+) -> tuple[np.ndarray, float, bool]:
     """One DLS step on the active coordinates and the limit task: (q_next, |error|, task acted)."""
     model, data = robot.augmented, robot.data
     lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
@@ -90,8 +96,14 @@ def _step(robot: Robot, q: np.ndarray, frame_id: int, target: pin.SE3, active: n
     return q_next, float(np.linalg.norm(err)), bool(np.abs(push).max(initial=0.0) > 1e-4)
 
 
-def solve_ik(robot: Robot, frame: str, T_world_target: np.ndarray, q_seed: np.ndarray,
-             active: np.ndarray, settings: IKSettings = IKSettings()) -> np.ndarray | None:
+def solve_ik(
+    robot: Robot,
+    frame: str,
+    T_world_target: np.ndarray,
+    q_seed: np.ndarray,
+    active: np.ndarray,
+    settings: IKSettings = IKSettings(),
+) -> np.ndarray | None:
     """A configuration (augmented q) placing `frame` at T_world_target, or None if DLS stalls.
 
     Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
@@ -114,8 +126,9 @@ def solve_ik(robot: Robot, frame: str, T_world_target: np.ndarray, q_seed: np.nd
     return reached
 
 
-def _random_seed(robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: np.random.Generator,
-                 attempt: int) -> np.ndarray:
+def _random_seed(
+    robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: np.random.Generator, attempt: int
+) -> np.ndarray:
     """Restart seed: alternately near q_template (0.5 rad spread) and uniform within the limits."""
     model = robot.augmented
     lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
@@ -125,15 +138,23 @@ def _random_seed(robot: Robot, q_template: np.ndarray, active: np.ndarray, rng: 
     return q
 
 
-def ik_solutions(robot: Robot, frame: str, T_world_target: np.ndarray, q_template: np.ndarray,
-                 active: np.ndarray, rng: np.random.Generator,
-                 settings: IKSettings = IKSettings()) -> list[np.ndarray]:
+def ik_solutions(
+    robot: Robot,
+    frame: str,
+    T_world_target: np.ndarray,
+    q_template: np.ndarray,
+    active: np.ndarray,
+    rng: np.random.Generator,
+    settings: IKSettings = IKSettings(),
+) -> list[np.ndarray]:
     """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it."""
     found: list[np.ndarray] = []
     for attempt in range(settings.restarts):
         seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng, attempt)
         q = solve_ik(robot, frame, T_world_target, seed, active, settings)
-        if q is not None and all(np.linalg.norm(q[active] - f[active]) > settings.min_distance for f in found):
+        if q is not None and all(
+            np.linalg.norm(q[active] - f[active]) > settings.min_distance for f in found
+        ):
             found.append(q)
         if len(found) >= settings.solutions:
             break

@@ -3,24 +3,29 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from enum import Enum
-from typing import Callable, Sequence
 
 import numpy as np
 
-from runner.planning.exceptions import (GoalInCollisionError, GoalRejectedError, NoHeldObjectError, PathCheckError,
-                                        StartInCollisionError, UnreachablePoseError)
+from runner.planning.exceptions import (
+    GoalInCollisionError,
+    GoalRejectedError,
+    NoHeldObjectError,
+    PathCheckError,
+    StartInCollisionError,
+    UnreachablePoseError,
+)
 from runner.planning.ik import IKSettings, ik_solutions
 from runner.planning.motion_planner import PlannerSettings, straight_or_planned
-from runner.planning.reach import arm_reach
 from runner.planning.path_constraint import PathConstraint, all_satisfied
+from runner.planning.reach import arm_reach
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.timing import TimedPath, time_path
 from runner.planning.trajectory_check import check_timed_path
 from runner.robot import PIVOT_FRAME, Robot
 from runner.world import World
-
 
 # Virtual-joint values seeding the r_v goal IK [rad].
 PIVOT_SEEDS = np.linspace(-np.pi, np.pi, 12, endpoint=False)
@@ -74,13 +79,16 @@ class ManipulatorPlanner:
         idx = self.robot.index
         return idx.arm if model == Model.STANDARD else np.r_[idx.arm, idx.pivot]
 
-    def validity(self, q_template: np.ndarray, active: np.ndarray,
-                 constraints: Sequence[PathConstraint] = ()) -> Callable[[np.ndarray], bool]:
+    def validity(
+        self, q_template: np.ndarray, active: np.ndarray, constraints: Sequence[PathConstraint] = ()
+    ) -> Callable[[np.ndarray], bool]:
         """State validity on the active coordinates: collision-free and constraints met."""
+
         def valid(x: np.ndarray) -> bool:
             q = q_template.copy()
             q[active] = x
             return not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)
+
         return valid
 
     def goal_frame(self, T_world_target: np.ndarray, target: Target) -> tuple[str, np.ndarray]:
@@ -99,8 +107,14 @@ class ManipulatorPlanner:
             return [q0]
         return [np.where(np.arange(len(q0)) == pivot, theta, q0) for theta in PIVOT_SEEDS]
 
-    def goals(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, active: np.ndarray,
-              constraints: Sequence[PathConstraint]) -> list[np.ndarray]:
+    def goals(
+        self,
+        q0: np.ndarray,
+        T_world_target: np.ndarray,
+        target: Target,
+        active: np.ndarray,
+        constraints: Sequence[PathConstraint],
+    ) -> list[np.ndarray]:
         """Collision-free IK solutions (augmented q), nearest first; raises unreachable / collision-at-goal.
 
         When every solution of a round collides, further rounds draw fresh random restarts: free
@@ -113,9 +127,17 @@ class ManipulatorPlanner:
         solutions: list[np.ndarray] = []
         rejected = 0
         for round_index in range(GOAL_ROUNDS):
-            found = [q for seed in seeds for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)]
+            found = [
+                q
+                for seed in seeds
+                for q in ik_solutions(self.robot, frame, T_goal, seed, active, self.rng, settings)
+            ]
             solutions += found
-            free = [q for q in found if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)]
+            free = [
+                q
+                for q in found
+                if not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)
+            ]
             free.sort(key=lambda q: float(np.linalg.norm(q[active] - q0[active])))
             accepted = free if self.goal_check is None else self.checked(free)
             if accepted:
@@ -126,14 +148,22 @@ class ManipulatorPlanner:
             if rejected and round_index >= 1:
                 break
         if rejected:
-            raise GoalRejectedError(frame, T_goal, rejected, getattr(self.goal_check, "description", "goal check"))
-        raise GoalInCollisionError(frame, T_goal, self.world.colliding_pairs(solutions[0]),
-                                   self.world.common_collisions(solutions))
+            raise GoalRejectedError(
+                frame, T_goal, rejected, getattr(self.goal_check, "description", "goal check")
+            )
+        raise GoalInCollisionError(
+            frame,
+            T_goal,
+            self.world.colliding_pairs(solutions[0]),
+            self.world.common_collisions(solutions),
+        )
 
     def unreachable(self, frame: str, T_goal: np.ndarray) -> UnreachablePoseError:
         """The error for a pose no IK solution reaches, with its distance from the shoulder and the reach."""
         reach = arm_reach(self.robot, frame)
-        return UnreachablePoseError(frame, T_goal, reach.shoulder, reach.distance(T_goal), reach.radius)
+        return UnreachablePoseError(
+            frame, T_goal, reach.shoulder, reach.distance(T_goal), reach.radius
+        )
 
     def checked(self, goals: list[np.ndarray]) -> list[np.ndarray]:
         """The first CHECKED_GOALS of `goals` (in order) that pass the goal check."""
@@ -145,22 +175,38 @@ class ManipulatorPlanner:
                 accepted.append(q)
         return accepted
 
-    def plan_path(self, q0: np.ndarray, goals: list[np.ndarray], active: np.ndarray,
-                  constraints: Sequence[PathConstraint] = (), refine: int = 1,
-                  iterations: int | None = None) -> np.ndarray:
+    def plan_path(
+        self,
+        q0: np.ndarray,
+        goals: list[np.ndarray],
+        active: np.ndarray,
+        constraints: Sequence[PathConstraint] = (),
+        refine: int = 1,
+        iterations: int | None = None,
+    ) -> np.ndarray:
         """Augmented path [n, nq] from q0 to one of the goals (a straight line when it is free).
 
         refine > 1 divides the validity-check step, for a re-plan after a failed dense re-check;
         iterations overrides the settings' planner iteration budget.
         """
         if self.world.in_collision(q0):
-            raise StartInCollisionError(q0, self.world.colliding_pairs(q0), self.world.collisions(q0))
+            raise StartInCollisionError(
+                q0, self.world.colliding_pairs(q0), self.world.collisions(q0)
+            )
         valid = self.validity(q0, active, constraints)
-        settings = replace(self.settings, check_step=self.settings.check_step / refine,
-                           iterations=iterations or self.settings.iterations)
-        sub = straight_or_planned(valid, self.robot.augmented.lowerPositionLimit[active],
-                                  self.robot.augmented.upperPositionLimit[active], q0[active],
-                                  [g[active] for g in goals], settings)
+        settings = replace(
+            self.settings,
+            check_step=self.settings.check_step / refine,
+            iterations=iterations or self.settings.iterations,
+        )
+        sub = straight_or_planned(
+            valid,
+            self.robot.augmented.lowerPositionLimit[active],
+            self.robot.augmented.upperPositionLimit[active],
+            q0[active],
+            [g[active] for g in goals],
+            settings,
+        )
         path = np.tile(q0, (len(sub), 1))
         path[:, active] = sub
         return path
@@ -170,18 +216,38 @@ class ManipulatorPlanner:
         arm = self.robot.index.arm
         last: PathCheckError | None = None
         for waypoint_step in (0.05, 0.01):
-            timed = time_path(path[:, arm], self.robot.velocity_limits, self.robot.acceleration_limits,
-                              waypoint_step=waypoint_step, bounds=(self.robot.lower, self.robot.upper))
+            timed = time_path(
+                path[:, arm],
+                self.robot.velocity_limits,
+                self.robot.acceleration_limits,
+                waypoint_step=waypoint_step,
+                bounds=(self.robot.lower, self.robot.upper),
+            )
             try:
-                check_timed_path(timed.t, timed.q, timed.qd, self.robot.lower, self.robot.upper,
-                                 self.robot.velocity_limits, valid)
+                check_timed_path(
+                    timed.t,
+                    timed.q,
+                    timed.qd,
+                    self.robot.lower,
+                    self.robot.upper,
+                    self.robot.velocity_limits,
+                    valid,
+                )
                 return timed
             except PathCheckError as error:
                 last = error
         raise last
 
-    def plan(self, q0: np.ndarray, T_world_target: np.ndarray, target: Target, model: Model,
-             constraints: Sequence[PathConstraint] = (), kind: str = "standard", timed: bool = True) -> Plan:
+    def plan(
+        self,
+        q0: np.ndarray,
+        T_world_target: np.ndarray,
+        target: Target,
+        model: Model,
+        constraints: Sequence[PathConstraint] = (),
+        kind: str = "standard",
+        timed: bool = True,
+    ) -> Plan:
         """Algorithm 1's plan(q~0, T, 'obj'|'grip', c_t, r_s|r_v); raises a PlanningError on failure."""
         started = time.perf_counter()
         active = self.active(model)
@@ -199,6 +265,7 @@ class ManipulatorPlanner:
             path = self.plan_path(q0, goals, active, constraints, refine=REFINE)
             timing = self.timed(path, valid)
         pivot = np.full(len(timing.t), q0[self.robot.index.pivot])
-        segment = constant_segment(kind, timing.t, timing.q, pivot, SLIPPING_AVOIDANCE,
-                                   time.perf_counter() - started)
+        segment = constant_segment(
+            kind, timing.t, timing.q, pivot, SLIPPING_AVOIDANCE, time.perf_counter() - started
+        )
         return Plan(path, segment)

@@ -11,8 +11,8 @@ global seed is reset before each request so every sampler it creates draws the s
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
 import numpy as np
 from ompl import base as ob
@@ -44,10 +44,15 @@ class PlannerSettings:
     pivot_speed: float | None = _TASK_DEFAULT.pivot_speed
 
     @classmethod
-    def from_config(cls, config: PlannerConfig) -> "PlannerSettings":
+    def from_config(cls, config: PlannerConfig) -> PlannerSettings:
         """The request settings of a task's `planner:` block."""
-        return cls(planner=config.planner, iterations=config.iterations,
-                   time_limit=config.time_limit, seed=config.seed, pivot_speed=config.pivot_speed)
+        return cls(
+            planner=config.planner,
+            iterations=config.iterations,
+            time_limit=config.time_limit,
+            seed=config.seed,
+            pivot_speed=config.pivot_speed,
+        )
 
 
 class IterationBudget:
@@ -97,7 +102,9 @@ def _planner(name: str, si: ob.SpaceInformation):
 
 def _path_array(path: og.PathGeometric, dim: int) -> np.ndarray:
     """Waypoints of an OMPL path as an array [n, dim]."""
-    return np.array([[path.getState(k)[i] for i in range(dim)] for k in range(path.getStateCount())])
+    return np.array(
+        [[path.getState(k)[i] for i in range(dim)] for k in range(path.getStateCount())]
+    )
 
 
 def simplify(simplifier: og.PathSimplifier, path: og.PathGeometric, passes: int) -> None:
@@ -116,9 +123,14 @@ def simplify(simplifier: og.PathSimplifier, path: og.PathGeometric, passes: int)
             return
 
 
-def plan_joint_path(valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
-                    start: np.ndarray, goals: Sequence[np.ndarray],
-                    settings: PlannerSettings = PlannerSettings()) -> np.ndarray:
+def plan_joint_path(
+    valid: Callable[[np.ndarray], bool],
+    lower: np.ndarray,
+    upper: np.ndarray,
+    start: np.ndarray,
+    goals: Sequence[np.ndarray],
+    settings: PlannerSettings = PlannerSettings(),
+) -> np.ndarray:
     """Collision-free joint path [n, dim] from start to one of the goals; raises NoPathError."""
     _silence_ompl()
     ou.RNG.setSeed(int(settings.seed) + 1)
@@ -140,21 +152,30 @@ def plan_joint_path(valid: Callable[[np.ndarray], bool], lower: np.ndarray, uppe
     budget = IterationBudget(settings.iterations, settings.time_limit)
     planner.solve(ob.PlannerTerminationCondition(budget))
     if not problem.hasExactSolution():
-        raise NoPathError(settings.planner, settings.iterations, budget.timed_out, settings.time_limit)
+        raise NoPathError(
+            settings.planner, settings.iterations, budget.timed_out, settings.time_limit
+        )
     path = problem.getSolutionPath()
     simplify(og.PathSimplifier(si), path, settings.simplify_passes)
     return _path_array(path, dim)
 
 
-def straight_line_valid(valid: Callable[[np.ndarray], bool], a: np.ndarray, b: np.ndarray, step: float) -> bool:
+def straight_line_valid(
+    valid: Callable[[np.ndarray], bool], a: np.ndarray, b: np.ndarray, step: float
+) -> bool:
     """Whether the straight joint-space segment a -> b is valid at samples `step` [rad] apart."""
     n = max(int(np.ceil(np.max(np.abs(b - a)) / step)), 1)
     return all(valid(a + (b - a) * k / n) for k in range(1, n + 1))
 
 
-def straight_or_planned(valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray,
-                        start: np.ndarray, goals: Sequence[np.ndarray],
-                        settings: PlannerSettings = PlannerSettings()) -> np.ndarray:
+def straight_or_planned(
+    valid: Callable[[np.ndarray], bool],
+    lower: np.ndarray,
+    upper: np.ndarray,
+    start: np.ndarray,
+    goals: Sequence[np.ndarray],
+    settings: PlannerSettings = PlannerSettings(),
+) -> np.ndarray:
     """Path [n, dim]: the straight segment to one of the two nearest goals when it is free, else OMPL."""
     for goal in goals[:2]:
         if straight_line_valid(valid, start, goal, settings.check_step):

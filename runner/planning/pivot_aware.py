@@ -35,12 +35,14 @@ class PivotResult:
 class PivotAwarePlan(Protocol):
     """PivotingPlan(q0, T_d^b, r_s, r_v, c_t) of Algorithm 1: arm q0 (n,) [rad], pivot theta0 [rad]."""
 
-    def __call__(self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float,
-                 T_world_goal: np.ndarray) -> PivotResult: ...
+    def __call__(
+        self, planner: ManipulatorPlanner, q0: np.ndarray, theta0: float, T_world_goal: np.ndarray
+    ) -> PivotResult: ...
 
 
-def registered_pivot_aware(registry: SkillRegistry | None = None,
-                           name: str | None = None) -> PivotAwarePlan:
+def registered_pivot_aware(
+    registry: SkillRegistry | None = None, name: str | None = None
+) -> PivotAwarePlan:
     """The `plan` of the registry's motion-planning skill (`name`, else the one of that role);
     built-ins and plugins when no registry is given. The registry checked its `plan` signature."""
     info = (registry or SkillRegistry.default()).for_role("motion_planning", name)

@@ -16,8 +16,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import ConstrainedPathError
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, solve_ik
 from runner.robot import Robot, rot_z
 
@@ -36,8 +36,12 @@ class SpreadMargin(NamedTuple):
         """JSON-ready."""
         offset = self.corner[:3, 3]
         yaw = float(np.arctan2(self.corner[1, 0], self.corner[0, 0]))
-        return {"margin": self.margin, "joint": self.joint, "reached": self.margin > UNREACHED,
-                "corner": {"xy": [float(offset[0]), float(offset[1])], "yaw": yaw}}
+        return {
+            "margin": self.margin,
+            "joint": self.joint,
+            "reached": self.margin > UNREACHED,
+            "corner": {"xy": [float(offset[0]), float(offset[1])], "yaw": yaw},
+        }
 
 
 def spread_corners(xy: float, yaw: float) -> list[np.ndarray]:
@@ -72,8 +76,10 @@ class SpreadCheck:
     @property
     def description(self) -> str:
         """What a rejected goal lacks, for the error message."""
-        return (f"approach and lift at every corner of the pose spread with {self.required:g} rad "
-                "of joint margin")
+        return (
+            f"approach and lift at every corner of the pose spread with {self.required:g} rad "
+            "of joint margin"
+        )
 
     def __call__(self, q: np.ndarray) -> bool:
         return self.margin(q).margin >= self.required

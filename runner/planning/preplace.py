@@ -43,30 +43,39 @@ def preplace_pose(T_world_place: np.ndarray, offset: float, rise: float) -> np.n
     return T
 
 
-def fixed_grasp_preplace(planner: ManipulatorPlanner, q_tilde: np.ndarray, T_world_preplace: np.ndarray,
-                         kind: str = "R4") -> Segment:
+def fixed_grasp_preplace(
+    planner: ManipulatorPlanner, q_tilde: np.ndarray, T_world_preplace: np.ndarray, kind: str = "R4"
+) -> Segment:
     """R4 keeping the grasp of the lift (m_41 = 0) from augmented q_tilde; raises the last PlanningError.
 
     The pre-place object pose itself when the current relative angle reaches it, else the gripper
     pose of a feasible relative angle there (smallest turn first).
     """
     try:
-        return planner.plan(q_tilde, T_world_preplace, Target.OBJECT, Model.STANDARD, kind=kind).segment
+        return planner.plan(
+            q_tilde, T_world_preplace, Target.OBJECT, Model.STANDARD, kind=kind
+        ).segment
     except PlanningError as error:
         last = error
     for T_world_grip in feasible_grips(planner, q_tilde, T_world_preplace)[:PREPLACE_CANDIDATES]:
         try:
-            return planner.plan(q_tilde, T_world_grip, Target.GRIPPER, Model.STANDARD, kind=kind).segment
+            return planner.plan(
+                q_tilde, T_world_grip, Target.GRIPPER, Model.STANDARD, kind=kind
+            ).segment
         except PlanningError as error:
             last = error
     raise last
 
 
-def feasible_grips(planner: ManipulatorPlanner, q_tilde: np.ndarray, T_world_object: np.ndarray) -> list[np.ndarray]:
+def feasible_grips(
+    planner: ManipulatorPlanner, q_tilde: np.ndarray, T_world_object: np.ndarray
+) -> list[np.ndarray]:
     """Gripper poses (4x4) holding the object at T_world_object with an r_v-feasible relative angle, smallest turn first."""
     if planner.world.held is None:
         return []
-    goals = planner.goals(q_tilde, T_world_object, Target.OBJECT, planner.active(Model.AUGMENTED), ())
+    goals = planner.goals(
+        q_tilde, T_world_object, Target.OBJECT, planner.active(Model.AUGMENTED), ()
+    )
     pivot = planner.robot.index.pivot
     goals.sort(key=lambda q: abs(q[pivot] - q_tilde[pivot]))
     return [planner.robot.frame_pose(q, planner.robot.grasp_frame) for q in goals]

@@ -40,8 +40,10 @@ def arm_reach(robot: Robot, frame: str) -> Reach:
     """The shoulder is the last joint origin no joint moves; the reach adds up the links beyond it."""
     rng = np.random.default_rng(0)
     lo, hi = robot.lower, robot.upper
-    probes = np.array([_chain_points(robot, robot.full_q(rng.uniform(lo, hi)), frame) for _ in range(PROBES)])
+    probes = np.array(
+        [_chain_points(robot, robot.full_q(rng.uniform(lo, hi)), frame) for _ in range(PROBES)]
+    )
     fixed = np.ptp(probes, axis=0).max(axis=1) < FIXED_SPREAD
-    k = int(np.flatnonzero(fixed[:robot.n_arm]).max(initial=0))
+    k = int(np.flatnonzero(fixed[: robot.n_arm]).max(initial=0))
     links = np.linalg.norm(np.diff(probes[0, k:], axis=0), axis=1)
     return Reach(robot.spec.arm_joints[k], probes[0, k], float(links.sum()))

@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.planning.geodesic_path import cartesian_path
 from runner.planning.exceptions import ConstrainedPathError
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.ik import IKSettings
 from runner.robot import Robot
 from runner.world import World
@@ -55,8 +55,9 @@ class RetreatCheck:
         T_goal[:3, 3] += self.distance * retreat_direction(T)
         free = lambda x: not self.world.in_collision(x)  # noqa: E731
         try:
-            cartesian_path(self.robot, self.robot.grasp_frame, q, T_goal, self.robot.index.arm, free,
-                           self.ik)
+            cartesian_path(
+                self.robot, self.robot.grasp_frame, q, T_goal, self.robot.index.arm, free, self.ik
+            )
         except ConstrainedPathError:
             return False
         return True

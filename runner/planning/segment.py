@@ -34,7 +34,11 @@ class Segment:
     @property
     def length(self) -> float:
         """Joint-space path length [rad]."""
-        return float(np.sum(np.linalg.norm(np.diff(self.q, axis=0), axis=1))) if len(self.q) > 1 else 0.0
+        return (
+            float(np.sum(np.linalg.norm(np.diff(self.q, axis=0), axis=1)))
+            if len(self.q) > 1
+            else 0.0
+        )
 
     @property
     def q_end(self) -> np.ndarray:
@@ -48,16 +52,27 @@ class Segment:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready summary (with samples if asked)."""
-        out = {"kind": self.kind, "modality": int(self.modality), "duration": self.duration,
-               "length": self.length, "planning_time": self.planning_time,
-               "pivot_start": float(self.pivot[0]), "pivot_end": self.pivot_end}
+        out = {
+            "kind": self.kind,
+            "modality": int(self.modality),
+            "duration": self.duration,
+            "length": self.length,
+            "planning_time": self.planning_time,
+            "pivot_start": float(self.pivot[0]),
+            "pivot_end": self.pivot_end,
+        }
         if samples:
-            out |= {"t": self.t.tolist(), "q": self.q.tolist(), "pivot": self.pivot.tolist(),
-                    "modality_samples": self.modality_samples.astype(int).tolist()}
+            out |= {
+                "t": self.t.tolist(),
+                "q": self.q.tolist(),
+                "pivot": self.pivot.tolist(),
+                "modality_samples": self.modality_samples.astype(int).tolist(),
+            }
         return out
 
 
-def constant_segment(kind: str, t: np.ndarray, q: np.ndarray, pivot: np.ndarray, modality: int,
-                     planning_time: float) -> Segment:
+def constant_segment(
+    kind: str, t: np.ndarray, q: np.ndarray, pivot: np.ndarray, modality: int, planning_time: float
+) -> Segment:
     """A segment whose modality holds on every sample."""
     return Segment(kind, t, q, pivot, modality, np.full(len(t), modality, dtype=int), planning_time)

@@ -27,8 +27,13 @@ class RequestResult:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready."""
-        return {"name": self.name, "branch": self.branch, "planning_time": self.planning_time,
-                "modalities": list(self.modalities), "segments": [s.to_dict(samples) for s in self.segments]}
+        return {
+            "name": self.name,
+            "branch": self.branch,
+            "planning_time": self.planning_time,
+            "modalities": list(self.modalities),
+            "segments": [s.to_dict(samples) for s in self.segments],
+        }
 
 
 @dataclass(frozen=True)
@@ -70,12 +75,19 @@ class GraspAttempt:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready."""
-        return {"grasp": self.grasp, "T_object_grasp": self.T_object_grasp.tolist(),
-                "feasible": self.feasible, "failed_request": self.failed_request,
-                "reason": self.reason, "message": self.message, "planning_time": self.planning_time,
-                "length": self.length, "duration": self.duration,
-                "spread_margin": self.spread.to_dict() if self.spread is not None else None,
-                "requests": [r.to_dict(samples) for r in self.requests]}
+        return {
+            "grasp": self.grasp,
+            "T_object_grasp": self.T_object_grasp.tolist(),
+            "feasible": self.feasible,
+            "failed_request": self.failed_request,
+            "reason": self.reason,
+            "message": self.message,
+            "planning_time": self.planning_time,
+            "length": self.length,
+            "duration": self.duration,
+            "spread_margin": self.spread.to_dict() if self.spread is not None else None,
+            "requests": [r.to_dict(samples) for r in self.requests],
+        }
 
 
 @dataclass(frozen=True)
@@ -100,9 +112,16 @@ class JobPlan:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready; samples only for the chosen attempt."""
-        return {"job": self.job, "product": self.product, "chosen_grasp": self.chosen_grasp,
-                "feasible": self.feasible, "planning_time": self.planning_time,
-                "attempts": [a.to_dict(samples and a.grasp == self.chosen_grasp) for a in self.attempts]}
+        return {
+            "job": self.job,
+            "product": self.product,
+            "chosen_grasp": self.chosen_grasp,
+            "feasible": self.feasible,
+            "planning_time": self.planning_time,
+            "attempts": [
+                a.to_dict(samples and a.grasp == self.chosen_grasp) for a in self.attempts
+            ],
+        }
 
 
 @dataclass(frozen=True)
@@ -120,13 +139,20 @@ class TaskPlan:
 
     def to_dict(self, samples: bool = True) -> dict:
         """JSON-ready."""
-        return {"task": self.task, "feasible": self.feasible, "planning_time": self.planning_time,
-                "jobs": [j.to_dict(samples) for j in self.jobs]}
+        return {
+            "task": self.task,
+            "feasible": self.feasible,
+            "planning_time": self.planning_time,
+            "jobs": [j.to_dict(samples) for j in self.jobs],
+        }
 
 
 def object_poses(robot: Robot, T_object_grasp: np.ndarray, segment: Segment) -> np.ndarray:
     """T_base_object (n, 4, 4) of the held object along a segment, through the virtual joint (4.2)."""
     T_grasp_object0 = np.linalg.inv(T_object_grasp)
-    return np.array([T_world_object(robot.T_world_grasp(q), theta, T_grasp_object0)
-                     for q, theta in zip(segment.q, segment.pivot)])
-
+    return np.array(
+        [
+            T_world_object(robot.T_world_grasp(q), theta, T_grasp_object0)
+            for q, theta in zip(segment.q, segment.pivot)
+        ]
+    )

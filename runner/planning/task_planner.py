@@ -14,26 +14,40 @@ from __future__ import annotations
 
 import multiprocessing
 import time
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, replace
-from typing import Callable
 
 import numpy as np
 
 from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
-from runner.config.task import Job, PoseUncertainty, TaskConfig
 from runner.config.product_box import at_target, target_words
+from runner.config.task import Job, PoseUncertainty, TaskConfig
 from runner.interruption import arm, worker_init
-from runner.planning.cell_scene import (APPROACH_MARGIN, T_base_world, T_world_target, finger_opening, fixture_boxes,
-                                        held_object, placed_box, resting_box, stock_boxes)
+from runner.planning.cell_scene import (
+    APPROACH_MARGIN,
+    T_base_world,
+    T_world_target,
+    finger_opening,
+    fixture_boxes,
+    held_object,
+    placed_box,
+    resting_box,
+    stock_boxes,
+)
+from runner.planning.exceptions import (
+    NoPathError,
+    PlanningError,
+    UnknownSelectionError,
+    WorkerLostError,
+)
 from runner.planning.ik import MARGIN_IK, IKSettings
-from runner.planning.exceptions import NoPathError, PlanningError, UnknownSelectionError, WorkerLostError
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
-from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
+from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
 from runner.planning.retreat import RetreatCheck
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
@@ -53,20 +67,22 @@ class GraspProblem:
     product: ObjectConfig
     grasp: Grasp
     cell: CellConfig
-    obstacles: tuple                 # Box, ... : fixtures, stock, products placed by earlier jobs
-    T_base_object: np.ndarray        # rough pick pose of the product
-    T_base_place: np.ndarray         # place pose of the object frame
+    obstacles: tuple  # Box, ... : fixtures, stock, products placed by earlier jobs
+    T_base_object: np.ndarray  # rough pick pose of the product
+    T_base_place: np.ndarray  # place pose of the object frame
     settings: PlannerSettings
     attempts: int
     lift_height: float
     preplace_offset: float
     preplace_rise: float
     clearance: Clearance
-    pivot_aware: PivotAwarePlan      # Algorithm 1, from the pivot-aware skill
+    pivot_aware: PivotAwarePlan  # Algorithm 1, from the pivot-aware skill
     spread: PoseUncertainty = PoseUncertainty()  # true pose's spread approach and lift hold up to
 
 
-def _retrying(attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]) -> PivotResult:
+def _retrying(
+    attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]
+) -> PivotResult:
     """Run a request, re-seeding the sampler after a timeout; other failures are final."""
     for _ in range(attempts - 1):
         try:
@@ -85,12 +101,16 @@ class GraspChain:
         self.T_object_grasp = problem.grasp.pose.matrix()
         self.held = held_object(problem.product, problem.grasp)
         max_opening = problem.cell.gripper.max_width / 2
-        self.approach_opening = min(finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening)
+        self.approach_opening = min(
+            finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening
+        )
         resting = resting_box(problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
-        self.transfer_worlds = {"R1": self.free_world.with_clearance(problem.clearance),
-                                "R4": self.holding_world.with_clearance(problem.clearance)}
+        self.transfer_worlds = {
+            "R1": self.free_world.with_clearance(problem.clearance),
+            "R4": self.holding_world.with_clearance(problem.clearance),
+        }
         # R5 must end where the released gripper can back out to the pre-place distance again.
         self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
         self.spread = spread_check(problem, robot)
@@ -102,32 +122,64 @@ class GraspChain:
         T_lift = T_grasp.copy()
         T_lift[2, 3] += self.p.lift_height
         T_pre = preplace_pose(self.p.T_base_place, self.p.preplace_offset, self.p.preplace_rise)
-        return {"R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(), "R2": T_grasp,
-                "R3": T_lift, "R4": T_pre, "R5": self.p.T_base_place}
+        return {
+            "R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(),
+            "R2": T_grasp,
+            "R3": T_lift,
+            "R4": T_pre,
+            "R5": self.p.T_base_place,
+        }
 
     def goal_words(self, name: str) -> str:
         """What request `name` moves to, as a person names it."""
         product, target = self.p.product.name, target_words(self.p.job.place)
-        return {"R1": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
-                "R2": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
-                "R3": f"the lift of the {product} off its pick pose",
-                "R4": f"the pre-place in front of {target}",
-                "R5": f"the place of the {product} {at_target(self.p.job.place)}"}[name]
+        return {
+            "R1": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+            "R2": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+            "R3": f"the lift of the {product} off its pick pose",
+            "R4": f"the pre-place in front of {target}",
+            "R5": f"the place of the {product} {at_target(self.p.job.place)}",
+        }[name]
 
-    def planner(self, world: World, salt: int,
-                goal_check: Callable[[np.ndarray], bool] | None = None,
-                ik: IKSettings = IKSettings()) -> ManipulatorPlanner:
+    def planner(
+        self,
+        world: World,
+        salt: int,
+        goal_check: Callable[[np.ndarray], bool] | None = None,
+        ik: IKSettings = IKSettings(),
+    ) -> ManipulatorPlanner:
         """A seeded planner for one request."""
         seed = self.p.settings.seed + salt
-        return ManipulatorPlanner(self.robot, world, replace(self.p.settings, seed=seed), ik=ik,
-                                  rng=np.random.default_rng(seed), goal_check=goal_check)
+        return ManipulatorPlanner(
+            self.robot,
+            world,
+            replace(self.p.settings, seed=seed),
+            ik=ik,
+            rng=np.random.default_rng(seed),
+            goal_check=goal_check,
+        )
 
-    def standard(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, world: World, opening: float,
-                 salt: int, goal_check: Callable[[np.ndarray], bool] | None = None) -> PivotResult:
+    def standard(
+        self,
+        name: str,
+        q: np.ndarray,
+        theta: float,
+        T: np.ndarray,
+        world: World,
+        opening: float,
+        salt: int,
+        goal_check: Callable[[np.ndarray], bool] | None = None,
+    ) -> PivotResult:
         """A gripper-goal request with the pivot fixed (R1-R3); `robust`: its goals off the joint limits."""
-        planner = self.planner(world, salt, goal_check, ik=MARGIN_IK if self.robust else IKSettings())
-        call = lambda: PivotResult((planner.plan(self.robot.full_q(q, theta, opening), T, Target.GRIPPER,  # noqa: E731
-                                                 Model.STANDARD, kind=name).segment,), "standard")
+        planner = self.planner(
+            world, salt, goal_check, ik=MARGIN_IK if self.robust else IKSettings()
+        )
+
+        def call() -> PivotResult:
+            q_start = self.robot.full_q(q, theta, opening)
+            plan = planner.plan(q_start, T, Target.GRIPPER, Model.STANDARD, kind=name)
+            return PivotResult((plan.segment,), "standard")
+
         return _retrying(self.p.attempts, planner, call)
 
     def pregrasp(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
@@ -144,12 +196,17 @@ class GraspChain:
     def preplace(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
         """R4 through Algorithm 1; a vertical object pivot is deferred to R5 (runner.planning.preplace)."""
         planner = self.planner(self.transfer_worlds["R4"], salt)
-        result = _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
+        result = _retrying(
+            self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T)
+        )
         if result.branch != "vertical_object_pivot":
             return result
         q_tilde = self.robot.full_q(q, theta, self.held.opening)
-        return _retrying(self.p.attempts, planner,
-                         lambda: PivotResult((fixed_grasp_preplace(planner, q_tilde, T),), "standard"))
+        return _retrying(
+            self.p.attempts,
+            planner,
+            lambda: PivotResult((fixed_grasp_preplace(planner, q_tilde, T),), "standard"),
+        )
 
     def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
         """R5: the object-goal request through Algorithm 1, to a place the gripper can retreat from."""
@@ -181,7 +238,9 @@ class GraspChain:
         are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
         """
         started = time.perf_counter()
-        states = [(np.asarray(self.p.cell.robot.home, float), 0.0)]  # (q, theta) before each request
+        states = [
+            (np.asarray(self.p.cell.robot.home, float), 0.0)
+        ]  # (q, theta) before each request
         done: list[RequestResult] = []
         targets, salt, tail_retries = self.targets(), 0, self.p.attempts - 1
         while len(done) < len(REQUESTS):
@@ -195,15 +254,35 @@ class GraspChain:
                     done.pop()
                     states.pop()
                     continue
-                return GraspAttempt(self.p.grasp.name, tuple(done), name, error.reason,
-                                    f"{self.goal_words(name)}: {error}", time.perf_counter() - started,
-                                    self.T_object_grasp)
-            done.append(RequestResult(name, result.segments, result.branch, time.perf_counter() - request_start))
+                return GraspAttempt(
+                    self.p.grasp.name,
+                    tuple(done),
+                    name,
+                    error.reason,
+                    f"{self.goal_words(name)}: {error}",
+                    time.perf_counter() - started,
+                    self.T_object_grasp,
+                )
+            done.append(
+                RequestResult(
+                    name, result.segments, result.branch, time.perf_counter() - request_start
+                )
+            )
             states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
-        return GraspAttempt(self.p.grasp.name, tuple(done), None, None, "", time.perf_counter() - started,
-                            self.T_object_grasp, self.spread_margin(done))
+        return GraspAttempt(
+            self.p.grasp.name,
+            tuple(done),
+            None,
+            None,
+            "",
+            time.perf_counter() - started,
+            self.T_object_grasp,
+            self.spread_margin(done),
+        )
 
-    def request(self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int) -> PivotResult:
+    def request(
+        self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int
+    ) -> PivotResult:
         """Dispatch one request of the chain to the right planner and world."""
         if name == "R1":
             return self.pregrasp(q, theta, T, index)
@@ -220,8 +299,15 @@ def spread_check(problem: GraspProblem, robot: Robot) -> SpreadCheck:
     """The pose-spread check of one grasp candidate (runner.planning.pose_spread)."""
     s = problem.spread
     corners = tuple(spread_corners(s.xy, s.yaw))
-    return SpreadCheck(robot, problem.T_base_object, problem.grasp.pregrasp.pose.matrix(),
-                       problem.grasp.pose.matrix(), problem.lift_height, corners, s.joint_margin)
+    return SpreadCheck(
+        robot,
+        problem.T_base_object,
+        problem.grasp.pregrasp.pose.matrix(),
+        problem.grasp.pose.matrix(),
+        problem.lift_height,
+        corners,
+        s.joint_margin,
+    )
 
 
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
@@ -229,8 +315,9 @@ def plan_grasp(problem: GraspProblem) -> GraspAttempt:
     return GraspChain(problem, Robot.from_cell(problem.cell)).run()
 
 
-def choose(attempts: list[GraspAttempt], selection: str,
-           required: float = 0.0) -> GraspAttempt | None:
+def choose(
+    attempts: list[GraspAttempt], selection: str, required: float = 0.0
+) -> GraspAttempt | None:
     """The chosen feasible attempt: the first (4.3), the shortest in joint space, or the fastest;
     among those holding `required` joint margin over the pose spread [rad] when any does."""
     feasible = [a for a in attempts if a.feasible]
@@ -246,7 +333,9 @@ def choose(attempts: list[GraspAttempt], selection: str,
     raise UnknownSelectionError(selection, SELECTIONS)
 
 
-def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExecutor | None) -> list[GraspAttempt]:
+def _attempts(
+    problems: list[GraspProblem], selection: str, pool: ProcessPoolExecutor | None
+) -> list[GraspAttempt]:
     """Plan the grasp candidates, inline (for first_feasible stopping at the first success that
     holds the spread margin) or in a pool."""
     if pool is not None:
@@ -263,23 +352,51 @@ def _attempts(problems: list[GraspProblem], selection: str, pool: ProcessPoolExe
     return out
 
 
-def grasp_problems(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig,
-                   obstacles: list, pivot_aware: PivotAwarePlan) -> list[GraspProblem]:
+def grasp_problems(
+    task: TaskConfig,
+    job: Job,
+    product: ObjectConfig,
+    cell: CellConfig,
+    obstacles: list,
+    pivot_aware: PivotAwarePlan,
+) -> list[GraspProblem]:
     """One problem per grasp of the product."""
     T = T_base_world(cell)
     s = task.planner
     settings = PlannerSettings.from_config(s)
     place = T @ T_world_target(cell, job.place, product)
     clearance = Clearance.from_config(s.clearance)
-    return [GraspProblem(job, product, grasp, cell, tuple(obstacles), T @ job.pick.matrix(), place, settings,
-                         s.attempts, s.lift_height, s.preplace_offset, s.preplace_rise, clearance,
-                         pivot_aware, s.pose_uncertainty)
-            for grasp in product.grasps]
+    return [
+        GraspProblem(
+            job,
+            product,
+            grasp,
+            cell,
+            tuple(obstacles),
+            T @ job.pick.matrix(),
+            place,
+            settings,
+            s.attempts,
+            s.lift_height,
+            s.preplace_offset,
+            s.preplace_rise,
+            clearance,
+            pivot_aware,
+            s.pose_uncertainty,
+        )
+        for grasp in product.grasps
+    ]
 
 
-def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
-              workers: int | None = None, pivot_aware: PivotAwarePlan | None = None,
-              on_job: Callable[[JobPlan], None] = lambda _: None) -> TaskPlan:
+def plan_task(
+    task: TaskConfig,
+    library: dict[str, ObjectConfig],
+    cell: CellConfig,
+    *,
+    workers: int | None = None,
+    pivot_aware: PivotAwarePlan | None = None,
+    on_job: Callable[[JobPlan], None] = lambda _: None,
+) -> TaskPlan:
     """Plan every job of a task in order; products placed by earlier jobs become obstacles.
 
     pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
@@ -296,7 +413,9 @@ def plan_task(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConf
     pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
-            jobs.append(plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware))
+            jobs.append(
+                plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware)
+            )
             on_job(jobs[-1])
             if jobs[-1].feasible:
                 obstacles.append(placed_box(cell, job, library[job.product]))
@@ -324,11 +443,15 @@ def planned_line(job: JobPlan) -> str:
     return f"planned {job.job}: " + (f"grasp {job.chosen_grasp!r}" if job.feasible else "NO PLAN")
 
 
-def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], cell: CellConfig, *,
-                           workers: int | None = None,
-                           progress: Callable[[str], None] = lambda _: None,
-                           pivot_aware: PivotAwarePlan | None = None,
-                           ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
+def plan_until_interrupted(
+    task: TaskConfig,
+    library: dict[str, ObjectConfig],
+    cell: CellConfig,
+    *,
+    workers: int | None = None,
+    progress: Callable[[str], None] = lambda _: None,
+    pivot_aware: PivotAwarePlan | None = None,
+) -> tuple[TaskPlan, KeyboardInterrupt | None]:
     """plan_task (with `pivot_aware`, as there), telling progress of each planned job; interrupted,
     the jobs planned so far too."""
     started = time.perf_counter()
@@ -340,17 +463,33 @@ def plan_until_interrupted(task: TaskConfig, library: dict[str, ObjectConfig], c
 
     try:
         arm()  # a signal held while the command started stops the planning before it begins
-        return plan_task(task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware), None
+        return plan_task(
+            task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware
+        ), None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
 
 
-def plan_job(task: TaskConfig, job: Job, product: ObjectConfig, cell: CellConfig, obstacles: list,
-             pool: ProcessPoolExecutor | None = None, pivot_aware: PivotAwarePlan | None = None) -> JobPlan:
+def plan_job(
+    task: TaskConfig,
+    job: Job,
+    product: ObjectConfig,
+    cell: CellConfig,
+    obstacles: list,
+    pool: ProcessPoolExecutor | None = None,
+    pivot_aware: PivotAwarePlan | None = None,
+) -> JobPlan:
     """All grasp candidates of one job and the chosen one."""
     started = time.perf_counter()
-    problems = grasp_problems(task, job, product, cell, obstacles, pivot_aware or registered_pivot_aware())
+    problems = grasp_problems(
+        task, job, product, cell, obstacles, pivot_aware or registered_pivot_aware()
+    )
     attempts = _attempts(problems, task.planner.selection, pool)
     chosen = choose(attempts, task.planner.selection, task.planner.pose_uncertainty.joint_margin)
-    return JobPlan(job.name, product.name, chosen.grasp if chosen else None, tuple(attempts),
-                   time.perf_counter() - started)
+    return JobPlan(
+        job.name,
+        product.name,
+        chosen.grasp if chosen else None,
+        tuple(attempts),
+        time.perf_counter() - started,
+    )

@@ -55,8 +55,14 @@ def static_path(q: np.ndarray, duration: float, dt: float) -> TimedPath:
     return TimedPath(t, np.tile(q, (len(t), 1)), np.zeros((len(t), len(q))))
 
 
-def time_path(path: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, dt: float = 0.01,
-              waypoint_step: float = 0.05, bounds: tuple[np.ndarray, np.ndarray] | None = None) -> TimedPath:
+def time_path(
+    path: np.ndarray,
+    v_max: np.ndarray,
+    a_max: np.ndarray,
+    dt: float = 0.01,
+    waypoint_step: float = 0.05,
+    bounds: tuple[np.ndarray, np.ndarray] | None = None,
+) -> TimedPath:
     """TOPPRA timing of a joint path [n, k] starting and ending at rest, sampled every dt [s].
 
     bounds (lower, upper) (k,) [rad]: the cubic spline through waypoints at a joint limit can
@@ -67,10 +73,14 @@ def time_path(path: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, dt: float 
         return static_path(path[0], 0.0, dt)
     s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))]
     spline = ta.SplineInterpolator(s / s[-1], path)
-    constraints = [constraint.JointVelocityConstraint(np.asarray(v_max, float)),
-                   constraint.JointAccelerationConstraint(np.asarray(a_max, float))]
+    constraints = [
+        constraint.JointVelocityConstraint(np.asarray(v_max, float)),
+        constraint.JointAccelerationConstraint(np.asarray(a_max, float)),
+    ]
     # gridpoints=None lets TOPPRA place its grid by path curvature: limits hold between grid points too.
-    instance = algo.TOPPRA(constraints, spline, gridpoints=None, parametrizer="ParametrizeConstAccel")
+    instance = algo.TOPPRA(
+        constraints, spline, gridpoints=None, parametrizer="ParametrizeConstAccel"
+    )
     trajectory = instance.compute_trajectory(0.0, 0.0)
     if trajectory is None:
         raise TimingError(f"TOPPRA failed on a path of {len(path)} waypoints")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
@@ -14,7 +14,9 @@ SPEED_TOLERANCE = 1.02
 POSITION_TOLERANCE = 1e-6  # [rad]
 
 
-def dense_samples(t: np.ndarray, q: np.ndarray, step: float = CHECK_STEP) -> tuple[np.ndarray, np.ndarray]:
+def dense_samples(
+    t: np.ndarray, q: np.ndarray, step: float = CHECK_STEP
+) -> tuple[np.ndarray, np.ndarray]:
     """Linear resampling of (t, q [n, k]) so that no joint moves more than step [rad] between samples."""
     ts, qs = [t[:1]], [q[:1]]
     for i in range(len(t) - 1):
@@ -25,8 +27,16 @@ def dense_samples(t: np.ndarray, q: np.ndarray, step: float = CHECK_STEP) -> tup
     return np.concatenate(ts), np.concatenate(qs)
 
 
-def check_timed_path(t: np.ndarray, q: np.ndarray, qd: np.ndarray, lower: np.ndarray, upper: np.ndarray,
-                     v_max: np.ndarray, valid: Callable[[np.ndarray], bool], step: float = CHECK_STEP) -> None:
+def check_timed_path(
+    t: np.ndarray,
+    q: np.ndarray,
+    qd: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    v_max: np.ndarray,
+    valid: Callable[[np.ndarray], bool],
+    step: float = CHECK_STEP,
+) -> None:
     """Raise PathCheckError at the first sample out of limits or in collision."""
     over = np.maximum(lower - q, q - upper).max(axis=1)
     for i in np.flatnonzero(over > POSITION_TOLERANCE)[:1]:

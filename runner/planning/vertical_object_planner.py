@@ -47,7 +47,9 @@ class VerticalObjectPlan:
     planning_time: float
 
 
-def modality_switches(t: np.ndarray, pivot: np.ndarray, threshold: float = SWITCH_THRESHOLD) -> tuple[np.ndarray, tuple[Switch, ...]]:
+def modality_switches(
+    t: np.ndarray, pivot: np.ndarray, threshold: float = SWITCH_THRESHOLD
+) -> tuple[np.ndarray, tuple[Switch, ...]]:
     """Per-sample modality (1 where |d pivot/dt| > threshold [rad/s]) and the switch events (4.1)."""
     speed = np.abs(np.gradient(pivot, t)) if len(t) > 1 else np.zeros(len(t))
     modes = (speed > threshold).astype(int)
@@ -79,32 +81,63 @@ class VerticalObjectPlanner:
 
     def valid(self, q_template: np.ndarray):
         """Arm-space validity: hanging object and robot collision-free, grasp axis near horizontal."""
+
         def check(arm: np.ndarray) -> bool:
             q = self.hanging(arm, q_template)
-            return not self.world.in_collision(q) and all(c(self.robot, q) for c in self.constraints)
+            return not self.world.in_collision(q) and all(
+                c(self.robot, q) for c in self.constraints
+            )
+
         return check
 
-    def configurations(self, T_world_object: np.ndarray, alpha: float | None, q_seed: np.ndarray) -> list[np.ndarray]:
+    def configurations(
+        self, T_world_object: np.ndarray, alpha: float | None, q_seed: np.ndarray
+    ) -> list[np.ndarray]:
         """Valid augmented configurations holding the object at a pose with relative angle alpha (or any)."""
         if alpha is None:
-            solutions = self.planner.goals(q_seed, T_world_object, Target.OBJECT, self.planner.active(Model.AUGMENTED),
-                                           self.constraints)
+            solutions = self.planner.goals(
+                q_seed,
+                T_world_object,
+                Target.OBJECT,
+                self.planner.active(Model.AUGMENTED),
+                self.constraints,
+            )
         else:
-            T_grasp = T_world_object @ np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-alpha)
-            solutions = self.planner.goals(q_seed, T_grasp, Target.GRIPPER, self.planner.active(Model.STANDARD),
-                                           self.constraints)
+            T_grasp = (
+                T_world_object @ np.linalg.inv(self.world.held.T_grasp_object0) @ rot_z(-alpha)
+            )
+            solutions = self.planner.goals(
+                q_seed,
+                T_grasp,
+                Target.GRIPPER,
+                self.planner.active(Model.STANDARD),
+                self.constraints,
+            )
             for q in solutions:
                 q[self.robot.index.pivot] = alpha
         # The object must hang there: only solutions whose alpha is the hanging angle are physical.
-        hanging = [q for q in solutions if abs(np.angle(np.exp(1j * (self.theta(q) - q[self.robot.index.pivot])))) < 0.05]
+        hanging = [
+            q
+            for q in solutions
+            if abs(np.angle(np.exp(1j * (self.theta(q) - q[self.robot.index.pivot])))) < 0.05
+        ]
         if not hanging:
-            raise GoalInCollisionError(self.robot.grasp_frame, T_world_object,
-                                       [("held_object", "not hanging vertical")],
-                                       ["no collision-free solution lets the held object hang vertical"])
+            raise GoalInCollisionError(
+                self.robot.grasp_frame,
+                T_world_object,
+                [("held_object", "not hanging vertical")],
+                ["no collision-free solution lets the held object hang vertical"],
+            )
         return hanging
 
-    def plan(self, T_world_start: np.ndarray, T_world_goal: np.ndarray, alpha_start: float | None,
-             alpha_goal: float | None, q_seed: np.ndarray) -> VerticalObjectPlan:
+    def plan(
+        self,
+        T_world_start: np.ndarray,
+        T_world_goal: np.ndarray,
+        alpha_start: float | None,
+        alpha_goal: float | None,
+        q_seed: np.ndarray,
+    ) -> VerticalObjectPlan:
         """Pick the object resting at T_world_start and place it at T_world_goal, hanging throughout."""
         started = time.perf_counter()
         starts = self.configurations(T_world_start, alpha_start, q_seed)
@@ -114,19 +147,34 @@ class VerticalObjectPlanner:
         try:
             path = self._path(valid, starts[0][arm], [g[arm] for g in goals])
             segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
-        except PathCheckError:  # as in ManipulatorPlanner.plan: re-plan with a finer OMPL resolution
+        except (
+            PathCheckError
+        ):  # as in ManipulatorPlanner.plan: re-plan with a finer OMPL resolution
             path = self._path(valid, starts[0][arm], [g[arm] for g in goals], REFINE)
             segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
         _, switches = modality_switches(segment.t, segment.pivot)
-        return VerticalObjectPlan(segment, float(segment.pivot[0]), float(segment.pivot[-1]), switches,
-                                  time.perf_counter() - started)
+        return VerticalObjectPlan(
+            segment,
+            float(segment.pivot[0]),
+            float(segment.pivot[-1]),
+            switches,
+            time.perf_counter() - started,
+        )
 
-    def _path(self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1) -> np.ndarray:
+    def _path(
+        self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1
+    ) -> np.ndarray:
         """Arm path (m, n): straight when free, else OMPL (check step divided by refine)."""
-        settings = replace(self.planner.settings, check_step=self.planner.settings.check_step / refine)
-        return straight_or_planned(valid, self.robot.lower, self.robot.upper, start, goals, settings)
+        settings = replace(
+            self.planner.settings, check_step=self.planner.settings.check_step / refine
+        )
+        return straight_or_planned(
+            valid, self.robot.lower, self.robot.upper, start, goals, settings
+        )
 
-    def _timed(self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float) -> Segment:
+    def _timed(
+        self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float
+    ) -> Segment:
         """TOPPRA over (arm, virtual joint) so the pivot speed stays under its limit; dense re-check."""
         dense = densify(path, 0.02)
         pivots = np.unwrap([self.theta(self.hanging(a, q_template)) for a in dense])
@@ -135,9 +183,23 @@ class VerticalObjectPlanner:
         bounds = (np.r_[self.robot.lower, -2 * np.pi], np.r_[self.robot.upper, 2 * np.pi])
         timed = time_path(np.c_[dense, pivots], v_max, a_max, waypoint_step=0.02, bounds=bounds)
         n = self.robot.n_arm
-        check_timed_path(timed.t, timed.q[:, :n], timed.qd[:, :n], self.robot.lower, self.robot.upper,
-                         self.robot.velocity_limits, valid)
+        check_timed_path(
+            timed.t,
+            timed.q[:, :n],
+            timed.qd[:, :n],
+            self.robot.lower,
+            self.robot.upper,
+            self.robot.velocity_limits,
+            valid,
+        )
         pivot = timed.q[:, n]
         modes, _ = modality_switches(timed.t, pivot)
-        return Segment("vertical_object", timed.t, timed.q[:, :n], pivot, int(modes.max(initial=0)), modes,
-                       planning_time)
+        return Segment(
+            "vertical_object",
+            timed.t,
+            timed.q[:, :n],
+            pivot,
+            int(modes.max(initial=0)),
+            modes,
+            planning_time,
+        )

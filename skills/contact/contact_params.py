@@ -32,7 +32,9 @@ class ContactParams:
         if not (self.beta_A >= 0.0 and math.isfinite(self.beta_A)):
             raise ContactModelError("ContactParams.beta_A must be finite and >= 0", self.beta_A)
         if not (0.0 <= self.gamma <= 1.0):
-            raise ContactModelError("ContactParams.gamma must be in [0, 1] (1/3 is Hertz)", self.gamma)
+            raise ContactModelError(
+                "ContactParams.gamma must be in [0, 1] (1/3 is Hertz)", self.gamma
+            )
         check_shape_k(self.k)
         object.__setattr__(self, "xi_nu", xi_nu(self.k))
 
@@ -50,4 +52,10 @@ class ContactParams:
 
     def viscous_gain(self, f_n: float) -> float:
         """kappa = pi delta^3 beta_A f_n^(3 gamma - 1) / mu [s/rad], the factor of (2.71)-(2.72)."""
-        return math.pi * self.delta**3 * self.beta_A * max(f_n, 1e-300) ** (3.0 * self.gamma - 1.0) / self.mu
+        return (
+            math.pi
+            * self.delta**3
+            * self.beta_A
+            * max(f_n, 1e-300) ** (3.0 * self.gamma - 1.0)
+            / self.mu
+        )

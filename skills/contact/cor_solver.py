@@ -63,8 +63,9 @@ class CorSolverConfig:
         if not self.c_tilde_max > 0.0:
             raise ContactModelError("CorSolverConfig.c_tilde_max must be > 0", self.c_tilde_max)
         if self.torque_eps < 0.0 or self.force_eps < 0.0:
-            raise ContactModelError("CorSolverConfig eps must be >= 0",
-                                    (self.torque_eps, self.force_eps))
+            raise ContactModelError(
+                "CorSolverConfig eps must be >= 0", (self.torque_eps, self.force_eps)
+            )
 
 
 def _sign_or_plus(x: float) -> float:
@@ -74,12 +75,18 @@ def _sign_or_plus(x: float) -> float:
 class CorSolver:
     """Warm-started solver of eq. (2.80) for one contact; holds the last c~ (explicit state)."""
 
-    def __init__(self, params: ContactParams, ls: LimitSurface | None = None,
-                 config: CorSolverConfig = CorSolverConfig()) -> None:
+    def __init__(
+        self,
+        params: ContactParams,
+        ls: LimitSurface | None = None,
+        config: CorSolverConfig = CorSolverConfig(),
+    ) -> None:
         self.params = params
         self.ls = ls if ls is not None else LimitSurface(params.k)
         if self.ls.k != params.k:
-            raise ContactModelError("LimitSurface k differs from ContactParams.k", (self.ls.k, params.k))
+            raise ContactModelError(
+                "LimitSurface k differs from ContactParams.k", (self.ls.k, params.k)
+            )
         self.config = config
         self.c_tilde = 0.0  # last estimate, the warm start of the viscous branch
         self._log_sigma_max = self._log_sigma_abs(config.c_tilde_max)
@@ -94,8 +101,10 @@ class CorSolver:
         a = math.exp(x)
         v = self.ls.star(a)
         g1 = self.params.gamma + 1.0
-        return (g1 * math.log(-v.ft) - math.log(v.tau) - log_sigma,
-                a * (g1 * v.dft / v.ft - v.dtau / v.tau))
+        return (
+            g1 * math.log(-v.ft) - math.log(v.tau) - log_sigma,
+            a * (g1 * v.dft / v.ft - v.dtau / v.tau),
+        )
 
     def _inside(self, f_t: float, tau_n: float) -> tuple[float, int]:
         """|c~| on the sigma-curve, eq. (2.53); c_tilde_max when beyond it."""
@@ -108,25 +117,38 @@ class CorSolver:
             return self.config.c_tilde_max, 0
         x_hi = math.log(self.config.c_tilde_max)
         x0 = self._sigma_inverse.log_c(log_sigma)  # ~1e-8 off: Newton confirms in one evaluation
-        root = safeguarded_newton(lambda x: self._sigma_residual(x, log_sigma), _LOG_A_MIN, x_hi,
-                                  x0, self.config.tol, self.config.max_iterations)
+        root = safeguarded_newton(
+            lambda x: self._sigma_residual(x, log_sigma),
+            _LOG_A_MIN,
+            x_hi,
+            x0,
+            self.config.tol,
+            self.config.max_iterations,
+        )
         return math.exp(root.x), root.iterations
 
     def _viscous_residual(self, a: float, f_abs: float, t_abs: float) -> tuple[float, float]:
         """|f~*| + 4 xi nu a (|tau~| - tau~*) - |f~|, eq. (2.80) second line, and d/da."""
         v = self.ls.star(a)
         w = 4.0 * self.params.xi_nu
-        return (-v.ft + w * a * (t_abs - v.tau) - f_abs,
-                -v.dft + w * (t_abs - v.tau) - w * a * v.dtau)
+        return (
+            -v.ft + w * a * (t_abs - v.tau) - f_abs,
+            -v.dft + w * (t_abs - v.tau) - w * a * v.dtau,
+        )
 
     def _outside(self, f_abs: float, t_abs: float, a_start: float) -> tuple[float, int]:
         """|c~| on the viscous line (2.78); unique root, h < 0 left of it, increasing right of it."""
         a_max = self.config.c_tilde_max
         if self._viscous_residual(a_max, f_abs, t_abs)[0] <= 0.0:
             return a_max, 0
-        root = safeguarded_newton(lambda a: self._viscous_residual(a, f_abs, t_abs), 0.0, a_max,
-                                  a_start, self.config.tol * max(a_start, 1e-3),
-                                  self.config.max_iterations)
+        root = safeguarded_newton(
+            lambda a: self._viscous_residual(a, f_abs, t_abs),
+            0.0,
+            a_max,
+            a_start,
+            self.config.tol * max(a_start, 1e-3),
+            self.config.max_iterations,
+        )
         return root.x, root.iterations
 
     def _singular(self, f_t: float, tau_n: float) -> CorEstimate | None:
@@ -157,8 +179,12 @@ class CorSolver:
         a_in, side = abs(c_in), math.copysign(1.0, c_in)
         ft_max, tau_max = self.params.ft_max(f_n), self.params.tau_max(f_n)
         # f_n <= 0, or so small that the normalisation (2.32) under- or overflows:
-        if not (ft_max > 0.0 and tau_max > 0.0 and abs(f_t) < 1e150 * ft_max
-                and abs(tau_n) < 1e150 * tau_max):
+        if not (
+            ft_max > 0.0
+            and tau_max > 0.0
+            and abs(f_t) < 1e150 * ft_max
+            and abs(tau_n) < 1e150 * tau_max
+        ):
             return CorEstimate(c_in, CorRegion.NO_NORMAL_FORCE, iterations, c_in)
         f_abs, t_abs = abs(f_t) / ft_max, abs(tau_n) / tau_max
         ft_star, tau_star = self.ls.values(a_in)
@@ -178,16 +204,23 @@ class CorSolver:
     def solve(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
         """c~ of the friction wrench f_t [N], tau_n [N m] under normal force f_n [N], eq. (2.80)."""
         if not (math.isfinite(f_t) and math.isfinite(tau_n) and math.isfinite(f_n)):
-            raise ContactModelError("cor_from_wrench needs finite (f_t, tau_n, f_n)", (f_t, tau_n, f_n))
+            raise ContactModelError(
+                "cor_from_wrench needs finite (f_t, tau_n, f_n)", (f_t, tau_n, f_n)
+            )
         f_t, tau_n, f_n = float(f_t), float(tau_n), float(f_n)  # numpy scalars are ~10x slower
         estimate = self._singular(f_t, tau_n) or self._classify(f_t, tau_n, f_n)
         self.c_tilde = estimate.c_tilde
         return estimate
 
 
-def cor_from_wrench(f_t: float, tau_n: float, f_n: float, params: ContactParams,
-                    ls: LimitSurface | None = None,
-                    config: CorSolverConfig = CorSolverConfig()) -> float:
+def cor_from_wrench(
+    f_t: float,
+    tau_n: float,
+    f_n: float,
+    params: ContactParams,
+    ls: LimitSurface | None = None,
+    config: CorSolverConfig = CorSolverConfig(),
+) -> float:
     """Normalised CoR c~ [-] of a measured friction wrench, eq. (2.80); stateless (no warm start).
 
     Pass ls (one LimitSurface per k, reused) in loops: building one costs ~0.3 s.

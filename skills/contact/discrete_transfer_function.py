@@ -7,7 +7,7 @@ carry tens of microseconds of overhead per call at a 1 kHz loop.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from scipy.signal import cont2discrete
@@ -30,7 +30,11 @@ class DiscreteTransferFunction:
 
     def _discretise(self, dt: float) -> None:
         if not any(self.num):  # a zero gain (e.g. k_d = 0) is legitimate; scipy warns on it
-            self._b, self._a, self._dt = [0.0] * len(self.den), [1.0] + [0.0] * (len(self.den) - 1), dt
+            self._b, self._a, self._dt = (
+                [0.0] * len(self.den),
+                [1.0] + [0.0] * (len(self.den) - 1),
+                dt,
+            )
             return
         b, a, _ = cont2discrete((self.num, self.den), dt, method="bilinear")
         b = np.atleast_1d(np.squeeze(b))

@@ -34,10 +34,17 @@ class GraspEstimate(NamedTuple):
 class GraspEstimator:
     """SlipObserver plus f_nLS: step(dt, wrench) -> GraspEstimate, explicit state in the observer."""
 
-    def __init__(self, params: ContactParams, ls: LimitSurface | None = None,
-                 inertia: float = 1.1e-3, sigma0: float = 50.0, gain: float = 100.0,
-                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig(),
-                 g_min: float = 1e-3) -> None:
+    def __init__(
+        self,
+        params: ContactParams,
+        ls: LimitSurface | None = None,
+        inertia: float = 1.1e-3,
+        sigma0: float = 50.0,
+        gain: float = 100.0,
+        fingers: int = 1,
+        cor_config: CorSolverConfig = CorSolverConfig(),
+        g_min: float = 1e-3,
+    ) -> None:
         self.params = params
         self.observer = SlipObserver(params, ls, inertia, sigma0, gain, fingers, cor_config, g_min)
         self.ls = self.observer.ls
@@ -51,7 +58,11 @@ class GraspEstimator:
             out = self.observer.step(dt / substeps, measurement)
         cor = out.cor
         f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
-        f_nls = (0.0 if cor.region is CorRegion.NO_LOAD
-                 else f_nls_at(f_t, tau_n, cor.c_vcor, self.params, self.ls))
-        return GraspEstimate(out.c_tilde, cor.c_vcor, out.omega_hat, out.g, out.y, f_nls,
-                             f_t, tau_n, f_n, cor.region)
+        f_nls = (
+            0.0
+            if cor.region is CorRegion.NO_LOAD
+            else f_nls_at(f_t, tau_n, cor.c_vcor, self.params, self.ls)
+        )
+        return GraspEstimate(
+            out.c_tilde, cor.c_vcor, out.omega_hat, out.g, out.y, f_nls, f_t, tau_n, f_n, cor.region
+        )

@@ -18,8 +18,9 @@ def f_nls_from_torque(tau_n: float, tau_star: float, params: ContactParams) -> f
     return base ** (1.0 / (params.gamma + 1.0))
 
 
-def f_nls_at(f_t: float, tau_n: float, c_vcor: float, params: ContactParams,
-             ls: LimitSurface) -> float:
+def f_nls_at(
+    f_t: float, tau_n: float, c_vcor: float, params: ContactParams, ls: LimitSurface
+) -> float:
     """f_nLS [N] given the VCoR: (3.47) where |f~*(c~)| >= tau~*(c~), else (3.48)."""
     ft_star, tau_star = ls.values(abs(c_vcor))
     if -ft_star >= tau_star:
@@ -27,8 +28,9 @@ def f_nls_at(f_t: float, tau_n: float, c_vcor: float, params: ContactParams,
     return f_nls_from_torque(tau_n, tau_star, params)
 
 
-def min_grasp_force(f_t: float, tau_n: float, params: ContactParams,
-                    solver: CorSolver | None = None) -> float:
+def min_grasp_force(
+    f_t: float, tau_n: float, params: ContactParams, solver: CorSolver | None = None
+) -> float:
     """f_nLS [N] for friction wrench f_t [N], tau_n [N m], eqs. (3.47)-(3.48).
 
     The VCoR of the sigma-curve (2.53) is used because it does not depend on f_n. Pass the

@@ -50,18 +50,24 @@ def fit_radius_model(f_n: np.ndarray, rho: np.ndarray) -> RadiusFit:
     f_n, rho = np.asarray(f_n, dtype=float), np.asarray(rho, dtype=float)
     keep = (f_n > 0) & (rho > 0)
     if keep.sum() < 2:
-        raise ContactModelError("fit_radius_model needs >= 2 samples with f_n > 0, rho > 0", int(keep.sum()))
+        raise ContactModelError(
+            "fit_radius_model needs >= 2 samples with f_n > 0, rho > 0", int(keep.sum())
+        )
     gamma0, log_delta0 = np.polyfit(np.log(f_n[keep]), np.log(rho[keep]), 1)
-    (delta, gamma), _ = curve_fit(lambda f, d, g: d * f**g, f_n[keep], rho[keep],
-                                  p0=(math.exp(log_delta0), gamma0))
+    (delta, gamma), _ = curve_fit(
+        lambda f, d, g: d * f**g, f_n[keep], rho[keep], p0=(math.exp(log_delta0), gamma0)
+    )
     rms = float(np.sqrt(np.mean((delta * f_n[keep] ** gamma - rho[keep]) ** 2)))
     return RadiusFit(float(delta), float(gamma), rms)
 
 
-def xi_nu_from_torque(tau_n_max: np.ndarray, f_n: np.ndarray, mu: float, delta: float,
-                      gamma: float) -> np.ndarray:
+def xi_nu_from_torque(
+    tau_n_max: np.ndarray, f_n: np.ndarray, mu: float, delta: float, gamma: float
+) -> np.ndarray:
     """xi_k nu_k = tau_nmax / (2 mu delta f_n^(gamma+1)) [-], eq. (B.2)."""
-    return np.asarray(tau_n_max, dtype=float) / (2.0 * mu * delta * np.asarray(f_n, dtype=float) ** (gamma + 1.0))
+    return np.asarray(tau_n_max, dtype=float) / (
+        2.0 * mu * delta * np.asarray(f_n, dtype=float) ** (gamma + 1.0)
+    )
 
 
 def k_from_xi_nu(value: float) -> float:
@@ -74,18 +80,29 @@ def k_from_xi_nu(value: float) -> float:
     return float(brentq(lambda k: xi_nu(k) - value, 2.0, _K_SEARCH_MAX, xtol=1e-10))
 
 
-def fit_pressure_shape(tau_n_max: np.ndarray, f_n: np.ndarray, mu: float, delta: float,
-                       gamma: float) -> ShapeFit:
+def fit_pressure_shape(
+    tau_n_max: np.ndarray, f_n: np.ndarray, mu: float, delta: float, gamma: float
+) -> ShapeFit:
     """k from measured maximum torques at several f_n (B.2), with the range the samples span."""
     values = xi_nu_from_torque(tau_n_max, f_n, mu, delta, gamma)
     clip = (xi_nu(2.0), math.nextafter(1.0 / 3.0, 0.0))
     mean = float(np.clip(values.mean(), *clip))
-    return ShapeFit(k_from_xi_nu(mean), mean, k_from_xi_nu(float(np.clip(values.min(), *clip))),
-                    k_from_xi_nu(float(np.clip(values.max(), *clip))))
+    return ShapeFit(
+        k_from_xi_nu(mean),
+        mean,
+        k_from_xi_nu(float(np.clip(values.min(), *clip))),
+        k_from_xi_nu(float(np.clip(values.max(), *clip))),
+    )
 
 
-def fit_rub(f_t: np.ndarray, f_n: np.ndarray, v_t: np.ndarray, delta: float, gamma: float,
-            v_rest: float = 1e-6) -> RubFit:
+def fit_rub(
+    f_t: np.ndarray,
+    f_n: np.ndarray,
+    v_t: np.ndarray,
+    delta: float,
+    gamma: float,
+    v_rest: float = 1e-6,
+) -> RubFit:
     """mu = f_t/f_n at rest (B.4); beta_A = (f_t - mu f_n)/(pi rho^2 v_t) by least squares (B.5).
 
     f_t [N] tangential friction, f_n [N], v_t [m/s] rubbing speed; rho from (2.24).

@@ -75,8 +75,9 @@ class LimitSurfaceCache:
         return self._surfaces[key]
 
 
-def sigma_abs_of_wrench(f_t: float, tau_n: float, mu: float, delta: float, gamma: float,
-                        xi_nu_k: float) -> float:
+def sigma_abs_of_wrench(
+    f_t: float, tau_n: float, mu: float, delta: float, gamma: float, xi_nu_k: float
+) -> float:
     """|sigma| = 2 xi nu delta |f_t|^(gamma+1) / (mu^gamma |tau_n|) [-], eq. (2.50); no f_n."""
     return 2.0 * xi_nu_k * delta * abs(f_t) ** (gamma + 1.0) / (mu**gamma * abs(tau_n))
 

@@ -59,8 +59,15 @@ def _radial_integral(integrand, a: np.ndarray, k: float) -> np.ndarray:
         nonempty = hi > lo
         if np.any(nonempty):
             # k is closed over: tanhsinh broadcasts args into arrays.
-            res = tanhsinh(lambda r, c: integrand(r, c, k), lo[nonempty], hi[nonempty],
-                           args=(a[nonempty],), rtol=_RTOL, atol=1e-15, maxlevel=14)
+            res = tanhsinh(
+                lambda r, c: integrand(r, c, k),
+                lo[nonempty],
+                hi[nonempty],
+                args=(a[nonempty],),
+                rtol=_RTOL,
+                atol=1e-15,
+                maxlevel=14,
+            )
             total[nonempty] += res.integral
     return total
 

@@ -27,7 +27,9 @@ class StarValues(NamedTuple):
     dtau: float
 
 
-def local_cubic_coefficients(u: np.ndarray, y: np.ndarray) -> list[tuple[float, float, float, float]]:
+def local_cubic_coefficients(
+    u: np.ndarray, y: np.ndarray
+) -> list[tuple[float, float, float, float]]:
     """Per-interval (c0, c1, c2, c3) of p(t) = c0 + c1 t + c2 t^2 + c3 t^3, t in [0, 1]."""
     spline = CubicSpline(u, y, bc_type="not-a-knot")
     h = u[1] - u[0]
@@ -45,7 +47,10 @@ class LimitSurfaceTable:
         with np.errstate(divide="ignore"):
             a = np.where(u < 1.0, u / np.maximum(1.0 - u, 0.0), np.inf)
         ft, tau = ft_star_reference(a, k), tau_star_reference(a, k)
-        ft[0], tau[0] = 0.0, 1.0  # exact at c~ = 0: keeps |f~*| > 0 and relative accuracy as c~ -> 0
+        ft[0], tau[0] = (
+            0.0,
+            1.0,
+        )  # exact at c~ = 0: keeps |f~*| > 0 and relative accuracy as c~ -> 0
         self._ft = local_cubic_coefficients(u, ft)
         self._tau = local_cubic_coefficients(u, tau)
         self._ft_array = np.array(self._ft).T  # (4, intervals)

@@ -38,8 +38,10 @@ class PivotingConfig:
 
     def __post_init__(self) -> None:
         if not (self.time_constant > 0.0 and self.reach_tolerance > 0.0 and self.k_s >= 1.0):
-            raise ContactModelError("PivotingConfig needs time_constant > 0, reach_tolerance > 0, k_s >= 1",
-                                    (self.time_constant, self.reach_tolerance, self.k_s))
+            raise ContactModelError(
+                "PivotingConfig needs time_constant > 0, reach_tolerance > 0, k_s >= 1",
+                (self.time_constant, self.reach_tolerance, self.k_s),
+            )
 
 
 class Feasibility(NamedTuple):
@@ -67,14 +69,18 @@ def object_pivoting_feasibility(c_vcor: float, cor_limit: float) -> Feasibility:
     """Section 3.6.1: a force decrease turns the object only if |c~| < 1 (CoR inside the patch)."""
     if abs(c_vcor) < cor_limit:
         return Feasibility(True, "")
-    return Feasibility(False, f"|c~| = {abs(c_vcor):.3g} >= {cor_limit}: it would translate, not pivot")
+    return Feasibility(
+        False, f"|c~| = {abs(c_vcor):.3g} >= {cor_limit}: it would translate, not pivot"
+    )
 
 
 def gripper_pivoting_feasibility(tau_n: float, torque_zero: float) -> Feasibility:
     """Section 3.6.2: the friction torque must be ~0 (object hanging vertical) to hold it still."""
     if abs(tau_n) < torque_zero:
         return Feasibility(True, "")
-    return Feasibility(False, f"|tau_n| = {abs(tau_n):.3g} N m >= {torque_zero}: object would swing")
+    return Feasibility(
+        False, f"|tau_n| = {abs(tau_n):.3g} N m >= {torque_zero}: object would swing"
+    )
 
 
 class PivotingController:
@@ -84,8 +90,12 @@ class PivotingController:
     f_nP from its start until finish() (the arm's rotation is done).
     """
 
-    def __init__(self, params: ContactParams, config: PivotingConfig = PivotingConfig(),
-                 slipping_avoidance: SlippingAvoidanceController | None = None) -> None:
+    def __init__(
+        self,
+        params: ContactParams,
+        config: PivotingConfig = PivotingConfig(),
+        slipping_avoidance: SlippingAvoidanceController | None = None,
+    ) -> None:
         self.params = params
         self.config = config
         self.slipping_avoidance = slipping_avoidance or SlippingAvoidanceController()
@@ -120,7 +130,9 @@ class PivotingController:
         f_nP = k_s f_t / mu (3.54), limited to [f_min, f_max].
         """
         cfg = self.config
-        f_target = clamp(pivoting_force(estimate.f_t, self.params.mu, cfg.k_s), cfg.f_min, cfg.f_max)
+        f_target = clamp(
+            pivoting_force(estimate.f_t, self.params.mu, cfg.k_s), cfg.f_min, cfg.f_max
+        )
         feasibility = self._feasibility(estimate)
         if self.mode is PivotingMode.SLIPPING_AVOIDANCE:
             command = self.slipping_avoidance.step(dt, estimate)
@@ -131,9 +143,14 @@ class PivotingController:
             # from the slipping-avoidance force held a fast turn (0.75 s legs) for most of its length.
             self.f_command = f_target
         else:  # 3.6.1: the exponential decay is the object pivot itself
-            self.f_command = f_target + (self.f_command - f_target) * math.exp(-dt / cfg.time_constant)
+            self.f_command = f_target + (self.f_command - f_target) * math.exp(
+                -dt / cfg.time_constant
+            )
             self.f_command = clamp(self.f_command, cfg.f_min, cfg.f_max)
         mode = self.mode
-        if mode is PivotingMode.OBJECT_PIVOTING and self.f_command - f_target <= cfg.reach_tolerance:
+        if (
+            mode is PivotingMode.OBJECT_PIVOTING
+            and self.f_command - f_target <= cfg.reach_tolerance
+        ):
             self._hand_back()
         return PivotingCommand(self.f_command, f_target, mode, feasibility)

@@ -28,8 +28,9 @@ class SliderLoad(NamedTuple):
     sigma1: float
 
 
-def slider_rates(zeta: float, omega: float, load: SliderLoad, inertia: float,
-                 sigma0: float) -> tuple[float, float]:
+def slider_rates(
+    zeta: float, omega: float, load: SliderLoad, inertia: float, sigma0: float
+) -> tuple[float, float]:
     """(d zeta/dt, d omega/dt) of eqs. (3.8)-(3.9); inertia J [kg m^2], sigma0 [N m/rad]."""
     g = load.g if load.g > 1e-12 else 1e-12  # g -> 0 (no grasp): bristles saturate at once
     d_zeta = omega - sigma0 / g * zeta * abs(omega)
@@ -37,17 +38,22 @@ def slider_rates(zeta: float, omega: float, load: SliderLoad, inertia: float,
     return d_zeta, d_omega
 
 
-def _rk4(zeta: float, omega: float, h: float, load: SliderLoad, inertia: float,
-         sigma0: float) -> tuple[float, float]:
+def _rk4(
+    zeta: float, omega: float, h: float, load: SliderLoad, inertia: float, sigma0: float
+) -> tuple[float, float]:
     k1z, k1w = slider_rates(zeta, omega, load, inertia, sigma0)
     k2z, k2w = slider_rates(zeta + 0.5 * h * k1z, omega + 0.5 * h * k1w, load, inertia, sigma0)
     k3z, k3w = slider_rates(zeta + 0.5 * h * k2z, omega + 0.5 * h * k2w, load, inertia, sigma0)
     k4z, k4w = slider_rates(zeta + h * k3z, omega + h * k3w, load, inertia, sigma0)
-    return (zeta + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z),
-            omega + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w))
+    return (
+        zeta + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z),
+        omega + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w),
+    )
 
 
-def _fastest_rate(zeta: float, omega: float, load: SliderLoad, inertia: float, sigma0: float) -> float:
+def _fastest_rate(
+    zeta: float, omega: float, load: SliderLoad, inertia: float, sigma0: float
+) -> float:
     """Largest local eigenvalue magnitude estimate [1/s] of (3.8)-(3.9)."""
     g = load.g if load.g > 1e-12 else 1e-12
     return max(math.sqrt(sigma0 / inertia), load.sigma1 / inertia, sigma0 * abs(omega) / g)
@@ -58,8 +64,9 @@ def _relax(x: float, target: float, rate: float, h: float) -> float:
     return target + (x - target) * math.exp(-rate * h)
 
 
-def _split_step(zeta: float, omega: float, h: float, load: SliderLoad, inertia: float,
-                sigma0: float) -> tuple[float, float]:
+def _split_step(
+    zeta: float, omega: float, h: float, load: SliderLoad, inertia: float, sigma0: float
+) -> tuple[float, float]:
     """Strang splitting with exact sub-flows: zeta-flow (omega frozen) / omega-flow (zeta frozen).
 
     Unconditionally stable for the two stiff decaying modes (sigma_1/J and sigma0 |omega|/g);
@@ -80,8 +87,9 @@ def _split_step(zeta: float, omega: float, h: float, load: SliderLoad, inertia: 
     return zeta_flow(zeta, omega, 0.5 * h), omega
 
 
-def integrate_slider(state: SliderState, dt: float, load: SliderLoad, inertia: float,
-                     sigma0: float) -> SliderState:
+def integrate_slider(
+    state: SliderState, dt: float, load: SliderLoad, inertia: float, sigma0: float
+) -> SliderState:
     """Advance (3.8)-(3.9) by dt [s]: RK4 in sub-steps short enough to be stable (the normal
     case, one or two at 1 kHz), or the stable split step when that would take too many."""
     if not dt > 0.0:
@@ -99,10 +107,16 @@ def integrate_slider(state: SliderState, dt: float, load: SliderLoad, inertia: f
 class PlanarSlider:
     """Planar slider model (3.8)-(3.9) with explicit state; defaults J, sigma0 of table 3.1."""
 
-    def __init__(self, inertia: float = 1.1e-3, sigma0: float = 50.0,
-                 state: SliderState = SliderState(0.0, 0.0)) -> None:
+    def __init__(
+        self,
+        inertia: float = 1.1e-3,
+        sigma0: float = 50.0,
+        state: SliderState = SliderState(0.0, 0.0),
+    ) -> None:
         if not (inertia > 0.0 and sigma0 > 0.0):
-            raise ContactModelError("PlanarSlider needs inertia > 0 and sigma0 > 0", (inertia, sigma0))
+            raise ContactModelError(
+                "PlanarSlider needs inertia > 0 and sigma0 > 0", (inertia, sigma0)
+            )
         self.inertia = inertia
         self.sigma0 = sigma0
         self.state = state

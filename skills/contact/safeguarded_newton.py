@@ -6,7 +6,8 @@ sensor sample and root_scalar's per-call overhead alone exceeds the whole step b
 
 from __future__ import annotations
 
-from typing import Callable, NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple
 
 
 class Root(NamedTuple):
@@ -17,8 +18,14 @@ class Root(NamedTuple):
     converged: bool
 
 
-def safeguarded_newton(fun: Callable[[float], tuple[float, float]], lo: float, hi: float,
-                       x0: float, tol: float, max_iterations: int) -> Root:
+def safeguarded_newton(
+    fun: Callable[[float], tuple[float, float]],
+    lo: float,
+    hi: float,
+    x0: float,
+    tol: float,
+    max_iterations: int,
+) -> Root:
     """Root of an increasing-through-zero fun on [lo, hi] with fun(lo) <= 0 <= fun(hi).
 
     fun returns (value, derivative). Never leaves the bracket, so it cannot diverge; it

@@ -31,7 +31,9 @@ class SigmaInverseTable:
         self.s_low, self.s_high = float(log_sigma[0]), float(log_sigma[-1])
         grid = np.linspace(self.s_low, self.s_high, _INTERVALS + 1)
         self._scale = _INTERVALS / (self.s_high - self.s_low)
-        self._coefficients = local_cubic_coefficients(grid, PchipInterpolator(log_sigma, log_a)(grid))
+        self._coefficients = local_cubic_coefficients(
+            grid, PchipInterpolator(log_sigma, log_a)(grid)
+        )
 
     def log_c(self, log_sigma: float) -> float:
         """First guess of ln|c~| for ln|sigma| [-]; asymptotic below the table, clamped above."""

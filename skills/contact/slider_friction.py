@@ -11,7 +11,9 @@ def torque_about_cor(f_t: float, tau_n: float, c: float) -> float:
     return tau_n - c * f_t
 
 
-def slip_output(f_t: float, tau_n: float, c_tilde: float, f_n: float, params: ContactParams) -> float:
+def slip_output(
+    f_t: float, tau_n: float, c_tilde: float, f_n: float, params: ContactParams
+) -> float:
     """Measured generalised friction y = sigma0 zeta + sigma1 omega [N m], eq. (3.26).
 
     (f_t, tau_n) is the friction on the slider, which opposes omega (2.43); y is minus its
@@ -29,8 +31,9 @@ def sigma1(f_n: float, c_tilde: float, params: ContactParams, fingers: int = 1) 
     return fingers * 3.141592653589793 * rho**4 * params.beta_A * (c_tilde * c_tilde + 0.5)
 
 
-def max_dry_torque(f_n: float, c_tilde: float, params: ContactParams, ls: LimitSurface,
-                   fingers: int = 1) -> float:
+def max_dry_torque(
+    f_n: float, c_tilde: float, params: ContactParams, ls: LimitSurface, fingers: int = 1
+) -> float:
     """g = tau~* tau_nmax + |c f~*| f_tmax [N m], eq. (3.15); fingers = 2 doubles it (remark 3.4)."""
     ft_star, tau_star = ls.values(abs(c_tilde))
     c = abs(c_tilde) * params.radius(f_n)

@@ -42,13 +42,22 @@ class SlipObserver:
     unloaded pad does not make (3.32) infinitely stiff.
     """
 
-    def __init__(self, params: ContactParams, ls: LimitSurface | None = None,
-                 inertia: float = 1.1e-3, sigma0: float = 50.0, gain: float = 100.0,
-                 fingers: int = 1, cor_config: CorSolverConfig = CorSolverConfig(),
-                 g_min: float = 1e-3) -> None:
+    def __init__(
+        self,
+        params: ContactParams,
+        ls: LimitSurface | None = None,
+        inertia: float = 1.1e-3,
+        sigma0: float = 50.0,
+        gain: float = 100.0,
+        fingers: int = 1,
+        cor_config: CorSolverConfig = CorSolverConfig(),
+        g_min: float = 1e-3,
+    ) -> None:
         if not (inertia > 0.0 and sigma0 > 0.0 and gain >= 0.0 and fingers in (1, 2)):
-            raise ContactModelError("SlipObserver needs J > 0, sigma0 > 0, l >= 0, fingers 1 or 2",
-                                    (inertia, sigma0, gain, fingers))
+            raise ContactModelError(
+                "SlipObserver needs J > 0, sigma0 > 0, l >= 0, fingers 1 or 2",
+                (inertia, sigma0, gain, fingers),
+            )
         self.params = params
         self.cor = CorSolver(params, ls, cor_config)
         self.ls = self.cor.ls
@@ -69,6 +78,7 @@ class SlipObserver:
         g = max(max_dry_torque(f_n, c_tilde, self.params, self.ls, self.fingers), self.g_min)
         s1 = sigma1(f_n, c_tilde, self.params, self.fingers)
         y = self.fingers * slip_output(f_t, tau_n, c_tilde, f_n, self.params)
-        self.state = integrate_slider(self.state, dt, SliderLoad(y, g, s1),
-                                      self.inertia / (1.0 + self.gain), self.sigma0)
+        self.state = integrate_slider(
+            self.state, dt, SliderLoad(y, g, s1), self.inertia / (1.0 + self.gain), self.sigma0
+        )
         return ObserverOutput(c_tilde, self.state.omega, self.state.zeta, g, y, s1, cor)

@@ -31,10 +31,13 @@ class SlippingAvoidanceConfig:
         if not self.k_s >= 1.0:
             raise ContactModelError("k_s must be >= 1 (3.49)", self.k_s)
         if not (self.z_d > self.p_d >= 0.0 and self.k_d >= 0.0):
-            raise ContactModelError("C_d needs z_d > p_d >= 0 and k_d >= 0 (3.52)",
-                                    (self.k_d, self.z_d, self.p_d))
+            raise ContactModelError(
+                "C_d needs z_d > p_d >= 0 and k_d >= 0 (3.52)", (self.k_d, self.z_d, self.p_d)
+            )
         if not 0.0 <= self.f_min <= self.f_max:
-            raise ContactModelError("force limits need 0 <= f_min <= f_max", (self.f_min, self.f_max))
+            raise ContactModelError(
+                "force limits need 0 <= f_min <= f_max", (self.f_min, self.f_max)
+            )
 
 
 class DynamicGains(NamedTuple):
@@ -57,7 +60,9 @@ def deployed_gains(p: float = 13.0, dc_gain: float = 35.0, corner: float = 1.43)
     (the thesis' gains: 357) and the same high-frequency gain class (13 against 10).
     """
     if not (p > 0.0 and dc_gain >= 0.0 and corner > 0.0):
-        raise ContactModelError("deployed C_d needs p > 0, DC gain >= 0, corner > 0", (p, dc_gain, corner))
+        raise ContactModelError(
+            "deployed C_d needs p > 0, DC gain >= 0, corner > 0", (p, dc_gain, corner)
+        )
     return DynamicGains(p, corner * (1.0 + dc_gain / p), corner)
 
 
@@ -79,7 +84,9 @@ class SlippingAvoidanceController:
 
     def __init__(self, config: SlippingAvoidanceConfig = SlippingAvoidanceConfig()) -> None:
         self.config = config
-        self.c_d = DiscreteTransferFunction([config.k_d, config.k_d * config.z_d], [1.0, config.p_d])
+        self.c_d = DiscreteTransferFunction(
+            [config.k_d, config.k_d * config.z_d], [1.0, config.p_d]
+        )
 
     def reset(self) -> None:
         """Forget the filter history (e.g. when taking over from another modality)."""
@@ -94,4 +101,6 @@ class SlippingAvoidanceController:
         cfg = self.config
         f_static = self.static_force(estimate)
         f_dynamic = min(abs(self.c_d.step(dt, estimate.omega_hat)), cfg.dynamic_max)
-        return GraspForceCommand(clamp(f_static + f_dynamic, cfg.f_min, cfg.f_max), f_static, f_dynamic)
+        return GraspForceCommand(
+            clamp(f_static + f_dynamic, cfg.f_min, cfg.f_max), f_static, f_dynamic
+        )

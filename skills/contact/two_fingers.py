@@ -24,7 +24,7 @@ class GraspWrench(NamedTuple):
     f_n: float
     t_hat: tuple[float, float]
 
-    def per_finger(self) -> "GraspWrench":
+    def per_finger(self) -> GraspWrench:
         """The equivalent single symmetric contact (half wrench, half grasp force), remark 3.4."""
         return GraspWrench(0.5 * self.f_t, 0.5 * self.tau_n, 0.5 * self.f_n, self.t_hat)
 
@@ -34,14 +34,17 @@ class GraspWrench(NamedTuple):
         return np.array([c * ty_y, -c * ty_x, 0.0])
 
 
-def combine_fingers(force_1: np.ndarray, torque_1: np.ndarray, force_2: np.ndarray,
-                    torque_2: np.ndarray) -> GraspWrench:
+def combine_fingers(
+    force_1: np.ndarray, torque_1: np.ndarray, force_2: np.ndarray, torque_2: np.ndarray
+) -> GraspWrench:
     """f_m = f_1 + f_2, tau_m = tau_1 + tau_2, f_n = |f_n1| + |f_n2|; eqs. (B.6)-(B.8).
 
     Inputs shape (3,), grasp frame; forces [N], torques [N m].
     """
     # Python floats, the same sums as numpy's: called at every control sample, on 3-vectors.
-    (f1x, f1y, f1z), (f2x, f2y, f2z) = (np.asarray(f, dtype=float).tolist() for f in (force_1, force_2))
+    (f1x, f1y, f1z), (f2x, f2y, f2z) = (
+        np.asarray(f, dtype=float).tolist() for f in (force_1, force_2)
+    )
     f_x, f_y = f1x + f2x, f1y + f2y
     tau_n = float(torque_1[2]) + float(torque_2[2])
     f_t = math.hypot(f_x, f_y)

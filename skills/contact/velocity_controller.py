@@ -30,8 +30,10 @@ class VelocityControlConfig:
 
     def __post_init__(self) -> None:
         if not (self.k_c > 0.0 and min(self.t11, self.t12, self.t21, self.t22) > 0.0):
-            raise ContactModelError("C_omega needs k_c > 0 (sign comes from s_u) and T > 0",
-                                    (self.k_c, self.t11, self.t12, self.t21, self.t22))
+            raise ContactModelError(
+                "C_omega needs k_c > 0 (sign comes from s_u) and T > 0",
+                (self.k_c, self.t11, self.t12, self.t21, self.t22),
+            )
 
 
 class VelocityCommand(NamedTuple):
@@ -43,7 +45,9 @@ class VelocityCommand(NamedTuple):
     feasibility: Feasibility
 
 
-def c_omega_coefficients(config: VelocityControlConfig, s_u: float) -> tuple[list[float], list[float]]:
+def c_omega_coefficients(
+    config: VelocityControlConfig, s_u: float
+) -> tuple[list[float], list[float]]:
     """num, den of C_omega(s) = k_c/s (1+sT11)/(1+sT12) (1+sT21)/(1+sT22), eq. (3.60).
 
     k_c enters with sign -s_u: positive for s_u = -1 as in (3.61), negative for s_u = +1.
@@ -54,8 +58,9 @@ def c_omega_coefficients(config: VelocityControlConfig, s_u: float) -> tuple[lis
     return num, den
 
 
-def linearized_slip_dynamics(f_bar: float, params: ContactParams, inertia: float,
-                             s_u: float) -> tuple[float, float]:
+def linearized_slip_dynamics(
+    f_bar: float, params: ContactParams, inertia: float, s_u: float
+) -> tuple[float, float]:
     """(d f_omega/d omega, d f_omega/d f_n) of (3.56) at f_bar with |c~| << 1, eqs. (3.57)-(3.59).
 
     g ~ 2 mu xi nu delta f_n^(gamma+1), sigma_1 ~ pi/2 beta_A delta^4 f_n^(4 gamma); omega = 0
@@ -98,7 +103,9 @@ class VelocityController:
 
     def _feasibility(self, omega_d: float, estimate: GraspEstimate) -> Feasibility:
         if omega_d * self.s_u < 0.0:  # Section 3.7: the motion must go the way the load pushes
-            return Feasibility(False, f"omega_d {omega_d:+.3g} rad/s against the load sign s_u {self.s_u:+.0f}")
+            return Feasibility(
+                False, f"omega_d {omega_d:+.3g} rad/s against the load sign s_u {self.s_u:+.0f}"
+            )
         return object_pivoting_feasibility(estimate.c_vcor, self.config.cor_limit)
 
     def step(self, dt: float, omega_d: float, estimate: GraspEstimate) -> VelocityCommand:

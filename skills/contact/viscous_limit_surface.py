@@ -30,8 +30,9 @@ def viscous_wrench(c: float, omega: float, f_n: float, params: ContactParams) ->
     return Wrench(area_beta * omega * c, -0.5 * area_beta * rho * rho * omega)
 
 
-def dry_wrench(c_tilde: float, omega: float, f_n: float, params: ContactParams,
-               ls: LimitSurface) -> Wrench:
+def dry_wrench(
+    c_tilde: float, omega: float, f_n: float, params: ContactParams, ls: LimitSurface
+) -> Wrench:
     """Dry LS wrench (f_tLS, tau_nLS) = -sign(omega) (f~* f_tmax, tau~* tau_nmax); (2.39)-(2.40), (2.32)."""
     s = _sign(omega)
     values = ls.star(abs(c_tilde))
@@ -39,20 +40,23 @@ def dry_wrench(c_tilde: float, omega: float, f_n: float, params: ContactParams,
     return Wrench(-s * ft_star * params.ft_max(f_n), -s * values.tau * params.tau_max(f_n))
 
 
-def friction_wrench(c_tilde: float, omega: float, f_n: float, params: ContactParams,
-                    ls: LimitSurface) -> Wrench:
+def friction_wrench(
+    c_tilde: float, omega: float, f_n: float, params: ContactParams, ls: LimitSurface
+) -> Wrench:
     """Total friction (dry + viscous) for a rotation omega [rad/s] about CoR c~; (2.58)-(2.59)."""
     dry = dry_wrench(c_tilde, omega, f_n, params, ls)
     visc = viscous_wrench(c_tilde * params.radius(f_n), omega, f_n, params)
     return Wrench(dry.f_t + visc.f_t, dry.tau_n + visc.tau_n)
 
 
-def normalized_friction_wrench(c_tilde: float, omega: float, f_n: float, params: ContactParams,
-                               ls: LimitSurface) -> Wrench:
+def normalized_friction_wrench(
+    c_tilde: float, omega: float, f_n: float, params: ContactParams, ls: LimitSurface
+) -> Wrench:
     """(f~_tf, tau~_nf) of eqs. (2.73)-(2.74), i.e. friction_wrench over (f_tmax, tau_nmax)."""
     s = _sign(omega)
     values = ls.star(abs(c_tilde))
     ft_star = -_sign(c_tilde) * abs(values.ft)
     kappa_omega = params.viscous_gain(f_n) * omega
-    return Wrench(-s * ft_star + kappa_omega * c_tilde,
-                  -s * values.tau - kappa_omega / (4.0 * params.xi_nu))
+    return Wrench(
+        -s * ft_star + kappa_omega * c_tilde, -s * values.tau - kappa_omega / (4.0 * params.xi_nu)
+    )

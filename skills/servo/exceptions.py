@@ -17,7 +17,9 @@ class TooFewKeypointsError(VisualServoError):
     kind = "too_few_keypoints"
 
     def __init__(self, found: int, needed: int, runs: int) -> None:
-        super().__init__(f"visual servo matched {found} keypoints, needs {needed} (after {runs} run(s))")
+        super().__init__(
+            f"visual servo matched {found} keypoints, needs {needed} (after {runs} run(s))"
+        )
         self.found, self.needed, self.runs = found, needed, runs
 
 
@@ -27,8 +29,10 @@ class ServoNotConvergedError(VisualServoError):
     kind = "servo_not_converged"
 
     def __init__(self, error: float, tolerance: float, runs: int) -> None:
-        super().__init__(f"visual servo ended at a feature error of {error * 1e3:.2f} mm after {runs} run(s); "
-                         f"tolerance {tolerance * 1e3:.2f} mm")
+        super().__init__(
+            f"visual servo ended at a feature error of {error * 1e3:.2f} mm after {runs} run(s); "
+            f"tolerance {tolerance * 1e3:.2f} mm"
+        )
         self.error, self.tolerance, self.runs = error, tolerance, runs
 
 

@@ -8,8 +8,9 @@ import pinocchio as pin
 from runner.api.robot_model import Robot
 
 
-def frame_jacobian(robot: Robot, q_arm: np.ndarray, frame: str,
-                   reference: pin.ReferenceFrame = pin.LOCAL) -> np.ndarray:
+def frame_jacobian(
+    robot: Robot, q_arm: np.ndarray, frame: str, reference: pin.ReferenceFrame = pin.LOCAL
+) -> np.ndarray:
     """J (6, n) of `frame` w.r.t. the arm joints at q_arm (n,) [rad]; rows (v [m/s], ω [rad/s])."""
     model, data = robot.augmented, robot.data
     q = robot.full_q(q_arm)
@@ -24,9 +25,16 @@ def dls_joint_velocity(J: np.ndarray, twist: np.ndarray, damping: float = 1e-3) 
     return J.T @ np.linalg.solve(J @ J.T + damping**2 * np.eye(J.shape[0]), twist)
 
 
-def limited_joint_velocity(J: np.ndarray, twist: np.ndarray, q: np.ndarray, lower: np.ndarray,
-                           upper: np.ndarray, dt: float, margin: float = 0.02,
-                           damping: float = 1e-3) -> np.ndarray:
+def limited_joint_velocity(
+    J: np.ndarray,
+    twist: np.ndarray,
+    q: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    dt: float,
+    margin: float = 0.02,
+    damping: float = 1e-3,
+) -> np.ndarray:
     """DLS joint rates (n,) [rad/s] that keep q + q̇ dt within [lower + margin, upper − margin] [rad].
 
     A joint that would cross its limit is taken out of the solution and the twist is shared
@@ -39,7 +47,9 @@ def limited_joint_velocity(J: np.ndarray, twist: np.ndarray, q: np.ndarray, lowe
         q_dot = np.zeros(J.shape[1])
         q_dot[active] = dls_joint_velocity(J[:, active], twist, damping)
         nxt = q + q_dot * dt
-        crossing = active & (((nxt > upper - margin) & (q_dot > 0)) | ((nxt < lower + margin) & (q_dot < 0)))
+        crossing = active & (
+            ((nxt > upper - margin) & (q_dot > 0)) | ((nxt < lower + margin) & (q_dot < 0))
+        )
         if not crossing.any():
             break
         active &= ~crossing

@@ -26,7 +26,14 @@ def interaction_matrix(points: np.ndarray) -> np.ndarray:
     L = np.zeros((n, 3, 6))
     L[:, [0, 1, 2], [0, 1, 2]] = -1.0
     x, y, z = points.T
-    L[:, 0, 4], L[:, 0, 5], L[:, 1, 3], L[:, 1, 5], L[:, 2, 3], L[:, 2, 4] = -z, y, z, -x, -y, x  # [X]x
+    L[:, 0, 4], L[:, 0, 5], L[:, 1, 3], L[:, 1, 5], L[:, 2, 3], L[:, 2, 4] = (
+        -z,
+        y,
+        z,
+        -x,
+        -y,
+        x,
+    )  # [X]x
     return L.reshape(3 * n, 6)
 
 

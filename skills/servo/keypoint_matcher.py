@@ -37,7 +37,7 @@ class Window(NamedTuple):
     bottom: int
 
     @staticmethod
-    def around(pixels: np.ndarray, margin: float, width: int, height: int) -> "Window":
+    def around(pixels: np.ndarray, margin: float, width: int, height: int) -> Window:
         """The box of pixels (N, 2) [px], grown by margin [px] and clipped to a width x height image."""
         lo = np.maximum(np.floor(pixels.min(0) - margin), 0).astype(int)
         hi = np.minimum(np.ceil(pixels.max(0) + margin), (width, height)).astype(int)
@@ -56,33 +56,50 @@ class KeypointMatcher:
         self.ratio = ratio
         self._orb = cv2.ORB_create(nfeatures=features)
 
-    def detect(self, rgb: np.ndarray, window: "Window | None" = None) -> Features:
+    def detect(self, rgb: np.ndarray, window: Window | None = None) -> Features:
         """ORB keypoints and descriptors of an RGB image, or of its window only (pixels in the image's frame)."""
         image = grey(rgb)
         left, top = (0, 0) if window is None else (window.left, window.top)
         if window is not None:
-            image = np.ascontiguousarray(image[window.top:window.bottom, window.left:window.right])
+            image = np.ascontiguousarray(
+                image[window.top : window.bottom, window.left : window.right]
+            )
         keypoints, descriptors = self._orb.detectAndCompute(image, None)
-        pixels = np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2) + PIXEL_CENTRE + (left, top)
+        pixels = (
+            np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2)
+            + PIXEL_CENTRE
+            + (left, top)
+        )
         return Features(pixels, descriptors)
 
     def match(self, current: Features, reference: Features) -> Matches:
         """Matches that pass Lowe's ratio test (best distance < ratio × second best)."""
-        if current.descriptors is None or reference.descriptors is None or len(reference.pixels) < 2:
+        if (
+            current.descriptors is None
+            or reference.descriptors is None
+            or len(reference.pixels) < 2
+        ):
             return Matches(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0, dtype=int))
         # The two nearest reference descriptors of each current one as arrays: the distances and
         # indices of BFMatcher.knnMatch(k=2) without its per-match Python objects (half the time).
-        distance, nearest = cv2.batchDistance(current.descriptors, reference.descriptors, cv2.CV_32S,
-                                              normType=cv2.NORM_HAMMING, K=2)
+        distance, nearest = cv2.batchDistance(
+            current.descriptors, reference.descriptors, cv2.CV_32S, normType=cv2.NORM_HAMMING, K=2
+        )
         good = np.flatnonzero(distance[:, 0] < self.ratio * distance[:, 1])
         ref = nearest[good, 0].astype(int)
         return Matches(current.pixels[good], reference.pixels[ref], ref)
 
 
-def fit_homography(matches: Matches, threshold: float = 3.0) -> tuple[np.ndarray | None, np.ndarray]:
+def fit_homography(
+    matches: Matches, threshold: float = 3.0
+) -> tuple[np.ndarray | None, np.ndarray]:
     """H (3,3) with current ~ H reference by RANSAC (threshold [px]), and the inlier mask (N,) bool."""
     if len(matches.current) < 4:
         return None, np.zeros(len(matches.current), dtype=bool)
     H, mask = cv2.findHomography(matches.reference, matches.current, cv2.RANSAC, threshold)
-    inliers = mask.ravel().astype(bool) if mask is not None else np.zeros(len(matches.current), dtype=bool)
+    inliers = (
+        mask.ravel().astype(bool)
+        if mask is not None
+        else np.zeros(len(matches.current), dtype=bool)
+    )
     return H, inliers

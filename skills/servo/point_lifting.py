@@ -39,20 +39,29 @@ def window_depth(pixels: np.ndarray, depth: np.ndarray, half: int, max_spread: f
     z, spread = np.partition(patch, middle, axis=1)[:, middle], patch.max(1) - patch.min(1)
     partial = holes.any(1)
     if partial.any():
-        z[partial], spread[partial] = _nan_window_stats(np.where(holes[partial], np.nan, patch[partial]))
+        z[partial], spread[partial] = _nan_window_stats(
+            np.where(holes[partial], np.nan, patch[partial])
+        )
     z[~(spread <= max_spread)] = np.nan
     return z
 
 
 def _nan_window_stats(patch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Median and spread [m] over the non-NaN depths of each window (M, n); NaN for empty windows."""
-    with warnings.catch_warnings():  # windows with no return at all are expected: NaN is their answer
+    with (
+        warnings.catch_warnings()
+    ):  # windows with no return at all are expected: NaN is their answer
         warnings.simplefilter("ignore", RuntimeWarning)
         return np.nanmedian(patch, axis=1), np.nanmax(patch, axis=1) - np.nanmin(patch, axis=1)
 
 
-def lift(pixels: np.ndarray, depth: np.ndarray, intrinsics: Intrinsics, half: int = 2,
-         max_spread: float = 0.01) -> LiftedPoints:
+def lift(
+    pixels: np.ndarray,
+    depth: np.ndarray,
+    intrinsics: Intrinsics,
+    half: int = 2,
+    max_spread: float = 0.01,
+) -> LiftedPoints:
     """X = z K⁻¹ (u, v, 1) for pixels (N, 2) [px] on a depth image (h, w) [m]."""
     z = window_depth(np.asarray(pixels, float).reshape(-1, 2), depth, half, max_spread)
     x = (pixels[:, 0] - intrinsics.cx) / intrinsics.fx * z

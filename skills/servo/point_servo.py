@@ -14,7 +14,6 @@ from skills.servo.point_lifting import lift
 from skills.servo.reference_view import ReferenceView
 from skills.servo.rigid_fit import ransac_rigid
 
-
 # [px] around the last inliers: ORB's 31 px border, where it detects nothing, plus what the
 # saturated twist moves the product in a 10 Hz loop (5 mm and 0.03 rad, ~12 + 18 px at 0.25 m)
 TRACK_MARGIN = 64
@@ -47,8 +46,11 @@ class ServoStep(NamedTuple):
 
 def saturate(twist: np.ndarray, max_speed: float, max_rate: float) -> np.ndarray:
     """The twist scaled down as a whole (its direction kept) until |v| ≤ max_speed and |ω| ≤ max_rate."""
-    scale = min(1.0, max_speed / max(np.linalg.norm(twist[:3]), 1e-12),
-                max_rate / max(np.linalg.norm(twist[3:]), 1e-12))
+    scale = min(
+        1.0,
+        max_speed / max(np.linalg.norm(twist[:3]), 1e-12),
+        max_rate / max(np.linalg.norm(twist[3:]), 1e-12),
+    )
     return twist * scale
 
 
@@ -60,18 +62,24 @@ class PointServo:
     images"), a frame is searched where the matched keypoints were in the last one, the whole
     image again once a frame is lost: a fifth of the pixels for ORB to search."""
 
-    def __init__(self, reference: ReferenceView, settings: PointServoSettings, seed: int = 0) -> None:
+    def __init__(
+        self, reference: ReferenceView, settings: PointServoSettings, seed: int = 0
+    ) -> None:
         self.reference, self.settings = reference, settings
         self.matcher = KeypointMatcher(settings.features)
         self.reference_features = self.matcher.detect(reference.rgb)
         # s* of every reference keypoint, lifted once: a frame's matches pick theirs by index
-        self.reference_points = lift(self.reference_features.pixels, reference.depth, reference.intrinsics)
+        self.reference_points = lift(
+            self.reference_features.pixels, reference.depth, reference.intrinsics
+        )
         self.rng = np.random.default_rng(seed)
         self.window: Window | None = None  # None: search the whole image
 
     def step(self, image: RGBDImage) -> ServoStep:
         """s from the current frame, s* from the reference, e = s − s* (4.6), v_c = −λ L⁺ e (4.7)."""
-        matches = self.matcher.match(self.matcher.detect(image.rgb, self.window), self.reference_features)
+        matches = self.matcher.match(
+            self.matcher.detect(image.rgb, self.window), self.reference_features
+        )
         cur = lift(matches.current, image.depth, image.intrinsics)
         ref_points, ref_valid = (a[matches.reference_index] for a in self.reference_points)
         both = cur.valid & ref_valid
@@ -82,8 +90,14 @@ class PointServo:
             self.window = None
             return ServoStep(np.zeros(6), float("nan"), found, None)
         size = image.intrinsics
-        self.window = Window.around(matches.current[both][fit.inliers], TRACK_MARGIN, size.width, size.height)
+        self.window = Window.around(
+            matches.current[both][fit.inliers], TRACK_MARGIN, size.width, size.height
+        )
         s, s_star = s[fit.inliers], s_star[fit.inliers]
         twist = camera_twist(s, s_star, self.settings.gain)
-        return ServoStep(saturate(twist, self.settings.max_speed, self.settings.max_rate),
-                         feature_error(s, s_star), found, fit.T)
+        return ServoStep(
+            saturate(twist, self.settings.max_speed, self.settings.max_rate),
+            feature_error(s, s_star),
+            found,
+            fit.T,
+        )

@@ -25,21 +25,32 @@ class ReferenceView:
     T_object_camera: np.ndarray
 
     @staticmethod
-    def load(pregrasp, intrinsics: Intrinsics, T_grasp_camera: np.ndarray) -> "ReferenceView":
+    def load(pregrasp, intrinsics: Intrinsics, T_grasp_camera: np.ndarray) -> ReferenceView:
         """From a product's PreGrasp (runner.config.object): its image, its depth file, its pose."""
         depth_path = pregrasp.depth or depth_path_for(Path(pregrasp.image))
         rgb = cv2.imread(str(pregrasp.image), cv2.IMREAD_COLOR)
         if rgb is None:
-            raise ReferenceViewError(Path(pregrasp.image), "cannot read the reference image "
-                                     "(run `shelfbot objects capture`)")
+            raise ReferenceViewError(
+                Path(pregrasp.image),
+                "cannot read the reference image (run `shelfbot objects capture`)",
+            )
         if not Path(depth_path).is_file():
-            raise ReferenceViewError(Path(depth_path), "no reference depth (run `shelfbot objects capture`)")
+            raise ReferenceViewError(
+                Path(depth_path), "no reference depth (run `shelfbot objects capture`)"
+            )
         depth = read_depth(Path(depth_path))
         if depth.shape != rgb.shape[:2] or (intrinsics.height, intrinsics.width) != depth.shape:
-            raise ReferenceViewError(Path(depth_path), f"image {rgb.shape[:2]} and depth {depth.shape} "
-                                     f"do not match the camera {intrinsics.height}x{intrinsics.width}")
-        return ReferenceView(cv2.cvtColor(rgb, cv2.COLOR_BGR2RGB), depth, intrinsics,
-                             pregrasp.pose.matrix() @ T_grasp_camera)
+            raise ReferenceViewError(
+                Path(depth_path),
+                f"image {rgb.shape[:2]} and depth {depth.shape} "
+                f"do not match the camera {intrinsics.height}x{intrinsics.width}",
+            )
+        return ReferenceView(
+            cv2.cvtColor(rgb, cv2.COLOR_BGR2RGB),
+            depth,
+            intrinsics,
+            pregrasp.pose.matrix() @ T_grasp_camera,
+        )
 
 
 def T_grasp_camera(robot: Robot, grasp_frame: str, camera_frame: str) -> np.ndarray:

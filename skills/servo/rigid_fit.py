@@ -56,27 +56,42 @@ def _inlier_counts(T: np.ndarray, src: np.ndarray, dst: np.ndarray, threshold: f
     (K, N, 3) residual vectors. The rounding it adds (1e-16 m² at half a metre) is far below
     threshold² (1.6e-5 m² at 4 mm)."""
     R, t = T[:, :3, :3], T[:, :3, 3]
-    weights = np.concatenate([-2.0 * R.reshape(-1, 9), -2.0 * t, 2.0 * np.einsum("kij,ki->kj", R, t)], axis=1).T
-    features = np.concatenate([(dst[:, :, None] * src[:, None, :]).reshape(-1, 9), dst, src], axis=1)  # (N, 15)
+    weights = np.concatenate(
+        [-2.0 * R.reshape(-1, 9), -2.0 * t, 2.0 * np.einsum("kij,ki->kj", R, t)], axis=1
+    ).T
+    features = np.concatenate(
+        [(dst[:, :, None] * src[:, None, :]).reshape(-1, 9), dst, src], axis=1
+    )  # (N, 15)
     base = np.einsum("ni,ni->n", dst, dst) + np.einsum("ni,ni->n", src, src)
     counts = np.zeros(len(T), dtype=int)
     # In row blocks: one product this small is quick, a large one goes multithreaded in BLAS and
     # stalls (30x slower) when the machine's other cores are busy.
     for i in range(0, len(src), GEMM_ROWS):
-        squared = features[i:i + GEMM_ROWS] @ weights + base[i:i + GEMM_ROWS, None] + np.einsum("ki,ki->k", t, t)
+        squared = (
+            features[i : i + GEMM_ROWS] @ weights
+            + base[i : i + GEMM_ROWS, None]
+            + np.einsum("ki,ki->k", t, t)
+        )
         counts += (squared < threshold * threshold).sum(0)
     return counts
 
 
-def ransac_rigid(src: np.ndarray, dst: np.ndarray, threshold: float, rng: np.random.Generator,
-                 iterations: int = 200) -> RigidFit | None:
+def ransac_rigid(
+    src: np.ndarray,
+    dst: np.ndarray,
+    threshold: float,
+    rng: np.random.Generator,
+    iterations: int = 200,
+) -> RigidFit | None:
     """Largest consensus of minimal 3-point Kabsch fits (threshold [m]), refitted on its inliers; None if N < 3."""
     n = len(src)
     if n < MIN_SAMPLE:
         return None
     # (K, 3) distinct indices: the first three of each row's argsort, by a partial sort (no ties in
     # uniform draws, so the same indices in the same order)
-    samples = np.argpartition(rng.random((iterations, n)), tuple(range(MIN_SAMPLE)), axis=1)[:, :MIN_SAMPLE]
+    samples = np.argpartition(rng.random((iterations, n)), tuple(range(MIN_SAMPLE)), axis=1)[
+        :, :MIN_SAMPLE
+    ]
     hypotheses = kabsch(src[samples], dst[samples])  # (K, 4, 4)
     counts = _inlier_counts(hypotheses, src, dst, threshold)
     inliers = residuals(hypotheses[int(np.argmax(counts))], src, dst) < threshold
@@ -87,4 +102,6 @@ def ransac_rigid(src: np.ndarray, dst: np.ndarray, threshold: float, rng: np.ran
         inliers = residuals(T, src, dst) < threshold
     if inliers.sum() < MIN_SAMPLE:
         return None
-    return RigidFit(T, inliers, float(np.sqrt(np.mean(residuals(T, src[inliers], dst[inliers]) ** 2))))
+    return RigidFit(
+        T, inliers, float(np.sqrt(np.mean(residuals(T, src[inliers], dst[inliers]) ** 2)))
+    )

@@ -50,14 +50,22 @@ class ServoResult:
 
     def __str__(self) -> str:
         state = "converged" if self.converged else f"failed ({self.failure})"
-        return (f"visual servo {state} in {self.runs} run(s), {len(self.error_history)} frames, "
-                f"final error {self.final_error * 1e3:.2f} mm, {self.keypoints} keypoints")
+        return (
+            f"visual servo {state} in {self.runs} run(s), {len(self.error_history)} frames, "
+            f"final error {self.final_error * 1e3:.2f} mm, {self.keypoints} keypoints"
+        )
 
     @property
     def metrics(self) -> dict:
         """The numbers a run report keeps: runs, final error [m], frames, keypoints, duration [s]."""
-        return {"converged": self.converged, "runs": self.runs, "final_error": self.final_error,
-                "frames": len(self.error_history), "keypoints": self.keypoints, "duration": self.duration}
+        return {
+            "converged": self.converged,
+            "runs": self.runs,
+            "final_error": self.final_error,
+            "frames": len(self.error_history),
+            "keypoints": self.keypoints,
+            "duration": self.duration,
+        }
 
 
 @dataclass
@@ -132,7 +140,9 @@ class _Session:
         """A servo step on the latest frame, logged with the camera pose it was taken from."""
         q = self.ctx.joint_state().position
         step = self.servo.step(self.ctx.rgbd())
-        self.log.add(step, self.T_world_base @ self.robot.frame_pose(self.robot.full_q(q), self.camera_frame))
+        self.log.add(
+            step, self.T_world_base @ self.robot.frame_pose(self.robot.full_q(q), self.camera_frame)
+        )
         return step
 
     def _command(self, q_cmd: np.ndarray, twist: np.ndarray) -> np.ndarray:
@@ -140,7 +150,11 @@ class _Session:
         streamed through the stage for one servo period."""
         robot = self.robot
         J = frame_jacobian(robot, q_cmd, self.camera_frame)
-        q_next = q_cmd + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, self.period) * self.period
+        q_next = (
+            q_cmd
+            + limited_joint_velocity(J, twist, q_cmd, robot.lower, robot.upper, self.period)
+            * self.period
+        )
         setpoint = CommandState.at_rest(q_next)
         self.ctx.follow(lambda _: setpoint, self.period)
         return q_next
@@ -157,9 +171,16 @@ def loop_period(camera_rate: float, servo_rate: float) -> float:
     return max(1, round(camera_rate / servo_rate)) / camera_rate
 
 
-def servo_to_pregrasp(ctx: StageContext, robot: Robot, reference: ReferenceView, params,
-                      camera_frame: str | None = None, period: float = 1.0 / 30.0,
-                      T_world_base: np.ndarray | None = None, seed: int = 0) -> ServoResult:
+def servo_to_pregrasp(
+    ctx: StageContext,
+    robot: Robot,
+    reference: ReferenceView,
+    params,
+    camera_frame: str | None = None,
+    period: float = 1.0 / 30.0,
+    T_world_base: np.ndarray | None = None,
+    seed: int = 0,
+) -> ServoResult:
     """Up to params.runs servo runs onto the reference view (4.3.1), streamed through `ctx`.
 
     params: VisualServo.Params (gain [1/s], runs, tolerance [m], timeout [s] per run,
@@ -170,8 +191,15 @@ def servo_to_pregrasp(ctx: StageContext, robot: Robot, reference: ReferenceView,
     T_world_base = np.eye(4) if T_world_base is None else np.asarray(T_world_base)
     camera_frame = robot.spec.camera_frame if camera_frame is None else camera_frame
     settings = PointServoSettings(gain=params.gain, min_keypoints=params.min_keypoints)
-    session = _Session(ctx, robot, PointServo(reference, settings, seed), params, camera_frame, period,
-                       T_world_base)
+    session = _Session(
+        ctx,
+        robot,
+        PointServo(reference, settings, seed),
+        params,
+        camera_frame,
+        period,
+        T_world_base,
+    )
     start, end, runs = ctx.time(), RunEnd(False, 0), 0
     session.settle()
     while runs < params.runs and not end.converged:
@@ -180,7 +208,9 @@ def servo_to_pregrasp(ctx: StageContext, robot: Robot, reference: ReferenceView,
     return _result(end, runs, session.log, reference, ctx.time() - start, params)
 
 
-def _result(end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duration: float, params) -> ServoResult:
+def _result(
+    end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duration: float, params
+) -> ServoResult:
     T_world_object = None
     if log.last is not None:
         T_world_reference = log.T_world_camera @ log.last.T_current_reference
@@ -188,9 +218,20 @@ def _result(end: RunEnd, runs: int, log: _Log, reference: ReferenceView, duratio
     final = log.last.error if log.last is not None else float("nan")
     failure = None
     if not end.converged:
-        failure = "too_few_keypoints" if end.keypoints < params.min_keypoints else "servo_not_converged"
-    return ServoResult(end.converged, runs, final, np.array(log.errors), np.array(log.twists).reshape(-1, 6),
-                       T_world_object, end.keypoints, duration, failure)
+        failure = (
+            "too_few_keypoints" if end.keypoints < params.min_keypoints else "servo_not_converged"
+        )
+    return ServoResult(
+        end.converged,
+        runs,
+        final,
+        np.array(log.errors),
+        np.array(log.twists).reshape(-1, 6),
+        T_world_object,
+        end.keypoints,
+        duration,
+        failure,
+    )
 
 
 def raise_for_failure(result: ServoResult, params) -> ServoResult:

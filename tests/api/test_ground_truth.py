@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.api.ground_truth import GroundTruth, ground_truth_of
 from runner.api.backend import Backend
 from runner.api.exceptions import UnknownFrameError
+from runner.api.ground_truth import GroundTruth, ground_truth_of
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader
 from runner.config.task import PlaceTarget
@@ -56,6 +56,7 @@ def test_an_unknown_product_lists_the_scene_s_products(placed) -> None:
 def test_a_backend_without_the_capability_has_no_ground_truth() -> None:
     class Plain:  # the Backend protocol's shape only
         joint_names = ()
+
     assert ground_truth_of(Plain()) is None and not isinstance(Plain(), GroundTruth)
     assert not isinstance(Plain(), Backend)
 

@@ -14,5 +14,13 @@ R_WORLD_GRASP_VERTICAL_PLANE = np.column_stack([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0]
 @pytest.fixture
 def block() -> ObjectTruth:
     """0.1 kg block gripped 3 cm from its CoM (gravity torque 0.029 N m), mu 0.61, beta_A 4.4e5."""
-    return ObjectTruth(mass=0.1, inertia=1.1e-3, com=(0.03, 0.0), mu=0.61, beta_A=4.4e5,
-                       face_min=(-0.05, -0.05), face_max=(0.08, 0.05), thickness=0.05)
+    return ObjectTruth(
+        mass=0.1,
+        inertia=1.1e-3,
+        com=(0.03, 0.0),
+        mu=0.61,
+        beta_A=4.4e5,
+        face_min=(-0.05, -0.05),
+        face_max=(0.08, 0.05),
+        thickness=0.05,
+    )

@@ -47,7 +47,8 @@ def test_homography_maps_the_four_points() -> None:
 def test_the_front_texture_is_seen_where_and_how_far_it_is(product_config) -> None:
     scene = Scene([], [Product("pa", product_config, np.eye(4))])
     image = Camera(CameraParams(rgb_noise=0.0, depth_noise=0.0), np.random.default_rng(0)).render(
-        look_at_front(0.3), scene, 0.0, "camera_optical_frame")
+        look_at_front(0.3), scene, 0.0, "camera_optical_frame"
+    )
     texture = np.asarray(Image.open(product_config.sim.textures["front"]).convert("RGB"))
     centre = image.rgb[240, 320].astype(int)
     assert np.abs(centre - texture[texture.shape[0] // 2, texture.shape[1] // 2]).max() <= 3
@@ -58,19 +59,28 @@ def test_the_front_texture_is_seen_where_and_how_far_it_is(product_config) -> No
 
 
 def test_nearer_faces_hide_farther_ones(product_config) -> None:
-    wall = BoxFixture(type="box", name="wall", pose=Pose(xyz=[-0.2, 0.0, 0.0]), size=[0.02, 1.0, 0.5])
+    wall = BoxFixture(
+        type="box", name="wall", pose=Pose(xyz=[-0.2, 0.0, 0.0]), size=[0.02, 1.0, 0.5]
+    )
     scene = Scene([wall], [Product("pa", product_config, np.eye(4))])
     image = Camera(CameraParams(rgb_noise=0.0, depth_noise=0.0), np.random.default_rng(0)).render(
-        look_at_front(0.3), scene, 0.0, "camera_optical_frame")
-    assert image.depth[240, 320] == pytest.approx(0.3, abs=1e-3)  # the product, not the wall behind it
-    assert image.depth[240, 600] == pytest.approx(0.3 + 0.025 + 0.19, abs=2e-3)  # the wall beside it
+        look_at_front(0.3), scene, 0.0, "camera_optical_frame"
+    )
+    assert image.depth[240, 320] == pytest.approx(
+        0.3, abs=1e-3
+    )  # the product, not the wall behind it
+    assert image.depth[240, 600] == pytest.approx(
+        0.3 + 0.025 + 0.19, abs=2e-3
+    )  # the wall beside it
 
 
 def test_faces_behind_the_camera_are_not_drawn(product_config) -> None:
     scene = Scene([], [Product("pa", product_config, np.eye(4))])
     T = look_at_front(0.3)
     T[:3, :3] = -T[:3, :3] @ np.diag([1.0, -1.0, 1.0])  # turned around (still right-handed)
-    image = Camera(CameraParams(), np.random.default_rng(0)).render(T, scene, 0.0, "camera_optical_frame")
+    image = Camera(CameraParams(), np.random.default_rng(0)).render(
+        T, scene, 0.0, "camera_optical_frame"
+    )
     assert not np.any(image.depth > 0)
 
 
@@ -79,7 +89,9 @@ def test_row_spans_are_the_pixels_whose_texture_coordinates_fall_in_the_texture(
     rng = np.random.default_rng(4)
     u, v = np.arange(200) + 0.5, np.arange(150) + 0.5
     for _ in range(20):
-        image = np.array([[20, 15], [180, 25], [170, 140], [30, 120]], float) + rng.uniform(-15, 15, (4, 2))
+        image = np.array([[20, 15], [180, 25], [170, 140], [30, 120]], float) + rng.uniform(
+            -15, 15, (4, 2)
+        )
         H = homography(image, np.array([[0, 0], [90, 0], [90, 60], [0, 60]], dtype=float))
         H = H * np.sign(H[2] @ np.append(image[0], 1.0))
         w = H[2, 0] * u + H[2, 1] * v[:, None] + H[2, 2]
@@ -93,12 +105,20 @@ def test_row_spans_are_the_pixels_whose_texture_coordinates_fall_in_the_texture(
 
 def test_boxes_out_of_view_leave_the_frame_as_it_was(product_config) -> None:
     """Culling boxes wholly outside the view pyramid (or behind the camera) changes no pixel."""
-    behind = BoxFixture(type="box", name="behind", pose=Pose(xyz=[0.6, 0.0, 0.07]), size=[0.05, 0.05, 0.05])
-    aside = BoxFixture(type="box", name="aside", pose=Pose(xyz=[0.0, 2.0, 0.07]), size=[0.05, 0.05, 0.05])
+    behind = BoxFixture(
+        type="box", name="behind", pose=Pose(xyz=[0.6, 0.0, 0.07]), size=[0.05, 0.05, 0.05]
+    )
+    aside = BoxFixture(
+        type="box", name="aside", pose=Pose(xyz=[0.0, 2.0, 0.07]), size=[0.05, 0.05, 0.05]
+    )
     params = CameraParams(rgb_noise=0.0, depth_noise=0.0)
     product = Product("pa", product_config, np.eye(4))
-    alone = Camera(params, np.random.default_rng(0)).render(look_at_front(0.3), Scene([], [product]), 0.0, "c")
+    alone = Camera(params, np.random.default_rng(0)).render(
+        look_at_front(0.3), Scene([], [product]), 0.0, "c"
+    )
     camera = Camera(params, np.random.default_rng(0))
-    assert not camera._in_view(np.linalg.inv(look_at_front(0.3)), behind.pose.matrix(), np.full(3, 0.05), np.zeros(3))
+    assert not camera._in_view(
+        np.linalg.inv(look_at_front(0.3)), behind.pose.matrix(), np.full(3, 0.05), np.zeros(3)
+    )
     crowded = camera.render(look_at_front(0.3), Scene([behind, aside], [product]), 0.0, "c")
     assert np.array_equal(alone.rgb, crowded.rgb) and np.array_equal(alone.depth, crowded.depth)

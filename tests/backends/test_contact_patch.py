@@ -8,8 +8,15 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from runner.backends.sim.contact_patch import (PadParams, contact_radius, force_from_penetration,
-                                               penetration_from_force, pressure_shape, unit_patch, xi_k)
+from runner.backends.sim.contact_patch import (
+    PadParams,
+    contact_radius,
+    force_from_penetration,
+    penetration_from_force,
+    pressure_shape,
+    unit_patch,
+    xi_k,
+)
 
 
 def test_pressure_2_23_integrates_to_the_normal_force() -> None:

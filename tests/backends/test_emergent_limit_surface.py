@@ -30,7 +30,9 @@ def limit_surface() -> LimitSurface:
     return LimitSurface(PadParams().k)
 
 
-def steady_wrench(pad: PadParams, f_n: float, c: float, omega: float, steps: int = 150) -> np.ndarray:
+def steady_wrench(
+    pad: PadParams, f_n: float, c: float, omega: float, steps: int = 150
+) -> np.ndarray:
     """Friction (f_x, f_y, tau) on the object of one pad rotating at omega about CoR (c, 0)."""
     field = BristleField(pad, MU, beta_A=0.0, dt=1e-3)
     field.set_normal_forces(np.array([f_n, f_n]))
@@ -52,7 +54,9 @@ def measured_nls(pad: PadParams, f_n: float) -> np.ndarray:
 
 
 @pytest.mark.parametrize("f_n", FORCES)
-def test_emergent_limit_surface_matches_the_contact_model(f_n: float, limit_surface: LimitSurface) -> None:
+def test_emergent_limit_surface_matches_the_contact_model(
+    f_n: float, limit_surface: LimitSurface
+) -> None:
     """(f~_t, tau~_n) of the plant = -sign(omega) (f~*(c~), tau~*(c~)), eqs. (2.39)-(2.40)."""
     nls = measured_nls(PadParams(), f_n)
     c = nls[:, 0]
@@ -61,8 +65,10 @@ def test_emergent_limit_surface_matches_the_contact_model(f_n: float, limit_surf
     gap_f = np.abs(nls[:, 1] - expected_f)
     gap_tau = np.abs(nls[:, 2] - expected_tau)
     gap_table = np.abs(nls[:, 2] + limit_surface.tau_star(c))
-    print(f"\nf_n={f_n:5.1f} N  LS gap: max |df~_t| {gap_f.max():.4f}, max |dtau~_n| {gap_tau.max():.4f}, "
-          f"vs fast table |dtau~_n| {gap_table.max():.4f}")
+    print(
+        f"\nf_n={f_n:5.1f} N  LS gap: max |df~_t| {gap_f.max():.4f}, max |dtau~_n| {gap_tau.max():.4f}, "
+        f"vs fast table |dtau~_n| {gap_table.max():.4f}"
+    )
     assert gap_f.max() < TOLERANCE
     assert gap_tau.max() < TOLERANCE
     assert gap_table.max() < TOLERANCE

@@ -7,7 +7,12 @@ import pytest
 from scipy.integrate import quad
 
 from runner.backends.sim.contact_patch import PadParams, xi_k
-from runner.backends.sim.in_hand_object import FORCE_TOO_LOW, FrameMotion, InHandObject, static_frame
+from runner.backends.sim.in_hand_object import (
+    FORCE_TOO_LOW,
+    FrameMotion,
+    InHandObject,
+    static_frame,
+)
 from runner.backends.sim.object_truth import ObjectTruth
 from tests.backends.conftest import R_WORLD_GRASP_VERTICAL_PLANE as R_VERTICAL
 
@@ -67,7 +72,9 @@ def test_gravity_along_the_grasp_axis_loads_nothing_in_the_pad_plane(block) -> N
 def test_accelerating_the_hand_upwards_adds_to_the_load(block) -> None:
     """A grasp that holds at rest pivots when the arm accelerates the object upwards at 1 g."""
     at_rest = hold(block, 7.0, 0.5)
-    lifted = hold(block, 7.0, 0.5, FrameMotion(R_VERTICAL, np.array([0, 0, 9.81]), np.zeros(3), np.zeros(3)))
+    lifted = hold(
+        block, 7.0, 0.5, FrameMotion(R_VERTICAL, np.array([0, 0, 9.81]), np.zeros(3), np.zeros(3))
+    )
     assert abs(at_rest.theta) < 5e-3
     assert lifted.theta < -0.05
 
@@ -91,8 +98,15 @@ def test_the_pad_wrench_read_out_is_the_sum_over_the_elements(block) -> None:
 
 def turn_gripper(block, f_n: float) -> InHandObject:
     """Turn the grasp frame by 1 rad about the grasp axis (1 rad/s) holding the CoM 3 cm below the pads."""
-    hanging = type(block)(mass=block.mass, inertia=block.inertia, com=(0.0, -0.03), mu=block.mu,
-                          beta_A=block.beta_A, face_min=(-0.08, -0.08), face_max=(0.08, 0.08))
+    hanging = type(block)(
+        mass=block.mass,
+        inertia=block.inertia,
+        com=(0.0, -0.03),
+        mu=block.mu,
+        beta_A=block.beta_A,
+        face_min=(-0.08, -0.08),
+        face_max=(0.08, 0.08),
+    )
     obj = InHandObject(hanging, PadParams(), DT)
     obj.set_normal_forces((f_n, f_n))
     for k in range(round(1.5 / DT)):

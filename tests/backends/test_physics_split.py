@@ -22,6 +22,10 @@ def imported_modules(path: Path) -> set[str]:
 def test_no_backend_module_imports_skills() -> None:
     modules = sorted(BACKENDS.rglob("*.py"))
     assert len(modules) > 10
-    offenders = {str(p.relative_to(BACKENDS)): sorted(m for m in imported_modules(p) if m.split(".")[0] == "skills")
-                 for p in modules}
+    offenders = {
+        str(p.relative_to(BACKENDS)): sorted(
+            m for m in imported_modules(p) if m.split(".")[0] == "skills"
+        )
+        for p in modules
+    }
     assert {p: m for p, m in offenders.items() if m} == {}

@@ -5,16 +5,24 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.backends.sim.planar_push_law import (GRAVITY, contact_velocity, limit_surface_length, push_force,
-                                             pushed_twist, sticking_twist, tips)
+from runner.backends.sim.planar_push_law import (
+    GRAVITY,
+    contact_velocity,
+    limit_surface_length,
+    push_force,
+    pushed_twist,
+    sticking_twist,
+    tips,
+)
 
 C = limit_surface_length((0.06, 0.075))  # P_B's footprint
 
 
 def test_the_limit_surface_length_of_a_square_is_its_mean_distance_from_the_centre() -> None:
     """For a unit square, E|r| = (sqrt 2 + ln(1 + sqrt 2)) / 6."""
-    assert limit_surface_length((1.0, 1.0), samples=200) == pytest.approx((np.sqrt(2) + np.log(1 + np.sqrt(2))) / 6,
-                                                                          rel=1e-4)
+    assert limit_surface_length((1.0, 1.0), samples=200) == pytest.approx(
+        (np.sqrt(2) + np.log(1 + np.sqrt(2))) / 6, rel=1e-4
+    )
 
 
 def test_a_push_through_the_centre_of_mass_translates_the_box_by_the_pusher_displacement() -> None:
@@ -26,9 +34,13 @@ def test_a_push_through_the_centre_of_mass_translates_the_box_by_the_pusher_disp
 def test_an_off_centre_push_turns_the_box_away_and_its_contact_point_follows_the_pusher() -> None:
     r, d = np.array([0.03, 0.01]), np.array([-0.002, 0.0])
     twist = pushed_twist(r, np.array([-1.0, 0.0]), d, C)
-    assert twist.rotation > 0.0  # pushed at +y on its +x face towards -x: it turns counter-clockwise
+    assert (
+        twist.rotation > 0.0
+    )  # pushed at +y on its +x face towards -x: it turns counter-clockwise
     assert np.linalg.norm(twist.translation) < np.linalg.norm(d)
-    np.testing.assert_allclose(contact_velocity(twist, r), d, atol=1e-12)  # sticking: inside the motion cone
+    np.testing.assert_allclose(
+        contact_velocity(twist, r), d, atol=1e-12
+    )  # sticking: inside the motion cone
 
 
 def test_a_push_outside_the_motion_cone_slides_along_the_face() -> None:

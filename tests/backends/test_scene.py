@@ -136,7 +136,9 @@ def test_a_box_let_go_tilted_beyond_its_footprint_with_nothing_near_falls_over(s
     assert placement.tilt == pytest.approx(np.pi / 2, abs=1e-6)
 
 
-def test_a_box_falling_backwards_leans_on_the_back_panel_where_its_top_edge_meets_it(shelf_scene) -> None:
+def test_a_box_falling_backwards_leans_on_the_back_panel_where_its_top_edge_meets_it(
+    shelf_scene,
+) -> None:
     """P_A 8 cm from the back panel, let go tilted 0.45 rad towards it: it turns about its back bottom edge
     (d from the panel) until the top back edge, `height` above that edge, touches the panel: height sin(tilt) = d."""
     cell, product_config, scene = shelf_scene
@@ -148,7 +150,9 @@ def test_a_box_falling_backwards_leans_on_the_back_panel_where_its_top_edge_meet
     placement, product = released_at(scene, product_config, tilted_about_y(T_slot, -0.45))
     assert placement.state == "leaning" and placement.leaning_on == "right_shelf/back"
     half_depth, height = 0.025, 0.14
-    d = to_back + half_depth * (1 - np.cos(0.45))  # the tilted box's back bottom edge is that far from the panel
+    d = to_back + half_depth * (
+        1 - np.cos(0.45)
+    )  # the tilted box's back bottom edge is that far from the panel
     # within FALL_STEP and the 1 mm the boxes may touch by
     assert placement.tilt == pytest.approx(np.arcsin(d / height), abs=0.015)
     assert not placement.upright
@@ -162,7 +166,13 @@ def test_a_box_falling_sideways_leans_on_its_stocked_neighbour(shelf_scene) -> N
     T_neighbour[:3, 3] += T_slot[:3, 1] * 0.09  # 2 cm between the two boxes' sides
     scene.products["stock"] = Product("stock", product_config, T_neighbour)
     R = np.eye(4)
-    R[:3, :3] = [[1, 0, 0], [0, np.cos(0.6), -np.sin(0.6)], [0, np.sin(0.6), np.cos(0.6)]]  # top towards -y...
-    placement, _ = released_at(scene, product_config, T_slot @ np.linalg.inv(R))  # ... so +y: the neighbour
+    R[:3, :3] = [
+        [1, 0, 0],
+        [0, np.cos(0.6), -np.sin(0.6)],
+        [0, np.sin(0.6), np.cos(0.6)],
+    ]  # top towards -y...
+    placement, _ = released_at(
+        scene, product_config, T_slot @ np.linalg.inv(R)
+    )  # ... so +y: the neighbour
     assert placement.state == "leaning" and placement.leaning_on == "stock"
     assert 0.6 < placement.tilt < 0.75

@@ -64,8 +64,13 @@ def test_the_fingers_measure_the_weight_of_the_held_product(configs) -> None:
     cell, product = configs
     backend = holding(configs, 9.0)
     backend.advance(0.5)
-    total = sum(pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f))[0] for f in FINGERS)
-    weight_in_grasp = backend.sim.motion.R_world_grasp.T @ np.array([0.0, 0.0, product.sim.mass * 9.81])
+    total = sum(
+        pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f))[0]
+        for f in FINGERS
+    )
+    weight_in_grasp = backend.sim.motion.R_world_grasp.T @ np.array(
+        [0.0, 0.0, product.sim.mass * 9.81]
+    )
     assert np.allclose(total[:2], weight_in_grasp[:2], atol=0.1)
 
 

@@ -14,8 +14,13 @@ from tests.backends.conftest import R_WORLD_GRASP_VERTICAL_PLANE as R_VERTICAL
 
 def ramp_down(block, adaptive: bool) -> Simulator:
     """Hold at 9 N, then command 4 N: the block sticks, pivots, stops."""
-    sim = Simulator(PadParams(), GripperParams(), TactileParams(), SimParams(adaptive=adaptive),
-                    R_world_grasp=R_VERTICAL)
+    sim = Simulator(
+        PadParams(),
+        GripperParams(),
+        TactileParams(),
+        SimParams(adaptive=adaptive),
+        R_world_grasp=R_VERTICAL,
+    )
     sim.attach(block, f_n=9.0)
     sim.advance(0.5)
     sim.command_grasp_force(4.0)

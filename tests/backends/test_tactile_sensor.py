@@ -5,9 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensors, pad_loads_in_tactile
+from runner.backends.sim.tactile_sensor import (
+    T_grasp_tactile,
+    TactileParams,
+    TactileSensors,
+    pad_loads_in_tactile,
+)
 
-FRICTION = np.array([0.1, -0.5, 0.01])  # what a pad applies to the object, in G: f_x, f_y [N], tau_z [N m]
+FRICTION = np.array(
+    [0.1, -0.5, 0.01]
+)  # what a pad applies to the object, in G: f_x, f_y [N], tau_z [N m]
 
 
 def test_the_sensor_reads_the_reaction_of_the_pad_friction_in_its_own_frame() -> None:
@@ -31,7 +38,9 @@ def test_the_two_fingers_see_mirrored_torques_of_one_friction_wrench() -> None:
 def test_noise_has_the_configured_spread_and_the_bias_drifts_slowly() -> None:
     params = TactileParams(force_noise=0.02, torque_noise=2e-4, bias_drift=0.005)
     sensors = TactileSensors(params, np.random.default_rng(1))
-    samples = np.array([sensors.sample(i / 500, np.zeros((2, 6)))["left"].force for i in range(5000)])
+    samples = np.array(
+        [sensors.sample(i / 500, np.zeros((2, 6)))["left"].force for i in range(5000)]
+    )
     detrended = np.diff(samples[:, 0]) / np.sqrt(2)
     assert np.std(detrended) == pytest.approx(0.02, rel=0.1)
     assert 0.0 < np.abs(sensors.bias[:, :3]).max() < 0.1  # drifted, but stays bounded

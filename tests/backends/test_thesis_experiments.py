@@ -19,8 +19,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def run_example(name: str, out: Path) -> dict:
-    subprocess.run([sys.executable, str(ROOT / "examples" / f"{name}.py"), "--out", str(out)],
-                   check=True, cwd=ROOT, capture_output=True, timeout=300)
+    subprocess.run(
+        [sys.executable, str(ROOT / "examples" / f"{name}.py"), "--out", str(out)],
+        check=True,
+        cwd=ROOT,
+        capture_output=True,
+        timeout=300,
+    )
     assert (out / f"{name}.png").is_file()
     return json.loads((out / "metrics.json").read_text())
 

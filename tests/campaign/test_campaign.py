@@ -14,8 +14,13 @@ import pytest
 from runner.campaign.campaign import CampaignSettings, run_campaign
 from runner.campaign.spread import PlanarSpread, Spread
 from tests.campaign.conftest import ONE_JOB
-from tests.shelfbot_process import (process_with_argument, shelfbot, signal_after, strict_load,
-                                    the_run_folder)
+from tests.shelfbot_process import (
+    process_with_argument,
+    shelfbot,
+    signal_after,
+    strict_load,
+    the_run_folder,
+)
 
 STORE = Spread(pose=PlanarSpread.from_degrees(0.01, 5), mu=0.15)
 
@@ -62,8 +67,16 @@ def test_campaign_json_holds_each_trial_s_truths_and_consistent_totals(small):
 def test_a_trial_run_alone_gives_the_same_outcome(small):
     result, content, _ = small
     trial = content["trials"][1]
-    code, out, err = _shelfbot(["run", str(ONE_JOB), "--variation", f"{result.file}#trial-1",
-                                "--out", str(result.out / "alone")])
+    code, out, err = _shelfbot(
+        [
+            "run",
+            str(ONE_JOB),
+            "--variation",
+            f"{result.file}#trial-1",
+            "--out",
+            str(result.out / "alone"),
+        ]
+    )
     assert "Traceback" not in err
     report = strict_load(the_run_folder(result.out / "alone") / "report.json")
     alone = [(j["job"], j["status"], j["failure"]) for j in report["jobs"]]
@@ -81,8 +94,21 @@ def _shelfbot(args: list[str]) -> tuple[int, str, str]:
 
 def test_sigterm_after_the_first_trial_keeps_campaign_json_with_the_trials_done(tmp_path):
     out = tmp_path / "c"
-    args = ["campaign", str(ONE_JOB), "--trials", "4", "--workers", "1", "--seed", "2",
-            "--pose-error", "0.005", "2", "--out", str(out)]
+    args = [
+        "campaign",
+        str(ONE_JOB),
+        "--trials",
+        "4",
+        "--workers",
+        "1",
+        "--seed",
+        "2",
+        "--pose-error",
+        "0.005",
+        "2",
+        "--out",
+        str(out),
+    ]
     code, stdout, err = signal_after(shelfbot(args), "trial-0:", signal.SIGTERM)
     assert code == 143 and "Traceback" not in err
     content = strict_load(out / "campaign.json")

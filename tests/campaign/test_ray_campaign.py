@@ -33,10 +33,32 @@ def test_a_campaign_on_a_local_ray_instance_writes_every_trial(tmp_path):
     out = tmp_path / "c"
     path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
     env = dict(os.environ, PYTHONPATH=path, PYTHONUNBUFFERED="1")
-    args = [sys.executable, "-m", "runner", "campaign", str(ONE_JOB), "--trials", "2",
-            "--seed", "3", "--pose-error", "0.005", "2", "--ray", "local", "--out", str(out)]
-    done = subprocess.run([*_loopback_only(), *args], cwd=REPO, env=env, capture_output=True,
-                          text=True, timeout=3 * TIMEOUT)
+    args = [
+        sys.executable,
+        "-m",
+        "runner",
+        "campaign",
+        str(ONE_JOB),
+        "--trials",
+        "2",
+        "--seed",
+        "3",
+        "--pose-error",
+        "0.005",
+        "2",
+        "--ray",
+        "local",
+        "--out",
+        str(out),
+    ]
+    done = subprocess.run(
+        [*_loopback_only(), *args],
+        cwd=REPO,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=3 * TIMEOUT,
+    )
     assert done.returncode == 0, done.stderr
     content = strict_load(out / "campaign.json")
     assert content["settings"]["ray"] == "local" and content["trials_done"] == 2

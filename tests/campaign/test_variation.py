@@ -14,8 +14,9 @@ from runner.campaign.variation import apply, draw, moved
 from runner.campaign.variation_file import load_variation
 from runner.config.types import Pose
 
-STORE = Spread(pose=PlanarSpread.from_degrees(0.01, 5), pick=PlanarSpread.from_degrees(0.02, 3),
-               mu=0.15)
+STORE = Spread(
+    pose=PlanarSpread.from_degrees(0.01, 5), pick=PlanarSpread.from_degrees(0.02, 3), mu=0.15
+)
 
 
 def test_the_same_seed_and_trial_draw_the_same_variation_and_others_differ(shipped):
@@ -32,8 +33,13 @@ def test_every_draw_lies_within_the_spread_and_fills_it(shipped):
         for job in shipped.task.jobs:
             truth = v.jobs[job.name]
             offsets.append([*truth.sim_offset.xyz[:2], truth.sim_offset.rpy[2]])
-            shifts.append([truth.pick.xyz[0] - job.pick.xyz[0], truth.pick.xyz[1] - job.pick.xyz[1],
-                           truth.pick.rpy[2] - job.pick.rpy[2]])
+            shifts.append(
+                [
+                    truth.pick.xyz[0] - job.pick.xyz[0],
+                    truth.pick.xyz[1] - job.pick.xyz[1],
+                    truth.pick.rpy[2] - job.pick.rpy[2],
+                ]
+            )
         mus += [v.products[p].mu / shipped.products[p].mu - 1 for p in v.products]
     bounds_of = ((offsets, (0.01, 0.01, math.radians(5))), (shifts, (0.02, 0.02, math.radians(3))))
     for values, bounds in bounds_of:
@@ -50,7 +56,8 @@ def test_unset_bounds_keep_the_files_and_turning_one_on_leaves_the_other_draws(s
     pose_only = draw(shipped, Spread(pose=STORE.pose), 1, 0)
     everything = draw(shipped, STORE, 1, 0)
     assert [t.sim_offset for t in pose_only.jobs.values()] == [
-        t.sim_offset for t in everything.jobs.values()]
+        t.sim_offset for t in everything.jobs.values()
+    ]
 
 
 def test_apply_changes_copies_of_the_models_only(shipped):
@@ -66,8 +73,9 @@ def test_apply_changes_copies_of_the_models_only(shipped):
 
 def test_a_variation_of_another_task_is_refused_with_the_task_s_job_names(shipped, one_job):
     v = draw(shipped, STORE, 1, 0)
-    with pytest.raises(VariationMismatchError,
-                       match="pa_right_bottom.*the task's jobs: tea_right_top"):
+    with pytest.raises(
+        VariationMismatchError, match="pa_right_bottom.*the task's jobs: tea_right_top"
+    ):
         apply(one_job, v)
 
 
@@ -99,17 +107,38 @@ def test_a_variation_reads_back_from_campaign_json(shipped, tmp_path):
     assert load_variation(f"{path}#trial-2") == v
 
 
-@pytest.mark.parametrize(("content", "ref", "message"), [
-    (None, "{path}#trial-1", "cannot read .*No such file"),
-    ([], "{path}", "expected FILE#trial-N"),
-    ([{"name": "trial-0", "variation": {}}], "{path}#trial-1",
-     "no trial 'trial-1'; trials: trial-0"),
-    ([{"name": "trial-0", "variation": {"trial": 0, "seed": 1}}], "{path}#trial-0",
-     "variation.noise_seed: Field required"),
-    ([{"name": "trial-0",
-       "variation": {"trial": 0, "seed": 1, "noise_seed": 3, "jobs": {"a": {"pick": 1}}}}],
-     "{path}#trial-0", "variation.jobs.a.pick: Input should be"),
-])
+@pytest.mark.parametrize(
+    ("content", "ref", "message"),
+    [
+        (None, "{path}#trial-1", "cannot read .*No such file"),
+        ([], "{path}", "expected FILE#trial-N"),
+        (
+            [{"name": "trial-0", "variation": {}}],
+            "{path}#trial-1",
+            "no trial 'trial-1'; trials: trial-0",
+        ),
+        (
+            [{"name": "trial-0", "variation": {"trial": 0, "seed": 1}}],
+            "{path}#trial-0",
+            "variation.noise_seed: Field required",
+        ),
+        (
+            [
+                {
+                    "name": "trial-0",
+                    "variation": {
+                        "trial": 0,
+                        "seed": 1,
+                        "noise_seed": 3,
+                        "jobs": {"a": {"pick": 1}},
+                    },
+                }
+            ],
+            "{path}#trial-0",
+            "variation.jobs.a.pick: Input should be",
+        ),
+    ],
+)
 def test_a_bad_reference_is_one_error_saying_what_is_wrong(tmp_path, content, ref, message):
     missing = str(tmp_path / "missing.json")
     path = _campaign_file(tmp_path, content) if content is not None else missing

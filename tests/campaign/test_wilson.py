@@ -7,14 +7,17 @@ import pytest
 from runner.campaign.wilson import wilson_interval
 
 
-@pytest.mark.parametrize(("successes", "trials", "low", "high"), [
-    (81, 263, 0.2553, 0.3662),  # Newcombe 1998, table I, example (a)
-    (15, 148, 0.0624, 0.1605),  # example (b)
-    (0, 20, 0.0, 0.1611),       # example (c)
-    (1, 29, 0.0061, 0.1718),    # example (d)
-    (5, 10, 0.2366, 0.7634),
-    (2, 2, 0.3424, 1.0),
-])
+@pytest.mark.parametrize(
+    ("successes", "trials", "low", "high"),
+    [
+        (81, 263, 0.2553, 0.3662),  # Newcombe 1998, table I, example (a)
+        (15, 148, 0.0624, 0.1605),  # example (b)
+        (0, 20, 0.0, 0.1611),  # example (c)
+        (1, 29, 0.0061, 0.1718),  # example (d)
+        (5, 10, 0.2366, 0.7634),
+        (2, 2, 0.3424, 1.0),
+    ],
+)
 def test_the_interval_matches_published_values(successes, trials, low, high):
     interval = wilson_interval(successes, trials)
     assert interval.low == pytest.approx(low, abs=1e-4)

@@ -35,12 +35,39 @@ def other_file_expectations(path: Path) -> list[str]:
 
 def test_corpus_covers_every_kind_of_mistake():
     names = {p.stem for p in CASES}
-    assert {"wrong_type", "unknown_key", "missing_field", "bad_pose", "bad_refs", "unknown_skill",
-            "unknown_skill_param", "syntax_error", "escapes_root", "duplicate_names", "urdf_missing",
-            "image_missing", "missing_file", "renamed_joints", "missing_parent", "missing_frames",
-            "home_limits", "urdf_syntax", "grasp_above", "grasp_too_wide", "grasp_off_face",
-            "too_heavy", "facing_stocked", "facing_claimed_twice", "inside_fixture", "alias_bomb", "large_file",
-            "deep_nesting", "self_reference", "control_character", "not_utf8"} <= names
+    assert {
+        "wrong_type",
+        "unknown_key",
+        "missing_field",
+        "bad_pose",
+        "bad_refs",
+        "unknown_skill",
+        "unknown_skill_param",
+        "syntax_error",
+        "escapes_root",
+        "duplicate_names",
+        "urdf_missing",
+        "image_missing",
+        "missing_file",
+        "renamed_joints",
+        "missing_parent",
+        "missing_frames",
+        "home_limits",
+        "urdf_syntax",
+        "grasp_above",
+        "grasp_too_wide",
+        "grasp_off_face",
+        "too_heavy",
+        "facing_stocked",
+        "facing_claimed_twice",
+        "inside_fixture",
+        "alias_bomb",
+        "large_file",
+        "deep_nesting",
+        "self_reference",
+        "control_character",
+        "not_utf8",
+    } <= names
     assert all(expectations(p) for p in CASES), "every corpus file states what it expects"
 
 
@@ -51,19 +78,25 @@ def test_broken_file_reports_located_errors_and_exits_2(path: Path):
     shown = display_path(path)
     reported = [line for line in result.output.splitlines() if line.startswith(shown)]
     for expected in expectations(path):
-        assert any(line.startswith(f"{shown}:{expected}") for line in reported), \
+        assert any(line.startswith(f"{shown}:{expected}") for line in reported), (
             f"missing {expected!r} in:\n{result.output}"
+        )
     assert len(reported) == len(expectations(path)), result.output
     for expected in other_file_expectations(path):
-        assert any(line.startswith(expected) for line in result.output.splitlines()), \
+        assert any(line.startswith(expected) for line in result.output.splitlines()), (
             f"missing {expected!r} in:\n{result.output}"
+        )
     assert "Traceback" not in result.output
 
 
 def test_a_real_process_exits_2_without_traceback_on_a_broken_file():
     path = BAD / "syntax_error.yaml"
-    proc = subprocess.run([sys.executable, "-m", "runner", "validate", str(path)],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "runner", "validate", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 2
     assert f"{display_path(path)}:6:4: YAML error" in proc.stderr
     assert "Traceback" not in proc.stderr + proc.stdout
@@ -73,7 +106,10 @@ def test_github_format_prints_workflow_annotations():
     path = BAD / "wrong_type.yaml"
     result = CliRunner().invoke(app, ["validate", "--format", "github", str(path)])
     assert result.exit_code == 2
-    assert f"::error file={display_path(path)},line=6,col=5::mu: Input should be a valid number" in result.output
+    assert (
+        f"::error file={display_path(path)},line=6,col=5::mu: Input should be a valid number"
+        in result.output
+    )
 
 
 def test_json_format_lists_every_error_with_its_position():
@@ -83,5 +119,7 @@ def test_json_format_lists_every_error_with_its_position():
     result = CliRunner().invoke(app, ["validate", "--format", "json", str(path)])
     rows = json.loads(result.output)["errors"]
     assert result.exit_code == 2
-    assert [(r["line"], r["col"], r["field"]) for r in rows][:2] == [(12, 14, "jobs[0].product"),
-                                                                    (18, 22, "jobs[1].place.fixture")]
+    assert [(r["line"], r["col"], r["field"]) for r in rows][:2] == [
+        (12, 14, "jobs[0].product"),
+        (18, 22, "jobs[1].place.fixture"),
+    ]

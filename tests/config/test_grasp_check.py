@@ -9,8 +9,13 @@ import pytest
 
 from runner.config import ConfigLoader
 from runner.config.cell import CellConfig
-from runner.config.grasp_check import (box_contact, contact_radius, cylinder_contact, grasp_issues,
-                                       weight_issues)
+from runner.config.grasp_check import (
+    box_contact,
+    contact_radius,
+    cylinder_contact,
+    grasp_issues,
+    weight_issues,
+)
 from runner.config.object import BoxGeometry, CylinderGeometry
 from runner.config.yaml_source import read_yaml
 from runner.registry import SkillRegistry
@@ -35,7 +40,7 @@ def loaded(loader: ConfigLoader, path: Path):
 
 def test_the_patch_radius_is_the_radius_model_at_the_largest_force():
     cell = CellConfig(kind="cell", name="c", robot=shipped_cell().robot)
-    assert contact_radius(cell) == pytest.approx(0.004824 * 10.0 ** 0.2545)
+    assert contact_radius(cell) == pytest.approx(0.004824 * 10.0**0.2545)
     assert contact_radius(cell) == pytest.approx(A, abs=1e-4)
 
 
@@ -64,15 +69,20 @@ def test_thesafety_gain_is_the_pipelines_and_1_without_a_grasp_law(loader: Confi
 
 def test_a_can_held_across_its_diameter_works_and_off_its_axis_does_not():
     centred = cylinder_contact(CAN, np.array([0.0, 0.0, 0.06]), ACROSS_Y, A)
-    assert (centred.faces, centred.width, centred.problems) == ("side, across the diameter", 0.066, [])
+    assert (centred.faces, centred.width, centred.problems) == (
+        "side, across the diameter",
+        0.066,
+        [],
+    )
     [off] = cylinder_contact(CAN, np.array([0.02, 0.0, 0.06]), ACROSS_Y, A).problems
     assert off.startswith("grasp point [0.02, 0, 0.06] is 20.0 mm off the cylinder's axis")
 
 
 def test_a_can_held_across_its_diameter_near_its_top_overhangs_the_top_edge():
     [problem] = cylinder_contact(CAN, np.array([0.0, 0.0, 0.115]), ACROSS_Y, A).problems
-    assert problem.startswith("the pads' contact patch (radius 8.7 mm at gripper.max_force) "
-                              "overhangs the top edge")
+    assert problem.startswith(
+        "the pads' contact patch (radius 8.7 mm at gripper.max_force) overhangs the top edge"
+    )
 
 
 def test_a_can_held_across_its_end_faces_must_keep_the_patch_inside_the_rim():
@@ -80,8 +90,10 @@ def test_a_can_held_across_its_end_faces_must_keep_the_patch_inside_the_rim():
     [problem] = cylinder_contact(CAN, np.array([0.03, 0.0, 0.06]), ALONG_Z, A).problems
     assert problem.endswith("overhangs the rim of the end faces by 5.7 mm")
     [beside] = cylinder_contact(CAN, np.array([0.05, 0.0, 0.06]), ALONG_Z, A).problems
-    assert beside == ("grasp point [0.05, 0, 0.06] lies 0.017 m beside the cylinder: "
-                      "the pads would close on nothing")
+    assert beside == (
+        "grasp point [0.05, 0, 0.06] lies 0.017 m beside the cylinder: "
+        "the pads would close on nothing"
+    )
 
 
 def test_a_can_squeezed_at_45_degrees_is_refused():
@@ -94,5 +106,7 @@ def test_a_box_grasp_centred_beyond_a_face_along_the_closing_axis_is_refused():
     box = BoxGeometry(size=[0.05, 0.07, 0.14])
     assert box_contact(box, np.array([0.0, 0.0, 0.07]), ACROSS_Y, A).problems == []
     [problem] = box_contact(box, np.array([0.0, -0.04, 0.07]), ACROSS_Y, A).problems
-    assert problem == ("grasp point [0, -0.04, 0.07] lies 0.005 m beyond the product's right face, "
-                       "outside the product along the closing axis")
+    assert problem == (
+        "grasp point [0, -0.04, 0.07] lies 0.005 m beyond the product's right face, "
+        "outside the product along the closing axis"
+    )

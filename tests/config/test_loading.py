@@ -89,8 +89,14 @@ def test_schema_rejects_an_unknown_key(tmp_path: Path):
 def test_a_product_added_as_one_yaml_file_is_listed_and_validates(tmp_path: Path):
     project = tmp_path / "shop"
     shutil.copytree(REPO / "objects", project / "objects")
-    text = (REPO / "objects" / "tea_box.yaml").read_text().replace("name: tea_box", "name: coffee_pods")
-    (project / "objects" / "coffee_pods.yaml").write_text(text.replace("textures/tea_box", "textures/tea_box"))
+    text = (
+        (REPO / "objects" / "tea_box.yaml")
+        .read_text()
+        .replace("name: tea_box", "name: coffee_pods")
+    )
+    (project / "objects" / "coffee_pods.yaml").write_text(
+        text.replace("textures/tea_box", "textures/tea_box")
+    )
     runner = CliRunner()
     listed = runner.invoke(app, ["objects", "list", "--library", str(project / "objects")])
     assert listed.exit_code == 0 and "coffee_pods" in listed.output

@@ -26,12 +26,15 @@ def test_rotations_are_orthonormal():
     assert np.allclose(R.T @ R, np.eye(3)) and np.isclose(np.linalg.det(R), 1.0)
 
 
-@pytest.mark.parametrize("bad", [
-    {"xyz": [0, 0]},
-    {"xyz": [0, 0, 0], "quat": [2, 0, 0, 0]},
-    {"xyz": [0, 0, 0], "rpy": [0, 0, 0], "quat": [1, 0, 0, 0]},
-    {"xyz": [0, 0, float("nan")]},
-])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"xyz": [0, 0]},
+        {"xyz": [0, 0, 0], "quat": [2, 0, 0, 0]},
+        {"xyz": [0, 0, 0], "rpy": [0, 0, 0], "quat": [1, 0, 0, 0]},
+        {"xyz": [0, 0, float("nan")]},
+    ],
+)
 def test_invalid_poses_are_rejected(bad):
     with pytest.raises(ValidationError):
         Pose.model_validate(bad)

@@ -12,12 +12,12 @@ import pytest
 
 from runner.api import RobotSpec
 from runner.config import ConfigLoader
+from runner.config.issue_report import display_path
 from runner.config.robot_check import check_urdf, structure_issues
 from runner.config.urdf_source import read_urdf
 from runner.exceptions import RobotModelError
 from runner.registry import SkillRegistry
 from runner.robot import Robot, engine_gaps
-from runner.config.issue_report import display_path
 from tests.shipped import SHIPPED_URDF, shipped_spec
 
 PROJECT = Path(__file__).parent / "project"
@@ -76,29 +76,42 @@ def test_robot_load_names_a_missing_grasp_frame(tmp_path: Path):
 
 
 def test_a_continuous_arm_joint_is_refused_at_its_name_in_the_cell(tmp_path: Path):
-    urdf = variant(tmp_path, 'name="iiwa_joint_7" type="revolute"', 'name="iiwa_joint_7" type="continuous"')
+    urdf = variant(
+        tmp_path, 'name="iiwa_joint_7" type="revolute"', 'name="iiwa_joint_7" type="continuous"'
+    )
     assert cell_issues(tmp_path, urdf) == [
         "7:44: robot.arm_joints[6]: joint 'iiwa_joint_7' of variant.urdf has more than one coordinate; "
-        "the engine drives one-coordinate joints (revolute arm joints, prismatic fingers)"]
+        "the engine drives one-coordinate joints (revolute arm joints, prismatic fingers)"
+    ]
 
 
 def test_an_unknown_hand_link_is_located_with_a_suggestion_and_the_links_there(tmp_path: Path):
-    [issue] = cell_issues(tmp_path, ARM7, "hand_links: [wsg_finger_left,", "hand_links: [wsg_finger_lft,")
-    assert issue.startswith("9:16: robot.hand_links[0]: link 'wsg_finger_lft' is not in arm7.urdf "
-                            "(did you mean 'wsg_finger_left'?); links: iiwa_link_0, iiwa_link_1,")
+    [issue] = cell_issues(
+        tmp_path, ARM7, "hand_links: [wsg_finger_left,", "hand_links: [wsg_finger_lft,"
+    )
+    assert issue.startswith(
+        "9:16: robot.hand_links[0]: link 'wsg_finger_lft' is not in arm7.urdf "
+        "(did you mean 'wsg_finger_left'?); links: iiwa_link_0, iiwa_link_1,"
+    )
 
 
 def test_a_joint_named_twice_is_refused_where_it_is_named(tmp_path: Path):
     [issue] = cell_issues(tmp_path, ARM7, "iiwa_joint_7]", "wsg_finger_left_joint]")
-    assert issue == ("8:18: robot.finger_joints: wsg_finger_left_joint named twice "
-                     "(in arm_joints or finger_joints)")
+    assert issue == (
+        "8:18: robot.finger_joints: wsg_finger_left_joint named twice "
+        "(in arm_joints or finger_joints)"
+    )
 
 
 def test_acceleration_limits_need_one_value_per_arm_joint(tmp_path: Path):
-    [issue] = cell_issues(tmp_path, ARM7, "acceleration_limits: [3.0, 3.0, ", "acceleration_limits: [")
-    assert issue == ("11:24: robot.acceleration_limits: has 5 values but the cell's arm_joints name 7 arm "
-                     "joints (iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4, iiwa_joint_5, "
-                     "iiwa_joint_6, iiwa_joint_7)")
+    [issue] = cell_issues(
+        tmp_path, ARM7, "acceleration_limits: [3.0, 3.0, ", "acceleration_limits: ["
+    )
+    assert issue == (
+        "11:24: robot.acceleration_limits: has 5 values but the cell's arm_joints name 7 arm "
+        "joints (iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4, iiwa_joint_5, "
+        "iiwa_joint_6, iiwa_joint_7)"
+    )
 
 
 def test_a_link_defined_twice_is_located_at_its_second_definition(tmp_path: Path):
@@ -118,13 +131,18 @@ def test_a_joint_without_a_child_is_located_at_the_joint(tmp_path: Path):
 
 def test_validate_in_a_real_process_prints_only_the_report_not_the_parsers_noise():
     cell = PROJECT / "bad" / "urdf_rejected.yaml"
-    proc = subprocess.run([sys.executable, "-m", "runner", "validate", str(cell)],
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "runner", "validate", str(cell)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 2
     assert proc.stderr.splitlines() == [
         f"{display_path(cell)}:7:9: robot.urdf: Pinocchio cannot load no_limit.urdf: Joint [iiwa_joint_2] "
         "is of type REVOLUTE but it does not specify limits; joint xml is not initialized correctly",
-        "1 error(s) in 1 file(s)"]
+        "1 error(s) in 1 file(s)",
+    ]
 
 
 def test_run_refuses_a_cell_with_renamed_joints_before_starting(tmp_path: Path):
@@ -133,11 +151,17 @@ def test_run_refuses_a_cell_with_renamed_joints_before_starting(tmp_path: Path):
     shutil.copy(BAD_URDF / "renamed_joints.urdf", project / "cells" / "urdf")
     cell = project / "cells" / "cell.yaml"
     cell.write_text(cell.read_text().replace("urdf/arm7.urdf", "urdf/renamed_joints.urdf"))
-    proc = subprocess.run([sys.executable, "-m", "runner", "run", "tasks/task.yaml"], cwd=project,
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "runner", "run", "tasks/task.yaml"],
+        cwd=project,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.splitlines()[0] == (
         "cells/cell.yaml:6:16: robot.arm_joints[0]: joint 'iiwa_joint_1' is not in renamed_joints.urdf; "
-        "joints: A1, A2, A3, A4, A5, A6, A7, wsg_finger_left_joint, wsg_finger_right_joint")
+        "joints: A1, A2, A3, A4, A5, A6, A7, wsg_finger_left_joint, wsg_finger_right_joint"
+    )
     assert "Traceback" not in proc.stderr + proc.stdout
     assert not (project / "runs").exists()

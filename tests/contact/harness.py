@@ -25,20 +25,34 @@ class SliderPlant:
     def f_nls(self):
         if self.u == 0.0:
             return 0.0
-        return brentq(lambda f: max_dry_torque(f, self.c_tilde, self.params, self.ls) - abs(self.u),
-                      1e-6, 1e3)
+        return brentq(
+            lambda f: max_dry_torque(f, self.c_tilde, self.params, self.ls) - abs(self.u), 1e-6, 1e3
+        )
 
     def estimate(self):
         omega = self.slider.state.omega
-        return GraspEstimate(self.c_tilde, self.c_tilde, omega, 0.0, 0.0, self.f_nls(), self.f_t,
-                             0.0, 0.0, CorRegion.INSIDE)
+        return GraspEstimate(
+            self.c_tilde,
+            self.c_tilde,
+            omega,
+            0.0,
+            0.0,
+            self.f_nls(),
+            self.f_t,
+            0.0,
+            0.0,
+            CorRegion.INSIDE,
+        )
 
     def step(self, dt, f_n):
         s = self.slider.state
         push = PERTURBATION if self.u >= 0 else -PERTURBATION
         self.slider.state = SliderState(s.zeta, s.omega + push)
-        load = SliderLoad(self.u, max_dry_torque(f_n, self.c_tilde, self.params, self.ls),
-                          sigma1(f_n, self.c_tilde, self.params))
+        load = SliderLoad(
+            self.u,
+            max_dry_torque(f_n, self.c_tilde, self.params, self.ls),
+            sigma1(f_n, self.c_tilde, self.params),
+        )
         self.slider.step(dt, load)
         self.theta += dt * self.slider.state.omega
         return self.slider.state

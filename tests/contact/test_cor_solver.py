@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from skills.contact.cor_solver import (CorRegion, CorSolver, CorSolverConfig, cor_from_wrench)
+from skills.contact.cor_solver import CorRegion, CorSolver, CorSolverConfig, cor_from_wrench
 from skills.contact.exceptions import ContactModelError
 from skills.contact.viscous_limit_surface import viscous_wrench
 
@@ -18,8 +18,10 @@ C_TILDES = np.concatenate([np.linspace(-50, 50, 41), [-0.05, 0.05, -1.0, 1.0]])
 def reference_dry(c, omega, f_n, params, ls):
     """(f_tLS, tau_nLS) = -sign(omega) (f~* f_tmax, tau~* tau_nmax), reference integration."""
     s = math.copysign(1.0, omega)
-    return (-s * float(ls.ft_star_reference(c)) * params.ft_max(f_n),
-            -s * float(ls.tau_star_reference(c)) * params.tau_max(f_n))
+    return (
+        -s * float(ls.ft_star_reference(c)) * params.ft_max(f_n),
+        -s * float(ls.tau_star_reference(c)) * params.tau_max(f_n),
+    )
 
 
 def _close(c_est, c):
@@ -97,11 +99,17 @@ def test_no_contact_load_holds_the_previous_estimate(params, ls):
 def test_never_nan_never_raises_on_finite_input(params, ls):
     rng = np.random.default_rng(7)
     solver = CorSolver(params, ls, EXACT)
-    samples = np.column_stack([
-        np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 3, 3000),
-        np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 1, 3000),
-        np.where(rng.uniform(size=3000) < 0.1, rng.uniform(-5, 0, 3000), 10 ** rng.uniform(-300, 3, 3000)),
-    ])
+    samples = np.column_stack(
+        [
+            np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 3, 3000),
+            np.sign(rng.normal(size=3000)) * 10 ** rng.uniform(-12, 1, 3000),
+            np.where(
+                rng.uniform(size=3000) < 0.1,
+                rng.uniform(-5, 0, 3000),
+                10 ** rng.uniform(-300, 3, 3000),
+            ),
+        ]
+    )
     for f_t, tau_n, f_n in samples:
         est = solver.solve(f_t, tau_n, f_n)
         assert math.isfinite(est.c_tilde) and abs(est.c_tilde) <= EXACT.c_tilde_max
@@ -111,7 +119,8 @@ def test_warm_start_gives_the_same_answer_as_a_cold_start(params, ls):
     warm = CorSolver(params, ls, EXACT)
     for f_t, tau_n, f_n in [(0.3, 0.004, 5.0), (-2.0, 0.0002, 3.0), (0.1, -0.01, 9.0)]:
         assert warm.solve(f_t, tau_n, f_n).c_tilde == pytest.approx(
-            cor_from_wrench(f_t, tau_n, f_n, params, ls, EXACT), rel=1e-6)
+            cor_from_wrench(f_t, tau_n, f_n, params, ls, EXACT), rel=1e-6
+        )
 
 
 def test_non_finite_input_raises(params, ls):

@@ -17,8 +17,9 @@ def test_estimate_while_sliding_uses_the_vcor_for_f_nls(params, ls, solver):
         estimate = estimator.step(1e-3, measurement)
     assert estimate.region is CorRegion.OUTSIDE
     assert estimate.c_tilde == pytest.approx(0.5, rel=1e-3)
-    assert estimate.f_nls == pytest.approx(min_grasp_force(measurement.f_t, measurement.tau_n,
-                                                           params, solver), rel=1e-9)
+    assert estimate.f_nls == pytest.approx(
+        min_grasp_force(measurement.f_t, measurement.tau_n, params, solver), rel=1e-9
+    )
     assert estimate.f_nls > 4.0  # sliding: the applied force is below what would hold it
     assert estimate.omega_hat == pytest.approx(1.0, rel=1e-3)
 

@@ -19,11 +19,13 @@ def test_eqs_3_47_and_3_48_agree_where_both_are_regular(params, ls):
         f_t, tau_n = reference_dry(c, 1.0, 5.0, params, ls)
         v = ls.star(c)
         assert f_nls_from_force(f_t, -v.ft, params.mu) == pytest.approx(
-            f_nls_from_torque(tau_n, v.tau, params), rel=1e-4)
+            f_nls_from_torque(tau_n, v.tau, params), rel=1e-4
+        )
 
 
 def test_pure_translation_reduces_to_coulomb(params, ls):
     from skills.contact.cor_solver import CorSolver
+
     solver = CorSolver(params, ls)
     assert min_grasp_force(3.0, 0.0, params, solver) == pytest.approx(3.0 / params.mu, rel=1e-3)
 

@@ -6,10 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from skills.contact.exceptions import ContactModelError
 from runner.config.cell import PadConfig
-from skills.contact.identification import (fit_pressure_shape, fit_radius_model, fit_rub,
-                                           k_from_xi_nu, radius_from_penetration)
+from skills.contact.exceptions import ContactModelError
+from skills.contact.identification import (
+    fit_pressure_shape,
+    fit_radius_model,
+    fit_rub,
+    k_from_xi_nu,
+    radius_from_penetration,
+)
 from skills.contact.pressure import xi_nu
 
 DELTA, GAMMA = 0.004824, 0.2545

@@ -9,8 +9,13 @@ from skills.contact.limit_surface import LimitSurfaceCache, sigma_abs_of_wrench
 @pytest.mark.parametrize("k", [2.0, 4.0, math.inf])
 def test_fast_agrees_with_reference_to_1e3_on_minus_1e3_to_1e3(surfaces, k):
     rng = np.random.default_rng(3)
-    c = np.concatenate([rng.uniform(-1e3, 1e3, 300), rng.uniform(-3, 3, 300),
-                        np.sign(rng.uniform(-1, 1, 300)) * 10 ** rng.uniform(-6, 3, 300)])
+    c = np.concatenate(
+        [
+            rng.uniform(-1e3, 1e3, 300),
+            rng.uniform(-3, 3, 300),
+            np.sign(rng.uniform(-1, 1, 300)) * 10 ** rng.uniform(-6, 3, 300),
+        ]
+    )
     ls = surfaces[k]
     assert np.max(np.abs(ls.ft_star(c) - ls.ft_star_reference(c))) < 1e-3
     assert np.max(np.abs(ls.tau_star(c) - ls.tau_star_reference(c))) < 1e-3
@@ -40,8 +45,11 @@ def test_scalar_path_matches_vectorised_path_and_its_slopes(ls):
         assert v.ft == pytest.approx(float(ls.ft_star(a)), abs=1e-14)
         assert v.tau == pytest.approx(float(ls.tau_star(a)), abs=1e-14)
         h = 1e-6 * max(a, 1.0)
-        assert v.dtau == pytest.approx((ls.star(a + h).tau - ls.star(max(a - h, 0)).tau)
-                                       / (a + h - max(a - h, 0)), rel=1e-3, abs=1e-6)
+        assert v.dtau == pytest.approx(
+            (ls.star(a + h).tau - ls.star(max(a - h, 0)).tau) / (a + h - max(a - h, 0)),
+            rel=1e-3,
+            abs=1e-6,
+        )
 
 
 @pytest.mark.parametrize("k", [2.0, math.inf])
@@ -55,7 +63,8 @@ def test_sigma_abs_is_invertible_on_each_half_plane_figure_2_8(surfaces, k):
 def test_sigma_of_wrench_does_not_depend_on_normal_force():
     """Eq. (2.50) has no f_n: the sigma-curve is fixed by the wrench and the parameters."""
     assert sigma_abs_of_wrench(1.0, 0.01, 0.6, 0.004824, 0.2545, 0.31) == pytest.approx(
-        2 * 0.31 * 0.004824 / (0.6**0.2545 * 0.01))
+        2 * 0.31 * 0.004824 / (0.6**0.2545 * 0.01)
+    )
 
 
 def test_nls_depends_weakly_on_k(surfaces):

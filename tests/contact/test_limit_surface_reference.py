@@ -10,16 +10,31 @@ from skills.contact.pressure import nu, xi
 
 def _brute_force(c, k):
     """Eqs. (2.35)-(2.36) as written: a 2-D integral over the normalised patch."""
+
     def shape(r):
         return (1 - r**k) ** (1 / k) if math.isfinite(k) else 1.0
 
     def dist(r, t):
         return math.sqrt(max(r * r + c * c - 2 * c * r * math.cos(t), 1e-300))
 
-    f, _ = dblquad(lambda r, t: r * (r * math.cos(t) - c) * shape(r) / dist(r, t), 0, 2 * math.pi,
-                   0, 1, epsabs=1e-10, epsrel=1e-10)
-    tau, _ = dblquad(lambda r, t: r * r * (r - c * math.cos(t)) * shape(r) / dist(r, t), 0,
-                     2 * math.pi, 0, 1, epsabs=1e-10, epsrel=1e-10)
+    f, _ = dblquad(
+        lambda r, t: r * (r * math.cos(t) - c) * shape(r) / dist(r, t),
+        0,
+        2 * math.pi,
+        0,
+        1,
+        epsabs=1e-10,
+        epsrel=1e-10,
+    )
+    tau, _ = dblquad(
+        lambda r, t: r * r * (r - c * math.cos(t)) * shape(r) / dist(r, t),
+        0,
+        2 * math.pi,
+        0,
+        1,
+        epsabs=1e-10,
+        epsrel=1e-10,
+    )
     return xi(k) / math.pi * f, tau / (2 * math.pi * nu(k))
 
 

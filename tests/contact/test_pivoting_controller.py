@@ -3,8 +3,12 @@ import math
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.pivoting_controller import (PivotingConfig, PivotingController, PivotingMode,
-                                                pivoting_force)
+from skills.contact.pivoting_controller import (
+    PivotingConfig,
+    PivotingController,
+    PivotingMode,
+    pivoting_force,
+)
 
 from .harness import SliderPlant
 

@@ -64,6 +64,7 @@ def test_invalid_slider_raises():
 def test_stiff_viscous_case_stays_finite_and_relaxes_to_its_quasi_static_velocity():
     """Saturated |c~| = 100 makes sigma_1 ~ 1e4 x larger: the stable split step takes over."""
     from skills.contact.planar_slider import integrate_slider
+
     load = SliderLoad(u=0.02, g=3.0, sigma1=60.0)
     state = integrate_slider(SliderState(0.0, 0.0), 2e-3, load, inertia=1.1e-5, sigma0=SIGMA0)
     assert all(np.isfinite(state))

@@ -6,8 +6,7 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.pressure import (PressureDistribution, contact_radius, nu, tau_n_max, xi,
-                                     xi_nu)
+from skills.contact.pressure import PressureDistribution, contact_radius, nu, tau_n_max, xi, xi_nu
 
 
 def test_xi_nu_range_of_appendix_b2_maps_to_k_range():
@@ -51,7 +50,9 @@ def test_pressure_integrates_to_the_normal_force(k):
     pressure = PressureDistribution(k, delta=0.004824, gamma=0.2545)
     f_n = 7.0
     rho = pressure.radius(f_n)
-    total, _ = quad(lambda r: 2 * math.pi * r * float(pressure(np.array(r), f_n)), 0, rho, limit=200)
+    total, _ = quad(
+        lambda r: 2 * math.pi * r * float(pressure(np.array(r), f_n)), 0, rho, limit=200
+    )
     assert total == pytest.approx(f_n, rel=1e-6)
 
 

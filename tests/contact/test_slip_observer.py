@@ -44,8 +44,11 @@ def test_observer_follows_a_slip_onset_and_stop(params, ls):
     """Held, then sliding at -1 rad/s, then held again: omega_hat follows within 50 ms."""
     observer = SlipObserver(params, ls, cor_config=EXACT)
     held = reference_dry(0.3, 1.0, 4.0, params, ls)
-    phases = [(WrenchMeasurement(*held, 6.0), 0.0), (sliding_wrench(0.3, -1.0, 4.0, params, ls), -1.0),
-              (WrenchMeasurement(*held, 6.0), 0.0)]
+    phases = [
+        (WrenchMeasurement(*held, 6.0), 0.0),
+        (sliding_wrench(0.3, -1.0, 4.0, params, ls), -1.0),
+        (WrenchMeasurement(*held, 6.0), 0.0),
+    ]
     for measurement, omega in phases:
         for _ in range(300):
             out = observer.step(1e-3, measurement)

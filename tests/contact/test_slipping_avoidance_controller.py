@@ -1,8 +1,12 @@
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.slipping_avoidance_controller import (THESIS_GAINS, SlippingAvoidanceConfig,
-                                                          SlippingAvoidanceController, deployed_gains)
+from skills.contact.slipping_avoidance_controller import (
+    THESIS_GAINS,
+    SlippingAvoidanceConfig,
+    SlippingAvoidanceController,
+    deployed_gains,
+)
 
 from .harness import SliderPlant
 
@@ -46,6 +50,7 @@ def test_sudden_load_is_stopped_with_less_rotation_than_static_only(params, ls):
     The dynamic term (3.51) must cut the slip angle (by > 10 %; most of it happens before
     the lagging force arrives) compared with k_s f_nLS alone.
     """
+
     def slip_angle(config):
         plant = SliderPlant(params, ls, c_tilde=0.2, u=0.01)
         ctrl = SlippingAvoidanceController(config)
@@ -75,7 +80,9 @@ def test_the_deployed_filter_is_p_plus_a_first_order_low_pass_written_as_3_52():
         s = 1j * w
         deployed = 13.0 + 35.0 / (1.0 + s / 1.43)
         assert gains.k_d * (s + gains.z_d) / (s + gains.p_d) == pytest.approx(deployed, rel=1e-12)
-    assert gains.k_d * gains.z_d / gains.p_d == pytest.approx(48.0)  # DC gain; the thesis' is 10*250/7
+    assert gains.k_d * gains.z_d / gains.p_d == pytest.approx(
+        48.0
+    )  # DC gain; the thesis' is 10*250/7
     assert THESIS_GAINS.k_d * THESIS_GAINS.z_d / THESIS_GAINS.p_d == pytest.approx(357.1, abs=0.1)
     SlippingAvoidanceConfig(k_d=gains.k_d, z_d=gains.z_d, p_d=gains.p_d)  # a valid (3.52) filter
 

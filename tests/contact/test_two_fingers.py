@@ -14,8 +14,9 @@ def test_symmetric_fingers_double_the_single_wrench_b6_b8():
 
 
 def test_cor_lies_on_the_contact_x_axis_perpendicular_to_the_tangential_force():
-    grasp = combine_fingers(np.array([1.0, 1.0, 4.0]), np.zeros(3), np.array([0.0, 0.0, -4.0]),
-                            np.zeros(3))
+    grasp = combine_fingers(
+        np.array([1.0, 1.0, 4.0]), np.zeros(3), np.array([0.0, 0.0, -4.0]), np.zeros(3)
+    )
     p_c = grasp.cor_position(0.01)
     assert np.dot(p_c[:2], grasp.t_hat) == pytest.approx(0.0, abs=1e-15)
     assert np.linalg.norm(p_c) == pytest.approx(0.01)

@@ -1,9 +1,13 @@
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.velocity_controller import (VelocityController, VelocityControlConfig,
-                                                c_omega_coefficients, linearized_slip_dynamics,
-                                                load_sign)
+from skills.contact.velocity_controller import (
+    VelocityControlConfig,
+    VelocityController,
+    c_omega_coefficients,
+    linearized_slip_dynamics,
+    load_sign,
+)
 
 from .harness import SliderPlant
 

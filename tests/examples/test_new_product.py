@@ -57,7 +57,9 @@ def project(root: Path) -> Path:
     shutil.copytree(REPO / "cells", root / "cells")
     (root / "tasks" / "pipelines").mkdir(parents=True)
     shutil.copy(REPO / "tasks" / "pipelines" / "pick_and_place.yaml", root / "tasks" / "pipelines")
-    shutil.copytree(REPO / "objects" / "textures" / "P_A", root / "objects" / "textures" / "biscuit_box")
+    shutil.copytree(
+        REPO / "objects" / "textures" / "P_A", root / "objects" / "textures" / "biscuit_box"
+    )
     (root / "objects" / "biscuit_box.yaml").write_text(PRODUCT)
     (root / "tasks" / "biscuits.yaml").write_text(TASK)
     return root / "tasks" / "biscuits.yaml"
@@ -68,7 +70,11 @@ def test_a_new_product_is_captured_validated_and_placed_with_no_code_change(tmp_
     registry = SkillRegistry.default()
     cell = ConfigLoader(registry).load(tmp_path / "cells" / "action_cube.yaml", "cell")
     views = capture_product(cell, tmp_path / "objects" / "biscuit_box.yaml")
-    assert [v.grasp for v in views] == ["front"] and views[0].image.is_file() and views[0].depth.is_file()
+    assert (
+        [v.grasp for v in views] == ["front"]
+        and views[0].image.is_file()
+        and views[0].depth.is_file()
+    )
     loader = ConfigLoader(registry)
     loaded = loader.load_task(task)
     assert loader.issues == [] and "biscuit_box" in loaded.products

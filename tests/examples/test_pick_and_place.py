@@ -4,26 +4,31 @@ facing."""
 
 from __future__ import annotations
 
-import pytest
-
 import pick_and_place
+import pytest
 
 TILT_TOLERANCE = 0.15  # the scene's upright tolerance [rad]
 FIXED = {"branch": "standard", "modalities": [0]}
 # The thesis' plans (4.4.1-4.4.4): R1-R3 always a fixed grasp, R4 too (m_41 = 0); the pivots are in R5.
 THESIS_PLANS = {
-    "exp1": {**{r: FIXED for r in ("R1", "R2", "R3", "R4")},
-             "R5": {"branch": "gripper_pivot", "modalities": [1, 0]}},           # m_51 = 1, m_52 = 0
+    "exp1": {
+        **{r: FIXED for r in ("R1", "R2", "R3", "R4")},
+        "R5": {"branch": "gripper_pivot", "modalities": [1, 0]},
+    },  # m_51 = 1, m_52 = 0
     "exp2": {r: FIXED for r in ("R1", "R2", "R3", "R4", "R5")},
-    "exp3": {**{r: FIXED for r in ("R1", "R2", "R3", "R4")},
-             "R5": {"branch": "vertical_object_pivot", "modalities": [1, 0]}},   # line 13 of Algorithm 1
+    "exp3": {
+        **{r: FIXED for r in ("R1", "R2", "R3", "R4")},
+        "R5": {"branch": "vertical_object_pivot", "modalities": [1, 0]},
+    },  # line 13 of Algorithm 1
     "exp4": {r: FIXED for r in ("R1", "R2", "R3", "R4", "R5")},
 }
 
 
 def plans_the_thesis_modalities(name: str, m: dict) -> None:
     """Every request's branch and modality sequence is the thesis' one."""
-    planned = {r: {"branch": s["branch"], "modalities": s["modalities"]} for r, s in m["requests"].items()}
+    planned = {
+        r: {"branch": s["branch"], "modalities": s["modalities"]} for r, s in m["requests"].items()
+    }
     assert planned == THESIS_PLANS[name]
     assert m["matches_thesis"] and m["pivot_request"] == m["thesis_pivot_request"]
     assert m["pivot_branch"] == m["thesis_branch"]
@@ -47,7 +52,9 @@ def exp1(tmp_path_factory) -> tuple[dict, object]:
     return pick_and_place.main(out, ["exp1"])["exp1"], out
 
 
-def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the_gripper_there(exp1) -> None:
+def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the_gripper_there(
+    exp1,
+) -> None:
     """4.4.1, the only experiment in the fast suite: R4 fixed grasp, R5 = (gripper pivot, fixed grasp).
 
     Exp. 1 has its own cell (examples/tasks/pick_and_place/cells/action_cube_exp1.yaml): the level
@@ -81,7 +88,9 @@ def test_p_b_knocked_over_swings_upright_by_a_vertical_object_pivot(experiments)
     plans_the_thesis_modalities("exp3", m)
     assert m["requests"]["R5"]["kinds"][0] == "vertical_object_pivot"
     assert m["target_tilt"] > 0
-    assert abs(m["in_hand_turn"] - m["planned_pivot_turn"]) < 0.1  # the plant's truth: it really swung
+    assert (
+        abs(m["in_hand_turn"] - m["planned_pivot_turn"]) < 0.1
+    )  # the plant's truth: it really swung
     placed_upright_in_its_facing(m)
 
 

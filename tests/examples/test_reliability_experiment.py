@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import pytest
-
 import reliability_experiment
 
-ACCEPTABLE = 0.2  # 4.1.1: "deviations lower than 0.2 rad are acceptable for a large class of objects" [rad]
+ACCEPTABLE = (
+    0.2  # 4.1.1: "deviations lower than 0.2 rad are acceptable for a large class of objects" [rad]
+)
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +23,9 @@ def test_the_robot_never_dropped_the_item(metrics) -> None:
 
 
 @pytest.mark.slow
-def test_gripper_pivoting_is_switched_on_only_for_the_rotation_about_the_pivot_axis(metrics) -> None:
+def test_gripper_pivoting_is_switched_on_only_for_the_rotation_about_the_pivot_axis(
+    metrics,
+) -> None:
     for name, motion in metrics["motions"].items():
         if name.startswith("rotation_z"):
             assert motion["pivoting_share"] > 0.5

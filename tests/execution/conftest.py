@@ -27,10 +27,14 @@ def shipped(registry) -> LoadedTask:
     return ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml")
 
 
-def variant(loaded: LoadedTask, job: str, skip: tuple[str, ...] = FAST_SKIP, **changes) -> LoadedTask:
+def variant(
+    loaded: LoadedTask, job: str, skip: tuple[str, ...] = FAST_SKIP, **changes
+) -> LoadedTask:
     """One job of the task, without the `skip` skills; changes: task=..., cell=..., products=... models."""
     jobs = [j for j in loaded.task.jobs if j.name == job]
-    if "visual_servo" in skip:  # nothing would find the product's real pose: stage it at the rough one
+    if (
+        "visual_servo" in skip
+    ):  # nothing would find the product's real pose: stage it at the rough one
         jobs = [j.model_copy(update={"sim_offset": None}) for j in jobs]
     task = loaded.task.model_copy(update={"jobs": jobs})
     stages = [s for s in loaded.pipeline.stages if s.skill not in skip]
@@ -45,7 +49,9 @@ def with_product(loaded: LoadedTask, name: str, **fields) -> LoadedTask:
     return dataclasses.replace(loaded, products=products)
 
 
-def execute(loaded: LoadedTask, plan: TaskPlan, runs: Path, registry: SkillRegistry, **kwargs) -> RunResult:
+def execute(
+    loaded: LoadedTask, plan: TaskPlan, runs: Path, registry: SkillRegistry, **kwargs
+) -> RunResult:
     """Execute an already planned task on the simulator."""
     return run_task(loaded, plan=plan, runs=runs, registry=registry, **kwargs)
 

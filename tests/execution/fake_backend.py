@@ -14,8 +14,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.api.observations import (FINGERS, BackendEvent, BackendFault, FingerWrench, GripperState, Intrinsics,
-                                     JointState, RGBDImage)
+from runner.api.observations import (
+    FINGERS,
+    BackendEvent,
+    BackendFault,
+    FingerWrench,
+    GripperState,
+    Intrinsics,
+    JointState,
+    RGBDImage,
+)
 from runner.robot import Robot
 
 GRAVITY = np.array([0.0, 0.0, -9.81])  # [m/s^2]
@@ -33,7 +41,9 @@ class FakeBackend:
         self.v = np.zeros_like(self.q)
         self.t, self.width, self.force, self.speed = 0.0, cell.gripper.max_width, 0.0, 0.0
         self.force_set: float | None = None
-        self.products: dict[str, tuple[object, np.ndarray]] = {}  # name -> (ObjectConfig, T_world_object)
+        self.products: dict[
+            str, tuple[object, np.ndarray]
+        ] = {}  # name -> (ObjectConfig, T_world_object)
         self.held: tuple[str, np.ndarray] | None = None  # name, T_grasp_object (4, 4)
         self.calls: list[str] = []
         self.fault_at, self._events = fault_at, []
@@ -61,7 +71,9 @@ class FakeBackend:
     def advance(self, duration: float) -> None:
         self.t += duration
         if self.force_set is None:
-            self.width = float(np.clip(self.width + self.speed * duration, 0.0, self.cell.gripper.max_width))
+            self.width = float(
+                np.clip(self.width + self.speed * duration, 0.0, self.cell.gripper.max_width)
+            )
             self.force = 0.0
             self._maybe_release()
         else:
@@ -82,7 +94,9 @@ class FakeBackend:
         self.force_set, self.speed = None, float(velocity)
 
     def gripper_state(self) -> GripperState:
-        return GripperState(self.width, self.force, self.speed if self.force_set is None else 0.0, self.t)
+        return GripperState(
+            self.width, self.force, self.speed if self.force_set is None else 0.0, self.t
+        )
 
     def finger_wrench(self, finger: str) -> FingerWrench:
         """Squeeze along z; each pad carries half the held product's weight (in its own frame)."""
@@ -96,7 +110,9 @@ class FakeBackend:
     def T_grasp_finger(self, finger: str) -> np.ndarray:
         """Left pad on +z of the grasp frame, right pad on -z facing it (y and z flipped)."""
         sign = 1.0 if finger == FINGERS[0] else -1.0
-        return np.array([[1.0, 0, 0, 0], [0, sign, 0, 0], [0, 0, sign, sign * self.width / 2], [0, 0, 0, 1.0]])
+        return np.array(
+            [[1.0, 0, 0, 0], [0, sign, 0, 0], [0, 0, sign, sign * self.width / 2], [0, 0, 0, 1.0]]
+        )
 
     # -- camera, events -------------------------------------------------------------------
     def rgbd(self) -> RGBDImage:
@@ -107,11 +123,18 @@ class FakeBackend:
         depth = np.full(len(rays), np.inf)
         T_world_camera = self.T_world_frame(self.cell.robot.camera_frame)
         for name, (product, _) in self.products.items():
-            depth = np.minimum(depth, _box_depth(T_world_camera, self.T_world_object(name), product, rays))
+            depth = np.minimum(
+                depth, _box_depth(T_world_camera, self.T_world_object(name), product, rays)
+            )
         depth[~np.isfinite(depth)] = 0.0  # no return
         rgb = np.zeros((c.height, c.width, 3), np.uint8)
-        return RGBDImage(rgb, depth.reshape(c.height, c.width).astype(np.float32), intrinsics,
-                         self.cell.robot.camera_frame, self.t)
+        return RGBDImage(
+            rgb,
+            depth.reshape(c.height, c.width).astype(np.float32),
+            intrinsics,
+            self.cell.robot.camera_frame,
+            self.t,
+        )
 
     def T_world_object(self, name: str) -> np.ndarray:
         """Where a product is now: in the hand while held, else where it was put (4, 4)."""
@@ -135,7 +158,9 @@ class FakeBackend:
 
     def T_world_frame(self, frame: str) -> np.ndarray:
         """A robot frame in the world (4, 4) at the measured joints."""
-        return self.cell.robot.base.matrix() @ self.robot.frame_pose(self.robot.full_q(self.q), frame)
+        return self.cell.robot.base.matrix() @ self.robot.frame_pose(
+            self.robot.full_q(self.q), frame
+        )
 
     def _squeeze(self) -> None:
         """Close on the product between the pads (picking it), or on nothing."""
@@ -147,11 +172,15 @@ class FakeBackend:
     def _pick(self) -> None:
         T_world_grasp = self.T_world_grasp()
         for name, (product, T_world_object) in self.products.items():
-            p = np.linalg.solve(T_world_object, T_world_grasp[:, 3])[:3]  # the grasp origin, object frame
+            p = np.linalg.solve(T_world_object, T_world_grasp[:, 3])[
+                :3
+            ]  # the grasp origin, object frame
             half = np.asarray(product.geometry.size, float) / 2 + REACH
             if np.all(np.abs(p - [0.0, 0.0, half[2] - REACH]) <= half):
                 self.held = name, np.linalg.solve(T_world_grasp, T_world_object)
-                self._events.append(BackendEvent(self.t, "pick", "fingers_closed", {"product": name}))
+                self._events.append(
+                    BackendEvent(self.t, "pick", "fingers_closed", {"product": name})
+                )
                 return
 
     def _thickness(self) -> float:
@@ -167,21 +196,36 @@ class FakeBackend:
         product, _ = self.products[name]
         T_world_object = self.T_world_grasp() @ T_grasp_object
         self.products[name], self.held = (product, T_world_object), None
-        self._events.append(BackendEvent(self.t, "place", "settled", self._placement(T_world_object)))
+        self._events.append(
+            BackendEvent(self.t, "place", "settled", self._placement(T_world_object))
+        )
 
     def _placement(self, T_world_object: np.ndarray) -> dict:
         """Where the product was let go: upright, tilt [rad], the nearest facing and its offset [m]."""
-        slots = {f"{s.name}/{layer.name}/{facing}": s.T_world_slot(layer.name, facing)[:3, 3]
-                 for s in self.cell.shelves() for layer in s.layers for facing in layer.facings}
-        facing = min(slots, key=lambda name: float(np.linalg.norm(T_world_object[:3, 3] - slots[name])))
+        slots = {
+            f"{s.name}/{layer.name}/{facing}": s.T_world_slot(layer.name, facing)[:3, 3]
+            for s in self.cell.shelves()
+            for layer in s.layers
+            for facing in layer.facings
+        }
+        facing = min(
+            slots, key=lambda name: float(np.linalg.norm(T_world_object[:3, 3] - slots[name]))
+        )
         offsets = {facing: float(np.linalg.norm((T_world_object[:3, 3] - slots[facing])[:2]))}
         tilt = float(np.arccos(np.clip(T_world_object[2, 2], -1.0, 1.0)))
-        return {"state": "upright", "upright": True, "tilt": tilt, "facing": facing,
-                "offset": offsets[facing], "on_facing": offsets[facing] < ON_FACING}
+        return {
+            "state": "upright",
+            "upright": True,
+            "tilt": tilt,
+            "facing": facing,
+            "offset": offsets[facing],
+            "on_facing": offsets[facing] < ON_FACING,
+        }
 
 
-def _box_depth(T_world_camera: np.ndarray, T_world_object: np.ndarray, product, rays: np.ndarray
-               ) -> np.ndarray:
+def _box_depth(
+    T_world_camera: np.ndarray, T_world_object: np.ndarray, product, rays: np.ndarray
+) -> np.ndarray:
     """Depth [m] along the optical axis where each ray (n, 3), z = 1, first meets the product's box.
 
     Slab test in the box frame (its centre half a height above the object frame's bottom face).

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from runner.backends.sim.plugin import simulated_cell
 from runner.config.fixture import Box
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import CollisionFailure
 from runner.execution.execution_trace import ExecutionTrace
-from runner.backends.sim.plugin import simulated_cell
 from runner.robot import Robot
 from runner.world import World
 

@@ -11,7 +11,6 @@ import pytest
 
 from runner.api.backend import Backend, SceneBackend
 from runner.execution.job_outcome import FAILED, SUCCESS
-
 from tests.execution.conftest import execute, variant
 from tests.execution.fake_backend import FakeBackend
 
@@ -29,11 +28,18 @@ def test_the_fake_is_a_backend_of_the_contract(kinematic):
     assert isinstance(fake, Backend) and isinstance(fake, SceneBackend)
 
 
-def test_a_job_runs_on_the_fake_backend_connected_first_and_closed_last(kinematic, tmp_path, registry):
+def test_a_job_runs_on_the_fake_backend_connected_first_and_closed_last(
+    kinematic, tmp_path, registry
+):
     loaded, plan = kinematic
     fakes: list[FakeBackend] = []
-    result = execute(loaded, plan, tmp_path, registry,
-                     backend_factory=lambda task: fakes.append(FakeBackend(task.cell)) or fakes[-1])
+    result = execute(
+        loaded,
+        plan,
+        tmp_path,
+        registry,
+        backend_factory=lambda task: fakes.append(FakeBackend(task.cell)) or fakes[-1],
+    )
     outcome = result.outcomes[0]
     assert outcome.status == SUCCESS, outcome.message
     assert [s["name"] for s in outcome.stages] == [s.name for s in loaded.pipeline.stages]
@@ -43,12 +49,25 @@ def test_a_job_runs_on_the_fake_backend_connected_first_and_closed_last(kinemati
     assert fake.events()[-1].data["facing"] == "left_shelf/top/center"
 
 
-def test_a_fault_ends_the_job_by_name_and_the_backend_is_stopped_then_closed(kinematic, tmp_path, registry):
+def test_a_fault_ends_the_job_by_name_and_the_backend_is_stopped_then_closed(
+    kinematic, tmp_path, registry
+):
     loaded, plan = kinematic
     fakes: list[FakeBackend] = []
-    result = execute(loaded, plan, tmp_path, registry,
-                     backend_factory=lambda task: fakes.append(FakeBackend(task.cell, fault_at=1.0)) or fakes[-1])
+    result = execute(
+        loaded,
+        plan,
+        tmp_path,
+        registry,
+        backend_factory=lambda task: (
+            fakes.append(FakeBackend(task.cell, fault_at=1.0)) or fakes[-1]
+        ),
+    )
     outcome = result.outcomes[0]
     assert (outcome.status, outcome.failure) == (FAILED, "backend_fault")
     assert "protective_stop" in outcome.message and outcome.time == pytest.approx(1.0)
-    assert fakes[0].calls[0] == "connect" and fakes[0].calls[-1] == "close" and "stop" in fakes[0].calls
+    assert (
+        fakes[0].calls[0] == "connect"
+        and fakes[0].calls[-1] == "close"
+        and "stop" in fakes[0].calls
+    )

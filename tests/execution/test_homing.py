@@ -35,7 +35,10 @@ def walled(robot) -> tuple[World, np.ndarray]:
 
 def test_already_home_needs_no_move(robot):
     world = World(robot, [scenes.floor()])
-    assert home_segment(robot, world, scenes.HOME + 1e-4, scenes.HOME, OPENING, PlannerSettings()) is None
+    assert (
+        home_segment(robot, world, scenes.HOME + 1e-4, scenes.HOME, OPENING, PlannerSettings())
+        is None
+    )
 
 
 def test_homing_around_a_block_ends_at_home_without_touching_it(robot, walled):
@@ -49,7 +52,9 @@ def test_homing_around_a_block_ends_at_home_without_touching_it(robot, walled):
 def test_homing_plans_with_the_planner_it_is_given(robot, walled):
     world, q_from = walled
     with pytest.raises(UnknownPlannerError, match="NoSuchPlanner"):
-        home_segment(robot, world, q_from, scenes.HOME, OPENING, PlannerSettings(planner="NoSuchPlanner"))
+        home_segment(
+            robot, world, q_from, scenes.HOME, OPENING, PlannerSettings(planner="NoSuchPlanner")
+        )
 
 
 def test_homing_keeps_to_the_iteration_budget_it_is_given(robot, walled):

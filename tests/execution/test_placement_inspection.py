@@ -67,19 +67,28 @@ def seen_at(cell_view, T_world_object, area=None, distance=0.35, rise=0.0):
     return inspect(image, T_camera, area, boxes, (0.0, 0.0)), truth
 
 
-@pytest.mark.parametrize("case, verdict", [("upright", "success"),
-                                           ("3 cm sideways", "placed_off_facing"),
-                                           ("leaning back 0.5 rad as asked", "success"),
-                                           ("leaning back 0.5 rad unasked", "placed_tilted"),
-                                           ("fallen forward", "placed_tilted")])
+@pytest.mark.parametrize(
+    "case, verdict",
+    [
+        ("upright", "success"),
+        ("3 cm sideways", "placed_off_facing"),
+        ("leaning back 0.5 rad as asked", "success"),
+        ("leaning back 0.5 rad unasked", "placed_tilted"),
+        ("fallen forward", "placed_tilted"),
+    ],
+)
 @pytest.mark.parametrize("rise", [0.0, 0.12])
 def test_the_camera_judges_a_rendered_placement_as_its_truth_within_millimetres(
-        cell_view, case, verdict, rise) -> None:
+    cell_view, case, verdict, rise
+) -> None:
     area = cell_view[1]
-    poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
-             "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
-             "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
-             "fallen forward": fallen_forward(area)}
+    poses = {
+        "upright": shifted(area, 0.004, -0.003),
+        "3 cm sideways": shifted(area, 0.0, 0.03),
+        "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
+        "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
+        "fallen forward": fallen_forward(area),
+    }
     asking = dataclasses.replace(area, asked_tilt=-0.5 if case.endswith("as asked") else 0.0)
     camera, truth = seen_at(cell_view, poses[case], asking, rise=rise)
     assert judged(PLACE, camera, asking) == judged(PLACE, truth, asking) == verdict
@@ -96,29 +105,39 @@ def T_world_camera_above(area, elevation: float, distance: float) -> np.ndarray:
     centre = T_target[:3, 3] + T_target[:3, 2] * area.size[2] / 2
     towards_eye = np.cos(elevation) * T_target[:3, 0] + np.sin(elevation) * T_target[:3, 2]
     T = np.eye(4)
-    T[:3, :3] = np.column_stack([T_target[:3, 1], np.cross(-towards_eye, T_target[:3, 1]),
-                                 -towards_eye])
+    T[:3, :3] = np.column_stack(
+        [T_target[:3, 1], np.cross(-towards_eye, T_target[:3, 1]), -towards_eye]
+    )
     T[:3, 3] = centre + distance * towards_eye
     return T
 
 
-@pytest.mark.parametrize("case, verdict", [("upright", "success"),
-                                           ("3 cm sideways", "placed_off_facing"),
-                                           ("2.5 cm deeper", "placed_off_facing"),
-                                           ("leaning back 0.5 rad as asked", "success"),
-                                           ("leaning back 0.5 rad unasked", "placed_tilted"),
-                                           ("fallen forward", "placed_tilted")])
+@pytest.mark.parametrize(
+    "case, verdict",
+    [
+        ("upright", "success"),
+        ("3 cm sideways", "placed_off_facing"),
+        ("2.5 cm deeper", "placed_off_facing"),
+        ("leaning back 0.5 rad as asked", "success"),
+        ("leaning back 0.5 rad unasked", "placed_tilted"),
+        ("fallen forward", "placed_tilted"),
+    ],
+)
 @pytest.mark.parametrize("elevation", [np.pi / 4, np.pi / 2])
 def test_seen_from_above_the_top_face_gives_the_truth_s_verdict_within_millimetres(
-        cell_view, case, verdict, elevation) -> None:
+    cell_view, case, verdict, elevation
+) -> None:
     """A top-down placement's view: the top face (alone from straight above) is fitted; a product
     fallen forward, its top out of the image, is placed by the bottom end of the face it lies on."""
     backend, area, boxes, product = cell_view
-    poses = {"upright": shifted(area, 0.004, -0.003), "3 cm sideways": shifted(area, 0.0, 0.03),
-             "2.5 cm deeper": shifted(area, -0.025, 0.0),
-             "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
-             "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
-             "fallen forward": fallen_forward(area)}
+    poses = {
+        "upright": shifted(area, 0.004, -0.003),
+        "3 cm sideways": shifted(area, 0.0, 0.03),
+        "2.5 cm deeper": shifted(area, -0.025, 0.0),
+        "leaning back 0.5 rad as asked": leaning_back(area, 0.5),
+        "leaning back 0.5 rad unasked": leaning_back(area, 0.5),
+        "fallen forward": fallen_forward(area),
+    }
     asking = dataclasses.replace(area, asked_tilt=-0.5 if case.endswith("as asked") else 0.0)
     backend.scene.products.clear()
     backend.add_product("pb", product, poses[case])
@@ -151,7 +170,8 @@ def test_an_empty_facing_is_unseen(cell_view) -> None:
 
 
 def test_a_product_still_in_the_fingers_is_felt_by_the_pads_whatever_the_camera_sees(
-        shipped, cell_view) -> None:
+    shipped, cell_view
+) -> None:
     """Grasped with 5 N the pads read the load: the inspection says held, the verdict off facing."""
     backend = SimBackend.from_cell(shipped.cell, seed=2)
     T_object_grasp = np.eye(4)

@@ -15,7 +15,8 @@ TILT_ERROR = 0.01  # [rad]
 
 @pytest.mark.slow
 def test_every_placement_verdict_of_the_shipped_task_matches_the_simulator_s_truth(
-        shipped, registry, tmp_path) -> None:
+    shipped, registry, tmp_path
+) -> None:
     result = run_task(shipped, runs=tmp_path, registry=registry)
     jobs = json.loads(result.report.read_text())["jobs"]
     assert [j["job"] for j in jobs] == [j.name for j in shipped.task.jobs]

@@ -11,10 +11,10 @@ import pytest
 from runner import strict_json
 from runner.config.task import PlaceTarget
 from runner.execution.exceptions import PlacedOffFacingFailure, PlacedTiltedFailure
-from runner.execution.placement_verdict import TILT_TOLERANCE, placement_failure, push_failure
-from runner.execution.placement_observation import HELD, UNSEEN, not_resting, observed, target_area
-from runner.planning.task_planner import plan_task
 from runner.execution.placement_inspection import CAMERA
+from runner.execution.placement_observation import HELD, UNSEEN, not_resting, observed, target_area
+from runner.execution.placement_verdict import TILT_TOLERANCE, placement_failure, push_failure
+from runner.planning.task_planner import plan_task
 from tests.execution.conftest import execute
 
 CENTRE = PlaceTarget(fixture="left_shelf", layer="top", facing="center")
@@ -55,14 +55,24 @@ def test_a_product_still_in_the_fingers_or_not_seen_is_off_facing(area, state) -
     failure = placement_failure(not_resting(CAMERA, state), area, 2.0)
     assert isinstance(failure, PlacedOffFacingFailure) and failure.data["state"] == state
     written = json.loads(strict_json.dumps(failure.data))  # what the report says: no NaN, and why
-    assert written["offset"] is None and written["offset_reason"] == f"no pose: the product is {state}"
+    assert (
+        written["offset"] is None and written["offset_reason"] == f"no pose: the product is {state}"
+    )
 
 
-@pytest.mark.parametrize("tilt, asked, ok", [(0.0, 0.3, True), (0.52, -0.5, True),
-                                             (0.52, 0.35, False), (1.5, 1.5, False),
-                                             (0.3, 0.0, False)])
+@pytest.mark.parametrize(
+    "tilt, asked, ok",
+    [
+        (0.0, 0.3, True),
+        (0.52, -0.5, True),
+        (0.52, 0.35, False),
+        (1.5, 1.5, False),
+        (0.3, 0.0, False),
+    ],
+)
 def test_a_rest_is_what_was_asked_when_upright_or_leaning_within_the_tolerance_of_the_tilt(
-        area, tilt, asked, ok) -> None:
+    area, tilt, asked, ok
+) -> None:
     asking = dataclasses.replace(area, asked_tilt=asked)
     failure = placement_failure(observed(CAMERA, leaning_back(area, tilt), asking), asking, 1.0)
     assert (failure is None) == ok and (ok or isinstance(failure, PlacedTiltedFailure))
@@ -83,14 +93,17 @@ def tilted(loaded, tilt: float):
     return dataclasses.replace(loaded, task=loaded.task.model_copy(update={"jobs": jobs}))
 
 
-def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(standing, registry,
-                                                                                   tmp_path) -> None:
+def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(
+    standing, registry, tmp_path
+) -> None:
     """Its CoM beyond the back bottom edge (tan 0.5 > 0.03 / 0.092), P_B falls back onto the back panel,
     9 cm behind it: its top edge meets it at asin(0.09 / 0.19) ~ 0.5 rad, the lean the job asked
     for.
     The camera sees it leaning as asked; the simulator's truth agrees."""
     loaded = tilted(standing[0], -0.5)
-    outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
+    outcome = execute(
+        loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry
+    ).outcomes[0]
     assert outcome.success, outcome.line()
     placement = outcome.metrics["stages"]["release"]["placement"]
     assert placement["state"] == "leaning" and placement["source"] == "camera"
@@ -100,11 +113,14 @@ def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_ask
     assert record["verdict_matches_truth"]
 
 
-def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilted(standing, registry,
-                                                                                 tmp_path) -> None:
+def test_p_b_let_go_tilted_0_35_rad_falls_back_to_the_panel_and_is_reported_tilted(
+    standing, registry, tmp_path
+) -> None:
     """0.35 rad is past its footprint too: nothing holds it there, it rests on the panel at ~0.5 rad."""
     loaded = tilted(standing[0], -0.35)
-    outcome = execute(loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry).outcomes[0]
+    outcome = execute(
+        loaded, plan_task(loaded.task, loaded.products, loaded.cell), tmp_path, registry
+    ).outcomes[0]
     assert outcome.failure == "placed_tilted", outcome.line()
     assert outcome.details["state"] == "leaning" and outcome.details["tilt"] - 0.35 > TILT_TOLERANCE
     assert "asked 0.35 rad" in outcome.message and outcome.verdict_matches_truth

@@ -19,12 +19,14 @@ YAW = -0.0524  # −3° [rad]
 
 @pytest.mark.slow
 def test_a_left_shelf_job_standing_minus_3_degrees_off_is_servoed_grasped_lifted_and_placed(
-        shipped, registry, tmp_path) -> None:
+    shipped, registry, tmp_path
+) -> None:
     loaded = variant(shipped, "pb_left_top", skip=("push",))
     offset = Pose(xyz=[-0.006, 0.01, 0.0], rpy=[0.0, 0.0, YAW])
     job = loaded.task.jobs[0].model_copy(update={"sim_offset": offset})
-    loaded = variant(loaded, "pb_left_top", skip=("push",),
-                     task=loaded.task.model_copy(update={"jobs": [job]}))
+    loaded = variant(
+        loaded, "pb_left_top", skip=("push",), task=loaded.task.model_copy(update={"jobs": [job]})
+    )
     plan = plan_task(loaded.task, loaded.products, loaded.cell)
     chosen = plan.jobs[0].chosen
     assert chosen.spread.margin >= loaded.task.planner.pose_uncertainty.joint_margin

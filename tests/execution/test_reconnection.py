@@ -53,7 +53,10 @@ def test_the_command_converges_onto_the_plan_at_rate_alpha(alpha: float) -> None
 
 def test_from_rest_the_command_never_strays_further_than_the_initial_offset() -> None:
     """The reason for keeping the plan's acceleration step: the offset only shrinks."""
-    start, planned = CommandState.at_rest(np.full(7, 0.05)), CommandState(np.zeros(7), np.zeros(7), np.full(7, 3.0))
+    start, planned = (
+        CommandState.at_rest(np.full(7, 0.05)),
+        CommandState(np.zeros(7), np.zeros(7), np.full(7, 3.0)),
+    )
     connection = ExponentialReconnection(start, planned, 3.0)
     residual = [connection.residual(t) for t in np.linspace(0.0, 3.0, 300)]
     assert max(residual) <= 0.05 + 1e-12

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.execution.job_executor import JobExecutor
 from runner.backends.sim.plugin import simulated_cell
+from runner.execution.job_executor import JobExecutor
 from runner.execution.product_stager import ProductStager
 from runner.execution.task_run import job_obstacles
 from runner.planning.segment import PIVOTING
@@ -17,8 +17,9 @@ def test_the_hanging_error_agrees_with_the_tilt_the_simulator_shows(pivoting, re
     infers from τ_n and f_t is compared with the held product's true tilt (the scene's pose of it)."""
     loaded, plan = pivoting
     backend = simulated_cell(loaded)
-    executor = JobExecutor(backend, Robot.from_cell(loaded.cell), loaded, registry,
-                           stage_product=ProductStager(loaded))
+    executor = JobExecutor(
+        backend, Robot.from_cell(loaded.cell), loaded, registry, stage_product=ProductStager(loaded)
+    )
     outcome, trace = executor.run(plan.jobs[0], job_obstacles(loaded, plan)[0])
     assert outcome.success, outcome.line()
     _, modality = trace.signal("modality")

@@ -28,14 +28,20 @@ def test_the_runner_never_imports_a_friction_law() -> None:
     offenders = []
     for path in (ROOT / "runner").rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else (
-                [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
-            offenders += [f"{path.relative_to(ROOT)}: {n}" for n in names if n.startswith("skills.contact")]
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else ([node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            )
+            offenders += [
+                f"{path.relative_to(ROOT)}: {n}" for n in names if n.startswith("skills.contact")
+            ]
     assert offenders == []
 
 
-def test_a_gripper_pivot_is_executed_in_the_pivoting_modality_and_the_object_ends_hanging(pivoting, registry,
-                                                                                        tmp_path) -> None:
+def test_a_gripper_pivot_is_executed_in_the_pivoting_modality_and_the_object_ends_hanging(
+    pivoting, registry, tmp_path
+) -> None:
     """P_A (4.4.1): the modality of each planned segment reaches the controller while it plays; the
     object ends hanging within half the planned turn and is placed in its facing."""
     loaded, plan = pivoting
@@ -56,13 +62,23 @@ def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry
     result = execute(loaded, plan, tmp_path, registry)
     assert result.outcomes[0].success, result.outcomes[0].line()
     rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
-    printed = subprocess.run([rerun, "rrd", "print", str(result.recording)], capture_output=True, text=True,
-                             timeout=120, check=True).stdout
+    printed = subprocess.run(
+        [rerun, "rrd", "print", str(result.recording)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
     for signal in ("f_t", "tau_n", "f_nd", "f_n", "c_tilde", "omega_hat", "modality"):
         assert f"/series/pb_left_top/{signal}" in printed, signal
-    for entity in ("/world/robot/", "/camera/pb_left_top", "/world/paths/pb_left_top/executed",
-                   "/world/paths/pb_left_top/planned/R4", "/world/objects/pb_left_top",
-                   "/series/pb_left_top/joints/commanded/q7"):
+    for entity in (
+        "/world/robot/",
+        "/camera/pb_left_top",
+        "/world/paths/pb_left_top/executed",
+        "/world/paths/pb_left_top/planned/R4",
+        "/world/objects/pb_left_top",
+        "/series/pb_left_top/joints/commanded/q7",
+    ):
         assert entity in printed, entity
 
 
@@ -85,7 +101,9 @@ def test_a_failed_job_makes_shelfbot_run_exit_with_1(tmp_path, monkeypatch) -> N
         shutil.copytree(ROOT / folder, tmp_path / folder)
     task = tmp_path / "tasks" / "refill.yaml"
     content = yaml.safe_load(task.read_text(encoding="utf-8"))
-    content["jobs"] = [dict(content["jobs"][0], pick={"xyz": [2.5, 0.08, 0.04], "rpy": [0, 0, 3.1415927]})]
+    content["jobs"] = [
+        dict(content["jobs"][0], pick={"xyz": [2.5, 0.08, 0.04], "rpy": [0, 0, 3.1415927]})
+    ]
     task.write_text(yaml.safe_dump(content), encoding="utf-8")
     monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(app, ["run", str(task)])
@@ -95,17 +113,23 @@ def test_a_failed_job_makes_shelfbot_run_exit_with_1(tmp_path, monkeypatch) -> N
     assert report["jobs"][0]["failure"] == "no_plan" and not report["success"]
 
 
-def test_a_pipeline_without_the_reconnection_says_which_stage_is_missing(standing, registry, tmp_path) -> None:
+def test_a_pipeline_without_the_reconnection_says_which_stage_is_missing(
+    standing, registry, tmp_path
+) -> None:
     """The pipeline is YAML: dropping `reconnect` leaves R5 to start where the lift ended, off its plan."""
     loaded, plan = standing
     stages = [s for s in loaded.pipeline.stages if s.skill != "reconnect"]
-    dropped = dataclasses.replace(loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages}))
+    dropped = dataclasses.replace(
+        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
+    )
     outcome = execute(dropped, plan, tmp_path, registry).outcomes[0]
     assert outcome.failure == "execution_error" and "reconnect" in outcome.message
     assert [s["name"] for s in outcome.stages][-1] == "place"
 
 
-def test_a_stage_whose_skill_cannot_execute_is_refused_before_anything_moves(standing, registry, tmp_path) -> None:
+def test_a_stage_whose_skill_cannot_execute_is_refused_before_anything_moves(
+    standing, registry, tmp_path
+) -> None:
     loaded, plan = standing
     odd = Stage(name="odd", skill="pivot_move", params={"request": "R4"})
     pipeline = loaded.pipeline.model_copy(update={"stages": [*loaded.pipeline.stages, odd]})

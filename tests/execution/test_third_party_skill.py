@@ -21,7 +21,6 @@ from runner.execution.job_outcome import SUCCESS
 from runner.execution.task_run import run_task
 from runner.registry import SkillRegistry
 from skills.catalog import BUILTIN_SKILLS
-
 from tests.execution.conftest import execute, variant
 from tests.execution.fake_backend import FakeBackend
 from tests.test_dependency_direction import _outside_contract, every_import

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from runner.execution.timed_cartesian_move import interpolate_poses, interpolated_move, time_law
 from runner.execution.joint_reference import spline_state
+from runner.execution.timed_cartesian_move import interpolate_poses, interpolated_move, time_law
 from runner.robot import Robot
 from tests.shipped import shipped_robot
 
@@ -62,7 +62,9 @@ def test_the_hint_steers_the_redundant_arm_towards_the_planned_configuration(rob
 
 def test_one_lookup_spline_state_is_the_spline_and_its_derivatives(robot) -> None:
     q0 = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
-    move = interpolated_move(robot, q0, robot.T_world_grasp(q0) @ _pose([0.1, 0.0, 0.0], [0.03, 0.0, 0.0]), 0.05, 0.5)
+    move = interpolated_move(
+        robot, q0, robot.T_world_grasp(q0) @ _pose([0.1, 0.0, 0.0], [0.03, 0.0, 0.0]), 0.05, 0.5
+    )
     for t in np.linspace(0.0, move.duration, 17):
         state = spline_state(move.spline, float(t))
         assert np.allclose(state.q, move.spline(t)) and np.allclose(state.qd, move.spline(t, 1))

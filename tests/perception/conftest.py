@@ -33,8 +33,10 @@ def robot(cell) -> Robot:
 @pytest.fixture(scope="session")
 def product(loader):
     """P_A as the loader sees it (paths resolved)."""
+
     def load(name: str):
         obj = loader.load(ROOT / "objects" / f"{name}.yaml", "object")
         assert obj is not None, loader.issues
         return obj
+
     return load

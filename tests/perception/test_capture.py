@@ -8,18 +8,25 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-
 from typer.testing import CliRunner
 
+from runner.backends.sim.capture import (
+    UnknownJobError,
+    UnknownProductError,
+    averaged_frame,
+    capture_product,
+    job_pick_pose,
+    load_for_capture,
+    pose_from_rpy,
+    pregrasp_configuration,
+    product_file,
+    reach,
+)
 from runner.backends.sim.sim_backend import SimBackend
-from runner.backends.sim.capture import (UnknownJobError, UnknownProductError, averaged_frame, capture_product,
-                            job_pick_pose, load_for_capture, pose_from_rpy, pregrasp_configuration,
-                            product_file, reach)
 from runner.cli import app
 from runner.config.loader import ConfigLoader
 from runner.reference_image import DEPTH_UNIT, depth_path_for, read_depth, write_depth
 from runner.registry import SkillRegistry
-
 from tests.perception.conftest import ROOT
 
 
@@ -37,7 +44,9 @@ def test_captured_views_validate_and_match_the_shipped_ones(tmp_path, cell):
     and the views equal the shipped ones (capture is deterministic, the shipped files are current)."""
     path = product_without_images(tmp_path, "P_A")
     before = ConfigLoader(SkillRegistry())
-    assert before.load(path, "object") is None and any("file not found" in i.message for i in before.issues)
+    assert before.load(path, "object") is None and any(
+        "file not found" in i.message for i in before.issues
+    )
     views = capture_product(cell, path)
     after = ConfigLoader(SkillRegistry())
     product = after.load(path, "object")
@@ -73,15 +82,23 @@ def test_a_new_product_is_found_by_name_before_its_views_exist(tmp_path):
 
 def lying_product(tmp_path):
     """examples/objects/P_B_lying.yaml (P_B knocked over, 4.4.3) and P_B's textures in a fresh project folder."""
-    shutil.copytree(ROOT / "objects" / "textures" / "P_B", tmp_path / "objects" / "textures" / "P_B")
+    shutil.copytree(
+        ROOT / "objects" / "textures" / "P_B", tmp_path / "objects" / "textures" / "P_B"
+    )
     (tmp_path / "examples" / "objects").mkdir(parents=True)
-    return Path(shutil.copy(ROOT / "examples" / "objects" / "P_B_lying.yaml", tmp_path / "examples" / "objects"))
+    return Path(
+        shutil.copy(
+            ROOT / "examples" / "objects" / "P_B_lying.yaml", tmp_path / "examples" / "objects"
+        )
+    )
 
 
 def live_view(cell, robot, path, T_world_object) -> np.ndarray:
     """BGR image the camera sees at the product's first pre-grasp with the product at T_world_object."""
     product = load_for_capture(path)
-    q = pregrasp_configuration(robot, cell, product.grasps[0], T_world_object, np.random.default_rng(0))
+    q = pregrasp_configuration(
+        robot, cell, product.grasps[0], T_world_object, np.random.default_rng(0)
+    )
     backend = SimBackend.from_cell(cell, seed=1)
     reach(backend, q)
     backend.add_product(product.name, product, T_world_object)
@@ -91,7 +108,8 @@ def live_view(cell, robot, path, T_world_object) -> np.ndarray:
 
 @pytest.mark.slow
 def test_a_product_captured_lying_looks_like_it_will_at_its_pick_pre_grasp_and_standing_it_does_not(
-        tmp_path, cell, robot):
+    tmp_path, cell, robot
+):
     """Experiment 3's knocked-over P_B: captured in the job's orientation elsewhere on the tray, the view
     is the one the camera gets at the job's pre-grasp; captured standing (the default), the tray is under
     another face and the view is a different image."""
@@ -99,11 +117,15 @@ def test_a_product_captured_lying_looks_like_it_will_at_its_pick_pre_grasp_and_s
     task = ROOT / "examples" / "tasks" / "pick_and_place" / "exp3_pb_knocked_over.yaml"
     T_pick = job_pick_pose(task, "exp3")
     live = live_view(cell, robot, path, T_pick)
-    lying = capture_product(cell, path, T_world_object=pose_from_rpy((0.0, 1.5707963, 3.1415927)))[0]
+    lying = capture_product(cell, path, T_world_object=pose_from_rpy((0.0, 1.5707963, 3.1415927)))[
+        0
+    ]
     assert np.mean(np.abs(cv2.imread(str(lying.image)).astype(int) - live)) < 5.0
     standing = capture_product(cell, path)[0]
     assert np.mean(np.abs(cv2.imread(str(standing.image)).astype(int) - live)) > 30.0
-    after = ConfigLoader(SkillRegistry(), root=tmp_path)  # its textures are in the project's objects/
+    after = ConfigLoader(
+        SkillRegistry(), root=tmp_path
+    )  # its textures are in the project's objects/
     assert after.load(path, "object") is not None, after.issues
 
 
@@ -117,9 +139,18 @@ def test_capture_at_a_job_pose_names_the_jobs_when_the_job_is_unknown(tmp_path):
 def test_the_cli_captures_at_a_job_pick_pose_and_refuses_a_pose_with_a_job(tmp_path, monkeypatch):
     path = lying_product(tmp_path)
     task = ROOT / "examples" / "tasks" / "pick_and_place" / "exp3_pb_knocked_over.yaml"
-    base = ["objects", "capture", "P_B_lying", "--library", str(path.parent), "--cell",
-            str(ROOT / "cells" / "action_cube.yaml")]
-    refused = CliRunner().invoke(app, [*base, "--task", str(task), "--job", "exp3", "--pose", "0", "0", "0"])
+    base = [
+        "objects",
+        "capture",
+        "P_B_lying",
+        "--library",
+        str(path.parent),
+        "--cell",
+        str(ROOT / "cells" / "action_cube.yaml"),
+    ]
+    refused = CliRunner().invoke(
+        app, [*base, "--task", str(task), "--job", "exp3", "--pose", "0", "0", "0"]
+    )
     assert refused.exit_code == 2 and "not with --pose" in refused.output
     done = CliRunner().invoke(app, [*base, "--task", str(task), "--job", "exp3"])
     assert done.exit_code == 0, done.output

@@ -24,5 +24,7 @@ def test_away_from_the_limits_it_is_plain_damped_least_squares(robot):
     q = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
     J = frame_jacobian(robot, q, "camera_optical_frame")
     twist = np.array([0.01, 0.0, 0.0, 0.0, 0.0, 0.1])
-    assert np.array_equal(limited_joint_velocity(J, twist, q, robot.lower, robot.upper, 1 / 30),
-                          dls_joint_velocity(J, twist))
+    assert np.array_equal(
+        limited_joint_velocity(J, twist, q, robot.lower, robot.upper, 1 / 30),
+        dls_joint_velocity(J, twist),
+    )

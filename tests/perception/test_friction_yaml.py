@@ -8,7 +8,6 @@ from runner.config.loader import ConfigLoader
 from runner.config.yaml_source import read_yaml
 from runner.registry import SkillRegistry
 from skills.friction_yaml import rewrite_friction
-
 from tests.perception.conftest import ROOT
 
 

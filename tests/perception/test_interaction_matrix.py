@@ -5,15 +5,21 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from skills.servo.interaction_matrix import (camera_twist, feature_error, interaction_matrix,
-                                             point_interaction_matrix)
+from skills.servo.interaction_matrix import (
+    camera_twist,
+    feature_error,
+    interaction_matrix,
+    point_interaction_matrix,
+)
 
 RNG_SEED = 3
 
 
 def points_in_view(rng: np.random.Generator, n: int = 20) -> np.ndarray:
     """Points (n, 3) [m] 0.1-0.3 m in front of the camera."""
-    return np.column_stack([rng.uniform(-0.05, 0.05, n), rng.uniform(-0.05, 0.05, n), rng.uniform(0.1, 0.3, n)])
+    return np.column_stack(
+        [rng.uniform(-0.05, 0.05, n), rng.uniform(-0.05, 0.05, n), rng.uniform(0.1, 0.3, n)]
+    )
 
 
 def seen_after(points: np.ndarray, twist: np.ndarray, dt: float) -> np.ndarray:
@@ -41,7 +47,9 @@ def test_twist_of_4_7_makes_the_error_decay_exponentially():
     """Closing v = −λ L⁺ e on a rigidly displaced view: e(t) ≈ e(0) exp(−λ t) (4.7)."""
     rng = np.random.default_rng(RNG_SEED)
     desired = points_in_view(rng)
-    points = seen_after(desired, np.array([0.02, -0.015, 0.03, 0.05, -0.04, 0.08]), 1.0)  # 3 cm, ~6 deg off
+    points = seen_after(
+        desired, np.array([0.02, -0.015, 0.03, 0.05, -0.04, 0.08]), 1.0
+    )  # 3 cm, ~6 deg off
     gain, dt = 0.8, 1e-3
     e0 = feature_error(points, desired)
     for _ in range(1000):  # 1 s

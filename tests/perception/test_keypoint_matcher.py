@@ -6,7 +6,6 @@ import cv2
 import numpy as np
 
 from skills.servo.keypoint_matcher import KeypointMatcher, Window, fit_homography
-
 from tests.perception.conftest import ROOT
 
 
@@ -33,7 +32,9 @@ def test_matched_keypoints_recover_a_known_homography():
     # OpenCV's pixel centres sit at integers, ours at i + 0.5: compare H in OpenCV's convention.
     shift = np.array([[1, 0, 0.5], [0, 1, 0.5], [0, 0, 1.0]])
     H_cv = np.linalg.inv(shift) @ H @ shift
-    grid = np.array([[x, y, 1.0] for x in np.linspace(160, 480, 9) for y in np.linspace(0, 480, 9)]).T
+    grid = np.array(
+        [[x, y, 1.0] for x in np.linspace(160, 480, 9) for y in np.linspace(0, 480, 9)]
+    ).T
     mapped, expected = H_cv @ grid, H_true @ grid
     gap = np.linalg.norm(mapped[:2] / mapped[2] - expected[:2] / expected[2], axis=0)
     assert np.median(gap) < 1.5

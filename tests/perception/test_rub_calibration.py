@@ -15,7 +15,6 @@ from runner.backends.sim.sim_backend import SimBackend
 from runner.registry import SkillRegistry
 from skills.exceptions import NoRubRigError
 from skills.rub_calibration import RubCalibration, calibrate_on, calibrate_product
-
 from tests.perception.conftest import ROOT
 
 

@@ -12,8 +12,8 @@ import pinocchio as pin
 import pytest
 
 from runner.api.observations import Intrinsics
-from runner.backends.sim.sim_backend import SimBackend
 from runner.backends.sim.capture import pregrasp_configuration, reach, tray_poses
+from runner.backends.sim.sim_backend import SimBackend
 from runner.execution.control_loop import ControlLoop
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.joint_reference import CommandState
@@ -30,7 +30,11 @@ def stage(cell, robot, product, grasp_name: str, offset, yaw: float, with_produc
     """The context of the servo stage: product on the tray, arm at the pre-grasp of a wrong estimate."""
     grasp = product.grasp(grasp_name)
     rng = np.random.default_rng(0)
-    T_true = next(T for T in tray_poses(cell, product) if pregrasp_configuration(robot, cell, grasp, T, rng) is not None)
+    T_true = next(
+        T
+        for T in tray_poses(cell, product)
+        if pregrasp_configuration(robot, cell, grasp, T, rng) is not None
+    )
     T_guess = T_true @ rot_z(yaw)
     T_guess[:3, 3] += offset
     backend = SimBackend.from_cell(cell, seed=1)
@@ -45,8 +49,22 @@ def servo_context(backend, robot, cell, product, grasp) -> JobStageContext:
     replaced by `reach`); its control loop streams the servo's set-points."""
     trace = ExecutionTrace()
     loop = ControlLoop(backend, robot, 1.0 / cell.tactile.rate, trace)
-    return JobStageContext(backend, robot, cell, None, None, product, grasp, None, loop, trace, None, {},
-                           np.eye(4), 0.0)
+    return JobStageContext(
+        backend,
+        robot,
+        cell,
+        None,
+        None,
+        product,
+        grasp,
+        None,
+        loop,
+        trace,
+        None,
+        {},
+        np.eye(4),
+        0.0,
+    )
 
 
 @pytest.mark.slow
@@ -59,7 +77,9 @@ def test_servo_converges_from_a_perturbed_pregrasp_under_1_mm(cell, robot, produ
     assert result.final_error < 1e-3
     assert result.error_history[0] > 0.02  # it started well off
     assert np.linalg.norm(result.T_world_object[:3, 3] - T_true[:3, 3]) < 2e-3
-    assert np.linalg.norm(pin.log3(result.T_world_object[:3, :3].T @ T_true[:3, :3])) < np.radians(0.5)
+    assert np.linalg.norm(pin.log3(result.T_world_object[:3, :3].T @ T_true[:3, :3])) < np.radians(
+        0.5
+    )
     T_reached = robot.T_world_grasp(ctx.backend.joint_state().position)
     T_wanted = T_true @ ctx.grasp.pregrasp.pose.matrix()
     assert np.linalg.norm(T_reached[:3, 3] - T_wanted[:3, 3]) < 2e-3
@@ -79,7 +99,9 @@ def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, ro
 @pytest.mark.slow
 def test_a_run_cut_short_is_continued_by_the_next_run(cell, robot, product):
     """Runs in a row (4.3.1): with 2 s per run the first ends above tolerance, a later one converges."""
-    ctx, _ = stage(cell, robot, product("P_A"), "front", offset=[0.02, -0.02, 0.0], yaw=np.radians(3))
+    ctx, _ = stage(
+        cell, robot, product("P_A"), "front", offset=[0.02, -0.02, 0.0], yaw=np.radians(3)
+    )
     result = VisualServo(VisualServo.Params(timeout=2.0)).servo(ctx)
     assert result.converged and 2 <= result.runs <= 3
     assert result.final_error < 1e-3
@@ -102,7 +124,9 @@ def test_servo_starts_once_the_arm_has_reached_the_rough_pregrasp(cell, robot, p
     ctx, T_true = stage(cell, robot, P_A, "front", offset=[0.0, 0.0, 0.0], yaw=0.0)
     q_pregrasp = ctx.backend.joint_state().position.copy()
     reach(ctx.backend, q_pregrasp + np.array([0.0, 0.05, 0.0, -0.05, 0.0, 0.05, 0.0]))
-    ctx.loop.command = CommandState.at_rest(q_pregrasp)  # R1's last set-point, the arm still on its way
+    ctx.loop.command = CommandState.at_rest(
+        q_pregrasp
+    )  # R1's last set-point, the arm still on its way
     result = VisualServo().run(ctx)
     assert result.metrics["converged"] and result.metrics["frames"] == 1
     T_base_true = np.linalg.solve(cell.robot.base.matrix(), T_true)
@@ -123,14 +147,22 @@ def test_frames_are_searched_around_the_product_until_one_is_lost(cell, robot, p
     keypoints (and still matches there); a frame without the product sends it back to the whole image."""
     P_A = product("P_A")
     seen, _ = stage(cell, robot, P_A, "front", offset=[0.01, 0.0, 0.0], yaw=0.0)
-    empty, _ = stage(cell, robot, P_A, "front", offset=[0.01, 0.0, 0.0], yaw=0.0, with_product=False)
+    empty, _ = stage(
+        cell, robot, P_A, "front", offset=[0.01, 0.0, 0.0], yaw=0.0, with_product=False
+    )
     cam = cell.camera
     intrinsics = Intrinsics(cam.fx, cam.fy, cam.cx, cam.cy, cam.width, cam.height)
     T_g_c = T_grasp_camera(robot, cell.robot.grasp_frame, cell.robot.camera_frame)
-    servo = PointServo(ReferenceView.load(P_A.grasp("front").pregrasp, intrinsics, T_g_c), PointServoSettings())
+    servo = PointServo(
+        ReferenceView.load(P_A.grasp("front").pregrasp, intrinsics, T_g_c), PointServoSettings()
+    )
     first = servo.step(seen.backend.rgbd())
     window = servo.window
     assert first.T_current_reference is not None and window is not None
-    assert (window.right - window.left) * (window.bottom - window.top) < 0.8 * cam.width * cam.height
-    assert servo.step(seen.backend.rgbd()).keypoints >= 0.8 * first.keypoints  # as many within the window
+    assert (window.right - window.left) * (
+        window.bottom - window.top
+    ) < 0.8 * cam.width * cam.height
+    assert (
+        servo.step(seen.backend.rgbd()).keypoints >= 0.8 * first.keypoints
+    )  # as many within the window
     assert servo.step(empty.backend.rgbd()).T_current_reference is None and servo.window is None

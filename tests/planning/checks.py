@@ -10,7 +10,9 @@ from runner.robot import PIVOT_SPEED, Robot
 from runner.world import World
 
 
-def segment_problems(robot: Robot, world: World, segment: Segment, step: float = 0.005) -> list[str]:
+def segment_problems(
+    robot: Robot, world: World, segment: Segment, step: float = 0.005
+) -> list[str]:
     """What is wrong with a segment re-checked at `step` [rad]: collisions, position or speed limits."""
     problems = []
     x = np.c_[segment.q, segment.pivot]  # (n, 8)

@@ -12,12 +12,14 @@ from runner.robot import Robot
 from runner.world import HeldObject, World
 
 HOME = np.array([0.0, 0.35, 0.0, -1.45, 0.0, 1.2, 0.0])
-SIZE = np.array([0.05, 0.07, 0.14])       # P_A-like box [m]
+SIZE = np.array([0.05, 0.07, 0.14])  # P_A-like box [m]
 COM = np.array([0.0, 0.0, 0.07])
 TOP_GRASP = (0.0, 0.0, 0.115, -np.pi / 2, np.pi / 2, 0.0)  # T_object_grasp: xyz, rpy
 
 
-def pose(x: float, y: float, z: float, roll: float = 0.0, pitch: float = 0.0, yaw: float = 0.0) -> np.ndarray:
+def pose(
+    x: float, y: float, z: float, roll: float = 0.0, pitch: float = 0.0, yaw: float = 0.0
+) -> np.ndarray:
     """4x4 transform from xyz [m] and URDF rpy [rad]."""
     T = np.eye(4)
     T[:3, :3] = rpy_to_matrix(roll, pitch, yaw)
@@ -50,17 +52,23 @@ def floor() -> Box:
 
 def shelf(x: float, board_z: float, clearance: float, back: bool = True) -> list[Box]:
     """Open shelf in front of the robot (front face at x - 0.15): a board, a board above, back panel."""
-    boxes = [box("board", (x, 0.0, board_z - 0.01), (0.3, 0.6, 0.02)),
-             box("board_above", (x, 0.0, board_z + clearance + 0.01), (0.3, 0.6, 0.02)),
-             box("side_neg", (x, -0.31, board_z + clearance / 2), (0.3, 0.02, clearance + 0.04)),
-             box("side_pos", (x, 0.31, board_z + clearance / 2), (0.3, 0.02, clearance + 0.04))]
-    return boxes + ([box("back", (x + 0.16, 0.0, board_z + clearance / 2), (0.02, 0.64, clearance + 0.04))]
-                    if back else [])
+    boxes = [
+        box("board", (x, 0.0, board_z - 0.01), (0.3, 0.6, 0.02)),
+        box("board_above", (x, 0.0, board_z + clearance + 0.01), (0.3, 0.6, 0.02)),
+        box("side_neg", (x, -0.31, board_z + clearance / 2), (0.3, 0.02, clearance + 0.04)),
+        box("side_pos", (x, 0.31, board_z + clearance / 2), (0.3, 0.02, clearance + 0.04)),
+    ]
+    return boxes + (
+        [box("back", (x + 0.16, 0.0, board_z + clearance / 2), (0.02, 0.64, clearance + 0.04))]
+        if back
+        else []
+    )
 
 
 def start_holding(robot: Robot, world: World, T_world_object: np.ndarray) -> np.ndarray:
     """An arm configuration (7,) holding the product at T_world_object, collision-free."""
     from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+
     planner = ManipulatorPlanner(robot, world)
     q = robot.full_q(HOME, 0.0, world.held.opening)
     goals = planner.goals(q, T_world_object, Target.OBJECT, planner.active(Model.STANDARD), ())
@@ -85,14 +93,23 @@ def lying_to_standing(robot: Robot) -> Scene:
     object pivot turns the product upright under the fingers so a top-down place works.
     """
     T_object_grasp = pose(*TOP_GRASP) @ pose(0, 0, 0, 0, 0, -np.pi / 2)
-    world = World(robot, [floor(), box("desk", (0.65, 0.0, 0.1), (0.3, 0.6, 0.2)),
-                          box("wall", (0.81, 0.0, 0.45), (0.02, 0.6, 0.5))], held(T_object_grasp))
+    world = World(
+        robot,
+        [
+            floor(),
+            box("desk", (0.65, 0.0, 0.1), (0.3, 0.6, 0.2)),
+            box("wall", (0.81, 0.0, 0.45), (0.02, 0.6, 0.5)),
+        ],
+        held(T_object_grasp),
+    )
     q0 = start_holding(robot, world, pose(0.45, 0.0, 0.55, 0.0, np.pi / 2, 0.0))
     return Scene(world, q0, pose(0.62, 0.0, 0.21))
 
 
 def easy_place(robot: Robot) -> Scene:
     """Fig. 4.11 (easy): standing product with a top grasp onto an open desk -> standard plan."""
-    world = World(robot, [floor(), box("desk", (0.6, 0.0, 0.1), (0.3, 0.6, 0.2))], held(pose(*TOP_GRASP)))
+    world = World(
+        robot, [floor(), box("desk", (0.6, 0.0, 0.1), (0.3, 0.6, 0.2))], held(pose(*TOP_GRASP))
+    )
     q0 = start_holding(robot, world, pose(0.45, 0.25, 0.45))
     return Scene(world, q0, pose(0.6, -0.1, 0.21))

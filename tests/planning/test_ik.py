@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.planning.ik import IKSettings, MARGIN_IK, joint_margin, limit_push, solve_ik
+from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, limit_push, solve_ik
 from runner.robot import Robot
 from tests.shipped import shipped_robot
 

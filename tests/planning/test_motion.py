@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 
 from runner.config.task import PLANNERS, PlannerConfig
-from runner.planning.exceptions import GoalInCollisionError, NoPathError, UnknownPlannerError, UnreachablePoseError
+from runner.planning.exceptions import (
+    GoalInCollisionError,
+    NoPathError,
+    UnknownPlannerError,
+    UnreachablePoseError,
+)
 from runner.planning.ik import ik_solutions
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings, plan_joint_path
@@ -16,9 +21,9 @@ from runner.planning.path_constraint import GraspPointBox
 from runner.planning.timing import time_path
 from runner.robot import Robot
 from runner.world import World
-from tests.shipped import shipped_robot
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
@@ -30,34 +35,48 @@ def test_ik_finds_several_distinct_solutions_within_limits(robot):
     rng = np.random.default_rng(0)
     arm = np.array([0.4, 0.7, -0.3, -1.3, 0.5, 0.8, -0.2])
     T = robot.T_world_grasp(arm)
-    found = ik_solutions(robot, robot.grasp_frame, T, robot.full_q(np.zeros(7)), robot.index.arm, rng)
+    found = ik_solutions(
+        robot, robot.grasp_frame, T, robot.full_q(np.zeros(7)), robot.index.arm, rng
+    )
     assert len(found) >= 3
     for q in found:
         assert np.allclose(robot.frame_pose(q, robot.grasp_frame), T, atol=1e-3)
-        assert np.all(q[robot.index.arm] >= robot.lower) and np.all(q[robot.index.arm] <= robot.upper)
-    gaps = [np.linalg.norm(a - b) for i, a in enumerate(found) for b in found[i + 1:]]
+        assert np.all(q[robot.index.arm] >= robot.lower) and np.all(
+            q[robot.index.arm] <= robot.upper
+        )
+    gaps = [np.linalg.norm(a - b) for i, a in enumerate(found) for b in found[i + 1 :]]
     assert min(gaps) > 0.4
 
 
 def test_out_of_reach_pose_is_reported_as_unreachable(robot):
     planner = ManipulatorPlanner(robot, World(robot, [scenes.floor()]))
     with pytest.raises(UnreachablePoseError):
-        planner.plan(robot.full_q(scenes.HOME), scenes.pose(2.0, 0.0, 0.5), Target.GRIPPER, Model.STANDARD)
+        planner.plan(
+            robot.full_q(scenes.HOME), scenes.pose(2.0, 0.0, 0.5), Target.GRIPPER, Model.STANDARD
+        )
 
 
 def test_goal_inside_an_obstacle_is_reported_as_collision_at_goal(robot):
     T = robot.T_world_grasp(np.array([0.8, 0.6, 0.0, -1.2, 0.0, 1.0, 0.0]))
     world = World(robot, [scenes.floor(), scenes.box("block", tuple(T[:3, 3]), (0.2, 0.2, 0.2))])
     with pytest.raises(GoalInCollisionError):
-        ManipulatorPlanner(robot, world).plan(robot.full_q(scenes.HOME), T, Target.GRIPPER, Model.STANDARD)
+        ManipulatorPlanner(robot, world).plan(
+            robot.full_q(scenes.HOME), T, Target.GRIPPER, Model.STANDARD
+        )
 
 
 def test_planner_gives_up_when_the_goal_is_walled_in():
     lower, upper = -np.ones(2), np.ones(2)
     walled = lambda x: not (0.2 < np.max(np.abs(x - 0.6)) < 0.3)  # noqa: E731  a square wall around the goal
     with pytest.raises(NoPathError):
-        plan_joint_path(walled, lower, upper, np.array([-0.9, -0.9]), [np.array([0.6, 0.6])],
-                        PlannerSettings(iterations=500))
+        plan_joint_path(
+            walled,
+            lower,
+            upper,
+            np.array([-0.9, -0.9]),
+            [np.array([0.6, 0.6])],
+            PlannerSettings(iterations=500),
+        )
 
 
 def _slit(x: np.ndarray) -> bool:
@@ -67,16 +86,27 @@ def _slit(x: np.ndarray) -> bool:
 
 def _slowed(valid, delay: float):
     """The same checker on a loaded machine: every check takes `delay` [s] longer."""
+
     def slow(x: np.ndarray) -> bool:
         time.sleep(delay)
         return valid(x)
+
     return slow
 
 
 def test_same_seed_gives_the_same_path_however_loaded_the_machine_is():
-    lower, upper, start, goal = -np.ones(3), np.ones(3), np.array([-0.8, -0.8, 0.0]), np.array([0.8, -0.8, 0.3])
-    plan = lambda valid, seed: plan_joint_path(valid, lower, upper, start, [goal],  # noqa: E731
-                                               PlannerSettings(seed=seed, check_step=0.05))
+    lower, upper, start, goal = (
+        -np.ones(3),
+        np.ones(3),
+        np.array([-0.8, -0.8, 0.0]),
+        np.array([0.8, -0.8, 0.3]),
+    )
+
+    def plan(valid, seed):
+        return plan_joint_path(
+            valid, lower, upper, start, [goal], PlannerSettings(seed=seed, check_step=0.05)
+        )
+
     idle = plan(_slit, 4)
     assert len(idle) > 2  # the straight line is blocked: the slit had to be found
     assert np.array_equal(idle, plan(_slit, 4))
@@ -86,7 +116,9 @@ def test_same_seed_gives_the_same_path_however_loaded_the_machine_is():
 
 def test_planned_request_goes_around_an_obstacle_and_respects_limits(robot):
     world = World(robot, [scenes.floor(), scenes.box("wall", (0.55, 0.0, 0.45), (0.3, 0.02, 0.7))])
-    planner = ManipulatorPlanner(robot, world, PlannerSettings(seed=3), rng=np.random.default_rng(3))
+    planner = ManipulatorPlanner(
+        robot, world, PlannerSettings(seed=3), rng=np.random.default_rng(3)
+    )
     start = robot.full_q(np.array([-0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
     T_goal = robot.T_world_grasp(np.array([0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
     plan = planner.plan(start, T_goal, Target.GRIPPER, Model.STANDARD)
@@ -110,8 +142,14 @@ def test_toppra_timing_starts_and_ends_at_rest_within_limits():
 
 def test_unknown_planner_error_lists_the_valid_planners():
     with pytest.raises(UnknownPlannerError) as info:
-        plan_joint_path(lambda x: True, -np.ones(2), np.ones(2), np.zeros(2), [np.ones(2) * 0.5],
-                        PlannerSettings(planner="NoSuchPlanner"))
+        plan_joint_path(
+            lambda x: True,
+            -np.ones(2),
+            np.ones(2),
+            np.zeros(2),
+            [np.ones(2) * 0.5],
+            PlannerSettings(planner="NoSuchPlanner"),
+        )
     assert "RRTConnect" in info.value.valid
 
 
@@ -119,8 +157,12 @@ def test_path_constraint_holds_on_every_state_of_the_plan(robot):
     world = World(robot, [scenes.floor(), scenes.box("wall", (0.55, 0.0, 0.45), (0.3, 0.02, 0.7))])
     start = robot.full_q(np.array([-0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
     T_goal = robot.T_world_grasp(np.array([0.6, 0.6, 0.0, -1.3, 0.0, 1.2, 0.0]))
-    box = GraspPointBox(np.array([0.5, 0.0, 0.5]), np.array([0.5, 0.6, 0.45]))  # grasp point stays above z = 0.05 m
-    planner = ManipulatorPlanner(robot, world, PlannerSettings(seed=1), rng=np.random.default_rng(1))
+    box = GraspPointBox(
+        np.array([0.5, 0.0, 0.5]), np.array([0.5, 0.6, 0.45])
+    )  # grasp point stays above z = 0.05 m
+    planner = ManipulatorPlanner(
+        robot, world, PlannerSettings(seed=1), rng=np.random.default_rng(1)
+    )
     segment = planner.plan(start, T_goal, Target.GRIPPER, Model.STANDARD, [box]).segment
     assert all(box(robot, robot.full_q(q)) for q in segment.q)
 
@@ -137,10 +179,17 @@ def test_every_planner_a_task_may_name_finds_a_way_around_a_wall(name):
 
 
 def test_a_task_s_planner_block_becomes_the_request_settings_field_by_field():
-    config = PlannerConfig(planner="BITstar", iterations=77, time_limit=3.0, seed=5, pivot_speed=0.4)
+    config = PlannerConfig(
+        planner="BITstar", iterations=77, time_limit=3.0, seed=5, pivot_speed=0.4
+    )
     settings = PlannerSettings.from_config(config)
-    assert (settings.planner, settings.iterations, settings.time_limit, settings.seed,
-            settings.pivot_speed) == ("BITstar", 77, 3.0, 5, 0.4)
+    assert (
+        settings.planner,
+        settings.iterations,
+        settings.time_limit,
+        settings.seed,
+        settings.pivot_speed,
+    ) == ("BITstar", 77, 3.0, 5, 0.4)
 
 
 def test_the_request_settings_default_to_a_task_s_defaults():

@@ -11,9 +11,9 @@ from runner.planning.motion_planner import PlannerSettings
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
 from runner.robot import PIVOT_SPEED, Robot
 from skills.pivot_move import PivotingPlan
-from tests.shipped import shipped_robot
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
@@ -21,7 +21,9 @@ def robot() -> Robot:
     return shipped_robot()
 
 
-def run(robot: Robot, scene: scenes.Scene, seed: int = 0, settings: PlannerSettings = PlannerSettings()):
+def run(
+    robot: Robot, scene: scenes.Scene, seed: int = 0, settings: PlannerSettings = PlannerSettings()
+):
     planner = ManipulatorPlanner(robot, scene.world, settings, rng=np.random.default_rng(seed))
     return PivotingPlan(planner)(scene.q0, scene.T_goal, 0.0)
 
@@ -58,7 +60,10 @@ def test_narrow_shelf_takes_gripper_pivot_about_fixed_grasp_point(robot):
     assert result.modalities == (PIVOTING, SLIPPING_AVOIDANCE)
     pivot = result.segments[0]
     opening = scene.world.held.opening
-    points = [robot.frame_pose(robot.full_q(q, p, opening), robot.grasp_frame)[:3, 3] for q, p in zip(pivot.q, pivot.pivot)]
+    points = [
+        robot.frame_pose(robot.full_q(q, p, opening), robot.grasp_frame)[:3, 3]
+        for q, p in zip(pivot.q, pivot.pivot)
+    ]
     assert np.max(np.linalg.norm(np.array(points) - points[0], axis=1)) < 0.006
     assert abs(pivot.pivot_end - pivot.pivot[0]) > 0.2
     assert reaches_goal(robot, scene, result)
@@ -66,7 +71,9 @@ def test_narrow_shelf_takes_gripper_pivot_about_fixed_grasp_point(robot):
 
 def test_the_gripper_pivot_turns_no_faster_than_the_task_allows(robot):
     """planner.pivot_speed [rad/s] times the virtual joint of the gripper pivot."""
-    pivot = run(robot, scenes.narrow_shelf(robot), settings=PlannerSettings(pivot_speed=0.1)).segments[0]
+    pivot = run(
+        robot, scenes.narrow_shelf(robot), settings=PlannerSettings(pivot_speed=0.1)
+    ).segments[0]
     speed = np.abs(np.gradient(pivot.pivot, pivot.t))
     assert 0.08 < speed.max() <= 0.1 * 1.02
     assert pivot.duration >= abs(pivot.pivot_end - pivot.pivot[0]) / 0.1
@@ -84,10 +91,14 @@ def test_after_the_gripper_pivot_the_product_goes_straight_into_the_layer(robot)
     scene = scenes.narrow_shelf(robot)
     fixed = run(robot, scene).segments[1]
     opening = scene.world.held.opening
-    poses = [scene.world.object_pose(robot.full_q(q, p, opening)) for q, p in zip(fixed.q, fixed.pivot)]
+    poses = [
+        scene.world.object_pose(robot.full_q(q, p, opening)) for q, p in zip(fixed.q, fixed.pivot)
+    ]
     start, goal = poses[0][:3, 3], scene.T_goal[:3, 3]
     line = (goal - start) / np.linalg.norm(goal - start)
-    off_line = [np.linalg.norm((T[:3, 3] - start) - np.dot(T[:3, 3] - start, line) * line) for T in poses]
+    off_line = [
+        np.linalg.norm((T[:3, 3] - start) - np.dot(T[:3, 3] - start, line) * line) for T in poses
+    ]
     assert max(off_line) < 0.001  # a straight joint-space move bows 2.7 mm off it here
     assert all(np.allclose(T[:3, :3], scene.T_goal[:3, :3], atol=0.01) for T in poses)
     assert reaches_goal(robot, scene, run(robot, scene))
@@ -103,7 +114,9 @@ def test_every_segment_is_collision_free_and_within_limits_when_rechecked_densel
 
 def test_pivoting_is_not_offered_when_grasped_at_the_centre_of_mass(robot):
     scene = scenes.narrow_shelf(robot)
-    T_object_grasp = scenes.pose(0.0, 0.0, 0.07, np.pi / 2, 0.0, np.pi)  # front grasp through the CoM
+    T_object_grasp = scenes.pose(
+        0.0, 0.0, 0.07, np.pi / 2, 0.0, np.pi
+    )  # front grasp through the CoM
     world = scene.world.with_held(scenes.held(T_object_grasp))
     planner = ManipulatorPlanner(robot, world)
     q0 = scenes.start_holding(robot, world, scenes.pose(0.7, 0.0, 0.3, yaw=np.pi))

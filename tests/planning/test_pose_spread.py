@@ -28,18 +28,31 @@ def check(loaded, job_name: str, xy: float, yaw: float) -> tuple[Robot, SpreadCh
     job = next(j for j in loaded.task.jobs if j.name == job_name)
     grasp = loaded.products[job.product].grasp("front")
     T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
-    return robot, SpreadCheck(robot, T_base_object, grasp.pregrasp.pose.matrix(), grasp.pose.matrix(),
-                              loaded.task.planner.lift_height, tuple(spread_corners(xy, yaw)), 0.02)
+    return robot, SpreadCheck(
+        robot,
+        T_base_object,
+        grasp.pregrasp.pose.matrix(),
+        grasp.pose.matrix(),
+        loaded.task.planner.lift_height,
+        tuple(spread_corners(xy, yaw)),
+        0.02,
+    )
 
 
 def test_the_spread_has_eight_corners_at_plus_minus_xy_and_yaw() -> None:
     corners = spread_corners(0.01, 0.05)
     assert len(corners) == 8
-    assert {tuple(np.round(c[:2, 3], 3)) for c in corners} == {(-0.01, -0.01), (-0.01, 0.01), (0.01, -0.01),
-                                                               (0.01, 0.01)}
+    assert {tuple(np.round(c[:2, 3], 3)) for c in corners} == {
+        (-0.01, -0.01),
+        (-0.01, 0.01),
+        (0.01, -0.01),
+        (0.01, 0.01),
+    }
     yaws = {round(float(np.arctan2(c[1, 0], c[0, 0])), 3) for c in corners}
     assert yaws == {-0.05, 0.05}
-    assert len(spread_corners(0.0, 0.0)) == 1 and np.allclose(spread_corners(0.0, 0.0)[0], np.eye(4))
+    assert len(spread_corners(0.0, 0.0)) == 1 and np.allclose(
+        spread_corners(0.0, 0.0)[0], np.eye(4)
+    )
 
 
 def test_the_near_limit_configuration_fails_the_spread_of_a_few_degrees(loaded) -> None:
@@ -54,7 +67,9 @@ def test_the_near_limit_configuration_fails_the_spread_of_a_few_degrees(loaded) 
 
 def test_the_planner_chooses_a_pregrasp_configuration_that_holds_over_the_spread(loaded) -> None:
     job = next(j for j in loaded.task.jobs if j.name == "pb_left_top")
-    plan = plan_job(loaded.task, job, loaded.products[job.product], loaded.cell, fixture_boxes(loaded.cell))
+    plan = plan_job(
+        loaded.task, job, loaded.products[job.product], loaded.cell, fixture_boxes(loaded.cell)
+    )
     assert plan.feasible
     spread = plan.chosen.spread
     assert spread.margin >= loaded.task.planner.pose_uncertainty.joint_margin

@@ -12,8 +12,8 @@ from runner.planning.retreat import RetreatCheck, retreat_direction
 from runner.planning.segment import SLIPPING_AVOIDANCE
 from runner.robot import PIVOT_FRAME, Robot
 from runner.world import World
-from tests.shipped import shipped_robot
 from tests.planning import scenes
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +32,9 @@ def holding(robot: Robot, scene: scenes.Scene) -> np.ndarray:
 
 def test_preplace_is_backed_out_of_the_facing_and_raised():
     T = preplace_pose(scenes.pose(0.6, 0.0, 0.3, yaw=np.pi / 2), 0.08, 0.02)
-    assert np.allclose(T[:3, 3], [0.6, 0.08, 0.32]) and np.allclose(T[:3, :3], scenes.pose(0, 0, 0, yaw=np.pi / 2)[:3, :3])
+    assert np.allclose(T[:3, 3], [0.6, 0.08, 0.32]) and np.allclose(
+        T[:3, :3], scenes.pose(0, 0, 0, yaw=np.pi / 2)[:3, :3]
+    )
 
 
 def test_reachable_preplace_is_a_standard_object_goal(robot):
@@ -53,7 +55,9 @@ def test_preplace_out_of_reach_of_the_fixed_grasp_keeps_the_grasp_and_leaves_the
     q = robot.full_q(segment.q_end, segment.pivot_end, scene.world.held.opening)
     T_goal_pivot = scene.T_goal @ np.linalg.inv(scene.world.held.T_grasp_object0)
     assert np.allclose(robot.frame_pose(q, PIVOT_FRAME)[:3, 3], T_goal_pivot[:3, 3], atol=2e-3)
-    assert not np.allclose(scene.world.object_pose(q)[:3, :3], scene.T_goal[:3, :3], atol=0.05)  # still lying
+    assert not np.allclose(
+        scene.world.object_pose(q)[:3, :3], scene.T_goal[:3, :3], atol=0.05
+    )  # still lying
 
 
 def test_retreat_check_rejects_a_configuration_with_a_wall_behind_the_hand(robot):
@@ -61,7 +65,11 @@ def test_retreat_check_rejects_a_configuration_with_a_wall_behind_the_hand(robot
     T = robot.frame_pose(q, robot.grasp_frame)
     behind = T[:3, 3] + 0.06 * retreat_direction(T)
     open_space = RetreatCheck(robot, World(robot, [scenes.floor()]), 0.08)
-    walled = RetreatCheck(robot, World(robot, [scenes.floor(), scenes.box("wall", tuple(behind), (0.02, 0.4, 0.4))]), 0.08)
+    walled = RetreatCheck(
+        robot,
+        World(robot, [scenes.floor(), scenes.box("wall", tuple(behind), (0.02, 0.4, 0.4))]),
+        0.08,
+    )
     assert open_space(q) and not walled(q)
 
 

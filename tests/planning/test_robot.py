@@ -68,7 +68,11 @@ def test_hanging_angle_brings_the_centre_of_mass_straight_below_the_grasp_point(
     """Minimiser of (4.1) for a horizontal grasp axis: the CoM direction becomes gravity."""
     rng = np.random.default_rng(3)
     T_grasp_object0 = np.eye(4)
-    T_grasp_object0[:3, 3] = (0.0, -0.06, 0.0)  # CoM 6 cm off the grasp point, in the grasp x-y plane
+    T_grasp_object0[:3, 3] = (
+        0.0,
+        -0.06,
+        0.0,
+    )  # CoM 6 cm off the grasp point, in the grasp x-y plane
     for _ in range(5):
         arm = rng.uniform(robot.lower, robot.upper) * 0.5
         T_wg = robot.T_world_grasp(arm)

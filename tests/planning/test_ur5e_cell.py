@@ -76,4 +76,5 @@ def test_run_succeeds_on_every_job(tmp_path):
     report = run_shelfbot("run", tmp_path)
     assert report["success"]
     assert {j["job"]: j["status"] for j in report["jobs"]} == {
-        j["name"]: "success" for j in yaml.safe_load(TASK.read_text())["jobs"]}
+        j["name"]: "success" for j in yaml.safe_load(TASK.read_text())["jobs"]
+    }

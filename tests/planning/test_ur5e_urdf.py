@@ -11,14 +11,28 @@ import pytest
 CELLS = Path(__file__).resolve().parents[2] / "cells" / "urdf"
 UR5E = CELLS / "ur5e_wsg50.urdf"
 IIWA = CELLS / "iiwa7_wsg50.urdf"
-JOINTS = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-          "wrist_1_joint", "wrist_2_joint", "wrist_3_joint")
+JOINTS = (
+    "shoulder_pan_joint",
+    "shoulder_lift_joint",
+    "elbow_joint",
+    "wrist_1_joint",
+    "wrist_2_joint",
+    "wrist_3_joint",
+)
 # Universal Robots' standard DH parameters of the UR5e: d [m], a [m], alpha [rad].
 DH_D = (0.1625, 0.0, 0.0, 0.1333, 0.0997, 0.0996)
 DH_A = (0.0, -0.425, -0.3922, 0.0, 0.0, 0.0)
 DH_ALPHA = (np.pi / 2, 0.0, 0.0, np.pi / 2, -np.pi / 2, 0.0)
-HAND_FRAMES = ("wsg_palm", "wsg_finger_left", "wsg_finger_right", "wsg_fingertip_left",
-               "wsg_fingertip_right", "grasp_frame", "camera_link", "camera_optical_frame")
+HAND_FRAMES = (
+    "wsg_palm",
+    "wsg_finger_left",
+    "wsg_finger_right",
+    "wsg_fingertip_left",
+    "wsg_fingertip_right",
+    "grasp_frame",
+    "camera_link",
+    "camera_optical_frame",
+)
 
 
 def dh_flange(theta: np.ndarray) -> np.ndarray:
@@ -26,10 +40,14 @@ def dh_flange(theta: np.ndarray) -> np.ndarray:
     T = np.eye(4)
     for th, d, a, al in zip(theta, DH_D, DH_A, DH_ALPHA):
         ct, st, ca, sa = np.cos(th), np.sin(th), np.cos(al), np.sin(al)
-        T = T @ np.array([[ct, -st * ca, st * sa, a * ct],
-                          [st, ct * ca, -ct * sa, a * st],
-                          [0.0, sa, ca, d],
-                          [0.0, 0.0, 0.0, 1.0]])
+        T = T @ np.array(
+            [
+                [ct, -st * ca, st * sa, a * ct],
+                [st, ct * ca, -ct * sa, a * st],
+                [0.0, sa, ca, d],
+                [0.0, 0.0, 0.0, 1.0],
+            ]
+        )
     return T
 
 

@@ -6,7 +6,13 @@ import os
 import signal
 import time
 
-from tests.shelfbot_process import TWO_JOBS, process_with_argument, shelfbot, strict_load, the_run_folder
+from tests.shelfbot_process import (
+    TWO_JOBS,
+    process_with_argument,
+    shelfbot,
+    strict_load,
+    the_run_folder,
+)
 
 
 def test_a_killed_planning_worker_ends_the_run_with_a_named_error_and_a_report(tmp_path):

@@ -7,8 +7,8 @@ import pytest
 
 from runner.robot import Robot
 from runner.world import HELD_OBJECT, NO_CLEARANCE, Clearance, World
-from tests.shipped import shipped_robot
 from tests.planning import scenes
+from tests.shipped import shipped_robot
 
 
 @pytest.fixture(scope="module")
@@ -23,12 +23,18 @@ def test_no_self_collision_at_home_or_zero(robot, arm):
 
 def test_adjacent_links_are_excluded_but_the_gripper_can_hit_the_upper_arm(robot):
     world = World(robot, [])
-    names = {(world.geom.geometryObjects[p.first].name, world.geom.geometryObjects[p.second].name)
-             for p in world.geom.collisionPairs}
+    names = {
+        (world.geom.geometryObjects[p.first].name, world.geom.geometryObjects[p.second].name)
+        for p in world.geom.collisionPairs
+    }
     assert ("iiwa_link_1_0", "iiwa_link_2_0") not in names
     rng = np.random.default_rng(0)
-    hits = [pair for arm in rng.uniform(robot.lower, robot.upper, (2000, 7))
-            if world.in_collision(robot.full_q(arm)) for pair in world.colliding_pairs(robot.full_q(arm))]
+    hits = [
+        pair
+        for arm in rng.uniform(robot.lower, robot.upper, (2000, 7))
+        if world.in_collision(robot.full_q(arm))
+        for pair in world.colliding_pairs(robot.full_q(arm))
+    ]
     assert any("wsg" in a + b for a, b in hits)  # self-collisions exist and involve the gripper
 
 
@@ -66,7 +72,9 @@ def _first_free_shift(robot, q, direction: np.ndarray, world_of) -> float:
     raise AssertionError("the cube never came free")
 
 
-@pytest.mark.parametrize("held, clearance", [(False, Clearance(robot=0.01)), (True, Clearance(held_object=0.01))])
+@pytest.mark.parametrize(
+    "held, clearance", [(False, Clearance(robot=0.01)), (True, Clearance(held_object=0.01))]
+)
 def test_clearance_makes_a_box_closer_than_it_count_as_a_collision(robot, held, clearance):
     obj = scenes.held(scenes.pose(*scenes.TOP_GRASP)) if held else None
     q = robot.full_q(scenes.HOME, 0.0, obj.opening if held else 0.04)
@@ -96,7 +104,9 @@ def test_common_collisions_count_how_many_configurations_each_blocks(robot):
     held = scenes.held(scenes.pose(*scenes.TOP_GRASP))
     q = robot.full_q(scenes.HOME, 0.0, held.opening)
     centre = tuple(robot.frame_pose(q, "grasp_frame")[:3, 3] + [0.0, 0.0, -0.06])
-    world = World(robot, [scenes.box("wall", centre, (0.02, 0.3, 0.02))._replace(what="the wall")], held)
+    world = World(
+        robot, [scenes.box("wall", centre, (0.02, 0.3, 0.02))._replace(what="the wall")], held
+    )
     free = robot.full_q(np.zeros(7), 0.0, held.opening)
     hits = world.common_collisions([q, q, free])
     assert hits and all(h.endswith("(in 2 of 3)") for h in hits)

@@ -16,16 +16,24 @@ from runner.execution.placement_inspection import inspect
 from runner.execution.placement_observation import UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
 from runner.registry import SkillRegistry
-from skills.look_viewpoint import (in_image, in_sight, rotation_between, sees_target,
-                                   target_centre, target_corners, viewpoints)
+from skills.look_viewpoint import (
+    in_image,
+    in_sight,
+    rotation_between,
+    sees_target,
+    target_centre,
+    target_corners,
+    viewpoints,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 FRAME = "camera_optical_frame"
 # The UR5e's optical frame after P_B's top-down release onto left_shelf/top/center (measured on
 # the simulator): looking straight down, 14 cm nearer the base than the product, 25 cm over the
 # board.
-T_WORLD_CAMERA_RELEASED = np.array([[1.0, 0.0, 0.0, 0.22], [0.0, -1.0, 0.0, 0.349],
-                                    [0.0, 0.0, -1.0, 0.70], [0.0, 0.0, 0.0, 1.0]])
+T_WORLD_CAMERA_RELEASED = np.array(
+    [[1.0, 0.0, 0.0, 0.22], [0.0, -1.0, 0.0, 0.349], [0.0, 0.0, -1.0, 0.70], [0.0, 0.0, 0.0, 1.0]]
+)
 DISTANCES = [0.37, 0.30, 0.22]  # [m], LOOK_SHORTER of P_B's look distance
 
 
@@ -40,12 +48,22 @@ def ur5e():
     return cell, product, area, boxes
 
 
-@pytest.mark.parametrize("a, b", [([0, 0, 1], [0, 1, 0]), ([1, 0, 0], [1, 0, 0]),
-                                  ([0, 0, -1], [0, 0, 1]), ([0.6, 0, 0.8], [0, -0.8, -0.6])])
+@pytest.mark.parametrize(
+    "a, b",
+    [
+        ([0, 0, 1], [0, 1, 0]),
+        ([1, 0, 0], [1, 0, 0]),
+        ([0, 0, -1], [0, 0, 1]),
+        ([0.6, 0, 0.8], [0, -0.8, -0.6]),
+    ],
+)
 def test_rotation_between_takes_one_unit_vector_onto_the_other(a, b) -> None:
     R = rotation_between(np.array(a, float), np.array(b, float))
-    assert np.allclose(R @ a, b) and np.allclose(R.T @ R, np.eye(3)) and np.isclose(
-        np.linalg.det(R), 1.0)
+    assert (
+        np.allclose(R @ a, b)
+        and np.allclose(R.T @ R, np.eye(3))
+        and np.isclose(np.linalg.det(R), 1.0)
+    )
 
 
 def test_every_viewpoint_puts_the_target_centre_on_its_optical_axis(ur5e) -> None:
@@ -53,26 +71,26 @@ def test_every_viewpoint_puts_the_target_centre_on_its_optical_axis(ur5e) -> Non
     centre = target_centre(area)
     views = viewpoints(T_WORLD_CAMERA_RELEASED, area, DISTANCES)
     assert np.array_equal(views[len(DISTANCES)], T_WORLD_CAMERA_RELEASED)  # the camera as it is
-    for T in views[:len(DISTANCES)] + views[len(DISTANCES) + 1:]:
+    for T in views[: len(DISTANCES)] + views[len(DISTANCES) + 1 :]:
         to_centre = centre - T[:3, 3]
         assert np.allclose(np.cross(T[:3, 2], to_centre), 0.0, atol=1e-9)
         assert to_centre @ T[:3, 2] > 0.0 and np.allclose(T[:3, :3].T @ T[:3, :3], np.eye(3))
 
 
-def test_the_camera_looking_down_beside_the_product_does_not_see_it_a_turned_one_does(
-        ur5e) -> None:
+def test_the_camera_looking_down_beside_the_product_does_not_see_it_a_turned_one_does(ur5e) -> None:
     cell, _, area, boxes = ur5e
     assert not sees_target(T_WORLD_CAMERA_RELEASED, area, boxes, cell.camera)
     views = viewpoints(T_WORLD_CAMERA_RELEASED, area, DISTANCES)
-    turned = [T for T in views[len(DISTANCES) + 1:] if sees_target(T, area, boxes, cell.camera)]
+    turned = [T for T in views[len(DISTANCES) + 1 :] if sees_target(T, area, boxes, cell.camera)]
     assert len(turned) >= 3
     assert any(abs(T[2, 2]) < 0.9 for T in turned)  # an oblique view, not only from above
 
 
 def test_a_board_above_hides_a_bottom_facing_from_straight_above_not_from_its_front(ur5e) -> None:
     cell, product, _, boxes = ur5e
-    area = target_area(cell, PlaceTarget(fixture="left_shelf", layer="bottom", facing="center"),
-                       product)
+    area = target_area(
+        cell, PlaceTarget(fixture="left_shelf", layer="bottom", facing="center"), product
+    )
     centre, corners = target_centre(area), target_corners(area, -0.01, -0.01)
     assert not in_sight(centre + [0.0, 0.0, 0.5], corners, boxes)
     assert in_sight(centre + 0.5 * area.T_world_target[:3, 0], corners, boxes)
@@ -101,8 +119,11 @@ def test_from_every_viewpoint_that_sees_the_target_the_camera_judges_as_the_trut
     truth = observed("ground_truth", T_world_object, area)
     released = backend.camera.render(T_WORLD_CAMERA_RELEASED, backend.scene, 0.0, FRAME)
     assert inspect(released, T_WORLD_CAMERA_RELEASED, area, boxes, (0.0, 0.0)).state == UNSEEN
-    kept = [T for T in viewpoints(T_WORLD_CAMERA_RELEASED, area, DISTANCES)
-            if sees_target(T, area, boxes, cell.camera)]
+    kept = [
+        T
+        for T in viewpoints(T_WORLD_CAMERA_RELEASED, area, DISTANCES)
+        if sees_target(T, area, boxes, cell.camera)
+    ]
     assert len(kept) >= 3
     for T in kept:
         image = backend.camera.render(T, backend.scene, 0.0, FRAME)

@@ -34,8 +34,9 @@ def _run(backend, controller, seconds: float) -> list:
     states = []
     for _ in range(round(seconds / SAMPLE)):
         backend.advance(SAMPLE)
-        backend.command_grasp_force(controller.step(SAMPLE, backend.finger_wrench("left"),
-                                                    backend.finger_wrench("right")))
+        backend.command_grasp_force(
+            controller.step(SAMPLE, backend.finger_wrench("left"), backend.finger_wrench("right"))
+        )
         states.append(controller.state)
     return states
 
@@ -44,7 +45,9 @@ def test_it_is_the_runners_grasp_controller(standing, limit_surface) -> None:
     assert isinstance(_held(standing, limit_surface)[1], GraspController)
 
 
-def test_slipping_avoidance_lowers_the_force_yet_keeps_the_product_still(standing, limit_surface) -> None:
+def test_slipping_avoidance_lowers_the_force_yet_keeps_the_product_still(
+    standing, limit_surface
+) -> None:
     """(3.50): from the 6 N it was grasped with, the force comes down towards k_s f_nLS while the
     product neither drops nor turns in the fingers (the plant's own angle says so)."""
     backend, controller, _ = _held(standing, limit_surface)
@@ -89,5 +92,7 @@ def test_an_object_pivot_ends_itself_once_the_force_reaches_f_nP(standing, limit
     controller.set_modality(SLIPPING_AVOIDANCE)
     states = _run(backend, controller, 3.0)
     running = [s.modality for s in states]
-    assert running[0] == PIVOTING and states[0].f_n > states[running.index(SLIPPING_AVOIDANCE) - 1].f_n
+    assert (
+        running[0] == PIVOTING and states[0].f_n > states[running.index(SLIPPING_AVOIDANCE) - 1].f_n
+    )
     assert running[-1] == SLIPPING_AVOIDANCE and controller.ready()

@@ -19,13 +19,17 @@ ROOT = Path(__file__).resolve().parents[2]
 def standing_with_push():
     """P_B to the top left facing, the shipped pipeline without the servo (staged at its rough pose)."""
     registry = SkillRegistry.default()
-    loaded = variant(ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"), "pb_left_top",
-                     skip=("visual_servo",))
+    loaded = variant(
+        ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"),
+        "pb_left_top",
+        skip=("visual_servo",),
+    )
     return loaded, plan_task(loaded.task, loaded.products, loaded.cell), registry
 
 
 def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_it_upright_in_its_facing(
-        standing_with_push, tmp_path) -> None:
+    standing_with_push, tmp_path
+) -> None:
     loaded, plan, registry = standing_with_push
     push = next(s for s in loaded.pipeline.stages if s.skill == "push")
     assert push.params["distance"] == 0.03
@@ -40,13 +44,18 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
     assert abs(seen["ground_truth"]["moved"] - pushed["pushed"]) < 0.002
 
 
-def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_said_so(tmp_path) -> None:
+def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_said_so(
+    tmp_path,
+) -> None:
     """P_A in the low bottom facing after its gripper pivot: the closed hand clears the board only from
     11 cm up, above P_A's 7 cm CoM, where a board of friction over 0.36 would tip it; the stage skips
     the push and the placement stands."""
     registry = SkillRegistry.default()
-    loaded = variant(ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"), "pa_right_bottom",
-                     skip=("visual_servo",))
+    loaded = variant(
+        ConfigLoader(registry).load_task(ROOT / "tasks" / "refill.yaml"),
+        "pa_right_bottom",
+        skip=("visual_servo",),
+    )
     plan = plan_task(loaded.task, loaded.products, loaded.cell)
     outcome = run_task(loaded, plan=plan, runs=tmp_path, registry=registry).outcomes[0]
     assert outcome.success, outcome.line()

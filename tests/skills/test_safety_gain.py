@@ -20,8 +20,12 @@ def test_the_default_is_the_deployed_gain():
 
 
 def test_every_controller_config_and_the_stage_default_to_it():
-    defaults = [SlippingAvoidanceConfig().k_s, PivotingConfig().k_s, VelocityControlConfig().k_s,
-                SlippingAvoidanceParams().k_s]
+    defaults = [
+        SlippingAvoidanceConfig().k_s,
+        PivotingConfig().k_s,
+        VelocityControlConfig().k_s,
+        SlippingAvoidanceParams().k_s,
+    ]
     assert defaults == [STATIC_SAFETY_GAIN] * 4
 
 

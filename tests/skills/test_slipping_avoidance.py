@@ -18,7 +18,10 @@ def test_a_stage_names_the_thesis_or_the_deployed_filter() -> None:
 
 def test_explicit_gains_override_the_named_filter_one_by_one() -> None:
     gains = dynamic_gains(Params(dynamic_filter="deployed", k_d=10.0))
-    assert gains.k_d == 10.0 and (gains.z_d, gains.p_d) == (deployed_gains().z_d, deployed_gains().p_d)
+    assert gains.k_d == 10.0 and (gains.z_d, gains.p_d) == (
+        deployed_gains().z_d,
+        deployed_gains().p_d,
+    )
 
 
 def test_an_unknown_filter_is_a_config_error() -> None:

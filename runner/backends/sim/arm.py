@@ -28,7 +28,7 @@ class ArmParams:
     bandwidth: float = 40.0
 
     @staticmethod
-    def from_cell(cell) -> "ArmParams":
+    def from_cell(cell) -> ArmParams:
         """From a cell (runner.config.cell.CellConfig): its robot spec and base."""
         return ArmParams(RobotSpec.from_cell(cell), cell.robot.base.matrix())
 
@@ -66,7 +66,9 @@ class Arm:
         n = len(self._arm)
         if q.shape != (n,) or not np.isfinite(q).all():
             raise CommandError(f"arm set-point must be {n} finite joint angles [rad]", q)
-        return np.maximum(np.minimum(q, self.upper), self.lower)  # np.clip's dispatch costs more, every sample
+        return np.maximum(
+            np.minimum(q, self.upper), self.lower
+        )  # np.clip's dispatch costs more, every sample
 
     def command(self, q_set: np.ndarray) -> None:
         """New joint position set-point [rad], clipped into the joint limits."""
@@ -76,7 +78,9 @@ class Arm:
         """Advance the servo by dt [s] (semi-implicit Euler, saturated)."""
         wn = self.params.bandwidth
         # np.minimum/maximum rather than np.clip: the same saturation without clip's overhead.
-        a = np.maximum(np.minimum(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, self.a_max), -self.a_max)
+        a = np.maximum(
+            np.minimum(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, self.a_max), -self.a_max
+        )
         v = np.maximum(np.minimum(self.v + a * dt, self.v_max), -self.v_max)
         q = np.maximum(np.minimum(self.q + v * dt, self.upper), self.lower)
         v[(q == self.lower) | (q == self.upper)] = 0.0  # stopped at a joint limit
@@ -95,14 +99,23 @@ class Arm:
 
     def grasp_motion(self) -> FrameMotion:
         """Grasp frame orientation, acceleration (world) and angular rates (grasp frame)."""
-        pin.forwardKinematics(self.model, self.data, self._full(self.q, self.width / 2.0),
-                              self._full(self.v, 0.0), self._full(self.a, 0.0))
+        pin.forwardKinematics(
+            self.model,
+            self.data,
+            self._full(self.q, self.width / 2.0),
+            self._full(self.v, 0.0),
+            self._full(self.a, 0.0),
+        )
         placement = pin.updateFramePlacement(self.model, self.data, self.grasp_id)
-        lwa = pin.getFrameClassicalAcceleration(self.model, self.data, self.grasp_id, pin.LOCAL_WORLD_ALIGNED)
+        lwa = pin.getFrameClassicalAcceleration(
+            self.model, self.data, self.grasp_id, pin.LOCAL_WORLD_ALIGNED
+        )
         vel = pin.getFrameVelocity(self.model, self.data, self.grasp_id, pin.LOCAL)
         acc = pin.getFrameAcceleration(self.model, self.data, self.grasp_id, pin.LOCAL)
         R = self._R_world_base @ placement.rotation
-        return FrameMotion(R, self._R_world_base @ lwa.linear, vel.angular.copy(), acc.angular.copy())
+        return FrameMotion(
+            R, self._R_world_base @ lwa.linear, vel.angular.copy(), acc.angular.copy()
+        )
 
     def T_world_frame(self, name: str) -> np.ndarray:
         """Pose of a URDF frame in the world at the current joint state. Shape (4, 4)."""

@@ -32,14 +32,18 @@ def _reshaped(rho: list[float], rho_old: list[float]) -> bool:
     Python floats over the n_pads radii: numpy's dispatch on 2 values costs more than the test,
     and the test runs at every change of the pad force.
     """
-    return any(abs(r - r0) > RADIUS_TOLERANCE * max(r, _TINY) or (r == 0.0) != (r0 == 0.0)
-               for r, r0 in zip(rho, rho_old))
+    return any(
+        abs(r - r0) > RADIUS_TOLERANCE * max(r, _TINY) or (r == 0.0) != (r0 == 0.0)
+        for r, r0 in zip(rho, rho_old)
+    )
 
 
 class BristleField:
     """Bristle states of `n_pads` pads centred on the grasp axis, in the pad plane [m]."""
 
-    def __init__(self, pad: PadParams, mu: float, beta_A: float, dt: float, n_pads: int = 2) -> None:
+    def __init__(
+        self, pad: PadParams, mu: float, beta_A: float, dt: float, n_pads: int = 2
+    ) -> None:
         self.pad, self.mu, self.beta_A, self.dt, self.n_pads = pad, mu, beta_A, dt, n_pads
         unit = unit_patch(pad.k, pad.rings)
         self._tiled = tuple(np.tile(a, n_pads) for a in (unit.u_x, unit.u_y, unit.area, unit.load))
@@ -73,7 +77,9 @@ class BristleField:
         area = rho * rho * u_area  # dA [m^2]
         self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
-        self._stiffness = {h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)}
+        self._stiffness = {
+            h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)
+        }
         self._moments = np.empty((4, area.size))  # rows 1, x, y, x^2 + y^2, (4, M)
         self._moments[0] = 1.0
         self._moments[1:3] = self.P
@@ -83,7 +89,9 @@ class BristleField:
         """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n [N]."""
         self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
         self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3]  # [N]
-        self._neg_rate = -self._sigma0 * self.dt / np.maximum(self.g, _TINY)  # -relaxation per speed [s/m]
+        self._neg_rate = (
+            -self._sigma0 * self.dt / np.maximum(self.g, _TINY)
+        )  # -relaxation per speed [s/m]
 
     def set_normal_forces(self, f_n: np.ndarray) -> None:
         """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it.
@@ -165,7 +173,9 @@ class BristleField:
         f = -self._sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
         forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
         torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)
-        wrenches = np.empty((self.n_pads, 3))  # filled in place: np.column_stack's dispatch costs more
+        wrenches = np.empty(
+            (self.n_pads, 3)
+        )  # filled in place: np.column_stack's dispatch costs more
         wrenches[:, :2] = forces.T
         wrenches[:, 2] = torques
         return wrenches

@@ -23,16 +23,26 @@ from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.object_truth import box_size
 
 NEAR = 0.02  # [m] faces with a corner nearer than this are not drawn
-CULL_MARGIN = 1e-6  # [m] faces the camera is this far behind are culled before their corners are formed
+CULL_MARGIN = (
+    1e-6  # [m] faces the camera is this far behind are culled before their corners are formed
+)
 BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
 FIXTURE_GREY = 170.0
 NOISE_BANK = 4  # pre-drawn noise fields per channel kind
 # face: (normal, up) in the box frame
-FACES = {"front": ((1, 0, 0), (0, 0, 1)), "back": ((-1, 0, 0), (0, 0, 1)), "left": ((0, 1, 0), (0, 0, 1)),
-         "right": ((0, -1, 0), (0, 0, 1)), "top": ((0, 0, 1), (-1, 0, 0)), "bottom": ((0, 0, -1), (1, 0, 0))}
+FACES = {
+    "front": ((1, 0, 0), (0, 0, 1)),
+    "back": ((-1, 0, 0), (0, 0, 1)),
+    "left": ((0, 1, 0), (0, 0, 1)),
+    "right": ((0, -1, 0), (0, 0, 1)),
+    "top": ((0, 0, 1), (-1, 0, 0)),
+    "bottom": ((0, 0, -1), (1, 0, 0)),
+}
 # face: (n, up, right = up x n) as arrays
-FACE_AXES = {face: (np.array(n, float), np.array(up, float), np.cross(up, n).astype(float))
-             for face, (n, up) in FACES.items()}
+FACE_AXES = {
+    face: (np.array(n, float), np.array(up, float), np.cross(up, n).astype(float))
+    for face, (n, up) in FACES.items()
+}
 
 
 @dataclass(frozen=True)
@@ -54,10 +64,18 @@ class CameraParams:
             raise SimParameterError("camera needs a positive image size and rate", self)
 
     @staticmethod
-    def from_config(camera) -> "CameraParams":
+    def from_config(camera) -> CameraParams:
         """From a cell's `camera:` block (runner.config.cell.CameraConfig)."""
-        return CameraParams(camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy,
-                            camera.rate, camera.depth_noise)
+        return CameraParams(
+            camera.width,
+            camera.height,
+            camera.fx,
+            camera.fy,
+            camera.cx,
+            camera.cy,
+            camera.rate,
+            camera.depth_noise,
+        )
 
     def intrinsics(self) -> Intrinsics:
         return Intrinsics(self.fx, self.fy, self.cx, self.cy, self.width, self.height)
@@ -73,25 +91,38 @@ def homography(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return np.append(h, 1.0).reshape(3, 3)
 
 
-def face_corners(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, face: str) -> np.ndarray:
+def face_corners(
+    T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, face: str
+) -> np.ndarray:
     """World corners (4, 3) of a box face, ordered top-left, top-right, bottom-right, bottom-left."""
     n, up, right = FACE_AXES[face]
     half_r, half_u = np.abs(right) @ size / 2, np.abs(up) @ size / 2
     c = centre + n * (np.abs(n) @ size / 2)
-    local = [c - right * half_r + up * half_u, c + right * half_r + up * half_u,
-             c + right * half_r - up * half_u, c - right * half_r - up * half_u]
+    local = [
+        c - right * half_r + up * half_u,
+        c + right * half_r + up * half_u,
+        c + right * half_r - up * half_u,
+        c - right * half_r - up * half_u,
+    ]
     return np.array(local) @ T_world_box[:3, :3].T + T_world_box[:3, 3]
 
 
-def facing_faces(T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, p_world_camera: np.ndarray) -> list[str]:
+def facing_faces(
+    T_world_box: np.ndarray, size: np.ndarray, centre: np.ndarray, p_world_camera: np.ndarray
+) -> list[str]:
     """The faces of a box whose outer side the camera is not clearly behind (by more than CULL_MARGIN [m]).
 
     A cheap first cull, one transform per box: _draw's exact test then decides the rest, so the
     frames are the same as drawing every face."""
-    p_box = (p_world_camera - T_world_box[:3, 3]) @ T_world_box[:3, :3] - centre  # camera in the box frame
+    p_box = (p_world_camera - T_world_box[:3, 3]) @ T_world_box[
+        :3, :3
+    ] - centre  # camera in the box frame
     half = size / 2.0
-    return [face for face, (n, _) in FACES.items()
-            if sum(n_i * p_i for n_i, p_i in zip(n, p_box)) - np.abs(n) @ half > -CULL_MARGIN]
+    return [
+        face
+        for face, (n, _) in FACES.items()
+        if sum(n_i * p_i for n_i, p_i in zip(n, p_box)) - np.abs(n) @ half > -CULL_MARGIN
+    ]
 
 
 def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
@@ -106,7 +137,9 @@ def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
     return np.take(texture.reshape(-1, 3), rows * w_t + cols, axis=0)
 
 
-def row_spans(H: np.ndarray, u: np.ndarray, v: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+def row_spans(
+    H: np.ndarray, u: np.ndarray, v: np.ndarray, size: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray]:
     """Per row v (h,), the columns [first, stop) of u (w,, ascending) [px] whose texture coordinates
     (tu, tv) = H (u, v, 1) lie in [0, width) x [0, height) of size: the face's pixels.
 
@@ -125,7 +158,9 @@ def _tighten(first, stop, alpha: float, beta: np.ndarray, u: np.ndarray, strict:
     if alpha == 0.0:
         stop[~((beta > 0) if strict else (beta >= 0))] = 0
     elif alpha > 0:
-        np.maximum(first, np.searchsorted(u, -beta / alpha, "right" if strict else "left"), out=first)
+        np.maximum(
+            first, np.searchsorted(u, -beta / alpha, "right" if strict else "left"), out=first
+        )
     else:
         np.minimum(stop, np.searchsorted(u, -beta / alpha, "left" if strict else "right"), out=stop)
 
@@ -142,16 +177,27 @@ class Camera:
         # Stored tiled twice in each direction: a shifted field is then a view (the same values
         # np.roll would copy out), see _shifted.
         # Scaled by their std once (the float32 products a frame would form).
-        self._noise_bank = tuple(np.tile(bank, (1, 2, 2)) * std for bank, std in (
-            (rng.standard_normal(shape, dtype=np.float32), params.rgb_noise),
-            (rng.standard_normal(shape, dtype=np.float32), params.depth_noise)))
+        self._noise_bank = tuple(
+            np.tile(bank, (1, 2, 2)) * std
+            for bank, std in (
+                (rng.standard_normal(shape, dtype=np.float32), params.rgb_noise),
+                (rng.standard_normal(shape, dtype=np.float32), params.depth_noise),
+            )
+        )
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
         self._scratch = _Scratch(params.height, params.width)  # per-frame work arrays, reused
         # Inward unit normals (4, 3) of the view pyramid's sides through the image borders
         p = params
-        sides = np.array([[p.fx, 0.0, p.cx], [-p.fx, 0.0, p.width - p.cx],
-                          [0.0, p.fy, p.cy], [0.0, -p.fy, p.height - p.cy]], dtype=float)
+        sides = np.array(
+            [
+                [p.fx, 0.0, p.cx],
+                [-p.fx, 0.0, p.width - p.cx],
+                [0.0, p.fy, p.cy],
+                [0.0, -p.fy, p.height - p.cy],
+            ],
+            dtype=float,
+        )
         self._frustum = sides / np.linalg.norm(sides, axis=1, keepdims=True)
 
     def texture(self, path: Path) -> np.ndarray:
@@ -172,8 +218,14 @@ class Camera:
             if not self._in_view(T_camera_world, box.T_world_box, size, np.zeros(3)):
                 continue
             for face in facing_faces(box.T_world_box, size, np.zeros(3), p_world_camera):
-                self._draw(rgb, depth, T_camera_world, face_corners(box.T_world_box, size, np.zeros(3), face),
-                           None, FIXTURE_GREY * (0.75 + 0.25 * abs(FACES[face][0][2])))
+                self._draw(
+                    rgb,
+                    depth,
+                    T_camera_world,
+                    face_corners(box.T_world_box, size, np.zeros(3), face),
+                    None,
+                    FIXTURE_GREY * (0.75 + 0.25 * abs(FACES[face][0][2])),
+                )
         for product in scene.products.values():
             size = box_size(product.config.geometry)
             centre = np.array([0, 0, size[2] / 2])
@@ -182,24 +234,35 @@ class Camera:
             for face in facing_faces(product.T_world_object, size, centre, p_world_camera):
                 path = product.config.sim.textures.get(face)
                 corners = face_corners(product.T_world_object, size, centre, face)
-                self._draw(rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0)
+                self._draw(
+                    rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0
+                )
         return self._noisy(rgb, depth, time, frame)
 
     def _in_view(self, T_camera_world, T_world_box, size, centre) -> bool:
         """Whether a box (size (3,) [m], centre (3,) in its frame) may reach the image: its bounding
         sphere is not wholly outside one side of the view pyramid or nearer than NEAR. A box culled
         here has no pixel to draw, so the frames are the same as drawing it (and cost a third)."""
-        c = T_camera_world[:3, :3] @ (T_world_box[:3, :3] @ centre + T_world_box[:3, 3]) + T_camera_world[:3, 3]
+        c = (
+            T_camera_world[:3, :3] @ (T_world_box[:3, :3] @ centre + T_world_box[:3, 3])
+            + T_camera_world[:3, 3]
+        )
         radius = float(np.linalg.norm(size)) / 2.0
         return c[2] + radius >= NEAR and bool(np.all(self._frustum @ c >= -radius))
 
     def _draw(self, rgb, depth, T_camera_world, corners_world, texture, grey: float) -> None:
         """Warp one face into the image where it is nearer than the z-buffer."""
-        corners = corners_world @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]  # (4, 3) camera frame
+        corners = (
+            corners_world @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]
+        )  # (4, 3) camera frame
         a, b = corners[1] - corners[0], corners[3] - corners[0]
-        normal = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+        normal = np.array(
+            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        )
         # (normal points into the box: right x -up)
-        if np.any(corners[:, 2] < NEAR) or normal @ corners[0] <= 0.0:  # behind, or seen from the back
+        if (
+            np.any(corners[:, 2] < NEAR) or normal @ corners[0] <= 0.0
+        ):  # behind, or seen from the back
             return
         image = corners @ self.K.T
         image = image[:, :2] / image[:, 2:]
@@ -209,19 +272,30 @@ class Camera:
             return
         h_t, w_t = texture.shape[:2] if texture is not None else (2, 2)
         H = homography(image, np.array([[0, 0], [w_t, 0], [w_t, h_t], [0, h_t]], dtype=float))
-        H = H * np.sign(H[2] @ np.append(image[0], 1.0))  # w > 0 on the face (its corners are in front)
-        first, stop = row_spans(H, self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1]], (w_t, h_t))
+        H = H * np.sign(
+            H[2] @ np.append(image[0], 1.0)
+        )  # w > 0 on the face (its corners are in front)
+        first, stop = row_spans(H, self._u[lo[0] : hi[0]], self._v[lo[1] : hi[1]], (w_t, h_t))
         rows = np.flatnonzero(first < stop)
         if len(rows) == 0:
             return
-        left, top, bottom = first[rows].min(), rows[0], rows[-1] + 1  # the window shrunk to the spans
+        left, top, bottom = (
+            first[rows].min(),
+            rows[0],
+            rows[-1] + 1,
+        )  # the window shrunk to the spans
         lo, hi = lo + [left, top], lo + [stop[rows].max(), bottom]
         first, stop = first[top:bottom] - left, stop[top:bottom] - left
-        u, v = self._u[lo[0]:hi[0]], self._v[lo[1]:hi[1], None]  # row and column of pixel centres
-        visible = self._visible(normal @ corners[0], normal, u, v, first, stop, depth[lo[1]:hi[1], lo[0]:hi[0]])
-        image_window = rgb[lo[1]:hi[1], lo[0]:hi[0]]
+        u, v = (
+            self._u[lo[0] : hi[0]],
+            self._v[lo[1] : hi[1], None],
+        )  # row and column of pixel centres
+        visible = self._visible(
+            normal @ corners[0], normal, u, v, first, stop, depth[lo[1] : hi[1], lo[0] : hi[0]]
+        )
+        image_window = rgb[lo[1] : hi[1], lo[0] : hi[0]]
         if texture is None:  # cv2's masked copy: 30x numpy's copyto through a broadcast mask
-            paint = self._scratch.paint[:visible.shape[0], :visible.shape[1]]
+            paint = self._scratch.paint[: visible.shape[0], : visible.shape[1]]
             paint.fill(np.uint8(grey))
             cv2.copyTo(paint, visible.view(np.uint8), image_window)  # writes into the view
         else:
@@ -235,11 +309,13 @@ class Camera:
         _, _, _, z, visible, test = self._scratch.window(window.shape)
         p = self.params  # ray through (u, v) is ((u - cx)/fx, (v - cy)/fy, 1): depth by ray-plane
         np.add(normal[0] / p.fx * (u - p.cx), normal[1] / p.fy * (v - p.cy) + normal[2], out=z)
-        np.divide(float(offset), z, out=z)  # depth along the optical axis [m]; > 0 inside the face (w > 0 there)
+        np.divide(
+            float(offset), z, out=z
+        )  # depth along the optical axis [m]; > 0 inside the face (w > 0 there)
         if first.max() == 0 and stop.min() == window.shape[1]:  # the face covers its window
             np.less(z, window, out=visible)
         else:
-            columns = self._scratch.columns[:window.shape[1]]
+            columns = self._scratch.columns[: window.shape[1]]
             np.greater_equal(columns, first[:, None], out=visible)
             visible &= np.less(columns, stop[:, None], out=test)
             visible &= np.less(z, window, out=test)
@@ -249,7 +325,9 @@ class Camera:
     def _texel_coordinates(self, H, u, v) -> tuple[np.ndarray, np.ndarray]:
         """Texture coordinates tu, tv (h, w) [px] of the window's pixel centres u (w,), v (h, 1)."""
         tu, tv, w_h = self._scratch.window((len(v), len(u)))[:3]
-        np.add(H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h)  # homogeneous texture coordinates, separably
+        np.add(
+            H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h
+        )  # homogeneous texture coordinates, separably
         np.divide(np.add(H[0, 0] * u, H[0, 1] * v + H[0, 2], out=tu), w_h, out=tu)
         np.divide(np.add(H[1, 0] * u, H[1, 1] * v + H[1, 2], out=tv), w_h, out=tv)
         return tu, tv
@@ -257,20 +335,28 @@ class Camera:
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
         p, scratch = self.params, self._scratch
         pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
-        noise, range_noise = (self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank)
+        noise, range_noise = (
+            self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank
+        )
         # One intensity draw for the three channels, added in float32 as numpy's rgb + noise[..., None]
         # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
-        noisy = cv2.add(rgb, cv2.merge((noise, noise, noise), dst=scratch.noise3), dst=scratch.noisy,
-                        dtype=cv2.CV_32F)  # uint8 + float32 in float32, as numpy would
+        noisy = cv2.add(
+            rgb,
+            cv2.merge((noise, noise, noise), dst=scratch.noise3),
+            dst=scratch.noisy,
+            dtype=cv2.CV_32F,
+        )  # uint8 + float32 in float32, as numpy would
         # depth + noise where a face was, 0 (no return) elsewhere; float32 throughout
         d = np.zeros((p.height, p.width), dtype=np.float32)
         np.add(depth, range_noise, out=d, where=np.isfinite(depth, out=scratch.finite))
-        return RGBDImage(np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time)
+        return RGBDImage(
+            np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time
+        )
 
     def _shifted(self, tiled: np.ndarray, shift_v: int, shift_u: int) -> np.ndarray:
         """View (h, w) of a twice-tiled field equal to np.roll(field, (shift_v, shift_u), axis=(0, 1))."""
         h, w = self.params.height, self.params.width
-        return tiled[h - shift_v:2 * h - shift_v, w - shift_u:2 * w - shift_u]
+        return tiled[h - shift_v : 2 * h - shift_v, w - shift_u : 2 * w - shift_u]
 
 
 class _Scratch:
@@ -281,7 +367,9 @@ class _Scratch:
         self.background = np.empty((height, width, 3), dtype=np.uint8)
         self.background[:] = BACKGROUND
         self.paint = np.empty((height, width, 3), dtype=np.uint8)  # a face's plain colour
-        self.depth = np.empty((height, width), dtype=np.float32)  # z-buffer [m]; float32 as the frames' depth
+        self.depth = np.empty(
+            (height, width), dtype=np.float32
+        )  # z-buffer [m]; float32 as the frames' depth
         self.noisy = np.empty((height, width, 3), dtype=np.float32)
         self.noise3 = np.empty((height, width, 3), dtype=np.float32)
         self.finite = np.empty((height, width), dtype=bool)
@@ -293,4 +381,8 @@ class _Scratch:
     def window(self, shape: tuple[int, int]) -> tuple[np.ndarray, ...]:
         """tu, tv, w_h (float64), z (float32) and visible, test (bool) views of a window's shape (h, w)."""
         h, w = shape
-        return (*(a[:h, :w] for a in self._float), self._z[:h, :w], *(a[:h, :w] for a in self._bool))
+        return (
+            *(a[:h, :w] for a in self._float),
+            self._z[:h, :w],
+            *(a[:h, :w] for a in self._bool),
+        )

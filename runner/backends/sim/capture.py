@@ -17,13 +17,13 @@ import cv2
 import numpy as np
 from pydantic import ValidationError
 
-from runner.backends.sim.object_truth import box_corners, box_size
-from runner.backends.sim.sim_backend import SimBackend
 from runner.api import ShelfbotError
 from runner.api.config import ConfigError, ObjectConfig, Pose, read_yaml
 from runner.api.images import DEPTH_UNIT, depth_counts, depth_path_for, store_png
 from runner.api.planning import ik_solutions
 from runner.api.robot_model import Robot, rot_z
+from runner.backends.sim.object_truth import box_corners, box_size
+from runner.backends.sim.sim_backend import SimBackend
 
 SETTLE_TOLERANCE = 1e-6  # [rad] joint error at which the arm has reached the pre-grasp
 SETTLE_TIMEOUT = 10.0  # [s] of simulated time the arm may take to get there
@@ -43,7 +43,9 @@ class UnknownProductError(ShelfbotError):
     """No product file of that name in the library; lists the names there are."""
 
     def __init__(self, name: str, valid: list[str]) -> None:
-        super().__init__(f"no product {name!r} in the library; products: {', '.join(sorted(valid)) or '(none)'}")
+        super().__init__(
+            f"no product {name!r} in the library; products: {', '.join(sorted(valid)) or '(none)'}"
+        )
         self.name, self.valid = name, sorted(valid)
 
 
@@ -79,7 +81,11 @@ def product_file(library: Path, name: str) -> Path:
             data = read_yaml(path).data
         except ConfigError:  # a broken file is `shelfbot validate`'s to report, not a product
             continue
-        if isinstance(data, dict) and data.get("kind") == "object" and isinstance(data.get("name"), str):
+        if (
+            isinstance(data, dict)
+            and data.get("kind") == "object"
+            and isinstance(data.get("name"), str)
+        ):
             found.setdefault(data["name"], path)
     if name not in found:
         raise UnknownProductError(name, list(found))
@@ -100,11 +106,15 @@ def load_for_capture(path: Path) -> ObjectConfig:
         pregrasp = grasp.get("pregrasp", {})
         image = base / pregrasp.get("image", "")
         pregrasp["image"] = str(image)
-        pregrasp["depth"] = str(base / pregrasp["depth"]) if "depth" in pregrasp else str(depth_path_for(image))
+        pregrasp["depth"] = (
+            str(base / pregrasp["depth"]) if "depth" in pregrasp else str(depth_path_for(image))
+        )
     return ObjectConfig.model_validate(data)
 
 
-def resting_on_tray(cell, product: ObjectConfig, R_world_object: np.ndarray, xy: np.ndarray) -> np.ndarray:
+def resting_on_tray(
+    cell, product: ObjectConfig, R_world_object: np.ndarray, xy: np.ndarray
+) -> np.ndarray:
     """T_world_object (4, 4) with orientation R_world_object (3, 3), its lowest corner on the tray at xy (2,)."""
     T = np.eye(4)
     T[:3, :3] = R_world_object
@@ -121,7 +131,9 @@ def _tray(cell):
     return trays[0]
 
 
-def tray_poses(cell, product: ObjectConfig, count: int = 5, R_world_object: np.ndarray | None = None) -> list[np.ndarray]:
+def tray_poses(
+    cell, product: ObjectConfig, count: int = 5, R_world_object: np.ndarray | None = None
+) -> list[np.ndarray]:
     """Candidate T_world_object (4, 4) on the cell's tray, nearest first: front face towards the robot,
     or in orientation R_world_object (3, 3) resting on its lowest face.
 
@@ -134,9 +146,15 @@ def tray_poses(cell, product: ObjectConfig, count: int = 5, R_world_object: np.n
     to_base = np.linalg.solve(T_world_top, np.append(cell.robot.base.matrix()[:3, 3], 1.0))[:2]
     axis = int(np.argmax(np.abs(to_base)))
     facing_robot = rot_z(float(np.arctan2(to_base[1], to_base[0])))
-    R = (T_world_top @ facing_robot)[:3, :3] if R_world_object is None else np.asarray(R_world_object, float)
+    R = (
+        (T_world_top @ facing_robot)[:3, :3]
+        if R_world_object is None
+        else np.asarray(R_world_object, float)
+    )
     R_top_object = T_world_top[:3, :3].T @ R
-    half = float(np.abs(R_top_object[axis]) @ box_size(product.geometry)) / 2  # extent along the tray axis
+    half = (
+        float(np.abs(R_top_object[axis]) @ box_size(product.geometry)) / 2
+    )  # extent along the tray axis
     room = max(tray.size[axis] / 2 - half - TRAY_MARGIN, 0.0)
     poses = []
     for offset in np.linspace(room, -room, count) * np.sign(to_base[axis]):
@@ -146,12 +164,17 @@ def tray_poses(cell, product: ObjectConfig, count: int = 5, R_world_object: np.n
     return poses
 
 
-def pregrasp_configuration(robot: Robot, cell, grasp, T_world_object: np.ndarray,
-                           rng: np.random.Generator) -> np.ndarray | None:
+def pregrasp_configuration(
+    robot: Robot, cell, grasp, T_world_object: np.ndarray, rng: np.random.Generator
+) -> np.ndarray | None:
     """Arm angles (n,) [rad] putting the grasp frame at the grasp's pre-grasp, or None when out of reach."""
-    T_base_pregrasp = np.linalg.solve(cell.robot.base.matrix(), T_world_object @ grasp.pregrasp.pose.matrix())
+    T_base_pregrasp = np.linalg.solve(
+        cell.robot.base.matrix(), T_world_object @ grasp.pregrasp.pose.matrix()
+    )
     template = robot.full_q(np.asarray(cell.robot.home))
-    solutions = ik_solutions(robot, cell.robot.grasp_frame, T_base_pregrasp, template, robot.index.arm, rng)
+    solutions = ik_solutions(
+        robot, cell.robot.grasp_frame, T_base_pregrasp, template, robot.index.arm, rng
+    )
     return solutions[0][robot.index.arm] if solutions else None
 
 
@@ -159,11 +182,16 @@ def reach(backend: SimBackend, q: np.ndarray) -> None:
     """Stream q (n,) [rad] and let the arm settle on it."""
     backend.command_joint_positions(q)
     deadline = backend.time() + SETTLE_TIMEOUT
-    while backend.time() < deadline and np.max(np.abs(backend.joint_state().position - q)) > SETTLE_TOLERANCE:
+    while (
+        backend.time() < deadline
+        and np.max(np.abs(backend.joint_state().position - q)) > SETTLE_TOLERANCE
+    ):
         backend.advance(0.1)
 
 
-def averaged_frame(backend: SimBackend, frames: int, period: float) -> tuple[np.ndarray, np.ndarray]:
+def averaged_frame(
+    backend: SimBackend, frames: int, period: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Mean RGB uint8 (h, w, 3) and mean depth [m] (h, w) of `frames` consecutive frames."""
     rgb, depth, seen = None, None, None
     for _ in range(frames):
@@ -171,9 +199,15 @@ def averaged_frame(backend: SimBackend, frames: int, period: float) -> tuple[np.
         image = backend.rgbd()
         valid = image.depth > 0
         rgb = image.rgb.astype(float) if rgb is None else rgb + image.rgb
-        depth = np.where(valid, image.depth, 0.0) if depth is None else depth + np.where(valid, image.depth, 0.0)
+        depth = (
+            np.where(valid, image.depth, 0.0)
+            if depth is None
+            else depth + np.where(valid, image.depth, 0.0)
+        )
         seen = valid.astype(int) if seen is None else seen + valid
-    mean_depth = np.where(seen == frames, depth / np.maximum(seen, 1), 0.0)  # edge pixels: no return
+    mean_depth = np.where(
+        seen == frames, depth / np.maximum(seen, 1), 0.0
+    )  # edge pixels: no return
     return np.clip(np.round(rgb / frames), 0, 255).astype(np.uint8), mean_depth
 
 
@@ -186,8 +220,15 @@ def denoised_depth(depth: np.ndarray) -> np.ndarray:
     return cv2.medianBlur(depth_counts(depth), 5).astype(np.float32) * DEPTH_UNIT
 
 
-def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.random.Generator,
-                 seed: int = 0, poses: list[np.ndarray] | None = None) -> CapturedView:
+def capture_view(
+    robot: Robot,
+    cell,
+    product: ObjectConfig,
+    grasp,
+    rng: np.random.Generator,
+    seed: int = 0,
+    poses: list[np.ndarray] | None = None,
+) -> CapturedView:
     """Bring the arm to the grasp's pre-grasp by IK, put the product on the tray, render, write the files.
 
     poses: candidate T_world_object (4, 4) of the product, the first reachable one used (default:
@@ -199,17 +240,24 @@ def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.rando
         if q is not None:
             break
     else:
-        raise CaptureError(product.name, grasp.name, "the pre-grasp pose is out of the arm's reach "
-                           "everywhere on the tray")
+        raise CaptureError(
+            product.name,
+            grasp.name,
+            "the pre-grasp pose is out of the arm's reach everywhere on the tray",
+        )
     backend = SimBackend.from_cell(cell, seed=seed)
     reach(backend, q)
     backend.add_product(product.name, product, T_world_object)
     rgb, depth = averaged_frame(backend, FRAMES, 1.0 / cell.camera.rate)
     if backend.events():  # checked before writing: a disturbed view must not replace a good one
-        raise CaptureError(product.name, grasp.name, f"the scene changed while capturing: {backend.events()}")
+        raise CaptureError(
+            product.name, grasp.name, f"the scene changed while capturing: {backend.events()}"
+        )
     image, depth_file = Path(grasp.pregrasp.image), Path(grasp.pregrasp.depth)
-    pixels = {image: cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR),
-              depth_file: depth_counts(denoised_depth(depth))}
+    pixels = {
+        image: cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR),
+        depth_file: depth_counts(denoised_depth(depth)),
+    }
     try:
         written = tuple(path for path, values in pixels.items() if store_png(path, values))
     except OSError as exc:
@@ -219,8 +267,13 @@ def capture_view(robot: Robot, cell, product: ObjectConfig, grasp, rng: np.rando
     return CapturedView(grasp.name, image, depth_file, T_world_camera, q, written)
 
 
-def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.ndarray | None = None,
-                    grasps: list[str] | None = None) -> list[CapturedView]:
+def capture_product(
+    cell,
+    product_yaml: Path,
+    seed: int = 0,
+    T_world_object: np.ndarray | None = None,
+    grasps: list[str] | None = None,
+) -> list[CapturedView]:
     """Render and write the reference views of the grasps of the product in `product_yaml`.
 
     cell: a validated runner.config.cell.CellConfig. T_world_object (4, 4): the product lying there
@@ -232,12 +285,18 @@ def capture_product(cell, product_yaml: Path, seed: int = 0, T_world_object: np.
     chosen = [g for g in product.grasps if grasps is None or g.name in grasps]
     unknown = sorted(set(grasps or []) - {g.name for g in product.grasps})
     if unknown:
-        raise CaptureError(product.name, unknown[0], f"no such grasp; grasps: {', '.join(g.name for g in product.grasps)}")
+        raise CaptureError(
+            product.name,
+            unknown[0],
+            f"no such grasp; grasps: {', '.join(g.name for g in product.grasps)}",
+        )
     poses = None
     if T_world_object is not None:
         T = np.asarray(T_world_object, float)
         on_tray = tray_poses(cell, product, R_world_object=T[:3, :3])
-        poses = on_tray if np.allclose(T[:3, 3], 0.0) else [T, *on_tray]  # an orientation only: on the tray
+        poses = (
+            on_tray if np.allclose(T[:3, 3], 0.0) else [T, *on_tray]
+        )  # an orientation only: on the tray
     robot = Robot.from_cell(cell)
     rng = np.random.default_rng(seed)
     return [capture_view(robot, cell, product, g, rng, seed, poses) for g in chosen]
@@ -253,7 +312,9 @@ def job_pick_pose(task_yaml: Path, job_name: str) -> np.ndarray:
             try:
                 return Pose.model_validate(job.get("pick")).matrix()
             except ValidationError as exc:
-                raise ShelfbotError(f"{task_yaml}: job {job_name!r} field pick: {exc.errors()[0]['msg']}") from None
+                raise ShelfbotError(
+                    f"{task_yaml}: job {job_name!r} field pick: {exc.errors()[0]['msg']}"
+                ) from None
     raise UnknownJobError(job_name, [j.get("name") for j in jobs if isinstance(j, dict)])
 
 

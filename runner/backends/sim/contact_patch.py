@@ -18,7 +18,9 @@ from scipy.integrate import quad
 
 from runner.backends.sim.exceptions import SimParameterError
 
-F_REF_STIFFNESS = 5.0  # [N] grasp force at which a cell's sigma0 [N m/rad] is matched, see PadParams.from_config
+F_REF_STIFFNESS = (
+    5.0  # [N] grasp force at which a cell's sigma0 [N m/rad] is matched, see PadParams.from_config
+)
 
 
 @dataclass(frozen=True)
@@ -44,11 +46,12 @@ class PadParams:
             if not getattr(self, name) > 0:
                 raise SimParameterError(f"pad {name} must be > 0", getattr(self, name))
         if self.micro_damping < 0 or self.rings < 2:
-            raise SimParameterError("pad micro_damping must be >= 0 and rings >= 2",
-                                    (self.micro_damping, self.rings))
+            raise SimParameterError(
+                "pad micro_damping must be >= 0 and rings >= 2", (self.micro_damping, self.rings)
+            )
 
     @staticmethod
-    def from_config(pad) -> "PadParams":
+    def from_config(pad) -> PadParams:
         """From a cell's `pad:` block (runner.config.cell.PadConfig).
 
         The cell gives a rotational stiffness sigma0 [N m/rad] (table 3.1); the plant's
@@ -57,7 +60,9 @@ class PadParams:
         """
         rho = pad.delta * F_REF_STIFFNESS**pad.gamma
         kappa = pad.sigma0 / (math.pi * rho**4 / 2.0)
-        return PadParams(delta=pad.delta, gamma=pad.gamma, k=pad.k, radius=pad.radius, shear_stiffness=kappa)
+        return PadParams(
+            delta=pad.delta, gamma=pad.gamma, k=pad.k, radius=pad.radius, shear_stiffness=kappa
+        )
 
 
 def contact_radius(f_n: float, delta: float, gamma: float) -> float:
@@ -131,4 +136,6 @@ def unit_patch(k: float, rings: int) -> UnitPatch:
         areas.append(np.full(n, math.pi * (hi * hi - lo * lo) / n))
         loads.append(np.full(n, 2.0 * math.pi * m1 / n))
     load = np.concatenate(loads)
-    return UnitPatch(np.concatenate(xs), np.concatenate(ys), np.concatenate(areas), load / load.sum())
+    return UnitPatch(
+        np.concatenate(xs), np.concatenate(ys), np.concatenate(areas), load / load.sum()
+    )

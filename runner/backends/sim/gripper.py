@@ -13,7 +13,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from runner.backends.sim.contact_patch import PadParams, force_from_penetration, penetration_from_force
+from runner.backends.sim.contact_patch import (
+    PadParams,
+    force_from_penetration,
+    penetration_from_force,
+)
 from runner.backends.sim.exceptions import SimParameterError
 
 
@@ -33,20 +37,31 @@ class GripperParams:
     reference_cutoff: float = 50.0
 
     def __post_init__(self) -> None:
-        for name in ("command_rate", "max_speed", "time_constant", "max_force", "max_width", "force_gain"):
+        for name in (
+            "command_rate",
+            "max_speed",
+            "time_constant",
+            "max_force",
+            "max_width",
+            "force_gain",
+        ):
             if not getattr(self, name) > 0:
                 raise SimParameterError(f"gripper {name} must be > 0", getattr(self, name))
 
     @staticmethod
-    def from_config(gripper) -> "GripperParams":
+    def from_config(gripper) -> GripperParams:
         """From a cell's `gripper:` block (runner.config.cell.GripperConfig).
 
         The config's max_force is the largest force commanded; the stall force of the
         hardware is twice that (FACTS: 10 N in use, 20 N hard stop).
         """
-        return GripperParams(command_rate=gripper.command_rate, dead_band=gripper.dead_band,
-                             max_force=2.0 * gripper.max_force, max_width=gripper.max_width,
-                             force_gain=gripper.force_gain)
+        return GripperParams(
+            command_rate=gripper.command_rate,
+            dead_band=gripper.dead_band,
+            max_force=2.0 * gripper.max_force,
+            max_width=gripper.max_width,
+            force_gain=gripper.force_gain,
+        )
 
 
 def dead_band(v: float, band: float) -> float:
@@ -80,10 +95,14 @@ class Gripper:
         """Advance dt [s]; thickness [m] of the object between the pads, None when empty."""
         if self.tick_due(dt):
             p = self.params
-            self._active = max(-p.max_speed, min(p.max_speed, dead_band(self._pending, p.dead_band)))
+            self._active = max(
+                -p.max_speed, min(p.max_speed, dead_band(self._pending, p.dead_band))
+            )
             self._to_tick += 1.0 / p.command_rate
         self._to_tick -= dt
-        self.velocity += (self._active - self.velocity) * -math.expm1(-dt / self.params.time_constant)
+        self.velocity += (self._active - self.velocity) * -math.expm1(
+            -dt / self.params.time_constant
+        )
         self.width = min(max(self.width + self.velocity * dt, 0.0), self.params.max_width)
         self.f_n = self._contact(thickness)
 

@@ -15,7 +15,9 @@ import numpy as np
 import pinocchio as pin
 
 CONTACT_MARGIN = 0.002  # shapes this close to a box [m] still count as touching it (a push goes on)
-REACH = 0.35  # the hand's shapes lie within this of the grasp frame [m]: farther products are skipped
+REACH = (
+    0.35  # the hand's shapes lie within this of the grasp frame [m]: farther products are skipped
+)
 
 
 class HandContact(NamedTuple):
@@ -49,15 +51,18 @@ class HandGeometry:
     """Collision primitives of the hand links of an Arm's URDF (runner.backends.sim.arm.Arm):
     `hand_links` and, of them, the fingertip pads `pad_links` (runner.api.RobotSpec)."""
 
-    def __init__(self, model: pin.Model, urdf: Path, hand_links: tuple[str, ...],
-                 pad_links: tuple[str, ...]) -> None:
+    def __init__(
+        self, model: pin.Model, urdf: Path, hand_links: tuple[str, ...], pad_links: tuple[str, ...]
+    ) -> None:
         self.model = model
         full = pin.buildGeomFromUrdf(model, str(urdf), pin.COLLISION)
         self.geom = pin.GeometryModel()
         for obj in full.geometryObjects:
             if _link(model, obj) in hand_links:
                 self.geom.addGeometryObject(obj)
-        self.pads = frozenset(o.name for o in self.geom.geometryObjects if _link(model, o) in pad_links)
+        self.pads = frozenset(
+            o.name for o in self.geom.geometryObjects if _link(model, o) in pad_links
+        )
         self.data = model.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self.radii = np.array([bounding_radius(o.geometry) for o in self.geom.geometryObjects])
@@ -65,13 +70,19 @@ class HandGeometry:
         self._request.enable_contact = True
         self._request.security_margin = CONTACT_MARGIN
 
-    def place(self, q_full: np.ndarray, T_world_base: np.ndarray) -> list[tuple[str, object, np.ndarray]]:
+    def place(
+        self, q_full: np.ndarray, T_world_base: np.ndarray
+    ) -> list[tuple[str, object, np.ndarray]]:
         """(name, coal shape, T_world_shape (4, 4)) of every hand shape at the full configuration q_full."""
         pin.updateGeometryPlacements(self.model, self.data, self.geom, self.geom_data, q_full)
-        return [(obj.name, obj.geometry, T_world_base @ placement.homogeneous)
-                for obj, placement in zip(self.geom.geometryObjects, self.geom_data.oMg)]
+        return [
+            (obj.name, obj.geometry, T_world_base @ placement.homogeneous)
+            for obj, placement in zip(self.geom.geometryObjects, self.geom_data.oMg)
+        ]
 
-    def contacts(self, shapes: list, size: np.ndarray, T_world_box: np.ndarray) -> list[HandContact]:
+    def contacts(
+        self, shapes: list, size: np.ndarray, T_world_box: np.ndarray
+    ) -> list[HandContact]:
         """Contacts of the placed hand `shapes` (from place()) with a box of full extents `size` [m]
         centred at T_world_box (4, 4)."""
         box, tf_box = coal.Box(*np.asarray(size, float)), _transform(T_world_box)
@@ -83,6 +94,13 @@ class HandGeometry:
             result = coal.CollisionResult()
             if coal.collide(shape, _transform(T), box, tf_box, self._request, result):
                 c = result.getContact(0)
-                found.append(HandContact(np.array(c.pos), np.array(c.normal), float(c.penetration_depth),
-                                         name, name in self.pads))
+                found.append(
+                    HandContact(
+                        np.array(c.pos),
+                        np.array(c.normal),
+                        float(c.penetration_depth),
+                        name,
+                        name in self.pads,
+                    )
+                )
         return found

@@ -43,7 +43,9 @@ class FrameMotion(NamedTuple):
 
 def static_frame(R_world_grasp: np.ndarray) -> FrameMotion:
     """A grasp frame held still with orientation R_world_grasp."""
-    return FrameMotion(np.asarray(R_world_grasp, dtype=float), np.zeros(3), np.zeros(3), np.zeros(3))
+    return FrameMotion(
+        np.asarray(R_world_grasp, dtype=float), np.zeros(3), np.zeros(3), np.zeros(3)
+    )
 
 
 class InHandPose(NamedTuple):
@@ -78,8 +80,13 @@ def _cross(a: tuple, b: tuple) -> tuple[float, float, float]:
 class InHandObject:
     """The object held between the pads; `step(motion)` advances it by `dt` [s]."""
 
-    def __init__(self, truth: ObjectTruth, pad: PadParams, dt: float,
-                 gravity: tuple[float, float, float] = GRAVITY_WORLD) -> None:
+    def __init__(
+        self,
+        truth: ObjectTruth,
+        pad: PadParams,
+        dt: float,
+        gravity: tuple[float, float, float] = GRAVITY_WORLD,
+    ) -> None:
         if not dt > 0:
             raise SimParameterError("in-hand step dt must be > 0", dt)
         self.truth, self.dt, self.gravity = truth, dt, np.asarray(gravity, dtype=float)
@@ -88,7 +95,11 @@ class InHandObject:
         self.theta = 0.0  # [rad]
         self.u = [0.0, 0.0, 0.0]  # CoM velocity [m/s] (2) and omega [rad/s]
         self._v_O = (0.0, 0.0)  # slip velocity at the pad centre at the end of the last step [m/s]
-        self._friction = (0.0, 0.0, 0.0)  # total pad friction on the object at that time [N, N, N m]
+        self._friction = (
+            0.0,
+            0.0,
+            0.0,
+        )  # total pad friction on the object at that time [N, N, N m]
         self.time = 0.0
         self.drop: DropEvent | None = None
         self._load = (0.0, 0.0, 0.0)  # last specific load (s_x, s_y in-plane, s_z axial) [m/s^2]
@@ -126,8 +137,11 @@ class InHandObject:
         if motion is not self._motion:
             g_rel = motion.R_world_grasp.T @ (self.gravity - motion.a_world)
             self._motion = motion
-            self._motion_floats = (tuple(g_rel.tolist()), tuple(np.asarray(motion.omega, float).tolist()),
-                                   tuple(np.asarray(motion.alpha, float).tolist()))
+            self._motion_floats = (
+                tuple(g_rel.tolist()),
+                tuple(np.asarray(motion.omega, float).tolist()),
+                tuple(np.asarray(motion.alpha, float).tolist()),
+            )
         g_rel, w, al = self._motion_floats
         c3 = (self.c[0], self.c[1], 0.0)
         euler = _cross(al, c3)
@@ -174,8 +188,11 @@ class InHandObject:
         self.field.commit(self._v_O, w_new)
         # The pads' total friction at the step's end, f_j' = f0_j - D_j v_j' summed (about the pad
         # centre): the sums are at hand, so the sensors need no pass over the elements.
-        self._friction = (f0x - s0 * vox + w_new * sy, f0y - s0 * voy - w_new * sx,
-                          t0 + vox * sy - voy * sx - w_new * s2)
+        self._friction = (
+            f0x - s0 * vox + w_new * sy,
+            f0y - s0 * voy - w_new * sx,
+            t0 + vox * sy - voy * sx - w_new * s2,
+        )
         self.u = [vx_new, vy_new, w_new]
         self.c = [cx + dt * vx_new, cy + dt * vy_new]
         self.theta += dt * w_new
@@ -184,7 +201,9 @@ class InHandObject:
         """Grasp point and rotation relative to the fingers."""
         ct, st = math.cos(self.theta), math.sin(self.theta)
         rx, ry = self.truth.com
-        return InHandPose(self.c[0] - (ct * rx - st * ry), self.c[1] - (st * rx + ct * ry), self.theta)
+        return InHandPose(
+            self.c[0] - (ct * rx - st * ry), self.c[1] - (st * rx + ct * ry), self.theta
+        )
 
     def twist(self) -> InHandTwist:
         """Slip velocity of the object at the pad centre and its rotation rate."""

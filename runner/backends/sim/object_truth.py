@@ -62,11 +62,21 @@ def truth_from_config(obj, T_object_grasp: np.ndarray) -> ObjectTruth:
     com_g = R.T @ (np.asarray(obj.sim.com) - t)
     corners_g = (box_corners(size) - t) @ R  # (8, 3) in the grasp frame
     m = obj.sim.mass
-    inertia_obj = m / 12.0 * np.diag([size[1] ** 2 + size[2] ** 2, size[0] ** 2 + size[2] ** 2,
-                                      size[0] ** 2 + size[1] ** 2])
+    inertia_obj = (
+        m
+        / 12.0
+        * np.diag(
+            [size[1] ** 2 + size[2] ** 2, size[0] ** 2 + size[2] ** 2, size[0] ** 2 + size[1] ** 2]
+        )
+    )
     z = R[:, 2]
-    return ObjectTruth(mass=m, inertia=float(z @ inertia_obj @ z), com=(float(com_g[0]), float(com_g[1])),
-                       mu=obj.sim.mu, beta_A=obj.sim.beta_A,
-                       face_min=tuple(corners_g[:, :2].min(0).tolist()),
-                       face_max=tuple(corners_g[:, :2].max(0).tolist()),
-                       thickness=float(np.ptp(corners_g[:, 2])))
+    return ObjectTruth(
+        mass=m,
+        inertia=float(z @ inertia_obj @ z),
+        com=(float(com_g[0]), float(com_g[1])),
+        mu=obj.sim.mu,
+        beta_A=obj.sim.beta_A,
+        face_min=tuple(corners_g[:, :2].min(0).tolist()),
+        face_max=tuple(corners_g[:, :2].max(0).tolist()),
+        thickness=float(np.ptp(corners_g[:, 2])),
+    )

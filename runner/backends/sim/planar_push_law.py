@@ -72,8 +72,13 @@ def _cosine(a: np.ndarray, b: np.ndarray) -> float:
     return float(a @ b) / float(np.linalg.norm(a) * np.linalg.norm(b))
 
 
-def pushed_twist(r: np.ndarray, normal: np.ndarray, d_pusher: np.ndarray, c: float,
-                 mu_contact: float = HAND_FRICTION) -> PlanarTwist:
+def pushed_twist(
+    r: np.ndarray,
+    normal: np.ndarray,
+    d_pusher: np.ndarray,
+    c: float,
+    mu_contact: float = HAND_FRICTION,
+) -> PlanarTwist:
     """Slider displacement for a pusher displacement d_pusher (2,) [m] at contact r (2,), normal (2,)
     into the slider: sticking inside the motion cone, else sliding along the cone edge nearest to it."""
     n = np.asarray(normal, float) / np.linalg.norm(normal)
@@ -92,8 +97,14 @@ def push_force(mass: float, mu_board: float = BOARD_FRICTION) -> float:
     return mu_board * mass * GRAVITY
 
 
-def tips(force: float, height: float, lever: float, reach: float, mass: float,
-         mu_contact: float = HAND_FRICTION) -> bool:
+def tips(
+    force: float,
+    height: float,
+    lever: float,
+    reach: float,
+    mass: float,
+    mu_contact: float = HAND_FRICTION,
+) -> bool:
     """True when a push of `force` [N] at `height` [m] above the board tips the product over its leading
     bottom edge: force (height - μ_c reach) > m g lever, with lever [m] the CoM's horizontal distance to
     that edge and reach [m] the contact's (the pusher's friction holds the face down as it would rise)."""

@@ -6,8 +6,8 @@ Registered as `sim = "runner.backends.sim.plugin:sim_backend"` in the entry-poin
 
 from __future__ import annotations
 
-from runner.backends.sim.sim_backend import SimBackend
 from runner.api.scene import stage_stock
+from runner.backends.sim.sim_backend import SimBackend
 
 
 def sim_backend(cell, seed: int = 0) -> SimBackend:

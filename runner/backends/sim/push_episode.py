@@ -19,15 +19,26 @@ from typing import NamedTuple
 import numpy as np
 
 from runner.backends.sim.object_truth import box_size
+from runner.backends.sim.planar_push_law import (
+    BOARD_FRICTION,
+    HAND_FRICTION,
+    limit_surface_length,
+    push_force,
+    pushed_twist,
+    rotation_about_z,
+    tips,
+)
 from runner.backends.sim.settling import rocked
-from runner.backends.sim.planar_push_law import BOARD_FRICTION, HAND_FRICTION, limit_surface_length, push_force, \
-    pushed_twist, rotation_about_z, tips
 
-VERTICAL_PUSH = 0.7  # contact normals with a horizontal part under this [-] press down on the board only
+VERTICAL_PUSH = (
+    0.7  # contact normals with a horizontal part under this [-] press down on the board only
+)
 # The most a product moves per scene tick [m] (0.2 m/s at 100 Hz, twice the arm's Cartesian moves): a
 # deeper overlap is geometry changing under the hand, resolved over several ticks, not in one jump.
 MAX_STEP = 0.002
-BLOCK_BISECTIONS = 10  # halvings of a blocked step: the product stops within 2^-10 of it at the obstacle
+BLOCK_BISECTIONS = (
+    10  # halvings of a blocked step: the product stops within 2^-10 of it at the obstacle
+)
 
 
 class PushStep(NamedTuple):
@@ -53,8 +64,13 @@ def footprint(product, T_world_object: np.ndarray) -> tuple[float, float]:
     return float(a), float(b)
 
 
-def moved_pose(T_world_object: np.ndarray, com: np.ndarray, translation: np.ndarray, yaw: float,
-               fraction: float = 1.0) -> np.ndarray:
+def moved_pose(
+    T_world_object: np.ndarray,
+    com: np.ndarray,
+    translation: np.ndarray,
+    yaw: float,
+    fraction: float = 1.0,
+) -> np.ndarray:
     """T_world_object (4, 4) after `fraction` of a planar motion: yaw [rad] about the vertical through the
     CoM com (3,), then the CoM translated by translation (2,) [m]."""
     R = rotation_about_z(fraction * yaw)
@@ -89,7 +105,9 @@ def contact_friction(product, contacts: list) -> float:
     return float(product.config.sim.mu) if deepest.on_pad else HAND_FRICTION
 
 
-def push_step(scene, product, contacts: list, board_top: float, mu_board: float = BOARD_FRICTION) -> PushStep:
+def push_step(
+    scene, product, contacts: list, board_top: float, mu_board: float = BOARD_FRICTION
+) -> PushStep:
     """Move a resting `product` (runner.backends.sim.scene.Product) as the pressing hand contacts push it."""
     found = pusher(contacts)
     if found is None:
@@ -100,11 +118,18 @@ def push_step(scene, product, contacts: list, board_top: float, mu_board: float 
     force = push_force(product.config.sim.mass, mu_board)
     bottom = product.corners_world()
     bottom = bottom[bottom[:, 2] <= bottom[:, 2].min() + 1e-3]
-    lever, reach = float(np.max((bottom[:, :2] - com[:2]) @ n)), float(np.max((bottom[:, :2] - point[:2]) @ n))
+    lever, reach = (
+        float(np.max((bottom[:, :2] - com[:2]) @ n)),
+        float(np.max((bottom[:, :2] - point[:2]) @ n)),
+    )
     height = float(point[2]) - board_top
     if tips(force, height, lever, reach, product.config.sim.mass, mu_hand):
-        return tilt_step(product, bottom, n, float(np.linalg.norm(d_pusher)) / max(height, 1e-3), force)
-    twist = pushed_twist(point[:2] - com[:2], n, d_pusher, limit_surface_length(footprint(product, T)), mu_hand)
+        return tilt_step(
+            product, bottom, n, float(np.linalg.norm(d_pusher)) / max(height, 1e-3), force
+        )
+    twist = pushed_twist(
+        point[:2] - com[:2], n, d_pusher, limit_surface_length(footprint(product, T)), mu_hand
+    )
     fraction, blocked = free_fraction(scene, product, com, twist)
     product.T_world_object = moved_pose(T, com, twist.translation, twist.rotation, fraction)
     moved = np.append(fraction * twist.translation, 0.0)
@@ -127,7 +152,9 @@ def tilt_step(product, bottom: np.ndarray, n: np.ndarray, angle: float, force: f
 def free_fraction(scene, product, com: np.ndarray, twist) -> tuple[float, str | None]:
     """Largest fraction of the motion the product makes before its box meets an obstacle, and that obstacle."""
     T, ignore = product.T_world_object, {scene.resting_on(product)[0]}
-    blocked = scene.obstacle_at(product, moved_pose(T, com, twist.translation, twist.rotation), ignore)
+    blocked = scene.obstacle_at(
+        product, moved_pose(T, com, twist.translation, twist.rotation), ignore
+    )
     if blocked is None:
         return 1.0, None
     lo, hi = 0.0, 1.0
@@ -162,6 +189,13 @@ class PushEpisode:
     def summary(self, T_end: np.ndarray) -> dict:
         """The event data: how far [m] and along which world direction the product's origin moved."""
         d = T_end[:3, 3] - self.T_start[:3, 3]
-        return {"product": self.product, "moved": float(np.hypot(d[0], d[1])), "dx": float(d[0]),
-                "dy": float(d[1]), "yaw": self.yaw, "force": self.force, "blocked_by": self.blocked_by,
-                "tipped": self.tipped}
+        return {
+            "product": self.product,
+            "moved": float(np.hypot(d[0], d[1])),
+            "dx": float(d[0]),
+            "dy": float(d[1]),
+            "yaw": self.yaw,
+            "force": self.force,
+            "blocked_by": self.blocked_by,
+            "tipped": self.tipped,
+        }

@@ -22,8 +22,9 @@ class SimRubRig:
     backend: a runner.backends.sim.sim_backend.SimBackend; T_object_grasp (4, 4).
     """
 
-    def __init__(self, backend, product, T_object_grasp: np.ndarray, tau: float = 2e-3,
-                 k_p: float = 50.0) -> None:
+    def __init__(
+        self, backend, product, T_object_grasp: np.ndarray, tau: float = 2e-3, k_p: float = 50.0
+    ) -> None:
         self.backend, self.product = backend, product
         self.T_object_grasp = np.asarray(T_object_grasp, float)
         self.tau, self.k_p = tau, k_p
@@ -37,7 +38,10 @@ class SimRubRig:
     def _com_world(self) -> np.ndarray:
         sim = self.backend.sim
         T_world_grasp = sim.arm.T_world_frame(sim.arm.params.spec.grasp_frame)
-        return T_world_grasp[:3, :3] @ np.array([sim.object.c[0], sim.object.c[1], 0.0]) + T_world_grasp[:3, 3]
+        return (
+            T_world_grasp[:3, :3] @ np.array([sim.object.c[0], sim.object.c[1], 0.0])
+            + T_world_grasp[:3, 3]
+        )
 
     def hold(self) -> None:
         """Set the vise's wrench (f_x, f_y [N], tau_z [N m]) at the CoM, in the grasp frame, for the next step."""
@@ -49,7 +53,9 @@ class SimRubRig:
         drift_g = R_world_grasp.T @ (self._com_world() - self._p0)
         v_frame_g = R_world_grasp.T @ self._frame_velocity()
         m, inertia = obj.truth.mass, obj.truth.inertia
-        u_target = -v_frame_g[:2] - self.k_p * drift_g[:2]  # in-hand CoM velocity that keeps it still
+        u_target = (
+            -v_frame_g[:2] - self.k_p * drift_g[:2]
+        )  # in-hand CoM velocity that keeps it still
         load = obj.specific_load(sim.motion)
         pads = obj.pad_wrenches().sum(0)  # (f_x, f_y, tau about the pad centre)
         cx, cy = obj.c

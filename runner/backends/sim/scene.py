@@ -16,9 +16,8 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-import numpy as np
-
 import coal
+import numpy as np
 
 from runner.backends.sim.in_hand_object import InHandPose
 from runner.backends.sim.object_truth import box_corners, box_size
@@ -73,8 +72,13 @@ def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
     """False when p_world [m] lies beyond the sphere around the product's box grown by margin [m]
     (then it is outside the box, and graspable() need not transform into the product frame)."""
     size = box_size(product.config.geometry)
-    centre = product.T_world_object[:3, :3] @ np.array([0.0, 0.0, size[2] / 2.0]) + product.T_world_object[:3, 3]
-    return float(np.linalg.norm(p_world - centre)) <= float(np.linalg.norm(size)) / 2.0 + margin * math.sqrt(3.0)
+    centre = (
+        product.T_world_object[:3, :3] @ np.array([0.0, 0.0, size[2] / 2.0])
+        + product.T_world_object[:3, 3]
+    )
+    return float(np.linalg.norm(p_world - centre)) <= float(
+        np.linalg.norm(size)
+    ) / 2.0 + margin * math.sqrt(3.0)
 
 
 def _transform(T: np.ndarray) -> coal.Transform3s:
@@ -91,13 +95,19 @@ def _rz(theta: float) -> np.ndarray:
 class Scene:
     """Products among the cell's fixtures (runner.config.cell.CellConfig.fixtures)."""
 
-    def __init__(self, fixtures: list, products: list[Product], facing_tolerance: float = 0.02) -> None:
+    def __init__(
+        self, fixtures: list, products: list[Product], facing_tolerance: float = 0.02
+    ) -> None:
         self.fixtures = fixtures
         self.boxes = [box for f in fixtures for box in f.collision_boxes()]
         # The boxes stand still: their inverse rotations and origins, stacked for support_under.
-        self._R_box_world = np.array([b.T_world_box[:3, :3].T for b in self.boxes]).reshape(-1, 3, 3)
+        self._R_box_world = np.array([b.T_world_box[:3, :3].T for b in self.boxes]).reshape(
+            -1, 3, 3
+        )
         self._p_world_box = np.array([b.T_world_box[:3, 3] for b in self.boxes]).reshape(-1, 3)
-        self._half_xy = np.array([np.asarray(b.size[:2], float) / 2.0 for b in self.boxes]).reshape(-1, 2)
+        self._half_xy = np.array([np.asarray(b.size[:2], float) / 2.0 for b in self.boxes]).reshape(
+            -1, 2
+        )
         self._tops = np.array([b.T_world_box[2, 3] + b.size[2] / 2.0 for b in self.boxes])
         self.products = {p.name: p for p in products}
         self.facing_tolerance = facing_tolerance
@@ -110,8 +120,12 @@ class Scene:
             return best
         offset = np.zeros((len(self.boxes), 3))  # the point at each box's height, from its origin
         offset[:, :2] = np.asarray(xy[:2], float) - self._p_world_box[:, :2]
-        local = np.einsum("bij,bj->bi", self._R_box_world, offset)[:, :2]  # (B, 2) in each box frame
-        inside = np.all(np.abs(local) <= self._half_xy, axis=1) & (self._tops <= below + CONTACT_GAP)
+        local = np.einsum("bij,bj->bi", self._R_box_world, offset)[
+            :, :2
+        ]  # (B, 2) in each box frame
+        inside = np.all(np.abs(local) <= self._half_xy, axis=1) & (
+            self._tops <= below + CONTACT_GAP
+        )
         for i in np.flatnonzero(inside):
             if self._tops[i] > best[1]:
                 best = (self.boxes[i].name, float(self._tops[i]))
@@ -142,7 +156,9 @@ class Scene:
         product.T_object_grasp = np.linalg.solve(product.T_world_object, T_world_grasp)
         return product.T_object_grasp
 
-    def held_pose(self, product: Product, T_world_grasp: np.ndarray, in_hand: InHandPose) -> np.ndarray:
+    def held_pose(
+        self, product: Product, T_world_grasp: np.ndarray, in_hand: InHandPose
+    ) -> np.ndarray:
         """T_world_object of a held product that slid to `in_hand` in the fingers. Shape (4, 4)."""
         T_slip = _rz(in_hand.theta)
         T_slip[:2, 3] = (in_hand.x, in_hand.y)
@@ -157,8 +173,14 @@ class Scene:
         lowered = T_world_object.copy()
         lowered[2, 3] += (top if support else 0.0) - float(corners[:, 2].min())
         rest = settle(self, product, lowered, support)
-        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on,
-                            tilt_of(T_world_object))
+        return self._rested(
+            product,
+            rest.T_world_object,
+            support,
+            rest.state,
+            rest.leaning_on,
+            tilt_of(T_world_object),
+        )
 
     def topple(self, product: Product, direction: np.ndarray) -> Placement:
         """A product pushed over its leading bottom edge along the horizontal `direction` (2,) falls about it."""
@@ -168,7 +190,9 @@ class Scene:
         lead = bottom[:, :2] @ direction
         pivot = bottom[lead >= lead.max() - 1e-3].mean(axis=0)
         axis = np.cross([0.0, 0.0, 1.0], [direction[0], direction[1], 0.0])
-        rest = fall(self, product, product.T_world_object, pivot, axis / np.linalg.norm(axis), support)
+        rest = fall(
+            self, product, product.T_world_object, pivot, axis / np.linalg.norm(axis), support
+        )
         return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on, 0.0)
 
     def let_go_rest(self, product: Product) -> Rest:
@@ -183,22 +207,48 @@ class Scene:
     def let_go(self, product: Product, rest: Rest) -> Placement:
         """Put the product at its `rest` (from let_go_rest) and report where it is."""
         support, _ = self.resting_on(product)
-        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on,
-                            tilt_of(product.T_world_object))
+        return self._rested(
+            product,
+            rest.T_world_object,
+            support,
+            rest.state,
+            rest.leaning_on,
+            tilt_of(product.T_world_object),
+        )
 
-    def _rested(self, product: Product, T_world_object: np.ndarray, support: str | None, state: str,
-                leaning_on: str | None, release_tilt: float) -> Placement:
+    def _rested(
+        self,
+        product: Product,
+        T_world_object: np.ndarray,
+        support: str | None,
+        state: str,
+        leaning_on: str | None,
+        release_tilt: float,
+    ) -> Placement:
         product.T_world_object = T_world_object
         corners = product.corners_world()
         facing, offset = self.nearest_facing(np.append(T_world_object[:2, 3], corners[:, 2].min()))
         on_facing = state != FALLEN and offset is not None and offset <= self.facing_tolerance
-        return Placement(product.name, support, tilt_of(T_world_object), state == UPRIGHT, facing, offset,
-                         on_facing, self.in_facing(facing, corners), state, leaning_on, release_tilt)
+        return Placement(
+            product.name,
+            support,
+            tilt_of(T_world_object),
+            state == UPRIGHT,
+            facing,
+            offset,
+            on_facing,
+            self.in_facing(facing, corners),
+            state,
+            leaning_on,
+            release_tilt,
+        )
 
     def resting_on(self, product: Product) -> tuple[str | None, float]:
         """The support (name, top [m]) under a free product's centre."""
         corners = product.corners_world()
-        return self.support_under(product.T_world_centre()[:3, 3], float(corners[:, 2].min()) + CONTACT_GAP)
+        return self.support_under(
+            product.T_world_centre()[:3, 3], float(corners[:, 2].min()) + CONTACT_GAP
+        )
 
     def obstacle_at(self, product: Product, T_world_object: np.ndarray, ignore: set) -> str | None:
         """The first fixture box or other product the product's box (OVERLAP_SLACK smaller) would overlap
@@ -213,10 +263,16 @@ class Scene:
 
     def _obstacles(self, product: Product, ignore: set) -> list:
         """(name, coal shape, T_world_centre) of every fixture box and other free product."""
-        found = [(b.name, coal.Box(*np.asarray(b.size, float)), b.T_world_box) for b in self.boxes
-                 if b.name not in ignore]
-        found += [(p.name, coal.Box(*box_size(p.config.geometry)), p.T_world_centre())
-                  for p in self.products.values() if p is not product and p.T_object_grasp is None]
+        found = [
+            (b.name, coal.Box(*np.asarray(b.size, float)), b.T_world_box)
+            for b in self.boxes
+            if b.name not in ignore
+        ]
+        found += [
+            (p.name, coal.Box(*box_size(p.config.geometry)), p.T_world_centre())
+            for p in self.products.values()
+            if p is not product and p.T_object_grasp is None
+        ]
         return found
 
     def nearest_facing(self, p_world: np.ndarray) -> tuple[str | None, float | None]:
@@ -246,10 +302,17 @@ class Scene:
                 continue
             depth, width, _ = shelf.size
             t = shelf.board
-            local = (corners_world - shelf.T_world_slot(layer.name, slot)[:3, 3]) @ shelf.T_world_slot(
-                layer.name, slot)[:3, :3]  # (8, 3) in the slot frame
+            local = (
+                corners_world - shelf.T_world_slot(layer.name, slot)[:3, 3]
+            ) @ shelf.T_world_slot(layer.name, slot)[:3, :3]  # (8, 3) in the slot frame
             half_width = (width - 2 * t) / len(layer.facings) / 2
-            x_back, x_front = -depth / 2 + 1.5 * t, depth / 2 + t / 2  # the slot origin is t/2 behind the middle
-            return bool(np.all(np.abs(local[:, 1]) <= half_width + OVERLAP_SLACK)
-                        and np.all(local[:, 0] >= x_back - OVERLAP_SLACK) and np.all(local[:, 0] <= x_front))
+            x_back, x_front = (
+                -depth / 2 + 1.5 * t,
+                depth / 2 + t / 2,
+            )  # the slot origin is t/2 behind the middle
+            return bool(
+                np.all(np.abs(local[:, 1]) <= half_width + OVERLAP_SLACK)
+                and np.all(local[:, 0] >= x_back - OVERLAP_SLACK)
+                and np.all(local[:, 0] <= x_front)
+            )
         return False

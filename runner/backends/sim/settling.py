@@ -42,7 +42,9 @@ def rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
     return np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
 
 
-def rocked(T_world_object: np.ndarray, pivot: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
+def rocked(
+    T_world_object: np.ndarray, pivot: np.ndarray, axis: np.ndarray, angle: float
+) -> np.ndarray:
     """T_world_object (4, 4) turned by `angle` [rad] about the line through pivot (3,) along axis (3,)."""
     R = rotation_about(axis, angle)
     T = T_world_object.copy()
@@ -89,8 +91,14 @@ def settle(scene, product, T_world_object: np.ndarray, support: str | None) -> R
     return fall(scene, product, T_world_object, pivot, axis, support)
 
 
-def fall(scene, product, T_world_object: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
-         support: str | None) -> Rest:
+def fall(
+    scene,
+    product,
+    T_world_object: np.ndarray,
+    pivot: np.ndarray,
+    axis: np.ndarray,
+    support: str | None,
+) -> Rest:
     """Turn the product about the pivot edge until it meets something (leaning) or lies on its face."""
     ignore = {support} if support else set()
     hit = scene.obstacle_at(product, T_world_object, ignore)

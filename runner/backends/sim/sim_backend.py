@@ -12,10 +12,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.api.ground_truth import TrueRest
-from runner.api.observations import (FINGERS, BackendEvent, BackendFault, FingerWrench, GripperState, JointState,
-                                     RGBDImage)
 from runner.api.exceptions import BackendError, UnknownFrameError
+from runner.api.ground_truth import TrueRest
+from runner.api.observations import (
+    FINGERS,
+    BackendEvent,
+    BackendFault,
+    FingerWrench,
+    GripperState,
+    JointState,
+    RGBDImage,
+)
 from runner.backends.sim.arm import Arm, ArmParams
 from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
@@ -28,7 +35,6 @@ from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
-
 
 SCENE_EVERY = 10  # plant steps between scene updates (100 Hz at 1 ms)
 RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go [m]
@@ -52,15 +58,24 @@ class SimBackend:
         self.joint_names: tuple[str, ...] = spec.arm_joints
         self.hand = HandGeometry(simulator.arm.model, spec.urdf, spec.hand_links, spec.pad_links)
         self._pushes: dict[str, PushEpisode] = {}  # free products the hand is in contact with
-        self._let_go: str | None = None  # the product just released, until the opening pads leave it
+        self._let_go: str | None = (
+            None  # the product just released, until the opening pads leave it
+        )
 
     @staticmethod
-    def from_cell(cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3) -> "SimBackend":
+    def from_cell(
+        cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3
+    ) -> SimBackend:
         """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home."""
         arm = Arm(ArmParams.from_cell(cell), np.asarray(cell.robot.home if q0 is None else q0))
-        sim = Simulator(PadParams.from_config(cell.pad), GripperParams.from_config(cell.gripper),
-                        TactileParams.from_config(cell.tactile), SimParams(dt=dt, seed=seed), arm=arm,
-                        width=cell.gripper.max_width)
+        sim = Simulator(
+            PadParams.from_config(cell.pad),
+            GripperParams.from_config(cell.gripper),
+            TactileParams.from_config(cell.tactile),
+            SimParams(dt=dt, seed=seed),
+            arm=arm,
+            width=cell.gripper.max_width,
+        )
         backend = SimBackend(sim, Scene(cell.fixtures, []))
         # Its own stream: looking (or not) at the camera leaves the tactile noise unchanged.
         backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng.spawn(1)[0])
@@ -117,20 +132,32 @@ class SimBackend:
         if product is None:
             return
         truth = truth_from_config(product.config, self.scene.pick(product, T_world_grasp))
-        gripper.width = max(gripper.width, truth.thickness)  # the pads meet the faces, not inside them
+        gripper.width = max(
+            gripper.width, truth.thickness
+        )  # the pads meet the faces, not inside them
         obj = self.sim.attach(truth)
         obj.supported = self.scene.resting(product, product.T_world_object)
         self._held = product
-        self.sim.events.append(BackendEvent(self.sim.time, "pick", "fingers_closed", {"product": product.name}))
+        self.sim.events.append(
+            BackendEvent(self.sim.time, "pick", "fingers_closed", {"product": product.name})
+        )
 
     def _push(self, T_world_grasp: np.ndarray) -> None:
         """Free products near the hand: pushed where its shapes press into them; an episode ends with an event."""
-        near = [p for p in self.scene.products.values() if p.T_object_grasp is None
-                and np.linalg.norm(p.T_world_object[:3, 3] - T_world_grasp[:3, 3]) < REACH]
+        near = [
+            p
+            for p in self.scene.products.values()
+            if p.T_object_grasp is None
+            and np.linalg.norm(p.T_world_object[:3, 3] - T_world_grasp[:3, 3]) < REACH
+        ]
         shapes = None
         for product in near:
-            shapes = shapes or self.hand.place(self.sim.arm.full_q(), self.sim.arm.params.T_world_base)
-            contacts = self.hand.contacts(shapes, box_size(product.config.geometry), product.T_world_centre())
+            shapes = shapes or self.hand.place(
+                self.sim.arm.full_q(), self.sim.arm.params.T_world_base
+            )
+            contacts = self.hand.contacts(
+                shapes, box_size(product.config.geometry), product.T_world_centre()
+            )
             if product.name == self._let_go:  # the pads unload as they open: no push
                 self._let_go = product.name if contacts else None
             elif contacts:
@@ -139,8 +166,9 @@ class SimBackend:
             self._end_push(self._pushes[name], shapes)
 
     def _push_contact(self, product: Product, contacts: list) -> None:
-        episode = self._pushes.setdefault(product.name, PushEpisode(product.name, product.T_world_object.copy(),
-                                                                    self.sim.time))
+        episode = self._pushes.setdefault(
+            product.name, PushEpisode(product.name, product.T_world_object.copy(), self.sim.time)
+        )
         episode.last = self.sim.time
         support, top = self.scene.resting_on(product)
         if support is None or episode.tipped:
@@ -156,9 +184,14 @@ class SimBackend:
         product = self.scene.products[episode.product]
         if episode.placement is None:
             rest = self.scene.let_go_rest(product)
-            shapes = shapes or self.hand.place(self.sim.arm.full_q(), self.sim.arm.params.T_world_base)
-            in_hand = self.hand.contacts(shapes, box_size(product.config.geometry), product.T_world_centre(
-                rest.T_world_object))
+            shapes = shapes or self.hand.place(
+                self.sim.arm.full_q(), self.sim.arm.params.T_world_base
+            )
+            in_hand = self.hand.contacts(
+                shapes,
+                box_size(product.config.geometry),
+                product.T_world_centre(rest.T_world_object),
+            )
             if any(c.distance < 0.0 for c in in_hand):
                 episode.last = self.sim.time
                 return
@@ -168,8 +201,14 @@ class SimBackend:
             return
         placement = episode.placement
         cause = "tipped" if episode.tipped else ("blocked" if episode.blocked_by else "pushed")
-        self.sim.events.append(BackendEvent(self.sim.time, "push", cause,
-                                            {**placement, **episode.summary(product.T_world_object)}))
+        self.sim.events.append(
+            BackendEvent(
+                self.sim.time,
+                "push",
+                cause,
+                {**placement, **episode.summary(product.T_world_object)},
+            )
+        )
 
     def _release(self, product: Product) -> None:
         placement = self.scene.place(product, product.T_world_object)
@@ -220,8 +259,12 @@ class SimBackend:
         period = 1.0 / self.camera.params.rate
         if self._frame is None or self.sim.time - self._frame.timestamp >= period - 1e-9:
             frame = self.sim.arm.params.spec.camera_frame
-            stamp = period * int(self.sim.time / period + 1e-9)  # frames come at the camera's own clock
-            self._frame = self.camera.render(self.sim.arm.T_world_frame(frame), self.scene, stamp, frame)
+            stamp = period * int(
+                self.sim.time / period + 1e-9
+            )  # frames come at the camera's own clock
+            self._frame = self.camera.render(
+                self.sim.arm.T_world_frame(frame), self.scene, stamp, frame
+            )
         return self._frame
 
     def events(self) -> list[BackendEvent]:
@@ -243,7 +286,9 @@ class SimBackend:
         """The vise holding `product` (ObjectConfig) in the grasp T_object_grasp (4, 4) for the rub of B.2."""
         return SimRubRig(self, product, T_object_grasp)
 
-    def attach_object(self, obj, T_object_grasp: np.ndarray, f_n: float | None = None) -> InHandObject:
+    def attach_object(
+        self, obj, T_object_grasp: np.ndarray, f_n: float | None = None
+    ) -> InHandObject:
         """Put a product between the pads in grasp T_object_grasp, already grasped with f_n [N] if given.
 
         Outside the scene: nothing picks or places it, it is held until it drops.
@@ -260,8 +305,17 @@ class SimBackend:
     def true_rest(self, name: str) -> TrueRest:
         """The product `name` as the scene has it, in the words of its last "place"/"push" event."""
         T_world_object = self.true_product_pose(name)
-        rested = [e.data for e in self.sim.events
-                  if e.kind in ("place", "push") and e.data.get("product") == name]
+        rested = [
+            e.data
+            for e in self.sim.events
+            if e.kind in ("place", "push") and e.data.get("product") == name
+        ]
         words = rested[-1] if rested else {}
-        return TrueRest(name, T_world_object, self.scene.products[name].T_object_grasp is not None,
-                        words.get("support"), words.get("state"), words.get("leaning_on"))
+        return TrueRest(
+            name,
+            T_world_object,
+            self.scene.products[name].T_object_grasp is not None,
+            words.get("support"),
+            words.get("state"),
+            words.get("leaning_on"),
+        )

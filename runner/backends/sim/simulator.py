@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.api.observations import BackendEvent, FingerWrench, GripperState
 from runner.api.exceptions import UnknownFrameError
+from runner.api.observations import BackendEvent, FingerWrench, GripperState
 from runner.backends.sim.arm import Arm
 from runner.backends.sim.contact_patch import PadParams, penetration_from_force
 from runner.backends.sim.exceptions import SimParameterError
@@ -38,15 +38,24 @@ class SimParams:
 
     def __post_init__(self) -> None:
         if not self.dt > 0 or self.arm_every < 1 or (self.adaptive and self.arm_every % 2):
-            raise SimParameterError("sim dt must be > 0 and arm_every >= 1 (even when adaptive)", self)
+            raise SimParameterError(
+                "sim dt must be > 0 and arm_every >= 1 (even when adaptive)", self
+            )
 
 
 class Simulator:
     """Owns every simulated part and the clock; `advance(duration)` runs it."""
 
-    def __init__(self, pad: PadParams, gripper: GripperParams, tactile: TactileParams,
-                 params: SimParams = SimParams(), arm: Arm | None = None,
-                 R_world_grasp: np.ndarray | None = None, width: float = 0.1) -> None:
+    def __init__(
+        self,
+        pad: PadParams,
+        gripper: GripperParams,
+        tactile: TactileParams,
+        params: SimParams = SimParams(),
+        arm: Arm | None = None,
+        R_world_grasp: np.ndarray | None = None,
+        width: float = 0.1,
+    ) -> None:
         self.params, self.pad, self.arm = params, pad, arm
         self.rng = np.random.default_rng(params.seed)
         self.gripper = Gripper(gripper, pad, width)
@@ -54,8 +63,10 @@ class Simulator:
         self.sensors = TactileSensors(tactile, self.rng)
         self._sensor_every = max(1, round(1.0 / (tactile.rate * params.dt)))
         if params.adaptive and self._sensor_every % 2:
-            raise SimParameterError("adaptive stepping needs an even number of plant steps per tactile "
-                                    "sample", (params.dt, tactile.rate))
+            raise SimParameterError(
+                "adaptive stepping needs an even number of plant steps per tactile sample",
+                (params.dt, tactile.rate),
+            )
         fixed = np.eye(3) if R_world_grasp is None else R_world_grasp
         self._motion: FrameMotion = arm.grasp_motion() if arm is not None else static_frame(fixed)
         self._motion_due = False  # the arm stepped since _motion was computed
@@ -137,9 +148,13 @@ class Simulator:
         if self.arm is not None and self.steps % self.params.arm_every == 0:
             self.arm.width = self.gripper.width
             self.arm.step(self.params.dt * self.params.arm_every)
-            self._motion_due = True  # only a held object reads it: forward kinematics on its first use
+            self._motion_due = (
+                True  # only a held object reads it: forward kinematics on its first use
+            )
         if self._force_set is not None and self.gripper.tick_due(dt):
-            self.gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
+            self.gripper.command_velocity(
+                self.force_loop.update(self._force_set, self.measured_force())
+            )
         held = self.object is not None and self.object.held
         self.gripper.step(dt, self.object.truth.thickness if held else None)
         if held:
@@ -158,8 +173,10 @@ class Simulator:
         f = self.gripper.f_n
         half = 0.5 * self.object.axial_load() if f > 0.0 else 0.0
         pads = (max(f + half, 0.0), max(f - half, 0.0))  # left pad on +z_grasp
-        if any(abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0)
-               for p, q in zip(pads, self._pad_forces)):
+        if any(
+            abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0)
+            for p, q in zip(pads, self._pad_forces)
+        ):
             self._pad_forces = pads
             self.object.set_normal_forces(pads)
 
@@ -174,7 +191,9 @@ class Simulator:
     def _sample_sensors(self) -> None:
         held = self.object is not None and self.object.held
         friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
-        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces if held else (0.0, 0.0)))
+        self.sensors.sample(
+            self.time, pad_loads_in_tactile(friction, self._pad_forces if held else (0.0, 0.0))
+        )
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

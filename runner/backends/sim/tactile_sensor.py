@@ -36,9 +36,11 @@ class TactileParams:
             raise SimParameterError("tactile rate must be > 0 and noises >= 0", self)
 
     @staticmethod
-    def from_config(tactile) -> "TactileParams":
+    def from_config(tactile) -> TactileParams:
         """From a cell's `tactile:` block (runner.config.cell.TactileConfig)."""
-        return TactileParams(tactile.rate, tactile.force_noise, tactile.torque_noise, tactile.bias_drift)
+        return TactileParams(
+            tactile.rate, tactile.force_noise, tactile.torque_noise, tactile.bias_drift
+        )
 
 
 def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
@@ -75,7 +77,10 @@ class TactileSensors:
         dt = 1.0 / params.rate
         self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
         self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
-        self.last = {f: FingerWrench(np.zeros(3), np.zeros(3), frame, 0.0) for f, frame in zip(FINGERS, self.frames)}
+        self.last = {
+            f: FingerWrench(np.zeros(3), np.zeros(3), frame, 0.0)
+            for f, frame in zip(FINGERS, self.frames)
+        }
         self._drift = self._white = np.zeros((0, 2, 6))  # scaled draws of the samples to come
         self._next = 0
 
@@ -96,6 +101,8 @@ class TactileSensors:
         reading = self._white[i].copy()
         reading += self.bias
         reading += loads
-        self.last = {f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
-                     for i, f in enumerate(FINGERS)}
+        self.last = {
+            f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
+            for i, f in enumerate(FINGERS)
+        }
         return self.last
