@@ -90,6 +90,18 @@ class GraspFailure(JobFailure):
     kind = "grasp_failed"
 
 
+class IKFailedFailure(JobFailure):
+    """An interpolated move (approach, lift) lost its IK; data: fraction [-], target [m], stage."""
+
+    kind = "ik_failed"
+
+
+class JointLimitOnLiftFailure(IKFailedFailure):
+    """The lift's IK stalled with an arm joint at its limit; data adds joint and margin [rad]."""
+
+    kind = "joint_limit_on_lift"
+
+
 FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     NoPlanFailure,
     ServoNotConvergedFailure,
@@ -99,6 +111,8 @@ FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     PlacedTiltedFailure,
     CollisionFailure,
     GraspFailure,
+    IKFailedFailure,
+    JointLimitOnLiftFailure,
 )
 
 

@@ -24,7 +24,14 @@ from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
 from runner.execution.control_loop import ControlLoop
-from runner.execution.exceptions import HomingError, JobFailure, NoPlanFailure, NotExecutableError
+from runner.execution.exceptions import (
+    HomingError,
+    IKFailedFailure,
+    JobFailure,
+    JointLimitOnLiftFailure,
+    NoPlanFailure,
+    NotExecutableError,
+)
 from runner.execution.execution_trace import ExecutionTrace, StageSpan
 from runner.execution.homing import home_segment
 from runner.execution.job_metrics import job_metrics
@@ -32,7 +39,9 @@ from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcom
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
+from runner.execution.set_down import HELD_AND_STOPPED, final_product_pose, recover
 from runner.execution.stage_context import JobStageContext
+from runner.execution.timed_cartesian_move import InterpolationError
 from runner.interruption import signal_name
 from runner.planning.cell_scene import (
     APPROACH_MARGIN,
@@ -61,6 +70,17 @@ def checked(held: HeldObject) -> HeldObject:
     return dataclasses.replace(held, size=np.maximum(held.size - 2 * GRAZE_TOLERANCE, 1e-3))
 
 
+def ik_failure(error: InterpolationError, stage: Stage, time: float) -> IKFailedFailure:
+    """The named failure of an interpolated move's lost IK: joint_limit_on_lift when the lift
+    stalled with a joint at its limit, else ik_failed."""
+    data = {"fraction": error.fraction, "target": error.target, "stage": stage.name}
+    if error.joint is not None and stage.params.get("target") == "lift":
+        return JointLimitOnLiftFailure(
+            str(error), time, **data, joint=error.joint, margin=error.margin
+        )
+    return IKFailedFailure(str(error), time, **data)
+
+
 class JobExecutor:
     """Runs the pipeline of a task for each of its planned jobs on one backend."""
 
@@ -78,6 +98,7 @@ class JobExecutor:
         self.progress = progress
         self.period = 1.0 / loaded.cell.tactile.rate
         self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
+        self.held_stop = False  # the last job held its product and stopped (nothing may open)
 
     def _skill(self, stage: Stage) -> tuple[StageSkill, SkillInfo]:
         """(skill built with its validated params, its registration) of a stage; NotExecutableError
@@ -162,6 +183,8 @@ class JobExecutor:
             outcome.status, outcome.message = FAILED, str(error)
             outcome.failure = kind if isinstance(kind, str) else "execution_error"
             outcome.time = self.backend.time()
+        if outcome.status == FAILED:
+            self._set_down(ctx, outcome)
         if outcome.status != SUCCESS:
             self._halt(outcome)
         outcome.sim_time, outcome.wall_time = (
@@ -172,6 +195,16 @@ class JobExecutor:
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
         outcome.inspections = list(ctx.inspections) if ctx else []
         return outcome, trace
+
+    def _set_down(self, ctx: JobStageContext | None, outcome: JobOutcome) -> None:
+        """A product held at the failure goes back down first (runner.execution.set_down)."""
+        recovery = recover(ctx)
+        self.held_stop = recovery.kind == HELD_AND_STOPPED
+        pose = final_product_pose(ctx)
+        drops = sum(e.kind == "drop" for e in self.backend.events())
+        outcome.details = {**outcome.details, **recovery.details(), "drop_events": drops}
+        if pose is not None:
+            outcome.details["product_pose"] = pose
 
     def _halt(self, outcome: JobOutcome) -> None:
         """Stop the backend after a failed or interrupted job; a refusal is kept in the outcome."""
@@ -192,6 +225,9 @@ class JobExecutor:
         try:
             result = skill.run(ctx)
             span.status = "done"
+        except InterpolationError as error:
+            span.status = "failed"
+            raise ik_failure(error, stage, self.backend.time()) from error
         except BaseException:
             span.status = "failed"
             raise
@@ -232,7 +268,10 @@ class JobExecutor:
         return result
 
     def go_home(self, ctx_opening: float, obstacles: list, trace: ExecutionTrace) -> None:
-        """Open the fingers (letting go of anything still held) and return to home along a planned path."""
+        """Open the fingers (letting go of anything still held) and return to home along a planned
+        path; not after a held-and-stopped failure (the product stays held where it stopped)."""
+        if self.held_stop:
+            return
         self.backend.command_gripper_velocity(OPEN_SPEED)
         loop = ControlLoop(self.backend, self.robot, self.period, trace)
         segment = home_segment(

@@ -29,15 +29,47 @@ SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
 MIN_DURATION = 0.2  # shortest interpolated move [s]
 
 
-class InterpolationError(ExecutionError):
-    """IK lost the interpolated pose path (out of reach, or a joint limit)."""
+AT_LIMIT = 0.05  # a joint this close to a limit at the last solved sample stalled the IK [rad]
 
-    def __init__(self, fraction: float, T_world_target: np.ndarray) -> None:
+
+class InterpolationError(ExecutionError):
+    """IK lost the interpolated pose path (out of reach, or a joint limit).
+
+    fraction [-] of the path solved; target: the goal position [m]; joint / margin [rad]: the arm
+    joint nearest its limit at the last solved sample and its distance to it (joint None when
+    none is within AT_LIMIT).
+    """
+
+    def __init__(
+        self,
+        fraction: float,
+        T_world_target: np.ndarray,
+        joint: str | None = None,
+        margin: float | None = None,
+    ) -> None:
+        self.target = np.round(T_world_target[:3, 3], 3).tolist()
+        at = f"; joint {joint} {margin:.3f} rad from its limit" if joint is not None else ""
         super().__init__(
-            f"IK failed {fraction:.0%} along the interpolated move to "
-            f"{np.round(T_world_target[:3, 3], 3).tolist()} m"
+            f"IK failed {fraction:.0%} along the interpolated move to {self.target} m{at}"
         )
-        self.fraction = fraction
+        self.fraction, self.joint, self.margin = fraction, joint, margin
+
+
+def limit_margin(robot: Robot, q: np.ndarray) -> tuple[int, float]:
+    """(arm joint index, distance [rad]) of the arm joint of q (n,) nearest one of its limits."""
+    margins = np.minimum(np.asarray(q) - robot.lower, robot.upper - np.asarray(q))
+    k = int(np.argmin(margins))
+    return k, float(margins[k])
+
+
+def lost(
+    robot: Robot, fraction: float, T_world_goal: np.ndarray, q: np.ndarray
+) -> InterpolationError:
+    """The error of an IK lost at `fraction` after solving q (n,), naming a joint at its limit."""
+    k, margin = limit_margin(robot, q)
+    if margin > AT_LIMIT:
+        return InterpolationError(fraction, T_world_goal)
+    return InterpolationError(fraction, T_world_goal, robot.spec.arm_joints[k], margin)
 
 
 def time_law(tau: np.ndarray) -> np.ndarray:
@@ -107,7 +139,7 @@ def interpolated_move(
         seed[arm] += drift * (s[k] - s[k - 1])
         q_full = solve_ik(robot, robot.grasp_frame, T, seed, arm, settings)
         if q_full is None:
-            raise InterpolationError(k / (len(poses) - 1), T_world_goal)
+            raise lost(robot, k / (len(poses) - 1), T_world_goal, path[-1])
         path.append(q_full[arm].copy())
     q = np.array(path)
     return JointMove(t, q, CubicSpline(t, q, axis=0, bc_type="clamped"))
