@@ -198,7 +198,7 @@ class JobExecutor:
 
     def _set_down(self, ctx: JobStageContext | None, outcome: JobOutcome) -> None:
         """A product held at the failure goes back down first (runner.execution.set_down)."""
-        recovery = recover(ctx)
+        recovery = recover(ctx, outcome.failure)
         self.held_stop = recovery.kind == HELD_AND_STOPPED
         pose = final_product_pose(ctx)
         drops = sum(e.kind == "drop" for e in self.backend.events())

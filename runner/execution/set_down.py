@@ -17,6 +17,7 @@ from scipy.interpolate import CubicSpline
 
 from runner.api.ground_truth import ground_truth_of
 from runner.exceptions import ShelfbotError
+from runner.execution.exceptions import ObjectDroppedFailure
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.joint_reference import spline_state
 from runner.execution.stage_context import JobStageContext
@@ -118,9 +119,10 @@ def open_fingers(ctx: JobStageContext) -> None:
     ctx.loop.until(lambda: ctx.gripper_state().width / 2 >= wide, OPEN_TIMEOUT)
 
 
-def recover(ctx: JobStageContext | None) -> Recovery:
-    """set_down, a failure on the way becoming HELD_AND_STOPPED with its message."""
-    if ctx is None:
+def recover(ctx: JobStageContext | None, failure: str) -> Recovery:
+    """set_down after the failure of kind `failure`, a failure on the way becoming
+    HELD_AND_STOPPED with its message; NONE after a drop (nothing is held any more)."""
+    if ctx is None or failure == ObjectDroppedFailure.kind:
         return Recovery(NONE)
     try:
         return set_down(ctx)

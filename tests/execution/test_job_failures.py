@@ -43,6 +43,7 @@ def test_a_force_limit_too_low_for_the_weight_drops_the_object_with_its_cause(
     outcome = _only(execute(dataclasses.replace(loaded, cell=weak), plan, tmp_path, registry))
     assert outcome.failure == "object_dropped"
     assert outcome.details["cause"] in ("grasp_force_too_low", "left_pads")
+    assert outcome.details["recovery"] == "none"  # nothing held any more: nothing to set down
     lift = next(s for s in outcome.stages if s["name"] == "lift")
     assert lift["status"] == "failed" and lift["start"] <= outcome.time <= lift["end"]
 
@@ -68,7 +69,7 @@ def test_an_obstacle_the_plan_did_not_know_is_a_collision_during_execution(
         }
     )
     outcome = _only(execute(dataclasses.replace(loaded, task=blocked), plan, tmp_path, registry))
-    assert outcome.failure == "collision"
+    assert outcome.failure == "collision" and outcome.details["recovery"] == "set_down"
     assert (
         "the held P_B hits the stocked P_A (stock[0]) in facing 'center' of layer 'top' of shelf "
         "'left_shelf'"

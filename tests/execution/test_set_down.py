@@ -6,11 +6,17 @@ import dataclasses
 
 import numpy as np
 import pytest
+from pydantic import BaseModel, ConfigDict
 
+from runner.api import StageContext, StageResult, StageSkill, skill
+from runner.config.fixture import Box
 from runner.config.pipeline import Stage
 from runner.config.task import StockItem
+from runner.execution.exceptions import JobFailure
 from runner.execution.job_executor import ik_failure
 from runner.execution.timed_cartesian_move import AT_LIMIT, InterpolationError
+from runner.registry import SkillRegistry
+from runner.world import World
 from tests.execution.conftest import execute
 
 
@@ -27,7 +33,6 @@ def _upright_near_pick(outcome, loaded) -> None:
     assert T_world_object[2, 2] > np.cos(0.1)  # its z axis within 0.1 rad of vertical
 
 
-@pytest.mark.slow
 def test_a_collision_while_placing_sets_the_product_back_down_on_the_tray(
     standing, registry, tmp_path
 ) -> None:
@@ -84,3 +89,52 @@ def test_a_lost_ik_is_named_by_its_stage_and_whether_a_joint_sat_at_its_limit(
     assert failure.data["fraction"] == 0.25 and failure.data.get("joint") == (
         joint if kind == "joint_limit_on_lift" else None
     )
+
+
+class ForcedFailure(JobFailure):
+    """The failure the test's stage raises once the product is lifted."""
+
+    kind = "forced"
+
+
+class PlateBelowParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+@skill("plate_below")
+class PlateBelow(StageSkill):
+    """A test stage after the lift: a plate appears 1 cm under the held product in the holding
+    world (the way back down collides), then the stage fails."""
+
+    Params = PlateBelowParams
+
+    def run(self, ctx: StageContext) -> StageResult:
+        T_world_box = np.eye(4)
+        T_world_box[:3, 3] = ctx.T_base_object[:3, 3] + [
+            0.0,
+            0.0,
+            ctx.task.planner.lift_height - 0.01,
+        ]
+        plate = Box("plate", T_world_box, np.array([0.3, 0.3, 0.005]), "a test plate")
+        holding = ctx.worlds["holding"]
+        ctx.worlds["holding"] = World(ctx.robot, [*holding.boxes, plate], holding.held)
+        raise ForcedFailure("the test fails the job with the product lifted", ctx.time())
+
+
+def test_a_blocked_way_back_holds_the_product_and_stops_without_opening(standing, tmp_path) -> None:
+    loaded, plan = standing
+    registry = SkillRegistry.default()
+    registry.register(PlateBelow)
+    names = [s.name for s in loaded.pipeline.stages]
+    stages = [
+        *loaded.pipeline.stages[: names.index("lift") + 1],
+        Stage(name="fail", skill="plate_below"),
+    ]
+    loaded = dataclasses.replace(
+        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
+    )
+    outcome = _failed(execute(loaded, plan, tmp_path, registry))
+    assert outcome.failure == "forced" and outcome.details["recovery"] == "held_and_stopped"
+    assert outcome.details["drop_events"] == 0
+    lifted = np.asarray(outcome.details["product_pose"])[2, 3] - loaded.task.jobs[0].pick.xyz[2]
+    assert lifted == pytest.approx(loaded.task.planner.lift_height, abs=0.01)  # still held up
