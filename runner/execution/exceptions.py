@@ -102,6 +102,13 @@ class JointLimitOnLiftFailure(IKFailedFailure):
     kind = "joint_limit_on_lift"
 
 
+class HaltedHoldingFailure(JobFailure):
+    """An earlier job held its product and stopped (its way back collided): no later job runs,
+    nothing opens; data: the job that stopped."""
+
+    kind = "halted_holding"
+
+
 FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     NoPlanFailure,
     ServoNotConvergedFailure,
@@ -113,6 +120,7 @@ FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     GraspFailure,
     IKFailedFailure,
     JointLimitOnLiftFailure,
+    HaltedHoldingFailure,
 )
 
 

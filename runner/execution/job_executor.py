@@ -25,6 +25,7 @@ from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import (
+    HaltedHoldingFailure,
     HomingError,
     IKFailedFailure,
     JobFailure,
@@ -98,7 +99,7 @@ class JobExecutor:
         self.progress = progress
         self.period = 1.0 / loaded.cell.tactile.rate
         self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
-        self.held_stop = False  # the last job held its product and stopped (nothing may open)
+        self.held_stop = ""  # the job that held its product and stopped: nothing more runs or opens
 
     def _skill(self, stage: Stage) -> tuple[StageSkill, SkillInfo]:
         """(skill built with its validated params, its registration) of a stage; NotExecutableError
@@ -153,6 +154,11 @@ class JobExecutor:
         outcome = JobOutcome(plan.job, plan.product, plan.chosen_grasp, SUCCESS)
         ctx = None
         try:
+            if self.held_stop:
+                raise HaltedHoldingFailure(
+                    f"job {self.held_stop!r} stopped with its product held: nothing more runs",
+                    job=self.held_stop,
+                )
             if not plan.feasible:
                 raise NoPlanFailure(
                     "no grasp planned through: "
@@ -199,7 +205,8 @@ class JobExecutor:
     def _set_down(self, ctx: JobStageContext | None, outcome: JobOutcome) -> None:
         """A product held at the failure goes back down first (runner.execution.set_down)."""
         recovery = recover(ctx, outcome.failure)
-        self.held_stop = recovery.kind == HELD_AND_STOPPED
+        if recovery.kind == HELD_AND_STOPPED:
+            self.held_stop = ctx.job.name
         pose = final_product_pose(ctx)
         drops = sum(e.kind == "drop" for e in self.backend.events())
         outcome.details = {**outcome.details, **recovery.details(), "drop_events": drops}

@@ -21,6 +21,7 @@ from runner.execution.exceptions import ObjectDroppedFailure
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.joint_reference import spline_state
 from runner.execution.stage_context import JobStageContext
+from runner.planning.segment import SLIPPING_AVOIDANCE
 
 SET_DOWN = "set_down"
 HELD_AND_STOPPED = "held_and_stopped"
@@ -103,6 +104,8 @@ def set_down(ctx: JobStageContext) -> Recovery:
     if blocked(ctx, "holding", q, pivot):
         loop.hold(SETTLE)
         return Recovery(HELD_AND_STOPPED, "the way back to the pick pose collides")
+    if loop.controller is not None:
+        loop.controller.set_modality(SLIPPING_AVOIDANCE)  # no pivoting on the way back
     stream(ctx, t, q)
     loop.hold(SETTLE)
     open_fingers(ctx)
@@ -131,7 +134,8 @@ def recover(ctx: JobStageContext | None, failure: str) -> Recovery:
 
 
 def final_product_pose(ctx: JobStageContext | None) -> list | None:
-    """T_world_object (4, 4) [m] of the job's product from the backend's ground truth (report only)."""
+    """T_world_object (4, 4) [m] of the job's product from the backend's ground truth (report
+    only; None without one)."""
     truth = ground_truth_of(ctx.backend) if ctx is not None else None
     if truth is None:
         return None

@@ -122,6 +122,7 @@ class PlateBelow(StageSkill):
 
 
 def test_a_blocked_way_back_holds_the_product_and_stops_without_opening(standing, tmp_path) -> None:
+    """The job after it does not run: its start would open the fingers."""
     loaded, plan = standing
     registry = SkillRegistry.default()
     registry.register(PlateBelow)
@@ -130,11 +131,18 @@ def test_a_blocked_way_back_holds_the_product_and_stops_without_opening(standing
         *loaded.pipeline.stages[: names.index("lift") + 1],
         Stage(name="fail", skill="plate_below"),
     ]
-    loaded = dataclasses.replace(
-        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
+    job = loaded.task.jobs[0]
+    task = loaded.task.model_copy(update={"jobs": [job, job.model_copy(update={"name": "next"})]})
+    plan = dataclasses.replace(
+        plan, jobs=(plan.jobs[0], dataclasses.replace(plan.jobs[0], job="next"))
     )
-    outcome = _failed(execute(loaded, plan, tmp_path, registry))
-    assert outcome.failure == "forced" and outcome.details["recovery"] == "held_and_stopped"
-    assert outcome.details["drop_events"] == 0
-    lifted = np.asarray(outcome.details["product_pose"])[2, 3] - loaded.task.jobs[0].pick.xyz[2]
+    loaded = dataclasses.replace(
+        loaded, task=task, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
+    )
+    first, second = execute(loaded, plan, tmp_path, registry).outcomes
+    assert first.failure == "forced" and first.details["recovery"] == "held_and_stopped"
+    assert first.details["drop_events"] == 0
+    lifted = np.asarray(first.details["product_pose"])[2, 3] - job.pick.xyz[2]
     assert lifted == pytest.approx(loaded.task.planner.lift_height, abs=0.01)  # still held up
+    assert second.failure == "halted_holding" and second.details["job"] == job.name
+    assert second.details["drop_events"] == 0 and not second.stages
