@@ -5,7 +5,8 @@ per run with its validated `Params`; its `run(ctx) -> StageResult` is called wit
 StageContext (ctx.params holds the stage's parameters). A skill that declares `snapshots` gets
 a camera image into the recording before and after its stage. A JobFailure raised anywhere ends
 the job with that named failure; Ctrl-C ends it as interrupted. A job that fails or is
-interrupted halts the backend (`Backend.stop()`) before its outcome is written.
+interrupted halts the backend (`Backend.stop()`) before its outcome is written; a job that
+fails while the product is held first sets it back down (runner.execution.set_down).
 """
 
 from __future__ import annotations
