@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 from pathlib import Path
+from typing import NamedTuple
 
 import pytest
+from typer.testing import CliRunner
 
+from runner.cli import app
 from runner.config import ConfigLoader, LoadedTask
 from runner.execution.task_run import RunResult, run_task
 from runner.planning.task_plan import TaskPlan
@@ -68,3 +72,21 @@ def pivoting(shipped) -> tuple[LoadedTask, TaskPlan]:
     """P_A into the low bottom facing: R4 starts with a gripper pivot (4.4.1)."""
     loaded = variant(shipped, "pa_right_bottom")
     return loaded, plan_task(loaded.task, loaded.products, loaded.cell)
+
+
+class ShippedRun(NamedTuple):
+    """The README's `shelfbot run tasks/refill.yaml`: its exit code, output and run folder."""
+
+    exit_code: int
+    output: str
+    folder: Path
+
+
+@pytest.fixture(scope="session")
+def shipped_run() -> ShippedRun:
+    """The README's command on the shipped task, run once for every test that judges its report."""
+    result = CliRunner().invoke(app, ["run", str(ROOT / "tasks" / "refill.yaml")])
+    found = re.search(r"^report: (\S+)$", result.output, re.M)
+    folder = Path(found.group(1)).parent if found else Path()
+    folder = folder if folder.is_absolute() else Path.cwd() / folder
+    return ShippedRun(result.exit_code, result.output, folder)

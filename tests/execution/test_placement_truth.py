@@ -7,18 +7,17 @@ import json
 
 import pytest
 
-from runner.execution.task_run import run_task
-
 POSITION_ERROR = 0.003  # [m]
 TILT_ERROR = 0.01  # [rad]
 
 
 @pytest.mark.slow
 def test_every_placement_verdict_of_the_shipped_task_matches_the_simulator_s_truth(
-    shipped, registry, tmp_path
+    shipped, shipped_run
 ) -> None:
-    result = run_task(shipped, runs=tmp_path, registry=registry)
-    jobs = json.loads(result.report.read_text())["jobs"]
+    """Judged on the report of the README's run of the shipped task (one run for both tests)."""
+    assert shipped_run.exit_code == 0, shipped_run.output
+    jobs = json.loads((shipped_run.folder / "report.json").read_text())["jobs"]
     assert [j["job"] for j in jobs] == [j.name for j in shipped.task.jobs]
     for job in jobs:
         assert job["status"] == "success", job["message"]

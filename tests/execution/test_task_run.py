@@ -5,7 +5,6 @@ from __future__ import annotations
 import ast
 import dataclasses
 import json
-import re
 import shutil
 import subprocess
 import sys
@@ -83,12 +82,10 @@ def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry
 
 
 @pytest.mark.slow
-def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(tmp_path) -> None:
+def test_the_shipped_task_runs_end_to_end_and_every_job_succeeds(shipped_run) -> None:
     """The README's command on tasks/refill.yaml: exit code 0, report and recording written."""
-    result = CliRunner().invoke(app, ["run", str(ROOT / "tasks" / "refill.yaml")])
-    assert result.exit_code == 0, result.output
-    folder = Path(re.search(r"^report: (\S+)$", result.output, re.M).group(1)).parent
-    folder = folder if folder.is_absolute() else Path.cwd() / folder
+    assert shipped_run.exit_code == 0, shipped_run.output
+    folder = shipped_run.folder
     report = json.loads((folder / "report.json").read_text())
     assert report["success"] and all(j["status"] == "success" for j in report["jobs"])
     assert len(report["jobs"]) == 4 and (folder / "run.rrd").stat().st_size > 0
