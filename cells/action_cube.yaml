@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/cell.schema.json
 # The lab cell of thesis section 4.4 (KUKA action cube): an LBR iiwa 7 on a table,
 # a pick tray in front, shelves on both sides with three facings per layer.
 # World frame: robot base on the table top, x forward (towards the tray), z up.

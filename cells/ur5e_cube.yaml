@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/cell.schema.json
 # A UR5e-like 6-DOF arm in a cell like the action cube (section 4.4): the same WSG-50 hand,
 # fingertip pads and eye-in-hand camera, a pick tray in front, shelves on both sides.
 # The tray (0.55 m ahead, not 0.84 m) and the shelves (0.22 m ahead and 0.48 m to the side,

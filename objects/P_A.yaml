@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/object.schema.json
 kind: object
 name: P_A
 description: "Product P_A of the thesis (table 4.6): light box"

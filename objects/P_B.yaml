@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/object.schema.json
 kind: object
 name: P_B
 description: "Product P_B of the thesis (table 4.6): taller, heavier box"

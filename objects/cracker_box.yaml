@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/object.schema.json
 kind: object
 name: cracker_box
 description: "Crackers, 250 g"

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/object.schema.json
 kind: object
 name: pasta_box
 description: "Spaghetti, 500 g"

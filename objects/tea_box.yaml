@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/object.schema.json
 kind: object
 name: tea_box
 description: "Tea bags, 20 pcs"

@@ -14,8 +14,8 @@ from runner import strict_json
 from runner.api.skill import Calibration, ToolSkill
 from runner.backend_registry import BackendRegistry
 from runner.config import ConfigError, ConfigLoader, LoadedTask, ObjectConfig, yaml_files
+from runner.config.config_schema import MODELINE, write_schemas
 from runner.config.issue_report import FORMATS, display_path, format_issues
-from runner.config.loader import KINDS
 from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
@@ -311,17 +311,13 @@ def schema(
         "schemas"
     ),
 ) -> None:
-    """Write JSON Schemas of the four kinds of file, for editor completion."""
-    out.mkdir(parents=True, exist_ok=True)
-    for kind, model in KINDS.items():
-        target = out / f"{kind}.schema.json"
-        target.write_text(
-            strict_json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8"
-        )
-        typer.echo(f"wrote {display_path(target)}")
-    typer.echo(
-        f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file"
-    )
+    """Write JSON Schemas of the four kinds of file (stage parameters per skill), for editors."""
+    try:
+        written = write_schemas(out, _registry())
+    except OutputFolderError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+    typer.echo("\n".join(f"wrote {display_path(target)}" for target in written))
+    typer.echo(f"point a file at one with '{MODELINE}<path to {out}>/<kind>.schema.json' atop it")
 
 
 @app.command()

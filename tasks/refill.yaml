@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/task.schema.json
 # Refill the two side shelves from the pick tray; products lie with their label towards the robot.
 # Each pick pose is the rough estimate of 4.3; on the simulator each product really stands 0.5-1 cm
 # and 1-3 deg either way off it (`sim_offset`, ignored by a real backend), so the visual servo of

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/task.schema.json
 # tasks/refill.yaml on the UR5e-like 6-DOF arm of cells/ur5e_cube.yaml: the same products, the
 # same pipeline, planned and run by the same engine and skills (issue 11; thesis 4.1 used a UR5).
 # The cell's tray stands 0.29 m nearer the base than the action cube's (the UR5e's reach), so the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/object.schema.json
 # Section 4.1.1 sensitivity: P_A.yaml with the controller's mu 0.68 under-estimated by 72 %.
 # Only the controller-side mu differs; the simulator's truth (sim:) is P_A's.
 kind: object

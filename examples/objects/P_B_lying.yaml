@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/object.schema.json
 # P_B knocked over (section 4.4.3): the same box and physics as P_B.yaml, with a grasp for the box lying
 # on its label, its top towards the robot. It is P_B's "top" grasp turned half a turn about the approach
 # axis: the horizontal approach through the top face then carries the eye-in-hand camera above the

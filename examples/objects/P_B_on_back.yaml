@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/object.schema.json
 # P_B lying on its back, label up, its top towards the robot (section 4.4.4): the same box, grasps and
 # physics as P_B.yaml; only its reference views differ, captured lying as in experiment 4 with
 #   shelfbot objects capture P_B_on_back --library examples/objects \

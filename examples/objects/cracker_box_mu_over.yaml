@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/object.schema.json
 # Section 4.1.1 sensitivity: cracker_box.yaml with the controller's mu over-estimated by 18 %, the
 # thesis' own numbers (0.85 instead of 0.72). Only the controller-side mu differs; sim: is cracker_box's.
 kind: object

@@ -158,11 +158,21 @@ class CellConfig(StrictModel):
 
     kind: Literal["cell"] = Field(description="Always 'cell'.")
     name: Name = Field(description="Cell name.")
-    robot: RobotConfig
-    gripper: GripperConfig = Field(default_factory=GripperConfig)
-    pad: PadConfig = Field(default_factory=PadConfig)
-    tactile: TactileConfig = Field(default_factory=TactileConfig)
-    camera: CameraConfig = Field(default_factory=CameraConfig)
+    robot: RobotConfig = Field(
+        description="The arm: URDF, base pose, home, the frames and joints the engine drives."
+    )
+    gripper: GripperConfig = Field(
+        default_factory=GripperConfig, description="The parallel gripper's force loop."
+    )
+    pad: PadConfig = Field(
+        default_factory=PadConfig, description="The soft fingertip pad's contact model."
+    )
+    tactile: TactileConfig = Field(
+        default_factory=TactileConfig, description="The fingers' force/tactile sensors."
+    )
+    camera: CameraConfig = Field(
+        default_factory=CameraConfig, description="The eye-in-hand RGB-D camera."
+    )
     fixtures: list[Fixture] = Field(
         default_factory=list, description="Tray, shelves, desks, boxes."
     )

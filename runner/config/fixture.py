@@ -59,19 +59,19 @@ class SolidFixture(StrictModel):
 class Tray(SolidFixture):
     """The pick tray products start on."""
 
-    type: Literal["tray"] = "tray"
+    type: Literal["tray"] = Field(default="tray", description="Fixture tag: 'tray'.")
 
 
 class Desk(SolidFixture):
     """A desk (section 4.1.1) products can be placed on."""
 
-    type: Literal["desk"] = "desk"
+    type: Literal["desk"] = Field(default="desk", description="Fixture tag: 'desk'.")
 
 
 class BoxFixture(SolidFixture):
     """Any other box-shaped obstacle."""
 
-    type: Literal["box"] = "box"
+    type: Literal["box"] = Field(default="box", description="Fixture tag: 'box'.")
 
 
 class Layer(StrictModel):
@@ -93,7 +93,7 @@ class Shelf(StrictModel):
     the open front towards the robot, y across the width, z up.
     """
 
-    type: Literal["shelf"] = "shelf"
+    type: Literal["shelf"] = Field(default="shelf", description="Fixture tag: 'shelf'.")
     name: Name = Field(description="Unique in the cell; jobs refer to it.")
     pose: Pose = Field(description="T_world_shelf (see the class text).")
     size: Vec3 = Field(description="Depth (x), width (y), height (z) [m].")

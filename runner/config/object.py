@@ -30,7 +30,7 @@ def _positive(vec: list[float], what: str) -> None:
 class BoxGeometry(StrictModel):
     """A box; the object frame sits at the centre of its bottom face, x out of the front face."""
 
-    type: Literal["box"] = "box"
+    type: Literal["box"] = Field(default="box", description="Shape tag: 'box'.")
     size: Vec3 = Field(
         description="Extent along the object's x (depth), y (width), z (height) [m]."
     )
@@ -50,7 +50,7 @@ class BoxGeometry(StrictModel):
 class CylinderGeometry(StrictModel):
     """An upright cylinder (cans, bottles); the frame sits at the centre of its bottom face."""
 
-    type: Literal["cylinder"] = "cylinder"
+    type: Literal["cylinder"] = Field(default="cylinder", description="Shape tag: 'cylinder'.")
     radius: PositiveFloat = Field(description="Radius [m].")
     height: PositiveFloat = Field(description="Height along z [m].")
 
@@ -86,7 +86,9 @@ class Grasp(StrictModel):
     pose: Pose = Field(
         description="T_object_grasp: grasp frame (z = actuation axis) in the object frame."
     )
-    pregrasp: PreGrasp
+    pregrasp: PreGrasp = Field(
+        description="The pre-grasp of this grasp: its pose and reference view (4.4)."
+    )
 
 
 class SimTruth(StrictModel):
@@ -109,7 +111,9 @@ class ObjectConfig(StrictModel):
     kind: Literal["object"] = Field(description="Always 'object'.")
     name: Name = Field(description="Product name jobs refer to; unique in the library.")
     description: str = Field(default="", description="Free text for people.")
-    geometry: Geometry
+    geometry: Geometry = Field(
+        description="Shape and size (`type`: box or cylinder) in the object frame [m]."
+    )
     mu: PositiveFloat = Field(
         description="Friction coefficient the controller believes (table 4.6) [-]."
     )
@@ -124,7 +128,9 @@ class ObjectConfig(StrictModel):
         "(k_s m g <= 2 mu max_force)."
     )
     grasps: list[Grasp] = Field(min_length=1, description="Grasp candidates, tried in order (4.5).")
-    sim: SimTruth
+    sim: SimTruth = Field(
+        description="The true physics: read by the simulator only, never the controller."
+    )
 
     _unique_grasps = unique_names("grasps", "grasp")
 

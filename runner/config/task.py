@@ -147,7 +147,9 @@ class Job(StrictModel):
     pick: Pose = Field(
         description="Rough pose of the product in the world, T_world_object (4.3: T̂_j^b)."
     )
-    place: PlaceTarget
+    place: PlaceTarget = Field(
+        description="Where the product goes: a shelf, layer and facing (or a desk's top)."
+    )
     sim_offset: Pose | None = Field(
         default=None,
         description="Simulator only: where the product really stands, T_rough_true, relative to "
@@ -174,7 +176,9 @@ class TaskConfig(StrictModel):
     products: list[FolderRef] = Field(
         min_length=1, description="Product YAML files or folders of them."
     )
-    planner: PlannerConfig = Field(default_factory=PlannerConfig)
+    planner: PlannerConfig = Field(
+        default_factory=PlannerConfig, description="How every motion request is planned (4.5)."
+    )
     stock: list[StockItem] = Field(
         default_factory=list, description="Products already on the shelves."
     )

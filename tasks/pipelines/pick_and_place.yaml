@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/pipeline.schema.json
 # The execution phase of thesis section 4.3.2, stage by stage.
 kind: pipeline
 name: pick_and_place

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # One job of tasks/refill.yaml for the campaign tests: the tea box to the right shelf's top layer,
 # the shipped task's fastest job (a few seconds of wall time, visual servo and push included).
 kind: task

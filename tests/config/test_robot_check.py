@@ -80,7 +80,7 @@ def test_a_continuous_arm_joint_is_refused_at_its_name_in_the_cell(tmp_path: Pat
         tmp_path, 'name="iiwa_joint_7" type="revolute"', 'name="iiwa_joint_7" type="continuous"'
     )
     assert cell_issues(tmp_path, urdf) == [
-        "7:44: robot.arm_joints[6]: joint 'iiwa_joint_7' of variant.urdf has more than one coordinate; "
+        "8:44: robot.arm_joints[6]: joint 'iiwa_joint_7' of variant.urdf has more than one coordinate; "
         "the engine drives one-coordinate joints (revolute arm joints, prismatic fingers)"
     ]
 
@@ -90,7 +90,7 @@ def test_an_unknown_hand_link_is_located_with_a_suggestion_and_the_links_there(t
         tmp_path, ARM7, "hand_links: [wsg_finger_left,", "hand_links: [wsg_finger_lft,"
     )
     assert issue.startswith(
-        "9:16: robot.hand_links[0]: link 'wsg_finger_lft' is not in arm7.urdf "
+        "10:16: robot.hand_links[0]: link 'wsg_finger_lft' is not in arm7.urdf "
         "(did you mean 'wsg_finger_left'?); links: iiwa_link_0, iiwa_link_1,"
     )
 
@@ -98,7 +98,7 @@ def test_an_unknown_hand_link_is_located_with_a_suggestion_and_the_links_there(t
 def test_a_joint_named_twice_is_refused_where_it_is_named(tmp_path: Path):
     [issue] = cell_issues(tmp_path, ARM7, "iiwa_joint_7]", "wsg_finger_left_joint]")
     assert issue == (
-        "8:18: robot.finger_joints: wsg_finger_left_joint named twice "
+        "9:18: robot.finger_joints: wsg_finger_left_joint named twice "
         "(in arm_joints or finger_joints)"
     )
 
@@ -108,7 +108,7 @@ def test_acceleration_limits_need_one_value_per_arm_joint(tmp_path: Path):
         tmp_path, ARM7, "acceleration_limits: [3.0, 3.0, ", "acceleration_limits: ["
     )
     assert issue == (
-        "11:24: robot.acceleration_limits: has 5 values but the cell's arm_joints name 7 arm "
+        "12:24: robot.acceleration_limits: has 5 values but the cell's arm_joints name 7 arm "
         "joints (iiwa_joint_1, iiwa_joint_2, iiwa_joint_3, iiwa_joint_4, iiwa_joint_5, "
         "iiwa_joint_6, iiwa_joint_7)"
     )
@@ -160,7 +160,7 @@ def test_run_refuses_a_cell_with_renamed_joints_before_starting(tmp_path: Path):
     )
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.splitlines()[0] == (
-        "cells/cell.yaml:6:16: robot.arm_joints[0]: joint 'iiwa_joint_1' is not in renamed_joints.urdf; "
+        "cells/cell.yaml:7:16: robot.arm_joints[0]: joint 'iiwa_joint_1' is not in renamed_joints.urdf; "
         "joints: A1, A2, A3, A4, A5, A6, A7, wsg_finger_left_joint, wsg_finger_right_joint"
     )
     assert "Traceback" not in proc.stderr + proc.stdout

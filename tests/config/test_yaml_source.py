@@ -94,12 +94,12 @@ def test_a_real_process_refuses_the_alias_bomb_without_traceback():
         (
             "--max-yaml-depth",
             "2",
-            "6:10: geometry.size[0]: nested deeper than the limit of 2 levels (--max-yaml-depth)",
+            "7:10: geometry.size[0]: nested deeper than the limit of 2 levels (--max-yaml-depth)",
         ),
         (
             "--max-yaml-nodes",
             "20",
-            "9:1: com: more than the limit of 20 nodes, counting every alias expansion (--max-yaml-nodes)",
+            "10:1: com: more than the limit of 20 nodes, counting every alias expansion (--max-yaml-nodes)",
         ),
     ],
 )

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/task.schema.json
 # Two jobs of tasks/refill.yaml for the interruption tests: P_B plans fast, the cracker box slowly
 # (its R4 takes about a second), so a signal sent when P_B is planned lands while planning.
 kind: task

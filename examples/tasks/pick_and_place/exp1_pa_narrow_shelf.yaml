@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.4.1: P_A from the tray (8 cm left of its centre, where the shipped task picks it: from the
 # centre the executor's interpolated lift runs out of IK), label towards the robot, into the centre facing of the
 # narrow bottom layer of the right shelf. The thesis' plan: R4 fixed grasp (m_41 = 0), R5 = (gripper pivot

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.4.2: P_B standing on the tray, label towards the robot, onto the top layer of the right
 # shelf. The thesis' plan: slipping avoidance in every request, no pivoting.
 kind: task

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.4.3: P_B knocked over, lying on its label with its top towards the robot, onto the top
 # layer of the right shelf between two facings already stocked, slightly tilted. The thesis' plan:
 # R5 = (vertical object pivot with the arm still, fixed grasp) - line 13 of Algorithm 1. R4 keeps the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.4.4: P_B lying on its back, label up and its top towards the robot, onto the top layer of
 # the right shelf. The thesis' plan: a grasp with the camera upside down, fixed grasp throughout. P_B's
 # front grasp here comes from above, through the label face, 4.75 cm from the centre of mass; the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/pipeline.schema.json
 # Reliability experiment (4.1.1, table 4.1): pick and lift as in the execution phase of 4.3.2, then the
 # request R4, which examples/reliability_experiment.py fills with its tool-axis motion program, played
 # through the reconnection (4.9) with the modality of every sample. No release stage: it judges a place

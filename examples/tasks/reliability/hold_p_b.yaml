@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Reliability experiment (4.1.1, table 4.1): P_B picked standing from the tray and held. The place
 # target only completes the planned chain R1-R5; the experiment replaces R4 with its motions.
 kind: task

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.1.1: the cracker box's gripper pivot into the bottom layer of the left shelf with the estimated mu (0.72): succeeds.
 kind: task
 name: cracker_correct_mu

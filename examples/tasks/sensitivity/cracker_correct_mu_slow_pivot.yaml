@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.1.1: the same job with the gripper pivot slowed to 0.05 rad/s (0.4 rad in ~8 s), estimated mu (0.72): must still succeed.
 # The thesis does not state its pivot speed or length. Its 4.1 planner turns the virtual joint along the
 # whole transfer (thesis lines 1343-1347; 'pivoting is activated in two phases, after the lift ... and inside

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.1.1: the same job with mu over-estimated by 18 % (0.85): too little force, the box slips out.
 kind: task
 name: cracker_mu_over

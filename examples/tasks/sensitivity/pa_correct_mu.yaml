@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.1.1: P_A's gripper pivot into the bottom layer with the estimated mu (0.68): succeeds.
 kind: task
 name: pa_correct_mu

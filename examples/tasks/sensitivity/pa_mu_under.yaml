@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # Section 4.1.1: the same job with mu under-estimated by 72 %: too much force, no pivot.
 kind: task
 name: pa_mu_under

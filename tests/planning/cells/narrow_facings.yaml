@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/cell.schema.json
 # The shipped cell (cells/action_cube.yaml) with seven facings on the right shelf's bottom layer:
 # 8.9 cm apart, a box fits beside a stocked neighbour, the gripper's fingers do not.
 kind: cell

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # The gripper's fingers cannot go between two neighbours 8.9 cm apart: the job 'between' is
 # blocked by the stocked P_B on one side and the P_A the job 'first' placed on the other.
 kind: task

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # P_A stands on the table just beyond the right shelf's side panel, its label towards the robot:
 # the front grasp would have to come through the shelf.
 kind: task

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../schemas/task.schema.json
 # A typo in the pick pose (1.84 m for 0.84 m) puts the product a metre beyond the tray.
 kind: task
 name: out_of_reach

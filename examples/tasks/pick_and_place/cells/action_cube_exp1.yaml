@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../schemas/cell.schema.json
 # Experiment 1's cell (thesis 4.4.1): cells/action_cube.yaml with the right shelf deeper, narrower in its
 # bottom layer and further from the arm. Only examples/tasks/pick_and_place/exp1_pa_narrow_shelf.yaml uses it.
 # (It lives beside the task, not in examples/cells/: a cells/ folder next to examples/objects/ would make

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../schemas/cell.schema.json
 kind: cell
 name: test_cell
 robot:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../schemas/cell.schema.json
 # The test cell with its shelf's two boards 0.10 m apart: too low for the 0.12 m box.
 kind: cell
 name: low_shelf_cell

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../schemas/object.schema.json
 kind: object
 name: box
 geometry: {type: box, size: [0.05, 0.06, 0.12]}

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../schemas/task.schema.json
 kind: task
 name: good
 cell: ../cells/cell.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../../../../schemas/pipeline.schema.json
 kind: pipeline
 name: grip
 stages:
