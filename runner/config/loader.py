@@ -15,13 +15,13 @@ from runner.config.file_ref import RefContext
 from runner.config.grasp_check import product_issues
 from runner.config.model_check import check, issues_from
 from runner.config.object import ObjectConfig
-from runner.config.pipeline import PipelineConfig
+from runner.config.pipeline import PipelineConfig, Stage
 from runner.config.robot_check import UrdfCheck, check_urdf, robot_issues
 from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
 from runner.config.yaml_limits import YamlLimits
 from runner.config.yaml_source import YamlSource, read_yaml
-from runner.registry import SkillRegistry
+from runner.registry import SkillRegistry, WrongRoleError
 
 KINDS: dict[str, type[BaseModel]] = {
     "object": ObjectConfig,
@@ -152,24 +152,25 @@ class ConfigLoader:
             raise ConfigError(issues)
 
     def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
-        issues = []
-        for i, stage in enumerate(pipeline.stages):
-            if stage.skill not in self.registry:
-                valid = ", ".join(self.registry.names())
-                issues.append(
-                    src.issue(
-                        ("stages", i, "skill"),
-                        f"unknown skill {stage.skill!r}; registered: {valid}",
-                    )
-                )
-                continue
-            params_model = self.registry.get(stage.skill).params_model
-            try:
-                params_model.model_validate(stage.params)
-            except ValidationError as exc:
-                issues.extend(issues_from(exc, src, params_model, prefix=("stages", i, "params")))
+        issues = [i for n, s in enumerate(pipeline.stages) for i in self._stage_issues(src, n, s)]
         if issues:
             raise ConfigError(issues)
+
+    def _stage_issues(self, src: YamlSource, i: int, stage: Stage) -> list[ConfigIssue]:
+        """Why stage `i` cannot run: its skill unknown or not a stage skill, its params wrong."""
+        if stage.skill not in self.registry:
+            valid = ", ".join(self.registry.names())
+            message = f"unknown skill {stage.skill!r}; registered: {valid}"
+            return [src.issue(("stages", i, "skill"), message)]
+        try:
+            params_model = self.registry.in_role(stage.skill, "stage").params_model
+        except WrongRoleError as exc:  # a planner or a tool is not a stage
+            return [src.issue(("stages", i, "skill"), str(exc))]
+        try:
+            params_model.model_validate(stage.params)
+        except ValidationError as exc:
+            return issues_from(exc, src, params_model, prefix=("stages", i, "params"))
+        return []
 
     def _check_task(self, src: YamlSource, task: TaskConfig, root: Path) -> None:
         cell = self.load(task.cell, "cell", root)

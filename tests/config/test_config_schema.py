@@ -238,3 +238,21 @@ def test_schema_into_a_file_fails_in_one_line_and_writes_nothing(tmp_path: Path)
     assert result.exit_code == 2
     assert result.output.count("\n") == 1 and "is a file, not a folder" in result.output
     assert sorted(p.name for p in tmp_path.iterdir()) == ["schemas"]
+
+
+def test_a_stage_naming_a_planner_fails_the_editor_check_and_validate(tmp_path: Path, monkeypatch):
+    path = tmp_path / "planner_stage.yaml"
+    path.write_text(
+        "kind: pipeline\nname: p\nstages:\n  - {name: odd, skill: pivot_move, params: {}}\n",
+        encoding="utf-8",
+    )
+    data = read_yaml(path).data
+    [error] = list(validator("pipeline").iter_errors(data))
+    assert list(error.absolute_path) == ["stages", 0] and not leaf_errors(error)
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["validate", path.name])
+    assert result.exit_code == 2
+    assert result.output.startswith(
+        "planner_stage.yaml:4:24: stages[0].skill: skill 'pivot_move' is a motion_planning "
+        "skill, not a stage one; stage skills: interpolated_move, planned_move"
+    ), result.output

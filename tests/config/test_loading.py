@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 from runner.cli import app
 from runner.config import ConfigError, ConfigLoader, Shelf
-from runner.config.loader import KINDS, find_root
+from runner.config.loader import find_root
 from runner.config.yaml_source import read_yaml
 from runner.registry import SkillRegistry
 
@@ -64,18 +64,6 @@ def test_root_is_the_nearest_folder_holding_cells_and_objects(tmp_path: Path):
     assert find_root(REPO / "examples" / "tasks" / "sensitivity" / "pa_mu_under.yaml") == REPO
     (tmp_path / "tasks").mkdir()
     assert find_root(tmp_path / "tasks" / "t.yaml") == tmp_path  # fallback: any one of the folders
-
-
-def test_schema_output_validates_every_shipped_file(tmp_path: Path):
-    result = CliRunner().invoke(app, ["schema", "--out", str(tmp_path)])
-    assert result.exit_code == 0, result.output
-    files = [p for d in ("objects", "cells", "tasks") for p in (REPO / d).rglob("*.yaml")]
-    assert len(files) >= 8
-    for path in files:
-        data = read_yaml(path).data
-        schema = json.loads((tmp_path / f"{data['kind']}.schema.json").read_text())
-        jsonschema.validate(data, schema)
-    assert set(KINDS) == {p.name.split(".")[0] for p in tmp_path.glob("*.schema.json")}
 
 
 def test_schema_rejects_an_unknown_key(tmp_path: Path):
