@@ -20,7 +20,6 @@ from runner.config.pipeline import StageSkill, typed_pipeline
 from runner.registry import SkillRegistry
 from runner.run_folder import check_output
 
-DIALECT = "https://json-schema.org/draft/2020-12/schema"  # what pydantic's schemas follow
 MODELINE = "# yaml-language-server: $schema="
 
 
@@ -36,9 +35,9 @@ def config_models(registry: SkillRegistry) -> dict[str, type[BaseModel]]:
 
 
 def config_schemas(registry: SkillRegistry) -> dict[str, dict[str, Any]]:
-    """kind -> its JSON Schema (draft 2020-12)."""
-    models = config_models(registry)
-    return {kind: {"$schema": DIALECT, **m.model_json_schema()} for kind, m in models.items()}
+    """kind -> its JSON Schema. Pydantic writes draft 2020-12 in the keywords draft 7 shares
+    (no `$schema` is declared: the YAML language server reads draft 7, and refuses newer)."""
+    return {kind: model.model_json_schema() for kind, model in config_models(registry).items()}
 
 
 def schema_file(folder: Path, kind: str) -> Path:

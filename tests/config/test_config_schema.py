@@ -37,10 +37,13 @@ def shipped_schema(kind: str) -> dict[str, Any]:
     return json.loads(schema_file(SCHEMAS, kind).read_text(encoding="utf-8"))
 
 
-def validator(kind: str) -> jsonschema.Draft202012Validator:
+DRAFTS = (jsonschema.Draft7Validator, jsonschema.Draft202012Validator)  # editors read draft 7
+
+
+def validator(kind: str, draft: type = jsonschema.Draft202012Validator) -> Any:
     schema = shipped_schema(kind)
-    jsonschema.Draft202012Validator.check_schema(schema)
-    return jsonschema.Draft202012Validator(schema)
+    draft.check_schema(schema)
+    return draft(schema)
 
 
 def leaf_errors(error: jsonschema.ValidationError) -> list[jsonschema.ValidationError]:
@@ -91,8 +94,9 @@ def test_every_shipped_yaml_validates_against_the_shipped_schema():
     kinds: set[str] = set()
     for path in shipped_yaml():
         data = read_yaml(path).data
-        errors = [e.message for e in validator(data["kind"]).iter_errors(data)]
-        assert errors == [], f"{path}: {errors}"
+        for draft in DRAFTS:
+            errors = [e.message for e in validator(data["kind"], draft).iter_errors(data)]
+            assert errors == [], f"{path} ({draft.__name__}): {errors}"
         kinds.add(data["kind"])
     assert kinds == {"object", "cell", "pipeline", "task"}
 
@@ -133,9 +137,10 @@ def misspelt_pipeline(tmp_path: Path) -> tuple[Path, YamlSource]:
     return path, read_yaml(path)
 
 
-def test_a_misspelt_stage_parameter_fails_the_editor_check_at_its_line(tmp_path: Path):
+@pytest.mark.parametrize("draft", DRAFTS)
+def test_a_misspelt_stage_parameter_fails_the_editor_check_at_its_line(tmp_path: Path, draft):
     path, src = misspelt_pipeline(tmp_path)
-    [error] = list(validator("pipeline").iter_errors(src.data))
+    [error] = list(validator("pipeline", draft).iter_errors(src.data))
     [leaf] = leaf_errors(error)
     assert (leaf.validator, list(leaf.absolute_path)) == (
         "additionalProperties",
