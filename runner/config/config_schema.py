@@ -35,8 +35,9 @@ def config_models(registry: SkillRegistry) -> dict[str, type[BaseModel]]:
 
 
 def config_schemas(registry: SkillRegistry) -> dict[str, dict[str, Any]]:
-    """kind -> its JSON Schema. Pydantic writes draft 2020-12 in the keywords draft 7 shares
-    (no `$schema` is declared: the YAML language server reads draft 7, and refuses newer)."""
+    """kind -> its JSON Schema. Pydantic writes draft 2020-12 in keywords draft 7 shares; no
+    `$schema` is declared, so editors that read only draft 7 (older YAML language servers) take
+    it too, and the tests check the shipped files under both drafts."""
     return {kind: model.model_json_schema() for kind, model in config_models(registry).items()}
 
 

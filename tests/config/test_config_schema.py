@@ -19,6 +19,7 @@ from runner.cli import app
 from runner.config.config_schema import config_models, modeline, schema_file
 from runner.config.yaml_source import YamlSource, read_yaml
 from runner.registry import SkillRegistry
+from skills.catalog import BUILTIN_SKILLS
 from tests.test_registry import PLUGIN, install_plugin
 
 REPO = Path(__file__).resolve().parents[2]
@@ -212,8 +213,16 @@ def _models(roots: list[type[BaseModel]]) -> list[type[BaseModel]]:
     return found
 
 
+def builtin_skills() -> SkillRegistry:
+    """The shipped skills only (an installed plugin's models are its author's to describe)."""
+    registry = SkillRegistry()
+    for declaration in BUILTIN_SKILLS:
+        registry.declare(declaration)
+    return registry
+
+
 def test_every_field_of_every_config_model_has_a_description_and_a_unit():
-    models = _models(list(config_models(SkillRegistry.default()).values()))
+    models = _models(list(config_models(builtin_skills()).values()))
     assert len(models) >= 30
     for model in models:
         for name, info in model.model_fields.items():
