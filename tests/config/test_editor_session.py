@@ -28,14 +28,19 @@ def server() -> Iterator[LanguageServer]:
     started.close()
 
 
-def servo_stage(path: Path, params: str) -> Path:
-    """A one-stage pipeline at `path`, its visual_servo params written in block style."""
+def pipeline_file(path: Path, stage: str) -> Path:
+    """A one-stage pipeline at `path`, its stage written in block style after `- name: servo`."""
     path.write_text(
         f"{modeline(path, 'pipeline', SCHEMAS)}\nkind: pipeline\nname: p\nstages:\n"
-        f"  - name: servo\n    skill: visual_servo\n    params:\n{params}",
+        f"  - name: servo\n{stage}",
         encoding="utf-8",
     )
     return path
+
+
+def servo_stage(path: Path, params: str) -> Path:
+    """A one-stage pipeline at `path`, its visual_servo params written in block style."""
+    return pipeline_file(path, f"    skill: visual_servo\n    params:\n{params}")
 
 
 def test_no_shipped_yaml_gets_a_diagnostic(server: LanguageServer):
@@ -63,3 +68,11 @@ def test_a_stage_completes_its_skills_parameters_with_descriptions(server, tmp_p
         assert fields[name].description in shown[name], name
     hover = server.at("textDocument/hover", path, 7, 7)
     assert fields["runs"].description in hover["contents"]["value"]
+
+
+def test_a_stages_skill_completes_with_the_stage_skills(server, tmp_path):
+    path = pipeline_file(tmp_path / "skill.yaml", "    skill: \n")
+    server.open(path)
+    result = server.at("textDocument/completion", path, 5, 11)
+    items = result["items"] if isinstance(result, dict) else result
+    assert sorted(item["label"] for item in items) == SkillRegistry.default().names("stage")
