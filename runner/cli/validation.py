@@ -1,0 +1,71 @@
+"""`shelfbot validate` and `shelfbot schema`: config files checked, and their JSON Schemas."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from runner.cli import project
+from runner.cli.app import EXIT_INVALID, app, fail, interruptible
+from runner.cli.options import YAML, MaxBytesOpt, MaxDepthOpt, MaxNodesOpt, RootOpt
+
+
+@app.command()
+@interruptible
+def validate(
+    paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
+    format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
+    root: RootOpt = None,
+    max_bytes: MaxBytesOpt = YAML.max_bytes,
+    max_depth: MaxDepthOpt = YAML.max_depth,
+    max_nodes: MaxNodesOpt = YAML.max_nodes,
+) -> None:
+    """Check config files and everything they reference; exit 2 on any error."""
+    from runner.config import ConfigLoader, yaml_files
+    from runner.config.issue_report import FORMATS, format_issues
+    from runner.config.yaml_limits import YamlLimits
+
+    if format not in FORMATS:
+        raise fail(f"unknown --format {format!r}; one of: {', '.join(FORMATS)}", EXIT_INVALID)
+    missing = [p for p in paths if not p.exists()]
+    if missing:
+        raise fail(
+            "\n".join(f"{project.shown(p)}: no such file or folder" for p in missing),
+            EXIT_INVALID,
+        )
+    files = yaml_files(paths)
+    limits = YamlLimits(max_bytes, max_depth, max_nodes)
+    loader = ConfigLoader(project.registry(), root=root, limits=limits)
+    for f in files:
+        loader.load(f)
+    issues = sorted(loader.issues, key=lambda i: (str(i.file), i.line, i.col))
+    output = format_issues(issues, format, files)
+    if output:
+        typer.echo(output, err=bool(issues) and format == "text")
+    if issues:
+        raise typer.Exit(EXIT_INVALID)
+
+
+@app.command()
+@interruptible
+def schema(
+    out: Annotated[Path, typer.Option(help="Folder to write <kind>.schema.json into.")] = Path(
+        "schemas"
+    ),
+) -> None:
+    """Write JSON Schemas of the four kinds of file, for editor completion."""
+    from runner import strict_json
+    from runner.config.loader import KINDS
+
+    out.mkdir(parents=True, exist_ok=True)
+    for kind, model in KINDS.items():
+        target = out / f"{kind}.schema.json"
+        target.write_text(
+            strict_json.dumps(model.model_json_schema(), indent=2) + "\n", encoding="utf-8"
+        )
+        typer.echo(f"wrote {project.shown(target)}")
+    typer.echo(
+        f"add '# yaml-language-server: $schema=<path to {out}>/<kind>.schema.json' atop a file"
+    )
