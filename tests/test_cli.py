@@ -216,3 +216,9 @@ def test_run_on_an_unknown_backend_exits_2_listing_the_registered_ones(tmp_path)
     assert result.exit_code == EXIT_INVALID
     assert "unknown backend 'ros2'; registered backends: sim" in result.output
     assert list(tmp_path.iterdir()) == []  # refused before any run folder
+
+
+def test_a_file_of_the_wrong_kind_is_named_with_its_article():
+    result = runner.invoke(app, ["objects", "list", "--library", str(REPO / "tasks")])
+    assert result.exit_code == EXIT_INVALID
+    assert "kind: expected an object file, got a task file" in result.output

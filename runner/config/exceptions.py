@@ -9,13 +9,18 @@ from runner.exceptions import ShelfbotError
 
 
 class ConfigIssue(NamedTuple):
-    """One problem in one config file; line and column are 1-based."""
+    """One problem in one config file; line and column are 1-based.
+
+    `rule` is the problem's stable code, `<area>.<what>` (`yaml.limit.nodes`,
+    `schema.extra_field`, `urdf.missing_joint`…): what CI annotations and `--format json` key on.
+    """
 
     file: Path
     line: int
     col: int
     field: str
     message: str
+    rule: str = "config.invalid"
 
     def __str__(self) -> str:
         field = f" {self.field}:" if self.field else ""

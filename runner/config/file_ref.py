@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Annotated, NamedTuple
 
 from pydantic import AfterValidator, Field, ValidationInfo
+from pydantic_core import PydanticCustomError
 
 
 class RefContext(NamedTuple):
@@ -22,9 +23,17 @@ def _resolve(value: Path, info: ValidationInfo, *, must_exist: bool, hint: str) 
     path = (context.base_dir / value).resolve()
     root = context.root.resolve()
     if not path.is_relative_to(root):
-        raise ValueError(f"path {str(value)!r} escapes the root folder {root}")
+        raise PydanticCustomError(
+            "file_escapes_root",
+            "path {path} escapes the root folder {root}",
+            {"path": repr(str(value)), "root": str(root)},
+        )
     if must_exist and not path.is_file():
-        raise ValueError(f"file not found: {str(value)!r} (looked for {path}){hint}")
+        raise PydanticCustomError(
+            "file_not_found",
+            "file not found: {ref} (looked for {path}){hint}",
+            {"ref": repr(str(value)), "path": str(path), "hint": hint},
+        )
     return path
 
 

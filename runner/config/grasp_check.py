@@ -166,7 +166,7 @@ def grasp_issues(src: YamlSource, product: ObjectConfig, cell: CellConfig) -> li
     for i, grasp in enumerate(product.grasps):
         contact = grasp_contact(product, grasp, a)
         problems = contact.problems + _width_problem(contact, cell)
-        issues += [src.issue(("grasps", i, "pose"), m) for m in problems]
+        issues += [src.issue(("grasps", i, "pose"), m, rule="grasp.contact") for m in problems]
     return issues
 
 
@@ -185,6 +185,7 @@ def weight_issues(
             f"{m:g} kg needs k_s m g = {k_s:g} * {m:g} * {GRAVITY} = {need:.3g} N "
             f"of friction, but two pads hold at most 2 mu max_force = 2 * {mu:g} * "
             f"{f_max:g} = {grip:.3g} N (cell {cell.name!r})",
+            rule="grasp.too_heavy",
         )
     ]
 

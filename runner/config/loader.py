@@ -50,6 +50,11 @@ def find_root(path: Path) -> Path:
     return start
 
 
+def _a(noun: str) -> str:
+    """`noun` with its indefinite article: "an object", "a cell"."""
+    return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"
+
+
 def yaml_files(paths: list[Path]) -> list[Path]:
     """The files named, and every YAML file under the folders named, sorted and unique."""
     found: list[Path] = []
@@ -96,7 +101,9 @@ class ConfigLoader:
             self._record(
                 [
                     self._sources[path].issue(
-                        ("kind",), f"expected a {expected} file, got {model.kind!r}"
+                        ("kind",),
+                        f"expected {_a(expected)} file, got {_a(model.kind)} file",
+                        rule="kind.mismatch",
                     )
                 ]
             )
@@ -108,7 +115,7 @@ class ConfigLoader:
 
     def _load_new(self, path: Path, root: Path) -> Any:
         if not path.is_file():
-            self._record([ConfigIssue(path, 1, 1, "", "file not found")])
+            self._record([ConfigIssue(path, 1, 1, "", "file not found", "file.not_found")])
             return None
         try:
             src = read_yaml(path, self.limits)
@@ -125,9 +132,9 @@ class ConfigLoader:
         kind = src.data.get("kind") if isinstance(src.data, dict) else None
         if kind not in KINDS:
             what = "missing 'kind'" if kind is None else f"unknown kind {kind!r}"
-            raise ConfigError(
-                [src.issue(("kind",), f"{what}; one of: {', '.join(KINDS)}", key=True)]
-            )
+            rule = "kind.missing" if kind is None else "kind.unknown"
+            message = f"{what}; one of: {', '.join(KINDS)}"
+            raise ConfigError([src.issue(("kind",), message, key=True, rule=rule)])
         return KINDS[kind]
 
     def _check_semantics(self, src: YamlSource, model: Any, root: Path) -> None:
@@ -146,7 +153,11 @@ class ConfigLoader:
         if cell.backend not in self.backends:
             valid = ", ".join(self.backends.names())
             issues.append(
-                src.issue(("backend",), f"unknown backend {cell.backend!r}; registered: {valid}")
+                src.issue(
+                    ("backend",),
+                    f"unknown backend {cell.backend!r}; registered: {valid}",
+                    rule="ref.unknown_backend",
+                )
             )
         if issues:
             raise ConfigError(issues)
@@ -160,6 +171,7 @@ class ConfigLoader:
                     src.issue(
                         ("stages", i, "skill"),
                         f"unknown skill {stage.skill!r}; registered: {valid}",
+                        rule="ref.unknown_skill",
                     )
                 )
                 continue
@@ -174,11 +186,18 @@ class ConfigLoader:
     def _check_task(self, src: YamlSource, task: TaskConfig, root: Path) -> None:
         cell = self.load(task.cell, "cell", root)
         if cell is None:
-            self._record([src.issue(("cell",), "the cell file is invalid (see its errors)")])
+            invalid = "the cell file is invalid (see its errors)"
+            self._record([src.issue(("cell",), invalid, rule="ref.invalid_file")])
         pipeline = self.load(task.pipeline, "pipeline", root)
         if pipeline is None:
             self._record(
-                [src.issue(("pipeline",), "the pipeline file is invalid (see its errors)")]
+                [
+                    src.issue(
+                        ("pipeline",),
+                        "the pipeline file is invalid (see its errors)",
+                        rule="ref.invalid_file",
+                    )
+                ]
             )
         products = self.library(src, task, root)
         issues = check_task_refs(src, task, cell, products)
@@ -208,6 +227,7 @@ class ConfigLoader:
                 ("jobs", i, "product"),
                 f"product {job.product!r} cannot be picked with cell "
                 f"{cell.name!r} (see its errors)",
+                rule="grasp.unpickable",
             )
             for i, job in enumerate(task.jobs)
             if job.product in unpickable
@@ -230,7 +250,8 @@ class ConfigLoader:
         for i, entry in enumerate(task.products):
             files = yaml_files([entry]) if entry.exists() else []
             if not files:
-                self._record([src.issue(("products", i), f"no product files at {entry}")])
+                none = f"no product files at {entry}"
+                self._record([src.issue(("products", i), none, rule="ref.no_products")])
             for f in files:
                 self._add_product(f, root, found)
         return found
@@ -246,7 +267,9 @@ class ConfigLoader:
             self._record(
                 [
                     self._sources[path.resolve()].issue(
-                        ("name",), f"duplicate product name {product.name!r} (also in {other})"
+                        ("name",),
+                        f"duplicate product name {product.name!r} (also in {other})",
+                        rule="ref.duplicate_product",
                     )
                 ]
             )

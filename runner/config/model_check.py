@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import difflib
 import types
 import typing
 from typing import Any, TypeVar
@@ -10,6 +9,7 @@ from typing import Any, TypeVar
 from pydantic import BaseModel, ValidationError
 
 from runner.config.exceptions import ConfigError, ConfigIssue
+from runner.config.schema_wording import schema_wording
 from runner.config.yaml_source import DataPath, YamlSource, format_path
 
 M = TypeVar("M", bound=BaseModel)
@@ -83,24 +83,6 @@ def _has(data: Any, part: Any) -> bool:
     )
 
 
-def _message(error: dict, valid: list[str], key: str) -> str:
-    kind = error["type"]
-    if kind == "extra_forbidden":
-        close = difflib.get_close_matches(key, valid, n=1)
-        hint = (
-            f"; did you mean {close[0]!r}?"
-            if close
-            else (f"; valid keys: {', '.join(valid)}" if valid else "")
-        )
-        return f"unknown key {key!r}{hint}"
-    if kind == "missing":
-        return f"missing required field {key!r}"
-    msg = error["msg"].removeprefix("Value error, ")
-    if kind == "literal_error" and "input" in error:
-        msg += f" (got {error['input']!r})"
-    return msg
-
-
 def issues_from(
     error: ValidationError, src: YamlSource, model: type[BaseModel], prefix: DataPath = ()
 ) -> list[ConfigIssue]:
@@ -116,9 +98,9 @@ def issues_from(
         valid = (
             field_names_at(model, _at(src.data, prefix), path[len(prefix) : -1]) if on_key else []
         )
-        issues.append(
-            src.issue(at, _message(e, valid, key), key=on_key)._replace(field=format_path(path))
-        )
+        said = schema_wording(e, valid, key)
+        issue = src.issue(at, said.message, key=on_key, rule=said.rule)
+        issues.append(issue._replace(field=format_path(path)))
     return issues
 
 

@@ -79,13 +79,13 @@ class PlacementCheck:
         """Boxes a new product must stay out of: fixtures and every product already placed."""
         return [*self.fixtures, *(c.box for c in self.claims.values())]
 
-    def report(self, path: DataPath, messages: list[str]) -> None:
-        self.issues += [self.src.issue(path, m) for m in messages]
+    def report(self, path: DataPath, messages: list[str], rule: str = "placement.overlap") -> None:
+        self.issues += [self.src.issue(path, m, rule=rule) for m in messages]
 
     def claim(self, path: DataPath, slot: tuple, target: str, claim: Claim, what: str) -> None:
         """Fill a facing (or a desk's one place), unless it is filled or the product sinks into something."""
         if slot in self.claims:
-            self.report(path, [f"{target} is already {self.claims[slot].who}"])
+            self.report(path, [f"{target} is already {self.claims[slot].who}"], "placement.taken")
             return
         self.report(path, _inside(what, claim.box, self.standing()))
         self.claims[slot] = claim

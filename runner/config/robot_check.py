@@ -49,12 +49,12 @@ def _reference_issue(
 ) -> list[ConfigIssue]:
     links = [link.name for link in source.links]
     if ref is None:
-        return [source.issue(at, f"joint {joint}", f"has no <{role}> link")]
+        return [source.issue(at, f"joint {joint}", f"has no <{role}> link", "urdf.missing_link")]
     if ref.name in links:
         return []
     hint = _did_you_mean(ref.name, links)
     message = f"{role} link {ref.name!r} does not exist{hint}; links: {_listing(links)}"
-    return [source.issue(ref.at, f"joint {joint}", message)]
+    return [source.issue(ref.at, f"joint {joint}", message, "urdf.missing_link")]
 
 
 def _duplicate_issues(source: UrdfSource) -> list[ConfigIssue]:
@@ -64,7 +64,8 @@ def _duplicate_issues(source: UrdfSource) -> list[ConfigIssue]:
             seen = first.setdefault((kind, item.name), item.at)
             if seen != item.at:
                 message = f"defined twice; first at line {seen.line}"
-                issues.append(source.issue(item.at, f"{kind} {item.name}", message))
+                rule = f"urdf.duplicate_{kind}"
+                issues.append(source.issue(item.at, f"{kind} {item.name}", message, rule))
     return issues
 
 
@@ -105,7 +106,7 @@ def check_urdf(path: Path) -> UrdfCheck:
         return UrdfCheck(
             None,
             [f"{path.name} is not a URDF (see its errors)"],
-            [ConfigIssue(path, exc.at.line, exc.at.col, "", str(exc))],
+            [ConfigIssue(path, exc.at.line, exc.at.col, "", str(exc), "urdf.syntax")],
         )
     located = structure_issues(source)
     if located:
@@ -122,6 +123,7 @@ def _missing(
             ("robot", key, i),
             f"{what} {name!r} is not in {urdf.name}"
             f"{_did_you_mean(name, valid)}; {what}s: {_listing(valid)}",
+            rule=f"urdf.missing_{what}",
         )
         for i, name in enumerate(names)
         if name not in valid
@@ -140,6 +142,7 @@ def _joint_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[C
                 f"joint {name!r} of {urdf.name} has more than one "
                 "coordinate; the engine drives one-coordinate joints "
                 "(revolute arm joints, prismatic fingers)",
+                rule="urdf.joint_type",
             )
             for i, name in enumerate(names)
             if name in joints and model.joints[model.getJointId(name)].nq != 1
@@ -165,7 +168,7 @@ def _frame_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[C
                 f"frame {name!r} is not in {Path(cell.robot.urdf).name}; "
                 f"links: {_listing(link_names(model))}"
             )
-            issues.append(src.issue(("robot", key), message))
+            issues.append(src.issue(("robot", key), message, rule="urdf.missing_frame"))
     return issues
 
 
@@ -176,6 +179,7 @@ def _length_issues(src: YamlSource, cell: CellConfig) -> list[ConfigIssue]:
             ("robot", key),
             f"has {len(values)} values but the cell's arm_joints name "
             f"{len(arm)} arm joints ({', '.join(arm)})",
+            rule="cell.joint_count",
         )
         for key, values in (
             ("home", cell.robot.home),
@@ -193,7 +197,9 @@ def _home_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[Co
     )
     return [
         src.issue(
-            ("robot", "home", i), f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad"
+            ("robot", "home", i),
+            f"{q:g} rad is outside {name}'s limits [{lo:.4g}, {hi:.4g}] rad",
+            rule="cell.joint_limit",
         )
         for i, (name, q, lo, hi) in limits
         if not lo <= q <= hi
@@ -202,7 +208,8 @@ def _home_issues(src: YamlSource, cell: CellConfig, model: pin.Model) -> list[Co
 
 def robot_issues(src: YamlSource, cell: CellConfig, urdf: UrdfCheck) -> list[ConfigIssue]:
     """Every reason the cell's robot cannot be driven: its URDF's, then the cell's names, then home."""
-    issues = [src.issue(URDF_FIELD, problem) for problem in urdf.problems] + urdf.located
+    rejected = [src.issue(URDF_FIELD, p, rule="urdf.rejected") for p in urdf.problems]
+    issues = rejected + urdf.located
     if urdf.model is None:
         return issues
     names = (

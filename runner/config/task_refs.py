@@ -21,7 +21,8 @@ def _product_issue(
     if name in library:
         return []
     valid = ", ".join(sorted(library)) or "(the library is empty)"
-    return [src.issue(path, f"unknown product {name!r}; products: {valid}")]
+    message = f"unknown product {name!r}; products: {valid}"
+    return [src.issue(path, message, rule="ref.unknown_product")]
 
 
 def _target_issues(
@@ -36,7 +37,9 @@ def _target_issues(
     if fixture not in names:
         return [
             src.issue(
-                path + ("fixture",), f"unknown fixture {fixture!r}; fixtures: {', '.join(names)}"
+                path + ("fixture",),
+                f"unknown fixture {fixture!r}; fixtures: {', '.join(names)}",
+                rule="ref.unknown_fixture",
             )
         ]
     target = cell.fixture(fixture)
@@ -46,6 +49,7 @@ def _target_issues(
                 src.issue(
                     path + ("layer" if layer else "facing",),
                     f"fixture {fixture!r} is a {target.type}; only shelves have layers and facings",
+                    rule="ref.not_a_shelf",
                 )
             ]
         return []
@@ -54,7 +58,9 @@ def _target_issues(
         what = "missing layer" if layer is None else f"unknown layer {layer!r}"
         return [
             src.issue(
-                path + ("layer",), f"{what} of shelf {fixture!r}; layers: {', '.join(layers)}"
+                path + ("layer",),
+                f"{what} of shelf {fixture!r}; layers: {', '.join(layers)}",
+                rule="ref.unknown_layer",
             )
         ]
     facings = target.layer(layer).facings
@@ -62,7 +68,9 @@ def _target_issues(
         what = "missing facing" if facing is None else f"unknown facing {facing!r}"
         return [
             src.issue(
-                path + ("facing",), f"{what} of layer {layer!r}; facings: {', '.join(facings)}"
+                path + ("facing",),
+                f"{what} of layer {layer!r}; facings: {', '.join(facings)}",
+                rule="ref.unknown_facing",
             )
         ]
     return []

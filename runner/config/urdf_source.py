@@ -39,9 +39,9 @@ class UrdfSource(NamedTuple):
     links: list[UrdfLink]
     joints: list[UrdfJoint]
 
-    def issue(self, at: Position, field: str, message: str) -> ConfigIssue:
-        """A ConfigIssue at `at` in this URDF."""
-        return ConfigIssue(self.path, at.line, at.col, field, message)
+    def issue(self, at: Position, field: str, message: str, rule: str) -> ConfigIssue:
+        """A ConfigIssue of code `rule` at `at` in this URDF."""
+        return ConfigIssue(self.path, at.line, at.col, field, message, rule)
 
 
 class UrdfSyntaxError(ValueError):

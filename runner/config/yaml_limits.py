@@ -44,5 +44,6 @@ class YamlLimits:
         self, limit: str, file: Path, at: Position, field: str, message: str
     ) -> YamlLimitError:
         option = "--max-yaml-" + limit.removeprefix("max_")  # the CLI option that raises it
-        issue = ConfigIssue(file, at.line, at.col, field, f"{message} ({option})")
+        rule = "yaml.limit." + limit.removeprefix("max_")  # yaml.limit.bytes, .depth, .nodes
+        issue = ConfigIssue(file, at.line, at.col, field, f"{message} ({option})", rule)
         return YamlLimitError(issue, limit, getattr(self, limit))

@@ -36,10 +36,12 @@ class YamlSource(NamedTuple):
                 return hit
         return Position(1, 1)
 
-    def issue(self, path: DataPath, message: str, *, key: bool = False) -> ConfigIssue:
-        """A ConfigIssue located at `path`."""
+    def issue(
+        self, path: DataPath, message: str, *, key: bool = False, rule: str = "config.invalid"
+    ) -> ConfigIssue:
+        """A ConfigIssue of code `rule` located at `path`."""
         line, col = self.position(path, key=key)
-        return ConfigIssue(self.path, line, col, format_path(path), message)
+        return ConfigIssue(self.path, line, col, format_path(path), message, rule)
 
     def path_at(self, position: Position) -> DataPath:
         """The deepest data path whose value or key is written at `position`; () if none."""
@@ -110,7 +112,11 @@ class _Walk:
         key, at = key_node.value, mark_position(key_node.start_mark)
         if key in seen:
             issue = ConfigIssue(
-                self.src.path, *at, format_path(path + (key,)), f"duplicate key {key!r}"
+                self.src.path,
+                *at,
+                format_path(path + (key,)),
+                f"duplicate key {key!r}",
+                "yaml.duplicate_key",
             )
             self.src.duplicates.append(issue)
         seen.add(key)
@@ -129,7 +135,8 @@ class _Walk:
     def _self_reference(self, at: _Written, anchor: str) -> ConfigError:
         message = f"alias *{anchor} refers to a collection that contains it (a self-reference)"
         (line, col), field_path = at.position, format_path(at.path)
-        return ConfigError([ConfigIssue(self.src.path, line, col, field_path, message)])
+        issue = ConfigIssue(self.src.path, line, col, field_path, message, "yaml.self_reference")
+        return ConfigError([issue])
 
 
 def read_yaml(path: Path, limits: YamlLimits = YamlLimits()) -> YamlSource:
@@ -146,7 +153,9 @@ def read_yaml(path: Path, limits: YamlLimits = YamlLimits()) -> YamlSource:
     except yaml.MarkedYAMLError as exc:
         raise _yaml_error(src, exc) from exc
     except yaml.YAMLError as exc:
-        raise ConfigError([ConfigIssue(path, 1, 1, "", f"YAML error: {exc}")]) from exc
+        raise ConfigError(
+            [ConfigIssue(path, 1, 1, "", f"YAML error: {exc}", "yaml.syntax")]
+        ) from exc
     finally:
         loader.dispose()
 
@@ -156,4 +165,4 @@ def _yaml_error(src: YamlSource, exc: yaml.MarkedYAMLError) -> ConfigError:
     line, col = mark_position(mark) if mark else (1, 1)
     field_path = format_path(src.path_at(Position(line, col)))
     message = f"YAML error: {exc.problem or exc}"
-    return ConfigError([ConfigIssue(src.path, line, col, field_path, message)])
+    return ConfigError([ConfigIssue(src.path, line, col, field_path, message, "yaml.syntax")])

@@ -37,7 +37,8 @@ def _read_bytes(path: Path, limits: YamlLimits) -> bytes:
         size = path.stat().st_size
         data = b"" if size > limits.max_bytes else _head(path, limits.max_bytes + 1)
     except OSError as exc:
-        raise ConfigError([ConfigIssue(path, 1, 1, "", f"cannot read file: {exc}")]) from exc
+        unreadable = ConfigIssue(path, 1, 1, "", f"cannot read file: {exc}", "file.unreadable")
+        raise ConfigError([unreadable]) from exc
     size = max(size, len(data))
     if size > limits.max_bytes:
         raise limits.too_large(path, size)
@@ -53,7 +54,8 @@ def _head(path: Path, size: int) -> bytes:
 def _not_utf8(path: Path, data: bytes, start: int, limits: YamlLimits) -> ConfigError:
     index = len(data[:start].decode("utf-8"))
     message = f"byte 0x{data[start]:02X} is not UTF-8; save the file as UTF-8"
-    return _located(path, data.decode("utf-8", errors="replace"), index, message, limits)
+    text = data.decode("utf-8", errors="replace")
+    return _located(path, text, index, message, limits, "yaml.encoding")
 
 
 def _unprintable(path: Path, text: str, index: int, limits: YamlLimits) -> ConfigError:
@@ -64,13 +66,15 @@ def _unprintable(path: Path, text: str, index: int, limits: YamlLimits) -> Confi
         f"{kind} U+{code:04X} is not allowed in YAML; remove it or write it as "
         f'"{escape}" inside double quotes'
     )
-    return _located(path, text, index, message, limits)
+    return _located(path, text, index, message, limits, "yaml.character")
 
 
-def _located(path: Path, text: str, index: int, message: str, limits: YamlLimits) -> ConfigError:
+def _located(
+    path: Path, text: str, index: int, message: str, limits: YamlLimits, rule: str
+) -> ConfigError:
     line, col = text_position(text, index)
     field_path = _field_at(path, text, index, limits)
-    return ConfigError([ConfigIssue(path, line, col, field_path, message)])
+    return ConfigError([ConfigIssue(path, line, col, field_path, message, rule)])
 
 
 def _field_at(path: Path, text: str, index: int, limits: YamlLimits) -> str:

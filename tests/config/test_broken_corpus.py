@@ -102,22 +102,12 @@ def test_a_real_process_exits_2_without_traceback_on_a_broken_file():
     assert "Traceback" not in proc.stderr + proc.stdout
 
 
-def test_github_format_prints_workflow_annotations():
-    path = BAD / "wrong_type.yaml"
-    result = CliRunner().invoke(app, ["validate", "--format", "github", str(path)])
-    assert result.exit_code == 2
-    assert (
-        f"::error file={display_path(path)},line=6,col=5::mu: Input should be a valid number"
-        in result.output
-    )
-
-
 def test_json_format_lists_every_error_with_its_position():
     import json
 
     path = BAD / "bad_refs.yaml"
     result = CliRunner().invoke(app, ["validate", "--format", "json", str(path)])
-    rows = json.loads(result.output)["errors"]
+    rows = json.loads(result.output)["issues"]
     assert result.exit_code == 2
     assert [(r["line"], r["col"], r["field"]) for r in rows][:2] == [
         (12, 14, "jobs[0].product"),

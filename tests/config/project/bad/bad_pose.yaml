@@ -1,4 +1,4 @@
-# expect: 12:35: grasps[0].pose.rpy: List should have at least 3 items after validation, not 2
+# expect: 12:35: grasps[0].pose.rpy: needs at least 3 values, got 2
 # expect: 13:22: grasps[0].pregrasp.pose: give either rpy or quat, not both
 # expect: 16:7: grasps[1].pose: quat must be a unit quaternion [w, x, y, z]; its norm is 1.414
 kind: object

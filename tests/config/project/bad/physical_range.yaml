@@ -1,6 +1,6 @@
 # expect: 6:11: geometry: size must be > 0 in every component, got [0.05, -0.06, 0.12]
-# expect: 7:5: mu: Input should be greater than 0
-# expect: 14:13: sim.mass: Input should be greater than 0
+# expect: 7:5: mu: must be > 0, got -0.2
+# expect: 14:13: sim.mass: must be > 0, got 0.0
 kind: object
 name: physical_range
 geometry: {type: box, size: [0.05, -0.06, 0.12]}

@@ -1,4 +1,4 @@
-# expect: 14:12: fixtures[0].type: Input tag 'table' found using 'type' does not match any of the expected tags: 'tray', 'shelf', 'desk', 'box'
+# expect: 14:12: fixtures[0].type: unknown type 'table'; one of: tray, shelf, desk, box
 kind: cell
 name: unknown_fixture_type
 robot:

@@ -1,4 +1,4 @@
-# expect: 7:20: planner.planner: Input should be
+# expect: 7:20: planner.planner: 'PRM' is not one of: RRTConnect, RRT,
 kind: task
 name: unknown_planner
 cell: ../cells/cell.yaml

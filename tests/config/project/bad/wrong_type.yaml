@@ -1,5 +1,5 @@
-# expect: 6:5: mu: Input should be a valid number
-# expect: 7:9: beta_A: Input should be a valid number
+# expect: 6:5: mu: expected a number, got 'high'
+# expect: 7:9: beta_A: expected a number, got a list of 2
 kind: object
 name: wrong_type
 geometry: {type: box, size: [0.05, 0.06, 0.12]}
