@@ -16,4 +16,4 @@ def main() -> None:
     hold()
     from runner.cli import app
 
-    app()
+    app(prog_name="shelfbot")

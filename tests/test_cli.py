@@ -23,8 +23,14 @@ runner = CliRunner()
 def test_skills_lists_every_builtin_with_its_parameters():
     result = runner.invoke(app, ["skills"])
     assert result.exit_code == 0
-    assert "visual_servo" in result.output and "tolerance: float = 0.001" in result.output
-    assert "request: R1|R2|R3|R4|R5 = 'required'" in result.output
+    assert "visual_servo" in result.output
+    assert (
+        "    tolerance (number; default 0.001): Stop under this 3D feature error" in result.output
+    )
+    assert "request (one of R1, R2, R3, R4, R5; required): Which planned" in result.output
+    assert "k_d (number; optional): Dynamic gain k_d" in result.output
+    assert "speeds (list of numbers; default [0.01, 0.02, 0.035, 0.05])" in result.output
+    assert "Optional" not in result.output and "|" not in result.output
 
 
 def test_objects_show_prints_the_product_as_loaded():
@@ -222,3 +228,69 @@ def test_a_file_of_the_wrong_kind_is_named_with_its_article():
     result = runner.invoke(app, ["objects", "list", "--library", str(REPO / "tasks")])
     assert result.exit_code == EXIT_INVALID
     assert "kind: expected an object file, got a task file" in result.output
+
+
+def test_version_is_the_package_metadata():
+    from importlib.metadata import version
+
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == EXIT_OK and result.output == f"shelfbot {version('shelfbot')}\n"
+
+
+def _help_pages(command, path=()):
+    """Every command's path below `command` (a click group or command)."""
+    yield path
+    for name, sub in getattr(command, "commands", {}).items():
+        yield from _help_pages(sub, (*path, name))
+
+
+def test_every_help_page_names_values_readably():
+    import re
+
+    import typer.main
+
+    pages = list(_help_pages(typer.main.get_command(app)))
+    assert ("objects", "capture") in pages and ("run",) in pages
+    for page in pages:
+        result = runner.invoke(app, [*page, "--help"], prog_name="shelfbot", terminal_width=200)
+        assert result.exit_code == 0, page
+        assert not re.search(r"<(bool|str|int|float|path|list)", result.output), page
+        usage = next(line for line in result.output.splitlines() if "Usage:" in line)
+        assert "{" not in usage and "}" not in usage, usage
+    run_usage = runner.invoke(app, ["run", "--help"], prog_name="shelfbot").output
+    assert "Usage: shelfbot run [OPTIONS] TASK" in run_usage
+    assert re.search(r"--out +PATH", run_usage) and re.search(r"--workers +INTEGER", run_usage)
+
+
+def test_shell_completion_is_offered():
+    result = subprocess.run(
+        [sys.executable, "-m", "runner", "--show-completion", "bash"],
+        cwd=REPO,
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stderr
+    assert "_SHELFBOT_COMPLETE=complete_bash" in result.stdout
+    listed = runner.invoke(app, ["--help"]).output
+    assert "--install-completion" in listed and "--show-completion" in listed
+
+
+def test_help_loads_no_engine():
+    """`shelfbot --help` and typos stay quick: the commands import the engine only when they run."""
+    probe = (
+        "import sys, runner.cli; "
+        "print(sorted(m for m in ('pinocchio', 'numpy', 'runner.config.loader', 'runner.api', "
+        "'ompl', 'rerun', 'mujoco') if m in sys.modules))"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", probe],
+        cwd=REPO,
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"

@@ -12,13 +12,15 @@ from runner.cli.app import app, interruptible
 @interruptible
 def skills() -> None:
     """List the registered skills: role (stage, motion_planning, tool), origin, parameters."""
+    from runner.cli.parameter_words import parameter_line
+
     registry = project.registry()
     for name in registry.names():
         info = registry.get(name)
         snapshots = ", snapshots" if info.snapshots else ""
         typer.echo(f"{name}  [{info.role}{snapshots}]  ({info.origin})\n    {info.summary}")
-        for param, kind, default, text in info.parameters():
-            typer.echo(f"    {param}: {kind} = {default!r}  {text}")
+        for param, field in info.params_model.model_fields.items():
+            typer.echo(f"    {parameter_line(param, field)}")
 
 
 @app.command()

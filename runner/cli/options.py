@@ -24,6 +24,7 @@ BackendOpt = Annotated[
     str | None,
     typer.Option(
         "--backend",
+        metavar="NAME",
         help="Backend plugin to run on (default: the cell's `backend:`; see `shelfbot backends`).",
     ),
 ]
@@ -58,7 +59,8 @@ MaxNodesOpt = Annotated[
 VariationOpt = Annotated[
     str | None,
     typer.Option(
-        help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N."
+        metavar="FILE#TRIAL",
+        help="Run with the drawn truths of a campaign's trial: DIR/campaign.json#trial-N.",
     ),
 ]
 LibraryOpt = Annotated[Path, typer.Option(help="Folder of product YAML files.")]

@@ -16,7 +16,14 @@ from runner.cli.options import YAML, MaxBytesOpt, MaxDepthOpt, MaxNodesOpt, Root
 @interruptible
 def validate(
     paths: Annotated[list[Path], typer.Argument(help="YAML files or folders (every YAML below).")],
-    format: Annotated[str, typer.Option("--format", help="text, json or github.")] = "text",
+    format: Annotated[
+        str,
+        typer.Option(
+            "--format",
+            metavar="text|json|github",
+            help="text for people; json (versioned) for tools; github: workflow annotations.",
+        ),
+    ] = "text",
     root: RootOpt = None,
     max_bytes: MaxBytesOpt = YAML.max_bytes,
     max_depth: MaxDepthOpt = YAML.max_depth,
