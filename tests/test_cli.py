@@ -262,15 +262,16 @@ def test_every_help_page_names_values_readably():
     assert re.search(r"--out +PATH", run_usage) and re.search(r"--workers +INTEGER", run_usage)
 
 
-def test_shell_completion_is_offered():
-    result = subprocess.run(
-        [sys.executable, "-m", "runner", "--show-completion", "bash"],
-        cwd=REPO,
-        env={**os.environ, "PYTHONPATH": str(REPO)},
-        capture_output=True,
-        text=True,
-        timeout=120,
+def _python(args: list[str]) -> subprocess.CompletedProcess:
+    """This checkout's Python with `args`, in the repository, output captured."""
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    return subprocess.run(
+        [sys.executable, *args], cwd=REPO, env=env, capture_output=True, text=True, timeout=120
     )
+
+
+def test_shell_completion_is_offered():
+    result = _python(["-m", "runner", "--show-completion", "bash"])
     assert result.returncode == 0, result.stderr
     assert "_SHELFBOT_COMPLETE=complete_bash" in result.stdout
     listed = runner.invoke(app, ["--help"]).output
@@ -284,13 +285,6 @@ def test_help_loads_no_engine():
         "print(sorted(m for m in ('pinocchio', 'numpy', 'runner.config.loader', 'runner.api', "
         "'ompl', 'rerun', 'mujoco') if m in sys.modules))"
     )
-    result = subprocess.run(
-        [sys.executable, "-c", probe],
-        cwd=REPO,
-        env={**os.environ, "PYTHONPATH": str(REPO)},
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    result = _python(["-c", probe])
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
