@@ -6,11 +6,16 @@ STAMP := $(VENV)/.installed
 
 .PHONY: run test lint install bench clean
 
+# Each step says what it does; pip shows what it collects (about two minutes on a first install).
 $(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
-	touch $(STAMP)
+	@echo "make install: creating the environment in $(VENV)/ with $(PYTHON)"
+	@$(PYTHON) -m venv $(VENV)
+	@echo "make install: updating pip"
+	@$(BIN)/python -m pip install --quiet --upgrade pip
+	@echo "make install: installing shelfbot and its dev tools (pinocchio, OMPL, mujoco, rerun, ...)"
+	@$(BIN)/python -m pip install -e '.[dev]'
+	@touch $(STAMP)
+	@echo "make install: done; $$($(BIN)/shelfbot --version) is $(BIN)/shelfbot"
 
 install: $(STAMP)
 

@@ -49,6 +49,7 @@ from runner.planning.motion_planner import PlannerSettings
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
 from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
+from runner.planning.progress_line import planned_line, planning_line
 from runner.planning.retreat import RetreatCheck
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
 from runner.robot import Robot
@@ -396,11 +397,13 @@ def plan_task(
     workers: int | None = None,
     pivot_aware: PivotAwarePlan | None = None,
     on_job: Callable[[JobPlan], None] = lambda _: None,
+    on_start: Callable[[Job], None] = lambda _: None,
 ) -> TaskPlan:
     """Plan every job of a task in order; products placed by earlier jobs become obstacles.
 
     pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
     on_job: told of each job as soon as it is planned (what an interruption keeps).
+    on_start: told of each job as its planning starts.
     """
     if task.planner.selection not in SELECTIONS:
         raise UnknownSelectionError(task.planner.selection, SELECTIONS)
@@ -413,6 +416,7 @@ def plan_task(
     pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
+            on_start(job)
             jobs.append(
                 plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware)
             )
@@ -438,11 +442,6 @@ def _abandon(pool: ProcessPoolExecutor, others: set) -> None:
         worker.join(timeout=5)
 
 
-def planned_line(job: JobPlan) -> str:
-    """The progress line of one planned job."""
-    return f"planned {job.job}: " + (f"grasp {job.chosen_grasp!r}" if job.feasible else "NO PLAN")
-
-
 def plan_until_interrupted(
     task: TaskConfig,
     library: dict[str, ObjectConfig],
@@ -464,7 +463,13 @@ def plan_until_interrupted(
     try:
         arm()  # a signal held while the command started stops the planning before it begins
         return plan_task(
-            task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware
+            task,
+            library,
+            cell,
+            workers=workers,
+            on_job=finished,
+            on_start=lambda job: progress(planning_line(task, job, library)),
+            pivot_aware=pivot_aware,
         ), None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
