@@ -44,9 +44,13 @@ def _named(trials: list, name: str) -> dict | None:
 
 
 def _location(error: ValidationError) -> str:
-    first = error.errors()[0]
+    """The first error, located and in the project's words (runner.config.schema_wording)."""
+    from runner.config.schema_wording import schema_wording
+
+    first = error.errors(include_url=False)[0]
     where = ".".join(str(part) for part in first["loc"])
-    return f"variation.{where}: {first['msg']}" if where else f"variation: {first['msg']}"
+    said = schema_wording(first, [], str(first["loc"][-1]) if first["loc"] else "")
+    return f"variation.{where}: {said.message}" if where else f"variation: {said.message}"
 
 
 def load_variation(ref: str) -> Variation:

@@ -120,7 +120,7 @@ def test_a_variation_reads_back_from_campaign_json(shipped, tmp_path):
         (
             [{"name": "trial-0", "variation": {"trial": 0, "seed": 1}}],
             "{path}#trial-0",
-            "variation.noise_seed: Field required",
+            "variation.noise_seed: missing required field 'noise_seed'",
         ),
         (
             [
@@ -135,7 +135,7 @@ def test_a_variation_reads_back_from_campaign_json(shipped, tmp_path):
                 }
             ],
             "{path}#trial-0",
-            "variation.jobs.a.pick: Input should be",
+            "variation.jobs.a.pick: expected a mapping, got 1",
         ),
     ],
 )
