@@ -44,9 +44,16 @@ def _argument(param: TyperArgument) -> None:
     """`TASK` in the usage line (`[TASK]` when optional, `PATH...` when repeated)."""
     name = param.metavar or (param.name or "").upper()
     param.metavar = name
-    usage = name if param.required else f"[{name}]"
-    param.get_usage_pieces = lambda ctx: [usage + ("..." if param.nargs != 1 else "")]  # type: ignore[method-assign]
-    param.display_type_rich = lambda ctx: None  # type: ignore[method-assign]
+    usage = (name if param.required else f"[{name}]") + ("..." if param.nargs != 1 else "")
+
+    def get_usage_pieces(ctx: click.Context) -> list[str]:
+        return [usage]
+
+    def display_type_rich(ctx: click.Context) -> None:
+        return None  # the name says it: TASK, PATHS
+
+    param.get_usage_pieces = get_usage_pieces  # type: ignore[method-assign]
+    param.display_type_rich = display_type_rich  # type: ignore[method-assign]
 
 
 def _option(param: click.Parameter) -> None:

@@ -1,4 +1,4 @@
-"""`validate --format github|json`: annotations per GitHub's workflow-command spec, versioned JSON."""
+"""`validate --format github|json`: annotations per the workflow-command spec, versioned JSON."""
 
 from __future__ import annotations
 
