@@ -123,9 +123,7 @@ def test_fewer_than_one_worker_is_a_usage_error(command, workers):
         app, [command, str(REPO / "tasks" / "refill.yaml"), "--workers", workers]
     )
     assert result.exit_code == EXIT_INVALID
-    assert (
-        "Invalid value for '--workers': Input should be greater than or equal to 1" in result.output
-    )
+    assert f"Invalid value for '--workers': must be >= 1, got {workers}" in result.output
     assert "planning" not in result.output
 
 
@@ -288,3 +286,11 @@ def test_help_loads_no_engine():
     result = _python(["-c", probe])
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
+
+
+def test_a_bad_option_value_is_said_in_the_projects_words():
+    task = str(REPO / "tasks" / "refill.yaml")
+    result = runner.invoke(app, ["plan", task, "--workers", "x"], terminal_width=200)
+    assert result.exit_code == EXIT_INVALID
+    assert "Invalid value for '--workers': expected an integer, got 'x'" in result.output
+    assert "Input should be" not in result.output

@@ -1,4 +1,4 @@
-"""Help in the words of a command line, not of Python's types: `TASK`, `PATH`, `NUMBER`.
+"""Help and usage errors in the words of a command line, not of Python's: `TASK`, `PATH`.
 
 The installed typer labels values by their annotation (`<path>`, `<bool>` even for a flag) and
 writes a required argument `{task}` in the usage line. ReadableGroup, the class of the root
@@ -13,7 +13,7 @@ import re
 from collections.abc import Callable, Iterator
 from typing import Any
 
-import click
+from typer import _click as click  # the click typer is built on (its own copy, not `click`)
 from typer.core import TyperArgument, TyperGroup
 
 # typer's labels of a value's type and what help says instead.
@@ -96,7 +96,8 @@ def relabel(root: click.Command) -> None:
 
 class ReadableGroup(TyperGroup):
     """The root group: its commands' help relabelled once they are all built, its own options
-    (typer adds the completion ones after building it) when its help is shown."""
+    (typer adds the completion ones after building it) when its help is shown; a refused option
+    value said in the project's words."""
 
     def __init__(self, **attrs: Any) -> None:
         super().__init__(**attrs)
@@ -105,3 +106,33 @@ class ReadableGroup(TyperGroup):
     def format_help(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         _relabel_params(self)
         super().format_help(ctx, formatter)
+
+    def invoke(self, ctx: click.Context) -> Any:
+        """A bad option value is said in the project's words too, not pydantic's."""
+        try:
+            return super().invoke(ctx)
+        except click.exceptions.BadParameter as bad:
+            reworded(bad)
+            raise
+
+
+def reworded(bad: click.exceptions.BadParameter) -> None:
+    """Replace typer's message of a value its pydantic coercion refused (`Input should be …`)."""
+    from pydantic import ValidationError
+
+    from runner.config.schema_wording import schema_wording
+
+    if isinstance(bad.__cause__, ValidationError):
+        first = bad.__cause__.errors(include_url=False)[0]
+        written = {**first, "input": _number_or_text(first.get("input"))}
+        bad.message = schema_wording(written, [], "").message
+
+
+def _number_or_text(value: Any) -> Any:
+    """A command-line word as the number it spells (`-2` is -2, not '-2'), else itself."""
+    for kind in (int, float):
+        try:
+            return kind(value)
+        except (TypeError, ValueError):
+            continue
+    return value
