@@ -55,8 +55,8 @@ def test_a_command_round_trips_through_the_runners_parser(value):
     assert parse_command(line) == ("error", {"file": value, "title": value}, f"msg {value}")
 
 
-def _odd_project(tmp_path: Path) -> Path:
-    """A git repository holding products with odd file names, each with a bad `mu`."""
+def _odd_project(tmp_path: Path, git: bool = True) -> Path:
+    """A git repository (or a plain folder) of products with odd file names, each a bad `mu`."""
     repo = tmp_path / "repo"
     shutil.copytree(REPO / "cells", repo / "cells")
     shutil.copytree(REPO / "objects" / "images" / "P_B", repo / "objects" / "images" / "P_B")
@@ -64,7 +64,8 @@ def _odd_project(tmp_path: Path) -> Path:
     text = (REPO / "objects" / "P_B.yaml").read_text().replace("mu: 0.82 ", "mu: high ")
     for i, name in enumerate(ODD_NAMES):
         (repo / "objects" / name).write_text(text.replace("name: P_B", f"name: odd_{i}"))
-    subprocess.run(["git", "init", "-q", str(repo)], check=True)
+    if git:
+        subprocess.run(["git", "init", "-q", str(repo)], check=True)
     (repo / "tools").mkdir()
     return repo
 
@@ -111,6 +112,15 @@ def test_json_is_versioned_with_severity_rule_and_span(tmp_path, monkeypatch):
             "rule": "schema.type",
         }
     ]
+
+
+def test_outside_a_git_repository_paths_are_relative_to_the_project_root(tmp_path, monkeypatch):
+    repo = _odd_project(tmp_path, git=False)
+    monkeypatch.chdir(repo / "tools")
+    result = CliRunner().invoke(app, ["validate", "--format", "json", "../objects/100%.yaml"])
+    document = json.loads(result.output)
+    assert document["root"] == repo.resolve().as_posix()  # the folder of cells/ and objects/
+    assert [issue["file"] for issue in document["issues"]] == ["objects/100%.yaml"]
 
 
 def test_json_of_valid_files_has_no_issues():
