@@ -13,8 +13,12 @@ import re
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from typer import _click as click  # the click typer is built on (its own copy, not `click`)
 from typer.core import TyperArgument, TyperGroup
+
+try:  # the click typer is built on: its own copy since it vendored click, else click itself
+    from typer import _click as click
+except ImportError:  # pragma: no cover (an older typer)
+    import click  # type: ignore[no-redef]
 
 # typer's labels of a value's type and what help says instead.
 _LABELS = {"int": "INTEGER", "float": "NUMBER", "str": "TEXT", "path": "PATH", "bool": ""}
