@@ -70,6 +70,12 @@ def _odd_project(tmp_path: Path, git: bool = True) -> Path:
     return repo
 
 
+def _line_of(path: Path, text: str) -> int:
+    """The 1-based number of the first line of `path` that contains `text`."""
+    lines = path.read_text().splitlines()
+    return next(n for n, line in enumerate(lines, start=1) if text in line)
+
+
 def test_github_annotations_of_odd_file_names_parse_back_repository_relative(tmp_path, monkeypatch):
     repo = _odd_project(tmp_path)
     monkeypatch.chdir(repo / "tools")  # not the root: paths must not be relative to here
@@ -81,10 +87,11 @@ def test_github_annotations_of_odd_file_names_parse_back_repository_relative(tmp
     )
     for name, props, message in commands:
         assert name == "error"
+        line = str(_line_of(repo / "objects" / ODD_NAMES[0], "mu: high"))
         assert (props["line"], props["col"], props["endLine"], props["endColumn"]) == (
-            "7",
+            line,
             "5",
-            "7",
+            line,
             "8",
         )  # `high` on the line `mu: high`
         assert props["title"] == "shelfbot schema.type at mu"
