@@ -24,6 +24,7 @@ from runner.api.skill import StageResult, StageSkill
 from runner.config import LoadedTask
 from runner.config.pipeline import Stage
 from runner.exceptions import ShelfbotError
+from runner.execution.after_servo import continue_after_servo
 from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import (
     HaltedHoldingFailure,
@@ -269,6 +270,7 @@ class JobExecutor:
                 "object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3]))
             )
             ctx.correct_object_pose(T)
+            continue_after_servo(ctx, self.loaded.pipeline.stages)
         if result.metrics:
             ctx.metrics.setdefault("stages", {})[stage.name] = {
                 k: dict(v) if isinstance(v, Mapping) else v for k, v in result.metrics.items()

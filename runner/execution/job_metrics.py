@@ -44,5 +44,6 @@ def job_metrics(trace: ExecutionTrace, stage_metrics: dict) -> dict:
     out["object_pose_correction"] = stage_metrics.get(
         "object_pose_correction", []
     )  # [m], from servoing
+    out["after_servo"] = stage_metrics.get("after_servo", [])  # the local re-plan's summary
     out["stages"] = stage_metrics.get("stages", {})
     return out

@@ -252,9 +252,27 @@ class ManipulatorPlanner:
         started = time.perf_counter()
         active = self.active(model)
         goals = self.goals(q0, T_world_target, target, active, constraints)
-        path = self.plan_path(q0, goals, active, constraints)
         if not timed:
-            return Plan(path, None)
+            return Plan(self.plan_path(q0, goals, active, constraints), None)
+        return self.timed_plan(q0, goals, active, constraints, kind, started)
+
+    def plan_to_configuration(self, q0: np.ndarray, q_goal: np.ndarray, kind: str) -> Plan:
+        """A timed arm path (pivot fixed) from q0 to the configuration q_goal (augmented q); raises a
+        PlanningError on failure (e.g. StartInCollisionError, NoPathError)."""
+        goal = [np.asarray(q_goal, float)]
+        return self.timed_plan(q0, goal, self.active(Model.STANDARD), (), kind, time.perf_counter())
+
+    def timed_plan(
+        self,
+        q0: np.ndarray,
+        goals: list[np.ndarray],
+        active: np.ndarray,
+        constraints: Sequence[PathConstraint],
+        kind: str,
+        started: float,
+    ) -> Plan:
+        """A path on the `active` coordinates to one of `goals`, its arm part timed and re-checked."""
+        path = self.plan_path(q0, goals, active, constraints)
         # r_s keeps the pivot where q0 has it, so the arm alone decides validity of timed samples.
         valid = self.validity(q0, self.robot.index.arm, constraints)
         try:
