@@ -11,8 +11,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from runner.config.pipeline import Stage
+from runner.execution.corrected_moves import CorrectedJob, Speeds
 from runner.execution.joint_reference import PlannedPath
-from runner.execution.local_replan import Continuation, CorrectedJob, Speeds, continuation
+from runner.execution.local_replan import Continuation, continuation
 from runner.execution.stage_context import JobStageContext
 from runner.planning.motion_planner import PlannerSettings
 

@@ -1,19 +1,14 @@
 """The local re-plan after the visual servo's correction (issue 12): what the correction moved.
 
-The servo (4.3.1) leaves the arm at the pre-grasp of the product's *corrected* pose; the approach
-(4.8) and the lift are interpolated from there, and the reconnection (4.9) then converges onto
-the planned R4. Planned at the rough pose, those can fail at the corrected one (a joint pushed
-over its limit half-way up the lift). Before anything moves, the re-plan predicts the approach
-and the lift exactly as the execution will run them (the same interpolator from the commanded
-configuration, steered by the same hints) and checks them against the joint limits and the
-job's collision worlds, then checks the reconnection's path onto R4.
-
-When the plan does not hold, the arm's redundancy is used: the grasp and lift hints are solved
+Planned at the rough pose, the approach, the lift and the reconnection onto R4 can fail at the
+corrected one (a joint pushed over its limit half-way up the lift). The re-plan predicts them
+as the execution will run them (runner.execution.corrected_moves) and keeps the plan when they
+hold with the joint margin. Else it uses the arm's redundancy: the grasp and lift hints solved
 again with the IK's limit task (runner.planning.ik.MARGIN_IK) from the servoed configuration
 and, failing that, from other configurations of the arm at the same pre-grasp pose (another
-branch of its self-motion), reached by a short planned move that keeps the camera's pose. A
+branch of its self-motion; the camera keeps its pose), reached by a short planned move. A
 reconnection that would not hold gets a planned bridge from the corrected lift configuration
-onto the start of R4, so R4 and R5 stay as planned. Poses are in the robot base frame.
+onto the start of R4, so R4 and R5 stay as planned. Nothing of the whole job is planned again.
 """
 
 from __future__ import annotations
@@ -24,53 +19,22 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.config.object import Grasp
-from runner.execution.joint_reference import CommandState, PlannedPath
-from runner.execution.reconnection import ExponentialReconnection
-from runner.execution.timed_cartesian_move import InterpolationError, JointMove, interpolated_move
+from runner.execution.corrected_moves import (
+    NOT_FOUND,
+    CorrectedJob,
+    Prediction,
+    best_from,
+    moves,
+    prediction_margin,
+    reconnection_holds,
+)
+from runner.execution.timed_cartesian_move import JointMove
 from runner.planning.exceptions import PlanningError
-from runner.planning.ik import MARGIN_IK, ik_solutions, joint_margin, solve_ik
-from runner.planning.manipulator_planner import ManipulatorPlanner
-from runner.planning.motion_planner import PlannerSettings
+from runner.planning.ik import MARGIN_IK, ik_solutions
 from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment
 from runner.planning.task_plan import GraspAttempt, RequestResult
-from runner.robot import Robot
-from runner.world import World
 
-CHECK_STEP = 0.02  # the reconnection's path is checked every [s]
 BRANCHES = 6  # other arm configurations at the servoed pre-grasp pose tried at most [-]
-NOT_FOUND = -np.inf  # the margin of a continuation that does not hold [rad]
-
-
-class Speeds(NamedTuple):
-    """(speed [m/s], angular speed [rad/s]) of the approach and of the lift, and α [1/s] of (4.9)."""
-
-    approach: tuple[float, float] = (0.05, 0.5)
-    lift: tuple[float, float] = (0.05, 0.5)
-    alpha: float = 3.0
-
-
-@dataclasses.dataclass(frozen=True, eq=False)
-class CorrectedJob:
-    """What the re-plan needs of one job: the robot, its collision worlds ('free', 'holding'),
-    the grasp and the finger openings [m] of the approach and of the hold, the lift height [m],
-    the moves' speeds, the joint margin [rad] a continuation should keep, and the planner's
-    settings (seeded) for the short planned moves."""
-
-    robot: Robot
-    worlds: dict[str, World]
-    grasp: Grasp
-    approach_opening: float
-    held_opening: float
-    lift_height: float
-    speeds: Speeds
-    required: float
-    settings: PlannerSettings
-
-    def planner(self, world: str) -> ManipulatorPlanner:
-        """A seeded planner in world `world`."""
-        rng = np.random.default_rng(self.settings.seed)
-        return ManipulatorPlanner(self.robot, self.worlds[world], self.settings, rng=rng)
 
 
 class Continuation(NamedTuple):
@@ -98,114 +62,6 @@ class Continuation(NamedTuple):
             "changed": list(self.changed),
             "planning_time": self.planning_time,
         }
-
-
-class Prediction(NamedTuple):
-    """The approach and the lift as the execution will run them (steered by the ends of the
-    `steering` moves, which become the chain's R2 and R3)."""
-
-    approach: JointMove
-    lift: JointMove
-    steering: tuple[JointMove, JointMove]
-
-
-def grasp_target(robot: Robot, q: np.ndarray, grasp: Grasp) -> np.ndarray:
-    """T_base_grasp from the pre-grasp reached at q (n,): T_g^b = T_v^b (T_v^j)^-1 T_g^j (4.8)."""
-    T_pregrasp = robot.T_world_grasp(q)
-    return T_pregrasp @ np.linalg.inv(grasp.pregrasp.pose.matrix()) @ grasp.pose.matrix()
-
-
-def lift_target(robot: Robot, q: np.ndarray, lift_height: float) -> np.ndarray:
-    """T_base_lift: the grasp frame at q (n,) raised by lift_height [m] (4.5)."""
-    T_lift = robot.T_world_grasp(q)
-    T_lift[2, 3] += lift_height
-    return T_lift
-
-
-def moves(
-    job: CorrectedJob, q: np.ndarray, hints: tuple[np.ndarray, np.ndarray]
-) -> tuple[JointMove, JointMove] | None:
-    """The approach from q (n,) and the lift after it, as the stages run them steered by hints
-    (the planned R2 and R3 ends); None when the IK is lost on the way."""
-    robot, (v, w), (v_l, w_l) = job.robot, job.speeds.approach, job.speeds.lift
-    try:
-        approach = interpolated_move(robot, q, grasp_target(robot, q, job.grasp), v, w, hints[0])
-        T_lift = lift_target(robot, approach.q[-1], job.lift_height)
-        lift = interpolated_move(robot, approach.q[-1], T_lift, v_l, w_l, hints[1])
-    except InterpolationError:
-        return None
-    return approach, lift
-
-
-def predict(
-    job: CorrectedJob, q: np.ndarray, hints: tuple[np.ndarray, np.ndarray]
-) -> Prediction | None:
-    """What the execution runs from q once the chain's R2 and R3 end where the moves steered by
-    `hints` end: those moves are the steering, the moves steered by their ends the prediction."""
-    steering = moves(job, q, hints)
-    if steering is None:
-        return None
-    executed = moves(job, q, (steering[0].q[-1], steering[1].q[-1]))
-    return None if executed is None else Prediction(*executed, steering)
-
-
-def collision_free(world: World, robot: Robot, qs: np.ndarray, opening: float) -> bool:
-    """No arm configuration of qs (m, n) collides in `world` with the fingers `opening` [m]."""
-    return not any(world.in_collision(robot.full_q(q, 0.0, opening)) for q in qs)
-
-
-def prediction_margin(job: CorrectedJob, prediction: Prediction) -> float:
-    """Smallest joint margin [rad] of a collision-free prediction; NOT_FOUND when it collides."""
-    robot = job.robot
-    if not collision_free(job.worlds["free"], robot, prediction.approach.q, job.approach_opening):
-        return NOT_FOUND
-    if not collision_free(job.worlds["holding"], robot, prediction.lift.q, job.held_opening):
-        return NOT_FOUND
-    path = np.vstack([prediction.approach.q, prediction.lift.q])
-    return min(joint_margin(q, robot.lower, robot.upper).margin for q in path)
-
-
-def reconnection_holds(job: CorrectedJob, q_lift: np.ndarray, request: RequestResult) -> bool:
-    """(4.9) from standing at q_lift (n,) onto R4 stays inside the limits and collision-free."""
-    path = PlannedPath(request.segments)
-    connection = ExponentialReconnection(
-        CommandState.at_rest(q_lift), path(0.0).state, job.speeds.alpha
-    )
-    robot = job.robot
-    for tau in np.arange(0.0, path.duration + CHECK_STEP, CHECK_STEP):
-        q = connection(path(min(tau, path.duration)).state, tau).q
-        if np.any(q < robot.lower) or np.any(q > robot.upper):
-            return False
-        if job.worlds["holding"].in_collision(robot.full_q(q, 0.0, job.held_opening)):
-            return False
-    return True
-
-
-def margin_hints(job: CorrectedJob, q: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Grasp and lift configurations (n,) solved from q with the IK's limit task; None if none."""
-    robot, arm = job.robot, job.robot.index.arm
-    T_grasp = grasp_target(robot, q, job.grasp)
-    at_grasp = solve_ik(robot, robot.grasp_frame, T_grasp, robot.full_q(q), arm, MARGIN_IK)
-    if at_grasp is None:
-        return None
-    T_lift = lift_target(robot, at_grasp[arm], job.lift_height)
-    at_lift = solve_ik(robot, robot.grasp_frame, T_lift, at_grasp, arm, MARGIN_IK)
-    return None if at_lift is None else (at_grasp[arm], at_lift[arm])
-
-
-def best_from(
-    job: CorrectedJob, q: np.ndarray, planned: tuple[np.ndarray, np.ndarray]
-) -> tuple[Prediction | None, float]:
-    """From q: the prediction steered by the planned hints, else by margin hints; with its margin."""
-    best: tuple[Prediction | None, float] = (None, NOT_FOUND)
-    for hints in (planned, margin_hints(job, q)):
-        prediction = None if hints is None else predict(job, q, hints)
-        margin = NOT_FOUND if prediction is None else prediction_margin(job, prediction)
-        if margin > best[1]:
-            best = (prediction, margin)
-        if margin >= job.required:
-            break
-    return best
 
 
 def segment_of(move: JointMove, kind: str) -> Segment:
@@ -248,31 +104,26 @@ def onto_r4(
     return dataclasses.replace(request, segments=(bridge, *request.segments)), True
 
 
-def chain_after(
-    plan: GraspAttempt, prediction: Prediction, r4: RequestResult, planning_time: float
-) -> GraspAttempt:
+def chain_after(plan: GraspAttempt, prediction: Prediction, r4: RequestResult) -> GraspAttempt:
     """The chain with R2 and R3 steered by the prediction and R4 as given (R1, R5 as planned)."""
     steered = {
         "R2": RequestResult("R2", (segment_of(prediction.steering[0], "R2"),), "after_servo", 0.0),
         "R3": RequestResult("R3", (segment_of(prediction.steering[1], "R3"),), "after_servo", 0.0),
         "R4": r4,
     }
-    requests = tuple(steered.get(r.name, r) for r in plan.requests)
-    return dataclasses.replace(
-        plan, requests=requests, planning_time=plan.planning_time + planning_time
-    )
+    return dataclasses.replace(plan, requests=tuple(steered.get(r.name, r) for r in plan.requests))
 
 
-def kept(job: CorrectedJob, plan: GraspAttempt, q: np.ndarray) -> bool:
-    """The plan holds from q (n,) as it is: approach, lift with the margin, and (4.9) onto R4."""
+def kept_margin(job: CorrectedJob, plan: GraspAttempt, q: np.ndarray) -> float:
+    """The plan's margin [rad] from q (n,) as it is: approach, lift, and (4.9) onto R4 holding
+    (NOT_FOUND when one does not)."""
     ends = tuple(plan_request(plan, name).segments[-1].q_end for name in ("R2", "R3"))
     predicted = moves(job, q, ends)
     if predicted is None:
-        return False
+        return NOT_FOUND
     margin = prediction_margin(job, Prediction(*predicted, predicted))
-    return margin >= job.required and reconnection_holds(
-        job, predicted[1].q[-1], plan_request(plan, "R4")
-    )
+    holds = reconnection_holds(job, predicted[1].q[-1], plan_request(plan, "R4"))
+    return margin if holds else NOT_FOUND
 
 
 def plan_request(plan: GraspAttempt, name: str) -> RequestResult:
@@ -280,32 +131,42 @@ def plan_request(plan: GraspAttempt, name: str) -> RequestResult:
     return next(r for r in plan.requests if r.name == name)
 
 
+def from_start(
+    job: CorrectedJob, plan: GraspAttempt, q: np.ndarray, start: np.ndarray, floor: float
+) -> Continuation | None:
+    """The continuation from `start` (q (n,) itself, or another configuration at its pose reached
+    by a planned repose) if its margin beats `floor` [rad] and R4 follows; else None."""
+    planned = tuple(plan_request(plan, name).segments[-1].q_end for name in ("R2", "R3"))
+    prediction, margin = best_from(job, start, planned)
+    if prediction is None or margin <= floor:
+        return None
+    r4 = onto_r4(job, prediction.lift.q[-1], plan_request(plan, "R4"))
+    repose = None if start is q else planned_move(job, "free", q, start, "repose")
+    if r4 is None or (start is not q and repose is None):
+        return None
+    changed = ("R2", "R3") + (("R4",) if r4[1] else ()) + (("repose",) if repose else ())
+    return Continuation(chain_after(plan, prediction, r4[0]), repose, margin, changed, 0.0)
+
+
 def continuation(job: CorrectedJob, plan: GraspAttempt, q: np.ndarray) -> Continuation:
     """The rest of the chain from the servoed configuration q (n,): as planned when it holds;
     else the first re-planned approach, lift and R4 keeping the margin (from q, then from other
     configurations at the same pose), or the one with the most margin; margin NOT_FOUND: none."""
     started = time.perf_counter()
-    if kept(job, plan, q):
-        return Continuation(plan, None, job.required, (), time.perf_counter() - started)
-    planned = tuple(plan_request(plan, name).segments[-1].q_end for name in ("R2", "R3"))
-    best = Continuation(plan, None, NOT_FOUND, (), 0.0)
-    for start in (q, *branches(job, q)):
-        repose = None if start is q else planned_move(job, "free", q, start, "repose")
-        if start is not q and repose is None:
-            continue
-        prediction, margin = best_from(job, start, planned)
-        r4 = (
-            None
-            if prediction is None
-            else onto_r4(job, prediction.lift.q[-1], plan_request(plan, "R4"))
-        )
-        if r4 is None or margin <= best.margin:
-            continue
-        changed = ("R2", "R3") + (("R4",) if r4[1] else ()) + (("repose",) if repose else ())
-        elapsed = time.perf_counter() - started
-        best = Continuation(
-            chain_after(plan, prediction, r4[0], elapsed), repose, margin, changed, elapsed
-        )
-        if margin >= job.required:
-            break
-    return best._replace(planning_time=time.perf_counter() - started)
+    margin = kept_margin(job, plan, q)
+    best = Continuation(plan, None, margin, (), 0.0)
+    if margin < job.required:
+        best = Continuation(plan, None, NOT_FOUND, (), 0.0)
+        for start in (q, *branches(job, q)):
+            best = from_start(job, plan, q, start, best.margin) or best
+            if best.margin >= job.required:
+                break
+    elapsed = time.perf_counter() - started
+    if best.changed:
+        best = best._replace(plan=_timed(best.plan, elapsed))
+    return best._replace(planning_time=elapsed)
+
+
+def _timed(plan: GraspAttempt, elapsed: float) -> GraspAttempt:
+    """The chain with the re-plan's time [s] added to its planning time."""
+    return dataclasses.replace(plan, planning_time=plan.planning_time + elapsed)

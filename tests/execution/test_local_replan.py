@@ -15,14 +15,8 @@ import pytest
 
 from runner.config.types import Pose
 from runner.execution.after_servo import pipeline_speeds
-from runner.execution.local_replan import (
-    CorrectedJob,
-    continuation,
-    moves,
-    onto_r4,
-    plan_request,
-    reconnection_holds,
-)
+from runner.execution.corrected_moves import CorrectedJob, moves, reconnection_holds
+from runner.execution.local_replan import continuation, onto_r4, plan_request
 from runner.execution.timed_cartesian_move import interpolated_move
 from runner.planning.cell_scene import (
     APPROACH_MARGIN,
