@@ -3,7 +3,10 @@
 The job's chain is checked from where the servo left the arm and re-planned locally where the
 correction invalidated it (runner.execution.local_replan); a move onto another arm
 configuration at the servoed pose is played at once, the re-planned requests replace the chosen
-plan's in the stage context, and the job's `after_servo` metric says what changed.
+plan's in the stage context, and the job's `after_servo` metric says what changed. When no
+continuation of the chosen grasp holds, the grasp planner's fallback (4.5) runs after the servo
+too: the next grasp candidate's chain is planned from the arm's configuration with the product at
+its corrected pose, its R1 is played at once, and the job goes on with that grasp.
 """
 
 from __future__ import annotations
@@ -13,9 +16,14 @@ from collections.abc import Sequence
 from runner.config.pipeline import Stage
 from runner.execution.corrected_moves import CorrectedJob, Speeds
 from runner.execution.joint_reference import PlannedPath
-from runner.execution.local_replan import Continuation, continuation
+from runner.execution.local_replan import Continuation, continuation, plan_request
 from runner.execution.stage_context import JobStageContext
+from runner.planning.cell_scene import approach_opening, held_object
 from runner.planning.motion_planner import PlannerSettings
+from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.segment import Segment
+from runner.planning.task_planner import grasp_problems, replanned_grasps
+from runner.registry import SkillRegistry
 
 MOVE_SKILL, RECONNECT_SKILL = "interpolated_move", "reconnect"  # the stages the re-plan predicts
 
@@ -53,13 +61,42 @@ def corrected_job(ctx: JobStageContext, stages: Sequence[Stage]) -> CorrectedJob
     )
 
 
-def continue_after_servo(ctx: JobStageContext, stages: Sequence[Stage]) -> Continuation:
-    """Check and re-plan the chain from the servoed configuration; play a repose move at once."""
+def continue_after_servo(
+    ctx: JobStageContext, stages: Sequence[Stage], registry: SkillRegistry
+) -> Continuation:
+    """Check and re-plan the chain from the servoed configuration; play a repose move at once;
+    fall back to the next grasp when the chosen one has no continuation that holds."""
     result = continuation(corrected_job(ctx, stages), ctx.plan, ctx.command.q.copy())
-    ctx.add_metric("after_servo", result.summary())
+    if not result.holds:
+        result = fallback(ctx, stages, registry) or result
+    ctx.add_metric("after_servo", {**result.summary(), "grasp": ctx.grasp.name})
     if result.changed:
         ctx.plan = result.plan
     if result.repose is not None:
-        path = PlannedPath([result.repose])
-        ctx.play(path, path, path.duration)
+        play_segments(ctx, (result.repose,))
     return result
+
+
+def play_segments(ctx: JobStageContext, segments: Sequence[Segment]) -> None:
+    """Play planned segments from the command, their modalities and pivot checks with them."""
+    path = PlannedPath(list(segments))
+    ctx.play(path, path, path.duration)
+
+
+def fallback(
+    ctx: JobStageContext, stages: Sequence[Stage], registry: SkillRegistry
+) -> Continuation | None:
+    """The first other grasp whose chain plans from the arm's configuration at the corrected pose:
+    the context switched to it and its R1 played; None when no other grasp plans through."""
+    pivot_aware = registered_pivot_aware(registry)
+    problems = grasp_problems(ctx.task, ctx.job, ctx.product, ctx.cell, ctx.obstacles, pivot_aware)
+    q = ctx.command.q.copy()
+    for attempt in replanned_grasps(problems, q, ctx.T_base_object, ctx.grasp.name):
+        if attempt.feasible:
+            grasp = ctx.product.grasp(attempt.grasp)
+            opening = approach_opening(ctx.product, grasp, ctx.cell)
+            ctx.use_grasp(grasp, held_object(ctx.product, grasp), opening, attempt)
+            play_segments(ctx, plan_request(attempt, "R1").segments)
+            result = continuation(corrected_job(ctx, stages), attempt, ctx.command.q.copy())
+            return result._replace(changed=("grasp", *result.changed))
+    return None

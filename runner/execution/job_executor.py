@@ -11,7 +11,6 @@ fails while the product is held first sets it back down (runner.execution.set_do
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Callable, Mapping
 
@@ -43,13 +42,12 @@ from runner.execution.joint_reference import PlannedPath
 from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
 from runner.execution.set_down import HELD_AND_STOPPED, final_product_pose, recover
-from runner.execution.stage_context import JobStageContext
+from runner.execution.stage_context import JobStageContext, checked
 from runner.execution.timed_cartesian_move import InterpolationError
 from runner.interruption import signal_name
 from runner.planning.cell_scene import (
-    APPROACH_MARGIN,
     T_base_world,
-    finger_opening,
+    approach_opening,
     held_object,
     resting_box,
 )
@@ -57,20 +55,11 @@ from runner.planning.motion_planner import PlannerSettings
 from runner.planning.task_plan import JobPlan
 from runner.registry import SkillInfo, SkillRegistry
 from runner.robot import Robot
-from runner.world import HeldObject, World
+from runner.world import World
 
 OPEN_SPEED = 0.1  # fingers open between jobs [m/s]
 SETTLED = 1e-3  # the arm is at its set-point within this [rad]
 SETTLE_TIMEOUT = 3.0  # [s]
-# The planner re-checks its paths every 10 ms; between those samples a held object may graze an
-# obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
-# side, so it reports real collisions, not the plan's own grazing [m].
-GRAZE_TOLERANCE = 0.002
-
-
-def checked(held: HeldObject) -> HeldObject:
-    """The held object as the execution collision check sees it (GRAZE_TOLERANCE smaller)."""
-    return dataclasses.replace(held, size=np.maximum(held.size - 2 * GRAZE_TOLERANCE, 1e-3))
 
 
 def ik_failure(error: InterpolationError, stage: Stage, time: float) -> IKFailedFailure:
@@ -119,10 +108,7 @@ class JobExecutor:
         grasp = product.grasp(plan.chosen_grasp)
         held = held_object(product, grasp)
         T_base_object = T_base_world(loaded.cell) @ job.pick.matrix()
-        opening = min(
-            finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN,
-            loaded.cell.gripper.max_width / 2,
-        )
+        opening = approach_opening(product, grasp, loaded.cell)
         resting = resting_box(product, T_base_object)
         worlds = {
             "free": World(robot, [*obstacles, resting]),
@@ -199,6 +185,7 @@ class JobExecutor:
             self.backend.time() - t0,
             time.perf_counter() - started,
         )
+        outcome.grasp = ctx.grasp.name if ctx else outcome.grasp  # a fallback after the servo
         outcome.stages = [vars(s).copy() for s in trace.stages]
         outcome.metrics = job_metrics(trace, ctx.metrics if ctx else {})
         outcome.inspections = list(ctx.inspections) if ctx else []
@@ -270,7 +257,7 @@ class JobExecutor:
                 "object_pose_correction", float(np.linalg.norm(T[:3, 3] - ctx.T_base_object[:3, 3]))
             )
             ctx.correct_object_pose(T)
-            continue_after_servo(ctx, self.loaded.pipeline.stages)
+            continue_after_servo(ctx, self.loaded.pipeline.stages, self.registry)
         if result.metrics:
             ctx.metrics.setdefault("stages", {})[stage.name] = {
                 k: dict(v) if isinstance(v, Mapping) else v for k, v in result.metrics.items()

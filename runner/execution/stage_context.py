@@ -9,6 +9,7 @@ Its `inspections` are the job's placement inspections (runner.execution.placemen
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -33,6 +34,16 @@ from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
 from runner.robot import Robot
 from runner.world import HeldObject, World
+
+# The planner re-checks its paths every 10 ms; between those samples a held object may graze an
+# obstacle by a millimetre or two. The execution check shrinks the held box by this much more per
+# side, so it reports real collisions, not the plan's own grazing [m].
+GRAZE_TOLERANCE = 0.002
+
+
+def checked(held: HeldObject) -> HeldObject:
+    """The held object as the execution collision check sees it (GRAZE_TOLERANCE smaller)."""
+    return dataclasses.replace(held, size=np.maximum(held.size - 2 * GRAZE_TOLERANCE, 1e-3))
 
 
 @dataclass
@@ -200,6 +211,13 @@ class JobStageContext:
         self.worlds["free"] = World(self.robot, [*self.obstacles, resting])
         if checking_free:
             self.loop.world = self.worlds["free"]
+
+    def use_grasp(self, grasp: Grasp, held: HeldObject, opening: float, plan: GraspAttempt) -> None:
+        """Go on with another grasp of the product (the 4.5 fallback after the servo): its held
+        object in the holding world, its approach opening [m] and its planned chain."""
+        self.grasp, self.held, self.approach_opening, self.plan = grasp, held, opening, plan
+        self.worlds["holding"] = self.worlds["holding"].with_held(checked(held))
+        self.use_world("free", opening)
 
     def record_inspection(self, inspection: Inspection) -> None:
         """Keep a placement inspection of the job."""

@@ -74,6 +74,13 @@ def resting_box(product: ObjectConfig, T_base_object: np.ndarray) -> Box:
     )
 
 
+def approach_opening(product: ObjectConfig, grasp: Grasp, cell: CellConfig) -> float:
+    """Each finger's opening from centre on the approach: closed on the product plus
+    APPROACH_MARGIN, at most the gripper's half width [m]."""
+    opening = finger_opening(product, grasp.pose.matrix()) + APPROACH_MARGIN
+    return min(opening, cell.gripper.max_width / 2)
+
+
 def finger_opening(product: ObjectConfig, T_object_grasp: np.ndarray) -> float:
     """Each finger's opening from centre when closed on the product: half its extent along grasp z [m]."""
     z = T_object_grasp[:3, 2]

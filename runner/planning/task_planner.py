@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import multiprocessing
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, replace
@@ -27,10 +27,9 @@ from runner.config.product_box import at_target, target_words
 from runner.config.task import Job, PoseUncertainty, TaskConfig
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (
-    APPROACH_MARGIN,
     T_base_world,
     T_world_target,
-    finger_opening,
+    approach_opening,
     fixture_boxes,
     held_object,
     placed_box,
@@ -78,6 +77,7 @@ class GraspProblem:
     clearance: Clearance
     pivot_aware: PivotAwarePlan  # Algorithm 1, from the pivot-aware skill
     spread: PoseUncertainty = PoseUncertainty()  # true pose's spread approach and lift hold up to
+    start: tuple[float, ...] | None = None  # arm configuration R1 starts from [rad]; None: home
 
 
 def _retrying(
@@ -100,10 +100,7 @@ class GraspChain:
         self.robot = robot
         self.T_object_grasp = problem.grasp.pose.matrix()
         self.held = held_object(problem.product, problem.grasp)
-        max_opening = problem.cell.gripper.max_width / 2
-        self.approach_opening = min(
-            finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening
-        )
+        self.approach_opening = approach_opening(problem.product, problem.grasp, problem.cell)
         resting = resting_box(problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
@@ -238,9 +235,8 @@ class GraspChain:
         are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
         """
         started = time.perf_counter()
-        states = [
-            (np.asarray(self.p.cell.robot.home, float), 0.0)
-        ]  # (q, theta) before each request
+        start = self.p.cell.robot.home if self.p.start is None else self.p.start
+        states = [(np.asarray(start, float), 0.0)]  # (q, theta) before each request
         done: list[RequestResult] = []
         targets, salt, tail_retries = self.targets(), 0, self.p.attempts - 1
         while len(done) < len(REQUESTS):
@@ -493,3 +489,16 @@ def plan_job(
         tuple(attempts),
         time.perf_counter() - started,
     )
+
+
+def replanned_grasps(
+    problems: list[GraspProblem], q_start: np.ndarray, T_base_object: np.ndarray, tried: str
+) -> Iterator[GraspAttempt]:
+    """The 4.5 fallback after the servo: each grasp candidate but `tried`, in the product's order,
+    its chain planned from the arm's configuration q_start (n,) [rad] with the product at its
+    corrected pose T_base_object (4, 4), base frame; lazily, so the first feasible one ends it."""
+    start = tuple(float(v) for v in q_start)
+    for problem in problems:
+        if problem.grasp.name != tried:
+            corrected = replace(problem, T_base_object=T_base_object, start=start)
+            yield plan_grasp(corrected)
