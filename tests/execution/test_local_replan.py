@@ -13,10 +13,15 @@ import dataclasses
 import numpy as np
 import pytest
 
+from runner.backends.sim.plugin import simulated_cell
 from runner.config.types import Pose
-from runner.execution.after_servo import pipeline_speeds
+from runner.execution.after_servo import fallback, pipeline_speeds
 from runner.execution.corrected_moves import CorrectedJob, moves, reconnection_holds
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.job_executor import JobExecutor
 from runner.execution.local_replan import continuation, onto_r4, plan_request
+from runner.execution.product_stager import ProductStager
+from runner.execution.task_run import job_obstacles
 from runner.execution.timed_cartesian_move import interpolated_move
 from runner.planning.cell_scene import (
     APPROACH_MARGIN,
@@ -29,10 +34,11 @@ from runner.planning.cell_scene import (
 )
 from runner.planning.ik import solve_ik
 from runner.planning.motion_planner import PlannerSettings
-from runner.planning.task_planner import plan_task
+from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.task_planner import grasp_problems, plan_task, replanned_grasps
 from runner.robot import Robot
 from runner.world import World
-from tests.execution.conftest import execute, variant
+from tests.execution.conftest import execute, variant, with_product
 
 JOB = "crackers_left_bottom"
 OFF = Pose(xyz=[0.0022, 0.0002, 0.0], rpy=[0.0, 0.0, -0.06])  # −3.4°: the old plan's lift fails
@@ -167,3 +173,76 @@ def test_a_crackers_job_the_old_plan_cannot_lift_is_replanned_after_the_servo_en
     (after,) = outcome.metrics["after_servo"]
     assert after["holds"] and {"R2", "R3"} <= set(after["changed"])
     assert outcome.details.get("drop_events", 0) == 0
+
+
+@pytest.fixture(scope="module")
+def two_grasps(crackers):
+    """The crackers with a second front grasp 3 cm lower (the shipped products' top grasps do
+    not reach the tray's far side, so no shipped job has a second feasible grasp), planned."""
+    loaded, _ = crackers
+    product = loaded.products["cracker_box"]
+    front = product.grasp("front")
+    lower = {"xyz": [0.0, 0.0, 0.12], "rpy": front.pose.rpy}
+    pre = {"xyz": [0.12, 0.0, 0.12], "rpy": front.pose.rpy}
+    low = front.model_copy(
+        update={
+            "name": "front_low",
+            "pose": Pose(**lower),
+            "pregrasp": front.pregrasp.model_copy(update={"pose": Pose(**pre)}),
+        }
+    )
+    loaded = with_product(loaded, "cracker_box", grasps=[front, low])
+    return loaded, plan_task(loaded.task, loaded.products, loaded.cell)
+
+
+@pytest.mark.slow
+def test_the_next_grasp_is_planned_from_the_servoed_arm_at_the_corrected_pose(two_grasps) -> None:
+    """The 4.5 fallback after the servo, planner side: every other grasp, R1 from the arm."""
+    loaded, plan = two_grasps
+    job, q = corrected(loaded, plan, OFF.matrix())
+    task, one = loaded.task, loaded.task.jobs[0]
+    product = loaded.products[one.product]
+    obstacles = fixture_boxes(loaded.cell) + stock_boxes(loaded.cell, task.stock, loaded.products)
+    problems = grasp_problems(task, one, product, loaded.cell, obstacles, registered_pivot_aware())
+    T_true = T_base_world(loaded.cell) @ one.pick.matrix() @ OFF.matrix()
+    tried = plan.jobs[0].chosen_grasp
+    attempts = list(replanned_grasps(problems, q, T_true, tried))
+    assert [a.grasp for a in attempts] == [g.name for g in product.grasps if g.name != tried]
+    feasible = [a for a in attempts if a.feasible]
+    assert feasible, [a.message for a in attempts]
+    r1 = plan_request(feasible[0], "R1").segments[0]
+    assert np.allclose(r1.q[0], q)  # from where the servo left the arm, not from home
+    grasp = product.grasp(feasible[0].grasp)
+    T_pregrasp = job.robot.T_world_grasp(r1.q_end)
+    assert np.allclose(T_pregrasp, T_true @ grasp.pregrasp.pose.matrix(), atol=1e-3)
+
+
+@pytest.mark.slow
+def test_after_the_fallback_the_job_goes_on_with_the_next_grasp_and_succeeds(
+    two_grasps, registry
+) -> None:
+    """The executor's fallback on the simulator: from the chosen grasp's pre-grasp with the product
+    at its corrected pose, the context switches to the next grasp, plays its R1, and the rest of
+    the pipeline picks and places the product with it."""
+    loaded, plan = two_grasps
+    backend = simulated_cell(loaded)
+    executor = JobExecutor(
+        backend, Robot.from_cell(loaded.cell), loaded, registry, stage_product=ProductStager(loaded)
+    )
+    ctx = executor.context(plan.jobs[0], job_obstacles(loaded, plan)[0], ExecutionTrace())
+    executor.stage_product(backend, ctx.job)
+    backend.command_gripper_velocity(0.1)
+    ctx.use_world("free", ctx.approach_opening)
+    stages = loaded.pipeline.stages
+    executor._run_stage(ctx, stages[0])  # R1 of the chosen grasp
+    T_true = T_base_world(loaded.cell) @ ctx.job.pick.matrix() @ OFF.matrix()
+    ctx.correct_object_pose(T_true)  # what the servo found
+    before = ctx.grasp.name
+    result = fallback(ctx, stages, registry)
+    assert result is not None and ctx.grasp.name != before and "grasp" in result.changed
+    assert result.holds, result.summary()
+    ctx.plan = result.plan
+    for stage in stages[2:]:
+        if stage.skill != "push":
+            executor._run_stage(ctx, stage)
+    assert not any(e.kind == "drop" for e in backend.events())
