@@ -151,12 +151,12 @@ def from_start(
 def continuation(job: CorrectedJob, plan: GraspAttempt, q: np.ndarray) -> Continuation:
     """The rest of the chain from the servoed configuration q (n,): as planned when it holds;
     else the first re-planned approach, lift and R4 keeping the margin (from q, then from other
-    configurations at the same pose), or the one with the most margin; margin NOT_FOUND: none."""
+    configurations at the same pose), or the one with the most margin (the plan as it is when
+    none beats it); margin NOT_FOUND: nothing holds."""
     started = time.perf_counter()
     margin = kept_margin(job, plan, q)
     best = Continuation(plan, None, margin, (), 0.0)
-    if margin < job.required:
-        best = Continuation(plan, None, NOT_FOUND, (), 0.0)
+    if margin < job.required:  # the plan as it is stays the floor a re-plan must beat
         for start in (q, *branches(job, q)):
             best = from_start(job, plan, q, start, best.margin) or best
             if best.margin >= job.required:
