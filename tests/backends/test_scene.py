@@ -176,3 +176,24 @@ def test_a_box_falling_sideways_leans_on_its_stocked_neighbour(shelf_scene) -> N
     )  # ... so +y: the neighbour
     assert placement.state == "leaning" and placement.leaning_on == "stock"
     assert 0.6 < placement.tilt < 0.75
+
+
+def test_opening_fingers_never_take_hold_of_a_product_that_turned_between_them(staged) -> None:
+    """A released product that settles turned between the opening pads (its width along the grasp
+    axis grown to the opening) stays where it rests: only closing pads pick (it was carried off
+    the shelf by the next motion, to hang in the camera's view of the next pick)."""
+    backend = staged
+    backend.command_grasp_force(8.0)
+    backend.advance(1.0)
+    backend.command_gripper_velocity(0.05)
+    backend.advance(0.1)
+    assert [e.kind for e in backend.events()] == ["pick", "place"]
+    product = backend.scene.products["pa"]
+    T_turned = product.T_world_object.copy()
+    c, s = np.cos(np.radians(10)), np.sin(np.radians(10))
+    T_turned[:3, :3] = T_turned[:3, :3] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    product.T_world_object = T_turned  # 0.07 m wide turned 10 deg: 0.078 m along the grasp axis
+    backend.advance(1.0)  # the fingers open on past that
+    assert [e.kind for e in backend.events()] == ["pick", "place"]
+    assert backend.sim.object is None and product.T_object_grasp is None
+    assert backend.gripper_state().width > 0.08

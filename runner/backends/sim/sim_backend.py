@@ -2,7 +2,8 @@
 
 Deterministic given its seed: every noise stream draws from the simulator's one generator
 and the clock advances in whole fixed steps, so a run with the same commands replays exactly.
-With a `Scene`, closing the fingers on a product picks it, opening them places it (events
+With a `Scene`, closing the fingers on a product picks it (only closing: opening fingers
+never take hold), opening them places it (events
 "pick", "place"; a product that slips out is a "drop" and then lands where it falls). The hand's
 shapes pressing into a free product push it on its board; when they let go of it a "push" event
 says how far it moved and where it rests ("pushed", "blocked" at an obstacle, or "tipped").
@@ -127,7 +128,11 @@ class SimBackend:
         self._release(product)
 
     def _try_pick(self, T_world_grasp: np.ndarray) -> None:
+        """Hold the product the closing pads meet; opening pads take hold of nothing (a product that
+        settled after its release, or turned, between them stays where it rests)."""
         gripper = self.sim.gripper
+        if gripper.velocity >= 0.0:
+            return
         product = self.scene.graspable(T_world_grasp, gripper.width)
         if product is None:
             return
