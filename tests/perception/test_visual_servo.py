@@ -85,6 +85,26 @@ def test_servo_converges_from_a_perturbed_pregrasp_under_1_mm(cell, robot, produ
     assert np.linalg.norm(T_reached[:3, 3] - T_wanted[:3, 3]) < 2e-3
 
 
+# Corners of the campaign's pick spread (--pose-error 0.01 5): x, y [m], yaw [deg]
+SPREAD_CORNERS = [(0.01, 0.01, 5.0), (-0.01, -0.01, -5.0), (0.01, -0.01, -5.0), (-0.01, 0.01, 5.0)]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, grasp", [("tea_box", "front"), ("P_B", "top")])
+@pytest.mark.parametrize("dx, dy, yaw", SPREAD_CORNERS)
+def test_servo_converges_in_one_run_from_every_corner_of_the_pick_spread(
+    cell, robot, product, name, grasp, dx, dy, yaw
+):
+    """A rough pose 1 cm and 5 deg off keeps the product in the pre-grasp view: one run, under
+    1 mm, the pose within 2 mm (the campaign's too_few_keypoints came from a product hanging in
+    the hand in front of the view, not from the spread)."""
+    ctx, T_true = stage(cell, robot, product(name), grasp, [dx, dy, 0.0], np.radians(yaw))
+    result = VisualServo().servo(ctx)
+    assert result.converged and result.runs == 1 and result.final_error < 1e-3
+    assert result.keypoints >= 5 * VisualServo.Params().min_keypoints
+    assert np.linalg.norm(result.T_world_object[:2, 3] - T_true[:2, 3]) < 2e-3
+
+
 def test_servo_without_the_product_in_view_fails_with_too_few_keypoints(cell, robot, product):
     """Nothing to match (the tray is plain grey): TooFewKeypointsError, after every run, not a crash."""
     P_A = product("P_A")
