@@ -34,6 +34,26 @@ tactile:
   rate: 500.0
   force_noise: 0.02
   torque_noise: 0.0002
+sim:                     # the truth: only the simulator reads this block (the controller: pad, tactile)
+  pad:
+    delta: 0.00498       # [m/N^gamma] (2.24): the identification (B.1) is a few % off
+    gamma: 0.262
+    k: 3.6               # (2.23): appendix B.2 rounds to 4
+    radius: 0.025
+    material:            # torsional stiffness (16/3) G a^3 (Mindlin): 0.70 N m/rad at 5 N
+      shear_modulus: 3.0e+5   # [Pa] cast silicone, 0.1-0.5 MPa
+      reference_force: 5.0    # [N]
+    damping_time: 0.002  # [s] the rubber's loss
+    finger_spread: 0.04  # left pad 4 % stiffer and grippier, right pad 4 % less
+  tactile:
+    rate: 500.0
+    force_gain: 0.97
+    torque_gain: 0.92
+    cross_talk: 0.01
+    origin_offset: [0.0, 0.0005, 0.0]   # [m] calibrated origin off the pad centre
+    force_noise: 0.02
+    torque_noise: 0.0002
+    bias_drift: 0.005
 camera:                  # RealSense D435i colour stream
   width: 640
   height: 480

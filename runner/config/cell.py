@@ -6,6 +6,7 @@ from typing import Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
+from runner.config.cell_sim import CellSimConfig, TactileNoise
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
 from runner.config.types import (
@@ -108,7 +109,8 @@ class GripperConfig(StrictModel):
 
 
 class PadConfig(StrictModel):
-    """The soft fingertip: radius model (2.24), pressure class k (2.23), LuGre stiffness (table 3.1)."""
+    """What the controller believes of the soft fingertip: radius model (2.24), pressure class k
+    (2.23), LuGre stiffness (table 3.1). The simulator reads the `sim.pad:` truth instead."""
 
     delta: PositiveFloat = Field(
         default=0.004824, description="Radius model coefficient δ [m/N^γ] (B.1)."
@@ -123,19 +125,9 @@ class PadConfig(StrictModel):
     radius: PositiveFloat = Field(default=0.025, description="Hemispherical pad radius r_p [m].")
 
 
-class TactileConfig(StrictModel):
-    """Each finger's 6-axis force/tactile sensor."""
-
-    rate: PositiveFloat = Field(default=500.0, description="Sample rate [Hz].")
-    force_noise: NonNegativeFloat = Field(
-        default=0.02, description="Force noise standard deviation [N]."
-    )
-    torque_noise: NonNegativeFloat = Field(
-        default=2e-4, description="Torque noise standard deviation [N m]."
-    )
-    bias_drift: NonNegativeFloat = Field(
-        default=0.005, description="Bias random-walk intensity [N/sqrt(s)]."
-    )
+class TactileConfig(TactileNoise):
+    """What the controller believes of each finger's 6-axis force/tactile sensor: its rate and
+    noise (the simulator reads the `sim.tactile:` truth instead)."""
 
 
 class CameraConfig(StrictModel):
@@ -163,6 +155,10 @@ class CellConfig(StrictModel):
     pad: PadConfig = Field(default_factory=PadConfig)
     tactile: TactileConfig = Field(default_factory=TactileConfig)
     camera: CameraConfig = Field(default_factory=CameraConfig)
+    sim: CellSimConfig = Field(
+        default_factory=CellSimConfig,
+        description="The pads' and tactile sensors' truth: only the simulator reads this block.",
+    )
     fixtures: list[Fixture] = Field(
         default_factory=list, description="Tray, shelves, desks, boxes."
     )

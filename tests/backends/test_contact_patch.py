@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from runner.backends.sim.bristle_field import BristleField
 from runner.backends.sim.contact_patch import (
     PadParams,
     contact_radius,
@@ -17,6 +18,7 @@ from runner.backends.sim.contact_patch import (
     unit_patch,
     xi_k,
 )
+from runner.config.cell_sim import PadMaterial, PadTruth
 
 
 def test_pressure_2_23_integrates_to_the_normal_force() -> None:
@@ -54,3 +56,27 @@ def test_pad_stiffens_as_it_is_pressed() -> None:
     pad = PadParams()
     f1, f2 = force_from_penetration(5e-4, pad), force_from_penetration(1e-3, pad)
     assert f2 / f1 == pytest.approx(2 ** (1 / (2 * pad.gamma)), rel=0.05)
+
+
+def twist_torques(pad: PadParams, f_n: float, theta: float) -> np.ndarray:
+    """Both pads' elastic torque [N m] after twisting the object by theta [rad] in stick."""
+    field = BristleField(pad, 0.8, beta_A=0.0, dt=1e-3)
+    field.set_normal_forces(np.array([f_n, f_n]))
+    for _ in range(10):
+        field.drive((0.0, 0.0), theta / 10 / 1e-3)
+    field.drive((0.0, 0.0), 0.0)  # at rest: the damping term is gone, the deflection stays
+    return field.pad_wrenches()[:, 2]
+
+
+def test_the_plant_pad_twists_with_the_mindlin_stiffness_of_its_stated_material() -> None:
+    """PadParams.from_truth: each pad resists a twist with ~(16/3) G a^3 at the reference force,
+    the left pad (1 + s) and the right (1 - s) times it (the per-finger spread)."""
+    truth = PadTruth(material=PadMaterial(shear_modulus=3e5, reference_force=5.0))
+    pad = PadParams.from_truth(truth)
+    torques = twist_torques(pad, 5.0, 1e-5)
+    k_left, k_right = -torques / 1e-5
+    k_t = truth.torsional_stiffness()
+    assert 0.2 < k_t < 1.0  # silicone, not table 3.1's 50 N m/rad
+    assert (k_left + k_right) / 2.0 == pytest.approx(k_t, rel=0.03)  # the patch's quadrature
+    spread = truth.finger_spread
+    assert k_left / k_right == pytest.approx((1.0 + spread) / (1.0 - spread), rel=1e-6)

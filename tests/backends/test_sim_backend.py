@@ -59,19 +59,47 @@ def test_an_object_held_with_too_little_force_is_dropped_and_reported(configs) -
     assert 0.2 < drops[0].time < 2.2
 
 
-def test_the_fingers_measure_the_weight_of_the_held_product(configs) -> None:
-    """Friction from both pads, in the grasp frame, carries m g (B.6), up to sensor noise."""
-    cell, product = configs
-    backend = holding(configs, 9.0)
+def ideal_sensor(cell):
+    """The cell with its sensors' calibration error zeroed (noise and drift kept)."""
+    ideal = cell.sim.tactile.model_copy(
+        update={
+            "force_gain": 1.0,
+            "torque_gain": 1.0,
+            "cross_talk": 0.0,
+            "origin_offset": [0.0] * 3,
+        }
+    )
+    return cell.model_copy(update={"sim": cell.sim.model_copy(update={"tactile": ideal})})
+
+
+def weight_reading(cell, product, f_n: float) -> tuple[np.ndarray, np.ndarray]:
+    """Both pads' friction read by the sensors, and the product's true weight, in G [N] (2,)."""
+    backend = SimBackend.from_cell(cell)
+    backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=f_n)
     backend.advance(0.5)
     total = sum(
         pad_wrench_on_object(backend.finger_wrench(f), backend.T_grasp_finger(f))[0]
         for f in FINGERS
     )
-    weight_in_grasp = backend.sim.motion.R_world_grasp.T @ np.array(
-        [0.0, 0.0, product.sim.mass * 9.81]
-    )
-    assert np.allclose(total[:2], weight_in_grasp[:2], atol=0.1)
+    weight = backend.sim.motion.R_world_grasp.T @ np.array([0.0, 0.0, product.sim.mass * 9.81])
+    return total[:2], weight[:2]
+
+
+def test_the_fingers_measure_the_weight_of_the_held_product(configs) -> None:
+    """Friction from both pads, in the grasp frame, carries m g (B.6), up to sensor noise."""
+    cell, product = configs
+    measured, weight = weight_reading(ideal_sensor(cell), product, 9.0)
+    assert np.allclose(measured, weight, atol=0.1)
+
+
+def test_the_true_sensor_reads_the_weight_through_its_cross_talk(configs) -> None:
+    """The cell's sim block states 1 % cross-talk: 9 N of grip leaks ~0.09 N per finger into the
+    tangential axes, more than the noise, so the reading is off the weight by about that."""
+    cell, product = configs
+    measured, weight = weight_reading(cell, product, 9.0)
+    leak = cell.sim.tactile.cross_talk * 9.0
+    error = float(np.abs(measured - weight).max())
+    assert 0.5 * leak < error < 4.0 * leak
 
 
 def test_the_arm_tracks_a_set_point_within_its_limits(configs) -> None:
@@ -139,3 +167,24 @@ def test_a_drop_is_stamped_on_the_backend_clock_not_the_objects(configs) -> None
     backend.advance(2.0)
     drop = next(e for e in backend.events() if e.kind == "drop")
     assert 5.2 < drop.time <= backend.time()
+
+
+def test_the_plant_reads_the_sim_truth_never_the_controllers_pad_belief(configs) -> None:
+    """Two cells that differ only in `pad:` and `tactile:` (beliefs) run the same plant; a
+    different `sim.pad` is another plant."""
+    cell, product = configs
+    believed = cell.model_copy(
+        update={
+            "pad": cell.pad.model_copy(update={"delta": 0.009, "k": 2.0, "sigma0": 5.0}),
+            "tactile": cell.tactile.model_copy(update={"force_noise": 0.5}),
+        }
+    )
+    softer = cell.sim.model_copy(update={"pad": cell.sim.pad.model_copy(update={"k": 2.0})})
+    readings = []
+    for variant in (cell, believed, cell.model_copy(update={"sim": softer})):
+        backend = SimBackend.from_cell(variant, seed=3)
+        backend.attach_object(product, product.grasp("front").pose.matrix(), f_n=6.0)
+        backend.advance(0.2)
+        readings.append(backend.finger_wrench("left").force.copy())
+    assert np.array_equal(readings[0], readings[1])
+    assert not np.array_equal(readings[0], readings[2])

@@ -45,3 +45,25 @@ def test_noise_has_the_configured_spread_and_the_bias_drifts_slowly() -> None:
     assert np.std(detrended) == pytest.approx(0.02, rel=0.1)
     assert 0.0 < np.abs(sensors.bias[:, :3]).max() < 0.1  # drifted, but stays bounded
     assert not np.allclose(sensors.bias[0], sensors.bias[1])  # each finger drifts its own way
+
+
+def test_the_true_sensor_reads_through_its_gain_cross_talk_and_offset_origin() -> None:
+    """Noise-free: 5 N normal reads 5 gain on z and 5 gain c on x, y; about an origin d 0.5 mm off
+    along y (tau about d is tau - d x f) 2 N along x reads tau_z = gain_t 0.0005 * 2 and the
+    normal force tau_x = -gain_t 0.0005 * 5."""
+    params = TactileParams(
+        force_noise=0.0,
+        torque_noise=0.0,
+        bias_drift=0.0,
+        force_gain=0.97,
+        torque_gain=0.92,
+        cross_talk=0.01,
+        origin_offset=(0.0, 0.0005, 0.0),
+    )
+    sensors = TactileSensors(params, np.random.default_rng(0))
+    load = np.array([[2.0, 0.0, 5.0, 0.0, 0.0, 0.0], [0.0, 0.0, 5.0, 0.0, 0.0, 0.0]])
+    left, right = (sensors.sample(0.0, load)[f] for f in ("left", "right"))
+    assert right.force == pytest.approx([0.97 * 0.05, 0.97 * 0.05, 0.97 * 5.0])
+    assert left.force[0] == pytest.approx(0.97 * (2.0 + 0.05))
+    assert left.torque[2] == pytest.approx(0.92 * 0.0005 * 2.0)
+    assert right.torque == pytest.approx([-0.92 * 0.0005 * 5.0, 0.0, 0.0])

@@ -9,6 +9,7 @@ the Coulomb element of (2.6) plus the viscous element of (2.56), so the limit su
 (2.7), (2.9) and the viscous wrench (2.60)-(2.61) are not coded anywhere: they emerge
 from the sum. Below break-away the elements stick elastically; the rim (low pressure)
 breaks away first, so break-away, partial slip and stick-slip come out of the same law.
+Each pad's sigma0_j and g_j carry that pad's factor of the per-finger spread (PadParams.spread).
 
 Integration (why not explicit): sigma0 is large and the rim's relaxation rate
 sigma0 |v| / g grows without bound as the pressure vanishes, so the bristle ODE is
@@ -49,6 +50,7 @@ class BristleField:
         self._tiled = tuple(np.tile(a, n_pads) for a in (unit.u_x, unit.u_y, unit.area, unit.load))
         self._unit_xy = np.vstack(self._tiled[:2])  # element directions per unit radius, (2, M)
         self.n_elements = unit.load.size  # per pad
+        self._finger = self._per_pad(pad.finger_factors(n_pads))  # per-finger spread [-], (M,)
         m = n_pads * self.n_elements
         self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
         self._dz = np.zeros((2, m))  # last step's change of z [m]
@@ -75,7 +77,7 @@ class BristleField:
         np.negative(self.P[1], out=self.rot[0])
         self.rot[1] = self.P[0]
         area = rho * rho * u_area  # dA [m^2]
-        self._sigma0 = self.pad.shear_stiffness * area  # [N/m]
+        self._sigma0 = self.pad.shear_stiffness * area * self._finger  # [N/m]
         self._beta = self.beta_A * area  # [N s/m]
         self._stiffness = {
             h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)
@@ -88,7 +90,7 @@ class BristleField:
     def _set_load(self, f_n: np.ndarray) -> None:
         """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n [N]."""
         self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
-        self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3]  # [N]
+        self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3] * self._finger  # [N]
         self._neg_rate = (
             -self._sigma0 * self.dt / np.maximum(self.g, _TINY)
         )  # -relaxation per speed [s/m]

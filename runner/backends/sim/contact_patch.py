@@ -18,10 +18,6 @@ from scipy.integrate import quad
 
 from runner.backends.sim.exceptions import SimParameterError
 
-F_REF_STIFFNESS = (
-    5.0  # [N] grasp force at which a cell's sigma0 [N m/rad] is matched, see PadParams.from_config
-)
-
 
 @dataclass(frozen=True)
 class PadParams:
@@ -30,7 +26,8 @@ class PadParams:
     delta [m/N^gamma], gamma [-]: radius model (2.24), appendix B.2; k [-]: pressure class (2.23);
     radius [m]: hemispherical pad radius r_p (B.1); shear_stiffness [N/m^3]: tangential bristle
     stiffness per unit contact area; micro_damping [s]: bristle damping time, sigma1 = sigma0 * t;
-    rings [-]: radial resolution of the discretised patch.
+    rings [-]: radial resolution of the discretised patch; spread [-]: the left pad's stiffness
+    and friction are (1 + spread), the right pad's (1 - spread) times the nominal.
     """
 
     delta: float = 0.004824
@@ -40,6 +37,7 @@ class PadParams:
     shear_stiffness: float = 1.0e10
     micro_damping: float = 2.0e-4
     rings: int = 8
+    spread: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("delta", "gamma", "k", "radius", "shear_stiffness"):
@@ -49,19 +47,30 @@ class PadParams:
             raise SimParameterError(
                 "pad micro_damping must be >= 0 and rings >= 2", (self.micro_damping, self.rings)
             )
+        if not 0.0 <= self.spread < 1.0:
+            raise SimParameterError("pad spread must be in [0, 1)", self.spread)
+
+    def finger_factors(self, n_pads: int) -> tuple[float, ...]:
+        """Stiffness and friction factor [-] of each of n_pads pads (1 + s, 1 - s; one pad: 1)."""
+        if n_pads == 1:
+            return (1.0,)
+        return tuple((1.0 + self.spread * np.linspace(1.0, -1.0, n_pads)).tolist())
 
     @staticmethod
-    def from_config(pad) -> PadParams:
-        """From a cell's `pad:` block (runner.config.cell.PadConfig).
+    def from_truth(truth) -> PadParams:
+        """From a cell's `sim.pad:` block (runner.config.cell_sim.PadTruth), the plant's only source.
 
-        The cell gives a rotational stiffness sigma0 [N m/rad] (table 3.1); the plant's
-        stiffness is per area, so it is chosen such that one pad's torsional stiffness
-        kappa * int r^2 dA = kappa * pi rho^4 / 2 equals sigma0 at F_REF_STIFFNESS.
+        The truth states a material; its Mindlin torsional stiffness at the reference force
+        (PadTruth.torsional_stiffness) fixes the bristles' stiffness per area.
         """
-        rho = pad.delta * F_REF_STIFFNESS**pad.gamma
-        kappa = pad.sigma0 / (math.pi * rho**4 / 2.0)
         return PadParams(
-            delta=pad.delta, gamma=pad.gamma, k=pad.k, radius=pad.radius, shear_stiffness=kappa
+            delta=truth.delta,
+            gamma=truth.gamma,
+            k=truth.k,
+            radius=truth.radius,
+            shear_stiffness=truth.shear_stiffness(),
+            micro_damping=truth.damping_time,
+            spread=truth.finger_spread,
         )
 
 

@@ -66,12 +66,15 @@ class SimBackend:
     def from_cell(
         cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3
     ) -> SimBackend:
-        """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home."""
+        """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home.
+
+        The pads and sensors are the cell's `sim:` truth, never the controller's `pad:`/`tactile:`.
+        """
         arm = Arm(ArmParams.from_cell(cell), np.asarray(cell.robot.home if q0 is None else q0))
         sim = Simulator(
-            PadParams.from_config(cell.pad),
+            PadParams.from_truth(cell.sim.pad),
             GripperParams.from_config(cell.gripper),
-            TactileParams.from_config(cell.tactile),
+            TactileParams.from_truth(cell.sim.tactile),
             SimParams(dt=dt, seed=seed),
             arm=arm,
             width=cell.gripper.max_width,

@@ -2,7 +2,8 @@
 
 The sensor frame `tactile_<finger>` has its origin at the pad centre and its z-axis along
 the normal load (from the object into the pad); x is the grasp frame's x. What it reports
-is the wrench the object applies to the pad, plus white Gaussian noise and a bias that
+is the wrench the object applies to the pad, read through a calibration error (gains,
+cross-talk, an offset origin: `TactileParams.reading_matrix`), plus white Gaussian noise and a bias that
 drifts as an Ornstein-Uhlenbeck process (bounded, unlike a pure random walk, as a
 re-zeroed real sensor is over an experiment).
 """
@@ -24,23 +25,54 @@ DRAW_BATCH = 500  # samples whose noise is drawn at once (one second at 500 Hz)
 @dataclass(frozen=True)
 class TactileParams:
     """rate [Hz]; force_noise [N] and torque_noise [N m] standard deviations; bias_drift [N/sqrt(s)]
-    intensity of the force bias drift (the torque bias drifts in the torque/force noise ratio)."""
+    intensity of the force bias drift (the torque bias drifts in the torque/force noise ratio);
+    the calibration error: force_gain, torque_gain [-], cross_talk [-] (share of each force
+    (torque) axis read on the other two), origin_offset [m] (3,) of the calibrated origin off the
+    pad centre in the sensor frame. The defaults are an ideal sensor."""
 
     rate: float = 500.0
     force_noise: float = 0.02
     torque_noise: float = 2e-4
     bias_drift: float = 0.005
+    force_gain: float = 1.0
+    torque_gain: float = 1.0
+    cross_talk: float = 0.0
+    origin_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         if not self.rate > 0 or min(self.force_noise, self.torque_noise, self.bias_drift) < 0:
             raise SimParameterError("tactile rate must be > 0 and noises >= 0", self)
+        if not (self.force_gain > 0 and self.torque_gain > 0 and self.cross_talk >= 0):
+            raise SimParameterError("tactile gains must be > 0 and cross_talk >= 0", self)
 
     @staticmethod
-    def from_config(tactile) -> TactileParams:
-        """From a cell's `tactile:` block (runner.config.cell.TactileConfig)."""
+    def from_truth(truth) -> TactileParams:
+        """From a cell's `sim.tactile:` block (runner.config.cell_sim.TactileTruth)."""
         return TactileParams(
-            tactile.rate, tactile.force_noise, tactile.torque_noise, tactile.bias_drift
+            truth.rate,
+            truth.force_noise,
+            truth.torque_noise,
+            truth.bias_drift,
+            truth.force_gain,
+            truth.torque_gain,
+            truth.cross_talk,
+            tuple(truth.origin_offset),
         )
+
+    def reading_matrix(self) -> np.ndarray:
+        """A with reading = A load (noise-free) for a load (force [N], torque [N m]). Shape (6, 6).
+
+        Gains times (I + cross-talk off the diagonal) per block; the torque about the offset
+        origin d is tau - d x f, so the force block feeds the torque by -skew(d).
+        """
+        mix = np.eye(3) + self.cross_talk * (np.ones((3, 3)) - np.eye(3))
+        dx, dy, dz = self.origin_offset
+        skew = np.array([[0.0, -dz, dy], [dz, 0.0, -dx], [-dy, dx, 0.0]])
+        A = np.zeros((6, 6))
+        A[:3, :3] = self.force_gain * mix
+        A[3:, 3:] = self.torque_gain * mix
+        A[3:, :3] = -self.torque_gain * skew
+        return A
 
 
 def T_grasp_tactile(finger: str, width: float) -> np.ndarray:
@@ -73,6 +105,7 @@ class TactileSensors:
         self.frames = tuple(f"tactile_{f}" for f in FINGERS)
         self.bias = np.zeros((2, 6))  # [N, N, N, N m, N m, N m] per finger
         self._noise = np.array([params.force_noise] * 3 + [params.torque_noise] * 3)
+        self._A_T = params.reading_matrix().T  # loads (2, 6) @ A^T: the calibration error
         ratio = params.torque_noise / params.force_noise if params.force_noise > 0 else 0.0
         dt = 1.0 / params.rate
         self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
@@ -100,7 +133,7 @@ class TactileSensors:
         self.bias += self._drift[i]
         reading = self._white[i].copy()
         reading += self.bias
-        reading += loads
+        reading += loads @ self._A_T
         self.last = {
             f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
             for i, f in enumerate(FINGERS)
