@@ -25,7 +25,7 @@ grasps:
       depth: images/pasta_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.52                 # [kg]
-  com: [0, 0, 0.115]
+  com: [0.002, 0, 0.115]  # x off the hanging line: gravity twists it
   mu: 0.82
   beta_A: 4.1e+05
   textures:

@@ -25,7 +25,7 @@ grasps:
       depth: images/tea_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.06                 # [kg]
-  com: [0, 0, 0.06]
+  com: [-0.003, 0, 0.06]  # x off the hanging line: gravity twists it
   mu: 0.74
   beta_A: 3.1e+05
   textures:

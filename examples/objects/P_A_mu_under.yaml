@@ -27,7 +27,7 @@ grasps:
       depth: ../../objects/images/P_A/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.12                 # [kg]
-  com: [0, 0.003, 0.068]
+  com: [0.003, 0.003, 0.068]  # x off the hanging line: gravity twists it
   mu: 0.7
   beta_A: 2.6e+05
   textures:

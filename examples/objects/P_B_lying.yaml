@@ -21,7 +21,7 @@ grasps:
       image: images/P_B_lying/top_camera_up.png
 sim:
   mass: 0.25
-  com: [0, -0.004, 0.092]
+  com: [0.004, -0.004, 0.092]  # x off the hanging line: gravity twists it
   mu: 0.8
   beta_A: 4.2e+05
   textures:

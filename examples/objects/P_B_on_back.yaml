@@ -30,7 +30,7 @@ grasps:
       depth: images/P_B_on_back/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.25                 # [kg]
-  com: [0, -0.004, 0.092]
+  com: [0.004, -0.004, 0.092]  # x off the hanging line: gravity twists it
   mu: 0.8
   beta_A: 4.2e+05
   textures:

@@ -27,7 +27,7 @@ grasps:
       depth: ../../objects/images/cracker_box/front.depth.png
 sim:                         # the truth: only the simulator reads this block
   mass: 0.28                 # [kg]
-  com: [0, 0.002, 0.098]
+  com: [-0.003, 0.002, 0.098]  # x off the hanging line: gravity twists it
   mu: 0.71
   beta_A: 3.4e+05
   textures:

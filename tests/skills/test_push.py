@@ -27,7 +27,7 @@ def standing_with_push():
     return loaded, plan_task(loaded.task, loaded.products, loaded.cell), registry
 
 
-def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_it_upright_in_its_facing(
+def test_a_3_cm_push_takes_the_placed_product_3_cm_less_the_standoff_past_its_planned_place_upright(
     standing_with_push, tmp_path
 ) -> None:
     loaded, plan, registry = standing_with_push
@@ -37,7 +37,11 @@ def test_a_3_cm_push_moves_the_placed_product_3_cm_less_the_standoff_and_keeps_i
     assert outcome.success, outcome.line()
     pushed = outcome.metrics["stages"]["push"]
     gap = 0.005  # the skill's default standoff
-    assert 0.03 - gap - 0.003 <= pushed["pushed"] <= 0.03 - gap + 0.002
+    # P_B's true CoM lies 4 mm off its hanging line: the vertical object pivot lets it hang
+    # ~0.08 rad off the box's axis and it lands deeper than planned (the camera's dx < 0, in the
+    # facing frame); the stroke starts from the planned face, so it ends the push where planned.
+    landed = outcome.metrics["stages"]["release"]["placement"]["dx"]
+    assert 0.03 - gap - 0.003 <= pushed["pushed"] - landed <= 0.03 - gap + 0.002
     assert pushed["in_facing"] and pushed["tilt"] < 0.01
     seen = outcome.to_dict()["inspections"][-1]  # the view after the push, truth beside
     assert seen["kind"] == "push" and seen["verdict_matches_truth"]
