@@ -27,6 +27,7 @@ from skills.contact import (
     SlippingAvoidanceController,
     combine_fingers,
 )
+from skills.contact.cor_solver import CorSolverConfig
 from skills.contact.slip_observer import WrenchMeasurement
 
 OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
@@ -50,13 +51,14 @@ class GraspControlConfig:
     pivoting: PivotingConfig
     sigma0: float = 50.0
     force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
+    torque_noise: float = 0.0  # the sensors' torque noise [N m]: the floor of "tau_n ~ 0"
 
     @staticmethod
     def from_configs(
         product, cell, k_s: float, k_d: float, p_d: float, z_d: float
     ) -> GraspControlConfig:
         """From a product (its believed μ, β_A), a cell (pad, force limits) and the law's gains."""
-        pad, gripper = cell.pad, cell.gripper
+        pad, gripper = cell.pad, cell.gripper  # the controller's beliefs, never cell.sim
         contact = ContactParams(
             mu=product.mu, beta_A=product.beta_A, delta=pad.delta, gamma=pad.gamma, k=pad.k
         )
@@ -67,6 +69,7 @@ class GraspControlConfig:
             PivotingConfig(k_s=k_s, **limits),
             pad.sigma0,
             gripper.dead_band / gripper.force_gain,
+            cell.tactile.torque_noise,
         )
 
 
@@ -88,7 +91,13 @@ class ModalGraspController:
     ) -> None:
         self.config = config
         self.frames = frames  # Backend.T_grasp_finger
-        self.estimator = GraspEstimator(config.contact, ls, sigma0=config.sigma0, fingers=2)
+        self.estimator = GraspEstimator(
+            config.contact,
+            ls,
+            sigma0=config.sigma0,
+            fingers=2,
+            cor_config=CorSolverConfig(torque_eps=config.torque_noise),
+        )
         self.slipping_avoidance = SlippingAvoidanceController(config.slipping_avoidance)
         self.pivoting = PivotingController(config.contact, config.pivoting, self.slipping_avoidance)
         self.modality = SLIPPING_AVOIDANCE

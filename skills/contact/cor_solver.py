@@ -47,14 +47,20 @@ class CorEstimate(NamedTuple):
 
 @dataclass(frozen=True)
 class CorSolverConfig:
-    """Thresholds and solver limits; defaults from the author's implementation (FACTS.md).
+    """Thresholds and solver limits.
 
-    torque_eps [N m] and force_eps [N] decide "tau_n ~ 0" and "f_t ~ 0"; set them below the
-    sensor noise, or near zero for noise-free model inversion.
+    "tau_n ~ 0" is tied to the contact: |tau_n| <= max(torque_eps, torque_fraction tau_max(f_n))
+    with tau_max of eq. (2.32). The author's code used an absolute 1e-3 N m, which at small
+    normal forces is a large share of tau_max and saturated finite CoRs (a wrench made at
+    c~ = -7 with f_n = 4 N read back as -100). Below torque_fraction = 1e-3 of tau_max the CoR
+    lies beyond c_tilde_max anyway (tau~*(100) = 3.6e-3 for k = 4). torque_eps [N m] is a floor
+    for the sensor's torque noise (the cell's `tactile.torque_noise`), 0 for noise-free model
+    inversion; without f_n (`vcor`) it is the whole threshold. force_eps [N] decides "f_t ~ 0".
     """
 
     c_tilde_max: float = 100.0
-    torque_eps: float = 1e-3
+    torque_eps: float = 0.0
+    torque_fraction: float = 1e-3
     force_eps: float = 1e-3
     tol: float = 1e-6
     max_iterations: int = 150
@@ -62,9 +68,10 @@ class CorSolverConfig:
     def __post_init__(self) -> None:
         if not self.c_tilde_max > 0.0:
             raise ContactModelError("CorSolverConfig.c_tilde_max must be > 0", self.c_tilde_max)
-        if self.torque_eps < 0.0 or self.force_eps < 0.0:
+        if min(self.torque_eps, self.force_eps, self.torque_fraction) < 0.0:
             raise ContactModelError(
-                "CorSolverConfig eps must be >= 0", (self.torque_eps, self.force_eps)
+                "CorSolverConfig eps and torque_fraction must be >= 0",
+                (self.torque_eps, self.force_eps, self.torque_fraction),
             )
 
 
@@ -151,9 +158,17 @@ class CorSolver:
         )
         return root.x, root.iterations
 
-    def _singular(self, f_t: float, tau_n: float) -> CorEstimate | None:
+    def torque_threshold(self, f_n: float | None) -> float:
+        """|tau_n| [N m] at or below which tau_n ~ 0 under normal force f_n [N] (None: unknown)."""
         cfg = self.config
-        small_f, small_tau = abs(f_t) <= cfg.force_eps, abs(tau_n) <= cfg.torque_eps
+        if f_n is None:
+            return cfg.torque_eps
+        return max(cfg.torque_eps, cfg.torque_fraction * self.params.tau_max(f_n))
+
+    def _singular(self, f_t: float, tau_n: float, f_n: float | None) -> CorEstimate | None:
+        cfg = self.config
+        small_f = abs(f_t) <= cfg.force_eps
+        small_tau = abs(tau_n) <= self.torque_threshold(f_n)
         if small_f and small_tau:
             return CorEstimate(self.c_tilde, CorRegion.NO_LOAD, 0, self.c_tilde)
         if small_f:
@@ -199,7 +214,7 @@ class CorSolver:
         """The f_n-free VCoR of the sigma-curve, eq. (2.53) with the singular cases of (2.80)."""
         if not (math.isfinite(f_t) and math.isfinite(tau_n)):
             raise ContactModelError("vcor needs finite (f_t, tau_n)", (f_t, tau_n))
-        return self._singular(f_t, tau_n) or self._sigma_curve(float(f_t), float(tau_n))
+        return self._singular(f_t, tau_n, None) or self._sigma_curve(float(f_t), float(tau_n))
 
     def solve(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
         """c~ of the friction wrench f_t [N], tau_n [N m] under normal force f_n [N], eq. (2.80)."""
@@ -208,7 +223,7 @@ class CorSolver:
                 "cor_from_wrench needs finite (f_t, tau_n, f_n)", (f_t, tau_n, f_n)
             )
         f_t, tau_n, f_n = float(f_t), float(tau_n), float(f_n)  # numpy scalars are ~10x slower
-        estimate = self._singular(f_t, tau_n) or self._classify(f_t, tau_n, f_n)
+        estimate = self._singular(f_t, tau_n, f_n) or self._classify(f_t, tau_n, f_n)
         self.c_tilde = estimate.c_tilde
         return estimate
 

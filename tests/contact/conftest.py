@@ -9,7 +9,7 @@ from skills.contact.cor_solver import CorSolver, CorSolverConfig
 from skills.contact.limit_surface import LimitSurface
 
 # Noise-free model inversion: the singular thresholds are for sensor noise, not for exact data.
-EXACT = CorSolverConfig(torque_eps=1e-12, force_eps=1e-12)
+EXACT = CorSolverConfig(torque_eps=1e-12, torque_fraction=0.0, force_eps=1e-12)
 
 
 @pytest.fixture(scope="session")

@@ -132,3 +132,33 @@ def test_zero_thresholds_and_underflowing_wrenches_stay_finite(params, ls):
     solver = CorSolver(params, ls, CorSolverConfig(torque_eps=0.0, force_eps=0.0))
     for f_t, tau_n, f_n in [(1e-300, 0.01, 5.0), (1.0, 1e-320, 5.0), (1e-300, 1e-300, 1e-300)]:
         assert math.isfinite(solver.solve(f_t, tau_n, f_n).c_tilde)
+
+
+@pytest.mark.parametrize("omega", [-1.0, 1.0])
+def test_a_finite_cor_at_a_small_normal_force_reads_back_with_the_default_thresholds(
+    params, ls, omega
+):
+    """Issue 13 item 4; this checks the code against its own equations (the LS (2.39)-(2.40) by
+    reference integration, inverted by (2.80)), not against a measurement.
+
+    A wrench made at c~ = -7 with f_n = 4 N has |tau_n| ~ 7e-4 N m: under the author's absolute
+    1 mN m it read back as the saturated -100; the threshold tied to tau_max(f_n) lets it through,
+    and so does the floor of the cell's sensor noise (2e-4 N m).
+    """
+    f_t, tau_n = reference_dry(-7.0, omega, 4.0, params, ls)
+    assert 2e-4 < abs(tau_n) < 1e-3  # the case the absolute threshold saturated
+    for config in (CorSolverConfig(), CorSolverConfig(torque_eps=2e-4)):
+        est = CorSolver(params, ls, config).solve(f_t, tau_n, 4.0)
+        assert est.region is CorRegion.INSIDE
+        assert est.c_tilde == pytest.approx(-7.0, rel=1e-3)
+    old = CorSolver(params, ls, CorSolverConfig(torque_eps=1e-3, torque_fraction=0.0))
+    assert abs(old.solve(f_t, tau_n, 4.0).c_tilde) == 100.0  # the bug, reproduced
+
+
+def test_the_torque_threshold_scales_with_tau_max(params, ls):
+    """A thousandth of tau_max(f_n) (2.32), floored by the noise: it grows as f_n^(gamma + 1)."""
+    solver = CorSolver(params, ls, CorSolverConfig(torque_eps=1e-6))
+    low, high = solver.torque_threshold(1.0), solver.torque_threshold(10.0)
+    assert low == pytest.approx(1e-3 * params.tau_max(1.0))
+    assert high / low == pytest.approx(10.0 ** (params.gamma + 1.0))
+    assert solver.torque_threshold(0.0) == solver.torque_threshold(None) == 1e-6
