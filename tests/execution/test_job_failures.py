@@ -81,8 +81,10 @@ def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_t
     standing, registry, tmp_path, sideways
 ) -> None:
     """P_B 1.2 cm sideways of where the task says, inside the fingers' 1.5 cm approach margin: without
-    visual servoing, the first pad to close slides it onto the grasp axis, and it lands centred in its
-    facing. (Off-facing placements are judged in tests/execution/test_placement_verdict.py.)"""
+    visual servoing, the first pad to close slides it onto the grasp axis, and it lands centred
+    sideways in its facing (dy). In depth (dx) it lands up to ~1.2 cm off: its true CoM lies 4 mm
+    off the line the controller believes, so it swings ~0.08 rad in the loosening fingers before
+    it lands. (Off-facing placements are judged in tests/execution/test_placement_verdict.py.)"""
     loaded, plan = standing
     error = np.eye(4)
     error[1, 3] = sideways
@@ -92,7 +94,8 @@ def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_t
     outcome = result.outcomes[0]
     assert outcome.success, outcome.line()
     placement = outcome.metrics["stages"]["release"]["placement"]
-    assert placement["target"] == "left_shelf/top/center" and placement["offset"] < 0.005
+    assert placement["target"] == "left_shelf/top/center" and abs(placement["dy"]) < 0.005
+    assert placement["in_target"] and placement["offset"] < 0.015
 
 
 def test_a_product_off_sideways_is_pushed_away_by_the_open_finger_and_the_grasp_fails(
