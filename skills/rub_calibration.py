@@ -2,9 +2,10 @@
 
 The fingers grip the fixed product (a rig holds it) and translate along it at a few constant
 speeds, back and forth, resting after each stroke. Per finger (the symmetric contact of
-(B.6)–(B.8)) the friction while sliding is f_tf = μ f_n + β_A π ρ² v_t (B.3); μ = f_tf / f_n
-at the end of the motion, when v_t = 0 (B.4); β_A from the sliding samples by (B.5), in least
-squares over every speed (skills.contact.identification.fit_rub).
+(B.6)–(B.8)) the friction while sliding is f_tf = μ f_n + β_A π ρ² v_t (B.3); μ and β_A are
+its intercept and slope over every speed, in least squares
+(skills.contact.identification.fit_rub_sliding): the v_t → 0 limit that (B.4) reads at rest,
+without the stiction relaxation a rest adds.
 
 The backend holds the product through the contract (`runner.api.backend.RubbingBackend`): the
 simulator with its vise, a real cell with a clamp; this module never builds one itself.
@@ -30,7 +31,7 @@ from runner.api import (
 )
 from runner.api.robot_model import Robot
 from skills.catalog import RubCalibrationParams
-from skills.contact import RubFit, combine_fingers, fit_rub
+from skills.contact import RubFit, combine_fingers, fit_rub_sliding
 from skills.exceptions import NoRubRigError
 from skills.friction_yaml import FrictionRewrite, rewrite_friction
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
@@ -146,19 +147,19 @@ def translational_rub(
 
 
 def estimate_friction(record: RubRecord, delta: float, gamma: float) -> RubFit:
-    """μ (B.4) from the settled rests (v_t = 0 there by construction), β_A (B.5) from the settled strokes.
+    """μ and β_A from the settled strokes by (B.3) in least squares over every speed.
 
     delta [m/N^γ], gamma [-]: the pad's radius model ρ = δ f_n^γ (2.24), from the cell's `pad:`.
     """
-    # (B.4) reads f_tf "at the end of the translational motion, when v_t = 0"; the thesis does not
-    # say how long after. Taken: the second half of each rest, once the gripper's force loop and
-    # the bristles have settled. What the pads then hold is the stiction left by the stroke, a few
-    # percent under mu f_n on the simulator (the bristles relax as the viscous load vanishes), so
-    # mu comes out slightly low and beta_A, fitted with that mu by (B.5), slightly high.
-    rest, sliding = record.phase < 0, record.phase > 0
-    v_t = np.where(rest, 0.0, record.v_t)
-    keep = rest | sliding
-    return fit_rub(record.f_t[keep], record.f_n[keep], v_t[keep], delta, gamma)
+    # (B.4) reads f_tf "at the end of the translational motion, when v_t = 0". What the pads hold
+    # at rest is the stiction the stroke left, and it relaxes as the viscous load vanishes: on the
+    # simulator 2-3 % under mu f_n, so mu read there came out low (and beta_A, fitted with it by
+    # (B.5), high), enough to move the observer's peak (3.4.1) by 20 %. The sliding samples of
+    # several speeds give mu as the intercept of (B.3) at v_t = 0 instead, with beta_A its slope.
+    sliding = record.phase > 0
+    return fit_rub_sliding(
+        record.f_t[sliding], record.f_n[sliding], record.v_t[sliding], delta, gamma
+    )
 
 
 class Calibration(NamedTuple):

@@ -115,3 +115,19 @@ def fit_rub(
     regressor = math.pi * (delta * f_n[moving] ** gamma) ** 2 * v_t[moving]
     beta = float(np.sum(regressor * (f_t[moving] - mu * f_n[moving])) / np.sum(regressor**2))
     return RubFit(mu, beta)
+
+
+def fit_rub_sliding(
+    f_t: np.ndarray, f_n: np.ndarray, v_t: np.ndarray, delta: float, gamma: float
+) -> RubFit:
+    """mu and beta_A together from steady sliding at several speeds: (B.3) in least squares.
+
+    f_tf = mu f_n + beta_A pi rho^2 v_t (B.3) is linear in (mu, beta_A): its intercept at
+    v_t = 0 is the Coulomb part. f_t [N], f_n [N], v_t [m/s] > 0 (at least two speeds); rho (2.24).
+    """
+    f_t, f_n, v_t = (np.abs(np.asarray(x, dtype=float)) for x in (f_t, f_n, v_t))
+    if np.unique(np.round(v_t, 4)).size < 2:
+        raise ContactModelError("fit_rub_sliding needs sliding samples at two speeds or more", v_t)
+    A = np.column_stack([f_n, math.pi * (delta * f_n**gamma) ** 2 * v_t])
+    (mu, beta), *_ = np.linalg.lstsq(A, f_t, rcond=None)
+    return RubFit(float(mu), float(beta))

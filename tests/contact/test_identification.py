@@ -12,6 +12,7 @@ from skills.contact.identification import (
     fit_pressure_shape,
     fit_radius_model,
     fit_rub,
+    fit_rub_sliding,
     k_from_xi_nu,
     radius_from_penetration,
 )
@@ -59,3 +60,18 @@ def test_mu_and_beta_are_recovered_from_a_translational_rub_b3_b5():
     fit = fit_rub(f_t + rng.normal(0, 1e-3, 200), f_n, v_t, DELTA, GAMMA)
     assert fit.mu == pytest.approx(mu, rel=2e-3)
     assert fit.beta_A == pytest.approx(beta, rel=2e-2)
+
+
+def test_mu_is_the_intercept_of_b3_over_sliding_at_several_speeds():
+    """No rest samples: (B.3) fitted over 4 speeds gives mu at v_t = 0 and beta_A as the slope; one
+    speed cannot separate them and is refused."""
+    rng = np.random.default_rng(4)
+    mu, beta = 0.66, 3.8e5
+    f_n = rng.uniform(4.5, 5.5, 400)
+    v_t = np.repeat([0.01, 0.02, 0.035, 0.05], 100)
+    f_t = mu * f_n + beta * math.pi * (DELTA * f_n**GAMMA) ** 2 * v_t  # (B.3)
+    fit = fit_rub_sliding(f_t + rng.normal(0, 0.02, 400), f_n, v_t, DELTA, GAMMA)
+    assert fit.mu == pytest.approx(mu, rel=5e-3)
+    assert fit.beta_A == pytest.approx(beta, rel=3e-2)
+    with pytest.raises(ContactModelError):
+        fit_rub_sliding(f_t[:100], f_n[:100], v_t[:100], DELTA, GAMMA)
