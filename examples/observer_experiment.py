@@ -2,15 +2,19 @@
 
 A resin block is held still by the gripper, off its centre of mass; the grasp force is
 ramped from 9 N down to 6 N at 3 N/s so the block pivots under gravity, then stops as its
-gravity torque shrinks. The slip observer (3.32)-(3.33) with the parameters of table 3.1
-runs on the simulated tactile wrenches; the simulator's true rotation plays the IMU.
+gravity torque shrinks. The slip observer (3.32)-(3.33) with the gains of table 3.1 runs on
+the simulated tactile wrenches; the simulator's true rotation plays the IMU. The plant is the
+cell's `sim:` truth holding a block of its own μ, β_A; the controller believes the cell's `pad:`
+and, by default, the μ, β_A the rub calibration of appendix B.2 measures on that plant
+(`--params copied` hands it the plant's truth instead; metrics.json says which, under
+`controller_params_source`, and the peak ratio ω̂ peak / true peak as `peak_ratio`).
 
-    python examples/observer_experiment.py --out runs/observer
+    python examples/observer_experiment.py --out runs/observer [--params copied]
 
 Decision (thesis inconsistency): with table 3.1 and k = 4 the two pads hold
 2 tau_nmax(6 N) = 0.035 N m > 0.03 N m, so at "about 0.03 N m" nothing would slide
 between 9 N and 6 N per pad (and at 9 N in total, B.8, it would slide from the start).
-The block here keeps the thesis' mu, beta_A and ramp and carries a larger gravity torque
+The block here keeps the thesis' ramp and carries a larger gravity torque
 (0.045 N m) so that the slip happens during the ramp, as in figure 3.5.
 This module also holds the bench shared by the other two examples of chapter 3.
 """
@@ -19,62 +23,51 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from calibrated_bench import Bench, Source, make_bench, plant_report, still_gripper  # noqa: E402
 
 from runner import strict_json  # noqa: E402
 from runner.api.observations import FINGERS, pad_wrench_on_object  # noqa: E402
-from runner.backends.sim.contact_patch import PadParams  # noqa: E402
-from runner.backends.sim.gripper import GripperParams  # noqa: E402
-from runner.backends.sim.object_truth import ObjectTruth  # noqa: E402
-from runner.backends.sim.simulator import SimParams, Simulator  # noqa: E402
-from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams  # noqa: E402
-from skills.contact import ContactParams, GraspWrench, combine_fingers  # noqa: E402
+from runner.backends.sim.simulator import Simulator  # noqa: E402
+from runner.backends.sim.tactile_sensor import T_grasp_tactile  # noqa: E402
+from skills.contact import GraspWrench, combine_fingers  # noqa: E402
+from skills.contact.cor_solver import CorSolverConfig  # noqa: E402
 from skills.contact.grasp_estimator import GraspEstimate, GraspEstimator  # noqa: E402
 from skills.contact.slip_observer import WrenchMeasurement  # noqa: E402
 
-TABLE_3_1 = ContactParams(mu=0.61, beta_A=4.4e5, delta=0.004824, gamma=0.2545)
 SAMPLE = 1.0 / 500.0  # tactile rate [s]
 OBSERVER_SUBSTEPS = 4  # the observer runs at 2 kHz on each 500 Hz sample (FACTS)
+WARM_UP = 0.5  # [s] the estimator runs on the still block before the experiment starts
 # Pad plane vertical: grasp x horizontal (approach), grasp y up, grasp z (pivot axis) horizontal.
 R_WORLD_GRASP = np.column_stack([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-GRAVITY = 9.81  # [m/s^2]
 
 
-def resin_block(gravity_torque: float, mass: float = 0.2) -> ObjectTruth:
-    """A 15 x 5 x 3 cm block (truth = table 3.1's mu, beta_A) gripped so gravity makes gravity_torque [N m]."""
-    offset = gravity_torque / (mass * GRAVITY)  # CoM from the pad centre, horizontal [m]
-    inertia = mass * (0.15**2 + 0.05**2) / 12.0
-    return ObjectTruth(
-        mass=mass,
-        inertia=inertia,
-        com=(offset, 0.0),
-        mu=TABLE_3_1.mu,
-        beta_A=TABLE_3_1.beta_A,
-        face_min=(-0.075 + offset, -0.025),
-        face_max=(0.075 + offset, 0.025),
-        thickness=0.03,
+def bench(setup: Bench, f_n: float, seed: int, carried: float = 0.0) -> Simulator:
+    """The still gripper of section 3.4.1 holding the block with f_n [N] per pad, a support
+    carrying the share `carried` [-] of its weight."""
+    return still_gripper(setup, R_WORLD_GRASP, f_n, seed, carried)
+
+
+def estimator_for(setup: Bench) -> GraspEstimator:
+    """The controller's estimator: its contact parameters, the cell's believed pad σ0 and the
+    sensor's stated torque noise as the floor of "tau_n ~ 0"."""
+    cell = setup.cell
+    return GraspEstimator(
+        setup.controller,
+        sigma0=cell.pad.sigma0,
+        fingers=2,
+        cor_config=CorSolverConfig(torque_eps=cell.tactile.torque_noise),
     )
-
-
-def bench(truth: ObjectTruth, f_n: float, seed: int) -> Simulator:
-    """The still gripper of section 3.4.1 holding `truth` with f_n [N] per pad."""
-    sim = Simulator(
-        PadParams(),
-        GripperParams(),
-        TactileParams(),
-        SimParams(seed=seed),
-        R_world_grasp=R_WORLD_GRASP,
-        width=0.05,
-    )
-    sim.attach(truth, f_n=f_n)
-    return sim
 
 
 def grasp_wrench(sim: Simulator) -> GraspWrench:
@@ -84,6 +77,15 @@ def grasp_wrench(sim: Simulator) -> GraspWrench:
         for f in FINGERS
     ]
     return combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1])
+
+
+def warm_up(estimator: GraspEstimator, sim: Simulator, duration: float = WARM_UP) -> None:
+    """The estimator on the still block for `duration` [s] before the experiment's start: it runs
+    from the grip on, as on the robot, so its start-up transient is not taken for a slip."""
+    end = sim.time + duration
+    while sim.time < end:
+        sim.advance(SAMPLE)
+        estimate(estimator, sim)
 
 
 def estimate(estimator: GraspEstimator, sim: Simulator) -> GraspEstimate:
@@ -100,6 +102,7 @@ class Trace:
     """Time series of one run, appended per sample."""
 
     columns: dict[str, list[float]] = field(default_factory=dict)
+    start: float = 0.0  # simulated time [s] of the experiment's start (after the let-go)
 
     def add(self, **values: float) -> None:
         for key, value in values.items():
@@ -110,10 +113,10 @@ class Trace:
 
 
 def record(trace: Trace, sim: Simulator, est: GraspEstimate, **extra: float) -> None:
-    """The truth (the IMU's role) next to the estimate."""
+    """The truth (the IMU's role) next to the estimate; t [s] from the experiment's start."""
     obj = sim.object
     trace.add(
-        t=sim.time,
+        t=sim.time - trace.start,
         omega=obj.twist().omega,
         theta=obj.theta,
         omega_hat=est.omega_hat,
@@ -138,13 +141,14 @@ def ramp(t: float, start: float, f0: float, f1: float, rate: float) -> float:
     )
 
 
-def run(gravity_torque: float, seed: int, duration: float = 6.0) -> Trace:
+def run(setup: Bench, seed: int, duration: float = 6.0) -> Trace:
     """The experiment: 9 N for 1 s, down to 6 N at 3 N/s, hold."""
-    sim = bench(resin_block(gravity_torque), 9.0, seed)
-    estimator = GraspEstimator(TABLE_3_1, fingers=2)
-    trace = Trace()
-    while sim.time < duration:
-        sim.command_grasp_force(ramp(sim.time, 1.0, 9.0, 6.0, 3.0))
+    sim = bench(setup, 9.0, seed)
+    estimator = estimator_for(setup)
+    warm_up(estimator, sim)
+    trace = Trace(start=sim.time)
+    while sim.time - trace.start < duration:
+        sim.command_grasp_force(ramp(sim.time - trace.start, 1.0, 9.0, 6.0, 3.0))
         sim.advance(SAMPLE)
         record(trace, sim, estimate(estimator, sim))
     return trace
@@ -223,18 +227,33 @@ def write(out: Path, name: str, result: dict, trace: Trace, plotter) -> None:
 def experiment_args(
     doc: str, gravity_torque: float, torque_help: str = "[N m]"
 ) -> argparse.Namespace:
-    """--out, --seed and --gravity-torque, shared by the chapter 3 experiments."""
+    """--out, --seed, --gravity-torque and --params, shared by the chapter 3 experiments."""
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--gravity-torque", type=float, default=gravity_torque, help=torque_help)
+    parser.add_argument(
+        "--params",
+        choices=("calibrated", "copied"),
+        default="calibrated",
+        help="the controller's mu, beta_A: by the rub of appendix B.2 on the plant (default), "
+        "or copied from the plant's truth",
+    )
     return parser.parse_args()
+
+
+def experiment_bench(args: argparse.Namespace) -> Bench:
+    """The plant and the controller's parameters of a chapter 3 experiment's arguments."""
+    source: Source = args.params
+    return make_bench(args.gravity_torque, source, args.seed)
 
 
 def main() -> None:
     args = experiment_args(__doc__, 0.045)
-    trace = run(args.gravity_torque, args.seed)
-    write(args.out, "observer_experiment", metrics(trace), trace, plot)
+    setup = experiment_bench(args)
+    trace = run(setup, args.seed)
+    result = {**metrics(trace), **plant_report(setup)}
+    write(args.out, "observer_experiment", result, trace, plot)
 
 
 if __name__ == "__main__":

@@ -18,21 +18,21 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import (
-    GRAVITY,
+from calibrated_bench import Bench, carry, plant_report  # noqa: E402
+from observer_experiment import (  # noqa: E402
     SAMPLE,
-    TABLE_3_1,
     Trace,
     bench,
     estimate,
-    experiment_args,  # noqa: E402
+    estimator_for,
+    experiment_args,
+    experiment_bench,
     record,
-    resin_block,
     save_figure,
+    warm_up,
     write,
 )
 
-from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.slipping_avoidance_controller import (
     SlippingAvoidanceConfig,  # noqa: E402
     SlippingAvoidanceController,
@@ -43,24 +43,23 @@ RELEASE_TIME = 0.01  # the support disappears within [s]
 SUPPORTED = 0.7  # share of the weight the support carries before the release [-]
 
 
-def support_force(t: float, weight: float) -> float:
-    """Upward support at the CoM [N]: SUPPORTED * weight, removed linearly from RELEASE_AT."""
-    share = SUPPORTED * min(1.0, max(0.0, 1.0 - (t - RELEASE_AT) / RELEASE_TIME))
-    return share * weight
+def support_share(t: float) -> float:
+    """Share [-] of the weight the support carries at t [s]: SUPPORTED, removed linearly from
+    RELEASE_AT."""
+    return SUPPORTED * min(1.0, max(0.0, 1.0 - (t - RELEASE_AT) / RELEASE_TIME))
 
 
-def run(dynamic: bool, gravity_torque: float, seed: int, duration: float = 3.0) -> Trace:
+def run(dynamic: bool, setup: Bench, seed: int, duration: float = 3.0) -> Trace:
     """One run of the experiment; dynamic=False keeps only k_s f_nLS (k_d = 0)."""
-    truth = resin_block(gravity_torque)
-    weight = truth.mass * GRAVITY
+    mass = setup.truth.mass
     config = SlippingAvoidanceConfig() if dynamic else SlippingAvoidanceConfig(k_d=0.0)
     controller = SlippingAvoidanceController(config)
-    estimator = GraspEstimator(TABLE_3_1, fingers=2)
-    sim = bench(truth, 4.0, seed)
-    trace = Trace()
-    while sim.time < duration:
-        # The bench's grasp y axis is world up: the support pushes along +y at the CoM.
-        sim.object.set_external_wrench((0.0, support_force(sim.time, weight), 0.0))
+    estimator = estimator_for(setup)
+    sim = bench(setup, 4.0, seed, carried=SUPPORTED)
+    warm_up(estimator, sim)
+    trace = Trace(start=sim.time)
+    while sim.time - trace.start < duration:
+        carry(sim, mass, support_share(sim.time - trace.start))
         sim.advance(SAMPLE)
         est = estimate(estimator, sim)
         command = controller.step(SAMPLE, est)
@@ -127,11 +126,12 @@ def plot(traces: dict[str, Trace], path: Path) -> None:
 
 def main() -> None:
     args = experiment_args(__doc__, 0.045, "[N m] without the support")
+    setup = experiment_bench(args)
     traces = {
-        "full": run(True, args.gravity_torque, args.seed),
-        "static only": run(False, args.gravity_torque, args.seed),
+        "full": run(True, setup, args.seed),
+        "static only": run(False, setup, args.seed),
     }
-    result = metrics(traces["full"], traces["static only"])
+    result = {**metrics(traces["full"], traces["static only"]), **plant_report(setup)}
     write(args.out, "slipping_avoidance_experiment", result, traces, plot)
 
 

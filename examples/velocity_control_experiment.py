@@ -17,21 +17,22 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from observer_experiment import (
+from calibrated_bench import Bench, plant_report  # noqa: E402
+from observer_experiment import (  # noqa: E402
     SAMPLE,
-    TABLE_3_1,
     Trace,
     bench,
     estimate,
-    experiment_args,  # noqa: E402
+    estimator_for,
+    experiment_args,
+    experiment_bench,
     integral,
     record,
-    resin_block,
     save_figure,
+    warm_up,
     write,
 )
 
-from skills.contact.grasp_estimator import GraspEstimator  # noqa: E402
 from skills.contact.velocity_controller import VelocityController  # noqa: E402
 
 # Trapezoid: still until T0, ramp to OMEGA_PEAK in T_RAMP, hold T_HOLD, ramp back to 0 [s, rad/s].
@@ -45,16 +46,17 @@ def omega_d(t: float) -> float:
     return OMEGA_PEAK * float(np.clip(min(ramp, 1.0 - down), 0.0, 1.0))
 
 
-def run(gravity_torque: float, seed: int, duration: float = 10.0) -> Trace:
+def run(setup: Bench, seed: int, duration: float = 10.0) -> Trace:
     """The experiment on the bench, starting from a firm 6 N grasp."""
-    sim = bench(resin_block(gravity_torque), 6.0, seed)
-    estimator = GraspEstimator(TABLE_3_1, fingers=2)
+    sim = bench(setup, 6.0, seed)
+    estimator = estimator_for(setup)
+    warm_up(estimator, sim)
     controller = VelocityController(s_u=-1.0)
-    trace = Trace()
-    while sim.time < duration:
+    trace = Trace(start=sim.time)
+    while sim.time - trace.start < duration:
         sim.advance(SAMPLE)
         est = estimate(estimator, sim)
-        reference = omega_d(sim.time)
+        reference = omega_d(sim.time - trace.start)
         command = controller.step(SAMPLE, reference, est)
         sim.command_grasp_force(command.f_n)
         record(trace, sim, est, omega_d=reference, f_cmd=command.f_n, f_bar=command.f_bar)
@@ -111,8 +113,10 @@ def plot(trace: Trace, path: Path) -> None:
 
 def main() -> None:
     args = experiment_args(__doc__, 0.015)
-    trace = run(args.gravity_torque, args.seed)
-    write(args.out, "velocity_control_experiment", metrics(trace), trace, plot)
+    setup = experiment_bench(args)
+    trace = run(setup, args.seed)
+    result = {**metrics(trace), **plant_report(setup)}
+    write(args.out, "velocity_control_experiment", result, trace, plot)
 
 
 if __name__ == "__main__":
