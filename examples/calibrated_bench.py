@@ -38,7 +38,7 @@ Source = Literal["calibrated", "copied"]
 
 
 class Bench(NamedTuple):
-    """The plant's parts and truth, the controller's contact parameters, and where they came from."""
+    """The plant's cell and block truth, the controller's contact parameters, and their source."""
 
     cell: CellConfig
     truth: ObjectTruth
@@ -47,7 +47,7 @@ class Bench(NamedTuple):
 
 
 def load_cell(path: Path = CELL) -> CellConfig:
-    """The cell the experiments run in (its `sim:` truth for the plant, `pad:` for the controller)."""
+    """The cell the experiments run in (its `sim:` truth: the plant; `pad:`: the controller)."""
     loader = ConfigLoader(SkillRegistry())
     cell = loader.load(path, "cell")
     if cell is None:
@@ -56,8 +56,9 @@ def load_cell(path: Path = CELL) -> CellConfig:
 
 
 def resin_block(gravity_torque: float) -> ObjectConfig:
-    """The block of section 3.4.1 as a product, gripped mid-height with its CoM gravity_torque / (m g)
-    [m] along its length from the pad centre. Grasp frame: x along the block, y up, z = -y_object."""
+    """The block of section 3.4.1 as a product, gripped mid-height with its CoM
+    gravity_torque / (m g) [m] along its length from the pad centre. Grasp frame: x along the block, y up, z = -y_object.
+    Built in code, not loaded: its pre-grasp names no image file (nothing here looks at it)."""
     offset = gravity_torque / (BLOCK_MASS * GRAVITY)
     length, thickness, height = BLOCK_SIZE
     grasp = {"xyz": [-offset, 0.0, height / 2.0], "rpy": [1.5707963267948966, 0.0, 0.0]}

@@ -76,7 +76,8 @@ class PadTruth(StrictModel):
         return MINDLIN_FACTOR * self.material.shear_modulus * a**3
 
     def shear_stiffness(self) -> float:
-        """Bristle stiffness per contact area κ [N/m^3]: κ π a^4 / 2 = k_t at the reference force."""
+        """Bristle stiffness per contact area κ [N/m^3]: κ π a^4 / 2 = k_t at the reference force
+        (a Winkler bed matched to Mindlin there)."""
         a = self.contact_radius(self.material.reference_force)
         return self.torsional_stiffness() / (math.pi * a**4 / 2.0)
 
