@@ -57,8 +57,9 @@ def load_cell(path: Path = CELL) -> CellConfig:
 
 def resin_block(gravity_torque: float) -> ObjectConfig:
     """The block of section 3.4.1 as a product, gripped mid-height with its CoM
-    gravity_torque / (m g) [m] along its length from the pad centre. Grasp frame: x along the block, y up, z = -y_object.
-    Built in code, not loaded: its pre-grasp names no image file (nothing here looks at it)."""
+    gravity_torque / (m g) [m] along its length from the pad centre. Grasp frame: x along the
+    block, y up, z = -y_object. Built in code, not loaded: its pre-grasp names no image file
+    (nothing here looks at it)."""
     offset = gravity_torque / (BLOCK_MASS * GRAVITY)
     length, thickness, height = BLOCK_SIZE
     grasp = {"xyz": [-offset, 0.0, height / 2.0], "rpy": [1.5707963267948966, 0.0, 0.0]}
