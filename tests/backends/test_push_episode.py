@@ -1,5 +1,6 @@
-"""A placed product pushed by the closed hand (end of 4.4.1): it slides on its board as far as the hand
-presses it, stays in its facing, stops at the back panel, and is not picked by fingers not around it."""
+"""A placed product pushed by the closed hand (end of 4.4.1), MuJoCo doing the pushing: it slides on
+its board as far as the hand presses it, stays in its facing, stops at the back panel, tilts or
+tips when pushed high, and is not picked by fingers not around it; the events name the bodies."""
 
 from __future__ import annotations
 
@@ -90,46 +91,38 @@ def test_a_3_cm_push_moves_the_product_3_cm_less_the_gap_straight_into_its_facin
     stream(backend, robot, T_pushed)
     stream(backend, robot, T_hand)
     events = backend.events()
-    assert [e.kind for e in events] == ["push"], (
-        events
-    )  # the closed fingers are not around it: no pick
-    push = events[0]
+    assert [e.kind for e in events if e.kind != "contact"] == ["push"], events  # no pick
+    touched = {tuple(e.data["bodies"]) for e in events if e.kind == "contact"}
+    assert ("pb", "wsg_finger_left") in touched and all(e.cause == "arm" for e in events[:-1])
+    push = events[-1]
     assert push.cause == "pushed" and 0.03 - GAP - 0.003 <= push.data["moved"] <= 0.03 - GAP + 0.001
     product = backend.scene.products["pb"]
     x, y, z = slot_coordinates(T_slot, product.T_world_object)
-    assert (
-        x == pytest.approx(-push.data["moved"], abs=1e-4)
-        and abs(y) < 0.002
-        and z == pytest.approx(0.0)
-    )
+    assert x == pytest.approx(-push.data["moved"], abs=2e-3) and abs(y) < 0.002
+    assert z == pytest.approx(0.0, abs=1e-4)  # MuJoCo's soft contact: within 0.1 mm of the board
     assert product.T_world_object[2, 2] == pytest.approx(1.0) and abs(push.data["yaw"]) < 0.01
-    assert (
-        push.data["in_facing"]
-        and push.data["facing"] == f"{SHELF}/{LAYER}/{FACING}"
-        and push.data["upright"]
-    )
-    assert push.data["force"] == pytest.approx(0.3 * 0.25 * 9.81)  # mu_b m g
+    assert push.data["in_facing"] and push.data["facing"] == f"{SHELF}/{LAYER}/{FACING}"
+    assert push.data["upright"] and push.data["by"].startswith("wsg_finger")
+    # Sliding it takes about mu_b m g (0.74 N) in all, shared by the fingers and the pads.
+    assert 0.1 < push.data["force"] < 2.0
 
 
 def test_a_push_into_the_back_panel_stops_the_product_there(
     closed_hand_before_p_b, cell_and_product
 ) -> None:
+    """The hand stops 2 mm past where P_B's back face meets the panel: P_B stops at the panel."""
     backend, robot, T_slot, T_hand = closed_hand_before_p_b
     shelf = cell_and_product[0].fixture(SHELF)
+    x_panel = -shelf.size[0] / 2 + 1.5 * shelf.board  # the back panel's face in the slot frame
     T_pushed = T_hand.copy()
-    T_pushed[:3, 3] -= T_slot[:3, 0] * 0.14
+    T_pushed[:3, 3] -= T_slot[:3, 0] * (GAP + (-0.03 - x_panel) + 0.002)
     stream(backend, robot, T_pushed)
     stream(backend, robot, T_hand)
     push = backend.events()[-1]
-    assert (
-        push.kind == "push"
-        and push.cause == "blocked"
-        and push.data["blocked_by"] == f"{SHELF}/back"
-    )
+    assert push.kind == "push" and push.cause == "blocked"
+    assert push.data["blocked_by"] == f"{SHELF}/back" and push.data["upright"]
     x_back_face = slot_coordinates(T_slot, backend.scene.products["pb"].T_world_object)[0] - 0.03
-    x_panel = -shelf.size[0] / 2 + 1.5 * shelf.board  # the back panel's face in the slot frame
     assert x_back_face == pytest.approx(x_panel, abs=0.002)
-    assert push.data["moved"] < 0.14 - GAP
 
 
 def push_at(cell_and_product, height: float, stroke: float):
@@ -145,14 +138,13 @@ def push_at(cell_and_product, height: float, stroke: float):
 def test_a_push_near_the_top_tilts_p_b_about_its_far_edge_and_let_go_it_rocks_back(
     cell_and_product,
 ) -> None:
-    """At 0.18 m the pads' friction (P_B's sim mu 0.8) no longer holds the face down:
-    mu_b m g (h - mu_c d) = 0.097 N m > m g d/2 = 0.074 N m. It tilts as far as the hand advances
-    (0.025 / 0.18 rad) while its CoM stays inside the edge, and falls back onto its bottom when let go."""
+    """At 0.18 m the friction of the hand's contact no longer holds the face down: P_B tilts about its
+    far edge about as far as the hand advances (0.025 / 0.18 rad), the quasi-static estimate, while its
+    CoM stays inside the edge, and falls back onto its bottom when let go."""
     backend, push = push_at(cell_and_product, 0.18, 0.03)
     assert push.kind == "push" and push.cause == "pushed" and not push.data["tipped"]
-    assert push.data["state"] == "upright" and push.data["release_tilt"] == pytest.approx(
-        0.025 / 0.18, abs=0.02
-    )
+    assert push.data["state"] == "upright"
+    assert push.data["release_tilt"] == pytest.approx(0.025 / 0.18, abs=0.02)
     assert push.data["moved"] < 0.01  # it turned about its far edge instead of sliding
     assert backend.scene.products["pb"].T_world_object[2, 2] == pytest.approx(1.0)
 

@@ -60,6 +60,7 @@ class HandGeometry:
         for obj in full.geometryObjects:
             if _link(model, obj) in hand_links:
                 self.geom.addGeometryObject(obj)
+        self.links = {o.name: _link(model, o) for o in self.geom.geometryObjects}  # shape -> link
         self.pads = frozenset(
             o.name for o in self.geom.geometryObjects if _link(model, o) in pad_links
         )

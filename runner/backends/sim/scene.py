@@ -1,13 +1,12 @@
-"""The cell's products: resting on the tray and shelves, picked when the fingers close, placed on release.
+"""The cell's products: resting on the tray and shelves, picked when the fingers close, let go on release.
 
 A product rests on the highest support (a fixture's collision box) under its centre. It is
 picked when the pads close on it from either side (the grasp origin inside the product, the
 opening just below its thickness along the grasp axis: closed fingers pressed into a product
 push it, they do not pick it); while it still touches its support the support carries it and
-the in-hand physics are frozen. On release it settles on the support under it
-(runner.backends.sim.settling: upright, leaning on what it meets, or fallen); a free product the
-hand presses into slides on its board (runner.backends.sim.push_episode). The facing of the nearest
-shelf slot and the offset from it are reported.
+the in-hand physics are frozen. Free products move by MuJoCo (runner.backends.sim.mujoco_scene):
+released, knocked or pushed, they come to rest where its contacts put them, and `report` says
+where that is (support, tilt, state, the nearest shelf slot's facing and the offset from it).
 """
 
 from __future__ import annotations
@@ -16,18 +15,17 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-import coal
 import numpy as np
 
 from runner.backends.sim.in_hand_object import InHandPose
 from runner.backends.sim.object_truth import box_corners, box_size
-from runner.backends.sim.settling import FALLEN, FLAT, UPRIGHT, Rest, fall, settle, tilt_of
+from runner.backends.sim.settling import FALLEN, UPRIGHT, tilt_of
 
 CONTACT_GAP = 0.002  # a product this close above a support [m] rests on it
 # Closing pads meet the faces between two 100 Hz scene ticks: by then they are inside them by at most
 # one tick of closing (4 mm at the WSG's top speed) plus the pad's penetration [m per pad].
 PICK_PENETRATION = 0.006
-OVERLAP_SLACK = 0.001  # boxes touching within this [m] do not overlap (a product against a wall)
+OVERLAP_SLACK = 0.001  # a box this far past a facing's edge [m] is still in it (against a wall)
 
 
 @dataclass
@@ -79,10 +77,6 @@ def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
     return float(np.linalg.norm(p_world - centre)) <= float(
         np.linalg.norm(size)
     ) / 2.0 + margin * math.sqrt(3.0)
-
-
-def _transform(T: np.ndarray) -> coal.Transform3s:
-    return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
 
 
 def _rz(theta: float) -> np.ndarray:
@@ -164,75 +158,21 @@ class Scene:
         T_slip[:2, 3] = (in_hand.x, in_hand.y)
         return T_world_grasp @ T_slip @ np.linalg.inv(product.T_object_grasp)
 
-    # -- placing --------------------------------------------------------------------------
-    def place(self, product: Product, T_world_object: np.ndarray) -> Placement:
-        """Release `product` at T_world_object: lowered onto the support below, settled there, reported."""
-        product.T_object_grasp = None
-        corners = product.corners_world(T_world_object)
-        support, top = self.support_under(T_world_object[:3, 3], float(corners[:, 2].max()))
-        lowered = T_world_object.copy()
-        lowered[2, 3] += (top if support else 0.0) - float(corners[:, 2].min())
-        rest = settle(self, product, lowered, support)
-        return self._rested(
-            product,
-            rest.T_world_object,
-            support,
-            rest.state,
-            rest.leaning_on,
-            tilt_of(T_world_object),
-        )
-
-    def topple(self, product: Product, direction: np.ndarray) -> Placement:
-        """A product pushed over its leading bottom edge along the horizontal `direction` (2,) falls about it."""
-        support, _ = self.resting_on(product)
-        corners = product.corners_world()
-        bottom = corners[corners[:, 2] <= corners[:, 2].min() + 1e-3]
-        lead = bottom[:, :2] @ direction
-        pivot = bottom[lead >= lead.max() - 1e-3].mean(axis=0)
-        axis = np.cross([0.0, 0.0, 1.0], [direction[0], direction[1], 0.0])
-        rest = fall(
-            self, product, product.T_world_object, pivot, axis / np.linalg.norm(axis), support
-        )
-        return self._rested(product, rest.T_world_object, support, rest.state, rest.leaning_on, 0.0)
-
-    def let_go_rest(self, product: Product) -> Rest:
-        """Where a free product the hand stopped pushing would come to rest (a tilted one rocks back or falls);
-        nothing moves yet (see let_go)."""
-        support, _ = self.resting_on(product)
-        tilt = tilt_of(product.T_world_object)
-        if FLAT < tilt < math.pi / 2 - FLAT:
-            return settle(self, product, product.T_world_object, support)
-        return Rest(product.T_world_object, UPRIGHT if tilt <= FLAT else FALLEN, None, tilt)
-
-    def let_go(self, product: Product, rest: Rest) -> Placement:
-        """Put the product at its `rest` (from let_go_rest) and report where it is."""
-        support, _ = self.resting_on(product)
-        return self._rested(
-            product,
-            rest.T_world_object,
-            support,
-            rest.state,
-            rest.leaning_on,
-            tilt_of(product.T_world_object),
-        )
-
-    def _rested(
-        self,
-        product: Product,
-        T_world_object: np.ndarray,
-        support: str | None,
-        state: str,
-        leaning_on: str | None,
-        release_tilt: float,
+    # -- reporting ------------------------------------------------------------------------
+    def report(
+        self, product: Product, state: str, leaning_on: str | None, release_tilt: float = 0.0
     ) -> Placement:
-        product.T_world_object = T_world_object
+        """Where a free product rests now (MuJoCo moved it there), in the words of a Placement."""
+        support, _ = self.resting_on(product)
         corners = product.corners_world()
-        facing, offset = self.nearest_facing(np.append(T_world_object[:2, 3], corners[:, 2].min()))
+        facing, offset = self.nearest_facing(
+            np.append(product.T_world_object[:2, 3], corners[:, 2].min())
+        )
         on_facing = state != FALLEN and offset is not None and offset <= self.facing_tolerance
         return Placement(
             product.name,
             support,
-            tilt_of(T_world_object),
+            tilt_of(product.T_world_object),
             state == UPRIGHT,
             facing,
             offset,
@@ -249,31 +189,6 @@ class Scene:
         return self.support_under(
             product.T_world_centre()[:3, 3], float(corners[:, 2].min()) + CONTACT_GAP
         )
-
-    def obstacle_at(self, product: Product, T_world_object: np.ndarray, ignore: set) -> str | None:
-        """The first fixture box or other product the product's box (OVERLAP_SLACK smaller) would overlap
-        at T_world_object (4, 4), the names in `ignore` left out."""
-        box = coal.Box(*np.maximum(box_size(product.config.geometry) - 2 * OVERLAP_SLACK, 1e-4))
-        tf = _transform(product.T_world_centre(T_world_object))
-        request, others = coal.CollisionRequest(), self._obstacles(product, ignore)
-        for name, shape, T in others:
-            if coal.collide(box, tf, shape, _transform(T), request, coal.CollisionResult()):
-                return name
-        return None
-
-    def _obstacles(self, product: Product, ignore: set) -> list:
-        """(name, coal shape, T_world_centre) of every fixture box and other free product."""
-        found = [
-            (b.name, coal.Box(*np.asarray(b.size, float)), b.T_world_box)
-            for b in self.boxes
-            if b.name not in ignore
-        ]
-        found += [
-            (p.name, coal.Box(*box_size(p.config.geometry)), p.T_world_centre())
-            for p in self.products.values()
-            if p is not product and p.T_object_grasp is None
-        ]
-        return found
 
     def nearest_facing(self, p_world: np.ndarray) -> tuple[str | None, float | None]:
         """Nearest shelf slot 'shelf/layer/facing' at this height and the horizontal offset from it [m]."""

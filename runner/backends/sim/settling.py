@@ -1,34 +1,28 @@
-"""How a released (or toppled) product comes to rest on the board under it: upright, leaning, or fallen.
+"""How a released, knocked or pushed product comes to rest, as MuJoCo moves it: watched until still.
 
-A box let go tilted touches the board with its lowest edge and rocks about it, quasi-statically
-(the drop is a few millimetres): if its true CoM projects on the inner side of that edge, gravity
-turns it back onto its bottom face (upright); if beyond, it keeps falling about the edge until it
-meets a neighbour, a side panel or the back wall (leaning on it, the lean held by gravity), or it
-lies on its face (fallen). The thesis' tilted P_B (4.4.3) rests against its neighbourhood; what it
-leans on, if anything, is this geometry's answer, not a tolerance.
+Nothing here moves a product: MuJoCo's contacts do (runner.backends.sim.mujoco_scene). A product
+the fingers let go of, or the hand stopped touching, is watched every scene tick until its
+velocity stays below REST_SPEED and REST_SPIN for REST_TICKS ticks (or SETTLE_TIMEOUT passed);
+then the words for its rest are read off its pose and its contacts: upright on its bottom face,
+leaning on what it touches besides its support, or fallen. The thesis' tilted P_B (4.4.3) rests
+against its neighbourhood; what it leans on is MuJoCo's answer, not a tolerance.
 """
 
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from dataclasses import dataclass
 
 import numpy as np
 
-FLAT = 0.005  # a product this close to upright [rad] already rests on its bottom face
-FALL_STEP = 0.01  # angle step of the fall about the pivot edge while looking for a support [rad]
-EDGE = 1e-5  # corners within this of the lowest one form the pivot edge (else it is one corner) [m]
+FLAT = 0.01  # a product this close to upright [rad] rests on its bottom face
+LYING = 0.05  # a product this close to horizontal [rad] (or past it) lies on a side face
+REST_SPEED = 0.003  # below this speed of its origin [m/s] ...
+REST_SPIN = 0.03  # ... and this angular speed [rad/s] a product is still
+REST_TICKS = 5  # still for this many scene ticks in a row: at rest
+SETTLE_TIMEOUT = 3.0  # a product still moving this long after it was let go is reported anyway [s]
 
 UPRIGHT, LEANING, FALLEN = "upright", "leaning", "fallen"
-
-
-class Rest(NamedTuple):
-    """Where the product came to rest: T_world_object (4, 4), state, what it leans on, tilt [rad]."""
-
-    T_world_object: np.ndarray
-    state: str
-    leaning_on: str | None
-    tilt: float
 
 
 def tilt_of(T_world_object: np.ndarray) -> float:
@@ -36,81 +30,26 @@ def tilt_of(T_world_object: np.ndarray) -> float:
     return math.acos(max(-1.0, min(1.0, float(T_world_object[2, 2]))))
 
 
-def rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Rodrigues rotation (3, 3) by `angle` [rad] about the unit `axis` (3,)."""
-    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
-
-
-def rocked(
-    T_world_object: np.ndarray, pivot: np.ndarray, axis: np.ndarray, angle: float
-) -> np.ndarray:
-    """T_world_object (4, 4) turned by `angle` [rad] about the line through pivot (3,) along axis (3,)."""
-    R = rotation_about(axis, angle)
-    T = T_world_object.copy()
-    T[:3, :3] = R @ T_world_object[:3, :3]
-    T[:3, 3] = pivot + R @ (T_world_object[:3, 3] - pivot)
-    return T
-
-
-def yaw_only(T_world_object: np.ndarray) -> np.ndarray:
-    """The upright pose with the same yaw and origin. Shape (4, 4)."""
-    x = T_world_object[:3, 0]
-    yaw = math.atan2(x[1], x[0])
-    T = np.eye(4)
-    T[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
-    T[:3, 3] = T_world_object[:3, 3]
-    return T
-
-
-def lean_axes(T_world_object: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(u, a): horizontal unit direction the top leans to (3,), and the axis (3,) about which a turn
-    by a positive angle leans it further (z_world × u)."""
-    z = T_world_object[:3, 2]
-    u = np.array([z[0], z[1], 0.0]) / math.hypot(z[0], z[1])
-    return u, np.cross([0.0, 0.0, 1.0], u)
-
-
-def pivot_edge(corners: np.ndarray) -> np.ndarray:
-    """Midpoint (3,) of the lowest corners of a box's corners (8, 3) [m]: the edge (or corner) it stands on."""
-    low = corners[corners[:, 2] <= corners[:, 2].min() + EDGE]
-    return low.mean(axis=0)
-
-
-def settle(scene, product, T_world_object: np.ndarray, support: str | None) -> Rest:
-    """Rest pose of `product` (runner.backends.sim.scene.Product) let go at T_world_object (4, 4), its lowest
-    corner already on the board of `support`: rocked back upright, leaning on what it meets, or lying."""
-    tilt = tilt_of(T_world_object)
+def rest_state(tilt: float, leaning_on: str | None) -> str:
+    """UPRIGHT within FLAT of vertical; LEANING when tilted against something; else, or lying on a
+    side face (within LYING of horizontal) whatever it touches, FALLEN."""
     if tilt <= FLAT:
-        return Rest(yaw_only(T_world_object), UPRIGHT, None, 0.0)
-    u, axis = lean_axes(T_world_object)
-    pivot = pivot_edge(product.corners_world(T_world_object))
-    com = T_world_object[:3, :3] @ np.asarray(product.config.sim.com, float) + T_world_object[:3, 3]
-    if float((com - pivot) @ u) < 0.0:  # CoM on the inner side of the edge: gravity turns it back
-        return Rest(yaw_only(rocked(T_world_object, pivot, axis, -tilt)), UPRIGHT, None, 0.0)
-    return fall(scene, product, T_world_object, pivot, axis, support)
+        return UPRIGHT
+    lying = tilt >= math.pi / 2 - LYING
+    return LEANING if leaning_on is not None and not lying else FALLEN
 
 
-def fall(
-    scene,
-    product,
-    T_world_object: np.ndarray,
-    pivot: np.ndarray,
-    axis: np.ndarray,
-    support: str | None,
-) -> Rest:
-    """Turn the product about the pivot edge until it meets something (leaning) or lies on its face."""
-    ignore = {support} if support else set()
-    hit = scene.obstacle_at(product, T_world_object, ignore)
-    if hit is not None:
-        return Rest(T_world_object, LEANING, hit, tilt_of(T_world_object))
-    remaining = math.pi / 2 - tilt_of(T_world_object)
-    steps = max(1, math.ceil(remaining / FALL_STEP))
-    last = T_world_object
-    for k in range(1, steps + 1):
-        T = rocked(T_world_object, pivot, axis, remaining * k / steps)
-        hit = scene.obstacle_at(product, T, ignore)
-        if hit is not None:
-            return Rest(last, LEANING, hit, tilt_of(last))
-        last = T
-    return Rest(last, FALLEN, None, tilt_of(last))
+@dataclass
+class Settling:
+    """A product MuJoCo moves freely since `since` [s], watched until it is still."""
+
+    product: str
+    since: float
+    release_tilt: float = 0.0  # its tilt when let go [rad]
+    still: int = 0  # consecutive still ticks
+
+    def update(self, v_world: np.ndarray, w_world: np.ndarray, now: float) -> bool:
+        """Count a tick with velocity v_world [m/s] and w_world [rad/s] (3,); True once at rest."""
+        slow = float(np.linalg.norm(v_world)) < REST_SPEED
+        self.still = self.still + 1 if slow and float(np.linalg.norm(w_world)) < REST_SPIN else 0
+        return self.still >= REST_TICKS or now - self.since >= SETTLE_TIMEOUT

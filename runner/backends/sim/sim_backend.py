@@ -2,10 +2,11 @@
 
 Deterministic given its seed: every noise stream draws from the simulator's one generator
 and the clock advances in whole fixed steps, so a run with the same commands replays exactly.
-With a `Scene`, closing the fingers on a product picks it, opening them places it (events
-"pick", "place"; a product that slips out is a "drop" and then lands where it falls). The hand's
-shapes pressing into a free product push it on its board; when they let go of it a "push" event
-says how far it moved and where it rests ("pushed", "blocked" at an obstacle, or "tipped").
+With a `Scene`, closing the fingers on a product picks it, opening them lets it go (events
+"pick", then "place" once it rests; a product that slips out is a "drop" and lands where it
+falls). Outside the pads MuJoCo simulates the scene (runner.backends.sim.mujoco_scene): the arm's
+shapes knock and push free products, a held one meets boards and neighbours; "contact" and "push"
+events name the bodies (runner.backends.sim.scene_events).
 """
 
 from __future__ import annotations
@@ -27,20 +28,18 @@ from runner.backends.sim.arm import Arm, ArmParams
 from runner.backends.sim.camera import Camera, CameraParams
 from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
-from runner.backends.sim.hand_geometry import REACH, HandGeometry
+from runner.backends.sim.hand_geometry import HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
-from runner.backends.sim.object_truth import box_size, truth_from_config
-from runner.backends.sim.push_episode import PushEpisode, push_step
+from runner.backends.sim.object_truth import truth_from_config
 from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
+from runner.backends.sim.scene_physics import ScenePhysics
+from runner.backends.sim.settling import tilt_of
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
 
 SCENE_EVERY = 10  # plant steps between scene updates (100 Hz at 1 ms)
 RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go [m]
-# A push ends when the hand has not touched the product for this long [s]: a tick without contact
-# mid-stroke (the product tilted or slid a little ahead of the hand) is not a let-go.
-PUSH_LET_GO = 0.1
 
 
 class SimBackend:
@@ -57,10 +56,13 @@ class SimBackend:
         spec = simulator.arm.params.spec
         self.joint_names: tuple[str, ...] = spec.arm_joints
         self.hand = HandGeometry(simulator.arm.model, spec.urdf, spec.hand_links, spec.pad_links)
-        self._pushes: dict[str, PushEpisode] = {}  # free products the hand is in contact with
-        self._let_go: str | None = (
-            None  # the product just released, until the opening pads leave it
+        arm_shapes = HandGeometry(  # every collision shape of the URDF: MuJoCo's kinematic arm
+            simulator.arm.model,
+            spec.urdf,
+            tuple(f.name for f in simulator.arm.model.frames),
+            spec.pad_links,
         )
+        self.physics = ScenePhysics(self.hand, arm_shapes)  # built on the first scene tick
 
     @staticmethod
     def from_cell(
@@ -113,18 +115,22 @@ class SimBackend:
 
     def _scene_tick(self) -> None:
         T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.spec.grasp_frame)
+        self.physics.world(self.scene, self.sim.arm, self.sim.time, self._held_name())
         if self._held is None:
             self._try_pick(T_world_grasp)
-            if self._held is None:
-                self._push(T_world_grasp)
-            return
-        obj, product = self.sim.object, self._held
-        if obj.held:
-            product.T_world_object = self.scene.held_pose(product, T_world_grasp, obj.pose())
-            obj.supported = self.scene.resting(product, product.T_world_object)
-            if self.sim.gripper.width <= obj.truth.thickness + RELEASE_GAP:
-                return
-        self._release(product)
+        product = self._held
+        if product is not None:
+            obj = self.sim.object
+            if obj.held:
+                product.T_world_object = self.scene.held_pose(product, T_world_grasp, obj.pose())
+                obj.supported = self.scene.resting(product, product.T_world_object)
+            if not obj.held or self.sim.gripper.width > obj.truth.thickness + RELEASE_GAP:
+                self._release(product)
+        dt = SCENE_EVERY * self.sim.params.dt
+        self.sim.events += self.physics.tick(dt, self.scene, self.sim, self._held)
+
+    def _held_name(self) -> str | None:
+        return None if self._held is None else self._held.name
 
     def _try_pick(self, T_world_grasp: np.ndarray) -> None:
         gripper = self.sim.gripper
@@ -138,84 +144,17 @@ class SimBackend:
         obj = self.sim.attach(truth)
         obj.supported = self.scene.resting(product, product.T_world_object)
         self._held = product
+        self.physics.mj.hold(product.name)
         self.sim.events.append(
             BackendEvent(self.sim.time, "pick", "fingers_closed", {"product": product.name})
         )
 
-    def _push(self, T_world_grasp: np.ndarray) -> None:
-        """Free products near the hand: pushed where its shapes press into them; an episode ends with an event."""
-        near = [
-            p
-            for p in self.scene.products.values()
-            if p.T_object_grasp is None
-            and np.linalg.norm(p.T_world_object[:3, 3] - T_world_grasp[:3, 3]) < REACH
-        ]
-        shapes = None
-        for product in near:
-            shapes = shapes or self.hand.place(
-                self.sim.arm.full_q(), self.sim.arm.params.T_world_base
-            )
-            contacts = self.hand.contacts(
-                shapes, box_size(product.config.geometry), product.T_world_centre()
-            )
-            if product.name == self._let_go:  # the pads unload as they open: no push
-                self._let_go = product.name if contacts else None
-            elif contacts:
-                self._push_contact(product, contacts)
-        for name in [n for n, e in self._pushes.items() if e.last < self.sim.time - PUSH_LET_GO]:
-            self._end_push(self._pushes[name], shapes)
-
-    def _push_contact(self, product: Product, contacts: list) -> None:
-        episode = self._pushes.setdefault(
-            product.name, PushEpisode(product.name, product.T_world_object.copy(), self.sim.time)
-        )
-        episode.last = self.sim.time
-        support, top = self.scene.resting_on(product)
-        if support is None or episode.tipped:
-            return
-        step = push_step(self.scene, product, contacts, top)
-        episode.add(step)
-        if step.tipped:
-            episode.placement = self.scene.topple(product, step.direction)._asdict()
-
-    def _end_push(self, episode: PushEpisode, shapes: list | None) -> None:
-        """The hand left the product: a tilted one rocks back, unless that would put it into the hand (it
-        then leans on the hand, the episode goes on)."""
-        product = self.scene.products[episode.product]
-        if episode.placement is None:
-            rest = self.scene.let_go_rest(product)
-            shapes = shapes or self.hand.place(
-                self.sim.arm.full_q(), self.sim.arm.params.T_world_base
-            )
-            in_hand = self.hand.contacts(
-                shapes,
-                box_size(product.config.geometry),
-                product.T_world_centre(rest.T_world_object),
-            )
-            if any(c.distance < 0.0 for c in in_hand):
-                episode.last = self.sim.time
-                return
-            episode.placement = self.scene.let_go(product, rest)._asdict()
-        del self._pushes[episode.product]
-        if episode.force == 0.0:  # touched, never pressed
-            return
-        placement = episode.placement
-        cause = "tipped" if episode.tipped else ("blocked" if episode.blocked_by else "pushed")
-        self.sim.events.append(
-            BackendEvent(
-                self.sim.time,
-                "push",
-                cause,
-                {**placement, **episode.summary(product.T_world_object)},
-            )
-        )
-
     def _release(self, product: Product) -> None:
-        placement = self.scene.place(product, product.T_world_object)
+        """The fingers let go (or it dropped): MuJoCo takes it over with the velocity it had."""
+        product.T_object_grasp = None
         self.sim.detach()
-        self._held, self._let_go = None, product.name
-        cause = "settled" if placement.upright else placement.state
-        self.sim.events.append(BackendEvent(self.sim.time, "place", cause, placement._asdict()))
+        self._held = None
+        self.physics.released(product.name, self.sim.time, tilt_of(product.T_world_object))
 
     # -- arm ------------------------------------------------------------------------------
     def command_joint_positions(self, q: np.ndarray) -> None:
@@ -276,6 +215,22 @@ class SimBackend:
         """Put a product (runner.config.object.ObjectConfig) into the scene at T_world_object (4,4)."""
         product = Product(name, obj, np.asarray(T_world_object, dtype=float))
         self.scene.products[name] = product
+        return product
+
+    def release_product(
+        self,
+        name: str,
+        obj,
+        T_world_object: np.ndarray,
+        v_world=(0.0, 0.0, 0.0),
+        w_world=(0.0,) * 3,
+    ) -> Product:
+        """A product let go at T_world_object (4, 4) moving with v_world [m/s] and w_world [rad/s]
+        (3,) of its origin, world frame: MuJoCo takes it, a "place" event says where it rests."""
+        product = self.add_product(name, obj, T_world_object)
+        mj = self.physics.world(self.scene, self.sim.arm, self.sim.time, self._held_name())
+        mj.set_velocity(name, np.asarray(v_world, float), np.asarray(w_world, float))
+        self.physics.watch.released(name, self.sim.time, tilt_of(product.T_world_object))
         return product
 
     def has_product(self, name: str) -> bool:

@@ -1,0 +1,183 @@
+"""The scene outside the pads, simulated by MuJoCo: one scene tick at a time.
+
+Each tick the arm's shapes (mocap bodies) move from where they were to where the simulated arm
+now puts them, interpolated over the MuJoCo steps of the tick; a held product is driven the same
+way to the pose the in-hand soft-pad model gives it (its gravity balanced, its velocity the
+drive's), so it pushes what it meets, and the wrench MuJoCo's contacts put on it is read back
+for the in-hand model. Every other body moves by MuJoCo's physics: a released product keeps the
+velocity it had in the fingers, a knocked or shoved one slides, tilts or falls.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import mujoco
+import numpy as np
+
+from runner.backends.sim.exceptions import SimParameterError
+from runner.backends.sim.mujoco_model import (
+    FREE_AFFINITY,
+    HELD_AFFINITY,
+    TIMESTEP,
+    SceneModel,
+    quat_of,
+)
+
+GRAVITY = 9.81  # [m/s^2], MuJoCo's default -z gravity
+
+
+class Touch(NamedTuple):
+    """One contact of the last step: the two bodies' names (sorted), normal force [N], the point
+    (3,) [m] and the force (3,) [N] on `first` in the world frame."""
+
+    first: str
+    second: str
+    normal_force: float
+    p_world: np.ndarray
+    f_world: np.ndarray
+
+
+def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
+    """Normalised linear interpolation of unit quaternions (..., 4) by s in [0, 1]."""
+    sign = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0.0, -1.0, 1.0)
+    q = (1.0 - s) * q0 + s * sign * q1
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
+    """T (4, 4) from a position (3,) and a flat rotation matrix (9,)."""
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = np.asarray(xmat).reshape(3, 3), pos
+    return T
+
+
+class MujocoScene:
+    """The compiled scene (mujoco_model.build_scene_model) and its state between scene ticks."""
+
+    def __init__(self, built: SceneModel) -> None:
+        self.built = built
+        self.model, self.data = built.model, built.data
+        self.held: str | None = None
+        self._drive: tuple[np.ndarray, np.ndarray] | None = None  # the held body's (pos, quat)
+        self._adr = {
+            n: int(self.model.jnt_qposadr[self.model.body_jntadr[b]])
+            for n, b in built.product_body.items()
+        }
+        self._dof = {
+            n: int(self.model.jnt_dofadr[self.model.body_jntadr[b]])
+            for n, b in built.product_body.items()
+        }
+        mujoco.mj_forward(self.model, self.data)
+
+    @property
+    def products(self) -> tuple[str, ...]:
+        """Names of the products it simulates."""
+        return tuple(self.built.product_body)
+
+    def _checked(self, name: str) -> str:
+        if name not in self.built.product_body:
+            raise SimParameterError(f"no product {name!r} in the MuJoCo scene", self.products)
+        return name
+
+    def _body(self, name: str) -> int:
+        return self.built.product_body[self._checked(name)]
+
+    # -- state ----------------------------------------------------------------------------
+    def T_world_object(self, name: str) -> np.ndarray:
+        """Pose of product `name`'s object frame in the world (its free joint's, after the last
+        step: MuJoCo's xpos is the step's start). Shape (4, 4)."""
+        i, xmat = self._adr[self._checked(name)], np.zeros(9)
+        mujoco.mju_quat2Mat(xmat, self.data.qpos[i + 3 : i + 7])
+        return pose_matrix(self.data.qpos[i : i + 3], xmat)
+
+    def velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Linear velocity of the object origin [m/s] and angular velocity [rad/s], world frame."""
+        i = self._dof[self._checked(name)]
+        R = self.T_world_object(name)[:3, :3]
+        return self.data.qvel[i : i + 3].copy(), R @ self.data.qvel[i + 3 : i + 6]
+
+    def set_velocity(self, name: str, v_world: np.ndarray, w_world: np.ndarray) -> None:
+        """Give product `name` the velocity v_world [m/s] of its origin and w_world [rad/s] (3,)."""
+        i = self._dof[self._checked(name)]
+        R = self.T_world_object(name)[:3, :3]
+        self.data.qvel[i : i + 3], self.data.qvel[i + 3 : i + 6] = v_world, R.T @ w_world
+
+    def set_arm_contact(self, name: str, on: bool) -> None:
+        """Let product `name` touch the arm's shapes (free) or not (held, or just let go)."""
+        geom = int(self.model.body_geomadr[self._body(name)])
+        self.model.geom_conaffinity[geom] = FREE_AFFINITY if on else HELD_AFFINITY
+
+    def hold(self, name: str | None) -> None:
+        """Drive product `name` from now on (None: let the held one go with its velocity)."""
+        if self.held is not None:
+            self.data.xfrc_applied[self._body(self.held)] = 0.0
+        self.held, self._drive = name, None
+        if name is not None:
+            b = self._body(name)
+            self.set_arm_contact(name, False)
+            self.data.xfrc_applied[b, 2] = self.model.body_mass[b] * GRAVITY
+            i = self._adr[name]
+            self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
+
+    # -- stepping -------------------------------------------------------------------------
+    def step(self, duration: float, T_world_shapes: list, T_world_held: np.ndarray | None) -> None:
+        """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (4, 4) each
+        and the held product (if any) to T_world_held (4, 4), both linearly over the steps."""
+        n = max(1, round(duration / TIMESTEP))
+        m, d = self.model, self.data
+        pos0, quat0 = d.mocap_pos.copy(), d.mocap_quat.copy()
+        pos1 = np.array([T[:3, 3] for T in T_world_shapes]).reshape(-1, 3)
+        quat1 = np.array([quat_of(T[:3, :3]) for T in T_world_shapes]).reshape(-1, 4)
+        drive = self._drive_targets(T_world_held, n * TIMESTEP)
+        for k in range(1, n + 1):
+            s = k / n
+            d.mocap_pos[:] = (1.0 - s) * pos0 + s * pos1
+            d.mocap_quat[:] = _nlerp(quat0, quat1, s)
+            if drive is not None:
+                self._drive_held(drive, (k - 1) / n)
+            mujoco.mj_step(m, d)
+
+    def _drive_targets(self, T_world_held: np.ndarray | None, duration: float):
+        """(pos0, quat0, pos1, quat1, v_world, w_local) of the held body's motion over the tick."""
+        if self.held is None or T_world_held is None or self._drive is None:
+            return None
+        pos0, quat0 = self._drive
+        pos1, quat1 = T_world_held[:3, 3].copy(), quat_of(T_world_held[:3, :3])
+        w_local = np.zeros(3)
+        mujoco.mju_subQuat(w_local, quat1, quat0)  # rotation from quat0 to quat1, in quat0's frame
+        self._drive = (pos1, quat1)
+        return pos0, quat0, pos1, quat1, (pos1 - pos0) / duration, w_local / duration
+
+    def _drive_held(self, drive: tuple, s: float) -> None:
+        pos0, quat0, pos1, quat1, v, w = drive
+        i, j = self._adr[self.held], self._dof[self.held]
+        self.data.qpos[i : i + 3] = (1.0 - s) * pos0 + s * pos1
+        self.data.qpos[i + 3 : i + 7] = _nlerp(quat0, quat1, s)
+        self.data.qvel[j : j + 3], self.data.qvel[j + 3 : j + 6] = v, w
+
+    # -- contacts -------------------------------------------------------------------------
+    def touches(self) -> list[Touch]:
+        """The contacts of the last step, one per contact point."""
+        m, d, labels = self.model, self.data, self.built.geom_label
+        found, f6 = [], np.zeros(6)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            mujoco.mj_contactForce(m, d, i, f6)
+            frame = c.frame.reshape(3, 3)  # rows: normal (from geom1 to geom2), two tangents
+            f_on_2 = f6[:3] @ frame
+            a, b = labels[c.geom1], labels[c.geom2]
+            first, f_first = (a, -f_on_2) if a <= b else (b, f_on_2)
+            found.append(Touch(first, b if first == a else a, float(f6[0]), c.pos.copy(), f_first))
+        return found
+
+    def wrench_on(self, name: str, touches: list[Touch]) -> tuple[np.ndarray, np.ndarray]:
+        """Contact force [N] and torque about its CoM [N m] on product `name`, world frame (3,) each."""
+        com = self.data.xipos[self._body(name)]
+        force, torque = np.zeros(3), np.zeros(3)
+        for t in touches:
+            if name in (t.first, t.second):
+                f = t.f_world if t.first == name else -t.f_world
+                force += f
+                torque += np.cross(t.p_world - com, f)
+        return force, torque

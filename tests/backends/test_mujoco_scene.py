@@ -1,0 +1,126 @@
+"""The MuJoCo scene: built from the cell with the products' true physics, the arm kinematic in it,
+a held product handed over with its velocity, and an arm that knocks a stocked neighbour."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from runner.backends.sim.mujoco_model import box_inertia
+from runner.backends.sim.object_truth import box_size
+from runner.backends.sim.scene import Scene
+from runner.backends.sim.sim_backend import SimBackend
+from runner.config.fixture import BoxFixture
+from runner.config.loader import ConfigLoader
+from runner.config.types import Pose
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def configs():
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    return cell, loader.load(ROOT / "objects" / "P_A.yaml", "object")
+
+
+@pytest.fixture
+def on_tray(configs):
+    """P_A standing on the pick tray of the cell; the MuJoCo scene built after one tick."""
+    cell, product = configs
+    backend = SimBackend.from_cell(cell)
+    backend.add_product("pa", product, cell.fixture("pick_tray").T_world_top())
+    backend.advance(0.2)
+    return backend, backend.physics.mj
+
+
+def test_the_model_has_the_fixtures_the_products_true_physics_and_every_arm_shape(
+    configs, on_tray
+) -> None:
+    cell, product = configs
+    backend, mj = on_tray
+    m, b = mj.model, mj.built.product_body["pa"]
+    assert m.body_mass[b] == pytest.approx(product.sim.mass)
+    assert np.allclose(m.body_ipos[b], product.sim.com)
+    principal = np.sort(m.body_inertia[b])
+    assert np.allclose(
+        principal, np.sort(box_inertia(product.sim.mass, box_size(product.geometry)))
+    )
+    labels = set(mj.built.geom_label)
+    assert {box.name for box in backend.scene.boxes} <= labels and "pa" in labels
+    assert m.nmocap == len(backend.physics.arm_shapes.geom.geometryObjects)
+    assert {"wsg_palm", "wsg_fingertip_left"} <= {
+        mj.built.geom_label[g] for g in mj.built.arm_geoms
+    }
+
+
+def test_a_product_standing_on_the_tray_rests_and_its_contacts_carry_its_weight(
+    configs, on_tray
+) -> None:
+    cell, product = configs
+    backend, mj = on_tray
+    T = backend.scene.products["pa"].T_world_object
+    assert np.linalg.norm(T[:3, 3] - cell.fixture("pick_tray").T_world_top()[:3, 3]) < 5e-4
+    force, torque = mj.wrench_on("pa", mj.touches())
+    assert force == pytest.approx([0.0, 0.0, product.sim.mass * 9.81], abs=0.02)
+    assert np.linalg.norm(torque) < 2e-3  # the board holds it upright: no net moment about its CoM
+
+
+def test_a_held_product_is_driven_and_let_go_with_the_velocity_it_had(on_tray) -> None:
+    backend, mj = on_tray
+    T = backend.scene.products["pa"].T_world_object.copy()
+    mj.hold("pa")
+    for k in range(1, 11):  # 10 ms ticks: up, then along +x at 0.2 m/s
+        target = T.copy()
+        target[:3, 3] += [0.002 * max(k - 5, 0), 0.0, 0.01 * min(k, 5)]
+        mj.step(0.01, [np.eye(4)] * mj.model.nmocap, target)
+        assert mj.T_world_object("pa") == pytest.approx(target, abs=1e-9)  # where the pads hold it
+    mj.hold(None)
+    v, w = mj.velocity("pa")
+    assert v == pytest.approx([0.2, 0.0, 0.0], abs=1e-9) and w == pytest.approx(np.zeros(3))
+    mj.step(0.01, [np.eye(4)] * mj.model.nmocap, None)  # free: it flies on, and starts to fall
+    x, _, z = mj.T_world_object("pa")[:3, 3] - target[:3, 3]
+    assert x == pytest.approx(0.002, abs=1e-4) and z == pytest.approx(
+        -0.5 * 9.81 * 0.01**2, rel=0.3
+    )
+
+
+def stocked_beside_the_hand(configs):
+    """The home pose, a stand 80 % of the way the grasp frame sweeps when joint 1 turns 0.3 rad, P_A
+    stocked on it with its top above the fingertips."""
+    cell, product = configs
+    backend = SimBackend.from_cell(cell)
+    q1 = backend.sim.arm.q.copy()
+    q1[0] += 0.3
+    g0 = backend.sim.arm.T_world_frame("grasp_frame")[:3, 3]
+    g1 = SimBackend.from_cell(cell, q0=q1).sim.arm.T_world_frame("grasp_frame")[:3, 3]
+    x, y, z = g0 + 0.8 * (g1 - g0)
+    stand = BoxFixture(
+        type="box", name="stand", pose=Pose(xyz=[x, y, 0.0]), size=[0.12, 0.12, z - 0.08]
+    )
+    backend.scene = Scene([stand], [])
+    T = np.eye(4)
+    T[:3, 3] = [x, y, z - 0.08]
+    backend.add_product("stock", product, T)
+    return backend, q1, T
+
+
+def test_the_arm_sweeping_past_knocks_a_stocked_neighbour_and_the_events_name_the_bodies(
+    configs,
+) -> None:
+    backend, q1, T_start = stocked_beside_the_hand(configs)
+    backend.advance(0.5)
+    assert backend.events() == []  # standing still, untouched
+    backend.command_joint_positions(q1)
+    backend.advance(2.5)
+    moved = backend.scene.products["stock"].T_world_object[:3, 3] - T_start[:3, 3]
+    assert np.hypot(moved[0], moved[1]) > 0.01  # it moved, knocked by the arm
+    knocks = [e for e in backend.events() if e.kind == "contact"]
+    assert knocks and all(e.cause == "arm" and e.data["bodies"][0] == "stock" for e in knocks)
+    assert knocks[0].data["bodies"][1].startswith("wsg_")  # a link of the hand's URDF
+    push = next(e for e in backend.events() if e.kind == "push")
+    assert push.data["product"] == "stock" and push.data["by"] == knocks[0].data["bodies"][1]
+    assert push.data["moved"] == pytest.approx(float(np.hypot(moved[0], moved[1])), abs=1e-3)
