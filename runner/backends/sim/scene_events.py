@@ -47,6 +47,9 @@ class SceneWatch:
     def update(self, now: float, touches: list[Touch], scene, mj: MujocoScene, held: str | None):
         """The events of this tick (list[BackendEvent]); scene: runner.backends.sim.scene.Scene."""
         pairs = strongest(touches)
+        if held is not None:  # the pads carry it now: no push of it goes on, nor any settling
+            self._pushes.pop(held, None)
+            self._settling.pop(held, None)
         events = self._contacts(now, pairs, held)
         self._arm_touches(now, pairs, scene, held)
         return events + self._rests(now, pairs, scene, mj)
@@ -109,17 +112,15 @@ class SceneWatch:
                 events.append(event)
         return events
 
+    def _leaning_on(self, name: str, support: str | None, pairs: dict) -> str | None:
+        """The first body product `name` touches besides its support, the floor and the arm."""
+        ignore = {support, FLOOR} | self.arm
+        touching = [b if a == name else a for a, b in pairs if name in (a, b)]
+        return next((other for other in touching if other not in ignore), None)
+
     def _rest_event(self, now, scene, product, pairs, settling, episode) -> BackendEvent | None:
         support, _ = scene.resting_on(product)
-        leaning = next(
-            (
-                o
-                for (a, b) in pairs
-                for n, o in ((a, b), (b, a))
-                if n == product.name and o not in (support, FLOOR) and o not in self.arm
-            ),
-            None,
-        )
+        leaning = self._leaning_on(product.name, support, pairs)
         tilt = tilt_of(product.T_world_object)
         state = rest_state(tilt, leaning)
         placement = scene.report(product, state, leaning, settling.release_tilt)._asdict()
