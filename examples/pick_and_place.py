@@ -140,8 +140,8 @@ def placement(run: ExampleRun) -> dict:
     """
     job = run.loaded.task.jobs[0].name
     placed = [e for e in run.events("place") if e["product"] == job]
-    released = placed[-1]["time"] if placed else float("inf")
-    keys = ("facing", "offset", "tilt", "upright", "on_facing", "support", "time")
+    released = placed[-1]["released"] if placed else float("inf")  # it rests later
+    keys = ("facing", "offset", "tilt", "upright", "on_facing", "support", "time", "released")
     return {
         "placed": {k: placed[-1].get(k) for k in keys} if placed else None,
         "drops_before_release": run.drops_before(released - RELEASE_WINDOW),
@@ -212,7 +212,7 @@ def run_experiment(experiment: Experiment, out: Path) -> dict:
         "pivots": outcome.metrics.get("pivots", []),
         "max_f_n": outcome.metrics.get("max_f_n"),
         "planned_pivot_turn": planned_turn(job),
-        "in_hand_turn": in_hand_turn(run, placed.get("time", float("inf"))),
+        "in_hand_turn": in_hand_turn(run, placed.get("released", float("inf"))),
         "servo_correction": outcome.metrics.get("object_pose_correction", []),
         "planning_wall": run.planning_wall,
         "execution_wall": run.execution_wall,

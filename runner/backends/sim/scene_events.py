@@ -3,7 +3,8 @@
 - "contact": a pair of bodies starts touching (apart for CONTACT_LAPSE before), when one is an
   arm link (a knock, a push), the held product (it grazes a board, meets a neighbour), or both
   are products (a shoved neighbour); data: the two bodies' names and the normal force [N].
-- "place": a product let go of (placed or dropped) came to rest (runner.backends.sim.settling).
+- "place": a product let go of (placed or dropped) came to rest (runner.backends.sim.settling);
+  data: where (scene.Placement) and when the fingers let it go ("released" [s]).
 - "push": a product the arm touched came to rest after the arm left it for PUSH_LET_GO; cause
   "tipped" (it does not stand upright any more), "blocked" (it met another body) or "pushed".
 """
@@ -126,7 +127,7 @@ class SceneWatch:
         placement = scene.report(product, state, leaning, settling.release_tilt)._asdict()
         if episode is None:
             cause = "settled" if state == UPRIGHT else state
-            return BackendEvent(now, "place", cause, placement)
+            return BackendEvent(now, "place", cause, {**placement, "released": settling.since})
         if episode.force <= 0.0:  # touched, never pressed
             return None
         tipped = state != UPRIGHT
