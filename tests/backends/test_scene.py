@@ -76,6 +76,30 @@ def test_a_held_product_set_on_a_board_is_a_contact_event_naming_both(staged) ->
     contact = next(e for e in backend.events()[touched:] if e.kind == "contact")
     assert contact.cause == "held" and contact.data["bodies"] == ["pa", "stand"]
     assert contact.data["force"] > 0.0
+    assert abs(backend.sim.object.pose().theta) < 1e-3  # its support carries it: no turn
+
+
+def test_a_held_product_lowered_onto_a_ledge_under_one_edge_turns_in_the_fingers(staged) -> None:
+    """The ledge, 1.5 cm above the stand under P_A's +x edge only, is not its support (nothing under
+    its centre): MuJoCo's contact there pushes that edge up, and the wrench, handed to the soft-pad
+    model, turns the product in the fingers; set down on the stand alone it does not turn."""
+    backend = staged
+    backend.command_grasp_force(8.0)
+    backend.advance(1.0)
+    move_elbow(backend, +0.15)
+    stand = backend.scene.fixtures[0]
+    x, y, _ = stand.pose.xyz
+    ledge = BoxFixture(
+        type="box",
+        name="ledge",
+        pose=Pose(xyz=[x + 0.045, y, 0.0]),
+        size=[0.06, 0.2, stand.size[2] + 0.015],
+    )
+    backend.scene = Scene([stand, ledge], list(backend.scene.products.values()))
+    move_elbow(backend, -0.15)
+    assert backend.sim.object.held and abs(backend.sim.object.pose().theta) > 0.02
+    grazes = [e for e in backend.events() if e.kind == "contact" and "ledge" in e.data["bodies"]]
+    assert grazes and grazes[0].cause == "held" and grazes[0].data["bodies"] == ["ledge", "pa"]
 
 
 def test_a_released_product_in_the_air_falls_and_is_reported(staged) -> None:
