@@ -158,3 +158,24 @@ def test_pushed_on_near_the_top_p_b_tips_over_its_far_edge_onto_the_back_panel(
     assert push.kind == "push" and push.cause == "tipped" and push.data["tipped"]
     assert push.data["state"] == "leaning" and push.data["leaning_on"] == f"{SHELF}/back"
     assert push.data["tilt"] == pytest.approx(np.arcsin(0.09 / 0.19), abs=0.03)
+
+
+def test_a_push_shoves_the_neighbour_behind_and_the_events_name_both(
+    closed_hand_before_p_b, cell_and_product
+) -> None:
+    """A second P_B 1 cm behind the pushed one: a 3 cm push closes the gap and shoves it ~1.5 cm
+    deeper; the push is blocked by it and a "products" contact names the two."""
+    backend, robot, T_slot, T_hand = closed_hand_before_p_b
+    T_behind = T_slot.copy()
+    T_behind[:3, 3] -= T_slot[:3, 0] * (0.06 + 0.01)  # P_B is 6 cm deep
+    backend.add_product("behind", cell_and_product[1], T_behind)
+    T_pushed = T_hand.copy()
+    T_pushed[:3, 3] -= T_slot[:3, 0] * 0.03
+    stream(backend, robot, T_pushed)
+    stream(backend, robot, T_hand)
+    shoved = slot_coordinates(T_behind, backend.scene.products["behind"].T_world_object)
+    assert -0.03 + GAP < shoved[0] < -0.005  # about 3 cm less the gap and the 1 cm between them
+    push = next(e for e in backend.events() if e.kind == "push" and e.data["product"] == "pb")
+    assert push.cause == "blocked" and push.data["blocked_by"] == "behind"
+    contact = [e for e in backend.events() if e.kind == "contact" and e.cause == "products"]
+    assert contact and contact[0].data["bodies"] == ["behind", "pb"]
