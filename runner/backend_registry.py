@@ -53,6 +53,11 @@ BUILTIN_BACKENDS: tuple[BackendDeclaration, ...] = (
         "The embedded simulator: soft pads, WSG-50 gripper, tactile fingers, RGB-D camera, "
         "quasi-static scene.",
     ),
+    BackendDeclaration(
+        "ros2",
+        "runner.backends.ros2.plugin:ros2_backend",
+        "A ROS 2 cell over Cyclone DDS (the cell's `ros2:` topics; loopback unless it says).",
+    ),
 )
 
 

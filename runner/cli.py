@@ -20,6 +20,7 @@ from runner.config.yaml_limits import MAX_DEPTH_CEILING, YamlLimits
 from runner.exceptions import OutputFolderError, ShelfbotError
 from runner.interruption import arm, exit_code, signal_name
 from runner.registry import SkillRegistry
+from runner.ros2_cli import ros2_app
 from runner.run_folder import RUNS, check_output
 
 EXIT_OK, EXIT_JOB_FAILED, EXIT_INVALID = 0, 1, 2  # interrupted: 128 + the signal (130, 143)
@@ -33,6 +34,7 @@ app = typer.Typer(
 )
 objects_app = typer.Typer(help="The product library.", add_completion=False)
 app.add_typer(objects_app, name="objects")
+app.add_typer(ros2_app, name="ros2")  # runner/ros2_cli.py: `shelfbot ros2 sim-driver`
 
 
 def _fail(message: str, code: int) -> typer.Exit:

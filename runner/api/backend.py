@@ -33,6 +33,8 @@ from runner.api.observations import (
 )
 
 if TYPE_CHECKING:
+    from pathlib import Path
+
     from runner.config.cell import CellConfig
     from runner.config.object import ObjectConfig
 
@@ -104,6 +106,19 @@ class Backend(Protocol):
 
     def events(self) -> list[BackendEvent]:
         """Events since the start (drops, failed placements), oldest first."""
+        ...
+
+
+@runtime_checkable
+class RecordingBackend(Protocol):
+    """A backend that records its own traffic into the run folder and reports on its link (ros2)."""
+
+    def record_into(self, folder: Path) -> None:
+        """Record from connect() on into `folder` (the run folder, beside report.json)."""
+        ...
+
+    def link_report(self) -> dict[str, object]:
+        """What report.json says of the link: loop rate, late ticks, messages, faults."""
         ...
 
 

@@ -9,6 +9,7 @@ from runner.config.exceptions import ConfigError
 from runner.config.fixture import Box
 from runner.config.object import Grasp, ObjectConfig, PreGrasp
 from runner.config.product_box import PLACE_HOVER
+from runner.config.ros2 import Ros2Config
 from runner.config.task import Job, PlaceTarget, TaskConfig
 from runner.config.types import Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
@@ -21,6 +22,7 @@ __all__ = [
     "Grasp",
     "ObjectConfig",
     "PreGrasp",
+    "Ros2Config",
     "Job",
     "PlaceTarget",
     "TaskConfig",

@@ -8,6 +8,7 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from runner.config.file_ref import FileRef
 from runner.config.fixture import Fixture, Shelf
+from runner.config.ros2 import Ros2Config
 from runner.config.types import (
     IDENTITY_POSE,
     Name,
@@ -170,6 +171,9 @@ class CellConfig(StrictModel):
         default="sim",
         description="Backend plugin the cell runs on (`shelfbot backends` "
         "lists them; `run --backend` overrides it).",
+    )
+    ros2: Ros2Config = Field(
+        default_factory=Ros2Config, description="How the `ros2` backend reaches the cell."
     )
 
     _unique_fixtures = unique_names("fixtures", "fixture")

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
-from runner.api.backend import Backend
+from runner.api.backend import Backend, RecordingBackend
 from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
@@ -54,6 +54,8 @@ class RunResult:
     execution_wall: float = 0.0
     sim_time: float = 0.0
     execution_cpu: float = 0.0  # process CPU time of the execution [s]
+    backend: str = ""  # the backend plugin's name ("" for a factory given in code)
+    link: dict[str, object] | None = None  # a RecordingBackend's link report
 
     @property
     def interrupted(self) -> bool:
@@ -189,11 +191,15 @@ class _Run:
     def execute(self, backend_factory: Callable[[LoadedTask], Backend], stager: Callable) -> None:
         """Execute the plan on a fresh backend, connected first and closed at the end, timing it."""
         backend = backend_factory(self.loaded)
+        if isinstance(backend, RecordingBackend):  # a ros2 cell's bag, beside report.json
+            backend.record_into(self.result.run_dir)
         backend.connect()
         try:
             self._timed(backend, stager)
         finally:
             backend.close()
+            if isinstance(backend, RecordingBackend):
+                self.result.link = backend.link_report()
 
     def _timed(self, backend: Backend, stager: Callable) -> None:
         result = self.result
@@ -248,6 +254,7 @@ def run_task(
     """
     started = datetime.now(UTC)
     registry = registry or SkillRegistry.default()
+    backend_factory_given = backend_factory
     backend_factory = backend_factory or backend_of(loaded, backend)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
@@ -262,6 +269,8 @@ def run_task(
         opening.signal,
         job_count=len(loaded.task.jobs),
     )
+    if backend_factory_given is None:
+        result.backend = backend or loaded.cell.backend
     run = _Run(loaded, result, recording, registry, progress, started)
     stager = stager or ProductStager(loaded)
     late = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
@@ -280,6 +289,7 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
             "interrupted": result.interrupted,
             "signal": result.signal,
             "recording": result.recording.name,
+            "backend": {"name": result.backend, "link": result.link},
             "clocks": {
                 "planning_wall": result.planning_wall,
                 "execution_wall": result.execution_wall,

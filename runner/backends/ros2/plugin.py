@@ -1,0 +1,31 @@
+"""The backend plugin `ros2`: a cell's ROS 2 drivers over Cyclone DDS (its `ros2:` block).
+
+Registered as `ros2 = "runner.backends.ros2.plugin:ros2_backend"` in the entry-point group
+"shelfbot.backends" (and declared built-in in runner.backend_registry).
+"""
+
+from __future__ import annotations
+
+import os
+
+from runner.api.robot_model import Robot
+from runner.backends.ros2.ros2_backend import Ros2Backend
+
+
+def ros2_backend(cell, seed: int = 0) -> Ros2Backend:
+    """A ROS 2 cell over DDS (loopback unless the cell's `ros2.interface` says otherwise).
+
+    cell: a runner.config.cell.CellConfig; seed: unused (a real cell has no noise seed).
+    The environment's ROS_DOMAIN_ID, when set, overrides the cell's `ros2.domain_id` (ROS 2's rule).
+    """
+    cell = with_domain(cell, os.environ.get("ROS_DOMAIN_ID"))
+    robot = Robot.from_cell(cell)
+    return Ros2Backend(cell, (robot.lower.copy(), robot.upper.copy()))
+
+
+def with_domain(cell, domain_id: str | int | None):
+    """`cell` with its `ros2.domain_id` replaced by `domain_id` (unchanged when None or "")."""
+    if domain_id is None or domain_id == "":
+        return cell
+    ros2 = cell.ros2.model_copy(update={"domain_id": int(domain_id)})
+    return cell.model_copy(update={"ros2": ros2})

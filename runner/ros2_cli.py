@@ -1,0 +1,111 @@
+"""`shelfbot ros2 ...`: the ROS 2 command group (a typer sub-app registered by runner.cli).
+
+`shelfbot ros2 sim-driver CELL [--task TASK]` serves the embedded simulator as a ROS 2 cell on
+the topics of the cell's `ros2:` block, on the loopback only unless `--interface` names another
+address, until Ctrl-C or SIGTERM. With a task, its stock and every job's product stand where the
+simulator's truth has them (the rough pick pose times `sim_offset`); without one the scene holds
+only the cell's fixtures.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+ros2_app = typer.Typer(help="ROS 2 cells over DDS (Cyclone DDS, no rclpy).", add_completion=False)
+
+
+def _mutes(values: list[str]) -> dict[str, float]:
+    """TOPIC=SECONDS pairs; a malformed one is a usage error (exit 2)."""
+    out = {}
+    for value in values:
+        topic, _, seconds = value.partition("=")
+        try:
+            out[topic] = float(seconds)
+        except ValueError:
+            raise typer.BadParameter(f"{value!r}: expected TOPIC=SECONDS") from None
+    return out
+
+
+def _serving(cell_path: Path, task: Path | None):
+    """The cell and its SimBackend, the task's products staged (exit 2 on a bad YAML)."""
+    from runner.cli import EXIT_INVALID, _fail, _load_task, _registry
+    from runner.config import ConfigLoader
+    from runner.config.issue_report import format_issues
+    from runner.config.yaml_limits import YamlLimits
+
+    if task is None:
+        loader = ConfigLoader(_registry())
+        cell = loader.load(cell_path, expected="cell")
+        if cell is None or loader.issues:
+            raise _fail(format_issues(loader.issues, "text", [cell_path]), EXIT_INVALID)
+        from runner.backends.sim.plugin import sim_backend
+
+        return cell, sim_backend(cell)
+    return _staged(_load_task(task, None, YamlLimits()))
+
+
+def _staged(loaded):
+    from runner.backends.sim.plugin import simulated_cell
+    from runner.execution.product_stager import ProductStager
+
+    sim, stager = simulated_cell(loaded), ProductStager(loaded)
+    for job in loaded.task.jobs:
+        stager(sim, job)
+    return loaded.cell, sim
+
+
+@ros2_app.command("sim-driver")
+def sim_driver(
+    cell: Annotated[Path, typer.Argument(help="Cell YAML, e.g. cells/action_cube.yaml.")],
+    task: Annotated[Path | None, typer.Option(help="Stage this task's products.")] = None,
+    domain_id: Annotated[
+        int | None, typer.Option(help="ROS_DOMAIN_ID (default: the cell's).")
+    ] = None,
+    interface: Annotated[
+        str | None, typer.Option(help="DDS interface address (default: the cell's, 127.0.0.1).")
+    ] = None,
+    camera_rate: Annotated[float, typer.Option(min=0.1, help="RGB-D frames per second.")] = 10.0,
+    wall_clock: Annotated[
+        bool, typer.Option(help="Stamp with wall time and publish no /clock.")
+    ] = False,
+    mute: Annotated[
+        list[str] | None, typer.Option(help="TOPIC=SECONDS: silence TOPIC that long after a pick.")
+    ] = None,
+) -> None:
+    """Serve the embedded simulator as a ROS 2 cell (same topics as `backend: ros2`)."""
+    from runner.cli import EXIT_INVALID, _fail
+    from runner.exceptions import ShelfbotError
+    from runner.interruption import arm
+
+    loaded_cell, sim = _serving(cell, task)
+    try:
+        from runner.backends.ros2.plugin import with_domain
+        from runner.backends.ros2.sim_driver import SimDriver
+
+        loaded_cell = with_domain(loaded_cell, domain_id or os.environ.get("ROS_DOMAIN_ID"))
+        if interface is not None:
+            ros2 = loaded_cell.ros2.model_copy(update={"interface": interface})
+            loaded_cell = loaded_cell.model_copy(update={"ros2": ros2})
+        ros2 = loaded_cell.ros2
+
+        driver = SimDriver(sim, loaded_cell, camera_rate, _mutes(mute or []), not wall_clock)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+    typer.echo(
+        f"sim-driver: serving {loaded_cell.name} on DDS domain {ros2.domain_id} "
+        f"via {ros2.interface} (Ctrl-C stops)",
+        err=True,
+    )
+    arm()
+    try:
+        driver.serve()
+    except KeyboardInterrupt:
+        typer.echo(
+            f"sim-driver: stopped after {driver.sim.time():.1f} s simulated in {driver.wall:.1f} s "
+            f"wall ({driver.real_time_factor():.2f}x real time)",
+            err=True,
+        )

@@ -1,0 +1,84 @@
+"""The ros2 backend against the simulator served over loopback DDS (a SimDriver in a thread):
+state in, commands out, limits refused before sending, the watchdog, connect without a cell."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runner.backends.ros2.exceptions import LimitError, StreamsMissingError
+from runner.backends.ros2.plugin import ros2_backend
+
+pytestmark = pytest.mark.filterwarnings("ignore::pytest.PytestUnhandledThreadExceptionWarning")
+
+
+def test_connect_reads_the_served_joint_state(backend, served, cell):
+    js = backend.joint_state()
+    assert js.names == tuple(cell.robot.arm_joints)
+    np.testing.assert_allclose(js.position, cell.robot.home, atol=1e-6)
+    assert backend.fault() is None
+
+
+def test_a_position_set_point_moves_the_served_arm(backend, served, cell):
+    q = np.asarray(cell.robot.home) + np.array([0.02, 0, 0, 0, 0, 0, 0])
+    for _ in range(250):  # 0.5 s at 500 Hz
+        backend.command_joint_positions(q)
+        backend.advance(0.002)
+    assert abs(served.driver.sim.joint_state().position[0] - q[0]) < 2e-3
+    assert abs(backend.joint_state().position[0] - q[0]) < 2e-3
+
+
+def test_a_set_point_outside_the_joint_limits_is_refused_before_it_is_sent(backend, served, cell):
+    q = np.asarray(cell.robot.home, dtype=float)
+    q[3] = 10.0
+    with pytest.raises(LimitError, match="arm set-point"):
+        backend.command_joint_positions(q)
+    assert backend.arm.last is None  # nothing went out
+
+
+def test_a_jump_larger_than_the_step_limit_is_refused(backend):
+    q = backend.joint_state().position + 0.6
+    with pytest.raises(LimitError, match="step"):
+        backend.command_joint_positions(q)
+
+
+def test_a_grasp_force_over_the_cell_limit_is_refused(backend, cell):
+    with pytest.raises(LimitError, match="grasp force"):
+        backend.command_grasp_force(cell.gripper.max_force * 2)
+
+
+def test_the_gripper_velocity_reaches_the_served_fingers(backend, served):
+    width = backend.gripper_state().width
+    for _ in range(100):
+        backend.command_gripper_velocity(-0.02)
+        backend.advance(0.01)
+    assert served.driver.sim.gripper_state().width < width - 0.01
+    assert backend.gripper_state().width < width - 0.01
+
+
+def test_rgbd_returns_a_fresh_served_frame(backend, cell):
+    frame = backend.rgbd()
+    assert frame.rgb.shape == (cell.camera.height, cell.camera.width, 3)
+    assert frame.depth.dtype == np.float32 and np.any(frame.depth > 0)
+    assert frame.intrinsics.fx == cell.camera.fx
+
+
+def test_a_silent_driver_is_a_named_stale_stream_fault(backend, served):
+    served.stop()
+    backend.advance(0.5)
+    fault = backend.fault()
+    assert fault is not None and fault.kind.startswith("stale_")
+    assert backend.fault() is fault  # latched
+
+
+def test_connect_without_a_cell_names_the_silent_streams(cell):
+    quick = cell.model_copy(
+        update={
+            "ros2": cell.ros2.model_copy(
+                update={"watchdog": cell.ros2.watchdog.model_copy(update={"connect": 0.3})}
+            )
+        }
+    )
+    with pytest.raises(StreamsMissingError, match="joint_states") as error:
+        ros2_backend(quick).connect()
+    assert "tactile/left/wrench" in error.value.missing
