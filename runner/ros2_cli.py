@@ -2,9 +2,9 @@
 
 `shelfbot ros2 sim-driver CELL [--task TASK]` serves the embedded simulator as a ROS 2 cell on
 the topics of the cell's `ros2:` block, on the loopback only unless `--interface` names another
-address, until Ctrl-C or SIGTERM. With a task, its stock and every job's product stand where the
-simulator's truth has them (the rough pick pose times `sim_offset`); without one the scene holds
-only the cell's fixtures.
+address, until Ctrl-C or SIGTERM. With a task, its stock stands in its facings and the jobs'
+products come into the tray one after the other (runner.backends.ros2.tray_queue) where the
+simulator's truth has them; without one the scene holds only the cell's fixtures.
 """
 
 from __future__ import annotations
@@ -44,18 +44,22 @@ def _serving(cell_path: Path, task: Path | None):
             raise _fail(format_issues(loader.issues, "text", [cell_path]), EXIT_INVALID)
         from runner.backends.sim.plugin import sim_backend
 
-        return cell, sim_backend(cell)
+        return cell, sim_backend(cell), None
     return _staged(_load_task(task, None, YamlLimits()))
 
 
 def _staged(loaded):
+    """The task's cell, its simulator with the stock standing, and the jobs' products queued
+    for the tray where the simulator's truth has them (rough pick pose times `sim_offset`)."""
+    from runner.backends.ros2.tray_queue import QueuedProduct, TrayQueue
     from runner.backends.sim.plugin import simulated_cell
-    from runner.execution.product_stager import ProductStager
+    from runner.execution.product_stager import sim_offset
 
-    sim, stager = simulated_cell(loaded), ProductStager(loaded)
-    for job in loaded.task.jobs:
-        stager(sim, job)
-    return loaded.cell, sim
+    queue = [
+        QueuedProduct(job.name, loaded.products[job.product], job.pick.matrix() @ sim_offset(job))
+        for job in loaded.task.jobs
+    ]
+    return loaded.cell, simulated_cell(loaded), TrayQueue(queue)
 
 
 @ros2_app.command("sim-driver")
@@ -81,7 +85,7 @@ def sim_driver(
     from runner.exceptions import ShelfbotError
     from runner.interruption import arm
 
-    loaded_cell, sim = _serving(cell, task)
+    loaded_cell, sim, tray = _serving(cell, task)
     try:
         from runner.backends.ros2.plugin import with_domain
         from runner.backends.ros2.sim_driver import SimDriver
@@ -92,7 +96,7 @@ def sim_driver(
             loaded_cell = loaded_cell.model_copy(update={"ros2": ros2})
         ros2 = loaded_cell.ros2
 
-        driver = SimDriver(sim, loaded_cell, camera_rate, _mutes(mute or []), not wall_clock)
+        driver = SimDriver(sim, loaded_cell, camera_rate, _mutes(mute or []), not wall_clock, tray)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_INVALID) from None
     typer.echo(

@@ -106,6 +106,11 @@ class WatchdogConfig(StrictModel):
     joint_states: PositiveFloat = Field(default=0.25, description="Arm joint states [s].")
     wrench: PositiveFloat = Field(default=0.25, description="Each tactile stream [s].")
     gripper: PositiveFloat = Field(default=0.5, description="Finger joint states [s].")
+    lost: PositiveFloat = Field(
+        default=2.0,
+        description="On a simulator's /clock: wall seconds of silence after which the cell is "
+        "lost (its clock stopped with its streams) [s].",
+    )
     connect: PositiveFloat = Field(
         default=10.0, description="Time connect() waits for every stream [s]."
     )

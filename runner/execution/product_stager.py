@@ -27,6 +27,11 @@ def stage_stock(backend: Backend, loaded: LoadedTask) -> Backend:
     return backend
 
 
+def sim_offset(job: Job) -> np.ndarray:
+    """T_rough_true (4, 4) of a job's product on a simulator: its `sim_offset`, else identity."""
+    return job.sim_offset.matrix() if job.sim_offset is not None else np.eye(4)
+
+
 def task_backend(factory: BackendFactory) -> Callable[[LoadedTask], Backend]:
     """The backend of a task from a plugin's factory: its cell, the planner's seed, the stock staged."""
     return lambda loaded: stage_stock(factory(loaded.cell, seed=loaded.task.planner.seed), loaded)
@@ -46,6 +51,5 @@ class ProductStager:
     def __call__(self, backend: Backend, job: Job) -> None:
         if not isinstance(backend, SceneBackend) or backend.has_product(job.name):
             return
-        own = job.sim_offset.matrix() if job.sim_offset is not None else np.eye(4)
-        error = self.errors.get(job.name, own)
+        error = self.errors.get(job.name, sim_offset(job))
         backend.add_product(job.name, self.loaded.products[job.product], job.pick.matrix() @ error)

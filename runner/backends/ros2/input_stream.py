@@ -1,7 +1,7 @@
 """One input topic: its latest message, when it came (wall clock), and the watchdog over it.
 
-A stream is stale when nothing arrived for longer than its timeout [s]; the backend reports
-that as a fault naming the stream (the job then ends as "backend_fault").
+The backend's watchdog (Ros2Backend.fault) judges a stream stale from its timeout [s] and the
+latest message's age; it reports a fault naming the stream (the job ends as "backend_fault").
 """
 
 from __future__ import annotations
@@ -35,8 +35,3 @@ class InputStream:
     def age(self) -> float:
         """Seconds since the latest message arrived [s] (inf before the first)."""
         return time.monotonic() - self.received_at
-
-    def stale(self) -> bool:
-        """Nothing for longer than the timeout (polled first)."""
-        self.poll()
-        return self.age() > self.timeout

@@ -159,16 +159,36 @@ class Ros2Backend:
 
     def fault(self) -> BackendFault | None:
         """The first stale input stream (latched until close), None while all are alive."""
-        if self._fault is None:
-            stale = next((s for s in self.inputs.values() if s.stale()), None)
-            if stale is not None:
-                self._fault = BackendFault(
-                    f"stale_{stale.name.replace('/', '_')}",
-                    f"no message on {stale.name} for {stale.age():.3f} s "
-                    f"(watchdog {stale.timeout:g} s)",
-                    self.clock.now(),
-                )
+        for stream in self.inputs.values() if self._fault is None else ():
+            why = self._silence(stream)
+            if why is not None:
+                kind = f"stale_{stream.name.strip('/').replace('/', '_')}"
+                self._fault = BackendFault(kind, why, self.clock.now())
+                break
         return self._fault
+
+    def _silence(self, stream: InputStream) -> str | None:
+        """Why `stream` is stale, None while it is alive: on the wall clock, silent longer than
+        its watchdog; on a /clock, its latest stamp that far behind the clock, or silent on the
+        wall longer than `watchdog.lost` (a dead simulator's clock stops too)."""
+        stream.poll()
+        if self.clock.source is time.time:
+            silent, limit, on = stream.age(), stream.timeout, "s"
+        else:
+            silent, limit, on = (
+                self.clock.now() - self._stamp(stream.latest),
+                stream.timeout,
+                "s of /clock",
+            )
+            if stream.age() > max(limit, self.config.watchdog.lost):
+                silent, limit, on = (
+                    stream.age(),
+                    self.config.watchdog.lost,
+                    "s wall, /clock stopped",
+                )
+        if silent <= limit:
+            return None
+        return f"no message on {stream.name} for {silent:.3f} {on} (watchdog {limit:g} s)"
 
     # -- clock ----------------------------------------------------------------------------
     def time(self) -> float:

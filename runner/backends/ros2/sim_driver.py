@@ -10,7 +10,8 @@ finger joint states and both wrenches; RGB-D frames + CameraInfo go out at `came
 held between messages, as a ros2_control hardware interface holds them. It knows nothing of
 the client: what it serves is what a real cell's drivers would.
 
-`mute` silences streams (topic -> seconds after the first pick) to test the client's watchdog.
+With a `tray` queue, the task's products are put into the scene one after the other
+(runner.backends.ros2.tray_queue). `mute` silences streams (topic -> seconds after the first pick) to test the client's watchdog.
 """
 
 from __future__ import annotations
@@ -25,8 +26,10 @@ from runner.api.exceptions import CommandError
 from runner.backends.ros2 import conversions as conv
 from runner.backends.ros2 import messages as msg
 from runner.backends.ros2.participant import Participant, qos, take
+from runner.backends.ros2.tray_queue import TrayQueue
 from runner.backends.sim.sim_backend import SimBackend
 
+CATCH_UP = 0.02  # [s] behind real time that serve() makes up for; more is let go
 GRIPPER_EVERY = 5  # ticks between finger joint states (100 Hz at 500 Hz)
 
 
@@ -49,9 +52,12 @@ class SimDriver:
         camera_rate: float = 10.0,
         mute: dict[str, float] | None = None,
         sim_clock: bool = True,
+        tray: TrayQueue | None = None,
     ) -> None:
         self.sim, self.cell, self.config = sim, cell, cell.ros2
         self.sim_clock = sim_clock  # stamp with simulated time and publish it on /clock
+        self.tray = tray or TrayQueue([])
+        self.tray.update(sim)
         self.dt = 1.0 / cell.tactile.rate
         self.camera_every = max(1, round(cell.tactile.rate / camera_rate))
         self.mute = dict(mute or {})
@@ -151,6 +157,7 @@ class SimDriver:
         events = self.sim.events()
         if len(events) == self._events_sent:
             return
+        self.tray.update(self.sim)
         if self._picked_at is None and any(e.kind == "pick" for e in events):
             self._picked_at = next(e.time for e in events if e.kind == "pick")
         payload = [_plain(vars(e)) for e in events]
@@ -160,13 +167,16 @@ class SimDriver:
     # -- the loop -------------------------------------------------------------------------
     def serve(self, done: Callable[[], bool] = lambda: False) -> None:
         """Tick in real time until `done()` (or a KeyboardInterrupt: SIGINT, SIGTERM)."""
-        start, first = time.monotonic(), self.ticks
+        started = start = time.monotonic()
+        first = self.ticks
         while not done():
             self.tick()
             ahead = start + (self.ticks - first) * self.dt - time.monotonic()
             if ahead > 0:
                 time.sleep(ahead)
-            self.wall = time.monotonic() - start
+            elif ahead < -CATCH_UP:  # behind: carry on from here, no burst faster than real time
+                start, first = start - ahead, self.ticks
+            self.wall = time.monotonic() - started
 
     wall = 0.0  # [s] serve() has run
 

@@ -82,3 +82,29 @@ def test_connect_without_a_cell_names_the_silent_streams(cell):
     with pytest.raises(StreamsMissingError, match="joint_states") as error:
         ros2_backend(quick).connect()
     assert "tactile/left/wrench" in error.value.missing
+
+
+def test_the_traffic_is_recorded_as_a_ros2_bag_rosbags_reads(cell, served, tmp_path):
+    from rosbags.rosbag2 import Reader
+
+    from runner.backends.ros2.bag_recorder import typestore
+
+    b = ros2_backend(cell)
+    b.record_into(tmp_path)
+    b.connect()
+    q = b.joint_state().position
+    for _ in range(50):
+        b.command_joint_positions(q)
+        b.advance(0.002)
+    b.command_grasp_force(2.0)
+    b.rgbd()
+    b.close()
+    store, seen = typestore(), {}
+    with Reader(tmp_path / "traffic") as bag:
+        for connection, _, raw in bag.messages():
+            seen.setdefault(connection.topic, store.deserialize_cdr(raw, connection.msgtype))
+    assert list(seen["/joint_states"].name) == list(cell.robot.arm_joints)
+    assert seen["/wsg_50/gripper_command"].max_effort == 2.0
+    assert len(seen["/forward_position_controller/commands"].data) == len(q)
+    assert seen["/camera/color/image_raw"].encoding == "rgb8"
+    assert {"/tactile/left/wrench", "/tactile/right/wrench", "/clock"} <= set(seen)
