@@ -72,7 +72,9 @@ def sim_driver(
     interface: Annotated[
         str | None, typer.Option(help="DDS interface address (default: the cell's, 127.0.0.1).")
     ] = None,
-    camera_rate: Annotated[float, typer.Option(min=0.1, help="RGB-D frames per second.")] = 10.0,
+    camera_rate: Annotated[
+        float, typer.Option(min=0.1, help="RGB-D frames per second (rendering is the cost).")
+    ] = 15.0,
     wall_clock: Annotated[
         bool, typer.Option(help="Stamp with wall time and publish no /clock.")
     ] = False,
@@ -108,8 +110,4 @@ def sim_driver(
     try:
         driver.serve()
     except KeyboardInterrupt:
-        typer.echo(
-            f"sim-driver: stopped after {driver.sim.time():.1f} s simulated in {driver.wall:.1f} s "
-            f"wall ({driver.real_time_factor():.2f}x real time)",
-            err=True,
-        )
+        typer.echo(f"sim-driver: stopped after {driver.status()}", err=True)

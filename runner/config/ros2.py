@@ -23,7 +23,12 @@ class QosConfig(StrictModel):
     reliability: Literal["best_effort", "reliable"] = Field(
         default="best_effort", description="best_effort (sensor data) or reliable."
     )
-    depth: int = Field(default=1, ge=1, le=1000, description="History depth (keep last N).")
+    depth: int = Field(
+        default=5,
+        ge=1,
+        le=1000,
+        description="History depth (keep last N; 5: rclcpp's sensor data).",
+    )
 
 
 def _reliable() -> QosConfig:

@@ -38,6 +38,9 @@ from runner.backends.ros2.participant import Participant, qos
 from runner.backends.sim.tactile_sensor import T_grasp_tactile
 
 GRIPPER_MAX_SPEED = 0.4  # the WSG-50's finger speed limit [m/s]
+# [rad] a set-point this far past a joint limit is a rounding (a timed path that ends on the
+# limit): clipped onto it, as the simulated arm clips; farther is refused.
+LIMIT_TOLERANCE = 1e-3
 
 
 class Ros2Backend:
@@ -212,8 +215,9 @@ class Ros2Backend:
         lower, upper = self.limits
         if q.shape != lower.shape or not np.all(np.isfinite(q)):
             raise LimitError("arm set-point shape/finiteness", q.tolist(), lower.shape)
-        if np.any(q < lower - 1e-9) or np.any(q > upper + 1e-9):
+        if np.any(q < lower - LIMIT_TOLERANCE) or np.any(q > upper + LIMIT_TOLERANCE):
             raise LimitError("arm set-point", q.tolist(), [lower.tolist(), upper.tolist()])
+        q = np.minimum(np.maximum(q, lower), upper)  # a rounding past a limit is sent on it
         self.arm.send(q, self.clock.now(), self.joint_state().position)
 
     def joint_state(self) -> JointState:

@@ -49,7 +49,7 @@ class SimDriver:
         self,
         sim: SimBackend,
         cell,
-        camera_rate: float = 10.0,
+        camera_rate: float = 15.0,
         mute: dict[str, float] | None = None,
         sim_clock: bool = True,
         tray: TrayQueue | None = None,
@@ -179,6 +179,25 @@ class SimDriver:
             self.wall = time.monotonic() - started
 
     wall = 0.0  # [s] serve() has run
+
+    def held(self) -> str | None:
+        """The product in the fingers (picked, not placed since), None when the hand is empty."""
+        held = None
+        for e in self.sim.events():
+            if e.kind == "pick":
+                held = e.data.get("product")
+            elif e.kind == "place" and e.data.get("product") == held:
+                held = None
+        return held
+
+    def status(self) -> str:
+        """One line for a person: time served, real-time factor, what the fingers hold."""
+        g, held = self.sim.gripper_state(), self.held()
+        hand = f"holding {held} with {g.force:.2f} N" if held else "hand empty"
+        return (
+            f"{self.sim.time():.1f} s simulated in {self.wall:.1f} s wall "
+            f"({self.real_time_factor():.2f}x real time); {hand}, opening {g.width * 1000:.1f} mm"
+        )
 
     def real_time_factor(self) -> float:
         """Simulated seconds per wall second served [-] (<= 1: paced to real time)."""
