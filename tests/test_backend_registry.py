@@ -113,9 +113,9 @@ def test_two_plugins_may_not_share_a_name():
 
 def test_an_unknown_backend_lists_the_registered_ones():
     with pytest.raises(
-        UnknownBackendError, match="unknown backend 'ros2'; registered backends: sim"
+        UnknownBackendError, match="unknown backend 'hardware'; registered backends: ros2, sim"
     ):
-        BackendRegistry.default().get("ros2")
+        BackendRegistry.default().get("hardware")
 
 
 def test_the_simulator_plugin_builds_a_backend_of_the_cell():

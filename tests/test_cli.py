@@ -211,8 +211,15 @@ def test_backends_lists_the_builtin_simulator_with_its_origin():
 def test_run_on_an_unknown_backend_exits_2_listing_the_registered_ones(tmp_path):
     result = runner.invoke(
         app,
-        ["run", str(REPO / "tasks" / "refill.yaml"), "--backend", "ros2", "--out", str(tmp_path)],
+        [
+            "run",
+            str(REPO / "tasks" / "refill.yaml"),
+            "--backend",
+            "hardware",
+            "--out",
+            str(tmp_path),
+        ],
     )
     assert result.exit_code == EXIT_INVALID
-    assert "unknown backend 'ros2'; registered backends: sim" in result.output
+    assert "unknown backend 'hardware'; registered backends: ros2, sim" in result.output
     assert list(tmp_path.iterdir()) == []  # refused before any run folder
