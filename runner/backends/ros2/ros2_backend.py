@@ -31,10 +31,11 @@ from runner.backends.ros2 import conversions as conv
 from runner.backends.ros2 import messages as msg
 from runner.backends.ros2.arm_command import ArmCommand
 from runner.backends.ros2.bag_recorder import BagRecorder
-from runner.backends.ros2.exceptions import LimitError, StaleFrameError, StreamsMissingError
+from runner.backends.ros2.exceptions import LimitError, StreamsMissingError
 from runner.backends.ros2.input_stream import InputStream
 from runner.backends.ros2.loop_clock import LoopClock
 from runner.backends.ros2.participant import Participant, qos
+from runner.backends.ros2.rgbd_stream import RgbdStream
 from runner.backends.sim.tactile_sensor import T_grasp_tactile
 
 GRIPPER_MAX_SPEED = 0.4  # the WSG-50's finger speed limit [m/s]
@@ -58,7 +59,6 @@ class Ros2Backend:
         self._events: list[BackendEvent] = []
         self._gripper_command: object = msg.Float64(0.0)
         self._gripper_sent = float("-inf")
-        self._used_frame = None
         self.inputs: dict[str, InputStream] = {}  # filled by connect()
 
     # -- lifecycle ------------------------------------------------------------------------
@@ -88,14 +88,7 @@ class Ros2Backend:
                 for t in (c.tactile.left, c.tactile.right)
             },
         }
-        self.camera = {
-            t: InputStream(t, link.reader(t, kind, sensor), c.camera.timeout)
-            for t, kind in (
-                (c.camera.rgb, msg.Image),
-                (c.camera.depth, msg.Image),
-                (c.camera.info, msg.CameraInfo),
-            )
-        }
+        self.camera = RgbdStream(c.camera, link, sensor)
         self._clock_stream = InputStream(
             c.clock_topic, link.reader(c.clock_topic, msg.Clock, sensor), w.joint_states
         )
@@ -141,6 +134,7 @@ class Ros2Backend:
         for stream in [*self.inputs.values(), self._event_stream, self._clock_stream]:
             stream.listeners.append(self.bag.record)
         self.arm.listeners.append(self.bag.record)
+        self.camera.recorder = self.bag.record
 
     def close(self) -> None:
         """Halt (the force held), finish the bag, leave the DDS domain."""
@@ -281,38 +275,14 @@ class Ros2Backend:
     def rgbd(self) -> RGBDImage:
         """The first RGB-D frame stamped after this call, waited for up to `camera.timeout` [s]
         (StaleFrameError): a frame from before a motion ended must not be judged after it."""
-        c, called = self.config.camera, self.clock.source()
-        waited = LoopClock(tolerance=float("inf"))
-        while not self._fresh_frame(called):
-            if waited.now() > c.timeout:
-                raise StaleFrameError(c.rgb, c.timeout)
-            waited.advance(0.002, self._while_waiting)
-        rgb, depth, info = (self.camera[t].latest for t in (c.rgb, c.depth, c.info))
-        self._record_frame(rgb, depth, info)
-        t = self._stamp(rgb)
+        rgb, depth, info = self.camera.wait(self.clock.source(), self._while_waiting)
         return RGBDImage(
             conv.image_array(rgb),
             conv.image_array(depth),
             conv.intrinsics(info),
             rgb.header.frame_id,
-            t,
+            self._stamp(rgb),
         )
-
-    def _fresh_frame(self, since: float) -> bool:
-        """Colour and depth stamped at or after `since` [s, clock source] have come, and an info."""
-        latest = [s.poll() for s in self.camera.values()]
-        if any(m is None for m in latest):
-            return False
-        c = self.config.camera
-        stamps = (self.camera[t].latest.header.stamp for t in (c.rgb, c.depth))
-        return all(conv.seconds(s) >= since for s in stamps)
-
-    def _record_frame(self, rgb, depth, info) -> None:
-        if self.bag is not None and self._used_frame is not rgb:
-            c = self.config.camera
-            for topic, message in ((c.rgb, rgb), (c.depth, depth), (c.info, info)):
-                self.bag.record(topic, message)
-        self._used_frame = rgb
 
     def events(self) -> list[BackendEvent]:
         """Events a simulated cell reports (std_msgs/String JSON); a real cell reports none."""
@@ -331,7 +301,7 @@ class Ros2Backend:
             "ticks": stats.ticks,
             "late_ticks": stats.late,
             "worst_lateness": stats.worst_lateness,
-            "received": {n: s.count for n, s in {**self.inputs, **self.camera}.items()},
+            "received": {n: s.count for n, s in {**self.inputs, **self.camera.streams}.items()},
             "fault": None if self._fault is None else self._fault.kind,
             "bag": None if self.bag is None else self.bag.path.name,
         }
