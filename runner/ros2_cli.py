@@ -92,7 +92,9 @@ def sim_driver(
         from runner.backends.ros2.plugin import with_domain
         from runner.backends.ros2.sim_driver import SimDriver
 
-        loaded_cell = with_domain(loaded_cell, domain_id or os.environ.get("ROS_DOMAIN_ID"))
+        loaded_cell = with_domain(
+            loaded_cell, os.environ.get("ROS_DOMAIN_ID") if domain_id is None else domain_id
+        )
         if interface is not None:
             ros2 = loaded_cell.ros2.model_copy(update={"interface": interface})
             loaded_cell = loaded_cell.model_copy(update={"ros2": ros2})

@@ -39,3 +39,11 @@ class LimitError(CommandError):
     def __init__(self, what: str, value: object, limit: object) -> None:
         super().__init__(f"{what} outside the limit {limit}; not sent", value)
         self.what, self.value, self.limit = what, value, limit
+
+
+class DomainIdError(BackendConnectionError):
+    """ROS_DOMAIN_ID (or --domain-id) is no DDS domain id 0..232; carries the text."""
+
+    def __init__(self, text: str) -> None:
+        super().__init__("ros2", f"domain id {text!r} is not a whole number 0..232")
+        self.text = text

@@ -9,7 +9,10 @@ from __future__ import annotations
 import os
 
 from runner.api.robot_model import Robot
+from runner.backends.ros2.exceptions import DomainIdError
 from runner.backends.ros2.ros2_backend import Ros2Backend
+
+MAX_DOMAIN_ID = 232  # the largest DDS domain id the port mapping allows
 
 
 def ros2_backend(cell, seed: int = 0) -> Ros2Backend:
@@ -24,8 +27,12 @@ def ros2_backend(cell, seed: int = 0) -> Ros2Backend:
 
 
 def with_domain(cell, domain_id: str | int | None):
-    """`cell` with its `ros2.domain_id` replaced by `domain_id` (unchanged when None or "")."""
+    """`cell` with its `ros2.domain_id` replaced by `domain_id` (unchanged when None or "");
+    DomainIdError unless it is a whole number 0..232."""
     if domain_id is None or domain_id == "":
         return cell
-    ros2 = cell.ros2.model_copy(update={"domain_id": int(domain_id)})
+    text = str(domain_id).strip()
+    if not text.isdigit() or int(text) > MAX_DOMAIN_ID:
+        raise DomainIdError(text)
+    ros2 = cell.ros2.model_copy(update={"domain_id": int(text)})
     return cell.model_copy(update={"ros2": ros2})

@@ -126,3 +126,12 @@ def test_a_rounding_past_a_joint_limit_is_sent_on_the_limit(backend, cell):
     backend.arm.max_step = 10.0
     backend.command_joint_positions(q)
     assert backend.arm.last[1][5] == lower[5]
+
+
+@pytest.mark.parametrize("text", ["abc", "-1", "233"])
+def test_a_bad_ros_domain_id_is_named(cell, text):
+    from runner.backends.ros2.exceptions import DomainIdError
+    from runner.backends.ros2.plugin import with_domain
+
+    with pytest.raises(DomainIdError, match=repr(text)):
+        with_domain(cell, text)
