@@ -12,7 +12,7 @@ from importlib import import_module
 from runner.cli.app import EXIT_INTERRUPTED, EXIT_INVALID, EXIT_JOB_FAILED, EXIT_OK, app
 
 # The modules of the commands, in the order `shelfbot --help` lists them.
-COMMAND_MODULES = ("planning", "campaigns", "validation", "objects", "calibration", "catalog")
+COMMAND_MODULES = ("planning", "campaigns", "validation", "objects", "calibration", "catalog", "ros2")
 for _module in COMMAND_MODULES:
     import_module(f"runner.cli.{_module}")
 
