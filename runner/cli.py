@@ -82,7 +82,11 @@ RootOpt = Annotated[
         "(default: nearest folder with cells/ and objects/)."
     ),
 ]
-ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
+ViewerOpt = Annotated[bool, typer.Option(help="Stream to a rerun viewer while running.")]
+ServeWebOpt = Annotated[
+    bool,
+    typer.Option(help="Stream to a web viewer on 127.0.0.1 (headless machines); prints its URL."),
+]
 BackendOpt = Annotated[
     str | None,
     typer.Option(
@@ -128,9 +132,11 @@ def _output(loaded: LoadedTask, out: Path | None) -> Path:
 
 
 def _files(report: Path, recording: Path) -> str:
+    from runner.live_view import open_command
+
     return (
         f"report: {display_path(report)}\nrecording: {display_path(recording)} "
-        f"(open with `rerun {display_path(recording)}`)"
+        f"(open with `{open_command(recording)}`)"
     )
 
 
@@ -192,6 +198,7 @@ def run(
     dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
     workers: WorkersOpt = None,
     viewer: ViewerOpt = False,
+    serve_web: ServeWebOpt = False,
     root: RootOpt = None,
     out: OutOpt = None,
     backend: BackendOpt = None,
@@ -201,14 +208,15 @@ def run(
     variation: VariationOpt = None,
 ) -> None:
     """Plan and execute every job of TASK on its cell's backend (the embedded simulator by default)."""
-    from runner.execution.task_run import open_viewer, run_task, summary
+    from runner.execution.task_run import run_task, summary
 
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
     backend = _backend(backend or loaded.cell.backend)
     loaded, factory = _varied(loaded, variation, backend)
     runs = _output(loaded, out)
+    live = _live(viewer, serve_web)
     if dry_run:
-        _plan(loaded, workers, runs)
+        _plan(loaded, workers, runs, live)
         return
     try:
         result = run_task(
@@ -219,13 +227,12 @@ def run(
             registry=_registry(),
             progress=_progress,
             backend=backend,
+            live=live,
         )
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
     typer.echo(_files(result.report, result.recording))
-    if viewer:
-        typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
         raise _fail(
             f"interrupted by {result.signal}: report and recording written",
@@ -245,19 +252,32 @@ def plan(
     max_bytes: MaxBytesOpt = YAML.max_bytes,
     max_depth: MaxDepthOpt = YAML.max_depth,
     max_nodes: MaxNodesOpt = YAML.max_nodes,
+    viewer: ViewerOpt = False,
+    serve_web: ServeWebOpt = False,
 ) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
     loaded = _load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
-    _plan(loaded, workers, _output(loaded, out))
+    runs = _output(loaded, out)
+    _plan(loaded, workers, runs, _live(viewer, serve_web))
 
 
-def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
+def _live(viewer: bool, serve_web: bool):
+    """The live view --viewer / --serve-web ask for (None: none), its line on stderr."""
+    from runner.live_view import start_live
+
+    live, line = start_live(viewer, serve_web)
+    if line:
+        typer.echo(line, err=True)
+    return live
+
+
+def _plan(loaded: LoadedTask, workers: int | None, runs: Path, live=None) -> None:
     from runner.dry_run import dry_run, summary
 
     jobs = len(loaded.task.jobs)
     typer.echo(f"planning {jobs} job(s) of {display_path(loaded.path)} …", err=True)
     try:
-        result = dry_run(loaded, workers=workers, runs=runs, progress=_progress)
+        result = dry_run(loaded, workers=workers, runs=runs, progress=_progress, live=live)
     except ShelfbotError as exc:
         raise _fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))
@@ -270,6 +290,22 @@ def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
         )
     if not result.plan.feasible:
         raise typer.Exit(EXIT_JOB_FAILED)
+
+
+@app.command()
+@_interruptible
+def report(
+    run_dir: Annotated[Path, typer.Argument(help="A run folder: runs/<timestamp>.")],
+) -> None:
+    """Draw the figures of an executed run (PNG, like thesis figs. 3.7, 4.6) and summarise it."""
+    from runner.execution.run_figures import render
+
+    try:
+        figures = render(run_dir)
+    except ShelfbotError as exc:
+        raise _fail(f"error: {exc}", EXIT_INVALID) from None
+    typer.echo(figures.summary)
+    typer.echo("\n".join(f"figure: {display_path(f)}" for f in figures.figures))
 
 
 @app.command()

@@ -11,27 +11,20 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
-import numpy as np
-
 from runner.config import LoadedTask
 from runner.interruption import deferred, run_then_finish, signal_name
-from runner.planning.cell_scene import (
-    T_base_world,
-    T_world_target,
-    fixture_boxes,
-    held_object,
-    product_size,
-)
+from runner.live_view import LiveView
+from runner.plan_recording import record
+from runner.planning.cell_scene import fixture_boxes
 from runner.planning.pose_spread import UNREACHED
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
-from runner.recording import Recording, resample
-from runner.robot import PIVOT_FRAME, Robot
+from runner.recording import Recording
+from runner.robot import Robot
 from runner.run_folder import RUNS, new_run_dir
 from runner.strict_json import write_json
 
 MODALITY_NAMES = {0: "slipping avoidance", 1: "pivoting"}
-HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
 
 
 @dataclass
@@ -110,47 +103,17 @@ def summary(plan: TaskPlan) -> str:
     return "\n".join(lines)
 
 
-def _record_job(rec: Recording, robot: Robot, loaded: LoadedTask, job: JobPlan, t0: float) -> float:
-    """Animate the chosen chain of one job from time t0 [s]; returns the end time."""
-    product = loaded.products[job.product]
-    spec = next(j for j in loaded.task.jobs if j.name == job.job)
-    held = held_object(product, product.grasp(job.chosen_grasp))
-    T_base = T_base_world(loaded.cell)
-    size = product_size(product)
-    rec.log_object(t0, job.job, T_base @ spec.pick.matrix(), size)
-    t, holding = t0, False
-    for request in job.chosen.requests:
-        holding = holding or request.name == HELD_FROM
-        for segment in request.segments:
-            for i in resample(segment.t):
-                q = robot.full_q(segment.q[i], segment.pivot[i], held.opening)
-                rec.log_robot(t + segment.t[i], q)
-                if holding:
-                    T_obj = robot.frame_pose(q, PIVOT_FRAME) @ held.T_grasp_object0
-                    rec.log_object(t + segment.t[i], job.job, T_obj, size)
-                rec.log_scalar(t + segment.t[i], "modality", float(segment.modality))
-            t += segment.duration
-    rec.log_object(t, job.job, T_base @ T_world_target(loaded.cell, spec.place, product), size)
-    return t
-
-
-def record(rec: Recording, loaded: LoadedTask, plan: TaskPlan) -> None:
-    """Log the cell and every planned job into rec, one job after the other."""
-    t = 0.0
-    rec.log_robot(t, rec.robot.full_q(np.asarray(loaded.cell.robot.home, float)))
-    for job in plan.jobs:
-        if job.feasible:
-            t = _record_job(rec, rec.robot, loaded, job, t)
-
-
 def dry_run(
     loaded: LoadedTask,
     *,
     workers: int | None = None,
     runs: Path | None = None,
     progress: Callable[[str], None] = lambda _: None,
+    live: LiveView | None = None,
 ) -> DryRun:
-    """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs)."""
+    """Plan the task and write `<runs>/<timestamp>/{report.json, plan.rrd}` (runs: <root>/runs);
+    live: a viewer the recording streams to as well."""
+    sinks = live.sinks() if live else ()
     started = datetime.now(UTC)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     plan, interruption = plan_until_interrupted(
@@ -158,7 +121,9 @@ def dry_run(
     )
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
-        rec = Recording(run_dir / "plan.rrd", robot, fixture_boxes(loaded.cell))
+        rec = Recording(
+            run_dir / "plan.rrd", robot, fixture_boxes(loaded.cell), executed=False, sinks=sinks
+        )
     result = DryRun(
         run_dir,
         plan,

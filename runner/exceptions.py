@@ -32,3 +32,12 @@ class FileWriteError(ShelfbotError):
         self.path = path
         self.why = why
         super().__init__(f"cannot write {path}: {why}")
+
+
+class RunFolderError(ShelfbotError):
+    """A run folder (or a file in it) that cannot be read for a report; `why` says why."""
+
+    def __init__(self, path: object, why: str) -> None:
+        self.path = path
+        self.why = why
+        super().__init__(f"{path}: {why}")

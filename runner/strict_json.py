@@ -89,15 +89,19 @@ def dumps(content: dict, **kwargs: Any) -> str:
 
 def write_json(path: Path, content: dict) -> Path:
     """Write strict JSON through a temporary file and a rename: a reader never sees half a file."""
-    text = dumps(content, indent=2) + "\n"
+    return write_file(path, (dumps(content, indent=2) + "\n").encode("utf-8"))
+
+
+def write_file(path: Path, data: bytes) -> Path:
+    """Write data through a temporary file and a rename: a reader never sees half a file."""
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     except OSError as exc:
         raise FileWriteError(path, exc.strerror or str(exc)) from None
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; a report is for all who can read the run
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; a result is for all who can read the run
         os.replace(tmp, path)
     except OSError as exc:  # a full disk or a quota: one line naming the file, nothing half-written
         Path(tmp).unlink(missing_ok=True)

@@ -5,11 +5,13 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from runner.config import ConfigLoader
 from runner.dry_run import dry_run, summary
 from runner.registry import SkillRegistry
+from tests.recording_reader import ReadRecording
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -65,3 +67,27 @@ def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(pla
     text = summary(result.plan)
     assert text.count("pose spread: ") == len(loaded.task.jobs)
     assert "pose spread: NOT REACHED" in text
+
+
+def test_plan_rrd_holds_each_requests_planned_paths_and_the_held_products_swept_poses(planned):
+    loaded, result = planned
+    recording = ReadRecording(result.recording)
+    entities = recording.entities()
+    for job in result.plan.jobs:
+        for request in job.chosen.requests:
+            trace = f"/world/paths/{job.job}/{request.name}/grasp_frame"
+            assert recording.column(trace, "LineStrips3D:strips"), trace
+        for held in ("R3", "R4", "R5"):  # in the fingers from the lift on (4.5)
+            swept = recording.column(f"/world/paths/{job.job}/{held}/swept", "Boxes3D:centers")
+            assert len(swept[0]) >= 2, (job.job, held)
+        assert f"/world/paths/{job.job}/R1/swept" not in entities
+
+
+def test_plan_rrd_ships_a_blueprint_and_animates_the_urdf_tree(planned):
+    loaded, result = planned
+    recording = ReadRecording(result.recording)
+    views = recording.views()
+    assert views["world"] == "3D" and views["series/pivot"] == "TimeSeries"
+    joint = loaded.cell.robot.arm_joints[0]
+    assert len(recording.column(f"/world/robot/joints/{joint}", "Transform3D:quaternion")) > 100
+    assert np.nanmax(np.abs(recording.scalars("/series/pivot/planned"))) > 0.2

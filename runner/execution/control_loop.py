@@ -93,9 +93,13 @@ class ControlLoop:
 
     def _control(self, now: float) -> None:
         b = self.backend
-        f_n = self.controller.step(self.period, b.finger_wrench("left"), b.finger_wrench("right"))
+        left, right = b.finger_wrench("left"), b.finger_wrench("right")
+        f_n = self.controller.step(self.period, left, right)
         b.command_grasp_force(f_n)
         self.trace.add_grasp(now, self.controller.state)
+        pads = {"left": left, "right": right}
+        frames = {f: (w, b.T_grasp_finger(f)) for f, w in pads.items()}
+        self.trace.add_pads(now, frames, b.gripper_state().width)
 
     def _check_fault(self) -> None:
         fault = self.backend.fault()

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from runner.api.observations import FingerWrench, RGBDImage
 from runner.execution.grasp_controller import GraspSample
 
 GRASP_SIGNALS = GraspSample._fields  # f_t, tau_n, f_nd, f_n, c_tilde, omega_hat, modality
@@ -35,7 +36,11 @@ class ExecutionTrace:
     grasp_t: list[float] = field(default_factory=list)
     grasp: list[GraspSample] = field(default_factory=list)
     stages: list[StageSpan] = field(default_factory=list)
-    images: list[tuple[float, np.ndarray]] = field(default_factory=list)
+    images: list[tuple[float, RGBDImage]] = field(default_factory=list)  # half resolution
+    wrenches: list[tuple[float, dict[str, tuple[np.ndarray, np.ndarray]]]] = field(
+        default_factory=list
+    )  # per grasp step: t, finger -> (force (3,) [N] in its sensor frame, T_grasp_finger (4, 4))
+    width: list[float] = field(default_factory=list)  # per grasp step: pad opening [m]
     objects: list[tuple[float, str, np.ndarray, np.ndarray]] = field(
         default_factory=list
     )  # t, name, T, size
@@ -52,6 +57,24 @@ class ExecutionTrace:
         """One grasp-controller step."""
         self.grasp_t.append(t)
         self.grasp.append(sample)
+
+    def add_pads(
+        self, t: float, wrenches: dict[str, tuple[FingerWrench, np.ndarray]], width: float
+    ) -> None:
+        """The pads at one grasp step: each wrench with its sensor frame in the grasp frame, and
+        the opening between them [m]."""
+        self.wrenches.append((t, {f: (w.force.copy(), T) for f, (w, T) in wrenches.items()}))
+        self.width.append(width)
+
+    def finger_position(self, t: np.ndarray, open_position: float) -> np.ndarray:
+        """Each finger joint's position [m] (half the opening) at times t (m,) [s]: from the
+        measured opening while the grasp controller ran, open_position [m] before and after."""
+        grasp_t = np.array([w[0] for w in self.wrenches])
+        position = np.full(len(t), open_position)
+        if len(grasp_t):
+            inside = (t >= grasp_t[0]) & (t <= grasp_t[-1])
+            position[inside] = np.interp(t[inside], grasp_t, np.asarray(self.width) / 2)
+        return position
 
     def signal(
         self, name: str, start: float = -np.inf, end: float = np.inf

@@ -41,6 +41,7 @@ from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcom
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
+from runner.execution.sensor_recording import half_resolution
 from runner.execution.set_down import HELD_AND_STOPPED, final_product_pose, recover
 from runner.execution.stage_context import JobStageContext
 from runner.execution.timed_cartesian_move import InterpolationError
@@ -251,7 +252,7 @@ class JobExecutor:
     def _snapshot(self, ctx: JobStageContext) -> None:
         """One camera image (half resolution) for the recording; the backend renders only when asked."""
         try:
-            ctx.trace.images.append((self.backend.time(), self.backend.rgbd().rgb[::2, ::2].copy()))
+            ctx.trace.images.append((self.backend.time(), half_resolution(self.backend.rgbd())))
         except BackendError:
             pass  # a backend without a camera records no images
 

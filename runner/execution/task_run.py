@@ -10,10 +10,6 @@ is connected before the first job and closed after the last, also when a signal 
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
-import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -28,7 +24,9 @@ from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.product_stager import ProductStager, task_backend
 from runner.execution.run_recording import RunRecording, product_poses
+from runner.execution.run_series import SERIES_FILE
 from runner.interruption import arm, deferred, run_then_finish, signal_name
+from runner.live_view import LiveView
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.pivot_aware import registered_pivot_aware
 from runner.planning.task_plan import TaskPlan
@@ -118,7 +116,7 @@ def _execute(
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
     for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
-        recording.log_plan(job_plan.job, job_plan.chosen)
+        recording.log_plan(job_plan, backend.time(), loaded.products[job_plan.product])
         outcome, trace = executor.run(job_plan, obstacles)
         outcomes.append(outcome)
         progress(outcome.line())
@@ -237,6 +235,7 @@ def run_task(
     progress: Callable[[str], None] = lambda _: None,
     stager: Callable | None = None,
     backend: str | None = None,
+    live: LiveView | None = None,
 ) -> RunResult:
     """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/.
 
@@ -244,7 +243,7 @@ def run_task(
     <project root>/runs). backend_factory(loaded) builds the (unconnected) backend; default: the
     plugin `backend` names, else the cell's `backend:` (backend_of). stager(backend, job) puts a
     job's product into a simulated scene (default: ProductStager at the rough pick pose; a backend
-    without a scene is left alone).
+    without a scene is left alone). live: a viewer the recording streams to as well.
     """
     started = datetime.now(UTC)
     registry = registry or SkillRegistry.default()
@@ -252,7 +251,9 @@ def run_task(
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
-        recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
+        recording = RunRecording(
+            run_dir / "run.rrd", robot, fixture_boxes(loaded.cell), live.sinks() if live else ()
+        )
     result = RunResult(
         run_dir,
         plan,
@@ -280,6 +281,7 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
             "interrupted": result.interrupted,
             "signal": result.signal,
             "recording": result.recording.name,
+            "series": SERIES_FILE,
             "clocks": {
                 "planning_wall": result.planning_wall,
                 "execution_wall": result.execution_wall,
@@ -291,14 +293,3 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
             "plan": result.plan.to_dict() if result.plan else None,
         },
     )
-
-
-def open_viewer(recording: Path) -> str:
-    """Start the rerun viewer on a recording when a display and the viewer exist; says what happened."""
-    binary = shutil.which("rerun") or shutil.which("rerun", path=str(Path(sys.executable).parent))
-    if binary is None:
-        return f"no rerun viewer installed; open {recording} elsewhere"
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        return f"no display to open the rerun viewer on; open {recording} with `rerun {recording}` elsewhere"
-    subprocess.Popen([binary, str(recording)], start_new_session=True)
-    return f"rerun viewer started on {recording}"

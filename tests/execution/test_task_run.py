@@ -6,9 +6,6 @@ import ast
 import dataclasses
 import json
 import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -53,32 +50,6 @@ def test_a_gripper_pivot_is_executed_in_the_pivoting_modality_and_the_object_end
     assert report["jobs"][0]["status"] == "success" and report["clocks"]["sim_time"] > 0
     r4 = next(r for r in plan.jobs[0].chosen.requests if r.name == "R4")
     assert [s.modality for s in r4.segments] == [PIVOTING, 0]
-
-
-def test_the_recording_holds_the_grasp_signals_of_figure_4_21(standing, registry, tmp_path) -> None:
-    """Read back with the rerun CLI (`rerun rrd print`, the only reader this rerun build ships)."""
-    loaded, plan = standing
-    result = execute(loaded, plan, tmp_path, registry)
-    assert result.outcomes[0].success, result.outcomes[0].line()
-    rerun = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
-    printed = subprocess.run(
-        [rerun, "rrd", "print", str(result.recording)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        check=True,
-    ).stdout
-    for signal in ("f_t", "tau_n", "f_nd", "f_n", "c_tilde", "omega_hat", "modality"):
-        assert f"/series/pb_left_top/{signal}" in printed, signal
-    for entity in (
-        "/world/robot/",
-        "/camera/pb_left_top",
-        "/world/paths/pb_left_top/executed",
-        "/world/paths/pb_left_top/planned/R4",
-        "/world/objects/pb_left_top",
-        "/series/pb_left_top/joints/commanded/q7",
-    ):
-        assert entity in printed, entity
 
 
 @pytest.mark.slow

@@ -1,0 +1,79 @@
+"""Live views: the local web viewer's server (a real `rerun --serve-web` process, ended by its
+pid), the native viewer's refusal without a display, and the hint that opens a recording."""
+
+from __future__ import annotations
+
+import os
+import shlex
+import signal
+import socket
+import subprocess
+from pathlib import Path
+
+import pytest
+import rerun as rr
+
+from runner.live_view import LOCAL, open_command, serve_web, start_live
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind((LOCAL, 0))
+        return s.getsockname()[1]
+
+
+def _listeners(port: int) -> set[str]:
+    """The local addresses (hex, /proc/net/tcp) listening on port: 0100007F is 127.0.0.1."""
+    found = set()
+    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
+        local, state = line.split()[1], line.split()[3]
+        address, hex_port = local.split(":")
+        if int(hex_port, 16) == port and state == "0A":  # LISTEN
+            found.add(address)
+    return found
+
+
+@pytest.fixture
+def web_view():
+    view = serve_web(_free_port(), _free_port())
+    yield view
+    os.kill(view.server, signal.SIGTERM)  # the server this test started, by its pid
+
+
+@pytest.mark.skipif(not Path("/proc/net/tcp").exists(), reason="reads Linux's socket table")
+def test_serve_web_listens_on_localhost_only_and_takes_a_stream(web_view):
+    port = int(web_view.url.rsplit(":", 1)[1].split("/")[0])
+    assert _listeners(port) == {"0100007F"}  # 127.0.0.1 and nothing else
+    assert f"http://{LOCAL}:" in web_view.hint and "ssh -L" in web_view.hint
+    assert f"kill {web_view.server}" in web_view.hint
+    stream = rr.RecordingStream("shelfbot_test")
+    stream.set_sinks(*web_view.sinks())
+    stream.log("world/point", rr.Points3D([[0, 0, 0]]))
+    stream.flush()
+    stream.disconnect()
+    assert _listeners(port) == {"0100007F"}  # still serving after the stream ended
+
+
+def test_viewer_without_a_display_says_why_and_the_run_records_to_its_file(monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    view, line = start_live(viewer=True, web=False)
+    assert view is None
+    assert "no display" in line and "--serve-web" in line and "file only" in line
+
+
+def test_no_flag_no_live_view():
+    assert start_live(viewer=False, web=False) == (None, None)
+
+
+def test_the_printed_command_opens_the_viewer_outside_the_venv():
+    command = shlex.split(open_command(Path("runs/x/run.rrd")))
+    assert command[-1] == str(Path("runs/x/run.rrd"))
+    done = subprocess.run(
+        [*command[:-1], "--version"],
+        env={"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/tmp")},
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0 and "rerun" in done.stdout
