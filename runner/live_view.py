@@ -19,6 +19,7 @@ from pathlib import Path
 from urllib.parse import quote
 
 import rerun as rr
+import rerun_cli
 
 from runner.config.issue_report import display_path
 from runner.exceptions import ShelfbotError
@@ -74,15 +75,22 @@ def has_display() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
+def server_executable() -> Path | None:
+    """The viewer's own executable (rerun_cli's), not the Python wrapper that runs it as a child:
+    the pid a server prints is then the process to stop."""
+    inner = Path(rerun_cli.__file__).parent / "rerun"
+    return inner if inner.is_file() else viewer_binary()
+
+
 def spawn_viewer(port: int = VIEWER_PORT) -> LiveView:
-    """Start the native viewer (rr.spawn) listening on port; LiveViewError without one or a display."""
-    binary = viewer_binary()
-    if binary is None:
-        raise LiveViewError("--viewer", "no rerun viewer installed (pip install rerun-sdk)")
+    """Start the native viewer listening on 127.0.0.1:port; LiveViewError without one or a display.
+
+    A viewer already listening there (the person's own) gets the stream instead, as with rerun.
+    """
     if not has_display():
         raise LiveViewError("--viewer", "no display to open it on; use --serve-web")
-    rr.spawn(port=port, connect=False, executable_path=str(binary))
-    return LiveView(proxy_url(port), f"streaming to the rerun viewer ({proxy_url(port)})")
+    pid = _start("--viewer", ["--port", str(port)])
+    return LiveView(proxy_url(port), f"streaming to the rerun viewer at {proxy_url(port)}", pid)
 
 
 def serve_web(web_port: int = WEB_PORT, grpc_port: int = WEB_GRPC_PORT) -> LiveView:
@@ -91,17 +99,27 @@ def serve_web(web_port: int = WEB_PORT, grpc_port: int = WEB_GRPC_PORT) -> LiveV
     The server is its own process and outlives the run, so the recording stays viewable; the
     hint gives its URL, the SSH tunnel that reaches it from elsewhere and how to stop it.
     """
-    command = [sys.executable, "-m", "rerun", "--serve-web", "--bind", LOCAL]
-    command += ["--port", str(grpc_port), "--web-viewer-port", str(web_port)]
+    arguments = ["--serve-web", "--port", str(grpc_port), "--web-viewer-port", str(web_port)]
+    pid = _start("--serve-web", arguments)
+    url = proxy_url(grpc_port)
+    return LiveView(url, _web_hint(web_port, grpc_port, url, pid), pid)
+
+
+def _start(flag: str, arguments: list[str]) -> int:
+    """Start the viewer executable bound to 127.0.0.1 with arguments (its own session, outliving
+    the run); its pid once its gRPC port listens, else LiveViewError naming the flag."""
+    executable = server_executable()
+    if executable is None:
+        raise LiveViewError(flag, "no rerun viewer installed (pip install rerun-sdk)")
+    command = [str(executable), "--bind", LOCAL, *arguments]
     server = subprocess.Popen(
         command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
-    if not _listening(grpc_port, server):
-        raise LiveViewError(
-            "--serve-web", f"the rerun server did not listen on {LOCAL}:{grpc_port}"
-        )
-    url = proxy_url(grpc_port)
-    return LiveView(url, _web_hint(web_port, grpc_port, url, server.pid), server.pid)
+    port = int(arguments[arguments.index("--port") + 1])
+    if not _listening(port, server):
+        server.kill()
+        raise LiveViewError(flag, f"the rerun viewer did not listen on {LOCAL}:{port}")
+    return server.pid
 
 
 def _web_hint(web_port: int, grpc_port: int, url: str, pid: int) -> str:

@@ -62,9 +62,9 @@ class Recording:
         self.robot = robot
         self.stream = rr.RecordingStream(application)
         self.stream.set_sinks(rr.FileSink(str(path)), *sinks)
-        self.stream.send_blueprint(blueprint(executed))
         self._log_cell(boxes)
         self.tree = RobotTree(self.stream, robot)
+        self.stream.send_blueprint(blueprint(executed, self.tree.entity))
 
     def _log_cell(self, boxes: list[Box]) -> None:
         self.stream.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)

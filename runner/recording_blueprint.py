@@ -21,8 +21,16 @@ WRENCHES = "world/tactile"  # the pads' measured forces as arrows at the pad fra
 CANDIDATES = "log/candidates"  # grasp candidates the planner rejected, and why
 
 
-def blueprint(executed: bool) -> rrb.Blueprint:
-    """The shipped layout; `executed` False (a dry run) leaves out the camera and the grasp plots."""
+EYE = rrb.EyeControls3D(  # behind and above the robot base, looking over the tray [m]
+    position=(-1.2, 1.3, 1.3), look_target=(0.5, 0.0, 0.2), eye_up=(0.0, 0.0, 1.0)
+)
+
+
+def blueprint(executed: bool, robot: str) -> rrb.Blueprint:
+    """The shipped layout; `executed` False (a dry run) leaves out the camera and the grasp plots.
+
+    robot: the URDF tree's entity (runner.robot_tree), whose collision shapes start hidden (the
+    visual ones show the same links)."""
     plots = [rrb.TimeSeriesView(origin=PIVOT, name="pivot angle [rad]")]
     if executed:
         plots = [
@@ -34,7 +42,8 @@ def blueprint(executed: bool) -> rrb.Blueprint:
         rrb.TimeSeriesView(origin=MODALITY, name="modality"),
         rrb.StateTimelineView(origin=STAGES, name="stages"),
     ]
-    left = [rrb.Spatial3DView(origin=WORLD, name="cell")]
+    hidden = {f"{robot}/collision_geometries": rrb.EntityBehavior(visible=False)}
+    left = [rrb.Spatial3DView(origin=WORLD, name="cell", eye_controls=EYE, overrides=hidden)]
     if executed:
         left.append(
             rrb.Horizontal(

@@ -34,10 +34,10 @@ class RobotTree:
             static=True,
         )
 
-    def frames(self) -> list[str]:
-        """The named frames of the tree: one per URDF link."""
-        joints = self.tree.joints()
-        return [self.tree.root_link().name] + [j.child_link for j in joints]
+    @property
+    def entity(self) -> str:
+        """The entity the URDF's geometry is logged under (ROBOT_ENTITY/<robot name>)."""
+        return f"{ROBOT_ENTITY}/{self.tree.name}"
 
     def animate(self, times: np.ndarray, arm: np.ndarray, opening: np.ndarray) -> None:
         """Joint transforms at times (m,) [s]: arm angles (m, n) [rad], finger opening (m,) [m].

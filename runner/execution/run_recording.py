@@ -14,7 +14,12 @@ import rerun as rr
 from runner.config.object import ObjectConfig
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.run_series import SERIES_FILE, JobSeries, write_series
-from runner.execution.sensor_recording import arm_at, log_camera, log_reference, log_wrenches
+from runner.execution.sensor_recording import (
+    log_camera,
+    log_camera_poses,
+    log_reference,
+    log_wrenches,
+)
 from runner.planning.cell_scene import product_size
 from runner.planning.task_plan import JobPlan
 from runner.recording import Recording, resample
@@ -85,11 +90,11 @@ class RunRecording:
         self._log_joints(t[idx], np.asarray(trace.q_cmd)[idx], q[idx])
         self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
         self._log_objects(objects)
+        camera = self.robot.spec.camera_frame
+        poses = [self.robot.frame_pose(self.robot.full_q(qi), camera) for qi in q[idx]]
+        log_camera_poses(self.rec, t[idx], poses)
         for time, image in trace.images:
-            T_world_camera = self.robot.frame_pose(
-                self.robot.full_q(arm_at(t, q, time)), self.robot.spec.camera_frame
-            )
-            log_camera(self.rec, time, image, T_world_camera)
+            log_camera(self.rec, time, image)
         log_wrenches(self.rec, trace.wrenches, t, q)
         self._log_stages(job, trace)
         self._log_signals(self.series[job])

@@ -14,10 +14,12 @@ import numpy as np
 import rerun as rr
 
 from runner.api.observations import RGBDImage
-from runner.recording import Recording, quat_xyzw, resample, time_index
+from runner.recording import Recording, pose_columns, resample, time_index
 from runner.recording_blueprint import CAMERA, REFERENCE, WRENCHES
 
 FORCE_SCALE = 0.01  # [m/N]: an arrow 1 cm long per newton
+JPEG_QUALITY = 90  # the colour images, compressed: a tenth of the raw size
+DEPTH_UNITS = 1000.0  # depth stored as uint16 millimetres [units per m], 0 = no return
 FINGER_COLORS = {"left": (230, 80, 200, 255), "right": (80, 200, 230, 255)}
 
 
@@ -26,31 +28,33 @@ def arm_at(t: np.ndarray, q: np.ndarray, time: float) -> np.ndarray:
     return q[max(0, int(np.searchsorted(t, time, side="right")) - 1)]
 
 
-def log_camera(rec: Recording, time: float, image: RGBDImage, T_world_camera: np.ndarray) -> None:
-    """One RGB-D frame at `time` [s]: the camera's pose, its pinhole, colour and depth [m]."""
-    rec.stream.set_time("time", duration=time)
-    camera = CAMERA.rsplit("/", 1)[0]
-    rec.stream.log(
-        camera,
-        rr.Transform3D(
-            translation=T_world_camera[:3, 3],
-            quaternion=rr.Quaternion(xyzw=quat_xyzw(T_world_camera[:3, :3])),
-        ),
-    )
+def log_camera_poses(rec: Recording, times: np.ndarray, T_world_camera: list[np.ndarray]) -> None:
+    """The camera's optical frame over time (m,) [s]: the pinhole follows the hand."""
+    if len(times):
+        rec.stream.send_columns(
+            CAMERA.rsplit("/", 1)[0],
+            indexes=time_index(times),
+            columns=pose_columns(T_world_camera),
+        )
+
+
+def log_camera(rec: Recording, time: float, image: RGBDImage) -> None:
+    """One RGB-D frame at `time` [s]: colour (JPEG) and depth (uint16 [mm]) on the pinhole of its
+    intrinsics (static: the same camera all run long)."""
     k = image.intrinsics
-    rec.stream.log(
-        CAMERA,
-        rr.Pinhole(
-            focal_length=[k.fx, k.fy],
-            principal_point=[k.cx, k.cy],
-            width=k.width,
-            height=k.height,
-            camera_xyz=rr.ViewCoordinates.RDF,
-            image_plane_distance=0.1,
-        ),
+    pinhole = rr.Pinhole(
+        focal_length=[k.fx, k.fy],
+        principal_point=[k.cx, k.cy],
+        width=k.width,
+        height=k.height,
+        camera_xyz=rr.ViewCoordinates.RDF,
+        image_plane_distance=0.1,
     )
-    rec.stream.log(f"{CAMERA}/rgb", rr.Image(image.rgb))
-    rec.stream.log(f"{CAMERA}/depth", rr.DepthImage(image.depth, meter=1.0))
+    rec.stream.log(CAMERA, pinhole, static=True)
+    rec.stream.set_time("time", duration=time)
+    rec.stream.log(f"{CAMERA}/rgb", rr.Image(image.rgb).compress(jpeg_quality=JPEG_QUALITY))
+    depth = np.round(image.depth * DEPTH_UNITS).clip(0, np.iinfo(np.uint16).max)
+    rec.stream.log(f"{CAMERA}/depth", rr.DepthImage(depth.astype(np.uint16), meter=DEPTH_UNITS))
 
 
 def log_reference(rec: Recording, time: float, image: Path) -> None:
