@@ -94,11 +94,13 @@ def spawn_viewer(port: int = VIEWER_PORT) -> LiveView:
 
 
 def serve_web(web_port: int = WEB_PORT, grpc_port: int = WEB_GRPC_PORT) -> LiveView:
-    """A web viewer on http://127.0.0.1:web_port fed by a gRPC proxy on grpc_port, both local.
+    """A web viewer on http://127.0.0.1:web_port fed by a gRPC proxy on grpc_port, both local
+    (each port, when taken, replaced by a free one).
 
     The server is its own process and outlives the run, so the recording stays viewable; the
     hint gives its URL, the SSH tunnel that reaches it from elsewhere and how to stop it.
     """
+    web_port, grpc_port = free_port(web_port), free_port(grpc_port)
     arguments = ["--serve-web", "--port", str(grpc_port), "--web-viewer-port", str(web_port)]
     pid = _start("--serve-web", arguments)
     url = proxy_url(grpc_port)
@@ -128,6 +130,16 @@ def _web_hint(web_port: int, grpc_port: int, url: str, pid: int) -> str:
         f"web viewer: open http://{LOCAL}:{web_port}/?url={quote(url, safe='')} (local only; from another "
         f"machine: `{tunnel}`, then the same URL); stop the server with `kill {pid}`"
     )
+
+
+def free_port(preferred: int) -> int:
+    """preferred when nothing on 127.0.0.1 holds it, else a port the system finds free."""
+    with socket.socket() as probe:
+        try:
+            probe.bind((LOCAL, preferred))
+        except OSError:
+            probe.bind((LOCAL, 0))
+        return probe.getsockname()[1]
 
 
 def _listening(port: int, server: subprocess.Popen) -> bool:

@@ -21,8 +21,8 @@ WRENCHES = "world/tactile"  # the pads' measured forces as arrows at the pad fra
 CANDIDATES = "log/candidates"  # grasp candidates the planner rejected, and why
 
 
-EYE = rrb.EyeControls3D(  # behind and above the robot base, looking over the tray [m]
-    position=(-1.2, 1.3, 1.3), look_target=(0.5, 0.0, 0.2), eye_up=(0.0, 0.0, 1.0)
+EYE = rrb.EyeControls3D(  # beyond the tray and above it, looking back at the robot [m]
+    position=(2.1, 0.5, 1.5), look_target=(0.35, 0.0, 0.25), eye_up=(0.0, 0.0, 1.0)
 )
 
 

@@ -4,22 +4,18 @@ pid), the native viewer's refusal without a display, and the hint that opens a r
 from __future__ import annotations
 
 import os
+import re
 import shlex
 import signal
-import socket
 import subprocess
 from pathlib import Path
 
 import pytest
 import rerun as rr
+from typer.testing import CliRunner
 
-from runner.live_view import LOCAL, open_command, serve_web, start_live
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind((LOCAL, 0))
-        return s.getsockname()[1]
+from runner.cli import app
+from runner.live_view import LOCAL, free_port, open_command, serve_web, start_live
 
 
 def _listeners(port: int) -> set[str]:
@@ -35,7 +31,7 @@ def _listeners(port: int) -> set[str]:
 
 @pytest.fixture
 def web_view():
-    view = serve_web(_free_port(), _free_port())
+    view = serve_web(free_port(0), free_port(0))
     yield view
     os.kill(view.server, signal.SIGTERM)  # the server this test started, by its pid
 
@@ -77,3 +73,20 @@ def test_the_printed_command_opens_the_viewer_outside_the_venv():
         timeout=60,
     )
     assert done.returncode == 0 and "rerun" in done.stdout
+
+
+def test_plan_serve_web_streams_the_dry_run_and_leaves_the_server_for_the_person(tmp_path):
+    """`plan --serve-web` (the same option as `run --dry-run --serve-web`): the URL is printed
+    before planning starts, the plan is streamed, and the server outlives the command."""
+    task = Path(__file__).resolve().parent / "campaign" / "one_job.yaml"
+    result = CliRunner().invoke(app, ["plan", str(task), "--out", str(tmp_path), "--serve-web"])
+    found = re.search(r"kill (\d+)", result.output)
+    assert found, result.output
+    pid = int(found.group(1))
+    try:
+        assert result.exit_code == 0, result.output
+        assert "web viewer: open http://127.0.0.1:" in result.output
+        os.kill(pid, 0)  # still serving what was streamed
+        assert list(tmp_path.glob("*/plan.rrd"))
+    finally:
+        os.kill(pid, signal.SIGTERM)  # the server this test started
