@@ -86,6 +86,8 @@ def _figure(job: dict, s: JobSeries) -> plt.Figure:
     _speed(axes[3], s)
     for ax in axes:
         _decorate(ax, s, job)
+    if len(s.grasp_t):  # the grasp, a second either side, as the thesis' figures frame it
+        axes[-1].set_xlim(s.grasp_t[0] - 1.0, s.grasp_t[-1] + 1.0)
     axes[-1].set_xlabel("time [s]")
     figure.tight_layout()
     return figure
