@@ -19,7 +19,11 @@ RootOpt = Annotated[
         "(default: nearest folder with cells/ and objects/)."
     ),
 ]
-ViewerOpt = Annotated[bool, typer.Option(help="Open the rerun viewer.")]
+ViewerOpt = Annotated[bool, typer.Option(help="Stream to a rerun viewer while running.")]
+ServeWebOpt = Annotated[
+    bool,
+    typer.Option(help="Stream to a web viewer on 127.0.0.1 (headless machines); prints its URL."),
+]
 BackendOpt = Annotated[
     str | None,
     typer.Option(

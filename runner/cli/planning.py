@@ -18,6 +18,7 @@ from runner.cli.options import (
     MaxNodesOpt,
     OutOpt,
     RootOpt,
+    ServeWebOpt,
     TaskArg,
     VariationOpt,
     ViewerOpt,
@@ -48,9 +49,11 @@ def _varied(
 
 
 def _files(report: Path, recording: Path) -> str:
+    from runner.live_view import open_command
+
     return (
         f"report: {project.shown(report)}\nrecording: {project.shown(recording)} "
-        f"(open with `rerun {project.shown(recording)}`)"
+        f"(open with `{open_command(recording)}`)"
     )
 
 
@@ -61,6 +64,7 @@ def run(
     dry_run: Annotated[bool, typer.Option("--dry-run", help="Plan only.")] = False,
     workers: WorkersOpt = None,
     viewer: ViewerOpt = False,
+    serve_web: ServeWebOpt = False,
     root: RootOpt = None,
     out: OutOpt = None,
     backend: BackendOpt = None,
@@ -71,14 +75,15 @@ def run(
 ) -> None:
     """Plan and execute every job of TASK on its cell's backend (the embedded simulator by default)."""
     from runner.config.yaml_limits import YamlLimits
-    from runner.execution.task_run import open_viewer, run_task, summary
+    from runner.execution.task_run import run_task, summary
 
     loaded = project.load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
     backend = project.backend(backend or loaded.cell.backend)
     loaded, factory = _varied(loaded, variation, backend)
     runs = project.output(loaded, out)
+    live = _live(viewer, serve_web)
     if dry_run:
-        _plan(loaded, workers, runs)
+        _plan(loaded, workers, runs, live)
         return
     try:
         result = run_task(
@@ -89,13 +94,12 @@ def run(
             registry=project.registry(),
             progress=project.progress,
             backend=backend,
+            live=live,
         )
     except ShelfbotError as exc:
         raise fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result))
     typer.echo(_files(result.report, result.recording))
-    if viewer:
-        typer.echo(open_viewer(result.recording), err=True)
     if result.interrupted:
         raise fail(
             f"interrupted by {result.signal}: report and recording written",
@@ -115,21 +119,36 @@ def plan(
     max_bytes: MaxBytesOpt = YAML.max_bytes,
     max_depth: MaxDepthOpt = YAML.max_depth,
     max_nodes: MaxNodesOpt = YAML.max_nodes,
+    viewer: ViewerOpt = False,
+    serve_web: ServeWebOpt = False,
 ) -> None:
     """Plan every job of TASK without executing it (same as `run --dry-run`)."""
     from runner.config.yaml_limits import YamlLimits
 
     loaded = project.load_task(task, root, YamlLimits(max_bytes, max_depth, max_nodes))
-    _plan(loaded, workers, project.output(loaded, out))
+    runs = project.output(loaded, out)
+    _plan(loaded, workers, runs, _live(viewer, serve_web))
 
 
-def _plan(loaded: LoadedTask, workers: int | None, runs: Path) -> None:
+def _live(viewer: bool, serve_web: bool):
+    """The live view --viewer / --serve-web ask for (None: none), its line on stderr."""
+    from runner.live_view import start_live
+
+    live, line = start_live(viewer, serve_web)
+    if line:
+        typer.echo(line, err=True)
+    return live
+
+
+def _plan(loaded: LoadedTask, workers: int | None, runs: Path, live=None) -> None:
     from runner.dry_run import dry_run, summary
 
     jobs = len(loaded.task.jobs)
     typer.echo(f"planning {jobs} job(s) of {project.shown(loaded.path)} …", err=True)
     try:
-        result = dry_run(loaded, workers=workers, runs=runs, progress=project.progress)
+        result = dry_run(
+            loaded, workers=workers, runs=runs, progress=project.progress, live=live
+        )
     except ShelfbotError as exc:
         raise fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))
