@@ -139,14 +139,25 @@ class Ros2Config(StrictModel):
     control_rate: PositiveFloat = Field(
         default=500.0, description="Rate the control loop is kept at [Hz] (a late tick is counted)."
     )
-    arm: ArmTopics = Field(default_factory=ArmTopics)
-    gripper: GripperTopics = Field(default_factory=GripperTopics)
-    tactile: TactileTopics = Field(default_factory=TactileTopics)
-    camera: CameraTopics = Field(default_factory=CameraTopics)
+    arm: ArmTopics = Field(
+        default_factory=ArmTopics, description="The arm's joint states and command topics."
+    )
+    gripper: GripperTopics = Field(
+        default_factory=GripperTopics, description="The WSG-50's topics and command rate."
+    )
+    tactile: TactileTopics = Field(
+        default_factory=TactileTopics, description="The two fingers' wrench streams (500 Hz)."
+    )
+    camera: CameraTopics = Field(
+        default_factory=CameraTopics, description="The eye-in-hand RGB-D camera's topics."
+    )
     events: str = Field(
         default="shelfbot/events",
         description="std_msgs/String JSON events a simulated cell reports (a real one has none).",
     )
     sensor_qos: QosConfig = Field(default_factory=QosConfig, description="QoS of sensor streams.")
     command_qos: QosConfig = Field(default_factory=_reliable, description="QoS of commands.")
-    watchdog: WatchdogConfig = Field(default_factory=WatchdogConfig)
+    watchdog: WatchdogConfig = Field(
+        default_factory=WatchdogConfig,
+        description="How stale each input stream may be before the job stops [s].",
+    )

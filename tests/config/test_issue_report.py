@@ -106,12 +106,13 @@ def test_json_is_versioned_with_severity_rule_and_span(tmp_path, monkeypatch):
     assert result.exit_code == EXIT_INVALID
     assert document["format_version"] == JSON_FORMAT_VERSION
     assert document["files"] == ["objects/a,b:c.yaml"]
+    line = _line_of(repo / "objects" / "a,b:c.yaml", "mu: high")
     assert document["issues"] == [
         {
             "file": "objects/a,b:c.yaml",
-            "line": 7,
+            "line": line,
             "col": 5,
-            "end_line": 7,
+            "end_line": line,
             "end_col": 8,
             "field": "mu",
             "message": "expected a number, got 'high'",

@@ -1,5 +1,5 @@
-# expect: 18:22: sim.pad.material.shear_modulus: Input should be greater than 0
-# expect: 20:20: sim.pad.finger_spread: Input should be less than 0.5
+# expect: 18:22: sim.pad.material.shear_modulus: must be > 0, got -300000.0
+# expect: 20:20: sim.pad.finger_spread: must be < 0.5, got 0.7
 # expect: 22:5: sim.tactile.gian: unknown key 'gian'; valid keys: rate, force_noise, torque_noise, bias_drift, force_gain, torque_gain, cross_talk, origin_offset
 kind: cell
 name: sim_truth

@@ -1,4 +1,4 @@
-# expect: 14:10: backend: unknown backend 'ros2'; registered: sim
+# expect: 14:10: backend: unknown backend 'moveit'; registered: ros2, sim
 kind: cell
 name: unknown_backend
 robot:
@@ -11,4 +11,4 @@ robot:
   pad_links: [wsg_finger_left, wsg_finger_right]
   acceleration_limits: [3.0, 3.0, 3.5, 3.5, 4.0, 5.0, 5.0]
 fixtures: []
-backend: ros2
+backend: moveit
