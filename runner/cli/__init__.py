@@ -15,7 +15,11 @@ from runner.cli.app import EXIT_INTERRUPTED, EXIT_INVALID, EXIT_JOB_FAILED, EXIT
 COMMAND_MODULES = (
     "planning",
     "reports",
-    "campaigns", "validation", "objects", "calibration", "catalog",
+    "campaigns",
+    "validation",
+    "objects",
+    "calibration",
+    "catalog",
     "ros2",
 )
 for _module in COMMAND_MODULES:

@@ -146,9 +146,7 @@ def _plan(loaded: LoadedTask, workers: int | None, runs: Path, live=None) -> Non
     jobs = len(loaded.task.jobs)
     typer.echo(f"planning {jobs} job(s) of {project.shown(loaded.path)} …", err=True)
     try:
-        result = dry_run(
-            loaded, workers=workers, runs=runs, progress=project.progress, live=live
-        )
+        result = dry_run(loaded, workers=workers, runs=runs, progress=project.progress, live=live)
     except ShelfbotError as exc:
         raise fail(f"error: {exc}", EXIT_JOB_FAILED) from None
     typer.echo(summary(result.plan))

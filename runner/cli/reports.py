@@ -15,7 +15,9 @@ from runner.exceptions import ShelfbotError
 @app.command()
 @interruptible
 def report(
-    run_dir: Annotated[Path, typer.Argument(metavar="RUN_DIR", help="A run folder: runs/<timestamp>.")],
+    run_dir: Annotated[
+        Path, typer.Argument(metavar="RUN_DIR", help="A run folder: runs/<timestamp>.")
+    ],
 ) -> None:
     """Draw the figures of an executed run (PNG, like thesis figs. 3.7, 4.6) and summarise it."""
     from runner.execution.run_figures import render
