@@ -211,6 +211,11 @@ class StageContext(Protocol):
         """What the backend observed since the start (drops, placements, pushes), oldest first."""
         ...
 
+    def record_keypoints(self, pixels: np.ndarray) -> None:
+        """The image points [px] (k, 2) a skill matched in the last `rgbd()` frame: the recording
+        draws them on that frame (at most a few frames a second are kept)."""
+        ...
+
     # -- placement inspections and metrics -----------------------------------------------------------
     @property
     def inspections(self) -> Sequence[Inspection]:

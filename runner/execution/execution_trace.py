@@ -37,6 +37,9 @@ class ExecutionTrace:
     grasp: list[GraspSample] = field(default_factory=list)
     stages: list[StageSpan] = field(default_factory=list)
     images: list[tuple[float, RGBDImage]] = field(default_factory=list)  # half resolution
+    keypoints: list[tuple[float, RGBDImage, np.ndarray]] = field(
+        default_factory=list
+    )  # t, the frame (half resolution), the matched points on it (k, 2) [px]
     wrenches: list[tuple[float, dict[str, tuple[np.ndarray, np.ndarray]]]] = field(
         default_factory=list
     )  # per grasp step: t, finger -> (force (3,) [N] in its sensor frame, T_grasp_finger (4, 4))

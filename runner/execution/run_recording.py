@@ -17,6 +17,7 @@ from runner.execution.run_series import SERIES_FILE, JobSeries, write_series
 from runner.execution.sensor_recording import (
     log_camera,
     log_camera_poses,
+    log_keypoints,
     log_reference,
     log_wrenches,
 )
@@ -95,6 +96,8 @@ class RunRecording:
         log_camera_poses(self.rec, t[idx], poses)
         for time, image in trace.images:
             log_camera(self.rec, time, image)
+        for time, image, pixels in trace.keypoints:
+            log_keypoints(self.rec, time, image, pixels)
         log_wrenches(self.rec, trace.wrenches, t, q)
         self._log_stages(job, trace)
         self._log_signals(self.series[job])

@@ -20,6 +20,8 @@ from runner.recording_blueprint import CAMERA, REFERENCE, WRENCHES
 FORCE_SCALE = 0.01  # [m/N]: an arrow 1 cm long per newton
 JPEG_QUALITY = 90  # the colour images, compressed: a tenth of the raw size
 DEPTH_UNITS = 1000.0  # depth stored as uint16 millimetres [units per m], 0 = no return
+KEYPOINTS = f"{CAMERA}/keypoints"
+KEYPOINT_COLOR = (255, 200, 0, 255)
 FINGER_COLORS = {"left": (230, 80, 200, 255), "right": (80, 200, 230, 255)}
 
 
@@ -55,6 +57,13 @@ def log_camera(rec: Recording, time: float, image: RGBDImage) -> None:
     rec.stream.log(f"{CAMERA}/rgb", rr.Image(image.rgb).compress(jpeg_quality=JPEG_QUALITY))
     depth = np.round(image.depth * DEPTH_UNITS).clip(0, np.iinfo(np.uint16).max)
     rec.stream.log(f"{CAMERA}/depth", rr.DepthImage(depth.astype(np.uint16), meter=DEPTH_UNITS))
+    rec.stream.log(KEYPOINTS, rr.Clear(recursive=False))  # matches belong to their own frame
+
+
+def log_keypoints(rec: Recording, time: float, image: RGBDImage, pixels: np.ndarray) -> None:
+    """A frame a skill matched keypoints in, with the matched points (k, 2) [px] drawn on it."""
+    log_camera(rec, time, image)
+    rec.stream.log(KEYPOINTS, rr.Points2D(pixels, colors=[KEYPOINT_COLOR], radii=[2.0]))
 
 
 def log_reference(rec: Recording, time: float, image: Path) -> None:

@@ -29,6 +29,7 @@ from runner.execution.grasp_controller import GraspController
 from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
 from runner.execution.placement_record import Inspection
 from runner.execution.request_playback import play
+from runner.execution.sensor_recording import half_resolution
 from runner.execution.timed_cartesian_move import JointMove, interpolated_move
 from runner.planning.cell_scene import resting_box
 from runner.planning.task_plan import GraspAttempt, RequestResult
@@ -45,6 +46,8 @@ def checked(held: HeldObject) -> HeldObject:
     """The held object as the execution collision check sees it (GRAZE_TOLERANCE smaller)."""
     return dataclasses.replace(held, size=np.maximum(held.size - 2 * GRAZE_TOLERANCE, 1e-3))
 
+
+KEYPOINT_PERIOD = 0.5  # [s] between the servo frames a recording keeps with their matches
 
 @dataclass
 class JobStageContext:
@@ -71,6 +74,7 @@ class JobStageContext:
     stage: str = ""
     metrics: dict = field(default_factory=dict)
     inspections: list[Inspection] = field(default_factory=list)
+    last_frame: tuple[float, RGBDImage] | None = None  # what rgbd() served last, and when [s]
 
     # -- facts ------------------------------------------------------------------------------------
     def request(self, name: str) -> RequestResult:
@@ -196,7 +200,20 @@ class JobStageContext:
 
     def rgbd(self) -> RGBDImage:
         """Latest eye-in-hand RGB-D frame."""
-        return self.backend.rgbd()
+        image = self.backend.rgbd()
+        self.last_frame = (self.backend.time(), image)
+        return image
+
+    def record_keypoints(self, pixels: np.ndarray) -> None:
+        """Keep the last frame with its matched points (k, 2) [px], both at half resolution, at
+        most one every KEYPOINT_PERIOD [s]: a servo matches at 10 Hz, a recording needs fewer."""
+        kept = self.trace.keypoints
+        if self.last_frame is None:
+            return
+        time, image = self.last_frame
+        if kept and time - kept[-1][0] < KEYPOINT_PERIOD:
+            return
+        kept.append((time, half_resolution(image), np.asarray(pixels, float).reshape(-1, 2) / 2))
 
     def events(self) -> list[BackendEvent]:
         """Backend events since the start."""

@@ -36,12 +36,14 @@ class PointServoSettings:
 
 class ServoStep(NamedTuple):
     """Camera twist (v, ω) (6,) [m/s, rad/s] in the optical frame; feature error [m] (NaN when lost);
-    matched 3D keypoints used; T_current_reference (4, 4): the reference camera in the current one."""
+    matched 3D keypoints used; T_current_reference (4, 4): the reference camera in the current one;
+    pixels (keypoints, 2) [px]: where the used keypoints are in the current image."""
 
     twist: np.ndarray
     error: float
     keypoints: int
     T_current_reference: np.ndarray | None
+    pixels: np.ndarray = np.zeros((0, 2))
 
 
 def saturate(twist: np.ndarray, max_speed: float, max_rate: float) -> np.ndarray:
@@ -90,9 +92,8 @@ class PointServo:
             self.window = None
             return ServoStep(np.zeros(6), float("nan"), found, None)
         size = image.intrinsics
-        self.window = Window.around(
-            matches.current[both][fit.inliers], TRACK_MARGIN, size.width, size.height
-        )
+        pixels = matches.current[both][fit.inliers]
+        self.window = Window.around(pixels, TRACK_MARGIN, size.width, size.height)
         s, s_star = s[fit.inliers], s_star[fit.inliers]
         twist = camera_twist(s, s_star, self.settings.gain)
         return ServoStep(
@@ -100,4 +101,5 @@ class PointServo:
             feature_error(s, s_star),
             found,
             fit.T,
+            pixels,
         )

@@ -140,6 +140,8 @@ class _Session:
         """A servo step on the latest frame, logged with the camera pose it was taken from."""
         q = self.ctx.joint_state().position
         step = self.servo.step(self.ctx.rgbd())
+        if len(step.pixels):
+            self.ctx.record_keypoints(step.pixels)
         self.log.add(
             step, self.T_world_base @ self.robot.frame_pose(self.robot.full_q(q), self.camera_frame)
         )

@@ -47,6 +47,17 @@ def test_the_camera_is_a_pinhole_with_rgb_and_depth_and_the_reference_view(recor
     assert len(recording.column("/reference", "EncodedImage:blob")) == 4  # one per job
 
 
+def test_the_servos_matched_keypoints_are_drawn_on_the_frames_they_were_matched_in(recording):
+    points = recording.column("/world/camera/image/keypoints", "Points2D:positions")
+    matched = [row for row in points if row]
+    assert len(matched) >= 4  # every job servos (4.3.1), a frame kept every half second
+    k = shipped_cell().camera
+    for row in matched:
+        xy = np.array(row)
+        assert len(xy) >= 8  # the servo's fewest matches (PointServoSettings.min_keypoints)
+        assert (xy >= 0).all() and (xy[:, 0] < k.width / 2).all() and (xy[:, 1] < k.height / 2).all()
+
+
 def test_the_pads_forces_are_arrows_at_the_pad_frames(recording):
     for finger in ("left", "right"):
         vectors = recording.column(f"/world/tactile/{finger}", "Arrows3D:vectors")
