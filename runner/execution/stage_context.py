@@ -49,6 +49,7 @@ def checked(held: HeldObject) -> HeldObject:
 
 KEYPOINT_PERIOD = 0.5  # [s] between the servo frames a recording keeps with their matches
 
+
 @dataclass
 class JobStageContext:
     """One job's execution state; stages see it as runner.api.stage.StageContext."""

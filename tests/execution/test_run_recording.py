@@ -41,7 +41,7 @@ def test_the_robot_is_its_urdf_tree_with_named_frames_animated_per_joint(recordi
 def test_the_camera_is_a_pinhole_with_rgb_and_depth_and_the_reference_view(recording):
     pinholes = recording.column("/world/camera/image", "Pinhole:image_from_camera")
     assert len(pinholes) >= 4  # one per snapshot (before and after each snapshot stage)
-    assert recording.column("/world/camera/image/rgb", "Image:buffer")
+    assert recording.column("/world/camera/image/rgb", "EncodedImage:blob")
     assert recording.column("/world/camera/image/depth", "DepthImage:buffer")
     assert recording.column("/world/camera", "Transform3D:translation")
     assert len(recording.column("/reference", "EncodedImage:blob")) == 4  # one per job
@@ -55,7 +55,9 @@ def test_the_servos_matched_keypoints_are_drawn_on_the_frames_they_were_matched_
     for row in matched:
         xy = np.array(row)
         assert len(xy) >= 8  # the servo's fewest matches (PointServoSettings.min_keypoints)
-        assert (xy >= 0).all() and (xy[:, 0] < k.width / 2).all() and (xy[:, 1] < k.height / 2).all()
+        assert (
+            (xy >= 0).all() and (xy[:, 0] < k.width / 2).all() and (xy[:, 1] < k.height / 2).all()
+        )
 
 
 def test_the_pads_forces_are_arrows_at_the_pad_frames(recording):
