@@ -21,6 +21,7 @@ from runner.backends.sim.plugin import simulated_cell
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config import ConfigLoader, LoadedTask
 from runner.execution.task_run import RunResult, run_task
+from runner.planning.plan_request import plan_requests
 from runner.planning.task_plan import JobPlan, TaskPlan
 from runner.planning.task_planner import plan_task
 from runner.registry import SkillRegistry
@@ -115,7 +116,8 @@ def execute(
 ) -> ExampleRun:
     """Plan (unless given) and run the task on the simulator; `wrap` may put a probe around the backend."""
     started = time.perf_counter()
-    plan = plan or plan_task(loaded.task, loaded.products, loaded.cell)
+    requests = plan_requests(loaded.pipeline.requests)
+    plan = plan or plan_task(loaded.task, loaded.products, loaded.cell, requests=requests)
     planned = time.perf_counter()
     backends: list[SimBackend] = []
 

@@ -22,6 +22,7 @@ from runner.planning.cell_scene import (
     held_object,
     product_size,
 )
+from runner.planning.plan_request import plan_requests
 from runner.planning.pose_spread import UNREACHED
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
@@ -31,7 +32,6 @@ from runner.run_folder import RUNS, new_run_dir
 from runner.strict_json import write_json
 
 MODALITY_NAMES = {0: "slipping avoidance", 1: "pivoting"}
-HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
 
 
 @dataclass
@@ -55,7 +55,8 @@ def _request_line(request) -> str:
     for s in request.segments:
         pivot = f", pivot {s.pivot[0]:+.2f}→{s.pivot_end:+.2f} rad" if s.modality == 1 else ""
         parts.append(f"{MODALITY_NAMES[s.modality]} {s.duration:.1f} s{pivot}")
-    return f"    {request.name} [{request.branch}] {'; '.join(parts)}  (planned in {request.planning_time:.2f} s)"
+    what = f"{request.name} {request.motion} to {request.goal} [{request.branch}]"
+    return f"    {what} {'; '.join(parts)}  (planned in {request.planning_time:.2f} s)"
 
 
 def _failure_line(attempt: GraspAttempt) -> str:
@@ -120,7 +121,7 @@ def _record_job(rec: Recording, robot: Robot, loaded: LoadedTask, job: JobPlan, 
     rec.log_object(t0, job.job, T_base @ spec.pick.matrix(), size)
     t, holding = t0, False
     for request in job.chosen.requests:
-        holding = holding or request.name == HELD_FROM
+        holding = holding or request.holding
         for segment in request.segments:
             for i in resample(segment.t):
                 q = robot.full_q(segment.q[i], segment.pivot[i], held.opening)
@@ -154,7 +155,12 @@ def dry_run(
     started = datetime.now(UTC)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     plan, interruption = plan_until_interrupted(
-        loaded.task, loaded.products, loaded.cell, workers=workers, progress=progress
+        loaded.task,
+        loaded.products,
+        loaded.cell,
+        workers=workers,
+        progress=progress,
+        requests=plan_requests(loaded.pipeline.requests),
     )
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)

@@ -13,7 +13,7 @@ from typing import Literal
 
 from pydantic import Field
 
-from runner.api.config import PositiveFloat, StrictModel
+from runner.api.config import Name, PositiveFloat, StrictModel
 from runner.api.skill import SkillDeclaration
 from skills.safety_gain import STATIC_SAFETY_GAIN
 
@@ -23,8 +23,9 @@ DEFAULT_FILTER = "thesis"  # slipping avoidance's C_d; why: skills.slipping_avoi
 class PlannedMoveParams(StrictModel):
     """The parameters of a `planned_move` stage."""
 
-    request: Literal["R1", "R2", "R3", "R4", "R5"] = Field(
-        description="Which planned request to execute."
+    request: Name = Field(
+        description="Which planned request to execute: one a stage of the pipeline declares "
+        "(`plan:`), R1..R5 of 4.5 by default."
     )
 
 
@@ -59,6 +60,11 @@ class InterpolatedMoveParams(StrictModel):
     )
     speed: PositiveFloat = Field(default=0.05, description="Translational speed [m/s].")
     angular_speed: PositiveFloat = Field(default=0.5, description="Rotational speed [rad/s].")
+    request: Name | None = Field(
+        default=None,
+        description="The planned request to the same goal, whose end configuration guides the "
+        "IK; unset: R2 for the grasp, R3 for the lift.",
+    )
 
 
 class SlippingAvoidanceParams(StrictModel):
@@ -96,8 +102,9 @@ class SlippingAvoidanceParams(StrictModel):
 class ReconnectParams(StrictModel):
     """The parameters of a `reconnect` stage."""
 
-    request: Literal["R4", "R5"] = Field(
-        default="R4", description="Planned request to converge onto."
+    request: Name = Field(
+        default="R4",
+        description="Planned request to converge onto: one a stage of the pipeline declares.",
     )
     alpha: PositiveFloat = Field(default=3.0, description="Convergence rate α [1/s] of (4.9).")
     tolerance: PositiveFloat = Field(

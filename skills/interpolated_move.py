@@ -32,7 +32,9 @@ class InterpolatedMove(StageSkill):
             T_goal, planned = T_base_grasp_target(ctx, T_now), "R2"
         else:
             T_goal, planned = T_base_lift_target(ctx, T_now), "R3"
-        q_hint = ctx.request(planned).segments[-1].q_end  # the plan's configuration there
+        q_hint = (
+            ctx.request(ctx.params.request or planned).segments[-1].q_end
+        )  # the plan's configuration there
         move = ctx.move_to(T_goal, ctx.params.speed, ctx.params.angular_speed, q_hint)
         error = float(np.linalg.norm(ctx.T_base_grasp()[:3, 3] - T_goal[:3, 3]))
         return StageResult(f"{ctx.params.target}: {move.duration:.2f} s", {"position_error": error})

@@ -45,7 +45,7 @@ def test_summary_names_each_job_and_each_request(planned):
     text = summary(result.plan)
     for job in loaded.task.jobs:
         assert job.name in text
-    assert "R5 [" in text
+    assert "R5 pivot_aware to place [" in text
 
 
 def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(planned):

@@ -10,7 +10,7 @@ from runner.config.fixture import Box
 from runner.config.object import Grasp, ObjectConfig, PreGrasp
 from runner.config.product_box import PLACE_HOVER
 from runner.config.task import Job, PlaceTarget, TaskConfig
-from runner.config.types import Pose, PositiveFloat, StrictModel
+from runner.config.types import Name, Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
 
 __all__ = [
@@ -22,6 +22,7 @@ __all__ = [
     "ObjectConfig",
     "PreGrasp",
     "Job",
+    "Name",
     "PlaceTarget",
     "TaskConfig",
     "PLACE_HOVER",

@@ -16,6 +16,7 @@ from runner.config.grasp_check import product_issues
 from runner.config.model_check import check, issues_from
 from runner.config.object import ObjectConfig
 from runner.config.pipeline import PipelineConfig, Stage
+from runner.config.pipeline_check import pipeline_issues
 from runner.config.robot_check import UrdfCheck, check_urdf, robot_issues
 from runner.config.task import TaskConfig
 from runner.config.task_refs import check_task_refs
@@ -153,6 +154,7 @@ class ConfigLoader:
 
     def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
         issues = [i for n, s in enumerate(pipeline.stages) for i in self._stage_issues(src, n, s)]
+        issues += pipeline_issues(src, pipeline)
         if issues:
             raise ConfigError(issues)
 

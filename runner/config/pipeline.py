@@ -15,6 +15,7 @@ from typing import Annotated, Any, Literal, NamedTuple, Union
 
 from pydantic import BaseModel, Field, create_model
 
+from runner.config.plan_request import PICK_AND_PLACE, PlanRequestConfig
 from runner.config.types import Name, StrictModel, unique_names
 
 SKILL_DESCRIPTION = "Registered skill name (see `shelfbot skills`)."
@@ -28,6 +29,11 @@ class Stage(StrictModel):
     params: dict[str, Any] = Field(
         default_factory=dict, description="Skill parameters, checked against the skill."
     )
+    plan: PlanRequestConfig | None = Field(
+        default=None,
+        description="What the planner plans for this stage (a request of the chain, 4.5); "
+        "the stage's `request:` or a later stage's names it.",
+    )
 
 
 class PipelineConfig(StrictModel):
@@ -38,6 +44,12 @@ class PipelineConfig(StrictModel):
     stages: list[Stage] = Field(min_length=1, description="Stages in execution order.")
 
     _unique_stages = unique_names("stages", "stage")
+
+    @property
+    def requests(self) -> tuple[PlanRequestConfig, ...]:
+        """The planned requests in stage order; the chain of 4.5 (R1..R5) when none is declared."""
+        declared = tuple(s.plan for s in self.stages if s.plan is not None)
+        return declared or PICK_AND_PLACE
 
 
 class StageSkill(NamedTuple):

@@ -31,6 +31,7 @@ from runner.execution.run_recording import RunRecording, product_poses
 from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.plan_request import plan_requests
 from runner.planning.task_plan import TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
@@ -182,6 +183,7 @@ class _Run:
                 workers=workers,
                 progress=self.progress,
                 pivot_aware=registered_pivot_aware(self.registry),
+                requests=plan_requests(self.loaded.pipeline.requests),
             )
             self.result.signal = signal_name(interruption) if interruption else None
         self.result.planning_wall = time.perf_counter() - wall

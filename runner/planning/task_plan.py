@@ -13,12 +13,20 @@ from runner.robot import Robot, T_world_object
 
 @dataclass(frozen=True)
 class RequestResult:
-    """R_i: its segments q_i1..q_iN with modalities m_i1..m_iN (N in {1, 2}) and planning time [s]."""
+    """R_i: its segments q_i1..q_iN with modalities m_i1..m_iN (N in {1, 2}) and planning time [s];
+    the motion and goal its pipeline stage declared (runner.config.plan_request)."""
 
     name: str
     segments: tuple[Segment, ...]
     branch: str
     planning_time: float
+    motion: str = ""
+    goal: str = ""
+
+    @property
+    def holding(self) -> bool:
+        """The product is in the fingers along this request (a held or pivot-aware motion)."""
+        return self.motion in ("held", "pivot_aware")
 
     @property
     def modalities(self) -> tuple[int, ...]:
@@ -29,6 +37,8 @@ class RequestResult:
         """JSON-ready."""
         return {
             "name": self.name,
+            "motion": self.motion,
+            "goal": self.goal,
             "branch": self.branch,
             "planning_time": self.planning_time,
             "modalities": list(self.modalities),
@@ -55,7 +65,7 @@ class GraspAttempt:
 
     @property
     def feasible(self) -> bool:
-        """All five requests planned."""
+        """Every request of the chain planned."""
         return self.failed_request is None
 
     @property

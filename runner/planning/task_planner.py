@@ -1,5 +1,7 @@
-"""Task and grasp planner (4.3): the chain (4.5) R1..R5 for every grasp of a product, then a choice.
+"""Task and grasp planner (4.3): the pipeline's chain of requests for every grasp, then a choice.
 
+The chain is what the pipeline's stages declare (runner.config.plan_request), planned in order
+from home, each request from where the one before ended; by default the chain of 4.5, R1..R5:
 R1 home -> pre-grasp and R2 -> grasp are standard plans without a held object; R3 lifts with a
 fixed grasp (forced slipping avoidance, 4.3); R4 pre-place and R5 place go through the pivot-aware
 move (Algorithm 1), a swing of the object in R4 being deferred to R5 (runner.planning.preplace).
@@ -47,6 +49,7 @@ from runner.planning.ik import MARGIN_IK, IKSettings
 from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_pivot_aware
+from runner.planning.plan_request import PICK_AND_PLACE_CHAIN, PlanRequest
 from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
 from runner.planning.retreat import RetreatCheck
@@ -55,7 +58,6 @@ from runner.robot import Robot
 from runner.world import Clearance, World
 
 SELECTIONS = ("first_feasible", "shortest", "fastest")
-REQUESTS = ("R1", "R2", "R3", "R4", "R5")
 TAIL_SALT = 100  # seed offset of a re-planned R4-R5 tail
 
 
@@ -78,6 +80,7 @@ class GraspProblem:
     clearance: Clearance
     pivot_aware: PivotAwarePlan  # Algorithm 1, from the pivot-aware skill
     spread: PoseUncertainty = PoseUncertainty()  # true pose's spread approach and lift hold up to
+    requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN  # the pipeline's chain
 
 
 def _retrying(
@@ -93,7 +96,7 @@ def _retrying(
 
 
 class GraspChain:
-    """Plans R1..R5 of (4.5) for one grasp candidate."""
+    """Plans the chain of requests (4.5) for one grasp candidate."""
 
     def __init__(self, problem: GraspProblem, robot: Robot) -> None:
         self.p = problem
@@ -107,39 +110,41 @@ class GraspChain:
         resting = resting_box(problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
-        self.transfer_worlds = {
-            "R1": self.free_world.with_clearance(problem.clearance),
-            "R4": self.holding_world.with_clearance(problem.clearance),
-        }
+        self.worlds = {r.name: self.world(r) for r in problem.requests}
         # R5 must end where the released gripper can back out to the pre-place distance again.
         self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
         self.spread = spread_check(problem, robot)
         self.robust = False  # R1-R3 with the IK's limit task, R1 to a goal passing the spread check
 
+    def world(self, request: PlanRequest) -> World:
+        """The collision world of a request: held product or not, transfer clearance or none."""
+        world = self.holding_world if request.holding else self.free_world
+        return world.with_clearance(self.p.clearance) if request.clearance else world
+
     def targets(self) -> dict[str, np.ndarray]:
-        """Goal poses of (4.5): gripper poses for R1-R3, object poses for R4-R5."""
+        """Goal poses of (4.5) by goal: gripper poses up to the lift, object poses after it."""
         T_grasp = self.p.T_base_object @ self.T_object_grasp
         T_lift = T_grasp.copy()
         T_lift[2, 3] += self.p.lift_height
         T_pre = preplace_pose(self.p.T_base_place, self.p.preplace_offset, self.p.preplace_rise)
         return {
-            "R1": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(),
-            "R2": T_grasp,
-            "R3": T_lift,
-            "R4": T_pre,
-            "R5": self.p.T_base_place,
+            "pregrasp": self.p.T_base_object @ self.p.grasp.pregrasp.pose.matrix(),
+            "grasp": T_grasp,
+            "lift": T_lift,
+            "preplace": T_pre,
+            "place": self.p.T_base_place,
         }
 
-    def goal_words(self, name: str) -> str:
-        """What request `name` moves to, as a person names it."""
+    def goal_words(self, goal: str) -> str:
+        """What a request to `goal` moves to, as a person names it."""
         product, target = self.p.product.name, target_words(self.p.job.place)
         return {
-            "R1": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
-            "R2": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
-            "R3": f"the lift of the {product} off its pick pose",
-            "R4": f"the pre-place in front of {target}",
-            "R5": f"the place of the {product} {at_target(self.p.job.place)}",
-        }[name]
+            "pregrasp": f"the pre-grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+            "grasp": f"the grasp {self.p.grasp.name!r} of the {product} at its pick pose",
+            "lift": f"the lift of the {product} off its pick pose",
+            "preplace": f"the pre-place in front of {target}",
+            "place": f"the place of the {product} {at_target(self.p.job.place)}",
+        }[goal]
 
     def planner(
         self,
@@ -182,24 +187,35 @@ class GraspChain:
 
         return _retrying(self.p.attempts, planner, call)
 
-    def pregrasp(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
-        """R1; `robust`: to a pre-grasp whose approach and lift hold up over the pose spread."""
-        check = self.spread if self.robust else None
-        world = self.transfer_worlds["R1"]
-        return self.standard("R1", q, theta, T, world, self.approach_opening, salt, check)
+    def fixed_pivot(
+        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
+    ) -> PivotResult:
+        """A free or held request (R1-R3); `robust` and spread-checked: to a pre-grasp whose
+        approach and lift hold up over the pose spread."""
+        check = self.spread if self.robust and r.spread_check else None
+        opening = self.held.opening if r.holding else self.approach_opening
+        return self.standard(r.name, q, theta, T, self.worlds[r.name], opening, salt, check)
 
-    def spread_margin(self, requests: list[RequestResult]) -> SpreadMargin:
-        """The margin over the pose spread from R1's planned pre-grasp configuration."""
-        q_pregrasp = requests[0].segments[-1].q_end
+    def spread_margin(self, requests: list[RequestResult]) -> SpreadMargin | None:
+        """The margin over the pose spread from the planned pre-grasp configuration (none
+        without a request to the pre-grasp)."""
+        pregrasps = [d for r, d in zip(self.p.requests, requests) if r.goal == "pregrasp"]
+        if not pregrasps:
+            return None
+        q_pregrasp = pregrasps[0].segments[-1].q_end
         return self.spread.margin(self.robot.full_q(q_pregrasp, 0.0, self.approach_opening))
 
-    def preplace(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
-        """R4 through Algorithm 1; a vertical object pivot is deferred to R5 (runner.planning.preplace)."""
-        planner = self.planner(self.transfer_worlds["R4"], salt)
+    def pivot_aware(
+        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
+    ) -> PivotResult:
+        """An object-goal request through Algorithm 1 (R4, R5), to a place the gripper can retreat
+        from when retreat-checked; a deferred vertical object pivot is left to the next request
+        (runner.planning.preplace)."""
+        planner = self.planner(self.worlds[r.name], salt, self.retreat if r.retreat_check else None)
         result = _retrying(
             self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T)
         )
-        if result.branch != "vertical_object_pivot":
+        if not r.defer_vertical_pivot or result.branch != "vertical_object_pivot":
             return result
         q_tilde = self.robot.full_q(q, theta, self.held.opening)
         return _retrying(
@@ -207,11 +223,6 @@ class GraspChain:
             planner,
             lambda: PivotResult((fixed_grasp_preplace(planner, q_tilde, T),), "standard"),
         )
-
-    def pivot_aware(self, q: np.ndarray, theta: float, T: np.ndarray, salt: int) -> PivotResult:
-        """R5: the object-goal request through Algorithm 1, to a place the gripper can retreat from."""
-        planner = self.planner(self.holding_world, salt, self.retreat)
-        return _retrying(self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T))
 
     def run(self) -> GraspAttempt:
         """The chain (4.5), holding up over the pose spread when the nearest configuration does not.
@@ -223,7 +234,8 @@ class GraspChain:
         that chain is kept unless it needs more in-hand pivots (the riskier modality).
         """
         nearest = self.chain()
-        if nearest.holds(self.spread.required):
+        spread_checked = any(r.spread_check for r in self.p.requests)
+        if nearest.holds(self.spread.required) or not spread_checked:
             return nearest
         self.robust = True
         robust = self.chain()
@@ -234,8 +246,9 @@ class GraspChain:
     def chain(self) -> GraspAttempt:
         """The chain (4.5) once; stops at the first failing request and says why.
 
-        R4's relative angle at the pre-place decides whether R5 can follow; when R5 fails after R4 succeeded, R4 and R5
-        are planned again with fresh seeds (up to `attempts` times) before the grasp is given up.
+        R4's relative angle at the pre-place decides whether R5 can follow; when a request that
+        `replan_previous` (R5) fails after the one before succeeded, both are planned again with
+        fresh seeds (up to `attempts` times) before the grasp is given up.
         """
         started = time.perf_counter()
         states = [
@@ -243,13 +256,14 @@ class GraspChain:
         ]  # (q, theta) before each request
         done: list[RequestResult] = []
         targets, salt, tail_retries = self.targets(), 0, self.p.attempts - 1
-        while len(done) < len(REQUESTS):
-            name, (q, theta) = REQUESTS[len(done)], states[-1]
+        requests = self.p.requests
+        while len(done) < len(requests):
+            r, (q, theta) = requests[len(done)], states[-1]
             request_start = time.perf_counter()
             try:
-                result = self.request(name, q, theta, targets[name], len(done) + salt)
+                result = self.request(r, q, theta, targets[r.goal], len(done) + salt)
             except PlanningError as error:
-                if name == "R5" and tail_retries > 0:
+                if r.replan_previous and done and tail_retries > 0:
                     tail_retries, salt = tail_retries - 1, salt + TAIL_SALT
                     done.pop()
                     states.pop()
@@ -257,15 +271,20 @@ class GraspChain:
                 return GraspAttempt(
                     self.p.grasp.name,
                     tuple(done),
-                    name,
+                    r.name,
                     error.reason,
-                    f"{self.goal_words(name)}: {error}",
+                    f"{self.goal_words(r.goal)}: {error}",
                     time.perf_counter() - started,
                     self.T_object_grasp,
                 )
             done.append(
                 RequestResult(
-                    name, result.segments, result.branch, time.perf_counter() - request_start
+                    r.name,
+                    result.segments,
+                    result.branch,
+                    time.perf_counter() - request_start,
+                    r.motion,
+                    r.goal,
                 )
             )
             states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
@@ -281,18 +300,12 @@ class GraspChain:
         )
 
     def request(
-        self, name: str, q: np.ndarray, theta: float, T: np.ndarray, index: int
+        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, index: int
     ) -> PivotResult:
-        """Dispatch one request of the chain to the right planner and world."""
-        if name == "R1":
-            return self.pregrasp(q, theta, T, index)
-        if name == "R2":
-            return self.standard(name, q, theta, T, self.free_world, self.approach_opening, index)
-        if name == "R3":
-            return self.standard(name, q, theta, T, self.holding_world, self.held.opening, index)
-        if name == "R4":
-            return self.preplace(q, theta, T, index)
-        return self.pivot_aware(q, theta, T, index)
+        """Dispatch one request of the chain to the right planner and world by its motion."""
+        if r.motion == "pivot_aware":
+            return self.pivot_aware(r, q, theta, T, index)
+        return self.fixed_pivot(r, q, theta, T, index)
 
 
 def spread_check(problem: GraspProblem, robot: Robot) -> SpreadCheck:
@@ -347,7 +360,10 @@ def _attempts(
     out: list[GraspAttempt] = []
     for problem in problems:
         out.append(plan_grasp(problem))
-        if selection == "first_feasible" and out[-1].holds(problem.spread.joint_margin):
+        unchecked = out[-1].feasible and out[-1].spread is None  # no pre-grasp in the chain
+        if selection == "first_feasible" and (
+            out[-1].holds(problem.spread.joint_margin) or unchecked
+        ):
             break
     return out
 
@@ -359,8 +375,9 @@ def grasp_problems(
     cell: CellConfig,
     obstacles: list,
     pivot_aware: PivotAwarePlan,
+    requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN,
 ) -> list[GraspProblem]:
-    """One problem per grasp of the product."""
+    """One problem per grasp of the product, each to plan the chain `requests`."""
     T = T_base_world(cell)
     s = task.planner
     settings = PlannerSettings.from_config(s)
@@ -383,6 +400,7 @@ def grasp_problems(
             clearance,
             pivot_aware,
             s.pose_uncertainty,
+            requests,
         )
         for grasp in product.grasps
     ]
@@ -396,10 +414,12 @@ def plan_task(
     workers: int | None = None,
     pivot_aware: PivotAwarePlan | None = None,
     on_job: Callable[[JobPlan], None] = lambda _: None,
+    requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN,
 ) -> TaskPlan:
     """Plan every job of a task in order; products placed by earlier jobs become obstacles.
 
     pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
+    requests: the chain the pipeline declares (runner.planning.plan_request); by default R1..R5.
     on_job: told of each job as soon as it is planned (what an interruption keeps).
     """
     if task.planner.selection not in SELECTIONS:
@@ -413,9 +433,8 @@ def plan_task(
     pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
-            jobs.append(
-                plan_job(task, job, library[job.product], cell, obstacles, pool, pivot_aware)
-            )
+            product = library[job.product]
+            jobs.append(plan_job(task, job, product, cell, obstacles, pool, pivot_aware, requests))
             on_job(jobs[-1])
             if jobs[-1].feasible:
                 obstacles.append(placed_box(cell, job, library[job.product]))
@@ -451,9 +470,10 @@ def plan_until_interrupted(
     workers: int | None = None,
     progress: Callable[[str], None] = lambda _: None,
     pivot_aware: PivotAwarePlan | None = None,
+    requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN,
 ) -> tuple[TaskPlan, KeyboardInterrupt | None]:
-    """plan_task (with `pivot_aware`, as there), telling progress of each planned job; interrupted,
-    the jobs planned so far too."""
+    """plan_task (with `pivot_aware` and `requests`, as there), telling progress of each planned
+    job; interrupted, the jobs planned so far too."""
     started = time.perf_counter()
     jobs: list[JobPlan] = []
 
@@ -463,9 +483,16 @@ def plan_until_interrupted(
 
     try:
         arm()  # a signal held while the command started stops the planning before it begins
-        return plan_task(
-            task, library, cell, workers=workers, on_job=finished, pivot_aware=pivot_aware
-        ), None
+        plan = plan_task(
+            task,
+            library,
+            cell,
+            workers=workers,
+            on_job=finished,
+            pivot_aware=pivot_aware,
+            requests=requests,
+        )
+        return plan, None
     except KeyboardInterrupt as interruption:
         return TaskPlan(task.name, tuple(jobs), time.perf_counter() - started), interruption
 
@@ -478,12 +505,12 @@ def plan_job(
     obstacles: list,
     pool: ProcessPoolExecutor | None = None,
     pivot_aware: PivotAwarePlan | None = None,
+    requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN,
 ) -> JobPlan:
-    """All grasp candidates of one job and the chosen one."""
+    """All grasp candidates of one job (each planning the chain `requests`), the chosen one."""
     started = time.perf_counter()
-    problems = grasp_problems(
-        task, job, product, cell, obstacles, pivot_aware or registered_pivot_aware()
-    )
+    pivot_aware = pivot_aware or registered_pivot_aware()
+    problems = grasp_problems(task, job, product, cell, obstacles, pivot_aware, requests)
     attempts = _attempts(problems, task.planner.selection, pool)
     chosen = choose(attempts, task.planner.selection, task.planner.pose_uncertainty.joint_margin)
     return JobPlan(

@@ -1,5 +1,5 @@
 # expect: 6:49: stages[0].params.gian: unknown key 'gian'; did you mean 'gain'?
-# expect: 7:57: stages[1].params.request: Input should be 'R1', 'R2', 'R3', 'R4' or 'R5' (got 'R9')
+# expect: 7:57: stages[1].params.request: request 'R9' is not planned by this pipeline; it plans: R1, R2, R3, R4, R5
 kind: pipeline
 name: unknown_skill_param
 stages:
