@@ -116,6 +116,12 @@ class ReconnectParams(StrictModel):
     )
 
 
+class SkipParams(StrictModel):
+    """The parameters of a `skip` stage."""
+
+    reason: str = Field(min_length=1, description="Why nothing is done, as the report says it.")
+
+
 class ReleaseParams(StrictModel):
     """The parameters of a `release` stage."""
 
@@ -222,6 +228,12 @@ BUILTIN_SKILLS: tuple[SkillDeclaration, ...] = (
         ReleaseParams,
         "Ramp the grasp force down, open by `opening`, retreat along the approach axis.",
         snapshots=True,
+    ),
+    SkillDeclaration(
+        "skip",
+        "skills.skip:Skip",
+        SkipParams,
+        "Do nothing and say why (the last alternative of a fallback).",
     ),
     SkillDeclaration(
         "push",

@@ -153,25 +153,27 @@ class ConfigLoader:
             raise ConfigError(issues)
 
     def _check_pipeline(self, src: YamlSource, pipeline: PipelineConfig) -> None:
-        issues = [i for n, s in enumerate(pipeline.stages) for i in self._stage_issues(src, n, s)]
+        located = pipeline.located_stages()
+        issues = [i for at, s in located for i in self._stage_issues(src, at, s)]
         issues += pipeline_issues(src, pipeline)
         if issues:
             raise ConfigError(issues)
 
-    def _stage_issues(self, src: YamlSource, i: int, stage: Stage) -> list[ConfigIssue]:
-        """Why stage `i` cannot run: its skill unknown or not a stage skill, its params wrong."""
+    def _stage_issues(self, src: YamlSource, at: tuple, stage: Stage) -> list[ConfigIssue]:
+        """Why the stage at data path `at` cannot run: its skill unknown or not a stage skill,
+        its params wrong."""
         if stage.skill not in self.registry:
             valid = ", ".join(self.registry.names())
             message = f"unknown skill {stage.skill!r}; registered: {valid}"
-            return [src.issue(("stages", i, "skill"), message)]
+            return [src.issue((*at, "skill"), message)]
         try:
             params_model = self.registry.in_role(stage.skill, "stage").params_model
         except WrongRoleError as exc:  # a planner or a tool is not a stage
-            return [src.issue(("stages", i, "skill"), str(exc))]
+            return [src.issue((*at, "skill"), str(exc))]
         try:
             params_model.model_validate(stage.params)
         except ValidationError as exc:
-            return issues_from(exc, src, params_model, prefix=("stages", i, "params"))
+            return issues_from(exc, src, params_model, prefix=(*at, "params"))
         return []
 
     def _check_task(self, src: YamlSource, task: TaskConfig, root: Path) -> None:
@@ -219,7 +221,7 @@ class ConfigLoader:
     def safety_gain(self, pipeline: PipelineConfig | None) -> float:
         """The largest k_s a stage of `pipeline` sets or defaults to; 1 (the bare weight) when none has."""
         gains = [1.0]
-        for stage in pipeline.stages if pipeline else []:
+        for _, stage in pipeline.located_stages() if pipeline else []:
             model = self.registry.get(stage.skill).params_model
             if "k_s" in model.model_fields:
                 gains.append(model.model_validate(stage.params).k_s)

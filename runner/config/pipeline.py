@@ -5,6 +5,10 @@ A file is loaded as `PipelineConfig` (any skill name, `params` an open mapping) 
 registered by entry point is checked like a built-in. `typed_pipeline` is the same file typed per
 skill: a union discriminated on `skill:` whose members carry their skill's `Params`, from which
 `shelfbot schema` writes the pipeline schema (so an editor completes a stage's parameters).
+
+A step of the pipeline is a stage or a container of stages (runner.execution.pipeline_steps
+runs them): a `fallback` of alternatives tried in order, a `retry` of stages run again after a
+failure; each step says what its failure does (`on_failure`).
 """
 
 from __future__ import annotations
@@ -13,12 +17,22 @@ import re
 from collections.abc import Sequence
 from typing import Annotated, Any, Literal, NamedTuple, Union
 
-from pydantic import BaseModel, Field, create_model
+from pydantic import BaseModel, Discriminator, Field, Tag, create_model, field_validator
 
 from runner.config.plan_request import PICK_AND_PLACE, PlanRequestConfig
-from runner.config.types import Name, StrictModel, unique_names
+from runner.config.types import Name, StrictModel, require_unique
 
 SKILL_DESCRIPTION = "Registered skill name (see `shelfbot skills`)."
+ON_FAILURE = ("set_down_and_abort", "abort_job", "continue")
+ON_FAILURE_DESCRIPTION = (
+    "What a failure here does: set_down_and_abort (a held product goes back down, the job "
+    "fails), abort_job (the job fails where it stands, a held product stays held and nothing "
+    "more runs), continue (recorded, the next step runs)."
+)
+
+
+def _on_failure() -> Any:
+    return Field(default="set_down_and_abort", description=ON_FAILURE_DESCRIPTION)
 
 
 class Stage(StrictModel):
@@ -34,6 +48,54 @@ class Stage(StrictModel):
         description="What the planner plans for this stage (a request of the chain, 4.5); "
         "the stage's `request:` or a later stage's names it.",
     )
+    on_failure: Literal[ON_FAILURE] = _on_failure()
+
+
+class Fallback(StrictModel):
+    """Alternatives tried in order until one succeeds (e.g. push, or skip with a reason)."""
+
+    name: Name = Field(description="Step name, unique in the pipeline; shown in reports.")
+    fallback: list[Stage] = Field(min_length=2, description="The alternatives, in order.")
+    on_failure: Literal[ON_FAILURE] = _on_failure()
+
+
+class Retry(StrictModel):
+    """Stages run again from the first after a failure, up to `attempts` times."""
+
+    name: Name = Field(description="Step name, unique in the pipeline; shown in reports.")
+    retry: list[Stage] = Field(min_length=1, description="The stages, in order.")
+    attempts: int = Field(ge=2, le=10, description="Runs at most, the first included.")
+    on_failure: Literal[ON_FAILURE] = _on_failure()
+
+
+def step_kind(value: Any) -> str:
+    """'fallback', 'retry' or 'stage': which step `value` (a mapping or a model) is."""
+    for kind in ("fallback", "retry"):
+        if (kind in value) if isinstance(value, dict) else hasattr(value, kind):
+            return kind
+    return "stage"
+
+
+def _steps(stage: Any, fallback: Any, retry: Any) -> Any:
+    """The step union of these three models, told apart by their `fallback:` / `retry:` key."""
+    members = (Annotated[stage, Tag("stage")], Annotated[fallback, Tag("fallback")])
+    return Annotated[
+        Union[(*members, Annotated[retry, Tag("retry")])],  # noqa: UP007
+        Discriminator(step_kind),
+    ]
+
+
+Step = Stage | Fallback | Retry
+
+
+def step_names(steps: Sequence[Step]) -> list[str]:
+    """Every step's name, containers and the stages in them."""
+    out = []
+    for step in steps:
+        out.append(step.name)
+        inner = getattr(step, "fallback", None) or getattr(step, "retry", None) or []
+        out += [s.name for s in inner]
+    return out
 
 
 class PipelineConfig(StrictModel):
@@ -41,15 +103,32 @@ class PipelineConfig(StrictModel):
 
     kind: Literal["pipeline"] = Field(description="Always 'pipeline'.")
     name: Name = Field(description="Pipeline name.")
-    stages: list[Stage] = Field(min_length=1, description="Stages in execution order.")
+    stages: list[_steps(Stage, Fallback, Retry)] = Field(  # type: ignore[valid-type]
+        min_length=1, description="Steps in execution order: stages, fallbacks, retries."
+    )
 
-    _unique_stages = unique_names("stages", "stage")
+    @field_validator("stages")
+    @classmethod
+    def _unique_stages(cls, steps: list) -> list:
+        require_unique(step_names(steps), "stage")
+        return steps
+
+    def located_stages(self) -> list[tuple[tuple[str | int, ...], Stage]]:
+        """Every stage, containers opened, with its data path: ("stages", i) for a step,
+        ("stages", i, "fallback" or "retry", j) for a stage in a container."""
+        out: list[tuple[tuple[str | int, ...], Stage]] = []
+        for i, step in enumerate(self.stages):
+            kind = step_kind(step)
+            inner = [] if kind == "stage" else getattr(step, kind)
+            out += [(("stages", i, kind, j), s) for j, s in enumerate(inner)]
+            out += [] if inner else [(("stages", i), step)]
+        return out
 
     @property
     def requests(self) -> tuple[PlanRequestConfig, ...]:
         """The planned requests in stage order; the chain of 4.5 (R1..R5) when none is declared."""
-        declared = tuple(s.plan for s in self.stages if s.plan is not None)
-        return declared or PICK_AND_PLACE
+        declared = tuple(getattr(s, "plan", None) for s in self.stages)
+        return tuple(p for p in declared if p is not None) or PICK_AND_PLACE
 
 
 class StageSkill(NamedTuple):
@@ -92,10 +171,23 @@ def typed_pipeline(skills: Sequence[StageSkill]) -> type[PipelineConfig]:
     member: Any = members[0] if len(members) == 1 else Stage
     if len(members) > 1:
         member = Annotated[Union[members], Field(discriminator="skill")]  # noqa: UP007
+    fallback = create_model(
+        "Fallback",
+        __base__=Fallback,
+        __doc__=Fallback.__doc__,
+        fallback=(list[member], Fallback.model_fields["fallback"]),
+    )
+    retry = create_model(
+        "Retry",
+        __base__=Retry,
+        __doc__=Retry.__doc__,
+        retry=(list[member], Retry.model_fields["retry"]),
+    )
+    text = "Steps in execution order: stages, fallbacks, retries."
     pipeline: type[PipelineConfig] = create_model(
         "PipelineConfig",
         __base__=PipelineConfig,
         __doc__=PipelineConfig.__doc__,
-        stages=(list[member], Field(min_length=1, description="Stages in execution order.")),
+        stages=(list[_steps(member, fallback, retry)], Field(min_length=1, description=text)),
     )
     return pipeline

@@ -6,7 +6,9 @@ StageContext (ctx.params holds the stage's parameters). A skill that declares `s
 a camera image into the recording before and after its stage. A JobFailure raised anywhere ends
 the job with that named failure; Ctrl-C ends it as interrupted. A job that fails or is
 interrupted halts the backend (`Backend.stop()`) before its outcome is written; a job that
-fails while the product is held first sets it back down (runner.execution.set_down).
+fails while the product is held first sets it back down (runner.execution.set_down), unless the
+step that failed says `on_failure: abort_job`. Fallbacks, retries and continued failures are run
+by runner.execution.pipeline_steps; what they decided goes into the outcome's `steps`.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from runner.execution.homing import home_segment
 from runner.execution.job_metrics import job_metrics
 from runner.execution.job_outcome import FAILED, INTERRUPTED, SUCCESS, JobOutcome
 from runner.execution.joint_reference import PlannedPath
+from runner.execution.pipeline_steps import StepLog, StepRunner
 from runner.execution.placement_record import record_truth
 from runner.execution.run_recording import product_poses
 from runner.execution.set_down import HELD_AND_STOPPED, final_product_pose, recover
@@ -99,7 +102,7 @@ class JobExecutor:
         self.stage_product = stage_product  # puts the job's product into a simulated scene
         self.progress = progress
         self.period = 1.0 / loaded.cell.tactile.rate
-        self.skills = {s.name: self._skill(s) for s in loaded.pipeline.stages}
+        self.skills = {s.name: self._skill(s) for _, s in loaded.pipeline.located_stages()}
         self.held_stop = ""  # the job that held its product and stopped: nothing more runs or opens
 
     def _skill(self, stage: Stage) -> tuple[StageSkill, SkillInfo]:
@@ -153,7 +156,7 @@ class JobExecutor:
         trace = ExecutionTrace()
         started, t0 = time.perf_counter(), self.backend.time()
         outcome = JobOutcome(plan.job, plan.product, plan.chosen_grasp, SUCCESS)
-        ctx = None
+        ctx, log = None, StepLog()
         try:
             if self.held_stop:
                 raise HaltedHoldingFailure(
@@ -169,8 +172,8 @@ class JobExecutor:
             self.stage_product(self.backend, ctx.job)
             self.backend.command_gripper_velocity(OPEN_SPEED)
             ctx.use_world("free", ctx.approach_opening)
-            for stage in self.loaded.pipeline.stages:
-                self._run_stage(ctx, stage)
+            steps = StepRunner(lambda stage: self._run_stage(ctx, stage), log)
+            steps.run(self.loaded.pipeline.stages)
         except JobFailure as failure:
             outcome.status, outcome.failure, outcome.message, outcome.time = (
                 FAILED,
@@ -191,7 +194,10 @@ class JobExecutor:
             outcome.failure = kind if isinstance(kind, str) else "execution_error"
             outcome.time = self.backend.time()
         if outcome.status == FAILED:
-            self._set_down(ctx, outcome)
+            recovery = self._set_down if log.sets_down else self._hold
+            recovery(ctx, outcome)
+        if log.decisions:
+            outcome.details = {**outcome.details, "steps": [d.to_dict() for d in log.decisions]}
         if outcome.status != SUCCESS:
             self._halt(outcome)
         outcome.sim_time, outcome.wall_time = (
@@ -213,6 +219,12 @@ class JobExecutor:
         outcome.details = {**outcome.details, **recovery.details(), "drop_events": drops}
         if pose is not None:
             outcome.details["product_pose"] = pose
+
+    def _hold(self, ctx: JobStageContext | None, outcome: JobOutcome) -> None:
+        """`abort_job`: nothing set down; a product still held stays so and nothing more runs."""
+        if ctx is not None and ctx.loop.holding:
+            self.held_stop = ctx.job.name
+        outcome.details = {**outcome.details, "recovery": "none", "recovery_note": "abort_job"}
 
     def _halt(self, outcome: JobOutcome) -> None:
         """Stop the backend after a failed or interrupted job; a refusal is kept in the outcome."""
