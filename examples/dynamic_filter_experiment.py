@@ -53,7 +53,7 @@ class CommandProbe(PlantProbe):
 def with_filter(loaded: LoadedTask, dynamic_filter: str) -> LoadedTask:
     """The task with its close stage's C_d replaced by the named filter (explicit gains dropped)."""
     stages = []
-    for stage in loaded.pipeline.stages:
+    for stage in loaded.pipeline.flat_stages:
         if stage.skill == CLOSE_SKILL:
             params = {k: v for k, v in stage.params.items() if k not in ("k_d", "p_d", "z_d")}
             stage = stage.model_copy(

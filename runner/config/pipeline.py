@@ -86,6 +86,19 @@ def _steps(stage: Any, fallback: Any, retry: Any) -> Any:
 
 
 Step = Stage | Fallback | Retry
+STEPS_DESCRIPTION = "Steps in execution order: stages, fallbacks, retries."
+
+
+def _keyed_steps(schema: dict[str, Any]) -> None:
+    """The steps' JSON Schema chosen by key (if/then/else), not a oneOf of the three: an editor
+    then reports a stage's own errors, not also why it is no fallback or retry."""
+    stage, fallback, retry = schema["items"]["oneOf"]
+    by_retry = {"if": {"required": ["retry"]}, "then": retry, "else": stage}
+    schema["items"] = {"if": {"required": ["fallback"]}, "then": fallback, "else": by_retry}
+
+
+def _steps_field() -> Any:
+    return Field(min_length=1, description=STEPS_DESCRIPTION, json_schema_extra=_keyed_steps)
 
 
 def step_names(steps: Sequence[Step]) -> list[str]:
@@ -103,9 +116,7 @@ class PipelineConfig(StrictModel):
 
     kind: Literal["pipeline"] = Field(description="Always 'pipeline'.")
     name: Name = Field(description="Pipeline name.")
-    stages: list[_steps(Stage, Fallback, Retry)] = Field(  # type: ignore[valid-type]
-        min_length=1, description="Steps in execution order: stages, fallbacks, retries."
-    )
+    stages: list[_steps(Stage, Fallback, Retry)] = _steps_field()  # type: ignore[valid-type]
 
     @field_validator("stages")
     @classmethod
@@ -123,6 +134,11 @@ class PipelineConfig(StrictModel):
             out += [(("stages", i, kind, j), s) for j, s in enumerate(inner)]
             out += [] if inner else [(("stages", i), step)]
         return out
+
+    @property
+    def flat_stages(self) -> tuple[Stage, ...]:
+        """Every stage in order, containers opened."""
+        return tuple(s for _, s in self.located_stages())
 
     @property
     def requests(self) -> tuple[PlanRequestConfig, ...]:
@@ -183,11 +199,10 @@ def typed_pipeline(skills: Sequence[StageSkill]) -> type[PipelineConfig]:
         __doc__=Retry.__doc__,
         retry=(list[member], Retry.model_fields["retry"]),
     )
-    text = "Steps in execution order: stages, fallbacks, retries."
     pipeline: type[PipelineConfig] = create_model(
         "PipelineConfig",
         __base__=PipelineConfig,
         __doc__=PipelineConfig.__doc__,
-        stages=(list[_steps(member, fallback, retry)], Field(min_length=1, description=text)),
+        stages=(list[_steps(member, fallback, retry)], _steps_field()),
     )
     return pipeline

@@ -9,6 +9,11 @@ from runner.config.pipeline import PipelineConfig, Stage
 from runner.config.plan_request import chain_problems
 from runner.config.yaml_source import YamlSource
 
+CHAIN = "pipeline.unchainable"  # the planner cannot chain the declared requests
+CONTAINED = "pipeline.contained_plan"  # a request declared inside a fallback or retry
+UNPLANNED = "ref.unplanned_request"  # a stage executes a request no stage plans
+LATER = "ref.later_request"  # a stage executes a request planned only by a later stage
+
 
 def _planning(pipeline: PipelineConfig) -> list[tuple[int, Stage]]:
     """(step index, stage) of the steps of the sequence that declare a request."""
@@ -28,7 +33,7 @@ def chain_issues(src: YamlSource, pipeline: PipelineConfig) -> list[ConfigIssue]
     planning = _planning(pipeline)
     requests = [s.plan for _, s in planning if s.plan is not None]
     return [
-        src.issue(("stages", planning[p.index][0], "plan", p.field), p.message)
+        src.issue(("stages", planning[p.index][0], "plan", p.field), p.message, rule=CHAIN)
         for p in chain_problems(requests)
     ]
 
@@ -40,7 +45,7 @@ def contained_plan_issues(src: YamlSource, pipeline: PipelineConfig) -> list[Con
         "declare it on a stage of the sequence"
     )
     return [
-        src.issue((*at, "plan"), message)
+        src.issue((*at, "plan"), message, rule=CONTAINED)
         for at, s in pipeline.located_stages()
         if len(at) > 2 and s.plan is not None
     ]
@@ -57,11 +62,11 @@ def reference_issues(src: YamlSource, pipeline: PipelineConfig) -> list[ConfigIs
         if name not in declared:
             valid = ", ".join(declared)
             message = f"request {name!r} is not planned by this pipeline; it plans: {valid}"
-            out.append(src.issue((*at, "params", "request"), message))
+            out.append(src.issue((*at, "params", "request"), message, rule=UNPLANNED))
         elif declared[name] > int(at[1]):
             later = pipeline.stages[declared[name]].name
             message = f"request {name!r} is planned only by the later stage {later!r}"
-            out.append(src.issue((*at, "params", "request"), message))
+            out.append(src.issue((*at, "params", "request"), message, rule=LATER))
     return out
 
 

@@ -10,17 +10,13 @@ is connected before the first job and closed after the last, also when a signal 
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
-import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
-from runner.api.backend import Backend
+from runner.api.backend import Backend, RecordingBackend
 from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
@@ -28,7 +24,9 @@ from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.product_stager import ProductStager, task_backend
 from runner.execution.run_recording import RunRecording, product_poses
+from runner.execution.run_series import SERIES_FILE
 from runner.interruption import arm, deferred, run_then_finish, signal_name
+from runner.live_view import LiveView
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.pivot_aware import registered_pivot_aware
 from runner.planning.plan_request import plan_requests
@@ -55,6 +53,8 @@ class RunResult:
     execution_wall: float = 0.0
     sim_time: float = 0.0
     execution_cpu: float = 0.0  # process CPU time of the execution [s]
+    backend: str = ""  # the backend plugin's name ("" for a factory given in code)
+    link: dict[str, object] | None = None  # a RecordingBackend's link report
 
     @property
     def interrupted(self) -> bool:
@@ -119,7 +119,7 @@ def _execute(
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
     for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
-        recording.log_plan(job_plan.job, job_plan.chosen)
+        recording.log_plan(job_plan, backend.time(), loaded.products[job_plan.product])
         outcome, trace = executor.run(job_plan, obstacles)
         outcomes.append(outcome)
         progress(outcome.line())
@@ -191,11 +191,15 @@ class _Run:
     def execute(self, backend_factory: Callable[[LoadedTask], Backend], stager: Callable) -> None:
         """Execute the plan on a fresh backend, connected first and closed at the end, timing it."""
         backend = backend_factory(self.loaded)
+        if isinstance(backend, RecordingBackend):  # a ros2 cell's bag, beside report.json
+            backend.record_into(self.result.run_dir)
         backend.connect()
         try:
             self._timed(backend, stager)
         finally:
             backend.close()
+            if isinstance(backend, RecordingBackend):
+                self.result.link = backend.link_report()
 
     def _timed(self, backend: Backend, stager: Callable) -> None:
         result = self.result
@@ -239,6 +243,7 @@ def run_task(
     progress: Callable[[str], None] = lambda _: None,
     stager: Callable | None = None,
     backend: str | None = None,
+    live: LiveView | None = None,
 ) -> RunResult:
     """Plan (unless `plan` is given) and execute the task; writes <runs>/<timestamp>/.
 
@@ -246,15 +251,18 @@ def run_task(
     <project root>/runs). backend_factory(loaded) builds the (unconnected) backend; default: the
     plugin `backend` names, else the cell's `backend:` (backend_of). stager(backend, job) puts a
     job's product into a simulated scene (default: ProductStager at the rough pick pose; a backend
-    without a scene is left alone).
+    without a scene is left alone). live: a viewer the recording streams to as well.
     """
     started = datetime.now(UTC)
     registry = registry or SkillRegistry.default()
+    backend_factory_given = backend_factory
     backend_factory = backend_factory or backend_of(loaded, backend)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
-        recording = RunRecording(run_dir / "run.rrd", robot, fixture_boxes(loaded.cell))
+        recording = RunRecording(
+            run_dir / "run.rrd", robot, fixture_boxes(loaded.cell), live.sinks() if live else ()
+        )
     result = RunResult(
         run_dir,
         plan,
@@ -264,6 +272,8 @@ def run_task(
         opening.signal,
         job_count=len(loaded.task.jobs),
     )
+    if backend_factory_given is None:
+        result.backend = backend or loaded.cell.backend
     run = _Run(loaded, result, recording, registry, progress, started)
     stager = stager or ProductStager(loaded)
     late = run_then_finish(lambda: run.work(workers, backend_factory, stager), run.finish)
@@ -282,6 +292,8 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
             "interrupted": result.interrupted,
             "signal": result.signal,
             "recording": result.recording.name,
+            "backend": {"name": result.backend, "link": result.link},
+            "series": SERIES_FILE,
             "clocks": {
                 "planning_wall": result.planning_wall,
                 "execution_wall": result.execution_wall,
@@ -293,14 +305,3 @@ def _write_report(result: RunResult, loaded: LoadedTask, started: datetime) -> N
             "plan": result.plan.to_dict() if result.plan else None,
         },
     )
-
-
-def open_viewer(recording: Path) -> str:
-    """Start the rerun viewer on a recording when a display and the viewer exist; says what happened."""
-    binary = shutil.which("rerun") or shutil.which("rerun", path=str(Path(sys.executable).parent))
-    if binary is None:
-        return f"no rerun viewer installed; open {recording} elsewhere"
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        return f"no display to open the rerun viewer on; open {recording} with `rerun {recording}` elsewhere"
-    subprocess.Popen([binary, str(recording)], start_new_session=True)
-    return f"rerun viewer started on {recording}"

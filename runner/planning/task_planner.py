@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import multiprocessing
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, replace
@@ -29,10 +29,9 @@ from runner.config.product_box import at_target, target_words
 from runner.config.task import Job, PoseUncertainty, TaskConfig
 from runner.interruption import arm, worker_init
 from runner.planning.cell_scene import (
-    APPROACH_MARGIN,
     T_base_world,
     T_world_target,
-    finger_opening,
+    approach_opening,
     fixture_boxes,
     held_object,
     placed_box,
@@ -52,6 +51,7 @@ from runner.planning.pivot_aware import PivotAwarePlan, PivotResult, registered_
 from runner.planning.plan_request import PICK_AND_PLACE_CHAIN, PlanRequest
 from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
 from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
+from runner.planning.progress_line import planned_line, planning_line
 from runner.planning.retreat import RetreatCheck
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
 from runner.robot import Robot
@@ -81,6 +81,7 @@ class GraspProblem:
     pivot_aware: PivotAwarePlan  # Algorithm 1, from the pivot-aware skill
     spread: PoseUncertainty = PoseUncertainty()  # true pose's spread approach and lift hold up to
     requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN  # the pipeline's chain
+    start: tuple[float, ...] | None = None  # arm configuration R1 starts from [rad]; None: home
 
 
 def _retrying(
@@ -103,10 +104,7 @@ class GraspChain:
         self.robot = robot
         self.T_object_grasp = problem.grasp.pose.matrix()
         self.held = held_object(problem.product, problem.grasp)
-        max_opening = problem.cell.gripper.max_width / 2
-        self.approach_opening = min(
-            finger_opening(problem.product, self.T_object_grasp) + APPROACH_MARGIN, max_opening
-        )
+        self.approach_opening = approach_opening(problem.product, problem.grasp, problem.cell)
         resting = resting_box(problem.product, problem.T_base_object)
         self.free_world = World(robot, [*problem.obstacles, resting])
         self.holding_world = World(robot, problem.obstacles, self.held)
@@ -251,9 +249,8 @@ class GraspChain:
         fresh seeds (up to `attempts` times) before the grasp is given up.
         """
         started = time.perf_counter()
-        states = [
-            (np.asarray(self.p.cell.robot.home, float), 0.0)
-        ]  # (q, theta) before each request
+        start = self.p.cell.robot.home if self.p.start is None else self.p.start
+        states = [(np.asarray(start, float), 0.0)]  # (q, theta) before each request
         done: list[RequestResult] = []
         targets, salt, tail_retries = self.targets(), 0, self.p.attempts - 1
         requests = self.p.requests
@@ -415,12 +412,14 @@ def plan_task(
     pivot_aware: PivotAwarePlan | None = None,
     on_job: Callable[[JobPlan], None] = lambda _: None,
     requests: tuple[PlanRequest, ...] = PICK_AND_PLACE_CHAIN,
+    on_start: Callable[[Job], None] = lambda _: None,
 ) -> TaskPlan:
     """Plan every job of a task in order; products placed by earlier jobs become obstacles.
 
     pivot_aware: Algorithm 1 for R4/R5; by default the `plan` of the registered pivot-aware skill.
     requests: the chain the pipeline declares (runner.planning.plan_request); by default R1..R5.
     on_job: told of each job as soon as it is planned (what an interruption keeps).
+    on_start: told of each job as its planning starts.
     """
     if task.planner.selection not in SELECTIONS:
         raise UnknownSelectionError(task.planner.selection, SELECTIONS)
@@ -433,6 +432,7 @@ def plan_task(
     pool = ProcessPoolExecutor(workers, initializer=worker_init) if workers > 1 else None
     try:
         for job in task.jobs:
+            on_start(job)
             product = library[job.product]
             jobs.append(plan_job(task, job, product, cell, obstacles, pool, pivot_aware, requests))
             on_job(jobs[-1])
@@ -455,11 +455,6 @@ def _abandon(pool: ProcessPoolExecutor, others: set) -> None:
     for worker in set(multiprocessing.active_children()) - others:
         worker.terminate()
         worker.join(timeout=5)
-
-
-def planned_line(job: JobPlan) -> str:
-    """The progress line of one planned job."""
-    return f"planned {job.job}: " + (f"grasp {job.chosen_grasp!r}" if job.feasible else "NO PLAN")
 
 
 def plan_until_interrupted(
@@ -489,6 +484,7 @@ def plan_until_interrupted(
             cell,
             workers=workers,
             on_job=finished,
+            on_start=lambda job: progress(planning_line(task, job, library)),
             pivot_aware=pivot_aware,
             requests=requests,
         )
@@ -520,3 +516,16 @@ def plan_job(
         tuple(attempts),
         time.perf_counter() - started,
     )
+
+
+def replanned_grasps(
+    problems: list[GraspProblem], q_start: np.ndarray, T_base_object: np.ndarray, tried: str
+) -> Iterator[GraspAttempt]:
+    """The 4.5 fallback after the servo: each grasp candidate but `tried`, in the product's order,
+    its chain planned from the arm's configuration q_start (n,) [rad] with the product at its
+    corrected pose T_base_object (4, 4), base frame; lazily, so the first feasible one ends it."""
+    start = tuple(float(v) for v in q_start)
+    for problem in problems:
+        if problem.grasp.name != tried:
+            corrected = replace(problem, T_base_object=T_base_object, start=start)
+            yield plan_grasp(corrected)

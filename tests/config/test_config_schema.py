@@ -62,8 +62,8 @@ def stage_schema(skill: str) -> dict[str, Any]:
     """The pipeline schema's stage for `skill`, and its resolved `params` schema."""
     schema = shipped_schema("pipeline")
     defs = schema["$defs"]
-    items = schema["properties"]["stages"]["items"]
-    branches = [defs[ref["$ref"].rsplit("/", 1)[1]] for ref in items["oneOf"]]
+    stages = schema["properties"]["stages"]["items"]["else"]["else"]  # not a fallback or retry
+    branches = [defs[ref["$ref"].rsplit("/", 1)[1]] for ref in stages["oneOf"]]
     [stage] = [b for b in branches if b["properties"]["skill"].get("const") == skill]
     params = stage["properties"]["params"]
     return {**stage, "params": defs[params["$ref"].rsplit("/", 1)[1]], "params_field": params}
@@ -125,7 +125,7 @@ def test_only_stage_skills_may_be_named_by_a_stage():
 
 def _branches() -> list[dict[str, Any]]:
     schema = shipped_schema("pipeline")
-    refs = schema["properties"]["stages"]["items"]["oneOf"]
+    refs = schema["properties"]["stages"]["items"]["else"]["else"]["oneOf"]
     return [schema["$defs"][r["$ref"].rsplit("/", 1)[1]] for r in refs]
 
 
