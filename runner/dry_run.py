@@ -12,6 +12,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from runner.config import LoadedTask
+from runner.config.pipeline import PipelineConfig
+from runner.config.pipeline_outline import outline, outline_lines
 from runner.interruption import deferred, run_then_finish, signal_name
 from runner.live_view import LiveView
 from runner.plan_recording import record
@@ -94,9 +96,10 @@ def job_summary(job: JobPlan) -> list[str]:
     return lines + [_request_line(r) for r in job.chosen.requests] + [spread_line(job.chosen)]
 
 
-def summary(plan: TaskPlan) -> str:
-    """The whole plan for a person."""
-    lines = [
+def summary(plan: TaskPlan, pipeline: PipelineConfig | None = None) -> str:
+    """The whole plan for a person; with the pipeline, its steps first."""
+    lines = outline_lines(pipeline) if pipeline is not None else []
+    lines += [
         f"task {plan.task}: {sum(j.feasible for j in plan.jobs)}/{len(plan.jobs)} jobs planned "
         f"in {plan.planning_time:.2f} s"
     ]
@@ -167,6 +170,7 @@ def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None
             "jobs_planned": len(result.plan.jobs),
             "jobs": len(loaded.task.jobs),
             "recording": result.recording.name,
+            "pipeline": outline(loaded.pipeline),
             "pose_spread": spread_report(result.plan),
             "plan": result.plan.to_dict(),
         },

@@ -14,6 +14,7 @@ import numpy as np
 import rerun as rr
 
 from runner.config import LoadedTask
+from runner.config.pipeline_outline import outline_lines
 from runner.planning.cell_scene import T_base_world, T_world_target, held_object, product_size
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.recording import Recording, quat_xyzw, resample
@@ -135,6 +136,7 @@ def record(rec: Recording, loaded: LoadedTask, plan: TaskPlan) -> None:
     """Log the cell and every planned job into rec, one job after the other."""
     home = np.asarray(loaded.cell.robot.home, float)[None, :]
     rec.log_robot(np.zeros(1), home, np.full(1, loaded.cell.gripper.max_width / 2))
+    rec.log_text(0.0, STAGES, "\n".join(outline_lines(loaded.pipeline)))
     t = 0.0
     for job in plan.jobs:
         if job.feasible:

@@ -91,3 +91,24 @@ def test_plan_rrd_ships_a_blueprint_and_animates_the_urdf_tree(planned):
     joint = loaded.cell.robot.arm_joints[0]
     assert len(recording.column(f"/world/robot/joints/{joint}", "Transform3D:quaternion")) > 100
     assert np.nanmax(np.abs(recording.scalars("/series/pivot/planned"))) > 0.2
+
+
+def test_report_summary_and_recording_show_the_pipelines_steps_and_requests(planned):
+    loaded, result = planned
+    outline = json.loads(result.report.read_text())["pipeline"]
+    assert outline["name"] == loaded.pipeline.name
+    assert outline["requests"] == ["R1", "R2", "R3", "R4", "R5"]
+    plans = {s["name"]: s["plans"]["name"] for s in outline["steps"] if "plans" in s}
+    assert plans == {
+        "to_pregrasp": "R1",
+        "approach": "R2",
+        "lift": "R3",
+        "to_preplace": "R4",
+        "place": "R5",
+    }
+    assert [s["executes"] for s in outline["steps"] if "executes" in s] == ["R1", "R4", "R5"]
+    text = summary(result.plan, loaded.pipeline)
+    assert text.startswith("pipeline pick_and_place: plans R1, R2, R3, R4, R5")
+    assert "to_preplace (reconnect) plans R4: pivot_aware to the preplace" in text
+    logged = ReadRecording(result.recording).column("/log/stages", "TextLog:text")
+    assert any(row[0].startswith("pipeline pick_and_place") for row in logged)

@@ -149,7 +149,7 @@ def _plan(loaded: LoadedTask, workers: int | None, runs: Path, live=None) -> Non
         result = dry_run(loaded, workers=workers, runs=runs, progress=project.progress, live=live)
     except ShelfbotError as exc:
         raise fail(f"error: {exc}", EXIT_JOB_FAILED) from None
-    typer.echo(summary(result.plan))
+    typer.echo(summary(result.plan, loaded.pipeline))
     typer.echo(_files(result.report, result.recording))
     if result.interrupted:
         planned = f"{len(result.plan.jobs)} of {jobs} job(s) planned"

@@ -89,12 +89,25 @@ def job_obstacles(loaded: LoadedTask, plan: TaskPlan) -> list[list]:
     return out
 
 
+def decision_lines(details: dict) -> list[str]:
+    """What a job's fallbacks, retries and continued failures decided, a line each."""
+    lines = []
+    for d in details.get("steps", []):
+        chosen = d["chosen"] or "nothing"
+        lost = "; ".join(f"{r['tried']}: {r['failure']}" for r in d["rejected"])
+        lines.append(
+            f"{d['step']} ({d['kind']}): {chosen}" + (f", rejected {lost}" if lost else "")
+        )
+    return lines
+
+
 def summary(result: RunResult) -> str:
     """The run for a person: one line per job, then the clocks."""
     done = sum(o.success for o in result.outcomes)
     total = max(result.job_count, len(result.outcomes))
     lines = [f"{done}/{total} jobs succeeded" + (" (INTERRUPTED)" if result.interrupted else "")]
-    lines += [f"  {o.line()}" for o in result.outcomes]
+    for o in result.outcomes:
+        lines += [f"  {o.line()}", *(f"    {d}" for d in decision_lines(o.details))]
     executed = (
         f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
         f"({result.real_time_factor:.1f}x real time)"
