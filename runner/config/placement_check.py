@@ -95,7 +95,7 @@ class PlacementCheck:
         what = f"{_sized(self.products[item.product])} stocked {at_target(item)}"
         self.claim(
             ("stock", i),
-            (item.fixture, item.layer, item.facing),
+            (item.fixture, item.layer, item.facing, None),
             target,
             _stock_claim(self.cell, self.products, i, item),
             what,
@@ -110,7 +110,7 @@ class PlacementCheck:
         t = job.place
         self.claim(
             ("jobs", i, "place"),
-            (t.fixture, t.layer, t.facing),
+            (t.fixture, t.layer, t.facing, None if t.at is None else tuple(t.at.xyz)),
             target_words(t),
             _job_claim(self.cell, self.products, i, job),
             f"{_sized(product)} placed {at_target(t)}",

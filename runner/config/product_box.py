@@ -38,6 +38,8 @@ def T_world_target(cell: CellConfig, target: PlaceTarget, product: ObjectConfig)
     fixture = cell.fixture(target.fixture)
     shelf = isinstance(fixture, Shelf)
     T = fixture.T_world_slot(target.layer, target.facing) if shelf else fixture.T_world_top()
+    if target.at is not None and not shelf:
+        T = T @ target.at.matrix()
     c, s = np.cos(target.tilt), np.sin(target.tilt)
     tilt = np.eye(4)
     tilt[:3, :3] = [[c, 0, s], [0, 1, 0], [-s, 0, c]]
@@ -50,7 +52,9 @@ def T_world_target(cell: CellConfig, target: PlaceTarget, product: ObjectConfig)
 def target_words(target: PlaceTarget | StockItem) -> str:
     """A target as a person names it: "facing 'b' of layer 'top' of shelf 's'", or the top of a desk."""
     if target.layer is None:
-        return f"the top of {target.fixture!r}"
+        spot = getattr(target, "at", None)  # a stock item stands in a facing, never on a top
+        where = "" if spot is None else f"spot {list(spot.xyz)} on "
+        return f"{where}the top of {target.fixture!r}"
     return f"facing {target.facing!r} of layer {target.layer!r} of shelf {target.fixture!r}"
 
 

@@ -137,6 +137,12 @@ class PlaceTarget(StrictModel):
     tilt: float = Field(
         default=0.0, ge=-1.6, le=1.6, description="Place tilt about the grasp axis [rad] (4.4.3)."
     )
+    at: Pose | None = Field(
+        default=None,
+        description="On a tray, desk or box only: where on its top the product stands, "
+        "T_top_object [m, rad] (the top's frame: its centre, the fixture's axes); default the "
+        "centre.",
+    )
 
 
 class Job(StrictModel):

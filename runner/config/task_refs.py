@@ -9,7 +9,7 @@ from runner.config.exceptions import ConfigIssue
 from runner.config.fixture import Shelf
 from runner.config.object import ObjectConfig
 from runner.config.placement_check import check_placements
-from runner.config.task import TaskConfig
+from runner.config.task import PlaceTarget, TaskConfig
 from runner.config.yaml_source import DataPath, YamlSource
 
 Library = dict[str, tuple[Path, ObjectConfig]]
@@ -76,6 +76,19 @@ def _target_issues(
     return []
 
 
+def _spot_issues(
+    src: YamlSource, path: DataPath, cell: CellConfig, target: PlaceTarget
+) -> list[ConfigIssue]:
+    """`at:` names a spot on a top; a shelf's facing is its spot already."""
+    names = [f.name for f in cell.fixtures]
+    if target.at is None or target.fixture not in names:
+        return []
+    if not isinstance(cell.fixture(target.fixture), Shelf):
+        return []
+    message = f"fixture {target.fixture!r} is a shelf: a facing is its spot, `at:` is for tops"
+    return [src.issue(path + ("at",), message, rule="ref.spot_on_shelf")]
+
+
 def check_task_refs(
     src: YamlSource, task: TaskConfig, cell: CellConfig | None, library: Library
 ) -> list[ConfigIssue]:
@@ -86,6 +99,7 @@ def check_task_refs(
         if cell is not None:
             t = job.place
             issues += _target_issues(src, ("jobs", i, "place"), cell, t.fixture, t.layer, t.facing)
+            issues += _spot_issues(src, ("jobs", i, "place"), cell, t)
     for i, item in enumerate(task.stock):
         issues += _product_issue(src, ("stock", i, "product"), item.product, library)
         if cell is not None:
