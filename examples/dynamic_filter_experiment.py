@@ -50,18 +50,24 @@ class CommandProbe(PlantProbe):
         self.backend.command_grasp_force(f_n)
 
 
+def _filtered(step, dynamic_filter: str):
+    """A step with every close stage's C_d the named filter (explicit gains dropped); a
+    fallback's or retry's stages too."""
+    for kind in ("fallback", "retry"):
+        if hasattr(step, kind):
+            inner = [_filtered(s, dynamic_filter) for s in getattr(step, kind)]
+            return step.model_copy(update={kind: inner})
+    if step.skill != CLOSE_SKILL:
+        return step
+    params = {k: v for k, v in step.params.items() if k not in ("k_d", "p_d", "z_d")}
+    return step.model_copy(update={"params": {**params, "dynamic_filter": dynamic_filter}})
+
+
 def with_filter(loaded: LoadedTask, dynamic_filter: str) -> LoadedTask:
     """The task with its close stage's C_d replaced by the named filter (explicit gains dropped)."""
-    stages = []
-    for stage in loaded.pipeline.flat_stages:
-        if stage.skill == CLOSE_SKILL:
-            params = {k: v for k, v in stage.params.items() if k not in ("k_d", "p_d", "z_d")}
-            stage = stage.model_copy(
-                update={"params": {**params, "dynamic_filter": dynamic_filter}}
-            )
-        stages.append(stage)
+    stages = tuple(_filtered(step, dynamic_filter) for step in loaded.pipeline.stages)
     return dataclasses.replace(
-        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": tuple(stages)})
+        loaded, pipeline=loaded.pipeline.model_copy(update={"stages": stages})
     )
 
 
