@@ -24,6 +24,7 @@ from runner.strict_json import number
 UPRIGHT_TILT = 0.1  # a product tilted at most this much [rad] stands upright (~6 deg)
 FALLEN_TILT = 1.2  # from this tilt on [rad] it lies on a side face (~69 deg)
 FACING_TOLERANCE = 0.02  # a product within this of its facing's centre [m] stands in that facing
+SPOT_SLACK = FACING_TOLERANCE  # a product this far beyond its footprint is still on its spot [m]
 UPRIGHT, LEANING, FALLEN, HELD, UNSEEN = "upright", "leaning", "fallen", "held", "unseen"
 
 
@@ -58,9 +59,18 @@ class TargetArea:
         )
 
 
+def spot_area(T_world_spot: np.ndarray, tilt: float, size: np.ndarray) -> TargetArea:
+    """A spot on a top (`place.at`, T_world_spot (4, 4)): the product's footprint turned any way
+    and SPOT_SLACK around it [m], so that a neighbour on its own spot is not taken for it."""
+    reach = float(np.hypot(size[0], size[1])) / 2 + SPOT_SLACK
+    return TargetArea(T_world_spot, None, -reach, reach, reach, tilt, size)
+
+
 def target_area(cell: CellConfig, target: PlaceTarget, product: ObjectConfig) -> TargetArea:
     """The TargetArea of a job's target for its product."""
     fixture, size = cell.fixture(target.fixture), product_size(product)
+    if not isinstance(fixture, Shelf) and target.at is not None:
+        return spot_area(fixture.T_world_top() @ target.at.matrix(), target.tilt, size)
     if not isinstance(fixture, Shelf):
         depth, width, _ = fixture.size
         return TargetArea(
