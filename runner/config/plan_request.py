@@ -16,12 +16,13 @@ from pydantic import Field
 
 from runner.config.types import Name, StrictModel
 
-MOTIONS = ("free", "held", "pivot_aware")
+MOTIONS = ("free", "held", "pivot_aware", "vertical_object")
 GOALS = ("pregrasp", "grasp", "lift", "preplace", "place")  # in the order of the chain (4.5)
 GOALS_OF = {  # which goals each motion can reach
     "free": ("pregrasp", "grasp"),
     "held": ("lift",),
     "pivot_aware": ("preplace", "place"),
+    "vertical_object": ("preplace", "place"),
 }
 
 
@@ -35,7 +36,9 @@ class PlanRequestConfig(StrictModel):
     motion: Literal[MOTIONS] = Field(
         description="free: standard plan, fingers open (no product held); held: standard plan "
         "with the product held, pivot fixed (forced slipping avoidance); pivot_aware: Algorithm 1, "
-        "pivoting in the fingers where that helps (4.2)."
+        "pivoting in the fingers where that helps (4.2); vertical_object: the planner of 4.1, the "
+        "product hanging vertical all the way, pivoting where the virtual joint turns faster "
+        "than 0.01 rad/s."
     )
     to: Literal[GOALS] = Field(
         description="Goal: the grasp's pre-grasp or grasp at the pick pose, the lift above it "

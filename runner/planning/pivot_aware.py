@@ -21,10 +21,11 @@ from runner.registry import SkillRegistry
 
 @dataclass(frozen=True)
 class PivotResult:
-    """Q_r (4.2) and M_r (4.3): N in {1, 2} segments; `branch` says which line of Algorithm 1 returned."""
+    """Q_r (4.2) and M_r (4.3): N in {1, 2} segments; `branch` says which line of Algorithm 1
+    returned ("vertical_object": the planner of 4.1 instead)."""
 
     segments: tuple[Segment, ...]
-    branch: Literal["standard", "vertical_object_pivot", "gripper_pivot"]
+    branch: Literal["standard", "vertical_object_pivot", "gripper_pivot", "vertical_object"]
 
     @property
     def modalities(self) -> tuple[int, ...]:

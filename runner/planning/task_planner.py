@@ -54,6 +54,7 @@ from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
 from runner.planning.progress_line import planned_line, planning_line
 from runner.planning.retreat import RetreatCheck
 from runner.planning.task_plan import GraspAttempt, JobPlan, RequestResult, TaskPlan
+from runner.planning.vertical_object_planner import VerticalObjectPlanner
 from runner.robot import Robot
 from runner.world import Clearance, World
 
@@ -302,7 +303,19 @@ class GraspChain:
         """Dispatch one request of the chain to the right planner and world by its motion."""
         if r.motion == "pivot_aware":
             return self.pivot_aware(r, q, theta, T, index)
+        if r.motion == "vertical_object":
+            return self.vertical_object(r, q, theta, T, index)
         return self.fixed_pivot(r, q, theta, T, index)
+
+    def vertical_object(
+        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
+    ) -> PivotResult:
+        """An object-goal request through the planner of 4.1: the product hangs vertical all the
+        way, pivoting wherever the virtual joint turns faster than 0.01 rad/s (per sample)."""
+        planner = self.planner(self.worlds[r.name], salt)
+        q_tilde = self.robot.full_q(q, theta, self.held.opening)
+        plan = VerticalObjectPlanner(planner).plan_from(q_tilde, T)
+        return PivotResult((plan.segment,), "vertical_object")
 
 
 def spread_check(problem: GraspProblem, robot: Robot) -> SpreadCheck:

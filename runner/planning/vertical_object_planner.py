@@ -161,6 +161,26 @@ class VerticalObjectPlanner:
             time.perf_counter() - started,
         )
 
+    def plan_from(
+        self, q_start: np.ndarray, T_world_goal: np.ndarray, alpha_goal: float | None = None
+    ) -> VerticalObjectPlan:
+        """From the held object's current augmented configuration q_start to T_world_goal
+        (object frame, world), hanging throughout: the transfer of a chain (4.5) after the lift."""
+        started = time.perf_counter()
+        goals = self.configurations(T_world_goal, alpha_goal, q_start)
+        arm = self.robot.index.arm
+        valid = self.valid(q_start)
+        try:
+            path = self._path(valid, q_start[arm], [g[arm] for g in goals])
+            segment = self._timed(path, q_start, valid, time.perf_counter() - started)
+        except PathCheckError:  # as in plan: a finer OMPL resolution
+            path = self._path(valid, q_start[arm], [g[arm] for g in goals], REFINE)
+            segment = self._timed(path, q_start, valid, time.perf_counter() - started)
+        _, switches = modality_switches(segment.t, segment.pivot)
+        pivot = segment.pivot
+        elapsed = time.perf_counter() - started
+        return VerticalObjectPlan(segment, float(pivot[0]), float(pivot[-1]), switches, elapsed)
+
     def _path(
         self, valid, start: np.ndarray, goals: list[np.ndarray], refine: int = 1
     ) -> np.ndarray:
