@@ -56,8 +56,11 @@ class StepLog:
 
 
 def failure_text(error: ShelfbotError) -> str:
-    """A failure as a report line names it: its kind and message."""
-    return str(error)
+    """A failure as a report line names it: its kind (a skill's named error has one too, else
+    the error's class) and its message."""
+    kind, text = getattr(error, "kind", None), str(error)
+    kind = kind if isinstance(kind, str) else type(error).__name__
+    return text if text.startswith(kind) else f"{kind}: {text}"
 
 
 @dataclass
