@@ -13,7 +13,9 @@ stages:
   - name: servo_until_close
     attempts: 4
     retry:
-      - {name: servo, skill: visual_servo, params: {gain: 0.8, runs: 1, timeout: 1.5, tolerance: 0.001}}
+      - name: servo
+        skill: visual_servo
+        params: {gain: 0.8, runs: 1, timeout: 1.5, tolerance: 0.001}
   - name: refine_or_not
     fallback:
       - {name: refine, skill: visual_servo, params: {runs: 1, timeout: 1.0, tolerance: 0.00001}}
