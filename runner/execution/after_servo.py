@@ -62,11 +62,26 @@ def corrected_job(ctx: JobStageContext, stages: Sequence[Stage]) -> CorrectedJob
     )
 
 
+# The re-plan predicts the approach, the lift and the reconnection of the chain of 4.5.
+PREDICTED = {"R2": "grasp", "R3": "lift", "R4": "preplace"}
+
+
+def predictable(ctx: JobStageContext) -> bool:
+    """The chosen chain has the requests the re-plan predicts (R2 to the grasp, R3 to the lift,
+    R4 to the pre-place); a pipeline that declares another chain is executed as planned."""
+    goals = {r.name: r.goal for r in ctx.plan.requests}
+    return all(goals.get(name) == goal for name, goal in PREDICTED.items())
+
+
 def continue_after_servo(
     ctx: JobStageContext, pipeline: PipelineConfig, registry: SkillRegistry
-) -> Continuation:
+) -> Continuation | None:
     """Check and re-plan the chain from the servoed configuration; play a repose move at once;
-    fall back to the next grasp when the chosen one has no continuation that holds."""
+    fall back to the next grasp when the chosen one has no continuation that holds. None (and
+    the metric says so) when the chain is not the one the re-plan predicts."""
+    if not predictable(ctx):
+        ctx.add_metric("after_servo", {"holds": None, "skipped": "no R2 grasp, R3 lift, R4"})
+        return None
     stages = pipeline.flat_stages
     result = continuation(corrected_job(ctx, stages), ctx.plan, ctx.command.q.copy())
     if not result.holds:

@@ -107,10 +107,15 @@ def onto_r4(
 def chain_after(plan: GraspAttempt, prediction: Prediction, r4: RequestResult) -> GraspAttempt:
     """The chain with R2 and R3 steered by the prediction and R4 as given (R1, R5 as planned)."""
     steered = {
-        "R2": RequestResult("R2", (segment_of(prediction.steering[0], "R2"),), "after_servo", 0.0),
-        "R3": RequestResult("R3", (segment_of(prediction.steering[1], "R3"),), "after_servo", 0.0),
-        "R4": r4,
+        name: dataclasses.replace(
+            plan_request(plan, name),
+            segments=(segment_of(steering, name),),
+            branch="after_servo",
+            planning_time=0.0,
+        )
+        for name, steering in zip(("R2", "R3"), prediction.steering, strict=True)
     }
+    steered["R4"] = r4
     return dataclasses.replace(plan, requests=tuple(steered.get(r.name, r) for r in plan.requests))
 
 

@@ -25,8 +25,9 @@ class RequestResult:
 
     @property
     def holding(self) -> bool:
-        """The product is in the fingers along this request (a held or pivot-aware motion)."""
-        return self.motion in ("held", "pivot_aware")
+        """The product is in the fingers along this request (a held, pivot-aware or
+        vertical-object motion)."""
+        return self.motion in ("held", "pivot_aware", "vertical_object")
 
     @property
     def modalities(self) -> tuple[int, ...]:
