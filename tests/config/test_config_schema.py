@@ -185,7 +185,7 @@ def test_the_typed_pipeline_accepts_what_the_loader_accepts_and_types_params():
     assert len(pipelines) >= 3
     for path in pipelines:
         typed = model.model_validate(read_yaml(path).data)
-        assert all(isinstance(stage.params, BaseModel) for stage in typed.stages)
+        assert all(isinstance(stage.params, BaseModel) for stage in typed.flat_stages)
     data = read_yaml(pipelines[0]).data
     with pytest.raises(ValueError, match="skill"):
         model.model_validate({**data, "stages": [{"name": "x", "skill": "no_such_skill"}]})
