@@ -70,7 +70,7 @@ def servoed(loaded, plan, yaw: float) -> tuple[CorrectedJob, np.ndarray]:
         approach_opening(product, grasp, cell),
         held.opening,
         planner.lift_height,
-        pipeline_speeds(loaded.pipeline.stages),
+        pipeline_speeds(loaded.pipeline.flat_stages),
         planner.pose_uncertainty.joint_margin,
         PlannerSettings.from_config(planner),
     )

@@ -12,10 +12,13 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from runner.config import LoadedTask
+from runner.config.pipeline import PipelineConfig
+from runner.config.pipeline_outline import outline, outline_lines
 from runner.interruption import deferred, run_then_finish, signal_name
 from runner.live_view import LiveView
 from runner.plan_recording import record
 from runner.planning.cell_scene import fixture_boxes
+from runner.planning.plan_request import plan_requests
 from runner.planning.pose_spread import UNREACHED
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
@@ -48,7 +51,8 @@ def _request_line(request) -> str:
     for s in request.segments:
         pivot = f", pivot {s.pivot[0]:+.2f}→{s.pivot_end:+.2f} rad" if s.modality == 1 else ""
         parts.append(f"{MODALITY_NAMES[s.modality]} {s.duration:.1f} s{pivot}")
-    return f"    {request.name} [{request.branch}] {'; '.join(parts)}  (planned in {request.planning_time:.2f} s)"
+    what = f"{request.name} {request.motion} to {request.goal} [{request.branch}]"
+    return f"    {what} {'; '.join(parts)}  (planned in {request.planning_time:.2f} s)"
 
 
 def _failure_line(attempt: GraspAttempt) -> str:
@@ -92,9 +96,10 @@ def job_summary(job: JobPlan) -> list[str]:
     return lines + [_request_line(r) for r in job.chosen.requests] + [spread_line(job.chosen)]
 
 
-def summary(plan: TaskPlan) -> str:
-    """The whole plan for a person."""
-    lines = [
+def summary(plan: TaskPlan, pipeline: PipelineConfig | None = None) -> str:
+    """The whole plan for a person; with the pipeline, its steps first."""
+    lines = outline_lines(pipeline) if pipeline is not None else []
+    lines += [
         f"task {plan.task}: {sum(j.feasible for j in plan.jobs)}/{len(plan.jobs)} jobs planned "
         f"in {plan.planning_time:.2f} s"
     ]
@@ -117,7 +122,12 @@ def dry_run(
     started = datetime.now(UTC)
     robot = Robot.from_cell(loaded.cell)  # first: a model that fails leaves no run folder
     plan, interruption = plan_until_interrupted(
-        loaded.task, loaded.products, loaded.cell, workers=workers, progress=progress
+        loaded.task,
+        loaded.products,
+        loaded.cell,
+        workers=workers,
+        progress=progress,
+        requests=plan_requests(loaded.pipeline.requests),
     )
     with deferred() as opening:  # the folder and its open recording exist together or not at all
         run_dir = new_run_dir(runs or loaded.root / RUNS, started)
@@ -160,6 +170,7 @@ def _write_report(result: DryRun, loaded: LoadedTask, started: datetime) -> None
             "jobs_planned": len(result.plan.jobs),
             "jobs": len(loaded.task.jobs),
             "recording": result.recording.name,
+            "pipeline": outline(loaded.pipeline),
             "pose_spread": spread_report(result.plan),
             "plan": result.plan.to_dict(),
         },

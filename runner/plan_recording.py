@@ -1,7 +1,8 @@
 """The dry run's recording (plan.rrd): each job's chosen chain animated on the plan's clock, and
 per request its planned paths — the grasp frame's trace and the held product's swept poses.
 
-A job's requests R1–R5 follow one another (4.5); the product is in the fingers from R3 on.
+A job's planned requests follow one another (4.5); the product is in the fingers from the first
+request that moves it held (R3, the lift, in the shipped chain).
 Grasp candidates the planner rejected are logged as text at the job's start.
 """
 
@@ -13,13 +14,13 @@ import numpy as np
 import rerun as rr
 
 from runner.config import LoadedTask
+from runner.config.pipeline_outline import outline_lines
 from runner.planning.cell_scene import T_base_world, T_world_target, held_object, product_size
 from runner.planning.task_plan import GraspAttempt, JobPlan, TaskPlan
 from runner.recording import Recording, quat_xyzw, resample
 from runner.recording_blueprint import CANDIDATES, MODALITY, PIVOT, STAGES
 from runner.robot import PIVOT_FRAME
 
-HELD_FROM = "R3"  # the product is in the fingers from the lift on (4.5)
 TRACE_COLOR = (80, 200, 80, 255)
 SWEPT_COLOR = (60, 160, 220, 90)
 SWEPT_EVERY = 5  # one swept pose of the held product per this many logged samples
@@ -109,7 +110,7 @@ def _record_job(rec: Recording, loaded: LoadedTask, job: JobPlan, t0: float) -> 
     _log_rejected(rec, job, t0)
     t, holding, requests = t0, False, []
     for request in job.chosen.requests:
-        holding = holding or request.name == HELD_FROM
+        holding = holding or request.holding
         planned = _request_samples(rec, request, t, held, holding)
         rec.log_text(t, STAGES, f"{job.job} {request.name} [{request.branch}]")
         _log_request(rec, job.job, planned, held.opening)
@@ -135,6 +136,7 @@ def record(rec: Recording, loaded: LoadedTask, plan: TaskPlan) -> None:
     """Log the cell and every planned job into rec, one job after the other."""
     home = np.asarray(loaded.cell.robot.home, float)[None, :]
     rec.log_robot(np.zeros(1), home, np.full(1, loaded.cell.gripper.max_width / 2))
+    rec.log_text(0.0, STAGES, "\n".join(outline_lines(loaded.pipeline)))
     t = 0.0
     for job in plan.jobs:
         if job.feasible:

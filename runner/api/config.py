@@ -11,7 +11,7 @@ from runner.config.object import Grasp, ObjectConfig, PreGrasp
 from runner.config.product_box import PLACE_HOVER
 from runner.config.ros2 import Ros2Config
 from runner.config.task import Job, PlaceTarget, TaskConfig
-from runner.config.types import Pose, PositiveFloat, StrictModel
+from runner.config.types import Name, Pose, PositiveFloat, StrictModel
 from runner.config.yaml_source import YamlSource, read_yaml
 
 __all__ = [
@@ -24,6 +24,7 @@ __all__ = [
     "PreGrasp",
     "Ros2Config",
     "Job",
+    "Name",
     "PlaceTarget",
     "TaskConfig",
     "PLACE_HOVER",

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from runner.config.pipeline import Stage
+from runner.config.pipeline import PipelineConfig, Stage
 from runner.execution.corrected_moves import CorrectedJob, Speeds
 from runner.execution.joint_reference import PlannedPath
 from runner.execution.local_replan import Continuation, continuation, plan_request
@@ -21,6 +21,7 @@ from runner.execution.stage_context import JobStageContext
 from runner.planning.cell_scene import approach_opening, held_object
 from runner.planning.motion_planner import PlannerSettings
 from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.plan_request import plan_requests
 from runner.planning.segment import Segment
 from runner.planning.task_planner import grasp_problems, replanned_grasps
 from runner.registry import SkillRegistry
@@ -61,14 +62,30 @@ def corrected_job(ctx: JobStageContext, stages: Sequence[Stage]) -> CorrectedJob
     )
 
 
+# The re-plan predicts the approach, the lift and the reconnection of the chain of 4.5.
+PREDICTED = {"R2": "grasp", "R3": "lift", "R4": "preplace"}
+
+
+def predictable(ctx: JobStageContext) -> bool:
+    """The chosen chain has the requests the re-plan predicts (R2 to the grasp, R3 to the lift,
+    R4 to the pre-place); a pipeline that declares another chain is executed as planned."""
+    goals = {r.name: r.goal for r in ctx.plan.requests}
+    return all(goals.get(name) == goal for name, goal in PREDICTED.items())
+
+
 def continue_after_servo(
-    ctx: JobStageContext, stages: Sequence[Stage], registry: SkillRegistry
-) -> Continuation:
+    ctx: JobStageContext, pipeline: PipelineConfig, registry: SkillRegistry
+) -> Continuation | None:
     """Check and re-plan the chain from the servoed configuration; play a repose move at once;
-    fall back to the next grasp when the chosen one has no continuation that holds."""
+    fall back to the next grasp when the chosen one has no continuation that holds. None (and
+    the metric says so) when the chain is not the one the re-plan predicts."""
+    if not predictable(ctx):
+        ctx.add_metric("after_servo", {"holds": None, "skipped": "no R2 grasp, R3 lift, R4"})
+        return None
+    stages = pipeline.flat_stages
     result = continuation(corrected_job(ctx, stages), ctx.plan, ctx.command.q.copy())
     if not result.holds:
-        result = fallback(ctx, stages, registry) or result
+        result = fallback(ctx, pipeline, registry) or result
     ctx.add_metric("after_servo", {**result.summary(), "grasp": ctx.grasp.name})
     if result.changed:
         ctx.plan = result.plan
@@ -84,12 +101,15 @@ def play_segments(ctx: JobStageContext, segments: Sequence[Segment]) -> None:
 
 
 def fallback(
-    ctx: JobStageContext, stages: Sequence[Stage], registry: SkillRegistry
+    ctx: JobStageContext, pipeline: PipelineConfig, registry: SkillRegistry
 ) -> Continuation | None:
     """The first other grasp whose chain plans from the arm's configuration at the corrected pose:
     the context switched to it and its R1 played; None when no other grasp plans through."""
     pivot_aware = registered_pivot_aware(registry)
-    problems = grasp_problems(ctx.task, ctx.job, ctx.product, ctx.cell, ctx.obstacles, pivot_aware)
+    requests = plan_requests(pipeline.requests)
+    problems = grasp_problems(
+        ctx.task, ctx.job, ctx.product, ctx.cell, ctx.obstacles, pivot_aware, requests
+    )
     q = ctx.command.q.copy()
     for attempt in replanned_grasps(problems, q, ctx.T_base_object, ctx.grasp.name):
         if attempt.feasible:
@@ -97,6 +117,7 @@ def fallback(
             opening = approach_opening(ctx.product, grasp, ctx.cell)
             ctx.use_grasp(grasp, held_object(ctx.product, grasp), opening, attempt)
             play_segments(ctx, plan_request(attempt, "R1").segments)
-            result = continuation(corrected_job(ctx, stages), attempt, ctx.command.q.copy())
+            job = corrected_job(ctx, pipeline.flat_stages)
+            result = continuation(job, attempt, ctx.command.q.copy())
             return result._replace(changed=("grasp", *result.changed))
     return None

@@ -29,6 +29,7 @@ from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.live_view import LiveView
 from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
 from runner.planning.pivot_aware import registered_pivot_aware
+from runner.planning.plan_request import plan_requests
 from runner.planning.task_plan import TaskPlan
 from runner.planning.task_planner import plan_until_interrupted
 from runner.registry import SkillRegistry
@@ -88,12 +89,25 @@ def job_obstacles(loaded: LoadedTask, plan: TaskPlan) -> list[list]:
     return out
 
 
+def decision_lines(details: dict) -> list[str]:
+    """What a job's fallbacks, retries and continued failures decided, a line each."""
+    lines = []
+    for d in details.get("steps", []):
+        chosen = d["chosen"] or "nothing"
+        lost = "; ".join(f"{r['tried']}: {r['failure']}" for r in d["rejected"])
+        lines.append(
+            f"{d['step']} ({d['kind']}): {chosen}" + (f", rejected {lost}" if lost else "")
+        )
+    return lines
+
+
 def summary(result: RunResult) -> str:
     """The run for a person: one line per job, then the clocks."""
     done = sum(o.success for o in result.outcomes)
     total = max(result.job_count, len(result.outcomes))
     lines = [f"{done}/{total} jobs succeeded" + (" (INTERRUPTED)" if result.interrupted else "")]
-    lines += [f"  {o.line()}" for o in result.outcomes]
+    for o in result.outcomes:
+        lines += [f"  {o.line()}", *(f"    {d}" for d in decision_lines(o.details))]
     executed = (
         f"execution {result.sim_time:.1f} s simulated in {result.execution_wall:.1f} s wall "
         f"({result.real_time_factor:.1f}x real time)"
@@ -182,6 +196,7 @@ class _Run:
                 workers=workers,
                 progress=self.progress,
                 pivot_aware=registered_pivot_aware(self.registry),
+                requests=plan_requests(self.loaded.pipeline.requests),
             )
             self.result.signal = signal_name(interruption) if interruption else None
         self.result.planning_wall = time.perf_counter() - wall

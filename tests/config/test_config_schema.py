@@ -62,8 +62,8 @@ def stage_schema(skill: str) -> dict[str, Any]:
     """The pipeline schema's stage for `skill`, and its resolved `params` schema."""
     schema = shipped_schema("pipeline")
     defs = schema["$defs"]
-    items = schema["properties"]["stages"]["items"]
-    branches = [defs[ref["$ref"].rsplit("/", 1)[1]] for ref in items["oneOf"]]
+    stages = schema["properties"]["stages"]["items"]["else"]["else"]  # not a fallback or retry
+    branches = [defs[ref["$ref"].rsplit("/", 1)[1]] for ref in stages["oneOf"]]
     [stage] = [b for b in branches if b["properties"]["skill"].get("const") == skill]
     params = stage["properties"]["params"]
     return {**stage, "params": defs[params["$ref"].rsplit("/", 1)[1]], "params_field": params}
@@ -125,7 +125,7 @@ def test_only_stage_skills_may_be_named_by_a_stage():
 
 def _branches() -> list[dict[str, Any]]:
     schema = shipped_schema("pipeline")
-    refs = schema["properties"]["stages"]["items"]["oneOf"]
+    refs = schema["properties"]["stages"]["items"]["else"]["else"]["oneOf"]
     return [schema["$defs"][r["$ref"].rsplit("/", 1)[1]] for r in refs]
 
 
@@ -185,7 +185,7 @@ def test_the_typed_pipeline_accepts_what_the_loader_accepts_and_types_params():
     assert len(pipelines) >= 3
     for path in pipelines:
         typed = model.model_validate(read_yaml(path).data)
-        assert all(isinstance(stage.params, BaseModel) for stage in typed.stages)
+        assert all(isinstance(stage.params, BaseModel) for stage in typed.flat_stages)
     data = read_yaml(pipelines[0]).data
     with pytest.raises(ValueError, match="skill"):
         model.model_validate({**data, "stages": [{"name": "x", "skill": "no_such_skill"}]})

@@ -238,7 +238,7 @@ def test_after_the_fallback_the_job_goes_on_with_the_next_grasp_and_succeeds(
     T_true = T_base_world(loaded.cell) @ ctx.job.pick.matrix() @ OFF.matrix()
     ctx.correct_object_pose(T_true)  # what the servo found
     before = ctx.grasp.name
-    result = fallback(ctx, stages, registry)
+    result = fallback(ctx, loaded.pipeline, registry)
     assert result is not None and ctx.grasp.name != before and "grasp" in result.changed
     assert result.holds, result.summary()
     ctx.plan = result.plan
