@@ -1,5 +1,6 @@
 """The MuJoCo scene: built from the cell with the products' true physics, the arm kinematic in it,
-a held product handed over with its velocity, and an arm that knocks a stocked neighbour."""
+a held product handed over with its velocity, and a hand and a forearm that knock a stocked
+neighbour."""
 
 from __future__ import annotations
 
@@ -124,3 +125,44 @@ def test_the_arm_sweeping_past_knocks_a_stocked_neighbour_and_the_events_name_th
     push = next(e for e in backend.events() if e.kind == "push")
     assert push.data["product"] == "stock" and push.data["by"] == knocks[0].data["bodies"][1]
     assert push.data["moved"] == pytest.approx(float(np.hypot(moved[0], moved[1])), abs=1e-3)
+
+
+def stocked_beside_the_forearm(configs, turn: float = 1.0, at: float = 0.6):
+    """The home pose and P_A stocked on a thin pole, centred on the arm's link-4 shape where joint 1
+    turned by `at` [rad] puts it: turning joint 1 by `turn` [rad] sweeps the forearm through it,
+    far above the hand (which passes half a metre out and 0.2 m lower)."""
+    cell, product = configs
+    backend = SimBackend.from_cell(cell)
+    q1 = backend.sim.arm.q.copy()
+    q1[0] += turn
+    link = backend.sim.arm.T_world_frame("iiwa_link_4")[:3, 3]
+    radius, height = 0.23, link[2] - 0.07  # the shape's middle; P_A is 0.14 m tall
+    x, y = radius * np.cos(at), radius * np.sin(at)
+    pole = BoxFixture(
+        type="box", name="pole", pose=Pose(xyz=[x, y, 0.0]), size=[0.04, 0.04, height]
+    )
+    backend.scene = Scene([pole], [])
+    T = np.eye(4)
+    T[:3, :3] = [[np.cos(at), -np.sin(at), 0.0], [np.sin(at), np.cos(at), 0.0], [0.0, 0.0, 1.0]]
+    T[:3, 3] = [x, y, height]
+    backend.add_product("stock", product, T)
+    return backend, q1, T
+
+
+def test_the_forearm_sweeping_past_knocks_a_stocked_neighbour_off_its_pole(configs) -> None:
+    backend, q1, T_start = stocked_beside_the_forearm(configs)
+    backend.advance(0.5)
+    assert backend.events() == []  # standing still on its pole, untouched
+    backend.command_joint_positions(q1)
+    backend.advance(2.5)
+    moved = backend.scene.products["stock"].T_world_object[:3, 3] - T_start[:3, 3]
+    assert np.linalg.norm(moved) > 0.05  # knocked off the pole: it fell
+    knocks = [
+        e.data["bodies"]
+        for e in backend.events()
+        if e.kind == "contact" and e.cause == "arm" and "stock" in e.data["bodies"]
+    ]
+    links = {body for pair in knocks for body in pair if body != "stock"}
+    assert links and all(link.startswith("iiwa_link_") for link in links), links
+    push = next(e for e in backend.events() if e.kind == "push")
+    assert push.data["product"] == "stock" and push.data["by"] in links and push.data["tipped"]
