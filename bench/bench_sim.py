@@ -8,10 +8,16 @@ Reports the median over several runs of simulated time / wall time (and / proces
 time, which the other jobs of a shared machine disturb less), with the controllers in the
 loop and for the plant alone (controllers replaced by a constant, firm grasp force).
 
+The scene outside the pads (MuJoCo since the scene rules went): the shipped task's cell staged
+with its stock (`tasks/refill.yaml`: products on the tray and the shelves) while the arm streams
+the same swing, the scene ticking at 100 Hz; `stocked_scene` reports its median real-time
+factor. It uses only what the simulator had before MuJoCo too (`simulated_cell`, `advance`), so
+the same file measures an older checkout: `PYTHONPATH=<checkout> python bench/bench_sim.py`.
+
 Also reports the median time to render one RGB-D frame of the cell with P_A on the tray
 (the camera must keep up with a 30 Hz visual servo: under 33 ms).
 
-    python bench/bench_sim.py [--runs 5] [--seconds 5]
+    python bench/bench_sim.py [--runs 5] [--seconds 5] [--only stocked_scene]
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ import numpy as np
 
 from runner import strict_json
 from runner.api.observations import FINGERS, pad_wrench_on_object
+from runner.backends.sim.plugin import simulated_cell
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
@@ -48,6 +55,20 @@ def load(root: Path = ROOT):
     if cell is None or product is None:
         raise SystemExit(f"config errors: {loader.issues}")
     return cell, product
+
+
+def stocked_task(root: Path = ROOT):
+    """The shipped task, validated: its cell and the stock its jobs and fixtures stage."""
+    return ConfigLoader(SkillRegistry.default()).load_task(root / "tasks" / "refill.yaml")
+
+
+def medians(runs: list[tuple[float, float]]) -> dict:
+    """Median real-time and CPU-time factors of (wall, cpu) factor pairs, and the wall ones."""
+    return {
+        "median_real_time_factor": statistics.median(r[0] for r in runs),
+        "median_cpu_time_factor": statistics.median(r[1] for r in runs),
+        "runs_wall": [round(r[0], 2) for r in runs],
+    }
 
 
 def set_point(home: np.ndarray, t: float) -> np.ndarray:
@@ -89,6 +110,23 @@ def run_once(
     return seconds / wall, seconds / cpu
 
 
+def scene_once(loaded, seconds: float) -> tuple[float, float]:
+    """(simulated s per wall s, per CPU s) of the stocked cell with the arm swinging, no grasp."""
+    backend = simulated_cell(loaded, seed=1)
+    home = np.asarray(loaded.cell.robot.home)
+    backend.advance(SAMPLE)  # the scene is built on its first tick, outside the timed loop
+    wall, cpu = time.perf_counter(), time.process_time()
+    for k in range(round(seconds / SAMPLE)):
+        if k % STREAM_EVERY == 0:
+            backend.command_joint_positions(set_point(home, k * SAMPLE))
+        backend.advance(SAMPLE)
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    touched = [e for e in backend.events() if e.kind != "place"]
+    if touched:
+        print(f"  note: the swing touched the stock: {touched}")
+    return seconds / wall, seconds / cpu
+
+
 def camera_frame_ms(cell, product, frames: int = 10) -> float:
     """Median wall time [ms] of one RGB-D frame (fixtures and P_A on the tray, seen from home)."""
     backend = SimBackend.from_cell(cell, seed=1)
@@ -106,21 +144,23 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--seconds", type=float, default=5.0)
+    parser.add_argument("--only", choices=["stocked_scene"], help="only this case")
     args = parser.parse_args()
     cell, product = load()
     ls = LimitSurface(cell.pad.k)  # built once (about 0.3 s), outside the timed loop
     report = {}
-    for name, controllers in (("plant_and_controllers", True), ("plant_only", False)):
-        runs = [run_once(cell, product, ls, args.seconds, controllers) for _ in range(args.runs)]
-        report[name] = {
-            "median_real_time_factor": statistics.median(r[0] for r in runs),
-            "median_cpu_time_factor": statistics.median(r[1] for r in runs),
-            "runs_wall": [round(r[0], 2) for r in runs],
-        }
-    report["camera_frame_ms"] = camera_frame_ms(cell, product)
+    cases = {
+        "plant_and_controllers": lambda: run_once(cell, product, ls, args.seconds, True),
+        "plant_only": lambda: run_once(cell, product, ls, args.seconds, False),
+        "stocked_scene": lambda: scene_once(stocked_task(), args.seconds),
+    }
+    for name in [args.only] if args.only else cases:
+        report[name] = medians([cases[name]() for _ in range(args.runs)])
+    if not args.only:
+        report["camera_frame_ms"] = camera_frame_ms(cell, product)
+        report["target"] = 10.0
+        report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
     report["load_average_1min"] = os.getloadavg()[0]  # other jobs on the machine slow every number
-    report["target"] = 10.0
-    report["target_met"] = report["plant_and_controllers"]["median_real_time_factor"] >= 10.0
     print(strict_json.dumps(report, indent=2))
 
 
