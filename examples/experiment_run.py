@@ -112,15 +112,17 @@ def execute(
     runs: Path,
     plan: TaskPlan | None = None,
     wrap: Callable[[SimBackend], SimBackend] = lambda backend: backend,
+    seed: int | None = None,
 ) -> ExampleRun:
-    """Plan (unless given) and run the task on the simulator; `wrap` may put a probe around the backend."""
+    """Plan (unless given) and run the task on the simulator (noise `seed`, default the planner's);
+    `wrap` may put a probe around the backend."""
     started = time.perf_counter()
     plan = plan or plan_task(loaded.task, loaded.products, loaded.cell)
     planned = time.perf_counter()
     backends: list[SimBackend] = []
 
     def factory(task: LoadedTask) -> SimBackend:
-        backends.append(wrap(simulated_cell(task)))
+        backends.append(wrap(simulated_cell(task, seed)))
         return backends[-1]
 
     result = run_task(loaded, factory, plan=plan, runs=runs)

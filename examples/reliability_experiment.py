@@ -1,191 +1,104 @@
-"""Reliability experiment of section 4.1.1 (table 4.1): slow and fast tool motions with the product held.
+"""Reliability experiment of section 4.1.1 (table 4.1) with the thesis' protocol.
 
-    .venv/bin/python examples/reliability_experiment.py --out DIR
+    .venv/bin/python examples/reliability_experiment.py --out DIR [--seed S] [--repetitions N]
 
-The thesis held object E, commanded "simple motions along and about the three axes of the tool
-frame" (six slow, six fast) with the modality switch active, and measured the object-to-finger
-angle before and after each: mean 0.104 / 0.112 rad, max 0.181 / 0.194 rad (slow / fast).
+The thesis placed object E in the gripper by hand at an initial angle between object and fingers
+of -0.028 ... 0.060 rad (inclinometer), commanded "simple motions along and about the three axes
+of the tool frame" with the modality switch active, measured the angle again afterwards, and did
+so six times slowly and six times fast: mean 0.104 / 0.112 rad, max 0.181 / 0.194 rad.
 
-Here P_B is picked from the tray by the public pipeline (examples/tasks/reliability/); the plan's
-R1-R3 come from plan_task, and its R4, which the pipeline plays through the reconnection (4.9), is
-replaced by the experiment's motion program: an OMPL-planned fixed-grasp transfer to a hold pose in
-front of the robot (at the tray the arm is too near its limits for the motions), then per tool axis
-a translation start → +a → −a → start (a = 5 cm) and a rotation likewise (a = 0.3 rad), slow and fast. The 4.1 modality switch marks pivoting wherever the hanging angle of the object (the
-virtual joint) changes, which is only the rotation about the grasp axis z. The angle deviation is
-the plant's true in-hand angle after the motion minus before it (what the inclinometer measured).
-Writes DIR/metrics.json and DIR/reliability.png.
+Here each repetition is one run of the public pipeline (examples/tasks/reliability/): P_B is
+picked from the tray with its grasps turned about the grasp axis by the repetition's initial
+angle (drawn uniformly in that range from `--seed`), so the product sits in the fingers at that
+angle, its centre of mass off the hanging line; the plan's R4 is replaced by the whole motion
+program at one speed (examples/reliability_motions.py: a transfer to a hold pose, then the six
+motions). The deviation of a repetition is the plant's true in-hand angle at the end of the
+last motion minus at the start of the first, at the hold pose (what the inclinometer measured
+where the thesis had put the object in by hand); `with_transfer` counts from the lift instead. Every repetition runs on its own
+sensor-noise seed. Writes DIR/metrics.json and DIR/reliability.png (the first repetition).
 """
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 import sys
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiment_run import ExampleRun, PlantProbe, command_line, execute, load, write_metrics  # noqa: E402
+from experiment_run import ExampleRun, PlantProbe, execute, load, write_metrics  # noqa: E402
+from reliability_motions import MOTIONS, SPEEDS, motion_program, program_of, with_motions  # noqa: E402
 
-from runner.execution.timed_cartesian_move import InterpolationError, interpolated_move  # noqa: E402
-from runner.planning.cell_scene import (
-    fixture_boxes,  # noqa: E402
-    held_object,  # noqa: E402
-)
-from runner.planning.ik import ik_solutions  # noqa: E402
-from runner.planning.manipulator_planner import ManipulatorPlanner, Model  # noqa: E402
+from runner.config import LoadedTask  # noqa: E402
+from runner.config.object import ObjectConfig  # noqa: E402
+from runner.config.types import Pose  # noqa: E402
+from runner.planning.cell_scene import fixture_boxes, held_object  # noqa: E402
+from runner.planning.manipulator_planner import ManipulatorPlanner  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402
-from runner.planning.segment import SLIPPING_AVOIDANCE, Segment, constant_segment  # noqa: E402
-from runner.planning.task_plan import RequestResult, TaskPlan  # noqa: E402
+from runner.planning.segment import Segment  # noqa: E402
 from runner.planning.task_planner import plan_task  # noqa: E402
-from runner.planning.vertical_object_planner import modality_switches  # noqa: E402
-from runner.robot import PIVOT_SPEED, Robot, hanging_angle  # noqa: E402
-from runner.world import HeldObject, World  # noqa: E402
+from runner.robot import Robot  # noqa: E402
+from runner.world import World  # noqa: E402
 
 TASK = "reliability/hold_p_b.yaml"
 TABLE_4_1 = {"slow": {"mean": 0.104, "max": 0.181}, "fast": {"mean": 0.112, "max": 0.194}}  # [rad]
-AMPLITUDE = {"translation": 0.05, "rotation": 0.3}  # [m], [rad]
-# Peak tool speeds [m/s], [rad/s] of the quintic time law, upper bounds: a leg is slowed further where
-# it would exceed the arm's joint limits (`stretch`). Fast turns at the planner's pivot speed limit
-# (runner.robot.PIVOT_SPEED), the fastest any plan asks the virtual joint to follow; slow at a quarter.
-SPEEDS = {"slow": (0.05, PIVOT_SPEED / 4), "fast": (0.25, PIVOT_SPEED)}
-HOLD_POSITION = np.array([0.75, -0.1, 0.4])  # where the motions start, base frame [m]
-SAMPLE_STEP = 0.02  # [s]
+REPETITIONS = 6  # per speed, as the thesis
+INITIAL_ANGLES = (-0.028, 0.060)  # the thesis' measured initial object-to-finger angles [rad]
 
 
-class Motion(NamedTuple):
-    """One motion of the program: 'translation' or 'rotation' along/about tool axis 0..2, at a speed."""
-
-    kind: str
-    axis: int
-    speed: str
-
-    @property
-    def name(self) -> str:
-        """e.g. 'rotation_z_fast'."""
-        return f"{self.kind}_{'xyz'[self.axis]}_{self.speed}"
+def pose_of(T: np.ndarray) -> Pose:
+    """The config Pose of a homogeneous transform (4, 4)."""
+    quat = Rotation.from_matrix(T[:3, :3]).as_quat(scalar_first=True)
+    return Pose(xyz=T[:3, 3].tolist(), quat=quat.tolist())
 
 
-MOTIONS = tuple(Motion(k, a, s) for s in SPEEDS for k in AMPLITUDE for a in range(3))
+def turned_grasps(product: ObjectConfig, theta0: float) -> ObjectConfig:
+    """The product with every grasp (and its pre-grasp with it) turned about the grasp axis z so
+    that the object sits at theta0 [rad] in the fingers: T_grasp_object = Rz(theta0) T_grasp_object."""
+    grasps = []
+    for grasp in product.grasps:
+        T_object_grasp = grasp.pose.matrix()
+        turn = np.eye(4)
+        turn[:3, :3] = Rotation.from_rotvec([0.0, 0.0, -theta0]).as_matrix()
+        T_object_turned = T_object_grasp @ turn  # the fingers' new frame, object frame
+        T_turned_grasp = T_object_turned @ np.linalg.inv(T_object_grasp)
+        pregrasp = grasp.pregrasp.model_copy(
+            update={"pose": pose_of(T_turned_grasp @ grasp.pregrasp.pose.matrix())}
+        )
+        grasps.append(
+            grasp.model_copy(update={"pose": pose_of(T_object_turned), "pregrasp": pregrasp})
+        )
+    return product.model_copy(update={"grasps": grasps})
 
 
-def tool_offset(motion: Motion, amount: float) -> np.ndarray:
-    """T_grasp_moved (4, 4): `amount` [m or rad] along / about the grasp frame axis."""
-    T = np.eye(4)
-    if motion.kind == "translation":
-        T[motion.axis, 3] = amount
-        return T
-    c, s = np.cos(amount), np.sin(amount)
-    i, j = [k for k in range(3) if k != motion.axis]
-    T[i, i], T[i, j], T[j, i], T[j, j] = c, -s, s, c
-    return T
+def with_initial_angle(loaded: LoadedTask, theta0: float) -> LoadedTask:
+    """The task with its product held at theta0 [rad]: the thesis' product placed in the fingers."""
+    name = loaded.task.jobs[0].product
+    products = {**loaded.products, name: turned_grasps(loaded.products[name], theta0)}
+    return dataclasses.replace(loaded, products=products)
 
 
-def stretch(robot: Robot, move) -> float:
-    """Time-scale factor >= 1 [-] that keeps a move within the arm's joint speed and acceleration limits.
-
-    Slowing the time law by k divides joint speeds by k and accelerations by k^2. A move the arm
-    cannot follow is not a fast motion but a tracking error (1.2 rad before this, with the
-    rotation about z asking 2.8 times joint 5's acceleration limit), and the 4.1 switch, timed
-    on the command, then fires while the real wrist still turns at 1 rad/s; the thesis
-    synchronises the switch with the joint state.
-    """
-    t = np.linspace(0.0, move.duration, 400)
-    speed = np.max(np.abs(move.spline(t, 1)) / robot.velocity_limits)
-    acceleration = np.max(np.abs(move.spline(t, 2)) / robot.acceleration_limits)
-    return max(1.0, float(speed), float(np.sqrt(acceleration)))
-
-
-def cartesian_legs(
-    robot: Robot, q0: np.ndarray, goals: list[np.ndarray], speeds: tuple[float, float]
-) -> tuple[np.ndarray, np.ndarray]:
-    """Interpolated moves (4.8) through grasp-frame goals, each from rest to rest and within the arm's
-    limits (`stretch`): t (m,) [s], q (m, n) [rad]."""
-    ts, qs, t0, q = [np.zeros(1)], [q0[None]], 0.0, q0
-    for T in goals:
-        move = interpolated_move(robot, q, T, *speeds)
-        k = stretch(robot, move)
-        duration = k * move.duration
-        samples = np.array(np.arange(SAMPLE_STEP, duration, SAMPLE_STEP).tolist() + [duration])
-        ts.append(t0 + samples)
-        qs.append(move.spline(samples / k))
-        t0, q = t0 + duration, move.q[-1]
-    return np.concatenate(ts), np.vstack(qs)
-
-
-def segment(
-    robot: Robot, com_grasp0: np.ndarray, kind: str, t: np.ndarray, q: np.ndarray
-) -> Segment:
-    """A segment whose virtual joint is the object's hanging angle, with the 4.1 per-sample modality."""
-    hanging = np.unwrap([hanging_angle(robot.T_world_grasp(qi)[:3, :3], com_grasp0) for qi in q])
-    pivot = hanging - hanging[0]
-    modes, _ = modality_switches(t, pivot)
-    return Segment(kind, t, q, pivot, int(modes.max(initial=0)), modes, 0.0)
-
-
-def motion_legs(robot: Robot, q_hold: np.ndarray, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
-    """start → +a → −a → start along / about one tool axis: t (m,) [s], q (m, n) [rad]."""
-    T_hold = robot.T_world_grasp(q_hold)
-    a = AMPLITUDE[motion.kind]
-    return cartesian_legs(
-        robot, q_hold, [T_hold @ tool_offset(motion, x) for x in (a, -a, 0.0)], SPEEDS[motion.speed]
+def planned_program(loaded: LoadedTask, speed: str):
+    """The task's plan with its R4 replaced by the motion program at `speed`; the product and the
+    program's segments."""
+    plan = plan_task(loaded.task, loaded.products, loaded.cell)
+    chosen = plan.jobs[0].chosen
+    product = loaded.products[plan.jobs[0].product]
+    robot = Robot.from_cell(loaded.cell)
+    held = held_object(product, product.grasp(chosen.grasp))
+    settings = loaded.task.planner
+    planner = ManipulatorPlanner(
+        robot,
+        World(robot, fixture_boxes(loaded.cell), held),
+        PlannerSettings.from_config(settings),
+        rng=np.random.default_rng(settings.seed),
     )
-
-
-def planned_transfer(
-    planner: ManipulatorPlanner, q_lift: np.ndarray, q_hold: np.ndarray, opening: float
-) -> Segment:
-    """A collision-free, TOPPRA-timed fixed-grasp move q_lift → q_hold (n,) [rad] through OMPL, as R3 is planned."""
-    robot = planner.robot
-    q0 = robot.full_q(q_lift, 0.0, opening)
-    arm = robot.index.arm
-    path = planner.plan_path(
-        q0, [robot.full_q(q_hold, 0.0, opening)], planner.active(Model.STANDARD), ()
-    )
-    timing = planner.timed(path, planner.validity(q0, arm, ()))
-    return constant_segment(
-        "transfer", timing.t, timing.q, np.zeros(len(timing.t)), SLIPPING_AVOIDANCE, 0.0
-    )
-
-
-def motion_program(
-    planner: ManipulatorPlanner, q_lift: np.ndarray, held: HeldObject, seed: int = 0
-) -> list[Segment]:
-    """Transfer to a hold configuration, then every motion of MOTIONS as one segment from there.
-
-    The hold configuration: the first IK solution at HOLD_POSITION (oriented as after the lift,
-    nearest the lift configuration first) from which all twelve motions interpolate.
-    """
-    robot = planner.robot
-    T_hold = robot.T_world_grasp(q_lift)
-    T_hold[:3, 3] = HOLD_POSITION
-    arm = robot.index.arm
-    for q in ik_solutions(
-        robot, robot.grasp_frame, T_hold, robot.full_q(q_lift), arm, np.random.default_rng(seed)
-    ):
-        try:
-            motions = [
-                segment(robot, held.com_grasp0, m.name, *motion_legs(robot, q[arm], m))
-                for m in MOTIONS
-            ]
-        except InterpolationError:
-            continue
-        return [planned_transfer(planner, q_lift, q[arm], held.opening), *motions]
-    raise InterpolationError(0.0, T_hold)
-
-
-def with_motions(plan: TaskPlan, segments: list[Segment]) -> TaskPlan:
-    """The plan with its R4 replaced by the motion program."""
-    job = plan.jobs[0]
-    chosen = job.chosen
-    requests = tuple(
-        RequestResult("R4", tuple(segments), "reliability_motions", 0.0) if r.name == "R4" else r
-        for r in chosen.requests
-    )
-    attempt = dataclasses.replace(chosen, requests=requests)
-    attempts = tuple(attempt if a.grasp == chosen.grasp else a for a in job.attempts)
-    return dataclasses.replace(plan, jobs=(dataclasses.replace(job, attempts=attempts),))
+    q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
+    segments = motion_program(planner, q_lift, held, program_of(speed))
+    return with_motions(plan, segments), chosen.grasp, segments
 
 
 def theta_at(series: np.ndarray, t: float) -> float:
@@ -194,12 +107,17 @@ def theta_at(series: np.ndarray, t: float) -> float:
     return float(series[i, 3])
 
 
-def deviations(run: ExampleRun, segments: list[Segment], start: float) -> dict:
-    """Per motion: in-hand angle change over the motion [rad], largest excursion, share of pivoting samples."""
-    series = run.backend.series()
+def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: float) -> dict:
+    """Per motion: in-hand angle change [rad], largest excursion [rad], share of pivoting samples.
+
+    Motions start at their planned times from `start` [s]; the last ends at `end` [s], the stage's
+    end, after the controller's wait for the object to hang (a wait before a gripper pivot, for
+    the force to reach f_nP, shifts the pivot by its few samples).
+    """
     starts = start + np.r_[0.0, np.cumsum([s.duration for s in segments])]
-    out = {}
+    starts[-1] = end
     names = {m.name for m in MOTIONS}
+    out = {}
     for s, t0, t1 in zip(segments, starts[:-1], starts[1:]):
         if s.kind not in names:
             continue
@@ -214,22 +132,84 @@ def deviations(run: ExampleRun, segments: list[Segment], start: float) -> dict:
     return out
 
 
-def table(per_motion: dict) -> dict:
-    """Mean and max deviation [rad] per speed, as table 4.1, beside the thesis' numbers."""
+def measured(run: ExampleRun, segments: list[Segment]) -> dict:
+    """One repetition's readings [rad]: the program's deviation (from the start of its first motion,
+    at the hold pose, where the thesis put the object in by hand, to the end of its last), the
+    same with the transfer from the tray included, per motion; drops while held."""
+    outcome = run.result.outcomes[0]
+    stage = next((s for s in outcome.stages if s["name"] == "motions"), None)
+    done = stage is not None and stage["status"] == "done"
+    series = run.backend.series()
+    start = stage["start"] if stage else 0.0
+    first = start + segments[0].duration  # the transfer ends, the first motion starts
+    end = stage["end"] if done else start
+    end_angle = theta_at(series, end)
+    return {
+        "outcome": outcome.status,
+        "failure": outcome.failure,
+        "message": outcome.message,
+        "deviation": abs(end_angle - theta_at(series, first)) if done else None,
+        "deviation_with_transfer": abs(end_angle - theta_at(series, start)) if done else None,
+        "drops_while_held": run.drops_before(stage["end"]) if stage else run.drops(),
+        "motions": per_motion(series, segments, start, end) if done else {},
+    }
+
+
+def repetition(
+    loaded: LoadedTask, speed: str, theta0: float, seed: int, runs: Path
+) -> tuple[dict, ExampleRun]:
+    """Pick at theta0 [rad], run the whole program at `speed` on noise seed `seed`: its readings."""
+    turned = with_initial_angle(loaded, theta0)
+    plan, grasp, segments = planned_program(turned, speed)
+    run = execute(turned, runs, plan, wrap=PlantProbe, seed=seed)
+    readings = {"initial_angle": theta0, "noise_seed": seed, "grasp": grasp}
+    return {**readings, **measured(run, segments)}, run
+
+
+def mean_max(values: list[float]) -> dict:
+    """Mean and max [rad] of some deviations (None when there are none)."""
+    if not values:
+        return {"mean": None, "max": None}
+    return {"mean": float(np.mean(values)), "max": float(np.max(values))}
+
+
+def table(repetitions: list[dict]) -> dict:
+    """Mean and max of the repetitions' deviations [rad] per speed, as table 4.1 (a repetition
+    without a reading, failed or dropped, counts as missing and is reported under `failed`)."""
     rows = {}
     for speed in SPEEDS:
-        values = [m["deviation"] for name, m in per_motion.items() if name.endswith(speed)]
+        mine = [r for r in repetitions if r["speed"] == speed]
+        values = [r["deviation"] for r in mine if r["deviation"] is not None]
+        longer = [r["deviation_with_transfer"] for r in mine if r["deviation"] is not None]
         rows[speed] = {
-            "mean": float(np.nanmean(values)),
-            "max": float(np.nanmax(values)),
+            **mean_max(values),
             "n": len(values),
+            "failed": len(mine) - len(values),
+            "with_transfer": mean_max(longer),
             "thesis": TABLE_4_1[speed],
         }
     return rows
 
 
+def plant_report(loaded: LoadedTask) -> dict:
+    """The plant the table was measured on: the cell's pad and sensor truth, the product's."""
+    pad, tactile = loaded.cell.sim.pad, loaded.cell.sim.tactile
+    truth = loaded.products[loaded.task.jobs[0].product].sim
+    return {
+        "pad_torsional_stiffness": pad.torsional_stiffness(),
+        "pad_shear_modulus": pad.material.shear_modulus,
+        "pad_k": pad.k,
+        "finger_spread": pad.finger_spread,
+        "torque_gain": tactile.torque_gain,
+        "force_gain": tactile.force_gain,
+        "product_com": list(truth.com),
+        "product_mu": truth.mu,
+        "source": "the cell's sim: block and the product's sim: block",
+    }
+
+
 def plot(run: ExampleRun, out: Path) -> Path:
-    """In-hand angle and grasp force over the run."""
+    """In-hand angle and grasp force over one run."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -248,50 +228,52 @@ def plot(run: ExampleRun, out: Path) -> Path:
     return out / "reliability.png"
 
 
-def main(out: Path) -> dict:
-    """Pick, hold, move; table 4.1 into DIR/metrics.json."""
+def main(out: Path, seed: int = 0, repetitions: int = REPETITIONS) -> dict:
+    """Table 4.1 by the thesis' protocol into DIR/metrics.json."""
     loaded = load(TASK)
-    plan = plan_task(loaded.task, loaded.products, loaded.cell)
-    chosen = plan.jobs[0].chosen
-    product = loaded.products[plan.jobs[0].product]
-    robot = Robot.from_cell(loaded.cell)
-    held = held_object(product, product.grasp(chosen.grasp))
-    settings = loaded.task.planner
-    planner = ManipulatorPlanner(
-        robot,
-        World(robot, fixture_boxes(loaded.cell), held),
-        PlannerSettings.from_config(settings),
-        rng=np.random.default_rng(settings.seed),
-    )
-    q_lift = next(r for r in chosen.requests if r.name == "R3").segments[-1].q_end
-    segments = motion_program(planner, q_lift, held)
-    run = execute(loaded, out / "runs", with_motions(plan, segments), wrap=PlantProbe)
-    outcome = run.result.outcomes[0]
-    stage = next((s for s in outcome.stages if s["name"] == "motions"), None)
-    per_motion = (
-        deviations(run, segments, stage["start"]) if stage and stage["status"] == "done" else {}
-    )
+    rng = np.random.default_rng(seed)
+    runs = []
+    for speed in SPEEDS:
+        for i, theta0 in enumerate(rng.uniform(*INITIAL_ANGLES, repetitions)):
+            noise = int(rng.integers(2**31))
+            folder = out / "runs" / f"{speed}_{i}"
+            rep, run = repetition(loaded, speed, float(theta0), noise, folder)
+            runs.append({"speed": speed, **rep})
+            if len(runs) == 1:
+                plot(run, out)
+            print(
+                f"{speed} {i}: theta0 {theta0:+.3f} rad, deviation {rep['deviation']}, "
+                f"{rep['outcome']}",
+                flush=True,
+            )
+    rows = table(runs)
     metrics = {
-        "product": product.name,
-        "grasp": chosen.grasp,
-        "outcome": outcome.status,
-        "failure": outcome.failure,
-        "message": outcome.message,
-        "drops_while_held": run.drops_before(stage["end"]) if stage else run.drops(),
-        "motions": per_motion,
-        "table_4_1": table(per_motion) if per_motion else None,
-        "planning_wall": run.planning_wall,
-        "execution_wall": run.execution_wall,
+        "product": loaded.task.jobs[0].product,
+        "protocol": {
+            "repetitions_per_speed": repetitions,
+            "initial_angle_range": list(INITIAL_ANGLES),
+            "seed": seed,
+            "program": [m.kind + "_" + "xyz"[m.axis] for m in program_of("slow")],
+        },
+        "plant": plant_report(loaded),
+        **rows,
+        "drops": sum(len(r["drops_while_held"]) for r in runs),
+        "repetitions": runs,
     }
     write_metrics(out, metrics)
-    plot(run, out)
-    for speed, row in (metrics["table_4_1"] or {}).items():
+    for speed in SPEEDS:
+        row = rows[speed]
         print(
-            f"{speed}: mean {row['mean']:.3f} rad, max {row['max']:.3f} rad "
+            f"{speed}: mean {row['mean']} rad, max {row['max']} rad, n {row['n']} "
             f"(thesis {row['thesis']['mean']} / {row['thesis']['max']})"
         )
     return metrics
 
 
 if __name__ == "__main__":
-    command_line(main, __doc__)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--seed", type=int, default=0, help="initial angles and noise seeds")
+    parser.add_argument("--repetitions", type=int, default=REPETITIONS, help="per speed")
+    args = parser.parse_args()
+    main(args.out, args.seed, args.repetitions)

@@ -1,57 +1,79 @@
-"""Table 4.1 on the simulator: tool motions with P_B held and the modality switch active."""
+"""Table 4.1 on the simulator by the thesis' protocol: the whole motion program per repetition, from
+a random initial angle, with P_B held and the modality switch active."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 import reliability_experiment
 
 ACCEPTABLE = (
     0.2  # 4.1.1: "deviations lower than 0.2 rad are acceptable for a large class of objects" [rad]
 )
+REPETITIONS = 2  # per speed: the shipped example makes the thesis' 6, a test keeps to two
 
 
 @pytest.fixture(scope="module")
 def metrics(tmp_path_factory) -> dict:
-    return reliability_experiment.main(tmp_path_factory.mktemp("reliability"))
+    out = tmp_path_factory.mktemp("reliability")
+    return reliability_experiment.main(out, seed=3, repetitions=REPETITIONS)
+
+
+def test_a_product_turned_in_its_grasps_sits_at_the_initial_angle_in_the_fingers() -> None:
+    loaded = reliability_experiment.load(reliability_experiment.TASK)
+    turned = reliability_experiment.with_initial_angle(loaded, 0.05)
+    for grasp in loaded.products["P_B"].grasps:
+        T_grasp_object = np.linalg.inv(grasp.pose.matrix())
+        T_turned = np.linalg.inv(turned.products["P_B"].grasp(grasp.name).pose.matrix())
+        R = T_turned[:3, :3] @ T_grasp_object[:3, :3].T
+        assert np.arctan2(R[1, 0], R[0, 0]) == pytest.approx(0.05)  # about the grasp axis z
+        assert np.allclose(T_turned[:3, 3], R @ T_grasp_object[:3, 3])  # about the grasp point
 
 
 @pytest.mark.slow
 def test_the_robot_never_dropped_the_item(metrics) -> None:
-    assert metrics["outcome"] == "success", metrics["message"]
-    assert metrics["drops_while_held"] == []
-    assert len(metrics["motions"]) == 12 and {r["n"] for r in metrics["table_4_1"].values()} == {6}
+    runs = metrics["repetitions"]
+    assert [r["outcome"] for r in runs] == ["success"] * 2 * REPETITIONS, [
+        r["message"] for r in runs
+    ]
+    assert metrics["drops"] == 0
+    assert {metrics[s]["n"] for s in ("slow", "fast")} == {REPETITIONS}
+
+
+@pytest.mark.slow
+def test_each_repetition_starts_at_its_own_initial_angle_in_the_thesis_range(metrics) -> None:
+    angles = [r["initial_angle"] for r in metrics["repetitions"]]
+    assert len(set(angles)) == len(angles)
+    assert all(-0.028 <= a <= 0.060 for a in angles)
+    assert metrics["protocol"]["repetitions_per_speed"] == REPETITIONS
 
 
 @pytest.mark.slow
 def test_gripper_pivoting_is_switched_on_only_for_the_rotation_about_the_pivot_axis(
     metrics,
 ) -> None:
-    for name, motion in metrics["motions"].items():
-        if name.startswith("rotation_z"):
-            assert motion["pivoting_share"] > 0.5
-        else:
-            assert motion["pivoting_share"] == 0.0
+    for run in metrics["repetitions"]:
+        assert len(run["motions"]) == 6
+        for name, motion in run["motions"].items():
+            if name.startswith("rotation_z"):
+                assert motion["pivoting_share"] > 0.5
+            else:
+                assert motion["pivoting_share"] == 0.0
 
 
 @pytest.mark.slow
-def test_motions_in_slipping_avoidance_keep_the_deviation_acceptable(metrics) -> None:
-    fixed = [m["deviation"] for m in metrics["motions"].values() if m["pivoting_share"] == 0.0]
-    assert len(fixed) == 10 and max(fixed) < ACCEPTABLE
-
-
-@pytest.mark.slow
-def test_slow_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
-    slow = metrics["table_4_1"]["slow"]
-    assert slow["mean"] < ACCEPTABLE and slow["max"] < ACCEPTABLE
-
-
-@pytest.mark.slow
-def test_fast_motions_deviate_no_more_than_table_4_1_allows(metrics) -> None:
-    assert metrics["table_4_1"]["fast"]["max"] < ACCEPTABLE
+def test_the_whole_program_keeps_the_deviation_acceptable_at_both_speeds(metrics) -> None:
+    for speed in ("slow", "fast"):
+        assert metrics[speed]["max"] < ACCEPTABLE
 
 
 @pytest.mark.slow
 def test_during_a_gripper_pivot_the_object_stays_hanging_while_the_fingers_turn(metrics) -> None:
     """3.6.2: the in-hand angle follows the gripper's ±0.3 rad turn, the object's own stays vertical."""
-    for speed in ("slow", "fast"):
-        assert metrics["motions"][f"rotation_z_{speed}"]["max_excursion"] > 0.8 * 0.3
+    for run in metrics["repetitions"]:
+        assert run["motions"][f"rotation_z_{run['speed']}"]["max_excursion"] > 0.8 * 0.3
+
+
+@pytest.mark.slow
+def test_the_plant_pad_is_as_soft_in_torsion_as_a_silicone_one(metrics) -> None:
+    assert 0.2 <= metrics["plant"]["pad_torsional_stiffness"] <= 1.0  # Mindlin, G 0.1-0.5 MPa
