@@ -14,7 +14,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.planning.exceptions import GoalInCollisionError, PathCheckError
+from runner.planning.exceptions import ConstrainedPathError, GoalInCollisionError, PathCheckError
+from runner.planning.geodesic_path import cartesian_path
 from runner.planning.manipulator_planner import REFINE, ManipulatorPlanner, Model, Target
 from runner.planning.motion_planner import straight_or_planned
 from runner.planning.path_constraint import GraspAxisTilt
@@ -27,6 +28,8 @@ from runner.robot import PIVOT_ACCELERATION, PIVOT_SPEED, hanging_angle, rot_z
 SWITCH_THRESHOLD = 0.01
 # The grasp axis may tilt this far from horizontal, so the hanging object stays near vertical [rad].
 MAX_AXIS_TILT = 0.35
+# A level path carries the object this far [m] above the higher of its start and its goal.
+LEVEL_CLEARANCE = 0.05
 
 
 class Switch(NamedTuple):
@@ -144,8 +147,15 @@ class VerticalObjectPlanner:
         goals = self.configurations(T_world_goal, alpha_goal, starts[0])
         arm = self.robot.index.arm
         valid = self.valid(starts[0])
+        level = None
+        if alpha_start is not None and alpha_start == alpha_goal:
+            level = self._level_path(valid, starts[0], goals[0])
         try:
-            path = self._path(valid, starts[0][arm], [g[arm] for g in goals])
+            path = (
+                level
+                if level is not None
+                else self._path(valid, starts[0][arm], [g[arm] for g in goals])
+            )
             segment = self._timed(path, starts[0], valid, time.perf_counter() - started)
         except (
             PathCheckError
@@ -171,6 +181,32 @@ class VerticalObjectPlanner:
         return straight_or_planned(
             valid, self.robot.lower, self.robot.upper, start, goals, settings
         )
+
+    def _level_path(self, valid, start: np.ndarray, goal: np.ndarray) -> np.ndarray | None:
+        """Arm path (m, n) that keeps the relative angle: up, across, down, the gripper only turning
+        about the vertical (a screw about a vertical axis keeps the grasp axis' tilt, hence the
+        hanging angle); None when no such path is collision-free (then the planner's own path).
+
+        Equal start and goal angles need no pivot (the thesis' grey cells, fig. 4.6); a path planned
+        in joint space tilts the gripper on the way and made the object pivot nearly throughout.
+        """
+        frame, arm = self.robot.grasp_frame, self.robot.index.arm
+        T_start = self.robot.frame_pose(start, frame)
+        T_goal = self.robot.frame_pose(goal, frame)
+        height = max(T_start[2, 3], T_goal[2, 3]) + LEVEL_CLEARANCE
+        legs = [T_start.copy(), T_goal.copy(), T_goal]
+        legs[0][2, 3] = legs[1][2, 3] = height
+        active = self.planner.active(Model.STANDARD)
+        path = [start[None]]
+        try:
+            for T in legs:
+                q0 = path[-1][-1]
+                path.append(
+                    cartesian_path(self.robot, frame, q0, T, active, lambda q: valid(q[arm]))[1:]
+                )
+        except ConstrainedPathError:
+            return None
+        return np.vstack(path)[:, arm]
 
     def _timed(
         self, path: np.ndarray, q_template: np.ndarray, valid, planning_time: float

@@ -81,3 +81,18 @@ def test_free_goal_angle_is_chosen_by_the_planner(robot):
     )
     final = robot.full_q(plan.segment.q_end, plan.segment.pivot_end, world.held.opening)
     assert np.allclose(world.object_pose(final)[:3, 3], goal[:3, 3], atol=2e-3)
+
+
+@pytest.mark.parametrize("alpha", [0.0, np.pi / 4])
+def test_equal_start_and_goal_angles_are_planned_without_any_pivot(robot, alpha):
+    """Fig. 4.6's grey cells: the gripper only turns about the vertical, the object never pivots."""
+    world, start, goal = floor_to_desk(robot)
+    planner = ManipulatorPlanner(robot, world, rng=np.random.default_rng(0))
+    plan = VerticalObjectPlanner(planner).plan(
+        start, goal, alpha, alpha, robot.full_q(scenes.HOME, 0.0, 0.035)
+    )
+    assert plan.segment.modality_samples.max() == 0
+    assert np.ptp(plan.segment.pivot) < 1e-3 and plan.alpha_goal == pytest.approx(alpha, abs=1e-3)
+    final = robot.full_q(plan.segment.q_end, plan.segment.pivot_end, world.held.opening)
+    assert np.allclose(world.object_pose(final)[:3, 3], goal[:3, 3], atol=2e-3)
+    assert not world.in_collision(final)
