@@ -3,7 +3,8 @@
 The virtual joint is not planned: it follows from the arm configuration as the angle that puts
 the estimated CoM below the grasp point (the minimiser of (4.1)). Start and goal relative angles
 alpha (= virtual joint, 0 = the catalogued grasp) may be fixed or free. The control modality
-switch marks pivoting wherever the virtual joint turns faster than 0.01 rad/s.
+switch marks pivoting wherever the virtual joint turns faster than 0.01 rad/s. Equal fixed start
+and goal angles are first tried on a level path that keeps the angle (no pivot at all).
 """
 
 from __future__ import annotations
