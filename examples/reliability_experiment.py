@@ -150,7 +150,8 @@ def measured(run: ExampleRun, segments: list[Segment]) -> dict:
         "message": outcome.message,
         "deviation": abs(end_angle - theta_at(series, first)) if done else None,
         "deviation_with_transfer": abs(end_angle - theta_at(series, start)) if done else None,
-        "drops_while_held": run.drops_before(stage["end"]) if stage else run.drops(),
+        # A drop that ends the stage is stamped at its end: up to and including it.
+        "drops_while_held": run.drops_before(stage["end"] + 1e-9) if stage else run.drops(),
         "motions": per_motion(series, segments, start, end) if done else {},
     }
 
