@@ -113,8 +113,10 @@ def execute(
     runs: Path,
     plan: TaskPlan | None = None,
     wrap: Callable[[SimBackend], SimBackend] = lambda backend: backend,
+    seed: int | None = None,
 ) -> ExampleRun:
-    """Plan (unless given) and run the task on the simulator; `wrap` may put a probe around the backend."""
+    """Plan (unless given) and run the task on the simulator (noise `seed`, default the planner's);
+    `wrap` may put a probe around the backend."""
     started = time.perf_counter()
     requests = plan_requests(loaded.pipeline.requests)
     plan = plan or plan_task(loaded.task, loaded.products, loaded.cell, requests=requests)
@@ -122,7 +124,7 @@ def execute(
     backends: list[SimBackend] = []
 
     def factory(task: LoadedTask) -> SimBackend:
-        backends.append(wrap(simulated_cell(task)))
+        backends.append(wrap(simulated_cell(task, seed)))
         return backends[-1]
 
     result = run_task(loaded, factory, plan=plan, runs=runs)
