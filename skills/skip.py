@@ -8,7 +8,9 @@ from skills.catalog import SkipParams
 
 @skill("skip")
 class Skip(StageSkill):
-    """Do nothing; the report gives the reason (e.g. no push: the hand cannot get low enough)."""
+    """Do nothing and say why (the last alternative of a fallback).
+
+    The report gives the reason (e.g. no push: the hand cannot get low enough)."""
 
     Params = SkipParams
 

@@ -27,7 +27,7 @@ def test_skills_lists_every_builtin_with_its_parameters():
     assert (
         "    tolerance (number; default 0.001): Stop under this 3D feature error" in result.output
     )
-    assert "request (one of R1, R2, R3, R4, R5; required): Which planned" in result.output
+    assert "request (text; required): Which planned request to execute" in result.output
     assert "k_d (number; optional): Dynamic gain k_d" in result.output
     assert "speeds (list of numbers; default [0.01, 0.02, 0.035, 0.05])" in result.output
     assert "Optional" not in result.output and "|" not in result.output
