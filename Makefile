@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test lint install bench clean
+.PHONY: run test test-slow test-all lint install bench clean
 
 # Each step says what it does; pip shows what it collects (about two minutes on a first install).
 $(STAMP): pyproject.toml
@@ -22,7 +22,15 @@ install: $(STAMP)
 run: $(STAMP)
 	$(BIN)/shelfbot run tasks/refill.yaml
 
+# The suite CI runs (under 10 minutes on two cores); the slow end-to-end tests (whole runs over
+# ROS 2, campaigns, the thesis' protocols) are marked `slow` and run with test-slow.
 test: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow"
+
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow
+
+test-all: $(STAMP)
 	$(BIN)/python -m pytest -q
 
 lint: $(STAMP)
