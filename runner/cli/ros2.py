@@ -5,6 +5,9 @@ the topics of the cell's `ros2:` block, on the loopback only unless `--interface
 address, until Ctrl-C or SIGTERM. With a task, its stock stands in its facings and the jobs'
 products come into the tray one after the other (runner.backends.ros2.tray_queue) where the
 simulator's truth has them; without one the scene holds only the cell's fixtures.
+
+`shelfbot ros2 bag-to-rrd BAG OUT.rrd` converts a run's bag (its `traffic/` folder, the .mcap
+or the run folder) to a rerun recording (runner.backends.ros2.bag_conversion).
 """
 
 from __future__ import annotations
@@ -108,3 +111,18 @@ def sim_driver(
         driver.serve()
     except KeyboardInterrupt:
         typer.echo(f"sim-driver: stopped after {driver.status()}", err=True)
+
+
+@ros2_app.command("bag-to-rrd")
+def bag_to_rrd(
+    bag: Annotated[Path, typer.Argument(help="A run's bag: its traffic/ folder, .mcap or run.")],
+    out: Annotated[Path, typer.Argument(help="The rerun recording to write (.rrd).")],
+) -> None:
+    """Convert a ros2 run's bag to a rerun recording (`rerun OUT.rrd` opens it)."""
+    from runner.backends.ros2.bag_conversion import bag_to_rrd as convert
+
+    try:
+        done = convert(bag, out)
+    except ShelfbotError as exc:
+        raise fail(f"error: {exc}", EXIT_INVALID) from None
+    typer.echo(f"{done.rrd}: {len(done.topics)} topic(s), series added: {', '.join(done.series)}")

@@ -1,8 +1,14 @@
-"""Errors of the ros2 backend, all `runner.api.exceptions.BackendError`s carrying what failed."""
+"""Errors of the ros2 backend (`runner.api.exceptions.BackendError`s; a bag's a ShelfbotError),
+each carrying what failed."""
 
 from __future__ import annotations
 
-from runner.api.exceptions import BackendConnectionError, BackendError, CommandError
+from runner.api.exceptions import (
+    BackendConnectionError,
+    BackendError,
+    CommandError,
+    ShelfbotError,
+)
 
 
 class StreamsMissingError(BackendConnectionError):
@@ -47,3 +53,11 @@ class DomainIdError(BackendConnectionError):
     def __init__(self, text: str) -> None:
         super().__init__("ros2", f"domain id {text!r} is not a whole number 0..232")
         self.text = text
+
+
+class BagError(ShelfbotError):
+    """A bag that cannot be read or converted; names its path and why."""
+
+    def __init__(self, path: object, why: str) -> None:
+        super().__init__(f"{path}: {why}")
+        self.path, self.why = path, why

@@ -3,10 +3,6 @@ state in, commands out, limits refused before sending, the watchdog, connect wit
 
 from __future__ import annotations
 
-import subprocess
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -112,11 +108,6 @@ def test_the_traffic_is_recorded_as_a_ros2_bag_rosbags_reads(cell, served, tmp_p
     assert len(seen["/forward_position_controller/commands"].data) == len(q)
     assert seen["/camera/color/image_raw"].encoding == "rgb8"
     assert {"/tactile/left/wrench", "/tactile/right/wrench", "/clock"} <= set(seen)
-    rrd = tmp_path / "traffic.rrd"
-    rerun = Path(sys.executable).parent / "rerun"
-    mcap = next((tmp_path / "traffic").glob("*.mcap"))
-    done = subprocess.run([rerun, "mcap", "convert", mcap, "-o", rrd], capture_output=True)
-    assert done.returncode == 0 and rrd.stat().st_size > 0, done.stderr
 
 
 def test_a_rounding_past_a_joint_limit_is_sent_on_the_limit(backend, cell):
