@@ -58,6 +58,12 @@ BUILTIN_BACKENDS: tuple[BackendDeclaration, ...] = (
         "runner.backends.ros2.plugin:ros2_backend",
         "A ROS 2 cell over Cyclone DDS (the cell's `ros2:` topics; loopback unless it says).",
     ),
+    BackendDeclaration(
+        "replay",
+        "runner.backends.ros2.plugin:replay_backend",
+        "A ros2 run's bag (SHELFBOT_REPLAY_BAG) replayed offline: estimation and control re-run, "
+        "commands compared with the recorded ones.",
+    ),
 )
 
 

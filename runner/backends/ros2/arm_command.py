@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from runner.backends.ros2 import command_limits
 from runner.backends.ros2 import conversions as conv
 from runner.backends.ros2 import messages as msg
-from runner.backends.ros2.exceptions import LimitError
 
 VELOCITY_GAIN = 20.0  # [1/s]: the forward velocity interface's pull onto the set-point
 MIN_PERIOD = 1e-3  # [s]: the shortest time a velocity is computed over
@@ -54,17 +54,12 @@ class ArmCommand:
     def send(self, q: np.ndarray, t: float, measured: np.ndarray | None = None) -> None:
         """Send set-point q [rad] at time t [s]; `measured` given, the step limit is checked."""
         if measured is not None:
-            self._check_step(q, measured)
+            command_limits.step(q, measured, self.max_step)
         message = self._message(q, t, measured)
         self.writer.write(message)
         self.last = (t, np.array(q, dtype=float))
         for listener in self.listeners:
             listener(self.topic, message)
-
-    def _check_step(self, q: np.ndarray, measured: np.ndarray) -> None:
-        step = float(np.max(np.abs(q - measured)))
-        if step > self.max_step:
-            raise LimitError("arm set-point step [rad]", round(step, 4), self.max_step)
 
     def _message(self, q: np.ndarray, t: float, measured: np.ndarray | None):
         if self.interface == "forward_position":

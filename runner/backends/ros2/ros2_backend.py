@@ -27,21 +27,17 @@ from runner.api.observations import (
     JointState,
     RGBDImage,
 )
+from runner.backends.ros2 import command_limits
 from runner.backends.ros2 import conversions as conv
 from runner.backends.ros2 import messages as msg
 from runner.backends.ros2.arm_command import ArmCommand
 from runner.backends.ros2.bag_recorder import BagRecorder
-from runner.backends.ros2.exceptions import LimitError, StreamsMissingError
+from runner.backends.ros2.exceptions import StreamsMissingError
 from runner.backends.ros2.input_stream import InputStream
 from runner.backends.ros2.loop_clock import LoopClock
 from runner.backends.ros2.participant import Participant, qos
 from runner.backends.ros2.rgbd_stream import RgbdStream
 from runner.backends.sim.tactile_sensor import T_grasp_tactile
-
-GRIPPER_MAX_SPEED = 0.4  # the WSG-50's finger speed limit [m/s]
-# [rad] a set-point this far past a joint limit is a rounding (a timed path that ends on the
-# limit): clipped onto it, as the simulated arm clips; farther is refused.
-LIMIT_TOLERANCE = 1e-3
 
 
 class Ros2Backend:
@@ -205,13 +201,7 @@ class Ros2Backend:
     # -- arm ------------------------------------------------------------------------------
     def command_joint_positions(self, q: np.ndarray) -> None:
         """Arm set-point [rad] (n,), checked against the joint limits and the step limit."""
-        q = np.asarray(q, dtype=float)
-        lower, upper = self.limits
-        if q.shape != lower.shape or not np.all(np.isfinite(q)):
-            raise LimitError("arm set-point shape/finiteness", q.tolist(), lower.shape)
-        if np.any(q < lower - LIMIT_TOLERANCE) or np.any(q > upper + LIMIT_TOLERANCE):
-            raise LimitError("arm set-point", q.tolist(), [lower.tolist(), upper.tolist()])
-        q = np.minimum(np.maximum(q, lower), upper)  # a rounding past a limit is sent on it
+        q = command_limits.arm_set_point(q, self.limits)  # a rounding past a limit is sent on it
         self.arm.send(q, self.clock.now(), self.joint_state().position)
 
     def joint_state(self) -> JointState:
@@ -227,17 +217,13 @@ class Ros2Backend:
     # -- gripper --------------------------------------------------------------------------
     def command_grasp_force(self, f_n: float) -> None:
         """Grasp force set-point [N] as a GripperCommand (position 0, max_effort f_n)."""
-        limit = self.cell.gripper.max_force
-        if not np.isfinite(f_n) or not 0.0 <= f_n <= limit:
-            raise LimitError("grasp force [N]", f_n, [0.0, limit])
-        self._gripper_command = msg.GripperCommand(0.0, float(f_n))
+        f_n = command_limits.grasp_force(f_n, self.cell.gripper.max_force)
+        self._gripper_command = msg.GripperCommand(0.0, f_n)
         self._send_gripper()
 
     def command_gripper_velocity(self, velocity: float) -> None:
         """Finger opening rate [m/s] (> 0 opens) on the velocity interface; cancels a force."""
-        if not np.isfinite(velocity) or abs(velocity) > GRIPPER_MAX_SPEED:
-            raise LimitError("finger speed [m/s]", velocity, GRIPPER_MAX_SPEED)
-        self._gripper_command = msg.Float64(float(velocity))
+        self._gripper_command = msg.Float64(command_limits.finger_speed(velocity))
         self._send_gripper()
 
     def _send_gripper(self) -> None:
