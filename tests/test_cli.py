@@ -225,7 +225,7 @@ def test_run_on_an_unknown_backend_exits_2_listing_the_registered_ones(tmp_path)
         ],
     )
     assert result.exit_code == EXIT_INVALID
-    assert "unknown backend 'hardware'; registered backends: ros2, sim" in result.output
+    assert "unknown backend 'hardware'; registered backends: replay, ros2, sim" in result.output
     assert list(tmp_path.iterdir()) == []  # refused before any run folder
 
 
