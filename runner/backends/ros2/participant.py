@@ -21,10 +21,15 @@ from runner.api.config import Ros2Config
 from runner.api.exceptions import BackendConnectionError
 
 LOOPBACK = "127.0.0.1"
+# The UDP receive buffer asked for (the kernel grants up to net.core.rmem_max): Cyclone's 1 MiB
+# default held half an RGB-D frame pair; a client busy for a moment then lost wrench samples
+# behind the images (UDP RcvbufErrors) and its watchdog stopped the job.
+RECEIVE_BUFFER = "16MiB"
 
 
 def cyclone_config(interface: str = LOOPBACK) -> str:
-    """The Cyclone DDS XML configuration for one interface; peers only localhost on the loopback."""
+    """The Cyclone DDS XML configuration for one interface (peers only localhost on the loopback),
+    asking for a RECEIVE_BUFFER socket receive buffer."""
     loopback = interface in (LOOPBACK, "localhost", "lo")
     multicast = "false" if loopback else "default"
     peers = '<Peers><Peer Address="localhost"/></Peers>' if loopback else ""
@@ -32,6 +37,7 @@ def cyclone_config(interface: str = LOOPBACK) -> str:
         '<CycloneDDS><Domain Id="any"><General><Interfaces>'
         f'<NetworkInterface address="{interface}"/></Interfaces>'
         f"<AllowMulticast>{multicast}</AllowMulticast></General>"
+        f'<Internal><SocketReceiveBufferSize min="default" max="{RECEIVE_BUFFER}"/></Internal>'
         f"<Discovery>{peers}<ParticipantIndex>auto</ParticipantIndex>"
         "<MaxAutoParticipantIndex>100</MaxAutoParticipantIndex></Discovery>"
         "</Domain></CycloneDDS>"
