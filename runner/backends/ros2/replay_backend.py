@@ -3,8 +3,10 @@
 The bag (runner.backends.ros2.bag_timeline) is replayed in lock-step with the control loop:
 the k-th arm set-point the replay is given stands for the k-th one the recorded run sent, and
 what the replay reads (joint states, wrenches, the gripper, events) is what the recorded run had
-received before sending it; the n-th `rgbd()` returns the n-th frame the recorded run used.
-The clock is the recorded backend's clock at that point [s]. Nothing moves: every command is
+received by the same moment: after `advance`, by the control deadline its loop kept (late ticks
+re-based as it re-based them); at a set-point, by the moment it sent it (the work between ticks
+takes the time it took). The n-th `rgbd()` returns the n-th frame the recorded run used. The
+clock is the recorded backend's clock (its /clock or wall time) [s]. Nothing moves: every command is
 checked against the cell's limits as the ros2 backend checks it, then compared with the recorded
 one (link_report: the largest deviation per command stream). Past the bag's end time goes on by
 the durations asked for, the streams go stale, and the watchdog names them, as on a dead cell.
@@ -60,6 +62,7 @@ class ReplayBackend:
         self._events: list[BackendEvent] = []
         self._events_at: int | None = None  # the bag index of the batch `_events` holds
         self._frames_from = 0  # the bag index after the last frame handed out
+        self.tolerance = 1.0 / self.config.control_rate  # a tick this late is re-based [s]
 
     # -- lifecycle ------------------------------------------------------------------------
     def record_into(self, folder: Path) -> None:
@@ -79,6 +82,7 @@ class ReplayBackend:
         self.cursor = len(self.timeline) if first is None else first  # messages before it seen
         self.t0 = float(self.timeline.times[0])
         self._now = self._recorded_now()
+        self._deadline = self.time()  # [s] the control loop's, kept as the recorded loop kept it
         self.joint_state()  # the bag's joint states name the cell's joints
 
     def close(self) -> None:
@@ -122,14 +126,17 @@ class ReplayBackend:
         return self._now - self.t0
 
     def advance(self, duration: float) -> None:
-        """Move to where the recorded run sent its next set-point (past the end: `duration`)."""
-        following = self.timeline.following(self.arm_topic, self.cursor)
-        if following is None:
-            self.cursor = len(self.timeline)
-            self._now += max(duration, 0.0)
-        else:
-            self.cursor = following
-            self._now = max(self._now, self._recorded_now())
+        """Move to the next control deadline [s], as the recorded loop did (runner.backends.ros2.
+        loop_clock: from the previous deadline, re-based when late); what the recorded run had
+        received by then is read, never past its next set-point."""
+        self._deadline += max(duration, 0.0)
+        if self.time() - self._deadline > self.tolerance:  # the recorded tick was late too
+            self._deadline = self.time()
+        until = self.timeline.following(self.arm_topic, self.cursor)
+        until = len(self.timeline) if until is None else until
+        reached = int(np.searchsorted(self.timeline.times, self.t0 + self._deadline, "right"))
+        self.cursor = max(self.cursor, min(reached, until))
+        self._now = max(self._now, self.t0 + self._deadline)
 
     def _recorded_now(self) -> float:
         return float(self.timeline.times[max(self.cursor - 1, 0)])
@@ -144,13 +151,18 @@ class ReplayBackend:
     # -- arm ------------------------------------------------------------------------------
     def command_joint_positions(self, q: np.ndarray) -> None:
         """Arm set-point [rad] (n,): checked as the ros2 backend checks it, then compared."""
-        q = command_limits.arm_set_point(q, self.limits)
-        command_limits.step(q, self.joint_state().position, self.config.arm.max_joint_step)
-        self._arm(q)
+        self._arm(command_limits.arm_set_point(q, self.limits), self.config.arm.max_joint_step)
 
-    def _arm(self, q: np.ndarray) -> None:
+    def _arm(self, q: np.ndarray, max_step: float | None = None) -> None:
+        """Move to where the recorded run sent its set-point (its time passes: the work between
+        ticks), check the step from the arm measured there, compare, step past it."""
         i = self.timeline.following(self.arm_topic, self.cursor)
         self._steps += 1
+        if i is not None:
+            self.cursor = i
+            self._now = max(self._now, self._recorded_now())
+        if max_step is not None:
+            command_limits.step(q, self.joint_state().position, max_step)
         if i is None:
             self.deviation.unmatched(self.arm_topic)
             return
