@@ -12,7 +12,7 @@ from runner.api.exceptions import (
 
 
 class StreamsMissingError(BackendConnectionError):
-    """connect() heard nothing on some input streams within its timeout; names them and the domain."""
+    """connect() heard nothing on some input streams within its timeout; names them, the domain."""
 
     def __init__(self, missing: list[str], domain_id: int, timeout: float) -> None:
         super().__init__(

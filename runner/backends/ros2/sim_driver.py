@@ -3,15 +3,16 @@
 The simulator (runner.backends.sim) is stepped at the tactile rate, paced to be no faster than
 real time; its time goes out on /clock and stamps every message (as Gazebo does for nodes with
 use_sim_time), so a client following /clock sees consistent physics even when the plant runs
-slower than real time (`sim_clock=False`: wall-clock stamps, no /clock). Each tick takes the latest commands (arm on its interface, the WSG-50 velocity, a
-GripperCommand force), advances the plant one tactile period, and publishes the arm and
-finger joint states and both wrenches; RGB-D frames + CameraInfo go out at `camera_rate`
+slower than real time (`sim_clock=False`: wall-clock stamps, no /clock). Each tick takes the
+latest commands (arm on its interface, the WSG-50 velocity, a GripperCommand force), advances
+the plant one tactile period, and publishes the arm and finger joint states and both wrenches; RGB-D frames + CameraInfo go out at `camera_rate`
 [Hz] (rendering is the costly part), the scene's events as JSON on `ros2.events`. Commands are
 held between messages, as a ros2_control hardware interface holds them. It knows nothing of
 the client: what it serves is what a real cell's drivers would.
 
 With a `tray` queue, the task's products are put into the scene one after the other
-(runner.backends.ros2.tray_queue). `mute` silences streams (topic -> seconds after the first pick) to test the client's watchdog.
+(runner.backends.ros2.tray_queue). `mute` silences streams (topic -> seconds after the first
+pick) to test the client's watchdog.
 """
 
 from __future__ import annotations
