@@ -112,7 +112,12 @@ class ReplayBackend:
         return [(c.arm.joint_states, w.joint_states), (c.gripper.joint_states, w.gripper), *wrench]
 
     def _silence(self, topic: str, timeout: float) -> str | None:
-        latest = self._latest(topic)
+        """Why `topic` is stale now; it is judged by what the recorded run had received before
+        its next set-point: its watchdog polled each stream when it looked, after a late tick
+        past the deadline the replay reads at."""
+        until = self.timeline.following(self.arm_topic, self.cursor)
+        i = self.timeline.latest(topic, len(self.timeline) if until is None else until)
+        latest = None if i is None else self.timeline.message(i)
         silent = self._now - (
             float("-inf") if latest is None else conv.seconds(latest.header.stamp)
         )
