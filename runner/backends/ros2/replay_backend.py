@@ -3,9 +3,9 @@
 The bag (runner.backends.ros2.bag_timeline) is replayed in lock-step with the control loop:
 the k-th arm set-point the replay is given stands for the k-th one the recorded run sent, and
 what the replay reads (joint states, wrenches, the gripper, events) is what the recorded run had
-received by the same moment: after `advance`, by the control deadline its loop kept (late ticks
-re-based as it re-based them); at a set-point, by the moment it sent it (the work between ticks
-takes the time it took). The n-th `rgbd()` returns the n-th frame the recorded run used. The
+received before its next set-point; the clock moves to the control deadline its loop kept on
+`advance` (late ticks re-based as it re-based them) and to the moment it sent a set-point (the
+work between ticks takes the time it took). The n-th `rgbd()` returns the n-th frame the recorded run used. The
 clock is the recorded backend's clock (its /clock or wall time) [s]. Nothing moves: every command is
 checked against the cell's limits as the ros2 backend checks it, then compared with the recorded
 one (link_report: the largest deviation per command stream). Past the bag's end time goes on by
@@ -112,12 +112,8 @@ class ReplayBackend:
         return [(c.arm.joint_states, w.joint_states), (c.gripper.joint_states, w.gripper), *wrench]
 
     def _silence(self, topic: str, timeout: float) -> str | None:
-        """Why `topic` is stale now; it is judged by what the recorded run had received before
-        its next set-point: its watchdog polled each stream when it looked, after a late tick
-        past the deadline the replay reads at."""
-        until = self.timeline.following(self.arm_topic, self.cursor)
-        i = self.timeline.latest(topic, len(self.timeline) if until is None else until)
-        latest = None if i is None else self.timeline.message(i)
+        """Why `topic` is stale now (its latest stamp older than `timeout` [s]), None if live."""
+        latest = self._latest(topic)
         silent = self._now - (
             float("-inf") if latest is None else conv.seconds(latest.header.stamp)
         )
@@ -132,15 +128,14 @@ class ReplayBackend:
 
     def advance(self, duration: float) -> None:
         """Move to the next control deadline [s], as the recorded loop did (runner.backends.ros2.
-        loop_clock: from the previous deadline, re-based when late); what the recorded run had
-        received by then is read, never past its next set-point."""
+        loop_clock: from the previous deadline, re-based when late); what is read then is what
+        the recorded run had received before its next set-point (its reads after a tick polled
+        each stream; after a late tick, a third of them under load, it did not wait at all)."""
         self._deadline += max(duration, 0.0)
         if self.time() - self._deadline > self.tolerance:  # the recorded tick was late too
             self._deadline = self.time()
         until = self.timeline.following(self.arm_topic, self.cursor)
-        until = len(self.timeline) if until is None else until
-        reached = int(np.searchsorted(self.timeline.times, self.t0 + self._deadline, "right"))
-        self.cursor = max(self.cursor, min(reached, until))
+        self.cursor = len(self.timeline) if until is None else until
         self._now = max(self._now, self.t0 + self._deadline)
 
     def _recorded_now(self) -> float:
