@@ -2,7 +2,7 @@
 serving the simulator and `shelfbot run --backend ros2` against it, as two processes.
 
 The refill task succeeds on every job with a report naming the ros2 backend and a bag rosbags
-reads back; a killed driver, a stale wrench stream and a SIGTERM each end in a named failure
+reads back, and the replay backend re-runs it from that bag to the same ends; a killed driver, a stale wrench stream and a SIGTERM each end in a named failure
 with the gripper still closed on the held product.
 """
 
@@ -24,6 +24,7 @@ pytestmark = pytest.mark.slow
 REFILL = REPO / "tasks" / "refill.yaml"
 CELL = REPO / "cells" / "action_cube.yaml"
 RUN_TIMEOUT = 1500  # [s] a hang guard for the whole refill at (under load) half real time
+MEAN_DEVIATION = 0.002  # [rad] replayed arm set-points from the recorded ones, on average
 
 
 @pytest.fixture
@@ -86,7 +87,9 @@ def never_opened(out: Path) -> None:
     assert not [t for t in opening if t > first_force]
 
 
-def test_refill_succeeds_on_the_ros2_backend_against_the_served_simulator(domain, tmp_path):
+def test_refill_succeeds_on_the_ros2_backend_and_replays_from_its_bag(
+    domain, tmp_path, monkeypatch
+):
     driver = start_driver(REFILL)
     try:
         client = run(REFILL, tmp_path)
@@ -101,6 +104,24 @@ def test_refill_succeeds_on_the_ros2_backend_against_the_served_simulator(domain
     assert link["fault"] is None and link["ticks"] > 0 and "late_ticks" in link
     states = bag_messages(tmp_path, "/joint_states")
     assert len(states) > 1000 and list(states[0][1].name)[0] == "iiwa_joint_1"
+    replayed_from_the_bag(tmp_path, report, monkeypatch)
+
+
+def replayed_from_the_bag(out: Path, recorded: dict, monkeypatch) -> None:
+    """`run --backend replay` on the run's bag ends every job as the recorded run did, its arm
+    set-points in lock-step with the recorded ones."""
+    (folder,) = [p for p in out.iterdir() if p.is_dir()]
+    monkeypatch.setenv("SHELFBOT_REPLAY_BAG", str(folder / "traffic"))
+    replay = shelfbot(["run", str(REFILL), "--backend", "replay", "--out", str(out / "replay")])
+    stdout, stderr = replay.communicate(timeout=RUN_TIMEOUT)
+    assert replay.returncode == 0, stdout + stderr
+    report = report_of(out / "replay")
+    assert report["backend"]["name"] == "replay"
+    assert [j["status"] for j in report["jobs"]] == [j["status"] for j in recorded["jobs"]]
+    link = report["backend"]["link"]
+    arm = link["commands"]["forward_position_controller/commands"]
+    assert arm["compared"] >= 0.99 * link["recorded_steps"]
+    assert arm["mean_deviation"] < MEAN_DEVIATION
 
 
 def _held_failure(report: dict) -> dict:
