@@ -163,13 +163,17 @@ class Ros2Backend:
     def _silence(self, stream: InputStream) -> str | None:
         """Why `stream` is stale, None while it is alive: on the wall clock, silent longer than
         its watchdog; on a /clock, its latest stamp that far behind the clock, or silent on the
-        wall longer than `watchdog.lost` (a dead simulator's clock stops too)."""
+        wall longer than `watchdog.lost` (a dead simulator's clock stops too). The clock is read
+        before the stream is polled: after this process stalled, DDS delivers the backlog in a
+        burst, and a /clock read after the poll ran ahead of samples still on their way in (a
+        refill job stopped on a 0.4 s "stale" joint state that came a moment later)."""
+        now = self.clock.now()
         stream.poll()
         if self.clock.source is time.time:
             silent, limit, on = stream.age(), stream.timeout, "s"
         else:
             silent, limit, on = (
-                self.clock.now() - self._stamp(stream.latest),
+                now - self._stamp(stream.latest),
                 stream.timeout,
                 "s of /clock",
             )
