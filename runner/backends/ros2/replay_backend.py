@@ -62,6 +62,7 @@ class ReplayBackend:
         self._events: list[BackendEvent] = []
         self._events_at: int | None = None  # the bag index of the batch `_events` holds
         self._frames_from = 0  # the bag index after the last frame handed out
+        self._frame: tuple | None = None  # its (rgb, depth, info) messages
         self.tolerance = 1.0 / self.config.control_rate  # a tick this late is re-based [s]
 
     # -- lifecycle ------------------------------------------------------------------------
@@ -221,17 +222,12 @@ class ReplayBackend:
         return T_grasp_tactile(finger, self.gripper_state().width)
 
     def rgbd(self) -> RGBDImage:
-        """The next frame the recorded run used (colour, depth, info); StaleFrameError when the
-        bag holds no more."""
-        c = self.config.camera
-        found = [self.timeline.following(t, self._frames_from) for t in (c.rgb, c.depth, c.info)]
-        if None in found:
-            self._now += c.timeout
-            raise StaleFrameError(c.rgb, c.timeout)
-        rgb, depth, info = (self.timeline.message(i) for i in found)
-        self._frames_from = max(found) + 1
-        self.cursor = max(self.cursor, self._frames_from)
-        self._now = max(self._now, self._recorded_now())
+        """The frame the recorded run used here (colour, depth, info): the last one again while
+        it is stamped at or after now (the ros2 backend hands out a frame taken after the call,
+        and the bag holds each frame once), else the next one; StaleFrameError when no more."""
+        if self._frame is None or conv.seconds(self._frame[0].header.stamp) < self._now:
+            self._frame = self._next_frame()
+        rgb, depth, info = self._frame
         return RGBDImage(
             conv.image_array(rgb),
             conv.image_array(depth),
@@ -239,6 +235,17 @@ class ReplayBackend:
             rgb.header.frame_id,
             self._stamp(rgb),
         )
+
+    def _next_frame(self) -> tuple:
+        c = self.config.camera
+        found = [self.timeline.following(t, self._frames_from) for t in (c.rgb, c.depth, c.info)]
+        if None in found:
+            self._now += c.timeout
+            raise StaleFrameError(c.rgb, c.timeout)
+        self._frames_from = max(found) + 1
+        self.cursor = max(self.cursor, self._frames_from)
+        self._now = max(self._now, self._recorded_now())
+        return tuple(self.timeline.message(i) for i in found)
 
     def events(self) -> list[BackendEvent]:
         """The events the recorded cell had reported here (a simulated cell's JSON batch)."""
