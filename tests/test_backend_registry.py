@@ -113,7 +113,8 @@ def test_two_plugins_may_not_share_a_name():
 
 def test_an_unknown_backend_lists_the_registered_ones():
     with pytest.raises(
-        UnknownBackendError, match="unknown backend 'hardware'; registered backends: replay, ros2, sim"
+        UnknownBackendError,
+        match="unknown backend 'hardware'; registered backends: replay, ros2, sim",
     ):
         BackendRegistry.default().get("hardware")
 
