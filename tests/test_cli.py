@@ -267,16 +267,21 @@ def test_every_help_page_names_values_readably():
     assert re.search(r"--out +PATH", run_usage) and re.search(r"--workers +INTEGER", run_usage)
 
 
-def _python(args: list[str]) -> subprocess.CompletedProcess:
+def _python(args: list[str], **env_vars: str) -> subprocess.CompletedProcess:
     """This checkout's Python with `args`, in the repository, output captured."""
-    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    env = {**os.environ, "PYTHONPATH": str(REPO), **env_vars}
     return subprocess.run(
         [sys.executable, *args], cwd=REPO, env=env, capture_output=True, text=True, timeout=120
     )
 
 
 def test_shell_completion_is_offered():
-    result = _python(["-m", "runner", "--show-completion", "bash"])
+    # typer's own switch for tests: the shell named, not detected from the parent processes
+    # (a test run without a shell among its ancestors detects none)
+    result = _python(
+        ["-m", "runner", "--show-completion", "bash"],
+        _TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION="1",
+    )
     assert result.returncode == 0, result.stderr
     assert "_SHELFBOT_COMPLETE=complete_bash" in result.stdout
     listed = runner.invoke(app, ["--help"]).output

@@ -72,11 +72,12 @@ def test_a_held_product_set_on_a_board_is_a_contact_event_naming_both(staged) ->
     backend.advance(1.0)
     move_elbow(backend, +0.15)
     touched = len(backend.events())
+    lifted = abs(backend.sim.object.pose().theta)  # its true CoM off the hanging line twists it
     move_elbow(backend, -0.15)  # sets it back onto the stand, still held
     contact = next(e for e in backend.events()[touched:] if e.kind == "contact")
     assert contact.cause == "held" and contact.data["bodies"] == ["pa", "stand"]
     assert contact.data["force"] > 0.0
-    assert abs(backend.sim.object.pose().theta) < 1e-3  # its support carries it: no turn
+    assert abs(backend.sim.object.pose().theta) < lifted + 1e-3  # the support turns it no further
 
 
 def test_a_held_product_lowered_onto_a_ledge_under_one_edge_turns_in_the_fingers(staged) -> None:
@@ -264,14 +265,15 @@ def test_opening_fingers_never_take_hold_of_a_product_that_turned_between_them(s
     backend.command_grasp_force(8.0)
     backend.advance(1.0)
     backend.command_gripper_velocity(0.05)
-    backend.advance(0.1)
+    backend.advance(0.2)  # "place" once MuJoCo brought it to rest on the stand (opening: 0.077 m)
     assert [e.kind for e in backend.events()] == ["pick", "place"]
     product = backend.scene.products["pa"]
     T_turned = product.T_world_object.copy()
     c, s = np.cos(np.radians(10)), np.sin(np.radians(10))
     T_turned[:3, :3] = T_turned[:3, :3] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     product.T_world_object = T_turned  # 0.07 m wide turned 10 deg: 0.078 m along the grasp axis
-    backend.advance(1.0)  # the fingers open on past that
-    assert [e.kind for e in backend.events()] == ["pick", "place"]
+    backend.physics.mj.set_pose("pa", T_turned)
+    backend.advance(1.0)  # the fingers open on past that, nudging it (MuJoCo: contact, push)
+    assert [e.kind for e in backend.events()].count("pick") == 1
     assert backend.sim.object is None and product.T_object_grasp is None
     assert backend.gripper_state().width > 0.08

@@ -103,6 +103,14 @@ class MujocoScene:
         R = self.T_world_object(name)[:3, :3]
         self.data.qvel[i : i + 3], self.data.qvel[i + 3 : i + 6] = v_world, R.T @ w_world
 
+    def set_pose(self, name: str, T_world_object: np.ndarray) -> None:
+        """Put product `name` at rest at T_world_object (4, 4): a hand that moves it in a test."""
+        i, dof, quat = self._adr[self._checked(name)], self._dof[name], np.zeros(4)
+        mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_world_object[:3, :3]).ravel())
+        self.data.qpos[i : i + 3], self.data.qpos[i + 3 : i + 7] = T_world_object[:3, 3], quat
+        self.data.qvel[dof : dof + 6] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
     def set_arm_contact(self, name: str, on: bool) -> None:
         """Let product `name` touch the arm's shapes (free) or not (held, or just let go)."""
         geom = int(self.model.body_geomadr[self._body(name)])

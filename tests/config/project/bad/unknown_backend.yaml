@@ -1,4 +1,4 @@
-# expect: 14:10: backend: unknown backend 'moveit'; registered: ros2, sim
+# expect: 14:10: backend: unknown backend 'moveit'; registered: replay, ros2, sim
 kind: cell
 name: unknown_backend
 robot:
