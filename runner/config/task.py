@@ -94,7 +94,12 @@ class PlannerConfig(StrictModel):
     clearance: ClearanceConfig = Field(
         default_factory=ClearanceConfig, description="Clearance on the transfer moves R1, R4."
     )
-    attempts: int = Field(default=2, ge=1, description="Attempts per request before it fails.")
+    # 4, not 2: in a campaign with the rough pick pose 1 cm / 5 deg off, the crackers' R4 to the
+    # left shelf's bottom ran out of two 2000-iteration searches in 3 of 25 trials; fresh seeds
+    # are tried only after a timeout, so a request that plans at once plans exactly as before
+    attempts: int = Field(
+        default=4, ge=1, description="Attempts per request (fresh seeds) before it fails."
+    )
     selection: Literal["first_feasible", "shortest", "fastest"] = Field(
         default="first_feasible",
         description="Which grasp's plan is chosen (4.3: the first feasible).",
