@@ -200,7 +200,8 @@ def test_calibrate_interrupted_at_the_question_writes_nothing(tmp_path):
         b"write objects/P_B.yaml? [y/N]",
         lambda process, terminal: process.send_signal(signal.SIGINT),
     )
-    assert code == EXIT_INTERRUPTED and screen.rstrip().endswith("interrupted: not written")
+    assert code == EXIT_INTERRUPTED, screen  # once seen 1 in a loaded suite run: the screen says
+    assert screen.rstrip().endswith("interrupted: not written"), screen
     assert "Traceback" not in screen and "Aborted" not in screen
     assert (project / "objects" / "P_B.yaml").read_bytes() == before
 
