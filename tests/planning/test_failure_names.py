@@ -63,11 +63,11 @@ BETWEEN_NEIGHBOURS = [
         "grasp 'front': R5 failed (collision_at_goal): the place of the P_A in facing 'f4' "
         "of layer 'bottom' of shelf 'right_shelf': every IK solution for 'pivot_frame' at "
         "[0.3, -0.53, 0.215] m collides: the robot's link 'wsg_finger_left' hits the stocked "
-        "P_B (stock[0]) in facing 'f5' of layer 'bottom' of shelf 'right_shelf' (in 144 of "
-        "144); the robot's link 'wsg_finger_right' hits the P_A placed by job 'first' in "
-        "facing 'f3' of layer 'bottom' of shelf 'right_shelf' (in 144 of 144); the robot's "
+        "P_B (stock[0]) in facing 'f5' of layer 'bottom' of shelf 'right_shelf' (in 140 of "
+        "140); the robot's link 'wsg_finger_right' hits the P_A placed by job 'first' in "
+        "facing 'f3' of layer 'bottom' of shelf 'right_shelf' (in 140 of 140); the robot's "
         "link 'wsg_palm' hits the stocked P_B (stock[0]) in facing 'f5' of layer 'bottom' of "
-        "shelf 'right_shelf' (in 72 of 144)"
+        "shelf 'right_shelf' (in 59 of 140)"
     ),
 ]
 
