@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from runner.api.observations import FingerWrench, GripperState, Intrinsics
+from runner.api.exceptions import UnknownFrameError
+from runner.api.observations import FINGERS, FingerWrench, GripperState, Intrinsics
 from runner.api.observations import JointState as ApiJointState
 from runner.backends.ros2 import messages as msg
 from runner.backends.ros2.exceptions import JointStateMismatchError
@@ -121,3 +122,11 @@ def intrinsics(message: msg.CameraInfo) -> Intrinsics:
     """Pinhole intrinsics [px] of a CameraInfo."""
     K = message.k
     return Intrinsics(K[0], K[4], K[2], K[5], message.width, message.height)
+
+
+def finger_topic(tactile, finger: str) -> str:
+    """The wrench topic of `finger` in the cell's `ros2.tactile` block; UnknownFrameError lists
+    the fingers."""
+    if finger not in FINGERS:
+        raise UnknownFrameError(finger, list(FINGERS))
+    return getattr(tactile, finger)

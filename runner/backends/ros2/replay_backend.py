@@ -19,9 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from runner.api.exceptions import BackendConnectionError, UnknownFrameError
+from runner.api.exceptions import BackendConnectionError
 from runner.api.observations import (
-    FINGERS,
     BackendEvent,
     BackendFault,
     FingerWrench,
@@ -206,19 +205,14 @@ class ReplayBackend:
         return conv.gripper_state(message, self._stamp(message))
 
     # -- fingers, camera, events ----------------------------------------------------------
-    def _finger_topic(self, finger: str) -> str:
-        if finger not in FINGERS:
-            raise UnknownFrameError(finger, list(FINGERS))
-        return getattr(self.config.tactile, finger)
-
     def finger_wrench(self, finger: str) -> FingerWrench:
         """The latest recorded sample of one tactile finger (its sensor frame)."""
-        message = self._required(self._finger_topic(finger))
+        message = self._required(conv.finger_topic(self.config.tactile, finger))
         return conv.finger_wrench(message, self._stamp(message))
 
     def T_grasp_finger(self, finger: str) -> np.ndarray:
         """Sensor frame `tactile_<finger>` in the grasp frame at the measured opening. (4, 4)."""
-        self._finger_topic(finger)
+        conv.finger_topic(self.config.tactile, finger)
         return T_grasp_tactile(finger, self.gripper_state().width)
 
     def rgbd(self) -> RGBDImage:

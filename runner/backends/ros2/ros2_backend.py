@@ -17,9 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from runner.api.exceptions import UnknownFrameError
 from runner.api.observations import (
-    FINGERS,
     BackendEvent,
     BackendFault,
     FingerWrench,
@@ -245,20 +243,15 @@ class Ros2Backend:
         return conv.gripper_state(message, self._stamp(message))
 
     # -- fingers --------------------------------------------------------------------------
-    def _topic(self, finger: str) -> str:
-        if finger not in FINGERS:
-            raise UnknownFrameError(finger, list(FINGERS))
-        return getattr(self.config.tactile, finger)
-
     def finger_wrench(self, finger: str) -> FingerWrench:
         """The latest 500 Hz sample of one tactile finger (its sensor frame)."""
-        stream = self.inputs[self._topic(finger)]
+        stream = self.inputs[conv.finger_topic(self.config.tactile, finger)]
         message = stream.poll()
         return conv.finger_wrench(message, self._stamp(message))
 
     def T_grasp_finger(self, finger: str) -> np.ndarray:
         """Sensor frame `tactile_<finger>` in the grasp frame at the measured opening. (4, 4)."""
-        self._topic(finger)
+        conv.finger_topic(self.config.tactile, finger)
         return T_grasp_tactile(finger, self.gripper_state().width)
 
     # -- camera, events -------------------------------------------------------------------
