@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -39,31 +38,22 @@ def first_error(path: Path, limits: YamlLimits = YamlLimits()) -> str:
     return str(caught.value.issues[0]).removeprefix(f"{path}:")
 
 
-@pytest.fixture(scope="module")
-def warm_cli() -> None:
-    """Load the CLI's imports and skill registry once, so that a timed call times the reading."""
-    assert validate(PRODUCT).exit_code == 0
-
-
 @pytest.mark.parametrize("name", ["alias_bomb", "large_file", "deep_nesting"])
-def test_a_hostile_file_is_answered_in_under_2_s(name: str, warm_cli: None):
-    start = time.perf_counter()
+def test_a_hostile_file_is_refused_with_one_located_error(name: str):
+    # How fast it is refused is measured in bench/bench_cli.py, not here.
     result = validate(BAD / f"{name}.yaml")
-    elapsed = time.perf_counter() - start
     assert result.exit_code == 2, result.output
     assert len(errors(result, BAD / f"{name}.yaml")) == 1
-    assert elapsed < 2.0, f"{name} took {elapsed:.1f} s"  # a guard against the issue's hang
 
 
-def test_a_16_mb_file_is_refused_without_being_read(tmp_path: Path, warm_cli: None):
+def test_a_16_mb_file_is_refused_without_being_read(tmp_path: Path):
     path = tmp_path / "huge.yaml"
     with path.open("wb") as stream:
         stream.write(b"kind: object\n")
         stream.truncate(16 << 20)
-    start = time.perf_counter()
     result = validate(path)
-    assert time.perf_counter() - start < 2.0
     assert result.exit_code == 2
+    # Read, its NUL bytes would be refused as control characters; only the size is reported.
     assert errors(result, path) == [
         "1:1: file is 16777216 bytes, over the limit of 1048576 (--max-yaml-bytes)"
     ]
