@@ -109,6 +109,13 @@ class HaltedHoldingFailure(JobFailure):
     kind = "halted_holding"
 
 
+class NotHomeFailure(JobFailure):
+    """The arm did not get back home after an earlier job and homing again failed: the job's R1,
+    planned from home (4.5), cannot start; data: the earlier job and both homing errors."""
+
+    kind = "not_home"
+
+
 FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     NoPlanFailure,
     ServoNotConvergedFailure,
@@ -121,6 +128,7 @@ FAILURE_KINDS: tuple[type[JobFailure], ...] = (
     IKFailedFailure,
     JointLimitOnLiftFailure,
     HaltedHoldingFailure,
+    NotHomeFailure,
 )
 
 

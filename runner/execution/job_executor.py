@@ -35,6 +35,7 @@ from runner.execution.exceptions import (
     JointLimitOnLiftFailure,
     NoPlanFailure,
     NotExecutableError,
+    NotHomeFailure,
 )
 from runner.execution.execution_trace import ExecutionTrace, StageSpan
 from runner.execution.homing import home_segment
@@ -95,6 +96,7 @@ class JobExecutor:
         self.period = 1.0 / loaded.cell.tactile.rate
         self.skills = {s.name: self._skill(s) for _, s in loaded.pipeline.located_stages()}
         self.held_stop = ""  # the job that held its product and stopped: nothing more runs or opens
+        self.not_home: tuple[str, str] | None = None  # (job, error) of a failed return home
 
     def _skill(self, stage: Stage) -> tuple[StageSkill, SkillInfo]:
         """(skill built with its validated params, its registration) of a stage; NotExecutableError
@@ -151,6 +153,8 @@ class JobExecutor:
                     f"job {self.held_stop!r} stopped with its product held: nothing more runs",
                     job=self.held_stop,
                 )
+            if self.not_home is not None:
+                self._home_again(obstacles, trace)
             if not plan.feasible:
                 raise NoPlanFailure(
                     "no grasp planned through: "
@@ -276,6 +280,21 @@ class JobExecutor:
                 k: dict(v) if isinstance(v, Mapping) else v for k, v in result.metrics.items()
             }
         return result
+
+    def _home_again(self, obstacles: list, trace: ExecutionTrace) -> None:
+        """A second return home before a job whose R1 starts there; NotHomeFailure if it fails."""
+        job, first = self.not_home or ("", "")
+        try:
+            self.go_home(self.loaded.cell.gripper.max_width / 2, obstacles, trace)
+        except ShelfbotError as error:
+            raise NotHomeFailure(
+                f"the arm did not return home after job {job!r} ({first}); again: {error}",
+                self.backend.time(),
+                job=job,
+                first_error=first,
+                error=str(error),
+            ) from error
+        self.not_home = None
 
     def go_home(self, ctx_opening: float, obstacles: list, trace: ExecutionTrace) -> None:
         """Open the fingers (letting go of anything still held) and return to home along a planned

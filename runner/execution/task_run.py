@@ -145,8 +145,9 @@ def _execute(
             executor.go_home(opening, obstacles, trace)
         except KeyboardInterrupt as interruption:
             return signal_name(interruption)
-        except ShelfbotError as error:  # the next job's R1 will not start at home: it fails, named
+        except ShelfbotError as error:  # the next job homes once more before its R1, else fails
             outcome.metrics["homing_error"] = str(error)
+            executor.not_home = (job_plan.job, str(error))
         finally:
             recording.log_execution(job_plan.job, trace, opening, trace.objects)
     return None
