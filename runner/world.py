@@ -135,6 +135,11 @@ class World:
         self.data = robot.augmented.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self._set_margins()
+        # A dynamic AABB tree culls the pairs whose boxes (inflated by the pair's margin) are
+        # apart; the pairs left get the same narrow-phase test, so the answer is the same.
+        self.broad_phase = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
+            robot.augmented, self.geom, self.geom_data
+        )
 
     def _add_pairs(self) -> None:
         """Register every wanted pair once."""
@@ -180,11 +185,9 @@ class World:
         )
 
     def in_collision(self, q: np.ndarray) -> bool:
-        """True if any wanted pair collides at augmented configuration q."""
+        """True if any wanted pair collides at augmented configuration q (broad phase first)."""
         return bool(
-            pin.computeCollisions(
-                self.robot.augmented, self.data, self.geom, self.geom_data, q, True
-            )
+            pin.computeCollisions(self.robot.augmented, self.data, self.broad_phase, q, True)
         )
 
     def colliding_pairs(self, q: np.ndarray) -> list[tuple[str, str]]:

@@ -21,6 +21,7 @@ from ompl import util as ou
 
 from runner.config.task import PLANNERS, PlannerConfig
 from runner.planning.exceptions import NoPathError, UnknownPlannerError
+from runner.planning.validity_memo import ValidityMemo
 
 _TASK_DEFAULT = PlannerConfig()  # a task without `planner:` keys: the defaults' one definition
 
@@ -137,7 +138,7 @@ def plan_joint_path(
     dim = len(start)
     space = _space(lower, upper)
     si = ob.SpaceInformation(space)
-    si.setStateValidityChecker(lambda s: bool(valid(np.array([s[i] for i in range(dim)]))))
+    si.setStateValidityChecker(ValidityMemo(valid, dim))
     si.setStateValidityCheckingResolution(settings.check_step / max(space.getMaximumExtent(), 1e-9))
     si.setup()
     problem = ob.ProblemDefinition(si)

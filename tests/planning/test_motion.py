@@ -20,7 +20,7 @@ from runner.planning.motion_planner import PlannerSettings, plan_joint_path
 from runner.planning.path_constraint import GraspPointBox
 from runner.planning.timing import time_path
 from runner.robot import Robot
-from runner.world import World
+from runner.world import Clearance, World
 from tests.planning import scenes
 from tests.planning.checks import segment_problems
 from tests.shipped import shipped_robot
@@ -194,3 +194,29 @@ def test_a_task_s_planner_block_becomes_the_request_settings_field_by_field():
 
 def test_the_request_settings_default_to_a_task_s_defaults():
     assert PlannerSettings.from_config(PlannerConfig()) == PlannerSettings()
+
+
+def test_a_path_planned_with_the_broad_phase_is_the_path_checking_every_pair_gives(robot):
+    # The broad phase only skips pairs that cannot touch, so OMPL sees the same answers, draws
+    # the same samples and returns the same path, bit for bit.
+    centre = robot.frame_pose(robot.full_q(scenes.HOME), robot.grasp_frame)[:3, 3]
+    held = scenes.held(scenes.pose(*scenes.TOP_GRASP))
+    post = scenes.box("post", tuple(centre), (0.12, 0.12, 0.6))  # in the way of the grasp point
+    world = World(robot, [scenes.floor(), post], held, Clearance(robot=0.01, held_object=0.01))
+    q_template = robot.full_q(scenes.HOME, 0.0, held.opening)
+    arm = robot.index.arm
+
+    def checker(collides):
+        def valid(x: np.ndarray) -> bool:
+            q = q_template.copy()
+            q[arm] = x
+            return not collides(q)
+
+        return valid
+
+    start, goal = scenes.HOME - [1.0, 0, 0, 0, 0, 0, 0], scenes.HOME + [1.0, 0, 0, 0, 0, 0, 0]
+    args = (robot.lower, robot.upper, start, [goal], PlannerSettings(seed=3))
+    broad = plan_joint_path(checker(world.in_collision), *args)
+    every = plan_joint_path(checker(lambda q: bool(world.colliding_pairs(q))), *args)
+    assert len(broad) > 2  # around the post, not the straight line through it
+    assert np.array_equal(broad, every)

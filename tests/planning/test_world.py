@@ -111,3 +111,35 @@ def test_common_collisions_count_how_many_configurations_each_blocks(robot):
     hits = world.common_collisions([q, q, free])
     assert hits and all(h.endswith("(in 2 of 3)") for h in hits)
     assert any(h.startswith("the held product hits the wall") for h in hits)
+
+
+def _random_states(robot, held, n: int, seed: int) -> np.ndarray:
+    """Seeded uniform arm configurations (augmented q) inside the joint limits, pivot random."""
+    rng = np.random.default_rng(seed)
+    opening = held.opening if held is not None else 0.04
+    return [
+        robot.full_q(arm, rng.uniform(-np.pi, np.pi), opening)
+        for arm in rng.uniform(robot.lower, robot.upper, (n, 7))
+    ]
+
+
+@pytest.mark.parametrize("clearance", [NO_CLEARANCE, Clearance(robot=0.03, held_object=0.03)])
+def test_the_broad_phase_check_agrees_with_checking_every_pair(robot, clearance):
+    scene = scenes.narrow_shelf(robot)
+    world = scene.world.with_clearance(clearance)
+    states = _random_states(robot, world.held, 1500, seed=3)
+    answers = [(world.in_collision(q), bool(world.colliding_pairs(q))) for q in states]
+    assert all(broad == every for broad, every in answers)
+    assert 0.2 < np.mean([every for _, every in answers]) < 0.9  # both answers occur often
+
+
+def test_the_broad_phase_keeps_a_pair_closer_than_its_margin_though_their_boxes_are_apart(robot):
+    # States free without clearance but not with it: only the margin makes them collide, so a
+    # broad phase culling on the shapes' own bounding boxes would call them free.
+    scene = scenes.narrow_shelf(robot)
+    bare = scene.world.with_clearance(NO_CLEARANCE)
+    kept = scene.world.with_clearance(Clearance(robot=0.05, held_object=0.05))
+    states = _random_states(robot, bare.held, 3000, seed=4)
+    margin_only = [q for q in states if not bare.in_collision(q) and kept.colliding_pairs(q)]
+    assert len(margin_only) > 20
+    assert all(kept.in_collision(q) for q in margin_only)
