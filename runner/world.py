@@ -135,9 +135,11 @@ class World:
         self.data = robot.augmented.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self._set_margins()
-        # A dynamic AABB tree culls the pairs whose boxes (inflated by the pair's margin) are
-        # apart; the pairs left get the same narrow-phase test, so the answer is the same.
-        self.broad_phase = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
+        # Sweep and prune culls the pairs whose bounding boxes (inflated by the pair's margin) are
+        # apart; the pairs left get the same narrow-phase test, so the answer is the same. coal's
+        # SSaP was the fastest of its managers on the refill cell (9 against 14 us for the
+        # dynamic AABB tree per check); SaP and the AABB-tree array disagreed with the plain check.
+        self.broad_phase = pin.BroadPhaseManager_SSaPCollisionManager(
             robot.augmented, self.geom, self.geom_data
         )
 

@@ -84,12 +84,19 @@ class ManipulatorPlanner:
     ) -> Callable[[np.ndarray], bool]:
         """State validity on the active coordinates: collision-free and constraints met."""
 
+        in_collision = self.world.in_collision
+
         def valid(x: np.ndarray) -> bool:
             q = q_template.copy()
             q[active] = x
-            return not self.world.in_collision(q) and all_satisfied(constraints, self.robot, q)
+            return not in_collision(q) and all_satisfied(constraints, self.robot, q)
 
-        return valid
+        def free(x: np.ndarray) -> bool:  # the same test without constraints, a call less
+            q = q_template.copy()
+            q[active] = x
+            return not in_collision(q)
+
+        return valid if constraints else free
 
     def goal_frame(self, T_world_target: np.ndarray, target: Target) -> tuple[str, np.ndarray]:
         """Frame to put at a pose: the pivot frame for object goals, the grasp frame for gripper goals."""

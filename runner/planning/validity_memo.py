@@ -23,7 +23,7 @@ class ValidityMemo:
 
     def __call__(self, state) -> bool:
         """Whether the OMPL state (its first `dim` values [rad]) is valid."""
-        key = tuple(state[i] for i in range(self.dim))
+        key = tuple([state[i] for i in range(self.dim)])
         answer = self.answers.get(key)
         if answer is None:
             answer = self.answers[key] = bool(self.valid(np.array(key)))
