@@ -1,7 +1,7 @@
 """shelfbot's motion planner side by side with mplib 0.2.1 (SAPIEN's OMPL + FCL planner).
 
     .venv/bin/python bench/bench_planning_peers.py [--seeds 0 1 2] [--reps 3] [--out FILE.json]
-        [--queries FILE.json] [--record-only]
+        [--queries FILE.json] [--record-only | --reuse] [--iterations N]
 
 1. Records the plain joint-space queries (arm joints, no path constraint) of dry runs of
    tasks/refill.yaml over the seeds (bench/planning_queries.py), written to --queries.
@@ -13,6 +13,9 @@
    grasp frame, RRTConnect with OMPL's default range in both, simplified. Only the planning call
    is timed (shelfbot: `ManipulatorPlanner.plan_path`, its straight-line try included; mplib:
    `OMPLPlanner.plan`), interleaved, --reps repetitions, CPU time (both single-threaded).
+   shelfbot stops after the recorded iteration budget (--iterations overrides it), mplib after
+   the recorded guard time (30 s by default). A box inflated by the clearance is a little larger
+   than shelfbot's margin at its edges and corners (a square, not a rounded, offset).
 Prints one line per query class (R1, R4, others, all) that begins with the class and ends with
 the median ratio shelfbot/mplib of per-query median CPU times; success rates, median path
 lengths [rad] (arm joints) and the share of mplib paths that pass shelfbot's dense re-check.
@@ -27,6 +30,7 @@ import statistics
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -83,9 +87,11 @@ def path_length(path: np.ndarray) -> float:
 class Shelfbot:
     """shelfbot's side: each query's planner built once, the plan_path call timed."""
 
-    def __init__(self, robot, queries: list[dict]) -> None:
+    def __init__(self, robot, queries: list[dict], iterations: int | None = None) -> None:
         self.robot = robot
         self.rebuilt = [rebuild(robot, q) for q in queries]
+        for planner, _, _ in self.rebuilt if iterations else ():
+            planner.settings = replace(planner.settings, iterations=iterations)
 
     def plan(self, index: int) -> dict:
         """One timed planning call; the seed is the query's, so every repetition is the same."""
@@ -229,6 +235,9 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=None)
     parser.add_argument("--record-only", action="store_true")
     parser.add_argument("--reuse", action="store_true", help="plan the --queries file's queries")
+    parser.add_argument(
+        "--iterations", type=int, default=None, help="shelfbot's budget instead of the recorded one"
+    )
     args = parser.parse_args()
     if args.reuse and args.queries.exists():
         queries, robot, description = recorded(args.task, args.queries)
@@ -241,7 +250,7 @@ def main() -> None:
         return
     srdf_file = srdf(description["disabled_pairs"], args.queries.with_suffix(".srdf"))
     mplib = Mplib(mplib_python(), args.queries, srdf_file)
-    shelfbot = Shelfbot(robot, queries)
+    shelfbot = Shelfbot(robot, queries, args.iterations)
     try:
         runs = run(shelfbot, mplib, len(queries), args.reps)
     finally:
@@ -255,7 +264,13 @@ def main() -> None:
     for name, s in summaries.items():
         print(line(name, s))
     if args.out is not None:
-        result = {"seeds": args.seeds, "reps": args.reps, "classes": summaries, "queries": rows}
+        result = {
+            "seeds": args.seeds,
+            "reps": args.reps,
+            "iterations": args.iterations,
+            "classes": summaries,
+            "queries": rows,
+        }
         args.out.write_text(strict_json.dumps(result, indent=2))
 
 
