@@ -3,7 +3,8 @@
 Pairs are filtered once when the world is built, so a check is a single C++ call to
 `pinocchio.computeCollisions`: no Python loop per pair; a broad phase (sweep and prune over the
 shapes' bounding boxes, each inflated by its largest pair margin) hands only the pairs whose boxes
-overlap to the narrow phase, so the answer is the one checking every pair gives, 4x faster. Excluded pairs: geometries on the same
+overlap to the narrow phase, so the answer is the one checking every pair gives, 3-4x sooner
+on the refill cell (bench/bench_planning_peers.py). Excluded pairs: geometries on the same
 or on adjacent joints (they touch at the joint by construction), pairs of static geometries,
 and the held object against the fingers and pads (the fingers hold it).
 
