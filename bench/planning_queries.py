@@ -136,8 +136,8 @@ class Recorder:
         self.label = "?"
         self.seed = 0
 
-    def install(self) -> None:
-        """Patch the two methods (for this process only)."""
+    def install(self) -> tuple:
+        """Patch the two methods (for this process only); returns the originals for `remove`."""
         plan_path, request = ManipulatorPlanner.plan_path, task_planner.GraspChain.request
         recorder = self
 
@@ -160,6 +160,12 @@ class Recorder:
 
         ManipulatorPlanner.plan_path = recorded_plan_path
         task_planner.GraspChain.request = labelled_request
+        return plan_path, request
+
+    @staticmethod
+    def remove(originals: tuple) -> None:
+        """Put the original methods back: the timed runs must not record (or pay for it)."""
+        ManipulatorPlanner.plan_path, task_planner.GraspChain.request = originals
 
 
 def record(task_path: Path, seeds: list[int]) -> tuple[list[dict], Robot, float]:
@@ -167,14 +173,18 @@ def record(task_path: Path, seeds: list[int]) -> tuple[list[dict], Robot, float]
     loaded = ConfigLoader(SkillRegistry.default()).load_task(task_path)
     task, cell, library = loaded.task, loaded.cell, loaded.products
     recorder = Recorder()
-    recorder.install()
+    originals = recorder.install()
     started = time.perf_counter()
-    for seed in seeds:
-        recorder.seed = seed
-        seeded = task.model_copy(update={"planner": task.planner.model_copy(update={"seed": seed})})
-        obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
-        for job in task.jobs:
-            task_planner.plan_job(seeded, job, library[job.product], cell, list(obstacles))
+    try:
+        for seed in seeds:
+            recorder.seed = seed
+            planner = task.planner.model_copy(update={"seed": seed})
+            seeded = task.model_copy(update={"planner": planner})
+            obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
+            for job in task.jobs:
+                task_planner.plan_job(seeded, job, library[job.product], cell, list(obstacles))
+    finally:
+        Recorder.remove(originals)
     return recorder.queries, Robot.from_cell(cell), time.perf_counter() - started
 
 
