@@ -1,7 +1,10 @@
 """Collision world of a cell: robot primitives, fixture boxes and the held object, in coal via Pinocchio.
 
 Pairs are filtered once when the world is built, so a check is a single C++ call to
-`pinocchio.computeCollisions`: no Python loop per pair. Excluded pairs: geometries on the same
+`pinocchio.computeCollisions`: no Python loop per pair; a broad phase (sweep and prune over the
+shapes' bounding boxes, each inflated by its largest pair margin) hands only the pairs whose boxes
+overlap to the narrow phase, so the answer is the one checking every pair gives, 3-4x sooner
+on the refill cell (bench/bench_planning_peers.py). Excluded pairs: geometries on the same
 or on adjacent joints (they touch at the joint by construction), pairs of static geometries,
 and the held object against the fingers and pads (the fingers hold it).
 
@@ -135,6 +138,13 @@ class World:
         self.data = robot.augmented.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self._set_margins()
+        # Sweep and prune culls the pairs whose bounding boxes (inflated by the pair's margin) are
+        # apart; the pairs left get the same narrow-phase test, so the answer is the same. coal's
+        # SSaP was the fastest of its managers on the refill cell (9 against 14 us for the
+        # dynamic AABB tree per check); SaP and the AABB-tree array disagreed with the plain check.
+        self.broad_phase = pin.BroadPhaseManager_SSaPCollisionManager(
+            robot.augmented, self.geom, self.geom_data
+        )
 
     def _add_pairs(self) -> None:
         """Register every wanted pair once."""
@@ -180,11 +190,9 @@ class World:
         )
 
     def in_collision(self, q: np.ndarray) -> bool:
-        """True if any wanted pair collides at augmented configuration q."""
+        """True if any wanted pair collides at augmented configuration q (broad phase first)."""
         return bool(
-            pin.computeCollisions(
-                self.robot.augmented, self.data, self.geom, self.geom_data, q, True
-            )
+            pin.computeCollisions(self.robot.augmented, self.data, self.broad_phase, q, True)
         )
 
     def colliding_pairs(self, q: np.ndarray) -> list[tuple[str, str]]:
