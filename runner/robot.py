@@ -115,6 +115,8 @@ class Robot:
     acceleration_limits: np.ndarray  # (n,) [rad/s^2]
     spec: RobotSpec
     data: pin.Data = field(repr=False)
+    # Bounds computed once from the model (runner.planning.reach), by name.
+    reaches: dict = field(default_factory=dict, repr=False)
 
     @classmethod
     def load(cls, spec: RobotSpec) -> Robot:

@@ -15,7 +15,12 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.robot import Robot
+from runner.planning.reach import wrist_reach
+from runner.robot import PIVOT_FRAME, Robot
+
+# Slack of the reach reject [m]: a pose DLS accepts is off by < tolerance in |log6|, which moves
+# the wrist centre by well under a millimetre.
+REACH_SLACK = 1e-3
 
 
 @dataclass(frozen=True)
@@ -138,6 +143,26 @@ def _random_seed(
     return q
 
 
+def out_of_reach(
+    robot: Robot, frame: str, T_world_target: np.ndarray, q_template: np.ndarray, active: np.ndarray
+) -> bool:
+    """Whether no configuration within the limits puts `frame` at T_world_target: its wrist centre
+    lies beyond the arm's reach (runner.planning.reach); False when the bound does not apply (a
+    frame other than the grasp or pivot frame, an arm joint held fixed)."""
+    reach = wrist_reach(robot)
+    if reach is None or not set(robot.index.arm) <= set(active):
+        return False
+    if frame == robot.grasp_frame:
+        distance = reach.distance(T_world_target)
+    elif frame == PIVOT_FRAME and robot.index.pivot in active:
+        distance = reach.pivot_distance(T_world_target)
+    elif frame == PIVOT_FRAME:
+        distance = reach.distance(reach.grasp_pose(T_world_target, q_template[robot.index.pivot]))
+    else:
+        return False
+    return distance > reach.radius + REACH_SLACK
+
+
 def ik_solutions(
     robot: Robot,
     frame: str,
@@ -147,7 +172,15 @@ def ik_solutions(
     rng: np.random.Generator,
     settings: IKSettings = IKSettings(),
 ) -> list[np.ndarray]:
-    """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it."""
+    """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it.
+
+    A pose out of reach gets none at once; its restarts' seeds are still drawn, so rng continues
+    with the numbers it would have after the futile restarts (the same plans follow).
+    """
+    if out_of_reach(robot, frame, T_world_target, q_template, active):
+        for attempt in range(1, settings.restarts):
+            _random_seed(robot, q_template, active, rng, attempt)
+        return []
     found: list[np.ndarray] = []
     for attempt in range(settings.restarts):
         seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng, attempt)

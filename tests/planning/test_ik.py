@@ -5,8 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, limit_push, solve_ik
-from runner.robot import Robot
+from runner.planning.ik import (
+    MARGIN_IK,
+    IKSettings,
+    _random_seed,
+    ik_solutions,
+    joint_margin,
+    limit_push,
+    out_of_reach,
+    solve_ik,
+)
+from runner.planning.reach import wrist_reach
+from runner.robot import PIVOT_FRAME, Robot
 from tests.shipped import shipped_robot
 
 # A front grasp on the left of the tray as plain DLS found it: joint 5 is 0.06 rad off its limit.
@@ -51,3 +61,47 @@ def test_six_active_joints_have_no_self_motion_so_the_limit_task_stays_off(robot
     a = solve_ik(robot, "iiwa_link_6", T, q, active)
     b = solve_ik(robot, "iiwa_link_6", T, q, active, settings)
     assert a is not None and b is not None and np.allclose(a, b)
+
+
+def _beyond(robot: Robot, rng: np.random.Generator) -> np.ndarray:
+    """A random grasp-frame pose whose wrist centre is 1-5 cm past the arm's reach."""
+    reach = wrist_reach(robot)
+    T = robot.T_world_grasp(rng.uniform(robot.lower, robot.upper))
+    w = T[:3, :3] @ reach.w_grasp + T[:3, 3] - reach.centre
+    T[:3, 3] += w / np.linalg.norm(w) * (reach.radius - np.linalg.norm(w) + rng.uniform(0.01, 0.05))
+    return T
+
+
+def test_a_pose_past_the_wrist_reach_is_rejected_and_full_restarts_find_nothing_either(robot):
+    rng = np.random.default_rng(8)
+    q0, arm = robot.full_q(np.zeros(7)), robot.index.arm
+    for _ in range(3):
+        T = _beyond(robot, rng)
+        assert out_of_reach(robot, robot.grasp_frame, T, q0, arm)
+        futile = [
+            solve_ik(robot, robot.grasp_frame, T, robot.full_q(a), arm)
+            for a in rng.uniform(robot.lower, robot.upper, (40, 7))
+        ]
+        assert all(q is None for q in futile)
+
+
+def test_a_reachable_pose_is_never_rejected(robot):
+    rng = np.random.default_rng(9)
+    for _ in range(200):
+        q = robot.full_q(rng.uniform(robot.lower, robot.upper), rng.uniform(-np.pi, np.pi))
+        for frame in (robot.grasp_frame, PIVOT_FRAME):
+            T = robot.frame_pose(q, frame)
+            assert not out_of_reach(robot, frame, T, q, robot.index.arm)
+            assert not out_of_reach(robot, frame, T, q, np.r_[robot.index.arm, robot.index.pivot])
+
+
+def test_a_rejected_pose_leaves_the_generator_where_the_futile_restarts_would(robot):
+    T, arm = _beyond(robot, np.random.default_rng(10)), robot.index.arm
+    q0 = robot.full_q(np.zeros(7))
+    settings = IKSettings(restarts=6)
+    fast, slow = np.random.default_rng(11), np.random.default_rng(11)
+    assert ik_solutions(robot, robot.grasp_frame, T, q0, arm, fast, settings) == []
+    for attempt in range(1, settings.restarts):  # what the restarts without the reject do
+        seed = _random_seed(robot, q0, arm, slow, attempt)
+        assert solve_ik(robot, robot.grasp_frame, T, seed, arm, settings) is None
+    assert fast.random() == slow.random()
