@@ -5,8 +5,10 @@
 Request kinds: R1..R5 of the chain (4.5) on the shipped task (also grouped by the Algorithm 1
 branch that answered: "branch:standard" is the standard request), and the three branches of
 Algorithm 1 on the figure 4.11 scenes of tests/planning/scenes.py. A full job is every grasp of the product
-planned through all five requests (selection 'shortest', so no grasp is skipped). Targets on this
-machine: a standard request under 0.2 s median, a full job under 3 s median.
+planned through all five requests (selection 'shortest', so no grasp is skipped); its line counts
+the OMPL searches that ran out of their iteration budget ("budget fails", re-seeded retries and
+Algorithm 1's fallbacks included) and the runs with any. Targets (issue 17): a full job under
+0.3 s median, no job failing its budget over 10 seeds.
 """
 
 from __future__ import annotations
@@ -25,8 +27,9 @@ sys.path.insert(0, str(ROOT))
 
 from runner import strict_json  # noqa: E402
 from runner.config.loader import ConfigLoader  # noqa: E402
+from runner.planning import motion_planner  # noqa: E402
 from runner.planning.cell_scene import fixture_boxes, stock_boxes  # noqa: E402
-from runner.planning.exceptions import PlanningError  # noqa: E402
+from runner.planning.exceptions import NoPathError, PlanningError  # noqa: E402
 from runner.planning.manipulator_planner import ManipulatorPlanner  # noqa: E402
 from runner.planning.motion_planner import PlannerSettings  # noqa: E402
 from runner.planning.task_planner import plan_job  # noqa: E402
@@ -42,14 +45,32 @@ SCENES = {
 }
 
 
-def summary(times: list[float], successes: int, runs: int) -> dict:
-    """Median, max and success rate."""
-    return {
+def summary(times: list[float], successes: int, runs: int, fails: list[int] | None = None) -> dict:
+    """Median, max and success rate; with `fails` (per run), the budget failures and failing runs."""
+    out = {
         "median_s": statistics.median(times) if times else None,
         "max_s": max(times) if times else None,
         "success_rate": successes / runs if runs else None,
         "runs": runs,
     }
+    if fails is not None:
+        out |= {"budget_failures": sum(fails), "runs_failing_budget": sum(f > 0 for f in fails)}
+    return out
+
+
+class BudgetCount:
+    """Counts the OMPL searches that end without a path (NoPathError) while installed."""
+
+    def __init__(self) -> None:
+        self.failures = 0
+        self.search = motion_planner.plan_joint_path
+
+    def __call__(self, *args, **kwargs):
+        try:
+            return self.search(*args, **kwargs)
+        except NoPathError:
+            self.failures += 1
+            raise
 
 
 def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
@@ -57,7 +78,9 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
     loaded = ConfigLoader(SkillRegistry.default()).load_task(task_path)
     task, cell, library = loaded.task, loaded.cell, loaded.products
     requests: dict[str, list[tuple[float, bool]]] = defaultdict(list)
-    jobs: dict[str, list[tuple[float, bool]]] = defaultdict(list)
+    jobs: dict[str, list[tuple[float, bool, int]]] = defaultdict(list)
+    count = BudgetCount()
+    motion_planner.plan_joint_path = count  # straight_or_planned looks it up when it calls it
     for seed in range(seeds):
         seeded = task.model_copy(
             update={
@@ -66,9 +89,10 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
         )
         obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
         for job in task.jobs:
-            started = time.perf_counter()
+            started, failures = time.perf_counter(), count.failures
             plan = plan_job(seeded, job, library[job.product], cell, list(obstacles))
-            jobs[job.name].append((time.perf_counter() - started, plan.feasible))
+            elapsed = time.perf_counter() - started
+            jobs[job.name].append((elapsed, plan.feasible, count.failures - failures))
             for attempt in plan.attempts:
                 for r in attempt.requests:
                     requests[r.name].append((r.planning_time, True))
@@ -77,13 +101,17 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
                     # the failed request's time is the attempt time minus the successful requests
                     spent = attempt.planning_time - sum(r.planning_time for r in attempt.requests)
                     requests[attempt.failed_request].append((spent, False))
+    motion_planner.plan_joint_path = count.search
     jobs["all jobs"] = [x for v in list(jobs.values()) for x in v]
     return (
         {
             k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v))
             for k, v in sorted(requests.items())
         },
-        {k: summary([t for t, _ in v], sum(ok for _, ok in v), len(v)) for k, v in jobs.items()},
+        {
+            k: summary([t for t, *_ in v], sum(ok for _, ok, _ in v), len(v), [f for *_, f in v])
+            for k, v in jobs.items()
+        },
     )
 
 
@@ -110,12 +138,17 @@ def bench_scenes(seeds: int) -> dict:
 
 
 def table(title: str, rows: dict) -> str:
-    """Readable table."""
-    lines = [title, f"{'':28}{'median [s]':>12}{'max [s]':>10}{'success':>9}{'runs':>6}"]
+    """Readable table; budget failures and the runs with any when the rows count them."""
+    budget = any("budget_failures" in r for r in rows.values())
+    extra = f"{'budget fails':>14}{'runs failing':>14}" if budget else ""
+    lines = [title, f"{'':28}{'median [s]':>12}{'max [s]':>10}{'success':>9}{'runs':>6}{extra}"]
     for name, r in rows.items():
         median = f"{r['median_s']:.3f}" if r["median_s"] is not None else "-"
         worst = f"{r['max_s']:.3f}" if r["max_s"] is not None else "-"
-        lines.append(f"{name:28}{median:>12}{worst:>10}{r['success_rate']:>9.2f}{r['runs']:>6}")
+        line = f"{name:28}{median:>12}{worst:>10}{r['success_rate']:>9.2f}{r['runs']:>6}"
+        if budget:
+            line += f"{r['budget_failures']:>14}{r['runs_failing_budget']:>14}"
+        lines.append(line)
     return "\n".join(lines)
 
 
@@ -129,7 +162,7 @@ def main() -> None:
     algorithm1 = bench_scenes(args.seeds)
     print(table("Requests of the chain (4.5), every grasp:", requests))
     print(table("\nAlgorithm 1 on figure 4.11 scenes (success = expected branch):", algorithm1))
-    print(table("\nFull jobs (all grasps, all five requests):", jobs))
+    print(table(f"\nFull jobs (all grasps, all five requests), {args.seeds} seeds:", jobs))
     result = {"requests": requests, "algorithm1": algorithm1, "jobs": jobs, "seeds": args.seeds}
     if args.out is not None:
         args.out.write_text(strict_json.dumps(result, indent=2))
