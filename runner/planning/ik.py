@@ -64,8 +64,8 @@ def joint_margin(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> JointMa
 
 def limit_push(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, zone: float) -> np.ndarray:
     """Joint velocity direction (n,) out of the zone [rad] inside each limit; zero outside it."""
-    up = np.clip(zone - (q - lower), 0.0, None)
-    down = np.clip(zone - (upper - q), 0.0, None)
+    up = np.maximum(zone - (q - lower), 0.0)
+    down = np.maximum(zone - (upper - q), 0.0)
     return up - down
 
 
@@ -74,31 +74,55 @@ def _null_space_step(J: np.ndarray, J_pinv: np.ndarray, push: np.ndarray) -> np.
     return push - J_pinv @ (J @ push)
 
 
+class _Problem(NamedTuple):
+    """What every DLS step of one solve shares: the frame, the target, the active coordinates,
+    their limits [rad], the damping matrix λI (6, 6) and whether the limit task is on."""
+
+    frame_id: int
+    target: pin.SE3
+    active: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    damping: np.ndarray
+    limit_task: bool
+
+
+def _problem(
+    robot: Robot, frame: str, T: np.ndarray, active: np.ndarray, settings: IKSettings
+) -> _Problem:
+    """The shared part of a solve, computed once (the same numbers each step used to compute)."""
+    model = robot.augmented
+    return _Problem(
+        model.getFrameId(frame),
+        pin.SE3(np.asarray(T, float)),
+        active,
+        model.lowerPositionLimit[active],
+        model.upperPositionLimit[active],
+        settings.damping * np.eye(6),
+        settings.limit_zone > 0.0 and len(active) > 6,
+    )
+
+
 def _step(
-    robot: Robot,
-    q: np.ndarray,
-    frame_id: int,
-    target: pin.SE3,
-    active: np.ndarray,
-    settings: IKSettings,
+    robot: Robot, q: np.ndarray, p: _Problem, settings: IKSettings
 ) -> tuple[np.ndarray, float, bool]:
     """One DLS step on the active coordinates and the limit task: (q_next, |error|, task acted)."""
-    model, data = robot.augmented, robot.data
-    lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
+    model, data, active = robot.augmented, robot.data, p.active
     pin.framesForwardKinematics(model, data, q)
-    iMd = data.oMf[frame_id].actInv(target)
+    iMd = data.oMf[p.frame_id].actInv(p.target)
     err = pin.log6(iMd).vector
-    J = pin.computeFrameJacobian(model, data, q, frame_id, pin.LOCAL)[:, active]
+    J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, active]
     J = -pin.Jlog6(iMd.inverse()) @ J
-    J_pinv = J.T @ np.linalg.inv(J @ J.T + settings.damping * np.eye(6))
+    J_pinv = J.T @ np.linalg.inv(J @ J.T + p.damping)
     dq = -J_pinv @ err
-    push = np.zeros(len(active))
-    if settings.limit_zone > 0.0 and len(active) > 6:
-        push = settings.limit_gain * limit_push(q[active], lo, hi, settings.limit_zone)
+    pushing = False
+    if p.limit_task:
+        push = settings.limit_gain * limit_push(q[active], p.lower, p.upper, settings.limit_zone)
         dq += _null_space_step(J, J_pinv, push)
+        pushing = bool(np.abs(push).max(initial=0.0) > 1e-4)
     q_next = q.copy()
-    q_next[active] = np.clip(q[active] + dq, lo, hi)
-    return q_next, float(np.linalg.norm(err)), bool(np.abs(push).max(initial=0.0) > 1e-4)
+    q_next[active] = np.minimum(np.maximum(q[active] + dq, p.lower), p.upper)
+    return q_next, float(np.linalg.norm(err)), pushing
 
 
 def solve_ik(
@@ -114,11 +138,10 @@ def solve_ik(
     Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
     steps let the limit task move the self-motion; the last configuration on the pose is returned.
     """
-    frame_id = robot.augmented.getFrameId(frame)
-    target = pin.SE3(np.asarray(T_world_target, float))
+    problem = _problem(robot, frame, T_world_target, active, settings)
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):
-        q_next, err, pushing = _step(robot, q, frame_id, target, active, settings)
+        q_next, err, pushing = _step(robot, q, problem, settings)
         if err < settings.tolerance:
             if not pushing:
                 return q_next
