@@ -80,8 +80,11 @@ class PlannerConfig(StrictModel):
     """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
+    # 4000, not 2000: with the tree step of 0.5 rad (runner.planning.motion_planner) an iteration
+    # costs ~5 collision checks, not ~25; over seeds 0-20 and 100-102 the crackers' job (every
+    # grasp) then had a search out of budget in 5 of 24 seeds at 4000, in 12 of 24 at 2000.
     iterations: int = Field(
-        default=2000,
+        default=4000,
         ge=1,
         description="Planner iterations per request: the reproducible "
         "search budget (same seed, same plan).",
