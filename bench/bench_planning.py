@@ -45,8 +45,15 @@ SCENES = {
 }
 
 
-def summary(times: list[float], successes: int, runs: int, fails: list[int] | None = None) -> dict:
-    """Median, max and success rate; with `fails` (per run), the budget failures and failing runs."""
+def summary(
+    times: list[float],
+    successes: int,
+    runs: int,
+    fails: list[int] | None = None,
+    cpu: list[float] | None = None,
+) -> dict:
+    """Median, max and success rate; with `fails` (per run) the budget failures and failing runs,
+    with `cpu` the median process time [s] (the load-independent figure on a shared machine)."""
     out = {
         "median_s": statistics.median(times) if times else None,
         "max_s": max(times) if times else None,
@@ -55,6 +62,8 @@ def summary(times: list[float], successes: int, runs: int, fails: list[int] | No
     }
     if fails is not None:
         out |= {"budget_failures": sum(fails), "runs_failing_budget": sum(f > 0 for f in fails)}
+    if cpu:
+        out["cpu_median_s"] = statistics.median(cpu)
     return out
 
 
@@ -78,7 +87,7 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
     loaded = ConfigLoader(SkillRegistry.default()).load_task(task_path)
     task, cell, library = loaded.task, loaded.cell, loaded.products
     requests: dict[str, list[tuple[float, bool]]] = defaultdict(list)
-    jobs: dict[str, list[tuple[float, bool, int]]] = defaultdict(list)
+    jobs: dict[str, list[tuple[float, bool, int, float]]] = defaultdict(list)
     count = BudgetCount()
     motion_planner.plan_joint_path = count  # straight_or_planned looks it up when it calls it
     for seed in range(seeds):
@@ -89,10 +98,10 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
         )
         obstacles = fixture_boxes(cell) + stock_boxes(cell, task.stock, library)
         for job in task.jobs:
-            started, failures = time.perf_counter(), count.failures
+            started, cpu, failures = time.perf_counter(), time.process_time(), count.failures
             plan = plan_job(seeded, job, library[job.product], cell, list(obstacles))
-            elapsed = time.perf_counter() - started
-            jobs[job.name].append((elapsed, plan.feasible, count.failures - failures))
+            elapsed, cpu = time.perf_counter() - started, time.process_time() - cpu
+            jobs[job.name].append((elapsed, plan.feasible, count.failures - failures, cpu))
             for attempt in plan.attempts:
                 for r in attempt.requests:
                     requests[r.name].append((r.planning_time, True))
@@ -109,7 +118,13 @@ def bench_jobs(task_path: Path, seeds: int) -> tuple[dict, dict]:
             for k, v in sorted(requests.items())
         },
         {
-            k: summary([t for t, *_ in v], sum(ok for _, ok, _ in v), len(v), [f for *_, f in v])
+            k: summary(
+                [t for t, *_ in v],
+                sum(ok for _, ok, *_ in v),
+                len(v),
+                [f for *_, f, _ in v],
+                [c for *_, c in v],
+            )
             for k, v in jobs.items()
         },
     )
@@ -140,7 +155,7 @@ def bench_scenes(seeds: int) -> dict:
 def table(title: str, rows: dict) -> str:
     """Readable table; budget failures and the runs with any when the rows count them."""
     budget = any("budget_failures" in r for r in rows.values())
-    extra = f"{'budget fails':>14}{'runs failing':>14}" if budget else ""
+    extra = f"{'budget fails':>14}{'runs failing':>14}{'cpu median [s]':>16}" if budget else ""
     lines = [title, f"{'':28}{'median [s]':>12}{'max [s]':>10}{'success':>9}{'runs':>6}{extra}"]
     for name, r in rows.items():
         median = f"{r['median_s']:.3f}" if r["median_s"] is not None else "-"
@@ -148,6 +163,7 @@ def table(title: str, rows: dict) -> str:
         line = f"{name:28}{median:>12}{worst:>10}{r['success_rate']:>9.2f}{r['runs']:>6}"
         if budget:
             line += f"{r['budget_failures']:>14}{r['runs_failing_budget']:>14}"
+            line += f"{r.get('cpu_median_s', float('nan')):>16.3f}"
         lines.append(line)
     return "\n".join(lines)
 

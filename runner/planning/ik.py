@@ -138,6 +138,8 @@ def solve_ik(
     Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
     steps let the limit task move the self-motion; the last configuration on the pose is returned.
     """
+    if out_of_reach(robot, frame, T_world_target, q_seed, active):
+        return None  # what the iterations would end with, at once
     problem = _problem(robot, frame, T_world_target, active, settings)
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):

@@ -82,7 +82,8 @@ class SpreadCheck:
         )
 
     def __call__(self, q: np.ndarray) -> bool:
-        return self.margin(q).margin >= self.required
+        # The first corner short of the margin decides (the smallest margin would be no larger).
+        return all(self.corner_margin(q, c).margin >= self.required for c in self.corners)
 
     def margin(self, q_pregrasp: np.ndarray) -> SpreadMargin:
         """The smallest margin over all corners, from the pre-grasp configuration (augmented q)."""
