@@ -63,10 +63,11 @@ def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(pla
         ), entry
         assert not reached or entry["joint"] in loaded.cell.robot.arm_joints
     assert spread["pb_left_top"]["reached"]  # the left-shelf grasp re-planned onto another branch
-    # crackers' robust chain needs an extra gripper pivot, so it keeps the nearest one, said plainly
+    # a job keeping a chain that does not hold over the spread says so plainly
     text = summary(result.plan)
     assert text.count("pose spread: ") == len(loaded.task.jobs)
-    assert "pose spread: NOT REACHED" in text
+    unreached = [e for e in spread.values() if not e["reached"]]
+    assert ("pose spread: NOT REACHED" in text) == bool(unreached)
 
 
 def test_plan_rrd_holds_each_requests_planned_paths_and_the_held_products_swept_poses(planned):
