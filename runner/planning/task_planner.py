@@ -38,6 +38,7 @@ from runner.planning.cell_scene import (
     resting_box,
     stock_boxes,
 )
+from runner.planning.chain_steps import ChainSteps, Steps
 from runner.planning.exceptions import (
     NoPathError,
     PlanningError,
@@ -114,6 +115,7 @@ class GraspChain:
         self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
         self.spread = spread_check(problem, robot)
         self.robust = False  # R1-R3 with the IK's limit task, R1 to a goal passing the spread check
+        self.margins: dict[bytes, SpreadMargin] = {}  # spread margin by pre-grasp configuration
 
     def world(self, request: PlanRequest) -> World:
         """The collision world of a request: held product or not, transfer clearance or none."""
@@ -202,7 +204,11 @@ class GraspChain:
         if not pregrasps:
             return None
         q_pregrasp = pregrasps[0].segments[-1].q_end
-        return self.spread.margin(self.robot.full_q(q_pregrasp, 0.0, self.approach_opening))
+        key = q_pregrasp.tobytes()  # a paused chain's pre-grasp is measured once
+        if key not in self.margins:
+            q = self.robot.full_q(q_pregrasp, 0.0, self.approach_opening)
+            self.margins[key] = self.spread.margin(q)
+        return self.margins[key]
 
     def pivot_aware(
         self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
@@ -231,25 +237,58 @@ class GraspChain:
         off the joint limits (the IK's limit task) and R1 to a pre-grasp configuration that passes
         the spread check (often another branch of the arm's self-motion), and
         that chain is kept unless it needs more in-hand pivots (the riskier modality).
+        The nearest chain pauses at its pre-grasp: when that already lacks the margin and the
+        robust chain plans without a pivot, the robust chain is kept whatever the nearest one's
+        rest, so the rest is never planned (the same choice, without its searches).
         """
-        nearest = self.chain()
         spread_checked = any(r.spread_check for r in self.p.requests)
+        nearest_steps = ChainSteps(self.chain_steps())
+        robust = None
+        if spread_checked and self.pregrasp_short(nearest_steps):
+            robust = self.robust_chain()
+            if robust.feasible and robust.pivots == 0:
+                return robust
+        nearest = nearest_steps.finish()
         if nearest.holds(self.spread.required) or not spread_checked:
             return nearest
-        self.robust = True
-        robust = self.chain()
+        robust = self.robust_chain() if robust is None else robust
         if robust.feasible and (not nearest.feasible or robust.pivots <= nearest.pivots):
             return robust
         return nearest
 
+    def pregrasp_short(self, steps: ChainSteps) -> bool:
+        """Plan `steps` up to the pre-grasp: whether it lacks the margin over the spread (False
+        when the chain ends before, has no pre-grasp or may re-plan it after a later failure)."""
+        index = next((i for i, r in enumerate(self.p.requests) if r.goal == "pregrasp"), None)
+        if index is None or (
+            index + 1 < len(self.p.requests) and self.p.requests[index + 1].replan_previous
+        ):
+            return False
+        done = steps.until(index + 1)
+        margin = None if done is None else self.spread_margin(done)
+        return margin is not None and margin.margin < self.spread.required
+
+    def robust_chain(self) -> GraspAttempt:
+        """The chain with R1-R3's goals off the joint limits, R1's spread-checked."""
+        self.robust = True
+        try:
+            return self.chain()
+        finally:
+            self.robust = False
+
     def chain(self) -> GraspAttempt:
-        """The chain (4.5) once; stops at the first failing request and says why.
+        """The chain (4.5) once, all of it."""
+        return ChainSteps(self.chain_steps()).finish()
+
+    def chain_steps(self) -> Steps:
+        """The chain (4.5) once, a request per step; stops at the first failing request and says why.
 
         R4's relative angle at the pre-place decides whether R5 can follow; when a request that
         `replan_previous` (R5) fails after the one before succeeded, both are planned again with
-        fresh seeds (up to `attempts` times) before the grasp is given up.
+        fresh seeds (up to `attempts` times) before the grasp is given up. The attempt's planning
+        time leaves out the pauses between steps.
         """
-        started = time.perf_counter()
+        spent, resumed = 0.0, time.perf_counter()
         start = self.p.cell.robot.home if self.p.start is None else self.p.start
         states = [(np.asarray(start, float), 0.0)]  # (q, theta) before each request
         done: list[RequestResult] = []
@@ -272,7 +311,7 @@ class GraspChain:
                     r.name,
                     error.reason,
                     f"{self.goal_words(r.goal)}: {error}",
-                    time.perf_counter() - started,
+                    spent + time.perf_counter() - resumed,
                     self.T_object_grasp,
                 )
             done.append(
@@ -286,13 +325,16 @@ class GraspChain:
                 )
             )
             states.append((result.segments[-1].q_end, result.segments[-1].pivot_end))
+            spent += time.perf_counter() - resumed
+            yield done
+            resumed = time.perf_counter()
         return GraspAttempt(
             self.p.grasp.name,
             tuple(done),
             None,
             None,
             "",
-            time.perf_counter() - started,
+            spent + time.perf_counter() - resumed,
             self.T_object_grasp,
             self.spread_margin(done),
         )
