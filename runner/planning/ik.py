@@ -15,7 +15,12 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from runner.robot import Robot
+from runner.planning.reach import wrist_reach
+from runner.robot import PIVOT_FRAME, Robot
+
+# Slack of the reach reject [m]: a pose DLS accepts is off by < tolerance in |log6|, which moves
+# the wrist centre by well under a millimetre.
+REACH_SLACK = 1e-3
 
 
 @dataclass(frozen=True)
@@ -59,8 +64,8 @@ def joint_margin(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> JointMa
 
 def limit_push(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, zone: float) -> np.ndarray:
     """Joint velocity direction (n,) out of the zone [rad] inside each limit; zero outside it."""
-    up = np.clip(zone - (q - lower), 0.0, None)
-    down = np.clip(zone - (upper - q), 0.0, None)
+    up = np.maximum(zone - (q - lower), 0.0)
+    down = np.maximum(zone - (upper - q), 0.0)
     return up - down
 
 
@@ -69,31 +74,55 @@ def _null_space_step(J: np.ndarray, J_pinv: np.ndarray, push: np.ndarray) -> np.
     return push - J_pinv @ (J @ push)
 
 
+class _Problem(NamedTuple):
+    """What every DLS step of one solve shares: the frame, the target, the active coordinates,
+    their limits [rad], the damping matrix λI (6, 6) and whether the limit task is on."""
+
+    frame_id: int
+    target: pin.SE3
+    active: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    damping: np.ndarray
+    limit_task: bool
+
+
+def _problem(
+    robot: Robot, frame: str, T: np.ndarray, active: np.ndarray, settings: IKSettings
+) -> _Problem:
+    """The shared part of a solve, computed once (the same numbers each step used to compute)."""
+    model = robot.augmented
+    return _Problem(
+        model.getFrameId(frame),
+        pin.SE3(np.asarray(T, float)),
+        active,
+        model.lowerPositionLimit[active],
+        model.upperPositionLimit[active],
+        settings.damping * np.eye(6),
+        settings.limit_zone > 0.0 and len(active) > 6,
+    )
+
+
 def _step(
-    robot: Robot,
-    q: np.ndarray,
-    frame_id: int,
-    target: pin.SE3,
-    active: np.ndarray,
-    settings: IKSettings,
+    robot: Robot, q: np.ndarray, p: _Problem, settings: IKSettings
 ) -> tuple[np.ndarray, float, bool]:
     """One DLS step on the active coordinates and the limit task: (q_next, |error|, task acted)."""
-    model, data = robot.augmented, robot.data
-    lo, hi = model.lowerPositionLimit[active], model.upperPositionLimit[active]
+    model, data, active = robot.augmented, robot.data, p.active
     pin.framesForwardKinematics(model, data, q)
-    iMd = data.oMf[frame_id].actInv(target)
+    iMd = data.oMf[p.frame_id].actInv(p.target)
     err = pin.log6(iMd).vector
-    J = pin.computeFrameJacobian(model, data, q, frame_id, pin.LOCAL)[:, active]
+    J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, active]
     J = -pin.Jlog6(iMd.inverse()) @ J
-    J_pinv = J.T @ np.linalg.inv(J @ J.T + settings.damping * np.eye(6))
+    J_pinv = J.T @ np.linalg.inv(J @ J.T + p.damping)
     dq = -J_pinv @ err
-    push = np.zeros(len(active))
-    if settings.limit_zone > 0.0 and len(active) > 6:
-        push = settings.limit_gain * limit_push(q[active], lo, hi, settings.limit_zone)
+    pushing = False
+    if p.limit_task:
+        push = settings.limit_gain * limit_push(q[active], p.lower, p.upper, settings.limit_zone)
         dq += _null_space_step(J, J_pinv, push)
+        pushing = bool(np.abs(push).max(initial=0.0) > 1e-4)
     q_next = q.copy()
-    q_next[active] = np.clip(q[active] + dq, lo, hi)
-    return q_next, float(np.linalg.norm(err)), bool(np.abs(push).max(initial=0.0) > 1e-4)
+    q_next[active] = np.minimum(np.maximum(q[active] + dq, p.lower), p.upper)
+    return q_next, float(np.linalg.norm(err)), pushing
 
 
 def solve_ik(
@@ -109,11 +138,12 @@ def solve_ik(
     Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
     steps let the limit task move the self-motion; the last configuration on the pose is returned.
     """
-    frame_id = robot.augmented.getFrameId(frame)
-    target = pin.SE3(np.asarray(T_world_target, float))
+    if out_of_reach(robot, frame, T_world_target, q_seed, active):
+        return None  # what the iterations would end with, at once
+    problem = _problem(robot, frame, T_world_target, active, settings)
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):
-        q_next, err, pushing = _step(robot, q, frame_id, target, active, settings)
+        q_next, err, pushing = _step(robot, q, problem, settings)
         if err < settings.tolerance:
             if not pushing:
                 return q_next
@@ -138,6 +168,26 @@ def _random_seed(
     return q
 
 
+def out_of_reach(
+    robot: Robot, frame: str, T_world_target: np.ndarray, q_template: np.ndarray, active: np.ndarray
+) -> bool:
+    """Whether no configuration within the limits puts `frame` at T_world_target: its wrist centre
+    lies beyond the arm's reach (runner.planning.reach); False when the bound does not apply (a
+    frame other than the grasp or pivot frame, an arm joint held fixed)."""
+    reach = wrist_reach(robot)
+    if reach is None or not set(robot.index.arm) <= set(active):
+        return False
+    if frame == robot.grasp_frame:
+        distance = reach.distance(T_world_target)
+    elif frame == PIVOT_FRAME and robot.index.pivot in active:
+        distance = reach.pivot_distance(T_world_target)
+    elif frame == PIVOT_FRAME:
+        distance = reach.distance(reach.grasp_pose(T_world_target, q_template[robot.index.pivot]))
+    else:
+        return False
+    return distance > reach.radius + REACH_SLACK
+
+
 def ik_solutions(
     robot: Robot,
     frame: str,
@@ -147,7 +197,15 @@ def ik_solutions(
     rng: np.random.Generator,
     settings: IKSettings = IKSettings(),
 ) -> list[np.ndarray]:
-    """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it."""
+    """Distinct IK solutions (augmented q), the first seeded from q_template, sorted by distance to it.
+
+    A pose out of reach gets none at once; its restarts' seeds are still drawn, so rng continues
+    with the numbers it would have after the futile restarts (the same plans follow).
+    """
+    if out_of_reach(robot, frame, T_world_target, q_template, active):
+        for attempt in range(1, settings.restarts):
+            _random_seed(robot, q_template, active, rng, attempt)
+        return []
     found: list[np.ndarray] = []
     for attempt in range(settings.restarts):
         seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng, attempt)
