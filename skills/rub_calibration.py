@@ -37,6 +37,9 @@ from skills.friction_yaml import FrictionRewrite, rewrite_friction
 from skills.servo.frame_velocity import frame_jacobian, limited_joint_velocity
 
 SAMPLE_EVERY = 2  # control ticks per recorded sample: the tactile rate (500 Hz at 1 ms ticks)
+TRANSLATION_X = np.array(
+    [1.0, 0, 0, 0, 0, 0]
+)  # the translational rub: along the grasp x (approach)
 
 
 @dataclass(frozen=True)
@@ -53,21 +56,23 @@ class RubSettings:
 
 
 class RubRecord(NamedTuple):
-    """Per-finger samples of a rub, shapes (K,): time [s], f_t [N], f_n [N], robot speed v_t [m/s],
-    and the phase: +k while sliding in stroke k (1-based) after it settled, -k at rest after it, 0 else."""
+    """Per-finger samples of a rub, shapes (K,): time [s], f_t [N], f_n [N], robot speed v_t along
+    the rub's axis [m/s or rad/s], the phase: +k while sliding in stroke k (1-based) after it
+    settled, -k at rest after it, 0 else; tau_n [N m] about the grasp axis."""
 
     time: np.ndarray
     f_t: np.ndarray
     f_n: np.ndarray
     v_t: np.ndarray
     phase: np.ndarray
+    tau_n: np.ndarray
 
 
 class _Recorder:
     """Collects per-finger samples during a rub (owned by one translational_rub call)."""
 
     def __init__(self) -> None:
-        self.rows: list[tuple[float, float, float, float, int]] = []
+        self.rows: list[tuple[float, float, float, float, int, float]] = []
 
     def sample(self, backend, v_t: float, phase: int) -> None:
         parts = [
@@ -75,25 +80,31 @@ class _Recorder:
             for f in FINGERS
         ]
         w = combine_fingers(parts[0][0], parts[0][1], parts[1][0], parts[1][1]).per_finger()
-        self.rows.append((backend.time(), w.f_t, w.f_n, v_t, phase))
+        self.rows.append((backend.time(), w.f_t, w.f_n, v_t, phase, w.tau_n))
 
     def record(self) -> RubRecord:
-        a = np.array(self.rows, dtype=float).reshape(-1, 5)
-        return RubRecord(a[:, 0], a[:, 1], a[:, 2], a[:, 3], a[:, 4].astype(int))
+        a = np.array(self.rows, dtype=float).reshape(-1, 6)
+        return RubRecord(a[:, 0], a[:, 1], a[:, 2], a[:, 3], a[:, 4].astype(int), a[:, 5])
 
 
 def _grasp_speed(backend, robot: Robot, frame: str, axis: np.ndarray) -> float:
-    """Speed [m/s] of the grasp origin along `axis` (3,) (grasp frame), from the measured joint rates."""
+    """The grasp frame's twist (LOCAL) along `axis` (6,) [m/s or rad/s], from the measured joint rates."""
     state = backend.joint_state()
     J = frame_jacobian(robot, state.position, frame, pin.LOCAL)
-    return float(axis @ (J[:3] @ state.velocity))
+    return float(axis @ (J @ state.velocity))
 
 
 class _Rub:
     """One rub on a backend: the streamed set-point and the samples (owned by one translational_rub call)."""
 
     def __init__(
-        self, backend, robot: Robot, rig: RubRig, settings: RubSettings, frame: str
+        self,
+        backend,
+        robot: Robot,
+        rig: RubRig,
+        settings: RubSettings,
+        frame: str,
+        axis: np.ndarray = TRANSLATION_X,
     ) -> None:
         self.backend, self.robot, self.rig, self.settings, self.frame = (
             backend,
@@ -102,6 +113,7 @@ class _Rub:
             settings,
             frame,
         )
+        self.axis = axis  # the rub's direction in the grasp twist (6,), LOCAL
         self.recorder = _Recorder()
         self.q_cmd = backend.joint_state().position.copy()
 
@@ -109,7 +121,6 @@ class _Rub:
         """The grasp-frame twist (6,) (LOCAL) for `duration` [s]; samples labelled `phase` once settled."""
         s, robot = self.settings, self.robot
         ticks = max(1, round(duration / s.tick))
-        axis = np.array([1.0, 0.0, 0.0])  # the rub is along the grasp x (approach) axis
         for i in range(ticks):
             J = frame_jacobian(robot, self.q_cmd, self.frame, pin.LOCAL)
             self.q_cmd = (
@@ -121,7 +132,7 @@ class _Rub:
             self.rig.hold()
             self.backend.advance(s.tick)
             if i % SAMPLE_EVERY == 0:
-                speed = abs(_grasp_speed(self.backend, robot, self.frame, axis))
+                speed = abs(_grasp_speed(self.backend, robot, self.frame, self.axis))
                 self.recorder.sample(
                     self.backend, speed, phase if i >= s.settle_fraction * ticks else 0
                 )

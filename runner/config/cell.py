@@ -127,8 +127,16 @@ class PadConfig(StrictModel):
 
 
 class TactileConfig(TactileNoise):
-    """What the controller believes of each finger's 6-axis force/tactile sensor: its rate and
-    noise (the simulator reads the `sim.tactile:` truth instead)."""
+    """What the controller believes of each finger's 6-axis force/tactile sensor: its rate, noise
+    and identified torque scale (the simulator reads the `sim.tactile:` truth instead)."""
+
+    torque_scale: PositiveFloat = Field(
+        default=1.0,
+        description="Measured maximum friction torque over the contact model's 2 μ ξ_k ν_k δ "
+        "f_n^(γ+1) [-] (B.2), as the torsional rub identifies it (skills/torsional_rub.py): the "
+        "sensors' torque gain and the pad model's error in one number. The controller divides "
+        "measured torques by it; 1 is uncalibrated.",
+    )
 
 
 class CameraConfig(StrictModel):

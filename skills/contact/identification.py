@@ -1,4 +1,5 @@
-"""Identification of the contact parameters, appendix B.2: delta, gamma (B.1), k (B.2), mu, beta_A (B.3)-(B.5)."""
+"""Identification of the contact parameters, appendix B.2: delta, gamma (B.1), k and the torque
+scale (B.2), mu, beta_A (B.3)-(B.5)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.optimize import brentq, curve_fit
 
+from skills.contact.contact_params import ContactParams
 from skills.contact.exceptions import ContactModelError
 from skills.contact.pressure import xi_nu
 
@@ -131,3 +133,31 @@ def fit_rub_sliding(
     A = np.column_stack([f_n, math.pi * (delta * f_n**gamma) ** 2 * v_t])
     (mu, beta), *_ = np.linalg.lstsq(A, f_t, rcond=None)
     return RubFit(float(mu), float(beta))
+
+
+class TorqueScaleFit(NamedTuple):
+    """scale [-]: the measured maximum torque over the model's 2 mu xi_k nu_k delta f_n^(gamma+1)
+    (B.2); viscous [N s/m^3]: the torsional viscous coefficient per area as measured (scale beta_A)."""
+
+    scale: float
+    viscous: float
+
+
+def fit_torque_scale(
+    tau_n: np.ndarray, f_n: np.ndarray, omega: np.ndarray, params: ContactParams
+) -> TorqueScaleFit:
+    """The torque scale from steady torsional sliding at several speeds, (B.2) with a viscous term.
+
+    |tau_n| = scale tau_max(f_n) + viscous pi rho^4 |omega| / 2 in least squares: tau_max (2.28) of
+    the controller's `params` (its believed pad, the rub's mu), rho (2.24); the viscous torque of a
+    uniform beta_A over the patch (integral of beta_A omega r^2 dA). tau_n [N m], f_n [N], omega
+    [rad/s] per finger; at least two speeds.
+    """
+    tau, f_n, w = (np.abs(np.asarray(x, dtype=float)) for x in (tau_n, f_n, omega))
+    if np.unique(np.round(w, 2)).size < 2:
+        raise ContactModelError("fit_torque_scale needs sliding samples at two speeds or more", w)
+    model = np.array([params.tau_max(f) for f in f_n])
+    rho = np.array([params.radius(f) for f in f_n])
+    A = np.column_stack([model, math.pi * rho**4 * w / 2.0])
+    (scale, viscous), *_ = np.linalg.lstsq(A, tau, rcond=None)
+    return TorqueScaleFit(float(scale), float(viscous))

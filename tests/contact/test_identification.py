@@ -7,12 +7,14 @@ import numpy as np
 import pytest
 
 from runner.config.cell import PadConfig
+from skills.contact.contact_params import ContactParams
 from skills.contact.exceptions import ContactModelError
 from skills.contact.identification import (
     fit_pressure_shape,
     fit_radius_model,
     fit_rub,
     fit_rub_sliding,
+    fit_torque_scale,
     k_from_xi_nu,
     radius_from_penetration,
 )
@@ -75,3 +77,19 @@ def test_mu_is_the_intercept_of_b3_over_sliding_at_several_speeds():
     assert fit.beta_A == pytest.approx(beta, rel=3e-2)
     with pytest.raises(ContactModelError):
         fit_rub_sliding(f_t[:100], f_n[:100], v_t[:100], DELTA, GAMMA)
+
+
+def test_the_torque_scale_is_the_intercept_of_b2_over_torsional_sliding_at_several_speeds():
+    """A torque read 8 % low against the model's tau_max (2.28), plus a viscous torque growing
+    with the turn rate: the scale is the v = 0 part, the viscous one the slope; one speed is refused."""
+    rng = np.random.default_rng(5)
+    params = ContactParams(mu=0.8, beta_A=0.0, delta=DELTA, gamma=GAMMA, k=4.0)
+    f_n = rng.uniform(4.5, 5.5, 400)
+    omega = np.repeat([0.1, 0.2, 0.3, 0.4], 100)
+    rho = DELTA * f_n**GAMMA
+    tau = 0.92 * np.array([params.tau_max(f) for f in f_n]) + 2e5 * math.pi * rho**4 * omega / 2
+    fit = fit_torque_scale(tau + rng.normal(0, 2e-4, 400), f_n, -omega, params)
+    assert fit.scale == pytest.approx(0.92, rel=5e-3)
+    assert fit.viscous == pytest.approx(2e5, rel=0.2)
+    with pytest.raises(ContactModelError):
+        fit_torque_scale(tau[:100], f_n[:100], omega[:100], params)

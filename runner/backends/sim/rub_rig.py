@@ -17,7 +17,9 @@ class SimRubRig:
     The simulated object is free between the pads; the vise is the contact `set_external_wrench`
     models (a support, a push), set on every plant step: it cancels gravity and the pads'
     friction of the last step, and drives the object's world velocity to zero within `tau` [s]
-    and its drift from where it was gripped back within 1/`k_p` [s]. Needs `backend.advance` in
+    and its drift from where it was gripped back within 1/`k_p` [s], in position and in its angle
+    about the grasp axis (a clamp holds the product still in the world, so fingers turning about
+    that axis, the torsional rub of B.2 (B.2), rub it too). Needs `backend.advance` in
     single plant steps. Reads the simulator's object state: simulator-only by nature.
     backend: a runner.backends.sim.sim_backend.SimBackend; T_object_grasp (4, 4).
     """
@@ -29,11 +31,18 @@ class SimRubRig:
         self.T_object_grasp = np.asarray(T_object_grasp, float)
         self.tau, self.k_p = tau, k_p
         self._p0: np.ndarray | None = None  # gripped CoM position in the world [m] (3,)
+        self._R0: np.ndarray | None = None  # R_world_grasp when gripped (3, 3)
 
     def grip(self, f_n: float) -> None:
         """The product between the pads, already gripped with f_n [N] (SimBackend.attach_object)."""
         self.backend.attach_object(self.product, self.T_object_grasp, f_n=f_n)
         self._p0 = self._com_world()
+        self._R0 = self.backend.sim.motion.R_world_grasp.copy()
+
+    def _frame_turn(self) -> float:
+        """How far the grasp frame turned about its z axis since the grip [rad]."""
+        R = self._R0.T @ self.backend.sim.motion.R_world_grasp
+        return float(np.arctan2(R[1, 0], R[0, 0]))
 
     def _com_world(self) -> np.ndarray:
         sim = self.backend.sim
@@ -61,7 +70,10 @@ class SimRubRig:
         cx, cy = obj.c
         tau_pads_com = pads[2] - (cx * pads[1] - cy * pads[0])
         f = [m * (u_target[i] - obj.u[i]) / self.tau - m * load[i] - pads[i] for i in range(2)]
-        tau = inertia * (-obj.u[2] - self.k_p * obj.theta) / self.tau - tau_pads_com
+        # In-hand angle theta is relative to the fingers: still in the world is theta = -turn.
+        w_frame = float(sim.motion.omega[2])
+        world_angle = obj.theta + self._frame_turn()
+        tau = inertia * (-w_frame - obj.u[2] - self.k_p * world_angle) / self.tau - tau_pads_com
         obj.set_external_wrench((f[0], f[1], tau))
 
     def _frame_velocity(self) -> np.ndarray:
