@@ -14,3 +14,19 @@ class NoRubRigError(ShelfbotError):
             f"backend {self.backend} cannot hold a product for the rub of appendix B.2 "
             "(it has no rub_rig)"
         )
+
+
+class ForceTrackingError(ShelfbotError):
+    """A force-tracking configuration out of range; carries its resolution [N], time constant [s]
+    and bound factor [-]."""
+
+    def __init__(self, resolution: float, time_constant: float, bound_factor: float) -> None:
+        self.resolution, self.time_constant, self.bound_factor = (
+            resolution,
+            time_constant,
+            bound_factor,
+        )
+        super().__init__(
+            "force tracking needs resolution >= 0, time_constant > 0, bound_factor >= 0, got "
+            f"{resolution}, {time_constant}, {bound_factor}"
+        )

@@ -29,6 +29,8 @@ from skills.contact import (
 )
 from skills.contact.cor_solver import CorSolverConfig
 from skills.contact.slip_observer import WrenchMeasurement
+from skills.contact.slipping_avoidance_controller import clamp
+from skills.force_tracking import ForceTracker, ForceTrackingConfig
 
 OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
 # Observer steps per 500 Hz tactile sample. Its slider has J/(1+l) = 1.1e-5 kg m^2 on σ0 = 50 N m/rad,
@@ -52,6 +54,7 @@ class GraspControlConfig:
     sigma0: float = 50.0
     force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
     torque_noise: float = 0.0  # the sensors' torque noise [N m]: the floor of "tau_n ~ 0"
+    torque_scale: float = 1.0  # measured over modelled friction torque (B.2) [-]
 
     @staticmethod
     def from_configs(
@@ -70,6 +73,7 @@ class GraspControlConfig:
             pad.sigma0,
             gripper.dead_band / gripper.force_gain,
             cell.tactile.torque_noise,
+            cell.tactile.torque_scale,
         )
 
 
@@ -105,6 +109,7 @@ class ModalGraspController:
         self._target = 0.0  # f_nP of the latest pivoting step [N]
         self._f_measured = 0.0  # the pads' latest measured normal force, per pad [N]
         self.rejected = 0  # observer samples dropped as implausible (see OMEGA_PLAUSIBLE)
+        self.tracker = ForceTracker(ForceTrackingConfig(config.force_resolution))
 
     @property
     def state(self) -> GraspSample:
@@ -151,7 +156,9 @@ class ModalGraspController:
         """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""
         w = grasp_measurement(left, right, self.frames)
         share = w.per_finger()
-        measurement = WrenchMeasurement(share.f_t, share.tau_n, share.f_n)
+        # The sensors' torque read on the model's scale (B.2, skills.torsional_rub).
+        tau_n = share.tau_n / self.config.torque_scale
+        measurement = WrenchMeasurement(share.f_t, tau_n, share.f_n)
         self._f_measured = share.f_n
         est = self.estimator.step(dt, measurement, OBSERVER_SUBSTEPS)
         if not abs(est.omega_hat) <= OMEGA_PLAUSIBLE:
@@ -171,4 +178,6 @@ class ModalGraspController:
             else PIVOTING
         )
         self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
-        return f_n
+        # What the pads should hold is f_n; the set-point sent past the gripper's dead band differs.
+        limits = self.config.slipping_avoidance
+        return clamp(self.tracker.command(f_n, share.f_n, dt), limits.f_min, limits.f_max)

@@ -96,3 +96,20 @@ def test_an_object_pivot_ends_itself_once_the_force_reaches_f_nP(standing, limit
         running[0] == PIVOTING and states[0].f_n > states[running.index(SLIPPING_AVOIDANCE) - 1].f_n
     )
     assert running[-1] == SLIPPING_AVOIDANCE and controller.ready()
+
+
+def test_a_gripper_pivot_holds_f_nP_as_the_pads_measure_it_past_the_gripper_dead_band(
+    standing, limit_surface
+) -> None:
+    """3.6.2 at f_nP: the gripper's loop ignores force errors under its dead band (appendix C,
+    0.5 N), and stepping down from the slipping-avoidance force it overshoots into it; the
+    controller's outer loop brings what the pads measure to f_nP all the same."""
+    backend, controller, _ = _held(standing, limit_surface, f_n=9.0)
+    _run(backend, controller, 0.02)
+    controller.set_modality(PIVOTING, "gripper_pivot")
+    _run(backend, controller, 1.0)
+    measured, targets = [], []
+    for _ in range(500):
+        targets.append(_run(backend, controller, SAMPLE)[-1].f_n)
+        measured.append(backend.gripper_state().force)
+    assert np.mean(measured) == pytest.approx(np.mean(targets), abs=0.1)
