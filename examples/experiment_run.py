@@ -8,6 +8,7 @@ so an example can read what the physics did (its "place" and "drop" events, the 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -25,6 +26,8 @@ from runner.planning.plan_request import plan_requests
 from runner.planning.task_plan import JobPlan, TaskPlan
 from runner.planning.task_planner import plan_task
 from runner.registry import SkillRegistry
+from skills.rub_calibration import calibrate_on
+from skills.torsional_rub import calibrate_torque_on
 
 EXAMPLES = Path(__file__).resolve().parent
 TASKS = EXAMPLES / "tasks"
@@ -181,3 +184,27 @@ def command_line(main: Callable, doc: str, names: Sequence[str] = ()) -> None:
         )
     args = parser.parse_args()
     main(args.out, args.only) if names else main(args.out)
+
+
+class TorqueScale(NamedTuple):
+    """The controller's torque scale [-] from the torsional rub (B.2) of `product` on the plant,
+    with the translational rub's mu [-] it was read against."""
+
+    scale: float
+    mu: float
+    product: str
+
+    def report(self) -> dict:
+        """For metrics.json: the value and where it came from."""
+        return {**self._asdict(), "source": "torsional rub (B.2) on the plant (calibrated)"}
+
+
+def calibrated_torque_scale(loaded: LoadedTask, product: str) -> tuple[LoadedTask, TorqueScale]:
+    """The task with its cell's `tactile.torque_scale` identified by the rubs of appendix B.2 on
+    the simulated cell holding `product` (skills.rub_calibration, skills.torsional_rub)."""
+    cell, obj = loaded.cell, loaded.products[product]
+    mu = calibrate_on(SimBackend.from_cell(cell, seed=0), cell, obj).fit.mu
+    scale = calibrate_torque_on(SimBackend.from_cell(cell, seed=0), cell, obj, mu).fit.scale
+    tactile = cell.tactile.model_copy(update={"torque_scale": scale})
+    cell = cell.model_copy(update={"tactile": tactile})
+    return dataclasses.replace(loaded, cell=cell), TorqueScale(scale, mu, product)

@@ -13,8 +13,9 @@ angle (drawn uniformly in that range from `--seed`), so the product sits in the 
 angle, its centre of mass off the hanging line; the plan's R4 is replaced by the whole motion
 program at one speed (examples/reliability_motions.py: a transfer to a hold pose, then the six
 motions). The deviation of a repetition is the plant's true in-hand angle at the end of the
-last motion minus at the start of the first, at the hold pose (what the inclinometer measured
-where the thesis had put the object in by hand); `with_transfer` counts from the lift instead. Every repetition runs on its own
+last motion minus at the start of the first, at the hold pose after the arm rested there
+(what the inclinometer measured where the thesis had put the object in by hand, in a still
+gripper); `with_transfer` counts from the lift instead. Every repetition runs on its own
 sensor-noise seed. Writes DIR/metrics.json and DIR/reliability.png (the first repetition).
 """
 
@@ -29,8 +30,22 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from experiment_run import ExampleRun, PlantProbe, execute, load, write_metrics  # noqa: E402
-from reliability_motions import MOTIONS, SPEEDS, motion_program, program_of, with_motions  # noqa: E402
+from experiment_run import (  # noqa: E402
+    ExampleRun,
+    PlantProbe,
+    calibrated_torque_scale,
+    execute,
+    load,
+    write_metrics,
+)
+from reliability_motions import (  # noqa: E402
+    MOTIONS,
+    REST,
+    SPEEDS,
+    motion_program,
+    program_of,
+    with_motions,
+)
 
 from runner.config import LoadedTask  # noqa: E402
 from runner.config.object import ObjectConfig  # noqa: E402
@@ -141,7 +156,7 @@ def measured(run: ExampleRun, segments: list[Segment]) -> dict:
     done = stage is not None and stage["status"] == "done"
     series = run.backend.series()
     start = stage["start"] if stage else 0.0
-    first = start + segments[0].duration  # the transfer ends, the first motion starts
+    first = start + segments[0].duration + segments[1].duration  # after the transfer and rest
     end = stage["end"] if done else start
     end_angle = theta_at(series, end)
     return {
@@ -231,7 +246,7 @@ def plot(run: ExampleRun, out: Path) -> Path:
 
 def main(out: Path, seed: int = 0, repetitions: int = REPETITIONS) -> dict:
     """Table 4.1 by the thesis' protocol into DIR/metrics.json."""
-    loaded = load(TASK)
+    loaded, torque = calibrated_torque_scale(load(TASK), "P_B")
     rng = np.random.default_rng(seed)
     runs = []
     for speed in SPEEDS:
@@ -253,10 +268,12 @@ def main(out: Path, seed: int = 0, repetitions: int = REPETITIONS) -> dict:
         "protocol": {
             "repetitions_per_speed": repetitions,
             "initial_angle_range": list(INITIAL_ANGLES),
+            "rest_before_motions": REST,
             "seed": seed,
             "program": [m.kind + "_" + "xyz"[m.axis] for m in program_of("slow")],
         },
         "plant": plant_report(loaded),
+        "controller": {"torque_scale": torque.report()},
         **rows,
         "drops": sum(len(r["drops_while_held"]) for r in runs),
         "repetitions": runs,

@@ -1,10 +1,11 @@
 """The motion program of the reliability experiment (4.1.1, table 4.1), planned for the executor.
 
 A fixed-grasp transfer (OMPL, TOPPRA) from the lift to a hold pose in front of the robot (at the
-tray the arm is too near its limits for the motions), then per tool axis a translation
-start -> +a -> -a -> start (a = 5 cm) and a rotation likewise (a = 0.3 rad), each interpolated
-(4.8) within the arm's joint limits. The 4.1 modality switch marks pivoting wherever the hanging
-angle of the object (the virtual joint) changes, which is only the rotation about the grasp axis z.
+tray the arm is too near its limits for the motions), a rest there (REST), then per tool axis a
+translation start -> +a -> -a -> start (a = 5 cm) and a rotation likewise (a = 0.3 rad), each
+interpolated (4.8) within the arm's joint limits. The 4.1 modality switch marks pivoting wherever
+the hanging angle of the object (the virtual joint) changes, which is only the rotation about the
+grasp axis z.
 """
 
 from __future__ import annotations
@@ -30,6 +31,11 @@ AMPLITUDE = {"translation": 0.05, "rotation": 0.3}  # [m], [rad]
 # (runner.robot.PIVOT_SPEED), the fastest any plan asks the virtual joint to follow; slow at a quarter.
 SPEEDS = {"slow": (0.05, PIVOT_SPEED / 4), "fast": (0.25, PIVOT_SPEED)}
 HOLD_POSITION = np.array([0.75, -0.1, 0.4])  # where the motions start, base frame [m]
+# The arm rests this long at the hold pose before the first motion [s]: the thesis measured the
+# initial angle with the object put in the still gripper by hand; here the object comes from a
+# time-optimal transfer (~0.6 s at the joint limits) and rings in the soft pads for ~0.2 s after
+# the arm's servo stops (measured: 0.016 rad of rebound, counted in the first motion before this).
+REST = 1.0
 SAMPLE_STEP = 0.02  # [s]
 
 
@@ -133,6 +139,13 @@ def planned_transfer(
     )
 
 
+def rest_at(q: np.ndarray) -> Segment:
+    """The arm still at q (n,) [rad] for REST [s], in slipping avoidance."""
+    t = np.arange(0.0, REST + SAMPLE_STEP / 2, SAMPLE_STEP)
+    q = np.repeat(np.asarray(q)[None], len(t), axis=0)
+    return constant_segment("rest", t, q, np.zeros(len(t)), SLIPPING_AVOIDANCE, 0.0)
+
+
 def motion_program(
     planner: ManipulatorPlanner,
     q_lift: np.ndarray,
@@ -140,7 +153,8 @@ def motion_program(
     motions: Sequence[Motion] = MOTIONS,
     seed: int = 0,
 ) -> list[Segment]:
-    """Transfer to a hold configuration, then every one of `motions` as one segment from there.
+    """Transfer to a hold configuration, rest there (REST), then every one of `motions` as one
+    segment from there.
 
     The hold configuration: the first IK solution at HOLD_POSITION (oriented as after the lift,
     nearest the lift configuration first) from which all the motions interpolate.
@@ -159,7 +173,8 @@ def motion_program(
             ]
         except InterpolationError:
             continue
-        return [planned_transfer(planner, q_lift, q[arm], held.opening), *legs]
+        transfer = planned_transfer(planner, q_lift, q[arm], held.opening)
+        return [transfer, rest_at(transfer.q[-1]), *legs]
     raise InterpolationError(0.0, T_hold)
 
 

@@ -1,4 +1,4 @@
-"""The grasp force the pads measure brought to the one the grasp law asks for, past the gripper's dead band.
+"""The force the pads measure brought to what the grasp law asks, past the gripper's dead band.
 
 The WSG-50's force loop runs on the fingers' measured force at 50 Hz and sends an opening rate
 proportional to the force error, which its driver clips to zero under 5 mm/s (appendix C): with
@@ -46,7 +46,7 @@ class ForceTracker:
         self.shift = 0.0  # [N] added to the desired force
 
     def command(self, f_desired: float, f_measured: float, dt: float) -> float:
-        """The set-point [N] to send for `f_desired` [N] given the pads' `f_measured` [N], dt [s] on."""
+        """The set-point [N] for `f_desired` [N], the pads measuring `f_measured` [N], dt [s] on."""
         cfg = self.config
         shift = self.shift + (f_desired - f_measured) * dt / cfg.time_constant
         self.shift = min(max(shift, -cfg.bound), cfg.bound)

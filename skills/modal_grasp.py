@@ -178,6 +178,19 @@ class ModalGraspController:
             else PIVOTING
         )
         self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
-        # What the pads should hold is f_n; the set-point sent past the gripper's dead band differs.
+        return self._set_point(f_n, share.f_n, dt, running)
+
+    def _set_point(self, f_n: float, f_measured: float, dt: float, running: int) -> float:
+        """The set-point [N] that makes the pads hold f_n [N] while pivoting.
+
+        Pivoting holds the force at f_nP (3.54), the least that keeps the product from sliding down
+        the pads: there the gripper's dead band, which left the pads 25 % under it, is tracked
+        out. Slipping avoidance keeps its k_s margin and is sent as it is: measured over the table
+        4.1 program (seed 0), tracking its noisy command turned the product more (0.076 / 0.072
+        rad mean slow / fast against 0.068 / 0.060), the in-hand slip under a busier force.
+        """
+        if running != PIVOTING:
+            self.tracker.shift = 0.0
+            return f_n
         limits = self.config.slipping_avoidance
-        return clamp(self.tracker.command(f_n, share.f_n, dt), limits.f_min, limits.f_max)
+        return clamp(self.tracker.command(f_n, f_measured, dt), limits.f_min, limits.f_max)

@@ -31,11 +31,6 @@ def test_a_product_turned_in_its_grasps_sits_at_the_initial_angle_in_the_fingers
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="open: at f_nP a slow gripper pivot lets P_B slide down the pads (4.5 cm over the "
-    "±0.3 rad turn) and on this seed out of them at the turn's end (grasp_force_too_low)",
-)
 def test_the_robot_never_dropped_the_item(metrics) -> None:
     runs = metrics["repetitions"]
     assert [r["outcome"] for r in runs] == ["success"] * 2 * REPETITIONS, [
@@ -92,6 +87,12 @@ def test_during_a_gripper_pivot_the_object_stays_hanging_while_the_fingers_turn(
     """3.6.2: the in-hand angle follows the gripper's ±0.3 rad turn, the object's own stays vertical."""
     for run in completed(metrics):
         assert run["motions"][f"rotation_z_{run['speed']}"]["max_excursion"] > 0.8 * 0.3
+
+
+@pytest.mark.slow
+def test_the_controller_reads_torques_with_the_scale_the_torsional_rub_found(metrics) -> None:
+    torque = metrics["controller"]["torque_scale"]
+    assert 0.8 < torque["scale"] < 1.2 and "calibrated" in torque["source"]
 
 
 @pytest.mark.slow
