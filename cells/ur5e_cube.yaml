@@ -42,6 +42,7 @@ tactile:
   rate: 500.0
   force_noise: 0.02
   torque_noise: 0.0002
+  torque_scale: 0.99     # (B.2) from the torsional rub (skills/torsional_rub.py): P_B 0.992
 sim:                     # the truth: only the simulator reads this block (the controller: pad, tactile)
   pad:
     delta: 0.00498       # [m/N^gamma] (2.24): the identification (B.1) is a few % off

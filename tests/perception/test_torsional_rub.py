@@ -42,3 +42,12 @@ def test_the_rig_holds_the_product_still_while_the_fingers_turn(cell, product) -
         tau = record.tau_n[record.phase == k]
         assert len(tau) > 20 and tau.std() < 0.1 * abs(tau.mean())
     assert record.tau_n[record.phase == 1].mean() * record.tau_n[record.phase == 2].mean() < 0
+
+
+def test_the_shipped_cell_believes_the_torque_scale_its_rub_finds(cell, product) -> None:
+    """As `shelfbot calibrate` writes μ and β_A back: the cell's value is what the rub reads, not
+    the plant's torque gain (0.92) copied."""
+    obj = product("P_B")
+    mu = calibrate_on(SimBackend.from_cell(cell, seed=0), cell, obj).fit.mu
+    found = calibrate_torque_on(SimBackend.from_cell(cell, seed=0), cell, obj, mu).fit.scale
+    assert cell.tactile.torque_scale == pytest.approx(found, abs=0.01)
