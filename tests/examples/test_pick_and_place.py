@@ -69,8 +69,11 @@ def test_p_a_into_the_narrow_shelf_is_held_level_to_the_pre_place_and_pivots_the
 
 @pytest.mark.xfail(
     reason="on the honest plant (pad and sensor truth of their own, CoM off the hanging line) P_A "
-    "turns 0.10-0.14 rad in the fingers against 0.21 planned: the controller does not know the "
-    "sensors' torque gain (0.92), open work of the honest-world issue",
+    "turns 0.10 rad in the fingers against 0.21 planned. Not the sensors' torque gain: the "
+    "torsional rub reads a torque scale of 0.99 (their force gain cancels it). Likely the friction "
+    "torque left at f_nP = k_s f_t / mu (3.54): with k_s = 1.1 the LS still carries ~0.3 tau_max "
+    "while the patch slides, which drags the product along with the turning gripper (the same "
+    "drag leaves P_B 0.02-0.06 rad off after table 4.1's gripper pivot); open",
     strict=False,
 )
 def test_p_a_slides_in_the_fingers_by_the_planned_gripper_pivot(exp1) -> None:
