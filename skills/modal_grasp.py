@@ -29,6 +29,8 @@ from skills.contact import (
 )
 from skills.contact.cor_solver import CorSolverConfig
 from skills.contact.slip_observer import WrenchMeasurement
+from skills.contact.slipping_avoidance_controller import clamp
+from skills.force_tracking import ForceTracker, ForceTrackingConfig
 
 OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
 # Observer steps per 500 Hz tactile sample. Its slider has J/(1+l) = 1.1e-5 kg m^2 on σ0 = 50 N m/rad,
@@ -52,6 +54,7 @@ class GraspControlConfig:
     sigma0: float = 50.0
     force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
     torque_noise: float = 0.0  # the sensors' torque noise [N m]: the floor of "tau_n ~ 0"
+    torque_scale: float = 1.0  # measured over modelled friction torque (B.2) [-]
 
     @staticmethod
     def from_configs(
@@ -70,6 +73,7 @@ class GraspControlConfig:
             pad.sigma0,
             gripper.dead_band / gripper.force_gain,
             cell.tactile.torque_noise,
+            cell.tactile.torque_scale,
         )
 
 
@@ -105,6 +109,7 @@ class ModalGraspController:
         self._target = 0.0  # f_nP of the latest pivoting step [N]
         self._f_measured = 0.0  # the pads' latest measured normal force, per pad [N]
         self.rejected = 0  # observer samples dropped as implausible (see OMEGA_PLAUSIBLE)
+        self.tracker = ForceTracker(ForceTrackingConfig(config.force_resolution))
 
     @property
     def state(self) -> GraspSample:
@@ -151,7 +156,9 @@ class ModalGraspController:
         """Grasp force per pad [N] from one pair of tactile samples dt [s] apart."""
         w = grasp_measurement(left, right, self.frames)
         share = w.per_finger()
-        measurement = WrenchMeasurement(share.f_t, share.tau_n, share.f_n)
+        # The sensors' torque read on the model's scale (B.2, skills.torsional_rub).
+        tau_n = share.tau_n / self.config.torque_scale
+        measurement = WrenchMeasurement(share.f_t, tau_n, share.f_n)
         self._f_measured = share.f_n
         est = self.estimator.step(dt, measurement, OBSERVER_SUBSTEPS)
         if not abs(est.omega_hat) <= OMEGA_PLAUSIBLE:
@@ -171,4 +178,19 @@ class ModalGraspController:
             else PIVOTING
         )
         self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
-        return f_n
+        return self._set_point(f_n, share.f_n, dt, running)
+
+    def _set_point(self, f_n: float, f_measured: float, dt: float, running: int) -> float:
+        """The set-point [N] that makes the pads hold f_n [N] while pivoting.
+
+        Pivoting holds the force at f_nP (3.54), the least that keeps the product from sliding down
+        the pads: there the gripper's dead band, which left the pads 25 % under it, is tracked
+        out. Slipping avoidance keeps its k_s margin and is sent as it is: measured over the table
+        4.1 program (seed 0), tracking its noisy command turned the product more (0.076 / 0.072
+        rad mean slow / fast against 0.068 / 0.060), the in-hand slip under a busier force.
+        """
+        if running != PIVOTING:
+            self.tracker.shift = 0.0
+            return f_n
+        limits = self.config.slipping_avoidance
+        return clamp(self.tracker.command(f_n, f_measured, dt), limits.f_min, limits.f_max)
