@@ -60,6 +60,7 @@ class Arm:
         self.grasp_id = _frame_id(self.model, params.spec.grasp_frame)
         self.camera_id = _frame_id(self.model, params.spec.camera_frame)
         self._R_world_base = np.asarray(params.T_world_base)[:3, :3]
+        self._frame_ids: dict[str, int] = {}
 
     def _checked(self, q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=float)
@@ -119,6 +120,10 @@ class Arm:
 
     def T_world_frame(self, name: str) -> np.ndarray:
         """Pose of a URDF frame in the world at the current joint state. Shape (4, 4)."""
-        fid = _frame_id(self.model, name)
+        fid = self._frame_ids.get(name)
+        if (
+            fid is None
+        ):  # looked up once: the scene tick asks for the grasp frame 100 times a second
+            fid = self._frame_ids[name] = _frame_id(self.model, name)
         pin.framesForwardKinematics(self.model, self.data, self._full(self.q, self.width / 2.0))
         return np.asarray(self.params.T_world_base) @ self.data.oMf[fid].homogeneous

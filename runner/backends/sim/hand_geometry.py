@@ -75,11 +75,16 @@ class HandGeometry:
         self, q_full: np.ndarray, T_world_base: np.ndarray
     ) -> list[tuple[str, object, np.ndarray]]:
         """(name, coal shape, T_world_shape (4, 4)) of every hand shape at the full configuration q_full."""
+        poses = self.poses(q_full, T_world_base)
+        return [(obj.name, obj.geometry, T) for obj, T in zip(self.geom.geometryObjects, poses)]
+
+    def poses(self, q_full: np.ndarray, T_world_base: np.ndarray) -> np.ndarray:
+        """T_world_shape (S, 4, 4) of every hand shape at q_full, in place()'s order.
+
+        One stacked product: the same numbers as one 4x4 product per shape, at a scene tick's rate.
+        """
         pin.updateGeometryPlacements(self.model, self.data, self.geom, self.geom_data, q_full)
-        return [
-            (obj.name, obj.geometry, T_world_base @ placement.homogeneous)
-            for obj, placement in zip(self.geom.geometryObjects, self.geom_data.oMg)
-        ]
+        return T_world_base @ np.array([placement.homogeneous for placement in self.geom_data.oMg])
 
     def contacts(
         self, shapes: list, size: np.ndarray, T_world_box: np.ndarray

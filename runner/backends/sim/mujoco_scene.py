@@ -129,21 +129,26 @@ class MujocoScene:
             self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
 
     # -- stepping -------------------------------------------------------------------------
-    def step(self, duration: float, T_world_shapes: list, T_world_held: np.ndarray | None) -> None:
-        """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (4, 4) each
-        and the held product (if any) to T_world_held (4, 4), both linearly over the steps."""
+    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> None:
+        """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (S, 4, 4)
+        and the held product (if any) to T_world_held (4, 4), both linearly over the steps.
+
+        Every step's mocap poses are formed at once (the same numbers as step by step: the same
+        element-wise operations), so a step costs MuJoCo's own time and two copies."""
         n = max(1, round(duration / TIMESTEP))
         m, d = self.model, self.data
-        pos0, quat0 = d.mocap_pos.copy(), d.mocap_quat.copy()
-        pos1 = np.array([T[:3, 3] for T in T_world_shapes]).reshape(-1, 3)
-        quat1 = np.array([quat_of(T[:3, :3]) for T in T_world_shapes]).reshape(-1, 4)
+        s = (np.arange(1, n + 1) / n)[:, None, None]  # k / n, k = 1 .. n
+        T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
+        quat1 = np.array([quat_of(T[:3, :3]) for T in T1]).reshape(-1, 4)
+        positions = (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
+        quats = _nlerp(d.mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
-        for k in range(1, n + 1):
-            s = k / n
-            d.mocap_pos[:] = (1.0 - s) * pos0 + s * pos1
-            d.mocap_quat[:] = _nlerp(quat0, quat1, s)
-            if drive is not None:
-                self._drive_held(drive, (k - 1) / n)
+        held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
+        for k in range(n):
+            d.mocap_pos[:] = positions[k]
+            d.mocap_quat[:] = quats[k]
+            if held is not None:
+                self._drive_held(held, k)
             mujoco.mj_step(m, d)
 
     def _drive_targets(self, T_world_held: np.ndarray | None, duration: float):
@@ -157,26 +162,39 @@ class MujocoScene:
         self._drive = (pos1, quat1)
         return pos0, quat0, pos1, quat1, (pos1 - pos0) / duration, w_local / duration
 
-    def _drive_held(self, drive: tuple, s: float) -> None:
+    def _held_path(self, drive: tuple, s: np.ndarray) -> tuple:
+        """The held body's (positions (n, 3), quats (n, 4), v, w) at the shares s (n,) of the tick."""
         pos0, quat0, pos1, quat1, v, w = drive
+        s = s.reshape(-1, 1)
+        return (1.0 - s) * pos0 + s * pos1, _nlerp(quat0, quat1, s), v, w
+
+    def _drive_held(self, path: tuple, k: int) -> None:
+        positions, quats, v, w = path
         i, j = self._adr[self.held], self._dof[self.held]
-        self.data.qpos[i : i + 3] = (1.0 - s) * pos0 + s * pos1
-        self.data.qpos[i + 3 : i + 7] = _nlerp(quat0, quat1, s)
+        self.data.qpos[i : i + 3] = positions[k]
+        self.data.qpos[i + 3 : i + 7] = quats[k]
         self.data.qvel[j : j + 3], self.data.qvel[j + 3 : j + 6] = v, w
 
     # -- contacts -------------------------------------------------------------------------
     def touches(self) -> list[Touch]:
         """The contacts of the last step, one per contact point."""
         m, d, labels = self.model, self.data, self.built.geom_label
-        found, f6 = [], np.zeros(6)
+        if d.ncon == 0:
+            return []
+        contact, f6 = d.contact, np.zeros(6)
+        forces = np.empty((d.ncon, 3))
         for i in range(d.ncon):
-            c = d.contact[i]
             mujoco.mj_contactForce(m, d, i, f6)
-            frame = c.frame.reshape(3, 3)  # rows: normal (from geom1 to geom2), two tangents
-            f_on_2 = f6[:3] @ frame
-            a, b = labels[c.geom1], labels[c.geom2]
-            first, f_first = (a, -f_on_2) if a <= b else (b, f_on_2)
-            found.append(Touch(first, b if first == a else a, float(f6[0]), c.pos.copy(), f_first))
+            forces[i] = f6[:3]
+        # rows of each frame: normal (from geom1 to geom2), two tangents; the force on geom2
+        f_on_2 = np.einsum("ij,ijk->ik", forces, contact.frame.reshape(-1, 3, 3))
+        found = []
+        for (g1, g2), f_n, p, f in zip(
+            contact.geom.tolist(), forces[:, 0].tolist(), contact.pos.copy(), f_on_2
+        ):
+            a, b = labels[g1], labels[g2]
+            first, f_first = (a, -f) if a <= b else (b, f)
+            found.append(Touch(first, b if first == a else a, f_n, p, f_first))
         return found
 
     def wrench_on(self, name: str, touches: list[Touch]) -> tuple[np.ndarray, np.ndarray]:

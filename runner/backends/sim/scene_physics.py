@@ -63,9 +63,9 @@ class ScenePhysics:
         """Step `duration` [s]; sim: runner.backends.sim.simulator.Simulator; held: the Product in
         the fingers or None. Returns the tick's events."""
         arm = sim.arm
-        shapes = self.arm_shapes.place(arm.full_q(), arm.params.T_world_base)
+        shapes = self.arm_shapes.poses(arm.full_q(), arm.params.T_world_base)
         T_held = None if held is None else held.T_world_object
-        self.mj.step(duration, [T for _, _, T in shapes], T_held)
+        self.mj.step(duration, shapes, T_held)
         for name in self.mj.products:
             if held is None or name != held.name:
                 scene.products[name].T_world_object = self.mj.T_world_object(name)
