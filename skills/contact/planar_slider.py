@@ -39,16 +39,25 @@ def slider_rates(
 
 
 def _rk4(
-    zeta: float, omega: float, h: float, load: SliderLoad, inertia: float, sigma0: float
+    zeta: float, omega: float, h: float, load: SliderLoad, inertia: float, sigma0: float, n: int = 1
 ) -> tuple[float, float]:
-    k1z, k1w = slider_rates(zeta, omega, load, inertia, sigma0)
-    k2z, k2w = slider_rates(zeta + 0.5 * h * k1z, omega + 0.5 * h * k1w, load, inertia, sigma0)
-    k3z, k3w = slider_rates(zeta + 0.5 * h * k2z, omega + 0.5 * h * k2w, load, inertia, sigma0)
-    k4z, k4w = slider_rates(zeta + h * k3z, omega + h * k3w, load, inertia, sigma0)
-    return (
-        zeta + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z),
-        omega + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w),
-    )
+    """n RK4 steps of h [s] of slider_rates, written out: the same operations in the same order
+    (bit-identical), without a call per stage, as the 500 Hz loop runs it twice a sample."""
+    g = load.g if load.g > 1e-12 else 1e-12
+    s_g, s1, u, half, sixth = sigma0 / g, load.sigma1, load.u, 0.5 * h, h / 6.0
+    for _ in range(n):
+        k1z, k1w = omega - s_g * zeta * abs(omega), (-sigma0 * zeta - s1 * omega + u) / inertia
+        z, w = zeta + half * k1z, omega + half * k1w
+        k2z, k2w = w - s_g * z * abs(w), (-sigma0 * z - s1 * w + u) / inertia
+        z, w = zeta + half * k2z, omega + half * k2w
+        k3z, k3w = w - s_g * z * abs(w), (-sigma0 * z - s1 * w + u) / inertia
+        z, w = zeta + h * k3z, omega + h * k3w
+        k4z, k4w = w - s_g * z * abs(w), (-sigma0 * z - s1 * w + u) / inertia
+        zeta, omega = (
+            zeta + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z),
+            omega + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w),
+        )
+    return zeta, omega
 
 
 def _fastest_rate(
@@ -98,10 +107,7 @@ def integrate_slider(
     substeps = math.ceil(dt * _fastest_rate(zeta, omega, load, inertia, sigma0) / _STEP_RATIO)
     if substeps > _MAX_SUBSTEPS:
         return SliderState(*_split_step(zeta, omega, dt, load, inertia, sigma0))
-    h = dt / substeps
-    for _ in range(substeps):
-        zeta, omega = _rk4(zeta, omega, h, load, inertia, sigma0)
-    return SliderState(zeta, omega)
+    return SliderState(*_rk4(zeta, omega, dt / substeps, load, inertia, sigma0, substeps))
 
 
 class PlanarSlider:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from skills.contact.exceptions import ContactModelError
-from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState
+from skills.contact.planar_slider import PlanarSlider, SliderLoad, SliderState, _rk4, slider_rates
 
 J, SIGMA0, G, SIGMA1 = 1.1e-3, 50.0, 0.02, 0.002  # table 3.1 J, sigma0; g, sigma1 of a ~5 N grasp
 
@@ -69,3 +69,30 @@ def test_stiff_viscous_case_stays_finite_and_relaxes_to_its_quasi_static_velocit
     state = integrate_slider(SliderState(0.0, 0.0), 2e-3, load, inertia=1.1e-5, sigma0=SIGMA0)
     assert all(np.isfinite(state))
     assert state.omega == pytest.approx((0.02 - SIGMA0 * state.zeta) / 60.0, rel=1e-2)
+
+
+def _rk4_by_rates(state: SliderState, h: float, n: int, load: SliderLoad) -> tuple[float, float]:
+    """The classical RK4 of slider_rates, stage by stage (the form (3.8)-(3.9) reads in)."""
+    zeta, omega = state
+    for _ in range(n):
+        k1 = slider_rates(zeta, omega, load, 1.1e-5, 50.0)
+        k2 = slider_rates(zeta + 0.5 * h * k1[0], omega + 0.5 * h * k1[1], load, 1.1e-5, 50.0)
+        k3 = slider_rates(zeta + 0.5 * h * k2[0], omega + 0.5 * h * k2[1], load, 1.1e-5, 50.0)
+        k4 = slider_rates(zeta + h * k3[0], omega + h * k3[1], load, 1.1e-5, 50.0)
+        zeta, omega = (
+            zeta + h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+            omega + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+        )
+    return zeta, omega
+
+
+def test_written_out_rk4_is_bit_identical_to_rk4_of_the_rates():
+    rng = np.random.default_rng(3)
+    for _ in range(2000):  # stable steps (h |lambda| < 2) over sticking and sliding states
+        zeta, omega, u = rng.normal(0.0, [1e-3, 0.5, 0.05]).tolist()
+        g, s1 = rng.uniform([1e-3, 0.0], [0.05, 1e-3]).tolist()
+        h, n = float(rng.uniform(1e-5, 4e-4)), int(rng.integers(1, 4))
+        state, load = SliderState(zeta, omega), SliderLoad(u, g, s1)
+        expected = _rk4_by_rates(state, h, n, load)
+        assert all(np.isfinite(expected))
+        assert _rk4(zeta, omega, h, load, 1.1e-5, 50.0, n) == expected
