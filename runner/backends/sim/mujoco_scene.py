@@ -45,6 +45,15 @@ def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
+def quats_of(T: np.ndarray) -> np.ndarray:
+    """Unit quaternions (S, 4) (w, x, y, z) of poses (S, 4, 4): mujoco_model.quat_of of each."""
+    R = np.ascontiguousarray(T[:, :3, :3]).reshape(-1, 9)
+    q = np.zeros((len(R), 4))
+    for row, r in zip(q, R):
+        mujoco.mju_mat2Quat(row, r)
+    return q
+
+
 def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
     """T (4, 4) from a position (3,) and a flat rotation matrix (9,)."""
     T = np.eye(4)
@@ -139,7 +148,7 @@ class MujocoScene:
         m, d = self.model, self.data
         s = (np.arange(1, n + 1) / n)[:, None, None]  # k / n, k = 1 .. n
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
-        quat1 = np.array([quat_of(T[:3, :3]) for T in T1]).reshape(-1, 4)
+        quat1 = quats_of(T1)
         positions = (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
         quats = _nlerp(d.mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)

@@ -189,11 +189,11 @@ class Simulator:
             self.events.append(BackendEvent(now, "drop", d.cause, {"f_n": d.f_n, "load": d.load}))
 
     def _sample_sensors(self) -> None:
-        held = self.object is not None and self.object.held
-        friction = self.object.pad_wrenches() if held else np.zeros((2, 3))
-        self.sensors.sample(
-            self.time, pad_loads_in_tactile(friction, self._pad_forces if held else (0.0, 0.0))
-        )
+        if self.object is None or not self.object.held:  # nothing loads the pads: noise and bias
+            self.sensors.sample(self.time, None)
+            return
+        friction = self.object.pad_wrenches()
+        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

@@ -124,8 +124,8 @@ class TactileSensors:
         self._drift, self._white = self._drift_step * draws[..., :6], self._noise * draws[..., 6:]
         self._next = 0
 
-    def sample(self, time: float, loads: np.ndarray) -> dict[str, FingerWrench]:
-        """New readings at `time` [s] of the true loads (2, 6) in the sensor frames."""
+    def sample(self, time: float, loads: np.ndarray | None) -> dict[str, FingerWrench]:
+        """New readings at `time` [s] of the true loads (2, 6) in the sensor frames (None: none)."""
         if self._next == len(self._drift):
             self._draw_batch()
         i, self._next = self._next, self._next + 1
@@ -133,7 +133,8 @@ class TactileSensors:
         self.bias += self._drift[i]
         reading = self._white[i].copy()
         reading += self.bias
-        reading += loads @ self._A_T
+        if loads is not None:
+            reading += loads @ self._A_T
         self.last = {
             f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
             for i, f in enumerate(FINGERS)
