@@ -3,7 +3,8 @@
 Runs `tasks/refill.yaml` end to end as `shelfbot run` does (plan every job, execute each on the
 embedded simulator with the grasp controller in the loop, write report and recording into a
 temporary folder) several times and reports medians: total wall time, planning wall time,
-execution wall time, simulated time, simulated / execution wall time (target >= 10) and / execution CPU time, the same
+execution wall time, simulated time, simulated / execution wall time (target >= 30 on an idle
+machine, issue 17) and / execution CPU time (which other jobs on a shared machine disturb less), the same
 for the job stage loops alone (without homing between jobs and writing the recording), per
 skill simulated vs wall time, and the process CPU time of the whole run (planning runs in
 this process with the task's workers: 1), which other jobs on a shared machine disturb less.
@@ -18,6 +19,7 @@ factor of the execution and of the servo stage alone.
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import tempfile
 import time
@@ -30,7 +32,7 @@ from runner.execution.task_run import run_task
 from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parent.parent
-TARGET = 10.0
+TARGET = 30.0  # issue 17: the shipped task at >= 30x real time on an idle machine
 
 
 def once(task: Path, registry: SkillRegistry) -> dict:
@@ -79,6 +81,7 @@ def headline(runs: list[dict], task: Path) -> str:
             "execution_wall",
             "sim_time",
             "real_time_factor",
+            "cpu_time_factor",
             "servo_sim",
             "servo_wall",
             "servo_real_time_factor",
@@ -90,6 +93,7 @@ def headline(runs: list[dict], task: Path) -> str:
         f"  execution wall     {m['execution_wall']:7.2f} s\n"
         f"  simulated time     {m['sim_time']:7.2f} s\n"
         f"  real-time factor   {m['real_time_factor']:7.2f} x (target {TARGET:g})\n"
+        f"  CPU-time factor    {m['cpu_time_factor']:7.2f} x (simulated s per execution CPU s)\n"
         f"  servo stage        {m['servo_sim']:7.2f} s simulated in {m['servo_wall']:.2f} s wall: "
         f"{m['servo_real_time_factor']:.2f} x"
     )
@@ -137,6 +141,7 @@ def main() -> None:
     report["runs_real_time_factor"] = [round(r["real_time_factor"], 2) for r in runs]
     report["target"] = TARGET
     report["target_met"] = report["median_real_time_factor"] >= TARGET
+    report["load_average_1min"] = os.getloadavg()[0]  # other jobs on the machine slow every number
     print(strict_json.dumps(report, indent=2))
 
 
