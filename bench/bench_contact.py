@@ -2,12 +2,15 @@
 
     .venv/bin/python bench/bench_contact.py
 
-Targets (issue 3): < 2 us per LS point in batch; < 50 us per full step
-(CoR + observer + f_nLS + slipping-avoidance controller) in Python. Medians over runs.
+Targets: < 2 us per LS point in batch (issue 3); <= 20 us median per full step (CoR + observer +
+f_nLS + slipping-avoidance controller) in Python (issue 17; issue 3 asked < 50). Medians over runs;
+the last line times whole runs of the sequence in process time, which other jobs on a shared
+machine disturb less than each step's wall time.
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -84,6 +87,18 @@ def bench_step(params: ContactParams, ls: LimitSurface, dt: float) -> dict[str, 
     return result
 
 
+def bench_step_cpu(params: ContactParams, ls: LimitSurface, dt: float) -> tuple[float, float]:
+    """(median, min) over RUNS runs of process time [s] per step, the whole sequence timed at once."""
+    seq, per_step = wrench_sequence(params, ls), []
+    for _ in range(RUNS):
+        estimator, controller = GraspEstimator(params, ls, fingers=2), SlippingAvoidanceController()
+        start = time.process_time()
+        for m in seq:
+            controller.step(dt, estimator.step(dt, m))
+        per_step.append((time.process_time() - start) / len(seq))
+    return statistics.median(per_step), min(per_step)
+
+
 def main() -> None:
     params = ContactParams(mu=0.61, beta_A=4.4e5)
     start = time.perf_counter()
@@ -102,9 +117,14 @@ def main() -> None:
         phases = ", ".join(f"{name} {cost[name] * 1e6:.1f}" for name in PHASES)
         print(
             f"full step at {rate:.0f} Hz (CoR + observer + f_nLS + controller): "
-            f"{cost['all'] * 1e6:.1f} us median (target < 50), best run {cost['best run'] * 1e6:.1f}; "
+            f"{cost['all'] * 1e6:.1f} us median (target <= 20), best run {cost['best run'] * 1e6:.1f}; "
             f"by phase [us]: {phases}"
         )
+    median, best = bench_step_cpu(params, ls, 1.0 / 500.0)
+    print(
+        f"full step at 500 Hz, process time of whole runs: {median * 1e6:.1f} us median, "
+        f"best run {best * 1e6:.1f} (load average {os.getloadavg()[0]:.1f})"
+    )
 
 
 if __name__ == "__main__":
