@@ -54,8 +54,9 @@ class GraspEstimator:
 
         f_nLS depends on the sample and the VCoR only, so it is computed once, after the last substep.
         """
-        for _ in range(substeps):
-            out = self.observer.step(dt / substeps, measurement)
+        out = self.observer.step(dt / substeps, measurement)
+        for _ in range(substeps - 1):
+            out = self.observer.step_again(dt / substeps)
         cor = out.cor
         f_t, tau_n, f_n = float(measurement[0]), float(measurement[1]), float(measurement[2])
         f_nls = (

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from skills.contact.contact_params import ContactParams
-from skills.contact.cor_solver import CorEstimate, CorSolver, CorSolverConfig
+from skills.contact.cor_solver import CorEstimate, CorRegion, CorSolver, CorSolverConfig
 from skills.contact.exceptions import ContactModelError
 from skills.contact.limit_surface import LimitSurface
 from skills.contact.planar_slider import SliderLoad, SliderState, integrate_slider
@@ -64,6 +64,7 @@ class SlipObserver:
         self.inertia, self.sigma0, self.gain, self.fingers = inertia, sigma0, gain, fingers
         self.g_min = g_min
         self.state = SliderState(0.0, 0.0)
+        self._last: tuple[WrenchMeasurement, ObserverOutput] | None = None  # see step_again
 
     def reset(self, state: SliderState = SliderState(0.0, 0.0)) -> None:
         """Restart from a given (zeta_hat, omega_hat)."""
@@ -78,7 +79,30 @@ class SlipObserver:
         g = max(max_dry_torque(f_n, c_tilde, self.params, self.ls, self.fingers), self.g_min)
         s1 = sigma1(f_n, c_tilde, self.params, self.fingers)
         y = self.fingers * slip_output(f_t, tau_n, c_tilde, f_n, self.params)
+        self._last = (measurement, ObserverOutput(c_tilde, 0.0, 0.0, g, y, s1, cor))
+        return self._integrate(dt, self._last[1])
+
+    def step_again(self, dt: float) -> ObserverOutput:
+        """step(dt, the last measurement): the next sub-step of one sample.
+
+        The CoR of the same wrench is the same number on every branch but the viscous one, whose
+        Newton search starts from the last estimate: only there it is solved again, so the
+        outputs are those of step() (bit-identical) at half the cost of a 2-sub-step sample.
+        """
+        measurement, last = self._last
+        if last.cor.region is CorRegion.OUTSIDE:
+            return self.step(dt, measurement)
+        self.cor.c_tilde = last.c_tilde  # what solve() would leave there
+        return self._integrate(dt, last)
+
+    def _integrate(self, dt: float, load: ObserverOutput) -> ObserverOutput:
+        """RK4 of (3.32)-(3.33) over dt [s] under the sample's y, g, sigma_1."""
         self.state = integrate_slider(
-            self.state, dt, SliderLoad(y, g, s1), self.inertia / (1.0 + self.gain), self.sigma0
+            self.state,
+            dt,
+            SliderLoad(load.y, load.g, load.sigma1),
+            self.inertia / (1.0 + self.gain),
+            self.sigma0,
         )
-        return ObserverOutput(c_tilde, self.state.omega, self.state.zeta, g, y, s1, cor)
+        zeta, omega = self.state
+        return ObserverOutput(load.c_tilde, omega, zeta, load.g, load.y, load.sigma1, load.cor)
