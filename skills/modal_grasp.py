@@ -186,8 +186,8 @@ class ModalGraspController:
         Pivoting holds the force at f_nP (3.54), the least that keeps the product from sliding down
         the pads: there the gripper's dead band, which left the pads 25 % under it, is tracked
         out. Slipping avoidance keeps its k_s margin and is sent as it is: measured over the table
-        4.1 program (seed 0), tracking its noisy command turned the product more (0.076 / 0.072
-        rad mean slow / fast against 0.068 / 0.060), the in-hand slip under a busier force.
+        4.1 program (seed 0, before its rest at the hold pose), tracking its noisy command too
+        turned the product more (0.076 / 0.072 rad mean slow / fast against 0.068 / 0.060).
         """
         if running != PIVOTING:
             self.tracker.shift = 0.0
