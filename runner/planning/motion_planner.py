@@ -29,12 +29,11 @@ _TASK_DEFAULT = PlannerConfig()  # a task without `planner:` keys: the defaults'
 @dataclass(frozen=True)
 class PlannerSettings:
     """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes,
-    the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED) and
-    the tree step `range` [rad].
+    and the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED).
 
     The request settings inside the planner: a task's `planner:` (config PlannerConfig, the edge)
-    becomes one through `from_config`, the only conversion; check_step, simplify_passes and range
-    are the engine's own; the others default to a task's defaults.
+    becomes one through `from_config`, the only conversion; check_step and simplify_passes are
+    the engine's own; the others default to a task's defaults.
     """
 
     planner: str = _TASK_DEFAULT.planner
@@ -42,10 +41,6 @@ class PlannerSettings:
     time_limit: float = _TASK_DEFAULT.time_limit
     check_step: float = 0.02
     simplify_passes: int = 2
-    # The tree planners' step [rad]. OMPL's default, a fifth of the space's extent, is 2.8 rad on the
-    # iiwa: most steps end in a collision, so a narrow passage costs thousands of checks and was
-    # missed in 2000 iterations (crackers' R4); mplib steps 0.1 rad with a budget in seconds.
-    range: float = 0.5
     seed: int = _TASK_DEFAULT.seed
     pivot_speed: float | None = _TASK_DEFAULT.pivot_speed
 
@@ -99,14 +94,11 @@ def _state(space: ob.RealVectorStateSpace, values: np.ndarray):
     return state
 
 
-def _planner(name: str, si: ob.SpaceInformation, step: float):
-    """Planner instance by OMPL class name, its tree step `step` [rad] where it has one."""
+def _planner(name: str, si: ob.SpaceInformation):
+    """Planner instance by OMPL class name."""
     if name not in PLANNERS:
         raise UnknownPlannerError(name, PLANNERS)
-    planner = getattr(og, name)(si)
-    if hasattr(planner, "setRange"):
-        planner.setRange(step)
-    return planner
+    return getattr(og, name)(si)
 
 
 def _path_array(path: og.PathGeometric, dim: int) -> np.ndarray:
@@ -149,16 +141,13 @@ def plan_joint_path(
     si.setStateValidityChecker(ValidityMemo(valid, dim))
     si.setStateValidityCheckingResolution(settings.check_step / max(space.getMaximumExtent(), 1e-9))
     si.setup()
-    # Searched from the goals to the start: OMPL roots every start state at once but draws goal
-    # states lazily (RRTConnect a new one only while its goal tree has twice as many nodes as
-    # goals drawn), so a first goal in a pocket kept the others out for good (crackers' R4).
     problem = ob.ProblemDefinition(si)
-    goal = ob.GoalState(si)
-    goal.setState(_state(space, start))
+    goal = ob.GoalStates(si)
     for q in goals:
-        problem.addStartState(_state(space, q))
+        goal.addState(_state(space, q))
+    problem.addStartState(_state(space, start))
     problem.setGoal(goal)
-    planner = _planner(settings.planner, si, settings.range)
+    planner = _planner(settings.planner, si)
     planner.setProblemDefinition(problem)
     planner.setup()
     budget = IterationBudget(settings.iterations, settings.time_limit)
@@ -169,7 +158,7 @@ def plan_joint_path(
         )
     path = problem.getSolutionPath()
     simplify(og.PathSimplifier(si), path, settings.simplify_passes)
-    return _path_array(path, dim)[::-1].copy()
+    return _path_array(path, dim)
 
 
 def straight_line_valid(
