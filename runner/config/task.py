@@ -80,9 +80,10 @@ class PlannerConfig(StrictModel):
     """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
-    # 4000, not 2000: with the tree step of 0.5 rad (runner.planning.motion_planner) an iteration
-    # costs ~5 collision checks, not ~25; over seeds 0-20 and 100-102 the crackers' job (every
-    # grasp) then had a search out of budget in 5 of 24 seeds at 4000, in 12 of 24 at 2000.
+    # 4000, not 2000: the crackers' R4 (front grasp to the left shelf's bottom pre-place) ran out
+    # of 2000 iterations in about 1 seed of 5; a larger budget changes only searches that failed
+    # (a search that succeeds stops at the same iteration), and the broad phase (runner.world)
+    # made a check ~4x cheaper. bench/bench_planning_peers.py --iterations N measures the trade.
     iterations: int = Field(
         default=4000,
         ge=1,
