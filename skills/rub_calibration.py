@@ -94,8 +94,9 @@ def _grasp_speed(backend, robot: Robot, frame: str, axis: np.ndarray) -> float:
     return float(axis @ (J @ state.velocity))
 
 
-class _Rub:
-    """One rub on a backend: the streamed set-point and the samples (owned by one translational_rub call)."""
+class RubStream:
+    """One rub on a backend: the streamed set-point and the samples (owned by one rub call:
+    translational_rub here, torsional_rub in skills.torsional_rub)."""
 
     def __init__(
         self,
@@ -147,7 +148,7 @@ def translational_rub(
 ) -> RubRecord:
     """Grip, then one stroke per speed along the grasp x (approach) axis, alternating sign, each followed by a rest."""
     rig.grip(settings.f_n)
-    rub = _Rub(backend, robot, rig, settings, robot.grasp_frame if frame is None else frame)
+    rub = RubStream(backend, robot, rig, settings, robot.grasp_frame if frame is None else frame)
     rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
         twist = np.zeros(6)
@@ -187,13 +188,18 @@ def calibrate_on(
 
     The backend steps its clock by settings.tick [s]; its rig holds the product.
     """
+    robot, rig = held_in_rig(backend, cell, product, grasp)
+    record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
+    return Calibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)
+
+
+def held_in_rig(backend: Backend, cell, product, grasp: str | None) -> tuple[Robot, RubRig]:
+    """The cell's robot and the backend's rig holding `product` in `grasp` (default: its first);
+    NoRubRigError when the backend has no rig."""
     if not isinstance(backend, RubbingBackend):
         raise NoRubRigError(backend)
     chosen = product.grasp(grasp) if grasp else product.grasps[0]
-    robot = Robot.from_cell(cell)
-    rig = backend.rub_rig(product, chosen.pose.matrix())
-    record = translational_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
-    return Calibration(estimate_friction(record, cell.pad.delta, cell.pad.gamma), record)
+    return Robot.from_cell(cell), backend.rub_rig(product, chosen.pose.matrix())
 
 
 class ProductCalibration(NamedTuple):

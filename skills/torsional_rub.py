@@ -18,11 +18,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from runner.api import Backend, RubbingBackend
+from runner.api import Backend
 from runner.api.robot_model import Robot
 from skills.contact import ContactParams, TorqueScaleFit, fit_torque_scale
-from skills.exceptions import NoRubRigError
-from skills.rub_calibration import RubRecord, RubSettings, _Rub
+from skills.rub_calibration import RubRecord, RubSettings, RubStream, held_in_rig
 
 ROTATION_Z = np.array([0.0, 0, 0, 0, 0, 1.0])  # the torsional rub: about the grasp axis z
 # Speeds [rad/s] and stroke [rad]: strokes of 0.5 s or more, so that the arm's wrist reaches
@@ -45,7 +44,7 @@ def torsional_rub(
     followed by a rest; settings.stroke [rad]."""
     rig.grip(settings.f_n)
     frame = robot.grasp_frame if frame is None else frame
-    rub = _Rub(backend, robot, rig, settings, frame, ROTATION_Z)
+    rub = RubStream(backend, robot, rig, settings, frame, ROTATION_Z)
     rub.stream(np.zeros(6), settings.rest, 0)
     for k, speed in enumerate(settings.speeds, start=1):
         twist = speed * ROTATION_Z * (1.0 if k % 2 else -1.0)
@@ -73,11 +72,7 @@ def calibrate_torque_on(
 
     mu [-]: the product's friction as the translational rub found it (skills.rub_calibration).
     """
-    if not isinstance(backend, RubbingBackend):
-        raise NoRubRigError(backend)
-    chosen = product.grasp(grasp) if grasp else product.grasps[0]
-    robot = Robot.from_cell(cell)
-    rig = backend.rub_rig(product, chosen.pose.matrix())
+    robot, rig = held_in_rig(backend, cell, product, grasp)
     record = torsional_rub(backend, robot, rig, settings, cell.robot.grasp_frame)
     pad = cell.pad
     params = ContactParams(mu=mu, beta_A=0.0, delta=pad.delta, gamma=pad.gamma, k=pad.k)
