@@ -80,12 +80,12 @@ class PlannerConfig(StrictModel):
     """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
-    # 4000, not 2000: the crackers' R4 (front grasp to the left shelf's bottom pre-place) ran out
-    # of 2000 iterations in about 1 seed of 5; a larger budget changes only searches that failed
-    # (a search that succeeds stops at the same iteration), and the broad phase (runner.world)
-    # made a check ~4x cheaper. bench/bench_planning_peers.py --iterations N measures the trade.
+    # 2000: a larger budget changes only searches that fail at 2000 (a search that succeeds
+    # stops at the same iteration) but those it changes (the crackers' R4, about 1 seed in 5);
+    # the `attempts` retries with fresh seeds answer them. bench/bench_planning_peers.py
+    # --iterations N measures the trade.
     iterations: int = Field(
-        default=4000,
+        default=2000,
         ge=1,
         description="Planner iterations per request: the reproducible "
         "search budget (same seed, same plan).",
