@@ -80,10 +80,9 @@ class PlannerConfig(StrictModel):
     """
 
     planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
-    # 2000: a larger budget changes only searches that fail at 2000 (a search that succeeds
-    # stops at the same iteration) but those it changes (the crackers' R4, about 1 seed in 5);
-    # the `attempts` retries with fresh seeds answer them. bench/bench_planning_peers.py
-    # --iterations N measures the trade.
+    # 2000: a larger budget changes only the searches that fail at 2000 (the crackers' R4 in
+    # about 1 seed of 5), which the `attempts` retries with fresh seeds answer already;
+    # bench/bench_planning_peers.py --iterations N measures the trade.
     iterations: int = Field(
         default=2000,
         ge=1,
