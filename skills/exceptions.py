@@ -30,3 +30,15 @@ class ForceTrackingError(ShelfbotError):
             "force tracking needs resolution >= 0, time_constant > 0, bound_factor >= 0, got "
             f"{resolution}, {time_constant}, {bound_factor}"
         )
+
+
+class PivotSettlingError(ShelfbotError):
+    """A pivot-settling configuration out of range; carries its omega floor [rad/s], time
+    constant [s] and longest dwell [s]."""
+
+    def __init__(self, omega_floor: float, time_constant: float, longest: float) -> None:
+        self.omega_floor, self.time_constant, self.longest = omega_floor, time_constant, longest
+        super().__init__(
+            "pivot settling needs omega_floor > 0, time_constant > 0, longest >= 0, got "
+            f"{omega_floor}, {time_constant}, {longest}"
+        )

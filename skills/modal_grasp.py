@@ -2,7 +2,8 @@
 
 Modality 0 is slipping avoidance (3.50); modality 1 decays the force to f_nP = k_s f_t / μ
 (3.54): object pivoting for a vertical-object pivot (it hands itself back once f_nP is
-reached), gripper pivoting otherwise (f_nP held until the modality returns to 0).
+reached), gripper pivoting otherwise (f_nP held until the modality returns to 0 and the
+object has stopped turning in the fingers: skills/pivot_settling.py).
 It knows what the thesis' controller knows: the product's μ, β_A and the cell's pad
 parameters; never the simulator's truth.
 """
@@ -31,6 +32,7 @@ from skills.contact.cor_solver import CorSolverConfig
 from skills.contact.slip_observer import WrenchMeasurement
 from skills.contact.slipping_avoidance_controller import clamp
 from skills.force_tracking import ForceTracker, ForceTrackingConfig
+from skills.pivot_settling import PivotSettling, PivotSettlingConfig
 
 OBJECT_PIVOT = "vertical_object_pivot"  # Segment.kind of Algorithm 1's vertical object pivot
 # Observer steps per 500 Hz tactile sample. Its slider has J/(1+l) = 1.1e-5 kg m^2 on σ0 = 50 N m/rad,
@@ -55,6 +57,7 @@ class GraspControlConfig:
     force_resolution: float = 0.0  # smallest force error the gripper's force loop acts on [N]
     torque_noise: float = 0.0  # the sensors' torque noise [N m]: the floor of "tau_n ~ 0"
     torque_scale: float = 1.0  # measured over modelled friction torque (B.2) [-]
+    settling: PivotSettlingConfig = PivotSettlingConfig()  # a gripper pivot's end
 
     @staticmethod
     def from_configs(
@@ -110,6 +113,7 @@ class ModalGraspController:
         self._f_measured = 0.0  # the pads' latest measured normal force, per pad [N]
         self.rejected = 0  # observer samples dropped as implausible (see OMEGA_PLAUSIBLE)
         self.tracker = ForceTracker(ForceTrackingConfig(config.force_resolution))
+        self.settling = PivotSettling(config.settling)
 
     @property
     def state(self) -> GraspSample:
@@ -127,9 +131,12 @@ class ModalGraspController:
                 if maneuver == OBJECT_PIVOT
                 else PivotingMode.GRIPPER_PIVOTING
             )
+            self.settling.active = False
             self.pivoting.start(mode, self._state.f_n)
-        elif self.pivoting.mode is not PivotingMode.OBJECT_PIVOTING:
-            self.pivoting.finish()
+        elif self.pivoting.mode is PivotingMode.GRIPPER_PIVOTING:
+            self.settling.begin(self._state.omega_hat)  # f_nP on until the object stops turning
+            if not self.settling.active:
+                self.pivoting.finish()
         # An object pivot ends itself: slipping avoidance comes back once the decay reaches f_nP
         # (3.6.1), not when the plan's hold segment (or its per-sample switch) says 0 first.
 
@@ -147,7 +154,7 @@ class ModalGraspController:
         mode, cfg = self.pivoting.mode, self.config
         if mode is PivotingMode.SLIPPING_AVOIDANCE:
             return True
-        if mode is PivotingMode.OBJECT_PIVOTING:
+        if mode is PivotingMode.OBJECT_PIVOTING or self.settling.active:
             return False
         tolerance = max(cfg.pivoting.reach_tolerance, REACHED * self._target, cfg.force_resolution)
         return self._f_measured - self._target <= tolerance
@@ -165,6 +172,7 @@ class ModalGraspController:
             self.estimator.observer.reset()
             self.rejected += 1
             est = est._replace(omega_hat=0.0)
+        self._end_settled(dt, est.omega_hat)
         if self.pivoting.mode is PivotingMode.SLIPPING_AVOIDANCE:
             command = self.slipping_avoidance.step(dt, est)
             f_n, f_nd = command.f_n, command.f_dynamic
@@ -179,6 +187,13 @@ class ModalGraspController:
         )
         self._state = GraspSample(w.f_t, w.tau_n, f_nd, f_n, est.c_tilde, est.omega_hat, running)
         return self._set_point(f_n, share.f_n, dt, running)
+
+    def _end_settled(self, dt: float, omega_hat: float) -> None:
+        """Hand a gripper pivot whose switch back has come to slipping avoidance once settled."""
+        if self.modality == PIVOTING or self.pivoting.mode is not PivotingMode.GRIPPER_PIVOTING:
+            return
+        if not self.settling.step(dt, omega_hat):
+            self.pivoting.finish()
 
     def _set_point(self, f_n: float, f_measured: float, dt: float, running: int) -> float:
         """The set-point [N] that makes the pads hold f_n [N] while pivoting.

@@ -97,6 +97,19 @@ def decay_before_pivot(ctx: StageContext, first: Reference) -> float:
     return ctx.backend.time() - started
 
 
+def awaits_hand_back(segment: Segment) -> bool:
+    """Whether the controller's hand-back to slipping avoidance is awaited after `segment`.
+
+    An object pivot hands back once f_nP is reached (3.6.1); a gripper pivot whose 4.1 switch
+    came back inside the segment, once the object has stopped turning in the fingers (the
+    controller's settling after the arm stopped), so the next motion starts from a settled grasp.
+    """
+    if segment.kind == OBJECT_PIVOT_KIND:
+        return True
+    samples = segment.modality_samples
+    return segment.modality == PIVOTING and len(samples) > 0 and samples[-1] != PIVOTING
+
+
 def play(
     ctx: StageContext, path: PlannedPath, reference: Callable[[float], Reference], duration: float
 ) -> None:
@@ -106,8 +119,6 @@ def play(
         decay_before_pivot(ctx, reference(start))
         t_start = ctx.backend.time()
         ctx.loop.follow(lambda tau, s=start: reference(s + tau), end - start)
-        if spline.segment.kind == OBJECT_PIVOT_KIND and ctx.controller is not None:
-            ctx.loop.until(
-                ctx.controller.ready, DECAY_TIMEOUT
-            )  # the controller hands back once f_nP is reached
+        if awaits_hand_back(spline.segment) and ctx.controller is not None:
+            ctx.loop.until(ctx.controller.ready, DECAY_TIMEOUT)
         check_pivot(ctx, spline.segment, t_start, ctx.backend.time())

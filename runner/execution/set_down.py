@@ -106,6 +106,7 @@ def set_down(ctx: JobStageContext) -> Recovery:
         return Recovery(HELD_AND_STOPPED, "the way back to the pick pose collides")
     if loop.controller is not None:
         loop.controller.set_modality(SLIPPING_AVOIDANCE)  # no pivoting on the way back
+        loop.until(loop.controller.ready, SETTLE)  # a gripper pivot hands back once settled
     stream(ctx, t, q)
     loop.hold(SETTLE)
     open_fingers(ctx)

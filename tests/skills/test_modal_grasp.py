@@ -113,3 +113,21 @@ def test_a_gripper_pivot_holds_f_nP_as_the_pads_measure_it_past_the_gripper_dead
         targets.append(_run(backend, controller, SAMPLE)[-1].f_n)
         measured.append(backend.gripper_state().force)
     assert np.mean(measured) == pytest.approx(np.mean(targets), abs=0.1)
+
+
+def test_a_gripper_pivot_switched_back_holds_f_nP_until_the_object_stops_turning(
+    standing, limit_surface
+) -> None:
+    """The 4.1 switch back keeps f_nP while omega-hat says the object still turns in the fingers
+    (not ready meanwhile), then slipping avoidance takes over within the settling's bound."""
+    backend, controller, _ = _held(standing, limit_surface)
+    _run(backend, controller, 0.2)
+    controller.set_modality(PIVOTING, "gripper_pivot")
+    f_nP = _run(backend, controller, 1.0)[-1].f_n
+    controller.set_modality(SLIPPING_AVOIDANCE)
+    controller.settling.begin(0.3)  # as if the object still turned at 0.3 rad/s at the switch
+    first = _run(backend, controller, SAMPLE)[-1]
+    assert first.modality == PIVOTING and first.f_n == pytest.approx(f_nP, rel=0.1)
+    assert not controller.ready()
+    states = _run(backend, controller, controller.config.settling.longest + 0.05)
+    assert states[-1].modality == SLIPPING_AVOIDANCE and controller.ready()
