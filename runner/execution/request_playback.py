@@ -97,17 +97,22 @@ def decay_before_pivot(ctx: StageContext, first: Reference) -> float:
     return ctx.backend.time() - started
 
 
-def awaits_hand_back(segment: Segment) -> bool:
-    """Whether the controller's hand-back to slipping avoidance is awaited after `segment`.
+def hand_back_after(ctx: StageContext, segment: Segment, following: Reference) -> None:
+    """Hold still after a pivoting segment until the controller has handed back (ready).
 
-    An object pivot hands back once f_nP is reached (3.6.1); a gripper pivot whose 4.1 switch
-    came back inside the segment, once the object has stopped turning in the fingers (the
-    controller's settling after the arm stopped), so the next motion starts from a settled grasp.
+    An object pivot hands back once f_nP is reached (3.6.1). A gripper pivot followed by slipping
+    avoidance hands back once the object has stopped turning in the fingers (the controller's
+    settling): the switch is made here with the arm at rest, so the next motion never starts
+    while the force is still at f_nP. A gripper pivot followed by pivoting goes straight on.
     """
-    if segment.kind == OBJECT_PIVOT_KIND:
-        return True
-    samples = segment.modality_samples
-    return segment.modality == PIVOTING and len(samples) > 0 and samples[-1] != PIVOTING
+    controller = ctx.controller
+    if controller is None or segment.modality != PIVOTING:
+        return
+    if segment.kind != OBJECT_PIVOT_KIND:
+        if following.modality == PIVOTING:
+            return
+        ctx.loop.step(following._replace(state=CommandState.at_rest(ctx.loop.command.q)))
+    ctx.loop.until(controller.ready, DECAY_TIMEOUT)
 
 
 def play(
@@ -119,6 +124,5 @@ def play(
         decay_before_pivot(ctx, reference(start))
         t_start = ctx.backend.time()
         ctx.loop.follow(lambda tau, s=start: reference(s + tau), end - start)
-        if awaits_hand_back(spline.segment) and ctx.controller is not None:
-            ctx.loop.until(ctx.controller.ready, DECAY_TIMEOUT)
+        hand_back_after(ctx, spline.segment, reference(end))
         check_pivot(ctx, spline.segment, t_start, ctx.backend.time())
