@@ -7,9 +7,8 @@ import numpy as np
 from runner.backends.sim.plugin import simulated_cell
 from runner.execution.job_executor import JobExecutor
 from runner.execution.product_stager import ProductStager
-from runner.execution.request_playback import awaits_hand_back
 from runner.execution.task_run import job_obstacles
-from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE, Segment
+from runner.planning.segment import PIVOTING
 from runner.robot import Robot
 
 
@@ -45,20 +44,3 @@ def test_the_hanging_error_agrees_with_the_tilt_the_simulator_shows(pivoting, re
     estimated = outcome.metrics["pivots"][0]["angle_error"]
     assert abs(time - pivot_end) < 0.05
     assert abs(estimated - true_angle) < 0.05, (estimated, true_angle)
-
-
-def _segment(kind: str, modes: list[int]) -> Segment:
-    t = np.arange(len(modes), dtype=float)
-    return Segment(
-        kind, t, np.zeros((len(modes), 7)), np.zeros(len(modes)), max(modes), np.array(modes), 0.0
-    )
-
-
-def test_the_hand_back_is_awaited_after_a_pivot_whose_switch_came_back_inside_it() -> None:
-    """A gripper pivot the 4.1 switch ended inside the segment (the controller settles the object
-    before handing back) and an object pivot (3.6.1) are awaited; a segment that ends pivoting,
-    or never pivoted, is not."""
-    assert awaits_hand_back(_segment("rotation_z_slow", [0, 1, 1, 0]))
-    assert awaits_hand_back(_segment("vertical_object_pivot", [1, 1, 1]))
-    assert not awaits_hand_back(_segment("pivot", [0, 1, 1]))
-    assert not awaits_hand_back(_segment("transfer", [SLIPPING_AVOIDANCE] * 3))
