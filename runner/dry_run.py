@@ -144,8 +144,11 @@ def dry_run(
 
     def work() -> str | None:
         progress(f"writing {rec.path.name} …")
-        record(rec, loaded, plan)
-        return result.signal
+        # Held back while recording: a signal raised inside a Python call that rerun's native
+        # code makes (its numpy import) panics the process (exit -6) instead of interrupting it.
+        with deferred() as held:
+            record(rec, loaded, plan)
+        return result.signal or held.signal
 
     def finish(signal: str | None) -> None:
         result.signal = result.signal or signal  # the first signal is the one that stopped the run
