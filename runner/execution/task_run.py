@@ -20,6 +20,7 @@ from runner.api.backend import Backend, RecordingBackend
 from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
 from runner.exceptions import ShelfbotError
+from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.job_executor import JobExecutor
 from runner.execution.job_outcome import INTERRUPTED, JobOutcome
 from runner.execution.product_stager import ProductStager, task_backend
@@ -132,24 +133,53 @@ def _execute(
     robot = recording.robot
     executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
     for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
-        recording.log_plan(job_plan, backend.time(), loaded.products[job_plan.product])
+        product = loaded.products[job_plan.product]
+        held = _recorded(recording.log_plan, job_plan, backend.time(), product)
+        if held is not None:
+            return held
         outcome, trace = executor.run(job_plan, obstacles)
         outcomes.append(outcome)
         progress(outcome.line())
         opening = loaded.cell.gripper.max_width / 2
         trace.objects.extend(product_poses(backend, backend.time()))
         if outcome.status == INTERRUPTED:
-            recording.log_execution(job_plan.job, trace, opening, trace.objects)
+            _recorded(recording.log_execution, job_plan.job, trace, opening, trace.objects)
             return outcome.details.get("signal", "SIGINT")
-        try:
-            executor.go_home(opening, obstacles, trace)
-        except KeyboardInterrupt as interruption:
-            return signal_name(interruption)
-        except ShelfbotError as error:  # the next job homes once more before its R1, else fails
-            outcome.metrics["homing_error"] = str(error)
-            executor.not_home = (job_plan.job, str(error))
-        finally:
-            recording.log_execution(job_plan.job, trace, opening, trace.objects)
+        signal = _home(executor, outcome, job_plan.job, opening, obstacles, trace)
+        held = _recorded(recording.log_execution, job_plan.job, trace, opening, trace.objects)
+        if signal or held:
+            return signal or held
+    return None
+
+
+def _recorded(log: Callable[..., None], *args: object) -> str | None:
+    """log(*args) with signals held back; the signal that arrived meanwhile, if any.
+
+    A signal raised inside a Python call that rerun's native code makes panics the process
+    (exit -6) instead of interrupting it, so the recording is never cut by one.
+    """
+    with deferred() as held:
+        log(*args)
+    return held.signal
+
+
+def _home(
+    executor: JobExecutor,
+    outcome: JobOutcome,
+    job: str,
+    opening: float,
+    obstacles: list,
+    trace: ExecutionTrace,
+) -> str | None:
+    """Home after a job; the interrupting signal, if any. A failed homing is kept on the outcome:
+    the next job homes once more before its R1, else fails."""
+    try:
+        executor.go_home(opening, obstacles, trace)
+    except KeyboardInterrupt as interruption:
+        return signal_name(interruption)
+    except ShelfbotError as error:
+        outcome.metrics["homing_error"] = str(error)
+        executor.not_home = (job, str(error))
     return None
 
 
