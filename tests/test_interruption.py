@@ -226,7 +226,7 @@ def test_run_then_finish_finishes_whole_and_reports_the_first_signal(installed):
 
 
 def test_a_signal_while_a_job_is_recorded_waits_until_the_record_is_whole(installed):
-    from runner.execution.task_run import _recorded  # the run's guard around rerun's native calls
+    from runner.execution.job_sequence import recorded  # the guard around rerun's native calls
 
     logged = []
 
@@ -234,5 +234,5 @@ def test_a_signal_while_a_job_is_recorded_waits_until_the_record_is_whole(instal
         os.kill(os.getpid(), signal.SIGTERM)
         logged.append(job)
 
-    assert _recorded(log, "pa_right_bottom") == "SIGTERM"
+    assert recorded(log, "pa_right_bottom") == "SIGTERM"
     assert logged == ["pa_right_bottom"]

@@ -19,16 +19,14 @@ from pathlib import Path
 from runner.api.backend import Backend, RecordingBackend
 from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
-from runner.exceptions import ShelfbotError
-from runner.execution.execution_trace import ExecutionTrace
-from runner.execution.job_executor import JobExecutor
-from runner.execution.job_outcome import INTERRUPTED, JobOutcome
+from runner.execution.job_outcome import JobOutcome
+from runner.execution.job_sequence import execute_jobs
 from runner.execution.product_stager import ProductStager, task_backend
-from runner.execution.run_recording import RunRecording, product_poses
+from runner.execution.run_recording import RunRecording
 from runner.execution.run_series import SERIES_FILE
 from runner.interruption import arm, deferred, run_then_finish, signal_name
 from runner.live_view import LiveView
-from runner.planning.cell_scene import fixture_boxes, placed_box, stock_boxes
+from runner.planning.cell_scene import fixture_boxes
 from runner.planning.pivot_aware import registered_pivot_aware
 from runner.planning.plan_request import plan_requests
 from runner.planning.task_plan import TaskPlan
@@ -78,18 +76,6 @@ class RunResult:
         return self.sim_time / self.execution_wall if self.execution_wall > 0 else float("nan")
 
 
-def job_obstacles(loaded: LoadedTask, plan: TaskPlan) -> list[list]:
-    """Per job, the planner's obstacles: fixtures, stock, products placed by earlier planned jobs."""
-    cell = loaded.cell
-    obstacles = fixture_boxes(cell) + stock_boxes(cell, loaded.task.stock, loaded.products)
-    out = []
-    for job, job_plan in zip(loaded.task.jobs, plan.jobs):
-        out.append(list(obstacles))
-        if job_plan.feasible:
-            obstacles.append(placed_box(cell, job, loaded.products[job.product]))
-    return out
-
-
 def decision_lines(details: dict) -> list[str]:
     """What a job's fallbacks, retries and continued failures decided, a line each."""
     lines = []
@@ -117,70 +103,6 @@ def summary(result: RunResult) -> str:
     )
     lines.append(f"planning {result.planning_wall:.1f} s wall; {executed}")
     return "\n".join(lines)
-
-
-def _execute(
-    loaded: LoadedTask,
-    plan: TaskPlan,
-    backend: Backend,
-    recording: RunRecording,
-    registry: SkillRegistry,
-    progress: Callable[[str], None],
-    outcomes: list[JobOutcome],
-    stager: Callable,
-) -> str | None:
-    """Run every job in order, appending outcomes; returns the interrupting signal, if any."""
-    robot = recording.robot
-    executor = JobExecutor(backend, robot, loaded, registry, progress, stager)
-    for job_plan, obstacles in zip(plan.jobs, job_obstacles(loaded, plan)):
-        product = loaded.products[job_plan.product]
-        held = _recorded(recording.log_plan, job_plan, backend.time(), product)
-        if held is not None:
-            return held
-        outcome, trace = executor.run(job_plan, obstacles)
-        outcomes.append(outcome)
-        progress(outcome.line())
-        opening = loaded.cell.gripper.max_width / 2
-        trace.objects.extend(product_poses(backend, backend.time()))
-        if outcome.status == INTERRUPTED:
-            _recorded(recording.log_execution, job_plan.job, trace, opening, trace.objects)
-            return outcome.details.get("signal", "SIGINT")
-        signal = _home(executor, outcome, job_plan.job, opening, obstacles, trace)
-        held = _recorded(recording.log_execution, job_plan.job, trace, opening, trace.objects)
-        if signal or held:
-            return signal or held
-    return None
-
-
-def _recorded(log: Callable[..., None], *args: object) -> str | None:
-    """log(*args) with signals held back; the signal that arrived meanwhile, if any.
-
-    A signal raised inside a Python call that rerun's native code makes panics the process
-    (exit -6) instead of interrupting it, so the recording is never cut by one.
-    """
-    with deferred() as held:
-        log(*args)
-    return held.signal
-
-
-def _home(
-    executor: JobExecutor,
-    outcome: JobOutcome,
-    job: str,
-    opening: float,
-    obstacles: list,
-    trace: ExecutionTrace,
-) -> str | None:
-    """Home after a job; the interrupting signal, if any. A failed homing is kept on the outcome:
-    the next job homes once more before its R1, else fails."""
-    try:
-        executor.go_home(opening, obstacles, trace)
-    except KeyboardInterrupt as interruption:
-        return signal_name(interruption)
-    except ShelfbotError as error:
-        outcome.metrics["homing_error"] = str(error)
-        executor.not_home = (job, str(error))
-    return None
 
 
 @dataclass
@@ -249,7 +171,7 @@ class _Run:
         result = self.result
         t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
-            result.signal = _execute(
+            result.signal = execute_jobs(
                 self.loaded,
                 result.plan,
                 backend,

@@ -19,9 +19,9 @@ from runner.execution.after_servo import fallback, pipeline_speeds
 from runner.execution.corrected_moves import CorrectedJob, moves, reconnection_holds
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.job_executor import JobExecutor
+from runner.execution.job_sequence import job_obstacles
 from runner.execution.local_replan import continuation, onto_r4, plan_request
 from runner.execution.product_stager import ProductStager
-from runner.execution.task_run import job_obstacles
 from runner.execution.timed_cartesian_move import interpolated_move
 from runner.planning.cell_scene import (
     APPROACH_MARGIN,

@@ -11,8 +11,8 @@ from runner.backends.sim.plugin import simulated_cell
 from runner.config.fixture import Box
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.job_executor import SETTLED, JobExecutor
+from runner.execution.job_sequence import job_obstacles
 from runner.execution.product_stager import ProductStager
-from runner.execution.task_run import job_obstacles
 from runner.robot import Robot
 
 AWAY = np.array([0.5, 0.2, 0.0, -0.3, 0.0, 0.2, 0.0])  # [rad] off home, free of the cell

@@ -6,8 +6,8 @@ import numpy as np
 
 from runner.backends.sim.plugin import simulated_cell
 from runner.execution.job_executor import JobExecutor
+from runner.execution.job_sequence import job_obstacles
 from runner.execution.product_stager import ProductStager
-from runner.execution.task_run import job_obstacles
 from runner.planning.segment import PIVOTING
 from runner.robot import Robot
 
