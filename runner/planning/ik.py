@@ -9,11 +9,13 @@ Joints outside the zone feel nothing: mid-range solutions are those of plain DLS
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
+from numpy.linalg import _umath_linalg
 
 from runner.planning.reach import wrist_reach
 from runner.robot import PIVOT_FRAME, Robot
@@ -21,6 +23,11 @@ from runner.robot import PIVOT_FRAME, Robot
 # Slack of the reach reject [m]: a pose DLS accepts is off by < tolerance in |log6|, which moves
 # the wrist centre by well under a millimetre.
 REACH_SLACK = 1e-3
+# A DLS step off the pose that moves no joint by more than this [rad] sits at a fixed point of the
+# iteration (a local minimum of the damped error, or a limit it pushes into): the iterations left
+# would stay there and end unsolved, so the solve ends at once. Converging solves take steps
+# orders of magnitude larger until they reach the tolerance.
+STALL_STEP = 1e-10
 
 
 @dataclass(frozen=True)
@@ -103,17 +110,31 @@ def _problem(
     )
 
 
-def _step(
-    robot: Robot, q: np.ndarray, p: _Problem, settings: IKSettings
-) -> tuple[np.ndarray, float, bool]:
-    """One DLS step on the active coordinates and the limit task: (q_next, |error|, task acted)."""
+def _inverse(A: np.ndarray) -> np.ndarray:
+    """np.linalg.inv of a square float matrix without its checks: the same LAPACK call and numbers,
+    a third of the time on the 6×6 a DLS step inverts."""
+    return _umath_linalg.inv(A, signature="d->d")
+
+
+class _Step(NamedTuple):
+    """One DLS step: the next configuration, the pose error |log6| [m, rad] before it, whether the
+    limit task acted, and the largest joint move of the step [rad]."""
+
+    q: np.ndarray
+    error: float
+    pushing: bool
+    moved: float
+
+
+def _step(robot: Robot, q: np.ndarray, p: _Problem, settings: IKSettings) -> _Step:
+    """One DLS step on the active coordinates and the limit task."""
     model, data, active = robot.augmented, robot.data, p.active
     pin.framesForwardKinematics(model, data, q)
     iMd = data.oMf[p.frame_id].actInv(p.target)
     err = pin.log6(iMd).vector
     J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, active]
     J = -pin.Jlog6(iMd.inverse()) @ J
-    J_pinv = J.T @ np.linalg.inv(J @ J.T + p.damping)
+    J_pinv = J.T @ _inverse(J @ J.T + p.damping)
     dq = -J_pinv @ err
     pushing = False
     if p.limit_task:
@@ -122,7 +143,8 @@ def _step(
         pushing = bool(np.abs(push).max(initial=0.0) > 1e-4)
     q_next = q.copy()
     q_next[active] = np.minimum(np.maximum(q[active] + dq, p.lower), p.upper)
-    return q_next, float(np.linalg.norm(err)), pushing
+    moved = float(np.abs(q_next[active] - q[active]).max())
+    return _Step(q_next, math.sqrt(err.dot(err)), pushing, moved)  # = np.linalg.norm(err)
 
 
 def solve_ik(
@@ -137,22 +159,23 @@ def solve_ik(
 
     Once the pose is reached with a joint inside its limit zone, up to `limit_iterations` more
     steps let the limit task move the self-motion; the last configuration on the pose is returned.
+    A solve stalled off the pose (STALL_STEP) ends unsolved before its iterations run out.
     """
     if out_of_reach(robot, frame, T_world_target, q_seed, active):
         return None  # what the iterations would end with, at once
     problem = _problem(robot, frame, T_world_target, active, settings)
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):
-        q_next, err, pushing = _step(robot, q, problem, settings)
-        if err < settings.tolerance:
-            if not pushing:
-                return q_next
+        step = _step(robot, q, problem, settings)
+        if step.error < settings.tolerance:
+            if not step.pushing:
+                return step.q
             reached, extra = q, extra + 1
             if extra > settings.limit_iterations:
                 return reached
-        elif reached is None and i + 1 >= settings.iterations:
+        elif reached is None and (i + 1 >= settings.iterations or step.moved <= STALL_STEP):
             return None
-        q = q_next
+        q = step.q
     return reached
 
 

@@ -11,7 +11,7 @@ the smallest distance of any joint to its limits on the way.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
@@ -72,6 +72,9 @@ class SpreadCheck:
     corners: tuple[np.ndarray, ...]
     required: float
     ik: IKSettings = MARGIN_IK
+    # Corner margins by (arm configuration, corner index): the goal check of R1 and the margin of
+    # the chosen pre-grasp measure the same configuration (the grasp frame moves with the arm only).
+    measured: dict[tuple[bytes, int], SpreadMargin] = field(default_factory=dict, repr=False)
 
     @property
     def description(self) -> str:
@@ -83,18 +86,25 @@ class SpreadCheck:
 
     def __call__(self, q: np.ndarray) -> bool:
         # The first corner short of the margin decides (the smallest margin would be no larger).
-        return all(self.corner_margin(q, c).margin >= self.required for c in self.corners)
+        return all(self.measure(q, i).margin >= self.required for i in range(len(self.corners)))
 
     def margin(self, q_pregrasp: np.ndarray) -> SpreadMargin:
         """The smallest margin over all corners, from the pre-grasp configuration (augmented q)."""
         worst = None
-        for corner in self.corners:
-            m = self.corner_margin(q_pregrasp, corner)
+        for index in range(len(self.corners)):
+            m = self.measure(q_pregrasp, index)
             if worst is None or m.margin < worst.margin:
                 worst = m
             if worst.margin <= UNREACHED:
                 break
         return worst
+
+    def measure(self, q_pregrasp: np.ndarray, index: int) -> SpreadMargin:
+        """corner_margin at corner `index`, measured once per arm configuration."""
+        key = (q_pregrasp[self.robot.index.arm].tobytes(), index)
+        if key not in self.measured:
+            self.measured[key] = self.corner_margin(q_pregrasp, self.corners[index])
+        return self.measured[key]
 
     def corner_margin(self, q_pregrasp: np.ndarray, corner: np.ndarray) -> SpreadMargin:
         """Margin of the servo's pre-grasp, the approach and the lift with the product at one corner."""
