@@ -5,9 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from runner.planning import ik
 from runner.planning.ik import (
     MARGIN_IK,
     IKSettings,
+    _inverse,
     _random_seed,
     ik_solutions,
     joint_margin,
@@ -105,3 +107,34 @@ def test_a_rejected_pose_leaves_the_generator_where_the_futile_restarts_would(ro
         seed = _random_seed(robot, q0, arm, slow, attempt)
         assert solve_ik(robot, robot.grasp_frame, T, seed, arm, settings) is None
     assert fast.random() == slow.random()
+
+
+def _solves(robot: Robot, settings: IKSettings) -> list[np.ndarray | None]:
+    """Restarts from uniform seeds towards reachable grasp-frame poses: many end in local minima."""
+    rng, arm = np.random.default_rng(12), robot.index.arm
+    out = []
+    for _ in range(40):
+        T = robot.T_world_grasp(rng.uniform(robot.lower, robot.upper))
+        seed = robot.full_q(rng.uniform(robot.lower, robot.upper))
+        out.append(solve_ik(robot, robot.grasp_frame, T, seed, arm, settings))
+    return out
+
+
+@pytest.mark.parametrize("settings", [IKSettings(), MARGIN_IK], ids=["plain", "limit_task"])
+def test_a_stalled_solve_ends_as_all_its_iterations_would(robot, settings, monkeypatch) -> None:
+    stopping = _solves(robot, settings)
+    monkeypatch.setattr(ik, "STALL_STEP", -1.0)  # never stalled: every iteration runs
+    running = _solves(robot, settings)
+    assert 5 <= sum(q is None for q in running) <= 35  # both outcomes are exercised
+    for a, b in zip(stopping, running):
+        assert (a is None and b is None) or (
+            a is not None and b is not None and np.array_equal(a, b)
+        )
+
+
+def test_the_step_inverts_exactly_as_numpy_does() -> None:
+    rng = np.random.default_rng(13)
+    for _ in range(100):
+        J = rng.normal(size=(6, 7))
+        A = J @ J.T + 1e-4 * np.eye(6)
+        assert np.array_equal(_inverse(A), np.linalg.inv(A))

@@ -74,3 +74,26 @@ def test_the_planner_chooses_a_pregrasp_configuration_that_holds_over_the_spread
     spread = plan.chosen.spread
     assert spread.margin >= loaded.task.planner.pose_uncertainty.joint_margin
     assert spread.joint in loaded.cell.robot.arm_joints
+
+
+def test_a_configuration_is_measured_once_whatever_its_pivot_and_opening(
+    loaded, monkeypatch
+) -> None:
+    robot, spread = check(loaded, "pb_left_top", 0.01, 0.087)
+    fresh = check(loaded, "pb_left_top", 0.01, 0.087)[1]
+    measured = []
+    corner_margin = SpreadCheck.corner_margin
+
+    def counted(self, q, corner):
+        measured.append((id(self), corner.tobytes()))
+        return corner_margin(self, q, corner)
+
+    monkeypatch.setattr(SpreadCheck, "corner_margin", counted)
+    q = robot.full_q(PLAIN_PREGRASP)
+    assert not spread(q)
+    worst = spread.margin(robot.full_q(PLAIN_PREGRASP, 0.3, 0.02))
+    spread.margin(q)
+    again = fresh.margin(q)
+    assert len(measured) == len(set(measured))  # no corner measured twice for one configuration
+    assert (worst.margin, worst.joint) == (again.margin, again.joint)
+    assert np.array_equal(worst.corner, again.corner)
