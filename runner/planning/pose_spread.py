@@ -4,8 +4,11 @@ The visual servo finds where the product really stands, up to ±xy [m] and ±yaw
 rough pick pose, and the approach (pre-grasp → grasp) and the lift are then interpolated from
 there. A plan whose arm configuration sits near a joint limit at the rough pose can be pushed
 over it by that correction. `SpreadCheck` follows both moves at each corner of the spread from a
-planned pre-grasp configuration (with the IK's limit task, as the execution does) and measures
-the smallest distance of any joint to its limits on the way.
+planned pre-grasp configuration with plain DLS, as the execution's interpolated moves do
+(runner.execution.timed_cartesian_move), and measures the smallest distance of any joint to its
+limits on the way. With the IK's limit task instead, the check followed moves the execution does
+not make: it gave P_A's right-bottom grasp 0.057 rad of margin at +5° of yaw where the stage moves
+reach joint 5's limit from 4.98° on.
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ import numpy as np
 
 from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.geodesic_path import cartesian_path
-from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, solve_ik
+from runner.planning.ik import IKSettings, joint_margin, solve_ik
 from runner.robot import Robot, rot_z
 
 UNREACHED = -1.0  # the margin reported when a move of the spread cannot be followed [rad]
@@ -71,7 +74,7 @@ class SpreadCheck:
     lift: float
     corners: tuple[np.ndarray, ...]
     required: float
-    ik: IKSettings = MARGIN_IK
+    ik: IKSettings = IKSettings()
     # Corner margins by (arm configuration, corner index): the goal check of R1 and the margin of
     # the chosen pre-grasp measure the same configuration (the grasp frame moves with the arm only).
     measured: dict[tuple[bytes, int], SpreadMargin] = field(default_factory=dict, repr=False)

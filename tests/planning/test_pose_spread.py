@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from runner.config import ConfigLoader
+from runner.execution.timed_cartesian_move import InterpolationError, interpolated_move
 from runner.planning.cell_scene import T_base_world, fixture_boxes
+from runner.planning.ik import MARGIN_IK, joint_margin, solve_ik
 from runner.planning.pose_spread import UNREACHED, SpreadCheck, spread_corners
 from runner.planning.task_planner import plan_job
 from runner.registry import SkillRegistry
@@ -16,6 +18,9 @@ from tests.shipped import ROOT
 # R1's pre-grasp configuration plain DLS chose for P_B's front grasp on the left of the tray
 # (pb_left_top): joint 5 near its limit, which a few degrees of yaw push the lift over.
 PLAIN_PREGRASP = np.array([-0.35, 1.01, 0.22, -1.81, 2.89, 1.21, -0.1])
+# R1's nearest pre-grasp configuration for P_A's front grasp on the right of the tray
+# (pa_right_bottom), which a check following the moves with the IK's limit task passed (0.057 rad).
+PA_NEAREST = np.array([0.8255, 1.3536, -0.8097, -1.7721, -2.6643, 1.0613, 0.6346])
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +28,7 @@ def loaded():
     return ConfigLoader(SkillRegistry.default()).load_task(ROOT / "tasks" / "refill.yaml")
 
 
-def check(loaded, job_name: str, xy: float, yaw: float) -> tuple[Robot, SpreadCheck]:
+def check(loaded, job_name: str, xy: float, yaw: float, **ik) -> tuple[Robot, SpreadCheck]:
     robot = Robot.from_cell(loaded.cell)
     job = next(j for j in loaded.task.jobs if j.name == job_name)
     grasp = loaded.products[job.product].grasp("front")
@@ -36,7 +41,30 @@ def check(loaded, job_name: str, xy: float, yaw: float) -> tuple[Robot, SpreadCh
         loaded.task.planner.lift_height,
         tuple(spread_corners(xy, yaw)),
         0.02,
+        **ik,
     )
+
+
+def executed_margin(spread: SpreadCheck, q: np.ndarray, corner: np.ndarray) -> float:
+    """The smallest joint margin [rad] of the stages' interpolated approach and lift with the
+    product at `corner`, from the pre-grasp the servo's plain DLS reaches; UNREACHED when lost."""
+    robot, arm = spread.robot, spread.robot.index.arm
+    T_object = spread.T_base_object @ corner
+    T = T_object @ spread.T_object_pregrasp
+    q_pregrasp = solve_ik(robot, robot.grasp_frame, T, robot.full_q(q), arm)
+    if q_pregrasp is None:
+        return UNREACHED
+    try:
+        approach = interpolated_move(
+            robot, q_pregrasp[arm], T_object @ spread.T_object_grasp, 0.05, 0.5
+        )
+        T_lift = robot.T_world_grasp(approach.q[-1])
+        T_lift[2, 3] += spread.lift
+        lift = interpolated_move(robot, approach.q[-1], T_lift, 0.05, 0.5)
+    except InterpolationError:
+        return UNREACHED
+    path = np.vstack([approach.q, lift.q])
+    return min(joint_margin(x, robot.lower, robot.upper).margin for x in path)
 
 
 def test_the_spread_has_eight_corners_at_plus_minus_xy_and_yaw() -> None:
@@ -97,3 +125,13 @@ def test_a_configuration_is_measured_once_whatever_its_pivot_and_opening(
     assert len(measured) == len(set(measured))  # no corner measured twice for one configuration
     assert (worst.margin, worst.joint) == (again.margin, again.joint)
     assert np.array_equal(worst.corner, again.corner)
+
+
+def test_the_check_finds_short_the_corners_where_the_stage_moves_come_short(loaded) -> None:
+    robot, spread = check(loaded, "pa_right_bottom", 0.01, 0.087)
+    with_limit_task = check(loaded, "pa_right_bottom", 0.01, 0.087, ik=MARGIN_IK)[1]
+    q = robot.full_q(PA_NEAREST)
+    short = [spread.corner_margin(q, c).margin < 0.02 for c in spread.corners]
+    executed = [executed_margin(spread, PA_NEAREST, c) < 0.02 for c in spread.corners]
+    assert short == executed and 0 < sum(short) < 8
+    assert with_limit_task(q)  # the limit task follows moves the stages do not make
