@@ -25,6 +25,9 @@ from runner.planning.ik import IKSettings, joint_margin, solve_ik
 from runner.robot import Robot, rot_z
 
 UNREACHED = -1.0  # the margin reported when a move of the spread cannot be followed [rad]
+# Arm configurations closer than this are measured as one [rad]: a timed request ends a rounding
+# error (~1e-16 rad) off the goal configuration the goal check measured.
+SAME_CONFIGURATION = 1e-12
 
 
 class SpreadMargin(NamedTuple):
@@ -75,9 +78,12 @@ class SpreadCheck:
     corners: tuple[np.ndarray, ...]
     required: float
     ik: IKSettings = IKSettings()
-    # Corner margins by (arm configuration, corner index): the goal check of R1 and the margin of
-    # the chosen pre-grasp measure the same configuration (the grasp frame moves with the arm only).
-    measured: dict[tuple[bytes, int], SpreadMargin] = field(default_factory=dict, repr=False)
+    # Corner margins by corner index, with the arm configuration measured: the goal check of R1
+    # and the margin of the chosen pre-grasp measure the same configuration (the grasp frame moves
+    # with the arm only).
+    measured: dict[int, list[tuple[np.ndarray, SpreadMargin]]] = field(
+        default_factory=dict, repr=False
+    )
 
     @property
     def description(self) -> str:
@@ -103,11 +109,15 @@ class SpreadCheck:
         return worst
 
     def measure(self, q_pregrasp: np.ndarray, index: int) -> SpreadMargin:
-        """corner_margin at corner `index`, measured once per arm configuration."""
-        key = (q_pregrasp[self.robot.index.arm].tobytes(), index)
-        if key not in self.measured:
-            self.measured[key] = self.corner_margin(q_pregrasp, self.corners[index])
-        return self.measured[key]
+        """corner_margin at corner `index`, measured once per arm configuration (SAME_CONFIGURATION)."""
+        arm = q_pregrasp[self.robot.index.arm]
+        seen = self.measured.setdefault(index, [])
+        for q, margin in seen:
+            if np.max(np.abs(q - arm)) <= SAME_CONFIGURATION:
+                return margin
+        margin = self.corner_margin(q_pregrasp, self.corners[index])
+        seen.append((arm.copy(), margin))
+        return margin
 
     def corner_margin(self, q_pregrasp: np.ndarray, corner: np.ndarray) -> SpreadMargin:
         """Margin of the servo's pre-grasp, the approach and the lift with the product at one corner."""

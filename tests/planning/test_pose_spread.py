@@ -104,11 +104,11 @@ def test_the_planner_chooses_a_pregrasp_configuration_that_holds_over_the_spread
     assert spread.joint in loaded.cell.robot.arm_joints
 
 
-def test_a_configuration_is_measured_once_whatever_its_pivot_and_opening(
+def test_a_configuration_is_measured_once_whatever_its_pivot_opening_and_rounding(
     loaded, monkeypatch
 ) -> None:
-    robot, spread = check(loaded, "pb_left_top", 0.01, 0.087)
-    fresh = check(loaded, "pb_left_top", 0.01, 0.087)[1]
+    robot, spread = check(loaded, "pa_right_bottom", 0.01, 0.087)
+    fresh = check(loaded, "pa_right_bottom", 0.01, 0.087)[1]
     measured = []
     corner_margin = SpreadCheck.corner_margin
 
@@ -117,12 +117,15 @@ def test_a_configuration_is_measured_once_whatever_its_pivot_and_opening(
         return corner_margin(self, q, corner)
 
     monkeypatch.setattr(SpreadCheck, "corner_margin", counted)
-    q = robot.full_q(PLAIN_PREGRASP)
+    q = robot.full_q(PA_NEAREST)
     assert not spread(q)
-    worst = spread.margin(robot.full_q(PLAIN_PREGRASP, 0.3, 0.02))
+    # a timed request ends a rounding error off the goal the check measured
+    q_end = np.nextafter(PA_NEAREST, np.inf)
+    worst = spread.margin(robot.full_q(q_end, 0.3, 0.02))
     spread.margin(q)
     again = fresh.margin(q)
-    assert len(measured) == len(set(measured))  # no corner measured twice for one configuration
+    ours = [m for m in measured if m[0] == id(spread)]
+    assert len(ours) == len(set(ours)) == 8  # each corner measured once
     assert (worst.margin, worst.joint) == (again.margin, again.joint)
     assert np.array_equal(worst.corner, again.corner)
 
