@@ -113,7 +113,8 @@ def _problem(
 def _inverse(A: np.ndarray) -> np.ndarray:
     """np.linalg.inv of a square float matrix without its checks: the same LAPACK call and numbers,
     a third of the time on the 6×6 a DLS step inverts."""
-    return _umath_linalg.inv(A, signature="d->d")
+    inverse: np.ndarray = _umath_linalg.inv(A, signature="d->d")
+    return inverse
 
 
 class _Step(NamedTuple):
