@@ -4,24 +4,30 @@ The visual servo finds where the product really stands, up to ±xy [m] and ±yaw
 rough pick pose, and the approach (pre-grasp → grasp) and the lift are then interpolated from
 there. A plan whose arm configuration sits near a joint limit at the rough pose can be pushed
 over it by that correction. `SpreadCheck` follows both moves at each corner of the spread from a
-planned pre-grasp configuration (with the IK's limit task, as the execution does) and measures
-the smallest distance of any joint to its limits on the way.
+planned pre-grasp configuration with plain DLS, as the execution's interpolated moves do
+(runner.execution.timed_cartesian_move), and measures the smallest distance of any joint to its
+limits on the way. With the IK's limit task instead, the check followed moves the execution does
+not make: it gave P_A's right-bottom grasp 0.057 rad of margin at +5° of yaw where the stage moves
+reach joint 5's limit from 4.98° on.
 """
 
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
 from runner.planning.exceptions import ConstrainedPathError
 from runner.planning.geodesic_path import cartesian_path
-from runner.planning.ik import MARGIN_IK, IKSettings, joint_margin, solve_ik
+from runner.planning.ik import IKSettings, joint_margin, solve_ik
 from runner.robot import Robot, rot_z
 
 UNREACHED = -1.0  # the margin reported when a move of the spread cannot be followed [rad]
+# Arm configurations closer than this are measured as one [rad]: a timed request ends a rounding
+# error (~1e-16 rad) off the goal configuration the goal check measured.
+SAME_CONFIGURATION = 1e-12
 
 
 class SpreadMargin(NamedTuple):
@@ -71,7 +77,13 @@ class SpreadCheck:
     lift: float
     corners: tuple[np.ndarray, ...]
     required: float
-    ik: IKSettings = MARGIN_IK
+    ik: IKSettings = IKSettings()
+    # Corner margins by corner index, with the arm configuration measured: the goal check of R1
+    # and the margin of the chosen pre-grasp measure the same configuration (the grasp frame moves
+    # with the arm only).
+    measured: dict[int, list[tuple[np.ndarray, SpreadMargin]]] = field(
+        default_factory=dict, repr=False
+    )
 
     @property
     def description(self) -> str:
@@ -83,18 +95,29 @@ class SpreadCheck:
 
     def __call__(self, q: np.ndarray) -> bool:
         # The first corner short of the margin decides (the smallest margin would be no larger).
-        return all(self.corner_margin(q, c).margin >= self.required for c in self.corners)
+        return all(self.measure(q, i).margin >= self.required for i in range(len(self.corners)))
 
     def margin(self, q_pregrasp: np.ndarray) -> SpreadMargin:
         """The smallest margin over all corners, from the pre-grasp configuration (augmented q)."""
         worst = None
-        for corner in self.corners:
-            m = self.corner_margin(q_pregrasp, corner)
+        for index in range(len(self.corners)):
+            m = self.measure(q_pregrasp, index)
             if worst is None or m.margin < worst.margin:
                 worst = m
             if worst.margin <= UNREACHED:
                 break
         return worst
+
+    def measure(self, q_pregrasp: np.ndarray, index: int) -> SpreadMargin:
+        """corner_margin at corner `index`, measured once per arm configuration (SAME_CONFIGURATION)."""
+        arm = q_pregrasp[self.robot.index.arm]
+        seen = self.measured.setdefault(index, [])
+        for q, margin in seen:
+            if np.max(np.abs(q - arm)) <= SAME_CONFIGURATION:
+                return margin
+        margin = self.corner_margin(q_pregrasp, self.corners[index])
+        seen.append((arm.copy(), margin))
+        return margin
 
     def corner_margin(self, q_pregrasp: np.ndarray, corner: np.ndarray) -> SpreadMargin:
         """Margin of the servo's pre-grasp, the approach and the lift with the product at one corner."""
