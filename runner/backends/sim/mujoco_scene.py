@@ -39,10 +39,14 @@ class Touch(NamedTuple):
 
 
 def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
-    """Normalised linear interpolation of unit quaternions (..., 4) by s in [0, 1]."""
-    sign = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0.0, -1.0, 1.0)
-    q = (1.0 - s) * q0 + s * sign * q1
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    """Normalised linear interpolation of unit quaternions (..., 4) by s in [0, 1].
+
+    The ufuncs np.sum and np.linalg.norm run (add.reduce, sqrt of the summed squares) without
+    their dispatch, and q1 flipped before the product (a sign flip is exact): the same numbers.
+    """
+    q1 = np.where(np.add.reduce(q0 * q1, axis=-1, keepdims=True) < 0.0, -q1, q1)
+    q = (1.0 - s) * q0 + s * q1
+    return q / np.sqrt(np.add.reduce(q * q, axis=-1, keepdims=True))
 
 
 def quats_of(T: np.ndarray) -> np.ndarray:
