@@ -86,6 +86,12 @@ class HandGeometry:
         pin.updateGeometryPlacements(self.model, self.data, self.geom, self.geom_data, q_full)
         return T_world_base @ np.array([placement.homogeneous for placement in self.geom_data.oMg])
 
+    def T_world_frame(self, frame_id: int, T_world_base: np.ndarray) -> np.ndarray:
+        """Pose (4, 4) of URDF frame `frame_id` at the configuration the last poses() or place()
+        was given: the same numbers as the arm's own forward kinematics there (Arm.T_world_frame),
+        without a second pass over the joints."""
+        return T_world_base @ pin.updateFramePlacement(self.model, self.data, frame_id).homogeneous
+
     def contacts(
         self, shapes: list, size: np.ndarray, T_world_box: np.ndarray
     ) -> list[HandContact]:

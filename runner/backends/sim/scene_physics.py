@@ -10,6 +10,8 @@ not touch the arm until the opening pads have left it (the soft-pad model carrie
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from runner.api.observations import BackendEvent
@@ -18,6 +20,13 @@ from runner.backends.sim.mujoco_model import build_scene_model
 from runner.backends.sim.mujoco_scene import MujocoScene, Touch
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene_events import SceneWatch
+
+
+class ArmPoses(NamedTuple):
+    """The arm's collision shapes T_world_shape (S, 4, 4) and its grasp frame T_world_grasp (4, 4)."""
+
+    shapes: np.ndarray
+    T_world_grasp: np.ndarray
 
 
 def in_grasp(
@@ -59,11 +68,18 @@ class ScenePhysics:
         self._let_go = name
         self.watch.released(name, now, tilt)
 
-    def tick(self, duration: float, scene, sim, held) -> list[BackendEvent]:
-        """Step `duration` [s]; sim: runner.backends.sim.simulator.Simulator; held: the Product in
-        the fingers or None. Returns the tick's events."""
+    def arm_poses(self, arm) -> ArmPoses:
+        """Where arm (runner.backends.sim.arm.Arm) puts its shapes and its grasp frame now, from
+        one forward kinematics pass."""
+        T_world_base = arm.params.T_world_base
+        shapes = self.arm_shapes.poses(arm.full_q(), T_world_base)
+        return ArmPoses(shapes, self.arm_shapes.T_world_frame(arm.grasp_id, T_world_base))
+
+    def tick(self, duration: float, scene, sim, held, shapes: np.ndarray) -> list[BackendEvent]:
+        """Step `duration` [s], the arm's shapes moving to `shapes` (S, 4, 4) (ArmPoses.shapes of
+        now); sim: runner.backends.sim.simulator.Simulator; held: the Product in the fingers or
+        None. Returns the tick's events."""
         arm = sim.arm
-        shapes = self.arm_shapes.poses(arm.full_q(), arm.params.T_world_base)
         T_held = None if held is None else held.T_world_object
         self.mj.step(duration, shapes, T_held)
         for name in self.mj.products:

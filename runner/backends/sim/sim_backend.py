@@ -118,7 +118,8 @@ class SimBackend:
                 self._scene_tick()
 
     def _scene_tick(self) -> None:
-        T_world_grasp = self.sim.arm.T_world_frame(self.sim.arm.params.spec.grasp_frame)
+        poses = self.physics.arm_poses(self.sim.arm)  # the arm does not move within the tick
+        T_world_grasp = poses.T_world_grasp
         self.physics.world(self.scene, self.sim.arm, self.sim.time, self._held_name())
         if self._held is None:
             self._try_pick(T_world_grasp)
@@ -131,7 +132,7 @@ class SimBackend:
             if not obj.held or self.sim.gripper.width > obj.truth.thickness + RELEASE_GAP:
                 self._release(product)
         dt = SCENE_EVERY * self.sim.params.dt
-        self.sim.events += self.physics.tick(dt, self.scene, self.sim, self._held)
+        self.sim.events += self.physics.tick(dt, self.scene, self.sim, self._held, poses.shapes)
 
     def _held_name(self) -> str | None:
         return None if self._held is None else self._held.name
