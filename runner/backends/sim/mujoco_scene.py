@@ -194,21 +194,19 @@ class MujocoScene:
         m, d, labels = self.model, self.data, self.built.geom_label
         if d.ncon == 0:
             return []
-        contact, f6 = d.contact, np.zeros(6)
-        forces = np.empty((d.ncon, 3))
-        for i in range(d.ncon):
-            mujoco.mj_contactForce(m, d, i, f6)
-            forces[i] = f6[:3]
+        contact, f6 = d.contact, np.empty((d.ncon, 6))
+        for i, row in enumerate(f6):  # each row a contiguous view MuJoCo writes into
+            mujoco.mj_contactForce(m, d, i, row)
+        forces = np.ascontiguousarray(f6[:, :3])  # the layout einsum was always given
         # rows of each frame: normal (from geom1 to geom2), two tangents; the force on geom2
         f_on_2 = np.einsum("ij,ijk->ik", forces, contact.frame.reshape(-1, 3, 3))
-        found = []
-        for (g1, g2), f_n, p, f in zip(
-            contact.geom.tolist(), forces[:, 0].tolist(), contact.pos.copy(), f_on_2
-        ):
-            a, b = labels[g1], labels[g2]
-            first, f_first = (a, -f) if a <= b else (b, f)
-            found.append(Touch(first, b if first == a else a, f_n, p, f_first))
-        return found
+        names = [(labels[g1], labels[g2]) for g1, g2 in contact.geom.tolist()]
+        ordered = np.array([a <= b for a, b in names])
+        f_first = np.where(ordered[:, None], -f_on_2, f_on_2)  # the force on the sorted first
+        return [
+            Touch(a, b, f_n, p, f) if a <= b else Touch(b, a, f_n, p, f)
+            for (a, b), f_n, p, f in zip(names, forces[:, 0].tolist(), contact.pos.copy(), f_first)
+        ]
 
     def wrench_on(self, name: str, touches: list[Touch]) -> tuple[np.ndarray, np.ndarray]:
         """Contact force [N] and torque about its CoM [N m] on product `name`, world frame (3,) each."""
