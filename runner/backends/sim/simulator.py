@@ -190,10 +190,10 @@ class Simulator:
 
     def _sample_sensors(self) -> None:
         if self.object is None or not self.object.held:  # nothing loads the pads: noise and bias
-            self.sensors.sample(self.time, None)
+            self.sensors.record(self.time, None)
             return
         friction = self.object.pad_wrenches()
-        self.sensors.sample(self.time, pad_loads_in_tactile(friction, self._pad_forces))
+        self.sensors.record(self.time, pad_loads_in_tactile(friction, self._pad_forces))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

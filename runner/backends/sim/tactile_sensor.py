@@ -110,10 +110,11 @@ class TactileSensors:
         dt = 1.0 / params.rate
         self._decay = math.exp(-dt / BIAS_TIME_CONSTANT)
         self._drift_step = params.bias_drift * math.sqrt(dt) * np.array([1.0] * 3 + [ratio] * 3)
-        self.last = {
+        self._last: dict[str, FingerWrench] | None = {
             f: FingerWrench(np.zeros(3), np.zeros(3), frame, 0.0)
             for f, frame in zip(FINGERS, self.frames)
         }
+        self._reading, self._time = np.zeros((2, 6)), 0.0  # the latest sample, (2, 6) and [s]
         self._drift = self._white = np.zeros((0, 2, 6))  # scaled draws of the samples to come
         self._next = 0
 
@@ -126,6 +127,11 @@ class TactileSensors:
 
     def sample(self, time: float, loads: np.ndarray | None) -> dict[str, FingerWrench]:
         """New readings at `time` [s] of the true loads (2, 6) in the sensor frames (None: none)."""
+        self.record(time, loads)
+        return self.last
+
+    def record(self, time: float, loads: np.ndarray | None) -> None:
+        """sample() without forming the readings: `last` forms them when asked for."""
         if self._next == len(self._drift):
             self._draw_batch()
         i, self._next = self._next, self._next + 1
@@ -135,8 +141,16 @@ class TactileSensors:
         reading += self.bias
         if loads is not None:
             reading += loads @ self._A_T
-        self.last = {
-            f: FingerWrench(reading[i, :3], reading[i, 3:], self.frames[i], time)
-            for i, f in enumerate(FINGERS)
-        }
-        return self.last
+        self._reading, self._time, self._last = reading, time, None
+
+    @property
+    def last(self) -> dict[str, FingerWrench]:
+        """The latest readings by finger, formed when first asked for: with nothing in the loop
+        reading the fingers (a free motion) most samples are never looked at."""
+        if self._last is None:
+            r, t = self._reading, self._time
+            self._last = {
+                f: FingerWrench(r[i, :3], r[i, 3:], self.frames[i], t)
+                for i, f in enumerate(FINGERS)
+            }
+        return self._last
