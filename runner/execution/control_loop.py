@@ -147,6 +147,16 @@ class ControlLoop:
         if duration <= 1e-9:
             self.step(reference(duration))
 
+    def taus(self, duration: float) -> list[float]:
+        """The times τ [s] follow(reference, duration) asks reference for, at the period of now."""
+        taus, tau, period = [], 0.0, self.period
+        while True:
+            dt = min(period, max(duration - tau, 0.0))
+            if dt <= 1e-9:
+                return taus if duration > 1e-9 else [duration]
+            tau += dt
+            taus.append(tau)
+
     def _whole(self, dt: float) -> float:
         """dt rounded up to whole tactile periods (the backend's clock steps) [s]."""
         return self.tactile_period * max(1, int(np.ceil(dt / self.tactile_period - 1e-9)))

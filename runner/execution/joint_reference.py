@@ -53,6 +53,32 @@ def spline_state(spline: CubicSpline, t: float) -> CommandState:
     )
 
 
+class SampledSpline:
+    """spline_state of a spline at min(τ, end) for the times τ [s] a loop will ask for, all
+    evaluated at once: the same element-wise operations on (k, n) arrays, so the same numbers as
+    one call per sample; a time not foreseen is evaluated when asked."""
+
+    def __init__(self, spline: CubicSpline, taus: Sequence[float], end: float) -> None:
+        self.spline, self.end = spline, end
+        x, c = spline.x, spline.c  # c: (4, intervals, n)
+        t = np.minimum(np.asarray(taus, float), end)
+        i = np.minimum(np.maximum(np.searchsorted(x, t, side="right") - 1, 0), len(x) - 2)
+        h = (t - x[i])[:, None]
+        c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
+        q = ((c0 * h + c1) * h + c2) * h + c3
+        qd = (3.0 * c0 * h + 2.0 * c1) * h + c2
+        qdd = 6.0 * c0 * h + 2.0 * c1
+        self._row = {tau: k for k, tau in enumerate(taus)}
+        self._q, self._qd, self._qdd = q, qd, qdd
+
+    def __call__(self, tau: float) -> CommandState:
+        """The state at min(tau, end) [s]."""
+        k = self._row.get(tau)
+        if k is None:
+            return spline_state(self.spline, min(tau, self.end))
+        return CommandState(self._q[k], self._qd[k], self._qdd[k])
+
+
 class SegmentSpline:
     """A planned segment q(t) (TOPPRA samples, starting and ending at rest) as a clamped cubic spline."""
 

@@ -26,7 +26,12 @@ from runner.execution.control_loop import ControlLoop
 from runner.execution.exceptions import UnknownRequestError
 from runner.execution.execution_trace import ExecutionTrace
 from runner.execution.grasp_controller import GraspController
-from runner.execution.joint_reference import CommandState, PlannedPath, Reference, spline_state
+from runner.execution.joint_reference import (
+    CommandState,
+    PlannedPath,
+    Reference,
+    SampledSpline,
+)
 from runner.execution.placement_record import Inspection
 from runner.execution.request_playback import play
 from runner.execution.sensor_recording import half_resolution
@@ -118,7 +123,8 @@ class JobStageContext:
 
     def move(self, move: JointMove) -> None:
         """Stream a timed joint move through the loop."""
-        self.loop.follow(lambda t: spline_state(move.spline, min(t, move.duration)), move.duration)
+        sampled = SampledSpline(move.spline, self.loop.taus(move.duration), move.duration)
+        self.loop.follow(sampled, move.duration)
 
     def move_to(
         self,

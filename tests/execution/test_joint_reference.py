@@ -1,0 +1,48 @@
+"""A spline sampled ahead for a loop gives the very numbers of one evaluation per sample."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+from runner.backends.sim.plugin import simulated_cell
+from runner.execution.control_loop import ControlLoop
+from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.joint_reference import SampledSpline, spline_state
+from runner.robot import Robot
+
+
+def a_spline(seed: int) -> CubicSpline:
+    rng = np.random.default_rng(seed)
+    t = np.cumsum(rng.uniform(0.01, 0.3, 12))
+    return CubicSpline(t - t[0], rng.normal(size=(12, 7)), axis=0, bc_type="clamped")
+
+
+def test_sampled_states_equal_one_evaluation_per_time_bit_for_bit():
+    for seed in range(5):
+        spline = a_spline(seed)
+        end = float(spline.x[-1])
+        taus = list(np.cumsum(np.full(int(end / 0.004) + 3, 0.004)))  # past the end too
+        sampled = SampledSpline(spline, taus, end)
+        for tau in taus:
+            got, want = sampled(tau), spline_state(spline, min(tau, end))
+            for a, b in zip(got, want):
+                assert np.array_equal(a, b)
+
+
+def test_a_time_not_foreseen_is_evaluated_when_asked():
+    spline = a_spline(7)
+    sampled = SampledSpline(spline, [0.1, 0.2], float(spline.x[-1]))
+    got, want = sampled(0.123), spline_state(spline, 0.123)
+    assert all(np.array_equal(a, b) for a, b in zip(got, want))
+
+
+def test_the_loop_foresees_the_times_follow_asks_for(shipped):
+    loop = ControlLoop(
+        simulated_cell(shipped), Robot.from_cell(shipped.cell), 0.002, ExecutionTrace()
+    )
+    asked: list[float] = []
+    for duration in (0.0, 0.003, 0.05, 0.1234):
+        asked.clear()
+        loop.follow(lambda tau: asked.append(tau) or loop.command, duration)
+        assert asked == loop.taus(duration)
