@@ -42,7 +42,12 @@ def spline_state(spline: CubicSpline, t: float) -> CommandState:
     Three CubicSpline calls (one per derivative) cost three times the lookup and checks; this is
     the same piecewise polynomial c[0] h³ + c[1] h² + c[2] h + c[3] evaluated once per sample.
     """
-    x, c = spline.x, spline.c  # c: (4, intervals, n)
+    return piecewise_state(spline.x, spline.c, t)
+
+
+def piecewise_state(x: np.ndarray, c: np.ndarray, t: float) -> CommandState:
+    """spline_state of the spline with breakpoints x (m,) [s] and coefficients c (4, m - 1, n),
+    as read once off it (CubicSpline's x and c are properties that convert on every read)."""
     i = min(max(int(np.searchsorted(x, t, side="right")) - 1, 0), len(x) - 2)
     h = t - x[i]
     c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
@@ -87,6 +92,7 @@ class SegmentSpline:
         t, q = _strictly_increasing(segment.t, segment.q)
         self.duration = float(t[-1])
         self.spline = CubicSpline(t, q, axis=0, bc_type="clamped") if len(t) > 1 else None
+        self._x, self._c = (None, None) if self.spline is None else (self.spline.x, self.spline.c)
         self.q_end = np.asarray(segment.q[-1], float)
         self._times = [float(x) for x in segment.t]
         self._modalities = [int(m) for m in segment.modality_samples]
@@ -95,7 +101,7 @@ class SegmentSpline:
         """State at t [s] from the segment start, held at the ends."""
         if self.spline is None or t >= self.duration:
             return CommandState.at_rest(self.q_end)
-        return spline_state(self.spline, max(t, 0.0))
+        return piecewise_state(self._x, self._c, max(t, 0.0))
 
     def pivot(self, t: float) -> float:
         """Planned virtual joint angle at t [s] [rad]."""
