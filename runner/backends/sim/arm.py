@@ -76,17 +76,31 @@ class Arm:
         self.q_set = self._checked(q_set)
 
     def step(self, dt: float) -> None:
-        """Advance the servo by dt [s] (semi-implicit Euler, saturated)."""
+        """Advance the servo by dt [s] (semi-implicit Euler, saturated).
+
+        Joint by joint on floats: the very IEEE operations numpy did on the (n,) arrays, in the same
+        order (the limits are nonzero, so min/max pick the same numbers), at a third of the cost.
+        """
         wn = self.params.bandwidth
-        # np.minimum/maximum rather than np.clip: the same saturation without clip's overhead.
-        a = np.maximum(
-            np.minimum(wn * wn * (self.q_set - self.q) - 2.0 * wn * self.v, self.a_max), -self.a_max
-        )
-        v = np.maximum(np.minimum(self.v + a * dt, self.v_max), -self.v_max)
-        q = np.maximum(np.minimum(self.q + v * dt, self.upper), self.lower)
-        v[(q == self.lower) | (q == self.upper)] = 0.0  # stopped at a joint limit
-        self.a = (v - self.v) / dt
-        self.q, self.v = q, v
+        k, c = wn * wn, 2.0 * wn
+        q, v, a = [], [], []
+        for row in zip(
+            self.q_set.tolist(), self.q.tolist(), self.v.tolist(), *self._limits(), strict=True
+        ):
+            q_set, q_i, v_i, a_max, v_max, lower, upper = row
+            a_new = max(min(k * (q_set - q_i) - c * v_i, a_max), -a_max)
+            v_new = max(min(v_i + a_new * dt, v_max), -v_max)
+            q_new = max(min(q_i + v_new * dt, upper), lower)
+            if q_new == lower or q_new == upper:
+                v_new = 0.0  # stopped at a joint limit
+            q.append(q_new)
+            v.append(v_new)
+            a.append((v_new - v_i) / dt)
+        self.q, self.v, self.a = np.array(q), np.array(v), np.array(a)
+
+    def _limits(self) -> tuple[list[float], list[float], list[float], list[float]]:
+        """a_max [rad/s^2], v_max [rad/s], lower, upper [rad] as floats, per joint."""
+        return self.a_max.tolist(), self.v_max.tolist(), self.lower.tolist(), self.upper.tolist()
 
     def _full(self, x: np.ndarray, fingers: float) -> np.ndarray:
         full = np.zeros(self.model.nq)
