@@ -81,6 +81,7 @@ class MujocoScene:
             n: int(self.model.jnt_dofadr[self.model.body_jntadr[b]])
             for n, b in built.product_body.items()
         }
+        self._share_cache: dict[int, np.ndarray] = {}
         mujoco.mj_forward(self.model, self.data)
 
     @property
@@ -150,19 +151,27 @@ class MujocoScene:
         element-wise operations), so a step costs MuJoCo's own time and two copies."""
         n = max(1, round(duration / TIMESTEP))
         m, d = self.model, self.data
-        s = (np.arange(1, n + 1) / n)[:, None, None]  # k / n, k = 1 .. n
+        s = self._shares(n)
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
         quat1 = quats_of(T1)
-        positions = (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
-        quats = _nlerp(d.mocap_quat.copy(), quat1, s)  # (n, S, 4)
+        mocap_pos, mocap_quat = d.mocap_pos, d.mocap_quat  # views of MjData's own buffers
+        positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
+        quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
-            d.mocap_pos[:] = positions[k]
-            d.mocap_quat[:] = quats[k]
+            mocap_pos[:] = positions[k]
+            mocap_quat[:] = quats[k]
             if held is not None:
                 self._drive_held(held, k)
             mujoco.mj_step(m, d)
+
+    def _shares(self, n: int) -> np.ndarray:
+        """k / n for k = 1 .. n, shape (n, 1, 1): formed once per n."""
+        s = self._share_cache.get(n)
+        if s is None:
+            s = self._share_cache[n] = (np.arange(1, n + 1) / n)[:, None, None]
+        return s
 
     def _drive_targets(self, T_world_held: np.ndarray | None, duration: float):
         """(pos0, quat0, pos1, quat1, v_world, w_local) of the held body's motion over the tick."""
