@@ -1,0 +1,85 @@
+"""The plant's faster formulations compute the very numbers of the plain ones they replaced."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from runner.backends.sim.mujoco_scene import _nlerp
+from runner.backends.sim.sim_backend import SimBackend
+from runner.backends.sim.tactile_sensor import TactileParams, TactileSensors
+from runner.config.loader import ConfigLoader
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def cell():
+    loaded = ConfigLoader(SkillRegistry()).load(ROOT / "cells" / "action_cube.yaml", "cell")
+    assert loaded is not None
+    return loaded
+
+
+def array_servo_step(arm, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The servo step on (n,) arrays, as the arm computed it before it went joint by joint."""
+    wn = arm.params.bandwidth
+    a = np.maximum(
+        np.minimum(wn * wn * (arm.q_set - arm.q) - 2.0 * wn * arm.v, arm.a_max), -arm.a_max
+    )
+    v = np.maximum(np.minimum(arm.v + a * dt, arm.v_max), -arm.v_max)
+    q = np.maximum(np.minimum(arm.q + v * dt, arm.upper), arm.lower)
+    v[(q == arm.lower) | (q == arm.upper)] = 0.0
+    return q, v, (v - arm.v) / dt
+
+
+def test_the_servo_step_equals_the_array_formula_bit_for_bit(cell):
+    arm = SimBackend.from_cell(cell).sim.arm
+    rng = np.random.default_rng(3)
+    for _ in range(300):  # far targets saturate speed and acceleration; some run into a limit
+        arm.command(arm.q + rng.normal(0.0, 1.5, arm.q.shape))
+        want = array_servo_step(arm, 0.004)
+        arm.step(0.004)
+        for got, expected in zip((arm.q, arm.v, arm.a), want):
+            assert np.array_equal(got, expected)
+
+
+def test_the_servo_stops_a_joint_at_its_limit_as_before(cell):
+    arm = SimBackend.from_cell(cell).sim.arm
+    arm.command(arm.upper + 1.0)
+    for _ in range(2000):
+        want = array_servo_step(arm, 0.004)
+        arm.step(0.004)
+        assert all(np.array_equal(g, w) for g, w in zip((arm.q, arm.v, arm.a), want))
+    assert np.array_equal(arm.q, arm.upper)
+
+
+def test_nlerp_equals_normalised_lerp_by_norm_bit_for_bit():
+    rng = np.random.default_rng(0)
+    s = (np.arange(1, 6) / 5)[:, None, None]
+    for scale in (1e-9, 1e-4, 1.0):
+        q0 = rng.normal(size=(14, 4))
+        q0 /= np.linalg.norm(q0, axis=1, keepdims=True)
+        q1 = q0 + scale * rng.normal(size=(14, 4))
+        q1 /= np.linalg.norm(q1, axis=1, keepdims=True)
+        q1[::3] *= -1.0  # the far hemisphere: flipped
+        sign = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0.0, -1.0, 1.0)
+        q = (1.0 - s) * q0 + s * sign * q1
+        assert np.array_equal(_nlerp(q0, q1, s), q / np.linalg.norm(q, axis=-1, keepdims=True))
+
+
+def test_readings_formed_when_read_equal_those_formed_at_each_sample(cell):
+    params = TactileParams.from_truth(cell.sim.tactile)
+    eager = TactileSensors(params, np.random.default_rng(5))
+    lazy = TactileSensors(params, np.random.default_rng(5))
+    load = np.array([[0.1, -0.2, 3.0, 0.0, 0.0, 0.01], [0.1, 0.2, 3.0, 0.0, 0.0, -0.01]])
+    for i in range(1200):  # past a batch of draws; most lazy samples are never read
+        readings = eager.sample(i / 500, load if i % 2 else None)
+        lazy.record(i / 500, load if i % 2 else None)
+        if i % 7 == 0:
+            for finger, w in readings.items():
+                got = lazy.last[finger]
+                assert np.array_equal(got.force, w.force) and np.array_equal(got.torque, w.torque)
+                assert got.timestamp == w.timestamp and got.frame == w.frame
