@@ -105,6 +105,16 @@ class MujocoScene:
         mujoco.mju_quat2Mat(xmat, self.data.qpos[i + 3 : i + 7])
         return pose_matrix(self.data.qpos[i : i + 3], xmat)
 
+    def T_world_objects(self, skip: str | None = None) -> dict[str, np.ndarray]:
+        """T_world_object (4, 4) of every product but `skip`, in one pass over MuJoCo's state: the
+        numbers T_world_object gives each."""
+        qpos, xmat, poses = self.data.qpos, np.zeros(9), {}
+        for name, i in self._adr.items():
+            if name != skip:
+                mujoco.mju_quat2Mat(xmat, qpos[i + 3 : i + 7])
+                poses[name] = pose_matrix(qpos[i : i + 3], xmat)  # copies xmat
+        return poses
+
     def velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """Linear velocity of the object origin [m/s] and angular velocity [rad/s], world frame."""
         i = self._dof[self._checked(name)]

@@ -105,6 +105,7 @@ class Scene:
         self._tops = np.array([b.T_world_box[2, 3] + b.size[2] / 2.0 for b in self.boxes])
         self.products = {p.name: p for p in products}
         self.facing_tolerance = facing_tolerance
+        self._inverted: tuple[np.ndarray, np.ndarray] | None = None  # (T_object_grasp, inverse)
 
     # -- supports -------------------------------------------------------------------------
     def support_under(self, xy: np.ndarray, below: float) -> tuple[str | None, float]:
@@ -156,7 +157,13 @@ class Scene:
         """T_world_object of a held product that slid to `in_hand` in the fingers. Shape (4, 4)."""
         T_slip = _rz(in_hand.theta)
         T_slip[:2, 3] = (in_hand.x, in_hand.y)
-        return T_world_grasp @ T_slip @ np.linalg.inv(product.T_object_grasp)
+        return T_world_grasp @ T_slip @ self._T_grasp_object(product.T_object_grasp)
+
+    def _T_grasp_object(self, T_object_grasp: np.ndarray) -> np.ndarray:
+        """The inverse of T_object_grasp (4, 4), inverted once per grasp (pick() makes a new one)."""
+        if self._inverted is None or self._inverted[0] is not T_object_grasp:
+            self._inverted = (T_object_grasp, np.linalg.inv(T_object_grasp))
+        return self._inverted[1]
 
     # -- reporting ------------------------------------------------------------------------
     def report(

@@ -82,9 +82,8 @@ class ScenePhysics:
         arm = sim.arm
         T_held = None if held is None else held.T_world_object
         self.mj.step(duration, shapes, T_held)
-        for name in self.mj.products:
-            if held is None or name != held.name:
-                scene.products[name].T_world_object = self.mj.T_world_object(name)
+        for name, T in self.mj.T_world_objects(None if held is None else held.name).items():
+            scene.products[name].T_world_object = T
         touches = self.mj.touches()
         self._let_go_check(scene, arm)
         name = None if held is None else held.name
