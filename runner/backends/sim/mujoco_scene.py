@@ -39,10 +39,14 @@ class Touch(NamedTuple):
 
 
 def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
-    """Normalised linear interpolation of unit quaternions (..., 4) by s in [0, 1]."""
-    sign = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0.0, -1.0, 1.0)
-    q = (1.0 - s) * q0 + s * sign * q1
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    """Normalised linear interpolation of unit quaternions (..., 4) by s in [0, 1].
+
+    The ufuncs np.sum and np.linalg.norm run (add.reduce, sqrt of the summed squares) without
+    their dispatch, and q1 flipped before the product (a sign flip is exact): the same numbers.
+    """
+    q1 = np.where(np.add.reduce(q0 * q1, axis=-1, keepdims=True) < 0.0, -q1, q1)
+    q = (1.0 - s) * q0 + s * q1
+    return q / np.sqrt(np.add.reduce(q * q, axis=-1, keepdims=True))
 
 
 def quats_of(T: np.ndarray) -> np.ndarray:
@@ -77,6 +81,7 @@ class MujocoScene:
             n: int(self.model.jnt_dofadr[self.model.body_jntadr[b]])
             for n, b in built.product_body.items()
         }
+        self._share_cache: dict[int, np.ndarray] = {}
         mujoco.mj_forward(self.model, self.data)
 
     @property
@@ -99,6 +104,16 @@ class MujocoScene:
         i, xmat = self._adr[self._checked(name)], np.zeros(9)
         mujoco.mju_quat2Mat(xmat, self.data.qpos[i + 3 : i + 7])
         return pose_matrix(self.data.qpos[i : i + 3], xmat)
+
+    def T_world_objects(self, skip: str | None = None) -> dict[str, np.ndarray]:
+        """T_world_object (4, 4) of every product but `skip`, in one pass over MuJoCo's state: the
+        numbers T_world_object gives each."""
+        qpos, xmat, poses = self.data.qpos, np.zeros(9), {}
+        for name, i in self._adr.items():
+            if name != skip:
+                mujoco.mju_quat2Mat(xmat, qpos[i + 3 : i + 7])
+                poses[name] = pose_matrix(qpos[i : i + 3], xmat)  # copies xmat
+        return poses
 
     def velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         """Linear velocity of the object origin [m/s] and angular velocity [rad/s], world frame."""
@@ -146,19 +161,27 @@ class MujocoScene:
         element-wise operations), so a step costs MuJoCo's own time and two copies."""
         n = max(1, round(duration / TIMESTEP))
         m, d = self.model, self.data
-        s = (np.arange(1, n + 1) / n)[:, None, None]  # k / n, k = 1 .. n
+        s = self._shares(n)
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
         quat1 = quats_of(T1)
-        positions = (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
-        quats = _nlerp(d.mocap_quat.copy(), quat1, s)  # (n, S, 4)
+        mocap_pos, mocap_quat = d.mocap_pos, d.mocap_quat  # views of MjData's own buffers
+        positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
+        quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
-            d.mocap_pos[:] = positions[k]
-            d.mocap_quat[:] = quats[k]
+            mocap_pos[:] = positions[k]
+            mocap_quat[:] = quats[k]
             if held is not None:
                 self._drive_held(held, k)
             mujoco.mj_step(m, d)
+
+    def _shares(self, n: int) -> np.ndarray:
+        """k / n for k = 1 .. n, shape (n, 1, 1): formed once per n."""
+        s = self._share_cache.get(n)
+        if s is None:
+            s = self._share_cache[n] = (np.arange(1, n + 1) / n)[:, None, None]
+        return s
 
     def _drive_targets(self, T_world_held: np.ndarray | None, duration: float):
         """(pos0, quat0, pos1, quat1, v_world, w_local) of the held body's motion over the tick."""
@@ -190,21 +213,19 @@ class MujocoScene:
         m, d, labels = self.model, self.data, self.built.geom_label
         if d.ncon == 0:
             return []
-        contact, f6 = d.contact, np.zeros(6)
-        forces = np.empty((d.ncon, 3))
-        for i in range(d.ncon):
-            mujoco.mj_contactForce(m, d, i, f6)
-            forces[i] = f6[:3]
+        contact, f6 = d.contact, np.empty((d.ncon, 6))
+        for i, row in enumerate(f6):  # each row a contiguous view MuJoCo writes into
+            mujoco.mj_contactForce(m, d, i, row)
+        forces = np.ascontiguousarray(f6[:, :3])  # the layout einsum was always given
         # rows of each frame: normal (from geom1 to geom2), two tangents; the force on geom2
         f_on_2 = np.einsum("ij,ijk->ik", forces, contact.frame.reshape(-1, 3, 3))
-        found = []
-        for (g1, g2), f_n, p, f in zip(
-            contact.geom.tolist(), forces[:, 0].tolist(), contact.pos.copy(), f_on_2
-        ):
-            a, b = labels[g1], labels[g2]
-            first, f_first = (a, -f) if a <= b else (b, f)
-            found.append(Touch(first, b if first == a else a, f_n, p, f_first))
-        return found
+        names = [(labels[g1], labels[g2]) for g1, g2 in contact.geom.tolist()]
+        ordered = np.array([a <= b for a, b in names])
+        f_first = np.where(ordered[:, None], -f_on_2, f_on_2)  # the force on the sorted first
+        return [
+            Touch(a, b, f_n, p, f) if a <= b else Touch(b, a, f_n, p, f)
+            for (a, b), f_n, p, f in zip(names, forces[:, 0].tolist(), contact.pos.copy(), f_first)
+        ]
 
     def wrench_on(self, name: str, touches: list[Touch]) -> tuple[np.ndarray, np.ndarray]:
         """Contact force [N] and torque about its CoM [N m] on product `name`, world frame (3,) each."""
