@@ -11,12 +11,17 @@ Here each repetition is one run of the public pipeline (examples/tasks/reliabili
 picked from the tray with its grasps turned about the grasp axis by the repetition's initial
 angle (drawn uniformly in that range from `--seed`), so the product sits in the fingers at that
 angle, its centre of mass off the hanging line; the plan's R4 is replaced by the whole motion
-program at one speed (examples/reliability_motions.py: a transfer to a hold pose, then the six
-motions). The deviation of a repetition is the plant's true in-hand angle at the end of the
-last motion minus at the start of the first, at the hold pose after the arm rested there
-(what the inclinometer measured where the thesis had put the object in by hand, in a still
-gripper); `with_transfer` counts from the lift instead. Every repetition runs on its own
-sensor-noise seed. Writes DIR/metrics.json and DIR/reliability.png (the first repetition).
+program at one speed (examples/reliability_motions.py: a transfer to a hold pose, a rest,
+the six motions, a rest). The deviation of a repetition is the plant's true in-hand angle after
+the final rest minus at the start of the first motion, both with the arm at rest at the hold
+pose for REST [s] (what the inclinometer measured where the thesis had put the object in by
+hand, in a still gripper; `deviation_before_rest` reads the end before the final rest, where the
+object may still be turning after the last gripper pivot); `with_transfer` counts from the lift
+instead. Beside it, the angles at the start and the end and the true hanging angle
+(examples/reliability_hang.py): the program ends with a gripper pivot, which leaves the object
+at its hang, so |hang - start| is a floor no controller that lets it hang goes under
+(`hang_floor`). Every repetition runs on its own sensor-noise seed. Writes DIR/metrics.json and
+DIR/reliability.png (the first repetition).
 """
 
 from __future__ import annotations
@@ -38,6 +43,7 @@ from experiment_run import (  # noqa: E402
     load,
     write_metrics,
 )
+from reliability_hang import hang_readings, true_hang_angle  # noqa: E402
 from reliability_motions import (  # noqa: E402
     MOTIONS,
     REST,
@@ -125,12 +131,13 @@ def theta_at(series: np.ndarray, t: float) -> float:
 def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: float) -> dict:
     """Per motion: in-hand angle change [rad], largest excursion [rad], share of pivoting samples.
 
-    Motions start at their planned times from `start` [s]; the last ends at `end` [s], the stage's
-    end, after the controller's wait for the object to hang (a wait before a gripper pivot, for
-    the force to reach f_nP, shifts the pivot by its few samples).
+    Motions start at their planned times from `start` [s]; the last ends where the final rest
+    begins, REST [s] before `end` [s], the stage's end, so after the controller's wait for the
+    object to hang (a wait before a gripper pivot, for the force to reach f_nP, shifts the pivot
+    by its few samples).
     """
     starts = start + np.r_[0.0, np.cumsum([s.duration for s in segments])]
-    starts[-1] = end
+    starts[-2:] = end - segments[-1].duration, end
     names = {m.name for m in MOTIONS}
     out = {}
     for s, t0, t1 in zip(segments, starts[:-1], starts[1:]):
@@ -147,10 +154,11 @@ def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: f
     return out
 
 
-def measured(run: ExampleRun, segments: list[Segment]) -> dict:
+def measured(run: ExampleRun, segments: list[Segment], hang: float) -> dict:
     """One repetition's readings [rad]: the program's deviation (from the start of its first motion,
     at the hold pose, where the thesis put the object in by hand, to the end of its last), the
-    same with the transfer from the tray included, per motion; drops while held."""
+    same with the transfer from the tray included, per motion; the angles beside the true hang
+    `hang` [rad] (reliability_hang); drops while held."""
     outcome = run.result.outcomes[0]
     stage = next((s for s in outcome.stages if s["name"] == "motions"), None)
     done = stage is not None and stage["status"] == "done"
@@ -159,15 +167,18 @@ def measured(run: ExampleRun, segments: list[Segment]) -> dict:
     first = start + segments[0].duration + segments[1].duration  # after the transfer and rest
     end = stage["end"] if done else start
     end_angle = theta_at(series, end)
+    stopped = theta_at(series, end - segments[-1].duration)  # before the final rest
     return {
         "outcome": outcome.status,
         "failure": outcome.failure,
         "message": outcome.message,
         "deviation": abs(end_angle - theta_at(series, first)) if done else None,
         "deviation_with_transfer": abs(end_angle - theta_at(series, start)) if done else None,
+        "deviation_before_rest": abs(stopped - theta_at(series, first)) if done else None,
         # A drop that ends the stage is stamped at its end: up to and including it.
         "drops_while_held": run.drops_before(stage["end"] + 1e-9) if stage else run.drops(),
         "motions": per_motion(series, segments, start, end) if done else {},
+        **(hang_readings(theta_at(series, first), end_angle, hang) if done else {}),
     }
 
 
@@ -179,7 +190,9 @@ def repetition(
     plan, grasp, segments = planned_program(turned, speed)
     run = execute(turned, runs, plan, wrap=PlantProbe, seed=seed)
     readings = {"initial_angle": theta0, "noise_seed": seed, "grasp": grasp}
-    return {**readings, **measured(run, segments)}, run
+    R_hold = Robot.from_cell(turned.cell).T_world_grasp(segments[1].q[0])[:3, :3]
+    hang = true_hang_angle(turned, grasp, R_hold)
+    return {**readings, **measured(run, segments, hang)}, run
 
 
 def mean_max(values: list[float]) -> dict:
@@ -197,11 +210,13 @@ def table(repetitions: list[dict]) -> dict:
         mine = [r for r in repetitions if r["speed"] == speed]
         values = [r["deviation"] for r in mine if r["deviation"] is not None]
         longer = [r["deviation_with_transfer"] for r in mine if r["deviation"] is not None]
+        floors = [r["hang_floor"] for r in mine if r["deviation"] is not None]
         rows[speed] = {
             **mean_max(values),
             "n": len(values),
             "failed": len(mine) - len(values),
             "with_transfer": mean_max(longer),
+            "hang_floor": mean_max(floors),
             "thesis": TABLE_4_1[speed],
         }
     return rows
@@ -269,6 +284,7 @@ def main(out: Path, seed: int = 0, repetitions: int = REPETITIONS) -> dict:
             "repetitions_per_speed": repetitions,
             "initial_angle_range": list(INITIAL_ANGLES),
             "rest_before_motions": REST,
+            "rest_after_motions": REST,
             "seed": seed,
             "program": [m.kind + "_" + "xyz"[m.axis] for m in program_of("slow")],
         },
@@ -283,7 +299,8 @@ def main(out: Path, seed: int = 0, repetitions: int = REPETITIONS) -> dict:
         row = rows[speed]
         print(
             f"{speed}: mean {row['mean']} rad, max {row['max']} rad, n {row['n']} "
-            f"(thesis {row['thesis']['mean']} / {row['thesis']['max']})"
+            f"(thesis {row['thesis']['mean']} / {row['thesis']['max']}; "
+            f"hang floor mean {row['hang_floor']['mean']})"
         )
     return metrics
 

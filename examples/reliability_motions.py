@@ -3,7 +3,7 @@
 A fixed-grasp transfer (OMPL, TOPPRA) from the lift to a hold pose in front of the robot (at the
 tray the arm is too near its limits for the motions), a rest there (REST), then per tool axis a
 translation start -> +a -> -a -> start (a = 5 cm) and a rotation likewise (a = 0.3 rad), each
-interpolated (4.8) within the arm's joint limits. The 4.1 modality switch marks pivoting wherever
+interpolated (4.8) within the arm's joint limits, and a rest (REST) again at the end. The 4.1 modality switch marks pivoting wherever
 the hanging angle of the object (the virtual joint) changes, which is only the rotation about the
 grasp axis z.
 """
@@ -35,6 +35,9 @@ HOLD_POSITION = np.array([0.75, -0.1, 0.4])  # where the motions start, base fra
 # initial angle with the object put in the still gripper by hand; here the object comes from a
 # time-optimal transfer (~0.6 s at the joint limits) and rings in the soft pads for ~0.2 s after
 # the arm's servo stops (measured: 0.016 rad of rebound, counted in the first motion before this).
+# The program ends with the same rest: its last motion is a gripper pivot, after which the object
+# still turned towards its hang at ~0.1 rad/s when the stage ended and the fingers opened
+# (measured on seed 0, slow); the thesis read the final angle in a still gripper too.
 REST = 1.0
 SAMPLE_STEP = 0.02  # [s]
 
@@ -139,11 +142,11 @@ def planned_transfer(
     )
 
 
-def rest_at(q: np.ndarray) -> Segment:
+def rest_at(q: np.ndarray, kind: str = "rest") -> Segment:
     """The arm still at q (n,) [rad] for REST [s], in slipping avoidance."""
     t = np.arange(0.0, REST + SAMPLE_STEP / 2, SAMPLE_STEP)
     q = np.repeat(np.asarray(q)[None], len(t), axis=0)
-    return constant_segment("rest", t, q, np.zeros(len(t)), SLIPPING_AVOIDANCE, 0.0)
+    return constant_segment(kind, t, q, np.zeros(len(t)), SLIPPING_AVOIDANCE, 0.0)
 
 
 def motion_program(
@@ -154,7 +157,7 @@ def motion_program(
     seed: int = 0,
 ) -> list[Segment]:
     """Transfer to a hold configuration, rest there (REST), then every one of `motions` as one
-    segment from there.
+    segment from there, then rest again (REST).
 
     The hold configuration: the first IK solution at HOLD_POSITION (oriented as after the lift,
     nearest the lift configuration first) from which all the motions interpolate.
@@ -174,7 +177,8 @@ def motion_program(
         except InterpolationError:
             continue
         transfer = planned_transfer(planner, q_lift, q[arm], held.opening)
-        return [transfer, rest_at(transfer.q[-1]), *legs]
+        rests = rest_at(transfer.q[-1]), rest_at(legs[-1].q[-1], "final_rest")
+        return [transfer, rests[0], *legs, rests[1]]
     raise InterpolationError(0.0, T_hold)
 
 

@@ -98,3 +98,30 @@ def test_the_controller_reads_torques_with_the_scale_the_torsional_rub_found(met
 @pytest.mark.slow
 def test_the_plant_pad_is_as_soft_in_torsion_as_a_silicone_one(metrics) -> None:
     assert 0.2 <= metrics["plant"]["pad_torsional_stiffness"] <= 1.0  # Mindlin, G 0.1-0.5 MPa
+
+
+@pytest.mark.slow
+def test_the_last_gripper_pivot_leaves_the_object_near_its_true_hang(metrics) -> None:
+    """3.6.2 at f_nP: the object ends where its CoM hangs below the grasp point, give or take the
+    friction torque the pads still carry at k_s = 1.1 (~3 mN m over P_B's ~0.12 N m lever)."""
+    for run in completed(metrics):
+        assert abs(run["end_off_hang"]) < 0.04
+        assert run["hang_floor"] == pytest.approx(abs(run["hang_angle"] - run["start_angle"]))
+        assert run["deviation"] == pytest.approx(abs(run["end_angle"] - run["start_angle"]))
+
+
+def test_p_b_hangs_off_the_geometric_zero_by_its_com_offset() -> None:
+    """P_B's true CoM sits 4 mm off the hanging line, 50.5 mm below the grasp: atan(4 / 50.5)."""
+    import reliability_hang
+
+    loaded = reliability_experiment.load(reliability_experiment.TASK)
+    x, y, z = np.eye(3)
+    R_world_grasp = np.column_stack([x, z, -y])  # grasp axis horizontal, grasp y up
+    hang = [
+        reliability_hang.true_hang_angle(
+            reliability_experiment.with_initial_angle(loaded, theta0), "front", R_world_grasp
+        )
+        for theta0 in (0.0, 0.05)
+    ]
+    assert abs(hang[0]) == pytest.approx(np.arctan2(0.004, 0.0505), abs=1e-3)
+    assert abs(hang[1] - hang[0]) == pytest.approx(0.05, abs=1e-6)  # turned with the grasp
