@@ -10,7 +10,7 @@ cell: ../cells/action_cube.yaml
 pipeline: pipelines/pick_and_place.yaml
 products: [../objects]
 planner:
-  planner: RRTConnect
+  planner: BKPIECE1
   selection: first_feasible
   workers: 1
   seed: 7

@@ -79,7 +79,9 @@ class PlannerConfig(StrictModel):
     planner of a run uses (the task planner and homing alike).
     """
 
-    planner: Literal[PLANNERS] = Field(default="RRTConnect", description="OMPL geometric planner.")
+    # BKPIECE1: searched from all IK goals at once (motion_planner), it solved every R4 query of
+    # bench/bench_planning_peers.py in 2000 iterations (70 of 70 over two seeds), RRTConnect 58.
+    planner: Literal[PLANNERS] = Field(default="BKPIECE1", description="OMPL geometric planner.")
     # 2000: a larger budget changes only the searches that fail at 2000 (the crackers' R4 in
     # about 1 seed of 5), which the `attempts` retries with fresh seeds answer already;
     # bench/bench_planning_peers.py --iterations N measures the trade.

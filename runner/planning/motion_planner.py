@@ -6,6 +6,13 @@ on a busy machine. Here the search stops after a fixed number of planner iterati
 checks) and the path is shortened by a fixed number of deterministic PathSimplifier passes; OMPL's
 global seed is reset before each request so every sampler it creates draws the same numbers.
 `time_limit` stays as a guard against a hung search only: with the default budget it does not bind.
+
+Every goal roots a tree from the start of the search: the planner searches from the goals to the
+start. OMPL roots every start state at once but draws goal states lazily (RRTConnect a new one only
+while its goal tree has twice as many nodes as goals drawn), so a first IK goal in a pocket kept
+the others out for good (crackers' R4 to the left shelf's bottom). The goal that connects first
+need not be the nearest (often the flipped elbow), so a share of the budget then searches again
+from the goals nearer to the start than the path's length, and the shortest path is kept.
 """
 
 from __future__ import annotations
@@ -29,11 +36,12 @@ _TASK_DEFAULT = PlannerConfig()  # a task without `planner:` keys: the defaults'
 @dataclass(frozen=True)
 class PlannerSettings:
     """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes,
-    and the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED).
+    the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED),
+    the tree step `range` [rad] and the budget's `shortening` share [1].
 
     The request settings inside the planner: a task's `planner:` (config PlannerConfig, the edge)
-    becomes one through `from_config`, the only conversion; check_step and simplify_passes are
-    the engine's own; the others default to a task's defaults.
+    becomes one through `from_config`, the only conversion; check_step, simplify_passes, range and
+    shortening are the engine's own; the others default to a task's defaults.
     """
 
     planner: str = _TASK_DEFAULT.planner
@@ -41,6 +49,12 @@ class PlannerSettings:
     time_limit: float = _TASK_DEFAULT.time_limit
     check_step: float = 0.02
     simplify_passes: int = 2
+    # The tree planners' step [rad]. OMPL's default, a fifth of the space's extent, is 2.8 rad on
+    # the iiwa: most steps end in a collision inside a shelf (bench_planning_peers: BKPIECE1
+    # solved the R4 queries at 0.5 and 1.0 rad alike, the paths 2.2 vs 4.8 rad long).
+    range: float = 0.5
+    # The share of `iterations` for the searches from goals nearer than the first path's length.
+    shortening: float = 0.5
     seed: int = _TASK_DEFAULT.seed
     pivot_speed: float | None = _TASK_DEFAULT.pivot_speed
 
@@ -94,11 +108,14 @@ def _state(space: ob.RealVectorStateSpace, values: np.ndarray):
     return state
 
 
-def _planner(name: str, si: ob.SpaceInformation):
-    """Planner instance by OMPL class name."""
+def _planner(name: str, si: ob.SpaceInformation, step: float):
+    """Planner instance by OMPL class name, its tree step `step` [rad] where it has one."""
     if name not in PLANNERS:
         raise UnknownPlannerError(name, PLANNERS)
-    return getattr(og, name)(si)
+    planner = getattr(og, name)(si)
+    if hasattr(planner, "setRange"):
+        planner.setRange(step)
+    return planner
 
 
 def _path_array(path: og.PathGeometric, dim: int) -> np.ndarray:
@@ -124,6 +141,76 @@ def simplify(simplifier: og.PathSimplifier, path: og.PathGeometric, passes: int)
             return
 
 
+def _length(path: np.ndarray) -> float:
+    """Joint-space length of a path [n, dim] [rad]."""
+    return float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+
+
+def _space_information(
+    valid: Callable[[np.ndarray], bool], lower: np.ndarray, upper: np.ndarray, step: float
+) -> ob.SpaceInformation:
+    """The bounded joint space with the memoised validity test, checked every `step` [rad]."""
+    space = _space(lower, upper)
+    si = ob.SpaceInformation(space)
+    si.setStateValidityChecker(ValidityMemo(valid, len(lower)))
+    si.setStateValidityCheckingResolution(step / max(space.getMaximumExtent(), 1e-9))
+    si.setup()
+    return si
+
+
+def rooted_search(
+    si: ob.SpaceInformation,
+    start: np.ndarray,
+    roots: Sequence[np.ndarray],
+    settings: PlannerSettings,
+    stop: Callable[[], bool],
+) -> np.ndarray | None:
+    """Simplified path [n, dim] start -> a root, searched from all roots at once; None if `stop`."""
+    space = si.getStateSpace()
+    problem = ob.ProblemDefinition(si)
+    for q in roots:
+        problem.addStartState(_state(space, q))
+    problem.setGoalState(_state(space, start))
+    planner = _planner(settings.planner, si, settings.range)
+    planner.setProblemDefinition(problem)
+    planner.setup()
+    planner.solve(ob.PlannerTerminationCondition(stop))
+    if not problem.hasExactSolution():
+        return None
+    path = problem.getSolutionPath()
+    simplify(og.PathSimplifier(si), path, settings.simplify_passes)
+    return _path_array(path, len(start))[::-1].copy()
+
+
+def nearer_goals(start: np.ndarray, goals: Sequence[np.ndarray], path: np.ndarray) -> list:
+    """The goals other than the path's end that are nearer to `start` than the path is long."""
+    length = _length(path)
+    return [
+        q for q in goals if np.linalg.norm(q - start) < length and not np.array_equal(q, path[-1])
+    ]
+
+
+def shortened(
+    si: ob.SpaceInformation,
+    start: np.ndarray,
+    goals: Sequence[np.ndarray],
+    path: np.ndarray,
+    settings: PlannerSettings,
+    budget: IterationBudget,
+) -> np.ndarray:
+    """The shortest of `path` and the paths found to nearer goals within the shortening share."""
+    share = IterationBudget(int(settings.shortening * settings.iterations), settings.time_limit)
+    roots = nearer_goals(start, goals, path)
+    while roots and share.left > 0 and budget.left > 0:
+        other = rooted_search(si, start, roots, settings, lambda: share() or budget())
+        if other is None:
+            return path
+        if _length(other) < _length(path):
+            path = other
+        roots = [q for q in nearer_goals(start, roots, path) if not np.array_equal(q, other[-1])]
+    return path
+
+
 def plan_joint_path(
     valid: Callable[[np.ndarray], bool],
     lower: np.ndarray,
@@ -135,30 +222,14 @@ def plan_joint_path(
     """Collision-free joint path [n, dim] from start to one of the goals; raises NoPathError."""
     _silence_ompl()
     ou.RNG.setSeed(int(settings.seed) + 1)
-    dim = len(start)
-    space = _space(lower, upper)
-    si = ob.SpaceInformation(space)
-    si.setStateValidityChecker(ValidityMemo(valid, dim))
-    si.setStateValidityCheckingResolution(settings.check_step / max(space.getMaximumExtent(), 1e-9))
-    si.setup()
-    problem = ob.ProblemDefinition(si)
-    goal = ob.GoalStates(si)
-    for q in goals:
-        goal.addState(_state(space, q))
-    problem.addStartState(_state(space, start))
-    problem.setGoal(goal)
-    planner = _planner(settings.planner, si)
-    planner.setProblemDefinition(problem)
-    planner.setup()
+    si = _space_information(valid, lower, upper, settings.check_step)
     budget = IterationBudget(settings.iterations, settings.time_limit)
-    planner.solve(ob.PlannerTerminationCondition(budget))
-    if not problem.hasExactSolution():
+    path = rooted_search(si, start, goals, settings, budget)
+    if path is None:
         raise NoPathError(
             settings.planner, settings.iterations, budget.timed_out, settings.time_limit
         )
-    path = problem.getSolutionPath()
-    simplify(og.PathSimplifier(si), path, settings.simplify_passes)
-    return _path_array(path, dim)
+    return shortened(si, start, goals, path, settings, budget)
 
 
 def straight_line_valid(
