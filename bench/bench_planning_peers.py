@@ -1,7 +1,7 @@
 """shelfbot's motion planner side by side with mplib 0.2.1 (SAPIEN's OMPL + FCL planner).
 
     .venv/bin/python bench/bench_planning_peers.py [--seeds 0 1 2] [--reps 3] [--out FILE.json]
-        [--queries FILE.json] [--record-only | --reuse] [--iterations N]
+        [--queries FILE.json] [--record-only | --reuse] [--iterations N] [--planner NAME]
 
 1. Records the plain joint-space queries (arm joints, no path constraint) of dry runs of
    tasks/refill.yaml over the seeds (bench/planning_queries.py), written to --queries.
@@ -10,8 +10,10 @@
    bench/mplib_worker.py in it, fed the query file.
 3. Gives each query to both planners: the same URDF, an SRDF disabling exactly the link pairs
    shelfbot skips, the same boxes inflated by the clearance, the held product attached to the
-   grasp frame, RRTConnect with OMPL's default range in both, simplified. Only the planning call
-   is timed (shelfbot: `ManipulatorPlanner.plan_path`, its straight-line try included; mplib:
+   grasp frame, simplified: mplib RRTConnect at OMPL's default range (a fifth of the extent),
+   shelfbot the recorded task's planner (--planner overrides it) at its own tree step
+   (PlannerSettings.range), searching from all goals at once. Only the planning call is timed
+   (shelfbot: `ManipulatorPlanner.plan_path`, its straight-line try included; mplib:
    `OMPLPlanner.plan`), interleaved, --reps repetitions, CPU time (both single-threaded).
    shelfbot stops after the recorded iteration budget (--iterations overrides it), mplib after
    the recorded guard time (30 s by default). A box inflated by the clearance is a little larger
@@ -43,6 +45,7 @@ from planning_queries import rebuild, record, robot_description  # noqa: E402
 
 from runner import strict_json  # noqa: E402
 from runner.config.loader import ConfigLoader  # noqa: E402
+from runner.config.task import PLANNERS  # noqa: E402
 from runner.planning.exceptions import PlanningError  # noqa: E402
 from runner.planning.trajectory_check import dense_samples  # noqa: E402
 from runner.registry import SkillRegistry  # noqa: E402
@@ -87,11 +90,11 @@ def path_length(path: np.ndarray) -> float:
 class Shelfbot:
     """shelfbot's side: each query's planner built once, the plan_path call timed."""
 
-    def __init__(self, robot, queries: list[dict], iterations: int | None = None) -> None:
+    def __init__(self, robot, queries: list[dict], overrides: dict) -> None:
         self.robot = robot
         self.rebuilt = [rebuild(robot, q) for q in queries]
-        for planner, _, _ in self.rebuilt if iterations else ():
-            planner.settings = replace(planner.settings, iterations=iterations)
+        for planner, _, _ in self.rebuilt:
+            planner.settings = replace(planner.settings, **overrides)
 
     def plan(self, index: int) -> dict:
         """One timed planning call; the seed is the query's, so every repetition is the same."""
@@ -238,6 +241,9 @@ def main() -> None:
     parser.add_argument(
         "--iterations", type=int, default=None, help="shelfbot's budget instead of the recorded one"
     )
+    parser.add_argument(
+        "--planner", choices=PLANNERS, default=None, help="shelfbot's planner, not the recorded one"
+    )
     args = parser.parse_args()
     if args.reuse and args.queries.exists():
         queries, robot, description = recorded(args.task, args.queries)
@@ -250,7 +256,8 @@ def main() -> None:
         return
     srdf_file = srdf(description["disabled_pairs"], args.queries.with_suffix(".srdf"))
     mplib = Mplib(mplib_python(), args.queries, srdf_file)
-    shelfbot = Shelfbot(robot, queries, args.iterations)
+    overrides = {"iterations": args.iterations, "planner": args.planner}
+    shelfbot = Shelfbot(robot, queries, {k: v for k, v in overrides.items() if v is not None})
     try:
         runs = run(shelfbot, mplib, len(queries), args.reps)
     finally:
@@ -268,6 +275,7 @@ def main() -> None:
             "seeds": args.seeds,
             "reps": args.reps,
             "iterations": args.iterations,
+            "planner": args.planner,
             "classes": summaries,
             "queries": rows,
         }
