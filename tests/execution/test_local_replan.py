@@ -1,9 +1,10 @@
-"""The local re-plan after the servo (issue 12): crackers on the left of the tray, a front grasp.
+"""The local re-plan after the servo (issue 12): crackers on the left of the tray, a front grasp,
+and P_A on the right of it (pa_right_bottom), the job whose planned lift a turn loses.
 
-Planned at the rough pose, the chosen chain holds joint 5 about 0.1 rad off its limit; with the
-product standing −3.4° off, the servo's correction pushes the lift over it. The re-plan must
-find that before anything moves and give an approach, lift and R4 that hold (real plan, real
-IK, real collision worlds).
+Planned at the rough pose, P_A's chosen chain holds its joints near their limits; with the
+product turned 7° (past the ±5° the planner's spread checks), the servo's correction pushes the
+approach or lift over one. The re-plan must find that before anything moves and give an
+approach, lift and R4 that hold (real plan, real IK, real collision worlds).
 """
 
 from __future__ import annotations
@@ -41,16 +42,35 @@ from runner.world import World
 from tests.execution.conftest import execute, variant, with_product
 
 JOB = "crackers_left_bottom"
-OFF = Pose(xyz=[0.0022, 0.0002, 0.0], rpy=[0.0, 0.0, -0.06])  # −3.4°: the old plan's lift fails
+OFF = Pose(xyz=[0.0022, 0.0002, 0.0], rpy=[0.0, 0.0, -0.06])  # −3.4°: the servo corrects it
+# Found by search, not tuned (each shipped job planned at its rough pose, then a grid of x and y
+# at -2, 0, +2 cm and yaw -15..15 deg in 1 deg steps, asking whether the planned approach or lift
+# is lost): under the all-goals search with the shortening share (runner.planning.motion_planner)
+# the crackers' and P_B's chains lose nothing on the grid, tea_right_top's at +10..+13 deg (its
+# pre-grasp has no IK past that), pa_right_bottom's at every x, y from +4..+7 deg to +9..+12 deg
+# (at x = y = 0: +5 to +11 deg). 7 deg: inside that band at every grid x, y.
+PA_JOB = "pa_right_bottom"
+TURNED = Pose(xyz=[0.0, 0.0, 0.0], rpy=[0.0, 0.0, 0.122])  # +7°: the planned approach/lift fails
+
+
+def standing_off(shipped, name: str, off: Pose):
+    """The job `name` standing `off` away from its rough pose, planned at the rough pose."""
+    loaded = variant(shipped, name, skip=("push",))
+    job = loaded.task.jobs[0].model_copy(update={"sim_offset": off})
+    loaded = dataclasses.replace(loaded, task=loaded.task.model_copy(update={"jobs": [job]}))
+    return loaded, plan_task(loaded.task, loaded.products, loaded.cell)
 
 
 @pytest.fixture(scope="module")
 def crackers(shipped):
     """The crackers job standing OFF away from its rough pose, planned at the rough pose."""
-    loaded = variant(shipped, JOB, skip=("push",))
-    job = loaded.task.jobs[0].model_copy(update={"sim_offset": OFF})
-    loaded = dataclasses.replace(loaded, task=loaded.task.model_copy(update={"jobs": [job]}))
-    return loaded, plan_task(loaded.task, loaded.products, loaded.cell)
+    return standing_off(shipped, JOB, OFF)
+
+
+@pytest.fixture(scope="module")
+def turned(shipped):
+    """P_A's job turned TURNED away from its rough pose, planned at the rough pose."""
+    return standing_off(shipped, PA_JOB, TURNED)
 
 
 def corrected(loaded, plan, T_rough_true: np.ndarray) -> tuple[CorrectedJob, np.ndarray]:
@@ -99,11 +119,11 @@ def test_at_the_rough_pose_the_plan_is_kept_as_it_is(crackers) -> None:
 
 
 def test_the_corrected_pose_breaks_the_planned_lift_and_the_replan_finds_one_that_holds(
-    crackers,
+    turned,
 ) -> None:
-    loaded, plan = crackers
+    loaded, plan = turned
     attempt = plan.jobs[0].chosen
-    job, q = corrected(loaded, plan, OFF.matrix())
+    job, q = corrected(loaded, plan, TURNED.matrix())
     assert moves(job, q, planned_ends(attempt)) is None  # the old plan's approach or lift is lost
     result = continuation(job, attempt, q)
     assert result.holds and result.margin >= job.required, result.summary()
@@ -164,10 +184,10 @@ def _down(dz: float) -> np.ndarray:
 
 
 @pytest.mark.slow
-def test_a_crackers_job_the_old_plan_cannot_lift_is_replanned_after_the_servo_end_to_end(
-    crackers, registry, tmp_path
+def test_a_job_the_old_plan_cannot_lift_is_replanned_after_the_servo_end_to_end(
+    turned, registry, tmp_path
 ) -> None:
-    loaded, plan = crackers
+    loaded, plan = turned
     outcome = execute(loaded, plan, tmp_path, registry).outcomes[0]
     assert outcome.success, outcome.line()
     (after,) = outcome.metrics["after_servo"]
