@@ -10,9 +10,11 @@ global seed is reset before each request so every sampler it creates draws the s
 Every goal roots a tree from the start of the search: the planner searches from the goals to the
 start. OMPL roots every start state at once but draws goal states lazily (RRTConnect a new one only
 while its goal tree has twice as many nodes as goals drawn), so a first IK goal in a pocket kept
-the others out for good (crackers' R4 to the left shelf's bottom). The goal that connects first
-need not be the nearest (often the flipped elbow), so a share of the budget then searches again
-from the goals nearer to the start than the path's length, and the shortest path is kept.
+the others out for good (crackers' R4 to the left shelf's bottom). First the nearest goal is
+searched alone for a small share of the budget (most requests are easy, and from all goals at
+once the search spreads over far ones); then all goals. The goal that connects first need not be
+the nearest (often the flipped elbow), so a share of the budget then searches again from the
+goals nearer to the start than the path's length, and the shortest path is kept.
 """
 
 from __future__ import annotations
@@ -37,11 +39,11 @@ _TASK_DEFAULT = PlannerConfig()  # a task without `planner:` keys: the defaults'
 class PlannerSettings:
     """OMPL planner name, iteration budget, guard time [s], validity-check step [rad], simplifier passes,
     the virtual joint's speed limit in a gripper pivot [rad/s] (None: the robot's, PIVOT_SPEED),
-    the tree step `range` [rad] and the budget's `shortening` share [1].
+    the tree step `range` [rad] and the budget's `nearest` and `shortening` shares [1].
 
     The request settings inside the planner: a task's `planner:` (config PlannerConfig, the edge)
-    becomes one through `from_config`, the only conversion; check_step, simplify_passes, range and
-    shortening are the engine's own; the others default to a task's defaults.
+    becomes one through `from_config`, the only conversion; check_step, simplify_passes, range,
+    nearest and shortening are the engine's own; the others default to a task's defaults.
     """
 
     planner: str = _TASK_DEFAULT.planner
@@ -53,6 +55,9 @@ class PlannerSettings:
     # the iiwa: most steps end in a collision inside a shelf (bench_planning_peers: BKPIECE1
     # solved the R4 queries at 0.5 and 1.0 rad alike, the paths 2.2 vs 4.8 rad long).
     range: float = 0.5
+    # The share of `iterations` for the nearest goal searched alone first: an easy R4 took 750
+    # iterations from all goals to a far one (11 rad), 19 from its nearest goal (1.6 rad).
+    nearest: float = 0.1
     # The share of `iterations` for the searches from goals nearer than the first path's length.
     shortening: float = 0.5
     seed: int = _TASK_DEFAULT.seed
@@ -211,6 +216,21 @@ def shortened(
     return path
 
 
+def nearest_first(
+    si: ob.SpaceInformation,
+    start: np.ndarray,
+    goals: Sequence[np.ndarray],
+    settings: PlannerSettings,
+    budget: IterationBudget,
+) -> np.ndarray | None:
+    """Path [n, dim] to the goal nearest to `start` searched alone for the nearest share, or None."""
+    share = IterationBudget(int(settings.nearest * settings.iterations), settings.time_limit)
+    if share.left <= 0 or not goals:
+        return None
+    nearest = min(goals, key=lambda q: float(np.linalg.norm(q - start)))
+    return rooted_search(si, start, [nearest], settings, lambda: budget() or share())
+
+
 def plan_joint_path(
     valid: Callable[[np.ndarray], bool],
     lower: np.ndarray,
@@ -224,7 +244,9 @@ def plan_joint_path(
     ou.RNG.setSeed(int(settings.seed) + 1)
     si = _space_information(valid, lower, upper, settings.check_step)
     budget = IterationBudget(settings.iterations, settings.time_limit)
-    path = rooted_search(si, start, goals, settings, budget)
+    path = nearest_first(si, start, goals, settings, budget)
+    if path is None:
+        path = rooted_search(si, start, goals, settings, budget)
     if path is None:
         raise NoPathError(
             settings.planner, settings.iterations, budget.timed_out, settings.time_limit

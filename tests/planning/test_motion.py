@@ -81,7 +81,8 @@ def test_planner_gives_up_when_the_goal_is_walled_in():
 
 def test_a_first_goal_that_cannot_grow_a_tree_does_not_keep_the_other_goal_out():
     """OMPL draws goal states lazily (a new one as the goal tree grows): a first goal in a closed
-    cell 0.02 wide kept the second, free goal out of a goal tree for good (the crackers' R4)."""
+    cell 0.02 wide kept the second, free goal out of a goal tree for good (the crackers' R4).
+    The search from all goals alone: the nearest goal's own first search left out."""
     cell = lambda x: not (0.01 < np.max(np.abs(x - 0.6)) < 0.05)  # noqa: E731
     goals = [np.array([0.6, 0.6]), np.array([0.9, -0.9])]
     for seed in range(3):
@@ -91,23 +92,35 @@ def test_a_first_goal_that_cannot_grow_a_tree_does_not_keep_the_other_goal_out()
             np.ones(2),
             np.array([-0.9, -0.9]),
             goals,
-            PlannerSettings(seed=seed, iterations=500),
+            PlannerSettings(seed=seed, iterations=500, nearest=0.0),
         )
         assert np.array_equal(path[-1], goals[1])
 
 
 def test_the_path_ends_at_the_nearer_goal_though_the_farther_one_connects_first():
     """In free space the search from both goals connects the first one listed (the far one) at
-    once; the shortening share then searches from the nearer goal and keeps its shorter path."""
+    once; the shortening share then searches from the nearer goal and keeps its shorter path
+    (the nearest goal's own first search left out: it would find the near goal by itself)."""
     start, far, near = np.zeros(2), np.array([0.95, -0.95]), np.array([-0.15, 0.0])
     free = lambda x: True  # noqa: E731
 
     def end(shortening: float, seed: int) -> np.ndarray:
-        settings = PlannerSettings(seed=seed, iterations=500, shortening=shortening)
+        settings = PlannerSettings(seed=seed, iterations=500, nearest=0.0, shortening=shortening)
         return plan_joint_path(free, -np.ones(2), np.ones(2), start, [far, near], settings)[-1]
 
     assert all(np.array_equal(end(0.0, seed), far) for seed in range(4))
     assert all(np.array_equal(end(0.5, seed), near) for seed in range(4))
+
+
+def test_the_nearest_goal_searched_alone_first_gives_the_short_path_at_once():
+    """From all goals at once the far one connects first; the nearest goal's own search (a tenth
+    of the budget) finds its path before any other goal is searched: nothing left to shorten."""
+    start, far, near = np.zeros(2), np.array([0.95, -0.95]), np.array([-0.15, 0.0])
+    free = lambda x: True  # noqa: E731
+    for seed in range(4):
+        settings = PlannerSettings(seed=seed, iterations=500, shortening=0.0)
+        path = plan_joint_path(free, -np.ones(2), np.ones(2), start, [far, near], settings)
+        assert np.array_equal(path[-1], near)
 
 
 def _slit(x: np.ndarray) -> bool:
