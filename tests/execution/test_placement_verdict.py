@@ -93,14 +93,6 @@ def tilted(loaded, tilt: float):
     return dataclasses.replace(loaded, task=loaded.task.model_copy(update={"jobs": jobs}))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="issue 13 (the lean is not held through the set-down), on an edge: under the all-goals "
-    "search's plans P_B comes to rest upright, 2.0-3.4 cm off the facing's centre, let go at "
-    "-0.40, -0.45 and -0.50 rad (at -0.50 R4 ends with joint 4 at -1.40 rad, the forward plans' "
-    "elbow branch); "
-    "the goals-to-start plans of an earlier try leaned at torque scale 0.99 but not at 0.98, 1.0",
-)
 def test_p_b_let_go_leaning_back_by_half_a_radian_rests_on_the_back_panel_as_asked(
     standing, registry, tmp_path
 ) -> None:
