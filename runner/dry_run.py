@@ -66,7 +66,10 @@ def spread_line(attempt: GraspAttempt) -> str:
         return "    pose spread: not checked"
     if spread.margin <= UNREACHED:
         return f"    pose spread: NOT REACHED at a corner ({spread.joint} fails)"
-    return f"    pose spread: joint margin {spread.margin:.3f} rad ({spread.joint})"
+    line = f"    pose spread: joint margin {spread.margin:.3f} rad ({spread.joint})"
+    if not spread.holds:  # kept only because no grasp held it: the run may meet the limit
+        line += f", BELOW the required {spread.required:.3f} rad"
+    return line
 
 
 def spread_report(plan: TaskPlan) -> list[dict]:

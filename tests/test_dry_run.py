@@ -58,16 +58,18 @@ def test_report_and_summary_give_each_jobs_joint_margin_over_the_pose_spread(pla
     required = loaded.task.planner.pose_uncertainty.joint_margin
     for entry in spread.values():
         reached = entry["reached"]
-        assert (
-            entry["margin"] >= required if reached else entry["joint"] in ("pre-grasp", "path")
-        ), entry
+        assert reached or entry["joint"] in ("pre-grasp", "path"), entry
         assert not reached or entry["joint"] in loaded.cell.robot.arm_joints
+        assert entry["required"] == required
+        assert entry["holds"] == (entry["margin"] >= required), entry
     assert spread["pb_left_top"]["reached"]  # the left-shelf grasp re-planned onto another branch
     # a job keeping a chain that does not hold over the spread says so plainly
     text = summary(result.plan)
     assert text.count("pose spread: ") == len(loaded.task.jobs)
     unreached = [e for e in spread.values() if not e["reached"]]
     assert ("pose spread: NOT REACHED" in text) == bool(unreached)
+    short = [e for e in spread.values() if e["reached"] and not e["holds"]]
+    assert text.count(f"BELOW the required {required:.3f} rad") == len(short)
 
 
 def test_plan_rrd_holds_each_requests_planned_paths_and_the_held_products_swept_poses(planned):

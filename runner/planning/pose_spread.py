@@ -32,11 +32,17 @@ SAME_CONFIGURATION = 1e-12
 
 class SpreadMargin(NamedTuple):
     """Smallest joint-limit margin over the spread [rad] (UNREACHED: a move failed), the joint's
-    name, and the corner T_rough_true (4, 4) where it occurred."""
+    name, the corner T_rough_true (4, 4) where it occurred, and the margin asked for [rad]."""
 
     margin: float
     joint: str
     corner: np.ndarray
+    required: float = 0.0
+
+    @property
+    def holds(self) -> bool:
+        """Whether the margin asked for is kept at every corner."""
+        return self.margin >= self.required
 
     def to_dict(self) -> dict:
         """JSON-ready."""
@@ -46,6 +52,8 @@ class SpreadMargin(NamedTuple):
             "margin": self.margin,
             "joint": self.joint,
             "reached": self.margin > UNREACHED,
+            "required": self.required,
+            "holds": self.holds,
             "corner": {"xy": [float(offset[0]), float(offset[1])], "yaw": yaw},
         }
 
@@ -106,7 +114,7 @@ class SpreadCheck:
                 worst = m
             if worst.margin <= UNREACHED:
                 break
-        return worst
+        return worst._replace(required=self.required)
 
     def measure(self, q_pregrasp: np.ndarray, index: int) -> SpreadMargin:
         """corner_margin at corner `index`, measured once per arm configuration (SAME_CONFIGURATION)."""
