@@ -1,9 +1,10 @@
 """Set a held product back down after a failed stage, before anything opens (issue 12, item 2).
 
 A job that fails while the grasp controller holds the product must not drop it wherever the
-hand is. The recovery keeps the grasp force, plays the measured joint trace of the held stages
-backwards down to where the fingers closed (the pick pose: the product stands on its support
-again), opens, and retreats along the reversed approach. When the way back collides it holds
+hand is. The recovery keeps the grasp force, brings the arm to rest where it is, plays the
+measured joint trace of the held stages backwards (slower than they were played) down to where
+the fingers closed (the pick pose: the product stands on its support again), opens, and
+retreats along the reversed approach. When the way back collides it holds
 the product and stops, without opening. The reversed paths are checked against the planner's
 collision worlds before they are streamed.
 """
@@ -19,7 +20,7 @@ from runner.api.ground_truth import ground_truth_of
 from runner.exceptions import ShelfbotError
 from runner.execution.exceptions import ObjectDroppedFailure
 from runner.execution.execution_trace import ExecutionTrace
-from runner.execution.joint_reference import spline_state
+from runner.execution.joint_reference import CommandState, spline_state
 from runner.execution.stage_context import JobStageContext
 from runner.planning.segment import SLIPPING_AVOIDANCE
 
@@ -31,6 +32,12 @@ OPEN_TIMEOUT = 2.0  # [s]
 OPENED = 1e-3  # each finger is open within this of the approach opening [m]
 SETTLE = 0.3  # the set-down product settles before the fingers open [s]
 KNOT_STEP = 0.02  # the reversed trace keeps one sample every [s]
+# The way back takes this many times as long as the way there: the forward moves were timed at
+# the arm's acceleration limits, where its position servo (no feed-forward) already lags; at
+# half the speed the reversal asks a quarter of those accelerations, so it tracks its path [-].
+SLOWDOWN = 2.0
+REST_SPEED = 0.01  # the arm is at rest once every joint is slower than this [rad/s]
+REST_TIMEOUT = 1.0  # longest wait for the arm to stop after the failure [s]
 
 
 class Recovery(NamedTuple):
@@ -66,7 +73,7 @@ def reversed_path(
     q = np.array([q_now, *[trace.q_meas[start + i] for i in keep]])
     pivot = np.array([trace.pivot[end], *[trace.pivot[start + i] for i in keep]])
     times = np.r_[0.0, KNOT_STEP + t[-1] - t[keep]]  # q_now to the last sample: one knot step
-    return times, q, pivot
+    return SLOWDOWN * times, q, pivot
 
 
 def _knots(t: np.ndarray) -> np.ndarray:
@@ -99,7 +106,8 @@ def set_down(ctx: JobStageContext) -> Recovery:
     if not ctx.loop.holding:
         return Recovery(NONE)
     trace, loop = ctx.trace, ctx.loop
-    first, last = held_start(trace), len(trace.t) - 1
+    first, last = held_start(trace), len(trace.t) - 1  # the held moves, up to the failure
+    come_to_rest(ctx)
     t, q, pivot = reversed_path(trace, loop.command.q, first, last)
     if blocked(ctx, "holding", q, pivot):
         loop.hold(SETTLE)
@@ -113,6 +121,19 @@ def set_down(ctx: JobStageContext) -> Recovery:
     t, q, _ = reversed_path(trace, loop.command.q, stage_start(trace, first), first)
     stream(ctx, t, q)
     return Recovery(SET_DOWN)
+
+
+def come_to_rest(ctx: JobStageContext) -> None:
+    """Stop the arm where it measures now and wait (REST_TIMEOUT [s] at most) until it is still.
+
+    A failure can come mid-move: a reversal streamed from the commanded set-point at once would
+    ask the arm to turn round within one knot step; its saturated servo then overshoots the
+    reversed path by tenths of a radian, swinging the held product into the scene.
+    """
+    loop = ctx.loop
+    loop.world = None  # where the arm already is: the failed check is not asked again
+    loop.command = CommandState.at_rest(ctx.joint_state().position)
+    loop.until(lambda: float(np.abs(ctx.joint_state().velocity).max()) < REST_SPEED, REST_TIMEOUT)
 
 
 def open_fingers(ctx: JobStageContext) -> None:
