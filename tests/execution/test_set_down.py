@@ -33,17 +33,14 @@ def _upright_near_pick(outcome, loaded) -> None:
     assert T_world_object[2, 2] > np.cos(0.1)  # its z axis within 0.1 rad of vertical
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="open (planning, issue 17): under the all-goals search's plans (motion_planner) P_B "
-    "is set back down upright but 20.6 mm off its pick pose along x (main's plans: 4.2 mm); not "
-    "yet known where in the held moves it shifts",
-)
 def test_a_collision_while_placing_sets_the_product_back_down_on_the_tray(
     standing, registry, tmp_path
 ) -> None:
-    """P_A stands in P_B's target facing at execution only: the place collides with P_B held;
-    the hand plays place, to_preplace and lift backwards, opens, and P_B stands on the tray."""
+    """P_A stands in P_B's target facing at execution only: the place collides with P_B held,
+    mid-move; the arm stops, plays place, to_preplace and lift backwards without swinging off
+    that path, opens, and P_B stands on the tray. What is left of the offset is the product's
+    creep in the fingers towards hanging (its true CoM is 4 mm off the line the controller
+    believes): about 4 degrees about the grasp point, 0.15 m above the tray, ~1 cm."""
     loaded, plan = standing
     blocked = loaded.task.model_copy(
         update={
@@ -56,6 +53,8 @@ def test_a_collision_while_placing_sets_the_product_back_down_on_the_tray(
     assert outcome.failure == "collision"
     assert outcome.details["recovery"] == "set_down", outcome.details
     assert outcome.details["drop_events"] == 0
+    # Streamed from the command at once, the reversal lagged its path by 0.48 rad (joint 1).
+    assert outcome.metrics["max_tracking_error"] < 0.15
     _upright_near_pick(outcome, loaded)
 
 
