@@ -76,22 +76,29 @@ def limit_push(q: np.ndarray, lower: np.ndarray, upper: np.ndarray, zone: float)
     return up - down
 
 
-def _null_space_step(J: np.ndarray, J_pinv: np.ndarray, push: np.ndarray) -> np.ndarray:
-    """push projected onto the null space of J: (I − J⁺J) push."""
-    return push - J_pinv @ (J @ push)
-
-
 class _Problem(NamedTuple):
-    """What every DLS step of one solve shares: the frame, the target, the active coordinates,
-    their limits [rad], the damping matrix λI (6, 6) and whether the limit task is on."""
+    """What every DLS step of one solve shares: the frame, the target, the active coordinates (a
+    slice when they are one ascending run), their limits [rad], the damping matrix λI (6, 6) and
+    whether the limit task is on (with its zone [rad] and gain [-])."""
 
     frame_id: int
     target: pin.SE3
-    active: np.ndarray
+    active: slice | np.ndarray
     lower: np.ndarray
     upper: np.ndarray
     damping: np.ndarray
     limit_task: bool
+    zone: float
+    gain: float
+
+
+def _columns(active: np.ndarray) -> slice | np.ndarray:
+    """`active` as a slice when it is one ascending run (indexing then takes a view, not a copy,
+    of the same numbers), else the index array itself."""
+    a = np.asarray(active)
+    if len(a) and np.array_equal(a, np.arange(a[0], a[0] + len(a))):
+        return slice(int(a[0]), int(a[0]) + len(a))
+    return a
 
 
 def _problem(
@@ -102,11 +109,13 @@ def _problem(
     return _Problem(
         model.getFrameId(frame),
         pin.SE3(np.asarray(T, float)),
-        active,
+        _columns(active),
         model.lowerPositionLimit[active],
         model.upperPositionLimit[active],
         settings.damping * np.eye(6),
         settings.limit_zone > 0.0 and len(active) > 6,
+        settings.limit_zone,
+        settings.limit_gain,
     )
 
 
@@ -127,25 +136,46 @@ class _Step(NamedTuple):
     moved: float
 
 
-def _step(robot: Robot, q: np.ndarray, p: _Problem, settings: IKSettings) -> _Step:
-    """One DLS step on the active coordinates and the limit task."""
-    model, data, active = robot.augmented, robot.data, p.active
-    pin.framesForwardKinematics(model, data, q)
-    iMd = data.oMf[p.frame_id].actInv(p.target)
+def _step(robot: Robot, q: np.ndarray, p: _Problem) -> _Step:
+    """One DLS step on the active coordinates and the limit task.
+
+    It works with A = −J (J the Jacobian of log6 of the error): negation is exact, so JJᵀ = AAᵀ,
+    −J⁺ = Aᵀ(AAᵀ + λI)⁻¹ and J⁺(J v) = (−J⁺)(A v) bit for bit, two negations fewer a step.
+    """
+    model, data, cols = robot.augmented, robot.data, p.active
+    # the joints, then this frame alone: framesForwardKinematics would place every frame
+    pin.forwardKinematics(model, data, q)
+    iMd = pin.updateFramePlacement(model, data, p.frame_id).actInv(p.target)
     err = pin.log6(iMd).vector
-    J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, active]
-    J = -pin.Jlog6(iMd.inverse()) @ J
-    J_pinv = J.T @ _inverse(J @ J.T + p.damping)
-    dq = -J_pinv @ err
-    pushing = False
-    if p.limit_task:
-        push = settings.limit_gain * limit_push(q[active], p.lower, p.upper, settings.limit_zone)
-        dq += _null_space_step(J, J_pinv, push)
-        pushing = bool(np.abs(push).max(initial=0.0) > 1e-4)
+    J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, cols]
+    A = pin.Jlog6(iMd.inverse()) @ J
+    minus_pinv = A.T @ _inverse(A @ A.T + p.damping)
+    dq = minus_pinv @ err
+    q_active = q[cols]
+    pushing = p.limit_task and _limit_task(q_active, dq, A, minus_pinv, p)
     q_next = q.copy()
-    q_next[active] = np.minimum(np.maximum(q[active] + dq, p.lower), p.upper)
-    moved = float(np.abs(q_next[active] - q[active]).max())
-    return _Step(q_next, math.sqrt(err.dot(err)), pushing, moved)  # = np.linalg.norm(err)
+    moved = np.add(q_active, dq, out=dq)
+    np.minimum(np.maximum(moved, p.lower, out=moved), p.upper, out=moved)
+    q_next[cols] = moved
+    moved -= q_active
+    largest = float(np.abs(moved, out=moved).max())
+    return _Step(q_next, math.sqrt(err.dot(err)), pushing, largest)  # = np.linalg.norm(err)
+
+
+def _limit_task(
+    q: np.ndarray, dq: np.ndarray, A: np.ndarray, minus_pinv: np.ndarray, p: _Problem
+) -> bool:
+    """Adds the limit task's null-space step to dq (in place); whether it pushed (> 1e-4 rad).
+
+    With every joint outside the zone the push is exactly zero, and so is its projection: only
+    its +0.0 is added (it turns a −0.0 into +0.0, as the full projection would).
+    """
+    if (q - p.lower).min() >= p.zone and (p.upper - q).min() >= p.zone:
+        dq += 0.0
+        return False  # zone − (q − lower) <= 0 exactly when q − lower >= zone, so push = 0
+    push = p.gain * limit_push(q, p.lower, p.upper, p.zone)
+    dq += push - minus_pinv @ (A @ push)  # (I − J⁺J) push
+    return bool(np.abs(push).max(initial=0.0) > 1e-4)
 
 
 def solve_ik(
@@ -167,7 +197,7 @@ def solve_ik(
     problem = _problem(robot, frame, T_world_target, active, settings)
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):
-        step = _step(robot, q, problem, settings)
+        step = _step(robot, q, problem)
         if step.error < settings.tolerance:
             if not step.pushing:
                 return step.q

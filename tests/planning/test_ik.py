@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from runner.planning import ik
@@ -138,3 +141,47 @@ def test_the_step_inverts_exactly_as_numpy_does() -> None:
         J = rng.normal(size=(6, 7))
         A = J @ J.T + 1e-4 * np.eye(6)
         assert np.array_equal(_inverse(A), np.linalg.inv(A))
+
+
+def _reference_step(robot: Robot, q: np.ndarray, p: ik._Problem, settings: IKSettings):
+    """The DLS step as it was before its speed-up (fancy-indexed copies, −J formed), verbatim."""
+    model, data, active = robot.augmented, robot.data, np.arange(robot.augmented.nq)[p.active]
+    pin.framesForwardKinematics(model, data, q)
+    iMd = data.oMf[p.frame_id].actInv(p.target)
+    err = pin.log6(iMd).vector
+    J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, active]
+    J = -pin.Jlog6(iMd.inverse()) @ J
+    J_pinv = J.T @ _inverse(J @ J.T + p.damping)
+    dq = -J_pinv @ err
+    pushing = False
+    if p.limit_task:
+        push = settings.limit_gain * limit_push(q[active], p.lower, p.upper, settings.limit_zone)
+        dq += push - J_pinv @ (J @ push)
+        pushing = bool(np.abs(push).max(initial=0.0) > 1e-4)
+    q_next = q.copy()
+    q_next[active] = np.minimum(np.maximum(q[active] + dq, p.lower), p.upper)
+    moved = float(np.abs(q_next[active] - q[active]).max())
+    return q_next, math.sqrt(err.dot(err)), pushing, moved
+
+
+@pytest.mark.parametrize("settings", [IKSettings(), MARGIN_IK], ids=["plain", "limit_task"])
+@pytest.mark.parametrize("frame", ["grasp", "pivot"])
+def test_the_step_is_the_reference_step_bit_for_bit(robot, settings, frame) -> None:
+    rng, arm = np.random.default_rng(14), robot.index.arm
+    name, active = (
+        (robot.grasp_frame, arm)
+        if frame == "grasp"
+        else (PIVOT_FRAME, np.r_[arm, robot.index.pivot])
+    )
+    zone, outside = settings.limit_zone, 0  # steps with every joint outside the limit zone
+    for _ in range(30):
+        target = robot.frame_pose(robot.full_q(rng.uniform(robot.lower, robot.upper), 0.3), name)
+        p = ik._problem(robot, name, target, active, settings)
+        q = robot.full_q(rng.uniform(robot.lower, robot.upper), rng.uniform(-1.0, 1.0))
+        for _ in range(40):  # along the reference's own iterates: far, near and on the pose
+            want = _reference_step(robot, q, p, settings)
+            got = ik._step(robot, q, p)
+            assert got.q.tobytes() == want[0].tobytes() and tuple(got)[1:] == want[1:]
+            outside += joint_margin(q[active], p.lower, p.upper).margin >= zone
+            q = want[0]
+    assert zone == 0.0 or 20 < outside < 1180, outside  # both branches of the limit task exercised
