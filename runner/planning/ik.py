@@ -148,9 +148,9 @@ def _step(robot: Robot, q: np.ndarray, p: _Problem) -> _Step:
     iMd = pin.updateFramePlacement(model, data, p.frame_id).actInv(p.target)
     err = pin.log6(iMd).vector
     J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, cols]
-    A = pin.Jlog6(iMd.inverse()) @ J
-    minus_pinv = A.T @ _inverse(A @ A.T + p.damping)
-    dq = minus_pinv @ err
+    A = np.dot(pin.Jlog6(iMd.inverse()), J)  # np.dot: the BLAS calls of @, less dispatch
+    minus_pinv = np.dot(A.T, _inverse(np.dot(A, A.T) + p.damping))
+    dq = np.dot(minus_pinv, err)
     q_active = q[cols]
     pushing = p.limit_task and _limit_task(q_active, dq, A, minus_pinv, p)
     q_next = q.copy()
@@ -158,7 +158,7 @@ def _step(robot: Robot, q: np.ndarray, p: _Problem) -> _Step:
     np.minimum(np.maximum(moved, p.lower, out=moved), p.upper, out=moved)
     q_next[cols] = moved
     moved -= q_active
-    largest = float(np.abs(moved, out=moved).max())
+    largest = max(np.abs(moved, out=moved).tolist())  # builtin max: no reduction dispatch
     return _Step(q_next, math.sqrt(err.dot(err)), pushing, largest)  # = np.linalg.norm(err)
 
 
@@ -170,11 +170,11 @@ def _limit_task(
     With every joint outside the zone the push is exactly zero, and so is its projection: only
     its +0.0 is added (it turns a −0.0 into +0.0, as the full projection would).
     """
-    if (q - p.lower).min() >= p.zone and (p.upper - q).min() >= p.zone:
+    if min((q - p.lower).tolist()) >= p.zone and min((p.upper - q).tolist()) >= p.zone:
         dq += 0.0
         return False  # zone − (q − lower) <= 0 exactly when q − lower >= zone, so push = 0
     push = p.gain * limit_push(q, p.lower, p.upper, p.zone)
-    dq += push - minus_pinv @ (A @ push)  # (I − J⁺J) push
+    dq += push - np.dot(minus_pinv, np.dot(A, push))  # (I − J⁺J) push
     return bool(np.abs(push).max(initial=0.0) > 1e-4)
 
 
