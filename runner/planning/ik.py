@@ -95,10 +95,10 @@ class _Problem(NamedTuple):
 def _columns(active: np.ndarray) -> slice | np.ndarray:
     """`active` as a slice when it is one ascending run (indexing then takes a view, not a copy,
     of the same numbers), else the index array itself."""
-    a = np.asarray(active)
-    if len(a) and np.array_equal(a, np.arange(a[0], a[0] + len(a))):
-        return slice(int(a[0]), int(a[0]) + len(a))
-    return a
+    listed = np.asarray(active).tolist()  # a list compares faster than arrays on a few indices
+    if listed and listed == list(range(listed[0], listed[0] + len(listed))):
+        return slice(listed[0], listed[0] + len(listed))
+    return np.asarray(active)
 
 
 def _problem(
