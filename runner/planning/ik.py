@@ -194,7 +194,13 @@ def solve_ik(
     """
     if out_of_reach(robot, frame, T_world_target, q_seed, active):
         return None  # what the iterations would end with, at once
-    problem = _problem(robot, frame, T_world_target, active, settings)
+    return _solve(robot, q_seed, _problem(robot, frame, T_world_target, active, settings), settings)
+
+
+def _solve(
+    robot: Robot, q_seed: np.ndarray, problem: _Problem, settings: IKSettings
+) -> np.ndarray | None:
+    """solve_ik's iterations on a pose within reach, from q_seed (augmented q)."""
     q, reached, extra = q_seed.copy(), None, 0
     for i in range(settings.iterations + settings.limit_iterations):
         step = _step(robot, q, problem)
@@ -261,9 +267,12 @@ def ik_solutions(
             _random_seed(robot, q_template, active, rng, attempt)
         return []
     found: list[np.ndarray] = []
+    # one problem for every restart, and no reach check again: a seed differs from q_template
+    # only in the active coordinates, so the check would answer as above
+    problem = _problem(robot, frame, T_world_target, active, settings)
     for attempt in range(settings.restarts):
         seed = q_template if attempt == 0 else _random_seed(robot, q_template, active, rng, attempt)
-        q = solve_ik(robot, frame, T_world_target, seed, active, settings)
+        q = _solve(robot, seed, problem, settings)
         if q is not None and all(
             np.linalg.norm(q[active] - f[active]) > settings.min_distance for f in found
         ):
