@@ -149,15 +149,19 @@ def _step(robot: Robot, q: np.ndarray, p: _Problem) -> _Step:
     err = pin.log6(iMd).vector
     J = pin.computeFrameJacobian(model, data, q, p.frame_id, pin.LOCAL)[:, cols]
     A = np.dot(pin.Jlog6(iMd.inverse()), J)  # np.dot: the BLAS calls of @, less dispatch
-    minus_pinv = np.dot(A.T, _inverse(np.dot(A, A.T) + p.damping))
+    AAt = np.dot(A, A.T)
+    AAt += p.damping
+    minus_pinv = np.dot(A.T, _inverse(AAt))
     dq = np.dot(minus_pinv, err)
     q_active = q[cols]
     pushing = p.limit_task and _limit_task(q_active, dq, A, minus_pinv, p)
     q_next = q.copy()
-    moved = np.add(q_active, dq, out=dq)
-    np.minimum(np.maximum(moved, p.lower, out=moved), p.upper, out=moved)
-    q_next[cols] = moved
-    moved -= q_active
+    new = q_next[cols]  # a view of q_next when the active coordinates are a slice
+    new += dq
+    np.minimum(np.maximum(new, p.lower, out=new), p.upper, out=new)
+    if not isinstance(cols, slice):
+        q_next[cols] = new
+    moved = np.subtract(new, q_active, out=dq)
     largest = max(np.abs(moved, out=moved).tolist())  # builtin max: no reduction dispatch
     return _Step(q_next, math.sqrt(err.dot(err)), pushing, largest)  # = np.linalg.norm(err)
 

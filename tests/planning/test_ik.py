@@ -185,3 +185,20 @@ def test_the_step_is_the_reference_step_bit_for_bit(robot, settings, frame) -> N
             outside += joint_margin(q[active], p.lower, p.upper).margin >= zone
             q = want[0]
     assert zone == 0.0 or 20 < outside < 1180, outside  # both branches of the limit task exercised
+
+
+def test_the_restarts_solve_as_solve_ik_does_from_the_same_seeds(robot) -> None:
+    rng, arm = np.random.default_rng(15), robot.index.arm
+    settings = IKSettings(restarts=8, solutions=8, min_distance=0.0)
+    for _ in range(5):
+        q0 = robot.full_q(rng.uniform(robot.lower, robot.upper))
+        T = robot.T_world_grasp(rng.uniform(robot.lower, robot.upper))
+        state = rng.bit_generator.state
+        found = ik_solutions(robot, robot.grasp_frame, T, q0, arm, rng, settings)
+        again = np.random.default_rng()
+        again.bit_generator.state = state
+        seeds = [q0] + [_random_seed(robot, q0, arm, again, a) for a in range(1, 8)]
+        each = [solve_ik(robot, robot.grasp_frame, T, s, arm, settings) for s in seeds]
+        each = sorted((q for q in each if q is not None), key=lambda q: np.linalg.norm(q - q0))
+        assert len(found) == len(each) > 0
+        assert all(np.array_equal(a, b) for a, b in zip(found, each))
