@@ -13,8 +13,9 @@ while its goal tree has twice as many nodes as goals drawn), so a first IK goal 
 the others out for good (crackers' R4 to the left shelf's bottom). First the nearest goal is
 searched alone for a small share of the budget (most requests are easy, and from all goals at
 once the search spreads over far ones); then all goals. The goal that connects first need not be
-the nearest (often the flipped elbow), so a share of the budget then searches again from the
-goals nearer to the start than the path's length, and the shortest path is kept.
+the nearest (often the flipped elbow): when the path is a detour (over twice the nearest goal's
+straight distance), a share of the budget then searches again from the goals nearer to the start
+than the path's length, and the shortest path is kept.
 """
 
 from __future__ import annotations
@@ -60,6 +61,11 @@ class PlannerSettings:
     nearest: float = 0.1
     # The share of `iterations` for the searches from goals nearer than the first path's length.
     shortening: float = 0.5
+    # Shorten only a detour: a path longer than `detour` times the nearest goal's straight joint
+    # distance from the start (a bound no path beats). On the R4 queries of bench_planning_peers
+    # (recorded and fresh) the first paths ran 1.0-1.9 times it or 2.0-3.7 times it: below, the
+    # searches gained 0-0.5 rad (median 0) for up to 350 iterations; above, 0.6-2.4 rad in 5 of 6.
+    detour: float = 2.0
     seed: int = _TASK_DEFAULT.seed
     pivot_speed: float | None = _TASK_DEFAULT.pivot_speed
 
@@ -195,6 +201,14 @@ def nearer_goals(start: np.ndarray, goals: Sequence[np.ndarray], path: np.ndarra
     ]
 
 
+def is_detour(
+    start: np.ndarray, goals: Sequence[np.ndarray], path: np.ndarray, detour: float
+) -> bool:
+    """Whether the path is longer than `detour` [1] times the nearest goal's distance [rad]."""
+    nearest = min(float(np.linalg.norm(q - start)) for q in goals)
+    return _length(path) > detour * nearest
+
+
 def shortened(
     si: ob.SpaceInformation,
     start: np.ndarray,
@@ -203,7 +217,10 @@ def shortened(
     settings: PlannerSettings,
     budget: IterationBudget,
 ) -> np.ndarray:
-    """The shortest of `path` and the paths found to nearer goals within the shortening share."""
+    """The shortest of `path` and, when it is a detour, the paths found to nearer goals within
+    the shortening share."""
+    if not is_detour(start, goals, path, settings.detour):
+        return path
     share = IterationBudget(int(settings.shortening * settings.iterations), settings.time_limit)
     roots = nearer_goals(start, goals, path)
     while roots and share.left > 0 and budget.left > 0:
