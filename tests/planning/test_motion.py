@@ -112,6 +112,20 @@ def test_the_path_ends_at_the_nearer_goal_though_the_farther_one_connects_first(
     assert all(np.array_equal(end(0.5, seed), near) for seed in range(4))
 
 
+def test_a_path_within_twice_the_nearest_goals_distance_is_not_shortened():
+    """The far goal (0.3 rad) connects first; the near one (0.2 rad) is searched only when the
+    path counts as a detour: not at the default 2 times its distance, at 1 time it is."""
+    start, far, near = np.zeros(2), np.array([0.3, 0.0]), np.array([-0.2, 0.0])
+    free = lambda x: True  # noqa: E731
+
+    def end(detour: float, seed: int) -> np.ndarray:
+        settings = PlannerSettings(seed=seed, iterations=500, nearest=0.0, detour=detour)
+        return plan_joint_path(free, -np.ones(2), np.ones(2), start, [far, near], settings)[-1]
+
+    assert all(np.array_equal(end(2.0, seed), far) for seed in range(4))
+    assert all(np.array_equal(end(1.0, seed), near) for seed in range(4))
+
+
 def test_the_nearest_goal_searched_alone_first_gives_the_short_path_at_once():
     """From all goals at once the far one connects first; the nearest goal's own search (a tenth
     of the budget) finds its path before any other goal is searched: nothing left to shorten."""
