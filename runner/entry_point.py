@@ -8,7 +8,7 @@ their run folder exists, so that the report and the recording are always written
 
 from __future__ import annotations
 
-from runner.interruption import hold
+from runner.interruption import hold, ignore_late
 
 
 def main() -> None:
@@ -16,4 +16,7 @@ def main() -> None:
     hold()
     from runner.cli import app
 
-    app(prog_name="shelfbot")
+    try:
+        app(prog_name="shelfbot")  # ends by raising SystemExit with the command's exit code
+    finally:
+        ignore_late()

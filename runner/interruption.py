@@ -69,6 +69,18 @@ def arm() -> None:
         raise Interrupted(signal.Signals[held.signal].value)
 
 
+def ignore_late() -> None:
+    """Once the command has ended: SIGINT and SIGTERM change nothing any more.
+
+    At shutdown Python puts its handlers back to the default action, so a second signal that
+    arrives while the interpreter and its native libraries wind down (after the report and the
+    recording are written) would kill the process and replace its exit code with -15 or -2.
+    SIGKILL still ends a shutdown that hangs.
+    """
+    for number in SIGNALS:
+        signal.signal(number, signal.SIG_IGN)
+
+
 def worker_init() -> None:
     """In a planning worker: Ctrl-C is the parent's to handle (no traceback), SIGTERM ends it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -19,6 +19,7 @@ from runner.interruption import (
     deferred,
     exit_code,
     hold,
+    ignore_late,
     install,
     run_then_finish,
     signal_name,
@@ -236,3 +237,11 @@ def test_a_signal_while_a_job_is_recorded_waits_until_the_record_is_whole(instal
 
     assert recorded(log, "pa_right_bottom") == "SIGTERM"
     assert logged == ["pa_right_bottom"]
+
+
+def test_a_signal_after_the_command_has_ended_changes_nothing(installed):
+    ignore_late()  # what the console script does once the command's exit code is decided
+    os.kill(os.getpid(), signal.SIGTERM)
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(0.05)  # a handler would have run by now (and raised Interrupted)
+    assert signal.getsignal(signal.SIGTERM) == signal.SIG_IGN
