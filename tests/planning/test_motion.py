@@ -97,33 +97,32 @@ def test_a_first_goal_that_cannot_grow_a_tree_does_not_keep_the_other_goal_out()
         assert np.array_equal(path[-1], goals[1])
 
 
+def _free_end(goals: list[np.ndarray], seed: int, **settings: float) -> np.ndarray:
+    """Where the path from the origin ends in the free square [-1, 1]^2, the nearest goal's own
+    first search left out (it would find the near goal by itself)."""
+    s = PlannerSettings(seed=seed, iterations=500, nearest=0.0, **settings)
+    return plan_joint_path(lambda x: True, -np.ones(2), np.ones(2), np.zeros(2), goals, s)[-1]
+
+
 def test_the_path_ends_at_the_nearer_goal_though_the_farther_one_connects_first():
     """In free space the search from both goals connects the first one listed (the far one) at
     once; the shortening share then searches from the nearer goal and keeps its shorter path
     (the nearest goal's own first search left out: it would find the near goal by itself)."""
-    start, far, near = np.zeros(2), np.array([0.95, -0.95]), np.array([-0.15, 0.0])
-    free = lambda x: True  # noqa: E731
-
-    def end(shortening: float, seed: int) -> np.ndarray:
-        settings = PlannerSettings(seed=seed, iterations=500, nearest=0.0, shortening=shortening)
-        return plan_joint_path(free, -np.ones(2), np.ones(2), start, [far, near], settings)[-1]
-
-    assert all(np.array_equal(end(0.0, seed), far) for seed in range(4))
-    assert all(np.array_equal(end(0.5, seed), near) for seed in range(4))
+    far, near = np.array([0.95, -0.95]), np.array([-0.15, 0.0])
+    assert all(
+        np.array_equal(_free_end([far, near], seed, shortening=0.0), far) for seed in range(4)
+    )
+    assert all(
+        np.array_equal(_free_end([far, near], seed, shortening=0.5), near) for seed in range(4)
+    )
 
 
 def test_a_path_within_twice_the_nearest_goals_distance_is_not_shortened():
     """The far goal (0.3 rad) connects first; the near one (0.2 rad) is searched only when the
     path counts as a detour: not at the default 2 times its distance, at 1 time it is."""
-    start, far, near = np.zeros(2), np.array([0.3, 0.0]), np.array([-0.2, 0.0])
-    free = lambda x: True  # noqa: E731
-
-    def end(detour: float, seed: int) -> np.ndarray:
-        settings = PlannerSettings(seed=seed, iterations=500, nearest=0.0, detour=detour)
-        return plan_joint_path(free, -np.ones(2), np.ones(2), start, [far, near], settings)[-1]
-
-    assert all(np.array_equal(end(2.0, seed), far) for seed in range(4))
-    assert all(np.array_equal(end(1.0, seed), near) for seed in range(4))
+    far, near = np.array([0.3, 0.0]), np.array([-0.2, 0.0])
+    assert all(np.array_equal(_free_end([far, near], seed, detour=2.0), far) for seed in range(4))
+    assert all(np.array_equal(_free_end([far, near], seed, detour=1.0), near) for seed in range(4))
 
 
 def test_the_nearest_goal_searched_alone_first_gives_the_short_path_at_once():
