@@ -54,9 +54,9 @@ def test_mu_over_estimated_by_18_percent_drops_the_object(tmp_path) -> None:
 @pytest.mark.xfail(
     strict=True,
     reason="issue 13, open: not reproduced on the honest plant (fails at 0851196 too; when it "
-    "began is not bisected): with mu 0.85 for a true 0.71 the pads hold 1.61 N (median) of the 1.93 N that carries the box through the "
-    "8.3 s pivot; it slides 38 mm at 4.6 mm/s, short of the ~45-50 mm that takes it out of the "
-    "pads, and slipping avoidance catches it",
+    "began is not bisected): with mu 0.85 for a true 0.71 the pads hold 1.61 N (median) of the "
+    "1.93 N that carries the box through the 8.3 s pivot; it slides 38 mm at 4.6 mm/s, short of "
+    "the ~45-50 mm that takes it out of the pads, and slipping avoidance catches it",
 )
 def test_through_an_8_s_gripper_pivot_mu_over_estimated_by_18_percent_lets_the_box_slide_out(
     tmp_path,
