@@ -201,12 +201,21 @@ def nearer_goals(start: np.ndarray, goals: Sequence[np.ndarray], path: np.ndarra
     ]
 
 
+def _nearest(start: np.ndarray, goals: Sequence[np.ndarray]) -> np.ndarray:
+    """The goal nearest to `start` in joint space (the first of equals)."""
+    return min(goals, key=lambda q: float(np.linalg.norm(q - start)))
+
+
+def _share(settings: PlannerSettings, fraction: float) -> IterationBudget:
+    """A budget of `fraction` of the search's iterations, under the same time limit."""
+    return IterationBudget(int(fraction * settings.iterations), settings.time_limit)
+
+
 def is_detour(
     start: np.ndarray, goals: Sequence[np.ndarray], path: np.ndarray, detour: float
 ) -> bool:
     """Whether the path is longer than `detour` [1] times the nearest goal's distance [rad]."""
-    nearest = min(float(np.linalg.norm(q - start)) for q in goals)
-    return _length(path) > detour * nearest
+    return _length(path) > detour * float(np.linalg.norm(_nearest(start, goals) - start))
 
 
 def shortened(
@@ -221,7 +230,7 @@ def shortened(
     the shortening share."""
     if not is_detour(start, goals, path, settings.detour):
         return path
-    share = IterationBudget(int(settings.shortening * settings.iterations), settings.time_limit)
+    share = _share(settings, settings.shortening)
     roots = nearer_goals(start, goals, path)
     while roots and share.left > 0 and budget.left > 0:
         other = rooted_search(si, start, roots, settings, lambda: share() or budget())
@@ -241,11 +250,10 @@ def nearest_first(
     budget: IterationBudget,
 ) -> np.ndarray | None:
     """Path [n, dim] to the goal nearest to `start` searched alone for the nearest share, or None."""
-    share = IterationBudget(int(settings.nearest * settings.iterations), settings.time_limit)
+    share = _share(settings, settings.nearest)
     if share.left <= 0 or not goals:
         return None
-    nearest = min(goals, key=lambda q: float(np.linalg.norm(q - start)))
-    return rooted_search(si, start, [nearest], settings, lambda: budget() or share())
+    return rooted_search(si, start, [_nearest(start, goals)], settings, lambda: budget() or share())
 
 
 def plan_joint_path(
