@@ -18,7 +18,7 @@ import pinocchio as pin
 
 from runner.config.fixture import Box
 from runner.config.loader import ConfigLoader
-from runner.planning import grasp_chain, task_planner
+from runner.planning import chain_requests, task_planner
 from runner.planning.cell_scene import fixture_boxes, stock_boxes
 from runner.planning.manipulator_planner import ManipulatorPlanner
 from runner.planning.motion_planner import PlannerSettings
@@ -138,7 +138,7 @@ class Recorder:
 
     def install(self) -> tuple:
         """Patch the two methods (for this process only); returns the originals for `remove`."""
-        plan_path, request = ManipulatorPlanner.plan_path, grasp_chain.GraspChain.request
+        plan_path, request = ManipulatorPlanner.plan_path, chain_requests.ChainRequests.request
         recorder = self
 
         def recorded_plan_path(self, q0, goals, active, constraints=(), refine=1, iterations=None):
@@ -159,13 +159,13 @@ class Recorder:
             return request(self, r, *args)
 
         ManipulatorPlanner.plan_path = recorded_plan_path
-        grasp_chain.GraspChain.request = labelled_request
+        chain_requests.ChainRequests.request = labelled_request
         return plan_path, request
 
     @staticmethod
     def remove(originals: tuple) -> None:
         """Put the original methods back: the timed runs must not record (or pay for it)."""
-        ManipulatorPlanner.plan_path, grasp_chain.GraspChain.request = originals
+        ManipulatorPlanner.plan_path, chain_requests.ChainRequests.request = originals
 
 
 def record(task_path: Path, seeds: list[int]) -> tuple[list[dict], Robot, float]:

@@ -1,7 +1,8 @@
 """A grasp's chain of requests (4.5) planned a request at a time, so that it can pause.
 
 The task planner pauses the nearest chain once its pre-grasp is planned and may never resume
-it (runner.planning.grasp_chain.GraspChain.run): every request has its own seeded planner, so
+it (runner.planning.grasp_chain.GraspChain.run, its requests planned by
+runner.planning.chain_requests.ChainRequests): every request has its own seeded planner, so
 a chain's plans do not depend on what was planned in between.
 """
 

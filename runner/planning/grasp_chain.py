@@ -9,8 +9,7 @@ GraspProblem is what a worker process needs for one candidate; plan_grasp is its
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -18,28 +17,17 @@ from runner.config.cell import CellConfig
 from runner.config.object import Grasp, ObjectConfig
 from runner.config.product_box import at_target, target_words
 from runner.config.task import Job, PoseUncertainty
-from runner.planning.cell_scene import (
-    approach_opening,
-    held_object,
-    resting_box,
-)
+from runner.planning.chain_requests import ChainRequests
 from runner.planning.chain_steps import ChainSteps, Steps
-from runner.planning.exceptions import (
-    NoPathError,
-    PlanningError,
-)
-from runner.planning.ik import MARGIN_IK, IKSettings
-from runner.planning.manipulator_planner import ManipulatorPlanner, Model, Target
+from runner.planning.exceptions import PlanningError
 from runner.planning.motion_planner import PlannerSettings
-from runner.planning.pivot_aware import PivotAwarePlan, PivotResult
+from runner.planning.pivot_aware import PivotAwarePlan
 from runner.planning.plan_request import PICK_AND_PLACE_CHAIN, PlanRequest
-from runner.planning.pose_spread import SpreadCheck, SpreadMargin, spread_corners
-from runner.planning.preplace import fixed_grasp_preplace, preplace_pose
-from runner.planning.retreat import RetreatCheck
+from runner.planning.pose_spread import SpreadMargin
+from runner.planning.preplace import preplace_pose
 from runner.planning.task_plan import GraspAttempt, RequestResult
-from runner.planning.vertical_object_planner import VerticalObjectPlanner
 from runner.robot import Robot
-from runner.world import Clearance, World
+from runner.world import Clearance
 
 TAIL_SALT = 100  # seed offset of a re-planned R4-R5 tail
 
@@ -67,18 +55,6 @@ class GraspProblem:
     start: tuple[float, ...] | None = None  # arm configuration R1 starts from [rad]; None: home
 
 
-def _retrying(
-    attempts: int, planner: ManipulatorPlanner, call: Callable[[], PivotResult]
-) -> PivotResult:
-    """Run a request, re-seeding the sampler after a timeout; other failures are final."""
-    for _ in range(attempts - 1):
-        try:
-            return call()
-        except NoPathError:
-            planner.settings = replace(planner.settings, seed=planner.settings.seed + 1000)
-    return call()
-
-
 class GraspChain:
     """Plans the chain of requests (4.5) for one grasp candidate."""
 
@@ -86,22 +62,8 @@ class GraspChain:
         self.p = problem
         self.robot = robot
         self.T_object_grasp = problem.grasp.pose.matrix()
-        self.held = held_object(problem.product, problem.grasp)
-        self.approach_opening = approach_opening(problem.product, problem.grasp, problem.cell)
-        resting = resting_box(problem.product, problem.T_base_object)
-        self.free_world = World(robot, [*problem.obstacles, resting])
-        self.holding_world = World(robot, problem.obstacles, self.held)
-        self.worlds = {r.name: self.world(r) for r in problem.requests}
-        # R5 must end where the released gripper can back out to the pre-place distance again.
-        self.retreat = RetreatCheck(robot, World(robot, problem.obstacles), problem.preplace_offset)
-        self.spread = spread_check(problem, robot)
-        self.robust = False  # R1-R3 with the IK's limit task, R1 to a goal passing the spread check
-        self.margins: dict[bytes, SpreadMargin] = {}  # spread margin by pre-grasp configuration
-
-    def world(self, request: PlanRequest) -> World:
-        """The collision world of a request: held product or not, transfer clearance or none."""
-        world = self.holding_world if request.holding else self.free_world
-        return world.with_clearance(self.p.clearance) if request.clearance else world
+        self.requests = ChainRequests(problem, robot)
+        self.spread = self.requests.spread
 
     def targets(self) -> dict[str, np.ndarray]:
         """Goal poses of (4.5) by goal: gripper poses up to the lift, object poses after it."""
@@ -128,86 +90,15 @@ class GraspChain:
             "place": f"the place of the {product} {at_target(self.p.job.place)}",
         }[goal]
 
-    def planner(
-        self,
-        world: World,
-        salt: int,
-        goal_check: Callable[[np.ndarray], bool] | None = None,
-        ik: IKSettings = IKSettings(),
-    ) -> ManipulatorPlanner:
-        """A seeded planner for one request."""
-        seed = self.p.settings.seed + salt
-        return ManipulatorPlanner(
-            self.robot,
-            world,
-            replace(self.p.settings, seed=seed),
-            ik=ik,
-            rng=np.random.default_rng(seed),
-            goal_check=goal_check,
-        )
-
-    def standard(
-        self,
-        name: str,
-        q: np.ndarray,
-        theta: float,
-        T: np.ndarray,
-        world: World,
-        opening: float,
-        salt: int,
-        goal_check: Callable[[np.ndarray], bool] | None = None,
-    ) -> PivotResult:
-        """A gripper-goal request with the pivot fixed (R1-R3); `robust`: its goals off the joint limits."""
-        planner = self.planner(
-            world, salt, goal_check, ik=MARGIN_IK if self.robust else IKSettings()
-        )
-
-        def call() -> PivotResult:
-            q_start = self.robot.full_q(q, theta, opening)
-            plan = planner.plan(q_start, T, Target.GRIPPER, Model.STANDARD, kind=name)
-            return PivotResult((plan.segment,), "standard")
-
-        return _retrying(self.p.attempts, planner, call)
-
-    def fixed_pivot(
-        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
-    ) -> PivotResult:
-        """A free or held request (R1-R3); `robust` and spread-checked: to a pre-grasp whose
-        approach and lift hold up over the pose spread."""
-        check = self.spread if self.robust and r.spread_check else None
-        opening = self.held.opening if r.holding else self.approach_opening
-        return self.standard(r.name, q, theta, T, self.worlds[r.name], opening, salt, check)
-
     def spread_margin(self, requests: list[RequestResult]) -> SpreadMargin | None:
         """The margin over the pose spread from the planned pre-grasp configuration (none
-        without a request to the pre-grasp)."""
+        without a request to the pre-grasp; the check measures each configuration once)."""
         pregrasps = [d for r, d in zip(self.p.requests, requests) if r.goal == "pregrasp"]
         if not pregrasps:
             return None
         q_pregrasp = pregrasps[0].segments[-1].q_end
-        key = q_pregrasp.tobytes()  # a paused chain's pre-grasp is measured once
-        if key not in self.margins:
-            q = self.robot.full_q(q_pregrasp, 0.0, self.approach_opening)
-            self.margins[key] = self.spread.margin(q)
-        return self.margins[key]
-
-    def pivot_aware(
-        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
-    ) -> PivotResult:
-        """An object-goal request through Algorithm 1 (R4, R5), to a place the gripper can retreat
-        from when retreat-checked; a deferred vertical object pivot is left to the next request
-        (runner.planning.preplace)."""
-        planner = self.planner(self.worlds[r.name], salt, self.retreat if r.retreat_check else None)
-        result = _retrying(
-            self.p.attempts, planner, lambda: self.p.pivot_aware(planner, q, theta, T)
-        )
-        if not r.defer_vertical_pivot or result.branch != "vertical_object_pivot":
-            return result
-        q_tilde = self.robot.full_q(q, theta, self.held.opening)
-        return _retrying(
-            self.p.attempts,
-            planner,
-            lambda: PivotResult((fixed_grasp_preplace(planner, q_tilde, T),), "standard"),
+        return self.spread.margin(
+            self.robot.full_q(q_pregrasp, 0.0, self.requests.approach_opening)
         )
 
     def run(self) -> GraspAttempt:
@@ -251,11 +142,11 @@ class GraspChain:
 
     def robust_chain(self) -> GraspAttempt:
         """The chain with R1-R3's goals off the joint limits, R1's spread-checked."""
-        self.robust = True
+        self.requests.robust = True
         try:
             return self.chain()
         finally:
-            self.robust = False
+            self.requests.robust = False
 
     def chain(self) -> GraspAttempt:
         """The chain (4.5) once, all of it."""
@@ -279,7 +170,7 @@ class GraspChain:
             r, (q, theta) = requests[len(done)], states[-1]
             request_start = time.perf_counter()
             try:
-                result = self.request(r, q, theta, targets[r.goal], len(done) + salt)
+                result = self.requests.request(r, q, theta, targets[r.goal], len(done) + salt)
             except PlanningError as error:
                 if r.replan_previous and done and tail_retries > 0:
                     tail_retries, salt = tail_retries - 1, salt + TAIL_SALT
@@ -319,41 +210,6 @@ class GraspChain:
             self.T_object_grasp,
             self.spread_margin(done),
         )
-
-    def request(
-        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, index: int
-    ) -> PivotResult:
-        """Dispatch one request of the chain to the right planner and world by its motion."""
-        if r.motion == "pivot_aware":
-            return self.pivot_aware(r, q, theta, T, index)
-        if r.motion == "vertical_object":
-            return self.vertical_object(r, q, theta, T, index)
-        return self.fixed_pivot(r, q, theta, T, index)
-
-    def vertical_object(
-        self, r: PlanRequest, q: np.ndarray, theta: float, T: np.ndarray, salt: int
-    ) -> PivotResult:
-        """An object-goal request through the planner of 4.1: the product hangs vertical all the
-        way, pivoting wherever the virtual joint turns faster than 0.01 rad/s (per sample)."""
-        planner = self.planner(self.worlds[r.name], salt)
-        q_tilde = self.robot.full_q(q, theta, self.held.opening)
-        plan = VerticalObjectPlanner(planner).plan_from(q_tilde, T)
-        return PivotResult((plan.segment,), "vertical_object")
-
-
-def spread_check(problem: GraspProblem, robot: Robot) -> SpreadCheck:
-    """The pose-spread check of one grasp candidate (runner.planning.pose_spread)."""
-    s = problem.spread
-    corners = tuple(spread_corners(s.xy, s.yaw))
-    return SpreadCheck(
-        robot,
-        problem.T_base_object,
-        problem.grasp.pregrasp.pose.matrix(),
-        problem.grasp.pose.matrix(),
-        problem.lift_height,
-        corners,
-        s.joint_margin,
-    )
 
 
 def plan_grasp(problem: GraspProblem) -> GraspAttempt:
