@@ -11,18 +11,30 @@ imported and checked on first use: validating needs none of their planning or si
 from __future__ import annotations
 
 import functools
-import importlib
-import inspect
-import typing
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib.metadata import entry_points
 from typing import Any
 
 from pydantic import BaseModel
 
-from runner.api.skill import MARK, ROLE_BASES, ROLES, Role, SkillDeclaration, SkillMark, skill
-from runner.exceptions import ShelfbotError
+from runner.api.skill import MARK, ROLES, Role, SkillDeclaration, skill
+from runner.exceptions import (
+    RegistryError,
+    RoleNotUniqueError,
+    UnknownNameError,
+    UnknownSkillError,
+    WrongRoleError,
+)
+from runner.skill_check import (
+    check_params,
+    check_role,
+    checked_name,
+    class_summary,
+    import_declared,
+    mark_of,
+    type_name,
+)
 
 __all__ = [
     "ENTRY_POINT_GROUP",
@@ -38,180 +50,6 @@ __all__ = [
 ]
 
 ENTRY_POINT_GROUP = "shelfbot.skills"
-
-
-class RegistryError(ShelfbotError):
-    """A plugin (a skill; `what` says which kind) is malformed or clashes with another one."""
-
-    def __init__(self, message: str, *, skill: str, origin: str, what: str = "skill") -> None:
-        super().__init__(f"{what} {skill!r} from {origin}: {message}")
-        self.skill = skill
-        self.origin = origin
-
-
-class UnknownNameError(ShelfbotError):
-    """A name nobody registered (`what`: the kind of plugin); lists the registered ones."""
-
-    what = "plugin"
-
-    def __init__(self, name: str, valid: Iterable[str]) -> None:
-        self.name = name
-        self.valid = sorted(valid)
-        super().__init__(
-            f"unknown {self.what} {name!r}; registered {self.what}s: {', '.join(self.valid)}"
-        )
-
-
-class UnknownSkillError(UnknownNameError):
-    """A pipeline names a skill nobody registered."""
-
-    what = "skill"
-
-
-class WrongRoleError(ShelfbotError):
-    """A skill asked for in a role it does not play (a pipeline stage that is a tool, say);
-    lists the skills that play it."""
-
-    def __init__(self, name: str, role: str, actual: str, valid: Iterable[str]) -> None:
-        self.name, self.role, self.actual, self.valid = name, role, actual, sorted(valid)
-        super().__init__(
-            f"skill {name!r} is a {actual} skill, not a {role} one; {role} skills: "
-            f"{', '.join(self.valid) or '(none)'}"
-        )
-
-
-class RoleNotUniqueError(ShelfbotError):
-    """No skill, or several, play a role the runner needs one of; lists them."""
-
-    def __init__(self, role: str, valid: Iterable[str]) -> None:
-        self.role, self.valid = role, sorted(valid)
-        found = ", ".join(self.valid) or "none"
-        super().__init__(
-            f"{len(self.valid)} {role} skills registered ({found}); need one, or one named"
-        )
-
-
-def _type_name(annotation: Any) -> str:
-    """'float', or the choices of a Literal: 'R1|R2|R3'."""
-    if typing.get_origin(annotation) is typing.Literal:
-        return "|".join(str(a) for a in typing.get_args(annotation))
-    return getattr(annotation, "__name__", str(annotation))
-
-
-def _checked_name(name: Any, origin: str) -> str:
-    """The skill's name; RegistryError unless it is an identifier."""
-    if not isinstance(name, str) or not name.isidentifier():
-        raise RegistryError(
-            "needs a name that is an identifier (use @skill('name'))",
-            skill=str(name),
-            origin=origin,
-        )
-    return name
-
-
-def _check_params(params: Any, name: str, origin: str) -> None:
-    """RegistryError unless `params` is a pydantic model class."""
-    if not (isinstance(params, type) and issubclass(params, BaseModel)):
-        raise RegistryError(
-            "needs a `Params` pydantic model of its stage parameters", skill=name, origin=origin
-        )
-
-
-def _summary(cls: type) -> str:
-    """The first line of the class's docstring ('' without one)."""
-    return cls.__doc__.strip().splitlines()[0] if cls.__doc__ and cls.__doc__.strip() else ""
-
-
-def _where(cls: Any) -> str:
-    """'path/to/module.py:LINE' of a class's definition, its module's name when unknown."""
-    try:
-        return f"{inspect.getsourcefile(cls)}:{inspect.getsourcelines(cls)[1]}"
-    except (OSError, TypeError):
-        return getattr(cls, "__module__", repr(cls))
-
-
-def _check_signature(cls: type, base: type, method: str) -> str | None:
-    """Why `cls.method` cannot be called as `base.method` is (None when it can)."""
-    expected = inspect.signature(getattr(base, method))
-    actual = inspect.signature(getattr(cls, method))
-    try:
-        actual.bind(*[None] * len(expected.parameters))
-    except TypeError:
-        return (
-            f"{cls.__name__}.{method}({', '.join(actual.parameters)}) does not take the "
-            f"arguments of {base.__name__}.{method}({', '.join(expected.parameters)})"
-        )
-    return None
-
-
-def _check_role(cls: Any, role: Any, name: str, origin: str) -> None:
-    """RegistryError unless `cls` subclasses its role's base (runner.api.skill) and implements
-    each of its methods with the base's arguments; the message says where the class is."""
-    if role not in ROLES:
-        raise RegistryError(
-            f"declares the role {role!r}; roles: {', '.join(ROLES)}", skill=name, origin=origin
-        )
-    base = ROLE_BASES[role]
-    if not (isinstance(cls, type) and issubclass(cls, base)):
-        raise RegistryError(
-            f"{_where(cls)}: a {role} skill must subclass runner.api.{base.__name__}",
-            skill=name,
-            origin=origin,
-        )
-    missing = sorted(getattr(cls, "__abstractmethods__", ()))
-    if missing:
-        raise RegistryError(
-            f"{_where(cls)}: a {role} skill needs {', '.join(missing)}()", skill=name, origin=origin
-        )
-    for method in ("__init__", *sorted(base.__abstractmethods__)):
-        problem = _check_signature(cls, base, method)
-        if problem is not None:
-            raise RegistryError(f"{_where(cls)}: {problem}", skill=name, origin=origin)
-
-
-def _import_declared(declaration: SkillDeclaration, origin: str) -> type:
-    """The class of a declared skill; RegistryError when it cannot be imported (a broken
-    environment: a missing planner, simulator...), its Params is not the declared model or it
-    does not play its declared role."""
-    module_name, _, attribute = declaration.implementation.partition(":")
-    try:
-        cls = getattr(importlib.import_module(module_name), attribute)
-    except Exception as exc:  # surfaces where the skill is first used, as a plugin's would at start
-        raise RegistryError(
-            f"cannot be imported: {exc}", skill=declaration.name, origin=origin
-        ) from exc
-    if getattr(cls, "Params", None) is not declaration.params:
-        raise RegistryError(
-            f"{declaration.implementation}.Params is not the declared model "
-            f"{declaration.params.__name__}",
-            skill=declaration.name,
-            origin=origin,
-        )
-    mark = getattr(cls, MARK, None)
-    if mark is not None and (mark.role, mark.snapshots) != (
-        declaration.role,
-        declaration.snapshots,
-    ):
-        raise RegistryError(
-            f"{_where(cls)}: @skill says role {mark.role!r}, snapshots "
-            f"{mark.snapshots}; declared {declaration.role!r}, {declaration.snapshots}",
-            skill=declaration.name,
-            origin=origin,
-        )
-    _check_role(cls, declaration.role, declaration.name, origin)
-    return cls
-
-
-def _mark_of(cls: type) -> SkillMark:
-    """The class's @skill mark, or one from its `name`, `role` and `snapshots` attributes."""
-    mark = getattr(cls, MARK, None)
-    if isinstance(mark, SkillMark):
-        return mark
-    return SkillMark(
-        getattr(cls, "name", None),
-        getattr(cls, "role", "stage"),
-        bool(getattr(cls, "snapshots", False)),
-    )
 
 
 @dataclass(frozen=True)
@@ -243,7 +81,7 @@ class SkillInfo:
             default = (
                 "required" if info.is_required() else info.get_default(call_default_factory=True)
             )
-            kind = _type_name(info.annotation)
+            kind = type_name(info.annotation)
             rows.append((field_name, kind, default, info.description or ""))
         return rows
 
@@ -269,15 +107,15 @@ class SkillRegistry:
         """Add a skill whose class is imported on first use; raises RegistryError when malformed."""
         module_name = declaration.implementation.partition(":")[0]
         origin = f"module {module_name}"
-        name = _checked_name(declaration.name, origin)
-        _check_params(declaration.params, name, origin)
+        name = checked_name(declaration.name, origin)
+        check_params(declaration.params, name, origin)
         if declaration.role not in ROLES:
             raise RegistryError(
                 f"declares the role {declaration.role!r}; roles: {', '.join(ROLES)}",
                 skill=name,
                 origin=origin,
             )
-        load = functools.cache(functools.partial(_import_declared, declaration, origin))
+        load = functools.cache(functools.partial(import_declared, declaration, origin))
         return self._add(
             SkillInfo(
                 name,
@@ -315,17 +153,19 @@ class SkillRegistry:
     def register(self, cls: type, *, origin: str = "code") -> SkillInfo:
         """Check and add one skill class; raises RegistryError when it is malformed or does not
         play its declared role."""
-        mark = _mark_of(cls)
-        name = _checked_name(mark.name, origin)
+        mark = mark_of(cls)
+        name = checked_name(mark.name, origin)
         params = getattr(cls, "Params", None)
-        _check_params(params, name, origin)
-        _check_role(cls, mark.role, name, origin)
+        check_params(params, name, origin)
+        check_role(cls, mark.role, name, origin)
         if name in self._skills and self._skills[name].cls is not cls:
             raise RegistryError(
                 f"name already taken by {self._skills[name].origin}", skill=name, origin=origin
             )
         return self._add(
-            SkillInfo(name, params, _summary(cls), origin, lambda: cls, mark.role, mark.snapshots)
+            SkillInfo(
+                name, params, class_summary(cls), origin, lambda: cls, mark.role, mark.snapshots
+            )
         )
 
     def _add(self, info: SkillInfo) -> SkillInfo:
