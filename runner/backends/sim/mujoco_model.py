@@ -30,6 +30,11 @@ FLOOR = "floor"  # the plane z = 0 under the cell
 PRODUCT_BIT, FIXTURE_BIT, ARM_BIT = 1, 2, 4
 FREE_AFFINITY = PRODUCT_BIT | FIXTURE_BIT | ARM_BIT  # a free product touches everything
 HELD_AFFINITY = PRODUCT_BIT | FIXTURE_BIT  # a held (or just let-go) product: not the arm
+# MuJoCo's sleeping islands (mjENBL_SLEEP): a product whose every velocity (angular ones times its
+# size, MuJoCo's dof_length) stays below this [m/s] for mjMINAWAKE (10) steps is put to sleep:
+# it stands still, with no contacts to solve, until an awake body or an arm shape touches it or
+# its state is set. None: no product ever sleeps (every contact solved every step, as before).
+SLEEP_TOLERANCE: float | None = 1e-3
 
 
 class SceneModel(NamedTuple):
@@ -114,14 +119,24 @@ def _add_arm_shape(world, name: str, shape, T_world_shape: np.ndarray) -> None:
     )
 
 
-def build_scene_model(boxes: list, products: list, arm_shapes: list, links: dict) -> SceneModel:
+def build_scene_model(
+    boxes: list,
+    products: list,
+    arm_shapes: list,
+    links: dict,
+    sleep_tolerance: float | None = SLEEP_TOLERANCE,
+) -> SceneModel:
     """Compile the scene: fixture boxes (runner.config.fixture.Box), products (scene.Product) at their
     poses, arm shapes (name, coal shape, T_world_shape) from HandGeometry.place; links: shape name ->
-    the URDF link it belongs to (its name in events)."""
+    the URDF link it belongs to (its name in events); products sleep below sleep_tolerance [m/s]
+    (None: never)."""
     spec = mujoco.MjSpec()
     spec.modelname = "shelfbot_scene"
     spec.option.timestep = TIMESTEP
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    if sleep_tolerance is not None:
+        spec.option.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+        spec.option.sleep_tolerance = sleep_tolerance
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     spec.worldbody.add_geom(  # what a dropped product lands on when no fixture is under it
         name=FLOOR,

@@ -25,6 +25,11 @@ from runner.backends.sim.mujoco_model import (
 )
 
 GRAVITY = 9.81  # [m/s^2], MuJoCo's default -z gravity
+# While every product sleeps (mujoco_model.SLEEP_TOLERANCE), a tick whose arm shapes all stay this
+# much farther [m] from every product than their bounding spheres reach skips MuJoCo's steps: no
+# contact can wake a product, so the steps would move nothing but the shapes, which are set to
+# where the last step would have put them.
+SLEEP_MARGIN = 0.01
 
 
 class Touch(NamedTuple):
@@ -65,6 +70,23 @@ def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
     return T
 
 
+class _Reach(NamedTuple):
+    """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order, and
+    of the products' geoms (P,), with those geoms' ids."""
+
+    arm: np.ndarray
+    product: np.ndarray
+    product_geoms: np.ndarray
+
+    @staticmethod
+    def of(model: mujoco.MjModel, built: SceneModel) -> _Reach:
+        """From the compiled model: each arm shape is the one geom, at the origin, of its mocap body."""
+        arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
+        products = np.array([model.body_geomadr[b] for b in built.product_body.values()], dtype=int)
+        size = model.geom_rbound + model.geom_margin
+        return _Reach(size[arm], size[products], products)
+
+
 class MujocoScene:
     """The compiled scene (mujoco_model.build_scene_model) and its state between scene ticks."""
 
@@ -82,6 +104,8 @@ class MujocoScene:
             for n, b in built.product_body.items()
         }
         self._share_cache: dict[int, np.ndarray] = {}
+        self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
+        self._reach = _Reach.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
 
     @property
@@ -168,6 +192,9 @@ class MujocoScene:
         positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
         quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
+        if drive is None and self._apart(mocap_pos, positions[-1]):
+            mocap_pos[:], mocap_quat[:] = positions[-1], quats[-1]
+            return
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
             mocap_pos[:] = positions[k]
@@ -175,6 +202,20 @@ class MujocoScene:
             if held is not None:
                 self._drive_held(held, k)
             mujoco.mj_step(m, d)
+
+    def _apart(self, start: np.ndarray, end: np.ndarray) -> bool:
+        """True when every product sleeps and no arm shape, moving from `start` to `end` (S, 3) [m]
+        over the tick, comes within SLEEP_MARGIN of a product's bounding sphere."""
+        if not self._sleeps or self.data.ntree_awake:
+            return False
+        reach = self._reach
+        if not len(reach.product_geoms):
+            return True
+        centres = self.data.geom_xpos[reach.product_geoms]  # (P, 3): asleep, they stand still
+        travel = np.sqrt(np.add.reduce((end - start) ** 2, axis=1))  # (S,)
+        apart = np.sqrt(np.add.reduce((start[:, None, :] - centres) ** 2, axis=2))  # (S, P)
+        gap = apart - (reach.arm + travel)[:, None] - reach.product
+        return bool(gap.min() > SLEEP_MARGIN)
 
     def _shares(self, n: int) -> np.ndarray:
         """k / n for k = 1 .. n, shape (n, 1, 1): formed once per n."""

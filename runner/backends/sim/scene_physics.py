@@ -16,7 +16,7 @@ import numpy as np
 
 from runner.api.observations import BackendEvent
 from runner.backends.sim.hand_geometry import HandGeometry
-from runner.backends.sim.mujoco_model import build_scene_model
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, build_scene_model
 from runner.backends.sim.mujoco_scene import MujocoScene, Touch
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene_events import SceneWatch
@@ -39,10 +39,17 @@ def in_grasp(
 
 class ScenePhysics:
     """The MuJoCo scene of a SimBackend: `hand` finds when let-go pads leave a product,
-    `arm_shapes` (every collision shape of the URDF) are MuJoCo's kinematic arm."""
+    `arm_shapes` (every collision shape of the URDF) are MuJoCo's kinematic arm; products at rest
+    sleep below sleep_tolerance [m/s] (mujoco_model.SLEEP_TOLERANCE; None: never)."""
 
-    def __init__(self, hand: HandGeometry, arm_shapes: HandGeometry) -> None:
+    def __init__(
+        self,
+        hand: HandGeometry,
+        arm_shapes: HandGeometry,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
+    ) -> None:
         self.hand, self.arm_shapes = hand, arm_shapes
+        self.sleep_tolerance = sleep_tolerance
         self.mj: MujocoScene | None = None
         self.watch: SceneWatch | None = None
         self._key: tuple = ()
@@ -55,7 +62,9 @@ class ScenePhysics:
         if self.mj is None or key != self._key:
             shapes = self.arm_shapes.place(arm.full_q(), arm.params.T_world_base)
             products = list(scene.products.values())
-            built = build_scene_model(scene.boxes, products, shapes, self.arm_shapes.links)
+            built = build_scene_model(
+                scene.boxes, products, shapes, self.arm_shapes.links, self.sleep_tolerance
+            )
             self.mj, self._key = MujocoScene(built), key
             arm_links = frozenset(built.geom_label[g] for g in built.arm_geoms)
             self.watch = SceneWatch(arm_links, frozenset(scene.products), now)

@@ -31,6 +31,7 @@ from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
 from runner.backends.sim.hand_geometry import HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE
 from runner.backends.sim.object_truth import truth_from_config
 from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
@@ -46,7 +47,14 @@ RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go 
 class SimBackend:
     """Arm, gripper, tactile fingers (and, when a camera is attached, RGB-D) of the simulator."""
 
-    def __init__(self, simulator: Simulator, scene: Scene | None = None) -> None:
+    def __init__(
+        self,
+        simulator: Simulator,
+        scene: Scene | None = None,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
+    ) -> None:
+        """sleep_tolerance [m/s]: products at rest sleep below it (mujoco_model.SLEEP_TOLERANCE;
+        None: never, every contact solved every step)."""
         if simulator.arm is None:
             raise BackendError("a SimBackend needs a simulator with an arm")
         self.sim = simulator
@@ -63,13 +71,19 @@ class SimBackend:
             tuple(f.name for f in simulator.arm.model.frames),
             spec.pad_links,
         )
-        self.physics = ScenePhysics(self.hand, arm_shapes)  # built on the first scene tick
+        # built on the first scene tick
+        self.physics = ScenePhysics(self.hand, arm_shapes, sleep_tolerance)
 
     @staticmethod
     def from_cell(
-        cell, seed: int = 0, q0: np.ndarray | None = None, dt: float = 1e-3
+        cell,
+        seed: int = 0,
+        q0: np.ndarray | None = None,
+        dt: float = 1e-3,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
     ) -> SimBackend:
-        """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home.
+        """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home;
+        products at rest sleep below sleep_tolerance [m/s] (None: never).
 
         The pads and sensors are the cell's `sim:` truth, never the controller's `pad:`/`tactile:`.
         """
@@ -82,7 +96,7 @@ class SimBackend:
             arm=arm,
             width=cell.gripper.max_width,
         )
-        backend = SimBackend(sim, Scene(cell.fixtures, []))
+        backend = SimBackend(sim, Scene(cell.fixtures, []), sleep_tolerance)
         # Its own stream: looking (or not) at the camera leaves the tactile noise unchanged.
         backend.camera = Camera(CameraParams.from_config(cell.camera), sim.rng.spawn(1)[0])
         return backend
