@@ -25,10 +25,10 @@ from runner.backends.sim.mujoco_model import (
 )
 
 GRAVITY = 9.81  # [m/s^2], MuJoCo's default -z gravity
-# While every product sleeps (mujoco_model.SLEEP_TOLERANCE), a tick whose arm shapes all stay this
-# much farther [m] from every product than their bounding spheres reach skips MuJoCo's steps: no
-# contact can wake a product, so the steps would move nothing but the shapes, which are set to
-# where the last step would have put them.
+# A product an arm shape comes this close to [m] (bounding spheres, grown by the shape's motion in
+# the tick) is kept awake (mujoco_model.SLEEP_TOLERANCE). While every product sleeps and none is
+# that close, a tick skips MuJoCo's steps: nothing could wake a product, so they would move
+# nothing but the shapes, which are set where the last step would have put them.
 SLEEP_MARGIN = 0.01
 
 
@@ -72,19 +72,21 @@ def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
 
 class _Reach(NamedTuple):
     """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order, and
-    of the products' geoms (P,), with those geoms' ids."""
+    of the products' geoms (P,), with those geoms' and their bodies' ids."""
 
     arm: np.ndarray
     product: np.ndarray
     product_geoms: np.ndarray
+    product_bodies: np.ndarray
 
     @staticmethod
     def of(model: mujoco.MjModel, built: SceneModel) -> _Reach:
         """From the compiled model: each arm shape is the one geom, at the origin, of its mocap body."""
         arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
-        products = np.array([model.body_geomadr[b] for b in built.product_body.values()], dtype=int)
+        bodies = np.array(list(built.product_body.values()), dtype=int)
+        products = model.body_geomadr[bodies]
         size = model.geom_rbound + model.geom_margin
-        return _Reach(size[arm], size[products], products)
+        return _Reach(size[arm], size[products], products, bodies)
 
 
 class MujocoScene:
@@ -103,6 +105,7 @@ class MujocoScene:
             n: int(self.model.jnt_dofadr[self.model.body_jntadr[b]])
             for n, b in built.product_body.items()
         }
+        self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
         self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
         self._reach = _Reach.of(self.model, built)
@@ -122,6 +125,13 @@ class MujocoScene:
         return self.built.product_body[self._checked(name)]
 
     # -- state ----------------------------------------------------------------------------
+    def asleep(self) -> frozenset[str]:
+        """The products MuJoCo has put to sleep (mujoco_model.SLEEP_TOLERANCE)."""
+        if not self._sleeps or self.data.ntree_awake == self.model.ntree:
+            return frozenset()
+        tree = self.data.tree_asleep
+        return frozenset(n for n, t in self._tree.items() if tree[t] >= 0)
+
     def T_world_object(self, name: str) -> np.ndarray:
         """Pose of product `name`'s object frame in the world (its free joint's, after the last
         step: MuJoCo's xpos is the step's start). Shape (4, 4)."""
@@ -192,7 +202,8 @@ class MujocoScene:
         positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
         quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
-        if drive is None and self._apart(mocap_pos, positions[-1]):
+        near = self._wake_near(mocap_pos, positions[-1])
+        if drive is None and not near and not self.data.ntree_awake:  # every product asleep
             mocap_pos[:], mocap_quat[:] = positions[-1], quats[-1]
             return
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
@@ -203,19 +214,23 @@ class MujocoScene:
                 self._drive_held(held, k)
             mujoco.mj_step(m, d)
 
-    def _apart(self, start: np.ndarray, end: np.ndarray) -> bool:
-        """True when every product sleeps and no arm shape, moving from `start` to `end` (S, 3) [m]
-        over the tick, comes within SLEEP_MARGIN of a product's bounding sphere."""
-        if not self._sleeps or self.data.ntree_awake:
-            return False
+    def _wake_near(self, start: np.ndarray, end: np.ndarray) -> bool:
+        """Keep awake each product an arm shape moving from `start` to `end` (S, 3) [m] over the tick
+        comes within SLEEP_MARGIN of (bounding spheres): one asleep against a shape at rest would
+        feel neither it nor its leaving. True when there is one, or when products never sleep."""
+        if not self._sleeps:
+            return True
         reach = self._reach
         if not len(reach.product_geoms):
-            return True
-        centres = self.data.geom_xpos[reach.product_geoms]  # (P, 3): asleep, they stand still
+            return False
+        centres = self.data.geom_xpos[reach.product_geoms]  # (P, 3) at the last step's start
         travel = np.sqrt(np.add.reduce((end - start) ** 2, axis=1))  # (S,)
         apart = np.sqrt(np.add.reduce((start[:, None, :] - centres) ** 2, axis=2))  # (S, P)
-        gap = apart - (reach.arm + travel)[:, None] - reach.product
-        return bool(gap.min() > SLEEP_MARGIN)
+        gap = (apart - (reach.arm + travel)[:, None]).min(axis=0) - reach.product  # (P,)
+        near = gap <= SLEEP_MARGIN
+        # MuJoCo wakes a tree whose applied force is not all zero bytes: -0.0 adds nothing.
+        self.data.xfrc_applied[reach.product_bodies, 0] = np.where(near, -0.0, 0.0)
+        return bool(near.any())
 
     def _shares(self, n: int) -> np.ndarray:
         """k / n for k = 1 .. n, shape (n, 1, 1): formed once per n."""

@@ -39,6 +39,8 @@ class SceneWatch:
         self._pushes: dict[str, PushEpisode] = {}
         self._settling: dict[str, tuple[Settling, PushEpisode | None]] = {}
         self._start = now  # contacts of the first tick are the staged scene's, not news
+        self._previous: dict[tuple[str, str], float] = {}  # the last tick's pairs
+        self._asleep: dict[str, dict[tuple[str, str], float]] = {}  # its pairs when it fell asleep
 
     def released(self, name: str, now: float, tilt: float) -> None:
         """Product `name` was let go of at `now` [s], tilted by `tilt` [rad]: watch it settle."""
@@ -47,13 +49,27 @@ class SceneWatch:
 
     def update(self, now: float, touches: list[Touch], scene, mj: MujocoScene, held: str | None):
         """The events of this tick (list[BackendEvent]); scene: runner.backends.sim.scene.Scene."""
-        pairs = strongest(touches)
+        pairs = self._with_sleepers(strongest(touches), mj.asleep())
         if held is not None:  # the pads carry it now: no push of it goes on, nor any settling
             self._pushes.pop(held, None)
             self._settling.pop(held, None)
         events = self._contacts(now, pairs, held)
         self._arm_touches(now, pairs, scene, held)
         return events + self._rests(now, pairs, scene, mj)
+
+    def _with_sleepers(self, pairs: dict, asleep: frozenset[str]) -> dict:
+        """`pairs` and those of every sleeping product as they were before it fell asleep: MuJoCo
+        solves no contact of a sleeping product with a board or another sleeper, yet they touch."""
+        for name in [n for n in self._asleep if n not in asleep]:
+            del self._asleep[name]  # woken: its contacts are solved again
+        for name in asleep:
+            if name not in self._asleep:
+                self._asleep[name] = {p: f for p, f in self._previous.items() if name in p}
+        for frozen in self._asleep.values():
+            for pair, force in frozen.items():
+                pairs.setdefault(pair, force)
+        self._previous = pairs
+        return pairs
 
     def _contacts(self, now: float, pairs: dict, held: str | None) -> list[BackendEvent]:
         events = []
