@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.backends.sim.mujoco_model import box_inertia
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, box_inertia
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
@@ -166,3 +166,56 @@ def test_the_forearm_sweeping_past_knocks_a_stocked_neighbour_off_its_pole(confi
     assert links and all(link.startswith("iiwa_link_") for link in links), links
     push = next(e for e in backend.events() if e.kind == "push")
     assert push.data["product"] == "stock" and push.data["by"] in links and push.data["tipped"]
+
+
+SLEEP_ERROR = 1e-4  # a product put to sleep rests this close [m] to where it would rest awake
+
+
+def released_onto_the_tray(configs, sleep_tolerance):
+    """P_A let go of 1 cm above the pick tray, sliding at 5 cm/s and spinning; 1 s later."""
+    cell, product = configs
+    backend = SimBackend.from_cell(cell, sleep_tolerance=sleep_tolerance)
+    T = cell.fixture("pick_tray").T_world_top().copy()
+    T[2, 3] += 0.01
+    backend.release_product("pa", product, T, (0.05, 0.0, 0.0), (0.0, 0.0, 0.3))
+    backend.advance(0.5)
+    return backend
+
+
+def test_a_product_at_rest_far_from_the_arm_sleeps_within_0_1_mm_of_where_it_rests_awake(
+    configs,
+) -> None:
+    asleep, awake = (released_onto_the_tray(configs, tol) for tol in (SLEEP_TOLERANCE, None))
+    mj = asleep.physics.mj
+    assert mj.asleep() == {"pa"} and awake.physics.mj.asleep() == frozenset()
+    T_sleep, T_awake = (b.scene.products["pa"].T_world_object for b in (asleep, awake))
+    assert np.linalg.norm(T_sleep[:3, 3] - T_awake[:3, 3]) < SLEEP_ERROR
+    assert np.abs(T_sleep[:3, :3] - T_awake[:3, :3]).max() < SLEEP_ERROR
+    assert [(e.time, e.kind, e.data["support"]) for e in asleep.events()] == [
+        (e.time, e.kind, e.data["support"]) for e in awake.events()
+    ]
+    clock, T = mj.data.time, T_sleep.copy()
+    asleep.advance(0.5)  # nothing comes near: MuJoCo's steps are skipped, it stays put
+    assert mj.data.time == clock and mj.data.ncon == 0 and mj.touches() == []
+    assert np.array_equal(asleep.scene.products["pa"].T_world_object, T)
+
+
+def test_a_sleeping_product_the_forearm_sweeps_into_wakes_and_falls_as_it_would_awake(
+    configs,
+) -> None:
+    """P_A on its pole out of the forearm's reach sleeps, is knocked off as if it never slept."""
+    runs = []
+    for tolerance in (SLEEP_TOLERANCE, None):
+        backend, q1, _ = stocked_beside_the_forearm(configs, turn=1.6, at=1.2)
+        backend.physics.sleep_tolerance = tolerance  # the MuJoCo scene is built on the first tick
+        backend.advance(0.5)
+        runs.append(backend.physics.mj.asleep())
+        backend.command_joint_positions(q1)
+        backend.advance(2.5)
+        runs.append(backend)
+    slept, asleep, never, awake = runs
+    assert slept == {"stock"} and never == frozenset()
+    p_asleep, p_awake = (b.scene.products["stock"].T_world_object[:3, 3] for b in (asleep, awake))
+    assert p_asleep[2] < 0.05 and np.linalg.norm(p_asleep - p_awake) < SLEEP_ERROR  # on the floor
+    pushes = [[(e.time, e.cause) for e in b.events() if e.kind == "push"] for b in (asleep, awake)]
+    assert pushes[0] == pushes[1] == [(pushes[1][0][0], "tipped")]
