@@ -219,3 +219,19 @@ def test_a_sleeping_product_the_forearm_sweeps_into_wakes_and_falls_as_it_would_
     assert p_asleep[2] < 0.05 and np.linalg.norm(p_asleep - p_awake) < SLEEP_ERROR  # on the floor
     pushes = [[(e.time, e.cause) for e in b.events() if e.kind == "push"] for b in (asleep, awake)]
     assert pushes[0] == pushes[1] == [(pushes[1][0][0], "tipped")]
+
+
+def test_a_skipped_tick_puts_the_shapes_where_its_last_step_would_have_bit_for_bit(
+    on_tray,
+) -> None:
+    _, mj = on_tray
+    rng = np.random.default_rng(7)
+    s = mj._shares(5)
+    for _ in range(50):
+        T1 = np.tile(np.eye(4), (mj.model.nmocap, 1, 1))
+        T1[:, :3, 3] = mj.data.mocap_pos + rng.normal(0.0, 0.01, (mj.model.nmocap, 3))
+        quat1 = mj.data.mocap_quat + rng.normal(0.0, 0.3, mj.data.mocap_quat.shape)
+        quat1 /= np.linalg.norm(quat1, axis=1, keepdims=True)
+        every, last = mj._shape_path(T1, quat1, s), mj._shape_path(T1, quat1, s[-1:])
+        assert all(np.array_equal(a[-1], b[0]) for a, b in zip(every, last))
+        mj.data.mocap_pos[:], mj.data.mocap_quat[:] = every[0][-1], every[1][-1]

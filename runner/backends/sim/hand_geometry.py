@@ -81,10 +81,12 @@ class HandGeometry:
     def poses(self, q_full: np.ndarray, T_world_base: np.ndarray) -> np.ndarray:
         """T_world_shape (S, 4, 4) of every hand shape at q_full, in place()'s order.
 
-        One stacked product: the same numbers as one 4x4 product per shape, at a scene tick's rate.
+        One stacked product: the same numbers as one 4x4 product per shape, at a scene tick's rate;
+        the placements copied out with tolist() (iterating Pinocchio's vector costs 3x as much).
         """
         pin.updateGeometryPlacements(self.model, self.data, self.geom, self.geom_data, q_full)
-        return T_world_base @ np.array([placement.homogeneous for placement in self.geom_data.oMg])
+        placements = self.geom_data.oMg.tolist()
+        return T_world_base @ np.array([placement.homogeneous for placement in placements])
 
     def T_world_frame(self, frame_id: int, T_world_base: np.ndarray) -> np.ndarray:
         """Pose (4, 4) of URDF frame `frame_id` at the configuration the last poses() or place()

@@ -194,25 +194,30 @@ class MujocoScene:
         Every step's mocap poses are formed at once (the same numbers as step by step: the same
         element-wise operations), so a step costs MuJoCo's own time and two copies."""
         n = max(1, round(duration / TIMESTEP))
-        m, d = self.model, self.data
-        s = self._shares(n)
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
         quat1 = quats_of(T1)
-        mocap_pos, mocap_quat = d.mocap_pos, d.mocap_quat  # views of MjData's own buffers
-        positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
-        quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
-        near = self._wake_near(mocap_pos, positions[-1])
+        near = self._wake_near(self.data.mocap_pos, T1[:, :3, 3])
+        mocap_pos, mocap_quat = self.data.mocap_pos, self.data.mocap_quat  # MjData's own buffers
         if drive is None and not near and not self.data.ntree_awake:  # every product asleep
-            mocap_pos[:], mocap_quat[:] = positions[-1], quats[-1]
+            positions, quats = self._shape_path(T1, quat1, self._shares(n)[-1:])  # the last step's
+            mocap_pos[:], mocap_quat[:] = positions[0], quats[0]
             return
+        positions, quats = self._shape_path(T1, quat1, self._shares(n))
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
             mocap_pos[:] = positions[k]
             mocap_quat[:] = quats[k]
             if held is not None:
                 self._drive_held(held, k)
-            mujoco.mj_step(m, d)
+            mujoco.mj_step(self.model, self.data)
+
+    def _shape_path(self, T1: np.ndarray, quat1: np.ndarray, s: np.ndarray) -> tuple:
+        """The shapes' mocap positions (k, S, 3) and quats (k, S, 4) at the shares s (k, 1, 1) of the
+        way from where they are to T1 (S, 4, 4) with quats quat1 (S, 4): each row the same numbers
+        whichever other shares are formed with it (element-wise operations)."""
+        d = self.data
+        return (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3], _nlerp(d.mocap_quat.copy(), quat1, s)
 
     def _wake_near(self, start: np.ndarray, end: np.ndarray) -> bool:
         """Keep awake each product an arm shape moving from `start` to `end` (S, 3) [m] over the tick
