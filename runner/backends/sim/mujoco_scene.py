@@ -25,10 +25,10 @@ from runner.backends.sim.mujoco_model import (
 )
 
 GRAVITY = 9.81  # [m/s^2], MuJoCo's default -z gravity
-# A product an arm shape comes this close to [m] (bounding spheres, grown by the shape's motion in
-# the tick) is kept awake (mujoco_model.SLEEP_TOLERANCE). While every product sleeps and none is
-# that close, a tick skips MuJoCo's steps: nothing could wake a product, so they would move
-# nothing but the shapes, which are set where the last step would have put them.
+# A product an arm shape comes this close to [m] (the shape's bounding sphere grown by its motion in
+# the tick, the product's bounding box) is kept awake (mujoco_model.SLEEP_TOLERANCE). While every
+# product sleeps and none is that close, a tick skips MuJoCo's steps: nothing could wake one, so
+# they would move nothing but the shapes, which are set where the last step would have put them.
 SLEEP_MARGIN = 0.01
 
 
@@ -71,22 +71,27 @@ def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
 
 
 class _Reach(NamedTuple):
-    """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order, and
-    of the products' geoms (P,), with those geoms' and their bodies' ids."""
+    """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order; the
+    products' geoms (P,): their ids, their bodies' ids, their bounding boxes in the geom frame
+    (centres, half extents (P, 3) [m]) and contact margins (P,) [m]."""
 
     arm: np.ndarray
-    product: np.ndarray
     product_geoms: np.ndarray
     product_bodies: np.ndarray
+    box_centre: np.ndarray
+    box_half: np.ndarray
+    product_margin: np.ndarray
 
     @staticmethod
     def of(model: mujoco.MjModel, built: SceneModel) -> _Reach:
         """From the compiled model: each arm shape is the one geom, at the origin, of its mocap body."""
         arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
         bodies = np.array(list(built.product_body.values()), dtype=int)
-        products = model.body_geomadr[bodies]
-        size = model.geom_rbound + model.geom_margin
-        return _Reach(size[arm], size[products], products, bodies)
+        g = model.body_geomadr[bodies]
+        aabb, margin = model.geom_aabb[g], model.geom_margin
+        return _Reach(
+            model.geom_rbound[arm] + margin[arm], g, bodies, aabb[:, :3], aabb[:, 3:], margin[g]
+        )
 
 
 class MujocoScene:
@@ -221,17 +226,22 @@ class MujocoScene:
 
     def _wake_near(self, start: np.ndarray, end: np.ndarray) -> bool:
         """Keep awake each product an arm shape moving from `start` to `end` (S, 3) [m] over the tick
-        comes within SLEEP_MARGIN of (bounding spheres): one asleep against a shape at rest would
-        feel neither it nor its leaving. True when there is one, or when products never sleep."""
+        comes within SLEEP_MARGIN of (the shape's bounding sphere, the product's bounding box): one
+        asleep against a shape at rest would feel neither it nor its leaving. True when there is
+        one, or when products never sleep."""
         if not self._sleeps:
             return True
         reach = self._reach
         if not len(reach.product_geoms):
             return False
-        centres = self.data.geom_xpos[reach.product_geoms]  # (P, 3) at the last step's start
+        d = self.data
+        centres = d.geom_xpos[reach.product_geoms]  # (P, 3) at the last step's start
+        R = d.geom_xmat[reach.product_geoms].reshape(-1, 3, 3)  # (P, 3, 3) world <- geom
+        local = np.einsum("spk,pkj->spj", start[:, None, :] - centres, R) - reach.box_centre
+        outside = np.maximum(np.abs(local) - reach.box_half, 0.0)  # (S, P, 3) beyond each box
+        apart = np.sqrt(np.add.reduce(outside * outside, axis=2))  # (S, P) shape centre to box
         travel = np.sqrt(np.add.reduce((end - start) ** 2, axis=1))  # (S,)
-        apart = np.sqrt(np.add.reduce((start[:, None, :] - centres) ** 2, axis=2))  # (S, P)
-        gap = (apart - (reach.arm + travel)[:, None]).min(axis=0) - reach.product  # (P,)
+        gap = (apart - (reach.arm + travel)[:, None]).min(axis=0) - reach.product_margin  # (P,)
         near = gap <= SLEEP_MARGIN
         # MuJoCo wakes a tree whose applied force is not all zero bytes: -0.0 adds nothing.
         self.data.xfrc_applied[reach.product_bodies, 0] = np.where(near, -0.0, 0.0)
