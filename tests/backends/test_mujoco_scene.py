@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, box_inertia
+from runner.backends.sim.mujoco_scene import SLEEP_MARGIN
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
@@ -235,3 +236,19 @@ def test_a_skipped_tick_puts_the_shapes_where_its_last_step_would_have_bit_for_b
         every, last = mj._shape_path(T1, quat1, s), mj._shape_path(T1, quat1, s[-1:])
         assert all(np.array_equal(a[-1], b[0]) for a, b in zip(every, last))
         mj.data.mocap_pos[:], mj.data.mocap_quat[:] = every[0][-1], every[1][-1]
+
+
+def test_a_product_an_arm_shape_comes_within_the_sleep_margin_of_is_kept_awake(on_tray) -> None:
+    """Within SLEEP_MARGIN of its box (the shape's bounding sphere): kept awake; 1 mm beyond: not."""
+    _, mj = on_tray
+    reach, b = mj._reach, mj.built.product_body["pa"]
+    g = int(reach.product_geoms[0])
+    x_axis = mj.data.geom_xmat[g].reshape(3, 3)[:, 0]
+    far = np.full((mj.model.nmocap, 3), 50.0)
+    for extra, near in ((-1e-3, True), (1e-3, False)):
+        shapes = far.copy()
+        d = reach.box_half[0, 0] + reach.arm[0] + SLEEP_MARGIN + extra + reach.product_margin[0]
+        shapes[0] = mj.data.geom_xpos[g] + d * x_axis
+        assert mj._wake_near(shapes, shapes) is near
+        assert np.signbit(mj.data.xfrc_applied[b, 0]) == near  # -0.0: MuJoCo wakes it
+        assert mj._wake_near(shapes - 2e-3 * x_axis, shapes)  # from 2 mm closer: near on the way
