@@ -29,14 +29,19 @@ def configs():
     return cell, loader.load(ROOT / "objects" / "P_A.yaml", "object")
 
 
-@pytest.fixture
-def on_tray(configs):
-    """P_A standing on the pick tray of the cell; the MuJoCo scene built after one tick."""
+def standing_on_the_tray(configs, sleep_tolerance=SLEEP_TOLERANCE):
+    """P_A standing on the pick tray of the cell for 0.2 s, sleeping below sleep_tolerance [m/s]."""
     cell, product = configs
-    backend = SimBackend.from_cell(cell)
+    backend = SimBackend.from_cell(cell, sleep_tolerance=sleep_tolerance)
     backend.add_product("pa", product, cell.fixture("pick_tray").T_world_top())
     backend.advance(0.2)
     return backend, backend.physics.mj
+
+
+@pytest.fixture
+def on_tray(configs):
+    """P_A standing on the pick tray of the cell; the MuJoCo scene built after one tick."""
+    return standing_on_the_tray(configs)
 
 
 def test_the_model_has_the_fixtures_the_products_true_physics_and_every_arm_shape(
@@ -59,11 +64,10 @@ def test_the_model_has_the_fixtures_the_products_true_physics_and_every_arm_shap
     }
 
 
-def test_a_product_standing_on_the_tray_rests_and_its_contacts_carry_its_weight(
-    configs, on_tray
-) -> None:
+def test_a_product_standing_on_the_tray_rests_and_its_contacts_carry_its_weight(configs) -> None:
+    """Awake (a sleeping product's contacts are not solved), the tray carries it."""
     cell, product = configs
-    backend, mj = on_tray
+    backend, mj = standing_on_the_tray(configs, None)
     T = backend.scene.products["pa"].T_world_object
     assert np.linalg.norm(T[:3, 3] - cell.fixture("pick_tray").T_world_top()[:3, 3]) < 5e-4
     force, torque = mj.wrench_on("pa", mj.touches())
@@ -242,12 +246,13 @@ def test_a_product_an_arm_shape_comes_within_the_sleep_margin_of_is_kept_awake(o
     """Within SLEEP_MARGIN of its box (the shape's bounding sphere): kept awake; 1 mm beyond: not."""
     _, mj = on_tray
     reach, b = mj._reach, mj.built.product_body["pa"]
+    assert reach.margin[0, 0] == SLEEP_MARGIN + mj.model.geom_margin[reach.product_geoms[0]]
     g = int(reach.product_geoms[0])
     x_axis = mj.data.geom_xmat[g].reshape(3, 3)[:, 0]
     far = np.full((mj.model.nmocap, 3), 50.0)
     for extra, near in ((-1e-3, True), (1e-3, False)):
         shapes = far.copy()
-        d = reach.box_half[0, 0] + reach.arm[0] + SLEEP_MARGIN + extra + reach.product_margin[0]
+        d = reach.box_half[0, 0] + reach.arm[0] + reach.margin[0, 0] + extra
         shapes[0] = mj.data.geom_xpos[g] + d * x_axis
         assert mj._wake_near(shapes, shapes) is near
         assert np.signbit(mj.data.xfrc_applied[b, 0]) == near  # -0.0: MuJoCo wakes it

@@ -72,15 +72,15 @@ def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
 
 class _Reach(NamedTuple):
     """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order; the
-    products' geoms (P,): their ids, their bodies' ids, their bounding boxes in the geom frame
-    (centres, half extents (P, 3) [m]) and contact margins (P,) [m]."""
+    products' geoms (P,): their ids, their bodies' ids, the half extents (P, 3) [m] of their
+    bounding boxes (a primitive's, centred on its geom) and their contact margins plus
+    SLEEP_MARGIN, (P, 1) [m]."""
 
     arm: np.ndarray
     product_geoms: np.ndarray
     product_bodies: np.ndarray
-    box_centre: np.ndarray
     box_half: np.ndarray
-    product_margin: np.ndarray
+    margin: np.ndarray
 
     @staticmethod
     def of(model: mujoco.MjModel, built: SceneModel) -> _Reach:
@@ -88,10 +88,9 @@ class _Reach(NamedTuple):
         arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
         bodies = np.array(list(built.product_body.values()), dtype=int)
         g = model.body_geomadr[bodies]
-        aabb, margin = model.geom_aabb[g], model.geom_margin
-        return _Reach(
-            model.geom_rbound[arm] + margin[arm], g, bodies, aabb[:, :3], aabb[:, 3:], margin[g]
-        )
+        margin = model.geom_margin
+        near = (margin[g] + SLEEP_MARGIN)[:, None]
+        return _Reach(model.geom_rbound[arm] + margin[arm], g, bodies, model.geom_aabb[g, 3:], near)
 
 
 class MujocoScene:
@@ -112,6 +111,7 @@ class MujocoScene:
         }
         self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
+        self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
         self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
         self._reach = _Reach.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
@@ -192,12 +192,13 @@ class MujocoScene:
             self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
 
     # -- stepping -------------------------------------------------------------------------
-    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> None:
+    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> bool:
         """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (S, 4, 4)
         and the held product (if any) to T_world_held (4, 4), both linearly over the steps.
 
         Every step's mocap poses are formed at once (the same numbers as step by step: the same
-        element-wise operations), so a step costs MuJoCo's own time and two copies."""
+        element-wise operations), so a step costs MuJoCo's own time and two copies. False when the
+        tick skipped MuJoCo's steps (every product asleep, none near a shape: none moved)."""
         n = max(1, round(duration / TIMESTEP))
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
         quat1 = quats_of(T1)
@@ -207,7 +208,8 @@ class MujocoScene:
         if drive is None and not near and not self.data.ntree_awake:  # every product asleep
             positions, quats = self._shape_path(T1, quat1, self._shares(n)[-1:])  # the last step's
             mocap_pos[:], mocap_quat[:] = positions[0], quats[0]
-            return
+            self._skipped = True
+            return False
         positions, quats = self._shape_path(T1, quat1, self._shares(n))
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
@@ -216,6 +218,8 @@ class MujocoScene:
             if held is not None:
                 self._drive_held(held, k)
             mujoco.mj_step(self.model, self.data)
+        self._skipped = False
+        return True
 
     def _shape_path(self, T1: np.ndarray, quat1: np.ndarray, s: np.ndarray) -> tuple:
         """The shapes' mocap positions (k, S, 3) and quats (k, S, 4) at the shares s (k, 1, 1) of the
@@ -234,15 +238,15 @@ class MujocoScene:
         reach = self._reach
         if not len(reach.product_geoms):
             return False
-        d = self.data
-        centres = d.geom_xpos[reach.product_geoms]  # (P, 3) at the last step's start
-        R = d.geom_xmat[reach.product_geoms].reshape(-1, 3, 3)  # (P, 3, 3) world <- geom
-        local = np.einsum("spk,pkj->spj", start[:, None, :] - centres, R) - reach.box_centre
-        outside = np.maximum(np.abs(local) - reach.box_half, 0.0)  # (S, P, 3) beyond each box
-        apart = np.sqrt(np.add.reduce(outside * outside, axis=2))  # (S, P) shape centre to box
-        travel = np.sqrt(np.add.reduce((end - start) ** 2, axis=1))  # (S,)
-        gap = (apart - (reach.arm + travel)[:, None]).min(axis=0) - reach.product_margin  # (P,)
-        near = gap <= SLEEP_MARGIN
+        d, g = self.data, reach.product_geoms
+        # The shapes' centres in each product's geom frame (P, S, 3), beyond its box by `outside`.
+        local = np.matmul(start - d.geom_xpos[g][:, None, :], d.geom_xmat[g].reshape(-1, 3, 3))
+        outside = np.maximum(np.abs(local) - reach.box_half[:, None, :], 0.0)
+        travel = end - start
+        within = (
+            reach.arm + np.sqrt(np.add.reduce(travel * travel, axis=1)) + reach.margin
+        )  # (P, S)
+        near = (np.add.reduce(outside * outside, axis=2) <= within * within).any(axis=1)  # (P,)
         # MuJoCo wakes a tree whose applied force is not all zero bytes: -0.0 adds nothing.
         self.data.xfrc_applied[reach.product_bodies, 0] = np.where(near, -0.0, 0.0)
         return bool(near.any())
@@ -282,7 +286,7 @@ class MujocoScene:
     def touches(self) -> list[Touch]:
         """The contacts of the last step, one per contact point."""
         m, d, labels = self.model, self.data, self.built.geom_label
-        if d.ncon == 0:
+        if self._skipped or d.ncon == 0:
             return []
         contact, f6 = d.contact, np.empty((d.ncon, 6))
         for i, row in enumerate(f6):  # each row a contiguous view MuJoCo writes into

@@ -90,9 +90,9 @@ class ScenePhysics:
         None. Returns the tick's events."""
         arm = sim.arm
         T_held = None if held is None else held.T_world_object
-        self.mj.step(duration, shapes, T_held)
-        for name, T in self.mj.T_world_objects(None if held is None else held.name).items():
-            scene.products[name].T_world_object = T
+        if self.mj.step(duration, shapes, T_held):  # else every product sleeps where it was
+            for name, T in self.mj.T_world_objects(None if held is None else held.name).items():
+                scene.products[name].T_world_object = T
         touches = self.mj.touches()
         self._let_go_check(scene, arm)
         name = None if held is None else held.name
