@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from runner.backends.sim.arm_clearance import SLEEP_MARGIN
 from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, box_inertia
-from runner.backends.sim.mujoco_scene import SLEEP_MARGIN
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
@@ -245,7 +245,7 @@ def test_a_skipped_tick_puts_the_shapes_where_its_last_step_would_have_bit_for_b
 def test_a_product_an_arm_shape_comes_within_the_sleep_margin_of_is_kept_awake(on_tray) -> None:
     """Within SLEEP_MARGIN of its box (the shape's bounding sphere): kept awake; 1 mm beyond: not."""
     _, mj = on_tray
-    reach, b = mj._reach, mj.built.product_body["pa"]
+    reach, b = mj._clearance, mj.built.product_body["pa"]
     assert reach.margin[0, 0] == SLEEP_MARGIN + mj.model.geom_margin[reach.product_geoms[0]]
     g = int(reach.product_geoms[0])
     x_axis = mj.data.geom_xmat[g].reshape(3, 3)[:, 0]

@@ -5,7 +5,9 @@ now puts them, interpolated over the MuJoCo steps of the tick; a held product is
 way to the pose the in-hand soft-pad model gives it (its gravity balanced, its velocity the
 drive's), so it pushes what it meets, and the wrench MuJoCo's contacts put on it is read back
 for the in-hand model. Every other body moves by MuJoCo's physics: a released product keeps the
-velocity it had in the fingers, a knocked or shoved one slides, tilts or falls.
+velocity it had in the fingers, a knocked or shoved one slides, tilts or falls. A product at rest
+with no arm shape near (runner.backends.sim.arm_clearance) sleeps; a tick in which all sleep and
+none is near skips MuJoCo's steps, which would have moved nothing but the shapes.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
+from runner.backends.sim.arm_clearance import ArmClearance
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.mujoco_model import (
     FREE_AFFINITY,
@@ -25,11 +28,6 @@ from runner.backends.sim.mujoco_model import (
 )
 
 GRAVITY = 9.81  # [m/s^2], MuJoCo's default -z gravity
-# A product an arm shape comes this close to [m] (the shape's bounding sphere grown by its motion in
-# the tick, the product's bounding box) is kept awake (mujoco_model.SLEEP_TOLERANCE). While every
-# product sleeps and none is that close, a tick skips MuJoCo's steps: nothing could wake one, so
-# they would move nothing but the shapes, which are set where the last step would have put them.
-SLEEP_MARGIN = 0.01
 
 
 class Touch(NamedTuple):
@@ -70,29 +68,6 @@ def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
     return T
 
 
-class _Reach(NamedTuple):
-    """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order; the
-    products' geoms (P,): their ids, their bodies' ids, the half extents (P, 3) [m] of their
-    bounding boxes (a primitive's, centred on its geom) and their contact margins plus
-    SLEEP_MARGIN, (P, 1) [m]."""
-
-    arm: np.ndarray
-    product_geoms: np.ndarray
-    product_bodies: np.ndarray
-    box_half: np.ndarray
-    margin: np.ndarray
-
-    @staticmethod
-    def of(model: mujoco.MjModel, built: SceneModel) -> _Reach:
-        """From the compiled model: each arm shape is the one geom, at the origin, of its mocap body."""
-        arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
-        bodies = np.array(list(built.product_body.values()), dtype=int)
-        g = model.body_geomadr[bodies]
-        margin = model.geom_margin
-        near = (margin[g] + SLEEP_MARGIN)[:, None]
-        return _Reach(model.geom_rbound[arm] + margin[arm], g, bodies, model.geom_aabb[g, 3:], near)
-
-
 class MujocoScene:
     """The compiled scene (mujoco_model.build_scene_model) and its state between scene ticks."""
 
@@ -113,7 +88,7 @@ class MujocoScene:
         self._share_cache: dict[int, np.ndarray] = {}
         self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
         self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
-        self._reach = _Reach.of(self.model, built)
+        self._clearance = ArmClearance.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
 
     @property
@@ -230,25 +205,16 @@ class MujocoScene:
 
     def _wake_near(self, start: np.ndarray, end: np.ndarray) -> bool:
         """Keep awake each product an arm shape moving from `start` to `end` (S, 3) [m] over the tick
-        comes within SLEEP_MARGIN of (the shape's bounding sphere, the product's bounding box): one
-        asleep against a shape at rest would feel neither it nor its leaving. True when there is
-        one, or when products never sleep."""
+        comes near (arm_clearance.SLEEP_MARGIN). True when there is one, or when products never
+        sleep."""
         if not self._sleeps:
             return True
-        reach = self._reach
-        if not len(reach.product_geoms):
+        clearance = self._clearance
+        if not len(clearance.product_geoms):
             return False
-        d, g = self.data, reach.product_geoms
-        # The shapes' centres in each product's geom frame (P, S, 3), beyond its box by `outside`.
-        local = np.matmul(start - d.geom_xpos[g][:, None, :], d.geom_xmat[g].reshape(-1, 3, 3))
-        outside = np.maximum(np.abs(local) - reach.box_half[:, None, :], 0.0)
-        travel = end - start
-        within = (
-            reach.arm + np.sqrt(np.add.reduce(travel * travel, axis=1)) + reach.margin
-        )  # (P, S)
-        near = (np.add.reduce(outside * outside, axis=2) <= within * within).any(axis=1)  # (P,)
+        near = clearance.near(self.data, start, end)
         # MuJoCo wakes a tree whose applied force is not all zero bytes: -0.0 adds nothing.
-        self.data.xfrc_applied[reach.product_bodies, 0] = np.where(near, -0.0, 0.0)
+        self.data.xfrc_applied[clearance.product_bodies, 0] = np.where(near, -0.0, 0.0)
         return bool(near.any())
 
     def _shares(self, n: int) -> np.ndarray:

@@ -1,0 +1,57 @@
+"""How near the arm's shapes come to the products in a scene tick: who must stay awake.
+
+MuJoCo puts a product at rest to sleep (mujoco_model.SLEEP_TOLERANCE) even against an arm shape
+standing still, and then sees neither the shape nor its leaving; so a product an arm shape comes
+within SLEEP_MARGIN of is kept awake, and a tick with every product asleep and none near may skip
+MuJoCo's steps (runner.backends.sim.mujoco_scene). Each shape is its bounding sphere, grown by its
+motion over the tick; each product its bounding box where the last step began.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import mujoco
+import numpy as np
+
+from runner.backends.sim.mujoco_model import SceneModel
+
+SLEEP_MARGIN = 0.01  # a product an arm shape comes this close to [m] is kept awake
+
+
+class ArmClearance(NamedTuple):
+    """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order; the
+    products' geoms (P,): their ids, their bodies' ids, the half extents (P, 3) [m] of their
+    bounding boxes (a primitive's, centred on its geom) and their contact margins plus
+    SLEEP_MARGIN, (P, 1) [m]."""
+
+    arm: np.ndarray
+    product_geoms: np.ndarray
+    product_bodies: np.ndarray
+    box_half: np.ndarray
+    margin: np.ndarray
+
+    @staticmethod
+    def of(model: mujoco.MjModel, built: SceneModel) -> ArmClearance:
+        """From the compiled model: each arm shape is the one geom, at the origin, of its mocap body."""
+        arm = sorted(built.arm_geoms, key=lambda g: model.body_mocapid[model.geom_bodyid[g]])
+        bodies = np.array(list(built.product_body.values()), dtype=int)
+        g = model.body_geomadr[bodies]
+        margin = model.geom_margin
+        near = (margin[g] + SLEEP_MARGIN)[:, None]
+        return ArmClearance(
+            model.geom_rbound[arm] + margin[arm], g, bodies, model.geom_aabb[g, 3:], near
+        )
+
+    def near(self, data: mujoco.MjData, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+        """Which products (P,) bool an arm shape moving from `start` to `end` (S, 3) [m] over the
+        tick comes within SLEEP_MARGIN of."""
+        g = self.product_geoms
+        # The shapes' centres in each product's geom frame (P, S, 3), beyond its box by `outside`.
+        local = np.matmul(
+            start - data.geom_xpos[g][:, None, :], data.geom_xmat[g].reshape(-1, 3, 3)
+        )
+        outside = np.maximum(np.abs(local) - self.box_half[:, None, :], 0.0)
+        travel = end - start
+        within = self.arm + np.sqrt(np.add.reduce(travel * travel, axis=1)) + self.margin  # (P, S)
+        return (np.add.reduce(outside * outside, axis=2) <= within * within).any(axis=1)
