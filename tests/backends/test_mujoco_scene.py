@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.backends.sim.mujoco_model import box_inertia
+from runner.backends.sim.arm_clearance import SLEEP_MARGIN
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, box_inertia
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
@@ -28,14 +29,19 @@ def configs():
     return cell, loader.load(ROOT / "objects" / "P_A.yaml", "object")
 
 
-@pytest.fixture
-def on_tray(configs):
-    """P_A standing on the pick tray of the cell; the MuJoCo scene built after one tick."""
+def standing_on_the_tray(configs, sleep_tolerance=SLEEP_TOLERANCE):
+    """P_A standing on the pick tray of the cell for 0.2 s, sleeping below sleep_tolerance [m/s]."""
     cell, product = configs
-    backend = SimBackend.from_cell(cell)
+    backend = SimBackend.from_cell(cell, sleep_tolerance=sleep_tolerance)
     backend.add_product("pa", product, cell.fixture("pick_tray").T_world_top())
     backend.advance(0.2)
     return backend, backend.physics.mj
+
+
+@pytest.fixture
+def on_tray(configs):
+    """P_A standing on the pick tray of the cell; the MuJoCo scene built after one tick."""
+    return standing_on_the_tray(configs)
 
 
 def test_the_model_has_the_fixtures_the_products_true_physics_and_every_arm_shape(
@@ -58,11 +64,10 @@ def test_the_model_has_the_fixtures_the_products_true_physics_and_every_arm_shap
     }
 
 
-def test_a_product_standing_on_the_tray_rests_and_its_contacts_carry_its_weight(
-    configs, on_tray
-) -> None:
+def test_a_product_standing_on_the_tray_rests_and_its_contacts_carry_its_weight(configs) -> None:
+    """Awake (a sleeping product's contacts are not solved), the tray carries it."""
     cell, product = configs
-    backend, mj = on_tray
+    backend, mj = standing_on_the_tray(configs, None)
     T = backend.scene.products["pa"].T_world_object
     assert np.linalg.norm(T[:3, 3] - cell.fixture("pick_tray").T_world_top()[:3, 3]) < 5e-4
     force, torque = mj.wrench_on("pa", mj.touches())
@@ -166,3 +171,89 @@ def test_the_forearm_sweeping_past_knocks_a_stocked_neighbour_off_its_pole(confi
     assert links and all(link.startswith("iiwa_link_") for link in links), links
     push = next(e for e in backend.events() if e.kind == "push")
     assert push.data["product"] == "stock" and push.data["by"] in links and push.data["tipped"]
+
+
+SLEEP_ERROR = 1e-4  # a product put to sleep rests this close [m] to where it would rest awake
+
+
+def released_onto_the_tray(configs, sleep_tolerance):
+    """P_A let go of 1 cm above the pick tray, sliding at 5 cm/s and spinning; 1 s later."""
+    cell, product = configs
+    backend = SimBackend.from_cell(cell, sleep_tolerance=sleep_tolerance)
+    T = cell.fixture("pick_tray").T_world_top().copy()
+    T[2, 3] += 0.01
+    backend.release_product("pa", product, T, (0.05, 0.0, 0.0), (0.0, 0.0, 0.3))
+    backend.advance(0.5)
+    return backend
+
+
+def test_a_product_at_rest_far_from_the_arm_sleeps_within_0_1_mm_of_where_it_rests_awake(
+    configs,
+) -> None:
+    asleep, awake = (released_onto_the_tray(configs, tol) for tol in (SLEEP_TOLERANCE, None))
+    mj = asleep.physics.mj
+    assert mj.asleep() == {"pa"} and awake.physics.mj.asleep() == frozenset()
+    T_sleep, T_awake = (b.scene.products["pa"].T_world_object for b in (asleep, awake))
+    assert np.linalg.norm(T_sleep[:3, 3] - T_awake[:3, 3]) < SLEEP_ERROR
+    assert np.abs(T_sleep[:3, :3] - T_awake[:3, :3]).max() < SLEEP_ERROR
+    assert [(e.time, e.kind, e.data["support"]) for e in asleep.events()] == [
+        (e.time, e.kind, e.data["support"]) for e in awake.events()
+    ]
+    clock, T = mj.data.time, T_sleep.copy()
+    asleep.advance(0.5)  # nothing comes near: MuJoCo's steps are skipped, it stays put
+    assert mj.data.time == clock and mj.data.ncon == 0 and mj.touches() == []
+    assert np.array_equal(asleep.scene.products["pa"].T_world_object, T)
+
+
+def test_a_sleeping_product_the_forearm_sweeps_into_wakes_and_falls_as_it_would_awake(
+    configs,
+) -> None:
+    """P_A on its pole out of the forearm's reach sleeps, is knocked off as if it never slept."""
+    runs = []
+    for tolerance in (SLEEP_TOLERANCE, None):
+        backend, q1, _ = stocked_beside_the_forearm(configs, turn=1.6, at=1.2)
+        backend.physics.sleep_tolerance = tolerance  # the MuJoCo scene is built on the first tick
+        backend.advance(0.5)
+        runs.append(backend.physics.mj.asleep())
+        backend.command_joint_positions(q1)
+        backend.advance(2.5)
+        runs.append(backend)
+    slept, asleep, never, awake = runs
+    assert slept == {"stock"} and never == frozenset()
+    p_asleep, p_awake = (b.scene.products["stock"].T_world_object[:3, 3] for b in (asleep, awake))
+    assert p_asleep[2] < 0.05 and np.linalg.norm(p_asleep - p_awake) < SLEEP_ERROR  # on the floor
+    pushes = [[(e.time, e.cause) for e in b.events() if e.kind == "push"] for b in (asleep, awake)]
+    assert pushes[0] == pushes[1] == [(pushes[1][0][0], "tipped")]
+
+
+def test_a_skipped_tick_puts_the_shapes_where_its_last_step_would_have_bit_for_bit(
+    on_tray,
+) -> None:
+    _, mj = on_tray
+    rng = np.random.default_rng(7)
+    s = mj._shares(5)
+    for _ in range(50):
+        T1 = np.tile(np.eye(4), (mj.model.nmocap, 1, 1))
+        T1[:, :3, 3] = mj.data.mocap_pos + rng.normal(0.0, 0.01, (mj.model.nmocap, 3))
+        quat1 = mj.data.mocap_quat + rng.normal(0.0, 0.3, mj.data.mocap_quat.shape)
+        quat1 /= np.linalg.norm(quat1, axis=1, keepdims=True)
+        every, last = mj._shape_path(T1, quat1, s), mj._shape_path(T1, quat1, s[-1:])
+        assert all(np.array_equal(a[-1], b[0]) for a, b in zip(every, last))
+        mj.data.mocap_pos[:], mj.data.mocap_quat[:] = every[0][-1], every[1][-1]
+
+
+def test_a_product_an_arm_shape_comes_within_the_sleep_margin_of_is_kept_awake(on_tray) -> None:
+    """Within SLEEP_MARGIN of its box (the shape's bounding sphere): kept awake; 1 mm beyond: not."""
+    _, mj = on_tray
+    reach, b = mj._clearance, mj.built.product_body["pa"]
+    assert reach.margin[0, 0] == SLEEP_MARGIN + mj.model.geom_margin[reach.product_geoms[0]]
+    g = int(reach.product_geoms[0])
+    x_axis = mj.data.geom_xmat[g].reshape(3, 3)[:, 0]
+    far = np.full((mj.model.nmocap, 3), 50.0)
+    for extra, near in ((-1e-3, True), (1e-3, False)):
+        shapes = far.copy()
+        d = reach.box_half[0, 0] + reach.arm[0] + reach.margin[0, 0] + extra
+        shapes[0] = mj.data.geom_xpos[g] + d * x_axis
+        assert mj._wake_near(shapes, shapes) is near
+        assert np.signbit(mj.data.xfrc_applied[b, 0]) == near  # -0.0: MuJoCo wakes it
+        assert mj._wake_near(shapes - 2e-3 * x_axis, shapes)  # from 2 mm closer: near on the way

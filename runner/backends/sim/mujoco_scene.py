@@ -5,7 +5,9 @@ now puts them, interpolated over the MuJoCo steps of the tick; a held product is
 way to the pose the in-hand soft-pad model gives it (its gravity balanced, its velocity the
 drive's), so it pushes what it meets, and the wrench MuJoCo's contacts put on it is read back
 for the in-hand model. Every other body moves by MuJoCo's physics: a released product keeps the
-velocity it had in the fingers, a knocked or shoved one slides, tilts or falls.
+velocity it had in the fingers, a knocked or shoved one slides, tilts or falls. A product at rest
+with no arm shape near (runner.backends.sim.arm_clearance) sleeps; a tick in which all sleep and
+none is near skips MuJoCo's steps, which would have moved nothing but the shapes.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
+from runner.backends.sim.arm_clearance import ArmClearance
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.mujoco_model import (
     FREE_AFFINITY,
@@ -81,7 +84,11 @@ class MujocoScene:
             n: int(self.model.jnt_dofadr[self.model.body_jntadr[b]])
             for n, b in built.product_body.items()
         }
+        self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
+        self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
+        self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
+        self._clearance = ArmClearance.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
 
     @property
@@ -98,6 +105,13 @@ class MujocoScene:
         return self.built.product_body[self._checked(name)]
 
     # -- state ----------------------------------------------------------------------------
+    def asleep(self) -> frozenset[str]:
+        """The products MuJoCo has put to sleep (mujoco_model.SLEEP_TOLERANCE)."""
+        if not self._sleeps or self.data.ntree_awake == self.model.ntree:
+            return frozenset()
+        tree = self.data.tree_asleep
+        return frozenset(n for n, t in self._tree.items() if tree[t] >= 0)
+
     def T_world_object(self, name: str) -> np.ndarray:
         """Pose of product `name`'s object frame in the world (its free joint's, after the last
         step: MuJoCo's xpos is the step's start). Shape (4, 4)."""
@@ -153,28 +167,55 @@ class MujocoScene:
             self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
 
     # -- stepping -------------------------------------------------------------------------
-    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> None:
+    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> bool:
         """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (S, 4, 4)
         and the held product (if any) to T_world_held (4, 4), both linearly over the steps.
 
         Every step's mocap poses are formed at once (the same numbers as step by step: the same
-        element-wise operations), so a step costs MuJoCo's own time and two copies."""
+        element-wise operations), so a step costs MuJoCo's own time and two copies. False when the
+        tick skipped MuJoCo's steps (every product asleep, none near a shape: none moved)."""
         n = max(1, round(duration / TIMESTEP))
-        m, d = self.model, self.data
-        s = self._shares(n)
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
         quat1 = quats_of(T1)
-        mocap_pos, mocap_quat = d.mocap_pos, d.mocap_quat  # views of MjData's own buffers
-        positions = (1.0 - s) * mocap_pos + s * T1[:, :3, 3]  # (n, S, 3)
-        quats = _nlerp(mocap_quat.copy(), quat1, s)  # (n, S, 4)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
+        near = self._wake_near(self.data.mocap_pos, T1[:, :3, 3])
+        mocap_pos, mocap_quat = self.data.mocap_pos, self.data.mocap_quat  # MjData's own buffers
+        if drive is None and not near and not self.data.ntree_awake:  # every product asleep
+            positions, quats = self._shape_path(T1, quat1, self._shares(n)[-1:])  # the last step's
+            mocap_pos[:], mocap_quat[:] = positions[0], quats[0]
+            self._skipped = True
+            return False
+        positions, quats = self._shape_path(T1, quat1, self._shares(n))
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
             mocap_pos[:] = positions[k]
             mocap_quat[:] = quats[k]
             if held is not None:
                 self._drive_held(held, k)
-            mujoco.mj_step(m, d)
+            mujoco.mj_step(self.model, self.data)
+        self._skipped = False
+        return True
+
+    def _shape_path(self, T1: np.ndarray, quat1: np.ndarray, s: np.ndarray) -> tuple:
+        """The shapes' mocap positions (k, S, 3) and quats (k, S, 4) at the shares s (k, 1, 1) of the
+        way from where they are to T1 (S, 4, 4) with quats quat1 (S, 4): each row the same numbers
+        whichever other shares are formed with it (element-wise operations)."""
+        d = self.data
+        return (1.0 - s) * d.mocap_pos + s * T1[:, :3, 3], _nlerp(d.mocap_quat.copy(), quat1, s)
+
+    def _wake_near(self, start: np.ndarray, end: np.ndarray) -> bool:
+        """Keep awake each product an arm shape moving from `start` to `end` (S, 3) [m] over the tick
+        comes near (arm_clearance.SLEEP_MARGIN). True when there is one, or when products never
+        sleep."""
+        if not self._sleeps:
+            return True
+        clearance = self._clearance
+        if not len(clearance.product_geoms):
+            return False
+        near = clearance.near(self.data, start, end)
+        # MuJoCo wakes a tree whose applied force is not all zero bytes: -0.0 adds nothing.
+        self.data.xfrc_applied[clearance.product_bodies, 0] = np.where(near, -0.0, 0.0)
+        return bool(near.any())
 
     def _shares(self, n: int) -> np.ndarray:
         """k / n for k = 1 .. n, shape (n, 1, 1): formed once per n."""
@@ -211,7 +252,7 @@ class MujocoScene:
     def touches(self) -> list[Touch]:
         """The contacts of the last step, one per contact point."""
         m, d, labels = self.model, self.data, self.built.geom_label
-        if d.ncon == 0:
+        if self._skipped or d.ncon == 0:
             return []
         contact, f6 = d.contact, np.empty((d.ncon, 6))
         for i, row in enumerate(f6):  # each row a contiguous view MuJoCo writes into
