@@ -128,6 +128,36 @@ def theta_at(series: np.ndarray, t: float) -> float:
     return float(series[i, 3])
 
 
+def last_leg(pivot: np.ndarray) -> tuple[int, float]:
+    """Where the planned virtual joint's last monotone run begins (sample index) and its direction
+    (+1 or -1) [-]: the rotation about z plans start -> -a -> +a -> start in the fingers."""
+    steps = np.sign(np.diff(pivot))
+    moving = np.flatnonzero(steps)
+    if not len(moving):
+        return 0, 0.0
+    turns = moving[1:][steps[moving[1:]] != steps[moving[:-1]]]
+    return (int(turns[-1]) if len(turns) else 0), float(steps[moving[-1]])
+
+
+def brake_reach(series: np.ndarray, s: Segment, theta0: float, t1: float) -> dict:
+    """How far the object leads the planned in-hand angle theta0 + pivot (the fingers turning about
+    a still object, 3.6.2) over the last leg of a pivoting motion ending at t1 [s], lead > 0 where
+    it has turned in the fingers further than planned: the only samples a grasp force, a brake
+    (3.61), can act on. Its share of samples [-] and its largest and final values [rad]."""
+    k, direction = last_leg(s.pivot)
+    t_plan = (
+        t1 - s.duration
+    )  # the plan's clock, aligned on the motion's end (waits shift its start)
+    inside = (series[:, 0] >= t_plan + s.t[k]) & (series[:, 0] <= t1)
+    planned = theta0 + np.interp(series[inside, 0] - t_plan, s.t, s.pivot)
+    lead = direction * (series[inside, 3] - planned)
+    return {
+        "last_leg_lead_share": float(np.mean(lead > 0.0)),
+        "last_leg_lead_max": float(np.nanmax(lead)),
+        "last_leg_lead_end": float(lead[-1]),
+    }
+
+
 def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: float) -> dict:
     """Per motion: in-hand angle change [rad], largest excursion [rad], share of pivoting samples.
 
@@ -151,6 +181,8 @@ def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: f
             "pivoting_share": float(np.mean(s.modality_samples)),
             "duration": s.duration,
         }
+        if s.modality:  # the gripper pivot: could braking have kept the object to the plan?
+            out[s.kind].update(brake_reach(series, s, theta0, t1))
     return out
 
 

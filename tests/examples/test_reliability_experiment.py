@@ -110,6 +110,22 @@ def test_the_last_gripper_pivot_leaves_the_object_near_its_true_hang(metrics) ->
         assert run["deviation"] == pytest.approx(abs(run["end_angle"] - run["start_angle"]))
 
 
+@pytest.mark.slow
+def test_the_gripper_pivot_ends_behind_its_plan_on_the_hang_side(metrics) -> None:
+    """The last leg turns the fingers back about a still object (3.6.2); P_B starts below its
+    hang, so gravity and the pads' drag both turn it with the fingers, and it ends the leg behind
+    the planned in-hand angle: a grasp force, the only brake (3.61), can add lag, never undo it."""
+    for run in completed(metrics):
+        assert run["motions"][f"rotation_z_{run['speed']}"]["last_leg_lead_end"] < 0.0
+
+
+def test_the_last_leg_of_a_planned_pivot_is_its_last_monotone_run() -> None:
+    pivot = np.r_[np.linspace(0.0, -0.3, 10), np.linspace(-0.3, 0.3, 20)[1:], 0.3, 0.2, 0.1, 0.0]
+    assert reliability_experiment.last_leg(pivot) == (29, -1.0)
+    assert reliability_experiment.last_leg(np.linspace(0.0, 0.3, 5)) == (0, 1.0)
+    assert reliability_experiment.last_leg(np.zeros(4)) == (0, 0.0)
+
+
 def test_p_b_hangs_off_the_geometric_zero_by_its_com_offset() -> None:
     """P_B's true CoM sits 4 mm off the hanging line, 50.5 mm below the grasp: atan(4 / 50.5)."""
     import reliability_hang
