@@ -20,7 +20,10 @@ object may still be turning after the last gripper pivot); `with_transfer` count
 instead. Beside it, the angles at the start and the end and the true hanging angle
 (examples/reliability_hang.py): the program ends with a gripper pivot, which leaves the object
 at its hang, so |hang - start| is a floor no controller that lets it hang goes under
-(`hang_floor`). Every repetition runs on its own sensor-noise seed. Writes DIR/metrics.json and
+(`hang_floor`). The rotation's `last_leg_lead_*` say how far the object ran ahead of the planned
+in-hand angle (start + virtual joint) in its last leg, the only place a grasp force can brake: it
+ends the leg behind, on the hang side, so tracking the plan with a brake cannot return it to the
+start. Every repetition runs on its own sensor-noise seed. Writes DIR/metrics.json and
 DIR/reliability.png (the first repetition).
 """
 
