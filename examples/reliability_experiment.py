@@ -20,7 +20,10 @@ object may still be turning after the last gripper pivot); `with_transfer` count
 instead. Beside it, the angles at the start and the end and the true hanging angle
 (examples/reliability_hang.py): the program ends with a gripper pivot, which leaves the object
 at its hang, so |hang - start| is a floor no controller that lets it hang goes under
-(`hang_floor`). Every repetition runs on its own sensor-noise seed. Writes DIR/metrics.json and
+(`hang_floor`). The rotation's `last_leg_lead_*` say how far the object ran ahead of the planned
+in-hand angle (start + virtual joint) in its last leg, the only place a grasp force can brake: it
+ends the leg behind, on the hang side, so tracking the plan with a brake cannot return it to the
+start. Every repetition runs on its own sensor-noise seed. Writes DIR/metrics.json and
 DIR/reliability.png (the first repetition).
 """
 
@@ -128,6 +131,36 @@ def theta_at(series: np.ndarray, t: float) -> float:
     return float(series[i, 3])
 
 
+def last_leg(pivot: np.ndarray) -> tuple[int, float]:
+    """Where the planned virtual joint's last monotone run begins (sample index) and its direction
+    (+1 or -1) [-]: the rotation about z plans start -> -a -> +a -> start in the fingers."""
+    steps = np.sign(np.diff(pivot))
+    moving = np.flatnonzero(steps)
+    if not len(moving):
+        return 0, 0.0
+    turns = moving[1:][steps[moving[1:]] != steps[moving[:-1]]]
+    return (int(turns[-1]) if len(turns) else 0), float(steps[moving[-1]])
+
+
+def brake_reach(series: np.ndarray, s: Segment, theta0: float, t1: float) -> dict:
+    """How far the object leads the planned in-hand angle theta0 + pivot (the fingers turning about
+    a still object, 3.6.2) over the last leg of a pivoting motion ending at t1 [s], lead > 0 where
+    it has turned in the fingers further than planned: the only samples a grasp force, a brake
+    (3.61), can act on. Its share of samples [-] and its largest and final values [rad]."""
+    k, direction = last_leg(s.pivot)
+    t_plan = (
+        t1 - s.duration
+    )  # the plan's clock, aligned on the motion's end (waits shift its start)
+    inside = (series[:, 0] >= t_plan + s.t[k]) & (series[:, 0] <= t1)
+    planned = theta0 + np.interp(series[inside, 0] - t_plan, s.t, s.pivot)
+    lead = direction * (series[inside, 3] - planned)
+    return {
+        "last_leg_lead_share": float(np.mean(lead > 0.0)),
+        "last_leg_lead_max": float(np.nanmax(lead)),
+        "last_leg_lead_end": float(lead[-1]),
+    }
+
+
 def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: float) -> dict:
     """Per motion: in-hand angle change [rad], largest excursion [rad], share of pivoting samples.
 
@@ -151,6 +184,8 @@ def per_motion(series: np.ndarray, segments: list[Segment], start: float, end: f
             "pivoting_share": float(np.mean(s.modality_samples)),
             "duration": s.duration,
         }
+        if s.modality:  # the gripper pivot: could braking have kept the object to the plan?
+            out[s.kind].update(brake_reach(series, s, theta0, t1))
     return out
 
 
