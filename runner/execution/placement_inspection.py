@@ -34,6 +34,8 @@ MIN_POINTS = 150  # fewer product points than this: the camera does not see the 
 RANSAC_ITERATIONS = 200
 RANSAC_THRESHOLD = 0.004  # [m], four times the depth noise of the shipped camera
 RANSAC_SAMPLE = 3000  # points the hypotheses are scored on
+SCORE_ROWS = 512  # sample points per matrix product in the hypothesis scoring (see ransac_plane)
+FAR_SLACK = 1e-6  # [m] a bound this much past a margin is past it despite any rounding
 HELD_LOAD = 0.5  # a pad pressed this hard [N] after opening still holds the product
 TOP_HEIGHT = 0.03  # a horizontal face this close to the product's height [m] is its top
 CAMERA = "camera"
@@ -61,10 +63,26 @@ def lifted_points(image: RGBDImage, T_world_camera: np.ndarray, stride: int = ST
     return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
 
 
+def reaches(box: Box, low: np.ndarray, high: np.ndarray, margin: float) -> bool:
+    """Whether the box, grown by `margin` [m], may reach the axis-aligned world box low..high (3,)
+    [m]: its world bounds overlap it (with FAR_SLACK more, which no rounding reaches)."""
+    T = box.T_world_box
+    half = np.abs(T[:3, :3]) @ (np.asarray(box.size) / 2) + margin + FAR_SLACK
+    return bool(np.all(T[:3, 3] - half <= high) and np.all(T[:3, 3] + half >= low))
+
+
 def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTURE) -> np.ndarray:
-    """The points (n, 3) farther than `margin` [m] from every fixture box."""
+    """The points (n, 3) farther than `margin` [m] from every fixture box.
+
+    A box whose grown bounds miss the points' bounds is farther than `margin` from all of them:
+    skipped (most of a cell's boxes, each a pass over every point)."""
     keep = np.ones(len(points), bool)
+    if len(points) == 0:
+        return points
+    low, high = points.min(axis=0), points.max(axis=0)
     for box in boxes:
+        if not reaches(box, low, high, margin):
+            continue
         T = box.T_world_box
         local = np.abs((points - T[:3, 3]) @ T[:3, :3]) - np.asarray(box.size) / 2
         keep &= np.linalg.norm(np.maximum(local, 0.0), axis=1) > margin
@@ -99,23 +117,45 @@ def ransac_plane(
     iterations: int = RANSAC_ITERATIONS,
     threshold: float = RANSAC_THRESHOLD,
 ) -> Plane:
-    """The plane most points (n, 3) lie within `threshold` [m] of, refined on its inliers."""
+    """The plane most points (n, 3) lie within `threshold` [m] of, refined on its inliers.
+
+    Each hypothesis is the plane through 3 sample points drawn one after the other (one rng.choice
+    each); all are scored at once, |s·n - a·n| <= threshold, whose rounding differs from
+    |(s - a)·n|'s by ~1e-17 m, far below the 4 mm threshold."""
     sample = points[rng.choice(len(points), min(len(points), RANSAC_SAMPLE), replace=False)]
-    best, best_count = None, -1
-    for _ in range(iterations):
-        a, b, c = sample[rng.choice(len(sample), 3, replace=False)]
-        normal = np.cross(b - a, c - a)
-        if np.linalg.norm(normal) < 1e-9:
-            continue
-        normal /= np.linalg.norm(normal)
-        count = int(np.count_nonzero(np.abs((sample - a) @ normal) <= threshold))
-        if count > best_count:
-            best, best_count = (normal, a), count
-    normal, a = best
+    triples = np.array([rng.choice(len(sample), 3, replace=False) for _ in range(iterations)])
+    normals, anchors = _hypotheses(sample[triples])
+    best = int(np.argmax(_plane_counts(sample, normals, anchors, threshold)))
+    normal, a = normals[best], anchors[best]
     inliers = np.abs((points - a) @ normal) <= threshold
     normal, centroid, residual = fitted_plane(points[inliers])
     normal = normal if (p_world_camera - centroid) @ normal > 0.0 else -normal
     return Plane(normal, centroid, inliers, residual)
+
+
+def _hypotheses(triples: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unit normals (k, 3) and first points (k, 3) [m] of the planes through point triples
+    (k, 3, 3) that span one (degenerate triples are left out), each normal as one triple's
+    np.cross and np.linalg.norm would form it."""
+    a, b, c = triples[:, 0], triples[:, 1], triples[:, 2]
+    normals = np.cross(b - a, c - a)
+    norms = np.array([np.linalg.norm(n) for n in normals])  # each as the 1-D norm forms it
+    spans = norms >= 1e-9
+    return normals[spans] / norms[spans, None], a[spans]
+
+
+def _plane_counts(
+    sample: np.ndarray, normals: np.ndarray, anchors: np.ndarray, threshold: float
+) -> np.ndarray:
+    """Points of the sample (m, 3) within threshold [m] of each plane (normals, anchors (k, 3)):
+    counts (k,). In row blocks: one large product goes multithreaded in BLAS and stalls when the
+    machine's other cores are busy."""
+    offsets = np.einsum("ki,ki->k", anchors, normals)
+    counts = np.zeros(len(normals), dtype=int)
+    for i in range(0, len(sample), SCORE_ROWS):
+        distances = np.abs(sample[i : i + SCORE_ROWS] @ normals.T - offsets)
+        counts += (distances <= threshold).sum(axis=0)
+    return counts
 
 
 def unit(v: np.ndarray) -> np.ndarray:

@@ -10,10 +10,18 @@ import pytest
 
 from runner.api.observations import FINGERS
 from runner.backends.sim.sim_backend import SimBackend
-from runner.config.fixture import Desk
+from runner.config.fixture import Box, Desk
 from runner.config.task import PlaceTarget
 from runner.config.types import Pose
-from runner.execution.placement_inspection import CAMERA, inspect
+from runner.execution.placement_inspection import (
+    CAMERA,
+    FAR_SLACK,
+    OFF_FIXTURE,
+    inspect,
+    off_fixtures,
+    ransac_plane,
+    reaches,
+)
 from runner.execution.placement_observation import HELD, UNSEEN, observed, target_area
 from runner.execution.placement_record import PLACE, estimate_errors, judged
 from tests.execution.test_placement_verdict import leaning_back, shifted
@@ -207,3 +215,43 @@ def test_on_a_desk_the_product_must_stand_on_its_top(shipped, along, verdict) ->
     truth = observed("ground_truth", T, area)
     assert judged(PLACE, camera, area) == judged(PLACE, truth, area) == verdict
     assert estimate_errors(camera, truth)["position_error"] < 0.004
+
+
+def _board(centre, size, yaw: float = 0.0) -> Box:
+    T = np.eye(4)
+    T[:3, :3] = [[np.cos(yaw), -np.sin(yaw), 0.0], [np.sin(yaw), np.cos(yaw), 0.0], [0, 0, 1]]
+    T[:3, 3] = centre
+    return Box("board", T, np.asarray(size, float))
+
+
+def test_off_fixtures_drops_the_points_within_the_margin_of_a_box_and_skips_boxes_out_of_reach():
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-0.2, 0.2, (2000, 3))
+    near, far = _board([0.0, 0.0, -0.2], [0.3, 0.3, 0.02], 0.4), _board([5.0, 0, 0], [1, 1, 1])
+    kept = off_fixtures(points, [near, far])
+    T = near.T_world_box
+    local = np.abs((points - T[:3, 3]) @ T[:3, :3]) - near.size / 2
+    outside = np.linalg.norm(np.maximum(local, 0.0), axis=1) > OFF_FIXTURE
+    assert 0 < len(kept) < len(points)
+    np.testing.assert_array_equal(kept, points[outside])
+    low, high = points.min(axis=0), points.max(axis=0)
+    assert reaches(near, low, high, OFF_FIXTURE) and not reaches(far, low, high, OFF_FIXTURE)
+
+
+def test_a_box_just_past_the_margin_of_the_points_is_out_of_reach_and_just_within_it_is_not():
+    low, high = np.zeros(3), np.ones(3)
+    gap = OFF_FIXTURE + 2 * FAR_SLACK  # between the points' bounds and the box's face [m]
+    assert not reaches(
+        _board([1.0 + gap + 0.05, 0.5, 0.5], [0.1, 0.1, 0.1]), low, high, OFF_FIXTURE
+    )
+    assert reaches(_board([1.0 + OFF_FIXTURE + 0.05, 0.5, 0.5], [0.1] * 3), low, high, OFF_FIXTURE)
+
+
+def test_the_plane_ransac_finds_the_plane_most_points_lie_on_among_outliers():
+    rng = np.random.default_rng(5)
+    plane = np.column_stack([rng.uniform(0, 0.1, 600), rng.uniform(0, 0.1, 600), np.zeros(600)])
+    plane[:, 2] += rng.normal(0.0, 0.001, 600)
+    points = np.vstack([plane, rng.uniform(0, 0.1, (300, 3))])
+    fit = ransac_plane(points, np.array([0.05, 0.05, 1.0]), np.random.default_rng(0))
+    np.testing.assert_allclose(fit.normal, [0.0, 0.0, 1.0], atol=0.02)
+    assert fit.inliers[:600].mean() > 0.95 and fit.inliers[600:].mean() < 0.2
