@@ -58,19 +58,13 @@ class KeypointMatcher:
 
     def detect(self, rgb: np.ndarray, window: Window | None = None) -> Features:
         """ORB keypoints and descriptors of an RGB image, or of its window only (pixels in the image's frame)."""
-        image = grey(rgb)
         left, top = (0, 0) if window is None else (window.left, window.top)
-        if window is not None:
-            image = np.ascontiguousarray(
-                image[window.top : window.bottom, window.left : window.right]
-            )
-        keypoints, descriptors = self._orb.detectAndCompute(image, None)
-        pixels = (
-            np.array([k.pt for k in keypoints], dtype=float).reshape(-1, 2)
-            + PIXEL_CENTRE
-            + (left, top)
-        )
-        return Features(pixels, descriptors)
+        if window is not None:  # grey is per pixel: the window's grey is the grey image's window
+            rgb = rgb[window.top : window.bottom, window.left : window.right]
+        keypoints, descriptors = self._orb.detectAndCompute(grey(rgb), None)
+        # KeyPoint.pt is float32: KeyPoint_convert's float32 array holds the same numbers
+        corners = np.asarray(cv2.KeyPoint_convert(keypoints), dtype=float).reshape(-1, 2)
+        return Features(corners + PIXEL_CENTRE + (left, top), descriptors)
 
     def match(self, current: Features, reference: Features) -> Matches:
         """Matches that pass Lowe's ratio test (best distance < ratio × second best)."""
