@@ -28,6 +28,7 @@ CLOSING_SPEED = 0.05  # [m/s]
 CLOSED = 0.001  # the fingers count as closed under this opening [m]
 PAD_HALF_LENGTH = 0.01  # half the two closed pads' thickness along the grasp axis [m]
 HEIGHT_STEP = 0.01  # the push height is raised by this until the hand clears the shelf [m]
+SAME_POSE = 1e-9  # levelled poses this close [m, rad] to the hand's are the hand's (rounding)
 # The fingers close only this far [m] before the face: a product that rocked back upright towards the
 # hand after a tilted release may still stand between the open fingers.
 CLOSING_CLEARANCE = 0.01
@@ -93,6 +94,14 @@ def levelled(T_base_grasp: np.ndarray) -> np.ndarray:
     return T
 
 
+def hands(T_base_grasp: np.ndarray) -> list[np.ndarray]:
+    """The hand poses (4, 4) a push is tried with: as it is, then levelled unless that is the same
+    pose within SAME_POSE [m, rad] (a hand already level: its push was just tried)."""
+    level = levelled(T_base_grasp)
+    same = np.allclose(level, T_base_grasp, rtol=0.0, atol=SAME_POSE)
+    return [T_base_grasp] if same else [T_base_grasp, level]
+
+
 def waypoints(
     T_back: np.ndarray, T_standoff: np.ndarray, distance: float, depth: np.ndarray
 ) -> list[np.ndarray]:
@@ -118,7 +127,7 @@ def push_moves(ctx: StageContext, geometry: PushGeometry, p) -> tuple[list, floa
     T_now = ctx.T_base_grasp()
     top = float(ctx.product.com[2]) if p.max_height is None else p.max_height
     for h in np.arange(p.height, top + 1e-9, HEIGHT_STEP):
-        for T_hand in (T_now, levelled(T_now)):
+        for T_hand in hands(T_now):
             T_standoff = geometry.standoff(T_hand, p.gap, float(h))
             moves = checked_moves(
                 ctx, waypoints(T_now, T_standoff, p.distance, geometry.depth), p.speed

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from runner.config import ConfigLoader
 from runner.execution.task_run import run_task
 from runner.planning.task_planner import plan_task
 from runner.registry import SkillRegistry
+from skills.push import hands
 from tests.execution.conftest import variant
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -64,3 +66,21 @@ def test_where_the_closed_hand_cannot_get_under_the_com_the_push_is_skipped_and_
     outcome = run_task(loaded, plan=plan, runs=tmp_path, registry=registry).outcomes[0]
     assert outcome.success, outcome.line()
     assert outcome.metrics["stages"]["push"] == {"pushed": 0.0, "skipped": True}
+
+
+def _hand(pitch: float) -> np.ndarray:
+    """A grasp pose (4, 4) whose approach axis x is `pitch` [rad] off horizontal, z horizontal."""
+    c, s = np.cos(pitch), np.sin(pitch)
+    T = np.eye(4)
+    T[:3, :3] = np.column_stack([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])[:, [0, 2, 1]]
+    T[:3, :3][:, 1] = np.cross(T[:3, 2], T[:3, 0])
+    T[:3, 3] = (0.5, 0.1, 0.3)
+    return T
+
+
+def test_a_hand_already_level_is_tried_once_and_a_tilted_one_also_levelled():
+    level, tilted = _hand(0.0), _hand(0.3)
+    assert len(hands(level)) == 1 and hands(level)[0] is level
+    tried = hands(tilted)
+    assert len(tried) == 2 and tried[0] is tilted
+    assert abs(tried[1][2, 0]) < 1e-12  # the second one's approach axis is horizontal
