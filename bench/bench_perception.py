@@ -1,9 +1,10 @@
 """Perception numbers: servo convergence per product/grasp from a perturbed pre-grasp, capture time,
 rub calibration errors vs the sim truth, and the cost of one servo frame by part (render, ORB,
-matching, lifting, rigid fit; on P_A and tea_box 1 cm / 2 deg off). Medians over --runs
-repetitions for wall times (--runs 30 or more for `frame`).
+matching, lifting, rigid fit; on P_A and tea_box 1 cm / 2 deg off), and the cost of one placement
+inspection (P_B standing at its facing, seen from 0.35 m in front). Medians over --runs
+repetitions for wall times (--runs 30 or more for `frame` and `inspect`).
 
-    .venv/bin/python bench/bench_perception.py [--runs 3] [--only servo|capture|rub|frame]
+    .venv/bin/python bench/bench_perception.py [--runs 3] [--only servo|capture|rub|frame|inspect]
 """
 
 import argparse
@@ -20,8 +21,11 @@ from runner.api.observations import Intrinsics
 from runner.backends.sim.capture import capture_product, pregrasp_configuration, reach, tray_poses
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.loader import ConfigLoader
+from runner.config.task import PlaceTarget
 from runner.execution.control_loop import ControlLoop
 from runner.execution.execution_trace import ExecutionTrace
+from runner.execution.placement_inspection import inspect
+from runner.execution.placement_observation import target_area
 from runner.execution.stage_context import JobStageContext
 from runner.registry import SkillRegistry
 from runner.robot import Robot, rot_z
@@ -95,6 +99,8 @@ def main():
         rub_all(cell, products, a)
     if "frame" in a.only:
         frame_costs(cell, robot, products, a)
+    if "inspect" in a.only:
+        inspection_cost(cell, products["P_B"], a)
 
 
 def servo_all(cell, robot, products):
@@ -169,6 +175,33 @@ def frame_costs(cell, robot, products, a):
             "median (min, the unloaded cost on a shared machine):",
             {k: f"{1e3 * statistics.median(t):.2f} ({1e3 * min(t):.2f})" for k, t in times.items()},
         )
+
+
+def inspection_cost(cell, product, a):
+    """One inspection of P_B standing upright at the centre of the left shelf's top layer."""
+    area = target_area(
+        cell, PlaceTarget(fixture="left_shelf", layer="top", facing="center"), product
+    )
+    be = SimBackend.from_cell(cell, seed=11)
+    be.add_product("pb", product, area.T_world_target)
+    T_target = area.T_world_target
+    centre = T_target[:3, 3] + T_target[:3, 2] * area.size[2] / 2
+    eye = centre + 0.35 * T_target[:3, 0]
+    z = (centre - eye) / np.linalg.norm(centre - eye)
+    x = np.cross(z, [0.0, 0.0, -1.0]) / np.linalg.norm(np.cross(z, [0.0, 0.0, -1.0]))
+    T_camera = np.eye(4)
+    T_camera[:3, :3], T_camera[:3, 3] = np.column_stack([x, np.cross(z, x), z]), eye
+    image = be.camera.render(T_camera, be.scene, 0.0, "camera_optical_frame")
+    boxes = [b for f in cell.fixtures for b in f.collision_boxes()]
+    seen = inspect(image, T_camera, area, boxes, (0.0, 0.0))
+    times = [
+        timed(lambda: inspect(image, T_camera, area, boxes, (0.0, 0.0))) for _ in range(a.runs)
+    ]
+    print(
+        f"== placement inspection of P_B: {seen.state}, {seen.points} face points, offset"
+        f" {seen.distance * 1e3:.2f} mm; median {1e3 * statistics.median(times):.2f} ms"
+        f" (min {1e3 * min(times):.2f}) of {a.runs}"
+    )
 
 
 def timed(f):

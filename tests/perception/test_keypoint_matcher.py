@@ -64,3 +64,21 @@ def test_keypoints_of_a_window_are_in_the_image_frame():
     gap = np.linalg.norm(matches.current - matches.reference, axis=1)
     assert np.mean(gap < 1e-6) > 0.15  # full-resolution ones at the very same pixel
     assert np.median(gap) < 1.5  # the others within a pixel of their coarser pyramid level
+
+
+def test_a_blank_image_or_window_has_no_keypoints_and_no_descriptors():
+    """Nothing to detect: (0, 2) pixels and no descriptors, the whole image or a window of it."""
+    matcher, blank = KeypointMatcher(), np.full((480, 640, 3), 90, np.uint8)
+    for window in (None, Window(100, 50, 400, 300)):
+        features = matcher.detect(blank, window)
+        assert features.pixels.shape == (0, 2) and features.descriptors is None
+
+
+def test_keypoints_sit_at_orb_s_corners_moved_to_pixel_centres():
+    """detect's pixels are ORB's own keypoint coordinates + 0.5 px (pixel centres at i + 0.5)."""
+    image = np.full((480, 640, 3), 40, np.uint8)
+    image[:, 160:480] = label_image()
+    matcher = KeypointMatcher(500)
+    orb = cv2.ORB_create(nfeatures=500).detect(cv2.cvtColor(image, cv2.COLOR_RGB2GRAY), None)
+    corners = np.array([k.pt for k in orb], dtype=float)
+    np.testing.assert_array_equal(matcher.detect(image).pixels, corners + 0.5)
