@@ -121,7 +121,7 @@ def ransac_plane(
 
     Each hypothesis is the plane through 3 sample points drawn one after the other (one rng.choice
     each); all are scored at once, |s·n - a·n| <= threshold, whose rounding differs from
-    |(s - a)·n|'s by ~1e-17 m, far below the 4 mm threshold."""
+    |(s - a)·n|'s by ~1e-16 m, far below the 4 mm threshold."""
     sample = points[rng.choice(len(points), min(len(points), RANSAC_SAMPLE), replace=False)]
     triples = np.array([rng.choice(len(sample), 3, replace=False) for _ in range(iterations)])
     normals, anchors = _hypotheses(sample[triples])
