@@ -1,8 +1,12 @@
 """A continuous transfer function run as a Tustin-discretised difference equation, one sample per step.
 
-scipy.signal.cont2discrete does the discretisation (once per distinct dt); the per-sample
-update is hand-written scalar code (direct form II transposed) because scipy's filters
-carry tens of microseconds of overhead per call at a 1 kHz loop.
+The discretisation (once per distinct dt) is scipy.signal.cont2discrete's bilinear path for a
+transfer function, operation for operation (controller canonical state space, the generalised
+bilinear transform at alpha = 1/2, back to a transfer function through numpy.poly), so it gives
+the very same coefficients without importing scipy.signal, which pulls scipy.stats in and costs
+about half a second at the start of every run's first grasp. The per-sample update is
+hand-written scalar code (direct form II transposed) because scipy's filters carry tens of
+microseconds of overhead per call at a 1 kHz loop.
 """
 
 from __future__ import annotations
@@ -10,9 +14,48 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.signal import cont2discrete
+from scipy import linalg
 
 from skills.contact.exceptions import ContactModelError
+
+ALPHA = 0.5  # the generalised bilinear transform's weight that is Tustin's method [-]
+NEGLIGIBLE = 1e-14  # leading numerator coefficients scipy's normalize trims as zero
+
+
+def _state_space(num: np.ndarray, den: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(A, B, C, D) in controller canonical form of num/den, as scipy.signal.tf2ss forms them."""
+    num, den = num / den[0], den / den[0]
+    leading = 0
+    while leading < len(num) - 1 and abs(num[leading]) <= NEGLIGIBLE:
+        leading += 1
+    num = num[leading:]
+    k = len(den)
+    num = np.hstack((np.zeros((1, k - num.size)), num[None, :]))
+    A = np.r_[-np.array([den[1:]]), np.eye(k - 2, k - 1)]
+    B = np.eye(k - 1, 1)
+    C = num[:, 1:] - np.outer(num[:, 0], den[1:])
+    return A, B, C, num[:, :1]
+
+
+def _tustin(A, B, C, D, dt: float) -> tuple[np.ndarray, ...]:
+    """The discrete (A, B, C, D) of scipy.signal.cont2discrete's "gbt" method at ALPHA."""
+    ima = np.eye(A.shape[0]) - ALPHA * dt * A
+    ad = linalg.solve(ima, np.eye(A.shape[0]) + (1.0 - ALPHA) * dt * A)
+    bd = linalg.solve(ima, dt * B)
+    cd = linalg.solve(ima.transpose(), C.transpose()).transpose()
+    return ad, bd, cd, D + ALPHA * np.dot(C, bd)
+
+
+def tustin_coefficients(
+    num: Sequence[float], den: Sequence[float], dt: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """(b, a) of num(s)/den(s) discretised by Tustin's method with step dt [s], highest power of
+    z first: cont2discrete((num, den), dt, method="bilinear")'s numbers, for len(den) >= 2."""
+    A, B, C, D = _state_space(np.asarray(num, float), np.asarray(den, float))
+    ad, bd, cd, dd = _tustin(A, B, C, D, dt)
+    a = np.poly(ad)
+    b = np.poly(ad - np.dot(bd, np.atleast_2d(cd[0, :]))) + (dd[0] - 1) * a
+    return b, a
 
 
 class DiscreteTransferFunction:
@@ -36,8 +79,10 @@ class DiscreteTransferFunction:
                 dt,
             )
             return
-        b, a, _ = cont2discrete((self.num, self.den), dt, method="bilinear")
-        b = np.atleast_1d(np.squeeze(b))
+        if len(self.den) == 1:  # a static gain: no state, the gain num/den is all there is
+            self._b, self._a, self._dt = [self.num[0] / self.den[0]], [1.0], dt
+            return
+        b, a = tustin_coefficients(self.num, self.den, dt)
         self._b = (b / a[0]).tolist()
         self._a = (np.asarray(a) / a[0]).tolist()
         self._dt = dt

@@ -1,8 +1,9 @@
 import math
 
+import numpy as np
 import pytest
 
-from skills.contact.discrete_transfer_function import DiscreteTransferFunction
+from skills.contact.discrete_transfer_function import DiscreteTransferFunction, tustin_coefficients
 from skills.contact.exceptions import ContactModelError
 
 
@@ -33,3 +34,32 @@ def test_peek_does_not_change_state():
 def test_improper_transfer_function_raises():
     with pytest.raises(ContactModelError):
         DiscreteTransferFunction([1.0, 0.0, 0.0], [1.0, 1.0])
+
+
+def test_a_static_gain_is_its_ratio():
+    f = DiscreteTransferFunction([3.0], [2.0])
+    assert [f.step(0.01, 1.0), f.step(0.01, -2.0)] == [1.5, -3.0]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_tustin_coefficients_are_scipy_cont2discrete_bit_for_bit(seed):
+    """The discretisation without scipy.signal gives its very numbers (float equality), for the
+    controllers' own filters (C_d of (3.52), C_omega of (3.60)) and random proper ones."""
+    from scipy.signal import cont2discrete
+
+    rng = np.random.default_rng(seed)
+    cases = [
+        ([10.0, 2500.0], [1.0, 7.0]),
+        ([-20 * 2.639 * 0.5081, -20 * 3.1471, -20.0], [8.681 * 0.0753, 8.7563, 1.0, 0.0]),
+    ]
+    for _ in range(200):
+        n = int(rng.integers(2, 6))
+        den = rng.normal(size=n) * 10 ** rng.uniform(-3, 3, size=n)
+        num = rng.normal(size=int(rng.integers(1, n + 1))) * 10 ** rng.uniform(-3, 3)
+        cases.append((list(num), list(den)))
+    for num, den in cases:
+        for dt in (1e-3, 2e-3, 0.05):
+            b, a, _ = cont2discrete((num, den), dt, method="bilinear")
+            ours_b, ours_a = tustin_coefficients(num, den, dt)
+            assert np.squeeze(b).tolist() == ours_b.tolist()
+            assert np.asarray(a).tolist() == ours_a.tolist()
