@@ -9,6 +9,7 @@ and angular acceleration come from Pinocchio's forward kinematics; they load the
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,10 +53,17 @@ class Arm:
         self.upper = self.model.upperPositionLimit[self._arm].copy()
         self.v_max = self.model.velocityLimit[self._arm].copy()
         self.a_max = np.array(params.spec.acceleration_limits, float)
+        # Fixed once built: per joint (a_max, v_max, lower, upper) as floats for step's loop.
+        self._joint_limits = tuple(
+            zip(self.a_max.tolist(), self.v_max.tolist(), self.lower.tolist(), self.upper.tolist())
+        )
         self.q = self._checked(q0)
         self.v = np.zeros(len(self._arm))
         self.a = np.zeros(len(self._arm))
         self.q_set = self.q.copy()
+        # q_set, q and v as floats too: only this class writes them (q, v, a and q_set are
+        # read-only outside it), and step reads floats, so each is converted once, not per step.
+        self._floats = (self.q_set.tolist(), self.q.tolist(), self.v.tolist())
         self.width = 0.0
         self.grasp_id = _frame_id(self.model, params.spec.grasp_frame)
         self.camera_id = _frame_id(self.model, params.spec.camera_frame)
@@ -63,44 +71,57 @@ class Arm:
         self._frame_ids: dict[str, int] = {}
 
     def _checked(self, q: np.ndarray) -> np.ndarray:
+        return np.array(self._checked_floats(q))
+
+    def _checked_floats(self, q: np.ndarray) -> list[float]:
+        """q [rad] clipped into the joint limits, as floats (CommandError: not n finite angles).
+
+        On floats, joint by joint: np.asarray, isfinite, minimum and maximum on (n,) cost more
+        than the test, every sample; the limits are ordered, so the same numbers.
+        """
         q = np.asarray(q, dtype=float)
         n = len(self._arm)
-        if q.shape != (n,) or not np.isfinite(q).all():
+        if q.shape != (n,):
             raise CommandError(f"arm set-point must be {n} finite joint angles [rad]", q)
-        return np.maximum(
-            np.minimum(q, self.upper), self.lower
-        )  # np.clip's dispatch costs more, every sample
+        clipped = []
+        for x, (_, _, lower, upper) in zip(q.tolist(), self._joint_limits):
+            if not math.isfinite(x):
+                raise CommandError(f"arm set-point must be {n} finite joint angles [rad]", q)
+            clipped.append(lower if x < lower else upper if x > upper else x)
+        return clipped
 
     def command(self, q_set: np.ndarray) -> None:
         """New joint position set-point [rad], clipped into the joint limits."""
-        self.q_set = self._checked(q_set)
+        floats = self._checked_floats(q_set)
+        self.q_set = np.array(floats)
+        self._floats = (floats, *self._floats[1:])
 
     def step(self, dt: float) -> None:
         """Advance the servo by dt [s] (semi-implicit Euler, saturated).
 
         Joint by joint on floats: the very IEEE operations numpy did on the (n,) arrays, in the same
-        order (the limits are nonzero, so min/max pick the same numbers), at a third of the cost.
+        order (the limits are nonzero and ordered, so the comparisons pick the numbers min/max
+        picked), at a sixth of numpy's cost and about half that of min/max calls.
         """
         wn = self.params.bandwidth
         k, c = wn * wn, 2.0 * wn
         q, v, a = [], [], []
-        for row in zip(
-            self.q_set.tolist(), self.q.tolist(), self.v.tolist(), *self._limits(), strict=True
+        q_set, q_old, v_old = self._floats
+        for qs, q_i, v_i, (a_max, v_max, lower, upper) in zip(
+            q_set, q_old, v_old, self._joint_limits
         ):
-            q_set, q_i, v_i, a_max, v_max, lower, upper = row
-            a_new = max(min(k * (q_set - q_i) - c * v_i, a_max), -a_max)
-            v_new = max(min(v_i + a_new * dt, v_max), -v_max)
-            q_new = max(min(q_i + v_new * dt, upper), lower)
-            if q_new == lower or q_new == upper:
-                v_new = 0.0  # stopped at a joint limit
+            a_new = k * (qs - q_i) - c * v_i
+            a_new = a_max if a_new > a_max else -a_max if a_new < -a_max else a_new
+            v_new = v_i + a_new * dt
+            v_new = v_max if v_new > v_max else -v_max if v_new < -v_max else v_new
+            q_new = q_i + v_new * dt
+            if q_new >= upper or q_new <= lower:  # stopped at a joint limit
+                q_new, v_new = (upper if q_new >= upper else lower), 0.0
             q.append(q_new)
             v.append(v_new)
             a.append((v_new - v_i) / dt)
+        self._floats = (q_set, q, v)
         self.q, self.v, self.a = np.array(q), np.array(v), np.array(a)
-
-    def _limits(self) -> tuple[list[float], list[float], list[float], list[float]]:
-        """a_max [rad/s^2], v_max [rad/s], lower, upper [rad] as floats, per joint."""
-        return self.a_max.tolist(), self.v_max.tolist(), self.lower.tolist(), self.upper.tolist()
 
     def _full(self, x: np.ndarray, fingers: float) -> np.ndarray:
         full = np.zeros(self.model.nq)
