@@ -83,3 +83,45 @@ def test_readings_formed_when_read_equal_those_formed_at_each_sample(cell):
                 got = lazy.last[finger]
                 assert np.array_equal(got.force, w.force) and np.array_equal(got.torque, w.torque)
                 assert got.timestamp == w.timestamp and got.frame == w.frame
+
+
+def plain_readings(params: TactileParams, seed: int, loads: list) -> list[np.ndarray]:
+    """Each sample's reading (2, 6) by the plain recursion: the bias drifts at every sample."""
+    rng, sensors = np.random.default_rng(seed), TactileSensors(params, np.random.default_rng(0))
+    decay, drift_step, noise, A_T = (
+        sensors._decay,
+        sensors._drift_step,
+        sensors._noise,
+        params.reading_matrix().T,
+    )
+    bias, out = np.zeros((2, 6)), []
+    for i, load in enumerate(loads):
+        if i % 500 == 0:
+            draws = rng.standard_normal((500, 2, 12))
+        bias *= decay
+        bias += drift_step * draws[i % 500, :, :6]
+        reading = noise * draws[i % 500, :, 6:] + bias
+        out.append(reading if load is None else reading + load @ A_T)
+    return out
+
+
+def test_a_bias_drifted_when_read_equals_the_per_sample_recursion_bit_for_bit(cell):
+    params = TactileParams.from_truth(cell.sim.tactile)
+    load = np.array([[0.1, -0.2, 3.0, 0.0, 0.0, 0.01], [0.1, 0.2, 3.0, 0.0, 0.0, -0.01]])
+    loads = [load if i % 3 else None for i in range(1300)]
+    want = plain_readings(params, 9, loads)
+    lazy = TactileSensors(params, np.random.default_rng(9))
+    for i, sample_load in enumerate(loads):
+        lazy.record(i / 500, sample_load)
+        if i % 11 == 0 or i in (499, 500, 999):  # reads far apart, some across a batch of draws
+            got = np.vstack([np.r_[w.force, w.torque] for w in lazy.last.values()])
+            assert np.array_equal(got, want[i])
+
+
+def test_a_clipped_arm_command_equals_numpys_clip_bit_for_bit(cell):
+    arm = SimBackend.from_cell(cell).sim.arm
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        q = rng.normal(0.0, 3.0, arm.q.shape)
+        arm.command(q)
+        assert np.array_equal(arm.q_set, np.maximum(np.minimum(q, arm.upper), arm.lower))

@@ -103,7 +103,7 @@ class TactileSensors:
     def __init__(self, params: TactileParams, rng: np.random.Generator) -> None:
         self.params, self.rng = params, rng
         self.frames = tuple(f"tactile_{f}" for f in FINGERS)
-        self.bias = np.zeros((2, 6))  # [N, N, N, N m, N m, N m] per finger
+        self._bias = np.zeros((2, 6))  # [N, N, N, N m, N m, N m] per finger, see `bias`
         self._noise = np.array([params.force_noise] * 3 + [params.torque_noise] * 3)
         self._A_T = params.reading_matrix().T  # loads (2, 6) @ A^T: the calibration error
         ratio = params.torque_noise / params.force_noise if params.force_noise > 0 else 0.0
@@ -117,13 +117,16 @@ class TactileSensors:
         self._reading, self._time = np.zeros((2, 6)), 0.0  # the latest sample, (2, 6) and [s]
         self._drift = self._white = np.zeros((0, 2, 6))  # scaled draws of the samples to come
         self._next = 0
+        self._applied = 0  # draws [0, _applied) of the batch have moved the bias
+        self._loads: np.ndarray | None = None  # the latest sample's true loads, (2, 6) or None
 
     def _draw_batch(self) -> None:
         """The next DRAW_BATCH samples' draws at once: the generator yields the very numbers that
         DRAW_BATCH calls of (2, 12) would (it fills arrays in order), and nothing else draws from it."""
+        self._catch_up()  # the samples of the batch ending have all moved the bias
         draws = self.rng.standard_normal((DRAW_BATCH, 2, 12))
         self._drift, self._white = self._drift_step * draws[..., :6], self._noise * draws[..., 6:]
-        self._next = 0
+        self._next = self._applied = 0
 
     def sample(self, time: float, loads: np.ndarray | None) -> dict[str, FingerWrench]:
         """New readings at `time` [s] of the true loads (2, 6) in the sensor frames (None: none)."""
@@ -131,23 +134,46 @@ class TactileSensors:
         return self.last
 
     def record(self, time: float, loads: np.ndarray | None) -> None:
-        """sample() without forming the readings: `last` forms them when asked for."""
+        """sample() without forming the readings: `last` forms them when asked for.
+
+        Only the latest reading is ever seen, so a sample just takes its draws; the bias drift of
+        the samples since the last look is applied, sample by sample, when `bias` or `last` is
+        read next (the same operations in the same order as applying it here).
+        """
         if self._next == len(self._drift):
             self._draw_batch()
-        i, self._next = self._next, self._next + 1
-        self.bias *= self._decay
-        self.bias += self._drift[i]
-        reading = self._white[i].copy()
+        self._next += 1
+        self._time, self._loads, self._last = time, loads, None
+
+    def _catch_up(self) -> None:
+        """Apply the bias drift of the samples recorded but not yet applied."""
+        bias, decay = self._bias, self._decay
+        for drift in self._drift[self._applied : self._next]:
+            bias *= decay
+            bias += drift
+        self._applied = self._next
+
+    @property
+    def bias(self) -> np.ndarray:
+        """The drifting bias at the latest sample [N, N, N, N m, N m, N m] per finger, (2, 6)."""
+        self._catch_up()
+        return self._bias
+
+    def _form_reading(self) -> np.ndarray:
+        """The latest sample's reading (2, 6): its white noise, the bias, the read true loads."""
+        reading = self._white[self._next - 1].copy()
         reading += self.bias
-        if loads is not None:
-            reading += loads @ self._A_T
-        self._reading, self._time, self._last = reading, time, None
+        if self._loads is not None:
+            reading += self._loads @ self._A_T
+        return reading
 
     @property
     def last(self) -> dict[str, FingerWrench]:
         """The latest readings by finger, formed when first asked for: with nothing in the loop
         reading the fingers (a free motion) most samples are never looked at."""
         if self._last is None:
+            if self._next > 0:  # else no sample yet: the zero reading
+                self._reading = self._form_reading()
             r, t = self._reading, self._time
             self._last = {
                 f: FingerWrench(r[i, :3], r[i, 3:], self.frames[i], t)
