@@ -9,7 +9,7 @@ import pytest
 
 from runner.backends.sim.mujoco_scene import _nlerp
 from runner.backends.sim.sim_backend import SimBackend
-from runner.backends.sim.tactile_sensor import TactileParams, TactileSensors
+from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensors
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
 
@@ -125,3 +125,11 @@ def test_a_clipped_arm_command_equals_numpys_clip_bit_for_bit(cell):
         q = rng.normal(0.0, 3.0, arm.q.shape)
         arm.command(q)
         assert np.array_equal(arm.q_set, np.maximum(np.minimum(q, arm.upper), arm.lower))
+
+
+def test_the_sensor_frames_equal_the_written_out_matrices_bit_for_bit():
+    for width in (0.0, 0.0123456789, 0.05, 0.11):
+        left = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, width / 2.0], [0, 0, 0, 1.0]]
+        right = [[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, -width / 2.0], [0, 0, 0, 1.0]]
+        assert T_grasp_tactile("left", width).tobytes() == np.array(left).tobytes()
+        assert T_grasp_tactile("right", width).tobytes() == np.array(right).tobytes()
