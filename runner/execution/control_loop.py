@@ -50,6 +50,7 @@ class ControlLoop:
         )
         self._events_seen = len(backend.events())
         self._next_check = self._next_watch = backend.time()
+        self._passed: tuple | None = None  # the last configuration the periodic check passed
 
     @property
     def period(self) -> float:
@@ -79,7 +80,7 @@ class ControlLoop:
         self._check_events()
         if self.world is not None and now >= self._next_check - 1e-9:
             self._next_check = now + COLLISION_PERIOD
-            self.check_collision()
+            self._periodic_check()
         if self.watch is not None and now >= self._next_watch - 1e-9:
             self._next_watch = now + WATCH_PERIOD
             self.watch(now)
@@ -114,6 +115,15 @@ class ControlLoop:
         drop = next((e for e in new if e.kind == "drop"), None)
         if drop is not None and self.holding:
             raise dropped(drop, self.backend.time())
+
+    def _periodic_check(self) -> None:
+        """check_collision, unless the command, pivot, opening and world are the ones it passed
+        last (held still, a fifth of the checks): the check is a function of them alone."""
+        checked = (self.world, self.command.q.tolist(), self.pivot, self.opening)
+        if checked == self._passed:
+            return
+        self.check_collision()
+        self._passed = checked
 
     def check_collision(self) -> None:
         """CollisionFailure when the commanded configuration hits the collision world."""

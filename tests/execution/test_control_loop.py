@@ -27,3 +27,16 @@ def test_a_commanded_collision_names_the_link_and_the_fixture_it_hits(shipped):
     message = str(failure.value)
     assert "commanded configuration collides: the robot's link " in message
     assert "hits the test's blocker box" in message
+
+
+def test_a_still_command_is_checked_again_once_the_world_changes(shipped):
+    """The periodic check skips a configuration it passed only while the world is the same one."""
+    robot = Robot.from_cell(shipped.cell)
+    loop = ControlLoop(simulated_cell(shipped), robot, 0.002, ExecutionTrace())
+    loop.world = World(robot, [])
+    loop.hold(0.1)  # five periodic checks of the same still configuration pass
+    T_box = np.eye(4)
+    T_box[:3, 3] = robot.T_world_grasp(loop.command.q)[:3, 3]
+    loop.world = World(robot, [Box("blocker", T_box, np.full(3, 0.2), "the test's blocker box")])
+    with pytest.raises(CollisionFailure):
+        loop.hold(0.1)
