@@ -78,6 +78,7 @@ class BristleField:
         self.rot[1] = self.P[0]
         area = rho * rho * u_area  # dA [m^2]
         self._sigma0 = self.pad.shear_stiffness * area * self._finger  # [N/m]
+        self._neg_sigma0 = -self._sigma0  # negated once here, not at every step and sample
         self._beta = self.beta_A * area  # [N s/m]
         self._stiffness = {
             h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)
@@ -92,7 +93,7 @@ class BristleField:
         self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
         self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3] * self._finger  # [N]
         self._neg_rate = (
-            -self._sigma0 * self.dt / np.maximum(self.g, _TINY)
+            self._neg_sigma0 * self.dt / np.maximum(self.g, _TINY)
         )  # -relaxation per speed [s/m]
 
     def set_normal_forces(self, f_n: np.ndarray) -> None:
@@ -149,7 +150,7 @@ class BristleField:
         w = w * self.z
         d = stiffness * phi_dt
         d += self._beta
-        sums = (-w.sum(1)).tolist()
+        sums = (-np.add.reduce(w, 1)).tolist()  # w.sum(1) without the method's Python wrapper
         sums.append(-float(np.vdot(self.rot, w)))
         return sums + (self._moments @ d).tolist()
 
@@ -172,9 +173,12 @@ class BristleField:
         """Friction each pad applied to the object at the end of the last step, (f_x, f_y, tau_z)
         about its centre. Shape (n_pads, 3)."""
         v = self._v
-        f = -self._sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
-        forces = f.reshape(2, self.n_pads, self.n_elements).sum(-1)  # (2, n_pads)
-        torques = (self.rot * f).sum(0).reshape(self.n_pads, self.n_elements).sum(-1)
+        f = self._neg_sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
+        # np.add.reduce is what .sum calls (the same sums, without the Python wrapper); the sum
+        # over the two rows of (rot * f) is their one addition.
+        forces = np.add.reduce(f.reshape(2, self.n_pads, self.n_elements), -1)  # (2, n_pads)
+        moment = self.rot * f
+        torques = np.add.reduce((moment[0] + moment[1]).reshape(self.n_pads, self.n_elements), -1)
         wrenches = np.empty(
             (self.n_pads, 3)
         )  # filled in place: np.column_stack's dispatch costs more
