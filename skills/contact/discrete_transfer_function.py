@@ -3,8 +3,8 @@
 The discretisation (once per distinct dt) is scipy.signal.cont2discrete's bilinear path for a
 transfer function, operation for operation (controller canonical state space, the generalised
 bilinear transform at alpha = 1/2, back to a transfer function through numpy.poly), so it gives
-the very same coefficients without importing scipy.signal, which pulls scipy.stats in and costs
-about half a second at the start of every run's first grasp. The per-sample update is
+the very same coefficients without importing scipy.signal, which pulls scipy.stats in: ~0.47 s
+of every run's execution, when the executor loads the grasp skills. The per-sample update is
 hand-written scalar code (direct form II transposed) because scipy's filters carry tens of
 microseconds of overhead per call at a 1 kHz loop.
 """
