@@ -1,4 +1,8 @@
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -63,3 +67,13 @@ def test_tustin_coefficients_are_scipy_cont2discrete_bit_for_bit(seed):
             ours_b, ours_a = tustin_coefficients(num, den, dt)
             assert np.squeeze(b).tolist() == ours_b.tolist()
             assert np.asarray(a).tolist() == ours_a.tolist()
+
+
+def test_the_contact_model_loads_without_scipy_signal():
+    """scipy.signal (and the scipy.stats it pulls in) cost ~0.5 s of a run's execution to import."""
+    code = "import sys, skills.contact, skills.modal_grasp; print('scipy.signal' in sys.modules)"
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
+    )
+    assert out.stdout.strip() == "False"
