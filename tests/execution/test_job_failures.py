@@ -86,7 +86,7 @@ def test_a_product_off_its_rough_pose_within_the_approach_margin_is_centred_by_t
     off the line the controller believes, so it swings ~0.08 rad in the loosening fingers before
     it lands, and where the sliding pad leaves it in depth is sensitive: starts 0.1 mm apart
     (-11.8 ... -12.2 mm) landed 11.9-15.4 mm off on be7aab5 and 12.2-16.4 mm with resting
-    products asleep. (Off-facing placements are judged in tests/execution/test_placement_verdict.py.)"""
+    products asleep. (Off-facing placements: tests/execution/test_placement_verdict.py.)"""
     loaded, plan = standing
     error = np.eye(4)
     error[1, 3] = sideways
