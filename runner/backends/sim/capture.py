@@ -245,7 +245,10 @@ def capture_view(
             grasp.name,
             "the pre-grasp pose is out of the arm's reach everywhere on the tray",
         )
-    backend = SimBackend.from_cell(cell, seed=seed)
+    # Awake throughout: a reference view must not move with the sleep rule (a product asleep a
+    # few steps early rests microns elsewhere, enough to change depth counts), and a capture is
+    # a few frames of one product, where sleeping saves nothing.
+    backend = SimBackend.from_cell(cell, seed=seed, sleep_tolerance=None)
     reach(backend, q)
     backend.add_product(product.name, product, T_world_object)
     rgb, depth = averaged_frame(backend, FRAMES, 1.0 / cell.camera.rate)
