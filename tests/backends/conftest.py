@@ -1,11 +1,18 @@
-"""Shared fixtures of the backend tests: a resin block like the thesis' (table 3.1) in a still hand."""
+"""Shared fixtures of the backend tests: a resin block like the thesis' (table 3.1) in a still hand,
+and the shipped action cube with P_A."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from runner.backends.sim.object_truth import ObjectTruth
+from runner.config.loader import ConfigLoader
+from runner.registry import SkillRegistry
+
+ROOT = Path(__file__).resolve().parents[2]
 
 # Grasp frame with the pad plane vertical: x_G horizontal (approach), y_G up, z_G horizontal.
 R_WORLD_GRASP_VERTICAL_PLANE = np.column_stack([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
@@ -24,3 +31,14 @@ def block() -> ObjectTruth:
         face_max=(0.08, 0.05),
         thickness=0.05,
     )
+
+
+@pytest.fixture(scope="session")
+def configs():
+    """(cell, product): cells/action_cube.yaml and objects/P_A.yaml as loaded by a run."""
+    loader = ConfigLoader(SkillRegistry())
+    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
+    product = loader.load(ROOT / "objects" / "P_A.yaml", "object")
+    if cell is None or product is None:
+        raise ValueError(f"the shipped cell or P_A does not load: {loader.issues}")
+    return cell, product

@@ -15,18 +15,9 @@ from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene import Scene
 from runner.backends.sim.sim_backend import SimBackend
 from runner.config.fixture import BoxFixture
-from runner.config.loader import ConfigLoader
 from runner.config.types import Pose
-from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def configs():
-    loader = ConfigLoader(SkillRegistry())
-    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
-    return cell, loader.load(ROOT / "objects" / "P_A.yaml", "object")
 
 
 def standing_on_the_tray(configs, sleep_tolerance=SLEEP_TOLERANCE):

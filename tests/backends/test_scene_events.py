@@ -4,21 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 from runner.backends.sim.scene_events import strongest
 from runner.backends.sim.sim_backend import SimBackend
-from runner.config.loader import ConfigLoader
-from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def configs():
-    loader = ConfigLoader(SkillRegistry())
-    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
-    return cell, loader.load(ROOT / "objects" / "P_A.yaml", "object")
 
 
 def test_a_sleeping_product_touches_its_support_as_it_did_awake(configs) -> None:

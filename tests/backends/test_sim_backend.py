@@ -10,19 +10,8 @@ import pytest
 from runner.api.backend import Backend
 from runner.api.observations import FINGERS, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
-from runner.config.loader import ConfigLoader
-from runner.registry import SkillRegistry
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def configs():
-    loader = ConfigLoader(SkillRegistry())
-    cell = loader.load(ROOT / "cells" / "action_cube.yaml", "cell")
-    product = loader.load(ROOT / "objects" / "P_A.yaml", "object")
-    assert cell is not None and product is not None, loader.issues
-    return cell, product
 
 
 def holding(configs, f_n: float, seed: int = 0) -> SimBackend:
