@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE
 from runner.backends.sim.scene_events import strongest
 from runner.backends.sim.sim_backend import SimBackend
 
@@ -13,7 +12,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_a_sleeping_product_touches_its_support_as_it_did_awake(configs) -> None:
     cell, product = configs
-    backend = SimBackend.from_cell(cell, sleep_tolerance=SLEEP_TOLERANCE)
+    backend = SimBackend.from_cell(cell)
     backend.add_product("pa", product, cell.fixture("pick_tray").T_world_top())
     backend.advance(0.02)
     mj, watch = backend.physics.mj, backend.physics.watch

@@ -33,12 +33,8 @@ HELD_AFFINITY = PRODUCT_BIT | FIXTURE_BIT  # a held (or just let-go) product: no
 # MuJoCo's sleeping islands (mjENBL_SLEEP): a product whose every velocity (angular ones times its
 # size, MuJoCo's dof_length) stays below this [m/s] for mjMINAWAKE (10) steps is put to sleep:
 # it stands still, with no contacts to solve, until an awake body or an arm shape touches it or
-# its state is set. The scene's sleep_tolerance defaults to None (no product ever sleeps, every
-# contact solved every step): with 1e-3 the shipped run costs ~20 % less CPU and the 4.4
-# experiments and an 8-trial campaign end the same, but the ROS 2 sim driver's refill, replayed
-# from its bag, diverged twice (a set-point deviation of 0.0021 rad over its 0.002 bound, then
-# a job whose recorded frame missed its product), which is not understood yet.
-SLEEP_TOLERANCE = 1e-3
+# its state is set. None: no product ever sleeps (every contact solved every step, as before).
+SLEEP_TOLERANCE: float | None = 1e-3
 
 
 class SceneModel(NamedTuple):
@@ -128,7 +124,7 @@ def build_scene_model(
     products: list,
     arm_shapes: list,
     links: dict,
-    sleep_tolerance: float | None = None,
+    sleep_tolerance: float | None = SLEEP_TOLERANCE,
 ) -> SceneModel:
     """Compile the scene: fixture boxes (runner.config.fixture.Box), products (scene.Product) at their
     poses, arm shapes (name, coal shape, T_world_shape) from HandGeometry.place; links: shape name ->

@@ -16,7 +16,7 @@ import numpy as np
 
 from runner.api.observations import BackendEvent
 from runner.backends.sim.hand_geometry import HandGeometry
-from runner.backends.sim.mujoco_model import build_scene_model
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, build_scene_model
 from runner.backends.sim.mujoco_scene import MujocoScene, Touch
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene_events import SceneWatch
@@ -46,7 +46,7 @@ class ScenePhysics:
         self,
         hand: HandGeometry,
         arm_shapes: HandGeometry,
-        sleep_tolerance: float | None = None,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
     ) -> None:
         self.hand, self.arm_shapes = hand, arm_shapes
         self.sleep_tolerance = sleep_tolerance

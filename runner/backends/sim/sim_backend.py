@@ -31,6 +31,7 @@ from runner.backends.sim.contact_patch import PadParams
 from runner.backends.sim.gripper import GripperParams
 from runner.backends.sim.hand_geometry import HandGeometry
 from runner.backends.sim.in_hand_object import InHandObject
+from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE
 from runner.backends.sim.object_truth import truth_from_config
 from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
@@ -50,7 +51,7 @@ class SimBackend:
         self,
         simulator: Simulator,
         scene: Scene | None = None,
-        sleep_tolerance: float | None = None,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
     ) -> None:
         """sleep_tolerance [m/s]: products at rest sleep below it (mujoco_model.SLEEP_TOLERANCE;
         None: never, every contact solved every step)."""
@@ -79,7 +80,7 @@ class SimBackend:
         seed: int = 0,
         q0: np.ndarray | None = None,
         dt: float = 1e-3,
-        sleep_tolerance: float | None = None,
+        sleep_tolerance: float | None = SLEEP_TOLERANCE,
     ) -> SimBackend:
         """From a cell config (runner.config.cell.CellConfig); the arm starts at q0 or at home;
         products at rest sleep below sleep_tolerance [m/s] (None: never).
