@@ -87,6 +87,7 @@ class MujocoScene:
         self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
         self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
+        self._pending: np.ndarray | None = None  # the shapes' T_world (S, 4, 4) a skip deferred
         self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
         self._clearance = ArmClearance.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
@@ -147,6 +148,7 @@ class MujocoScene:
         mujoco.mju_mat2Quat(quat, np.ascontiguousarray(T_world_object[:3, :3]).ravel())
         self.data.qpos[i : i + 3], self.data.qpos[i + 3 : i + 7] = T_world_object[:3, 3], quat
         self.data.qvel[dof : dof + 6] = 0.0
+        self.settle_shapes()
         mujoco.mj_forward(self.model, self.data)
 
     def set_arm_contact(self, name: str, on: bool) -> None:
@@ -176,16 +178,15 @@ class MujocoScene:
         tick skipped MuJoCo's steps (every product asleep, none near a shape: none moved)."""
         n = max(1, round(duration / TIMESTEP))
         T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
-        quat1 = quats_of(T1)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
-        near = self._wake_near(self.data.mocap_pos, T1[:, :3, 3])
-        mocap_pos, mocap_quat = self.data.mocap_pos, self.data.mocap_quat  # MjData's own buffers
+        near = self._wake_near(self._shape_positions(), T1[:, :3, 3])
         if drive is None and not near and not self.data.ntree_awake:  # every product asleep
-            positions, quats = self._shape_path(T1, quat1, self._shares(n)[-1:])  # the last step's
-            mocap_pos[:], mocap_quat[:] = positions[0], quats[0]
+            self._pending = T1  # the shapes go there when a later tick steps (settle_shapes)
             self._skipped = True
             return False
-        positions, quats = self._shape_path(T1, quat1, self._shares(n))
+        self.settle_shapes()
+        mocap_pos, mocap_quat = self.data.mocap_pos, self.data.mocap_quat  # MjData's own buffers
+        positions, quats = self._shape_path(T1, quats_of(T1), self._shares(n))
         held = None if drive is None else self._held_path(drive, np.arange(n) / n)  # (k - 1) / n
         for k in range(n):
             mocap_pos[:] = positions[k]
@@ -195,6 +196,23 @@ class MujocoScene:
             mujoco.mj_step(self.model, self.data)
         self._skipped = False
         return True
+
+    def _shape_positions(self) -> np.ndarray:
+        """Where the shapes are (S, 3) [m]: the last skipped tick's target, else their mocap's (a
+        skipped tick's last step puts them at 0 * mocap_pos + target: the same values)."""
+        return self.data.mocap_pos if self._pending is None else self._pending[:, :3, 3]
+
+    def settle_shapes(self) -> None:
+        """Put the mocap bodies where the skipped ticks since the last step left them: the numbers
+        each skipped tick's last step would have set (the share 1), formed once for the last one.
+
+        Its quats may differ from the tick by tick ones in sign only (each nlerp flips its target
+        into the hemisphere of the quat it starts from): the same rotations, bit for bit."""
+        if self._pending is None:
+            return
+        T1, self._pending = self._pending, None
+        positions, quats = self._shape_path(T1, quats_of(T1), self._shares(1))
+        self.data.mocap_pos[:], self.data.mocap_quat[:] = positions[0], quats[0]
 
     def _shape_path(self, T1: np.ndarray, quat1: np.ndarray, s: np.ndarray) -> tuple:
         """The shapes' mocap positions (k, S, 3) and quats (k, S, 4) at the shares s (k, 1, 1) of the
