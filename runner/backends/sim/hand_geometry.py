@@ -38,6 +38,36 @@ def bounding_radius(shape) -> float:
     return float(np.hypot(shape.radius, shape.halfLength))
 
 
+def _is_prismatic(joint) -> bool:
+    return joint.shortname().startswith(("JointModelP",))
+
+
+def levers(model: pin.Model, geom: pin.GeometryModel) -> np.ndarray | None:
+    """How far [m] any shape centre of `geom` moves at most per unit change of each coordinate of
+    q (nq,): a prismatic joint's 1, a revolute joint's the longest chain of placements [m] from it
+    to a shape centre below it (which bounds the arm that turns). None: a joint that is neither
+    one-coordinate revolute nor bounded prismatic (no bound given)."""
+    if model.nq != model.nv:
+        return None
+    reach = np.zeros(model.njoints)  # per joint: farthest shape centre below it [m]
+    for obj in geom.geometryObjects:
+        length, j = float(np.linalg.norm(obj.placement.translation)), obj.parentJoint
+        while j > 0:
+            reach[j] = max(reach[j], length)
+            length += float(np.linalg.norm(model.jointPlacements[j].translation))
+            if _is_prismatic(model.joints[j]):
+                i = model.idx_qs[j]
+                length += max(abs(model.lowerPositionLimit[i]), abs(model.upperPositionLimit[i]))
+            j = model.parents[j]
+    lever = np.zeros(model.nq)
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.nq != 1 or not joint.shortname().startswith(("JointModelR", "JointModelP")):
+            return None
+        lever[model.idx_qs[j]] = 1.0 if _is_prismatic(joint) else reach[j]
+    return lever if np.all(np.isfinite(lever)) else None
+
+
 def _transform(T: np.ndarray) -> coal.Transform3s:
     return coal.Transform3s(np.ascontiguousarray(T[:3, :3]), np.ascontiguousarray(T[:3, 3]))
 
@@ -67,6 +97,7 @@ class HandGeometry:
         self.data = model.createData()
         self.geom_data = pin.GeometryData(self.geom)
         self.radii = np.array([bounding_radius(o.geometry) for o in self.geom.geometryObjects])
+        self.levers = levers(model, self.geom)  # [m per rad or m per m] (nq,) or None
         self._request = coal.CollisionRequest()
         self._request.enable_contact = True
         self._request.security_margin = CONTACT_MARGIN

@@ -17,7 +17,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
-from runner.backends.sim.arm_clearance import ArmClearance
+from runner.backends.sim.arm_clearance import ArmClearance, Clearance
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.mujoco_model import (
     FREE_AFFINITY,
@@ -39,6 +39,19 @@ class Touch(NamedTuple):
     normal_force: float
     p_world: np.ndarray
     f_world: np.ndarray
+
+
+class ShapeTargets:
+    """Where the arm puts its shapes this tick: T_world_shapes (S, 4, 4), and the joint positions
+    q (nq,) and hand_geometry.levers (nq,) that bound their motion (None: not known)."""
+
+    def __init__(self, shapes, q: np.ndarray | None = None, levers=None) -> None:
+        self._shapes, self.q, self.levers = shapes, q, levers
+
+    @property
+    def shapes(self) -> np.ndarray:
+        """T_world_shape (S, 4, 4) [m]."""
+        return self._shapes
 
 
 def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:
@@ -87,7 +100,8 @@ class MujocoScene:
         self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
         self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
-        self._pending: np.ndarray | None = None  # the shapes' T_world (S, 4, 4) a skip deferred
+        self._pending: ShapeTargets | None = None  # where a skipped tick left the shapes
+        self._clear = Clearance()  # the gap between the arm and the products while none moves
         self._sleeps = bool(self.model.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
         self._clearance = ArmClearance.of(self.model, built)
         mujoco.mj_forward(self.model, self.data)
@@ -149,6 +163,7 @@ class MujocoScene:
         self.data.qpos[i : i + 3], self.data.qpos[i + 3 : i + 7] = T_world_object[:3, 3], quat
         self.data.qvel[dof : dof + 6] = 0.0
         self.settle_shapes()
+        self._clear.reset()
         mujoco.mj_forward(self.model, self.data)
 
     def set_arm_contact(self, name: str, on: bool) -> None:
@@ -169,21 +184,25 @@ class MujocoScene:
             self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
 
     # -- stepping -------------------------------------------------------------------------
-    def step(self, duration: float, T_world_shapes, T_world_held: np.ndarray | None) -> bool:
-        """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to T_world_shapes (S, 4, 4)
-        and the held product (if any) to T_world_held (4, 4), both linearly over the steps.
+    def step(self, duration: float, arm, T_world_held: np.ndarray | None) -> bool:
+        """Run `duration` [s] of MuJoCo steps, the arm's shapes moving to `arm`'s (ShapeTargets, or
+        their T_world_shapes (S, 4, 4)) and the held product (if any) to T_world_held (4, 4), both
+        linearly over the steps.
 
         Every step's mocap poses are formed at once (the same numbers as step by step: the same
         element-wise operations), so a step costs MuJoCo's own time and two copies. False when the
         tick skipped MuJoCo's steps (every product asleep, none near a shape: none moved)."""
         n = max(1, round(duration / TIMESTEP))
-        T1 = np.asarray(T_world_shapes, float).reshape(-1, 4, 4)
+        arm = arm if isinstance(arm, ShapeTargets) else ShapeTargets(arm)
         drive = self._drive_targets(T_world_held, n * TIMESTEP)
-        near = self._wake_near(self._shape_positions(), T1[:, :3, 3])
-        if drive is None and not near and not self.data.ntree_awake:  # every product asleep
-            self._pending = T1  # the shapes go there when a later tick steps (settle_shapes)
-            self._skipped = True
-            return False
+        asleep = drive is None and not self.data.ntree_awake  # every product asleep, none held
+        if asleep and self._clear.holds(arm.q):  # no shape can have come near: no test needed
+            return self._skip(arm)
+        T1 = np.asarray(arm.shapes, float).reshape(-1, 4, 4)
+        if not self._wake_near(self._shape_positions(), T1[:, :3, 3]) and asleep:
+            self._clear.found(arm.q, arm.levers, self._clearance.slack(self.data, T1[:, :3, 3]))
+            return self._skip(arm)
+        self._clear.reset()  # the products move
         self.settle_shapes()
         mocap_pos, mocap_quat = self.data.mocap_pos, self.data.mocap_quat  # MjData's own buffers
         positions, quats = self._shape_path(T1, quats_of(T1), self._shares(n))
@@ -197,10 +216,17 @@ class MujocoScene:
         self._skipped = False
         return True
 
+    def _skip(self, arm: ShapeTargets) -> bool:
+        """A tick without MuJoCo's steps: the shapes go to `arm`'s when a later tick steps."""
+        self._pending, self._skipped = arm, True
+        return False
+
     def _shape_positions(self) -> np.ndarray:
         """Where the shapes are (S, 3) [m]: the last skipped tick's target, else their mocap's (a
         skipped tick's last step puts them at 0 * mocap_pos + target: the same values)."""
-        return self.data.mocap_pos if self._pending is None else self._pending[:, :3, 3]
+        if self._pending is None:
+            return self.data.mocap_pos
+        return np.asarray(self._pending.shapes, float).reshape(-1, 4, 4)[:, :3, 3]
 
     def settle_shapes(self) -> None:
         """Put the mocap bodies where the skipped ticks since the last step left them: the numbers
@@ -210,7 +236,8 @@ class MujocoScene:
         into the hemisphere of the quat it starts from): the same rotations, bit for bit."""
         if self._pending is None:
             return
-        T1, self._pending = self._pending, None
+        T1 = np.asarray(self._pending.shapes, float).reshape(-1, 4, 4)
+        self._pending = None
         positions, quats = self._shape_path(T1, quats_of(T1), self._shares(1))
         self.data.mocap_pos[:], self.data.mocap_quat[:] = positions[0], quats[0]
 

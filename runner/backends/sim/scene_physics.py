@@ -10,23 +10,50 @@ not touch the arm until the opening pads have left it (the soft-pad model carrie
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import numpy as np
 
 from runner.api.observations import BackendEvent
 from runner.backends.sim.hand_geometry import HandGeometry
 from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, build_scene_model
-from runner.backends.sim.mujoco_scene import MujocoScene, Touch
+from runner.backends.sim.mujoco_scene import MujocoScene, ShapeTargets, Touch
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene_events import SceneWatch
 
 
-class ArmPoses(NamedTuple):
-    """The arm's collision shapes T_world_shape (S, 4, 4) and its grasp frame T_world_grasp (4, 4)."""
+class ArmPoses(ShapeTargets):
+    """Where the arm puts its collision shapes T_world_shape (S, 4, 4) and its grasp frame
+    T_world_grasp (4, 4) at the joint positions q (nq,): one forward kinematics pass of
+    `geometry` (HandGeometry), made when either is first asked for (a skipped tick may need
+    neither), then kept."""
 
-    shapes: np.ndarray
-    T_world_grasp: np.ndarray
+    def __init__(self, geometry: HandGeometry, arm) -> None:
+        super().__init__(None, arm.full_q(), geometry.levers)
+        self._geometry, self._T_world_base, self._grasp_id = (
+            geometry,
+            arm.params.T_world_base,
+            arm.grasp_id,
+        )
+        self._grasp: np.ndarray | None = None
+
+    @property
+    def shapes(self) -> np.ndarray:
+        """T_world_shape (S, 4, 4) [m]."""
+        if self._shapes is None:
+            self._place()
+        return self._shapes
+
+    @property
+    def T_world_grasp(self) -> np.ndarray:
+        """The grasp frame's pose (4, 4) [m]."""
+        if self._grasp is None:
+            self._place()
+        return self._grasp
+
+    def _place(self) -> None:
+        """Both from one pass (T_world_frame reads the pass poses() made)."""
+        geometry, T_world_base = self._geometry, self._T_world_base
+        self._shapes = geometry.poses(self.q, T_world_base)
+        self._grasp = geometry.T_world_frame(self._grasp_id, T_world_base)
 
 
 def in_grasp(
@@ -79,14 +106,11 @@ class ScenePhysics:
 
     def arm_poses(self, arm) -> ArmPoses:
         """Where arm (runner.backends.sim.arm.Arm) puts its shapes and its grasp frame now, from
-        one forward kinematics pass."""
-        T_world_base = arm.params.T_world_base
-        shapes = self.arm_shapes.poses(arm.full_q(), T_world_base)
-        return ArmPoses(shapes, self.arm_shapes.T_world_frame(arm.grasp_id, T_world_base))
+        one forward kinematics pass (made when first asked for)."""
+        return ArmPoses(self.arm_shapes, arm)
 
-    def tick(self, duration: float, scene, sim, held, shapes: np.ndarray) -> list[BackendEvent]:
-        """Step `duration` [s], the arm's shapes moving to `shapes` (S, 4, 4) (ArmPoses.shapes of
-        now); sim: runner.backends.sim.simulator.Simulator; held: the Product in the fingers or
+    def tick(self, duration: float, scene, sim, held, shapes: ArmPoses) -> list[BackendEvent]:
+        """Step `duration` [s], the arm's shapes moving to `shapes` (arm_poses() of now); sim: runner.backends.sim.simulator.Simulator; held: the Product in the fingers or
         None. Returns the tick's events."""
         arm = sim.arm
         T_held = None if held is None else held.T_world_object

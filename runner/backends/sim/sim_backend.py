@@ -35,7 +35,7 @@ from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE
 from runner.backends.sim.object_truth import truth_from_config
 from runner.backends.sim.rub_rig import SimRubRig
 from runner.backends.sim.scene import Product, Scene
-from runner.backends.sim.scene_physics import ScenePhysics
+from runner.backends.sim.scene_physics import ArmPoses, ScenePhysics
 from runner.backends.sim.settling import tilt_of
 from runner.backends.sim.simulator import SimParams, Simulator
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams
@@ -133,30 +133,32 @@ class SimBackend:
 
     def _scene_tick(self) -> None:
         poses = self.physics.arm_poses(self.sim.arm)  # the arm does not move within the tick
-        T_world_grasp = poses.T_world_grasp
         self.physics.world(self.scene, self.sim.arm, self.sim.time, self._held_name())
         if self._held is None:
-            self._try_pick(T_world_grasp)
+            self._try_pick(poses)
         product = self._held
         if product is not None:
             obj = self.sim.object
             if obj.held:
+                T_world_grasp = poses.T_world_grasp
                 product.T_world_object = self.scene.held_pose(product, T_world_grasp, obj.pose())
                 obj.supported = self.scene.resting(product, product.T_world_object)
             if not obj.held or self.sim.gripper.width > obj.truth.thickness + RELEASE_GAP:
                 self._release(product)
         dt = SCENE_EVERY * self.sim.params.dt
-        self.sim.events += self.physics.tick(dt, self.scene, self.sim, self._held, poses.shapes)
+        self.sim.events += self.physics.tick(dt, self.scene, self.sim, self._held, poses)
 
     def _held_name(self) -> str | None:
         return None if self._held is None else self._held.name
 
-    def _try_pick(self, T_world_grasp: np.ndarray) -> None:
-        """Hold the product the closing pads meet; opening pads take hold of nothing (a product that
-        settled after its release, or turned, between them stays where it rests)."""
+    def _try_pick(self, poses: ArmPoses) -> None:
+        """Hold the product the closing pads meet at `poses` (ScenePhysics.arm_poses); opening pads
+        take hold of nothing (a product that settled after its release, or turned, between them
+        stays where it rests)."""
         gripper = self.sim.gripper
         if gripper.velocity >= 0.0:
             return
+        T_world_grasp = poses.T_world_grasp
         product = self.scene.graspable(T_world_grasp, gripper.width)
         if product is None:
             return
