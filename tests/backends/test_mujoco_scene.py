@@ -248,3 +248,54 @@ def test_a_product_an_arm_shape_comes_within_the_sleep_margin_of_is_kept_awake(o
         assert mj._wake_near(shapes, shapes) is near
         assert np.signbit(mj.data.xfrc_applied[b, 0]) == near  # -0.0: MuJoCo wakes it
         assert mj._wake_near(shapes - 2e-3 * x_axis, shapes)  # from 2 mm closer: near on the way
+
+
+def test_no_shape_centre_moves_farther_than_the_levers_bound(configs) -> None:
+    """hand_geometry.levers bounds every shape centre's motion between two joint positions."""
+    cell, _ = configs
+    backend = SimBackend.from_cell(cell)
+    shapes, arm = backend.physics.arm_shapes, backend.sim.arm
+    model, rng = shapes.model, np.random.default_rng(3)
+    lo, hi = model.lowerPositionLimit, model.upperPositionLimit
+    for scale in (1e-3, 0.05, 1.0):
+        for _ in range(100):
+            q_a = rng.uniform(lo, hi)
+            q_b = np.clip(q_a + scale * rng.normal(size=q_a.shape) * (hi - lo), lo, hi)
+            p_a, p_b = (shapes.poses(q, arm.params.T_world_base)[:, :3, 3] for q in (q_a, q_b))
+            bound = np.abs(q_b - q_a) @ shapes.levers
+            assert np.linalg.norm(p_b - p_a, axis=1).max() <= bound
+
+
+def swept_into(configs, exact: bool):
+    """The forearm sweeping into P_A asleep on its pole; exact: every tick runs the near test and
+    puts the shapes where it goes at once (the tick by tick path the bound and the deferral spare).
+    Returns the backend and, per tick, (skipped, T_world_object, mocap_pos, mocap_quat)."""
+    backend, q1, _ = stocked_beside_the_forearm(configs, turn=1.6, at=1.2)
+    ticks = []
+    for duration, q in ((0.5, None), (2.5, q1)):
+        if q is not None:
+            backend.command_joint_positions(q)
+        for _ in range(round(duration / 0.01)):
+            backend.advance(0.01)
+            mj = backend.physics.mj
+            if exact:
+                mj._clear.reset()
+                mj.settle_shapes()
+            T = backend.scene.products["stock"].T_world_object.copy()
+            ticks.append((mj._skipped, T, mj.data.mocap_pos.copy(), mj.data.mocap_quat.copy()))
+    return backend, ticks
+
+
+def test_the_clearance_bound_and_deferred_shapes_change_no_number(configs) -> None:
+    """Skipping the near test while the joint motion cannot have closed the gap, and the mocap
+    poses of skipped ticks until a step: the same ticks skip, the same poses bit for bit (the
+    mocap quats up to sign: the same rotations), the same events."""
+    (lazy, fast), (eager, slow) = (swept_into(configs, exact) for exact in (False, True))
+    assert sum(t[0] for t in fast) > 10 and not all(t[0] for t in fast)
+    for (skip_a, T_a, pos_a, quat_a), (skip_b, T_b, pos_b, quat_b) in zip(fast, slow):
+        assert skip_a == skip_b and np.array_equal(T_a, T_b)
+        if not skip_a:  # a step settled the shapes in both
+            assert np.array_equal(pos_a, pos_b)
+            same = [np.array_equal(a, b) or np.array_equal(a, -b) for a, b in zip(quat_a, quat_b)]
+            assert all(same)
+    assert lazy.events() == eager.events()
