@@ -299,3 +299,15 @@ def test_the_clearance_bound_and_deferred_shapes_change_no_number(configs) -> No
             same = [np.array_equal(a, b) or np.array_equal(a, -b) for a, b in zip(quat_a, quat_b)]
             assert all(same)
     assert lazy.events() == eager.events()
+
+
+def test_the_poses_kept_while_a_qpos_is_unchanged_are_the_ones_formed_afresh(configs) -> None:
+    """T_world_objects hands out a copy of its last pose of a product whose qpos did not change:
+    bit for bit what T_world_object forms from MuJoCo's state, tick after tick."""
+    backend = released_onto_the_tray(configs, SLEEP_TOLERANCE)
+    mj = backend.physics.mj
+    for _ in range(30):
+        backend.advance(0.01)
+        poses = mj.T_world_objects()
+        assert all(np.array_equal(T, mj.T_world_object(n)) for n, T in poses.items())
+        assert all(T is not mj.T_world_objects()[n] for n, T in poses.items())

@@ -74,9 +74,12 @@ def quats_of(T: np.ndarray) -> np.ndarray:
     return q
 
 
+_EYE = np.eye(4)  # copied: np.eye's own work costs more than the copy
+
+
 def pose_matrix(pos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
     """T (4, 4) from a position (3,) and a flat rotation matrix (9,)."""
-    T = np.eye(4)
+    T = _EYE.copy()
     T[:3, :3], T[:3, 3] = np.asarray(xmat).reshape(3, 3), pos
     return T
 
@@ -99,6 +102,8 @@ class MujocoScene:
         }
         self._tree = {n: int(self.model.body_treeid[b]) for n, b in built.product_body.items()}
         self._share_cache: dict[int, np.ndarray] = {}
+        self._poses: dict[str, tuple[bytes, np.ndarray]] = {}  # T_world_objects by qpos bytes
+        self._held_state: tuple[np.ndarray, ...] = ()  # the held body's qpos and qvel views
         self._skipped = False  # the last tick skipped MuJoCo's steps: no contact was solved
         self._pending: ShapeTargets | None = None  # where a skipped tick left the shapes
         self._clear = Clearance()  # the gap between the arm and the products while none moves
@@ -136,12 +141,18 @@ class MujocoScene:
 
     def T_world_objects(self, skip: str | None = None) -> dict[str, np.ndarray]:
         """T_world_object (4, 4) of every product but `skip`, in one pass over MuJoCo's state: the
-        numbers T_world_object gives each."""
+        numbers T_world_object gives each (a copy of the last ones while its qpos is unchanged,
+        as a sleeping product's is)."""
         qpos, xmat, poses = self.data.qpos, np.zeros(9), {}
         for name, i in self._adr.items():
-            if name != skip:
+            if name == skip:
+                continue
+            key = qpos[i : i + 7].tobytes()
+            last = self._poses.get(name)
+            if last is None or last[0] != key:
                 mujoco.mju_quat2Mat(xmat, qpos[i + 3 : i + 7])
-                poses[name] = pose_matrix(qpos[i : i + 3], xmat)  # copies xmat
+                last = self._poses[name] = (key, pose_matrix(qpos[i : i + 3], xmat))
+            poses[name] = last[1].copy()
         return poses
 
     def velocity(self, name: str) -> tuple[np.ndarray, np.ndarray]:
@@ -180,8 +191,15 @@ class MujocoScene:
             b = self._body(name)
             self.set_arm_contact(name, False)
             self.data.xfrc_applied[b, 2] = self.model.body_mass[b] * GRAVITY
-            i = self._adr[name]
+            i, j = self._adr[name], self._dof[name]
             self._drive = (self.data.qpos[i : i + 3].copy(), self.data.qpos[i + 3 : i + 7].copy())
+            qpos, qvel = self.data.qpos, self.data.qvel  # views of MjData's own buffers
+            self._held_state = (
+                qpos[i : i + 3],
+                qpos[i + 3 : i + 7],
+                qvel[j : j + 3],
+                qvel[j + 3 : j + 6],
+            )
 
     # -- stepping -------------------------------------------------------------------------
     def step(self, duration: float, arm, T_world_held: np.ndarray | None) -> bool:
@@ -288,10 +306,8 @@ class MujocoScene:
 
     def _drive_held(self, path: tuple, k: int) -> None:
         positions, quats, v, w = path
-        i, j = self._adr[self.held], self._dof[self.held]
-        self.data.qpos[i : i + 3] = positions[k]
-        self.data.qpos[i + 3 : i + 7] = quats[k]
-        self.data.qvel[j : j + 3], self.data.qvel[j + 3 : j + 6] = v, w
+        pos, quat, vel, spin = self._held_state
+        pos[:], quat[:], vel[:], spin[:] = positions[k], quats[k], v, w
 
     # -- contacts -------------------------------------------------------------------------
     def touches(self) -> list[Touch]:

@@ -12,7 +12,7 @@ where that is (support, tilt, state, the nearest shelf slot's facing and the off
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
@@ -25,6 +25,7 @@ CONTACT_GAP = 0.002  # a product this close above a support [m] rests on it
 # Closing pads meet the faces between two 100 Hz scene ticks: by then they are inside them by at most
 # one tick of closing (4 mm at the WSG's top speed) plus the pad's penetration [m per pad].
 PICK_PENETRATION = 0.006
+FAR_SLACK = 1e-9  # what graspable()'s float pre-test keeps in hand for rounding [m]
 OVERLAP_SLACK = 0.001  # a box this far past a facing's edge [m] is still in it (against a wall)
 
 
@@ -36,16 +37,25 @@ class Product:
     config: object  # runner.config.object.ObjectConfig
     T_world_object: np.ndarray
     T_object_grasp: np.ndarray | None = None
+    # box_size and box_corners of config.geometry, formed on first use (a config never changes)
+    _box: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False, compare=False)
+
+    def box(self) -> tuple[np.ndarray, np.ndarray]:
+        """Full extents (3,) [m] of the bounding box and its corners (8, 3) in the object frame."""
+        if self._box is None:
+            size = box_size(self.config.geometry)
+            self._box = (size, box_corners(size))
+        return self._box
 
     def corners_world(self, T_world_object: np.ndarray | None = None) -> np.ndarray:
         """Bounding-box corners in the world frame. Shape (8, 3)."""
         T = self.T_world_object if T_world_object is None else T_world_object
-        return box_corners(box_size(self.config.geometry)) @ T[:3, :3].T + T[:3, 3]
+        return self.box()[1] @ T[:3, :3].T + T[:3, 3]
 
     def T_world_centre(self, T_world_object: np.ndarray | None = None) -> np.ndarray:
         """The box's centre frame (the object frame raised half its height). Shape (4, 4)."""
         T = (self.T_world_object if T_world_object is None else T_world_object).copy()
-        T[:3, 3] += T[:3, 2] * box_size(self.config.geometry)[2] / 2.0
+        T[:3, 3] += T[:3, 2] * self.box()[0][2] / 2.0
         return T
 
 
@@ -66,10 +76,21 @@ class Placement(NamedTuple):
     release_tilt: float = 0.0
 
 
+def _far(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
+    """True when p_world [m] lies clearly beyond the sphere of _near (by far more than the rounding
+    of either test), from plain floats: _near would say False."""
+    size = product.box()[0]
+    T = product.T_world_object
+    half = size[2] / 2.0
+    d = [float(p_world[i] - (T[i, 2] * half + T[i, 3])) for i in range(3)]
+    reach = float(np.linalg.norm(size)) / 2.0 + margin * math.sqrt(3.0) + FAR_SLACK
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > reach * reach
+
+
 def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
     """False when p_world [m] lies beyond the sphere around the product's box grown by margin [m]
     (then it is outside the box, and graspable() need not transform into the product frame)."""
-    size = box_size(product.config.geometry)
+    size = product.box()[0]
     centre = (
         product.T_world_object[:3, :3] @ np.array([0.0, 0.0, size[2] / 2.0])
         + product.T_world_object[:3, 3]
@@ -79,8 +100,11 @@ def _near(product: Product, p_world: np.ndarray, margin: float = 0.005) -> bool:
     ) / 2.0 + margin * math.sqrt(3.0)
 
 
+_EYE = np.eye(4)  # copied: np.eye's own work costs more than the copy
+
+
 def _rz(theta: float) -> np.ndarray:
-    T = np.eye(4)
+    T = _EYE.copy()
     c, s = math.cos(theta), math.sin(theta)
     T[:2, :2] = [[c, -s], [s, c]]
     return T
@@ -136,12 +160,15 @@ class Scene:
     def graspable(self, T_world_grasp: np.ndarray, width: float) -> Product | None:
         """A free product the pads close on from either side: grasp origin inside it, its thickness along
         z_grasp at least the opening `width` [m] but not by more than PICK_PENETRATION per pad."""
+        p_world = T_world_grasp[:3, 3]
         for product in self.products.values():
-            if product.T_object_grasp is not None or not _near(product, T_world_grasp[:3, 3]):
+            if product.T_object_grasp is not None or _far(product, p_world):
+                continue
+            if not _near(product, p_world):
                 continue
             T_object_grasp = np.linalg.solve(product.T_world_object, T_world_grasp)
             inside = product.config.geometry.contains(T_object_grasp[:3, 3].tolist(), margin=0.005)
-            thickness = float(np.abs(T_object_grasp[:3, 2]) @ box_size(product.config.geometry))
+            thickness = float(np.abs(T_object_grasp[:3, 2]) @ product.box()[0])
             if inside and width <= thickness <= width + 2.0 * PICK_PENETRATION:
                 return product
         return None
