@@ -267,8 +267,9 @@ def test_no_shape_centre_moves_farther_than_the_levers_bound(configs) -> None:
 
 
 def swept_into(configs, exact: bool):
-    """The forearm sweeping into P_A asleep on its pole; exact: every tick runs the near test and
-    puts the shapes where it goes at once (the tick by tick path the bound and the deferral spare).
+    """The forearm sweeping into P_A asleep on its pole; exact: every tick runs the near test, puts
+    the shapes where it goes at once and watches the contacts in full (the tick by tick path the
+    clearance bound, the deferral and the calm watch spare).
     Returns the backend and, per tick, (skipped, T_world_object, mocap_pos, mocap_quat)."""
     backend, q1, _ = stocked_beside_the_forearm(configs, turn=1.6, at=1.2)
     ticks = []
@@ -281,15 +282,17 @@ def swept_into(configs, exact: bool):
             if exact:
                 mj._clear.reset()
                 mj.settle_shapes()
+                backend.physics.watch._calm = None  # the next update takes the whole path
             T = backend.scene.products["stock"].T_world_object.copy()
             ticks.append((mj._skipped, T, mj.data.mocap_pos.copy(), mj.data.mocap_quat.copy()))
     return backend, ticks
 
 
-def test_the_clearance_bound_and_deferred_shapes_change_no_number(configs) -> None:
-    """Skipping the near test while the joint motion cannot have closed the gap, and the mocap
-    poses of skipped ticks until a step: the same ticks skip, the same poses bit for bit (the
-    mocap quats up to sign: the same rotations), the same events."""
+def test_the_clearance_bound_deferred_shapes_and_calm_watch_change_no_number(configs) -> None:
+    """Skipping the near test while the joint motion cannot have closed the gap, the mocap poses
+    of skipped ticks until a step, and the contact watch of ticks where nothing can happen: the
+    same ticks skip, the same poses bit for bit (the mocap quats up to sign: the same rotations),
+    the same events and the same contact times seen."""
     (lazy, fast), (eager, slow) = (swept_into(configs, exact) for exact in (False, True))
     assert sum(t[0] for t in fast) > 10 and not all(t[0] for t in fast)
     for (skip_a, T_a, pos_a, quat_a), (skip_b, T_b, pos_b, quat_b) in zip(fast, slow):
@@ -299,6 +302,10 @@ def test_the_clearance_bound_and_deferred_shapes_change_no_number(configs) -> No
             same = [np.array_equal(a, b) or np.array_equal(a, -b) for a, b in zip(quat_a, quat_b)]
             assert all(same)
     assert lazy.events() == eager.events()
+    watches = [b.physics.watch for b in (lazy, eager)]
+    for watch in watches:
+        watch._settle_quiet()
+    assert watches[0]._seen == watches[1]._seen and watches[0]._seen
 
 
 def test_the_poses_kept_while_a_qpos_is_unchanged_are_the_ones_formed_afresh(configs) -> None:

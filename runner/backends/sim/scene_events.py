@@ -41,6 +41,10 @@ class SceneWatch:
         self._start = now  # contacts of the first tick are the staged scene's, not news
         self._previous: dict[tuple[str, str], float] = {}  # the last tick's pairs
         self._asleep: dict[str, dict[tuple[str, str], float]] = {}  # its pairs when it fell asleep
+        # The last update was calm (no contact solved, nothing held, pushed or settling, no arm
+        # pair): then its time [s], and the ticks since that changed nothing but their time.
+        self._calm: float | None = None
+        self._quiet: float | None = None  # the latest of those ticks [s]: _seen owes it
 
     def released(self, name: str, now: float, tilt: float) -> None:
         """Product `name` was let go of at `now` [s], tilted by `tilt` [rad]: watch it settle."""
@@ -49,13 +53,42 @@ class SceneWatch:
 
     def update(self, now: float, touches: list[Touch], scene, mj: MujocoScene, held: str | None):
         """The events of this tick (list[BackendEvent]); scene: runner.backends.sim.scene.Scene."""
-        pairs = self._with_sleepers(strongest(touches), mj.asleep())
+        if not touches and held is None and self._still(now, mj):
+            self._quiet = now  # the sleepers' pairs were seen now, as update would have noted
+            return []
+        self._settle_quiet()
+        touching = strongest(touches)
+        calm = not touching and held is None
+        pairs = self._with_sleepers(touching, mj.asleep())
         if held is not None:  # the pads carry it now: no push of it goes on, nor any settling
             self._pushes.pop(held, None)
             self._settling.pop(held, None)
         events = self._contacts(now, pairs, held)
         self._arm_touches(now, pairs, scene, held)
-        return events + self._rests(now, pairs, scene, mj)
+        events += self._rests(now, pairs, scene, mj)
+        calm = calm and not (self._pushes or self._settling or self._arm_pair(pairs))
+        self._calm = now if calm else None
+        return events
+
+    def _still(self, now: float, mj: MujocoScene) -> bool:
+        """Nothing can happen this tick but the sleepers' pairs being seen again: the last update
+        was calm, the same products sleep, and no pair lapsed since (no contact would be new)."""
+        if self._calm is None or self._pushes or self._settling:
+            return False
+        last = self._calm if self._quiet is None else self._quiet
+        if now - last > CONTACT_LAPSE or now <= self._start:
+            return False
+        return mj.asleep() == self._asleep.keys()
+
+    def _settle_quiet(self) -> None:
+        """Note the quiet ticks' time on the pairs they saw (the last calm update's)."""
+        if self._quiet is not None:
+            for pair in self._previous:
+                self._seen[pair] = self._quiet
+            self._quiet = None
+
+    def _arm_pair(self, pairs: dict) -> bool:
+        return any(a in self.arm or b in self.arm for a, b in pairs)
 
     def _with_sleepers(self, pairs: dict, asleep: frozenset[str]) -> dict:
         """`pairs` and those of every sleeping product as they were before it fell asleep: MuJoCo
