@@ -277,3 +277,35 @@ def test_opening_fingers_never_take_hold_of_a_product_that_turned_between_them(s
     assert [e.kind for e in backend.events()].count("pick") == 1
     assert backend.sim.object is None and product.T_object_grasp is None
     assert backend.gripper_state().width > 0.08
+
+
+def test_resting_answers_as_the_support_under_its_centre_says_wherever_the_product(
+    staged,
+) -> None:
+    """resting()'s pre-test (above every box top it could be on) changes no answer: the lowest
+    corner against support_under's top, for products placed all over and around the boxes."""
+    backend, rng = staged, np.random.default_rng(5)
+    scene, product = backend.scene, backend.scene.products["pa"]
+    tops = scene._tops
+    answers = set()
+    for _ in range(400):
+        T = np.eye(4)
+        T[:3, 3] = rng.uniform(-0.3, 0.3, 3) + backend.scene.products["pa"].T_world_object[:3, 3]
+        T[2, 3] = rng.choice(tops) + rng.choice([0.0, 1e-3, 3e-3, rng.uniform(-0.2, 0.2)])
+        corners = product.corners_world(T)
+        _, top = scene.support_under(T[:3, 3], float(corners[:, 2].max()))
+        slow = float(corners[:, 2].min()) - top <= 0.002
+        assert scene.resting(product, T) == slow
+        answers.add(slow)
+    assert answers == {True, False}
+
+
+def test_the_grasp_frame_alone_is_the_one_placed_with_the_shapes(staged) -> None:
+    """HandGeometry.frame_at gives T_world_frame's numbers after poses() at the same q."""
+    arm, shapes = staged.sim.arm, staged.physics.arm_shapes
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        q = rng.uniform(shapes.model.lowerPositionLimit, shapes.model.upperPositionLimit)
+        alone = shapes.frame_at(q, arm.grasp_id, arm.params.T_world_base)
+        shapes.poses(q, arm.params.T_world_base)
+        assert np.array_equal(alone, shapes.T_world_frame(arm.grasp_id, arm.params.T_world_base))

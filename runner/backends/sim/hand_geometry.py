@@ -125,6 +125,12 @@ class HandGeometry:
         without a second pass over the joints."""
         return T_world_base @ pin.updateFramePlacement(self.model, self.data, frame_id).homogeneous
 
+    def frame_at(self, q_full: np.ndarray, frame_id: int, T_world_base: np.ndarray) -> np.ndarray:
+        """Pose (4, 4) of URDF frame `frame_id` at q_full: the numbers T_world_frame gives after
+        poses(q_full) (the same joint placements), without placing the shapes."""
+        pin.forwardKinematics(self.model, self.data, q_full)
+        return self.T_world_frame(frame_id, T_world_base)
+
     def contacts(
         self, shapes: list, size: np.ndarray, T_world_box: np.ndarray
     ) -> list[HandContact]:

@@ -153,8 +153,17 @@ class Scene:
     def resting(self, product: Product, T_world_object: np.ndarray) -> bool:
         """True when the product's lowest corner touches the support under its centre."""
         corners = product.corners_world(T_world_object)
-        _, top = self.support_under(T_world_object[:3, 3], float(corners[:, 2].max()))
-        return float(corners[:, 2].min()) - top <= CONTACT_GAP
+        low, high = float(corners[:, 2].min()), float(corners[:, 2].max())
+        if low - self._highest_top(high) > CONTACT_GAP:  # above any support it could be on
+            return False
+        _, top = self.support_under(T_world_object[:3, 3], high)
+        return low - top <= CONTACT_GAP
+
+    def _highest_top(self, below: float) -> float:
+        """The highest box top [m] at or below `below` [m] anywhere (support_under's, wherever the
+        point): no support under a point is higher."""
+        tops = self._tops[self._tops <= below + CONTACT_GAP]
+        return float(tops.max()) if len(tops) else -math.inf
 
     # -- picking --------------------------------------------------------------------------
     def graspable(self, T_world_grasp: np.ndarray, width: float) -> Product | None:

@@ -22,9 +22,8 @@ from runner.backends.sim.scene_events import SceneWatch
 
 class ArmPoses(ShapeTargets):
     """Where the arm puts its collision shapes T_world_shape (S, 4, 4) and its grasp frame
-    T_world_grasp (4, 4) at the joint positions q (nq,): one forward kinematics pass of
-    `geometry` (HandGeometry), made when either is first asked for (a skipped tick may need
-    neither), then kept."""
+    T_world_grasp (4, 4) at the joint positions q (nq,), from the forward kinematics of `geometry`
+    (HandGeometry): each formed when first asked for (a skipped tick may need neither), then kept."""
 
     def __init__(self, geometry: HandGeometry, arm) -> None:
         super().__init__(None, arm.full_q(), geometry.levers)
@@ -39,21 +38,15 @@ class ArmPoses(ShapeTargets):
     def shapes(self) -> np.ndarray:
         """T_world_shape (S, 4, 4) [m]."""
         if self._shapes is None:
-            self._place()
+            self._shapes = self._geometry.poses(self.q, self._T_world_base)
         return self._shapes
 
     @property
     def T_world_grasp(self) -> np.ndarray:
         """The grasp frame's pose (4, 4) [m]."""
         if self._grasp is None:
-            self._place()
+            self._grasp = self._geometry.frame_at(self.q, self._grasp_id, self._T_world_base)
         return self._grasp
-
-    def _place(self) -> None:
-        """Both from one pass (T_world_frame reads the pass poses() made)."""
-        geometry, T_world_base = self._geometry, self._T_world_base
-        self._shapes = geometry.poses(self.q, T_world_base)
-        self._grasp = geometry.T_world_frame(self._grasp_id, T_world_base)
 
 
 def in_grasp(
