@@ -50,14 +50,19 @@ class ArmClearance(NamedTuple):
         """Which products (P,) bool an arm shape moving from `start` to `end` (S, 3) [m] over the
         tick comes within SLEEP_MARGIN of."""
         g = self.product_geoms
-        # The shapes' centres in each product's geom frame (P, S, 3), beyond its box by `outside`.
-        local = np.matmul(
+        # The shapes' centres in each product's geom frame (P, S, 3), beyond its box by `outside`
+        # (formed in place: the same element-wise operations).
+        outside = np.matmul(
             start - data.geom_xpos[g][:, None, :], data.geom_xmat[g].reshape(-1, 3, 3)
         )
-        outside = np.maximum(np.abs(local) - self.box_half[:, None, :], 0.0)
+        np.abs(outside, out=outside)
+        outside -= self.box_half[:, None, :]
+        np.maximum(outside, 0.0, out=outside)
+        outside *= outside
         travel = end - start
         within = self.arm + np.sqrt(np.add.reduce(travel * travel, axis=1)) + self.margin  # (P, S)
-        return (np.add.reduce(outside * outside, axis=2) <= within * within).any(axis=1)
+        within *= within
+        return (np.add.reduce(outside, axis=2) <= within).any(axis=1)
 
     def slack(self, data: mujoco.MjData, at: np.ndarray) -> float:
         """How much farther [m] than the near distance shapes at rest `at` (S, 3) [m] are from every
