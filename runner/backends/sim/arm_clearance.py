@@ -22,6 +22,19 @@ SLEEP_MARGIN = 0.01  # a product an arm shape comes this close to [m] is kept aw
 BOUND_SLACK = 1e-6  # what the bound keeps in hand for the exact test's rounding [m]
 
 
+class ShapeTargets:
+    """Where the arm puts its shapes this tick: T_world_shapes (S, 4, 4), and the joint positions
+    q (nq,) and hand_geometry.levers (nq,) that bound their motion (None: not known)."""
+
+    def __init__(self, shapes, q: np.ndarray | None = None, levers=None) -> None:
+        self._shapes, self.q, self.levers = shapes, q, levers
+
+    @property
+    def shapes(self) -> np.ndarray:
+        """T_world_shape (S, 4, 4) [m]."""
+        return self._shapes
+
+
 class ArmClearance(NamedTuple):
     """Bounding-sphere radii plus contact margins [m] of the arm shapes (S,), in mocap order; the
     products' geoms (P,): their ids, their bodies' ids, the half extents (P, 3) [m] of their

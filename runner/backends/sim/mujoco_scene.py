@@ -17,7 +17,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
-from runner.backends.sim.arm_clearance import ArmClearance, Clearance
+from runner.backends.sim.arm_clearance import ArmClearance, Clearance, ShapeTargets
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.mujoco_model import (
     FREE_AFFINITY,
@@ -39,19 +39,6 @@ class Touch(NamedTuple):
     normal_force: float
     p_world: np.ndarray
     f_world: np.ndarray
-
-
-class ShapeTargets:
-    """Where the arm puts its shapes this tick: T_world_shapes (S, 4, 4), and the joint positions
-    q (nq,) and hand_geometry.levers (nq,) that bound their motion (None: not known)."""
-
-    def __init__(self, shapes, q: np.ndarray | None = None, levers=None) -> None:
-        self._shapes, self.q, self.levers = shapes, q, levers
-
-    @property
-    def shapes(self) -> np.ndarray:
-        """T_world_shape (S, 4, 4) [m]."""
-        return self._shapes
 
 
 def _nlerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:

@@ -13,9 +13,10 @@ from __future__ import annotations
 import numpy as np
 
 from runner.api.observations import BackendEvent
+from runner.backends.sim.arm_clearance import ShapeTargets
 from runner.backends.sim.hand_geometry import HandGeometry
 from runner.backends.sim.mujoco_model import SLEEP_TOLERANCE, build_scene_model
-from runner.backends.sim.mujoco_scene import MujocoScene, ShapeTargets, Touch
+from runner.backends.sim.mujoco_scene import MujocoScene, Touch
 from runner.backends.sim.object_truth import box_size
 from runner.backends.sim.scene_events import SceneWatch
 
