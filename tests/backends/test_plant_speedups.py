@@ -7,11 +7,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.in_hand_object import InHandObject, static_frame
 from runner.backends.sim.mujoco_scene import _nlerp
 from runner.backends.sim.sim_backend import SimBackend
 from runner.backends.sim.tactile_sensor import T_grasp_tactile, TactileParams, TactileSensors
 from runner.config.loader import ConfigLoader
 from runner.registry import SkillRegistry
+from tests.backends.conftest import R_WORLD_GRASP_VERTICAL_PLANE as R_VERTICAL
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -133,3 +136,19 @@ def test_the_sensor_frames_equal_the_written_out_matrices_bit_for_bit():
         right = [[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, -width / 2.0], [0, 0, 0, 1.0]]
         assert T_grasp_tactile("left", width).tobytes() == np.array(left).tobytes()
         assert T_grasp_tactile("right", width).tobytes() == np.array(right).tobytes()
+
+
+def test_a_pad_wrench_read_later_equals_the_one_read_at_the_sample_bit_for_bit(block):
+    """The deferred read-out of a tactile sample holds that sample's state, whatever comes after:
+    steps, a weaker and a re-shaping force, a release."""
+    obj = InHandObject(block, PadParams(spread=0.04), 1e-3)
+    obj.set_normal_forces((5.0, 4.0))
+    motion, samples = static_frame(R_VERTICAL), []
+    for i in range(60):
+        if i % 20 == 10:
+            obj.set_normal_forces((4.0, 4.0) if i < 40 else (2.0, 3.5))
+        samples.append((obj.pad_wrenches_later(), obj.pad_wrenches()))
+        obj.step(motion, 1 + i % 2)
+    obj.field.release()
+    for later, now in samples:
+        assert later().tobytes() == now.tobytes()

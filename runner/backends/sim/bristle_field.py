@@ -19,6 +19,8 @@ velocity is solved linearly-implicitly (`linearise` then `commit`): stable at an
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from runner.backends.sim.contact_patch import PadParams, unit_patch
@@ -52,7 +54,9 @@ class BristleField:
         self.n_elements = unit.load.size  # per pad
         self._finger = self._per_pad(pad.finger_factors(n_pads))  # per-finger spread [-], (M,)
         m = n_pads * self.n_elements
-        self.z = np.zeros((2, m))  # bristle deflections [m], shape (2, M)
+        # Bristle deflections [m], shape (2, M). This and the other per-element state arrays are
+        # replaced, never written in place: `pad_wrenches_later` keeps references to them.
+        self.z = np.zeros((2, m))
         self._dz = np.zeros((2, m))  # last step's change of z [m]
         self._v, self._v_key = np.zeros((2, m)), ((0.0, 0.0), 0.0)  # last element velocities [m/s]
         self._damping = pad.micro_damping / dt  # sigma1 / (step sigma0) of the last step [-]
@@ -111,12 +115,12 @@ class BristleField:
         if weaker:  # only a smaller limit can leave bristles beyond it
             limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
             size = np.sqrt((self.z * self.z).sum(0))
-            self.z *= np.minimum(1.0, limit / np.maximum(size, _TINY))
+            self.z = self.z * np.minimum(1.0, limit / np.maximum(size, _TINY))
 
     def release(self) -> None:
         """Contact lost: every bristle relaxes."""
-        self.z[:] = 0.0
-        self._dz[:] = 0.0
+        self.z = np.zeros_like(self.z)
+        self._dz = np.zeros_like(self._dz)
 
     # -- one step ---------------------------------------------------------------------------
     def _element_velocity(self, v_O: tuple[float, float], omega: float) -> np.ndarray:
@@ -161,7 +165,7 @@ class BristleField:
         dz = self._em1 * self.z
         dz += self._phi_dt * v
         self._dz = dz
-        self.z += dz
+        self.z = self.z + dz  # a new array: a deferred read-out holds the old one
 
     def drive(self, v_O: tuple[float, float], omega: float) -> None:
         """Advance one step with the object's slip prescribed (kinematic mode, as a rubbing rig does)."""
@@ -172,16 +176,26 @@ class BristleField:
     def pad_wrenches(self) -> np.ndarray:
         """Friction each pad applied to the object at the end of the last step, (f_x, f_y, tau_z)
         about its centre. Shape (n_pads, 3)."""
-        v = self._v
-        f = self._neg_sigma0 * (self.z + self._damping * self._dz) - self._beta * v  # (2, M)
-        # np.add.reduce is what .sum calls (the same sums, without the Python wrapper); the sum
-        # over the two rows of (rot * f) is their one addition.
-        forces = np.add.reduce(f.reshape(2, self.n_pads, self.n_elements), -1)  # (2, n_pads)
-        moment = self.rot * f
-        torques = np.add.reduce((moment[0] + moment[1]).reshape(self.n_pads, self.n_elements), -1)
-        wrenches = np.empty(
-            (self.n_pads, 3)
-        )  # filled in place: np.column_stack's dispatch costs more
-        wrenches[:, :2] = forces.T
-        wrenches[:, 2] = torques
-        return wrenches
+        return self.pad_wrenches_later()()
+
+    def pad_wrenches_later(self) -> Callable[[], np.ndarray]:
+        """`pad_wrenches` of the present state, computed when called (the state arrays are replaced,
+        not written, by later steps): most tactile samples are never read."""
+        state = (self.z, self._dz, self._v, self._damping, self._neg_sigma0, self._beta, self.rot)
+        return lambda: _pad_wrenches(*state, self.n_pads, self.n_elements)
+
+
+def _pad_wrenches(
+    z, dz, v, damping: float, neg_sigma0, beta, rot, n_pads: int, n_elements: int
+) -> np.ndarray:
+    """BristleField.pad_wrenches of the state (z, dz, v, ...) of a field. Shape (n_pads, 3)."""
+    f = neg_sigma0 * (z + damping * dz) - beta * v  # (2, M)
+    # np.add.reduce is what .sum calls (the same sums, without the Python wrapper); the sum
+    # over the two rows of (rot * f) is their one addition.
+    forces = np.add.reduce(f.reshape(2, n_pads, n_elements), -1)  # (2, n_pads)
+    moment = rot * f
+    torques = np.add.reduce((moment[0] + moment[1]).reshape(n_pads, n_elements), -1)
+    wrenches = np.empty((n_pads, 3))  # filled in place: np.column_stack's dispatch costs more
+    wrenches[:, :2] = forces.T
+    wrenches[:, 2] = torques
+    return wrenches

@@ -12,6 +12,7 @@ leaves the gripped face, or contact is lost) is recorded with its time and cause
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -71,6 +72,16 @@ class DropEvent(NamedTuple):
     cause: str
     f_n: float
     load: float
+
+
+def _no_wrenches() -> np.ndarray:
+    return np.zeros((2, 3))
+
+
+def _halves(friction: tuple[float, float, float]) -> np.ndarray:
+    """Equal pads hold equal, identical bristle fields: each carries half of the total. (2, 3)."""
+    half = [0.5 * f for f in friction]
+    return np.array([half, half])
 
 
 def _cross(a: tuple, b: tuple) -> tuple[float, float, float]:
@@ -212,14 +223,17 @@ class InHandObject:
 
     def pad_wrenches(self) -> np.ndarray:
         """Friction (f_x, f_y, tau_z) each pad applies to the object about its centre, in G. Shape (2, 3)."""
+        return self.pad_wrenches_later()()
+
+    def pad_wrenches_later(self) -> Callable[[], np.ndarray]:
+        """`pad_wrenches` of now, computed when called (a tactile sample is rarely read)."""
         if not self.held:
-            return np.zeros((2, 3))
+            return _no_wrenches
         f_n = self.field.f_n
         if f_n[0] != f_n[1] or self.supported:
-            return self.field.pad_wrenches()
-        # Equal pads hold equal, identical bristle fields: each carries half of the total.
-        half = [0.5 * f for f in self._friction]
-        return np.array([half, half])
+            return self.field.pad_wrenches_later()
+        friction = self._friction  # a tuple: the next step replaces it
+        return lambda: _halves(friction)
 
     def _pad_centre_on_face(self) -> tuple[float, float]:
         """The pad centre in the object's in-plane frame (origin at the grasp point at grasp time)."""

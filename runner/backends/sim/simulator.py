@@ -192,8 +192,9 @@ class Simulator:
         if self.object is None or not self.object.held:  # nothing loads the pads: noise and bias
             self.sensors.record(self.time, None)
             return
-        friction = self.object.pad_wrenches()
-        self.sensors.record(self.time, pad_loads_in_tactile(friction, self._pad_forces))
+        # Formed only if this sample is read: most are not (the controller reads at its own rate).
+        friction, pads = self.object.pad_wrenches_later(), self._pad_forces
+        self.sensors.record(self.time, lambda: pad_loads_in_tactile(friction(), pads))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:

@@ -11,12 +11,16 @@ re-zeroed real sensor is over an experiment).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from runner.api.observations import FINGERS, FingerWrench
 from runner.backends.sim.exceptions import SimParameterError
+
+# True loads (2, 6) in the sensor frames, a function giving them (called only when read), or None.
+Loads = np.ndarray | Callable[[], np.ndarray] | None
 
 BIAS_TIME_CONSTANT = 30.0  # [s] correlation time of the bias drift
 DRAW_BATCH = 500  # samples whose noise is drawn at once (one second at 500 Hz)
@@ -128,7 +132,7 @@ class TactileSensors:
         self._drift = self._white = np.zeros((0, 2, 6))  # scaled draws of the samples to come
         self._next = 0
         self._applied = 0  # draws [0, _applied) of the batch have moved the bias
-        self._loads: np.ndarray | None = None  # the latest sample's true loads, (2, 6) or None
+        self._loads: Loads = None  # the latest sample's true loads, (2, 6), or their source
 
     def _draw_batch(self) -> None:
         """The next DRAW_BATCH samples' draws at once: the generator yields the very numbers that
@@ -138,13 +142,15 @@ class TactileSensors:
         self._drift, self._white = self._drift_step * draws[..., :6], self._noise * draws[..., 6:]
         self._next = self._applied = 0
 
-    def sample(self, time: float, loads: np.ndarray | None) -> dict[str, FingerWrench]:
+    def sample(self, time: float, loads: Loads) -> dict[str, FingerWrench]:
         """New readings at `time` [s] of the true loads (2, 6) in the sensor frames (None: none)."""
         self.record(time, loads)
         return self.last
 
-    def record(self, time: float, loads: np.ndarray | None) -> None:
+    def record(self, time: float, loads: Loads) -> None:
         """sample() without forming the readings: `last` forms them when asked for.
+
+        loads may be a function giving them: it is called only if this sample is read.
 
         Only the latest reading is ever seen, so a sample just takes its draws; the bias drift of
         the samples since the last look is applied, sample by sample, when `bias` or `last` is
@@ -173,8 +179,9 @@ class TactileSensors:
         """The latest sample's reading (2, 6): its white noise, the bias, the read true loads."""
         reading = self._white[self._next - 1].copy()
         reading += self.bias
-        if self._loads is not None:
-            reading += self._loads @ self._A_T
+        loads = self._loads() if callable(self._loads) else self._loads
+        if loads is not None:
+            reading += loads @ self._A_T
         return reading
 
     @property
