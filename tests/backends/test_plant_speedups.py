@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from runner.backends.sim.contact_patch import PadParams
+from runner.backends.sim.bristle_field import BristleField
+from runner.backends.sim.contact_patch import PadParams, unit_patch
 from runner.backends.sim.in_hand_object import InHandObject, static_frame
 from runner.backends.sim.mujoco_scene import _nlerp
 from runner.backends.sim.sim_backend import SimBackend
@@ -152,3 +153,42 @@ def test_a_pad_wrench_read_later_equals_the_one_read_at_the_sample_bit_for_bit(b
     obj.field.release()
     for later, now in samples:
         assert later().tobytes() == now.tobytes()
+
+
+def test_the_patch_shaped_per_pad_equals_the_repeated_element_formulas_bit_for_bit():
+    """Broadcast per pad, the geometry and the Coulomb limits are the plain (M,) formulas'."""
+    pad = PadParams(spread=0.04)
+    field = BristleField(pad, 0.7, 900.0, 1e-3)
+    unit = unit_patch(pad.k, pad.rings)
+    tiled = [np.tile(a, 2) for a in (unit.u_x, unit.u_y, unit.area, unit.load)]
+    finger = np.repeat(np.asarray(pad.finger_factors(2)), unit.load.size)
+    for f_n in ([5.0, 4.0], [0.3, 7.9], [0.0, 2.0], [6.0, 6.0]):
+        field.set_normal_forces(np.array(f_n))
+        f = np.maximum(np.array(f_n), 0.0)
+        rho = np.repeat(pad.delta * f**pad.gamma, unit.load.size)
+        P = rho * np.vstack(tiled[:2])
+        area = rho * rho * tiled[2]
+        sigma0 = pad.shear_stiffness * area * finger
+        g = 0.7 * np.repeat(f, unit.load.size) * tiled[3] * finger
+        want = {
+            "P": P,
+            "rot": np.vstack([-P[1], P[0]]),
+            "moments": np.vstack([np.ones_like(rho), P, (P * P).sum(0)]),
+            "sigma0": sigma0,
+            "beta": 900.0 * area,
+            "g": g,
+            "rate": -sigma0 * 1e-3 / np.maximum(g, 1e-12),
+            "stiffness": sigma0 * (1.0 + pad.micro_damping / 2e-3),
+        }
+        got = {
+            "P": field.P,
+            "rot": field.rot,
+            "moments": field._moments,
+            "sigma0": field._sigma0,
+            "beta": field._beta,
+            "g": field.g,
+            "rate": field._neg_rate,
+            "stiffness": field._stiffness_of(2),
+        }
+        for name, value in want.items():
+            assert got[name].tobytes() == value.tobytes(), name

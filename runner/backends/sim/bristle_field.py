@@ -49,11 +49,17 @@ class BristleField:
     ) -> None:
         self.pad, self.mu, self.beta_A, self.dt, self.n_pads = pad, mu, beta_A, dt, n_pads
         unit = unit_patch(pad.k, pad.rings)
-        self._tiled = tuple(np.tile(a, n_pads) for a in (unit.u_x, unit.u_y, unit.area, unit.load))
-        self._unit_xy = np.vstack(self._tiled[:2])  # element directions per unit radius, (2, M)
-        self.n_elements = unit.load.size  # per pad
-        self._finger = self._per_pad(pad.finger_factors(n_pads))  # per-finger spread [-], (M,)
-        m = n_pads * self.n_elements
+        self.n_elements = n = unit.load.size  # per pad
+        # Per unit radius, per pad (n_pads, n): directions (x, y) and e_z x (x, y), area and load.
+        self._unit_xy_rot = np.tile(
+            np.stack([unit.u_x, unit.u_y, -unit.u_y, unit.u_x])[:, None], (1, n_pads, 1)
+        )
+        self._unit_area, self._unit_load = (np.tile(a, (n_pads, 1)) for a in (unit.area, unit.load))
+        # Per-finger spread [-], (n_pads, n): full, as numpy's same-shape loops cost less than a
+        # broadcast's.
+        factors = np.asarray(pad.finger_factors(n_pads), dtype=float)
+        self._finger = np.repeat(factors, n).reshape(n_pads, n)
+        m = n_pads * n
         # Bristle deflections [m], shape (2, M). This and the other per-element state arrays are
         # replaced, never written in place: `pad_wrenches_later` keeps references to them.
         self.z = np.zeros((2, m))
@@ -61,44 +67,51 @@ class BristleField:
         self._v, self._v_key = np.zeros((2, m)), ((0.0, 0.0), 0.0)  # last element velocities [m/s]
         self._damping = pad.micro_damping / dt  # sigma1 / (step sigma0) of the last step [-]
         self.f_n = np.zeros(n_pads)  # normal force per pad [N]
-        self.rho = np.zeros(n_pads)  # contact radius per pad [m]
         self._set_geometry(np.zeros(n_pads))
         self._set_load(np.zeros(n_pads))
 
     # -- geometry ---------------------------------------------------------------------------
-    def _per_pad(self, values: np.ndarray) -> np.ndarray:
-        return np.repeat(np.asarray(values, dtype=float), self.n_elements)
+    def _set_geometry(self, rho: np.ndarray) -> None:
+        """Element positions and areas for the pads' contact radii rho [m] (2.24).
 
-    def _set_geometry(self, f_n: np.ndarray) -> None:
-        """Element positions and areas for the contact radii (2.24) at normal forces f_n [N]."""
-        u_area = self._tiled[2]
-        self.rho = self.pad.delta * np.maximum(np.asarray(f_n, dtype=float), 0.0) ** self.pad.gamma
-        self.rho_max = float(self.rho.max())  # [m]
-        rho = self._per_pad(self.rho)
-        # Filled in place rather than by np.vstack: the patch is re-shaped whenever the force moves.
-        self.P = rho * self._unit_xy  # element positions [m], (2, M)
-        self.rot = np.empty_like(self.P)  # e_z x P, (2, M)
-        np.negative(self.P[1], out=self.rot[0])
-        self.rot[1] = self.P[0]
-        area = rho * rho * u_area  # dA [m^2]
-        self._sigma0 = self.pad.shear_stiffness * area * self._finger  # [N/m]
+        Per pad by broadcasting (n_pads, 1) over (n_pads, n): each element's product is the one a
+        repeated (M,) radius gave. The arrays are new (see z); the moments' rows share one.
+        """
+        self.rho, self.rho_max = rho, max(rho.tolist())  # [m]
+        r = rho[:, None]
+        m = self.n_pads * self.n_elements
+        rows = np.empty((6, m))  # 1, x, y, x^2 + y^2 (the moments of linearise), then e_z x P
+        rows[0] = 1.0
+        xy_rot = rows[1:3].reshape(2, self.n_pads, -1), rows[4:].reshape(2, self.n_pads, -1)
+        np.multiply(self._unit_xy_rot[:2], r, out=xy_rot[0])
+        np.multiply(self._unit_xy_rot[2:], r, out=xy_rot[1])
+        self.P, self.rot, self._moments = rows[1:3], rows[4:], rows[:4]  # (2, M), (2, M), (4, M)
+        np.multiply(self.P[0], self.P[0], out=rows[3])
+        rows[3] += self.P[1] * self.P[1]
+        area = self._unit_area * (r * r)  # dA [m^2], (n_pads, n)
+        sigma0 = self.pad.shear_stiffness * area
+        sigma0 *= self._finger
+        self._sigma0 = sigma0.reshape(m)  # [N/m]
         self._neg_sigma0 = -self._sigma0  # negated once here, not at every step and sample
-        self._beta = self.beta_A * area  # [N s/m]
-        self._stiffness = {
-            h: self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt)) for h in (1, 2)
-        }
-        self._moments = np.empty((4, area.size))  # rows 1, x, y, x^2 + y^2, (4, M)
-        self._moments[0] = 1.0
-        self._moments[1:3] = self.P
-        self._moments[3] = (self.P * self.P).sum(0)
+        self._neg_sigma0_dt = self._neg_sigma0 * self.dt
+        self._beta = (self.beta_A * area).reshape(m)  # [N s/m]
+        self._stiffness: dict[int, np.ndarray] = {}  # by step multiple h, see `_stiffness_of`
+
+    def _stiffness_of(self, h: int) -> np.ndarray:
+        """sigma0 + sigma1 / (h dt) [N/m], computed on the first step of h after a re-shape."""
+        k = self._stiffness.get(h)
+        if k is None:
+            k = self._stiffness[h] = self._sigma0 * (1.0 + self.pad.micro_damping / (h * self.dt))
+        return k
 
     def _set_load(self, f_n: np.ndarray) -> None:
-        """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n [N]."""
-        self.f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
-        self.g = self.mu * self._per_pad(self.f_n) * self._tiled[3] * self._finger  # [N]
-        self._neg_rate = (
-            self._neg_sigma0 * self.dt / np.maximum(self.g, _TINY)
-        )  # -relaxation per speed [s/m]
+        """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n >= 0 [N]."""
+        self.f_n = f_n
+        g = self._unit_load * (self.mu * f_n)[:, None]
+        g *= self._finger
+        self.g = g.reshape(-1)  # [N]
+        self._neg_rate = self._neg_sigma0_dt / np.maximum(self.g, _TINY)  # -relax. per speed [s/m]
+        self._neg_rate_2 = None  # twice that, for double steps: computed on the first one
 
     def set_normal_forces(self, f_n: np.ndarray) -> None:
         """New pad normal forces [N]: bristles beyond the new Coulomb limit micro-slip back to it.
@@ -109,12 +122,12 @@ class BristleField:
         f_n = np.maximum(np.asarray(f_n, dtype=float), 0.0)
         rho = self.pad.delta * f_n**self.pad.gamma
         if _reshaped(rho.tolist(), self.rho.tolist()):
-            self._set_geometry(f_n)
+            self._set_geometry(rho)
         weaker = any(new < old for new, old in zip(f_n.tolist(), self.f_n.tolist()))
         self._set_load(f_n)
         if weaker:  # only a smaller limit can leave bristles beyond it
             limit = self.g / np.maximum(self._sigma0, _TINY)  # break-away deflection [m]
-            size = np.sqrt((self.z * self.z).sum(0))
+            size = np.sqrt(np.add.reduce(self.z * self.z, 0))
             self.z = self.z * np.minimum(1.0, limit / np.maximum(size, _TINY))
 
     def release(self) -> None:
@@ -129,6 +142,16 @@ class BristleField:
         v[1] += v_O[1]
         return v  # (2, M) [m/s]
 
+    def _rate(self, h: int) -> np.ndarray:
+        """-sigma0 h dt / g [s/m] per element: the relaxation per slip speed over h steps."""
+        if h == 1:
+            return self._neg_rate
+        if h != 2:
+            return h * self._neg_rate
+        if self._neg_rate_2 is None:
+            self._neg_rate_2 = 2 * self._neg_rate
+        return self._neg_rate_2
+
     def linearise(self, v_O: tuple[float, float], omega: float, h: float = 1.0) -> list[float]:
         """Sums of the end-of-step friction f_j = f0_j - D_j v_j' at start velocity (v_O [m/s], omega).
 
@@ -138,10 +161,10 @@ class BristleField:
         """
         step = h * self.dt
         damping = self.pad.micro_damping / step  # sigma1 / (h dt) over sigma0 [-]
-        stiffness = self._stiffness[h]  # sigma0 + sigma1 / (h dt) [N/m]
+        stiffness = self._stiffness_of(h)  # sigma0 + sigma1 / (h dt) [N/m]
         v = self._v if (v_O, omega) == self._v_key else self._element_velocity(v_O, omega)
         x_neg = np.hypot(v[0], v[1])
-        x_neg *= self._neg_rate if h == 1 else h * self._neg_rate  # -sigma0 |v| h dt / g
+        x_neg *= self._rate(h)  # -sigma0 |v| h dt / g
         em1 = np.expm1(x_neg)  # e - 1, e = exp(-sigma0 |v| h dt / g)
         self._em1, self._damping = em1, damping
         phi_dt = np.minimum(x_neg, -_TINY, out=x_neg)
