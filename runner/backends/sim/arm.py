@@ -57,21 +57,40 @@ class Arm:
         self._joint_limits = tuple(
             zip(self.a_max.tolist(), self.v_max.tolist(), self.lower.tolist(), self.upper.tolist())
         )
-        self.q = self._checked(q0)
-        self.v = np.zeros(len(self._arm))
-        self.a = np.zeros(len(self._arm))
-        self.q_set = self.q.copy()
-        # q_set, q and v as floats too: only this class writes them (q, v, a and q_set are
-        # read-only outside it), and step reads floats, so each is converted once, not per step.
-        self._floats = (self.q_set.tolist(), self.q.tolist(), self.v.tolist())
+        q = self._checked_floats(q0)
+        self.q_set = np.array(q)
+        # q_set, q and v as floats: only this class writes them (q, v, a and q_set are read-only
+        # outside it) and step reads floats; q, v and a become arrays when read (`_arrays`).
+        self._floats = (q, q, [0.0] * len(q))
+        self._a_floats = [0.0] * len(q)
+        self._arrays: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.width = 0.0
         self.grasp_id = _frame_id(self.model, params.spec.grasp_frame)
         self.camera_id = _frame_id(self.model, params.spec.camera_frame)
         self._R_world_base = np.asarray(params.T_world_base)[:3, :3]
         self._frame_ids: dict[str, int] = {}
 
-    def _checked(self, q: np.ndarray) -> np.ndarray:
-        return np.array(self._checked_floats(q))
+    @property
+    def q(self) -> np.ndarray:
+        """Joint positions [rad] (n,), read-only."""
+        return self._state()[0]
+
+    @property
+    def v(self) -> np.ndarray:
+        """Joint velocities [rad/s] (n,), read-only."""
+        return self._state()[1]
+
+    @property
+    def a(self) -> np.ndarray:
+        """Joint accelerations of the last servo step [rad/s^2] (n,), read-only."""
+        return self._state()[2]
+
+    def _state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """q, v, a as arrays, made on the first read after a step: many steps are not read."""
+        if self._arrays is None:
+            _, q, v = self._floats
+            self._arrays = (np.array(q), np.array(v), np.array(self._a_floats))
+        return self._arrays
 
     def _checked_floats(self, q: np.ndarray) -> list[float]:
         """q [rad] clipped into the joint limits, as floats (CommandError: not n finite angles).
@@ -120,8 +139,7 @@ class Arm:
             q.append(q_new)
             v.append(v_new)
             a.append((v_new - v_i) / dt)
-        self._floats = (q_set, q, v)
-        self.q, self.v, self.a = np.array(q), np.array(v), np.array(a)
+        self._floats, self._a_floats, self._arrays = (q_set, q, v), a, None
 
     def _full(self, x: np.ndarray, fingers: float) -> np.ndarray:
         full = np.zeros(self.model.nq)

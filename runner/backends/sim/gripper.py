@@ -80,6 +80,7 @@ class Gripper:
         self._pending = 0.0  # command waiting for the next interface tick [m/s]
         self._active = 0.0  # command being executed [m/s]
         self._to_tick = 0.0  # time to the next interface tick [s]
+        self._follow: dict[float, float] = {}  # by step dt [s]: 1 - exp(-dt / time_constant) [-]
 
     def command_velocity(self, v: float) -> None:
         """Opening rate [m/s] (> 0 opens); taken at the next 50 Hz tick, then dead-banded."""
@@ -100,11 +101,12 @@ class Gripper:
             )
             self._to_tick += 1.0 / p.command_rate
         self._to_tick -= dt
-        self.velocity += (self._active - self.velocity) * -math.expm1(
-            -dt / self.params.time_constant
-        )
+        follow = self._follow.get(dt)
+        if follow is None:  # the steps come in one or two sizes: each one's factor once
+            follow = self._follow[dt] = -math.expm1(-dt / self.params.time_constant)
+        self.velocity += (self._active - self.velocity) * follow
         self.width = min(max(self.width + self.velocity * dt, 0.0), self.params.max_width)
-        self.f_n = self._contact(thickness)
+        self.f_n = 0.0 if thickness is None else self._contact(thickness)
 
     def _contact(self, thickness: float | None) -> float:
         """Pad force from penetration; at the stall force the fingers stop."""

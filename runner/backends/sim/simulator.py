@@ -136,27 +136,23 @@ class Simulator:
 
     def _step_size(self, remaining: int) -> int:
         """2 plant steps at once on even steps while the object sticks or creeps (or none is held)."""
-        if not self.params.adaptive or remaining < 2 or self.steps % 2:
+        if remaining < 2 or self.steps % 2 or not self.params.adaptive:
             return 1
         obj = self.object
-        return 2 if obj is None or not obj.held or obj.creeping else 1
+        return 2 if obj is None or obj.drop is not None or obj.creeping else 1
 
     def step(self, remaining: int = 1) -> None:
         """One (or, see _step_size, two) plant steps: arm, gripper interface and fingers, object, sensors."""
-        h = self._step_size(remaining)
-        dt = h * self.params.dt
-        if self.arm is not None and self.steps % self.params.arm_every == 0:
-            self.arm.width = self.gripper.width
-            self.arm.step(self.params.dt * self.params.arm_every)
-            self._motion_due = (
-                True  # only a held object reads it: forward kinematics on its first use
-            )
-        if self._force_set is not None and self.gripper.tick_due(dt):
-            self.gripper.command_velocity(
-                self.force_loop.update(self._force_set, self.measured_force())
-            )
-        held = self.object is not None and self.object.held
-        self.gripper.step(dt, self.object.truth.thickness if held else None)
+        h, p, gripper, obj = self._step_size(remaining), self.params, self.gripper, self.object
+        dt = h * p.dt
+        if self.arm is not None and self.steps % p.arm_every == 0:
+            self.arm.width = gripper.width
+            self.arm.step(p.dt * p.arm_every)
+            self._motion_due = True  # only a held object reads it: forward kinematics on first use
+        if self._force_set is not None and gripper.tick_due(dt):
+            gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
+        held = obj is not None and obj.drop is None  # obj.held, without the property's call
+        gripper.step(dt, obj.truth.thickness if held else None)
         if held:
             self._step_object(h)
         self.steps += h
@@ -190,7 +186,7 @@ class Simulator:
 
     def _sample_sensors(self) -> None:
         if self.object is None or not self.object.held:  # nothing loads the pads: noise and bias
-            self.sensors.record(self.time, None)
+            self.sensors.record(self.steps * self.params.dt, None)  # self.time, without the call
             return
         # Formed only if this sample is read: most are not (the controller reads at its own rate).
         friction, pads = self.object.pad_wrenches_later(), self._pad_forces
