@@ -107,6 +107,7 @@ class BristleField:
     def _set_load(self, f_n: np.ndarray) -> None:
         """Coulomb limits g_j = mu df_n,j and relaxation rates for normal forces f_n >= 0 [N]."""
         self.f_n = f_n
+        self.touching = any(f > 0.0 for f in f_n.tolist())  # a pad carries a normal force
         g = self._unit_load * (self.mu * f_n)[:, None]
         g *= self._finger
         self.g = g.reshape(-1)  # [N]
@@ -177,7 +178,8 @@ class BristleField:
         w = w * self.z
         d = stiffness * phi_dt
         d += self._beta
-        sums = (-np.add.reduce(w, 1)).tolist()  # w.sum(1) without the method's Python wrapper
+        # w.sum(1) without the method's Python wrapper, negated on the two floats
+        sums = [-x for x in np.add.reduce(w, 1).tolist()]
         sums.append(-float(np.vdot(self.rot, w)))
         return sums + (self._moments @ d).tolist()
 

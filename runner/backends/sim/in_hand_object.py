@@ -133,7 +133,7 @@ class InHandObject:
     def set_normal_forces(self, f_n: tuple[float, float]) -> None:
         """Pad normal forces (left, right) [N]."""
         self.field.set_normal_forces(np.asarray(f_n, dtype=float))
-        self._engaged = self._engaged or bool((self.field.f_n > 0.0).any())
+        self._engaged = self._engaged or self.field.touching
 
     def axial_load(self) -> float:
         """The object's load along +z_grasp [N] at the last step (gravity minus the frame's acceleration)."""
@@ -172,7 +172,7 @@ class InHandObject:
         self.time += h * self.dt
         if not (self.held and self._engaged) or self.supported:
             return
-        if not (self.field.f_n > 0.0).any():  # the method: np.any's dispatch costs more, every step
+        if not self.field.touching:
             self._record_drop(CONTACT_LOST)
             return
         self._load = s = self.specific_load(motion)

@@ -25,6 +25,17 @@ from runner.backends.sim.tactile_sensor import TactileParams, TactileSensors, pa
 FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
 
 
+def _moved(pads: tuple[float, float], old: tuple[float, float]) -> bool:
+    """Has a pad force [N] moved by FORCE_UPDATE_TOLERANCE, or a contact appeared or vanished?
+
+    A loop, not any() over a generator: the generator's set-up costs more, every held step.
+    """
+    for p, q in zip(pads, old):
+        if abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0):
+            return True
+    return False
+
+
 @dataclass(frozen=True)
 class SimParams:
     """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream;
@@ -169,10 +180,7 @@ class Simulator:
         f = self.gripper.f_n
         half = 0.5 * self.object.axial_load() if f > 0.0 else 0.0
         pads = (max(f + half, 0.0), max(f - half, 0.0))  # left pad on +z_grasp
-        if any(
-            abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0)
-            for p, q in zip(pads, self._pad_forces)
-        ):
+        if _moved(pads, self._pad_forces):
             self._pad_forces = pads
             self.object.set_normal_forces(pads)
 
