@@ -12,6 +12,7 @@ leaves the gripped face, or contact is lost) is recorded with its time and cause
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -73,6 +74,16 @@ class DropEvent(NamedTuple):
     load: float
 
 
+def _no_wrenches() -> np.ndarray:
+    return np.zeros((2, 3))
+
+
+def _halves(friction: tuple[float, float, float]) -> np.ndarray:
+    """Equal pads hold equal, identical bristle fields: each carries half of the total. (2, 3)."""
+    half = [0.5 * f for f in friction]
+    return np.array([half, half])
+
+
 def _cross(a: tuple, b: tuple) -> tuple[float, float, float]:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
@@ -122,7 +133,7 @@ class InHandObject:
     def set_normal_forces(self, f_n: tuple[float, float]) -> None:
         """Pad normal forces (left, right) [N]."""
         self.field.set_normal_forces(np.asarray(f_n, dtype=float))
-        self._engaged = self._engaged or bool((self.field.f_n > 0.0).any())
+        self._engaged = self._engaged or self.field.touching
 
     def axial_load(self) -> float:
         """The object's load along +z_grasp [N] at the last step (gravity minus the frame's acceleration)."""
@@ -161,7 +172,7 @@ class InHandObject:
         self.time += h * self.dt
         if not (self.held and self._engaged) or self.supported:
             return
-        if not (self.field.f_n > 0.0).any():  # the method: np.any's dispatch costs more, every step
+        if not self.field.touching:
             self._record_drop(CONTACT_LOST)
             return
         self._load = s = self.specific_load(motion)
@@ -212,14 +223,17 @@ class InHandObject:
 
     def pad_wrenches(self) -> np.ndarray:
         """Friction (f_x, f_y, tau_z) each pad applies to the object about its centre, in G. Shape (2, 3)."""
+        return self.pad_wrenches_later()()
+
+    def pad_wrenches_later(self) -> Callable[[], np.ndarray]:
+        """`pad_wrenches` of now, computed when called (a tactile sample is rarely read)."""
         if not self.held:
-            return np.zeros((2, 3))
+            return _no_wrenches
         f_n = self.field.f_n
         if f_n[0] != f_n[1] or self.supported:
-            return self.field.pad_wrenches()
-        # Equal pads hold equal, identical bristle fields: each carries half of the total.
-        half = [0.5 * f for f in self._friction]
-        return np.array([half, half])
+            return self.field.pad_wrenches_later()
+        friction = self._friction  # a tuple: the next step replaces it
+        return lambda: _halves(friction)
 
     def _pad_centre_on_face(self) -> tuple[float, float]:
         """The pad centre in the object's in-plane frame (origin at the grasp point at grasp time)."""

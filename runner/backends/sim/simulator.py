@@ -25,6 +25,17 @@ from runner.backends.sim.tactile_sensor import TactileParams, TactileSensors, pa
 FORCE_UPDATE_TOLERANCE = 1e-3  # relative pad-force change that re-shapes the contact patches [-]
 
 
+def _moved(pads: tuple[float, float], old: tuple[float, float]) -> bool:
+    """Has a pad force [N] moved by FORCE_UPDATE_TOLERANCE, or a contact appeared or vanished?
+
+    A loop, not any() over a generator: the generator's set-up costs more, every held step.
+    """
+    for p, q in zip(pads, old):
+        if abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0):
+            return True
+    return False
+
+
 @dataclass(frozen=True)
 class SimParams:
     """dt [s] plant step; arm_every [-] plant steps per arm update; seed of every noise stream;
@@ -136,27 +147,23 @@ class Simulator:
 
     def _step_size(self, remaining: int) -> int:
         """2 plant steps at once on even steps while the object sticks or creeps (or none is held)."""
-        if not self.params.adaptive or remaining < 2 or self.steps % 2:
+        if remaining < 2 or self.steps % 2 or not self.params.adaptive:
             return 1
         obj = self.object
-        return 2 if obj is None or not obj.held or obj.creeping else 1
+        return 2 if obj is None or obj.drop is not None or obj.creeping else 1
 
     def step(self, remaining: int = 1) -> None:
         """One (or, see _step_size, two) plant steps: arm, gripper interface and fingers, object, sensors."""
-        h = self._step_size(remaining)
-        dt = h * self.params.dt
-        if self.arm is not None and self.steps % self.params.arm_every == 0:
-            self.arm.width = self.gripper.width
-            self.arm.step(self.params.dt * self.params.arm_every)
-            self._motion_due = (
-                True  # only a held object reads it: forward kinematics on its first use
-            )
-        if self._force_set is not None and self.gripper.tick_due(dt):
-            self.gripper.command_velocity(
-                self.force_loop.update(self._force_set, self.measured_force())
-            )
-        held = self.object is not None and self.object.held
-        self.gripper.step(dt, self.object.truth.thickness if held else None)
+        h, p, gripper, obj = self._step_size(remaining), self.params, self.gripper, self.object
+        dt = h * p.dt
+        if self.arm is not None and self.steps % p.arm_every == 0:
+            self.arm.width = gripper.width
+            self.arm.step(p.dt * p.arm_every)
+            self._motion_due = True  # only a held object reads it: forward kinematics on first use
+        if self._force_set is not None and gripper.tick_due(dt):
+            gripper.command_velocity(self.force_loop.update(self._force_set, self.measured_force()))
+        held = obj is not None and obj.drop is None  # obj.held, without the property's call
+        gripper.step(dt, obj.truth.thickness if held else None)
         if held:
             self._step_object(h)
         self.steps += h
@@ -173,10 +180,7 @@ class Simulator:
         f = self.gripper.f_n
         half = 0.5 * self.object.axial_load() if f > 0.0 else 0.0
         pads = (max(f + half, 0.0), max(f - half, 0.0))  # left pad on +z_grasp
-        if any(
-            abs(p - q) > FORCE_UPDATE_TOLERANCE * max(p, 1e-3) or (p == 0.0) != (q == 0.0)
-            for p, q in zip(pads, self._pad_forces)
-        ):
+        if _moved(pads, self._pad_forces):
             self._pad_forces = pads
             self.object.set_normal_forces(pads)
 
@@ -190,10 +194,11 @@ class Simulator:
 
     def _sample_sensors(self) -> None:
         if self.object is None or not self.object.held:  # nothing loads the pads: noise and bias
-            self.sensors.record(self.time, None)
+            self.sensors.record(self.steps * self.params.dt, None)  # self.time, without the call
             return
-        friction = self.object.pad_wrenches()
-        self.sensors.record(self.time, pad_loads_in_tactile(friction, self._pad_forces))
+        # Formed only if this sample is read: most are not (the controller reads at its own rate).
+        friction, pads = self.object.pad_wrenches_later(), self._pad_forces
+        self.sensors.record(self.time, lambda: pad_loads_in_tactile(friction(), pads))
 
     # -- read-outs ----------------------------------------------------------------------
     def finger_wrench(self, finger: str) -> FingerWrench:
