@@ -51,32 +51,36 @@ class ControlLoop:
         self._events_seen = len(backend.events())
         self._next_check = self._next_watch = backend.time()
         self._passed: tuple | None = None  # the last configuration the periodic check passed
+        self._free_period = max(FREE_PERIOD, period)  # the step without a grasp controller [s]
 
     @property
     def period(self) -> float:
         """Time one step advances [s]: the tactile period while a grasp controller runs, else FREE_PERIOD."""
-        return (
-            self.tactile_period
-            if self.controller is not None
-            else max(FREE_PERIOD, self.tactile_period)
-        )
+        return self.tactile_period if self.controller is not None else self._free_period
 
     # -- one sample -------------------------------------------------------------------------
     def step(self, reference: Reference | CommandState, period: float | None = None) -> None:
         """Stream one set-point, advance one period [s] (default: self.period), run the controller, check."""
+        # One sample of every motion: the reference is unpacked once and the backend and the
+        # period read once, not through a Reference built around a bare state (~10 % of a step).
         if isinstance(reference, CommandState):
-            reference = Reference(reference)
-        self.command = reference.state
-        if reference.pivot is not None:
-            self.pivot = reference.pivot
-        self._switch(reference)
-        self.backend.command_joint_positions(self.command.q)
-        self.backend.advance(self.period if period is None else period)
+            state, modality, pivot, maneuver = reference, None, None, ""
+        else:
+            state, modality, pivot, maneuver = reference
+        self.command = state
+        if pivot is not None:
+            self.pivot = pivot
+        if modality is not None and modality != self.modality:
+            self._switch(modality, maneuver)
+        backend, controller = self.backend, self.controller
+        own = self.tactile_period if controller is not None else self._free_period
+        backend.command_joint_positions(state.q)
+        backend.advance(own if period is None else period)
         self._check_fault()
-        now = self.backend.time()
-        self.trace.add(now, self.command.q, self.backend.joint_state().position, self.pivot)
-        if self.controller is not None:
-            self._control(now)
+        now = backend.time()
+        self.trace.add(now, state.q, backend.joint_state().position, self.pivot)
+        if controller is not None:
+            self._control(now, own)
         self._check_events()
         if self.world is not None and now >= self._next_check - 1e-9:
             self._next_check = now + COLLISION_PERIOD
@@ -85,22 +89,21 @@ class ControlLoop:
             self._next_watch = now + WATCH_PERIOD
             self.watch(now)
 
-    def _switch(self, reference: Reference) -> None:
-        if reference.modality is None or reference.modality == self.modality:
-            return
-        self.modality = reference.modality
+    def _switch(self, modality: int, maneuver: str) -> None:
+        self.modality = modality
         if self.controller is not None:
-            self.controller.set_modality(reference.modality, reference.maneuver)
+            self.controller.set_modality(modality, maneuver)
 
-    def _control(self, now: float) -> None:
-        b = self.backend
+    def _control(self, now: float, period: float) -> None:
+        """One grasp-controller step on both fingers' samples; its signals and pads to the trace."""
+        b, controller = self.backend, self.controller
         left, right = b.finger_wrench("left"), b.finger_wrench("right")
-        f_n = self.controller.step(self.period, left, right)
+        f_n = controller.step(period, left, right)
         b.command_grasp_force(f_n)
-        self.trace.add_grasp(now, self.controller.state)
-        pads = {"left": left, "right": right}
-        frames = {f: (w, b.T_grasp_finger(f)) for f, w in pads.items()}
-        self.trace.add_pads(now, frames, b.gripper_state().width)
+        trace = self.trace
+        trace.add_grasp(now, controller.state)
+        T_left, T_right = b.T_grasp_finger("left"), b.T_grasp_finger("right")
+        trace.add_pads(now, ((left, T_left), (right, T_right)), b.gripper_state().width)
 
     def _check_fault(self) -> None:
         fault = self.backend.fault()

@@ -62,11 +62,16 @@ class ExecutionTrace:
         self.grasp.append(sample)
 
     def add_pads(
-        self, t: float, wrenches: dict[str, tuple[FingerWrench, np.ndarray]], width: float
+        self,
+        t: float,
+        pads: tuple[tuple[FingerWrench, np.ndarray], tuple[FingerWrench, np.ndarray]],
+        width: float,
     ) -> None:
-        """The pads at one grasp step: each wrench with its sensor frame in the grasp frame, and
-        the opening between them [m]."""
-        self.wrenches.append((t, {f: (w.force.copy(), T) for f, (w, T) in wrenches.items()}))
+        """The pads at one grasp step: (left, right), each wrench with its sensor frame in the grasp
+        frame, and the opening between them [m]."""
+        (left, T_left), (right, T_right) = pads
+        forces = {"left": (left.force.copy(), T_left), "right": (right.force.copy(), T_right)}
+        self.wrenches.append((t, forces))
         self.width.append(width)
 
     def finger_position(self, t: np.ndarray, open_position: float) -> np.ndarray:

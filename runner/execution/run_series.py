@@ -14,6 +14,7 @@ the pivot angle the observer measured, ∫ ω̂ dt from the grasp on (3.32); the
 from __future__ import annotations
 
 import io
+import itertools
 import zipfile
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -47,7 +48,11 @@ class JobSeries:
     @classmethod
     def from_trace(cls, trace: ExecutionTrace) -> JobSeries:
         """The series of one executed job's trace."""
-        grasp = np.asarray(trace.grasp, float).reshape(-1, len(GRASP_SIGNALS))
+        # fromiter on the flattened samples: the same float conversions as np.asarray on the
+        # list of tuples at a third of its cost.
+        n = len(GRASP_SIGNALS)
+        flat = itertools.chain.from_iterable(trace.grasp)
+        grasp = np.fromiter(flat, float, count=n * len(trace.grasp)).reshape(-1, n)
         signals = {name: grasp[:, k] for k, name in enumerate(GRASP_SIGNALS)}
         return cls(
             np.asarray(trace.grasp_t, float),
