@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from runner.api import FingerWrench, pad_wrench_on_object
+from runner.api import FingerWrench
 from runner.api.motion import PIVOTING, SLIPPING_AVOIDANCE, GraspSample
 from skills.contact import (
     ContactParams,
@@ -26,11 +26,11 @@ from skills.contact import (
     PivotingMode,
     SlippingAvoidanceConfig,
     SlippingAvoidanceController,
-    combine_fingers,
 )
 from skills.contact.cor_solver import CorSolverConfig
 from skills.contact.slip_observer import WrenchMeasurement
 from skills.contact.slipping_avoidance_controller import clamp
+from skills.contact.two_fingers import combine_finger_floats
 from skills.force_tracking import ForceTracker, ForceTrackingConfig
 from skills.pivot_settling import PivotSettling, PivotSettlingConfig
 
@@ -82,9 +82,25 @@ class GraspControlConfig:
 
 def grasp_measurement(left: FingerWrench, right: FingerWrench, frames: Callable[[str], np.ndarray]):
     """Both fingers combined (B.6)-(B.8) in the grasp frame: the GraspWrench of the whole grasp."""
-    fl, tl = pad_wrench_on_object(left, frames("left"))
-    fr, tr = pad_wrench_on_object(right, frames("right"))
-    return combine_fingers(fl, tl, fr, tr)
+    fl, tl = pad_on_object(left, frames("left"))
+    fr, tr = pad_on_object(right, frames("right"))
+    return combine_finger_floats(fl, tl, fr, tr)
+
+
+def pad_on_object(wrench: FingerWrench, T_grasp_finger: np.ndarray) -> tuple[list[float], float]:
+    """pad_wrench_on_object's force (3,) [N] and torque about the grasp z [N m], as floats.
+
+    The very operations of runner.api.pad_wrench_on_object (so the same numbers), without the
+    arrays it returns and combine_fingers unpacks again, nor the torque's x, y that (B.7) drops.
+    """
+    (r0, r1, r2, _) = T_grasp_finger.tolist()
+    (fx, fy, fz), (tx, ty, tz) = wrench.force.tolist(), wrench.torque.tolist()
+    f = [
+        -(r0[0] * fx + r0[1] * fy + r0[2] * fz),
+        -(r1[0] * fx + r1[1] * fy + r1[2] * fz),
+        -(r2[0] * fx + r2[1] * fy + r2[2] * fz),
+    ]
+    return f, -(r2[0] * tx + r2[1] * ty + r2[2] * tz) + r0[3] * f[1] - r1[3] * f[0]
 
 
 class ModalGraspController:

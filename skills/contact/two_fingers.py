@@ -8,6 +8,7 @@ in that frame. Contact frame (Section 3.2): y along the tangential force, z = gr
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -42,11 +43,18 @@ def combine_fingers(
     Inputs shape (3,), grasp frame; forces [N], torques [N m].
     """
     # Python floats, the same sums as numpy's: called at every control sample, on 3-vectors.
-    (f1x, f1y, f1z), (f2x, f2y, f2z) = (
-        np.asarray(f, dtype=float).tolist() for f in (force_1, force_2)
-    )
+    f1, f2 = (np.asarray(f, dtype=float).tolist() for f in (force_1, force_2))
+    return combine_finger_floats(f1, float(torque_1[2]), f2, float(torque_2[2]))
+
+
+def combine_finger_floats(
+    force_1: Sequence[float], tau_1: float, force_2: Sequence[float], tau_2: float
+) -> GraspWrench:
+    """combine_fingers on floats: forces (f_x, f_y, f_z) [N] and torques about z [N m] of each
+    finger, grasp frame (the only torque component (B.7) needs)."""
+    (f1x, f1y, f1z), (f2x, f2y, f2z) = force_1, force_2
     f_x, f_y = f1x + f2x, f1y + f2y
-    tau_n = float(torque_1[2]) + float(torque_2[2])
+    tau_n = tau_1 + tau_2
     f_t = math.hypot(f_x, f_y)
     # With no tangential load the contact y-axis is arbitrary; grasp y keeps it defined.
     t_hat = (f_x / f_t, f_y / f_t) if f_t > 0.0 else (0.0, 1.0)

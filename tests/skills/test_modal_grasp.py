@@ -5,11 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from runner.api.observations import FINGERS, FingerWrench, pad_wrench_on_object
 from runner.backends.sim.sim_backend import SimBackend
 from runner.execution.grasp_controller import GraspController
 from runner.planning.segment import PIVOTING, SLIPPING_AVOIDANCE
-from skills.contact import LimitSurface
-from skills.modal_grasp import GraspControlConfig, ModalGraspController
+from skills.contact import LimitSurface, combine_fingers
+from skills.modal_grasp import GraspControlConfig, ModalGraspController, grasp_measurement
 
 SAMPLE = 1.0 / 500.0
 
@@ -131,3 +132,20 @@ def test_a_gripper_pivot_switched_back_holds_f_nP_until_the_object_stops_turning
     assert not controller.ready()
     states = _run(backend, controller, controller.config.settling.longest + 0.05)
     assert states[-1].modality == SLIPPING_AVOIDANCE and controller.ready()
+
+
+def test_its_grasp_measurement_is_the_apis_pad_wrenches_combined_bit_for_bit(standing) -> None:
+    """The float path of grasp_measurement gives exactly what pad_wrench_on_object and
+    combine_fingers give, on the simulator's own finger frames at several openings."""
+    rng = np.random.default_rng(0)
+    backend = SimBackend.from_cell(standing[0].cell, seed=0)
+    for width in (0.0, 0.031, 0.0625, 0.08):
+        backend.sim.gripper.width = width
+        for _ in range(50):
+            left, right = (
+                FingerWrench(rng.normal(0.0, 5.0, 3), rng.normal(0.0, 0.05, 3), f, 0.0)
+                for f in FINGERS
+            )
+            fast = grasp_measurement(left, right, backend.T_grasp_finger)
+            pads = [pad_wrench_on_object(w, backend.T_grasp_finger(w.frame)) for w in (left, right)]
+            assert fast == combine_fingers(*pads[0], *pads[1])
