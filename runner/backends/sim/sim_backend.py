@@ -44,12 +44,6 @@ SCENE_EVERY = 10  # plant steps between scene updates (100 Hz at 1 ms)
 RELEASE_GAP = 0.001  # pads this far beyond the product's thickness have let go [m]
 
 
-def _read_only(array: np.ndarray) -> np.ndarray:
-    """The array, no longer writeable (it is shared between callers)."""
-    array.flags.writeable = False
-    return array
-
-
 class SimBackend:
     """Arm, gripper, tactile fingers (and, when a camera is attached, RGB-D) of the simulator."""
 
@@ -68,8 +62,6 @@ class SimBackend:
         self.camera: Camera | None = None  # rgbd() refuses until one is attached
         self._frame: RGBDImage | None = None  # latest rendered frame, replaced at the camera rate
         self._held: Product | None = None
-        self._frames: dict[str, np.ndarray] = {}  # T_grasp_finger at the opening _frames_width
-        self._frames_width: float | None = None
         spec = simulator.arm.params.spec
         self.joint_names: tuple[str, ...] = spec.arm_joints
         self.hand = HandGeometry(simulator.arm.model, spec.urdf, spec.hand_links, spec.pad_links)
@@ -216,20 +208,10 @@ class SimBackend:
         return self.sim.finger_wrench(finger)
 
     def T_grasp_finger(self, finger: str) -> np.ndarray:
-        """Sensor frame `tactile_<finger>` in the grasp frame. Shape (4, 4), read-only.
-
-        Both frames are a function of the opening alone: they are built once per opening and
-        shared, read-only, by the callers of one sample (the controller and the trace ask for
-        each twice).
-        """
-        width = self.sim.gripper.width
-        if width != self._frames_width:
-            self._frames = {f: _read_only(T_grasp_tactile(f, width)) for f in FINGERS}
-            self._frames_width = width
-        frame = self._frames.get(finger)
-        if frame is None:
+        """Sensor frame `tactile_<finger>` in the grasp frame. Shape (4, 4)."""
+        if finger not in FINGERS:
             raise UnknownFrameError(finger, list(FINGERS))
-        return frame
+        return T_grasp_tactile(finger, self.sim.gripper.width)
 
     # -- camera, events -------------------------------------------------------------------
     def rgbd(self) -> RGBDImage:
