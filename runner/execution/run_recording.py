@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import rerun as rr
 
 from runner.config.object import ObjectConfig
@@ -47,6 +48,19 @@ STATIC_FORCES = (  # modality, entity path, label: f_n − f_nd where that modal
 def grasp_path(robot: Robot, q: np.ndarray) -> np.ndarray:
     """Grasp-frame positions (n, 3) [m] along arm configurations q (m, n)."""
     return np.array([robot.T_world_grasp(qi)[:3, 3] for qi in q]) if len(q) else np.zeros((0, 3))
+
+
+def arm_frame_poses(robot: Robot, q: np.ndarray, frames: Sequence[str]) -> list[list[np.ndarray]]:
+    """Per frame, T_world_frame (4, 4) at each arm configuration of q (m, n): what
+    robot.frame_pose(robot.full_q(q_i), frame) gives, from one forward kinematics per q_i."""
+    model, data = robot.augmented, robot.data
+    ids = [model.getFrameId(frame) for frame in frames]
+    poses: list[list[np.ndarray]] = [[] for _ in frames]
+    for qi in q:
+        pin.framesForwardKinematics(model, data, robot.full_q(qi))
+        for frame_id, kept in zip(ids, poses):
+            kept.append(data.oMf[frame_id].homogeneous.copy())
+    return poses
 
 
 class RunRecording:
@@ -89,11 +103,13 @@ class RunRecording:
         idx = resample(t)
         self.rec.log_robot(t[idx], q[idx], trace.finger_position(t[idx], opening))
         self._log_joints(t[idx], np.asarray(trace.q_cmd)[idx], q[idx])
-        self.rec.log_path(f"{job}/executed", grasp_path(self.robot, q[idx]), EXECUTED_COLOR)
+        grasps, cameras = arm_frame_poses(
+            self.robot, q[idx], (self.robot.grasp_frame, self.robot.spec.camera_frame)
+        )
+        executed = np.array([T[:3, 3] for T in grasps]) if len(grasps) else np.zeros((0, 3))
+        self.rec.log_path(f"{job}/executed", executed, EXECUTED_COLOR)
         self._log_objects(objects)
-        camera = self.robot.spec.camera_frame
-        poses = [self.robot.frame_pose(self.robot.full_q(qi), camera) for qi in q[idx]]
-        log_camera_poses(self.rec, t[idx], poses)
+        log_camera_poses(self.rec, t[idx], cameras)
         for time, image in trace.images:
             log_camera(self.rec, time, image)
         for time, image, pixels in trace.keypoints:

@@ -22,7 +22,7 @@ from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from runner.execution.exceptions import ExecutionError
-from runner.planning.ik import IKSettings, solve_ik
+from runner.planning.ik import FrameIK, IKSettings
 from runner.robot import Robot
 
 SAMPLE_STEP = 0.02  # IK samples of the pose path every [s]
@@ -134,10 +134,11 @@ def interpolated_move(
         np.zeros(len(q0)) if q_hint is None else np.asarray(q_hint, float) - np.asarray(q0, float)
     )
     q_full, path = robot.full_q(q0), [np.asarray(q0, float)]
+    ik = FrameIK(robot, robot.grasp_frame, arm, settings)
     for k, T in enumerate(poses[1:], start=1):
         seed = q_full.copy()
         seed[arm] += drift * (s[k] - s[k - 1])
-        q_full = solve_ik(robot, robot.grasp_frame, T, seed, arm, settings)
+        q_full = ik.solve(T, seed)
         if q_full is None:
             raise lost(robot, k / (len(poses) - 1), T_world_goal, path[-1])
         path.append(q_full[arm].copy())

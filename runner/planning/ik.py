@@ -201,6 +201,26 @@ def solve_ik(
     return _solve(robot, q_seed, _problem(robot, frame, T_world_target, active, settings), settings)
 
 
+class FrameIK:
+    """solve_ik of one frame over one set of active coordinates for many targets (an interpolated
+    move's samples): what a solve shares but its target is built once, not per target, so each
+    solve(T, seed) is solve_ik(robot, frame, T, seed, active, settings), the same numbers."""
+
+    def __init__(
+        self, robot: Robot, frame: str, active: np.ndarray, settings: IKSettings = IKSettings()
+    ) -> None:
+        self.robot, self.frame, self.active, self.settings = robot, frame, active, settings
+        self._shared = _problem(robot, frame, np.eye(4), active, settings)
+
+    def solve(self, T_world_target: np.ndarray, q_seed: np.ndarray) -> np.ndarray | None:
+        """A configuration (augmented q) placing the frame at T_world_target (4, 4), or None."""
+        robot, frame, active = self.robot, self.frame, self.active
+        if out_of_reach(robot, frame, T_world_target, q_seed, active):
+            return None
+        problem = self._shared._replace(target=pin.SE3(np.asarray(T_world_target, float)))
+        return _solve(robot, q_seed, problem, self.settings)
+
+
 def _solve(
     robot: Robot, q_seed: np.ndarray, problem: _Problem, settings: IKSettings
 ) -> np.ndarray | None:

@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from runner.execution.run_recording import arm_frame_poses
 from runner.execution.run_series import SERIES_FILE, read_series
 from runner.robot import PIVOT_SPEED
 from tests.recording_reader import ReadRecording
-from tests.shipped import shipped_cell
+from tests.shipped import shipped_cell, shipped_robot
 
 
 @pytest.fixture(scope="module")
@@ -93,3 +94,16 @@ def test_the_run_writes_the_series_file_its_figures_need(shipped_run):
     s = pivoting[0]
     assert np.all(np.isfinite(s.static_force(1)[s.modality == 1]))
     assert np.nanmax(np.abs(s.pivot_speed())) <= 1.5 * PIVOT_SPEED  # no spike at the reset
+
+
+def test_the_frames_of_one_forward_kinematics_are_each_frames_own_pose() -> None:
+    """arm_frame_poses reads every frame off one forward kinematics per configuration: the very
+    matrices frame_pose computes frame by frame."""
+    robot = shipped_robot()
+    rng = np.random.default_rng(3)
+    q = rng.uniform(robot.lower, robot.upper, (6, len(robot.lower)))
+    frames = (robot.grasp_frame, robot.spec.camera_frame)
+    poses = arm_frame_poses(robot, q, frames)
+    for frame, kept in zip(frames, poses):
+        want = [robot.frame_pose(robot.full_q(qi), frame) for qi in q]
+        assert all(np.array_equal(a, b) for a, b in zip(kept, want))

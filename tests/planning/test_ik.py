@@ -11,6 +11,7 @@ import pytest
 from runner.planning import ik
 from runner.planning.ik import (
     MARGIN_IK,
+    FrameIK,
     IKSettings,
     _inverse,
     _random_seed,
@@ -202,3 +203,20 @@ def test_the_restarts_solve_as_solve_ik_does_from_the_same_seeds(robot) -> None:
         each = sorted((q for q in each if q is not None), key=lambda q: np.linalg.norm(q - q0))
         assert len(found) == len(each) > 0
         assert all(np.array_equal(a, b) for a, b in zip(found, each))
+
+
+@pytest.mark.parametrize("settings", [IKSettings(), MARGIN_IK])
+def test_a_frame_ik_solves_each_target_as_solve_ik_does(robot, settings) -> None:
+    """FrameIK builds the shared part of the problem once: the same solutions, bit for bit,
+    and the same None for a pose out of reach."""
+    rng, arm = np.random.default_rng(16), robot.index.arm
+    solver = FrameIK(robot, robot.grasp_frame, arm, settings)
+    far = np.eye(4)
+    far[:3, 3] = 10.0
+    targets = [robot.T_world_grasp(rng.uniform(robot.lower, robot.upper)) for _ in range(8)]
+    for T in [*targets, far]:
+        seed = robot.full_q(rng.uniform(robot.lower, robot.upper))
+        want = solve_ik(robot, robot.grasp_frame, T, seed, arm, settings)
+        got = solver.solve(T, seed)
+        assert (got is None) == (want is None)
+        assert got is None or np.array_equal(got, want)
