@@ -19,6 +19,7 @@ from pathlib import Path
 from runner.api.backend import Backend, RecordingBackend
 from runner.backend_registry import BackendRegistry
 from runner.config import LoadedTask
+from runner.execution.heap_freeze import frozen_heap
 from runner.execution.job_outcome import JobOutcome
 from runner.execution.job_sequence import execute_jobs
 from runner.execution.product_stager import ProductStager, task_backend
@@ -171,16 +172,17 @@ class _Run:
         result = self.result
         t_sim, wall, cpu = backend.time(), time.perf_counter(), time.process_time()
         try:
-            result.signal = execute_jobs(
-                self.loaded,
-                result.plan,
-                backend,
-                self.recording,
-                self.registry,
-                self.progress,
-                result.outcomes,
-                stager,
-            )
+            with frozen_heap():
+                result.signal = execute_jobs(
+                    self.loaded,
+                    result.plan,
+                    backend,
+                    self.recording,
+                    self.registry,
+                    self.progress,
+                    result.outcomes,
+                    stager,
+                )
         finally:
             result.execution_wall = time.perf_counter() - wall
             result.sim_time = backend.time() - t_sim
