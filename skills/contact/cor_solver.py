@@ -160,15 +160,20 @@ class CorSolver:
 
     def torque_threshold(self, f_n: float | None) -> float:
         """|tau_n| [N m] at or below which tau_n ~ 0 under normal force f_n [N] (None: unknown)."""
-        cfg = self.config
         if f_n is None:
-            return cfg.torque_eps
-        return max(cfg.torque_eps, cfg.torque_fraction * self.params.tau_max(f_n))
+            return self.config.torque_eps
+        return self._threshold(self.params.tau_max(f_n))
 
-    def _singular(self, f_t: float, tau_n: float, f_n: float | None) -> CorEstimate | None:
+    def _threshold(self, tau_max: float) -> float:
+        """torque_threshold of the normal force whose tau_max (2.28) is given [N m]."""
+        cfg = self.config
+        return max(cfg.torque_eps, cfg.torque_fraction * tau_max)
+
+    def _singular(self, f_t: float, tau_n: float, threshold: float) -> CorEstimate | None:
+        """The singular cases of (2.80), tau_n ~ 0 meaning |tau_n| <= threshold [N m]."""
         cfg = self.config
         small_f = abs(f_t) <= cfg.force_eps
-        small_tau = abs(tau_n) <= self.torque_threshold(f_n)
+        small_tau = abs(tau_n) <= threshold
         if small_f and small_tau:
             return CorEstimate(self.c_tilde, CorRegion.NO_LOAD, 0, self.c_tilde)
         if small_f:
@@ -186,13 +191,14 @@ class CorSolver:
         region = CorRegion.PURE_TRANSLATION if a_in >= self.config.c_tilde_max else CorRegion.INSIDE
         return CorEstimate(c_in, region, iterations, c_in)
 
-    def _classify(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
+    def _classify(self, f_t: float, tau_n: float, f_n: float, tau_max: float) -> CorEstimate:
+        """The CoR of a wrench off the singular cases under f_n [N], tau_max(f_n) given [N m]."""
         on_curve = self._sigma_curve(f_t, tau_n)
         c_in, iterations = on_curve.c_tilde, on_curve.iterations
         if on_curve.region is CorRegion.PURE_TRANSLATION:
             return on_curve
         a_in, side = abs(c_in), math.copysign(1.0, c_in)
-        ft_max, tau_max = self.params.ft_max(f_n), self.params.tau_max(f_n)
+        ft_max = self.params.ft_max(f_n)
         # f_n <= 0, or so small that the normalisation (2.32) under- or overflows:
         if not (
             ft_max > 0.0
@@ -214,7 +220,8 @@ class CorSolver:
         """The f_n-free VCoR of the sigma-curve, eq. (2.53) with the singular cases of (2.80)."""
         if not (math.isfinite(f_t) and math.isfinite(tau_n)):
             raise ContactModelError("vcor needs finite (f_t, tau_n)", (f_t, tau_n))
-        return self._singular(f_t, tau_n, None) or self._sigma_curve(float(f_t), float(tau_n))
+        threshold = self.torque_threshold(None)
+        return self._singular(f_t, tau_n, threshold) or self._sigma_curve(float(f_t), float(tau_n))
 
     def solve(self, f_t: float, tau_n: float, f_n: float) -> CorEstimate:
         """c~ of the friction wrench f_t [N], tau_n [N m] under normal force f_n [N], eq. (2.80)."""
@@ -223,7 +230,10 @@ class CorSolver:
                 "cor_from_wrench needs finite (f_t, tau_n, f_n)", (f_t, tau_n, f_n)
             )
         f_t, tau_n, f_n = float(f_t), float(tau_n), float(f_n)  # numpy scalars are ~10x slower
-        estimate = self._singular(f_t, tau_n, f_n) or self._classify(f_t, tau_n, f_n)
+        tau_max = self.params.tau_max(f_n)  # once: the threshold and the normalisation need it
+        estimate = self._singular(f_t, tau_n, self._threshold(tau_max)) or self._classify(
+            f_t, tau_n, f_n, tau_max
+        )
         self.c_tilde = estimate.c_tilde
         return estimate
 

@@ -8,6 +8,7 @@ sits on |c~| = 1, the patch edge where the functions are least smooth.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -55,6 +56,9 @@ class LimitSurfaceTable:
         self._tau = local_cubic_coefficients(u, tau)
         self._ft_array = np.array(self._ft).T  # (4, intervals)
         self._tau_array = np.array(self._tau).T  # (4, intervals)
+        # values' last argument and answer: a pure function of a, asked for the same |c~| by the
+        # CoR solver, g (3.15) and f_nLS (3.47)-(3.48) within one estimation step.
+        self._last_values: tuple[float, tuple[float, float]] = (math.nan, (math.nan, math.nan))
 
     def _locate(self, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         with np.errstate(invalid="ignore"):
@@ -91,10 +95,15 @@ class LimitSurfaceTable:
 
     def values(self, a: float) -> tuple[float, float]:
         """Scalar (f~*(a), tau~*(a)) for a = |c~| >= 0, without slopes (cheaper than star)."""
+        last, answer = self._last_values
+        if a == last:
+            return answer
         i, t = self._cell(a)
         f0, f1, f2, f3 = self._ft[i]
         g0, g1, g2, g3 = self._tau[i]
-        return ((f3 * t + f2) * t + f1) * t + f0, ((g3 * t + g2) * t + g1) * t + g0
+        answer = ((f3 * t + f2) * t + f1) * t + f0, ((g3 * t + g2) * t + g1) * t + g0
+        self._last_values = (a, answer)
+        return answer
 
     def star(self, a: float) -> StarValues:
         """Scalar f~*(a), tau~*(a) and slopes for a = |c~| >= 0, pure-float path for 1 kHz loops."""

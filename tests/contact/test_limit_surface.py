@@ -78,3 +78,13 @@ def test_cache_owns_one_surface_per_k():
     cache = LimitSurfaceCache(intervals=64)
     assert cache.get(4) is cache.get(4.0)
     assert cache.get(2.0).k == 2.0
+
+
+def test_values_asked_again_for_the_same_cor_are_the_same_numbers(ls):
+    """values keeps its last answer: asked again, or after another |c~|, the numbers are those
+    of the table's own evaluation (star's first two, the same cubic)."""
+    rng = np.random.default_rng(7)
+    for a in [*rng.uniform(0.0, 5.0, 20), 0.0, 1.0, 100.0, 1e300]:
+        for _ in range(2):
+            star = ls.star(a)
+            assert ls.values(a) == (star.ft, star.tau)
