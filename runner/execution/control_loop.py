@@ -9,6 +9,7 @@ collision world every few samples.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -172,7 +173,8 @@ class ControlLoop:
 
     def _whole(self, dt: float) -> float:
         """dt rounded up to whole tactile periods (the backend's clock steps) [s]."""
-        return self.tactile_period * max(1, int(np.ceil(dt / self.tactile_period - 1e-9)))
+        # math.ceil: np.ceil's integer for a float, without a numpy scalar per sample
+        return self.tactile_period * max(1, math.ceil(dt / self.tactile_period - 1e-9))
 
     def hold(self, duration: float) -> None:
         """Keep the current commanded position for `duration` [s] (at rest)."""

@@ -49,8 +49,12 @@ def piecewise_state(x: np.ndarray, c: np.ndarray, t: float) -> CommandState:
     """spline_state of the spline with breakpoints x (m,) [s] and coefficients c (4, m - 1, n),
     as read once off it (CubicSpline's x and c are properties that convert on every read)."""
     i = min(max(int(np.searchsorted(x, t, side="right")) - 1, 0), len(x) - 2)
-    h = t - x[i]
-    c0, c1, c2, c3 = c[0, i], c[1, i], c[2, i], c[3, i]
+    return interval_state(c[:, i], t - x[i])
+
+
+def interval_state(c: np.ndarray, h: float) -> CommandState:
+    """q, q', q'' at h [s] into one spline interval of coefficients c (4, n)."""
+    c0, c1, c2, c3 = c
     return CommandState(
         ((c0 * h + c1) * h + c2) * h + c3,
         (3.0 * c0 * h + 2.0 * c1) * h + c2,
@@ -93,6 +97,8 @@ class SegmentSpline:
         self.duration = float(t[-1])
         self.spline = CubicSpline(t, q, axis=0, bc_type="clamped") if len(t) > 1 else None
         self._x, self._c = (None, None) if self.spline is None else (self.spline.x, self.spline.c)
+        # the breakpoints as floats: bisect on a list finds searchsorted's interval ~5x sooner
+        self._breaks = [] if self._x is None else self._x.tolist()
         self.q_end = np.asarray(segment.q[-1], float)
         self._times = [float(x) for x in segment.t]
         self._modalities = [int(m) for m in segment.modality_samples]
@@ -101,7 +107,9 @@ class SegmentSpline:
         """State at t [s] from the segment start, held at the ends."""
         if self.spline is None or t >= self.duration:
             return CommandState.at_rest(self.q_end)
-        return piecewise_state(self._x, self._c, max(t, 0.0))
+        t, breaks = max(t, 0.0), self._breaks
+        i = min(max(bisect_right(breaks, t) - 1, 0), len(breaks) - 2)
+        return interval_state(self._c[:, i], t - breaks[i])
 
     def pivot(self, t: float) -> float:
         """Planned virtual joint angle at t [s] [rad]."""

@@ -8,7 +8,8 @@ from scipy.interpolate import CubicSpline
 from runner.backends.sim.plugin import simulated_cell
 from runner.execution.control_loop import ControlLoop
 from runner.execution.execution_trace import ExecutionTrace
-from runner.execution.joint_reference import SampledSpline, spline_state
+from runner.execution.joint_reference import SampledSpline, SegmentSpline, spline_state
+from runner.planning.segment import constant_segment
 from runner.robot import Robot
 
 
@@ -46,3 +47,18 @@ def test_the_loop_foresees_the_times_follow_asks_for(shipped):
         asked.clear()
         loop.follow(lambda tau: asked.append(tau) or loop.command, duration)
         assert asked == loop.taus(duration)
+
+
+def test_a_segment_spline_plays_the_states_of_its_cubic_spline_bit_for_bit():
+    """SegmentSpline.state finds its interval on a list: the numbers of spline_state, at float
+    and numpy times, at the breakpoints and between them."""
+    rng = np.random.default_rng(4)
+    t = np.r_[0.0, np.cumsum(rng.uniform(0.01, 0.3, 11))]
+    q = rng.normal(size=(12, 7))
+    segment = constant_segment("test", t, q, np.zeros(len(t)), 0, 0.0)
+    played = SegmentSpline(segment)
+    times = [*t[:-1], *rng.uniform(0.0, t[-1], 40).tolist(), -0.1, 0.0]
+    for time in times:
+        got, want = played.state(time), spline_state(played.spline, max(time, 0.0))
+        for a, b in zip(got, want):
+            assert np.array_equal(a, b)
