@@ -62,8 +62,8 @@ class ControlLoop:
     # -- one sample -------------------------------------------------------------------------
     def step(self, reference: Reference | CommandState, period: float | None = None) -> None:
         """Stream one set-point, advance one period [s] (default: self.period), run the controller, check."""
-        # One sample of every motion: the reference is unpacked once and the backend and the
-        # period read once, not through a Reference built around a bare state (~10 % of a step).
+        # Every sample of every motion: the reference is unpacked once, a bare state is not
+        # wrapped in a Reference first, and the backend and the period are read once.
         if isinstance(reference, CommandState):
             state, modality, pivot, maneuver = reference, None, None, ""
         else:
