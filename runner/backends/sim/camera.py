@@ -19,6 +19,7 @@ import numpy as np
 from PIL import Image
 
 from runner.api.observations import Intrinsics, RGBDImage
+from runner.backends.sim.camera_noise import NoiseBank
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.object_truth import box_size
 
@@ -28,7 +29,6 @@ CULL_MARGIN = (
 )
 BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
 FIXTURE_GREY = 170.0
-NOISE_BANK = 4  # pre-drawn noise fields per channel kind
 # face: (normal, up) in the box frame
 FACES = {
     "front": ((1, 0, 0), (0, 0, 1)),
@@ -172,17 +172,8 @@ class Camera:
         self.params, self.rng = params, rng
         self.K = params.intrinsics().matrix()
         self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
-        shape = (NOISE_BANK, params.height, params.width)
-        # Unit Gaussian fields drawn once; each frame takes one at a random shift (cheap per frame).
-        # Stored tiled twice in each direction: a shifted field is then a view (the same values
-        # np.roll would copy out), see _shifted.
-        # Scaled by their std once (the float32 products a frame would form).
-        self._noise_bank = tuple(
-            np.tile(bank, (1, 2, 2)) * std
-            for bank, std in (
-                (rng.standard_normal(shape, dtype=np.float32), params.rgb_noise),
-                (rng.standard_normal(shape, dtype=np.float32), params.depth_noise),
-            )
+        self.noise = NoiseBank(
+            (params.height, params.width), params.rgb_noise, params.depth_noise, rng
         )
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
@@ -333,30 +324,8 @@ class Camera:
         return tu, tv
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
-        p, scratch = self.params, self._scratch
-        pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
-        noise, range_noise = (
-            self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank
-        )
-        # One intensity draw for the three channels, added in float32 as numpy's rgb + noise[..., None]
-        # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
-        noisy = cv2.add(
-            rgb,
-            cv2.merge((noise, noise, noise), dst=scratch.noise3),
-            dst=scratch.noisy,
-            dtype=cv2.CV_32F,
-        )  # uint8 + float32 in float32, as numpy would
-        # depth + noise where a face was, 0 (no return) elsewhere; float32 throughout
-        d = np.zeros((p.height, p.width), dtype=np.float32)
-        np.add(depth, range_noise, out=d, where=np.isfinite(depth, out=scratch.finite))
-        return RGBDImage(
-            np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time
-        )
-
-    def _shifted(self, tiled: np.ndarray, shift_v: int, shift_u: int) -> np.ndarray:
-        """View (h, w) of a twice-tiled field equal to np.roll(field, (shift_v, shift_u), axis=(0, 1))."""
-        h, w = self.params.height, self.params.width
-        return tiled[h - shift_v : 2 * h - shift_v, w - shift_u : 2 * w - shift_u]
+        noisy, d = self.noise.frame(self.rng, rgb, depth, self._scratch.finite)
+        return RGBDImage(noisy, d, self.params.intrinsics(), frame, time)
 
 
 class _Scratch:
@@ -370,8 +339,6 @@ class _Scratch:
         self.depth = np.empty(
             (height, width), dtype=np.float32
         )  # z-buffer [m]; float32 as the frames' depth
-        self.noisy = np.empty((height, width, 3), dtype=np.float32)
-        self.noise3 = np.empty((height, width, 3), dtype=np.float32)
         self.finite = np.empty((height, width), dtype=bool)
         self._float = np.empty((3, height, width))  # tu, tv, w_h of a face's window
         self._z = np.empty((height, width), dtype=np.float32)  # its depths [m]
