@@ -8,7 +8,14 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from runner.backends.sim.camera import Camera, CameraParams, homography, row_spans
+from runner.backends.sim.camera import (
+    Camera,
+    CameraParams,
+    homography,
+    packed,
+    row_spans,
+    texels,
+)
 from runner.backends.sim.scene import Product, Scene
 from runner.config.fixture import BoxFixture
 from runner.config.loader import ConfigLoader
@@ -122,3 +129,12 @@ def test_boxes_out_of_view_leave_the_frame_as_it_was(product_config) -> None:
     )
     crowded = camera.render(look_at_front(0.3), Scene([behind, aside], [product]), 0.0, "c")
     assert np.array_equal(alone.rgb, crowded.rgb) and np.array_equal(alone.depth, crowded.depth)
+
+
+def test_packed_texels_are_the_rgb_texels_at_the_truncated_clamped_coordinates() -> None:
+    """The 4-byte gather gives the colours of indexing the RGB texture itself."""
+    rng = np.random.default_rng(7)
+    texture = rng.integers(0, 256, (60, 90, 3), dtype=np.uint8)
+    tu, tv = rng.uniform(-20, 110, (40, 50)), rng.uniform(-20, 80, (40, 50))
+    want = texture[np.clip(tv.astype(int), 0, 59), np.clip(tu.astype(int), 0, 89)]
+    assert np.array_equal(texels(packed(texture), tu, tv), want)

@@ -125,16 +125,29 @@ def facing_faces(
     ]
 
 
-def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
-    """Texture colours (h, w, 3) at texel coordinates tu, tv (h, w) [px], truncated and clamped
-    into the texture: exact inside it (the visible pixels), arbitrary texels elsewhere.
+def packed(rgb: np.ndarray) -> np.ndarray:
+    """An RGB uint8 image (h, w, 3) as (h, w) uint32 texels, bytes R, G, B, 0 in memory order."""
+    rgba = np.zeros((*rgb.shape[:2], 4), dtype=np.uint8)
+    rgba[..., :3] = rgb
+    return rgba.view(np.uint32)[..., 0]
 
-    One flat gather over the window, cheaper than selecting the visible pixels first."""
-    h_t, w_t = texture.shape[:2]
+
+def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
+    """Colours (h, w, 3) uint8 of a packed texture (see packed) at texel coordinates tu, tv (h, w)
+    [px], truncated and clamped into it: exact inside it (the visible pixels), arbitrary texels
+    elsewhere.
+
+    One flat gather of whole 4-byte texels over the window, a third of the cost of gathering
+    3-byte rows, and cheaper than selecting the visible pixels first."""
+    h_t, w_t = texture.shape
     with np.errstate(invalid="ignore"):  # NaN / far coordinates outside the face: clamped below
-        cols = np.clip(tu.astype(np.intp), 0, w_t - 1)
-        rows = np.clip(tv.astype(np.intp), 0, h_t - 1)
-    return np.take(texture.reshape(-1, 3), rows * w_t + cols, axis=0)
+        cols, rows = tu.astype(np.intp), tv.astype(np.intp)
+    np.clip(cols, 0, w_t - 1, out=cols)
+    np.clip(rows, 0, h_t - 1, out=rows)
+    rows *= w_t
+    rows += cols  # the flat index
+    rgba = np.take(texture.reshape(-1), rows).view(np.uint8).reshape(*tu.shape, 4)
+    return cv2.cvtColor(rgba, cv2.COLOR_RGBA2RGB)
 
 
 def row_spans(
@@ -171,7 +184,7 @@ class Camera:
     def __init__(self, params: CameraParams, rng: np.random.Generator) -> None:
         self.params, self.rng = params, rng
         self.K = params.intrinsics().matrix()
-        self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
+        self.textures: dict[Path, np.ndarray] = {}  # loaded images, packed, owned here
         self.noise = NoiseBank(
             (params.height, params.width), params.rgb_noise, params.depth_noise, rng
         )
@@ -192,9 +205,9 @@ class Camera:
         self._frustum = sides / np.linalg.norm(sides, axis=1, keepdims=True)
 
     def texture(self, path: Path) -> np.ndarray:
-        """RGB uint8 (h, w, 3) of an image file, loaded once."""
+        """The packed texels (h, w) uint32 of an RGB image file (see packed), loaded once."""
         if path not in self.textures:
-            self.textures[path] = np.asarray(Image.open(path).convert("RGB"))
+            self.textures[path] = packed(np.asarray(Image.open(path).convert("RGB")))
         return self.textures[path]
 
     def render(self, T_world_camera: np.ndarray, scene, time: float, frame: str) -> RGBDImage:
