@@ -26,6 +26,7 @@ from runner.execution.placement_observation import (
     not_resting,
     observed,
 )
+from runner.execution.row_blocks import matmul_rows
 
 STRIDE = 2  # every STRIDE-th pixel in each direction is lifted [px]
 OFF_FIXTURE = 0.005  # points this close to a fixture box are the fixture's [m]
@@ -60,7 +61,7 @@ def lifted_points(image: RGBDImage, T_world_camera: np.ndarray, stride: int = ST
     seen = np.isfinite(depth) & (depth > 0.0)
     z = depth[seen]
     p_camera = np.column_stack([(u[seen] - k.cx) / k.fx * z, (v[seen] - k.cy) / k.fy * z, z])
-    return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
+    return matmul_rows(p_camera, T_world_camera[:3, :3].T) + T_world_camera[:3, 3]
 
 
 def reaches(box: Box, low: np.ndarray, high: np.ndarray, margin: float) -> bool:
@@ -84,7 +85,7 @@ def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTU
         if not reaches(box, low, high, margin):
             continue
         T = box.T_world_box
-        local = np.abs((points - T[:3, 3]) @ T[:3, :3]) - np.asarray(box.size) / 2
+        local = np.abs(matmul_rows(points - T[:3, 3], T[:3, :3])) - np.asarray(box.size) / 2
         keep &= np.linalg.norm(np.maximum(local, 0.0), axis=1) > margin
     return points[keep]
 
@@ -127,7 +128,7 @@ def ransac_plane(
     normals, anchors = _hypotheses(sample[triples])
     best = int(np.argmax(_plane_counts(sample, normals, anchors, threshold)))
     normal, a = normals[best], anchors[best]
-    inliers = np.abs((points - a) @ normal) <= threshold
+    inliers = np.abs(matmul_rows(points - a, normal)) <= threshold
     normal, centroid, residual = fitted_plane(points[inliers])
     normal = normal if (p_world_camera - centroid) @ normal > 0.0 else -normal
     return Plane(normal, centroid, inliers, residual)
@@ -191,8 +192,8 @@ def side_face_pose(face: np.ndarray, plane: Plane, area: TargetArea) -> np.ndarr
     axis = np.sign(dots[k]) * n  # the object's x (k = 0) or y (k = 1) axis
     x = axis if k == 0 else np.cross(axis, z)
     across = np.cross(z, n)
-    a_low, a_high = extent(face @ across)
-    t_low, t_high = extent(face @ z)
+    a_low, a_high = extent(matmul_rows(face, across))
+    t_low, t_high = extent(matmul_rows(face, z))
     size = area.size
     height = t_low if t_high - t_low < size[2] - 0.01 else 0.5 * (t_low + t_high) - size[2] / 2
     on_face = (
@@ -233,7 +234,7 @@ def fallen_pose(
     (3,) [m]) with its z axis along ±z (3,): the way away from the target (it fell about its
     bottom edge), the origin at the face's bottom end (in view when the top is not)."""
     z = z if (centre - area.T_world_target[:3, 3]) @ z > 0.0 else -z
-    bottom = extent(face @ z)[0]
+    bottom = extent(matmul_rows(face, z))[0]
     return pose(n, z, centre + (bottom - centre @ z) * z - n * min(area.size[:2]) / 2)
 
 
@@ -251,7 +252,11 @@ def on_surface(
     threshold: float = RANSAC_THRESHOLD,
 ) -> int:
     """How many points (n, 3) lie within `threshold` [m] of the box's surface at T_world_object."""
-    local = (points - T_world_object[:3, 3]) @ T_world_object[:3, :3] - [0.0, 0.0, size[2] / 2]
+    local = matmul_rows(points - T_world_object[:3, 3], T_world_object[:3, :3]) - [
+        0.0,
+        0.0,
+        size[2] / 2,
+    ]
     q = np.abs(local) - size / 2
     signed = np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
     return int(np.count_nonzero(np.abs(signed) <= threshold))
@@ -264,7 +269,7 @@ def segments_crossing(
     centred at T_world_box (4, 4) (slab test): (n,) bool."""
     R, centre = T_world_box[:3, :3], T_world_box[:3, 3]
     origin = (start - centre) @ R
-    ray = (ends - centre) @ R - origin  # (n, 3), the end at parameter 1
+    ray = matmul_rows(ends - centre, R) - origin  # (n, 3), the end at parameter 1
     with np.errstate(divide="ignore", invalid="ignore"):
         t1, t2 = (-half - origin) / ray, (half - origin) / ray
     t_in = np.nanmax(np.minimum(t1, t2), axis=1)

@@ -19,6 +19,7 @@ from runner.config.fixture import Shelf
 from runner.config.object import ObjectConfig
 from runner.config.product_box import product_size
 from runner.config.task import PlaceTarget
+from runner.execution.row_blocks import matmul_rows
 from runner.strict_json import number
 
 UPRIGHT_TILT = 0.1  # a product tilted at most this much [rad] stands upright (~6 deg)
@@ -45,7 +46,7 @@ class TargetArea:
     def local(self, p_world: np.ndarray) -> np.ndarray:
         """Points (n, 3) [m] of the world in the target frame."""
         T = self.T_world_target
-        return (np.asarray(p_world, float) - T[:3, 3]) @ T[:3, :3]
+        return matmul_rows(np.asarray(p_world, float) - T[:3, 3], T[:3, :3])
 
     def contains(self, p_world: np.ndarray) -> bool:
         """Whether every point (n, 3) lies over the target's part of the board."""
