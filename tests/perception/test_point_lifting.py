@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from runner.api.observations import Intrinsics
-from skills.servo.point_lifting import lift
+from skills.servo.point_lifting import _nan_window_stats, lift
 
 K = Intrinsics(615.0, 615.0, 320.0, 240.0, 640, 480)
 
@@ -35,3 +37,16 @@ def test_pixels_without_depth_or_on_a_depth_edge_are_not_lifted():
     depth[:100] = 0.0  # no return
     lifted = lift(np.array([[300.5, 200.5], [50.5, 50.5], [200.5, 200.5]]), depth, K)
     assert lifted.valid.tolist() == [False, False, True]
+
+
+def test_windows_with_holes_take_nanmedian_and_the_nan_spread_bit_for_bit():
+    """The sort-based statistics of windows with holes are np.nanmedian's and nanmax - nanmin's."""
+    rng = np.random.default_rng(6)
+    for _ in range(200):
+        patch = rng.uniform(0.2, 0.5, (int(rng.integers(1, 30)), 25)).astype(np.float32)
+        patch = np.where(rng.random(patch.shape) < rng.random(), np.nan, patch.astype(float))
+        with warnings.catch_warnings():  # all-NaN windows: NaN, with a warning
+            warnings.simplefilter("ignore", RuntimeWarning)
+            want = np.nanmedian(patch, axis=1), np.nanmax(patch, axis=1) - np.nanmin(patch, axis=1)
+        for got, expected in zip(_nan_window_stats(patch), want):
+            assert got.tobytes() == expected.tobytes()
