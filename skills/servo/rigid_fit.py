@@ -30,7 +30,7 @@ def kabsch(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     c_src, c_dst = src.mean(-2, keepdims=True), dst.mean(-2, keepdims=True)
     H = np.swapaxes(src - c_src, -1, -2) @ (dst - c_dst)  # (..., 3, 3)
     U, _, Vt = np.linalg.svd(H)
-    d = np.sign(np.linalg.det(np.swapaxes(Vt, -1, -2) @ np.swapaxes(U, -1, -2)))
+    d = np.sign(_orthogonal_det(np.swapaxes(Vt, -1, -2) @ np.swapaxes(U, -1, -2)))
     D = np.zeros(H.shape)
     D[..., 0, 0] = D[..., 1, 1] = 1.0
     D[..., 2, 2] = d  # no reflections
@@ -40,6 +40,26 @@ def kabsch(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     T[..., :3, 3] = c_dst[..., 0, :] - (R @ c_src[..., 0, :, None])[..., 0]
     T[..., 3, 3] = 1.0
     return T
+
+
+def _orthogonal_det(M: np.ndarray) -> np.ndarray:
+    """det (...,) of orthogonal matrices M (..., 3, 3), (c0 x c1) . c2 of their columns: ±1 within
+    rounding, so its sign is LU's (np.linalg.det, three times the cost on a batch)."""
+    return np.einsum("...i,...i->...", np.cross(M[..., :, 0], M[..., :, 1]), M[..., :, 2])
+
+
+def smallest_three(draws: np.ndarray) -> np.ndarray:
+    """Column indices (K, 3) of each row's three smallest draws (K, N), smallest first.
+
+    By three argmins (a fifth of a partial sort's cost); uniform draws have no ties, so they are
+    the first three of each row's argsort."""
+    draws = draws.copy()
+    rows = np.arange(len(draws))
+    picks = np.empty((len(draws), MIN_SAMPLE), dtype=np.intp)
+    for j in range(MIN_SAMPLE):
+        picks[:, j] = nearest = draws.argmin(axis=1)
+        draws[rows, nearest] = np.inf
+    return picks
 
 
 def residuals(T: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
@@ -87,11 +107,8 @@ def ransac_rigid(
     n = len(src)
     if n < MIN_SAMPLE:
         return None
-    # (K, 3) distinct indices: the first three of each row's argsort, by a partial sort (no ties in
-    # uniform draws, so the same indices in the same order)
-    samples = np.argpartition(rng.random((iterations, n)), tuple(range(MIN_SAMPLE)), axis=1)[
-        :, :MIN_SAMPLE
-    ]
+    # (K, 3) distinct indices: the first three of each row's argsort of uniform draws
+    samples = smallest_three(rng.random((iterations, n)))
     hypotheses = kabsch(src[samples], dst[samples])  # (K, 4, 4)
     counts = _inlier_counts(hypotheses, src, dst, threshold)
     inliers = residuals(hypotheses[int(np.argmax(counts))], src, dst) < threshold
