@@ -45,8 +45,9 @@ class Window(NamedTuple):
 
 
 def grey(rgb: np.ndarray) -> np.ndarray:
-    """Grey uint8 (h, w) of an RGB uint8 image (h, w, 3)."""
-    return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
+    """Grey uint8 (h, w) of an RGB uint8 image (h, w, 3), or of a window's view of one (cv2 reads
+    its row stride: no contiguous copy first)."""
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)
 
 
 class KeypointMatcher:

@@ -323,7 +323,7 @@ class Camera:
             np.greater_equal(columns, first[:, None], out=visible)
             visible &= np.less(columns, stop[:, None], out=test)
             visible &= np.less(z, window, out=test)
-        np.copyto(window, z, where=visible)
+        cv2.copyTo(z, visible.view(np.uint8), window)  # into the view: 8x np.copyto(where=)
         return visible
 
     def _texel_coordinates(self, H, u, v) -> tuple[np.ndarray, np.ndarray]:
