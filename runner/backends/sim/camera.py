@@ -217,10 +217,8 @@ class Camera:
         depth.fill(np.inf)
         T_camera_world = np.linalg.inv(T_world_camera)
         p_world_camera = T_world_camera[:3, 3]
-        for box in scene.boxes:
+        for box in self._boxes_in_view(T_camera_world, scene.boxes):
             size = np.asarray(box.size, dtype=float)
-            if not self._in_view(T_camera_world, box.T_world_box, size, np.zeros(3)):
-                continue
             for face in facing_faces(box.T_world_box, size, np.zeros(3), p_world_camera):
                 self._draw(
                     rgb,
@@ -242,6 +240,20 @@ class Camera:
                     rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0
                 )
         return self._noisy(rgb, depth, time, frame)
+
+    def _boxes_in_view(self, T_camera_world: np.ndarray, boxes: list) -> list:
+        """The fixture boxes (centred on their frames) that _in_view keeps, tested all at once.
+
+        Its numbers may round differently here; a box is culled only when its bounding sphere is
+        off the image, so one at the edge of that test has no pixel either way."""
+        if not boxes:
+            return []
+        centres = np.array([box.T_world_box[:3, 3] for box in boxes])  # (n, 3) [m]
+        c = centres @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]  # camera frame
+        radius = np.linalg.norm(np.array([box.size for box in boxes], dtype=float), axis=1) / 2.0
+        near = c[:, 2] + radius >= NEAR
+        inside = np.all(c @ self._frustum.T >= -radius[:, None], axis=1)
+        return [box for box, keep in zip(boxes, near & inside) if keep]
 
     def _in_view(self, T_camera_world, T_world_box, size, centre) -> bool:
         """Whether a box (size (3,) [m], centre (3,) in its frame) may reach the image: its bounding
