@@ -341,11 +341,13 @@ class Camera:
     def _texel_coordinates(self, H, u, v) -> tuple[np.ndarray, np.ndarray]:
         """Texture coordinates tu, tv (h, w) [px] of the window's pixel centres u (w,), v (h, 1)."""
         tu, tv, w_h = self._scratch.window((len(v), len(u)))[:3]
-        np.add(
-            H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h
-        )  # homogeneous texture coordinates, separably
-        np.divide(np.add(H[0, 0] * u, H[0, 1] * v + H[0, 2], out=tu), w_h, out=tu)
-        np.divide(np.add(H[1, 0] * u, H[1, 1] * v + H[1, 2], out=tv), w_h, out=tv)
+        # homogeneous texture coordinates, separably: each window's row is its u terms plus its
+        # row's v term, which numpy adds as a scalar (faster than broadcasting a column)
+        for out, row in ((w_h, H[2]), (tu, H[0]), (tv, H[1])):
+            np.copyto(out, row[0] * u)
+            np.add(out, row[1] * v + row[2], out=out)
+        np.divide(tu, w_h, out=tu)
+        np.divide(tv, w_h, out=tv)
         return tu, tv
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
