@@ -72,6 +72,20 @@ def reaches(box: Box, low: np.ndarray, high: np.ndarray, margin: float) -> bool:
     return bool(np.all(T[:3, 3] - half <= high) and np.all(T[:3, 3] + half >= low))
 
 
+def row_norms(v: np.ndarray) -> np.ndarray:
+    """Lengths (n,) of the rows of v (n, 3), summed as np.linalg.norm(v, axis=1) sums them,
+    (x² + y²) + z², but by columns: 7x faster than numpy's reduction over rows of three."""
+    squared = v * v
+    return np.sqrt(squared[:, 0] + squared[:, 1] + squared[:, 2])
+
+
+def bounds(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest and highest coordinates (3,) [m] of points (n, 3), column by column: numpy's axis-0
+    reduction over three columns is 20x slower, and a minimum is the same in any order."""
+    columns = np.ascontiguousarray(points.T)
+    return columns.min(axis=1), columns.max(axis=1)
+
+
 def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTURE) -> np.ndarray:
     """The points (n, 3) farther than `margin` [m] from every fixture box.
 
@@ -80,13 +94,13 @@ def off_fixtures(points: np.ndarray, boxes: list[Box], margin: float = OFF_FIXTU
     keep = np.ones(len(points), bool)
     if len(points) == 0:
         return points
-    low, high = points.min(axis=0), points.max(axis=0)
+    low, high = bounds(points)
     for box in boxes:
         if not reaches(box, low, high, margin):
             continue
         T = box.T_world_box
         local = np.abs(matmul_rows(points - T[:3, 3], T[:3, :3])) - np.asarray(box.size) / 2
-        keep &= np.linalg.norm(np.maximum(local, 0.0), axis=1) > margin
+        keep &= row_norms(np.maximum(local, 0.0)) > margin
     return points[keep]
 
 
@@ -258,7 +272,8 @@ def on_surface(
         size[2] / 2,
     ]
     q = np.abs(local) - size / 2
-    signed = np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
+    largest = np.maximum(np.maximum(q[:, 0], q[:, 1]), q[:, 2])  # q.max(axis=1), by columns
+    signed = row_norms(np.maximum(q, 0.0)) + np.minimum(largest, 0.0)
     return int(np.count_nonzero(np.abs(signed) <= threshold))
 
 
@@ -272,8 +287,10 @@ def segments_crossing(
     ray = matmul_rows(ends - centre, R) - origin  # (n, 3), the end at parameter 1
     with np.errstate(divide="ignore", invalid="ignore"):
         t1, t2 = (-half - origin) / ray, (half - origin) / ray
-    t_in = np.nanmax(np.minimum(t1, t2), axis=1)
-    t_out = np.nanmin(np.maximum(t1, t2), axis=1)
+    low, high = np.minimum(t1, t2), np.maximum(t1, t2)
+    # np.nanmax / np.nanmin over each row (fmax / fmin reductions), by columns
+    t_in = np.fmax(np.fmax(low[:, 0], low[:, 1]), low[:, 2])
+    t_out = np.fmin(np.fmin(high[:, 0], high[:, 1]), high[:, 2])
     return (t_in < t_out) & (t_out > 0.0) & (t_in < 1.0)
 
 
