@@ -30,7 +30,7 @@ def kabsch(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     c_src, c_dst = src.mean(-2, keepdims=True), dst.mean(-2, keepdims=True)
     H = np.swapaxes(src - c_src, -1, -2) @ (dst - c_dst)  # (..., 3, 3)
     U, _, Vt = np.linalg.svd(H)
-    d = np.sign(_orthogonal_det(np.swapaxes(Vt, -1, -2) @ np.swapaxes(U, -1, -2)))
+    d = np.sign(np.linalg.det(np.swapaxes(Vt, -1, -2) @ np.swapaxes(U, -1, -2)))
     D = np.zeros(H.shape)
     D[..., 0, 0] = D[..., 1, 1] = 1.0
     D[..., 2, 2] = d  # no reflections
@@ -40,12 +40,6 @@ def kabsch(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     T[..., :3, 3] = c_dst[..., 0, :] - (R @ c_src[..., 0, :, None])[..., 0]
     T[..., 3, 3] = 1.0
     return T
-
-
-def _orthogonal_det(M: np.ndarray) -> np.ndarray:
-    """det (...,) of orthogonal matrices M (..., 3, 3), (c0 x c1) . c2 of their columns: ±1 within
-    rounding, so its sign is LU's (np.linalg.det, three times the cost on a batch)."""
-    return np.einsum("...i,...i->...", np.cross(M[..., :, 0], M[..., :, 1]), M[..., :, 2])
 
 
 def smallest_three(draws: np.ndarray) -> np.ndarray:

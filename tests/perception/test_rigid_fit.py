@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from skills.servo.rigid_fit import _orthogonal_det, kabsch, ransac_rigid, smallest_three
+from skills.servo.rigid_fit import kabsch, ransac_rigid, smallest_three
 
 
 def test_ransac_recovers_the_relative_pose_despite_wrong_matches():
@@ -41,11 +41,3 @@ def test_too_few_points_give_no_fit():
 def test_three_argmins_are_the_first_three_of_the_argsort():
     draws = np.random.default_rng(8).random((200, 181))
     assert np.array_equal(smallest_three(draws), np.argsort(draws, axis=1)[:, :3])
-
-
-def test_the_column_triple_product_has_the_sign_of_lu_on_rotations_and_reflections():
-    rng = np.random.default_rng(9)
-    Q = np.linalg.qr(rng.standard_normal((300, 3, 3)))[0]
-    Q[::2, :, 0] *= -1.0  # every other one a reflection
-    assert np.array_equal(np.sign(_orthogonal_det(Q)), np.sign(np.linalg.det(Q)))
-    assert {-1.0, 1.0} == set(np.sign(np.linalg.det(Q)))
