@@ -42,6 +42,20 @@ def kabsch(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return T
 
 
+def smallest_three(draws: np.ndarray) -> np.ndarray:
+    """Column indices (K, 3) of each row's three smallest draws (K, N), smallest first.
+
+    By three argmins (a fifth of a partial sort's cost); uniform draws have no ties, so they are
+    the first three of each row's argsort."""
+    draws = draws.copy()
+    rows = np.arange(len(draws))
+    picks = np.empty((len(draws), MIN_SAMPLE), dtype=np.intp)
+    for j in range(MIN_SAMPLE):
+        picks[:, j] = nearest = draws.argmin(axis=1)
+        draws[rows, nearest] = np.inf
+    return picks
+
+
 def residuals(T: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     """|dst - (R src + t)| per point (..., N) [m] for transforms T (..., 4, 4)."""
     moved = src @ np.swapaxes(T[..., :3, :3], -1, -2) + T[..., None, :3, 3]
@@ -87,11 +101,8 @@ def ransac_rigid(
     n = len(src)
     if n < MIN_SAMPLE:
         return None
-    # (K, 3) distinct indices: the first three of each row's argsort, by a partial sort (no ties in
-    # uniform draws, so the same indices in the same order)
-    samples = np.argpartition(rng.random((iterations, n)), tuple(range(MIN_SAMPLE)), axis=1)[
-        :, :MIN_SAMPLE
-    ]
+    # (K, 3) distinct indices: the first three of each row's argsort of uniform draws
+    samples = smallest_three(rng.random((iterations, n)))
     hypotheses = kabsch(src[samples], dst[samples])  # (K, 4, 4)
     counts = _inlier_counts(hypotheses, src, dst, threshold)
     inliers = residuals(hypotheses[int(np.argmax(counts))], src, dst) < threshold

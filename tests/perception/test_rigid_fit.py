@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from skills.servo.rigid_fit import kabsch, ransac_rigid
+from skills.servo.rigid_fit import kabsch, ransac_rigid, smallest_three
 
 
 def test_ransac_recovers_the_relative_pose_despite_wrong_matches():
@@ -36,3 +36,8 @@ def test_kabsch_is_exact_on_noise_free_points_and_never_reflects():
 def test_too_few_points_give_no_fit():
     rng = np.random.default_rng(7)
     assert ransac_rigid(np.zeros((2, 3)), np.zeros((2, 3)), 0.004, rng) is None
+
+
+def test_three_argmins_are_the_first_three_of_the_argsort():
+    draws = np.random.default_rng(8).random((200, 181))
+    assert np.array_equal(smallest_three(draws), np.argsort(draws, axis=1)[:, :3])

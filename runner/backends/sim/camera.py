@@ -19,6 +19,7 @@ import numpy as np
 from PIL import Image
 
 from runner.api.observations import Intrinsics, RGBDImage
+from runner.backends.sim.camera_noise import NoiseBank
 from runner.backends.sim.exceptions import SimParameterError
 from runner.backends.sim.object_truth import box_size
 
@@ -28,7 +29,6 @@ CULL_MARGIN = (
 )
 BACKGROUND = np.array([40, 44, 52], dtype=np.uint8)
 FIXTURE_GREY = 170.0
-NOISE_BANK = 4  # pre-drawn noise fields per channel kind
 # face: (normal, up) in the box frame
 FACES = {
     "front": ((1, 0, 0), (0, 0, 1)),
@@ -125,16 +125,29 @@ def facing_faces(
     ]
 
 
-def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
-    """Texture colours (h, w, 3) at texel coordinates tu, tv (h, w) [px], truncated and clamped
-    into the texture: exact inside it (the visible pixels), arbitrary texels elsewhere.
+def packed(rgb: np.ndarray) -> np.ndarray:
+    """An RGB uint8 image (h, w, 3) as (h, w) uint32 texels, bytes R, G, B, 0 in memory order."""
+    rgba = np.zeros((*rgb.shape[:2], 4), dtype=np.uint8)
+    rgba[..., :3] = rgb
+    return rgba.view(np.uint32)[..., 0]
 
-    One flat gather over the window, cheaper than selecting the visible pixels first."""
-    h_t, w_t = texture.shape[:2]
+
+def texels(texture: np.ndarray, tu: np.ndarray, tv: np.ndarray) -> np.ndarray:
+    """Colours (h, w, 3) uint8 of a packed texture (see packed) at texel coordinates tu, tv (h, w)
+    [px], truncated and clamped into it: exact inside it (the visible pixels), arbitrary texels
+    elsewhere.
+
+    One flat gather of whole 4-byte texels over the window, a third of the cost of gathering
+    3-byte rows, and cheaper than selecting the visible pixels first."""
+    h_t, w_t = texture.shape
     with np.errstate(invalid="ignore"):  # NaN / far coordinates outside the face: clamped below
-        cols = np.clip(tu.astype(np.intp), 0, w_t - 1)
-        rows = np.clip(tv.astype(np.intp), 0, h_t - 1)
-    return np.take(texture.reshape(-1, 3), rows * w_t + cols, axis=0)
+        cols, rows = tu.astype(np.intp), tv.astype(np.intp)
+    np.clip(cols, 0, w_t - 1, out=cols)
+    np.clip(rows, 0, h_t - 1, out=rows)
+    rows *= w_t
+    rows += cols  # the flat index
+    rgba = np.take(texture.reshape(-1), rows).view(np.uint8).reshape(*tu.shape, 4)
+    return cv2.cvtColor(rgba, cv2.COLOR_RGBA2RGB)
 
 
 def row_spans(
@@ -171,18 +184,9 @@ class Camera:
     def __init__(self, params: CameraParams, rng: np.random.Generator) -> None:
         self.params, self.rng = params, rng
         self.K = params.intrinsics().matrix()
-        self.textures: dict[Path, np.ndarray] = {}  # loaded images, owned here
-        shape = (NOISE_BANK, params.height, params.width)
-        # Unit Gaussian fields drawn once; each frame takes one at a random shift (cheap per frame).
-        # Stored tiled twice in each direction: a shifted field is then a view (the same values
-        # np.roll would copy out), see _shifted.
-        # Scaled by their std once (the float32 products a frame would form).
-        self._noise_bank = tuple(
-            np.tile(bank, (1, 2, 2)) * std
-            for bank, std in (
-                (rng.standard_normal(shape, dtype=np.float32), params.rgb_noise),
-                (rng.standard_normal(shape, dtype=np.float32), params.depth_noise),
-            )
+        self.textures: dict[Path, np.ndarray] = {}  # loaded images, packed, owned here
+        self.noise = NoiseBank(
+            (params.height, params.width), params.rgb_noise, params.depth_noise, rng
         )
         self._u = np.arange(params.width) + 0.5  # pixel centres [px]
         self._v = np.arange(params.height) + 0.5
@@ -201,9 +205,9 @@ class Camera:
         self._frustum = sides / np.linalg.norm(sides, axis=1, keepdims=True)
 
     def texture(self, path: Path) -> np.ndarray:
-        """RGB uint8 (h, w, 3) of an image file, loaded once."""
+        """The packed texels (h, w) uint32 of an RGB image file (see packed), loaded once."""
         if path not in self.textures:
-            self.textures[path] = np.asarray(Image.open(path).convert("RGB"))
+            self.textures[path] = packed(np.asarray(Image.open(path).convert("RGB")))
         return self.textures[path]
 
     def render(self, T_world_camera: np.ndarray, scene, time: float, frame: str) -> RGBDImage:
@@ -213,10 +217,8 @@ class Camera:
         depth.fill(np.inf)
         T_camera_world = np.linalg.inv(T_world_camera)
         p_world_camera = T_world_camera[:3, 3]
-        for box in scene.boxes:
+        for box in self._boxes_in_view(T_camera_world, scene.boxes):
             size = np.asarray(box.size, dtype=float)
-            if not self._in_view(T_camera_world, box.T_world_box, size, np.zeros(3)):
-                continue
             for face in facing_faces(box.T_world_box, size, np.zeros(3), p_world_camera):
                 self._draw(
                     rgb,
@@ -238,6 +240,20 @@ class Camera:
                     rgb, depth, T_camera_world, corners, self.texture(path) if path else None, 128.0
                 )
         return self._noisy(rgb, depth, time, frame)
+
+    def _boxes_in_view(self, T_camera_world: np.ndarray, boxes: list) -> list:
+        """The fixture boxes (centred on their frames) that _in_view keeps, tested all at once.
+
+        Its numbers may round differently here; a box is culled only when its bounding sphere is
+        off the image, so one at the edge of that test has no pixel either way."""
+        if not boxes:
+            return []
+        centres = np.array([box.T_world_box[:3, 3] for box in boxes])  # (n, 3) [m]
+        c = centres @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]  # camera frame
+        radius = np.linalg.norm(np.array([box.size for box in boxes], dtype=float), axis=1) / 2.0
+        near = c[:, 2] + radius >= NEAR
+        inside = np.all(c @ self._frustum.T >= -radius[:, None], axis=1)
+        return [box for box, keep in zip(boxes, near & inside) if keep]
 
     def _in_view(self, T_camera_world, T_world_box, size, centre) -> bool:
         """Whether a box (size (3,) [m], centre (3,) in its frame) may reach the image: its bounding
@@ -319,44 +335,24 @@ class Camera:
             np.greater_equal(columns, first[:, None], out=visible)
             visible &= np.less(columns, stop[:, None], out=test)
             visible &= np.less(z, window, out=test)
-        np.copyto(window, z, where=visible)
+        cv2.copyTo(z, visible.view(np.uint8), window)  # into the view: 8x np.copyto(where=)
         return visible
 
     def _texel_coordinates(self, H, u, v) -> tuple[np.ndarray, np.ndarray]:
         """Texture coordinates tu, tv (h, w) [px] of the window's pixel centres u (w,), v (h, 1)."""
         tu, tv, w_h = self._scratch.window((len(v), len(u)))[:3]
-        np.add(
-            H[2, 0] * u, H[2, 1] * v + H[2, 2], out=w_h
-        )  # homogeneous texture coordinates, separably
-        np.divide(np.add(H[0, 0] * u, H[0, 1] * v + H[0, 2], out=tu), w_h, out=tu)
-        np.divide(np.add(H[1, 0] * u, H[1, 1] * v + H[1, 2], out=tv), w_h, out=tv)
+        # homogeneous texture coordinates, separably: each window's row is its u terms plus its
+        # row's v term, which numpy adds as a scalar (faster than broadcasting a column)
+        for out, row in ((w_h, H[2]), (tu, H[0]), (tv, H[1])):
+            np.copyto(out, row[0] * u)
+            np.add(out, row[1] * v + row[2], out=out)
+        np.divide(tu, w_h, out=tu)
+        np.divide(tv, w_h, out=tv)
         return tu, tv
 
     def _noisy(self, rgb: np.ndarray, depth: np.ndarray, time: float, frame: str) -> RGBDImage:
-        p, scratch = self.params, self._scratch
-        pick, shift_v, shift_u = self.rng.integers(0, (NOISE_BANK, p.height, p.width))
-        noise, range_noise = (
-            self._shifted(bank[pick], shift_v, shift_u) for bank in self._noise_bank
-        )
-        # One intensity draw for the three channels, added in float32 as numpy's rgb + noise[..., None]
-        # would (cv2: numpy broadcasting over a last axis of 3 is twice as slow).
-        noisy = cv2.add(
-            rgb,
-            cv2.merge((noise, noise, noise), dst=scratch.noise3),
-            dst=scratch.noisy,
-            dtype=cv2.CV_32F,
-        )  # uint8 + float32 in float32, as numpy would
-        # depth + noise where a face was, 0 (no return) elsewhere; float32 throughout
-        d = np.zeros((p.height, p.width), dtype=np.float32)
-        np.add(depth, range_noise, out=d, where=np.isfinite(depth, out=scratch.finite))
-        return RGBDImage(
-            np.clip(noisy, 0, 255, out=noisy).astype(np.uint8), d, p.intrinsics(), frame, time
-        )
-
-    def _shifted(self, tiled: np.ndarray, shift_v: int, shift_u: int) -> np.ndarray:
-        """View (h, w) of a twice-tiled field equal to np.roll(field, (shift_v, shift_u), axis=(0, 1))."""
-        h, w = self.params.height, self.params.width
-        return tiled[h - shift_v : 2 * h - shift_v, w - shift_u : 2 * w - shift_u]
+        noisy, d = self.noise.frame(self.rng, rgb, depth, self._scratch.finite)
+        return RGBDImage(noisy, d, self.params.intrinsics(), frame, time)
 
 
 class _Scratch:
@@ -370,8 +366,6 @@ class _Scratch:
         self.depth = np.empty(
             (height, width), dtype=np.float32
         )  # z-buffer [m]; float32 as the frames' depth
-        self.noisy = np.empty((height, width, 3), dtype=np.float32)
-        self.noise3 = np.empty((height, width, 3), dtype=np.float32)
         self.finite = np.empty((height, width), dtype=bool)
         self._float = np.empty((3, height, width))  # tu, tv, w_h of a face's window
         self._z = np.empty((height, width), dtype=np.float32)  # its depths [m]
